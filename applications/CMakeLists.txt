@@ -1,0 +1,15 @@
+# One executable per folder that holds <folder-name>.C.
+function(gearsph_application folder)
+  get_filename_component(name ${folder} NAME)
+  set(source ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/${name}.C)
+  if(EXISTS ${source})
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE ${ARGN})
+  endif()
+endfunction()
+
+gearsph_application(solvers/gearSPHFoam gearSPHFunctionObjects)
+gearsph_application(utilities/preProcessing/particleGen gearSPHSph gearSPHGeometry)
+gearsph_application(utilities/postProcessing/postGearTemp gearSPHParticles)
+gearsph_application(utilities/postProcessing/particlesToVTK gearSPHParticles)
+gearsph_application(utilities/miscellaneous/foamSetEntry gearSPHDictionary)

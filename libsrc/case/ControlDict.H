@@ -1,0 +1,47 @@
+#pragma once
+// system/controlDict with OpenFOAM's keywords (design.md §3). Invalid values
+// are errors listing the valid ones.
+
+#include "case/TimeDirectory.H"
+#include "dictionary/Dictionary.H"
+
+#include <optional>
+#include <string>
+
+namespace gearSPH
+{
+
+enum class StartFrom { startTime, firstTime, latestTime };
+enum class StopAt { endTime, writeNow, nextWrite, noWriteNow };
+enum class WriteControl { timeStep, runTime, adjustableRunTime };
+enum class WriteFormat { ascii, binary };
+
+struct ControlDict
+{
+    std::string application;
+    StartFrom startFrom = StartFrom::latestTime;
+    double startTime = 0;         // [s]
+    StopAt stopAt = StopAt::endTime;
+    double endTime = 0;           // [s]
+    double deltaT = 0;            // [s] initial (or fixed) time step
+    bool adjustTimeStep = true;
+    double maxDeltaT = 1;         // [s]
+    WriteControl writeControl = WriteControl::adjustableRunTime;
+    double writeInterval = 0;     // [s], or steps for timeStep
+    int purgeWrite = 0;           // keep only the newest N time folders; 0 = all
+    WriteFormat writeFormat = WriteFormat::binary;
+    int writePrecision = 6;       // significant digits in ascii files
+    TimeFormat timeFormat = TimeFormat::general;
+    int timePrecision = 6;
+    bool runTimeModifiable = true;
+    Dictionary functions;         // run-time outputs (function objects)
+
+    // Reads and validates caseDir/system/controlDict; unknown keywords are
+    // errors.
+    static ControlDict read(const std::filesystem::path& caseDir);
+
+    std::string timeName(double t) const
+    { return gearSPH::timeName(t, timeFormat, timePrecision); }
+};
+
+}  // namespace gearSPH

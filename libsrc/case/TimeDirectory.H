@@ -1,0 +1,41 @@
+#pragma once
+// Time-folder names as OpenFOAM makes them, and finding, sorting and
+// selecting the time folders of a case.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace gearSPH
+{
+
+enum class TimeFormat { general, fixed, scientific };
+
+// OpenFOAM's Time::timeName: general = shortest of %g at `precision`
+// significant digits; fixed = %.{precision}f; scientific = %.{precision}e.
+std::string timeName(double t, TimeFormat format, int precision);
+
+struct TimeDirectory
+{
+    double value;                // the time, parsed from the name
+    std::string name;            // the folder name as on disk
+    std::filesystem::path path;  // case/name
+};
+
+// Every sub-folder of caseDir whose whole name is a number, sorted by value.
+// Folders being written (temporary names) are not times.
+std::vector<TimeDirectory> findTimes(const std::filesystem::path& caseDir);
+
+// OpenFOAM's -time / -latestTime / -noZero selection.
+// ranges: "" (all), or comma-separated items "0.1", "0.1:0.5", ":0.5", "0.5:".
+// Throws FatalError for a malformed range, or when nothing is selected.
+struct TimeSelection
+{
+    std::string ranges;
+    bool latestTime = false;
+    bool noZero = false;
+};
+std::vector<TimeDirectory> selectTimes(const std::vector<TimeDirectory>& times,
+                                       const TimeSelection& selection);
+
+}  // namespace gearSPH

@@ -1,0 +1,107 @@
+#pragma once
+// An OpenFOAM-syntax dictionary, read into a boost::property_tree::ptree,
+// with typed access and errors that name file, line, column and the nearest
+// valid keyword.
+//
+// Syntax read: FoamFile header; `key value;`; sub-dictionaries `key { ... }`;
+// lists and vectors `( ... )`, nested, `N( ... )` and `N{v}`; "quoted
+// strings"; on/off/yes/no/true/false; // and /* */ comments;
+// #include "file" (relative to the including file); #includeEtc "file"
+// (in the project's etc/); $macro, scoped $a/b, $../x and $:top/x.
+//
+// Storage: every entry is a ptree node. A sub-dictionary is a node with
+// children; a primitive entry is a leaf whose data is its value text with
+// tokens separated by single spaces (lists keep their brackets, N{v} is
+// expanded, quotes are removed from a single quoted string).
+
+#include "dictionary/FatalError.H"
+
+#include <boost/property_tree/ptree.hpp>
+#include <Eigen/Core>
+
+#include <filesystem>
+#include <initializer_list>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace gearSPH
+{
+
+using Vector2 = Eigen::Vector2d;
+
+// The etc/ folder: $GEARSPH_ETC if set, else <project>/etc as built.
+std::filesystem::path etcDirectory();
+
+class Dictionary
+{
+public:
+    // Reads and parses a whole file (throws FatalError on any mistake,
+    // including a file that does not exist).
+    static Dictionary read(const std::filesystem::path& file);
+    // Parses text as if it were the file `fileName` (used by tests and by
+    // readers that split a header from a data block).
+    static Dictionary parse(const std::string& text, const std::string& fileName);
+
+    const std::string& file() const;  // as given to read()/parse()
+    std::string scope() const;         // "gears/pinion", "" at top level
+
+    bool found(const std::string& key) const;
+    bool isDict(const std::string& key) const;
+    Dictionary subDict(const std::string& key) const;  // required
+    std::vector<std::string> keys() const;             // file order, no FoamFile
+
+    // Typed access. T is one of: double, int, long, bool, std::string,
+    // Vector2 (written `(x y)` or `(x y 0)`), std::vector<double>,
+    // std::vector<std::string>, std::vector<Vector2>.
+    // A missing required entry, or text of the wrong type, is a FatalError
+    // at the entry's location.
+    template<class T> T get(const std::string& key) const;
+    // An optional entry; the default used is recorded (see defaultsUsed()).
+    template<class T> T getOrDefault(const std::string& key, const T& fallback) const;
+
+    // A number that must be > 0 (or >= 0): errors name the key.
+    double getPositive(const std::string& key) const;
+    double getNonNegative(const std::string& key) const;
+
+    // A word from a fixed set; an invalid value is an error listing the
+    // valid ones (and the nearest).
+    std::string getWord(const std::string& key,
+                        const std::vector<std::string>& valid) const;
+    std::string getWordOrDefault(const std::string& key,
+                                 const std::vector<std::string>& valid,
+                                 const std::string& fallback) const;
+
+    // Where an entry's value is (falls back to the dictionary's own place).
+    SourceLocation where(const std::string& key) const;
+    // Throws a FatalError located at key (or the dictionary if absent).
+    [[noreturn]] void fail(const std::string& key,
+                           const std::string& message,
+                           const std::string& hint = {}) const;
+
+    // Every key of this dictionary (and of the sub-dictionaries that were
+    // asked for) that no get/found/subDict call asked for is an error at its
+    // location: "unknown keyword 'modlue' in gears/pinion; did you mean
+    // 'module'?". Call once a reader has taken what it knows.
+    void rejectUnknownKeys() const;
+
+    // "key value" lines for every default taken, to print in logs.
+    std::vector<std::string> defaultsUsed() const;
+
+    const boost::property_tree::ptree& tree() const;
+
+    // The nearest of candidates by edit distance ("" if none is close).
+    static std::string nearest(const std::string& word,
+                               const std::vector<std::string>& candidates);
+
+    struct Shared;  // the parsed file: tree, locations, what was asked
+private:
+    Dictionary(std::shared_ptr<Shared> shared, std::string scope);
+    std::shared_ptr<Shared> shared_;
+    std::string scope_;
+};
+
+}  // namespace gearSPH

@@ -1,0 +1,51 @@
+#pragma once
+// The one error type of gearSPH: what went wrong, where (file, line, column,
+// the line as written) and what to do about it. Readers throw it; each
+// application's main prints report() and exits non-zero.
+
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+namespace gearSPH
+{
+
+// A place in an input file. line and column are 1-based; 0 means unknown.
+struct SourceLocation
+{
+    std::string file;
+    int line = 0;
+    int column = 0;
+    std::string lineText;  // the whole line as written, for quoting
+    int width = 1;         // characters to underline under the caret
+};
+
+class FatalError : public std::runtime_error
+{
+public:
+    explicit FatalError(const std::string& message,
+                        SourceLocation where = {},
+                        std::string hint = {});
+
+    const std::string& message() const { return message_; }
+    const SourceLocation& where() const { return where_; }
+    const std::string& hint() const { return hint_; }
+
+    // The full multi-line report:
+    //   --> gearSPH FATAL ERROR in system/gearDict, line 14, column 9:
+    //           modlue      4e-3;
+    //           ^^^^^^
+    //       unknown keyword 'modlue' in gears/pinion; did you mean 'module'?
+    std::string report() const;
+
+private:
+    std::string message_;
+    SourceLocation where_;
+    std::string hint_;
+};
+
+// Runs an application's body; prints a FatalError's report (or any other
+// exception's text) to stderr and returns 1, else returns what body returns.
+int runGuarded(const std::function<int()>& body);
+
+}  // namespace gearSPH

@@ -1,0 +1,61 @@
+#pragma once
+// A particle set in a time folder: one OpenFOAM-format field file per field
+// (FoamFile header, `N ( ... )` in ascii, `N(<raw bytes>)` in binary, as
+// OpenFOAM writes lists), plus uniform/time with the time state. A time
+// folder is written under a temporary name and renamed, so that it appears
+// whole or not at all.
+//
+//   <time>/positions  vectorField  x [m]
+//   <time>/U          vectorField  v [m/s]
+//   <time>/rho        scalarField  [kg/m^3]
+//   <time>/p          scalarField  [Pa]
+//   <time>/T          scalarField  [K]
+//   <time>/mass       scalarField  [kg/m]
+//   <time>/kind       labelField   0 fluid, 1 wall, 2 gear
+//   <time>/bodyId     labelField   gear index, -1 otherwise
+//   <time>/referencePositions vectorField x0 [m]
+//   <time>/uniform/time  dictionary  value, name, index, deltaT, deltaT0, ...
+
+#include "case/ControlDict.H"
+#include "particles/ParticleSet.H"
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+namespace gearSPH
+{
+
+// What the integrator needs beyond the fields to continue exactly.
+struct TimeState
+{
+    double value = 0;       // time [s]
+    long index = 0;         // time-step index
+    double deltaT = 0;      // the next step's Δt [s]
+    double deltaT0 = 0;     // the previous step's Δt [s] (leap-frog)
+    // Counters and state of run-time parts, by name (e.g. "jet.inserted",
+    // "removed"): written and read back exactly (hexfloat in ascii).
+    std::map<std::string, double> extra;
+};
+
+struct WriteOptions
+{
+    WriteFormat format = WriteFormat::binary;
+    int precision = 6;  // significant digits of ascii scalars
+};
+
+// Writes caseDir/timeName atomically (temporary folder, then rename).
+// Refuses to replace an existing folder unless overwrite is true.
+void writeTimeFolder(const std::filesystem::path& caseDir,
+                     const std::string& timeName,
+                     const ParticleSet& particles,
+                     const TimeState& state,
+                     const WriteOptions& options,
+                     bool overwrite = false);
+
+// Reads a time folder. Every error (missing file, wrong field length,
+// truncated binary data, bad header) is a FatalError naming the file.
+ParticleSet readTimeFolder(const std::filesystem::path& timeDir,
+                           TimeState* state = nullptr);
+
+}  // namespace gearSPH

@@ -1,0 +1,55 @@
+#pragma once
+// All particles of a scene, structure-of-arrays: one vector per field, one
+// entry per particle, so that every loop streams only the fields it needs.
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace gearSPH
+{
+
+using Vector2 = Eigen::Vector2d;
+
+// What a particle is. Fluid particles move by the SPH equations; wall and
+// gear particles are solids (dummy particles of Adami et al. 2012) that carry
+// mass, density, temperature and a prescribed motion.
+enum class Kind : std::uint8_t { fluid = 0, wall = 1, gear = 2 };
+
+const char* kindName(Kind kind);  // "fluid", "wall", "gear"
+
+struct ParticleSet
+{
+    // Written to and read from every time folder (see FieldIO.H).
+    std::vector<Vector2> x;          // position [m]
+    std::vector<Vector2> v;          // velocity [m/s] (leap-frog: half a step behind x)
+    std::vector<double> rho;         // density [kg/m^3] (leap-frog: half step)
+    std::vector<double> p;           // pressure [Pa] (derived from rho; for output)
+    std::vector<double> T;           // temperature [K] (leap-frog: half step)
+    std::vector<double> mass;        // mass per unit depth [kg/m]
+    std::vector<Kind> kind;
+    std::vector<std::int32_t> body;  // gear index for gears, -1 otherwise
+    // Position at t = 0 relative to nothing (absolute): rigid bodies are
+    // placed by rotating it about their centre by the current angle, so that
+    // positions never drift.
+    std::vector<Vector2> x0;         // [m]
+
+    std::size_t size() const { return x.size(); }
+    void resize(std::size_t n);
+    void reserve(std::size_t n);
+    void clear() { resize(0); }
+    // Appends one particle (p = 0, x0 = x).
+    void add(const Vector2& position, const Vector2& velocity, double density,
+             double temperature, double particleMass, Kind particleKind,
+             std::int32_t bodyId);
+    // Reorders every field: new index i holds old particle order[i].
+    void permute(const std::vector<std::size_t>& order);
+    // Removes the particles whose keep[i] is false, keeping the order.
+    void removeIf(const std::vector<char>& remove);
+
+    std::size_t count(Kind k) const;
+};
+
+}  // namespace gearSPH
