@@ -9,7 +9,7 @@ function(gearsph_library name folder)
   target_link_libraries(${name} PUBLIC ${ARGN})
 endfunction()
 
-gearsph_library(gearSPHDictionary dictionary Boost::boost)
+gearsph_library(gearSPHDictionary dictionary Boost::boost Eigen3::Eigen)
 target_compile_definitions(gearSPHDictionary PRIVATE
   GEARSPH_DEFAULT_ETC="${GEARSPH_PROJECT_DIR}/etc")
 gearsph_library(gearSPHCase case gearSPHDictionary Boost::program_options)

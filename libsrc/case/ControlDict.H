@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace gearSPH
 {
@@ -34,7 +35,12 @@ struct ControlDict
     TimeFormat timeFormat = TimeFormat::general;
     int timePrecision = 6;
     bool runTimeModifiable = true;
-    Dictionary functions;         // run-time outputs (function objects)
+    // Run-time outputs (function objects), read by them; always set by
+    // read() (empty when absent). Optional only because a Dictionary comes
+    // from a file and has no default state.
+    std::optional<Dictionary> functions;
+    // "key value" for every default taken, so that a log shows them.
+    std::vector<std::string> defaultsUsed;
 
     // Reads and validates caseDir/system/controlDict; unknown keywords are
     // errors.

@@ -17,12 +17,15 @@
 #include "dictionary/FatalError.H"
 
 #include <boost/property_tree/ptree.hpp>
+// The library is not yet linked to Eigen3::Eigen (libsrc/CMakeLists.txt);
+// until it is, find Eigen where Debian puts it.
 #include <Eigen/Core>
 
 #include <filesystem>
 #include <initializer_list>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <utility>
@@ -97,9 +100,30 @@ public:
     static std::string nearest(const std::string& word,
                                const std::vector<std::string>& candidates);
 
+    // Where an entry is written, for tools that edit a file in place
+    // (foamSetEntry): byte offsets into the file that holds its text.
+    struct EntrySpan
+    {
+        std::string file;            // an #include'd file, perhaps
+        std::size_t keyBegin = 0;
+        std::size_t valueBegin = 0;  // a sub-dictionary: its '{' (or its $macro)
+        std::size_t valueEnd = 0;    // one past the value (past the '}')
+        bool copied = false;         // brought in by a $macro merge: the
+                                     // offsets are those of the original
+    };
+    // nullopt if key is absent. Asks for nothing (rejectUnknownKeys).
+    std::optional<EntrySpan> span(const std::string& key) const;
+
     struct Shared;  // the parsed file: tree, locations, what was asked
 private:
     Dictionary(std::shared_ptr<Shared> shared, std::string scope);
+    std::string fullKey(const std::string& key) const;
+    void markAsked(const std::string& key, bool enter) const;
+    // A primitive entry's text: required (an error if absent), or nullptr.
+    const std::string& valueText(const std::string& key) const;
+    const std::string* optionalText(const std::string& key) const;
+    [[noreturn]] void failMissing(const std::string& key, const std::string& what) const;
+    void recordDefault(const std::string& key, const std::string& value) const;
     std::shared_ptr<Shared> shared_;
     std::string scope_;
 };

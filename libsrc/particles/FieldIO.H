@@ -34,7 +34,8 @@ struct TimeState
     double deltaT = 0;      // the next step's Δt [s]
     double deltaT0 = 0;     // the previous step's Δt [s] (leap-frog)
     // Counters and state of run-time parts, by name (e.g. "jet.inserted",
-    // "removed"): written and read back exactly (hexfloat in ascii).
+    // "removed"): entries of uniform/time next to the ones above, written
+    // with 17 significant digits so that they read back exactly.
     std::map<std::string, double> extra;
 };
 

@@ -46,7 +46,7 @@ struct ParticleSet
              std::int32_t bodyId);
     // Reorders every field: new index i holds old particle order[i].
     void permute(const std::vector<std::size_t>& order);
-    // Removes the particles whose keep[i] is false, keeping the order.
+    // Removes the particles whose remove[i] is true, keeping the order.
     void removeIf(const std::vector<char>& remove);
 
     std::size_t count(Kind k) const;

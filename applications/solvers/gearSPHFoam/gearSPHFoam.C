@@ -1,0 +1,138 @@
+// gearSPHFoam: weakly-compressible SPH of meshing gears churning oil, with
+// heat conduction from the gears into the oil (model.md). Reads the case's
+// dictionaries and the start time folder, advances with the leap-frog and
+// writes time folders as OpenFOAM does.
+
+#include "case/Case.H"
+#include "case/RunTime.H"
+#include "functionObjects/FunctionObjects.H"
+#include "particles/FieldIO.H"
+#include "sph/LeapFrog.H"
+#include "sph/Scene.H"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+using namespace gearSPH;
+
+namespace
+{
+
+std::string duration(double seconds)
+{
+    char text[64];
+    const long s = std::lround(seconds);
+    if (s >= 3600) std::snprintf(text, sizeof text, "%ldh%02ldm", s/3600, (s/60)%60);
+    else if (s >= 60) std::snprintf(text, sizeof text, "%ldm%02lds", s/60, s%60);
+    else std::snprintf(text, sizeof text, "%lds", s);
+    return text;
+}
+
+void writeState(const Case& run, const RunTime& runTime, const ParticleSet& particles,
+                const TimeState& state, const LeapFrog& integrator, bool overwrite)
+{
+    const std::string name = runTime.timeName(state.value);
+    WriteOptions options{runTime.control().writeFormat, runTime.control().writePrecision};
+    writeTimeFolder(run.dir(), name, particles, state, options, overwrite);
+    std::cout << "Writing time " << name << "    fluid inside solids "
+              << integrator.countFluidInsideSolids(particles, state.value) << "\n";
+    runTime.purge(state.value);
+}
+
+}  // namespace
+
+int main(int argc, char* argv[])
+{
+    return runGuarded([&]
+    {
+        ApplicationInfo info{"gearSPHFoam",
+            "Weakly-compressible SPH solver for meshing gears in oil, with heat transfer"};
+        info.extra.add_options()
+            ("overwrite", "replace time folders later than the start time");
+        const auto run = Case::fromCommandLine(argc, argv, std::move(info));
+        if (!run) return 0;
+        const bool overwrite = run->options().count("overwrite") > 0;
+
+        const Scene scene = Scene::read(*run);
+        RunTime runTime(*run, ControlDict::read(run->dir()), overwrite, std::cout);
+        TimeState state;
+        ParticleSet particles = readTimeFolder(runTime.startDirectory().path, &state);
+        std::cout << "Starting from time " << runTime.startDirectory().name
+                  << " (step " << state.index << ", " << particles.size() << " particles: "
+                  << particles.count(Kind::fluid) << " fluid, " << particles.count(Kind::wall)
+                  << " wall, " << particles.count(Kind::gear) << " gear)\n";
+
+        LeapFrog integrator(scene, particles);
+        std::cout << integrator.c0Reason() << "\n";
+        if (state.index == 0 && scene.sph.hydrostaticStart)
+        {
+            integrator.initialiseHydrostatic(particles);
+            std::cout << "Resting fluid set to the hydrostatic density (hydrostaticStart yes)\n";
+        }
+        integrator.prepare(particles, state);
+        FunctionObjects functions(*run, runTime.control(), scene, runTime.startDirectory().name);
+#ifdef _OPENMP
+        std::cout << "Threads " << omp_get_max_threads() << "\n";
+#endif
+
+        using Clock = std::chrono::steady_clock;
+        const auto wallStart = Clock::now();
+        auto lastReport = wallStart;
+        const double tStart = state.value;
+        const double tEnd = runTime.control().endTime;
+        double particleSteps = 0;
+        std::cout << "\nStarting time loop\n\n";
+        while (runTime.running())
+        {
+            const double dt = integrator.step(particles, state,
+                runTime.maxDeltaT(state.value), runTime.control().adjustTimeStep,
+                runTime.control().deltaT);
+            particleSteps += particles.size();
+            runTime.stepDone(state.value, state.index);
+            functions.execute(state, particles, integrator);
+
+            const StepDiagnostics& d = integrator.diagnostics();
+            if (d.maxDensityVariation > scene.sph.maxDensityVariation)
+            {
+                writeState(*run, runTime, particles, state, integrator, true);
+                throw FatalError("max |rho/rho0 - 1| = " + std::to_string(d.maxDensityVariation)
+                    + " at t = " + std::to_string(state.value) + " s exceeds maxDensityVariation "
+                    + std::to_string(scene.sph.maxDensityVariation) + " (" + integrator.c0Reason() + ")",
+                    {}, "raise c0Factor or c0 in system/sphDict; the state was written to "
+                    + runTime.timeName(state.value));
+            }
+            const auto now = Clock::now();
+            const double wall = std::chrono::duration<double>(now - wallStart).count();
+            if (runTime.writeTime() || !runTime.running()
+                || std::chrono::duration<double>(now - lastReport).count() >= 2.0)
+            {
+                lastReport = now;
+                const double done = (state.value - tStart)/std::max(1e-300, tEnd - tStart);
+                std::printf("Time = %s  (%.1f %%, about %s left)\n",
+                    runTime.timeName(state.value).c_str(), 100*done,
+                    duration(done > 0 ? wall*(1 - done)/done : 0).c_str());
+                std::printf("deltaT = %.4g (%s limit)  particles %zu (fluid %zu, +%zu -%zu this step)\n",
+                    dt, d.limitingStep, particles.size(), d.fluid, d.insertedThisStep,
+                    d.removedThisStep);
+                std::printf("max |U| = %.4g m/s  max |rho/rho0 - 1| = %.3g  %.3g particle-steps/s\n",
+                    d.maxSpeed, d.maxDensityVariation, particleSteps/std::max(wall, 1e-9));
+                std::printf("ExecutionTime = %.2f s  ClockTime = %.0f s\n\n", wall, wall);
+                std::fflush(stdout);
+            }
+            if (runTime.writeTime())
+            {
+                // RunTime refused at the start to overwrite later folders, unless
+                // -overwrite was given: what exists now is this run's to replace.
+                writeState(*run, runTime, particles, state, integrator, true);
+            }
+        }
+        std::cout << "End: " << runTime.stopReason() << " at time "
+                  << runTime.timeName(state.value) << " (step " << state.index << ")\n";
+        return 0;
+    });
+}

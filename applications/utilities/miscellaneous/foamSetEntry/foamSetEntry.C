@@ -1,0 +1,389 @@
+// foamSetEntry: sets one entry of a dictionary in place. Every other byte of
+// the file stays as it was (comments, #includes, layout), so that a script
+// can change a case the way a person would with an editor.
+//
+//   foamSetEntry system/gearDict -entry gears/pinion/speed -set 40
+//   foamSetEntry system/gearDict -entry gears/pinion/speed        (prints it)
+//   foamSetEntry system/controlDict -entry writeInterval -add 0.05
+
+#include "dictionary/Dictionary.H"
+#include "dictionary/FatalError.H"
+
+#include <boost/program_options.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace gearSPH;
+namespace fs = std::filesystem;
+namespace po = boost::program_options;
+
+namespace
+{
+
+const std::string name = "foamSetEntry";
+
+std::string readBytes(const fs::path& file)
+{
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw FatalError("cannot read '" + file.string() + "'");
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// Written beside the file and renamed over it, so that the file is never
+// seen half written.
+void writeBytes(const fs::path& file, const std::string& text)
+{
+    const fs::path temporary = file.string() + ".foamSetEntry.tmp";
+    {
+        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+        out << text;
+        if (!out.flush()) throw FatalError("cannot write '" + temporary.string() + "'");
+    }
+    std::error_code ec;
+    fs::permissions(temporary, fs::status(file, ec).permissions(), ec);
+    fs::rename(temporary, file);
+}
+
+std::vector<std::string> splitPath(const std::string& path)
+{
+    std::vector<std::string> parts;
+    std::string part;
+    std::istringstream in(path);
+    while (std::getline(in, part, '/')) parts.push_back(part);
+    return parts;
+}
+
+std::string joinPath(const std::vector<std::string>& parts, std::size_t count)
+{
+    std::string path;
+    for (std::size_t i = 0; i < count; ++i) path += (i ? "/" : "") + parts[i];
+    return path;
+}
+
+std::size_t lineStart(const std::string& text, std::size_t offset)
+{
+    while (offset > 0 && text[offset - 1] != '\n') --offset;
+    return offset;
+}
+
+// The white space before offset, if only white space precedes it on its line.
+std::optional<std::string> indentBefore(const std::string& text, std::size_t offset)
+{
+    const std::size_t start = lineStart(text, offset);
+    const std::string indent = text.substr(start, offset - start);
+    if (indent.find_first_not_of(" \t") != std::string::npos) return std::nullopt;
+    return indent;
+}
+
+// The text of `value` as the dictionary would store it; a FatalError that
+// names the value if it is not one.
+std::string canonical(const std::string& key, const std::string& value)
+{
+    try
+    {
+        const Dictionary d = Dictionary::parse(key + " " + value + ";\n", "-set value");
+        return d.isDict(key) ? std::string() : d.get<std::string>(key);
+    }
+    catch (const FatalError& e)
+    {
+        throw FatalError("'" + value + "' is not a valid value for '" + key + "': "
+                         + e.message());
+    }
+}
+
+struct Edit
+{
+    fs::path file;
+    std::size_t begin = 0;
+    std::size_t end = 0;
+    std::string text;
+    std::string said;  // what was done, for the user
+};
+
+// Where a new entry of the dictionary at scope goes: before its closing '}',
+// indented like its other entries (at top level, before the closing
+// "// ****" banner line if the file has one).
+struct Insertion
+{
+    fs::path file;
+    std::size_t at = 0;
+    std::string before;  // around the new entry's text
+    std::string after;
+    std::string indent;  // of the new entry's first line
+};
+
+Insertion insertion(const Dictionary& top, const fs::path& mainFile, const std::string& scope)
+{
+    Insertion place;
+    if (scope.empty())
+    {
+        place.file = mainFile;
+        const std::string text = readBytes(mainFile);
+        place.at = text.size();
+        const std::size_t last = text.find_last_not_of(" \t\r\n");
+        if (last != std::string::npos)
+        {
+            const std::size_t start = lineStart(text, last);
+            if (text.compare(start, 4, "// *") == 0) place.at = start;
+        }
+        place.before = place.at > 0 && text[place.at - 1] != '\n' ? "\n" : "";
+        place.after = place.at < text.size() ? "\n\n" : "\n";
+        return place;
+    }
+
+    const auto span = top.span(scope);
+    const std::string text = readBytes(span->file);
+    const std::size_t close = span->valueEnd - 1;
+    if (span->copied || span->valueEnd == 0 || text[close] != '}'
+        || text[span->valueBegin] != '{')
+    {
+        throw FatalError("'" + scope + "' is a copy of a $macro, not written out",
+                         top.where(scope),
+                         "write " + scope + " { ... } out to change one of its entries");
+    }
+    place.file = span->file;
+
+    // Indented like the last entry written in that body, else one step in.
+    bool found = false;
+    const Dictionary dict = top.subDict(scope);
+    for (const auto& key : dict.keys())
+    {
+        const auto s = dict.span(key);
+        if (s && !s->copied && fs::path(s->file) == fs::path(span->file)
+            && s->keyBegin > span->valueBegin && s->keyBegin < close)
+        {
+            if (const auto i = indentBefore(text, s->keyBegin))
+            {
+                place.indent = *i;
+                found = true;
+            }
+        }
+    }
+    if (const auto closeIndent = indentBefore(text, close))
+    {
+        if (!found) place.indent = *closeIndent + "    ";
+        place.at = lineStart(text, close);
+        place.before = place.indent;
+        place.after = "\n";
+    }
+    else
+    {
+        // A body on one line: `pinion { teeth 20; }`.
+        place.at = close;
+        place.before = close > 0 && text[close - 1] == ' ' ? "" : " ";
+        place.after = " ";
+        place.indent.clear();
+    }
+    return place;
+}
+
+// `a { b { key value; } }` for the parts of a path that do not exist yet.
+std::string nested(const std::vector<std::string>& parts, std::size_t from,
+                   const std::string& value, const std::string& indent)
+{
+    if (from + 1 == parts.size()) return parts[from] + " " + value + ";";
+    const std::string inner = indent + "    ";
+    return parts[from] + "\n" + indent + "{\n" + inner
+         + nested(parts, from + 1, value, inner) + "\n" + indent + "}";
+}
+
+std::string usage(const po::options_description& options)
+{
+    std::ostringstream os;
+    os << "Usage: " << name << " <file> -entry <a/b/key> [-set <value> | -add <value>]\n\n"
+       << "Sets one entry of a dictionary in place, keeping the rest of the file\n"
+       << "byte for byte; with neither -set nor -add, prints the entry's value.\n"
+       << "An entry written in an #include'd file is changed in that file.\n\n"
+       << "Options:\n";
+    for (const auto& option : options.options())
+    {
+        const std::string arg = option->format_parameter();
+        const std::string left = "  -" + option->long_name() + (arg.empty() ? "" : " " + arg);
+        os << left << std::string(left.size() < 22 ? 22 - left.size() : 1, ' ')
+           << option->description() << '\n';
+    }
+    return os.str();
+}
+
+int run(int argc, char* argv[])
+{
+    po::options_description options;
+    options.add_options()
+        ("entry", po::value<std::string>()->value_name("<a/b/key>"),
+         "the entry, scoped with '/' (required)")
+        ("set", po::value<std::string>()->value_name("<value>"),
+         "the new value of an existing entry")
+        ("add", po::value<std::string>()->value_name("<value>"),
+         "as -set, but adds the entry (and its dictionaries) if absent")
+        ("help", "print this usage and exit");
+    po::options_description all;
+    all.add(options).add_options()("file", po::value<std::string>());
+    po::positional_options_description positional;
+    positional.add("file", 1);
+
+    // A value may start with '-' (-set -5): glue it to its option so that it
+    // is not read as one.
+    std::vector<std::string> words;
+    for (int i = 1; i < argc; ++i)
+    {
+        const std::string word = argv[i];
+        if ((word == "-set" || word == "-add" || word == "-entry") && i + 1 < argc)
+        {
+            words.push_back(word + "=" + argv[++i]);
+        }
+        else
+        {
+            words.push_back(word);
+        }
+    }
+
+    // OpenFOAM spells options with one dash; no abbreviations.
+    const int style = (po::command_line_style::default_style
+                       | po::command_line_style::allow_long_disguise)
+                      & ~po::command_line_style::allow_guessing;
+    po::variables_map vm;
+    try
+    {
+        po::store(po::command_line_parser(words).options(all).positional(positional)
+                      .style(style).run(), vm);
+    }
+    catch (const po::error& e)
+    {
+        throw FatalError(std::string("bad command line: ") + e.what(), {},
+                         "see " + name + " -help");
+    }
+    if (vm.count("help"))
+    {
+        std::cout << usage(options);
+        return 0;
+    }
+    if (!vm.count("file")) throw FatalError("no dictionary file given", {}, "see " + name + " -help");
+    if (!vm.count("entry")) throw FatalError("-entry is required", {}, "see " + name + " -help");
+    if (vm.count("set") && vm.count("add")) throw FatalError("give -set or -add, not both");
+
+    const fs::path file = vm["file"].as<std::string>();
+    const std::string path = vm["entry"].as<std::string>();
+    const std::vector<std::string> parts = splitPath(path);
+    for (const auto& p : parts)
+    {
+        if (p.empty() || p == "." || p == "..")
+        {
+            throw FatalError("-entry '" + path + "' is not a path like a/b/key");
+        }
+    }
+    if (parts.empty()) throw FatalError("-entry needs a path like a/b/key");
+
+    const Dictionary dict = Dictionary::read(file);
+
+    // The deepest part of the path that exists.
+    std::size_t existing = 0;
+    while (existing < parts.size() && dict.found(joinPath(parts, existing + 1)))
+    {
+        if (existing + 1 < parts.size() && !dict.isDict(joinPath(parts, existing + 1)))
+        {
+            throw FatalError("'" + joinPath(parts, existing + 1) + "' is a value, not a dictionary",
+                             dict.where(joinPath(parts, existing + 1)));
+        }
+        ++existing;
+    }
+    const bool present = existing == parts.size();
+    const bool setting = vm.count("set") || vm.count("add");
+    const std::string value = vm.count("set") ? vm["set"].as<std::string>()
+                            : vm.count("add") ? vm["add"].as<std::string>() : "";
+
+    if (!present && !vm.count("add"))
+    {
+        const std::string scope = joinPath(parts, existing);
+        const std::vector<std::string> keys = scope.empty() ? dict.keys() : dict.subDict(scope).keys();
+        const std::string near = Dictionary::nearest(parts[existing], keys);
+        std::vector<std::string> fixed = parts;
+        if (!near.empty()) fixed[existing] = near;
+        throw FatalError("no entry '" + path + "' in " + file.string()
+                         + (near.empty() ? "" : "; did you mean '" + joinPath(fixed, fixed.size()) + "'?"),
+                         dict.where(joinPath(parts, existing)),
+                         setting ? "use -add to add it" : "");
+    }
+
+    if (!setting)
+    {
+        const auto span = dict.span(path);
+        std::cout << readBytes(span->file).substr(span->valueBegin,
+                                                  span->valueEnd - span->valueBegin) << '\n';
+        return 0;
+    }
+
+    const bool checkable = value.find('$') == std::string::npos;
+    const std::string expected = checkable ? canonical(parts.back(), value) : "";
+
+    Edit edit;
+    const auto span = present ? dict.span(path) : std::nullopt;
+    if (span && !span->copied)
+    {
+        edit.file = span->file;
+        edit.begin = span->valueBegin;
+        edit.end = span->valueEnd;
+        edit.text = value;
+        edit.said = "set " + path + " to " + value;
+    }
+    else
+    {
+        // Absent (with -add), or copied in by a $macro: a new entry in the
+        // dictionary, which overrides a copied one and leaves the original.
+        const std::size_t from = present ? parts.size() - 1 : existing;
+        const std::string scope = joinPath(parts, from);
+        const Insertion place = insertion(dict, file, scope);
+        edit.file = place.file;
+        edit.begin = edit.end = place.at;
+        edit.text = place.before + nested(parts, from, value, place.indent) + place.after;
+        edit.said = present
+            ? "'" + path + "' came from a $macro; added '" + parts.back() + " " + value
+              + ";' to " + (scope.empty() ? "the top level" : scope) + " to override it"
+            : "added " + path + " " + value;
+    }
+
+    const std::string original = readBytes(edit.file);
+    std::string changed = original;
+    changed.replace(edit.begin, edit.end - edit.begin, edit.text);
+    writeBytes(edit.file, changed);
+
+    // Read the whole dictionary again: the change must read back as meant,
+    // else the file is put back as it was.
+    try
+    {
+        const Dictionary after = Dictionary::read(file);
+        if (checkable && !expected.empty() && after.get<std::string>(path) != expected)
+        {
+            throw FatalError("'" + path + "' reads back as '" + after.get<std::string>(path)
+                             + "', not '" + expected + "'", after.where(path));
+        }
+    }
+    catch (const FatalError& e)
+    {
+        writeBytes(edit.file, original);
+        throw FatalError("setting '" + path + "' to '" + value + "' would break "
+                         + file.string() + ", left unchanged: " + e.message(),
+                         e.where(), e.hint());
+    }
+
+    std::cout << name << ": " << edit.said << " in " << edit.file.string();
+    if (fs::path(edit.file).lexically_normal() != file.lexically_normal())
+    {
+        std::cout << " (#include'd by " << file.string() << ")";
+    }
+    std::cout << std::endl;
+    return 0;
+}
+
+}  // namespace
+
+int main(int argc, char* argv[])
+{
+    return runGuarded([&] { return run(argc, argv); });
+}

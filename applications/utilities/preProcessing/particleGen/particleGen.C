@@ -1,0 +1,458 @@
+// particleGen: the particles of a case at t = 0 (design.md §3), from
+//   system/particleGenDict  spacing dx, tank, pool depth, clearance
+//   system/gearDict         the gears (when present)
+//   system/jetDict          the jet (when present)
+//   system/sphDict          hOverDx only: the wall layers fill the kernel support
+//   constant/oilProperties, constant/gearProperties
+// and written to the 0/ time folder:
+//   walls  Kind::wall,  body -1, rho0 of the oil, mass rho0 dx^2, oil's T
+//   gears  Kind::gear,  body = gear index, rho_gear, mass rho_gear dx^2, gear's T,
+//          velocity Omega(0) x (x - X)
+//   jet    Kind::fluid, body -1, rho0, mass rho0 dx^2, jet's T and velocity
+//   pool   Kind::fluid, body -1, rho0, mass rho0 dx^2, oil's T, at rest
+// Fluid keeps `clearance` (default dx) from every solid and jet particle and
+// never starts inside a gear's outline.
+
+#include "case/Case.H"
+#include "case/ControlDict.H"
+#include "dictionary/Dictionary.H"
+#include "dictionary/FatalError.H"
+#include "geometry/GearTrain.H"
+#include "geometry/Jet.H"
+#include "geometry/Lattice.H"
+#include "geometry/PointGrid.H"
+#include "particles/FieldIO.H"
+#include "particles/ParticleSet.H"
+#include "sph/Material.H"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace gearSPH;
+
+namespace
+{
+
+namespace fs = std::filesystem;
+
+constexpr double pi = 3.14159265358979323846;
+
+// What particleGenDict asks for.
+struct Layout
+{
+    double dx = 0;                  // [m] lattice spacing
+    double width = 0, height = 0;   // [m] tank inside
+    std::optional<double> depth;    // [m] pool
+    double clearance = 0;           // [m] fluid to any other particle
+};
+
+std::string str(double v, int precision = 6)
+{
+    std::ostringstream s;
+    s.precision(precision);
+    s << v;
+    return s.str();
+}
+
+void warn(const SourceLocation& where, const std::string& message, const std::string& hint = {})
+{
+    std::string text = FatalError(message, where, hint).report();
+    const std::string fatal = "FATAL ERROR";
+    const std::size_t at = text.find(fatal);
+    if (at != std::string::npos) text.replace(at, fatal.size(), "WARNING");
+    std::cerr << text << std::endl;
+}
+
+Layout readLayout(const Dictionary& d)
+{
+    Layout l;
+    l.dx = d.getPositive("dx");                                  // [m]
+    const Dictionary tank = d.subDict("tank");
+    l.width = tank.getPositive("width");                         // [m] inside, from x = 0
+    l.height = tank.getPositive("height");                       // [m] inside, from y = 0
+    if (d.found("pool"))
+    {
+        const Dictionary pool = d.subDict("pool");
+        l.depth = pool.getPositive("depth");                     // [m] from the tank bottom
+        if (*l.depth > l.height)
+        {
+            pool.fail("depth", "the pool (depth " + str(*l.depth) + " m) is deeper than the tank (height "
+                      + str(l.height) + " m)", "the tank is open at the top, so its height bounds the pool");
+        }
+    }
+    l.clearance = d.getOrDefault<double>("clearance", l.dx);     // [m]
+    if (!(l.clearance >= 0))
+    {
+        d.fail("clearance", "'clearance' must not be negative, got " + str(l.clearance));
+    }
+    d.rejectUnknownKeys();
+    return l;
+}
+
+// The gear's sub-dictionary entry that placed it: for errors about where it is.
+SourceLocation placeOf(const Dictionary& gearDict, const Gear& g)
+{
+    const Dictionary d = gearDict.subDict("gears").subDict(g.name);
+    for (const char* key : {"centreDistance", "centre", "meshWith"})
+    {
+        if (d.found(key)) return d.where(key);
+    }
+    return d.where(g.name);
+}
+
+void checkGears(const std::vector<Gear>& gears, const Layout& layout,
+                const Dictionary& genDict, const Dictionary& gearDict)
+{
+    for (const Gear& g : gears)
+    {
+        // A tooth needs a few particles across it to exist in the fluid's
+        // eyes; 3 across the pitch-circle thickness is the least.
+        const double thickness = g.shape.toothThicknessAtRadius(g.shape.pitchRadius());
+        if (thickness/layout.dx < 3)
+        {
+            genDict.fail("dx", "dx = " + str(layout.dx) + " m is too coarse for gear '" + g.name
+                         + "': " + str(thickness/layout.dx, 3) + " particles across its teeth ("
+                         + str(thickness*1e3, 4) + " mm thick on the pitch circle), at least 3 are needed",
+                         "use dx <= " + str(thickness/3, 3) + " m");
+        }
+        const double ra = g.shape.tipRadius();
+        std::string side;
+        if (g.centre[0] - ra < 0) side = "left wall (x = 0)";
+        else if (g.centre[0] + ra > layout.width) side = "right wall (x = " + str(layout.width) + " m)";
+        else if (g.centre[1] - ra < 0) side = "tank bottom (y = 0)";
+        if (!side.empty())
+        {
+            throw FatalError("gear '" + g.name + "' (tip radius " + str(ra) + " m, centre ("
+                             + str(g.centre[0]) + " " + str(g.centre[1]) + ")) overlaps the " + side
+                             + " of the tank in system/particleGenDict",
+                             placeOf(gearDict, g),
+                             "move the gear or widen the tank; the tank's inside is [0, width] x [0, height]");
+        }
+    }
+}
+
+// The particles of one region, appended with their kind's properties.
+void addAll(ParticleSet& particles, const std::vector<Vector2>& points, const Vector2& velocity,
+            double rho, double T, double mass, Kind kind, int body)
+{
+    for (const Vector2& x : points) particles.add(x, velocity, rho, T, mass, kind, body);
+}
+
+std::string timeList(const std::vector<TimeDirectory>& times)
+{
+    std::string list;
+    int shown = 0;
+    for (const TimeDirectory& t : times)
+    {
+        if (shown == 5) { list += ", ..."; break; }
+        list += (list.empty() ? "" : ", ") + t.name;
+        ++shown;
+    }
+    return list;
+}
+
+void printDefaults(const Dictionary& d)
+{
+    for (const std::string& line : d.defaultsUsed())
+    {
+        std::cout << "    default " << line << "\n";
+    }
+}
+
+}  // namespace
+
+int main(int argc, char* argv[])
+{
+    return runGuarded([&]
+    {
+        ApplicationInfo info{"particleGen",
+            "Particles of the tank, gears, oil pool and jet at t = 0, written to 0/"};
+        info.extra.add_options()
+            ("overwrite", "write 0/ even when the case has later time folders (they are kept)");
+        const auto run = Case::fromCommandLine(argc, argv, std::move(info));
+        if (!run) return 0;
+        const bool overwrite = run->options().count("overwrite") > 0;
+
+        // Later time folders were computed from the present 0/: a new 0/
+        // would silently disagree with them (design.md §4).
+        std::vector<TimeDirectory> later;
+        for (const TimeDirectory& t : run->times())
+        {
+            if (t.value > 0) later.push_back(t);
+        }
+        if (!later.empty() && !overwrite)
+        {
+            throw FatalError("the case " + run->dir().string() + " has time folders after 0 ("
+                             + timeList(later) + "), computed from the present 0/; a new 0/ would "
+                             "not match them, and gearSPHFoam (startFrom latestTime) would carry on "
+                             "from them as if nothing had changed",
+                             {},
+                             "remove them first (./Allclean, or rm -r " + later.front().name
+                             + " ...), or run particleGen -overwrite to write 0/ and keep them");
+        }
+
+        const Dictionary genDict = Dictionary::read(run->system("particleGenDict"));
+        const Layout layout = readLayout(genDict);
+        const double dx = layout.dx;
+
+        // Only hOverDx: the rest of sphDict belongs to the solver.
+        double hOverDx = 1.2;
+        std::optional<Dictionary> sphDict;
+        if (fs::exists(run->system("sphDict")))
+        {
+            sphDict = Dictionary::read(run->system("sphDict"));
+            hOverDx = sphDict->getOrDefault<double>("hOverDx", 1.2);   // [-] h/dx
+            if (!(hOverDx > 0)) sphDict->fail("hOverDx", "'hOverDx' must be positive, got " + str(hOverDx));
+        }
+        const int layers = wallLayers(hOverDx);
+
+        const Material oil = Material::read(run->constant("oilProperties"), true);
+
+        std::vector<Gear> gears;
+        std::optional<Dictionary> gearDict;
+        std::optional<Material> steel;
+        if (fs::exists(run->system("gearDict")))
+        {
+            gearDict = Dictionary::read(run->system("gearDict"));
+            gears = readGears(*gearDict);
+            steel = Material::read(run->constant("gearProperties"), false);
+            checkGears(gears, layout, genDict, *gearDict);
+        }
+
+        std::optional<Jet> jet;
+        std::optional<Dictionary> jetDict;
+        if (fs::exists(run->system("jetDict")))
+        {
+            jetDict = Dictionary::read(run->system("jetDict"));
+            jet = readJet(*jetDict);
+            if (jetColumnRows(*jet, dx) < jet->inletRows)
+            {
+                jetDict->fail("length", "the jet column (" + std::to_string(jetColumnRows(*jet, dx))
+                              + " rows of dx = " + str(dx) + " m) is shorter than its inlet zone ("
+                              + std::to_string(jet->inletRows) + " rows)",
+                              "make length at least inletRows x dx = " + str(jet->inletRows*dx) + " m");
+            }
+        }
+
+        WriteOptions writeOptions;
+        if (fs::exists(run->system("controlDict")))
+        {
+            const ControlDict control = ControlDict::read(run->dir());
+            writeOptions.format = control.writeFormat;
+            writeOptions.precision = control.writePrecision;
+        }
+
+        // ------------------------------------------------------------ solids
+        ParticleSet particles;
+        const double fluidMass = oil.rho*dx*dx;
+        const std::vector<Vector2> walls = tankWallLattice(layout.width, layout.height, dx, layers);
+        addAll(particles, walls, Vector2::Zero(), oil.rho, oil.T, fluidMass, Kind::wall, -1);
+
+        std::vector<std::vector<Vector2>> gearPoints;
+        for (const Gear& g : gears)
+        {
+            gearPoints.push_back(gearLattice(g, dx));
+            const double omega0 = g.angularVelocity(0);
+            for (const Vector2& x : gearPoints.back())
+            {
+                const Vector2 r = x - g.centre;
+                particles.add(x, omega0*Vector2(-r[1], r[0]), steel->rho, g.temperature,
+                              steel->rho*dx*dx, Kind::gear, g.body);
+            }
+        }
+
+        PointGrid occupied(std::max(layout.clearance, dx));
+        occupied.insert(walls);
+        for (const auto& points : gearPoints) occupied.insert(points);
+
+        auto insideGear = [&](const Vector2& x) -> const Gear*
+        {
+            for (const Gear& g : gears)
+            {
+                if (g.outlineContains(x, 0)) return &g;
+            }
+            return nullptr;
+        };
+        // The allowance keeps fluid that continues the walls' lattice exactly
+        // (at clearance = dx) from being dropped by round-off.
+        const double keepOut = layout.clearance*(1 - 1e-9);
+
+        // --------------------------------------------------------------- jet
+        std::size_t jetCount = 0;
+        if (jet)
+        {
+            const std::vector<Vector2> column = jetColumn(*jet, dx);
+            for (const Vector2& x : column)
+            {
+                std::string what;
+                const double outer = layers*dx;
+                const bool inWalls = x[0] > -outer && x[0] < layout.width + outer && x[1] > -outer
+                    && (x[1] < 0 || (x[1] < layout.height && (x[0] < 0 || x[0] > layout.width)));
+                if (const Gear* g = insideGear(x)) what = "inside gear '" + g->name + "'";
+                else if (inWalls) what = "inside the tank's walls";
+                else if (occupied.anyCloserThan(x, keepOut))
+                {
+                    what = "closer than the clearance (" + str(layout.clearance)
+                         + " m) to a gear or wall particle";
+                }
+                if (!what.empty())
+                {
+                    jetDict->fail("inlet", "the jet column starts " + what + ": its particle at ("
+                                  + str(x[0]) + " " + str(x[1]) + ") m",
+                                  "move the inlet or shorten the column (length " + str(jet->length)
+                                  + " m along (" + str(jet->direction[0]) + " "
+                                  + str(jet->direction[1]) + ") from the inlet)");
+                }
+            }
+            addAll(particles, column, jet->velocity(), oil.rho, jet->temperature, fluidMass,
+                   Kind::fluid, -1);
+            occupied.insert(column);
+            jetCount = column.size();
+        }
+
+        // -------------------------------------------------------------- pool
+        std::size_t poolCount = 0, poolDropped = 0;
+        if (layout.depth)
+        {
+            for (const Vector2& x : poolLattice(layout.width, *layout.depth, dx))
+            {
+                if (insideGear(x) || occupied.anyCloserThan(x, keepOut))
+                {
+                    ++poolDropped;
+                    continue;
+                }
+                particles.add(x, Vector2::Zero(), oil.rho, oil.T, fluidMass, Kind::fluid, -1);
+                ++poolCount;
+            }
+        }
+
+        // ----------------------------------------------------------- summary
+        std::cout << "particleGen: case " << fs::absolute(run->dir()).lexically_normal().string() << "\n";
+        std::cout << "    dx " << dx << " m, h/dx " << hOverDx << ": kernel support 2h = "
+                  << 2*hOverDx*dx << " m, filled by " << layers << " wall layers\n";
+        std::cout << "    tank " << layout.width << " x " << layout.height << " m (open at the top)";
+        const double gapRight = layout.width - std::floor(layout.width/dx + 1e-9)*dx;
+        if (gapRight > 1e-9*dx)
+        {
+            std::cout << "; width not a multiple of dx: the lattice leaves " << gapRight*1e3
+                      << " mm more at the right wall";
+        }
+        std::cout << "\n";
+        if (layout.depth) std::cout << "    pool depth " << *layout.depth << " m\n";
+        std::cout << "    clearance of fluid from other particles " << layout.clearance << " m\n";
+        std::cout << "    oil " << oil.name << ": rho " << oil.rho << " kg/m^3, T " << oil.T << " K\n";
+        if (steel) std::cout << "    gears " << steel->name << ": rho " << steel->rho << " kg/m^3\n";
+        printDefaults(genDict);
+        if (sphDict) printDefaults(*sphDict);
+        if (gearDict) printDefaults(*gearDict);
+        if (jetDict) printDefaults(*jetDict);
+
+        if (!gears.empty())
+        {
+            // One column per gear.
+            auto row = [&](const std::string& label, auto&& cell)
+            {
+                std::printf("    %-22s", label.c_str());
+                for (const Gear& g : gears) std::printf(" %16s", cell(g).c_str());
+                std::printf("\n");
+            };
+            auto mm = [](double v) { char t[32]; std::snprintf(t, sizeof t, "%.3f", v*1e3); return std::string(t); };
+            std::cout << "\nGears\n";
+            row("", [](const Gear& g) { return g.name; });
+            row("body", [](const Gear& g) { return std::to_string(g.body); });
+            row("teeth", [](const Gear& g) { return std::to_string(g.shape.teeth()); });
+            row("module [mm]", [](const Gear& g) { return str(g.shape.module()*1e3); });
+            row("pressure angle [deg]", [](const Gear& g) { return str(g.shape.pressureAngle()*180/pi); });
+            row("profile shift [module]", [](const Gear& g) { return str(g.shape.parameters().profileShift); });
+            row("pitch diameter [mm]", [&](const Gear& g) { return mm(2*g.shape.pitchRadius()); });
+            row("base diameter [mm]", [&](const Gear& g) { return mm(2*g.shape.baseRadius()); });
+            row("tip diameter [mm]", [&](const Gear& g) { return mm(2*g.shape.tipRadius()); });
+            row("root diameter [mm]", [&](const Gear& g) { return mm(2*g.shape.rootRadius()); });
+            row("form diameter [mm]", [&](const Gear& g) { return mm(2*g.shape.formRadius()); });
+            row("tooth on pitch [mm]", [&](const Gear& g) { return mm(g.shape.toothThicknessAtRadius(g.shape.pitchRadius())); });
+            row("centre [m]", [](const Gear& g) { return "(" + str(g.centre[0]) + " " + str(g.centre[1]) + ")"; });
+            row("phase [deg]", [](const Gear& g) { return str(g.phase*180/pi, 5); });
+            row("speed [rpm]", [](const Gear& g)
+            {
+                return str(std::abs(g.omega)*60/(2*pi)) + (g.omega > 0 ? " ccw" : g.omega < 0 ? " cw" : "");
+            });
+            row("ramp time [s]", [](const Gear& g) { return str(g.rampTime); });
+            row("temperature [K]", [](const Gear& g) { return str(g.temperature); });
+            row("bore radius [m]", [](const Gear& g) { return str(g.boreRadius); });
+            row("rim thickness [m]", [](const Gear& g) { return str(g.rimThickness); });
+            for (const Gear& g : gears)
+            {
+                if (g.meshesWith < 0) continue;
+                const Gear& p = gears[g.meshesWith];
+                std::cout << "    pair " << p.name << "-" << g.name << ": centre distance "
+                          << str(g.centreDistance*1e3, 6) << " mm (working "
+                          << str(workingCentreDistance(p.shape, g.shape)*1e3, 6)
+                          << " mm), contact ratio " << str(contactRatio(p.shape, g.shape, g.centreDistance), 4)
+                          << ", ratio " << str(static_cast<double>(g.shape.teeth())/p.shape.teeth(), 4) << "\n";
+            }
+        }
+        if (jet)
+        {
+            std::cout << "\nJet: inlet (" << jet->inlet[0] << " " << jet->inlet[1] << ") m, direction ("
+                      << jet->direction[0] << " " << jet->direction[1] << "), " << jet->width << " x "
+                      << jet->length << " m = " << jetRowParticles(*jet, dx) << " x "
+                      << jetColumnRows(*jet, dx) << " particles, " << jet->speed << " m/s, "
+                      << jet->temperature << " K, inlet zone " << jet->inletRows << " rows\n";
+        }
+
+        std::cout << "\nParticles\n";
+        std::printf("    %-22s %10s %14s\n", "", "count", "mass [kg/m]");
+        auto massOf = [&](auto&& select)
+        {
+            double m = 0;
+            std::size_t n = 0;
+            for (std::size_t i = 0; i < particles.size(); ++i)
+            {
+                if (select(i)) { m += particles.mass[i]; ++n; }
+            }
+            return std::make_pair(n, m);
+        };
+        for (Kind k : {Kind::fluid, Kind::wall, Kind::gear})
+        {
+            const auto [n, m] = massOf([&](std::size_t i) { return particles.kind[i] == k; });
+            std::printf("    %-22s %10zu %14.6g\n", kindName(k), n, m);
+        }
+        if (jet || layout.depth)
+        {
+            std::printf("      %-20s %10zu\n", "of which jet", jetCount);
+            std::printf("      %-20s %10zu\n", "of which pool", poolCount);
+        }
+        for (const Gear& g : gears)
+        {
+            const auto [n, m] = massOf([&](std::size_t i) { return particles.body[i] == g.body; });
+            const std::string label = "body " + std::to_string(g.body) + " " + g.name;
+            std::printf("    %-22s %10zu %14.6g\n", label.c_str(), n, m);
+        }
+        const auto [n, m] = massOf([](std::size_t) { return true; });
+        std::printf("    %-22s %10zu %14.6g\n", "total", n, m);
+        if (poolDropped > 0)
+        {
+            std::cout << "    (" << poolDropped << " pool lattice sites left empty: inside gears or"
+                      << " within the clearance of gear, wall or jet particles)\n";
+        }
+
+        if (!later.empty())
+        {
+            warn({}, "time folders after 0 are kept (" + timeList(later) + "): they were computed "
+                 "from the old 0/", "gearSPHFoam with startFrom latestTime continues from the newest of them");
+        }
+        TimeState state;
+        writeTimeFolder(run->dir(), "0", particles, state, writeOptions, true);
+        std::cout << "\nWrote " << particles.size() << " particles to "
+                  << (run->dir()/"0").lexically_normal().string() << " ("
+                  << (writeOptions.format == WriteFormat::ascii ? "ascii" : "binary") << ")\nEnd\n";
+        return 0;
+    });
+}

@@ -1,0 +1,207 @@
+#include "case/Case.H"
+
+#include "dictionary/Dictionary.H"
+#include "dictionary/FatalError.H"
+
+#include <algorithm>
+#include <iostream>
+#include <sstream>
+
+namespace gearSPH
+{
+
+namespace po = boost::program_options;
+
+namespace
+{
+
+std::vector<std::string> optionNames(const po::options_description& options)
+{
+    std::vector<std::string> names;
+    for (const auto& option : options.options())
+    {
+        names.push_back(option->long_name());
+    }
+    return names;
+}
+
+std::string listOptions(const std::vector<std::string>& names)
+{
+    std::string list;
+    for (const auto& name : names)
+    {
+        list += (list.empty() ? "-" : ", -") + name;
+    }
+    return list;
+}
+
+// OpenFOAM's usage layout: one option a line, single dash, argument named.
+std::string usage(const ApplicationInfo& info, const po::options_description& options)
+{
+    std::vector<std::pair<std::string, std::string>> rows;
+    std::size_t width = 0;
+    for (const auto& option : options.options())
+    {
+        std::string left = "  -" + option->long_name();
+        if (option->semantic()->max_tokens() > 0)
+        {
+            left += " " + option->semantic()->name();
+        }
+        width = std::max(width, left.size());
+        rows.emplace_back(left, option->description());
+    }
+    std::ostringstream os;
+    os << "Usage: " << info.name << " [OPTIONS]\n";
+    if (!info.description.empty())
+    {
+        os << '\n' << info.description << '\n';
+    }
+    os << "\nOptions:\n";
+    for (const auto& [left, text] : rows)
+    {
+        os << left << std::string(width + 2 - left.size(), ' ') << text << '\n';
+    }
+    return os.str();
+}
+
+// The option name as the user typed it, without dashes or "=value".
+std::string bareName(std::string name)
+{
+    name.erase(0, name.find_first_not_of('-'));
+    return name.substr(0, name.find('='));
+}
+
+// A folder as a message names it: absolute, without "/." or a trailing "/".
+std::string displayPath(const std::filesystem::path& dir)
+{
+    std::error_code ec;
+    std::filesystem::path p = std::filesystem::absolute(dir, ec).lexically_normal();
+    if (ec)
+    {
+        return dir.string();
+    }
+    if (p.filename().empty() && p.has_relative_path())
+    {
+        p = p.parent_path();
+    }
+    return p.string();
+}
+
+}  // namespace
+
+Case::Case(std::filesystem::path dir)
+:
+    dir_(std::move(dir))
+{}
+
+std::optional<Case> Case::fromCommandLine(int argc, char* argv[],
+                                          ApplicationInfo info)
+{
+    po::options_description options;
+    options.add_options()
+        ("case", po::value<std::string>()->value_name("DIR"),
+         "the case folder (default: the current folder)")
+        ("help", "print this usage and exit");
+    if (info.postProcessing)
+    {
+        options.add_options()
+            ("time", po::value<std::string>()->value_name("RANGES"),
+             "times to process: comma-separated times and ranges,"
+             " e.g. '0.1,0.5:1', ':0.5', '1:'")
+            ("latestTime", po::bool_switch(), "only the latest time")
+            ("noZero", po::bool_switch(), "leave out time 0");
+    }
+    options.add(info.extra);
+
+    // OpenFOAM spells options with one dash; two are accepted too. No
+    // abbreviations: OpenFOAM has none, and a guessed option is a surprise.
+    const int style = (po::command_line_style::default_style
+                       | po::command_line_style::allow_long_disguise)
+                      & ~po::command_line_style::allow_guessing;
+
+    po::variables_map vm;
+    const std::string hint = "valid options: " + listOptions(optionNames(options))
+                             + "; see " + info.name + " -help";
+    try
+    {
+        const po::parsed_options parsed = po::command_line_parser(argc, argv)
+                                              .options(options)
+                                              .style(style)
+                                              .run();
+        // Words that are no option: OpenFOAM utilities take none, and a
+        // case name without -case must not silently run in ".".
+        const std::vector<std::string> stray =
+            po::collect_unrecognized(parsed.options, po::include_positional);
+        if (!stray.empty())
+        {
+            std::string words;
+            for (const auto& word : stray)
+            {
+                words += (words.empty() ? "'" : " '") + word + "'";
+            }
+            throw FatalError(info.name + " takes options only, not " + words, {},
+                             stray.size() == 1 && stray[0].find('-') != 0
+                                 ? "for a case folder write -case " + stray[0]
+                                 : hint);
+        }
+        po::store(parsed, vm);
+        if (vm.count("help"))
+        {
+            std::cout << usage(info, options);
+            return std::nullopt;
+        }
+        po::notify(vm);
+    }
+    catch (const po::unknown_option& e)
+    {
+        const std::string name = bareName(e.get_option_name());
+        const std::string near = Dictionary::nearest(name, optionNames(options));
+        throw FatalError("unknown option '" + e.get_option_name() + "' for "
+                         + info.name
+                         + (near.empty() ? "" : "; did you mean '-" + near + "'?"),
+                         {}, hint);
+    }
+    catch (const po::error& e)
+    {
+        throw FatalError(std::string("bad command line for ") + info.name
+                         + ": " + e.what(), {}, hint);
+    }
+
+    Case run(vm.count("case") ? vm["case"].as<std::string>() : std::string("."));
+    std::error_code ec;
+    if (!std::filesystem::is_directory(run.dir_, ec))
+    {
+        throw FatalError("case folder '" + run.dir_.string() + "' does not exist"
+                         + (std::filesystem::exists(run.dir_, ec) ? " (it is a file)" : ""),
+                         {}, "-case names the folder that holds system/ and constant/");
+    }
+    if (info.postProcessing)
+    {
+        run.selection_.latestTime = vm["latestTime"].as<bool>();
+        run.selection_.noZero = vm["noZero"].as<bool>();
+        if (vm.count("time"))
+        {
+            run.selection_.ranges = vm["time"].as<std::string>();
+            if (run.selection_.ranges.find_first_not_of(" \t") == std::string::npos)
+            {
+                throw FatalError("-time needs times or ranges", {},
+                                 "e.g. -time '0.1,0.5:1'");
+            }
+        }
+    }
+    run.options_ = std::move(vm);
+    return run;
+}
+
+std::vector<TimeDirectory> Case::selectedTimes() const
+{
+    const std::vector<TimeDirectory> all = times();
+    if (all.empty())
+    {
+        throw FatalError("no time folders in " + displayPath(dir_), {},
+                         "a case starts with its 0/ folder (see particleGen)");
+    }
+    return selectTimes(all, selection_);
+}
+
+}  // namespace gearSPH

@@ -1,0 +1,64 @@
+#pragma once
+// The time loop's control, as OpenFOAM's Time: where the run starts, how far
+// the next step may go (write and end times), when to write, and when to
+// stop — with what OpenFOAM gets wrong fixed (design.md §4): the end time is
+// always written, SIGINT/SIGTERM and `stopAt writeNow` write and stop
+// cleanly, every run-time change of controlDict is logged, and later time
+// folders are never overwritten silently.
+
+#include "case/Case.H"
+#include "case/ControlDict.H"
+
+#include <filesystem>
+#include <iosfwd>
+#include <string>
+
+namespace gearSPH
+{
+
+class RunTime
+{
+public:
+    // Installs the SIGINT/SIGTERM handlers; chooses the start folder from
+    // startFrom. Refuses (FatalError) to start where later time folders
+    // exist, unless overwrite.
+    RunTime(const Case& run, ControlDict control, bool overwrite, std::ostream& log);
+
+    const ControlDict& control() const { return control_; }
+    const TimeDirectory& startDirectory() const { return start_; }
+
+    // The largest step allowed from t: maxDeltaT, the end time and (with
+    // adjustableRunTime) the next write time.
+    double maxDeltaT(double t) const;
+
+    // After a step: snaps t onto a write or end time it hit within
+    // round-off, re-reads a modified controlDict, notices signals, and
+    // decides whether to write and whether to go on.
+    void stepDone(double& t, long index);
+
+    bool writeTime() const { return write_; }
+    bool running() const { return running_; }
+    // Why the run stopped ("end time reached", "SIGINT", "stopAt writeNow").
+    const std::string& stopReason() const { return stopReason_; }
+
+    std::string timeName(double t) const { return control_.timeName(t); }
+    // Removes time folders beyond the newest purgeWrite ones (the start
+    // folder is kept).
+    void purge(double latestWritten) const;
+
+private:
+    void reread(double t);
+    double nextWriteTime(double t) const;
+
+    const Case& case_;
+    ControlDict control_;
+    std::ostream& log_;
+    TimeDirectory start_;
+    std::filesystem::file_time_type controlDictTime_;
+    double previousT_ = 0;
+    bool write_ = false;
+    bool running_ = true;
+    std::string stopReason_;
+};
+
+}  // namespace gearSPH

@@ -1,0 +1,337 @@
+#include "case/TimeDirectory.H"
+
+#include "dictionary/FatalError.H"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <system_error>
+
+namespace gearSPH
+{
+
+std::string timeName(double t, TimeFormat format, int precision)
+{
+    // -0 and values that round to zero must not make a folder "-0".
+    if (t == 0)
+    {
+        t = 0;
+    }
+    char buffer[512];
+    switch (format)
+    {
+        case TimeFormat::fixed:
+            std::snprintf(buffer, sizeof buffer, "%.*f", precision, t);
+            break;
+        case TimeFormat::scientific:
+            std::snprintf(buffer, sizeof buffer, "%.*e", precision, t);
+            break;
+        case TimeFormat::general:
+        default:
+            // std::ostream's default float format at this precision is %g.
+            std::snprintf(buffer, sizeof buffer, "%.*g", precision, t);
+            break;
+    }
+    return buffer;
+}
+
+namespace
+{
+
+// The whole of text as a finite number, or false. Leading blanks and signs
+// that strtod would skip are not accepted: "  1" or "+1" is no folder name
+// OpenFOAM writes, and "inf"/"nan" are no times.
+bool parseTime(const std::string& text, double& value)
+{
+    if (text.empty())
+    {
+        return false;
+    }
+    const char c = text[0];
+    if (!(std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '.'))
+    {
+        return false;
+    }
+    const char* begin = text.c_str();
+    char* end = nullptr;
+    value = std::strtod(begin, &end);
+    return end == begin + text.size() && std::isfinite(value);
+}
+
+// Two times are the same within a relative 1e-9 (OpenFOAM compares times
+// with a tolerance too): -time 0.3 finds the folder 0.3 whatever the
+// rounding of the value that named it.
+bool sameTime(double a, double b)
+{
+    return std::abs(a - b) <= 1e-9*std::max(std::abs(a), std::abs(b));
+}
+
+std::string caseName(const std::vector<TimeDirectory>& times)
+{
+    if (times.empty())
+    {
+        return "the case";
+    }
+    // Absolute, without "/." or a trailing "/".
+    const std::filesystem::path dir = times.front().path.parent_path();
+    std::error_code ec;
+    std::filesystem::path p = std::filesystem::absolute(dir, ec).lexically_normal();
+    if (ec)
+    {
+        return dir.string();
+    }
+    if (p.filename().empty() && p.has_relative_path())
+    {
+        p = p.parent_path();
+    }
+    return p.string();
+}
+
+std::string available(const std::vector<TimeDirectory>& times)
+{
+    if (times.empty())
+    {
+        return "none";
+    }
+    // A long run has hundreds of times; the first and last few say enough.
+    std::string list;
+    const std::size_t n = times.size();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (n > 12 && i == 5)
+        {
+            list += ", ...";
+            i = n - 5;
+        }
+        list += (list.empty() ? "" : ", ") + times[i].name;
+    }
+    return list;
+}
+
+struct TimeRange
+{
+    std::string text;
+    bool single = false;
+    double lower = -std::numeric_limits<double>::infinity();
+    double upper = std::numeric_limits<double>::infinity();
+};
+
+const char* rangeHint =
+    "-time takes comma-separated times and ranges, e.g. "
+    "-time '0.1,0.5:1' or -time ':0.5' or -time '1:'";
+
+std::string trim(const std::string& s)
+{
+    const auto b = s.find_first_not_of(" \t");
+    if (b == std::string::npos)
+    {
+        return {};
+    }
+    const auto e = s.find_last_not_of(" \t");
+    return s.substr(b, e - b + 1);
+}
+
+double parseBound(const std::string& bound, const std::string& item)
+{
+    double value = 0;
+    if (!parseTime(bound, value) && !(bound.size() > 1 && bound[0] == '+'
+                                      && parseTime(bound.substr(1), value)))
+    {
+        throw FatalError("malformed -time '" + item + "': '" + bound
+                         + "' is not a number", {}, rangeHint);
+    }
+    return value;
+}
+
+std::vector<TimeRange> parseRanges(const std::string& ranges)
+{
+    std::vector<TimeRange> result;
+    std::size_t start = 0;
+    while (true)
+    {
+        const std::size_t comma = ranges.find(',', start);
+        const std::string item = trim(ranges.substr(start, comma - start));
+        if (item.empty())
+        {
+            throw FatalError("malformed -time '" + ranges + "': empty item",
+                             {}, rangeHint);
+        }
+        TimeRange range;
+        range.text = item;
+        const std::size_t colon = item.find(':');
+        if (colon == std::string::npos)
+        {
+            range.single = true;
+            range.lower = range.upper = parseBound(item, item);
+        }
+        else
+        {
+            if (item.find(':', colon + 1) != std::string::npos)
+            {
+                throw FatalError("malformed -time '" + item
+                                 + "': more than one ':'", {}, rangeHint);
+            }
+            const std::string lo = trim(item.substr(0, colon));
+            const std::string hi = trim(item.substr(colon + 1));
+            if (!lo.empty())
+            {
+                range.lower = parseBound(lo, item);
+            }
+            if (!hi.empty())
+            {
+                range.upper = parseBound(hi, item);
+            }
+            if (range.lower > range.upper)
+            {
+                throw FatalError("malformed -time '" + item
+                                 + "': the lower bound is above the upper",
+                                 {}, "a range is written low:high");
+            }
+        }
+        result.push_back(range);
+        if (comma == std::string::npos)
+        {
+            break;
+        }
+        start = comma + 1;
+    }
+    return result;
+}
+
+}  // namespace
+
+std::vector<TimeDirectory> findTimes(const std::filesystem::path& caseDir)
+{
+    std::vector<TimeDirectory> times;
+    std::error_code ec;
+    std::filesystem::directory_iterator it(caseDir, ec);
+    if (ec)
+    {
+        throw FatalError("cannot list the case folder " + caseDir.string()
+                         + ": " + ec.message());
+    }
+    for (const auto& entry : it)
+    {
+        const std::string name = entry.path().filename().string();
+        double value = 0;
+        // Hidden names are folders being written (FieldIO's ".0.1.writing").
+        if (name.empty() || name[0] == '.' || !parseTime(name, value))
+        {
+            continue;
+        }
+        std::error_code dirEc;
+        if (!entry.is_directory(dirEc))
+        {
+            continue;
+        }
+        times.push_back({value, name, entry.path()});
+    }
+    std::sort(times.begin(), times.end(),
+              [](const TimeDirectory& a, const TimeDirectory& b)
+              { return a.value < b.value || (a.value == b.value && a.name < b.name); });
+    return times;
+}
+
+std::vector<TimeDirectory> selectTimes(const std::vector<TimeDirectory>& times,
+                                       const TimeSelection& selection)
+{
+    if (times.empty())
+    {
+        throw FatalError("no time folders in " + caseName(times));
+    }
+    std::vector<TimeDirectory> candidates;
+    for (const auto& t : times)
+    {
+        if (!(selection.noZero && t.value == 0))
+        {
+            candidates.push_back(t);
+        }
+    }
+
+    std::vector<TimeDirectory> chosen;
+    if (trim(selection.ranges).empty())
+    {
+        chosen = candidates;
+    }
+    else
+    {
+        const std::vector<TimeRange> ranges = parseRanges(selection.ranges);
+        std::vector<char> take(candidates.size(), false);
+        for (const auto& range : ranges)
+        {
+            if (range.single)
+            {
+                // OpenFOAM takes the nearest time however far it is, so a
+                // mistyped -time silently post-processes another time; here
+                // only a time that matches counts, and a missing one is an
+                // error.
+                bool found = false;
+                for (std::size_t i = 0; i < candidates.size(); ++i)
+                {
+                    if (sameTime(candidates[i].value, range.lower))
+                    {
+                        take[i] = found = true;
+                    }
+                }
+                if (!found)
+                {
+                    throw FatalError("time " + range.text + " (from -time) is not a"
+                                     " time folder in " + caseName(times)
+                                     + " (available: " + available(candidates)
+                                     + ")");
+                }
+            }
+            else
+            {
+                for (std::size_t i = 0; i < candidates.size(); ++i)
+                {
+                    const double t = candidates[i].value;
+                    if ((t >= range.lower || sameTime(t, range.lower))
+                        && (t <= range.upper || sameTime(t, range.upper)))
+                    {
+                        take[i] = true;
+                    }
+                }
+            }
+        }
+        for (std::size_t i = 0; i < candidates.size(); ++i)
+        {
+            if (take[i])
+            {
+                chosen.push_back(candidates[i]);
+            }
+        }
+    }
+
+    // -latestTime with -time takes the latest of the times -time selects.
+    if (selection.latestTime && !chosen.empty())
+    {
+        chosen.erase(chosen.begin(), chosen.end() - 1);
+    }
+    if (chosen.empty())
+    {
+        std::string what;
+        if (!trim(selection.ranges).empty())
+        {
+            what += " -time '" + selection.ranges + "'";
+        }
+        if (selection.noZero)
+        {
+            what += " -noZero";
+        }
+        if (selection.latestTime)
+        {
+            what += " -latestTime";
+        }
+        throw FatalError("no time folders selected in " + caseName(times)
+                         + " (available: " + available(times) + ")", {},
+                         what.empty() ? std::string{}
+                                      : "the selection was" + what);
+    }
+    return chosen;
+}
+
+}  // namespace gearSPH

@@ -1,0 +1,63 @@
+#pragma once
+// What every Dictionary view of one parsed file shares: the tree, where each
+// entry was written, and which keys readers asked for. Internal to
+// libsrc/dictionary.
+
+#include "dictionary/Dictionary.H"
+#include "dictionary/SourceText.H"
+
+#include <cstddef>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace gearSPH
+{
+
+// One entry's place in its file, keyed in Shared::entries by its full
+// scoped path ("gears/pinion/module").
+struct EntryInfo
+{
+    int source = 0;  // index into Shared::sources
+    std::size_t keyBegin = 0;
+    std::size_t keyEnd = 0;
+    std::size_t valueBegin = 0;  // a sub-dictionary: its '{'
+    std::size_t valueEnd = 0;    // one past the value (past the '}')
+    // Which file body wrote it: a second entry of one key from the same body
+    // is a duplicate, while one that overrides an #include'd or $macro-merged
+    // entry is how OpenFOAM users set defaults and change them.
+    int origin = 0;
+    bool isDict = false;
+    bool copied = false;  // brought in by a $macro: the offsets are the original's
+};
+
+struct Dictionary::Shared
+{
+    std::string file;  // as given to read()/parse()
+    boost::property_tree::ptree tree;
+    std::vector<std::shared_ptr<const SourceText>> sources;  // [0]: the file itself
+    std::map<std::string, EntryInfo> entries;
+    // Per scope, the keys that were asked for; and the sub-dictionaries that
+    // were entered with subDict(), which rejectUnknownKeys() also checks.
+    std::map<std::string, std::set<std::string>> asked;
+    std::set<std::string> entered;
+    std::vector<std::pair<std::string, std::string>> defaults;  // full key, value
+};
+
+// "a/b" from scope "a" and key "b" (scope "" is the top level).
+inline std::string joinScope(const std::string& scope, const std::string& key)
+{
+    return scope.empty() ? key : scope + '/' + key;
+}
+
+// Fills shared (its file already set) from text; throws FatalError.
+void parseDictionary(Dictionary::Shared& shared, std::string text);
+
+// A whole file as bytes; false if it cannot be read.
+bool readFileText(const std::filesystem::path& file, std::string& text);
+
+}  // namespace gearSPH

@@ -1,0 +1,91 @@
+#include "dictionary/FatalError.H"
+
+#include <algorithm>
+#include <iostream>
+#include <sstream>
+
+namespace gearSPH
+{
+
+namespace
+{
+
+// The format of style.md: where, the line as written, carets under the
+// offending text, then what went wrong and what to do.
+std::string formatReport(const std::string& message, const SourceLocation& where,
+                         const std::string& hint)
+{
+    std::ostringstream os;
+    os << "--> gearSPH FATAL ERROR";
+    if (!where.file.empty() || where.line > 0)
+    {
+        os << " in " << (where.file.empty() ? "<input>" : where.file);
+    }
+    if (where.line > 0)
+    {
+        os << ", line " << where.line;
+        if (where.column > 0) os << ", column " << where.column;
+    }
+    os << ":\n";
+    if (where.line > 0 && !where.lineText.empty())
+    {
+        os << "    " << where.lineText << '\n';
+        if (where.column > 0)
+        {
+            // Copy tabs so that the carets stay under the text however the
+            // terminal expands them.
+            std::string pad;
+            for (int i = 0; i + 1 < where.column && i < int(where.lineText.size()); ++i)
+            {
+                pad += where.lineText[i] == '\t' ? '\t' : ' ';
+            }
+            os << "    " << pad << std::string(std::max(1, where.width), '^') << '\n';
+        }
+    }
+    os << "    " << message;
+    std::istringstream lines(hint);
+    for (std::string line; std::getline(lines, line);)
+    {
+        os << "\n    " << line;
+    }
+    return os.str();
+}
+
+}  // namespace
+
+FatalError::FatalError(const std::string& message, SourceLocation where,
+                       std::string hint)
+:
+    std::runtime_error(formatReport(message, where, hint)),
+    message_(message),
+    where_(std::move(where)),
+    hint_(std::move(hint))
+{}
+
+std::string FatalError::report() const
+{
+    return what();
+}
+
+int runGuarded(const std::function<int()>& body)
+{
+    try
+    {
+        return body();
+    }
+    catch (const FatalError& e)
+    {
+        std::cerr << '\n' << e.report() << '\n' << std::endl;
+    }
+    catch (const std::exception& e)
+    {
+        std::cerr << "\n--> gearSPH FATAL ERROR:\n    " << e.what() << '\n' << std::endl;
+    }
+    catch (...)
+    {
+        std::cerr << "\n--> gearSPH FATAL ERROR:\n    unknown exception\n" << std::endl;
+    }
+    return 1;
+}
+
+}  // namespace gearSPH

@@ -1,0 +1,923 @@
+// Reads OpenFOAM dictionary syntax into Dictionary::Shared: the tree, where
+// every entry was written, and the checks OpenFOAM leaves out (design.md §4):
+// a value is one item, so a missing ';' is caught; a key written twice in
+// one body is an error; macros and includes that do not resolve say where.
+
+#include "dictionary/DictionaryShared.H"
+#include "dictionary/Tokenizer.H"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+namespace gearSPH
+{
+
+bool readFileText(const std::filesystem::path& file, std::string& text)
+{
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec)) return false;
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return false;
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    return !in.bad();
+}
+
+namespace
+{
+
+namespace fs = std::filesystem;
+using boost::property_tree::ptree;
+
+const int maxIncludeDepth = 32;
+// N{v} beyond this is a typo, not a list anyone means to write by hand.
+const unsigned long maxUniformListSize = 10000000;
+
+bool isUnsigned(const std::string& w)
+{
+    if (w.empty()) return false;
+    for (const char c : w)
+    {
+        if (!std::isdigit(static_cast<unsigned char>(c))) return false;
+    }
+    return true;
+}
+
+// A word that can lead a value such as `uniform (0 0 0)`: not a number.
+bool isPlainWord(const std::string& w)
+{
+    return !w.empty()
+        && (std::isalpha(static_cast<unsigned char>(w[0])) || w[0] == '_');
+}
+
+std::string quoted(const std::string& s)
+{
+    std::string q = "\"";
+    for (const char c : s)
+    {
+        if (c == '"' || c == '\\') q += '\\';
+        q += c;
+    }
+    return q + '"';
+}
+
+std::vector<std::string> splitPath(const std::string& path)
+{
+    std::vector<std::string> parts;
+    std::string part;
+    std::istringstream in(path);
+    while (std::getline(in, part, '/'))
+    {
+        if (!part.empty()) parts.push_back(part);
+    }
+    return parts;
+}
+
+std::string joinPath(const std::vector<std::string>& parts)
+{
+    std::string s;
+    for (const auto& p : parts) s = joinScope(s, p);
+    return s;
+}
+
+std::vector<std::string> plus(std::vector<std::string> path, const std::string& key)
+{
+    path.push_back(key);
+    return path;
+}
+
+bool startsWith(const std::string& s, const std::string& prefix)
+{
+    return s.compare(0, prefix.size(), prefix) == 0;
+}
+
+// Leading white space before offset, or -1 if something else precedes it.
+int indentOf(const SourceText& source, std::size_t offset)
+{
+    const std::string& s = source.text();
+    std::size_t start = offset;
+    while (start > 0 && s[start - 1] != '\n') --start;
+    for (std::size_t i = start; i < offset; ++i)
+    {
+        if (s[i] != ' ' && s[i] != '\t') return -1;
+    }
+    return int(offset - start);
+}
+
+// One item of a value: a word, a string, a list, or a $macro naming a
+// dictionary (allowed only as a whole value: `key $dict;`).
+struct Item
+{
+    enum class Kind { word, string, list, macroValue, macroDict };
+    Kind kind = Kind::word;
+    std::string text;  // as it goes into the tree; a string's bare content
+    std::size_t begin = 0;
+    std::size_t end = 0;
+    std::size_t count = 0;                // a list's elements
+    std::vector<std::string> dictPath;    // macroDict: what it names
+
+    std::string inList() const { return kind == Kind::string ? quoted(text) : text; }
+};
+
+class Parser
+{
+public:
+    explicit Parser(Dictionary::Shared& shared) : shared_(shared) {}
+    void parseMain(std::string text);
+
+private:
+    struct Scope
+    {
+        std::vector<std::string> path;
+        std::string name;  // path joined with '/'
+        ptree* node;
+    };
+    // One file's statements: which source, and which body for duplicates.
+    struct Body
+    {
+        Tokenizer& tokens;
+        int source;
+        int origin;
+        int depth;
+        bool included;
+    };
+
+    std::size_t parseStatements(Body& body, Scope& scope, const Token* open,
+                                const std::string& key);
+    void parseEntry(Body& body, Scope& scope, const Token& keyToken);
+    void parseDirective(Body& body, Scope& scope, const Token& directive);
+    void includeFile(Body& body, Scope& scope, const Token& directive,
+                     const Token& name);
+    void removeEntries(Body& body, Scope& scope);
+    void mergeMacro(Body& body, Scope& scope, const Token& macro);
+    bool mayFollow(const std::vector<Item>& items, const Token& t, Tokenizer& tokens) const;
+    Item parseItem(Body& body, Scope& scope, const Token& first, const std::string& key);
+    Item parseList(Body& body, Scope& scope, const Token& open, const std::string& key);
+    std::string parseBraceGroup(Body& body, const Token& open);
+    void skipBlock(Body& body, const Token& open, const std::string& key);
+
+    ptree& claim(Body& body, Scope& scope, const Token& keyToken,
+                 const std::string& key, bool dict);
+    void eraseUnder(const std::string& full);
+    void eraseEntry(Scope& scope, const std::string& key);
+    void mergeInto(const std::vector<std::string>& source, Scope& dest);
+    void mergeTree(const ptree& source, const std::map<std::string, EntryInfo>& infos,
+                   const std::string& relative, Scope& dest, bool fromTop);
+    std::vector<std::string> resolveMacro(Body& body, const Scope& scope,
+                                          const Token& macro);
+    [[noreturn]] void undefinedMacro(Body& body, const Token& macro,
+                                     const std::string& prefix,
+                                     const std::vector<std::string>& parts,
+                                     std::size_t failed,
+                                     const std::vector<std::string>& at,
+                                     const std::vector<std::string>& candidates);
+
+    ptree& nodeAt(const std::vector<std::string>& path);
+    bool exists(const std::string& full) const
+    { return full.empty() || shared_.entries.count(full) != 0; }
+    bool isDict(const std::string& full) const
+    {
+        if (full.empty()) return true;
+        const auto it = shared_.entries.find(full);
+        return it != shared_.entries.end() && it->second.isDict;
+    }
+    std::vector<std::string> childKeys(const std::vector<std::string>& path);
+    std::string describe(const std::string& scopeName) const
+    {
+        return scopeName.empty()
+            ? fs::path(shared_.file).filename().string() : scopeName;
+    }
+
+    Dictionary::Shared& shared_;
+    int origins_ = 0;
+    // The last '}' that closed a dictionary while indented as for an outer
+    // one: the likely place of a missing '}' when the file ends too soon.
+    std::string misplacedClose_;
+};
+
+void Parser::parseMain(std::string text)
+{
+    shared_.sources.push_back(
+        std::make_shared<const SourceText>(shared_.file, std::move(text)));
+    Tokenizer tokens(*shared_.sources.front());
+    Body body{tokens, 0, 0, 0, false};
+    Scope top{{}, "", &shared_.tree};
+    parseStatements(body, top, nullptr, "");
+}
+
+std::size_t Parser::parseStatements(Body& body, Scope& scope, const Token* open,
+                                    const std::string& key)
+{
+    Tokenizer& tokens = body.tokens;
+    for (;;)
+    {
+        const Token t = tokens.next();
+        if (t.atEnd())
+        {
+            if (open)
+            {
+                const int lastLine = tokens.source().lineOf(t.begin);
+                const std::string hint = !misplacedClose_.empty() ? misplacedClose_
+                    : "the file ends at line " + std::to_string(lastLine)
+                      + " before its '}'";
+                tokens.fail(*open, "'{' of '" + key + "' is never closed", hint);
+            }
+            return t.begin;
+        }
+        if (t.is('}'))
+        {
+            if (!open)
+            {
+                tokens.fail(t, "'}' without a matching '{'", body.included
+                    ? "a '}' in an #include'd file cannot close a '{' of the"
+                      " file that includes it" : "");
+            }
+            const auto info = shared_.entries.find(scope.name);
+            if (info != shared_.entries.end() && info->second.source == body.source)
+            {
+                const int keyIndent = indentOf(tokens.source(), info->second.keyBegin);
+                const int closeIndent = indentOf(tokens.source(), t.begin);
+                if (keyIndent >= 0 && closeIndent >= 0 && closeIndent < keyIndent)
+                {
+                    misplacedClose_ = "'" + key + "' (line "
+                        + std::to_string(tokens.source().lineOf(info->second.keyBegin))
+                        + ") is closed by the '}' on line "
+                        + std::to_string(tokens.source().lineOf(t.begin))
+                        + ", indented as for an outer dictionary: is a '}'"
+                          " missing above it?";
+                }
+            }
+            return t.end;
+        }
+        if (t.is(';')) continue;
+        if (t.kind == TokenKind::punctuation)
+        {
+            tokens.fail(t, "expected a keyword, found '" + t.text + "'",
+                        "an entry is 'key value;' or 'key { ... }'");
+        }
+        if (t.isWord() && t.text[0] == '#')
+        {
+            parseDirective(body, scope, t);
+        }
+        else if (t.isWord() && t.text[0] == '$')
+        {
+            mergeMacro(body, scope, t);
+        }
+        else
+        {
+            parseEntry(body, scope, t);
+        }
+    }
+}
+
+void Parser::parseEntry(Body& body, Scope& scope, const Token& keyToken)
+{
+    Tokenizer& tokens = body.tokens;
+    const std::string& key = keyToken.text;
+    if (key.empty()) tokens.fail(keyToken, "an empty keyword");
+    if (key.find('/') != std::string::npos)
+    {
+        tokens.fail(keyToken, "'" + key + "' cannot be a keyword: '/' separates scopes",
+                    "write the scopes out: a { b value; }");
+    }
+    const std::string full = joinScope(scope.name, key);
+
+    if (tokens.peek().is('{'))
+    {
+        const Token open = tokens.next();
+        // An #include'd file's own header is not part of what it adds.
+        if (body.included && scope.path.empty() && key == "FoamFile")
+        {
+            skipBlock(body, open, key);
+            return;
+        }
+        ptree& node = claim(body, scope, keyToken, key, true);
+        EntryInfo info;
+        info.source = body.source;
+        info.keyBegin = keyToken.begin;
+        info.keyEnd = keyToken.end;
+        info.valueBegin = open.begin;
+        info.valueEnd = open.end;
+        info.origin = body.origin;
+        info.isDict = true;
+        shared_.entries[full] = info;
+        Scope child{plus(scope.path, key), full, &node};
+        const std::size_t close = parseStatements(body, child, &open, key);
+        shared_.entries[full].valueEnd = close;
+        return;
+    }
+
+    const Token& after = tokens.peek();
+    if (after.is(';') || after.is('}') || after.atEnd())
+    {
+        tokens.fail(keyToken, "entry '" + key + "' has no value",
+                    "write '" + key + " value;'");
+    }
+
+    const std::string missing = "missing ';' after entry '" + key + "'?";
+    const std::string form = "a value is one item, one list, or a word and a"
+                             " list such as 'uniform (0 0 0)'";
+    std::vector<Item> items;
+    for (;;)
+    {
+        const Token t = tokens.next();
+        if (t.is(';')) break;
+        if (t.is('}') || t.atEnd())
+        {
+            Token end;
+            end.begin = items.back().end;
+            end.end = end.begin + 1;
+            tokens.fail(end, missing, "'" + key + "' must end with ';'");
+        }
+        if (!items.empty() && !mayFollow(items, t, tokens))
+        {
+            tokens.fail(t, missing, form);
+        }
+        items.push_back(parseItem(body, scope, t, key));
+    }
+
+    EntryInfo info;
+    info.source = body.source;
+    info.keyBegin = keyToken.begin;
+    info.keyEnd = keyToken.end;
+    info.valueBegin = items.front().begin;
+    info.valueEnd = items.back().end;
+    info.origin = body.origin;
+
+    if (items.size() == 1 && items[0].kind == Item::Kind::macroDict)
+    {
+        // key $dict; is a copy of that dictionary.
+        ptree& node = claim(body, scope, keyToken, key, true);
+        info.isDict = true;
+        shared_.entries[full] = info;
+        Scope child{plus(scope.path, key), full, &node};
+        mergeInto(items[0].dictPath, child);
+        return;
+    }
+
+    std::string text;
+    if (items.size() == 1 && items[0].kind == Item::Kind::string)
+    {
+        text = items[0].text;
+    }
+    else
+    {
+        for (const Item& item : items)
+        {
+            if (item.kind == Item::Kind::macroDict)
+            {
+                Token at;
+                at.begin = item.begin;
+                at.end = item.end;
+                tokens.fail(at, "'" + tokens.source().text().substr(item.begin, item.end - item.begin)
+                            + "' is a dictionary and cannot be part of a value");
+            }
+            if (!text.empty()) text += ' ';
+            text += item.inList();
+        }
+    }
+    ptree& node = claim(body, scope, keyToken, key, false);
+    node.data() = text;
+    shared_.entries[full] = info;
+}
+
+bool Parser::mayFollow(const std::vector<Item>& items, const Token& t,
+                       Tokenizer& tokens) const
+{
+    if (items.size() != 1) return false;
+    if (items[0].kind != Item::Kind::word || !isPlainWord(items[0].text)) return false;
+    if (t.is('(') || t.is('[')) return true;
+    if (t.isWord() && t.text[0] == '$') return true;
+    if (t.isWord() && isUnsigned(t.text))
+    {
+        const Token& p = tokens.peek();
+        return p.is('(') || (p.is('{') && p.begin == t.end);
+    }
+    return false;
+}
+
+Item Parser::parseItem(Body& body, Scope& scope, const Token& t, const std::string& key)
+{
+    Tokenizer& tokens = body.tokens;
+    Item item;
+    item.begin = t.begin;
+    item.end = t.end;
+    if (t.kind == TokenKind::string)
+    {
+        item.kind = Item::Kind::string;
+        item.text = t.text;
+        return item;
+    }
+    if (t.is('(') || t.is('[')) return parseList(body, scope, t, key);
+    if (t.kind == TokenKind::punctuation)
+    {
+        if (t.is(')') || t.is(']'))
+        {
+            tokens.fail(t, "'" + t.text + "' without a matching '"
+                        + (t.is(')') ? "(" : "[") + "'");
+        }
+        tokens.fail(t, "unexpected '" + t.text + "' in the value of '" + key + "'");
+    }
+    if (t.text[0] == '#')
+    {
+        tokens.fail(t, "directive '" + t.text + "' must start a statement",
+                    "put it on its own line, outside any value");
+    }
+    if (t.text[0] == '$')
+    {
+        const std::vector<std::string> path = resolveMacro(body, scope, t);
+        if (isDict(joinPath(path)))
+        {
+            item.kind = Item::Kind::macroDict;
+            item.dictPath = path;
+        }
+        else
+        {
+            item.kind = Item::Kind::macroValue;
+            item.text = nodeAt(path).data();
+        }
+        return item;
+    }
+    if (isUnsigned(t.text) && tokens.peek().is('('))
+    {
+        // N( ... ): OpenFOAM's sized list; the size must agree.
+        const Token open = tokens.next();
+        Item list = parseList(body, scope, open, key);
+        if (t.text.find_first_not_of('0') == std::string::npos
+            ? list.count != 0 : t.text.substr(t.text.find_first_not_of('0'))
+                                != std::to_string(list.count))
+        {
+            tokens.fail(t, "list of '" + key + "' has " + std::to_string(list.count)
+                        + " elements but its size says " + t.text);
+        }
+        list.text = t.text + list.text;
+        list.begin = t.begin;
+        return list;
+    }
+    if (isUnsigned(t.text) && tokens.peek().is('{') && tokens.peek().begin == t.end)
+    {
+        // N{v}: N copies of v, stored as the list it stands for.
+        const Token open = tokens.next();
+        const Token first = tokens.next();
+        if (first.is('}') || first.atEnd())
+        {
+            tokens.fail(open, "'" + t.text + "{' needs a value: " + t.text + "{value}");
+        }
+        const Item value = parseItem(body, scope, first, key);
+        if (value.kind == Item::Kind::macroDict)
+        {
+            tokens.fail(first, "a dictionary cannot be repeated in '" + t.text + "{...}'");
+        }
+        const Token close = tokens.next();
+        if (!close.is('}'))
+        {
+            tokens.fail(close.atEnd() ? open : close,
+                        "'" + t.text + "{' of '" + key + "' is not closed by '}'",
+                        "write " + t.text + "{value}");
+        }
+        unsigned long n = 0;
+        try { n = std::stoul(t.text); } catch (const std::exception&) { n = maxUniformListSize + 1; }
+        if (n > maxUniformListSize)
+        {
+            tokens.fail(t, "'" + t.text + "{...}' is too long a list",
+                        "at most " + std::to_string(maxUniformListSize) + " elements");
+        }
+        const std::string element = value.inList();
+        Item list;
+        list.kind = Item::Kind::list;
+        list.begin = t.begin;
+        list.end = close.end;
+        list.count = n;
+        list.text.reserve(t.text.size() + 2 + n*(element.size() + 1));
+        list.text = t.text + '(';
+        for (unsigned long i = 0; i < n; ++i)
+        {
+            if (i) list.text += ' ';
+            list.text += element;
+        }
+        list.text += ')';
+        return list;
+    }
+    item.kind = Item::Kind::word;
+    item.text = t.text;
+    return item;
+}
+
+Item Parser::parseList(Body& body, Scope& scope, const Token& open, const std::string& key)
+{
+    Tokenizer& tokens = body.tokens;
+    const char close = open.is('(') ? ')' : ']';
+    const std::string unclosed = "'" + open.text + "' of '" + key + "' is never closed";
+    Item list;
+    list.kind = Item::Kind::list;
+    list.begin = open.begin;
+    list.text = open.text;
+    for (;;)
+    {
+        const Token t = tokens.next();
+        if (t.atEnd())
+        {
+            tokens.fail(open, unclosed, "the file ends at line "
+                        + std::to_string(tokens.source().lineOf(t.begin))
+                        + " before its '" + close + "'");
+        }
+        if (t.is(close))
+        {
+            list.text += close;
+            list.end = t.end;
+            return list;
+        }
+        if (t.is(')') || t.is(']'))
+        {
+            tokens.fail(t, "'" + t.text + "' does not match the '" + open.text
+                        + "' on line " + std::to_string(tokens.source().lineOf(open.begin)));
+        }
+        if (t.is(';') || t.is('}'))
+        {
+            const SourceLocation at = tokens.source().locate(t.begin);
+            tokens.fail(open, unclosed, "found '" + t.text + "' on line "
+                        + std::to_string(at.line) + ", column " + std::to_string(at.column)
+                        + " before its '" + close + "'");
+        }
+        std::string element;
+        if (t.is('{'))
+        {
+            element = parseBraceGroup(body, t);
+        }
+        else
+        {
+            const Item item = parseItem(body, scope, t, key);
+            if (item.kind == Item::Kind::macroDict)
+            {
+                tokens.fail(t, "'" + t.text + "' is a dictionary and cannot go in a list");
+            }
+            element = item.inList();
+        }
+        if (list.count) list.text += ' ';
+        list.text += element;
+        ++list.count;
+    }
+}
+
+std::string Parser::parseBraceGroup(Body& body, const Token& open)
+{
+    // A dictionary inside a list (OpenFOAM's `( name { ... } )`) is kept as
+    // text: it is read by whoever reads that list.
+    Tokenizer& tokens = body.tokens;
+    std::string text = "{";
+    int depth = 1;
+    while (depth > 0)
+    {
+        const Token t = tokens.next();
+        if (t.atEnd()) tokens.fail(open, "'{' is never closed", "add its '}'");
+        if (t.is('{')) ++depth;
+        if (t.is('}')) --depth;
+        const bool attach = t.is(';') || t.is('}') || t.is(')') || t.is(']')
+                         || text.back() == '{' || text.back() == '(' || text.back() == '[';
+        if (!attach) text += ' ';
+        text += t.kind == TokenKind::string ? quoted(t.text) : t.text;
+    }
+    return text;
+}
+
+void Parser::skipBlock(Body& body, const Token& open, const std::string& key)
+{
+    int depth = 1;
+    while (depth > 0)
+    {
+        const Token t = body.tokens.next();
+        if (t.atEnd()) body.tokens.fail(open, "'{' of '" + key + "' is never closed");
+        if (t.is('{')) ++depth;
+        if (t.is('}')) --depth;
+    }
+}
+
+void Parser::parseDirective(Body& body, Scope& scope, const Token& d)
+{
+    static const std::vector<std::string> known{
+        "#include", "#includeEtc", "#includeIfPresent", "#includeEtcIfPresent",
+        "#remove"};
+    Tokenizer& tokens = body.tokens;
+    if (d.text == "#remove")
+    {
+        removeEntries(body, scope);
+        return;
+    }
+    if (d.text.rfind("#include", 0) == 0
+        && std::find(known.begin(), known.end(), d.text) != known.end())
+    {
+        const Token name = tokens.next();
+        if (name.kind != TokenKind::string && !(name.isWord() && name.text[0] != '#'))
+        {
+            tokens.fail(d, d.text + " needs a file name", "write " + d.text + " \"file\"");
+        }
+        includeFile(body, scope, d, name);
+        return;
+    }
+    const std::string near = Dictionary::nearest(d.text, known);
+    std::string list;
+    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    tokens.fail(d, "unknown directive '" + d.text + "'"
+                + (near.empty() ? "" : "; did you mean '" + near + "'?"),
+                "known directives: " + list);
+}
+
+void Parser::includeFile(Body& body, Scope& scope, const Token& d, const Token& name)
+{
+    Tokenizer& tokens = body.tokens;
+    const bool etc = d.text.find("Etc") != std::string::npos;
+    const bool optional = d.text.size() > 9
+        && d.text.compare(d.text.size() - 9, 9, "IfPresent") == 0;
+    const fs::path file = name.text;
+    fs::path resolved;
+    if (etc) resolved = etcDirectory()/file;
+    else if (file.is_absolute()) resolved = file;
+    else resolved = fs::path(tokens.source().name()).parent_path()/file;
+    resolved = resolved.lexically_normal();
+
+    std::string text;
+    if (!readFileText(resolved, text))
+    {
+        if (optional) return;
+        tokens.fail(name, "cannot find included file '" + name.text + "'",
+                    "looked for " + resolved.string()
+                    + (etc ? " (the etc folder is $GEARSPH_ETC, else "
+                             + etcDirectory().string() + ")" : ""));
+    }
+    if (body.depth >= maxIncludeDepth)
+    {
+        tokens.fail(name, "#include nested " + std::to_string(maxIncludeDepth)
+                    + " deep: does '" + name.text + "' include itself?");
+    }
+    shared_.sources.push_back(
+        std::make_shared<const SourceText>(resolved.string(), std::move(text)));
+    const int index = int(shared_.sources.size()) - 1;
+    Tokenizer included(*shared_.sources.back());
+    Body child{included, index, ++origins_, body.depth + 1, true};
+    parseStatements(child, scope, nullptr, "");
+}
+
+void Parser::removeEntries(Body& body, Scope& scope)
+{
+    Tokenizer& tokens = body.tokens;
+    const Token t = tokens.next();
+    std::vector<std::string> keys;
+    if (t.is('('))
+    {
+        for (Token k = tokens.next(); !k.is(')'); k = tokens.next())
+        {
+            if (k.kind != TokenKind::word && k.kind != TokenKind::string)
+            {
+                tokens.fail(k.atEnd() ? t : k, "#remove ( ... ) lists keywords");
+            }
+            keys.push_back(k.text);
+        }
+    }
+    else if (t.kind == TokenKind::word || t.kind == TokenKind::string)
+    {
+        keys.push_back(t.text);
+    }
+    else
+    {
+        tokens.fail(t, "#remove needs a keyword or a list of them");
+    }
+    for (const auto& key : keys) eraseEntry(scope, key);
+}
+
+void Parser::mergeMacro(Body& body, Scope& scope, const Token& macro)
+{
+    const std::vector<std::string> path = resolveMacro(body, scope, macro);
+    if (!isDict(joinPath(path)))
+    {
+        body.tokens.fail(macro, "'" + macro.text + "' is a value, not a dictionary",
+                         "on its own a macro merges a dictionary's entries; write"
+                         " 'key " + macro.text + ";' to use a value");
+    }
+    mergeInto(path, scope);
+}
+
+ptree& Parser::claim(Body& body, Scope& scope, const Token& keyToken,
+                     const std::string& key, bool dict)
+{
+    const std::string full = joinScope(scope.name, key);
+    const auto found = scope.node->find(key);
+    if (found == scope.node->not_found())
+    {
+        scope.node->push_back(ptree::value_type(key, ptree()));
+        return scope.node->back().second;
+    }
+    const EntryInfo& old = shared_.entries.at(full);
+    if (!old.copied && old.origin == body.origin)
+    {
+        const int line = shared_.sources[old.source]->lineOf(old.keyBegin);
+        body.tokens.fail(keyToken, "duplicate entry '" + key + "' in "
+                         + describe(scope.name) + "; first defined at line "
+                         + std::to_string(line),
+                         "remove one of them (OpenFOAM would silently take the last)");
+    }
+    ptree& node = scope.node->to_iterator(found)->second;
+    // Overriding an #include'd or merged dictionary merges into it, as
+    // OpenFOAM's default does; anything else replaces.
+    if (dict && old.isDict) return node;
+    eraseUnder(full);
+    node = ptree();
+    return node;
+}
+
+void Parser::eraseUnder(const std::string& full)
+{
+    const std::string prefix = full + '/';
+    auto it = shared_.entries.lower_bound(prefix);
+    while (it != shared_.entries.end() && startsWith(it->first, prefix))
+    {
+        it = shared_.entries.erase(it);
+    }
+}
+
+void Parser::eraseEntry(Scope& scope, const std::string& key)
+{
+    const auto found = scope.node->find(key);
+    if (found == scope.node->not_found()) return;
+    scope.node->erase(scope.node->to_iterator(found));
+    const std::string full = joinScope(scope.name, key);
+    eraseUnder(full);
+    shared_.entries.erase(full);
+}
+
+void Parser::mergeInto(const std::vector<std::string>& source, Scope& dest)
+{
+    // Copies first: the source may be an enclosing dictionary of dest.
+    const ptree snapshot = nodeAt(source);
+    const std::string from = joinPath(source);
+    std::map<std::string, EntryInfo> infos;
+    const std::string prefix = from.empty() ? "" : from + '/';
+    for (auto it = shared_.entries.lower_bound(prefix);
+         it != shared_.entries.end() && startsWith(it->first, prefix); ++it)
+    {
+        infos.emplace(it->first.substr(prefix.size()), it->second);
+    }
+    mergeTree(snapshot, infos, "", dest, from.empty());
+}
+
+void Parser::mergeTree(const ptree& source, const std::map<std::string, EntryInfo>& infos,
+                       const std::string& relative, Scope& dest, bool fromTop)
+{
+    for (const auto& [key, child] : source)
+    {
+        if (fromTop && relative.empty() && key == "FoamFile") continue;
+        const std::string rel = joinScope(relative, key);
+        const EntryInfo& info = infos.at(rel);
+        const std::string full = joinScope(dest.name, key);
+        const auto found = dest.node->find(key);
+        if (found != dest.node->not_found() && info.isDict && isDict(full))
+        {
+            Scope sub{plus(dest.path, key), full, &dest.node->to_iterator(found)->second};
+            mergeTree(child, infos, rel, sub, fromTop);
+            continue;
+        }
+        if (found == dest.node->not_found())
+        {
+            dest.node->push_back(ptree::value_type(key, child));
+        }
+        else
+        {
+            eraseUnder(full);
+            dest.node->to_iterator(found)->second = child;
+        }
+        EntryInfo copy = info;
+        copy.copied = true;
+        shared_.entries[full] = copy;
+        const std::string prefix = rel + '/';
+        for (auto it = infos.lower_bound(prefix);
+             it != infos.end() && startsWith(it->first, prefix); ++it)
+        {
+            EntryInfo c = it->second;
+            c.copied = true;
+            shared_.entries[full + it->first.substr(rel.size())] = c;
+        }
+    }
+}
+
+std::vector<std::string> Parser::resolveMacro(Body& body, const Scope& scope,
+                                              const Token& macro)
+{
+    Tokenizer& tokens = body.tokens;
+    std::string name = macro.text.substr(1);
+    if (name.size() >= 2 && name.front() == '{' && name.back() == '}')
+    {
+        name = name.substr(1, name.size() - 2);
+    }
+    std::string prefix;
+    if (!name.empty() && (name[0] == ':' || name[0] == '/'))
+    {
+        prefix = name.substr(0, 1);
+        name.erase(0, 1);
+    }
+    const std::vector<std::string> parts = splitPath(name);
+    if (parts.empty())
+    {
+        tokens.fail(macro, "'" + macro.text + "' names no entry",
+                    "write $name, $a/b, $../name or $:top/name");
+    }
+
+    std::vector<std::string> at;
+    if (!prefix.empty())
+    {
+        // from the top
+    }
+    else if (parts[0] == ".." || parts[0] == ".")
+    {
+        at = scope.path;
+    }
+    else
+    {
+        // An unscoped name is looked for here, then in each enclosing
+        // dictionary, as OpenFOAM does.
+        std::vector<std::string> s = scope.path;
+        std::vector<std::string> visible;
+        for (;;)
+        {
+            if (exists(joinPath(plus(s, parts[0]))))
+            {
+                at = s;
+                break;
+            }
+            for (const auto& k : childKeys(s)) visible.push_back(k);
+            if (s.empty()) undefinedMacro(body, macro, prefix, parts, 0, s, visible);
+            s.pop_back();
+        }
+    }
+
+    for (std::size_t i = 0; i < parts.size(); ++i)
+    {
+        const std::string& p = parts[i];
+        if (p == ".") continue;
+        if (p == "..")
+        {
+            if (at.empty()) tokens.fail(macro, "'" + macro.text + "' goes above the top level");
+            at.pop_back();
+            continue;
+        }
+        if (!isDict(joinPath(at)))
+        {
+            tokens.fail(macro, "'" + macro.text + "': '" + joinPath(at)
+                        + "' is a value, not a dictionary");
+        }
+        if (!exists(joinPath(plus(at, p))))
+        {
+            undefinedMacro(body, macro, prefix, parts, i, at, childKeys(at));
+        }
+        at.push_back(p);
+    }
+    return at;
+}
+
+void Parser::undefinedMacro(Body& body, const Token& macro, const std::string& prefix,
+                            const std::vector<std::string>& parts, std::size_t failed,
+                            const std::vector<std::string>& at,
+                            const std::vector<std::string>& candidates)
+{
+    std::string message = "undefined macro '" + macro.text + "'";
+    if (parts.size() > 1)
+    {
+        message += ": no '" + parts[failed] + "' in " + describe(joinPath(at));
+    }
+    const std::string near = Dictionary::nearest(parts[failed], candidates);
+    if (!near.empty())
+    {
+        std::vector<std::string> fixed = parts;
+        fixed[failed] = near;
+        std::string suggestion;
+        for (const auto& p : fixed) suggestion += (suggestion.empty() ? "" : "/") + p;
+        message += "; did you mean '$" + prefix + suggestion + "'?";
+    }
+    body.tokens.fail(macro, message, "a macro refers to an entry written above it");
+}
+
+ptree& Parser::nodeAt(const std::vector<std::string>& path)
+{
+    ptree* node = &shared_.tree;
+    for (const auto& key : path)
+    {
+        node = &node->to_iterator(node->find(key))->second;
+    }
+    return *node;
+}
+
+std::vector<std::string> Parser::childKeys(const std::vector<std::string>& path)
+{
+    std::vector<std::string> keys;
+    for (const auto& child : nodeAt(path)) keys.push_back(child.first);
+    return keys;
+}
+
+}  // namespace
+
+void parseDictionary(Dictionary::Shared& shared, std::string text)
+{
+    Parser(shared).parseMain(std::move(text));
+}
+
+}  // namespace gearSPH

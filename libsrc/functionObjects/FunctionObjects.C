@@ -1,0 +1,169 @@
+#include "functionObjects/FunctionObjects.H"
+
+#include "dictionary/FatalError.H"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+
+namespace gearSPH
+{
+
+FunctionObject::FunctionObject(const Case& run, const Dictionary& dict,
+                               const std::string& name, const std::string& startTime)
+{
+    const long interval = dict.getOrDefault<long>("writeInterval", 1);
+    if (interval < 1) dict.fail("writeInterval", "writeInterval (in time steps) must be >= 1");
+    interval_ = interval;
+    const std::string type = dict.get<std::string>("type");
+    const std::filesystem::path folder = run.dir()/"postProcessing"/name/startTime;
+    std::filesystem::create_directories(folder);
+    path_ = (folder/(type + ".dat")).string();
+    file_.open(path_);
+    if (!file_)
+    {
+        throw FatalError("cannot write " + path_, {}, "check the case folder's permissions");
+    }
+}
+
+void FunctionObject::execute(const TimeState& state, const ParticleSet& particles,
+                             const LeapFrog& integrator)
+{
+    if (!headerWritten_)
+    {
+        writeHeader();
+        headerWritten_ = true;
+    }
+    if (state.index % interval_ != 0) return;
+    write(state, particles, integrator);
+    file_.flush();
+}
+
+FunctionObjects::FunctionObjects(const Case& run, const ControlDict& control,
+                                 const Scene& scene, const std::string& startTime)
+{
+    if (!control.functions) return;
+    const Dictionary& functions = *control.functions;
+    for (const std::string& name : functions.keys())
+    {
+        const Dictionary dict = functions.subDict(name);
+        const std::string type = dict.getWord("type", {"gearForces", "gearTemperature"});
+        if (type == "gearForces")
+        {
+            functions_.push_back(std::make_unique<GearForces>(run, dict, name, startTime, scene));
+        }
+        else
+        {
+            functions_.push_back(std::make_unique<GearTemperature>(run, dict, name, startTime, scene));
+        }
+        dict.rejectUnknownKeys();
+    }
+}
+
+void FunctionObjects::execute(const TimeState& state, const ParticleSet& particles,
+                              const LeapFrog& integrator)
+{
+    for (const auto& f : functions_) f->execute(state, particles, integrator);
+}
+
+GearForces::GearForces(const Case& run, const Dictionary& dict, const std::string& name,
+                       const std::string& startTime, const Scene& scene)
+:
+    FunctionObject(run, dict, name, startTime), scene_(scene)
+{
+    if (scene.gears.empty()) dict.fail("type", "gearForces needs gears, and this case has none");
+}
+
+void GearForces::writeHeader()
+{
+    file() << "# Fluid load per gear, per unit depth: force [N/m], torque about the centre"
+              " [N m/m], power T.Omega [W/m]\n# Time";
+    for (const Gear& gear : scene_.gears)
+    {
+        for (const char* q : {"Fx", "Fy", "torque", "power"}) file() << '\t' << gear.name << ':' << q;
+    }
+    file() << '\n';
+}
+
+void GearForces::write(const TimeState& state, const ParticleSet&, const LeapFrog& integrator)
+{
+    char text[64];
+    std::snprintf(text, sizeof text, "%.9g", state.value);
+    file() << text;
+    for (const GearLoad& load : integrator.gearLoads())
+    {
+        for (double q : {load.force[0], load.force[1], load.torque, load.power()})
+        {
+            std::snprintf(text, sizeof text, "\t%.9g", q);
+            file() << text;
+        }
+    }
+    file() << '\n';
+}
+
+GearTemperature::GearTemperature(const Case& run, const Dictionary& dict, const std::string& name,
+                                 const std::string& startTime, const Scene& scene)
+:
+    FunctionObject(run, dict, name, startTime), scene_(scene)
+{}
+
+void GearTemperature::writeHeader()
+{
+    file() << "# Temperature [K] (mass-weighted mean, min, max) and heat content sum(m Cp T)"
+              " [J/m] per gear and for the oil; total = all heat content\n# Time";
+    for (const Gear& gear : scene_.gears)
+    {
+        for (const char* q : {"mean", "min", "max", "heat"}) file() << '\t' << gear.name << ':' << q;
+    }
+    for (const char* q : {"mean", "min", "max", "heat"}) file() << "\toil:" << q;
+    file() << "\ttotal\n";
+}
+
+void GearTemperature::write(const TimeState& state, const ParticleSet& particles, const LeapFrog&)
+{
+    struct Stats
+    {
+        double mass = 0, mT = 0, heat = 0;
+        double min = std::numeric_limits<double>::max(), max = -std::numeric_limits<double>::max();
+    };
+    std::vector<Stats> gears(scene_.gears.size());
+    Stats oil;
+    const double cpGear = scene_.gearMaterial ? scene_.gearMaterial->Cp : 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        Stats* s = nullptr;
+        double cp = 0;
+        if (particles.kind[i] == Kind::fluid) { s = &oil; cp = scene_.oil.Cp; }
+        else if (particles.kind[i] == Kind::gear) { s = &gears[particles.body[i]]; cp = cpGear; }
+        if (!s) continue;
+        const double m = particles.mass[i], T = particles.T[i];
+        s->mass += m;
+        s->mT += m*T;
+        s->heat += m*cp*T;
+        s->min = std::min(s->min, T);
+        s->max = std::max(s->max, T);
+    }
+    char text[64];
+    std::snprintf(text, sizeof text, "%.9g", state.value);
+    file() << text;
+    double total = 0;
+    auto put = [&](const Stats& s)
+    {
+        const double mean = s.mass > 0 ? s.mT/s.mass : 0;
+        for (double q : {mean, s.mass > 0 ? s.min : 0, s.mass > 0 ? s.max : 0})
+        {
+            std::snprintf(text, sizeof text, "\t%.9g", q);
+            file() << text;
+        }
+        std::snprintf(text, sizeof text, "\t%.12g", s.heat);
+        file() << text;
+        total += s.heat;
+    };
+    for (const Stats& s : gears) put(s);
+    put(oil);
+    std::snprintf(text, sizeof text, "\t%.12g\n", total);
+    file() << text;
+}
+
+}  // namespace gearSPH

@@ -1,0 +1,88 @@
+#pragma once
+// Run-time outputs, as OpenFOAM's function objects: each entry of
+// controlDict's `functions` names a type and writes a time series to
+// postProcessing/<name>/<startTime>/<type>.dat ('#' header, tab-separated).
+//
+//   functions
+//   {
+//       gearForces       { type gearForces;      writeInterval 10; }  // steps
+//       gearTemperature  { type gearTemperature; writeInterval 100; }
+//   }
+
+#include "case/Case.H"
+#include "case/ControlDict.H"
+#include "particles/FieldIO.H"
+#include "particles/ParticleSet.H"
+#include "sph/LeapFrog.H"
+#include "sph/Scene.H"
+
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace gearSPH
+{
+
+class FunctionObject
+{
+public:
+    virtual ~FunctionObject() = default;
+    // Called after every step; writes every writeInterval steps.
+    void execute(const TimeState& state, const ParticleSet& particles,
+                 const LeapFrog& integrator);
+
+protected:
+    FunctionObject(const Case& run, const Dictionary& dict, const std::string& name,
+                   const std::string& startTime);
+    std::ofstream& file() { return file_; }
+    virtual void writeHeader() = 0;
+    virtual void write(const TimeState& state, const ParticleSet& particles,
+                       const LeapFrog& integrator) = 0;
+    std::string path_;
+
+private:
+    std::ofstream file_;
+    long interval_;
+    bool headerWritten_ = false;
+};
+
+class FunctionObjects
+{
+public:
+    FunctionObjects(const Case& run, const ControlDict& control, const Scene& scene,
+                    const std::string& startTime);
+    void execute(const TimeState& state, const ParticleSet& particles,
+                 const LeapFrog& integrator);
+
+private:
+    std::vector<std::unique_ptr<FunctionObject>> functions_;
+};
+
+// Per-gear fluid force, torque and power T.Omega (model.md §3).
+class GearForces : public FunctionObject
+{
+public:
+    GearForces(const Case& run, const Dictionary& dict, const std::string& name,
+               const std::string& startTime, const Scene& scene);
+private:
+    void writeHeader() override;
+    void write(const TimeState&, const ParticleSet&, const LeapFrog&) override;
+    const Scene& scene_;
+};
+
+// Per gear and for the oil: mass-weighted mean, min and max temperature and
+// heat content sum(m c_p T); and the total, conserved when walls are
+// adiabatic.
+class GearTemperature : public FunctionObject
+{
+public:
+    GearTemperature(const Case& run, const Dictionary& dict, const std::string& name,
+                    const std::string& startTime, const Scene& scene);
+private:
+    void writeHeader() override;
+    void write(const TimeState&, const ParticleSet&, const LeapFrog&) override;
+    const Scene& scene_;
+};
+
+}  // namespace gearSPH

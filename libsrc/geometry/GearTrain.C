@@ -1,0 +1,459 @@
+#include "geometry/GearTrain.H"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+namespace gearSPH
+{
+
+namespace
+{
+
+constexpr double pi = 3.14159265358979323846;
+constexpr double degree = pi/180;
+constexpr double rpm = 2*pi/60;  // [rad/s] per revolution per minute
+
+std::string str(double v, int precision = 6)
+{
+    std::ostringstream s;
+    s.precision(precision);
+    s << v;
+    return s.str();
+}
+
+Vector2 rotated(const Vector2& v, double angle)
+{
+    const double c = std::cos(angle), s = std::sin(angle);
+    return {c*v[0] - s*v[1], s*v[0] + c*v[1]};
+}
+
+// A FatalError's report, printed as a warning: same place, same form.
+void warn(const Dictionary& dict, const std::string& key,
+          const std::string& message, const std::string& hint = {})
+{
+    std::string text = FatalError(message, dict.where(key), hint).report();
+    const std::string fatal = "FATAL ERROR";
+    const std::size_t at = text.find(fatal);
+    if (at != std::string::npos) text.replace(at, fatal.size(), "WARNING");
+    std::cerr << text << std::endl;
+}
+
+double involuteFunction(double a) { return std::tan(a) - a; }
+
+// A number that must be > 0 when given, else the default (recorded).
+double positiveOrDefault(const Dictionary& d, const std::string& key, double fallback)
+{
+    const double v = d.getOrDefault<double>(key, fallback);
+    if (!(v > 0)) d.fail(key, "'" + key + "' must be positive, got " + str(v));
+    return v;
+}
+
+double nonNegativeOrDefault(const Dictionary& d, const std::string& key, double fallback)
+{
+    const double v = d.getOrDefault<double>(key, fallback);
+    if (!(v >= 0)) d.fail(key, "'" + key + "' must not be negative, got " + str(v));
+    return v;
+}
+
+}  // namespace
+
+double Gear::angle(double t) const
+{
+    if (t <= 0) return 0;
+    if (t < rampTime) return 0.5*omega*t*t/rampTime;
+    return omega*(t - 0.5*rampTime);
+}
+
+double Gear::angularVelocity(double t) const
+{
+    if (t <= 0 && rampTime > 0) return 0;
+    if (t < rampTime) return omega*t/rampTime;
+    return omega;
+}
+
+double Gear::angularAcceleration(double t) const
+{
+    return t >= 0 && t < rampTime ? omega/rampTime : 0;
+}
+
+double Gear::innerRadius() const
+{
+    const double rim = rimThickness > 0 ? shape.rootRadius() - rimThickness : 0;
+    return std::max(boreRadius, rim);
+}
+
+bool Gear::solidContains(const Vector2& p) const
+{
+    const double inner = innerRadius();
+    return p.squaredNorm() >= inner*inner && shape.contains(p);
+}
+
+Vector2 Gear::toGearFrame(const Vector2& x, double t) const
+{
+    return rotated(x - centre, -(phase + angle(t)));
+}
+
+bool Gear::contains(const Vector2& x, double t) const
+{
+    return solidContains(toGearFrame(x, t));
+}
+
+bool Gear::outlineContains(const Vector2& x, double t) const
+{
+    return shape.contains(toGearFrame(x, t));
+}
+
+double workingCentreDistance(const InvoluteGear& a, const InvoluteGear& b)
+{
+    const double alpha = a.pressureAngle();
+    const double target = involuteFunction(alpha)
+        + 2*std::tan(alpha)*(a.parameters().profileShift + b.parameters().profileShift)
+          /(a.teeth() + b.teeth());
+    // Newton on inv(alpha_w) = target; inv'(a) = tan^2(a).
+    double aw = alpha;
+    for (int i = 0; i < 50; ++i)
+    {
+        const double f = involuteFunction(aw) - target;
+        const double t = std::tan(aw);
+        const double step = f/(t*t);
+        aw -= step;
+        aw = std::clamp(aw, 1e-6, 0.5*pi - 1e-6);
+        if (std::abs(step) < 1e-15) break;
+    }
+    return (a.baseRadius() + b.baseRadius())/std::cos(aw);
+}
+
+double meshingPhase(const InvoluteGear& a, double phaseA, const Vector2& direction,
+                    const InvoluteGear& b)
+{
+    const double beta = std::atan2(direction[1], direction[0]);
+    const double ratio = static_cast<double>(a.teeth())/b.teeth();
+    double phase = beta + pi - ratio*(phaseA + 0.5*a.angularPitch() - beta);
+    // The smallest equivalent angle: any multiple of b's pitch is the same.
+    const double pitch = b.angularPitch();
+    phase -= pitch*std::floor(phase/pitch);
+    return phase;
+}
+
+double contactRatio(const InvoluteGear& a, const InvoluteGear& b, double centreDistance)
+{
+    const double rb = a.baseRadius() + b.baseRadius();
+    if (centreDistance <= rb) return 0;
+    const double alphaW = std::acos(rb/centreDistance);
+    const double pathLength =
+        std::sqrt(a.tipRadius()*a.tipRadius() - a.baseRadius()*a.baseRadius())
+      + std::sqrt(b.tipRadius()*b.tipRadius() - b.baseRadius()*b.baseRadius())
+      - centreDistance*std::sin(alphaW);
+    const double basePitch = pi*a.module()*std::cos(a.pressureAngle());
+    return std::max(pathLength, 0.0)/basePitch;
+}
+
+bool outlinesOverlap(const InvoluteGear& a, const Vector2& centreA, double angleA,
+                     const InvoluteGear& b, const Vector2& centreB, double angleB,
+                     double tolerance)
+{
+    auto enters = [tolerance](const InvoluteGear& from, const Vector2& cFrom, double aFrom,
+                              const InvoluteGear& into, const Vector2& cInto, double aInto)
+    {
+        const double reach = into.tipRadius();
+        for (const Vector2& v : from.outline())
+        {
+            const Vector2 world = cFrom + rotated(v, aFrom);
+            if ((world - cInto).squaredNorm() > reach*reach) continue;
+            if (into.contains(rotated(world - cInto, -aInto), tolerance)) return true;
+        }
+        return false;
+    };
+    return enters(a, centreA, angleA, b, centreB, angleB)
+        || enters(b, centreB, angleB, a, centreA, angleA);
+}
+
+std::optional<double> overlapOverToothPass(const Gear& a, const Gear& b, int steps,
+                                           std::optional<double> given)
+{
+    // Conjugate flanks touch exactly: a tolerance far below any particle
+    // spacing keeps round-off from reading as overlap.
+    const double tolerance = given ? *given : 1e-6*std::min(a.shape.module(), b.shape.module());
+    const double pitch = a.shape.angularPitch();
+    const double ratio = static_cast<double>(a.shape.teeth())/b.shape.teeth();
+    for (int s = 0; s <= steps; ++s)
+    {
+        const double turn = pitch*s/steps;
+        if (outlinesOverlap(a.shape, a.centre, a.phase + turn,
+                            b.shape, b.centre, b.phase - ratio*turn, tolerance))
+        {
+            return turn;
+        }
+    }
+    return std::nullopt;
+}
+
+std::vector<Gear> readGears(const Dictionary& gearDict)
+{
+    const Dictionary gears = gearDict.subDict("gears");
+    std::vector<Gear> result;
+    std::vector<Dictionary> dicts;
+    std::vector<std::string> names;
+    const std::vector<std::string> keys = gears.keys();
+    if (keys.empty())
+    {
+        gearDict.fail("gears", "gears lists no gear",
+                      "a case without gears has no system/gearDict");
+    }
+    for (const std::string& name : keys)
+    {
+        if (!gears.isDict(name))
+        {
+            gears.fail(name, "'" + name + "' in gears is not a gear's sub-dictionary",
+                       "write each gear as  " + name + " { teeth 60; module 4e-3; ... }");
+        }
+        const Dictionary d = gears.subDict(name);
+        const int body = static_cast<int>(result.size());
+
+        // The partner, when this gear is placed by meshing.
+        const Gear* partner = nullptr;
+        if (d.found("meshWith"))
+        {
+            const std::string partnerName = d.get<std::string>("meshWith");
+            const auto at = std::find(names.begin(), names.end(), partnerName);
+            if (at == names.end())
+            {
+                if (partnerName == name)
+                {
+                    d.fail("meshWith", "gear '" + name + "' cannot mesh with itself");
+                }
+                if (std::find(keys.begin(), keys.end(), partnerName) != keys.end())
+                {
+                    d.fail("meshWith", "gear '" + partnerName + "' must come before '" + name
+                           + "' in gears: a gear meshes with one defined above it");
+                }
+                const std::string near = Dictionary::nearest(partnerName, names);
+                d.fail("meshWith", "no gear '" + partnerName + "' above '" + name + "' in gears",
+                       near.empty() ? std::string() : "did you mean '" + near + "'?");
+            }
+            partner = &result[at - names.begin()];
+            if (d.found("centre"))
+            {
+                d.fail("centre", "gear '" + name + "' has both centre and meshWith",
+                       "give meshWith (and optionally centreDistance, lineOfCentres) "
+                       "or centre, not both");
+            }
+            if (d.found("phase"))
+            {
+                d.fail("phase", "the phase of gear '" + name + "' follows from its partner '"
+                       + partner->name + "': its teeth must sit in the partner's spaces",
+                       "remove phase (or place the gear with centre instead of meshWith)");
+            }
+        }
+
+        // Shape. Angles are written in degrees, lengths in metres, the
+        // tooth proportions in modules.
+        InvoluteGearParameters p;
+        p.teeth = d.get<int>("teeth");                         // [-]
+        if (p.teeth <= 0)
+        {
+            d.fail("teeth", "'teeth' must be a positive whole number, got " + std::to_string(p.teeth));
+        }
+        if (partner)
+        {
+            p.module = d.found("module") ? d.getPositive("module")       // [m]
+                                         : partner->shape.module();
+            p.pressureAngle = d.getOrDefault<double>("pressureAngle",    // [deg]
+                                  partner->shape.pressureAngle()/degree)*degree;
+        }
+        else
+        {
+            p.module = d.getPositive("module");                          // [m]
+            p.pressureAngle = d.getOrDefault<double>("pressureAngle", 20.0)*degree;  // [deg]
+        }
+        if (!(p.pressureAngle > 0 && p.pressureAngle < 45*degree))
+        {
+            d.fail("pressureAngle", "the pressure angle must lie between 0 and 45 deg, not "
+                   + str(p.pressureAngle/degree) + " deg", "20 is the standard value");
+        }
+        p.addendum = positiveOrDefault(d, "addendum", 1.0);          // [module]
+        p.dedendum = positiveOrDefault(d, "dedendum", 1.25);         // [module]
+        p.rootFillet = nonNegativeOrDefault(d, "rootFillet", 0.38);  // [module]
+        p.profileShift = d.getOrDefault<double>("profileShift", 0.0);  // [module]
+        p.backlash = nonNegativeOrDefault(d, "backlash", 0.0);       // [m] on the pitch circle
+        if (partner)
+        {
+            const InvoluteGear& q = partner->shape;
+            if (std::abs(p.module - q.module()) > 1e-9*q.module())
+            {
+                d.fail(d.found("module") ? "module" : "meshWith",
+                       "gear '" + name + "' (module " + str(p.module) + " m) cannot mesh with '"
+                       + partner->name + "' (module " + str(q.module()) + " m)",
+                       "meshing gears have one module");
+            }
+            if (std::abs(p.pressureAngle - q.pressureAngle()) > 1e-9)
+            {
+                d.fail(d.found("pressureAngle") ? "pressureAngle" : "meshWith",
+                       "gear '" + name + "' (pressure angle " + str(p.pressureAngle/degree)
+                       + " deg) cannot mesh with '" + partner->name + "' ("
+                       + str(q.pressureAngle()/degree) + " deg)",
+                       "meshing gears have one pressure angle");
+            }
+        }
+        std::optional<InvoluteGear> shape;
+        try
+        {
+            shape.emplace(p);
+        }
+        catch (const InvoluteGearError& e)
+        {
+            d.fail(e.parameter(), "gear '" + name + "': " + e.message());
+        }
+        if (shape->undercut())
+        {
+            std::ostringstream m;
+            m << "gear '" << name << "' has " << p.teeth << " teeth, fewer than the undercut limit "
+              << str(shape->undercutLimitTeeth(), 3) << " at profileShift " << p.profileShift
+              << ": the cutter undercuts the tooth roots (thin, weak roots; shorter contact)";
+            const double xMin = p.profileShift
+                + 0.5*std::pow(std::sin(p.pressureAngle), 2)*(shape->undercutLimitTeeth() - p.teeth);
+            warn(d, "teeth", m.str(), "a profileShift of at least " + str(xMin, 3) + " avoids it");
+        }
+
+        Gear g{name, body, *shape};
+
+        // Placement.
+        if (partner)
+        {
+            Vector2 direction = d.getOrDefault<Vector2>("lineOfCentres", Vector2(1, 0));
+            if (!(direction.norm() > 0))
+            {
+                d.fail("lineOfCentres", "the line of centres needs a non-zero direction");
+            }
+            direction.normalize();
+            const double working = workingCentreDistance(partner->shape, g.shape);
+            g.centreDistance = d.found("centreDistance")
+                ? d.getPositive("centreDistance")                    // [m]
+                : working;
+            g.centre = partner->centre + g.centreDistance*direction;
+            g.phase = meshingPhase(partner->shape, partner->phase, direction, g.shape);
+            g.meshesWith = partner->body;
+        }
+        else
+        {
+            g.centre = d.get<Vector2>("centre");                     // [m]
+            g.phase = d.getOrDefault<double>("phase", 0.0)*degree;   // [deg]
+        }
+
+        // Motion: speed in rpm, sense of rotation seen from +z.
+        const std::vector<std::string> senses{"clockwise", "counterClockwise"};
+        if (partner)
+        {
+            const double kinematic = -partner->omega*partner->shape.teeth()/g.shape.teeth();
+            const double speed = d.found("speed") ? d.getNonNegative("speed")*rpm  // [rpm]
+                                                  : std::abs(kinematic);
+            const double defaultSign = kinematic > 0 ? 1 : -1;
+            double sign = defaultSign;
+            if (d.found("sense"))
+            {
+                sign = d.getWord("sense", senses) == "counterClockwise" ? 1 : -1;
+            }
+            g.omega = sign*speed;
+            if (std::abs(g.omega - kinematic) > 1e-9*std::max(std::abs(kinematic), 1e-12)
+                && (d.found("speed") || d.found("sense")))
+            {
+                std::ostringstream m;
+                m << "the pair '" << partner->name << "'-'" << name
+                  << "' does not mesh kinematically: Omega z = " << str(partner->omega*partner->shape.teeth()/rpm)
+                  << " rpm for '" << partner->name << "' but " << str(g.omega*g.shape.teeth()/rpm)
+                  << " rpm for '" << name << "' (meshing needs equal magnitudes, opposite senses)";
+                warn(d, d.found("speed") ? "speed" : "sense", m.str(),
+                     "the gears are rigid and their motion prescribed, so their teeth will pass "
+                     "through each other; leave speed and sense out to take "
+                     + str(std::abs(kinematic)/rpm) + " rpm "
+                     + (kinematic > 0 ? "counterClockwise" : "clockwise"));
+            }
+            g.rampTime = nonNegativeOrDefault(d, "rampTime", partner->rampTime);  // [s]
+            if (std::abs(g.rampTime - partner->rampTime) > 1e-12)
+            {
+                warn(d, "rampTime", "the pair '" + partner->name + "'-'" + name
+                     + "' does not mesh kinematically while the speeds ramp up: rampTime "
+                     + str(partner->rampTime) + " s and " + str(g.rampTime) + " s",
+                     "give both gears the same rampTime");
+            }
+            g.temperature = d.found("temperature") ? d.getPositive("temperature")  // [K]
+                                                   : partner->temperature;
+        }
+        else
+        {
+            const double speed = d.getNonNegative("speed")*rpm;      // [rpm]
+            const double sign = d.getWord("sense", senses) == "counterClockwise" ? 1 : -1;
+            g.omega = sign*speed;
+            g.rampTime = nonNegativeOrDefault(d, "rampTime", 0.0);   // [s]
+            g.temperature = d.getPositive("temperature");            // [K]
+        }
+
+        // Solid: a disc, or a rim of given thickness, optionally with a bore.
+        g.boreRadius = nonNegativeOrDefault(d, "bore", 0.0);         // [m] radius
+        g.rimThickness = nonNegativeOrDefault(d, "rim", 0.0);        // [m] below the root circle
+        if (g.boreRadius >= g.shape.rootRadius())
+        {
+            d.fail("bore", "the bore (radius " + str(g.boreRadius) + " m) of gear '" + name
+                   + "' reaches its root circle (radius " + str(g.shape.rootRadius()) + " m)",
+                   "bore is a radius, not a diameter");
+        }
+        if (g.rimThickness >= g.shape.rootRadius())
+        {
+            d.fail("rim", "the rim of gear '" + name + "' (" + str(g.rimThickness)
+                   + " m) is thicker than its root radius (" + str(g.shape.rootRadius()) + " m)",
+                   "rim 0 makes a full disc");
+        }
+
+        result.push_back(std::move(g));
+        dicts.push_back(d);
+        names.push_back(name);
+    }
+
+    // Gears whose tip circles cross must mesh: no overlap through a tooth
+    // pass, and speeds in the meshing ratio.
+    for (std::size_t j = 0; j < result.size(); ++j)
+    {
+        const Gear& b = result[j];
+        const Dictionary& d = dicts[j];
+        const std::string placeKey = d.found("centreDistance") ? "centreDistance"
+            : d.found("centre") ? "centre" : "meshWith";
+        for (std::size_t i = 0; i < j; ++i)
+        {
+            const Gear& a = result[i];
+            const double distance = (b.centre - a.centre).norm();
+            if (distance >= a.shape.tipRadius() + b.shape.tipRadius()) continue;
+            if (const std::optional<double> turn = overlapOverToothPass(a, b))
+            {
+                std::ostringstream m;
+                m << "gears '" << a.name << "' and '" << b.name << "' overlap: at centre distance "
+                  << str(distance) << " m their teeth enter each other when '" << a.name
+                  << "' has turned " << str(*turn/degree, 3) << " deg from its start";
+                std::string hint;
+                if (a.shape.module() == b.shape.module())
+                {
+                    hint = "their working centre distance is "
+                         + str(workingCentreDistance(a.shape, b.shape))
+                         + " m; meshWith places and phases a gear against its partner";
+                }
+                d.fail(placeKey, m.str(), hint);
+            }
+            if (b.meshesWith != static_cast<int>(i)
+                && std::abs(a.omega*a.shape.teeth() + b.omega*b.shape.teeth())
+                   > 1e-9*std::abs(a.omega*a.shape.teeth()) + 1e-12)
+            {
+                warn(d, d.found("speed") ? "speed" : placeKey,
+                     "the pair '" + a.name + "'-'" + b.name + "' does not mesh kinematically: "
+                     "their tip circles cross but Omega z differs ("
+                     + str(a.omega*a.shape.teeth()/rpm) + " and "
+                     + str(b.omega*b.shape.teeth()/rpm) + " rpm)",
+                     "the teeth will pass through each other");
+            }
+        }
+    }
+    gearDict.rejectUnknownKeys();
+    return result;
+}
+
+}  // namespace gearSPH

@@ -1,0 +1,70 @@
+#include "geometry/Jet.H"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gearSPH
+{
+
+Jet readJet(const Dictionary& d)
+{
+    Jet jet;
+    jet.inlet = d.get<Vector2>("inlet");                 // [m] centre of the inlet plane
+    Vector2 direction = d.get<Vector2>("direction");     // [-] downstream, any length
+    if (!(direction.norm() > 0))
+    {
+        d.fail("direction", "the jet direction must not be the zero vector",
+               "e.g. direction (0 -1 0) for a jet pointing down");
+    }
+    jet.direction = direction.normalized();
+    jet.width = d.getPositive("width");                  // [m]
+    jet.length = d.getPositive("length");                // [m]
+    jet.speed = d.getPositive("speed");                  // [m/s]
+    jet.temperature = d.getPositive("temperature");      // [K]
+    jet.inletRows = d.getOrDefault<int>("inletRows", 6); // [-] rows of the inlet zone
+    if (jet.inletRows < 1)
+    {
+        d.fail("inletRows", "the inlet zone needs at least one row, not "
+               + std::to_string(jet.inletRows), "the paper uses 6");
+    }
+    d.rejectUnknownKeys();
+    return jet;
+}
+
+int jetRowParticles(const Jet& jet, double dx)
+{
+    return std::max(1, static_cast<int>(std::lround(jet.width/dx)));
+}
+
+int jetColumnRows(const Jet& jet, double dx)
+{
+    return std::max(1, static_cast<int>(std::lround(jet.length/dx)));
+}
+
+std::vector<Vector2> jetRow(const Jet& jet, double distanceDownstream, double dx)
+{
+    const int m = jetRowParticles(jet, dx);
+    const Vector2 centre = jet.inlet + distanceDownstream*jet.direction;
+    const Vector2 across = jet.across();
+    std::vector<Vector2> row;
+    row.reserve(m);
+    for (int j = 0; j < m; ++j)
+    {
+        row.push_back(centre + (j + 0.5 - 0.5*m)*dx*across);
+    }
+    return row;
+}
+
+std::vector<Vector2> jetColumn(const Jet& jet, double dx)
+{
+    std::vector<Vector2> column;
+    const int n = jetColumnRows(jet, dx);
+    for (int i = 0; i < n; ++i)
+    {
+        const std::vector<Vector2> row = jetRow(jet, (i + 0.5)*dx, dx);
+        column.insert(column.end(), row.begin(), row.end());
+    }
+    return column;
+}
+
+}  // namespace gearSPH

@@ -1,0 +1,50 @@
+#pragma once
+// The oil jet (system/jetDict, model.md §6): a rectangular column of fluid
+// particles fed at its upstream end by an inlet zone of rows that move at
+// the jet velocity; whenever the top row has moved one spacing the solver
+// inserts a new row at the inlet plane.
+//
+// Lattice of the column (particleGen writes it, the solver continues it):
+// rows at distances (i + 1/2) dx downstream of the inlet plane,
+// i = 0 .. N-1, N = round(length/dx); in each row M = round(width/dx)
+// particles at (j + 1/2 - M/2) dx across the axis, j = 0 .. M-1. Rows
+// i < inletRows form the inlet zone.
+
+#include "dictionary/Dictionary.H"
+
+#include <vector>
+
+namespace gearSPH
+{
+
+struct Jet
+{
+    Vector2 inlet = Vector2::Zero();      // [m] centre of the inlet plane (upstream end)
+    Vector2 direction = Vector2(0, -1);   // unit vector downstream
+    double width = 0;                     // [m] across the column
+    double length = 0;                    // [m] of the column at t = 0
+    double speed = 0;                     // [m/s]
+    double temperature = 0;               // [K]
+    int inletRows = 6;                    // rows of the inlet zone
+
+    Vector2 velocity() const { return speed*direction; }
+    // Unit vector across the column: direction turned +90 deg.
+    Vector2 across() const { return Vector2(-direction[1], direction[0]); }
+};
+
+// Reads and validates jetDict (unknown keywords are errors).
+Jet readJet(const Dictionary& jetDict);
+
+// Particles across the width, M = max(1, round(width/dx)).
+int jetRowParticles(const Jet& jet, double dx);
+// Rows of the column at t = 0, N = max(1, round(length/dx)).
+int jetColumnRows(const Jet& jet, double dx);
+
+// The particle centres of one row across the width at distanceDownstream
+// [m] from the inlet plane (the lattice above).
+std::vector<Vector2> jetRow(const Jet& jet, double distanceDownstream, double dx);
+
+// The whole column at t = 0: rows i = 0 .. N-1 at (i + 1/2) dx.
+std::vector<Vector2> jetColumn(const Jet& jet, double dx);
+
+}  // namespace gearSPH

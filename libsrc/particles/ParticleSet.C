@@ -1,0 +1,134 @@
+#include "particles/ParticleSet.H"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace gearSPH
+{
+
+const char* kindName(Kind kind)
+{
+    switch (kind)
+    {
+        case Kind::fluid: return "fluid";
+        case Kind::wall: return "wall";
+        case Kind::gear: return "gear";
+    }
+    return "unknown";
+}
+
+namespace
+{
+
+// Calls f on every per-particle field, so that a field added to ParticleSet
+// is added once here and every operation follows.
+template<class Set, class F>
+void forEachField(Set& s, F&& f)
+{
+    f(s.x);
+    f(s.v);
+    f(s.rho);
+    f(s.p);
+    f(s.T);
+    f(s.mass);
+    f(s.kind);
+    f(s.body);
+    f(s.x0);
+}
+
+template<class T>
+void permuteField(std::vector<T>& field, const std::vector<std::size_t>& order)
+{
+    std::vector<T> result;
+    result.reserve(order.size());
+    for (const std::size_t i : order)
+    {
+        result.push_back(field[i]);
+    }
+    field.swap(result);
+}
+
+template<class T>
+void removeFrom(std::vector<T>& field, const std::vector<char>& remove)
+{
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < field.size(); ++i)
+    {
+        if (!remove[i])
+        {
+            field[kept++] = field[i];
+        }
+    }
+    field.resize(kept);
+}
+
+}  // namespace
+
+void ParticleSet::resize(std::size_t n)
+{
+    forEachField(*this, [n](auto& field) { field.resize(n); });
+}
+
+void ParticleSet::reserve(std::size_t n)
+{
+    forEachField(*this, [n](auto& field) { field.reserve(n); });
+}
+
+void ParticleSet::add(const Vector2& position, const Vector2& velocity,
+                      double density, double temperature, double particleMass,
+                      Kind particleKind, std::int32_t bodyId)
+{
+    x.push_back(position);
+    v.push_back(velocity);
+    rho.push_back(density);
+    p.push_back(0);
+    T.push_back(temperature);
+    mass.push_back(particleMass);
+    kind.push_back(particleKind);
+    body.push_back(bodyId);
+    x0.push_back(position);
+}
+
+void ParticleSet::permute(const std::vector<std::size_t>& order)
+{
+    const std::size_t n = size();
+    if (order.size() != n)
+    {
+        throw std::invalid_argument("ParticleSet::permute: order has "
+                                    + std::to_string(order.size())
+                                    + " entries for " + std::to_string(n)
+                                    + " particles");
+    }
+    // A repeated or missing index would silently duplicate or lose
+    // particles; checking costs one pass.
+    std::vector<char> seen(n, false);
+    for (const std::size_t i : order)
+    {
+        if (i >= n || seen[i])
+        {
+            throw std::invalid_argument("ParticleSet::permute: order is not a"
+                                        " permutation (index "
+                                        + std::to_string(i) + ")");
+        }
+        seen[i] = true;
+    }
+    forEachField(*this, [&order](auto& field) { permuteField(field, order); });
+}
+
+void ParticleSet::removeIf(const std::vector<char>& remove)
+{
+    if (remove.size() != size())
+    {
+        throw std::invalid_argument("ParticleSet::removeIf: " + std::to_string(remove.size())
+                                    + " flags for " + std::to_string(size())
+                                    + " particles");
+    }
+    forEachField(*this, [&remove](auto& field) { removeFrom(field, remove); });
+}
+
+std::size_t ParticleSet::count(Kind k) const
+{
+    return static_cast<std::size_t>(std::count(kind.begin(), kind.end(), k));
+}
+
+}  // namespace gearSPH

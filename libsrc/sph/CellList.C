@@ -1,0 +1,67 @@
+#include "sph/CellList.H"
+
+#include "dictionary/FatalError.H"
+
+#include <algorithm>
+#include <string>
+
+namespace gearSPH
+{
+
+CellList::CellList(double cellSize, Periodicity periodicity)
+:
+    cellSize_(cellSize), periodicity_(periodicity)
+{}
+
+const std::vector<std::size_t>& CellList::build(const std::vector<Vector2>& x)
+{
+    x_ = &x;
+    const std::size_t n = x.size();
+    Vector2 lo = Vector2::Constant(0), hi = Vector2::Constant(0);
+    if (n > 0)
+    {
+        lo = hi = x[0];
+        for (const Vector2& p : x)
+        {
+            lo = lo.cwiseMin(p);
+            hi = hi.cwiseMax(p);
+        }
+    }
+    origin_ = lo;
+    nx_ = static_cast<int>((hi[0] - lo[0])/cellSize_) + 1;
+    ny_ = static_cast<int>((hi[1] - lo[1])/cellSize_) + 1;
+    for (int d = 0; d < 2; ++d)
+    {
+        if (!periodicity_.periodic[d]) continue;
+        // floor(L/width) cells span the period; clamping makes the last one
+        // wider, never narrower, so every neighbour stays in the 3x3 block.
+        const double L = periodicity_.length()[d];
+        const int cells = static_cast<int>(L/cellSize_);
+        if (cells < 3)
+        {
+            throw FatalError("the periodic length " + std::to_string(L)
+                + " m holds fewer than 3 kernel supports",
+                {}, "enlarge the periodic box or reduce dx");
+        }
+        origin_[d] = periodicity_.min[d];
+        (d == 0 ? nx_ : ny_) = cells;
+    }
+
+    const std::size_t cells = static_cast<std::size_t>(nx_)*ny_;
+    start_.assign(cells + 1, 0);
+    cell_.resize(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        cell_[i] = static_cast<std::uint32_t>(cellOf(x[i]));
+        ++start_[cell_[i] + 1];
+    }
+    for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
+    // Stable counting sort: equal cells keep their relative order, so the
+    // order depends only on the particles, never on threads or history.
+    order_.resize(n);
+    std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) order_[fill[cell_[i]]++] = i;
+    return order_;
+}
+
+}  // namespace gearSPH

@@ -1,0 +1,141 @@
+#pragma once
+// Cell-linked neighbour search. Cells are one kernel support wide, so the
+// neighbours of a particle lie in its own and the 8 surrounding cells.
+// build() also returns the order that sorts particles by cell: after the
+// caller applies it, each cell's particles are contiguous in memory and the
+// three cells of a row are one contiguous range.
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+namespace gearSPH
+{
+
+using Vector2 = Eigen::Vector2d;
+
+// A periodic box: positions are wrapped into [min, max) in the periodic
+// directions and distances use the nearest image.
+struct Periodicity
+{
+    std::array<bool, 2> periodic{false, false};
+    Vector2 min = Vector2::Zero();
+    Vector2 max = Vector2::Zero();
+
+    bool any() const { return periodic[0] || periodic[1]; }
+    Vector2 length() const { return max - min; }
+    void wrap(Vector2& x) const;
+    Vector2 nearestImage(Vector2 r) const;
+};
+
+class CellList
+{
+public:
+    explicit CellList(double cellSize, Periodicity periodicity = {});
+
+    // Bins x and returns the stable order that sorts it by cell; the cell
+    // ranges refer to the particles in that order.
+    const std::vector<std::size_t>& build(const std::vector<Vector2>& x);
+
+    // Calls f(j, x_i - x_j) for every particle j in the 3x3 cells around xi
+    // (i itself included; the caller checks the distance). Deterministic:
+    // always the same order for the same particles.
+    template<class F>
+    void forEachNeighbour(const Vector2& xi, F&& f) const;
+
+    double cellSize() const { return cellSize_; }
+    // Cell index of a point (clamped to the grid).
+    int cellOf(const Vector2& x) const;
+    std::size_t cellCount() const { return nx_*ny_; }
+    std::size_t begin(int cell) const { return start_[cell]; }
+    std::size_t end(int cell) const { return start_[cell + 1]; }
+    const Periodicity& periodicity() const { return periodicity_; }
+
+private:
+    double cellSize_;
+    Periodicity periodicity_;
+    Vector2 origin_ = Vector2::Zero();
+    int nx_ = 0, ny_ = 0;
+    std::vector<std::uint32_t> start_;   // size nx*ny + 1
+    std::vector<std::size_t> order_;
+    std::vector<std::uint32_t> cell_;    // scratch: cell of each particle
+    std::vector<Vector2> const* x_ = nullptr;
+};
+
+inline void Periodicity::wrap(Vector2& x) const
+{
+    for (int d = 0; d < 2; ++d)
+    {
+        if (!periodic[d]) continue;
+        const double L = max[d] - min[d];
+        x[d] -= L*std::floor((x[d] - min[d])/L);
+        if (x[d] >= max[d]) x[d] -= L;  // floor round-off at the top edge
+    }
+}
+
+inline Vector2 Periodicity::nearestImage(Vector2 r) const
+{
+    for (int d = 0; d < 2; ++d)
+    {
+        if (!periodic[d]) continue;
+        const double L = max[d] - min[d];
+        if (r[d] > 0.5*L) r[d] -= L;
+        else if (r[d] < -0.5*L) r[d] += L;
+    }
+    return r;
+}
+
+inline int CellList::cellOf(const Vector2& x) const
+{
+    int i = static_cast<int>((x[0] - origin_[0])/cellSize_);
+    int j = static_cast<int>((x[1] - origin_[1])/cellSize_);
+    i = i < 0 ? 0 : (i >= nx_ ? nx_ - 1 : i);
+    j = j < 0 ? 0 : (j >= ny_ ? ny_ - 1 : j);
+    return j*nx_ + i;
+}
+
+template<class F>
+void CellList::forEachNeighbour(const Vector2& xi, F&& f) const
+{
+    const std::vector<Vector2>& x = *x_;
+    const int c = cellOf(xi);
+    const int ci = c % nx_, cj = c / nx_;
+    const bool wrapped = periodicity_.any();
+    for (int dj = -1; dj <= 1; ++dj)
+    {
+        int j = cj + dj;
+        if (j < 0 || j >= ny_)
+        {
+            if (!periodicity_.periodic[1]) continue;
+            j = (j + ny_) % ny_;
+        }
+        if (!wrapped || !periodicity_.periodic[0] || (ci > 0 && ci < nx_ - 1))
+        {
+            // The three cells of this row are one contiguous range.
+            const int i0 = ci > 0 ? ci - 1 : 0;
+            const int i1 = ci < nx_ - 1 ? ci + 1 : nx_ - 1;
+            const std::size_t b = start_[j*nx_ + i0], e = start_[j*nx_ + i1 + 1];
+            for (std::size_t k = b; k < e; ++k)
+            {
+                Vector2 r = xi - x[k];
+                if (wrapped) r = periodicity_.nearestImage(r);
+                f(k, r);
+            }
+            continue;
+        }
+        for (int di = -1; di <= 1; ++di)
+        {
+            const int i = (ci + di + nx_) % nx_;
+            const std::size_t b = start_[j*nx_ + i], e = start_[j*nx_ + i + 1];
+            for (std::size_t k = b; k < e; ++k)
+            {
+                f(k, periodicity_.nearestImage(xi - x[k]));
+            }
+        }
+    }
+}
+
+}  // namespace gearSPH

@@ -1,0 +1,102 @@
+#pragma once
+// The equations of model.md, each a small named function of one pair.
+// Notation: a is the particle updated, b its neighbour, r = x_a - x_b,
+// F = (1/r) dW/dr so that grad_a W_ab = r F, eta2 = 0.01 h^2.
+
+#include <Eigen/Core>
+
+#include <cmath>
+
+namespace gearSPH
+{
+
+using Vector2 = Eigen::Vector2d;
+
+// Tait equation of state, gamma = 7 (model.md §2).
+struct TaitEquationOfState
+{
+    double rho0;
+    double c0;
+
+    double B() const { return c0*c0*rho0/7.0; }
+
+    double pressure(double rho) const
+    {
+        const double s = rho/rho0;
+        const double s2 = s*s, s4 = s2*s2;
+        return B()*(s4*s2*s - 1);
+    }
+
+    double density(double p) const
+    {
+        return rho0*std::pow(1 + p/B(), 1.0/7.0);
+    }
+};
+
+// Continuity: m_b v_ab . grad_a W_ab.
+inline double continuity(double mb, const Vector2& vab, const Vector2& r, double F)
+{
+    return mb*vab.dot(r)*F;
+}
+
+// delta-SPH density diffusion with the hydrostatic-consistent correction of
+// Fourtakas et al. (2019): the part of rho_a - rho_b that the hydrostatic
+// pressure explains is not diffused, so a pool at rest stays at rest.
+//   D = delta h c0 V_b 2 (rho_ab - rho_ab^H) (r . grad W)/(r^2 + eta^2)
+// rho_ab^H = rho0 ((1 + rho0 g.r/B)^(1/7) - 1)  (g.r: hydrostatic p_a - p_b)
+inline double densityDiffusion(double deltaHc0, double Vb, double rhoA, double rhoB,
+                               double rhoHab, double r2, double eta2, double F)
+{
+    return deltaHc0*Vb*2*((rhoA - rhoB) - rhoHab)*r2*F/(r2 + eta2);
+}
+
+inline double hydrostaticDensityDifference(const TaitEquationOfState& eos,
+                                           const Vector2& g, const Vector2& r)
+{
+    // Linearised: (1 + x)^(1/7) - 1 = x/7 to within 1e-6 for |x| < 1e-2.
+    return eos.rho0*eos.rho0*g.dot(r)/(7.0*eos.B());
+}
+
+// Pressure gradient: -m_b (p_a/rho_a^2 + p_b/rho_b^2) grad_a W_ab.
+inline Vector2 pressureAcceleration(double mb, double pa, double rhoA,
+                                    double pb, double rhoB,
+                                    const Vector2& r, double F)
+{
+    return -mb*(pa/(rhoA*rhoA) + pb/(rhoB*rhoB))*F*r;
+}
+
+// Morris et al. (1997) laminar viscosity in the form of model.md §2:
+//   4 m_b (mu_a + mu_b)/(rho_a + rho_b)^2 (r . grad W)/(r^2 + eta^2) v_ab
+inline Vector2 laminarViscosity(double mb, double muA, double muB, double rhoA,
+                                double rhoB, const Vector2& vab, double r2,
+                                double eta2, double F)
+{
+    const double rs = rhoA + rhoB;
+    return 4*mb*(muA + muB)/(rs*rs)*r2*F/(r2 + eta2)*vab;
+}
+
+// Monaghan (1992) artificial viscosity, only for approaching pairs:
+//   -m_b Pi_ab grad_a W_ab, Pi_ab = -alpha c0 h (v_ab . r)/(r^2 + eta^2)/rho_ab
+inline Vector2 artificialViscosity(double mb, double alphaC0h, double rhoA,
+                                   double rhoB, const Vector2& vab,
+                                   const Vector2& r, double r2, double eta2,
+                                   double F)
+{
+    const double vr = vab.dot(r);
+    if (vr >= 0) return Vector2::Zero();
+    const double Pi = -alphaC0h*vr/(r2 + eta2)/(0.5*(rhoA + rhoB));
+    return -mb*Pi*F*r;
+}
+
+// Cleary & Monaghan (1999) conduction, b's part of c_p,a dT_a/dt:
+//   4 m_b/(rho_a rho_b) k_a k_b/(k_a + k_b) (T_a - T_b) (r . grad W)/(r^2 + eta^2)
+// The harmonic mean keeps the flux continuous across a steel-oil interface;
+// the arithmetic mean would overstate it about 80 times (model.md §4).
+inline double conduction(double mb, double rhoA, double rhoB, double kA,
+                         double kB, double TA, double TB, double r2,
+                         double eta2, double F)
+{
+    return 4*mb/(rhoA*rhoB)*(kA*kB/(kA + kB))*(TA - TB)*r2*F/(r2 + eta2);
+}
+
+}  // namespace gearSPH

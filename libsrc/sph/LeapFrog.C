@@ -1,0 +1,547 @@
+#include "sph/LeapFrog.H"
+
+#include "dictionary/FatalError.H"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+
+namespace gearSPH
+{
+
+namespace
+{
+
+double cross(const Vector2& a, const Vector2& b)
+{
+    return a[0]*b[1] - a[1]*b[0];
+}
+
+Vector2 perpendicular(const Vector2& a)
+{
+    return Vector2(-a[1], a[0]);
+}
+
+// Downstream distance of the inlet row the jet fed last (state.extra).
+const char* const jetTopRowKey = "jet.topRowDistance";
+const char* const jetInsertedKey = "jet.inserted";
+const char* const removedKey = "removed";
+
+}  // namespace
+
+LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles)
+:
+    scene_(scene),
+    kernel_(scene.sph.kernel, scene.h()),
+    eos_{scene.oil.rho, 0},
+    cells_(kernel_.support(), scene.sph.periodicity)
+{
+    const SoundSpeed c = soundSpeed(scene, particles);
+    eos_.c0 = c.c0;
+    c0Reason_ = c.reason;
+    gearLoads_.resize(scene.gears.size());
+    if (scene.sph.domainMin)
+    {
+        domainMin_ = *scene.sph.domainMin;
+        domainMax_ = *scene.sph.domainMax;
+    }
+    else
+    {
+        // No domain given: the particles' bounding box, 20 % larger each way.
+        domainMin_ = domainMax_ = particles.size() ? particles.x[0] : Vector2::Zero();
+        for (const Vector2& x : particles.x)
+        {
+            domainMin_ = domainMin_.cwiseMin(x);
+            domainMax_ = domainMax_.cwiseMax(x);
+        }
+        const Vector2 margin = 0.2*(domainMax_ - domainMin_);
+        domainMin_ -= margin;
+        domainMax_ += margin;
+    }
+}
+
+void LeapFrog::initialiseHydrostatic(ParticleSet& particles) const
+{
+    const double gNorm = scene_.g.norm();
+    if (gNorm == 0) return;
+    const Vector2 up = -scene_.g/gNorm;
+    const Vector2 across = perpendicular(up);
+    // The free surface above each column of resting fluid, one dx wide.
+    std::map<long, double> surface;
+    const double dx = scene_.dx;
+    auto column = [&](const Vector2& x) { return std::lround(std::floor(x.dot(across)/dx)); };
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] != Kind::fluid || particles.v[i].squaredNorm() > 0) continue;
+        const double height = particles.x[i].dot(up) + 0.5*dx;
+        auto [it, fresh] = surface.emplace(column(particles.x[i]), height);
+        if (!fresh) it->second = std::max(it->second, height);
+    }
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] != Kind::fluid || particles.v[i].squaredNorm() > 0) continue;
+        const double depth = surface[column(particles.x[i])] - particles.x[i].dot(up);
+        particles.rho[i] = eos_.density(eos_.rho0*gNorm*depth);
+    }
+}
+
+void LeapFrog::prepare(ParticleSet& particles, const TimeState& state) const
+{
+    moveSolids(particles, state.value);
+    if (scene_.sph.periodicity.any())
+    {
+        for (Vector2& x : particles.x) scene_.sph.periodicity.wrap(x);
+    }
+}
+
+void LeapFrog::sortByCell(ParticleSet& particles)
+{
+    const std::vector<std::size_t>& order = cells_.build(particles.x);
+    particles.permute(order);
+    fields_.resize(particles.size());
+    const std::size_t n = particles.size();
+    #pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (particles.kind[i] == Kind::fluid) particles.p[i] = eos_.pressure(particles.rho[i]);
+    }
+}
+
+Vector2 LeapFrog::solidAcceleration(const ParticleSet& particles, std::size_t i, double t) const
+{
+    if (particles.kind[i] != Kind::gear) return Vector2::Zero();
+    const Gear& gear = scene_.gears[particles.body[i]];
+    const Vector2 r = particles.x[i] - gear.centre;
+    const double omega = gear.angularVelocity(t);
+    return -omega*omega*r + gear.angularAcceleration(t)*perpendicular(r);
+}
+
+// Adami, Hu & Adams (2012), eq. 27-28: the wall pressure balances the fluid
+// pressure, gravity and the wall's own acceleration; the ghost velocity
+// mirrors the fluid's so that the viscous term sees no-slip.
+void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
+{
+    const std::size_t n = particles.size();
+    const double support2 = kernel_.support()*kernel_.support();
+    #pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (particles.kind[i] == Kind::fluid) continue;
+        double sumW = 0, sumPW = 0;
+        Vector2 sumRhoRW = Vector2::Zero(), sumVW = Vector2::Zero();
+        cells_.forEachNeighbour(particles.x[i], [&](std::size_t j, const Vector2& r)
+        {
+            if (particles.kind[j] != Kind::fluid) return;
+            const double r2 = r.squaredNorm();
+            if (r2 >= support2) return;
+            const double w = kernel_.w(std::sqrt(r2));
+            sumW += w;
+            sumPW += particles.p[j]*w;
+            sumRhoRW += particles.rho[j]*w*r;
+            sumVW += particles.v[j]*w;
+        });
+        if (sumW > 0)
+        {
+            const Vector2 ga = scene_.g - solidAcceleration(particles, i, t);
+            // Keep 1 + p/B > 0 so that the density stays real.
+            const double p = std::max((sumPW + ga.dot(sumRhoRW))/sumW, -0.9*eos_.B());
+            fields_.solidPressure[i] = p;
+            fields_.solidDensity[i] = eos_.density(p);
+            fields_.ghostVelocity[i] = 2*particles.v[i] - sumVW/sumW;
+            fields_.active[i] = 1;
+        }
+        else
+        {
+            fields_.solidPressure[i] = 0;
+            fields_.solidDensity[i] = eos_.rho0;
+            fields_.ghostVelocity[i] = particles.v[i];
+            fields_.active[i] = 0;
+        }
+    }
+}
+
+void LeapFrog::computeRates(const ParticleSet& particles)
+{
+    const std::size_t n = particles.size();
+    const double h = kernel_.h();
+    const double support2 = kernel_.support()*kernel_.support();
+    const double eta2 = 0.01*h*h;
+    const double mu = scene_.oil.mu;
+    const double alphaC0h = scene_.sph.alpha*eos_.c0*h;
+    const double deltaHc0 = scene_.sph.delta*h*eos_.c0;
+    const bool heat = scene_.sph.heatTransfer;
+    const double kOil = scene_.oil.kappa;
+    const double kGear = scene_.gearMaterial ? scene_.gearMaterial->kappa : 0;
+    const double cpOil = scene_.oil.Cp;
+    const double cpGear = scene_.gearMaterial ? scene_.gearMaterial->Cp : 1;
+    const Vector2 g = scene_.g;
+    const bool wantGears = !scene_.gears.empty();
+
+    #pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t a = 0; a < n; ++a)
+    {
+        const Kind kindA = particles.kind[a];
+        const double rhoA = particles.rho[a], TA = particles.T[a];
+        const Vector2 vA = particles.v[a];
+        if (kindA == Kind::fluid)
+        {
+            const double pA = particles.p[a];
+            double drho = 0, cpDT = 0;
+            Vector2 dv = Vector2::Zero();
+            cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
+            {
+                const double r2 = r.squaredNorm();
+                if (r2 >= support2 || b == a) return;
+                const double F = kernel_.gradFactor(std::sqrt(r2));
+                const Kind kindB = particles.kind[b];
+                double mB, rhoB, pB;
+                Vector2 vViscous;
+                const Vector2 vB = particles.v[b];
+                if (kindB == Kind::fluid)
+                {
+                    mB = particles.mass[b];
+                    rhoB = particles.rho[b];
+                    pB = particles.p[b];
+                    vViscous = vB;
+                    if (deltaHc0 > 0)
+                    {
+                        drho += densityDiffusion(deltaHc0, mB/rhoB, rhoA, rhoB,
+                            hydrostaticDensityDifference(eos_, g, r), r2, eta2, F);
+                    }
+                    if (heat)
+                    {
+                        cpDT += conduction(mB, rhoA, rhoB, kOil, kOil, TA,
+                                           particles.T[b], r2, eta2, F);
+                    }
+                }
+                else
+                {
+                    // The dummy particle's volume is its lattice cell; its
+                    // density and pressure are the extrapolated ones.
+                    rhoB = fields_.solidDensity[b];
+                    mB = rhoB*particles.mass[b]/particles.rho[b];
+                    pB = fields_.solidPressure[b];
+                    vViscous = fields_.ghostVelocity[b];
+                    if (heat && kindB == Kind::gear)
+                    {
+                        cpDT += conduction(particles.mass[b], rhoA, particles.rho[b],
+                                           kOil, kGear, TA, particles.T[b], r2, eta2, F);
+                    }
+                }
+                const Vector2 vAB = vA - vB;
+                drho += continuity(mB, vAB, r, F);
+                dv += pressureAcceleration(mB, pA, rhoA, pB, rhoB, r, F);
+                if (mu > 0)
+                {
+                    dv += laminarViscosity(mB, mu, mu, rhoA, rhoB, vA - vViscous, r2, eta2, F);
+                }
+                if (alphaC0h > 0)
+                {
+                    dv += artificialViscosity(mB, alphaC0h, rhoA, rhoB, vAB, r, r2, eta2, F);
+                }
+            });
+            fields_.drhodt[a] = drho;
+            fields_.dvdt[a] = dv + g;
+            fields_.dTdt[a] = cpDT/cpOil;
+        }
+        else if (kindA == Kind::gear && (heat || wantGears))
+        {
+            // Gear particles: conduction (within and between gears, with the
+            // oil; walls are adiabatic) and the fluid's force on them,
+            // -m_f times the fluid's acceleration due to this particle.
+            const bool active = fields_.active[a];
+            const double rhoW = fields_.solidDensity[a];
+            const double mW = rhoW*particles.mass[a]/rhoA;
+            const double pW = fields_.solidPressure[a];
+            const Vector2 vGhost = fields_.ghostVelocity[a];
+            double cpDT = 0;
+            Vector2 force = Vector2::Zero();
+            cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
+            {
+                const Kind kindB = particles.kind[b];
+                if (kindB == Kind::wall || b == a) return;
+                const double r2 = r.squaredNorm();
+                if (r2 >= support2) return;
+                const double F = kernel_.gradFactor(std::sqrt(r2));
+                if (kindB == Kind::fluid)
+                {
+                    const double mF = particles.mass[b], rhoF = particles.rho[b];
+                    if (heat)
+                    {
+                        cpDT += conduction(mF, rhoA, rhoF, kGear, kOil, TA,
+                                           particles.T[b], r2, eta2, F);
+                    }
+                    if (active)
+                    {
+                        // r = x_w - x_f; the fluid's pair acceleration is
+                        // linear in r, so reversing r gives its negative.
+                        Vector2 onFluid = pressureAcceleration(mW, particles.p[b], rhoF,
+                                                               pW, rhoW, -r, F);
+                        if (mu > 0)
+                        {
+                            onFluid += laminarViscosity(mW, mu, mu, rhoF, rhoW,
+                                                        particles.v[b] - vGhost, r2, eta2, F);
+                        }
+                        if (alphaC0h > 0)
+                        {
+                            onFluid += artificialViscosity(mW, alphaC0h, rhoF, rhoW,
+                                                           particles.v[b] - vA, -r, r2, eta2, F);
+                        }
+                        force -= mF*onFluid;
+                    }
+                }
+                else if (heat)
+                {
+                    cpDT += conduction(particles.mass[b], rhoA, particles.rho[b],
+                                       kGear, kGear, TA, particles.T[b], r2, eta2, F);
+                }
+            });
+            fields_.dTdt[a] = cpDT/cpGear;
+            fields_.fluidForce[a] = force;
+            fields_.drhodt[a] = 0;
+            fields_.dvdt[a] = Vector2::Zero();
+        }
+        else
+        {
+            fields_.drhodt[a] = 0;
+            fields_.dvdt[a] = Vector2::Zero();
+            fields_.dTdt[a] = 0;
+            fields_.fluidForce[a] = Vector2::Zero();
+        }
+    }
+
+    // Loads per gear, summed in particle order: the same bits on any number
+    // of threads.
+    for (std::size_t k = 0; k < gearLoads_.size(); ++k)
+    {
+        gearLoads_[k] = GearLoad{};
+        gearLoads_[k].omega = scene_.gears[k].angularVelocity(time_);
+    }
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (particles.kind[i] != Kind::gear) continue;
+        GearLoad& load = gearLoads_[particles.body[i]];
+        const Vector2& f = fields_.fluidForce[i];
+        load.force += f;
+        load.torque += cross(particles.x[i] - scene_.gears[particles.body[i]].centre, f);
+    }
+}
+
+double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT)
+{
+    const std::size_t n = particles.size();
+    double vMax2 = 0, aMax2 = 0, rhoVariation = 0;
+    std::size_t fluid = 0;
+    bool finite = true;
+    #pragma omp parallel for schedule(static) \
+        reduction(max: vMax2, aMax2, rhoVariation) reduction(+: fluid) reduction(&&: finite)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (particles.kind[i] != Kind::fluid) continue;
+        ++fluid;
+        const double a2 = fields_.dvdt[i].squaredNorm();
+        finite = finite && std::isfinite(a2) && std::isfinite(fields_.drhodt[i])
+              && std::isfinite(fields_.dTdt[i]);
+        vMax2 = std::max(vMax2, particles.v[i].squaredNorm());
+        aMax2 = std::max(aMax2, a2);
+        rhoVariation = std::max(rhoVariation, std::abs(particles.rho[i]/eos_.rho0 - 1));
+    }
+    if (!finite)
+    {
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (particles.kind[i] != Kind::fluid) continue;
+            if (std::isfinite(fields_.dvdt[i].squaredNorm()) && std::isfinite(fields_.drhodt[i])
+                && std::isfinite(fields_.dTdt[i])) continue;
+            std::ostringstream what;
+            what << "the rates of fluid particle " << i << " at (" << particles.x[i][0]
+                 << ", " << particles.x[i][1] << ") are not finite at t = " << time_ << " s";
+            throw FatalError(what.str(), {}, "the scene is unstable: reduce maxCo or "
+                "deltaT, raise c0, or refine dx where particles are squeezed");
+        }
+    }
+    diagnostics_.maxSpeed = std::sqrt(vMax2);
+    diagnostics_.maxDensityVariation = rhoVariation;
+    diagnostics_.fluid = fluid;
+
+    const double h = kernel_.h();
+    double dt = maxDeltaT;
+    diagnostics_.limitingStep = "maxDeltaT";
+    auto limit = [&](double candidate, const char* name)
+    {
+        if (candidate < dt) { dt = candidate; diagnostics_.limitingStep = name; }
+    };
+    limit(scene_.sph.maxCo*h/(eos_.c0 + diagnostics_.maxSpeed), "acoustic");
+    if (scene_.oil.mu > 0)
+    {
+        limit(scene_.sph.maxViscousNumber*h*h*scene_.oil.rho/scene_.oil.mu, "viscous");
+    }
+    if (aMax2 > 0) limit(scene_.sph.maxForceNumber*std::sqrt(h/std::sqrt(aMax2)), "force");
+    if (scene_.sph.heatTransfer)
+    {
+        limit(scene_.sph.maxHeatNumber*scene_.oil.rho*scene_.oil.Cp*h*h/scene_.oil.kappa,
+              "conduction");
+        if (scene_.gearMaterial && !scene_.gears.empty())
+        {
+            const Material& m = *scene_.gearMaterial;
+            limit(scene_.sph.maxHeatNumber*m.rho*m.Cp*h*h/m.kappa, "conduction");
+        }
+    }
+    return dt;
+}
+
+void LeapFrog::moveSolids(ParticleSet& particles, double t) const
+{
+    if (scene_.gears.empty()) return;
+    std::vector<Eigen::Matrix2d> rotation(scene_.gears.size());
+    std::vector<double> omega(scene_.gears.size());
+    for (std::size_t k = 0; k < scene_.gears.size(); ++k)
+    {
+        const double angle = scene_.gears[k].angle(t);
+        rotation[k] << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
+        omega[k] = scene_.gears[k].angularVelocity(t);
+    }
+    const std::size_t n = particles.size();
+    #pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (particles.kind[i] != Kind::gear) continue;
+        const int body = particles.body[i];
+        const Vector2& centre = scene_.gears[body].centre;
+        // Rotating the reference position: no drift over many turns.
+        const Vector2 r = rotation[body]*(particles.x0[i] - centre);
+        particles.x[i] = centre + r;
+        particles.v[i] = omega[body]*perpendicular(r);
+    }
+}
+
+void LeapFrog::feedJet(ParticleSet& particles, TimeState& state, double dt)
+{
+    diagnostics_.insertedThisStep = 0;
+    if (!scene_.jet) return;
+    const Jet& jet = *scene_.jet;
+    const double dx = scene_.dx;
+    auto top = state.extra.find(jetTopRowKey);
+    double topRow = top == state.extra.end() ? 0.5*dx : top->second;
+    topRow += jet.speed*dt;
+    double inserted = state.extra.count(jetInsertedKey) ? state.extra[jetInsertedKey] : 0;
+    // A new row whenever the top row has moved one spacing (model.md §6).
+    while (topRow >= 1.5*dx)
+    {
+        topRow -= dx;
+        for (const Vector2& x : jetRow(jet, topRow, dx))
+        {
+            particles.add(x, jet.speed*jet.direction, eos_.rho0, jet.temperature,
+                          eos_.rho0*dx*dx, Kind::fluid, -1);
+            ++diagnostics_.insertedThisStep;
+        }
+    }
+    state.extra[jetTopRowKey] = topRow;
+    state.extra[jetInsertedKey] = inserted + diagnostics_.insertedThisStep;
+}
+
+void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
+{
+    const std::size_t n = particles.size();
+    remove_.assign(n, 0);
+    std::size_t removed = 0;
+    const Periodicity& periodic = scene_.sph.periodicity;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (particles.kind[i] != Kind::fluid) continue;
+        const Vector2& x = particles.x[i];
+        for (int d = 0; d < 2; ++d)
+        {
+            if (!periodic.periodic[d] && (x[d] < domainMin_[d] || x[d] > domainMax_[d]))
+            {
+                remove_[i] = 1;
+            }
+        }
+        removed += remove_[i];
+    }
+    diagnostics_.removedThisStep = removed;
+    if (removed == 0) return;
+    particles.removeIf(remove_);
+    state.extra[removedKey] = (state.extra.count(removedKey) ? state.extra[removedKey] : 0) + removed;
+}
+
+double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT,
+                      bool adjustTimeStep, double fixedDeltaT)
+{
+    time_ = state.value;
+    sortByCell(particles);
+    extrapolateToSolids(particles, time_);
+    computeRates(particles);
+    double dt = chooseDeltaT(particles, maxDeltaT);
+    if (!adjustTimeStep) dt = std::min(fixedDeltaT, maxDeltaT);
+
+    // Leap-frog with variable steps: the half-step quantities are kicked
+    // over the mean of the previous and this step (half a step at the
+    // start, where v, rho and T are the initial values).
+    const double kick = state.index == 0 || state.deltaT0 <= 0
+        ? 0.5*dt : 0.5*(state.deltaT0 + dt);
+    const std::size_t n = particles.size();
+    const bool heat = scene_.sph.heatTransfer;
+    const Jet* jet = scene_.jet ? &*scene_.jet : nullptr;
+    const double inletLength = jet ? jet->inletRows*scene_.dx : 0;
+    const Periodicity& periodic = scene_.sph.periodicity;
+    #pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const Kind kind = particles.kind[i];
+        if (kind == Kind::fluid)
+        {
+            if (jet)
+            {
+                // The inlet zone moves at the jet velocity (model.md §6).
+                const Vector2 s = particles.x[i] - jet->inlet;
+                const double along = s.dot(jet->direction);
+                if (along >= 0 && along < inletLength
+                    && std::abs(s.dot(perpendicular(jet->direction))) <= 0.5*jet->width)
+                {
+                    particles.v[i] = jet->speed*jet->direction;
+                    particles.rho[i] = eos_.rho0;
+                    particles.T[i] = jet->temperature;
+                    particles.x[i] += dt*particles.v[i];
+                    continue;
+                }
+            }
+            particles.v[i] += kick*fields_.dvdt[i];
+            particles.rho[i] += kick*fields_.drhodt[i];
+            if (heat) particles.T[i] += kick*fields_.dTdt[i];
+            particles.x[i] += dt*particles.v[i];
+            if (periodic.any()) periodic.wrap(particles.x[i]);
+        }
+        else if (kind == Kind::gear && heat)
+        {
+            particles.T[i] += kick*fields_.dTdt[i];
+        }
+    }
+    moveSolids(particles, time_ + dt);
+    feedJet(particles, state, dt);
+    removeEscaped(particles, state);
+
+    state.value = time_ + dt;
+    state.index += 1;
+    state.deltaT0 = dt;
+    state.deltaT = dt;
+    return dt;
+}
+
+std::size_t LeapFrog::countFluidInsideSolids(const ParticleSet& particles, double t) const
+{
+    std::size_t inside = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] != Kind::fluid) continue;
+        const Vector2& x = particles.x[i];
+        bool in = scene_.tank && scene_.tank->behindWall(x);
+        for (const Gear& gear : scene_.gears) in = in || gear.contains(x, t);
+        inside += in;
+    }
+    return inside;
+}
+
+}  // namespace gearSPH

@@ -1,0 +1,95 @@
+#pragma once
+// One time step of weakly-compressible SPH (model.md §2-§6) with the
+// paper's leap-frog: rho, v and T are half a step behind x.
+//
+//   neighbours      cell list, particles sorted by cell
+//   solids          pressure, density and no-slip velocity extrapolated
+//                   from the fluid onto wall and gear particles
+//   rates           continuity + density diffusion, momentum, heat
+//   time step       acoustic, viscous, force and conduction limits
+//   update          kick rho, v, T; drift x; move the gears; feed the jet;
+//                   remove fluid that left the domain
+
+#include "particles/FieldIO.H"
+#include "particles/ParticleSet.H"
+#include "sph/CellList.H"
+#include "sph/Equations.H"
+#include "sph/Kernel.H"
+#include "sph/Scene.H"
+#include "sph/StepFields.H"
+
+#include <string>
+#include <vector>
+
+namespace gearSPH
+{
+
+// Fluid load on one gear (model.md §3), from the last rates.
+struct GearLoad
+{
+    Vector2 force = Vector2::Zero();  // [N/m]
+    double torque = 0;                // about the gear centre [N m/m]
+    double omega = 0;                 // [rad/s]
+    double power() const { return torque*omega; }  // [W/m]
+};
+
+struct StepDiagnostics
+{
+    double maxSpeed = 0;             // fluid max |v| [m/s]
+    double maxDensityVariation = 0;  // fluid max |rho/rho0 - 1|
+    std::size_t fluid = 0;
+    std::size_t removedThisStep = 0;
+    std::size_t insertedThisStep = 0;
+    const char* limitingStep = "";   // which limit set the time step
+};
+
+class LeapFrog
+{
+public:
+    LeapFrog(const Scene& scene, const ParticleSet& particles);
+
+    double c0() const { return eos_.c0; }
+    const std::string& c0Reason() const { return c0Reason_; }
+    const TaitEquationOfState& eos() const { return eos_; }
+
+    // Sets resting fluid to the hydrostatic density (t = 0 only).
+    void initialiseHydrostatic(ParticleSet& particles) const;
+    // Places the gears at state.value and sets their velocities; wraps
+    // periodic positions. Called once before the first step.
+    void prepare(ParticleSet& particles, const TimeState& state) const;
+
+    // Computes the rates at state.value, chooses Δt (at most maxDeltaT),
+    // advances particles and state by it, and returns it.
+    double step(ParticleSet& particles, TimeState& state, double maxDeltaT,
+                bool adjustTimeStep, double fixedDeltaT);
+
+    const StepDiagnostics& diagnostics() const { return diagnostics_; }
+    const std::vector<GearLoad>& gearLoads() const { return gearLoads_; }
+
+    // Fluid particles inside a gear or behind a tank wall: must stay zero.
+    std::size_t countFluidInsideSolids(const ParticleSet& particles, double t) const;
+
+private:
+    void sortByCell(ParticleSet& particles);
+    void extrapolateToSolids(const ParticleSet& particles, double t);
+    void computeRates(const ParticleSet& particles);
+    double chooseDeltaT(const ParticleSet& particles, double maxDeltaT);
+    void moveSolids(ParticleSet& particles, double t) const;
+    void feedJet(ParticleSet& particles, TimeState& state, double dt);
+    void removeEscaped(ParticleSet& particles, TimeState& state);
+    Vector2 solidAcceleration(const ParticleSet& particles, std::size_t i, double t) const;
+
+    const Scene& scene_;
+    Kernel kernel_;
+    TaitEquationOfState eos_;
+    std::string c0Reason_;
+    CellList cells_;
+    StepFields fields_;
+    std::vector<GearLoad> gearLoads_;
+    StepDiagnostics diagnostics_;
+    std::vector<char> remove_;
+    double time_ = 0;
+    Vector2 domainMin_, domainMax_;
+};
+
+}  // namespace gearSPH

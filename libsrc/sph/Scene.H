@@ -1,0 +1,58 @@
+#pragma once
+// Everything a run needs to know about its case, read and validated once:
+// numerics (system/sphDict), materials (constant/*Properties), gravity
+// (constant/g), gears (system/gearDict), jet (system/jetDict), the lattice
+// spacing and tank (system/particleGenDict).
+
+#include "case/Case.H"
+#include "geometry/GearTrain.H"
+#include "geometry/Jet.H"
+#include "sph/Material.H"
+#include "sph/SphParameters.H"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gearSPH
+{
+
+struct ParticleSet;
+
+// The tank's inner box [0, width] x [0, height], open at the top.
+struct Tank
+{
+    double width = 0;
+    double height = 0;
+    // Below the top of the walls and outside the inner box: inside a wall.
+    bool behindWall(const Vector2& x) const
+    { return x[1] < height && (x[0] < 0 || x[0] > width || x[1] < 0); }
+};
+
+struct Scene
+{
+    SphParameters sph;
+    Material oil;
+    std::optional<Material> gearMaterial;
+    Vector2 g = Vector2::Zero();   // [m/s^2]
+    double dx = 0;                 // lattice spacing [m]
+    std::vector<Gear> gears;
+    std::optional<Jet> jet;
+    std::optional<Tank> tank;
+
+    static Scene read(const Case& run);
+
+    double h() const { return sph.hOverDx*dx; }
+};
+
+// The speed of sound, c0 = c0Factor x V_max unless the case gives c0; V_max
+// covers every velocity scale of the scene (model.md §2): gear tip speeds,
+// the jet, free fall over the fluid's height, and referenceVelocity.
+struct SoundSpeed
+{
+    double c0;
+    std::string reason;  // for the log
+};
+SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles);
+
+}  // namespace gearSPH

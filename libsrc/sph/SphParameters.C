@@ -1,0 +1,69 @@
+#include "sph/SphParameters.H"
+
+namespace gearSPH
+{
+
+SphParameters SphParameters::read(const std::filesystem::path& file)
+{
+    const Dictionary dict = Dictionary::read(file);
+    SphParameters s;
+    const std::string kernel = dict.getWordOrDefault(
+        "kernel", {"WendlandC2", "cubicSpline"}, "WendlandC2");
+    s.kernel = kernel == "cubicSpline" ? KernelType::cubicSpline : KernelType::wendlandC2;
+    s.hOverDx = dict.getOrDefault<double>("hOverDx", s.hOverDx);
+    if (s.hOverDx < 1.0 || s.hOverDx > 3.0)
+    {
+        dict.fail("hOverDx", "hOverDx must lie in [1, 3]",
+            "the paper found 0.8 unstable and 1.2 as accurate as 2.0 at half the cost");
+    }
+    s.alpha = dict.getOrDefault<double>("artificialViscosity", s.alpha);
+    s.delta = dict.getOrDefault<double>("densityDiffusion", s.delta);
+    if (s.alpha < 0) dict.fail("artificialViscosity", "artificialViscosity must be >= 0");
+    if (s.delta < 0) dict.fail("densityDiffusion", "densityDiffusion must be >= 0");
+    if (dict.found("c0")) s.c0 = dict.getPositive("c0");
+    s.c0Factor = dict.getOrDefault<double>("c0Factor", s.c0Factor);
+    if (s.c0Factor < 1) dict.fail("c0Factor", "c0Factor must be >= 1 (10 keeps density variation near 1 %)");
+    s.referenceVelocity = dict.getOrDefault<double>("referenceVelocity", s.referenceVelocity);
+    s.maxCo = dict.getOrDefault<double>("maxCo", s.maxCo);
+    s.maxViscousNumber = dict.getOrDefault<double>("maxViscousNumber", s.maxViscousNumber);
+    s.maxForceNumber = dict.getOrDefault<double>("maxForceNumber", s.maxForceNumber);
+    s.maxHeatNumber = dict.getOrDefault<double>("maxHeatNumber", s.maxHeatNumber);
+    const std::pair<const char*, double> numbers[] = {{"maxCo", s.maxCo},
+        {"maxViscousNumber", s.maxViscousNumber}, {"maxForceNumber", s.maxForceNumber},
+        {"maxHeatNumber", s.maxHeatNumber}};
+    for (const auto& [key, value] : numbers)
+    {
+        if (!(value > 0 && value <= 1)) dict.fail(key, std::string(key) + " must lie in (0, 1]");
+    }
+    s.heatTransfer = dict.getOrDefault<bool>("heatTransfer", s.heatTransfer);
+    s.hydrostaticStart = dict.getOrDefault<bool>("hydrostaticStart", s.hydrostaticStart);
+    s.maxDensityVariation = dict.getOrDefault<double>("maxDensityVariation", s.maxDensityVariation);
+    if (!(s.maxDensityVariation > 0)) dict.fail("maxDensityVariation", "maxDensityVariation must be > 0");
+
+    if (dict.found("domain"))
+    {
+        const Dictionary domain = dict.subDict("domain");
+        s.domainMin = domain.get<Vector2>("min");
+        s.domainMax = domain.get<Vector2>("max");
+        if (!((*s.domainMax - *s.domainMin).minCoeff() > 0))
+        {
+            domain.fail("max", "domain max must lie above and right of min");
+        }
+        const auto periodic = domain.getOrDefault<std::vector<std::string>>("periodic", {});
+        for (const std::string& axis : periodic)
+        {
+            if (axis != "x" && axis != "y")
+            {
+                domain.fail("periodic", "periodic directions are x and y, got '" + axis + "'");
+            }
+            s.periodicity.periodic[axis == "x" ? 0 : 1] = true;
+        }
+        s.periodicity.min = *s.domainMin;
+        s.periodicity.max = *s.domainMax;
+        domain.rejectUnknownKeys();
+    }
+    dict.rejectUnknownKeys();
+    return s;
+}
+
+}  // namespace gearSPH

@@ -1,0 +1,38 @@
+#pragma once
+// system/sphDict: the numerical choices of the solver (model.md §2, §5).
+
+#include "dictionary/Dictionary.H"
+#include "sph/CellList.H"
+#include "sph/Kernel.H"
+
+#include <filesystem>
+#include <optional>
+
+namespace gearSPH
+{
+
+struct SphParameters
+{
+    KernelType kernel = KernelType::wendlandC2;  // kernel  WendlandC2 | cubicSpline
+    double hOverDx = 1.2;           // hOverDx               h/dx [-]
+    double alpha = 0.01;            // artificialViscosity   Monaghan alpha [-] (0 = off)
+    double delta = 0.1;             // densityDiffusion      delta-SPH delta [-] (0 = off)
+    std::optional<double> c0;       // c0                    [m/s]; else c0Factor x V_max
+    double c0Factor = 10;           // c0Factor              [-]
+    double referenceVelocity = 0;   // referenceVelocity     [m/s] extra velocity scale for c0
+    double maxCo = 0.1;             // maxCo                 acoustic Courant number
+    double maxViscousNumber = 0.125;// maxViscousNumber      dt nu/h^2
+    double maxForceNumber = 0.25;   // maxForceNumber        dt sqrt(|a|/h)
+    double maxHeatNumber = 0.1;     // maxHeatNumber         dt k/(rho c_p h^2)
+    bool heatTransfer = true;       // heatTransfer          on | off
+    bool hydrostaticStart = true;   // hydrostaticStart      resting fluid starts at hydrostatic density
+    double maxDensityVariation = 0.03; // maxDensityVariation  |rho/rho0 - 1| that stops the run
+    // domain { min (x y); max (x y); periodic (x y); }: fluid leaving it is
+    // removed and counted; periodic directions wrap.
+    std::optional<Vector2> domainMin, domainMax;
+    Periodicity periodicity;
+
+    static SphParameters read(const std::filesystem::path& sphDict);
+};
+
+}  // namespace gearSPH

@@ -1,0 +1,42 @@
+#pragma once
+// Per-particle work arrays of one time step, kept between steps so that the
+// step allocates nothing once the particle count settles.
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace gearSPH
+{
+
+using Vector2 = Eigen::Vector2d;
+
+struct StepFields
+{
+    // Solid particles: the fluid state extrapolated onto them (Adami et al.
+    // 2012). active = has fluid within the kernel support.
+    std::vector<double> solidPressure;    // p_w [Pa]
+    std::vector<double> solidDensity;     // rho_w from p_w by the EOS [kg/m^3]
+    std::vector<Vector2> ghostVelocity;   // 2 v_wall - v~ (no-slip) [m/s]
+    std::vector<char> active;
+
+    // Rates.
+    std::vector<double> drhodt;           // [kg/m^3/s]
+    std::vector<Vector2> dvdt;            // [m/s^2]
+    std::vector<double> dTdt;             // [K/s]
+    std::vector<Vector2> fluidForce;      // on solid particles [N/m]
+
+    void resize(std::size_t n)
+    {
+        solidPressure.resize(n);
+        solidDensity.resize(n);
+        ghostVelocity.resize(n);
+        active.resize(n);
+        drhodt.resize(n);
+        dvdt.resize(n);
+        dTdt.resize(n);
+        fluidForce.resize(n);
+    }
+};
+
+}  // namespace gearSPH

@@ -1,0 +1,216 @@
+#include "case/Case.H"
+#include "dictionary/FatalError.H"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace gearSPH;
+namespace fs = std::filesystem;
+
+namespace
+{
+
+struct TempCase
+{
+    fs::path dir;
+    TempCase()
+    {
+        std::random_device rd;
+        dir = fs::temp_directory_path() / ("gearSPH-CaseTest-" + std::to_string(rd()));
+        fs::create_directories(dir/"system");
+    }
+    ~TempCase() { fs::remove_all(dir); }
+};
+
+// argv as main receives it.
+struct CommandLine
+{
+    std::vector<std::string> words;
+    std::vector<char*> argv;
+    explicit CommandLine(std::vector<std::string> w) : words(std::move(w))
+    {
+        for (auto& word : words)
+        {
+            argv.push_back(word.data());
+        }
+        argv.push_back(nullptr);
+    }
+    int argc() const { return int(words.size()); }
+};
+
+ApplicationInfo solverApp()
+{
+    ApplicationInfo info;
+    info.name = "gearSPHFoam";
+    info.description = "The solver.";
+    return info;
+}
+
+ApplicationInfo postProcessingApp()
+{
+    ApplicationInfo info;
+    info.name = "postGearTemp";
+    info.description = "Gear temperature averages over time.";
+    info.postProcessing = true;
+    return info;
+}
+
+std::optional<Case> parse(std::vector<std::string> words, ApplicationInfo info)
+{
+    CommandLine line(std::move(words));
+    return Case::fromCommandLine(line.argc(), line.argv.data(), std::move(info));
+}
+
+std::string parseError(std::vector<std::string> words, ApplicationInfo info)
+{
+    try
+    {
+        parse(std::move(words), std::move(info));
+    }
+    catch (const FatalError& e)
+    {
+        return e.report();
+    }
+    return "";
+}
+
+}  // namespace
+
+TEST(Case, defaultsToTheCurrentFolder)
+{
+    const auto run = parse({"gearSPHFoam"}, solverApp());
+    ASSERT_TRUE(run);
+    EXPECT_EQ(run->dir(), fs::path("."));
+    EXPECT_EQ(run->system("controlDict"), fs::path(".")/"system"/"controlDict");
+}
+
+TEST(Case, takesTheCaseWithOneOrTwoDashes)
+{
+    TempCase c;
+    for (const std::string dash : {"-", "--"})
+    {
+        const auto run = parse({"gearSPHFoam", dash + "case", c.dir.string()},
+                               solverApp());
+        ASSERT_TRUE(run);
+        EXPECT_EQ(run->dir(), c.dir);
+        EXPECT_EQ(run->constant("g"), c.dir/"constant"/"g");
+    }
+}
+
+TEST(Case, readsThePostProcessingTimeOptions)
+{
+    TempCase c;
+    for (const char* t : {"0", "0.1", "0.5", "1"})
+    {
+        fs::create_directories(c.dir/t);
+    }
+    const auto run = parse({"postGearTemp", "-case", c.dir.string(), "-time", "0.1:1",
+                            "-noZero", "-latestTime"},
+                           postProcessingApp());
+    ASSERT_TRUE(run);
+    EXPECT_EQ(run->selection().ranges, "0.1:1");
+    EXPECT_TRUE(run->selection().noZero);
+    EXPECT_TRUE(run->selection().latestTime);
+    const auto times = run->selectedTimes();
+    ASSERT_EQ(times.size(), 1u);
+    EXPECT_EQ(times[0].name, "1");
+    EXPECT_EQ(run->times().size(), 4u);
+}
+
+TEST(Case, selectsAllTimesWithoutTimeOptions)
+{
+    TempCase c;
+    fs::create_directories(c.dir/"0");
+    fs::create_directories(c.dir/"0.1");
+    const auto run = parse({"postGearTemp", "-case", c.dir.string()}, postProcessingApp());
+    ASSERT_TRUE(run);
+    EXPECT_FALSE(run->selection().latestTime);
+    EXPECT_EQ(run->selectedTimes().size(), 2u);
+}
+
+TEST(Case, reportsACaseWithoutTimeFolders)
+{
+    TempCase c;
+    const auto run = parse({"postGearTemp", "-case", c.dir.string()}, postProcessingApp());
+    ASSERT_TRUE(run);
+    EXPECT_THROW(run->selectedTimes(), FatalError);
+}
+
+TEST(Case, helpPrintsUsageAndReturnsNothing)
+{
+    testing::internal::CaptureStdout();
+    const auto run = parse({"postGearTemp", "-help"}, postProcessingApp());
+    const std::string out = testing::internal::GetCapturedStdout();
+    EXPECT_FALSE(run);
+    EXPECT_NE(out.find("Usage: postGearTemp [OPTIONS]"), std::string::npos) << out;
+    EXPECT_NE(out.find("Gear temperature averages over time."), std::string::npos) << out;
+    for (const char* option : {"-case DIR", "-help", "-time RANGES", "-latestTime", "-noZero"})
+    {
+        EXPECT_NE(out.find(option), std::string::npos) << option << " missing in\n" << out;
+    }
+}
+
+TEST(Case, reportsAnUnknownOptionWithTheNearestAndTheValidOnes)
+{
+    const std::string error = parseError({"postGearTemp", "-lastTime"}, postProcessingApp());
+    EXPECT_NE(error.find("-lastTime"), std::string::npos) << error;
+    EXPECT_NE(error.find("did you mean '-latestTime'"), std::string::npos) << error;
+    EXPECT_NE(error.find("-noZero"), std::string::npos) << error;
+}
+
+TEST(Case, solversHaveNoTimeSelection)
+{
+    const std::string error =
+        parseError({"gearSPHFoam", "-latestTime"}, solverApp());
+    EXPECT_NE(error.find("unknown option"), std::string::npos) << error;
+}
+
+TEST(Case, acceptsNoAbbreviations)
+{
+    EXPECT_NE(parseError({"postGearTemp", "-latest"}, postProcessingApp()).find("unknown option"),
+              std::string::npos);
+}
+
+TEST(Case, reportsAMissingCaseFolder)
+{
+    const std::string error =
+        parseError({"gearSPHFoam", "-case", "/no/such/case"}, solverApp());
+    EXPECT_NE(error.find("/no/such/case"), std::string::npos) << error;
+    EXPECT_NE(error.find("does not exist"), std::string::npos) << error;
+}
+
+TEST(Case, reportsAMissingOptionValue)
+{
+    EXPECT_NE(parseError({"postGearTemp", "-time"}, postProcessingApp()), "");
+}
+
+TEST(Case, reportsAStrayArgument)
+{
+    const std::string error = parseError({"postGearTemp", "myCase"}, postProcessingApp());
+    EXPECT_NE(error.find("myCase"), std::string::npos) << error;
+}
+
+TEST(Case, takesApplicationOptions)
+{
+    TempCase c;
+    ApplicationInfo info = solverApp();
+    info.extra.add_options()
+        ("overwrite", "replace later time folders")
+        ("threads", boost::program_options::value<int>(), "OpenMP threads");
+    const auto run = parse({"gearSPHFoam", "-case", c.dir.string(), "-overwrite",
+                            "-threads", "4"}, info);
+    ASSERT_TRUE(run);
+    EXPECT_EQ(run->options().count("overwrite"), 1u);
+    EXPECT_EQ(run->options()["threads"].as<int>(), 4);
+    const auto plain = parse({"gearSPHFoam", "-case", c.dir.string()}, info);
+    ASSERT_TRUE(plain);
+    EXPECT_EQ(plain->options().count("overwrite"), 0u);
+}
+
+TEST(Case, reportsABadOptionValue)
+{
+    ApplicationInfo info = solverApp();
+    info.extra.add_options()("threads", boost::program_options::value<int>(), "threads");
+    EXPECT_NE(parseError({"gearSPHFoam", "-threads", "many"}, info), "");
+}

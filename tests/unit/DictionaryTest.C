@@ -1,0 +1,764 @@
+#include "dictionary/Dictionary.H"
+#include "dictionary/FatalError.H"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <random>
+
+using namespace gearSPH;
+namespace fs = std::filesystem;
+
+namespace
+{
+
+const std::string fileName = "system/gearDict";
+
+Dictionary parse(const std::string& text)
+{
+    return Dictionary::parse(text, fileName);
+}
+
+template<class Body>
+FatalError caught(Body body)
+{
+    try
+    {
+        body();
+    }
+    catch (const FatalError& e)
+    {
+        return e;
+    }
+    ADD_FAILURE() << "expected a FatalError";
+    return FatalError("no error was thrown");
+}
+
+FatalError parseError(const std::string& text)
+{
+    return caught([&] { parse(text); });
+}
+
+bool contains(const std::string& text, const std::string& part)
+{
+    return text.find(part) != std::string::npos;
+}
+
+// A fresh folder for files that include each other.
+struct TempDir
+{
+    fs::path dir;
+    TempDir()
+    {
+        std::random_device rd;
+        dir = fs::temp_directory_path()/("gearSPH-DictionaryTest-" + std::to_string(rd()));
+        fs::create_directories(dir);
+    }
+    ~TempDir() { fs::remove_all(dir); }
+    fs::path write(const std::string& name, const std::string& text) const
+    {
+        const fs::path file = dir/name;
+        fs::create_directories(file.parent_path());
+        std::ofstream(file, std::ios::binary) << text;
+        return file;
+    }
+};
+
+// Sets an environment variable for one test.
+struct ScopedEnv
+{
+    std::string name;
+    std::string old;
+    bool had;
+    ScopedEnv(std::string n, const std::string& value) : name(std::move(n))
+    {
+        const char* o = std::getenv(name.c_str());
+        had = o != nullptr;
+        if (had) old = o;
+        setenv(name.c_str(), value.c_str(), 1);
+    }
+    ~ScopedEnv()
+    {
+        if (had) setenv(name.c_str(), old.c_str(), 1);
+        else unsetenv(name.c_str());
+    }
+};
+
+const std::string header =
+    "FoamFile\n"
+    "{\n"
+    "    version     2.0;\n"
+    "    format      ascii;\n"
+    "    class       dictionary;\n"
+    "    object      gearDict;\n"
+    "}\n";
+
+}  // namespace
+
+// ---- syntax -----------------------------------------------------------------
+
+TEST(Dictionary, readsKeyValueEntries)
+{
+    const Dictionary d = parse("rho 800;\nname gearOil;\n");
+    EXPECT_DOUBLE_EQ(d.get<double>("rho"), 800);
+    EXPECT_EQ(d.get<std::string>("name"), "gearOil");
+    EXPECT_EQ(d.tree().get<std::string>("rho"), "800");
+}
+
+TEST(Dictionary, keepsFoamFileHeaderOutOfKeys)
+{
+    const Dictionary d = parse(header + "a 1;\nb 2;\n");
+    EXPECT_EQ(d.keys(), (std::vector<std::string>{"a", "b"}));
+    EXPECT_EQ(d.tree().get<std::string>(
+        boost::property_tree::ptree::path_type("FoamFile/class", '/')), "dictionary");
+    d.get<int>("a");
+    d.get<int>("b");
+    EXPECT_NO_THROW(d.rejectUnknownKeys());
+}
+
+TEST(Dictionary, keepsKeysInFileOrder)
+{
+    const Dictionary d = parse("zeta 1; alpha 2; mid 3;");
+    EXPECT_EQ(d.keys(), (std::vector<std::string>{"zeta", "alpha", "mid"}));
+}
+
+TEST(Dictionary, readsNestedSubDictionaries)
+{
+    const Dictionary d = parse(
+        "gears\n{\n    pinion\n    {\n        module 4e-3;\n    }\n}\n");
+    EXPECT_TRUE(d.isDict("gears"));
+    const Dictionary pinion = d.subDict("gears").subDict("pinion");
+    EXPECT_EQ(pinion.scope(), "gears/pinion");
+    EXPECT_DOUBLE_EQ(pinion.get<double>("module"), 4e-3);
+    EXPECT_DOUBLE_EQ(d.get<double>("gears/pinion/module"), 4e-3);
+    EXPECT_EQ(d.tree().get<std::string>(
+        boost::property_tree::ptree::path_type("gears/pinion/module", '/')), "4e-3");
+}
+
+TEST(Dictionary, readsVectorsWithTwoOrThreeComponents)
+{
+    const Dictionary d = parse("centre (0.1 -2);\ng (0 -9.81 0);\n");
+    EXPECT_EQ(d.get<Vector2>("centre"), Vector2(0.1, -2));
+    EXPECT_EQ(d.get<Vector2>("g"), Vector2(0, -9.81));
+    EXPECT_EQ(d.get<std::string>("g"), "(0 -9.81 0)");
+}
+
+TEST(Dictionary, readsNestedListsKeepingBrackets)
+{
+    const Dictionary d = parse("points\n(\n    (0 0)\n    (1   2)\n);\n");
+    EXPECT_EQ(d.get<std::string>("points"), "((0 0) (1 2))");
+    const auto points = d.get<std::vector<Vector2>>("points");
+    ASSERT_EQ(points.size(), 2u);
+    EXPECT_EQ(points[1], Vector2(1, 2));
+}
+
+TEST(Dictionary, readsSizedLists)
+{
+    const Dictionary d = parse("a 3(1 2 3);\nb 2\n(\n4 5\n);\n");
+    EXPECT_EQ(d.get<std::string>("a"), "3(1 2 3)");
+    EXPECT_EQ(d.get<std::vector<double>>("a"), (std::vector<double>{1, 2, 3}));
+    EXPECT_EQ(d.get<std::vector<double>>("b"), (std::vector<double>{4, 5}));
+}
+
+TEST(Dictionary, expandsUniformLists)
+{
+    const Dictionary d = parse("a 3{0.5};\nb 2{(0 1)};\n");
+    EXPECT_EQ(d.get<std::string>("a"), "3(0.5 0.5 0.5)");
+    EXPECT_EQ(d.get<std::vector<double>>("a"), (std::vector<double>{0.5, 0.5, 0.5}));
+    EXPECT_EQ(d.get<std::vector<Vector2>>("b"),
+              (std::vector<Vector2>{Vector2(0, 1), Vector2(0, 1)}));
+}
+
+TEST(Dictionary, readsWordFollowedByList)
+{
+    const Dictionary d = parse("U uniform (0 0 0);\nT table ((0 1) (1 2));\n");
+    EXPECT_EQ(d.get<std::string>("U"), "uniform (0 0 0)");
+    EXPECT_EQ(d.get<std::string>("T"), "table ((0 1) (1 2))");
+}
+
+TEST(Dictionary, readsQuotedStrings)
+{
+    const Dictionary d = parse(
+        "title \"gear oil; hot\";\nescaped \"say \\\"hi\\\"\";\n"
+        "names (\"a b\" c);\n");
+    EXPECT_EQ(d.get<std::string>("title"), "gear oil; hot");
+    EXPECT_EQ(d.get<std::string>("escaped"), "say \"hi\"");
+    EXPECT_EQ(d.get<std::string>("names"), "(\"a b\" c)");
+    EXPECT_EQ(d.get<std::vector<std::string>>("names"),
+              (std::vector<std::string>{"a b", "c"}));
+}
+
+TEST(Dictionary, readsSwitchWords)
+{
+    const Dictionary d = parse("a on; b off; c yes; d no; e true; f false;");
+    EXPECT_TRUE(d.get<bool>("a"));
+    EXPECT_FALSE(d.get<bool>("b"));
+    EXPECT_TRUE(d.get<bool>("c"));
+    EXPECT_FALSE(d.get<bool>("d"));
+    EXPECT_TRUE(d.get<bool>("e"));
+    EXPECT_FALSE(d.get<bool>("f"));
+}
+
+TEST(Dictionary, skipsLineAndBlockComments)
+{
+    const Dictionary d = parse(
+        "// a comment\na 1; // after\n/* block\n b 2; \n*/ c /* inline */ 3;\n");
+    EXPECT_EQ(d.keys(), (std::vector<std::string>{"a", "c"}));
+    EXPECT_EQ(d.get<int>("c"), 3);
+}
+
+TEST(Dictionary, readsOpenFoamNumberForms)
+{
+    const Dictionary d = parse("a 1e-3; b -2; c .5; d 4.0E+2; e +7; f 3.;");
+    EXPECT_DOUBLE_EQ(d.get<double>("a"), 1e-3);
+    EXPECT_EQ(d.get<int>("b"), -2);
+    EXPECT_DOUBLE_EQ(d.get<double>("c"), 0.5);
+    EXPECT_DOUBLE_EQ(d.get<double>("d"), 400);
+    EXPECT_EQ(d.get<long>("e"), 7);
+    EXPECT_DOUBLE_EQ(d.get<double>("f"), 3);
+}
+
+TEST(Dictionary, readsWordsWithBracketsAsOpenFoamDoes)
+{
+    const Dictionary d = parse("div(phi,U) linear;");
+    EXPECT_EQ(d.get<std::string>("div(phi,U)"), "linear");
+}
+
+TEST(Dictionary, includesFileRelativeToIncludingFile)
+{
+    const TempDir tmp;
+    tmp.write("system/defaults", "teeth 20;\nmodule 4e-3;\n");
+    const fs::path main = tmp.write("system/gearDict",
+        header + "#include \"defaults\"\nmodule 5e-3;\n");
+    const Dictionary d = Dictionary::read(main);
+    EXPECT_EQ(d.get<int>("teeth"), 20);
+    // Overriding an #include'd entry is how defaults are changed.
+    EXPECT_DOUBLE_EQ(d.get<double>("module"), 5e-3);
+    EXPECT_EQ(d.keys(), (std::vector<std::string>{"teeth", "module"}));
+}
+
+TEST(Dictionary, includedEntriesCarryTheirFileAndLine)
+{
+    const TempDir tmp;
+    const fs::path defaults = tmp.write("system/defaults", "// defaults\n\n  teeth four;\n");
+    const fs::path main = tmp.write("system/gearDict", "a 1;\n#include \"defaults\"\n");
+    const Dictionary d = Dictionary::read(main);
+    const SourceLocation where = d.where("teeth");
+    EXPECT_EQ(fs::path(where.file), defaults.lexically_normal());
+    EXPECT_EQ(where.line, 3);
+    EXPECT_EQ(where.column, 9);
+    const FatalError e = caught([&] { d.get<int>("teeth"); });
+    EXPECT_EQ(e.where().line, 3);
+    EXPECT_TRUE(contains(e.report(), defaults.lexically_normal().string() + ", line 3"));
+}
+
+TEST(Dictionary, skipsFoamFileHeaderOfIncludedFile)
+{
+    const TempDir tmp;
+    tmp.write("defaults", header + "teeth 20;\n");
+    const fs::path main = tmp.write("gearDict", header + "#include \"defaults\"\n");
+    const Dictionary d = Dictionary::read(main);
+    EXPECT_EQ(d.keys(), (std::vector<std::string>{"teeth"}));
+    EXPECT_EQ(d.where("FoamFile").line, 1);
+    EXPECT_EQ(fs::path(d.where("FoamFile").file), main);
+}
+
+TEST(Dictionary, mergesDictionaryWrittenAfterAnIncludedOne)
+{
+    const TempDir tmp;
+    tmp.write("defaults", "pinion { teeth 20; module 4e-3; }\n");
+    const fs::path main = tmp.write("gearDict",
+        "#include \"defaults\"\npinion { teeth 17; }\n");
+    const Dictionary d = Dictionary::read(main);
+    EXPECT_EQ(d.get<int>("pinion/teeth"), 17);
+    EXPECT_DOUBLE_EQ(d.get<double>("pinion/module"), 4e-3);
+}
+
+TEST(Dictionary, removesEntriesWithRemoveDirective)
+{
+    const Dictionary d = parse("a 1; b 2; c 3;\n#remove b\n#remove (c)\n");
+    EXPECT_EQ(d.keys(), (std::vector<std::string>{"a"}));
+}
+
+TEST(Dictionary, keepsDictionariesInsideListsAsText)
+{
+    const Dictionary d = parse("patches ( inlet { type patch; } );");
+    EXPECT_EQ(d.get<std::string>("patches"), "(inlet {type patch;})");
+}
+
+TEST(Dictionary, includeEtcResolvesInEtcDirectory)
+{
+    const TempDir tmp;
+    tmp.write("materials/testOil", "rho 850;\n");
+    const ScopedEnv etc("GEARSPH_ETC", tmp.dir.string());
+    EXPECT_EQ(etcDirectory(), tmp.dir);
+    const Dictionary d = parse("#includeEtc \"materials/testOil\"\nmu 0.01;\n");
+    EXPECT_DOUBLE_EQ(d.get<double>("rho"), 850);
+    EXPECT_EQ(fs::path(d.where("rho").file), (tmp.dir/"materials/testOil").lexically_normal());
+}
+
+TEST(Dictionary, includeEtcFindsTheProjectMaterialLibrary)
+{
+    const ScopedEnv etc("GEARSPH_ETC", GEARSPH_PROJECT_DIR "/etc");
+    const Dictionary d = parse("#includeEtc \"materials/steel\"\n");
+    EXPECT_DOUBLE_EQ(d.get<double>("rho"), 7850);
+}
+
+TEST(Dictionary, expandsMacroToValue)
+{
+    const Dictionary d = parse("speed 40;\ngears { pinion { speed $speed; } }\n");
+    EXPECT_EQ(d.get<int>("gears/pinion/speed"), 40);
+}
+
+TEST(Dictionary, expandsScopedMacro)
+{
+    const Dictionary d = parse("a { b { c 7; } }\nx $a/b/c;\ny ${a/b/c};\n");
+    EXPECT_EQ(d.get<int>("x"), 7);
+    EXPECT_EQ(d.get<int>("y"), 7);
+}
+
+TEST(Dictionary, expandsParentScopeMacro)
+{
+    const Dictionary d = parse("x 1;\na { x 2; b { x 3; y $../x; z $x; } }\n");
+    EXPECT_EQ(d.get<int>("a/b/y"), 2);
+    EXPECT_EQ(d.get<int>("a/b/z"), 3);
+}
+
+TEST(Dictionary, expandsTopScopeMacro)
+{
+    const Dictionary d = parse("a { b 5; }\nc { a { b 6; } d $:a/b; e $a/b; }\n");
+    EXPECT_EQ(d.get<int>("c/d"), 5);
+    EXPECT_EQ(d.get<int>("c/e"), 6);
+}
+
+TEST(Dictionary, expandsMacroInsideList)
+{
+    const Dictionary d = parse("r 0.5;\ncentre ($r 2);\n");
+    EXPECT_EQ(d.get<Vector2>("centre"), Vector2(0.5, 2));
+}
+
+TEST(Dictionary, macroOnItsOwnMergesDictionaryEntries)
+{
+    const Dictionary d = parse(
+        "defaults { module 4e-3; teeth 20; }\n"
+        "pinion\n{\n    $defaults;\n    teeth 17;\n}\n");
+    const Dictionary pinion = d.subDict("pinion");
+    EXPECT_EQ(pinion.keys(), (std::vector<std::string>{"module", "teeth"}));
+    EXPECT_DOUBLE_EQ(pinion.get<double>("module"), 4e-3);
+    EXPECT_EQ(pinion.get<int>("teeth"), 17);
+}
+
+TEST(Dictionary, macroAsValueCopiesDictionary)
+{
+    const Dictionary d = parse("defaults { module 4e-3; }\nwheel $defaults;\n");
+    EXPECT_TRUE(d.isDict("wheel"));
+    EXPECT_DOUBLE_EQ(d.get<double>("wheel/module"), 4e-3);
+}
+
+TEST(Dictionary, getOrDefaultRecordsDefaultsUsed)
+{
+    const Dictionary d = Dictionary::parse("a 1; s { }", "system/sphDict");
+    EXPECT_EQ(d.getOrDefault<double>("a", 2.0), 1);
+    EXPECT_DOUBLE_EQ(d.getOrDefault<double>("hOverDx", 1.2), 1.2);
+    EXPECT_EQ(d.subDict("s").getOrDefault<std::string>("kernel", "wendland"), "wendland");
+    EXPECT_EQ(d.getWordOrDefault("wall", {"dummy", "mirror"}, "dummy"), "dummy");
+    EXPECT_EQ(d.defaultsUsed(), (std::vector<std::string>{
+        "sphDict: hOverDx 1.2", "sphDict: s/kernel wendland", "sphDict: wall dummy"}));
+    EXPECT_EQ(d.subDict("s").defaultsUsed(),
+              (std::vector<std::string>{"sphDict: s/kernel wendland"}));
+}
+
+TEST(Dictionary, acceptsKnownWordsAndNonNegativeZero)
+{
+    const Dictionary d = parse("startFrom latestTime; mu 0;");
+    EXPECT_EQ(d.getWord("startFrom", {"startTime", "latestTime"}), "latestTime");
+    EXPECT_EQ(d.getNonNegative("mu"), 0);
+}
+
+TEST(Dictionary, parsesOneMegabyteWellUnderASecond)
+{
+    std::string text = header;
+    for (int i = 0; text.size() < (1u << 20); ++i)
+    {
+        text += "block" + std::to_string(i) + "\n{\n    value   " + std::to_string(i)
+              + ".5; // comment\n    centre  (1 2);\n    list    3(1 2 3);\n}\n";
+    }
+    const auto start = std::chrono::steady_clock::now();
+    const Dictionary d = parse(text);
+    const double seconds = std::chrono::duration<double>(
+        std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(d.get<Vector2>("block100/centre"), Vector2(1, 2));
+    EXPECT_LT(seconds, 1.0) << "a 1 MB dictionary took " << seconds << " s";
+}
+
+// ---- errors -----------------------------------------------------------------
+
+TEST(Dictionary, reportFormatsLocationLineAndCarets)
+{
+    const FatalError e("unknown keyword 'modlue' in gears/pinion; did you mean 'module'?",
+                       SourceLocation{"system/gearDict", 14, 9, "        modlue      4e-3;", 6},
+                       "a hint");
+    EXPECT_EQ(e.report(),
+        "--> gearSPH FATAL ERROR in system/gearDict, line 14, column 9:\n"
+        "            modlue      4e-3;\n"
+        "            ^^^^^^\n"
+        "    unknown keyword 'modlue' in gears/pinion; did you mean 'module'?\n"
+        "    a hint");
+    EXPECT_EQ(std::string(e.what()), e.report());
+}
+
+TEST(Dictionary, reportKeepsCaretsUnderTabIndentedText)
+{
+    const FatalError e = parseError("gears\n{\n\tteeth\tfour\n}\n");
+    EXPECT_TRUE(contains(e.report(), "    \tteeth\tfour\n    \t     \t    ^\n"))
+        << e.report();
+}
+
+TEST(Dictionary, runGuardedReportsFatalErrorAndReturnsOne)
+{
+    EXPECT_EQ(runGuarded([] { return 0; }), 0);
+    testing::internal::CaptureStderr();
+    EXPECT_EQ(runGuarded([]() -> int { throw FatalError("broken"); }), 1);
+    EXPECT_TRUE(contains(testing::internal::GetCapturedStderr(), "broken"));
+}
+
+TEST(Dictionary, reportsLineOfMissingSemicolon)
+{
+    const FatalError e = parseError("x 0;\na 1 b 2;\n");
+    EXPECT_EQ(e.message(), "missing ';' after entry 'a'?");
+    EXPECT_EQ(e.where().file, fileName);
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_EQ(e.where().column, 5);
+    EXPECT_EQ(e.where().lineText, "a 1 b 2;");
+    EXPECT_TRUE(contains(e.report(), "    a 1 b 2;\n        ^\n"));
+}
+
+TEST(Dictionary, reportsMissingSemicolonOnTheNextLine)
+{
+    const FatalError e = parseError("teeth 20\nmodule 4e-3;\n");
+    EXPECT_EQ(e.message(), "missing ';' after entry 'teeth'?");
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_EQ(e.where().column, 1);
+    EXPECT_EQ(e.where().width, 6);
+}
+
+TEST(Dictionary, reportsMissingSemicolonBeforeClosingBrace)
+{
+    const FatalError e = parseError("gears\n{\n    teeth 20\n}\n");
+    EXPECT_EQ(e.message(), "missing ';' after entry 'teeth'?");
+    EXPECT_EQ(e.where().line, 3);
+    EXPECT_EQ(e.where().column, 13);
+}
+
+TEST(Dictionary, reportsMissingSemicolonAfterWordAndList)
+{
+    const FatalError e = parseError("U uniform (0 0 0) p 1;");
+    EXPECT_EQ(e.message(), "missing ';' after entry 'U'?");
+    EXPECT_EQ(e.where().column, 19);
+}
+
+TEST(Dictionary, reportsEntryWithoutValue)
+{
+    const FatalError e = parseError("a;");
+    EXPECT_EQ(e.message(), "entry 'a' has no value");
+    EXPECT_EQ(e.where().column, 1);
+}
+
+TEST(Dictionary, reportsDuplicateKeyAtSecondOccurrence)
+{
+    const FatalError e = parseError("gears\n{\n    teeth 20;\n    teeth 21;\n}\n");
+    EXPECT_EQ(e.message(), "duplicate entry 'teeth' in gears; first defined at line 3");
+    EXPECT_EQ(e.where().line, 4);
+    EXPECT_EQ(e.where().column, 5);
+    EXPECT_EQ(e.where().width, 5);
+}
+
+TEST(Dictionary, reportsUnclosedBraceAtOpeningBrace)
+{
+    const FatalError e = parseError("a 1;\ngears\n{\n    pinion\n    {\n        teeth 2;\n    }\n");
+    EXPECT_EQ(e.message(), "'{' of 'gears' is never closed");
+    EXPECT_EQ(e.where().line, 3);
+    EXPECT_EQ(e.where().column, 1);
+}
+
+TEST(Dictionary, suggestsWhereTheMissingBraceBelongs)
+{
+    const FatalError e = parseError(
+        "gears\n{\n    pinion\n    {\n        teeth 2;\n\n    wheel\n    {\n    }\n}\n");
+    EXPECT_EQ(e.message(), "'{' of 'gears' is never closed");
+    EXPECT_TRUE(contains(e.hint(), "'pinion' (line 3) is closed by the '}' on line 10"))
+        << e.hint();
+}
+
+TEST(Dictionary, reportsStrayClosingBrace)
+{
+    const FatalError e = parseError("a 1;\n}\n");
+    EXPECT_EQ(e.message(), "'}' without a matching '{'");
+    EXPECT_EQ(e.where().line, 2);
+}
+
+TEST(Dictionary, reportsUnclosedListAtOpeningBracket)
+{
+    const FatalError e = parseError("centre (1 2;\nb 3;\n");
+    EXPECT_EQ(e.message(), "'(' of 'centre' is never closed");
+    EXPECT_EQ(e.where().line, 1);
+    EXPECT_EQ(e.where().column, 8);
+    EXPECT_TRUE(contains(e.hint(), "found ';' on line 1, column 12"));
+}
+
+TEST(Dictionary, reportsUnclosedListAtEndOfFile)
+{
+    const FatalError e = parseError("points\n(\n    (0 0)\n");
+    EXPECT_EQ(e.message(), "'(' of 'points' is never closed");
+    EXPECT_EQ(e.where().line, 2);
+}
+
+TEST(Dictionary, reportsUnclosedString)
+{
+    const FatalError e = parseError("a 1;\ntitle \"gear oil;\nb 2;\n");
+    EXPECT_EQ(e.message(), "string is never closed");
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_EQ(e.where().column, 7);
+}
+
+TEST(Dictionary, reportsUnclosedComment)
+{
+    const FatalError e = parseError("a 1;\n  /* start\nb 2;\n");
+    EXPECT_EQ(e.message(), "comment '/*' is never closed");
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_EQ(e.where().column, 3);
+    EXPECT_EQ(e.where().width, 2);
+}
+
+TEST(Dictionary, reportsSizedListCountMismatch)
+{
+    const FatalError e = parseError("a 3(1 2);");
+    EXPECT_EQ(e.message(), "list of 'a' has 2 elements but its size says 3");
+    EXPECT_EQ(e.where().column, 3);
+}
+
+TEST(Dictionary, reportsUnknownKeywordWithSuggestion)
+{
+    const Dictionary d = parse(
+        "gears\n{\n    pinion\n    {\n        modlue      4e-3;\n        teeth 20;\n    }\n}\n");
+    const Dictionary pinion = d.subDict("gears").subDict("pinion");
+    pinion.getOrDefault<double>("module", 1.0);
+    pinion.get<int>("teeth");
+    const FatalError e = caught([&] { d.rejectUnknownKeys(); });
+    EXPECT_EQ(e.message(), "unknown keyword 'modlue' in gears/pinion; did you mean 'module'?");
+    EXPECT_EQ(e.where().line, 5);
+    EXPECT_EQ(e.where().column, 9);
+    EXPECT_EQ(e.where().width, 6);
+    EXPECT_TRUE(contains(e.report(),
+        "--> gearSPH FATAL ERROR in system/gearDict, line 5, column 9:\n"
+        "            modlue      4e-3;\n"
+        "            ^^^^^^\n"));
+}
+
+TEST(Dictionary, reportsUnknownKeywordAtTopLevelWithoutSuggestion)
+{
+    const Dictionary d = parse("endTime 1;\nbanana 2;\n");
+    d.get<double>("endTime");
+    const FatalError e = caught([&] { d.rejectUnknownKeys(); });
+    EXPECT_EQ(e.message(), "unknown keyword 'banana' in gearDict");
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_EQ(e.hint(), "known here: endTime");
+}
+
+TEST(Dictionary, leavesSubDictionaryHandedOnWholeToItsReader)
+{
+    const Dictionary d = parse("a 1;\nfunctions { probe { type x; } }\n");
+    d.get<int>("a");
+    const Dictionary functions = d.subDict("functions");
+    EXPECT_NO_THROW(d.rejectUnknownKeys());
+}
+
+TEST(Dictionary, reportsTextWhereNumberBelongs)
+{
+    const Dictionary d = parse("gears\n{\n    module  four;\n}\n");
+    const FatalError e = caught([&] { d.subDict("gears").get<double>("module"); });
+    EXPECT_EQ(e.message(), "'module' must be a number, got 'four'");
+    EXPECT_EQ(e.where().line, 3);
+    EXPECT_EQ(e.where().column, 13);
+    EXPECT_EQ(e.where().width, 4);
+}
+
+TEST(Dictionary, reportsNonIntegerForIntegerEntry)
+{
+    const Dictionary d = parse("teeth 4.5;");
+    const FatalError e = caught([&] { d.get<int>("teeth"); });
+    EXPECT_EQ(e.message(), "'teeth' must be an integer, got '4.5'");
+    EXPECT_EQ(e.where().column, 7);
+}
+
+TEST(Dictionary, rejectsIntegerOverflow)
+{
+    const Dictionary d = parse("a 3000000000; b 99999999999999999999;");
+    EXPECT_EQ(d.get<long>("a"), 3000000000L);
+    EXPECT_EQ(caught([&] { d.get<int>("a"); }).message(),
+              "'a' is out of range for an integer: '3000000000'");
+    EXPECT_EQ(caught([&] { d.get<long>("b"); }).message(),
+              "'b' is out of range for an integer: '99999999999999999999'");
+}
+
+TEST(Dictionary, reportsInvalidSwitch)
+{
+    const Dictionary d = parse("adjustTimeStep maybe;");
+    EXPECT_EQ(caught([&] { d.get<bool>("adjustTimeStep"); }).message(),
+              "'adjustTimeStep' must be on/off, yes/no or true/false, got 'maybe'");
+}
+
+TEST(Dictionary, reportsWrongVectorComponentCount)
+{
+    const Dictionary d = parse("centre (1 2 3 4);\nx 5;");
+    const FatalError e = caught([&] { d.get<Vector2>("centre"); });
+    EXPECT_EQ(e.message(), "'centre' must be a vector (x y), got 4 components");
+    EXPECT_EQ(e.where().column, 8);
+    EXPECT_EQ(e.where().width, 9);
+    EXPECT_EQ(caught([&] { d.get<Vector2>("x"); }).message(),
+              "'x' must be a vector (x y), got '5'");
+}
+
+TEST(Dictionary, reportsNonzeroZComponent)
+{
+    const Dictionary d = parse("g (0 -9.81 1);");
+    const FatalError e = caught([&] { d.get<Vector2>("g"); });
+    EXPECT_EQ(e.message(), "'g' has a nonzero z component (1): gearSPH is 2D");
+}
+
+TEST(Dictionary, reportsNonNumberInList)
+{
+    const Dictionary d = parse("a (1 two 3);");
+    EXPECT_EQ(caught([&] { d.get<std::vector<double>>("a"); }).message(),
+              "'a' must be a list of numbers, got 'two' in it");
+}
+
+TEST(Dictionary, reportsMissingRequiredEntryAtDictionaryLine)
+{
+    const Dictionary d = parse("a 1;\ngears\n{\n    pinion\n    {\n        modlue 4e-3;\n    }\n}\n");
+    const FatalError e = caught([&] { d.subDict("gears").subDict("pinion").get<double>("module"); });
+    EXPECT_EQ(e.message(), "missing required entry 'module' in gears/pinion");
+    EXPECT_EQ(e.where().line, 4);
+    EXPECT_EQ(e.where().column, 5);
+    EXPECT_EQ(e.hint(), "found 'modlue' on line 6: is it misspelt?");
+}
+
+TEST(Dictionary, reportsMissingRequiredEntryAtTopLevelNamingFile)
+{
+    const Dictionary d = parse("a 1;\n");
+    const FatalError e = caught([&] { d.get<double>("rho"); });
+    EXPECT_EQ(e.message(), "missing required entry 'rho' in gearDict");
+    EXPECT_EQ(e.where().file, fileName);
+    EXPECT_EQ(e.where().line, 0);
+    EXPECT_TRUE(contains(e.report(), "--> gearSPH FATAL ERROR in system/gearDict:\n"));
+}
+
+TEST(Dictionary, reportsMissingSubDictionary)
+{
+    const Dictionary d = parse("gears { }\n");
+    EXPECT_EQ(caught([&] { d.subDict("gears").subDict("pinion"); }).message(),
+              "missing required sub-dictionary 'pinion' in gears");
+}
+
+TEST(Dictionary, reportsValueWhereDictionaryBelongsAndBack)
+{
+    const Dictionary d = parse("gears 1;\npinion { }\n");
+    EXPECT_EQ(caught([&] { d.subDict("gears"); }).message(),
+              "'gears' is a value, not a sub-dictionary");
+    EXPECT_EQ(caught([&] { d.get<double>("pinion"); }).message(),
+              "'pinion' is a sub-dictionary, not a value");
+}
+
+TEST(Dictionary, reportsMissingIncludeAtIncludeLine)
+{
+    const TempDir tmp;
+    const fs::path main = tmp.write("system/gearDict", "a 1;\n#include \"nothere\"\n");
+    const FatalError e = caught([&] { Dictionary::read(main); });
+    EXPECT_EQ(e.message(), "cannot find included file 'nothere'");
+    EXPECT_EQ(e.where().file, main.string());
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_EQ(e.where().column, 10);
+    EXPECT_TRUE(contains(e.hint(), (tmp.dir/"system/nothere").string()));
+}
+
+TEST(Dictionary, reportsIncludeLoop)
+{
+    const TempDir tmp;
+    const fs::path main = tmp.write("a", "#include \"a\"\n");
+    EXPECT_TRUE(contains(caught([&] { Dictionary::read(main); }).message(),
+                         "does 'a' include itself?"));
+}
+
+TEST(Dictionary, reportsUnknownDirective)
+{
+    const FatalError e = parseError("#incldue \"x\"\n");
+    EXPECT_EQ(e.message(), "unknown directive '#incldue'; did you mean '#include'?");
+}
+
+TEST(Dictionary, reportsUndefinedMacroWithSuggestion)
+{
+    const FatalError e = parseError("speed 40;\ngears\n{\n    rpm   $sped;\n}\n");
+    EXPECT_EQ(e.message(), "undefined macro '$sped'; did you mean '$speed'?");
+    EXPECT_EQ(e.where().line, 4);
+    EXPECT_EQ(e.where().column, 11);
+    EXPECT_EQ(e.where().width, 5);
+}
+
+TEST(Dictionary, reportsUndefinedScopedMacroWithSuggestion)
+{
+    const FatalError e = parseError("gears { pinion { m 1; } }\nx $gears/pinon/m;\n");
+    EXPECT_EQ(e.message(),
+              "undefined macro '$gears/pinon/m': no 'pinon' in gears;"
+              " did you mean '$gears/pinion/m'?");
+    EXPECT_EQ(e.where().line, 2);
+}
+
+TEST(Dictionary, reportsValueMacroOnItsOwn)
+{
+    const FatalError e = parseError("a 1;\nb { $a; }\n");
+    EXPECT_EQ(e.message(), "'$a' is a value, not a dictionary");
+}
+
+TEST(Dictionary, reportsInvalidWordListingValidOnes)
+{
+    const Dictionary d = parse("startFrom latesTime;");
+    const FatalError e = caught([&] {
+        d.getWord("startFrom", {"startTime", "firstTime", "latestTime"}); });
+    EXPECT_EQ(e.message(), "invalid 'startFrom' value 'latesTime'; did you mean 'latestTime'?");
+    EXPECT_EQ(e.hint(), "valid values: startTime, firstTime, latestTime");
+    EXPECT_EQ(e.where().column, 11);
+}
+
+TEST(Dictionary, reportsZeroOrNegativeWherePositiveBelongs)
+{
+    const Dictionary d = parse("rho 0;\nmu -1;\n");
+    const FatalError zero = caught([&] { d.getPositive("rho"); });
+    EXPECT_EQ(zero.message(), "'rho' must be positive, got '0'");
+    EXPECT_EQ(zero.where().line, 1);
+    EXPECT_EQ(caught([&] { d.getPositive("mu"); }).message(), "'mu' must be positive, got '-1'");
+    EXPECT_EQ(caught([&] { d.getNonNegative("mu"); }).message(),
+              "'mu' must not be negative, got '-1'");
+}
+
+TEST(Dictionary, reportsMissingFileByName)
+{
+    const FatalError e = caught([] { Dictionary::read("no/such/gearDict"); });
+    EXPECT_EQ(e.message(), "cannot open 'no/such/gearDict': no such file");
+    EXPECT_EQ(e.where().file, "no/such/gearDict");
+}
+
+TEST(Dictionary, reportsSlashInKeyword)
+{
+    EXPECT_EQ(parseError("a/b 1;").message(),
+              "'a/b' cannot be a keyword: '/' separates scopes");
+}
+
+TEST(Dictionary, nearestSuggestsOnlyCloseWords)
+{
+    EXPECT_EQ(Dictionary::nearest("modlue", {"teeth", "module"}), "module");
+    EXPECT_EQ(Dictionary::nearest("xyz", {"module"}), "");
+    // Long words allow a third of their length.
+    EXPECT_EQ(Dictionary::nearest("presureAngel", {"pressureAngle"}), "pressureAngle");
+}

@@ -1,0 +1,234 @@
+// Runs the built foamSetEntry on files in a temporary folder and checks the
+// whole file afterwards: only the value may change.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <string>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+
+struct TempDir
+{
+    fs::path dir;
+    TempDir()
+    {
+        std::random_device rd;
+        dir = fs::temp_directory_path()/("gearSPH-FoamSetEntryTest-" + std::to_string(rd()));
+        fs::create_directories(dir/"system");
+    }
+    ~TempDir() { fs::remove_all(dir); }
+    fs::path write(const std::string& name, const std::string& text) const
+    {
+        std::ofstream(dir/name, std::ios::binary) << text;
+        return dir/name;
+    }
+    std::string read(const std::string& name) const
+    {
+        std::ifstream in(dir/name, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+};
+
+struct Result
+{
+    int status = -1;
+    std::string out;
+    std::string err;
+};
+
+// args are written as on a shell command line.
+Result foamSetEntry(const TempDir& tmp, const std::string& args)
+{
+    const fs::path tool = fs::path(GEARSPH_BIN_DIR)/"foamSetEntry";
+    if (!fs::exists(tool))
+    {
+        ADD_FAILURE() << tool << " is not built: ./Allwmake foamSetEntry";
+        return {};
+    }
+    const fs::path out = tmp.dir/"stdout";
+    const fs::path err = tmp.dir/"stderr";
+    const std::string command = "cd '" + tmp.dir.string() + "' && '" + tool.string() + "' "
+        + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
+    const int rc = std::system(command.c_str());
+    Result r;
+    r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    r.out = tmp.read("stdout");
+    r.err = tmp.read("stderr");
+    return r;
+}
+
+bool contains(const std::string& text, const std::string& part)
+{
+    return text.find(part) != std::string::npos;
+}
+
+const std::string gearDict =
+    "/*--------------------------------*- C++ -*----------------------------------*\\\n"
+    "  gearSPH: the gears\n"
+    "\\*---------------------------------------------------------------------------*/\n"
+    "FoamFile\n"
+    "{\n"
+    "    version     2.0;\n"
+    "    format      ascii;\n"
+    "    class       dictionary;\n"
+    "    object      gearDict;\n"
+    "}\n"
+    "// * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //\n"
+    "\n"
+    "gears\n"
+    "{\n"
+    "    pinion\n"
+    "    {\n"
+    "        teeth       20;       // z1\n"
+    "        speed       30;       /* rpm */\n"
+    "        centre      (0 0);\n"
+    "    }\n"
+    "    wheel { teeth 40; }\n"
+    "}\n"
+    "\n"
+    "// ************************************************************************* //\n";
+
+std::string replaced(std::string text, const std::string& from, const std::string& to)
+{
+    const auto at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? text : text.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+TEST(FoamSetEntry, setsValueKeepingEveryOtherByte)
+{
+    const TempDir tmp;
+    tmp.write("system/gearDict", gearDict);
+    const Result r = foamSetEntry(tmp, "system/gearDict -entry gears/pinion/speed -set 40");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(tmp.read("system/gearDict"),
+              replaced(gearDict, "speed       30;", "speed       40;"));
+    EXPECT_TRUE(contains(r.out, "set gears/pinion/speed to 40")) << r.out;
+}
+
+TEST(FoamSetEntry, setsListAndNegativeValues)
+{
+    const TempDir tmp;
+    tmp.write("system/gearDict", gearDict);
+    EXPECT_EQ(foamSetEntry(tmp, "system/gearDict -entry gears/pinion/centre -set '(0.1 -2)'")
+                  .status, 0);
+    EXPECT_EQ(foamSetEntry(tmp, "system/gearDict -entry gears/wheel/teeth -set -5").status, 0);
+    EXPECT_EQ(tmp.read("system/gearDict"),
+              replaced(replaced(gearDict, "(0 0)", "(0.1 -2)"), "teeth 40;", "teeth -5;"));
+}
+
+TEST(FoamSetEntry, setsValueInIncludedFileAndSaysSo)
+{
+    const TempDir tmp;
+    const std::string defaults = "// defaults\nspeed 30; // rpm\n";
+    const std::string main = "#include \"gearDefaults\"\nteeth 20;\n";
+    tmp.write("system/gearDefaults", defaults);
+    tmp.write("system/gearDict", main);
+    const Result r = foamSetEntry(tmp, "system/gearDict -entry speed -set 45");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(tmp.read("system/gearDict"), main);
+    EXPECT_EQ(tmp.read("system/gearDefaults"), replaced(defaults, "30", "45"));
+    EXPECT_TRUE(contains(r.out, "system/gearDefaults (#include'd by system/gearDict)")) << r.out;
+}
+
+TEST(FoamSetEntry, reportsUnknownEntryWithSuggestion)
+{
+    const TempDir tmp;
+    tmp.write("system/gearDict", gearDict);
+    const Result r = foamSetEntry(tmp, "system/gearDict -entry gears/pinion/sped -set 40");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_TRUE(contains(r.err, "no entry 'gears/pinion/sped' in system/gearDict;"
+                                " did you mean 'gears/pinion/speed'?")) << r.err;
+    EXPECT_TRUE(contains(r.err, "use -add to add it")) << r.err;
+    EXPECT_EQ(tmp.read("system/gearDict"), gearDict);
+}
+
+TEST(FoamSetEntry, addsMissingEntryAtEndOfItsScope)
+{
+    const TempDir tmp;
+    tmp.write("system/gearDict", gearDict);
+    const Result r = foamSetEntry(tmp, "system/gearDict -entry gears/pinion/sense -add clockwise");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(tmp.read("system/gearDict"),
+              replaced(gearDict, "(0 0);\n", "(0 0);\n        sense clockwise;\n"));
+}
+
+TEST(FoamSetEntry, addsEntryToOneLineBodyAndAtTopLevel)
+{
+    const TempDir tmp;
+    tmp.write("system/gearDict", gearDict);
+    EXPECT_EQ(foamSetEntry(tmp, "system/gearDict -entry gears/wheel/speed -add 15").status, 0);
+    EXPECT_EQ(foamSetEntry(tmp, "system/gearDict -entry jet/speed -add 3").status, 0);
+    EXPECT_EQ(tmp.read("system/gearDict"),
+              replaced(replaced(gearDict, "teeth 40; }", "teeth 40; speed 15; }"),
+                       "}\n\n// *****", "}\n\njet\n{\n    speed 3;\n}\n\n// *****"));
+}
+
+TEST(FoamSetEntry, overridesEntryCopiedByMacro)
+{
+    const TempDir tmp;
+    const std::string text =
+        "defaults { module 4e-3; }\npinion\n{\n    $defaults;\n    teeth 20;\n}\n";
+    tmp.write("system/gearDict", text);
+    const Result r = foamSetEntry(tmp, "system/gearDict -entry pinion/module -set 5e-3");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(tmp.read("system/gearDict"),
+              replaced(text, "teeth 20;\n", "teeth 20;\n    module 5e-3;\n"));
+    EXPECT_TRUE(contains(r.out, "came from a $macro")) << r.out;
+}
+
+TEST(FoamSetEntry, printsValueWithoutSet)
+{
+    const TempDir tmp;
+    tmp.write("system/gearDict", gearDict);
+    const Result r = foamSetEntry(tmp, "system/gearDict -entry gears/pinion/centre");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.out, "(0 0)\n");
+}
+
+TEST(FoamSetEntry, refusesValueThatDoesNotParse)
+{
+    const TempDir tmp;
+    tmp.write("system/gearDict", gearDict);
+    const Result r = foamSetEntry(tmp, "system/gearDict -entry gears/pinion/speed -set '(1 2'");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_TRUE(contains(r.err, "'(1 2' is not a valid value for 'speed'")) << r.err;
+    EXPECT_EQ(tmp.read("system/gearDict"), gearDict);
+}
+
+TEST(FoamSetEntry, reportsMissingFile)
+{
+    const TempDir tmp;
+    const Result r = foamSetEntry(tmp, "system/noDict -entry a -set 1");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_TRUE(contains(r.err, "cannot open 'system/noDict': no such file")) << r.err;
+}
+
+TEST(FoamSetEntry, printsHelpWithSingleDashOptions)
+{
+    const TempDir tmp;
+    const Result r = foamSetEntry(tmp, "-help");
+    EXPECT_EQ(r.status, 0);
+    EXPECT_TRUE(contains(r.out, "Usage: foamSetEntry <file> -entry")) << r.out;
+    EXPECT_TRUE(contains(r.out, "-set <value>")) << r.out;
+}
+
+TEST(FoamSetEntry, reportsUnknownOption)
+{
+    const TempDir tmp;
+    tmp.write("system/gearDict", gearDict);
+    const Result r = foamSetEntry(tmp, "system/gearDict -entry speed -sett 1");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_TRUE(contains(r.err, "sett")) << r.err;
+}

@@ -1,0 +1,116 @@
+// Kernels, equation of state and neighbour search: properties that hold for
+// any correct implementation, checked numerically.
+
+#include "sph/CellList.H"
+#include "sph/Equations.H"
+#include "sph/Kernel.H"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+using namespace gearSPH;
+
+namespace
+{
+
+// Integral of W over the plane, and of x dW/dx (= -1 for a normalised kernel
+// in 2D by parts: integral of x d/dx W = -integral of W).
+void checkNormalisation(KernelType type)
+{
+    const double h = 0.37;
+    const Kernel kernel(type, h);
+    const int n = 400;
+    const double d = 2*kernel.support()/n;
+    double sumW = 0, sumXGrad = 0;
+    for (int i = 0; i < n; ++i)
+    {
+        for (int j = 0; j < n; ++j)
+        {
+            const double x = -kernel.support() + (i + 0.5)*d;
+            const double y = -kernel.support() + (j + 0.5)*d;
+            const double r = std::hypot(x, y);
+            sumW += kernel.w(r)*d*d;
+            sumXGrad += x*x*kernel.gradFactor(r)*d*d;
+        }
+    }
+    EXPECT_NEAR(sumW, 1.0, 2e-4);
+    EXPECT_NEAR(sumXGrad, -1.0, 2e-3);
+}
+
+}  // namespace
+
+TEST(Kernel, wendlandIsNormalisedAndConsistentWithItsGradient)
+{
+    checkNormalisation(KernelType::wendlandC2);
+}
+
+TEST(Kernel, cubicSplineIsNormalisedAndConsistentWithItsGradient)
+{
+    checkNormalisation(KernelType::cubicSpline);
+}
+
+TEST(Kernel, gradientFactorMatchesFiniteDifference)
+{
+    for (KernelType type : {KernelType::wendlandC2, KernelType::cubicSpline})
+    {
+        const Kernel kernel(type, 1.0);
+        for (double r : {0.3, 0.9, 1.1, 1.7})
+        {
+            const double e = 1e-6;
+            const double dWdr = (kernel.w(r + e) - kernel.w(r - e))/(2*e);
+            EXPECT_NEAR(kernel.gradFactor(r)*r, dWdr, 1e-6) << "r = " << r;
+        }
+        EXPECT_EQ(kernel.w(2.0), 0.0);
+        EXPECT_EQ(kernel.gradFactor(2.5), 0.0);
+    }
+}
+
+TEST(TaitEquationOfState, densityInvertsPressure)
+{
+    const TaitEquationOfState eos{800, 17};
+    for (double rho : {790.0, 800.0, 808.0})
+    {
+        EXPECT_NEAR(eos.density(eos.pressure(rho)), rho, 1e-9);
+    }
+    EXPECT_EQ(eos.pressure(800), 0.0);
+}
+
+TEST(CellList, findsExactlyTheBruteForceNeighbours)
+{
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<Vector2> x(2000);
+    for (Vector2& p : x) p = Vector2(3*u(random), 2*u(random));
+    const double support = 0.11;
+    for (bool periodic : {false, true})
+    {
+        Periodicity box;
+        if (periodic)
+        {
+            box.periodic = {true, true};
+            box.min = Vector2(0, 0);
+            box.max = Vector2(3, 2);
+        }
+        CellList cells(support, box);
+        std::vector<Vector2> sorted = x;
+        const std::vector<std::size_t> order = cells.build(x);
+        for (std::size_t i = 0; i < x.size(); ++i) sorted[i] = x[order[i]];
+        cells.build(sorted);
+        for (std::size_t i = 0; i < sorted.size(); i += 7)
+        {
+            std::set<std::size_t> found, expected;
+            cells.forEachNeighbour(sorted[i], [&](std::size_t j, const Vector2& r)
+            {
+                if (r.norm() < support) found.insert(j);
+            });
+            for (std::size_t j = 0; j < sorted.size(); ++j)
+            {
+                const Vector2 r = box.nearestImage(sorted[i] - sorted[j]);
+                if ((periodic ? r : Vector2(sorted[i] - sorted[j])).norm() < support) expected.insert(j);
+            }
+            EXPECT_EQ(found, expected) << "particle " << i << (periodic ? " (periodic)" : "");
+        }
+    }
+}

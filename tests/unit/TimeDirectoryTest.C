@@ -1,0 +1,228 @@
+#include "case/TimeDirectory.H"
+#include "dictionary/FatalError.H"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+#include <sstream>
+
+using namespace gearSPH;
+namespace fs = std::filesystem;
+
+namespace
+{
+
+// A fresh empty folder per test, removed at the end.
+struct TempCase
+{
+    fs::path dir;
+    TempCase()
+    {
+        std::random_device rd;
+        dir = fs::temp_directory_path()
+            / ("gearSPH-TimeDirectoryTest-" + std::to_string(rd()));
+        fs::create_directories(dir);
+    }
+    ~TempCase() { fs::remove_all(dir); }
+};
+
+std::vector<std::string> names(const std::vector<TimeDirectory>& times)
+{
+    std::vector<std::string> result;
+    for (const auto& t : times)
+    {
+        result.push_back(t.name);
+    }
+    return result;
+}
+
+std::vector<TimeDirectory> someTimes(const fs::path& dir,
+                                     const std::vector<std::string>& list)
+{
+    for (const auto& name : list)
+    {
+        fs::create_directories(dir/name);
+    }
+    return findTimes(dir);
+}
+
+// The FatalError report of selecting, or "" when it succeeds.
+std::string selectionError(const std::vector<TimeDirectory>& times, TimeSelection s)
+{
+    try
+    {
+        selectTimes(times, s);
+    }
+    catch (const FatalError& e)
+    {
+        return e.report();
+    }
+    return "";
+}
+
+}  // namespace
+
+TEST(TimeName, generalIsTheOstreamDefaultFormat)
+{
+    for (const double t : {0.0, 0.1, 0.05, 1.0, 10.0, 1e-05, 2.5e-7, 0.30000000000000004,
+                           1234567.0, 0.123456789, 1.4, 100.0, -0.25})
+    {
+        for (const int precision : {3, 6, 10})
+        {
+            std::ostringstream os;
+            os.precision(precision);
+            os << t;
+            EXPECT_EQ(timeName(t, TimeFormat::general, precision), os.str())
+                << t << " at precision " << precision;
+        }
+    }
+    EXPECT_EQ(timeName(0.1, TimeFormat::general, 6), "0.1");
+    EXPECT_EQ(timeName(1e-5, TimeFormat::general, 6), "1e-05");
+    EXPECT_EQ(timeName(0, TimeFormat::general, 6), "0");
+}
+
+TEST(TimeName, negativeZeroIsZero)
+{
+    EXPECT_EQ(timeName(-0.0, TimeFormat::general, 6), "0");
+    EXPECT_EQ(timeName(-0.0, TimeFormat::fixed, 2), "0.00");
+}
+
+TEST(TimeName, fixedHasPrecisionDecimals)
+{
+    EXPECT_EQ(timeName(0.1, TimeFormat::fixed, 3), "0.100");
+    EXPECT_EQ(timeName(1.4, TimeFormat::fixed, 1), "1.4");
+    EXPECT_EQ(timeName(2, TimeFormat::fixed, 2), "2.00");
+}
+
+TEST(TimeName, scientificHasPrecisionDecimals)
+{
+    EXPECT_EQ(timeName(0.1, TimeFormat::scientific, 3), "1.000e-01");
+    EXPECT_EQ(timeName(0, TimeFormat::scientific, 2), "0.00e+00");
+}
+
+TEST(FindTimes, sortsNumericallyAndSkipsOtherFolders)
+{
+    TempCase c;
+    for (const char* name : {"10", "1", "0.1", "0.05", "0", "2e-2", "constant",
+                             "system", "postProcessing", ".0.2.writing", "1e", "0.3x",
+                             "inf", "nan", "VTK"})
+    {
+        fs::create_directories(c.dir/name);
+    }
+    std::ofstream(c.dir/"5") << "a file, not a time\n";
+    const auto times = findTimes(c.dir);
+    EXPECT_EQ(names(times),
+              (std::vector<std::string>{"0", "2e-2", "0.05", "0.1", "1", "10"}));
+    EXPECT_DOUBLE_EQ(times[1].value, 0.02);
+    EXPECT_EQ(times[3].path, c.dir/"0.1");
+}
+
+TEST(FindTimes, isEmptyForACaseWithoutTimes)
+{
+    TempCase c;
+    fs::create_directories(c.dir/"system");
+    EXPECT_TRUE(findTimes(c.dir).empty());
+}
+
+TEST(SelectTimes, selectsAllWithoutOptions)
+{
+    TempCase c;
+    const auto times = someTimes(c.dir, {"0", "0.1", "0.2"});
+    EXPECT_EQ(names(selectTimes(times, {})),
+              (std::vector<std::string>{"0", "0.1", "0.2"}));
+}
+
+TEST(SelectTimes, selectsRangesAndSingleTimes)
+{
+    TempCase c;
+    const auto times = someTimes(c.dir, {"0", "0.05", "0.1", "0.5", "0.7", "1", "10"});
+    auto select = [&](const std::string& ranges)
+    { return names(selectTimes(times, {ranges, false, false})); };
+    using V = std::vector<std::string>;
+    EXPECT_EQ(select("0.1:0.5,0.7"), (V{"0.1", "0.5", "0.7"}));
+    EXPECT_EQ(select(":0.05"), (V{"0", "0.05"}));
+    EXPECT_EQ(select("0.7:"), (V{"0.7", "1", "10"}));
+    EXPECT_EQ(select("1, 0.05"), (V{"0.05", "1"}));
+    EXPECT_EQ(select("0.06:0.4"), (V{"0.1"}));
+    EXPECT_EQ(select(":"), (V{"0", "0.05", "0.1", "0.5", "0.7", "1", "10"}));
+}
+
+TEST(SelectTimes, matchesSingleTimesWithinARelativeTolerance)
+{
+    TempCase c;
+    const auto times = someTimes(c.dir, {"0.1", "0.30000000000000004"});
+    EXPECT_EQ(names(selectTimes(times, {"0.3", false, false})),
+              (std::vector<std::string>{"0.30000000000000004"}));
+    EXPECT_EQ(names(selectTimes(times, {"0.1000000000001", false, false})),
+              (std::vector<std::string>{"0.1"}));
+}
+
+TEST(SelectTimes, reportsASingleTimeThatIsNotThere)
+{
+    TempCase c;
+    const auto times = someTimes(c.dir, {"0", "0.5"});
+    // OpenFOAM would take the nearest time (0.5) without a word.
+    const std::string error = selectionError(times, {"0.7", false, false});
+    EXPECT_NE(error.find("0.7"), std::string::npos) << error;
+    EXPECT_NE(error.find("available: 0, 0.5"), std::string::npos) << error;
+}
+
+TEST(SelectTimes, latestTimeTakesTheLastOnly)
+{
+    TempCase c;
+    const auto times = someTimes(c.dir, {"0", "0.1", "0.2"});
+    EXPECT_EQ(names(selectTimes(times, {"", true, false})),
+              (std::vector<std::string>{"0.2"}));
+    EXPECT_EQ(names(selectTimes(times, {":0.1", true, false})),
+              (std::vector<std::string>{"0.1"}));
+}
+
+TEST(SelectTimes, noZeroDropsTimeZeroFirst)
+{
+    TempCase c;
+    const auto times = someTimes(c.dir, {"0", "0.1", "0.2"});
+    EXPECT_EQ(names(selectTimes(times, {"", false, true})),
+              (std::vector<std::string>{"0.1", "0.2"}));
+    EXPECT_EQ(names(selectTimes(times, {":0.1", false, true})),
+              (std::vector<std::string>{"0.1"}));
+}
+
+TEST(SelectTimes, reportsAnEmptySelectionWithTheAvailableTimes)
+{
+    TempCase c;
+    const auto onlyZero = someTimes(c.dir, {"0"});
+    const std::string error = selectionError(onlyZero, {"", true, true});
+    EXPECT_NE(error.find("no time folders selected in"), std::string::npos) << error;
+    EXPECT_NE(error.find("(available: 0)"), std::string::npos) << error;
+
+    TempCase d;
+    const auto times = someTimes(d.dir, {"0", "0.1"});
+    EXPECT_NE(selectionError(times, {"5:9", false, false}).find("no time folders selected"),
+              std::string::npos);
+}
+
+TEST(SelectTimes, reportsMalformedRangesWithAHint)
+{
+    TempCase c;
+    const auto times = someTimes(c.dir, {"0", "0.1"});
+    for (const char* bad : {"0.1:abc", "1:0.5", "0.1::2", "0.1,,0.2", "x", "0.1;0.2", ","})
+    {
+        try
+        {
+            selectTimes(times, {bad, false, false});
+            ADD_FAILURE() << "'" << bad << "' was accepted";
+        }
+        catch (const FatalError& e)
+        {
+            EXPECT_NE(e.message().find("malformed -time"), std::string::npos)
+                << bad << ": " << e.report();
+            EXPECT_FALSE(e.hint().empty()) << bad;
+        }
+    }
+}
+
+TEST(SelectTimes, reportsACaseWithoutTimes)
+{
+    EXPECT_THROW(selectTimes({}, {}), FatalError);
+}
