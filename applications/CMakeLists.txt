@@ -10,6 +10,6 @@ endfunction()
 
 gearsph_application(solvers/gearSPHFoam gearSPHFunctionObjects)
 gearsph_application(utilities/preProcessing/particleGen gearSPHSph gearSPHGeometry)
-gearsph_application(utilities/postProcessing/postGearTemp gearSPHParticles)
+gearsph_application(utilities/postProcessing/postGearTemp gearSPHSph)
 gearsph_application(utilities/postProcessing/particlesToVTK gearSPHParticles)
 gearsph_application(utilities/miscellaneous/foamSetEntry gearSPHCase)

@@ -47,6 +47,16 @@ bool PointGrid::anyCloserThan(const Vector2& x, double radius) const
 
 double PointGrid::nearestDistance(const Vector2& x) const
 {
+    return nearest(x, false);
+}
+
+double PointGrid::nearestDistanceExcludingSelf(const Vector2& x) const
+{
+    return nearest(x, true);
+}
+
+double PointGrid::nearest(const Vector2& x, bool skipSelf) const
+{
     const std::int64_t ci = cellOf(x[0]), cj = cellOf(x[1]);
     double d2 = cellSize_*cellSize_;
     for (std::int64_t i = ci - 1; i <= ci + 1; ++i)
@@ -55,7 +65,11 @@ double PointGrid::nearestDistance(const Vector2& x) const
         {
             const auto cell = cells_.find(key(i, j));
             if (cell == cells_.end()) continue;
-            for (const Vector2& p : cell->second) d2 = std::min(d2, (p - x).squaredNorm());
+            for (const Vector2& p : cell->second)
+            {
+                if (skipSelf && p == x) { skipSelf = false; continue; }
+                d2 = std::min(d2, (p - x).squaredNorm());
+            }
         }
     }
     return std::sqrt(d2);

@@ -29,11 +29,15 @@ public:
     // Distance to the nearest point within cellSize of x (cellSize if none).
     double nearestDistance(const Vector2& x) const;
 
+    // The same, not counting one point at exactly x (x's own entry).
+    double nearestDistanceExcludingSelf(const Vector2& x) const;
+
     std::size_t size() const { return size_; }
 
 private:
     std::int64_t key(std::int64_t i, std::int64_t j) const { return (i << 32) ^ (j & 0xffffffff); }
     std::int64_t cellOf(double c) const;
+    double nearest(const Vector2& x, bool skipSelf) const;
 
     double cellSize_;
     std::unordered_map<std::int64_t, std::vector<Vector2>> cells_;

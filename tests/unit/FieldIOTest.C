@@ -451,3 +451,59 @@ TEST(FieldIO, refusesAnExtraStateNameThatIsNoKeyword)
     EXPECT_THROW(writeTimeFolder(c.dir, "0", someParticles(2), state, binary), FatalError);
     EXPECT_TRUE(findTimes(c.dir).empty());
 }
+
+// ParticleSet has no test file of its own; its operations are what FieldIO
+// writes, so they are checked here.
+TEST(ParticleSet, addsAParticleWithZeroPressureAndItsReferencePosition)
+{
+    ParticleSet s;
+    s.add({1, 2}, {3, 4}, 900, 310, 0.5, Kind::gear, 2);
+    ASSERT_EQ(s.size(), 1u);
+    EXPECT_EQ(s.p[0], 0);
+    EXPECT_EQ(s.x0[0], Vector2(1, 2));
+    EXPECT_EQ(s.body[0], 2);
+    EXPECT_EQ(s.count(Kind::gear), 1u);
+    EXPECT_EQ(s.count(Kind::fluid), 0u);
+    EXPECT_STREQ(kindName(Kind::wall), "wall");
+}
+
+TEST(ParticleSet, permutesEveryField)
+{
+    const ParticleSet s = someParticles(3);
+    ParticleSet t = s;
+    t.permute({2, 0, 1});
+    const std::size_t order[3] = {2, 0, 1};
+    for (std::size_t i = 0; i < 3; ++i)
+    {
+        const std::size_t j = order[i];
+        EXPECT_EQ(t.x[i], s.x[j]);
+        EXPECT_EQ(t.v[i], s.v[j]);
+        EXPECT_EQ(t.rho[i], s.rho[j]);
+        EXPECT_TRUE(sameBits(t.p[i], s.p[j]));
+        EXPECT_EQ(t.T[i], s.T[j]);
+        EXPECT_EQ(t.mass[i], s.mass[j]);
+        EXPECT_EQ(t.kind[i], s.kind[j]);
+        EXPECT_EQ(t.body[i], s.body[j]);
+        EXPECT_EQ(t.x0[i], s.x0[j]);
+    }
+    EXPECT_THROW(t.permute({0, 0, 1}), std::invalid_argument);
+    EXPECT_THROW(t.permute({0, 1}), std::invalid_argument);
+}
+
+TEST(ParticleSet, removesTheFlaggedParticlesKeepingTheOrder)
+{
+    const ParticleSet s = someParticles(5);
+    ParticleSet t = s;
+    t.removeIf({1, 0, 1, 0, 0});
+    ASSERT_EQ(t.size(), 3u);
+    for (const auto& field : {t.rho.size(), t.p.size(), t.T.size(), t.mass.size(),
+                              t.kind.size(), t.body.size(), t.x0.size(), t.v.size()})
+    {
+        EXPECT_EQ(field, 3u);
+    }
+    EXPECT_EQ(t.rho, (std::vector<double>{s.rho[1], s.rho[3], s.rho[4]}));
+    EXPECT_EQ(t.x0[2], s.x0[4]);
+    t.clear();
+    EXPECT_EQ(t.size(), 0u);
+    EXPECT_TRUE(t.kind.empty());
+}

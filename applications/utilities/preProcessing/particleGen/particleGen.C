@@ -28,6 +28,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -289,21 +290,38 @@ int main(int argc, char* argv[])
         if (jet)
         {
             const std::vector<Vector2> column = jetColumn(*jet, dx);
-            for (const Vector2& x : column)
+            // The worst first: inside a gear, inside a wall, too close.
+            const double outer = layers*dx;
+            auto inWalls = [&](const Vector2& x)
             {
-                std::string what;
-                const double outer = layers*dx;
-                const bool inWalls = x[0] > -outer && x[0] < layout.width + outer && x[1] > -outer
+                return x[0] > -outer && x[0] < layout.width + outer && x[1] > -outer
                     && (x[1] < 0 || (x[1] < layout.height && (x[0] < 0 || x[0] > layout.width)));
-                if (const Gear* g = insideGear(x)) what = "inside gear '" + g->name + "'";
-                else if (inWalls) what = "inside the tank's walls";
-                else if (occupied.anyCloserThan(x, keepOut))
+            };
+            // Each says what is wrong with a particle there ("" if nothing).
+            const std::vector<std::function<std::string(const Vector2&)>> checks{
+                [&](const Vector2& x)
                 {
-                    what = "closer than the clearance (" + str(layout.clearance)
-                         + " m) to a gear or wall particle";
-                }
-                if (!what.empty())
+                    const Gear* g = insideGear(x);
+                    return g ? "inside gear '" + g->name + "'" : std::string();
+                },
+                [&](const Vector2& x)
                 {
+                    return inWalls(x) ? std::string("inside the tank's walls") : std::string();
+                },
+                [&](const Vector2& x)
+                {
+                    return occupied.anyCloserThan(x, keepOut)
+                        ? "closer than the clearance (" + str(layout.clearance)
+                          + " m) to a gear or wall particle"
+                        : std::string();
+                },
+            };
+            for (const auto& check : checks)
+            {
+                for (const Vector2& x : column)
+                {
+                    const std::string what = check(x);
+                    if (what.empty()) continue;
                     jetDict->fail("inlet", "the jet column starts " + what + ": its particle at ("
                                   + str(x[0]) + " " + str(x[1]) + ") m",
                                   "move the inlet or shorten the column (length " + str(jet->length)

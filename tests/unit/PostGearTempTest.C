@@ -1,0 +1,420 @@
+// postGearTemp on a small case made here: the mass-weighted mean, min and
+// max temperature of each gear and of the oil against an independent sum,
+// the time selection, -gear, the plot, and every error leaving no output.
+
+#include "particles/FieldIO.H"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace gearSPH;
+namespace fs = std::filesystem;
+
+namespace
+{
+
+const std::string gearDict = R"(FoamFile
+{
+    version     2.0;
+    format      ascii;
+    class       dictionary;
+    object      gearDict;
+}
+
+gears
+{
+    wheel                       // body 0
+    {
+        teeth       60;
+        module      4e-3;
+        pressureAngle 20;
+        centre      (0.28 0.14 0);
+        speed       15;
+        sense       clockwise;
+        temperature 333;
+    }
+    pinion                      // body 1
+    {
+        teeth       45;
+        module      4e-3;
+        meshWith    wheel;
+        temperature 333;
+    }
+}
+)";
+
+const std::string controlDict = R"(FoamFile
+{
+    version     2.0;
+    format      ascii;
+    class       dictionary;
+    object      controlDict;
+}
+
+application     gearSPHFoam;
+startFrom       latestTime;
+startTime       0;
+stopAt          endTime;
+endTime         0.1;
+deltaT          1e-5;
+writeControl    adjustableRunTime;
+writeInterval   0.05;
+writeFormat     binary;
+)";
+
+void writeText(const fs::path& file, const std::string& text)
+{
+    fs::create_directories(file.parent_path());
+    std::ofstream(file) << text;
+}
+
+std::string readText(const fs::path& file)
+{
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+// Fluid, wall and gear particles (bodies 0 and 1) with masses and
+// temperatures that differ by particle and by time (seed).
+ParticleSet someParticles(unsigned seed)
+{
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<double> temperature(300, 380), mass(0.5e-3, 2.5e-3),
+        place(0, 0.5);
+    ParticleSet s;
+    for (int i = 0; i < 300; ++i)
+    {
+        const Kind kind = Kind(i % 3);
+        const std::int32_t body = kind == Kind::gear ? (i/3) % 2 : -1;
+        // Walls far hotter, so that counting them would show.
+        const double T = kind == Kind::wall ? 1000 + temperature(random) : temperature(random);
+        s.add({place(random), place(random)}, {0, 0}, 1000, T, mass(random), kind, body);
+    }
+    return s;
+}
+
+struct Stats
+{
+    double mean, min, max;
+};
+
+// The expected statistics, summed here independently of the library.
+Stats expected(const ParticleSet& s, Kind kind, int body)
+{
+    double m = 0, mT = 0, lo = 1e300, hi = -1e300;
+    for (std::size_t i = 0; i < s.size(); ++i)
+    {
+        if (s.kind[i] == kind && (kind != Kind::gear || s.body[i] == body))
+        {
+            m += s.mass[i];
+            mT += s.mass[i]*s.T[i];
+            lo = std::min(lo, s.T[i]);
+            hi = std::max(hi, s.T[i]);
+        }
+    }
+    return {mT/m, lo, hi};
+}
+
+struct Dat
+{
+    std::vector<std::string> header;  // the '#' lines
+    std::vector<std::vector<double>> rows;
+};
+
+Dat readDat(const fs::path& file)
+{
+    Dat dat;
+    std::ifstream in(file);
+    for (std::string line; std::getline(in, line);)
+    {
+        if (line.rfind("#", 0) == 0)
+        {
+            dat.header.push_back(line);
+            continue;
+        }
+        std::vector<double> row;
+        std::istringstream fields(line);
+        for (std::string field; std::getline(fields, field, '\t');)
+        {
+            row.push_back(std::stod(field));
+        }
+        dat.rows.push_back(row);
+    }
+    return dat;
+}
+
+std::vector<std::string> splitTabs(const std::string& line)
+{
+    std::vector<std::string> fields;
+    std::istringstream in(line);
+    for (std::string field; std::getline(in, field, '\t');)
+    {
+        fields.push_back(field);
+    }
+    return fields;
+}
+
+bool haveGnuplot()
+{
+    return std::system("command -v gnuplot > /dev/null 2>&1") == 0;
+}
+
+struct Result
+{
+    int exitCode;
+    std::string output;  // stdout and stderr
+};
+
+class PostGearTemp : public ::testing::Test
+{
+protected:
+    fs::path root, dir;
+    std::vector<std::pair<std::string, ParticleSet>> times;
+
+    void SetUp() override
+    {
+        std::random_device rd;
+        root = fs::temp_directory_path()/("gearSPH-PostGearTempTest-" + std::to_string(rd()));
+        dir = root/"case";
+        writeText(dir/"system"/"gearDict", gearDict);
+        writeText(dir/"system"/"controlDict", controlDict);
+        unsigned seed = 1;
+        for (const char* name : {"0", "0.05", "0.1"})
+        {
+            writeTime(name, someParticles(seed++));
+        }
+    }
+    void TearDown() override { fs::remove_all(root); }
+
+    void writeTime(const std::string& name, const ParticleSet& particles)
+    {
+        TimeState state;
+        state.value = std::stod(name);
+        writeTimeFolder(dir, name, particles, state, WriteOptions{}, true);
+        times.emplace_back(name, particles);
+    }
+
+    Result run(const std::string& arguments) const
+    {
+        const fs::path binary = fs::path(GEARSPH_BIN_DIR)/"postGearTemp";
+        EXPECT_TRUE(fs::exists(binary)) << binary << " is missing: ./Allwmake postGearTemp";
+        const fs::path log = root/"log.postGearTemp";
+        const std::string command = "'" + binary.string() + "' -case '" + dir.string() + "' "
+                                    + arguments + " > '" + log.string() + "' 2>&1";
+        const int status = std::system(command.c_str());
+        return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readText(log)};
+    }
+
+    fs::path output(const std::string& firstTime) const
+    {
+        return dir/"postProcessing"/"postGearTemp"/firstTime;
+    }
+
+    // An error: exit code not 0, the report names what, nothing written.
+    void expectFailure(const std::string& arguments, const std::vector<std::string>& texts) const
+    {
+        const Result result = run(arguments);
+        EXPECT_NE(result.exitCode, 0) << result.output;
+        EXPECT_NE(result.output.find("FATAL ERROR"), std::string::npos) << result.output;
+        for (const std::string& text : texts)
+        {
+            EXPECT_NE(result.output.find(text), std::string::npos)
+                << "expected '" << text << "' in:\n" << result.output;
+        }
+        EXPECT_FALSE(fs::exists(dir/"postProcessing"/"postGearTemp"))
+            << "partial output left after an error";
+    }
+
+    // Every row of dat against the time it names: Time, wheel, pinion, oil
+    // (or only the bodies given).
+    void expectRows(const Dat& dat, const std::vector<std::string>& names,
+                    const std::vector<int>& bodies = {0, 1}) const
+    {
+        ASSERT_EQ(dat.rows.size(), names.size());
+        for (std::size_t r = 0; r < names.size(); ++r)
+        {
+            const ParticleSet* particles = nullptr;
+            for (const auto& [name, set] : times)
+            {
+                if (name == names[r]) particles = &set;
+            }
+            ASSERT_NE(particles, nullptr);
+            const std::vector<double>& row = dat.rows[r];
+            ASSERT_EQ(row.size(), 1 + 3*(bodies.size() + 1));
+            EXPECT_DOUBLE_EQ(row[0], std::stod(names[r]));
+            std::vector<Stats> want;
+            for (int body : bodies) want.push_back(expected(*particles, Kind::gear, body));
+            want.push_back(expected(*particles, Kind::fluid, -1));
+            for (std::size_t k = 0; k < want.size(); ++k)
+            {
+                const double* got = &row[1 + 3*k];
+                EXPECT_NEAR(got[0], want[k].mean, 1e-9*want[k].mean) << "time " << names[r];
+                EXPECT_NEAR(got[1], want[k].min, 1e-9*want[k].min) << "time " << names[r];
+                EXPECT_NEAR(got[2], want[k].max, 1e-9*want[k].max) << "time " << names[r];
+            }
+        }
+    }
+};
+
+TEST_F(PostGearTemp, writesMassWeightedMeanMinMaxOfEachGearAndTheOilAtEveryTime)
+{
+    const Result result = run("");
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    const fs::path file = output("0")/"gearTemperature.dat";
+    ASSERT_TRUE(fs::exists(file)) << result.output;
+    expectRows(readDat(file), {"0", "0.05", "0.1"});
+    EXPECT_NE(result.output.find(file.string()), std::string::npos) << result.output;
+}
+
+TEST_F(PostGearTemp, headerNamesColumnsByGearWithUnits)
+{
+    ASSERT_EQ(run("").exitCode, 0);
+    const Dat dat = readDat(output("0")/"gearTemperature.dat");
+    ASSERT_FALSE(dat.header.empty());
+    const std::vector<std::string> columns = splitTabs(dat.header.back());
+    const std::vector<std::string> want{
+        "# Time [s]", "wheel:mean [K]", "wheel:min [K]", "wheel:max [K]",
+        "pinion:mean [K]", "pinion:min [K]", "pinion:max [K]",
+        "oil:mean [K]", "oil:min [K]", "oil:max [K]"};
+    EXPECT_EQ(columns, want);
+}
+
+TEST_F(PostGearTemp, printsATableOfTheMeans)
+{
+    const Result result = run("");
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    for (const char* text : {"wheel [K]", "pinion [K]", "oil [K]"})
+    {
+        EXPECT_NE(result.output.find(text), std::string::npos) << result.output;
+    }
+    std::ostringstream mean;
+    mean << std::setprecision(7) << expected(times[2].second, Kind::gear, 1).mean;
+    EXPECT_NE(result.output.find(mean.str()), std::string::npos) << result.output;
+}
+
+TEST_F(PostGearTemp, latestTimeWritesOnlyTheLatestTime)
+{
+    const Result result = run("-latestTime");
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    expectRows(readDat(output("0.1")/"gearTemperature.dat"), {"0.1"});
+    EXPECT_FALSE(fs::exists(output("0")));
+}
+
+TEST_F(PostGearTemp, timeRangesSelectTimesAndNameTheFolderByTheFirst)
+{
+    Result result = run("-time 0:0.05");
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    expectRows(readDat(output("0")/"gearTemperature.dat"), {"0", "0.05"});
+
+    result = run("-time '0.05,0.1'");
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    expectRows(readDat(output("0.05")/"gearTemperature.dat"), {"0.05", "0.1"});
+
+    result = run("-time 0.07:");
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    expectRows(readDat(output("0.1")/"gearTemperature.dat"), {"0.1"});
+}
+
+TEST_F(PostGearTemp, noZeroLeavesOutTimeZero)
+{
+    const Result result = run("-noZero");
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    expectRows(readDat(output("0.05")/"gearTemperature.dat"), {"0.05", "0.1"});
+}
+
+TEST_F(PostGearTemp, gearOptionRestrictsToOneGear)
+{
+    const Result result = run("-gear pinion");
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    const Dat dat = readDat(output("0")/"gearTemperature.dat");
+    expectRows(dat, {"0", "0.05", "0.1"}, {1});
+    EXPECT_EQ(dat.header.back().find("wheel"), std::string::npos) << dat.header.back();
+}
+
+TEST_F(PostGearTemp, rerunReplacesTheFileAndLeavesNoTemporaryFiles)
+{
+    ASSERT_EQ(run("").exitCode, 0);
+    const Result result = run("");
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    std::vector<std::string> files;
+    for (const auto& entry : fs::directory_iterator(output("0")))
+    {
+        files.push_back(entry.path().filename().string());
+    }
+    std::sort(files.begin(), files.end());
+    std::vector<std::string> want{"gearTemperature.dat", "gearTemperature.gp"};
+    if (haveGnuplot()) want.insert(want.begin() + 1, "gearTemperature.png");
+    EXPECT_EQ(files, want);
+    expectRows(readDat(output("0")/"gearTemperature.dat"), {"0", "0.05", "0.1"});
+}
+
+TEST_F(PostGearTemp, plotsTheMeansWithGnuplotWhenInstalled)
+{
+    const Result result = run("");
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    const std::string script = readText(output("0")/"gearTemperature.gp");
+    for (const char* text : {"Time [s]", "Temperature [K]", "'wheel (gear)'",
+                             "'pinion (gear)'", "'oil'", "gearTemperature.dat"})
+    {
+        EXPECT_NE(script.find(text), std::string::npos) << text << " not in:\n" << script;
+    }
+    if (!haveGnuplot())
+    {
+        GTEST_SKIP() << "gnuplot is not installed: no PNG to check";
+    }
+    const fs::path png = output("0")/"gearTemperature.png";
+    ASSERT_TRUE(fs::exists(png)) << result.output;
+    EXPECT_EQ(readText(png).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+    EXPECT_NE(result.output.find(png.string()), std::string::npos) << result.output;
+}
+
+TEST_F(PostGearTemp, failsWithoutTimeFolders)
+{
+    for (const auto& [name, set] : times) fs::remove_all(dir/name);
+    expectFailure("", {"no time folders"});
+}
+
+TEST_F(PostGearTemp, failsWithoutGearDict)
+{
+    fs::remove(dir/"system"/"gearDict");
+    expectFailure("", {"no gears", "system/gearDict"});
+}
+
+TEST_F(PostGearTemp, failsOnATimeFolderWithoutTemperature)
+{
+    fs::remove(dir/"0.05"/"T");
+    expectFailure("", {"cannot read time 0.05", "missing field file", "0.05/T"});
+}
+
+TEST_F(PostGearTemp, failsOnABodyIdWithoutAGear)
+{
+    ParticleSet particles = someParticles(7);
+    particles.body[2] = 2;  // a gear particle
+    writeTime("0.05", particles);
+    expectFailure("", {"particle body id 2 in 0.05/bodyId has no gear in system/gearDict"
+                       " (gears: wheel, pinion)"});
+}
+
+TEST_F(PostGearTemp, failsOnAnUnknownGearWithTheNearestName)
+{
+    expectFailure("-gear pinoin", {"-gear 'pinoin'", "did you mean 'pinion'?", "wheel, pinion"});
+}
+
+TEST_F(PostGearTemp, failsWhenTheTimeRangeSelectsNothing)
+{
+    expectFailure("-time 5:6", {});
+}
+
+}  // namespace

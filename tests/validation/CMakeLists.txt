@@ -1,0 +1,26 @@
+# Validation: each case of tutorials/validation/<case> runs at a coarse
+# resolution (runValidation copies it into the build tree and runs its
+# Allrun), then its checker compares with the reference and asserts the
+# bound of docs/validation.md, printing the error next to the bound.
+
+file(GLOB checkers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/check*.C)
+foreach(source ${checkers})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE gearSPHSph)
+  target_compile_definitions(${name} PRIVATE
+    GEARSPH_PROJECT_DIR="${GEARSPH_PROJECT_DIR}")
+endforeach()
+
+# gearsph_validation(NAME CASE CHECKER LABEL TIMEOUT [foamSetEntry edits...])
+function(gearsph_validation name case checker label timeout)
+  add_test(NAME ${label}.${name}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runValidation
+            ${GEARSPH_PROJECT_DIR}/tutorials/validation/${case}
+            ${CMAKE_BINARY_DIR}/validation/${name}
+            $<TARGET_FILE:${checker}> ${ARGN})
+  set_tests_properties(${label}.${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout}
+    ENVIRONMENT "PATH=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}:$ENV{PATH};OMP_NUM_THREADS=1")
+endfunction()
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/cases.cmake)

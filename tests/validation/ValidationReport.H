@@ -1,0 +1,57 @@
+#pragma once
+// What every validation checker prints: each measured error next to its
+// bound (docs/validation.md), and a non-zero exit if any bound fails.
+
+#include "case/TimeDirectory.H"
+#include "dictionary/FatalError.H"
+#include "particles/FieldIO.H"
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace gearSPH
+{
+
+class ValidationReport
+{
+public:
+    explicit ValidationReport(std::string name) : name_(std::move(name))
+    {
+        std::printf("Validation: %s\n", name_.c_str());
+    }
+
+    // error must be <= bound.
+    void check(const std::string& what, double error, double bound)
+    {
+        const bool pass = error <= bound;
+        failures_ += !pass;
+        std::printf("  %-58s %12.4g  (bound %.4g)  %s\n", what.c_str(), error, bound,
+                    pass ? "PASS" : "FAIL");
+    }
+
+    void note(const std::string& text) { std::printf("  %s\n", text.c_str()); }
+
+    int finish() const
+    {
+        std::printf("%s: %s\n", name_.c_str(), failures_ ? "FAILED" : "passed");
+        return failures_ ? 1 : 0;
+    }
+
+private:
+    std::string name_;
+    int failures_ = 0;
+};
+
+inline std::vector<TimeDirectory> requireTimes(const std::filesystem::path& caseDir)
+{
+    std::vector<TimeDirectory> times = findTimes(caseDir);
+    if (times.size() < 2)
+    {
+        throw FatalError("the run in " + caseDir.string() + " wrote no time folder after 0");
+    }
+    return times;
+}
+
+}  // namespace gearSPH
