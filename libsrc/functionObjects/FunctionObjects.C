@@ -1,6 +1,7 @@
 #include "functionObjects/FunctionObjects.H"
 
 #include "dictionary/FatalError.H"
+#include "particles/TemperatureStatistics.H"
 
 #include <algorithm>
 #include <cstdio>
@@ -122,46 +123,27 @@ void GearTemperature::writeHeader()
 
 void GearTemperature::write(const TimeState& state, const ParticleSet& particles, const LeapFrog&)
 {
-    struct Stats
-    {
-        double mass = 0, mT = 0, heat = 0;
-        double min = std::numeric_limits<double>::max(), max = -std::numeric_limits<double>::max();
-    };
-    std::vector<Stats> gears(scene_.gears.size());
-    Stats oil;
+    std::vector<std::string> names;
+    for (const Gear& gear : scene_.gears) names.push_back(gear.name);
+    const GearAndOilTemperatures stats = temperatureStatistics(particles, names);
     const double cpGear = scene_.gearMaterial ? scene_.gearMaterial->Cp : 0;
-    for (std::size_t i = 0; i < particles.size(); ++i)
-    {
-        Stats* s = nullptr;
-        double cp = 0;
-        if (particles.kind[i] == Kind::fluid) { s = &oil; cp = scene_.oil.Cp; }
-        else if (particles.kind[i] == Kind::gear) { s = &gears[particles.body[i]]; cp = cpGear; }
-        if (!s) continue;
-        const double m = particles.mass[i], T = particles.T[i];
-        s->mass += m;
-        s->mT += m*T;
-        s->heat += m*cp*T;
-        s->min = std::min(s->min, T);
-        s->max = std::max(s->max, T);
-    }
     char text[64];
     std::snprintf(text, sizeof text, "%.9g", state.value);
     file() << text;
     double total = 0;
-    auto put = [&](const Stats& s)
+    auto put = [&](const TemperatureStatistics& s, double cp)
     {
-        const double mean = s.mass > 0 ? s.mT/s.mass : 0;
-        for (double q : {mean, s.mass > 0 ? s.min : 0, s.mass > 0 ? s.max : 0})
+        for (double q : {s.mean(), s.min, s.max})
         {
-            std::snprintf(text, sizeof text, "\t%.9g", q);
+            std::snprintf(text, sizeof text, "\t%.9g", s.empty() ? 0.0 : q);
             file() << text;
         }
-        std::snprintf(text, sizeof text, "\t%.12g", s.heat);
+        std::snprintf(text, sizeof text, "\t%.12g", cp*s.massT);
         file() << text;
-        total += s.heat;
+        total += cp*s.massT;
     };
-    for (const Stats& s : gears) put(s);
-    put(oil);
+    for (const TemperatureStatistics& s : stats.gears) put(s, cpGear);
+    put(stats.oil, scene_.oil.Cp);
     std::snprintf(text, sizeof text, "\t%.12g\n", total);
     file() << text;
 }

@@ -42,6 +42,15 @@ void warn(const Dictionary& dict, const std::string& key,
 
 double involuteFunction(double a) { return std::tan(a) - a; }
 
+// "'wheel' turns 15 rpm clockwise (x 60 teeth = 900)": for kinematic warnings.
+std::string motion(const Gear& g)
+{
+    const double n = std::abs(g.omega)/rpm;
+    return "'" + g.name + "' turns " + str(n) + " rpm"
+         + (g.omega > 0 ? " counterClockwise" : g.omega < 0 ? " clockwise" : "")
+         + " (x " + std::to_string(g.shape.teeth()) + " teeth = " + str(n*g.shape.teeth()) + ")";
+}
+
 // A number that must be > 0 when given, else the default (recorded).
 double positiveOrDefault(const Dictionary& d, const std::string& key, double fallback)
 {
@@ -359,12 +368,10 @@ std::vector<Gear> readGears(const Dictionary& gearDict)
             if (std::abs(g.omega - kinematic) > 1e-9*std::max(std::abs(kinematic), 1e-12)
                 && (d.found("speed") || d.found("sense")))
             {
-                std::ostringstream m;
-                m << "the pair '" << partner->name << "'-'" << name
-                  << "' does not mesh kinematically: Omega z = " << str(partner->omega*partner->shape.teeth()/rpm)
-                  << " rpm for '" << partner->name << "' but " << str(g.omega*g.shape.teeth()/rpm)
-                  << " rpm for '" << name << "' (meshing needs equal magnitudes, opposite senses)";
-                warn(d, d.found("speed") ? "speed" : "sense", m.str(),
+                const std::string m = "the pair '" + partner->name + "'-'" + name
+                    + "' does not mesh kinematically: " + motion(*partner) + ", " + motion(g)
+                    + "; meshing needs Omega1 z1 = Omega2 z2 in opposite senses";
+                warn(d, d.found("speed") ? "speed" : "sense", m,
                      "the gears are rigid and their motion prescribed, so their teeth will pass "
                      "through each other; leave speed and sense out to take "
                      + str(std::abs(kinematic)/rpm) + " rpm "
@@ -445,9 +452,8 @@ std::vector<Gear> readGears(const Dictionary& gearDict)
             {
                 warn(d, d.found("speed") ? "speed" : placeKey,
                      "the pair '" + a.name + "'-'" + b.name + "' does not mesh kinematically: "
-                     "their tip circles cross but Omega z differs ("
-                     + str(a.omega*a.shape.teeth()/rpm) + " and "
-                     + str(b.omega*b.shape.teeth()/rpm) + " rpm)",
+                     "their tip circles cross but " + motion(a) + ", " + motion(b)
+                     + "; meshing needs Omega1 z1 = Omega2 z2 in opposite senses",
                      "the teeth will pass through each other");
             }
         }

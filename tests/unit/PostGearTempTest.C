@@ -355,7 +355,7 @@ TEST_F(PostGearTemp, rerunReplacesTheFileAndLeavesNoTemporaryFiles)
     }
     std::sort(files.begin(), files.end());
     std::vector<std::string> want{"gearTemperature.dat", "gearTemperature.gp"};
-    if (haveGnuplot()) want.insert(want.begin() + 1, "gearTemperature.png");
+    if (haveGnuplot()) want.push_back("gearTemperature.png");
     EXPECT_EQ(files, want);
     expectRows(readDat(output("0")/"gearTemperature.dat"), {"0", "0.05", "0.1"});
 }

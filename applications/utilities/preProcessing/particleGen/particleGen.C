@@ -190,7 +190,8 @@ int main(int argc, char* argv[])
         }
         if (!later.empty() && !overwrite)
         {
-            throw FatalError("the case " + run->dir().string() + " has time folders after 0 ("
+            throw FatalError("the case " + fs::absolute(run->dir()).lexically_normal().string()
+                             + " has time folders after 0 ("
                              + timeList(later) + "), computed from the present 0/; a new 0/ would "
                              "not match them, and gearSPHFoam (startFrom latestTime) would carry on "
                              "from them as if nothing had changed",
