@@ -1,6 +1,7 @@
 #include "case/ControlDict.H"
 
 #include <cmath>
+#include <cstdio>
 
 namespace gearSPH
 {
@@ -20,6 +21,13 @@ Enum toEnum(const std::string& word, const std::vector<std::string>& valid)
         }
     }
     return static_cast<Enum>(0);
+}
+
+std::string number(double value)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.12g", value);
+    return text;
 }
 
 int precisionEntry(const Dictionary& dict, const std::string& key, int fallback)
@@ -60,7 +68,7 @@ ControlDict ControlDict::read(const std::filesystem::path& caseDir)
     if (c.startFrom == StartFrom::startTime && !(c.endTime > c.startTime))
     {
         dict.fail("endTime", "endTime " + dict.get<std::string>("endTime")
-                  + " is not after startTime " + std::to_string(c.startTime)
+                  + " is not after startTime " + number(c.startTime)
                   + ": there is nothing to run");
     }
     c.deltaT = dict.getPositive("deltaT");

@@ -2,11 +2,16 @@
 
 #include "dictionary/FatalError.H"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
+#include <cstdlib>
 #include <ostream>
 #include <sstream>
+
+#include <sys/stat.h>
 
 namespace gearSPH
 {
@@ -16,15 +21,49 @@ namespace
 
 std::atomic<int> pendingSignal{0};
 
+// The first SIGINT/SIGTERM asks for write-and-stop at the end of the step;
+// a second one stops at once (the default action), as a second Ctrl-C is
+// meant to: a time folder appears whole or not at all, so nothing is left
+// half written. signal() is async-signal-safe.
 extern "C" void requestStop(int signal)
 {
     pendingSignal = signal;
+    std::signal(signal, SIG_DFL);
+}
+
+// A number as a message shows it: "0.5", not std::to_string's "0.500000".
+std::string str(double value)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%.12g", value);
+    return text;
+}
+
+// The case folder as a message names it: absolute, without "/.".
+std::string caseName(const std::filesystem::path& dir)
+{
+    std::error_code ec;
+    std::filesystem::path p = std::filesystem::absolute(dir, ec).lexically_normal();
+    if (ec) return dir.string();
+    if (p.filename().empty() && p.has_relative_path()) p = p.parent_path();
+    return p.string();
 }
 
 // t equals target within round-off of the accumulated steps.
 bool hits(double t, double target)
 {
     return std::abs(t - target) <= 1e-9*std::max(1.0, std::abs(target));
+}
+
+const char* writeControlName(WriteControl w)
+{
+    switch (w)
+    {
+        case WriteControl::timeStep: return "timeStep";
+        case WriteControl::runTime: return "runTime";
+        case WriteControl::adjustableRunTime: return "adjustableRunTime";
+    }
+    return "?";
 }
 
 const char* stopAtName(StopAt s)
@@ -52,7 +91,7 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
     const std::filesystem::path controlDict = run.system("controlDict");
     if (times.empty())
     {
-        throw FatalError("no time folder to start from in " + run.dir().string(), {},
+        throw FatalError("no time folder to start from in " + caseName(run.dir()), {},
             "run particleGen first: it writes the 0 folder");
     }
     switch (control_.startFrom)
@@ -70,7 +109,7 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
             {
                 std::string available;
                 for (const TimeDirectory& t : times) available += " " + t.name;
-                throw FatalError("startTime " + std::to_string(control_.startTime)
+                throw FatalError("startTime " + str(control_.startTime)
                     + " in " + controlDict.string() + " has no time folder (available:"
                     + available + ")", {}, "set startTime to one of them, or startFrom latestTime");
             }
@@ -79,7 +118,7 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
     if (!overwrite && start_.value < times.back().value)
     {
         throw FatalError("starting from " + start_.name + " would overwrite the later time "
-            "folders up to " + times.back().name + " in " + run.dir().string(), {},
+            "folders up to " + times.back().name + " in " + caseName(run.dir()), {},
             "use startFrom latestTime to continue, delete the later folders, or "
             "give -overwrite to replace them");
     }
@@ -93,15 +132,31 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
     if (start_.value >= control_.endTime && !hits(start_.value, control_.endTime))
     {
         throw FatalError("the start time " + start_.name + " is past endTime "
-            + std::to_string(control_.endTime), {}, "raise endTime in system/controlDict");
+            + str(control_.endTime) + " in " + controlDict.string(), {},
+            "raise endTime in system/controlDict");
     }
     if (hits(start_.value, control_.endTime))
     {
         running_ = false;
         stopReason_ = "end time " + start_.name + " already reached";
     }
-    controlDictTime_ = std::filesystem::last_write_time(controlDict);
+    controlDictStamp_ = stamp(controlDict);
     previousT_ = start_.value;
+    lastName_ = start_.name;
+    lastValue_ = start_.value;
+}
+
+std::string RunTime::stamp(const std::filesystem::path& file)
+{
+    // Modification time, size and inode: an edit within the file system's
+    // time resolution, or a file replaced by rename (foamSetEntry, editors),
+    // is still noticed.
+    struct stat s;
+    if (::stat(file.c_str(), &s) != 0) return {};
+    std::ostringstream os;
+    os << s.st_mtim.tv_sec << '.' << s.st_mtim.tv_nsec << ':' << s.st_size << ':' << s.st_ino
+       << ':' << s.st_dev;
+    return os.str();
 }
 
 double RunTime::nextWriteTime(double t) const
@@ -157,6 +212,10 @@ void RunTime::stepDone(double& t, long index)
         write_ = true;
         running_ = false;
         stopReason_ = signal == SIGINT ? "SIGINT received" : "SIGTERM received";
+        log_ << "\n" << stopReason_ << " at t = " << str(t) << " (step " << index
+             << "): writing time " << timeName(t)
+             << " and stopping (a second signal stops at once, without writing)"
+             << std::endl;
     }
     switch (control_.stopAt)
     {
@@ -169,15 +228,43 @@ void RunTime::stepDone(double& t, long index)
             if (write_) { running_ = false; stopReason_ = "stopAt nextWrite"; }
             break;
     }
+    if (write_) distinctName(t);
+}
+
+void RunTime::distinctName(double t)
+{
+    // A folder name must tell its time from the time last written (or
+    // started from): else a later time would replace an earlier one without
+    // a word, as 0.016 and 0.02 both make "0.02" at timePrecision 1. So the
+    // name must not be the last one, and must be off its time by less than
+    // a tenth of the time since the last (OpenFOAM raises timePrecision in
+    // such cases too).
+    if (t == lastValue_) return;
+    const double spacing = std::abs(t - lastValue_);
+    auto unclear = [&]
+    {
+        const std::string name = timeName(t);
+        return name == lastName_ || !(std::abs(std::strtod(name.c_str(), nullptr) - t) < 0.1*spacing);
+    };
+    const int before = control_.timePrecision;
+    while (control_.timePrecision < 17 && unclear()) ++control_.timePrecision;
+    if (control_.timePrecision != before)
+    {
+        log_ << "Warning: at timePrecision " << before << " the folder name of time " << str(t)
+             << " would not tell it from time " << str(lastValue_) << " (" << lastName_
+             << "); raised timePrecision to " << control_.timePrecision
+             << " for this run (raise it in system/controlDict)\n";
+    }
+    lastName_ = timeName(t);
+    lastValue_ = t;
 }
 
 void RunTime::reread(double t)
 {
     const std::filesystem::path file = case_.system("controlDict");
-    std::error_code error;
-    const auto stamp = std::filesystem::last_write_time(file, error);
-    if (error || stamp == controlDictTime_) return;
-    controlDictTime_ = stamp;
+    const std::string now = stamp(file);
+    if (now.empty() || now == controlDictStamp_) return;
+    controlDictStamp_ = now;
     try
     {
         ControlDict fresh = ControlDict::read(case_.dir());
@@ -191,12 +278,32 @@ void RunTime::reread(double t)
         note("deltaT", control_.deltaT, fresh.deltaT);
         note("maxDeltaT", control_.maxDeltaT, fresh.maxDeltaT);
         note("adjustTimeStep", control_.adjustTimeStep, fresh.adjustTimeStep);
-        note("writeControl", int(control_.writeControl), int(fresh.writeControl));
+        note("writeControl", writeControlName(control_.writeControl),
+             writeControlName(fresh.writeControl));
         note("purgeWrite", control_.purgeWrite, fresh.purgeWrite);
         note("stopAt", stopAtName(control_.stopAt), stopAtName(fresh.stopAt));
-        // The start choice and formats of this run stay as they started.
+        note("writeFormat", std::string(control_.writeFormat == WriteFormat::binary
+             ? "binary" : "ascii"), std::string(fresh.writeFormat == WriteFormat::binary
+             ? "binary" : "ascii"));
+        note("writePrecision", control_.writePrecision, fresh.writePrecision);
+        auto formatName = [](TimeFormat f)
+        {
+            return std::string(f == TimeFormat::fixed ? "fixed"
+                               : f == TimeFormat::scientific ? "scientific" : "general");
+        };
+        note("timeFormat", formatName(control_.timeFormat), formatName(fresh.timeFormat));
+        note("timePrecision", control_.timePrecision, fresh.timePrecision);
+        note("runTimeModifiable", control_.runTimeModifiable, fresh.runTimeModifiable);
+        // Where this run started is history: a new startFrom or startTime
+        // applies to the next start.
+        if (fresh.startFrom != control_.startFrom || fresh.startTime != control_.startTime)
+        {
+            changes << "    startFrom/startTime: changed; used at the next start, not by this run\n";
+        }
         fresh.startFrom = control_.startFrom;
         fresh.startTime = control_.startTime;
+        // A precision raised to keep time names apart stays raised.
+        fresh.timePrecision = std::max(fresh.timePrecision, control_.timePrecision);
         if (fresh.endTime <= t)
         {
             changes << "    endTime " << fresh.endTime << " is not after the current time "
@@ -231,7 +338,15 @@ void RunTime::purge(double latestWritten) const
     const std::size_t keep = static_cast<std::size_t>(control_.purgeWrite);
     for (std::size_t i = 0; i + keep < written.size(); ++i)
     {
-        std::filesystem::remove_all(written[i].path);
+        // Renamed out of sight first: a kill during remove_all must not
+        // leave a half-deleted time folder that a restart would start from.
+        // The hidden name is one that writeTimeFolder clears as stale.
+        const std::filesystem::path aside =
+            case_.dir()/("." + written[i].name + ".purged.writing");
+        std::error_code ec;
+        std::filesystem::remove_all(aside, ec);
+        std::filesystem::rename(written[i].path, aside);
+        std::filesystem::remove_all(aside);
     }
 }
 

@@ -19,9 +19,10 @@ namespace gearSPH
 class RunTime
 {
 public:
-    // Installs the SIGINT/SIGTERM handlers; chooses the start folder from
-    // startFrom. Refuses (FatalError) to start where later time folders
-    // exist, unless overwrite.
+    // Installs the SIGINT/SIGTERM handlers (the first signal writes and
+    // stops at the end of the step, a second stops at once); chooses the
+    // start folder from startFrom. Refuses (FatalError) to start where
+    // later time folders exist, unless overwrite.
     RunTime(const Case& run, ControlDict control, bool overwrite, std::ostream& log);
 
     const ControlDict& control() const { return control_; }
@@ -38,7 +39,8 @@ public:
 
     bool writeTime() const { return write_; }
     bool running() const { return running_; }
-    // Why the run stopped ("end time reached", "SIGINT", "stopAt writeNow").
+    // Why the run stopped ("end time reached", "SIGINT received",
+    // "stopAt writeNow").
     const std::string& stopReason() const { return stopReason_; }
 
     std::string timeName(double t) const { return control_.timeName(t); }
@@ -49,13 +51,20 @@ public:
 private:
     void reread(double t);
     double nextWriteTime(double t) const;
+    // Raises timePrecision where the folder name of t would not tell it
+    // from the time last written (or started from).
+    void distinctName(double t);
+    // What identifies the file's present version (mtime, size, inode).
+    static std::string stamp(const std::filesystem::path& file);
 
     const Case& case_;
     ControlDict control_;
     std::ostream& log_;
     TimeDirectory start_;
-    std::filesystem::file_time_type controlDictTime_;
+    std::string controlDictStamp_;
     double previousT_ = 0;
+    std::string lastName_;   // of the time last written, or the start
+    double lastValue_ = 0;
     bool write_ = false;
     bool running_ = true;
     std::string stopReason_;

@@ -18,14 +18,7 @@ FunctionObject::FunctionObject(const Case& run, const Dictionary& dict,
     if (interval < 1) dict.fail("writeInterval", "writeInterval (in time steps) must be >= 1");
     interval_ = interval;
     const std::string type = dict.get<std::string>("type");
-    const std::filesystem::path folder = run.dir()/"postProcessing"/name/startTime;
-    std::filesystem::create_directories(folder);
-    path_ = (folder/(type + ".dat")).string();
-    file_.open(path_);
-    if (!file_)
-    {
-        throw FatalError("cannot write " + path_, {}, "check the case folder's permissions");
-    }
+    path_ = (run.dir()/"postProcessing"/name/startTime/(type + ".dat")).string();
 }
 
 void FunctionObject::execute(const TimeState& state, const ParticleSet& particles,
@@ -33,6 +26,14 @@ void FunctionObject::execute(const TimeState& state, const ParticleSet& particle
 {
     if (!headerWritten_)
     {
+        // Opened at the first step, once every entry has been checked, so
+        // that a bad entry leaves nothing behind.
+        std::filesystem::create_directories(std::filesystem::path(path_).parent_path());
+        file_.open(path_);
+        if (!file_)
+        {
+            throw FatalError("cannot write " + path_, {}, "check the case folder's permissions");
+        }
         writeHeader();
         headerWritten_ = true;
     }

@@ -45,6 +45,10 @@ public:
     // always the same order for the same particles.
     template<class F>
     void forEachNeighbour(const Vector2& xi, F&& f) const;
+    // Calls f(begin, end) for each range of sorted particles in the 3x3
+    // cells around xi (one range per row, three at a periodic seam).
+    template<class F>
+    void forEachNeighbourRange(const Vector2& xi, F&& f) const;
 
     double cellSize() const { return cellSize_; }
     // Cell index of a point (clamped to the grid).
@@ -98,12 +102,10 @@ inline int CellList::cellOf(const Vector2& x) const
 }
 
 template<class F>
-void CellList::forEachNeighbour(const Vector2& xi, F&& f) const
+void CellList::forEachNeighbourRange(const Vector2& xi, F&& f) const
 {
-    const std::vector<Vector2>& x = *x_;
     const int c = cellOf(xi);
     const int ci = c % nx_, cj = c / nx_;
-    const bool wrapped = periodicity_.any();
     for (int dj = -1; dj <= 1; ++dj)
     {
         int j = cj + dj;
@@ -112,30 +114,36 @@ void CellList::forEachNeighbour(const Vector2& xi, F&& f) const
             if (!periodicity_.periodic[1]) continue;
             j = (j + ny_) % ny_;
         }
-        if (!wrapped || !periodicity_.periodic[0] || (ci > 0 && ci < nx_ - 1))
+        if (!periodicity_.periodic[0] || (ci > 0 && ci < nx_ - 1))
         {
             // The three cells of this row are one contiguous range.
             const int i0 = ci > 0 ? ci - 1 : 0;
             const int i1 = ci < nx_ - 1 ? ci + 1 : nx_ - 1;
-            const std::size_t b = start_[j*nx_ + i0], e = start_[j*nx_ + i1 + 1];
-            for (std::size_t k = b; k < e; ++k)
-            {
-                Vector2 r = xi - x[k];
-                if (wrapped) r = periodicity_.nearestImage(r);
-                f(k, r);
-            }
+            f(std::size_t(start_[j*nx_ + i0]), std::size_t(start_[j*nx_ + i1 + 1]));
             continue;
         }
         for (int di = -1; di <= 1; ++di)
         {
             const int i = (ci + di + nx_) % nx_;
-            const std::size_t b = start_[j*nx_ + i], e = start_[j*nx_ + i + 1];
-            for (std::size_t k = b; k < e; ++k)
-            {
-                f(k, periodicity_.nearestImage(xi - x[k]));
-            }
+            f(std::size_t(start_[j*nx_ + i]), std::size_t(start_[j*nx_ + i + 1]));
         }
     }
+}
+
+template<class F>
+void CellList::forEachNeighbour(const Vector2& xi, F&& f) const
+{
+    const std::vector<Vector2>& x = *x_;
+    const bool wrapped = periodicity_.any();
+    forEachNeighbourRange(xi, [&](std::size_t b, std::size_t e)
+    {
+        for (std::size_t k = b; k < e; ++k)
+        {
+            Vector2 r = xi - x[k];
+            if (wrapped) r = periodicity_.nearestImage(r);
+            f(k, r);
+        }
+    });
 }
 
 }  // namespace gearSPH

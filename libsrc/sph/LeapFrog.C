@@ -3,9 +3,9 @@
 #include "dictionary/FatalError.H"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <sstream>
 
 namespace gearSPH
@@ -31,21 +31,46 @@ const char* const removedKey = "removed";
 
 }  // namespace
 
-LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles)
+LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& state)
 :
     scene_(scene),
     kernel_(scene.sph.kernel, scene.h()),
     eos_{scene.oil.rho, 0},
     cells_(kernel_.support(), scene.sph.periodicity)
 {
-    const SoundSpeed c = soundSpeed(scene, particles);
-    eos_.c0 = c.c0;
-    c0Reason_ = c.reason;
+    // c0 and the default domain come from the start configuration and are
+    // kept in the time state, so that a restart uses exactly the same.
+    const auto kept = state.extra.find("c0");
+    if (kept != state.extra.end() && !scene.sph.c0)
+    {
+        eos_.c0 = kept->second;
+        std::ostringstream why;
+        why << "c0 = " << eos_.c0 << " m/s (chosen by the c0Factor rule at the start of the run, "
+               "kept on restart)";
+        c0Reason_ = why.str();
+    }
+    else
+    {
+        const SoundSpeed c = soundSpeed(scene, particles);
+        eos_.c0 = c.c0;
+        c0Reason_ = c.reason;
+        state.extra["c0"] = c.c0;
+    }
     gearLoads_.resize(scene.gears.size());
+    gHydrostatic_ = scene.g;
+    for (int d = 0; d < 2; ++d)
+    {
+        if (scene.sph.periodicity.periodic[d]) gHydrostatic_[d] = 0;
+    }
     if (scene.sph.domainMin)
     {
         domainMin_ = *scene.sph.domainMin;
         domainMax_ = *scene.sph.domainMax;
+    }
+    else if (state.extra.count("domainMinX"))
+    {
+        domainMin_ = Vector2(state.extra["domainMinX"], state.extra["domainMinY"]);
+        domainMax_ = Vector2(state.extra["domainMaxX"], state.extra["domainMaxY"]);
     }
     else
     {
@@ -59,30 +84,34 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles)
         const Vector2 margin = 0.2*(domainMax_ - domainMin_);
         domainMin_ -= margin;
         domainMax_ += margin;
+        state.extra["domainMinX"] = domainMin_[0];
+        state.extra["domainMinY"] = domainMin_[1];
+        state.extra["domainMaxX"] = domainMax_[0];
+        state.extra["domainMaxY"] = domainMax_[1];
     }
 }
 
+const Vector2& LeapFrog::domainMin() const { return domainMin_; }
+const Vector2& LeapFrog::domainMax() const { return domainMax_; }
+
 void LeapFrog::initialiseHydrostatic(ParticleSet& particles) const
 {
-    const double gNorm = scene_.g.norm();
+    const double gNorm = gHydrostatic_.norm();
     if (gNorm == 0) return;
-    const Vector2 up = -scene_.g/gNorm;
-    const Vector2 across = perpendicular(up);
-    // The free surface above each column of resting fluid, one dx wide.
-    std::map<long, double> surface;
-    const double dx = scene_.dx;
-    auto column = [&](const Vector2& x) { return std::lround(std::floor(x.dot(across)/dx)); };
+    const Vector2 up = -gHydrostatic_/gNorm;
+    // One free surface for all resting fluid, half a spacing above its top
+    // particle: fluid under a gear is connected to the pool around it, so a
+    // column-by-column surface would leave it without its pressure.
+    double surface = -std::numeric_limits<double>::max();
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         if (particles.kind[i] != Kind::fluid || particles.v[i].squaredNorm() > 0) continue;
-        const double height = particles.x[i].dot(up) + 0.5*dx;
-        auto [it, fresh] = surface.emplace(column(particles.x[i]), height);
-        if (!fresh) it->second = std::max(it->second, height);
+        surface = std::max(surface, particles.x[i].dot(up) + 0.5*scene_.dx);
     }
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         if (particles.kind[i] != Kind::fluid || particles.v[i].squaredNorm() > 0) continue;
-        const double depth = surface[column(particles.x[i])] - particles.x[i].dot(up);
+        const double depth = surface - particles.x[i].dot(up);
         particles.rho[i] = eos_.density(eos_.rho0*gNorm*depth);
     }
 }
@@ -100,13 +129,35 @@ void LeapFrog::sortByCell(ParticleSet& particles)
 {
     const std::vector<std::size_t>& order = cells_.build(particles.x);
     particles.permute(order);
+    if (!settling_.empty())
+    {
+        std::vector<char> settling(order.size());
+        for (std::size_t i = 0; i < order.size(); ++i) settling[i] = settling_[order[i]];
+        settling_.swap(settling);
+    }
     fields_.resize(particles.size());
     const std::size_t n = particles.size();
+    fluidBefore_.resize(n + 1);
+    fluidBefore_[0] = 0;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        fluidBefore_[i + 1] = fluidBefore_[i] + (particles.kind[i] == Kind::fluid);
+    }
     #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
     {
         if (particles.kind[i] == Kind::fluid) particles.p[i] = eos_.pressure(particles.rho[i]);
     }
+}
+
+bool LeapFrog::fluidNear(const Vector2& x) const
+{
+    bool any = false;
+    cells_.forEachNeighbourRange(x, [&](std::size_t b, std::size_t e)
+    {
+        any = any || fluidBefore_[e] > fluidBefore_[b];
+    });
+    return any;
 }
 
 Vector2 LeapFrog::solidAcceleration(const ParticleSet& particles, std::size_t i, double t) const
@@ -130,6 +181,14 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
     {
         if (particles.kind[i] == Kind::fluid) continue;
         double sumW = 0, sumPW = 0;
+        if (!fluidNear(particles.x[i]))
+        {
+            fields_.solidPressure[i] = 0;
+            fields_.solidDensity[i] = eos_.rho0;
+            fields_.ghostVelocity[i] = particles.v[i];
+            fields_.active[i] = 0;
+            continue;
+        }
         Vector2 sumRhoRW = Vector2::Zero(), sumVW = Vector2::Zero();
         cells_.forEachNeighbour(particles.x[i], [&](std::size_t j, const Vector2& r)
         {
@@ -144,7 +203,7 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
         });
         if (sumW > 0)
         {
-            const Vector2 ga = scene_.g - solidAcceleration(particles, i, t);
+            const Vector2 ga = gHydrostatic_ - solidAcceleration(particles, i, t);
             // Keep 1 + p/B > 0 so that the density stays real.
             const double p = std::max((sumPW + ga.dot(sumRhoRW))/sumW, -0.9*eos_.B());
             fields_.solidPressure[i] = p;
@@ -177,6 +236,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     const double cpOil = scene_.oil.Cp;
     const double cpGear = scene_.gearMaterial ? scene_.gearMaterial->Cp : 1;
     const Vector2 g = scene_.g;
+    const Vector2 gHydrostatic = gHydrostatic_;
     const bool wantGears = !scene_.gears.empty();
 
     #pragma omp parallel for schedule(dynamic, 256)
@@ -208,7 +268,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                     if (deltaHc0 > 0)
                     {
                         drho += densityDiffusion(deltaHc0, mB/rhoB, rhoA, rhoB,
-                            hydrostaticDensityDifference(eos_, g, r), r2, eta2, F);
+                            hydrostaticDensityDifference(eos_, gHydrostatic, r), r2, eta2, F);
                     }
                     if (heat)
                     {
@@ -246,7 +306,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             fields_.dvdt[a] = dv + g;
             fields_.dTdt[a] = cpDT/cpOil;
         }
-        else if (kindA == Kind::gear && (heat || wantGears))
+        else if (kindA == Kind::gear && (heat || (wantGears && fields_.active[a])))
         {
             // Gear particles: conduction (within and between gears, with the
             // oil; walls are adiabatic) and the fluid's force on them,
@@ -470,10 +530,20 @@ void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
 double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT,
                       bool adjustTimeStep, double fixedDeltaT)
 {
+    using Clock = std::chrono::steady_clock;
+    auto seconds = [](Clock::time_point a, Clock::time_point b)
+    { return std::chrono::duration<double>(b - a).count(); };
+    const auto t0 = Clock::now();
     time_ = state.value;
     sortByCell(particles);
+    const auto t1 = Clock::now();
     extrapolateToSolids(particles, time_);
+    const auto t2 = Clock::now();
     computeRates(particles);
+    const auto t3 = Clock::now();
+    timings_.neighbours += seconds(t0, t1);
+    timings_.solids += seconds(t1, t2);
+    timings_.rates += seconds(t2, t3);
     double dt = chooseDeltaT(particles, maxDeltaT);
     if (!adjustTimeStep) dt = std::min(fixedDeltaT, maxDeltaT);
 
@@ -493,6 +563,15 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
         const Kind kind = particles.kind[i];
         if (kind == Kind::fluid)
         {
+            if (!settling_.empty())
+            {
+                if (!settling_[i]) continue;  // moving fluid waits for t = 0
+                particles.v[i] = (particles.v[i] + kick*fields_.dvdt[i])*settleDecay_;
+                particles.rho[i] += kick*fields_.drhodt[i];
+                particles.x[i] += dt*particles.v[i];
+                if (periodic.any()) periodic.wrap(particles.x[i]);
+                continue;
+            }
             if (jet)
             {
                 // The inlet zone moves at the jet velocity (model.md §6).
@@ -514,20 +593,56 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
             particles.x[i] += dt*particles.v[i];
             if (periodic.any()) periodic.wrap(particles.x[i]);
         }
-        else if (kind == Kind::gear && heat)
+        else if (kind == Kind::gear && heat && settling_.empty())
         {
             particles.T[i] += kick*fields_.dTdt[i];
         }
+    }
+    if (!settling_.empty())
+    {
+        timings_.update += seconds(t3, Clock::now());
+        state.index += 1;
+        state.deltaT0 = dt;
+        return dt;
     }
     moveSolids(particles, time_ + dt);
     feedJet(particles, state, dt);
     removeEscaped(particles, state);
 
+    timings_.update += seconds(t3, Clock::now());
     state.value = time_ + dt;
     state.index += 1;
     state.deltaT0 = dt;
     state.deltaT = dt;
     return dt;
+}
+
+long LeapFrog::settle(ParticleSet& particles)
+{
+    const double settleTime = scene_.sph.settleTime;
+    if (settleTime <= 0) return 0;
+    settling_.assign(particles.size(), 0);
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        settling_[i] = particles.kind[i] == Kind::fluid && particles.v[i].squaredNorm() == 0;
+    }
+    TimeState pseudo;
+    double s = 0;
+    long steps = 0;
+    while (s < settleTime)
+    {
+        const double dtMax = std::numeric_limits<double>::max();
+        // The decay factor of this step is set before it from the last dt.
+        settleDecay_ = std::exp(-(pseudo.deltaT0 > 0 ? pseudo.deltaT0 : 0)*5/settleTime);
+        s += step(particles, pseudo, dtMax, true, 0);
+        ++steps;
+    }
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (settling_[i]) particles.v[i] = Vector2::Zero();
+    }
+    settling_.clear();
+    return steps;
 }
 
 std::size_t LeapFrog::countFluidInsideSolids(const ParticleSet& particles, double t) const

@@ -43,14 +43,29 @@ struct StepDiagnostics
     const char* limitingStep = "";   // which limit set the time step
 };
 
+// Wall-clock seconds spent in each part of the step, summed over steps.
+struct StepTimings
+{
+    double neighbours = 0;   // cell list and sort
+    double solids = 0;       // extrapolation onto wall and gear particles
+    double rates = 0;        // continuity, momentum, heat, gear loads
+    double update = 0;       // time step, kick, drift, gears, jet, removal
+    double total() const { return neighbours + solids + rates + update; }
+};
+
 class LeapFrog
 {
 public:
-    LeapFrog(const Scene& scene, const ParticleSet& particles);
+    // Takes c0 and the default domain from state.extra when a restart has
+    // them, else chooses them and records them there.
+    LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& state);
 
     double c0() const { return eos_.c0; }
     const std::string& c0Reason() const { return c0Reason_; }
     const TaitEquationOfState& eos() const { return eos_; }
+    // Fluid leaving this box is removed (periodic directions excepted).
+    const Vector2& domainMin() const;
+    const Vector2& domainMax() const;
 
     // Sets resting fluid to the hydrostatic density (t = 0 only).
     void initialiseHydrostatic(ParticleSet& particles) const;
@@ -58,12 +73,19 @@ public:
     // periodic positions. Called once before the first step.
     void prepare(ParticleSet& particles, const TimeState& state) const;
 
+    // Lets the resting fluid settle for scene.sph.settleTime of pseudo-time
+    // (t stays 0): gears stand still, the jet is not fed, other moving
+    // fluid is held, and velocities decay with time scale settleTime/5.
+    // Ends with the settled fluid at rest. Returns the pseudo-steps taken.
+    long settle(ParticleSet& particles);
+
     // Computes the rates at state.value, chooses Δt (at most maxDeltaT),
     // advances particles and state by it, and returns it.
     double step(ParticleSet& particles, TimeState& state, double maxDeltaT,
                 bool adjustTimeStep, double fixedDeltaT);
 
     const StepDiagnostics& diagnostics() const { return diagnostics_; }
+    const StepTimings& timings() const { return timings_; }
     const std::vector<GearLoad>& gearLoads() const { return gearLoads_; }
 
     // Fluid particles inside a gear or behind a tank wall: must stay zero.
@@ -87,9 +109,21 @@ private:
     StepFields fields_;
     std::vector<GearLoad> gearLoads_;
     StepDiagnostics diagnostics_;
+    StepTimings timings_;
     std::vector<char> remove_;
+    // fluidBefore_[k]: fluid particles among the first k (cell order), so
+    // that a cell range [b, e) holds fluid iff fluidBefore_[e] > fluidBefore_[b].
+    std::vector<std::uint32_t> fluidBefore_;
+    bool fluidNear(const Vector2& x) const;
+    // While settling: which particles settle (resting fluid), in the
+    // particles' current order, and the velocity decay time.
+    std::vector<char> settling_;
+    double settleDecay_ = 0;
     double time_ = 0;
     Vector2 domainMin_, domainMax_;
+    // Gravity less its periodic components: a periodic direction carries no
+    // hydrostatic pressure gradient (a body-force-driven channel, say).
+    Vector2 gHydrostatic_;
 };
 
 }  // namespace gearSPH

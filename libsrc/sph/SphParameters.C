@@ -37,6 +37,8 @@ SphParameters SphParameters::read(const std::filesystem::path& file)
     }
     s.heatTransfer = dict.getOrDefault<bool>("heatTransfer", s.heatTransfer);
     s.hydrostaticStart = dict.getOrDefault<bool>("hydrostaticStart", s.hydrostaticStart);
+    s.settleTime = dict.getOrDefault<double>("settleTime", s.settleTime);
+    if (s.settleTime < 0) dict.fail("settleTime", "settleTime must be >= 0 (0 = no settling)");
     s.maxDensityVariation = dict.getOrDefault<double>("maxDensityVariation", s.maxDensityVariation);
     if (!(s.maxDensityVariation > 0)) dict.fail("maxDensityVariation", "maxDensityVariation must be > 0");
 

@@ -26,6 +26,11 @@ struct SphParameters
     double maxHeatNumber = 0.1;     // maxHeatNumber         dt k/(rho c_p h^2)
     bool heatTransfer = true;       // heatTransfer          on | off
     bool hydrostaticStart = true;   // hydrostaticStart      resting fluid starts at hydrostatic density
+    // settleTime [s]: before t = 0, the resting fluid settles with damped
+    // motion for this pseudo-time while gears stand still, so that it closes
+    // the gaps a lattice leaves against curved solids (gaps under pressure
+    // drive a violent start otherwise). 0 = off.
+    double settleTime = 0;
     double maxDensityVariation = 0.03; // maxDensityVariation  |rho/rho0 - 1| that stops the run
     // domain { min (x y); max (x y); periodic (x y); }: fluid leaving it is
     // removed and counted; periodic directions wrap.

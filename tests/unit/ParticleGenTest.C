@@ -1,11 +1,13 @@
-// particleGen: the lattices of tank, pool, gears and jet (library), and the
-// utility itself run on temporary cases: the paper's scenes, the spacing and
-// separation of kinds, and every input mistake it must name.
+// particleGen: the lattices of tank, pool, gears, jet and regions (library),
+// and the utility itself run on temporary cases: the paper's scenes, the
+// validation scenes, the spacing and separation of kinds, the initial
+// fields of regions, and every input mistake it must name.
 
 #include "geometry/GearTrain.H"
 #include "geometry/Jet.H"
 #include "geometry/Lattice.H"
 #include "geometry/PointGrid.H"
+#include "geometry/Region.H"
 #include "particles/FieldIO.H"
 #include "particles/ParticleSet.H"
 
@@ -543,4 +545,527 @@ TEST(ParticleGen, refusesToReplaceZeroWhenLaterTimesExistUnlessOverwrite)
     fs::remove_all(c.dir()/"0.05");
     r = particleGen(c);
     EXPECT_EQ(r.code, 0) << r.err;
+}
+
+// ---------------------------------------------------------------- regions
+
+namespace
+{
+
+// particleGenDict text parsed as the file itself, for the library readers.
+Dictionary genDictOf(const std::string& text)
+{
+    return Dictionary::parse(header("particleGenDict") + text, "system/particleGenDict");
+}
+
+// A case of regions only (no gears), with sphDict text of its own.
+void writeRegionCase(const TempCase& c, const std::string& gen,
+                     const std::string& sph = "hOverDx 1.2;\n")
+{
+    c.writeScene(gen, "");
+    write(c.dir()/"system/sphDict", header("sphDict") + sph);
+}
+
+// The error names the file, the region and the keyword.
+void expectRegionError(const Result& r, const std::string& region, const std::string& key,
+                       const std::string& message)
+{
+    EXPECT_NE(r.code, 0);
+    EXPECT_TRUE(has(r.err, "system/particleGenDict, line")) << r.err;
+    EXPECT_TRUE(has(r.err, "region '" + region + "'") || has(r.err, "regions/" + region)) << r.err;
+    EXPECT_TRUE(has(r.err, "'" + key + "'") || has(r.err, key + " ")) << r.err;
+    EXPECT_TRUE(has(r.err, message)) << r.err;
+}
+
+const std::string boxCase = R"(
+dx 0.01;
+regions
+{
+    water { kind fluid; shape box; min (0 0 0); max (0.1 0.2 0); }
+}
+)";
+
+}  // namespace
+
+TEST(ParticleGen, regionBoxSitsOnItsLatticeWithSpacingDx)
+{
+    const double dx = 5e-3;
+    const std::vector<Region> regions = readRegions(genDictOf(R"(
+regions { column { kind fluid; shape box; min (0.01 0.02 0); max (0.06 0.1 0); } }
+)"), dx);
+    ASSERT_EQ(regions.size(), 1u);
+    const Region& r = regions[0];
+    EXPECT_EQ(r.name, "column");
+    EXPECT_EQ(r.kind, RegionKind::fluid);
+    EXPECT_EQ(r.nx, 10);
+    EXPECT_EQ(r.ny, 16);
+    const std::vector<RegionSite> sites = regionLattice(r, dx);
+    ASSERT_EQ(sites.size(), 160u);
+    PointGrid grid(2*dx);
+    for (const RegionSite& s : sites) grid.insert(s.x);
+    for (const RegionSite& s : sites)
+    {
+        EXPECT_DOUBLE_EQ(s.area, dx*dx);
+        // On min + (i + 1/2, j + 1/2) dx, inside the box.
+        const double i = (s.x[0] - 0.01)/dx - 0.5, j = (s.x[1] - 0.02)/dx - 0.5;
+        EXPECT_NEAR(i, std::round(i), 1e-9) << s.x.transpose();
+        EXPECT_NEAR(j, std::round(j), 1e-9) << s.x.transpose();
+        EXPECT_GT(s.x[0], 0.01);
+        EXPECT_LT(s.x[0], 0.06);
+        EXPECT_GT(s.x[1], 0.02);
+        EXPECT_LT(s.x[1], 0.1);
+        EXPECT_NEAR(grid.nearestDistanceExcludingSelf(s.x), dx, 1e-12) << s.x.transpose();
+    }
+    EXPECT_NEAR(sites.front().x[0], 0.01 + 0.5*dx, 1e-15);
+    EXPECT_NEAR(sites.back().x[1], 0.1 - 0.5*dx, 1e-15);
+}
+
+TEST(ParticleGen, regionAnnulusRingsAddUpToItsArea)
+{
+    const double dx = 1e-3;
+    for (const double inner : {0.02, 0.0})
+    {
+        const double outer = 0.05;
+        const std::vector<Region> regions = readRegions(genDictOf(
+            "regions { ring { kind wall; shape annulus; centre (0.1 0.2 0); innerRadius "
+            + std::to_string(inner) + "; outerRadius 0.05; } }\n"), dx);
+        const Region& r = regions.at(0);
+        ASSERT_EQ(r.rings, static_cast<int>(std::lround((outer - inner)/dx)));
+        const std::vector<RegionSite> sites = regionLattice(r, dx);
+        // Ring by ring: round(2 pi r/dx) equally spaced sites at r.
+        std::map<long, int> perRing;
+        double area = 0;
+        for (const RegionSite& s : sites)
+        {
+            const double radius = (s.x - Vector2(0.1, 0.2)).norm();
+            const double k = (radius - inner)/dx - 0.5;
+            ASSERT_NEAR(k, std::round(k), 1e-9) << s.x.transpose();
+            ++perRing[std::lround(k)];
+            area += s.area;
+        }
+        ASSERT_EQ(perRing.size(), static_cast<std::size_t>(r.rings));
+        std::size_t count = 0;
+        for (const auto& [k, n] : perRing)
+        {
+            const double radius = inner + (k + 0.5)*dx;
+            EXPECT_EQ(n, std::lround(2*pi*radius/dx)) << "ring " << k;
+            count += n;
+        }
+        EXPECT_EQ(count, sites.size());
+        EXPECT_NEAR(area/(pi*(outer*outer - inner*inner)), 1.0, 1e-12) << "innerRadius " << inner;
+    }
+
+    // Written by particleGen: the masses add up to rho0 times the area.
+    TempCase c("annulus");
+    writeRegionCase(c, R"(
+dx 1e-3;
+regions { drum { kind wall; shape annulus; centre (0 0 0); innerRadius 0.02; outerRadius 0.05; } }
+)");
+    const Result res = particleGen(c);
+    ASSERT_EQ(res.code, 0) << res.err;
+    const ParticleSet p = readTimeFolder(c.dir()/"0");
+    double mass = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        ASSERT_EQ(p.kind[i], Kind::wall);
+        ASSERT_DOUBLE_EQ(p.rho[i], 800);
+        mass += p.mass[i];
+    }
+    EXPECT_NEAR(mass/(pi*(0.05*0.05 - 0.02*0.02)*800), 1.0, 1e-12);
+    EXPECT_TRUE(has(res.out, "region drum (wall)")) << res.out;
+}
+
+TEST(ParticleGen, regionTaylorGreenVelocityPressureAndDensity)
+{
+    TempCase c("taylorGreen");
+    writeRegionCase(c, R"(
+dx 0.1;
+regions
+{
+    vortices
+    {
+        kind fluid; shape box; min (0 0 0); max (1 1 0);
+        velocity { type taylorGreen; U 2; L 1; }
+        pressure { type taylorGreen; U 2; L 1; }
+        temperature 300;
+    }
+}
+)", "hOverDx 1.2;\nc0 20;\n");
+    const Result r = particleGen(c);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const ParticleSet p = readTimeFolder(c.dir()/"0");
+    ASSERT_EQ(p.size(), 100u);
+    const double rho0 = 800, c0 = 20, U = 2, dx = 0.1;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const double x = p.x[i][0], y = p.x[i][1];
+        const Vector2 v(-U*std::cos(2*pi*x)*std::sin(2*pi*y), U*std::sin(2*pi*x)*std::cos(2*pi*y));
+        const double pressure = -rho0*U*U/4*(std::cos(4*pi*x) + std::cos(4*pi*y));
+        const double rho = rho0*std::pow(1 + 7*pressure/(rho0*c0*c0), 1.0/7);
+        ASSERT_NEAR((p.v[i] - v).norm(), 0, 1e-14) << p.x[i].transpose();
+        ASSERT_NEAR(p.p[i], pressure, 1e-10) << p.x[i].transpose();
+        ASSERT_NEAR(p.rho[i], rho, 1e-10) << p.x[i].transpose();
+        ASSERT_NEAR(p.mass[i], rho*dx*dx, 1e-12) << p.x[i].transpose();
+        ASSERT_DOUBLE_EQ(p.T[i], 300);
+        ASSERT_EQ(p.kind[i], Kind::fluid);
+    }
+    // A sample: the particle at (0.05, 0.25), where sin(2 pi y) = 1.
+    const auto at = [&](double x, double y)
+    {
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            if ((p.x[i] - Vector2(x, y)).norm() < 1e-12) return i;
+        }
+        ADD_FAILURE() << "no particle at " << x << " " << y;
+        return std::size_t(0);
+    };
+    const std::size_t s = at(0.05, 0.25);
+    EXPECT_NEAR(p.v[s][0], -U*std::cos(0.1*pi), 1e-14);
+    EXPECT_NEAR(p.v[s][1], 0, 1e-14);
+    const std::size_t q = at(0.25, 0.45);  // cos(4 pi x) = -1
+    EXPECT_NEAR(p.p[q], -rho0*U*U/4*(-1 + std::cos(1.8*pi)), 1e-10);
+    EXPECT_LT(p.rho[at(0.05, 0.05)], rho0);  // p < 0 near the corner
+    EXPECT_TRUE(has(r.out, "c0 20 m/s")) << r.out;
+}
+
+TEST(ParticleGen, regionRotationAndUniformVelocities)
+{
+    TempCase c("rotation");
+    writeRegionCase(c, R"(
+dx 1e-3;
+regions
+{
+    cylinder
+    {
+        kind wall; shape annulus; centre (0.05 0.04 0); innerRadius 0.01; outerRadius 0.014;
+        velocity { type rotation; centre (0.05 0.04 0); omega -3; }
+    }
+    plate { kind wall; shape box; min (0 0 0); max (0.02 0.004 0); velocity (0.5 -0.25 0); }
+}
+)");
+    const Result r = particleGen(c);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const ParticleSet p = readTimeFolder(c.dir()/"0");
+    std::size_t rotating = 0, sliding = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const Vector2 d = p.x[i] - Vector2(0.05, 0.04);
+        if (d.norm() < 0.02)
+        {
+            // omega e_z x (x - c): clockwise for omega < 0, |v| = |omega| r.
+            ASSERT_NEAR((p.v[i] - (-3)*Vector2(-d[1], d[0])).norm(), 0, 1e-15);
+            ASSERT_NEAR(p.v[i].norm(), 3*d.norm(), 1e-14);
+            ++rotating;
+        }
+        else
+        {
+            ASSERT_EQ(p.v[i], Vector2(0.5, -0.25));
+            ++sliding;
+        }
+    }
+    EXPECT_EQ(sliding, 80u);
+    EXPECT_EQ(rotating, p.size() - 80);
+}
+
+TEST(ParticleGen, laterRegionsLeaveSitesWithinHalfADxOfEarlierParticlesEmpty)
+{
+    TempCase c("overlapRule");
+    // A wall frame written first; the fluid box over it on the same
+    // lattice keeps only the sites the walls do not hold; a second fluid
+    // box offset by 0.3 dx keeps none of its overlapping sites.
+    writeRegionCase(c, R"(
+dx 0.01;
+regions
+{
+    frame { kind wall;  shape box; min (0 0 0); max (0.1 0.03 0); }
+    water { kind fluid; shape box; min (0 0 0); max (0.1 0.1 0); }
+    shifted { kind fluid; shape box; min (0.003 0.05 0); max (0.103 0.13 0); }
+}
+)");
+    const Result r = particleGen(c);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const ParticleSet p = readTimeFolder(c.dir()/"0");
+    EXPECT_EQ(p.count(Kind::wall), 30u);
+    // water: 100 sites, 30 under the frame. shifted: 10 x 8 sites; the 50
+    // of its 5 rows below y = 0.1 each lie 0.3 dx (in x) from one of water's.
+    std::size_t water = 0, shifted = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (p.kind[i] != Kind::fluid) continue;
+        const double fx = p.x[i][0]/0.01 - 0.5;
+        (std::abs(fx - std::round(fx)) < 1e-6 ? water : shifted) += 1;
+    }
+    EXPECT_EQ(water, 70u);
+    EXPECT_EQ(shifted, 30u);  // its 3 rows above y = 0.1 (0.105, 0.115, 0.125)
+    // No two particles closer than dx/2.
+    PointGrid all(0.01);
+    for (const Vector2& x : p.x) all.insert(x);
+    for (const Vector2& x : p.x) ASSERT_GT(all.nearestDistanceExcludingSelf(x), 0.005) << x.transpose();
+    EXPECT_TRUE(has(r.out, "30 sites left empty within dx/2 of earlier particles")) << r.out;
+    EXPECT_TRUE(has(r.out, "50 sites left empty within dx/2 of earlier particles")) << r.out;
+}
+
+TEST(ParticleGen, damBreakColumnAgainstTheTankContinuesThePoolLattice)
+{
+    TempCase c("damBreak");
+    c.writeScene(R"(
+dx 5e-3;
+tank { width 0.4; height 0.3; }
+regions { column { kind fluid; shape box; min (0 0 0); max (0.1 0.2 0); } }
+)", "");
+    const Result r = particleGen(c);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const ParticleSet p = readTimeFolder(c.dir()/"0");
+    const double dx = 5e-3;
+    // Every site kept: one dx from the walls' inner layer is the clearance.
+    ASSERT_EQ(p.count(Kind::fluid), 800u);
+    EXPECT_EQ(p.count(Kind::wall), tankWallLattice(0.4, 0.3, dx, 3).size());
+    const std::vector<Vector2> pool = poolLattice(0.1, 0.2, dx);
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (p.kind[i] != Kind::fluid) continue;
+        ASSERT_NEAR((p.x[i] - pool[k++]).norm(), 0, 1e-15);
+        ASSERT_DOUBLE_EQ(p.mass[i], 800*dx*dx);
+    }
+    EXPECT_FALSE(has(r.out, "left empty")) << r.out;
+}
+
+TEST(ParticleGen, regionFluidKeepsOutOfGearsAndCombinesWithThePool)
+{
+    TempCase c("regionGears");
+    // A fluid box over the wheel and a wall plate in the pool.
+    c.writeScene(genDict + R"(
+regions
+{
+    baffle { kind wall;  shape box; min (0.6 0 0); max (0.612 0.099 0); }
+    film   { kind fluid; shape box; min (0.15 0.15 0); max (0.45 0.21 0); }
+}
+)");
+    const Result r = particleGen(c);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const ParticleSet p = readTimeFolder(c.dir()/"0");
+    const std::vector<Gear> gears = gearsOf(c);
+    PointGrid all(1.5e-3);
+    for (const Vector2& x : p.x) all.insert(x);
+    std::size_t baffle = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (p.kind[i] == Kind::wall && p.x[i][0] > 0.6 && p.x[i][0] < 0.612 && p.x[i][1] > 0) ++baffle;
+        if (p.kind[i] != Kind::fluid) continue;
+        for (const Gear& g : gears) ASSERT_FALSE(g.outlineContains(p.x[i], 0)) << p.x[i].transpose();
+        ASSERT_GT(all.nearestDistanceExcludingSelf(p.x[i]), 1.5e-3*(1 - 1e-9)) << p.x[i].transpose();
+    }
+    EXPECT_EQ(baffle, 8u*66);
+    EXPECT_TRUE(has(r.out, "inside gears or within the clearance")) << r.out;
+    EXPECT_TRUE(has(r.out, "region film (fluid)")) << r.out;
+    EXPECT_TRUE(has(r.out, "of which pool")) << r.out;
+}
+
+TEST(ParticleGen, validationTutorialsGiveTheirParticleCounts)
+{
+    struct Expect { const char* name; std::size_t fluid, wall; };
+    for (const Expect& e : {Expect{"damBreak", 800, 0}, Expect{"poiseuille", 400, 160},
+                            Expect{"couette", 400, 160}, Expect{"taylorGreen", 1600, 0}})
+    {
+        SCOPED_TRACE(e.name);
+        TempCase c(std::string("tutorial-") + e.name);
+        fs::copy(fs::path(GEARSPH_PROJECT_DIR)/"tutorials/validation"/e.name/"system", c.dir()/"system",
+                 fs::copy_options::recursive);
+        if (!fs::exists(c.dir()/"constant/oilProperties"))
+        {
+            write(c.dir()/"constant/oilProperties",
+                  header("oilProperties") + "#includeEtc \"materials/gearOil\"\nT 293;\n");
+        }
+        const Result r = particleGen(c);
+        ASSERT_EQ(r.code, 0) << r.err;
+        const ParticleSet p = readTimeFolder(c.dir()/"0");
+        EXPECT_EQ(p.count(Kind::fluid), e.fluid);
+        if (e.wall > 0) EXPECT_EQ(p.count(Kind::wall), e.wall);
+        else if (std::string(e.name) == "damBreak") EXPECT_GT(p.count(Kind::wall), 600u);
+        else EXPECT_EQ(p.count(Kind::wall), 0u);
+    }
+}
+
+TEST(ParticleGen, couetteUpperPlateMoves)
+{
+    TempCase c("couette");
+    fs::copy(fs::path(GEARSPH_PROJECT_DIR)/"tutorials/validation/couette/system", c.dir()/"system",
+             fs::copy_options::recursive);
+    write(c.dir()/"constant/oilProperties",
+          header("oilProperties") + "#includeEtc \"materials/gearOil\"\nT 293;\n");
+    const Result r = particleGen(c);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const ParticleSet p = readTimeFolder(c.dir()/"0");
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const bool upper = p.kind[i] == Kind::wall && p.x[i][1] > 1e-3;
+        ASSERT_EQ(p.v[i], upper ? Vector2(2.5e-5, 0) : Vector2(0, 0)) << p.x[i].transpose();
+    }
+}
+
+// --------------------------------------------------- region input mistakes
+
+TEST(ParticleGen, rejectsUnknownRegionKindShapeAndVelocityType)
+{
+    TempCase c("regionWords");
+    writeRegionCase(c, replace(boxCase, "kind fluid;", "kind fliud;"));
+    Result r = particleGen(c);
+    expectRegionError(r, "water", "kind", "did you mean 'fluid'?");
+    EXPECT_TRUE(has(r.err, "valid values: fluid, wall")) << r.err;
+
+    writeRegionCase(c, replace(boxCase, "shape box;", "shape circle;"));
+    r = particleGen(c);
+    expectRegionError(r, "water", "shape", "invalid 'shape' value 'circle'");
+    EXPECT_TRUE(has(r.err, "valid values: box, annulus")) << r.err;
+
+    writeRegionCase(c, replace(boxCase, "max (0.1 0.2 0);",
+                               "max (0.1 0.2 0); velocity { type vortex; U 1; L 1; }"));
+    r = particleGen(c);
+    expectRegionError(r, "water", "type", "invalid 'type' value 'vortex'");
+    EXPECT_TRUE(has(r.err, "valid values: uniform, taylorGreen, rotation")) << r.err;
+
+    writeRegionCase(c, replace(boxCase, "max (0.1 0.2 0);",
+                               "max (0.1 0.2 0); pressure { type hydrostatic; }"), "c0 10;\n");
+    r = particleGen(c);
+    expectRegionError(r, "water", "type", "invalid 'type' value 'hydrostatic'");
+    EXPECT_FALSE(fs::exists(c.dir()/"0"));
+}
+
+TEST(ParticleGen, rejectsABoxWhoseMaxIsNotAboveMin)
+{
+    TempCase c("regionMax");
+    writeRegionCase(c, replace(boxCase, "max (0.1 0.2 0);", "max (0.1 -0.2 0);"));
+    const Result r = particleGen(c);
+    expectRegionError(r, "water", "max", "max is not above min in y");
+    EXPECT_TRUE(has(r.err, "system/particleGenDict, line 12, column 53")) << r.err;
+}
+
+TEST(ParticleGen, rejectsABoxThatIsNotAWholeNumberOfDxNamingTheNearest)
+{
+    TempCase c("regionMultiple");
+    writeRegionCase(c, replace(boxCase, "max (0.1 0.2 0);", "max (0.1 0.2035 0);"));
+    Result r = particleGen(c);
+    expectRegionError(r, "water", "max", "not a whole number of dx = 0.01 m");
+    EXPECT_TRUE(has(r.err, "0.2035 m in y")) << r.err;
+    EXPECT_TRUE(has(r.err, "nearest multiple is 20 dx = 0.2 m: max (0.1 0.2 0)")) << r.err;
+
+    // Within 1e-9 relative it is a whole number.
+    writeRegionCase(c, replace(boxCase, "max (0.1 0.2 0);", "max (0.1 0.20000000001 0);"));
+    r = particleGen(c);
+    EXPECT_EQ(r.code, 0) << r.err;
+
+    writeRegionCase(c, R"(
+dx 0.01;
+regions { ring { kind wall; shape annulus; centre (0 0 0); innerRadius 0.1; outerRadius 0.125; } }
+)");
+    r = particleGen(c);
+    expectRegionError(r, "ring", "outerRadius", "not a whole number of dx");
+    EXPECT_TRUE(has(r.err, "outerRadius 0.12")) << r.err;
+}
+
+TEST(ParticleGen, rejectsNegativeRadiiAndAnInnerRadiusNotBelowTheOuter)
+{
+    TempCase c("regionRadii");
+    const std::string annulus = R"(
+dx 0.01;
+regions { ring { kind wall; shape annulus; centre (0 0 0); innerRadius 0.1; outerRadius 0.2; } }
+)";
+    writeRegionCase(c, replace(annulus, "innerRadius 0.1;", "innerRadius -0.1;"));
+    Result r = particleGen(c);
+    expectRegionError(r, "ring", "innerRadius", "'innerRadius' must not be negative");
+
+    writeRegionCase(c, replace(annulus, "outerRadius 0.2;", "outerRadius -0.2;"));
+    r = particleGen(c);
+    expectRegionError(r, "ring", "outerRadius", "'outerRadius' must not be negative");
+
+    writeRegionCase(c, replace(annulus, "outerRadius 0.2;", "outerRadius 0.1;"));
+    r = particleGen(c);
+    expectRegionError(r, "ring", "outerRadius", "outerRadius 0.1 m is not above innerRadius 0.1 m");
+}
+
+TEST(ParticleGen, rejectsARegionLeftWithoutParticles)
+{
+    TempCase c("regionEmpty");
+    // Under an earlier box on the same lattice.
+    writeRegionCase(c, replace(boxCase, "}\n}", "}\n    again { kind wall; shape box; min (0 0.1 0); max (0.05 0.2 0); }\n}"));
+    Result r = particleGen(c);
+    EXPECT_NE(r.code, 0);
+    EXPECT_TRUE(has(r.err, "system/particleGenDict, line 13")) << r.err;
+    EXPECT_TRUE(has(r.err, "region 'again' holds no particle: of its 50 lattice sites, 50 lie within dx/2"))
+        << r.err;
+
+    // Smaller than dx.
+    writeRegionCase(c, replace(boxCase, "max (0.1 0.2 0);", "max (0.004 0.2 0);"));
+    r = particleGen(c);
+    expectRegionError(r, "water", "max", "the box holds no particle");
+}
+
+TEST(ParticleGen, rejectsARegionPressureWithoutC0InSphDict)
+{
+    TempCase c("regionC0");
+    const std::string withPressure = replace(boxCase, "max (0.1 0.2 0);",
+                                             "max (0.1 0.2 0); pressure { type taylorGreen; U 1; L 1; }");
+    writeRegionCase(c, withPressure, "hOverDx 1.2;\nc0Factor 10;\n");
+    Result r = particleGen(c);
+    EXPECT_NE(r.code, 0);
+    EXPECT_TRUE(has(r.err, "system/sphDict")) << r.err;
+    EXPECT_TRUE(has(r.err, "has no 'c0'")) << r.err;
+    EXPECT_TRUE(has(r.err, "region 'water'")) << r.err;
+
+    fs::remove(c.dir()/"system/sphDict");
+    c.writeScene(withPressure, "");
+    fs::remove(c.dir()/"system/sphDict");
+    r = particleGen(c);
+    EXPECT_NE(r.code, 0);
+    EXPECT_TRUE(has(r.err, "there is no system/sphDict")) << r.err;
+    EXPECT_TRUE(has(r.err, "system/particleGenDict, line 12, column 66")) << r.err;
+
+    // Walls take no pressure.
+    writeRegionCase(c, replace(withPressure, "kind fluid;", "kind wall;"), "c0 10;\n");
+    r = particleGen(c);
+    expectRegionError(r, "water", "pressure", "a wall region takes no pressure");
+}
+
+TEST(ParticleGen, rejectsUnknownKeywordsInRegions)
+{
+    TempCase c("regionUnknown");
+    writeRegionCase(c, replace(boxCase, "max (0.1 0.2 0);", "max (0.1 0.2 0); centre (0 0 0);"));
+    Result r = particleGen(c);
+    expectRegionError(r, "water", "centre", "unknown keyword 'centre' in regions/water");
+
+    writeRegionCase(c, replace(boxCase, "max (0.1 0.2 0);",
+                               "max (0.1 0.2 0); velocity { type rotation; centre (0 0 0); omega 1; U 1; }"));
+    r = particleGen(c);
+    expectRegionError(r, "water", "U", "unknown keyword 'U' in regions/water/velocity");
+
+    writeRegionCase(c, replace(boxCase, "water {", "water 1;\n    other {"));
+    r = particleGen(c);
+    expectRegionError(r, "water", "water", "must be a sub-dictionary");
+
+    writeRegionCase(c, "dx 0.01;\nregions { }\n");
+    r = particleGen(c);
+    EXPECT_NE(r.code, 0);
+    EXPECT_TRUE(has(r.err, "'regions' holds no region")) << r.err;
+}
+
+TEST(ParticleGen, rejectsAPoolWithoutATankAndACaseWithNeitherTankNorRegions)
+{
+    TempCase c("noTank");
+    writeRegionCase(c, boxCase + "pool { depth 0.1; }\n");
+    Result r = particleGen(c);
+    EXPECT_NE(r.code, 0);
+    EXPECT_TRUE(has(r.err, "system/particleGenDict, line")) << r.err;
+    EXPECT_TRUE(has(r.err, "a pool needs the tank")) << r.err;
+
+    writeRegionCase(c, "dx 0.01;\n");
+    r = particleGen(c);
+    EXPECT_NE(r.code, 0);
+    EXPECT_TRUE(has(r.err, "neither 'tank' nor 'regions'")) << r.err;
+
+    // A misspelt 'regions' is named as such.
+    writeRegionCase(c, replace(boxCase, "regions", "region"));
+    r = particleGen(c);
+    EXPECT_NE(r.code, 0);
+    EXPECT_TRUE(has(r.err, "did you mean 'regions'?")) << r.err;
 }

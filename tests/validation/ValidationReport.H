@@ -14,13 +14,22 @@
 namespace gearSPH
 {
 
+// The checks also go to CASE/validation.dat (one per line: error, bound,
+// PASS|FAIL, what), the first being the case's headline error, for the
+// speed-against-error table (tutorials/validation/speedVsError).
 class ValidationReport
 {
 public:
-    explicit ValidationReport(std::string name) : name_(std::move(name))
+    ValidationReport(std::string name, const std::filesystem::path& caseDir)
+    :
+        name_(std::move(name)), file_(std::fopen((caseDir/"validation.dat").c_str(), "w"))
     {
         std::printf("Validation: %s\n", name_.c_str());
+        if (file_) std::fprintf(file_, "# error\tbound\tresult\tcheck (%s)\n", name_.c_str());
     }
+    ~ValidationReport() { if (file_) std::fclose(file_); }
+    ValidationReport(const ValidationReport&) = delete;
+    ValidationReport& operator=(const ValidationReport&) = delete;
 
     // error must be <= bound.
     void check(const std::string& what, double error, double bound)
@@ -29,6 +38,7 @@ public:
         failures_ += !pass;
         std::printf("  %-58s %12.4g  (bound %.4g)  %s\n", what.c_str(), error, bound,
                     pass ? "PASS" : "FAIL");
+        if (file_) std::fprintf(file_, "%.6g\t%.6g\t%s\t%s\n", error, bound, pass ? "PASS" : "FAIL", what.c_str());
     }
 
     void note(const std::string& text) { std::printf("  %s\n", text.c_str()); }
@@ -41,6 +51,7 @@ public:
 
 private:
     std::string name_;
+    std::FILE* file_;
     int failures_ = 0;
 };
 

@@ -23,7 +23,7 @@ int main(int argc, char* argv[])
         const Case run(argv[1]);
         const Scene scene = Scene::read(run);
         const std::vector<TimeDirectory> times = requireTimes(run.dir());
-        ValidationReport report("dam break (Martin & Moyce 1952)");
+        ValidationReport report("dam break (Martin & Moyce 1952)", run.dir());
 
         const ParticleSet initial = readTimeFolder(times.front().path);
         double a = 0;

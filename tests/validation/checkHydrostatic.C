@@ -21,7 +21,7 @@ int main(int argc, char* argv[])
         const Case run(argv[1]);
         const Scene scene = Scene::read(run);
         const std::vector<TimeDirectory> times = requireTimes(run.dir());
-        ValidationReport report("hydrostatic tank");
+        ValidationReport report("hydrostatic tank", run.dir());
 
         const double rho0 = scene.oil.rho, g = scene.g.norm(), dx = scene.dx, h = scene.h();
         auto kinetic = [&](const ParticleSet& p, double* mass)

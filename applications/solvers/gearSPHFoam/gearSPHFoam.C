@@ -67,14 +67,25 @@ int main(int argc, char* argv[])
                   << particles.count(Kind::fluid) << " fluid, " << particles.count(Kind::wall)
                   << " wall, " << particles.count(Kind::gear) << " gear)\n";
 
-        LeapFrog integrator(scene, particles);
+        LeapFrog integrator(scene, particles, state);
         std::cout << integrator.c0Reason() << "\n";
+        std::printf("Domain (%g %g) to (%g %g) m: fluid leaving it is removed and counted\n",
+            integrator.domainMin()[0], integrator.domainMin()[1],
+            integrator.domainMax()[0], integrator.domainMax()[1]);
         if (state.index == 0 && scene.sph.hydrostaticStart)
         {
             integrator.initialiseHydrostatic(particles);
             std::cout << "Resting fluid set to the hydrostatic density (hydrostaticStart yes)\n";
         }
         integrator.prepare(particles, state);
+        if (state.index == 0 && scene.sph.settleTime > 0)
+        {
+            const long steps = integrator.settle(particles);
+            std::cout << "Settled the resting fluid for " << scene.sph.settleTime
+                      << " s of pseudo-time before t = 0 (settleTime in sphDict): " << steps
+                      << " steps, max |rho/rho0 - 1| = "
+                      << integrator.diagnostics().maxDensityVariation << "\n";
+        }
         FunctionObjects functions(*run, runTime.control(), scene, runTime.startDirectory().name);
 #ifdef _OPENMP
         std::cout << "Threads " << omp_get_max_threads() << "\n";
@@ -131,6 +142,10 @@ int main(int argc, char* argv[])
                 writeState(*run, runTime, particles, state, integrator, true);
             }
         }
+        const StepTimings& time = integrator.timings();
+        std::printf("Step time: neighbours %.1f %%, solids %.1f %%, rates %.1f %%, update %.1f %% of %.2f s\n",
+            100*time.neighbours/time.total(), 100*time.solids/time.total(),
+            100*time.rates/time.total(), 100*time.update/time.total(), time.total());
         std::cout << "End: " << runTime.stopReason() << " at time "
                   << runTime.timeName(state.value) << " (step " << state.index << ")\n";
         return 0;

@@ -32,11 +32,13 @@ int main(int argc, char* argv[])
         const VtkFormat format =
             run->options().count("ascii") ? VtkFormat::ascii : VtkFormat::binary;
         const std::filesystem::path vtkDir = run->dir()/"VTK";
-        std::filesystem::create_directories(vtkDir);
 
+        // VTK/ appears only once there is something to put in it: a bad
+        // selection or an unreadable first time leaves no output behind.
         for (const TimeDirectory& time : run->selectedTimes())
         {
             const ParticleSet particles = readTimeFolder(time.path);
+            std::filesystem::create_directories(vtkDir);
             const std::string name = "particles_" + time.name + ".vtp";
             writeVtp(vtkDir/name, particles, time.value, format);
             std::cout << "Time = " << time.name << ": wrote " << (vtkDir/name).string()

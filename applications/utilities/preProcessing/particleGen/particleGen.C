@@ -1,17 +1,26 @@
 // particleGen: the particles of a case at t = 0 (design.md §3), from
-//   system/particleGenDict  spacing dx, tank, pool depth, clearance
+//   system/particleGenDict  spacing dx, tank (optional), pool depth,
+//                           clearance, regions (optional, geometry/Region.H)
 //   system/gearDict         the gears (when present)
 //   system/jetDict          the jet (when present)
-//   system/sphDict          hOverDx only: the wall layers fill the kernel support
+//   system/sphDict          hOverDx: the wall layers fill the kernel support;
+//                           c0 only when a region has a pressure field
 //   constant/oilProperties, constant/gearProperties
-// and written to the 0/ time folder:
+// and written to the 0/ time folder, in this order:
 //   walls  Kind::wall,  body -1, rho0 of the oil, mass rho0 dx^2, oil's T
 //   gears  Kind::gear,  body = gear index, rho_gear, mass rho_gear dx^2, gear's T,
 //          velocity Omega(0) x (x - X)
 //   jet    Kind::fluid, body -1, rho0, mass rho0 dx^2, jet's T and velocity
+//   regions, in file order: Kind::fluid or Kind::wall, body -1, mass rho A
+//          (A: the site's area), the region's velocity and T (default the
+//          oil's); rho = rho0, or for fluid with a pressure field the Tait
+//          density of that pressure (c0 from sphDict)
 //   pool   Kind::fluid, body -1, rho0, mass rho0 dx^2, oil's T, at rest
-// Fluid keeps `clearance` (default dx) from every solid and jet particle and
-// never starts inside a gear's outline.
+// Pool and region fluid keep `clearance` (default dx) from every tank wall,
+// gear and jet particle and never start inside a gear's outline; the pool
+// keeps it from region particles too. A region's site within dx/2 of a
+// particle made before it (walls, gears, jet, earlier regions) is left
+// empty, so that regions may be written overlapping.
 
 #include "case/Case.H"
 #include "case/ControlDict.H"
@@ -21,8 +30,10 @@
 #include "geometry/Jet.H"
 #include "geometry/Lattice.H"
 #include "geometry/PointGrid.H"
+#include "geometry/Region.H"
 #include "particles/FieldIO.H"
 #include "particles/ParticleSet.H"
+#include "sph/Equations.H"
 #include "sph/Material.H"
 
 #include <cmath>
@@ -49,9 +60,11 @@ constexpr double pi = 3.14159265358979323846;
 struct Layout
 {
     double dx = 0;                  // [m] lattice spacing
+    bool tank = false;              // a tank is given
     double width = 0, height = 0;   // [m] tank inside
     std::optional<double> depth;    // [m] pool
     double clearance = 0;           // [m] fluid to any other particle
+    std::vector<Region> regions;    // in file order
 };
 
 std::string str(double v, int precision = 6)
@@ -75,25 +88,45 @@ Layout readLayout(const Dictionary& d)
 {
     Layout l;
     l.dx = d.getPositive("dx");                                  // [m]
-    const Dictionary tank = d.subDict("tank");
-    l.width = tank.getPositive("width");                         // [m] inside, from x = 0
-    l.height = tank.getPositive("height");                       // [m] inside, from y = 0
+    if (d.found("tank"))
+    {
+        l.tank = true;
+        const Dictionary tank = d.subDict("tank");
+        l.width = tank.getPositive("width");                     // [m] inside, from x = 0
+        l.height = tank.getPositive("height");                   // [m] inside, from y = 0
+    }
+    std::optional<Dictionary> pool;
     if (d.found("pool"))
     {
-        const Dictionary pool = d.subDict("pool");
-        l.depth = pool.getPositive("depth");                     // [m] from the tank bottom
-        if (*l.depth > l.height)
-        {
-            pool.fail("depth", "the pool (depth " + str(*l.depth) + " m) is deeper than the tank (height "
-                      + str(l.height) + " m)", "the tank is open at the top, so its height bounds the pool");
-        }
+        pool = d.subDict("pool");
+        l.depth = pool->getPositive("depth");                    // [m] from the tank bottom
     }
     l.clearance = d.getOrDefault<double>("clearance", l.dx);     // [m]
     if (!(l.clearance >= 0))
     {
         d.fail("clearance", "'clearance' must not be negative, got " + str(l.clearance));
     }
+    if (d.found("regions")) l.regions = readRegions(d, l.dx);
+    // Unknown keys first: a misspelt 'tank' is named as such, not reported
+    // as a pool without a tank.
     d.rejectUnknownKeys();
+    if (pool && !l.tank)
+    {
+        d.fail("pool", "a pool needs the tank: it fills the tank's width up to 'depth'",
+               "add tank { width ...; height ...; }, or lay the fluid out as a box in 'regions'");
+    }
+    if (pool && *l.depth > l.height)
+    {
+        pool->fail("depth", "the pool (depth " + str(*l.depth) + " m) is deeper than the tank (height "
+                   + str(l.height) + " m)", "the tank is open at the top, so its height bounds the pool");
+    }
+    if (!l.tank && l.regions.empty())
+    {
+        d.fail("tank", "system/particleGenDict has neither 'tank' nor 'regions': there is nothing "
+               "to hold or make fluid",
+               "add tank { width ...; height ...; } (with pool { depth ...; }), or "
+               "regions { name { kind fluid; shape box; min (...); max (...); } }");
+    }
     return l;
 }
 
@@ -123,6 +156,7 @@ void checkGears(const std::vector<Gear>& gears, const Layout& layout,
                          + str(thickness*1e3, 4) + " mm thick on the pitch circle), at least 3 are needed",
                          "use dx <= " + str(thickness/3, 3) + " m");
         }
+        if (!layout.tank) continue;
         const double ra = g.shape.tipRadius();
         std::string side;
         if (g.centre[0] - ra < 0) side = "left wall (x = 0)";
@@ -174,7 +208,7 @@ int main(int argc, char* argv[])
     return runGuarded([&]
     {
         ApplicationInfo info{"particleGen",
-            "Particles of the tank, gears, oil pool and jet at t = 0, written to 0/"};
+            "Particles of the tank, gears, oil pool, jet and regions at t = 0, written to 0/"};
         info.extra.add_options()
             ("overwrite", "write 0/ even when the case has later time folders (they are kept)");
         const auto run = Case::fromCommandLine(argc, argv, std::move(info));
@@ -217,6 +251,27 @@ int main(int argc, char* argv[])
 
         const Material oil = Material::read(run->constant("oilProperties"), true);
 
+        // A region's pressure field sets its density by the solver's Tait
+        // equation of state, whose c0 particleGen cannot guess.
+        std::optional<TaitEquationOfState> eos;
+        for (const Region& r : layout.regions)
+        {
+            if (!r.pressure) continue;
+            const std::string why = "region '" + r.name + "' of system/particleGenDict has a "
+                + r.pressure->describe() + ": its density comes from the Tait equation of state "
+                "rho = rho0 (1 + 7 p/(rho0 c0^2))^(1/7), which needs the speed of sound c0";
+            const std::string hint = "set c0 [m/s] in system/sphDict (e.g. c0 10;), the value the "
+                "solver will use; c0Factor alone is not enough here";
+            if (!sphDict)
+            {
+                throw FatalError("there is no system/sphDict, but " + why,
+                                 genDict.subDict("regions").subDict(r.name).where("pressure"), hint);
+            }
+            if (!sphDict->found("c0")) sphDict->fail("c0", "system/sphDict has no 'c0', but " + why, hint);
+            eos = TaitEquationOfState{oil.rho, sphDict->getPositive("c0")};
+            break;
+        }
+
         std::vector<Gear> gears;
         std::optional<Dictionary> gearDict;
         std::optional<Material> steel;
@@ -254,7 +309,8 @@ int main(int argc, char* argv[])
         // ------------------------------------------------------------ solids
         ParticleSet particles;
         const double fluidMass = oil.rho*dx*dx;
-        const std::vector<Vector2> walls = tankWallLattice(layout.width, layout.height, dx, layers);
+        const std::vector<Vector2> walls = layout.tank
+            ? tankWallLattice(layout.width, layout.height, dx, layers) : std::vector<Vector2>();
         addAll(particles, walls, Vector2::Zero(), oil.rho, oil.T, fluidMass, Kind::wall, -1);
 
         std::vector<std::vector<Vector2>> gearPoints;
@@ -270,9 +326,16 @@ int main(int argc, char* argv[])
             }
         }
 
+        // Tank walls, gears and jet, from which the pool and region fluid
+        // keep the clearance (the pool also from region particles).
         PointGrid occupied(std::max(layout.clearance, dx));
         occupied.insert(walls);
         for (const auto& points : gearPoints) occupied.insert(points);
+        // Every particle made so far: a region's site within dx/2 of one is
+        // left empty.
+        PointGrid created(dx);
+        created.insert(walls);
+        for (const auto& points : gearPoints) created.insert(points);
 
         auto insideGear = [&](const Vector2& x) -> const Gear*
         {
@@ -295,7 +358,7 @@ int main(int argc, char* argv[])
             const double outer = layers*dx;
             auto inWalls = [&](const Vector2& x)
             {
-                return x[0] > -outer && x[0] < layout.width + outer && x[1] > -outer
+                return layout.tank && x[0] > -outer && x[0] < layout.width + outer && x[1] > -outer
                     && (x[1] < 0 || (x[1] < layout.height && (x[0] < 0 || x[0] > layout.width)));
             };
             // Each says what is wrong with a particle there ("" if nothing).
@@ -333,8 +396,80 @@ int main(int argc, char* argv[])
             addAll(particles, column, jet->velocity(), oil.rho, jet->temperature, fluidMass,
                    Kind::fluid, -1);
             occupied.insert(column);
+            created.insert(column);
             jetCount = column.size();
         }
+
+        // ----------------------------------------------------------- regions
+        struct RegionCount
+        {
+            std::size_t count = 0;
+            std::size_t overlapped = 0;   // within dx/2 of an earlier particle
+            std::size_t cleared = 0;      // fluid: in a gear or within the clearance
+            double mass = 0;              // [kg/m]
+        };
+        std::vector<RegionCount> regionCounts;
+        std::vector<Vector2> regionPoints;
+        const double half = 0.5*dx*(1 + 1e-9);
+        for (const Region& r : layout.regions)
+        {
+            RegionCount c;
+            std::vector<Vector2> placed;
+            const bool fluid = r.kind == RegionKind::fluid;
+            const double T = r.temperature.value_or(oil.T);
+            for (const RegionSite& site : regionLattice(r, dx))
+            {
+                const Vector2& x = site.x;
+                if (created.anyCloserThan(x, half))
+                {
+                    ++c.overlapped;
+                    continue;
+                }
+                if (fluid && (insideGear(x) || occupied.anyCloserThan(x, keepOut)))
+                {
+                    ++c.cleared;
+                    continue;
+                }
+                double rho = oil.rho, p = 0;
+                if (r.pressure)
+                {
+                    p = r.pressure->at(x, oil.rho);
+                    if (!(1 + p/eos->B() > 0))
+                    {
+                        genDict.subDict("regions").subDict(r.name).fail("pressure",
+                            "region '" + r.name + "': the pressure " + str(p) + " Pa at (" + str(x[0])
+                            + " " + str(x[1]) + ") is below -rho0 c0^2/7 = " + str(-eos->B())
+                            + " Pa, where the Tait equation of state has no density",
+                            "raise c0 in system/sphDict");
+                    }
+                    rho = eos->density(p);
+                }
+                particles.add(x, r.velocity.at(x), rho, T, rho*site.area,
+                              fluid ? Kind::fluid : Kind::wall, -1);
+                particles.p.back() = p;
+                placed.push_back(x);
+                ++c.count;
+                c.mass += rho*site.area;
+            }
+            if (c.count == 0)
+            {
+                std::string why = std::to_string(c.overlapped) + " lie within dx/2 of particles made "
+                                  "before it (tank walls, gears, jet, earlier regions)";
+                if (c.cleared > 0)
+                {
+                    why += " and " + std::to_string(c.cleared) + " inside a gear or within the "
+                           "clearance (" + str(layout.clearance) + " m) of tank wall, gear or jet particles";
+                }
+                genDict.subDict("regions").fail(r.name,
+                    "region '" + r.name + "' holds no particle: of its "
+                    + std::to_string(c.overlapped + c.cleared) + " lattice sites, " + why,
+                    "move or enlarge it, or leave it out (regions are laid out in file order)");
+            }
+            created.insert(placed);
+            regionPoints.insert(regionPoints.end(), placed.begin(), placed.end());
+            regionCounts.push_back(c);
+        }
+        occupied.insert(regionPoints);
 
         // -------------------------------------------------------------- pool
         std::size_t poolCount = 0, poolDropped = 0;
@@ -355,19 +490,29 @@ int main(int argc, char* argv[])
         // ----------------------------------------------------------- summary
         std::cout << "particleGen: case " << fs::absolute(run->dir()).lexically_normal().string() << "\n";
         std::cout << "    dx " << dx << " m, h/dx " << hOverDx << ": kernel support 2h = "
-                  << 2*hOverDx*dx << " m, filled by " << layers << " wall layers\n";
-        std::cout << "    tank " << layout.width << " x " << layout.height << " m (open at the top)";
-        const double gapRight = layout.width - std::floor(layout.width/dx + 1e-9)*dx;
-        if (gapRight > 1e-9*dx)
+                  << 2*hOverDx*dx << " m, "
+                  << (layout.tank ? "filled by " : "to be filled by (wall regions) ") << layers
+                  << " wall layers\n";
+        if (layout.tank)
         {
-            std::cout << "; width not a multiple of dx: the lattice leaves " << gapRight*1e3
-                      << " mm more at the right wall";
+            std::cout << "    tank " << layout.width << " x " << layout.height << " m (open at the top)";
+            const double gapRight = layout.width - std::floor(layout.width/dx + 1e-9)*dx;
+            if (gapRight > 1e-9*dx)
+            {
+                std::cout << "; width not a multiple of dx: the lattice leaves " << gapRight*1e3
+                          << " mm more at the right wall";
+            }
+            std::cout << "\n";
         }
-        std::cout << "\n";
+        else
+        {
+            std::cout << "    no tank\n";
+        }
         if (layout.depth) std::cout << "    pool depth " << *layout.depth << " m\n";
         std::cout << "    clearance of fluid from other particles " << layout.clearance << " m\n";
         std::cout << "    oil " << oil.name << ": rho " << oil.rho << " kg/m^3, T " << oil.T << " K\n";
         if (steel) std::cout << "    gears " << steel->name << ": rho " << steel->rho << " kg/m^3\n";
+        if (eos) std::cout << "    Tait equation of state for region pressures: c0 " << eos->c0 << " m/s\n";
         printDefaults(genDict);
         if (sphDict) printDefaults(*sphDict);
         if (gearDict) printDefaults(*gearDict);
@@ -417,6 +562,29 @@ int main(int argc, char* argv[])
                           << ", ratio " << str(static_cast<double>(g.shape.teeth())/p.shape.teeth(), 4) << "\n";
             }
         }
+        if (!layout.regions.empty())
+        {
+            std::cout << "\nRegions (in file order)\n";
+            for (std::size_t i = 0; i < layout.regions.size(); ++i)
+            {
+                const Region& r = layout.regions[i];
+                const RegionCount& c = regionCounts[i];
+                std::cout << "    " << r.name << ": " << r.describe() << "; " << r.velocity.describe();
+                if (r.pressure) std::cout << "; " << r.pressure->describe();
+                std::cout << "; T " << r.temperature.value_or(oil.T) << " K\n";
+                std::cout << "        " << c.count << " particles, mass " << str(c.mass, 8) << " kg/m";
+                if (c.overlapped > 0)
+                {
+                    std::cout << "; " << c.overlapped << " sites left empty within dx/2 of earlier particles";
+                }
+                if (c.cleared > 0)
+                {
+                    std::cout << "; " << c.cleared << " sites left empty inside gears or within the"
+                              << " clearance of tank wall, gear or jet particles";
+                }
+                std::cout << "\n";
+            }
+        }
         if (jet)
         {
             std::cout << "\nJet: inlet (" << jet->inlet[0] << " " << jet->inlet[1] << ") m, direction ("
@@ -448,6 +616,13 @@ int main(int argc, char* argv[])
             std::printf("      %-20s %10zu\n", "of which jet", jetCount);
             std::printf("      %-20s %10zu\n", "of which pool", poolCount);
         }
+        for (std::size_t i = 0; i < layout.regions.size(); ++i)
+        {
+            const std::string label = "region " + layout.regions[i].name + " ("
+                                    + regionKindName(layout.regions[i].kind) + ")";
+            std::printf("    %-22s %10zu %14.6g\n", label.c_str(), regionCounts[i].count,
+                        regionCounts[i].mass);
+        }
         for (const Gear& g : gears)
         {
             const auto [n, m] = massOf([&](std::size_t i) { return particles.body[i] == g.body; });
@@ -459,7 +634,7 @@ int main(int argc, char* argv[])
         if (poolDropped > 0)
         {
             std::cout << "    (" << poolDropped << " pool lattice sites left empty: inside gears or"
-                      << " within the clearance of gear, wall or jet particles)\n";
+                      << " within the clearance of gear, wall, jet or region particles)\n";
         }
 
         if (!later.empty())

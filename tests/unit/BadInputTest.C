@@ -1,0 +1,606 @@
+// Malformed and inconsistent input, table-driven, across every dictionary
+// and utility: each case is a small temporary case with one mistake, run
+// through the utility a user would run. Each must
+//   - exit non-zero (and not crash),
+//   - print a FATAL ERROR naming the file and saying what is wrong,
+//   - leave the case as it was: no new file or folder, no file changed.
+//
+// Dictionaries: controlDict, sphDict, particleGenDict, gearDict, jetDict,
+// oilProperties, gearProperties, g; time folders (empty, incomplete,
+// truncated binary, wrong particle count, wrong class); utilities:
+// gearSPHFoam, particleGen, particlesToVTK, postGearTemp, foamSetEntry.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace
+{
+
+const fs::path binDir = GEARSPH_BIN_DIR;
+const fs::path projectDir = GEARSPH_PROJECT_DIR;
+
+fs::path scratch()
+{
+    static const fs::path dir = fs::temp_directory_path()
+        /("gearSPH-BadInputTest-" + std::to_string(::getpid()));
+    return dir;
+}
+
+std::string slurp(const fs::path& file)
+{
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+void spit(const fs::path& file, const std::string& text)
+{
+    fs::create_directories(file.parent_path());
+    std::ofstream(file, std::ios::binary) << text;
+}
+
+struct Result
+{
+    int status = 0;
+    std::string out, err;
+};
+
+// application args... run in dir, without a shell.
+Result execute(const std::string& application, const std::vector<std::string>& args,
+               const fs::path& dir)
+{
+    const std::string binary = (binDir/application).string();
+    const fs::path out = dir.parent_path()/(dir.filename().string() + ".stdout");
+    const fs::path err = dir.parent_path()/(dir.filename().string() + ".stderr");
+    const pid_t pid = ::fork();
+    if (pid == 0)
+    {
+        if (::chdir(dir.c_str()) != 0) ::_exit(125);
+        const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        if (o < 0 || e < 0) ::_exit(126);
+        ::dup2(o, 1);
+        ::dup2(e, 2);
+        std::vector<std::string> argv{binary};
+        argv.insert(argv.end(), args.begin(), args.end());
+        std::vector<char*> cargv;
+        for (std::string& a : argv) cargv.push_back(a.data());
+        cargv.push_back(nullptr);
+        ::execv(binary.c_str(), cargv.data());
+        ::_exit(127);
+    }
+    Result r;
+    while (::waitpid(pid, &r.status, 0) < 0 && errno == EINTR) {}
+    r.out = slurp(out);
+    r.err = slurp(err);
+    fs::remove(out);
+    fs::remove(err);
+    return r;
+}
+
+// ------------------------------------------------------------ mutations
+
+// Replaces the first match of pattern in file; a pattern that no longer
+// matches (the tutorial changed) fails the test rather than testing nothing.
+void replaceIn(const fs::path& file, const std::string& pattern, const std::string& with)
+{
+    const std::string text = slurp(file);
+    const std::regex re(pattern);
+    if (!std::regex_search(text, re))
+    {
+        throw std::runtime_error("test set-up: no '" + pattern + "' in " + file.string());
+    }
+    spit(file, std::regex_replace(text, re, with, std::regex_constants::format_first_only));
+}
+
+void append(const fs::path& file, const std::string& text)
+{
+    if (!fs::exists(file)) throw std::runtime_error("test set-up: no " + file.string());
+    spit(file, slurp(file) + "\n" + text + "\n");
+}
+
+// key value; with foamSetEntry's own reader (sub-entries "a/b/key").
+void setEntry(const fs::path& caseDir, const std::string& file, const std::string& key,
+              const std::string& value)
+{
+    const Result r = execute("foamSetEntry", {file, "-entry", key, "-add", value}, caseDir);
+    if (!(WIFEXITED(r.status) && WEXITSTATUS(r.status) == 0))
+    {
+        throw std::runtime_error("test set-up: foamSetEntry " + file + " " + key + " " + value
+                                 + ": " + r.err);
+    }
+}
+
+// An ascii scalarField of n values.
+std::string scalarField(const std::string& object, int n, double value)
+{
+    std::string text = "FoamFile\n{\n    version 2.0;\n    format ascii;\n"
+                       "    class scalarField;\n    object " + object + ";\n}\n"
+                       + std::to_string(n) + "\n(\n";
+    for (int i = 0; i < n; ++i) text += std::to_string(value) + "\n";
+    return text + ")\n";
+}
+
+// ------------------------------------------------------------ base cases
+
+enum class Base { tank, gears, gearsAndJet };
+
+const char* baseName(Base b)
+{
+    switch (b)
+    {
+        case Base::tank: return "tank";
+        case Base::gears: return "gears";
+        case Base::gearsAndJet: return "gearsAndJet";
+    }
+    return "";
+}
+
+// Valid cases with their 0/ (particleGen), each made once, when first
+// needed (ctest runs every case in a process of its own): the hydrostatic
+// tank at dx 1e-2, the oilPool gears coarsened (dx 4e-3, module 8 mm), and
+// those with oilJet's jetDict.
+fs::path makeBase(Base b)
+{
+    ::setenv("GEARSPH_ETC", (projectDir/"etc").c_str(), 0);
+    const fs::path dir = scratch()/(std::string("base-") + baseName(b));
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path tutorial = b == Base::tank ? projectDir/"tutorials/validation/hydrostatic"
+                                              : projectDir/"tutorials/oilPool";
+    for (const char* sub : {"system", "constant"})
+    {
+        fs::copy(tutorial/sub, dir/sub, fs::copy_options::recursive);
+    }
+    if (b == Base::tank)
+    {
+        setEntry(dir, "system/particleGenDict", "dx", "1e-2");
+        setEntry(dir, "system/controlDict", "endTime", "0.02");
+        setEntry(dir, "system/controlDict", "writeInterval", "0.01");
+    }
+    else
+    {
+        setEntry(dir, "system/particleGenDict", "dx", "4e-3");
+        for (const char* gear : {"wheel", "pinion"})
+        {
+            setEntry(dir, "system/gearDict", std::string("gears/") + gear + "/module", "8e-3");
+        }
+        setEntry(dir, "system/gearDict", "gears/wheel/teeth", "30");
+        setEntry(dir, "system/gearDict", "gears/pinion/teeth", "22");
+        setEntry(dir, "system/controlDict", "endTime", "1e-3");
+        if (b == Base::gearsAndJet)
+        {
+            fs::copy(projectDir/"tutorials/oilJet/system/jetDict", dir/"system/jetDict");
+        }
+    }
+    const Result r = execute("particleGen", {"-case", "."}, dir);
+    if (!(WIFEXITED(r.status) && WEXITSTATUS(r.status) == 0))
+    {
+        throw std::runtime_error(std::string("particleGen on the ") + baseName(b)
+                                 + " base case failed:\n" + r.out + r.err);
+    }
+    return dir;
+}
+
+const fs::path& base(Base b)
+{
+    static std::map<Base, fs::path> bases;
+    auto found = bases.find(b);
+    if (found == bases.end()) found = bases.emplace(b, makeBase(b)).first;
+    return found->second;
+}
+
+// Every file (with its bytes) and folder under dir.
+std::map<std::string, std::string> snapshot(const fs::path& dir)
+{
+    std::map<std::string, std::string> s;
+    for (const auto& entry : fs::recursive_directory_iterator(dir))
+    {
+        const std::string rel = fs::relative(entry.path(), dir).string();
+        s[rel] = entry.is_directory() ? std::string("<folder>") : slurp(entry.path());
+    }
+    return s;
+}
+
+// ------------------------------------------------------------ the table
+
+struct BadCase
+{
+    std::string name;
+    Base base;
+    std::string utility;
+    std::function<void(const fs::path&)> mutate;
+    std::vector<std::string> args;   // after "-case ." (foamSetEntry: all of them)
+    std::string file;                // the file the message must name ("" for none)
+    std::vector<std::string> expect; // what the message must say
+};
+
+// gtest shows a failing case by its name, not its bytes.
+void PrintTo(const BadCase& c, std::ostream* os) { *os << c.name; }
+
+using P = const fs::path&;
+
+std::vector<BadCase> badCases()
+{
+    const std::string cd = "system/controlDict", sph = "system/sphDict",
+        gen = "system/particleGenDict", gd = "system/gearDict", jet = "system/jetDict",
+        oil = "constant/oilProperties", steel = "constant/gearProperties", g = "constant/g";
+    auto set = [](const std::string& file, const std::string& key, const std::string& value)
+    {
+        return [=](P c) { setEntry(c, file, key, value); };
+    };
+    auto add = [](const std::string& file, const std::string& text)
+    {
+        return [=](P c) { append(c/file, text); };
+    };
+    auto none = [](P) {};
+    auto remove = [](const std::string& path) { return [=](P c) { fs::remove_all(c/path); }; };
+
+    return {
+    // ---------------------------------------------------- controlDict
+    {"controlDictMissingSemicolon", Base::tank, "gearSPHFoam",
+     [=](P c) { replaceIn(c/cd, R"((\nendTime\s+[^;\n]+);)", "$1"); }, {}, cd,
+     {"missing ';' after entry 'endTime'"}},
+    {"controlDictUnknownKey", Base::tank, "gearSPHFoam", add(cd, "writeIntervall 3;"), {}, cd,
+     {"unknown keyword 'writeIntervall'", "did you mean 'writeInterval'"}},
+    {"controlDictWrongType", Base::tank, "gearSPHFoam", set(cd, "endTime", "soon"), {}, cd,
+     {"'endTime' must be a number", "soon"}},
+    {"controlDictNegativeDeltaT", Base::tank, "gearSPHFoam", set(cd, "deltaT", "-1e-5"), {}, cd,
+     {"'deltaT' must be positive"}},
+    {"controlDictZeroWriteInterval", Base::tank, "gearSPHFoam", set(cd, "writeInterval", "0"),
+     {}, cd, {"'writeInterval' must be positive"}},
+    {"controlDictBadStartFrom", Base::tank, "gearSPHFoam", set(cd, "startFrom", "lastTime"),
+     {}, cd, {"invalid 'startFrom' value 'lastTime'", "latestTime"}},
+    {"controlDictBadStopAt", Base::tank, "gearSPHFoam", set(cd, "stopAt", "now"), {}, cd,
+     {"invalid 'stopAt' value 'now'", "writeNow"}},
+    {"controlDictDuplicateKey", Base::tank, "gearSPHFoam", add(cd, "endTime 5;"), {}, cd,
+     {"duplicate entry 'endTime'"}},
+    {"controlDictMissingEndTime", Base::tank, "gearSPHFoam",
+     [=](P c) { replaceIn(c/cd, R"(\nendTime\s+[^;\n]+;)", "\n"); }, {}, cd,
+     {"missing required entry 'endTime'"}},
+    {"controlDictMissing", Base::tank, "gearSPHFoam", remove(cd), {}, cd,
+     {"cannot open", "no such file"}},
+    {"controlDictUnclosedBrace", Base::tank, "gearSPHFoam",
+     add(cd, "functions { forces { type gearForces; }"), {}, cd, {"never closed"}},
+    {"controlDictBadFunctionType", Base::gears, "gearSPHFoam",
+     set(cd, "functions/gearForces/type", "gearForcs"), {}, cd,
+     {"invalid 'type' value 'gearForcs'", "did you mean 'gearForces'"}},
+    {"controlDictFunctionUnknownKey", Base::gears, "gearSPHFoam",
+     set(cd, "functions/gearForces/writeIntervl", "3"), {}, cd,
+     {"unknown keyword 'writeIntervl'", "functions/gearForces"}},
+    {"controlDictGearForcesWithoutGears", Base::tank, "gearSPHFoam",
+     add(cd, "functions { forces { type gearForces; } }"), {}, cd,
+     {"gearForces needs gears"}},
+    {"controlDictWritePrecision", Base::tank, "gearSPHFoam", set(cd, "writePrecision", "30"),
+     {}, cd, {"writePrecision must be between 1 and 17"}},
+    {"controlDictFractionalTimeSteps", Base::tank, "gearSPHFoam",
+     [=](P c) { setEntry(c, cd, "writeControl", "timeStep"); setEntry(c, cd, "writeInterval", "2.5"); },
+     {}, cd, {"whole number"}},
+    {"controlDictStartTimeAfterEndTime", Base::tank, "gearSPHFoam",
+     [=](P c) { setEntry(c, cd, "startFrom", "startTime"); setEntry(c, cd, "startTime", "0.5"); },
+     {}, cd, {"is not after startTime 0.5"}},
+    {"controlDictStartTimeWithoutFolder", Base::tank, "gearSPHFoam",
+     [=](P c) { setEntry(c, cd, "startFrom", "startTime"); setEntry(c, cd, "startTime", "0.005"); },
+     {}, cd, {"startTime 0.005", "has no time folder", "available: 0"}},
+    {"controlDictBadSwitch", Base::tank, "gearSPHFoam", set(cd, "runTimeModifiable", "maybe"),
+     {}, cd, {"'runTimeModifiable' must be on/off"}},
+
+    // ---------------------------------------------------- sphDict
+    {"sphDictUnknownKey", Base::tank, "gearSPHFoam", add(sph, "kernal WendlandC2;"), {}, sph,
+     {"unknown keyword 'kernal'", "did you mean 'kernel'"}},
+    {"sphDictBadKernel", Base::tank, "gearSPHFoam", set(sph, "kernel", "gaussian"), {}, sph,
+     {"invalid 'kernel' value 'gaussian'", "WendlandC2"}},
+    {"sphDictZeroHOverDx", Base::tank, "gearSPHFoam", set(sph, "hOverDx", "0"), {}, sph,
+     {"hOverDx must lie in [1, 3]"}},
+    {"sphDictBadSwitch", Base::tank, "gearSPHFoam", set(sph, "heatTransfer", "maybe"), {}, sph,
+     {"'heatTransfer' must be on/off"}},
+    {"sphDictNegativeSoundSpeed", Base::tank, "gearSPHFoam", set(sph, "c0", "-3"), {}, sph,
+     {"'c0' must be positive"}},
+    {"sphDictCourantAboveOne", Base::tank, "gearSPHFoam", set(sph, "maxCo", "2"), {}, sph,
+     {"maxCo must lie in (0, 1]"}},
+    {"sphDictInvertedDomain", Base::tank, "gearSPHFoam",
+     add(sph, "domain { min (0 0 0); max (-1 1 0); }"), {}, sph,
+     {"domain max must lie above and right of min"}},
+    {"sphDictBadPeriodicAxis", Base::tank, "gearSPHFoam",
+     add(sph, "domain { min (0 0 0); max (1 1 0); periodic (z); }"), {}, sph,
+     {"periodic directions are x and y", "'z'"}},
+    {"sphDictMissing", Base::tank, "gearSPHFoam", remove(sph), {}, sph,
+     {"cannot open", "no such file"}},
+
+    // ---------------------------------------------------- constant/g
+    {"gMissing", Base::tank, "gearSPHFoam", remove(g), {}, g, {"cannot open", "no such file"}},
+    {"gScalarValue", Base::tank, "gearSPHFoam", set(g, "value", "9.81"), {}, g,
+     {"'value' must be a vector"}},
+    {"gUnclosedVector", Base::tank, "gearSPHFoam",
+     [=](P c) { replaceIn(c/g, R"(\nvalue\s+\(([^)]*)\))", "\nvalue ($1"); }, {}, g,
+     {"'(' of 'value' is never closed"}},
+    {"gUnknownKey", Base::tank, "gearSPHFoam", add(g, "valeu (0 0 0);"), {}, g,
+     {"unknown keyword 'valeu'", "did you mean 'value'"}},
+
+    // ---------------------------------------------------- oilProperties
+    {"oilUnknownKey", Base::tank, "gearSPHFoam", add(oil, "viscosity 0.1;"), {}, oil,
+     {"unknown keyword 'viscosity'"}},
+    {"oilNegativeDensity", Base::tank, "gearSPHFoam", add(oil, "rho -800;"), {}, oil,
+     {"'rho' must be positive", "-800"}},
+    {"oilZeroTemperature", Base::tank, "particleGen", set(oil, "T", "0"), {}, oil,
+     {"'T' must be positive"}},
+    {"oilMissingInclude", Base::tank, "gearSPHFoam",
+     [=](P c) { replaceIn(c/oil, "gearOil", "gearOyl"); }, {}, oil,
+     {"cannot find included file 'materials/gearOyl'"}},
+    {"oilMissing", Base::tank, "particleGen", remove(oil), {}, oil, {"cannot open"}},
+
+    // ---------------------------------------------------- gearProperties
+    {"gearPropertiesMissing", Base::gears, "particleGen", remove(steel), {}, steel,
+     {"cannot open", "no such file"}},
+    {"gearPropertiesNegativeConductivity", Base::gears, "particleGen", add(steel, "kappa -1;"),
+     {}, steel, {"'kappa' must be positive"}},
+    {"gearPropertiesUnknownKey", Base::gears, "gearSPHFoam", add(steel, "mu 1;"), {}, steel,
+     {"unknown keyword 'mu'"}},
+
+    // ---------------------------------------------------- particleGenDict
+    {"particleGenDictZeroDx", Base::gears, "particleGen", set(gen, "dx", "0"), {}, gen,
+     {"'dx' must be positive"}},
+    {"particleGenDictNegativeDx", Base::tank, "gearSPHFoam", set(gen, "dx", "-1e-2"), {}, gen,
+     {"'dx' must be positive"}},
+    {"particleGenDictDxTooCoarseForTeeth", Base::gears, "particleGen", set(gen, "dx", "0.05"),
+     {}, gen, {"too coarse for gear 'wheel'", "at least 3 are needed"}},
+    {"particleGenDictPoolDeeperThanTank", Base::gears, "particleGen",
+     set(gen, "pool/depth", "0.5"), {}, gen, {"deeper than the tank"}},
+    {"particleGenDictUnknownKey", Base::gears, "particleGen", add(gen, "spacing 3;"), {}, gen,
+     {"unknown keyword 'spacing'"}},
+    {"particleGenDictMisspeltTank", Base::gears, "particleGen",
+     [=](P c) { replaceIn(c/gen, R"(\ntank\b)", "\ntankk"); }, {}, gen,
+     {"unknown keyword 'tankk'", "did you mean 'tank'"}},
+    {"particleGenDictNegativeClearance", Base::gears, "particleGen",
+     set(gen, "clearance", "-1e-3"), {}, gen, {"'clearance' must not be negative"}},
+    {"particleGenDictWrongType", Base::gears, "particleGen", set(gen, "tank/width", "wide"),
+     {}, gen, {"'width' must be a number", "wide"}},
+    {"particleGenDictZeroTankHeight", Base::tank, "particleGen", set(gen, "tank/height", "0"),
+     {}, gen, {"'height' must be positive"}},
+    {"particleGenDictMissing", Base::gears, "particleGen", remove(gen), {}, gen,
+     {"cannot open", "no such file"}},
+
+    // ---------------------------------------------------- gearDict
+    {"gearDictModulesDiffer", Base::gears, "particleGen",
+     set(gd, "gears/wheel/module", "4e-3"), {}, gd, {"cannot mesh with", "one module"}},
+    {"gearDictFractionalTeeth", Base::gears, "particleGen", set(gd, "gears/wheel/teeth", "2.5"),
+     {}, gd, {"'teeth' must be an integer"}},
+    {"gearDictNegativeTeeth", Base::gears, "particleGen", set(gd, "gears/wheel/teeth", "-30"),
+     {}, gd, {"'teeth' must be a positive whole number"}},
+    {"gearDictUnknownPartner", Base::gears, "particleGen",
+     set(gd, "gears/pinion/meshWith", "wheeel"), {}, gd, {"no gear 'wheeel'", "did you mean 'wheel'"}},
+    {"gearDictBadSense", Base::gears, "particleGen", set(gd, "gears/wheel/sense", "cw"), {}, gd,
+     {"invalid 'sense' value 'cw'", "clockwise"}},
+    {"gearDictGearThroughTankWall", Base::gears, "particleGen",
+     set(gd, "gears/wheel/centre", "(0.05 0.14 0)"), {}, gd,
+     {"gear 'wheel'", "overlaps the left wall"}},
+    {"gearDictGearsOverlap", Base::gears, "particleGen",
+     set(gd, "gears/pinion/centreDistance", "0.1"), {}, gd,
+     {"'wheel' and 'pinion' overlap", "working centre distance"}},
+    {"gearDictUnknownKey", Base::gears, "particleGen",
+     set(gd, "gears/wheel/pressureAngel", "20"), {}, gd,
+     {"unknown keyword 'pressureAngel'", "did you mean 'pressureAngle'"}},
+    {"gearDictUnknownKeyInSolver", Base::gears, "gearSPHFoam",
+     set(gd, "gears/wheel/pressureAngel", "20"), {}, gd, {"unknown keyword 'pressureAngel'"}},
+    {"gearDictBoreReachesRoot", Base::gears, "particleGen", set(gd, "gears/wheel/bore", "0.2"),
+     {}, gd, {"bore", "reaches its root circle"}},
+    {"gearDictMisspeltGears", Base::gears, "particleGen",
+     [=](P c) { replaceIn(c/gd, R"(\ngears\b)", "\ngear"); }, {}, gd,
+     {"missing required sub-dictionary 'gears'"}},
+    {"gearDictScalarCentre", Base::gears, "particleGen", set(gd, "gears/wheel/centre", "0.28"),
+     {}, gd, {"'centre' must be a vector"}},
+    {"gearDictNegativeTemperatureInSolver", Base::gears, "gearSPHFoam",
+     set(gd, "gears/wheel/temperature", "-10"), {}, gd, {"'temperature' must be positive"}},
+
+    // ---------------------------------------------------- jetDict
+    {"jetDictZeroWidth", Base::gearsAndJet, "particleGen", set(jet, "width", "0"), {}, jet,
+     {"'width' must be positive"}},
+    {"jetDictZeroDirection", Base::gearsAndJet, "particleGen", set(jet, "direction", "(0 0 0)"),
+     {}, jet, {"the jet direction must not be the zero vector"}},
+    {"jetDictUnknownKey", Base::gearsAndJet, "particleGen", add(jet, "velocity 3;"), {}, jet,
+     {"unknown keyword 'velocity'"}},
+    {"jetDictInletInsideGear", Base::gearsAndJet, "particleGen",
+     set(jet, "inlet", "(0.28 0.2 0)"), {}, jet, {"starts inside gear 'wheel'"}},
+    {"jetDictNoInletRows", Base::gearsAndJet, "particleGen", set(jet, "inletRows", "0"), {}, jet,
+     {"the inlet zone needs at least one row"}},
+    {"jetDictColumnShorterThanInlet", Base::gearsAndJet, "particleGen",
+     set(jet, "length", "0.01"), {}, jet, {"shorter than its inlet zone"}},
+    {"jetDictNegativeSpeedInSolver", Base::gearsAndJet, "gearSPHFoam", set(jet, "speed", "-1"),
+     {}, jet, {"'speed' must be positive"}},
+
+    // ---------------------------------------------------- time folders
+    {"timeFolderEmpty", Base::tank, "gearSPHFoam",
+     [](P c) { fs::create_directory(c/"0.01"); }, {}, "0.01",
+     {"time folder", "holds no field files"}},
+    {"timeFolderIncomplete", Base::tank, "gearSPHFoam",
+     [](P c) { fs::copy(c/"0", c/"0.01", fs::copy_options::recursive);
+               fs::remove(c/"0.01/U"); fs::remove(c/"0.01/T"); }, {}, "0.01/U",
+     {"missing field files", "U, T"}},
+    {"timeFolderWithoutTimeState", Base::tank, "gearSPHFoam", remove("0/uniform/time"), {},
+     "0/uniform/time", {"missing"}},
+    {"timeFolderTruncatedBinary", Base::tank, "gearSPHFoam",
+     [](P c) { fs::resize_file(c/"0/rho", 1000); }, {}, "0/rho",
+     {"truncated binary data", "368 values need 2944 bytes"}},
+    {"timeFolderWrongParticleCount", Base::tank, "gearSPHFoam",
+     [](P c) { spit(c/"0/T", scalarField("T", 2, 293)); }, {}, "0/T",
+     {"field 'T' has 2 values but 'positions' has 368"}},
+    {"timeFolderWrongClass", Base::tank, "gearSPHFoam",
+     [](P c) { replaceIn(c/"0/rho", "scalarField", "vectorField"); }, {}, "0/rho",
+     {"rho holds a vectorField; expected a scalarField"}},
+    {"timeFolderNone", Base::tank, "gearSPHFoam", remove("0"), {}, "",
+     {"no time folder to start from", "run particleGen first"}},
+    {"laterTimesWouldBeOverwritten", Base::tank, "gearSPHFoam",
+     [=](P c) { fs::copy(c/"0", c/"0.01", fs::copy_options::recursive);
+                setEntry(c, cd, "startFrom", "firstTime"); }, {}, "",
+     {"would overwrite the later time folders up to 0.01", "-overwrite"}},
+    {"particleGenWouldInvalidateLaterTimes", Base::tank, "particleGen",
+     [](P c) { fs::copy(c/"0", c/"0.01", fs::copy_options::recursive); }, {}, "",
+     {"has time folders after 0 (0.01)", "-overwrite"}},
+
+    // ---------------------------------------------------- gearSPHFoam command line
+    {"gearSPHFoamUnknownOption", Base::tank, "gearSPHFoam", none, {"-overwrit"}, "",
+     {"unknown option '-overwrit'", "did you mean '-overwrite'"}},
+    {"gearSPHFoamStrayWord", Base::tank, "gearSPHFoam", none, {"myCase"}, "",
+     {"takes options only", "-case myCase"}},
+
+    // ---------------------------------------------------- particlesToVTK
+    {"particlesToVTKTruncatedBinary", Base::tank, "particlesToVTK",
+     [](P c) { fs::resize_file(c/"0/rho", 1000); }, {}, "0/rho", {"truncated binary data"}},
+    {"particlesToVTKWrongParticleCount", Base::tank, "particlesToVTK",
+     [](P c) { spit(c/"0/p", scalarField("p", 5, 0)); }, {}, "0/p",
+     {"field 'p' has 5 values but 'positions' has 368"}},
+    {"particlesToVTKEmptyLatestTime", Base::tank, "particlesToVTK",
+     [](P c) { fs::create_directory(c/"0.01"); }, {"-latestTime"}, "0.01",
+     {"holds no field files"}},
+    {"particlesToVTKTimeNotThere", Base::tank, "particlesToVTK", none, {"-time", "0.5"}, "",
+     {"time 0.5 (from -time) is not a time folder", "available: 0"}},
+    {"particlesToVTKMalformedTime", Base::tank, "particlesToVTK", none, {"-time", "0.1:x"}, "",
+     {"malformed -time", "'x' is not a number"}},
+    {"particlesToVTKUnknownOption", Base::tank, "particlesToVTK", none, {"-lates"}, "",
+     {"unknown option '-lates'"}},
+    {"particlesToVTKNoTimes", Base::tank, "particlesToVTK", remove("0"), {}, "",
+     {"no time folders in"}},
+
+    // ---------------------------------------------------- postGearTemp
+    {"postGearTempNoGearDict", Base::tank, "postGearTemp", none, {}, gd,
+     {"no gears", "does not exist"}},
+    {"postGearTempTruncatedBinary", Base::gears, "postGearTemp",
+     [](P c) { fs::resize_file(c/"0/T", 1000); }, {}, "0/T", {"truncated binary data"}},
+    {"postGearTempWrongParticleCount", Base::gears, "postGearTemp",
+     [](P c) { spit(c/"0/T", scalarField("T", 3, 300)); }, {}, "0/T",
+     {"has 3 values but 'positions' has"}},
+    {"postGearTempUnknownGear", Base::gears, "postGearTemp", none, {"-gear", "pinon"}, "",
+     {"-gear 'pinon'", "did you mean 'pinion'"}},
+    {"postGearTempBadGearDict", Base::gears, "postGearTemp",
+     set(gd, "gears/wheel/teeth", "many"), {}, gd, {"'teeth' must be an integer"}},
+
+    // ---------------------------------------------------- foamSetEntry
+    {"foamSetEntryMissingFile", Base::tank, "foamSetEntry", none,
+     {"system/nothing", "-entry", "a", "-set", "1"}, "system/nothing", {"cannot open"}},
+    {"foamSetEntryNoSuchEntry", Base::tank, "foamSetEntry", none,
+     {cd, "-entry", "endTimee", "-set", "1"}, cd,
+     {"no entry 'endTimee'", "did you mean 'endTime'", "-add"}},
+    {"foamSetEntrySyntaxError", Base::tank, "foamSetEntry", add(cd, "x { y 1;"),
+     {cd, "-entry", "endTime", "-set", "1"}, cd, {"never closed"}},
+    {"foamSetEntryInvalidValue", Base::tank, "foamSetEntry", none,
+     {cd, "-entry", "endTime", "-set", "1; x"}, "", {"not a valid value for 'endTime'"}},
+    {"foamSetEntryWithoutEntry", Base::tank, "foamSetEntry", none, {cd, "-set", "1"}, "",
+     {"-entry is required"}},
+    {"foamSetEntrySetAndAdd", Base::tank, "foamSetEntry", none,
+     {cd, "-entry", "endTime", "-set", "1", "-add", "2"}, "", {"not both"}},
+    };
+}
+
+}  // namespace
+
+class BadInput : public ::testing::TestWithParam<BadCase> {};
+
+TEST_P(BadInput, namesTheFileAndTheProblemAndLeavesNothingBehind)
+{
+    const BadCase& bad = GetParam();
+    if (bad.utility == "postGearTemp" && !fs::exists(binDir/"postGearTemp"))
+    {
+        GTEST_SKIP() << "postGearTemp is not built";
+    }
+    const fs::path c = scratch()/bad.name;
+    fs::remove_all(c);
+    fs::copy(base(bad.base), c, fs::copy_options::recursive);
+    bad.mutate(c);
+    const auto before = snapshot(c);
+
+    std::vector<std::string> args;
+    if (bad.utility != "foamSetEntry") args = {"-case", "."};
+    args.insert(args.end(), bad.args.begin(), bad.args.end());
+    const Result r = execute(bad.utility, args, c);
+
+    ASSERT_TRUE(WIFEXITED(r.status)) << bad.utility << " did not exit by itself (signal "
+                                     << (WIFSIGNALED(r.status) ? WTERMSIG(r.status) : 0)
+                                     << "):\n" << r.err;
+    EXPECT_NE(WEXITSTATUS(r.status), 0) << bad.utility << " accepted it:\n" << r.out << r.err;
+    EXPECT_NE(r.err.find("FATAL ERROR"), std::string::npos) << r.err;
+    if (!bad.file.empty())
+    {
+        EXPECT_NE(r.err.find(bad.file), std::string::npos)
+            << "the message does not name " << bad.file << ":\n" << r.err;
+    }
+    for (const std::string& e : bad.expect)
+    {
+        EXPECT_NE(r.err.find(e), std::string::npos) << "no '" << e << "' in:\n" << r.err;
+    }
+
+    const auto after = snapshot(c);
+    for (const auto& [path, content] : after)
+    {
+        const auto was = before.find(path);
+        EXPECT_TRUE(was != before.end()) << bad.utility << " left " << path << " behind";
+        if (was != before.end())
+        {
+            EXPECT_TRUE(was->second == content) << bad.utility << " changed " << path;
+        }
+    }
+    for (const auto& [path, content] : before)
+    {
+        EXPECT_TRUE(after.count(path)) << bad.utility << " removed " << path;
+    }
+    if (!HasFailure()) fs::remove_all(c);
+}
+
+INSTANTIATE_TEST_SUITE_P(BadInput, BadInput, ::testing::ValuesIn(badCases()),
+    [](const ::testing::TestParamInfo<BadCase>& info) { return info.param.name; });
+
+// The table covers what it must: at least 40 cases, every dictionary and
+// every utility.
+TEST(BadInputTable, coversEveryDictionaryAndUtility)
+{
+    const std::vector<BadCase> cases = badCases();
+    EXPECT_GE(cases.size(), 40u);
+    std::set<std::string> files, utilities, names;
+    for (const BadCase& c : cases)
+    {
+        files.insert(c.file);
+        utilities.insert(c.utility);
+        EXPECT_TRUE(names.insert(c.name).second) << "two cases named " << c.name;
+    }
+    for (const char* f : {"system/controlDict", "system/sphDict", "system/particleGenDict",
+                          "system/gearDict", "system/jetDict", "constant/oilProperties",
+                          "constant/gearProperties", "constant/g", "0/rho", "0/T"})
+    {
+        EXPECT_TRUE(files.count(f)) << "no case for " << f;
+    }
+    for (const char* u : {"gearSPHFoam", "particleGen", "particlesToVTK", "foamSetEntry",
+                          "postGearTemp"})
+    {
+        EXPECT_TRUE(utilities.count(u)) << "no case for " << u;
+    }
+}
+
+class BadInputScratch : public ::testing::Environment
+{
+public:
+    void TearDown() override
+    {
+        if (!::testing::UnitTest::GetInstance()->Failed())
+        {
+            std::error_code ec;
+            fs::remove_all(scratch(), ec);
+        }
+    }
+};
+const auto* const badInputScratch = ::testing::AddGlobalTestEnvironment(new BadInputScratch);

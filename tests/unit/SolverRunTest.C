@@ -1,0 +1,724 @@
+// gearSPHFoam run as a user runs it, on small temporary copies of the
+// hydrostatic tank (dx 1e-2: 368 particles) and of a coarse gear pair:
+//   restart    startFrom latestTime continues; a restart from a written time
+//              gives the bits of the uninterrupted run (binary); the end time
+//              is always written; stopAt writeNow edited at run time and
+//              SIGINT/SIGTERM write the current time and stop cleanly; later
+//              time folders are not overwritten silently
+//   faults     signals sent to a running solver; SIGKILL at random moments,
+//              during writes too, never leaves a time folder that does not
+//              read, and startFrom latestTime resumes from the last one
+//   reproducibility  bit-identical output run to run and on 1 or 2 threads
+
+#include "case/TimeDirectory.H"
+#include "dictionary/FatalError.H"
+#include "particles/FieldIO.H"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <random>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+using namespace gearSPH;
+namespace fs = std::filesystem;
+using namespace std::chrono_literals;
+
+namespace
+{
+
+const fs::path binDir = GEARSPH_BIN_DIR;
+const fs::path projectDir = GEARSPH_PROJECT_DIR;
+
+fs::path scratch()
+{
+    static const fs::path dir = fs::temp_directory_path()
+        /("gearSPH-SolverRunTest-" + std::to_string(::getpid()));
+    return dir;
+}
+
+std::string slurp(const fs::path& file)
+{
+    std::ifstream in(file, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// ------------------------------------------------------------ processes
+
+// One application running in the background, its stdout and stderr in log.
+class Process
+{
+public:
+    Process(const std::string& application, const std::vector<std::string>& args,
+            const fs::path& log, const std::map<std::string, std::string>& env = {})
+    :
+        log_(log)
+    {
+        const std::string binary = (binDir/application).string();
+        std::vector<std::string> argv{binary};
+        argv.insert(argv.end(), args.begin(), args.end());
+        pid_ = ::fork();
+        if (pid_ == 0)
+        {
+            const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+            if (fd < 0) ::_exit(126);
+            ::dup2(fd, 1);
+            ::dup2(fd, 2);
+            ::close(fd);
+            for (const auto& [key, value] : env) ::setenv(key.c_str(), value.c_str(), 1);
+            std::vector<char*> cargv;
+            for (std::string& a : argv) cargv.push_back(a.data());
+            cargv.push_back(nullptr);
+            ::execv(binary.c_str(), cargv.data());
+            ::_exit(127);
+        }
+    }
+    ~Process()
+    {
+        if (pid_ > 0 && !done_)
+        {
+            ::kill(pid_, SIGKILL);
+            wait();
+        }
+    }
+    Process(const Process&) = delete;
+    Process& operator=(const Process&) = delete;
+
+    void signal(int sig) const { ::kill(pid_, sig); }
+
+    // The wait status.
+    int wait()
+    {
+        if (!done_)
+        {
+            while (::waitpid(pid_, &status_, 0) < 0 && errno == EINTR) {}
+            done_ = true;
+        }
+        return status_;
+    }
+    bool running()
+    {
+        if (done_) return false;
+        if (::waitpid(pid_, &status_, WNOHANG) == pid_) done_ = true;
+        return !done_;
+    }
+    // Polls until ready() or the process ends or timeout; returns ready().
+    bool waitFor(const std::function<bool()>& ready, std::chrono::milliseconds timeout = 30s)
+    {
+        const auto until = std::chrono::steady_clock::now() + timeout;
+        while (std::chrono::steady_clock::now() < until)
+        {
+            if (ready()) return true;
+            if (!running()) return ready();
+            std::this_thread::sleep_for(2ms);
+        }
+        return ready();
+    }
+    std::string log() const { return slurp(log_); }
+
+private:
+    fs::path log_;
+    pid_t pid_ = -1;
+    int status_ = 0;
+    bool done_ = false;
+};
+
+struct Result
+{
+    int status = 0;
+    std::string log;
+    bool ok() const { return WIFEXITED(status) && WEXITSTATUS(status) == 0; }
+};
+
+Result run(const std::string& application, const fs::path& caseDir,
+        const std::vector<std::string>& extra = {},
+        const std::map<std::string, std::string>& env = {})
+{
+    std::vector<std::string> args{"-case", caseDir.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    static int count = 0;
+    const fs::path log = caseDir.parent_path()
+        /(caseDir.filename().string() + ".log." + application + "." + std::to_string(++count));
+    Process p(application, args, log, env);
+    Result r;
+    r.status = p.wait();
+    r.log = p.log();
+    return r;
+}
+
+std::string describe(const Result& r)
+{
+    std::ostringstream os;
+    if (WIFEXITED(r.status)) os << "exit code " << WEXITSTATUS(r.status);
+    else if (WIFSIGNALED(r.status)) os << "killed by signal " << WTERMSIG(r.status);
+    return os.str() + "; log:\n" + r.log;
+}
+
+void setEntry(const fs::path& file, const std::string& key, const std::string& value)
+{
+    const Result r = [&]
+    {
+        Process p("foamSetEntry", {file.string(), "-entry", key, "-add", value},
+                  file.parent_path().parent_path().parent_path()/"foamSetEntry.log");
+        Result r;
+        r.status = p.wait();
+        r.log = p.log();
+        return r;
+    }();
+    ASSERT_TRUE(r.ok()) << "foamSetEntry " << file << " " << key << " " << value << ": "
+                        << describe(r);
+}
+
+// ------------------------------------------------------------ cases
+
+// The prepared cases (0/ written by particleGen), each made once per test
+// program when first needed:
+//   hydrostatic  dx 1e-2, endTime 0.02, writeInterval 0.01, binary
+//   gears        oilPool coarsened: dx 4e-3, 30/22 teeth of module 8 mm,
+//                endTime 1e-3, writeInterval 5e-4, function objects every step
+const fs::path& hydrostaticTemplate()
+{
+    static const fs::path dir = []
+    {
+        ::setenv("GEARSPH_ETC", (projectDir/"etc").c_str(), 0);
+        const fs::path dir = scratch()/"template-hydrostatic";
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+        const fs::path hydro = projectDir/"tutorials/validation/hydrostatic";
+        for (const char* sub : {"system", "constant"})
+        {
+            fs::copy(hydro/sub, dir/sub, fs::copy_options::recursive);
+        }
+        setEntry(dir/"system/particleGenDict", "dx", "1e-2");
+        const fs::path cd = dir/"system/controlDict";
+        setEntry(cd, "endTime", "0.02");
+        setEntry(cd, "writeInterval", "0.01");
+        setEntry(cd, "writeFormat", "binary");
+        setEntry(cd, "startFrom", "latestTime");
+        const Result gen = run("particleGen", dir);
+        if (!gen.ok()) throw std::runtime_error("particleGen (hydrostatic): " + describe(gen));
+        return dir;
+    }();
+    return dir;
+}
+
+const fs::path& gearTemplate()
+{
+    static const fs::path dir = []
+    {
+        ::setenv("GEARSPH_ETC", (projectDir/"etc").c_str(), 0);
+        const fs::path dir = scratch()/"template-gears";
+        fs::remove_all(dir);
+        fs::create_directories(dir);
+        const fs::path pool = projectDir/"tutorials/oilPool";
+        for (const char* sub : {"system", "constant"})
+        {
+            fs::copy(pool/sub, dir/sub, fs::copy_options::recursive);
+        }
+        // dx 4e-3 needs teeth at least 12 mm thick: module 8 mm, with the
+        // wheel and pinion the same size as the paper's.
+        setEntry(dir/"system/particleGenDict", "dx", "4e-3");
+        const fs::path gd = dir/"system/gearDict";
+        setEntry(gd, "gears/wheel/module", "8e-3");
+        setEntry(gd, "gears/wheel/teeth", "30");
+        setEntry(gd, "gears/pinion/module", "8e-3");
+        setEntry(gd, "gears/pinion/teeth", "22");
+        const fs::path cd = dir/"system/controlDict";
+        setEntry(cd, "endTime", "1e-3");
+        setEntry(cd, "writeInterval", "5e-4");
+        setEntry(cd, "functions/gearForces/writeInterval", "1");
+        setEntry(cd, "functions/gearTemperature/writeInterval", "1");
+        const Result gen = run("particleGen", dir);
+        if (!gen.ok()) throw std::runtime_error("particleGen (gears): " + describe(gen));
+        return dir;
+    }();
+    return dir;
+}
+
+// A fresh copy of a template for one test.
+fs::path copyOf(const fs::path& from, const std::string& name)
+{
+    const fs::path dir = scratch()/name;
+    fs::remove_all(dir);
+    fs::copy(from, dir, fs::copy_options::recursive);
+    return dir;
+}
+
+fs::path hydrostatic(const std::string& name) { return copyOf(hydrostaticTemplate(), name); }
+fs::path gearPair(const std::string& name) { return copyOf(gearTemplate(), name); }
+
+fs::path controlDict(const fs::path& c) { return c/"system/controlDict"; }
+
+// The sound speed given rather than derived from the particles (see
+// SolverRun.restartIsBitIdenticalToTheUninterruptedRun).
+void giveSoundSpeed(const fs::path& c, const std::string& c0)
+{
+    setEntry(c/"system/sphDict", "c0", c0);
+}
+
+std::vector<std::string> timeNames(const fs::path& c)
+{
+    std::vector<std::string> names;
+    for (const TimeDirectory& t : findTimes(c)) names.push_back(t.name);
+    return names;
+}
+
+std::string joined(const std::vector<std::string>& words)
+{
+    std::string s;
+    for (const std::string& w : words) s += (s.empty() ? "" : " ") + w;
+    return s;
+}
+
+// Hidden folders a write or a purge leaves when it is killed.
+std::vector<std::string> temporaries(const fs::path& c)
+{
+    std::vector<std::string> names;
+    for (const auto& entry : fs::directory_iterator(c))
+    {
+        const std::string name = entry.path().filename().string();
+        if (name.size() > 1 && name[0] == '.' && name.find(".writing") != std::string::npos)
+        {
+            names.push_back(name);
+        }
+    }
+    return names;
+}
+
+// Every file under a and b, by relative path: "" when they are the same
+// bytes, else what differs.
+std::string compareFolders(const fs::path& a, const fs::path& b)
+{
+    std::map<std::string, std::string> files;
+    auto collect = [&](const fs::path& root, int side)
+    {
+        for (const auto& entry : fs::recursive_directory_iterator(root))
+        {
+            if (!entry.is_regular_file()) continue;
+            const std::string rel = fs::relative(entry.path(), root).string();
+            files[rel] += side == 0 ? "a" : "b";
+        }
+    };
+    if (!fs::is_directory(a)) return a.string() + " is missing";
+    if (!fs::is_directory(b)) return b.string() + " is missing";
+    collect(a, 0);
+    collect(b, 1);
+    std::string diff;
+    for (const auto& [rel, sides] : files)
+    {
+        if (sides != "ab") { diff += rel + " only in one of them; "; continue; }
+        if (slurp(a/rel) != slurp(b/rel)) diff += rel + " differs; ";
+    }
+    return diff;
+}
+
+// The time-state of a time folder, read as the solver reads it.
+TimeState stateOf(const fs::path& timeDir)
+{
+    TimeState s;
+    readTimeFolder(timeDir, &s);
+    return s;
+}
+
+// "End: <reason> at time <name> (step N)": the name.
+std::string endTimeName(const std::string& log)
+{
+    const std::size_t at = log.rfind("End: ");
+    if (at == std::string::npos) return "";
+    const std::size_t t = log.find(" at time ", at);
+    if (t == std::string::npos) return "";
+    const std::size_t begin = t + 9;
+    return log.substr(begin, log.find(' ', begin) - begin);
+}
+
+bool hasTimeAfter(const fs::path& c, double t)
+{
+    const std::vector<TimeDirectory> times = findTimes(c);
+    return !times.empty() && times.back().value > t;
+}
+
+}  // namespace
+
+// ------------------------------------------------------------ restart
+
+TEST(SolverRun, endTimeIsAlwaysWritten)
+{
+    // Not a multiple of writeInterval, with each writeControl.
+    struct Variant { const char* writeControl; const char* interval; };
+    for (const Variant v : {Variant{"adjustableRunTime", "0.01"}, Variant{"runTime", "0.01"},
+                            Variant{"timeStep", "70"}})
+    {
+        const fs::path c = hydrostatic(std::string("endTime-") + v.writeControl);
+        setEntry(controlDict(c), "endTime", "0.025");
+        setEntry(controlDict(c), "writeControl", v.writeControl);
+        setEntry(controlDict(c), "writeInterval", v.interval);
+        const Result r = run("gearSPHFoam", c);
+        ASSERT_TRUE(r.ok()) << describe(r);
+        const std::vector<std::string> names = timeNames(c);
+        ASSERT_FALSE(names.empty());
+        EXPECT_EQ(names.back(), "0.025") << v.writeControl << ": " << joined(names);
+        EXPECT_EQ(stateOf(c/"0.025").value, 0.025) << v.writeControl;
+        EXPECT_NE(r.log.find("End: end time reached at time 0.025"), std::string::npos) << r.log;
+        if (std::string(v.writeControl) == "adjustableRunTime")
+        {
+            EXPECT_EQ(joined(names), "0 0.01 0.02 0.025");
+        }
+    }
+}
+
+TEST(SolverRun, latestTimeContinuesARun)
+{
+    const fs::path c = hydrostatic("latestTime");
+    setEntry(controlDict(c), "endTime", "0.01");
+    const Result first = run("gearSPHFoam", c);
+    ASSERT_TRUE(first.ok()) << describe(first);
+    ASSERT_EQ(joined(timeNames(c)), "0 0.01");
+    const TimeState at001 = stateOf(c/"0.01");
+
+    setEntry(controlDict(c), "endTime", "0.02");
+    const Result second = run("gearSPHFoam", c);
+    ASSERT_TRUE(second.ok()) << describe(second);
+    EXPECT_NE(second.log.find("Starting from time 0.01 (step " + std::to_string(at001.index)),
+              std::string::npos) << second.log;
+    EXPECT_EQ(joined(timeNames(c)), "0 0.01 0.02");
+    EXPECT_GT(stateOf(c/"0.02").index, at001.index);
+
+    // At the end time already: says so, writes nothing, exits 0.
+    const Result third = run("gearSPHFoam", c);
+    ASSERT_TRUE(third.ok()) << describe(third);
+    EXPECT_NE(third.log.find("already reached"), std::string::npos) << third.log;
+    EXPECT_EQ(joined(timeNames(c)), "0 0.01 0.02");
+}
+
+// Uninterrupted 0 -> 0.02 against 0 -> 0.01, then 0.01 -> 0.02 with
+// startFrom latestTime: every byte of every written folder the same.
+void expectRestartBitIdentical(const fs::path& whole, const fs::path& pieces,
+                               const std::string& mid, const std::string& end)
+{
+    const Result a = run("gearSPHFoam", whole);
+    ASSERT_TRUE(a.ok()) << describe(a);
+
+    setEntry(controlDict(pieces), "endTime", mid);
+    const Result b1 = run("gearSPHFoam", pieces);
+    ASSERT_TRUE(b1.ok()) << describe(b1);
+    setEntry(controlDict(pieces), "endTime", end);
+    const Result b2 = run("gearSPHFoam", pieces);
+    ASSERT_TRUE(b2.ok()) << describe(b2);
+    ASSERT_NE(b2.log.find("Starting from time " + mid), std::string::npos) << b2.log;
+
+    // The sound speed is part of the state: a restart must not choose another.
+    auto c0Line = [](const std::string& log)
+    {
+        const std::size_t at = log.find("\nc0 = ");
+        // The value only: a restart words its reason differently.
+        return at == std::string::npos ? std::string() : log.substr(at + 6, log.find(' ', at + 6) - at - 6);
+    };
+    EXPECT_EQ(c0Line(b2.log), c0Line(a.log))
+        << "the restart from " << mid << " chose another sound speed than the run from 0"
+           " (LeapFrog derives c0 from the present particle positions)";
+
+    ASSERT_EQ(joined(timeNames(whole)), joined(timeNames(pieces)));
+    for (const std::string& t : timeNames(whole))
+    {
+        EXPECT_EQ(compareFolders(whole/t, pieces/t), "")
+            << "time " << t << " of the restarted run differs from the uninterrupted run";
+    }
+}
+
+// The derived sound speed (c0 = c0Factor x free fall from the highest
+// fluid particle) must not be re-derived from the moved particles on a
+// restart.
+TEST(SolverRun, restartIsBitIdenticalToTheUninterruptedRun)
+{
+    expectRestartBitIdentical(hydrostatic("restart-whole"), hydrostatic("restart-pieces"),
+                              "0.01", "0.02");
+}
+
+// The same with c0 given in sphDict: the time loop, the time state and the
+// field files restart exactly, on the tank and on turning, heated gears.
+TEST(SolverRun, restartWithAGivenSoundSpeedIsBitIdentical)
+{
+    const fs::path whole = hydrostatic("restart-c0-whole"), pieces = hydrostatic("restart-c0-pieces");
+    giveSoundSpeed(whole, "15");
+    giveSoundSpeed(pieces, "15");
+    expectRestartBitIdentical(whole, pieces, "0.01", "0.02");
+
+    const fs::path gWhole = gearPair("restart-gears-whole"), gPieces = gearPair("restart-gears-pieces");
+    giveSoundSpeed(gWhole, "18");
+    giveSoundSpeed(gPieces, "18");
+    expectRestartBitIdentical(gWhole, gPieces, "0.0005", "0.001");
+}
+
+TEST(SolverRun, laterTimeFoldersAreNotOverwrittenSilently)
+{
+    const fs::path c = hydrostatic("noOverwrite");
+    const Result first = run("gearSPHFoam", c);
+    ASSERT_TRUE(first.ok()) << describe(first);
+    const std::string before = slurp(c/"0.02/U");
+
+    for (const char* startFrom : {"firstTime", "startTime"})
+    {
+        setEntry(controlDict(c), "startFrom", startFrom);
+        setEntry(controlDict(c), "startTime", "0");
+        const Result again = run("gearSPHFoam", c);
+        EXPECT_TRUE(WIFEXITED(again.status) && WEXITSTATUS(again.status) != 0) << describe(again);
+        EXPECT_NE(again.log.find("would overwrite the later time folders up to 0.02"),
+                  std::string::npos) << again.log;
+        EXPECT_NE(again.log.find("-overwrite"), std::string::npos) << again.log;
+        EXPECT_EQ(slurp(c/"0.02/U"), before);
+        EXPECT_EQ(joined(timeNames(c)), "0 0.01 0.02");
+    }
+
+    // Asked for explicitly: replaced, with the same results.
+    const Result overwrite = run("gearSPHFoam", c, {"-overwrite"});
+    ASSERT_TRUE(overwrite.ok()) << describe(overwrite);
+    EXPECT_EQ(joined(timeNames(c)), "0 0.01 0.02");
+    EXPECT_EQ(slurp(c/"0.02/U"), before);
+    EXPECT_TRUE(temporaries(c).empty()) << joined(temporaries(c));
+}
+
+// Times that would share a folder name at timePrecision 1 (0.016 and 0.02
+// are both "0.02"): the precision goes up, no time replaces another.
+TEST(SolverRun, timesNeverShareAFolderName)
+{
+    const fs::path c = hydrostatic("timeNames");
+    setEntry(controlDict(c), "writeInterval", "0.004");
+    setEntry(controlDict(c), "timePrecision", "1");
+    const Result r = run("gearSPHFoam", c);
+    ASSERT_TRUE(r.ok()) << describe(r);
+    const std::vector<TimeDirectory> times = findTimes(c);
+    ASSERT_EQ(times.size(), 6u) << joined(timeNames(c));
+    for (std::size_t i = 0; i < times.size(); ++i)
+    {
+        EXPECT_NEAR(stateOf(times[i].path).value, 0.004*i, 1e-12) << times[i].name;
+    }
+    EXPECT_NE(r.log.find("raised timePrecision"), std::string::npos) << r.log;
+}
+
+TEST(SolverRun, stopAtWriteNowEditedAtRunTimeWritesAndStops)
+{
+    const fs::path c = hydrostatic("writeNow");
+    giveSoundSpeed(c, "15");
+    setEntry(controlDict(c), "endTime", "10");
+    Process p("gearSPHFoam", {"-case", c.string()}, scratch()/"writeNow.log");
+    ASSERT_TRUE(p.waitFor([&] { return hasTimeAfter(c, 0); })) << p.log();
+    setEntry(controlDict(c), "stopAt", "writeNow");
+    const int status = p.wait();
+    const std::string log = p.log();
+    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << log;
+    EXPECT_NE(log.find("Re-read"), std::string::npos) << log;
+    EXPECT_NE(log.find("stopAt: endTime -> writeNow"), std::string::npos) << log;
+    EXPECT_NE(log.find("End: stopAt writeNow"), std::string::npos) << log;
+    const std::string last = endTimeName(log);
+    ASSERT_FALSE(last.empty()) << log;
+    EXPECT_EQ(timeNames(c).back(), last) << log;
+    EXPECT_GT(findTimes(c).back().value, 0.01);
+    EXPECT_NO_THROW(stateOf(c/last));
+    EXPECT_TRUE(temporaries(c).empty()) << joined(temporaries(c));
+
+    // The stopAt writeNow left in controlDict does not stop the next run
+    // after one step (OpenFOAM's trap): it warns and runs to endTime.
+    const double tStop = findTimes(c).back().value;
+    setEntry(controlDict(c), "endTime", std::to_string(tStop + 0.005));
+    const Result resumed = run("gearSPHFoam", c);
+    ASSERT_TRUE(resumed.ok()) << describe(resumed);
+    EXPECT_NE(resumed.log.find("Warning: stopAt writeNow"), std::string::npos) << resumed.log;
+    EXPECT_NE(resumed.log.find("Starting from time " + last), std::string::npos) << resumed.log;
+    EXPECT_NE(resumed.log.find("End: end time reached"), std::string::npos) << resumed.log;
+}
+
+// ------------------------------------------------------------ faults
+
+class SolverSignal : public ::testing::TestWithParam<int> {};
+
+// SIGINT or SIGTERM to a running solver: the current time is written whole,
+// the log says why, the exit is clean (0); a restart from that folder ends
+// with the bits of the uninterrupted run.
+TEST_P(SolverSignal, writesTheCurrentTimeAndStopsCleanly)
+{
+    const int sig = GetParam();
+    const std::string name = sig == SIGINT ? "SIGINT" : "SIGTERM";
+    const fs::path c = hydrostatic("signal-" + name);
+    giveSoundSpeed(c, "15");
+    setEntry(controlDict(c), "endTime", "10");
+
+    Process p("gearSPHFoam", {"-case", c.string()}, scratch()/("signal-" + name + ".log"));
+    ASSERT_TRUE(p.waitFor([&] { return hasTimeAfter(c, 0); })) << p.log();
+    std::this_thread::sleep_for(20ms);
+    p.signal(sig);
+    const int status = p.wait();
+    const std::string log = p.log();
+    ASSERT_TRUE(WIFEXITED(status)) << "the solver did not exit by itself:\n" << log;
+    EXPECT_EQ(WEXITSTATUS(status), 0) << log;
+    EXPECT_NE(log.find(name + " received at t = "), std::string::npos) << log;
+    EXPECT_NE(log.find("End: " + name + " received at time"), std::string::npos) << log;
+    const std::string last = endTimeName(log);
+    ASSERT_FALSE(last.empty()) << log;
+    EXPECT_EQ(timeNames(c).back(), last) << log;
+    EXPECT_NE(log.find("Writing time " + last), std::string::npos) << log;
+    TimeState s;
+    ASSERT_NO_THROW(s = stateOf(c/last));
+    EXPECT_GT(s.value, 0.01);
+    EXPECT_TRUE(temporaries(c).empty()) << joined(temporaries(c));
+
+    // Restart from the signal's time to 0.03 against a run straight through.
+    const fs::path whole = hydrostatic("signal-" + name + "-whole");
+    giveSoundSpeed(whole, "15");
+    setEntry(controlDict(whole), "endTime", "0.03");
+    if (s.value >= 0.03) GTEST_SKIP() << "the signal came late (t = " << s.value << ")";
+    setEntry(controlDict(c), "endTime", "0.03");
+    const Result resumed = run("gearSPHFoam", c);
+    ASSERT_TRUE(resumed.ok()) << describe(resumed);
+    EXPECT_NE(resumed.log.find("Starting from time " + last), std::string::npos) << resumed.log;
+    const Result straight = run("gearSPHFoam", whole);
+    ASSERT_TRUE(straight.ok()) << describe(straight);
+    EXPECT_EQ(compareFolders(whole/"0.03", c/"0.03"), "");
+}
+
+INSTANTIATE_TEST_SUITE_P(SolverRun, SolverSignal, ::testing::Values(SIGINT, SIGTERM),
+    [](const ::testing::TestParamInfo<int>& info)
+    { return std::string(info.param == SIGINT ? "SIGINT" : "SIGTERM"); });
+
+// Ctrl-C twice: the second stops at once; whatever is on disk reads.
+TEST(SolverRun, aSecondSignalStopsAtOnceAndLeavesOnlyWholeFolders)
+{
+    const fs::path c = hydrostatic("twoSignals");
+    setEntry(controlDict(c), "endTime", "10");
+    setEntry(controlDict(c), "writeControl", "timeStep");
+    setEntry(controlDict(c), "writeInterval", "1");
+    Process p("gearSPHFoam", {"-case", c.string()}, scratch()/"twoSignals.log");
+    ASSERT_TRUE(p.waitFor([&] { return hasTimeAfter(c, 0); })) << p.log();
+    p.signal(SIGINT);
+    p.signal(SIGINT);
+    const int status = p.wait();
+    EXPECT_TRUE(WIFEXITED(status) || (WIFSIGNALED(status) && WTERMSIG(status) == SIGINT))
+        << p.log();
+    for (const TimeDirectory& t : findTimes(c))
+    {
+        EXPECT_NO_THROW(stateOf(t.path)) << t.name;
+    }
+}
+
+// SIGKILL at random moments of runs that write every step (and purge all
+// but the newest few): every time folder on disk reads completely, whatever
+// the moment; then startFrom latestTime resumes from the newest and ends.
+TEST(SolverRun, sigkillNeverLeavesAHalfWrittenTimeFolder)
+{
+    const fs::path c = hydrostatic("sigkill");
+    setEntry(controlDict(c), "endTime", "10");
+    setEntry(controlDict(c), "writeControl", "timeStep");
+    setEntry(controlDict(c), "writeInterval", "1");
+    setEntry(controlDict(c), "purgeWrite", "4");
+
+    const unsigned seed = std::random_device{}();
+    std::mt19937 random(seed);
+    std::uniform_int_distribution<int> delayMs(0, 120);
+    int killedMidWrite = 0, runs = 0;
+    for (; runs < 16 && (runs < 6 || killedMidWrite < 2); ++runs)
+    {
+        const double latest = findTimes(c).back().value;
+        Process p("gearSPHFoam", {"-case", c.string()},
+                  scratch()/("sigkill-" + std::to_string(runs) + ".log"));
+        // Killed after its first write of this run, a random while later.
+        ASSERT_TRUE(p.waitFor([&] { return hasTimeAfter(c, latest); })) << p.log();
+        std::this_thread::sleep_for(std::chrono::milliseconds(delayMs(random)));
+        p.signal(SIGKILL);
+        p.wait();
+        if (!temporaries(c).empty()) ++killedMidWrite;
+
+        for (const TimeDirectory& t : findTimes(c))
+        {
+            TimeState s;
+            EXPECT_NO_THROW(s = stateOf(t.path))
+                << "run " << runs << " (seed " << seed << "): time folder " << t.name
+                << " does not read after SIGKILL";
+            EXPECT_NEAR(s.value, t.value, 1e-6*std::max(1.0, t.value)) << t.name;
+        }
+    }
+    std::cout << "[          ] " << runs << " runs killed, " << killedMidWrite
+              << " of them during a write or purge (seed " << seed << ")\n";
+
+    // Resumes from the newest whole folder and ends, clearing what the
+    // kills left.
+    const TimeDirectory latest = findTimes(c).back();
+    setEntry(controlDict(c), "writeControl", "adjustableRunTime");
+    setEntry(controlDict(c), "writeInterval", "0.01");
+    setEntry(controlDict(c), "endTime", std::to_string(latest.value + 0.01));
+    const Result resumed = run("gearSPHFoam", c);
+    ASSERT_TRUE(resumed.ok()) << describe(resumed);
+    EXPECT_NE(resumed.log.find("Starting from time " + latest.name + " "), std::string::npos)
+        << resumed.log;
+    EXPECT_NE(resumed.log.find("End: end time reached"), std::string::npos) << resumed.log;
+    EXPECT_TRUE(temporaries(c).empty()) << joined(temporaries(c));
+}
+
+// ------------------------------------------------------------ reproducibility
+
+TEST(SolverRun, sameOutputRunToRunAndOnOneOrTwoThreads)
+{
+    for (const bool gears : {false, true})
+    {
+        const std::string kind = gears ? "gears" : "tank";
+        std::vector<fs::path> cases;
+        const std::vector<std::string> threads{"2", "2", "1"};
+        for (std::size_t i = 0; i < threads.size(); ++i)
+        {
+            const std::string name = "repro-" + kind + "-" + std::to_string(i);
+            cases.push_back(gears ? gearPair(name) : hydrostatic(name));
+            const Result r = run("gearSPHFoam", cases.back(), {}, {{"OMP_NUM_THREADS", threads[i]}});
+            ASSERT_TRUE(r.ok()) << describe(r);
+            EXPECT_NE(r.log.find("Threads " + threads[i]), std::string::npos) << r.log;
+        }
+        const std::vector<std::string> names = timeNames(cases[0]);
+        ASSERT_GE(names.size(), 3u);
+        for (std::size_t i = 1; i < cases.size(); ++i)
+        {
+            EXPECT_EQ(joined(timeNames(cases[i])), joined(names));
+            for (const std::string& t : names)
+            {
+                EXPECT_EQ(compareFolders(cases[0]/t, cases[i]/t), "")
+                    << kind << " time " << t << ": run " << i << " (" << threads[i]
+                    << " threads) differs from run 0 (2 threads)";
+            }
+            if (gears)
+            {
+                for (const char* f : {"gearForces/0/gearForces.dat",
+                                      "gearTemperature/0/gearTemperature.dat"})
+                {
+                    EXPECT_EQ(slurp(cases[0]/"postProcessing"/f),
+                              slurp(cases[i]/"postProcessing"/f)) << f;
+                }
+            }
+        }
+    }
+}
+
+// Removes the scratch folder once every test has run.
+class ScratchCleaner : public ::testing::Environment
+{
+public:
+    void TearDown() override
+    {
+        if (!::testing::UnitTest::GetInstance()->Failed())
+        {
+            std::error_code ec;
+            fs::remove_all(scratch(), ec);
+        }
+    }
+};
+const auto* const cleaner = ::testing::AddGlobalTestEnvironment(new ScratchCleaner);
