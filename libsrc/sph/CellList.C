@@ -27,6 +27,8 @@ const std::vector<std::size_t>& CellList::build(const std::vector<Vector2>& x)
             hi = hi.cwiseMax(p);
         }
     }
+    lo = lo.cwiseMax(limitMin_);
+    hi = hi.cwiseMin(limitMax_).cwiseMax(lo);
     origin_ = lo;
     nx_ = static_cast<int>((hi[0] - lo[0])/cellSize_) + 1;
     ny_ = static_cast<int>((hi[1] - lo[1])/cellSize_) + 1;

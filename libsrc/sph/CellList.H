@@ -39,6 +39,9 @@ public:
     // Bins x and returns the stable order that sorts it by cell; the cell
     // ranges refer to the particles in that order.
     const std::vector<std::size_t>& build(const std::vector<Vector2>& x);
+    // The grid never extends beyond this box (particles outside it share
+    // the edge cells), so that one runaway particle cannot make it huge.
+    void limitTo(const Vector2& min, const Vector2& max) { limitMin_ = min; limitMax_ = max; }
 
     // Calls f(j, x_i - x_j) for every particle j in the 3x3 cells around xi
     // (i itself included; the caller checks the distance). Deterministic:
@@ -62,6 +65,7 @@ private:
     double cellSize_;
     Periodicity periodicity_;
     Vector2 origin_ = Vector2::Zero();
+    Vector2 limitMin_ = Vector2::Constant(-1e300), limitMax_ = Vector2::Constant(1e300);
     int nx_ = 0, ny_ = 0;
     std::vector<std::uint32_t> start_;   // size nx*ny + 1
     std::vector<std::size_t> order_;

@@ -12,11 +12,15 @@ namespace gearSPH
 
 using Vector2 = Eigen::Vector2d;
 
-// Tait equation of state, gamma = 7 (model.md §2).
+// Tait equation of state, gamma = 7 (model.md §2), plus an optional
+// background pressure for confined flows without a free surface (it keeps
+// the pressure positive, where SPH particles would otherwise clump:
+// the tensile instability).
 struct TaitEquationOfState
 {
     double rho0;
     double c0;
+    double background = 0;  // [Pa]
 
     double B() const { return c0*c0*rho0/7.0; }
 
@@ -24,12 +28,12 @@ struct TaitEquationOfState
     {
         const double s = rho/rho0;
         const double s2 = s*s, s4 = s2*s2;
-        return B()*(s4*s2*s - 1);
+        return B()*(s4*s2*s - 1) + background;
     }
 
     double density(double p) const
     {
-        return rho0*std::pow(1 + p/B(), 1.0/7.0);
+        return rho0*std::pow(1 + (p - background)/B(), 1.0/7.0);
     }
 };
 

@@ -28,6 +28,8 @@ Vector2 perpendicular(const Vector2& a)
 const char* const jetTopRowKey = "jet.topRowDistance";
 const char* const jetInsertedKey = "jet.inserted";
 const char* const removedKey = "removed";
+// The largest fluid acceleration of the last step, for the force limit.
+const char* const maxAccelerationKey = "maxAcceleration";
 
 }  // namespace
 
@@ -35,7 +37,7 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
 :
     scene_(scene),
     kernel_(scene.sph.kernel, scene.h()),
-    eos_{scene.oil.rho, 0},
+    eos_{scene.oil.rho, 0, scene.sph.backgroundPressure},
     cells_(kernel_.support(), scene.sph.periodicity)
 {
     // c0 and the default domain come from the start configuration and are
@@ -89,6 +91,8 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
         state.extra["domainMaxX"] = domainMax_[0];
         state.extra["domainMaxY"] = domainMax_[1];
     }
+    const Vector2 margin = Vector2::Constant(kernel_.support());
+    cells_.limitTo(domainMin_ - margin, domainMax_ + margin);
 }
 
 const Vector2& LeapFrog::domainMin() const { return domainMin_; }
@@ -143,11 +147,6 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     {
         fluidBefore_[i + 1] = fluidBefore_[i] + (particles.kind[i] == Kind::fluid);
     }
-    #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        if (particles.kind[i] == Kind::fluid) particles.p[i] = eos_.pressure(particles.rho[i]);
-    }
 }
 
 bool LeapFrog::fluidNear(const Vector2& x) const
@@ -183,7 +182,7 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
         double sumW = 0, sumPW = 0;
         if (!fluidNear(particles.x[i]))
         {
-            fields_.solidPressure[i] = 0;
+            fields_.solidPressure[i] = eos_.background;
             fields_.solidDensity[i] = eos_.rho0;
             fields_.ghostVelocity[i] = particles.v[i];
             fields_.active[i] = 0;
@@ -205,7 +204,7 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
         {
             const Vector2 ga = gHydrostatic_ - solidAcceleration(particles, i, t);
             // Keep 1 + p/B > 0 so that the density stays real.
-            const double p = std::max((sumPW + ga.dot(sumRhoRW))/sumW, -0.9*eos_.B());
+            const double p = std::max((sumPW + ga.dot(sumRhoRW))/sumW, eos_.background - 0.9*eos_.B());
             fields_.solidPressure[i] = p;
             fields_.solidDensity[i] = eos_.density(p);
             fields_.ghostVelocity[i] = 2*particles.v[i] - sumVW/sumW;
@@ -213,11 +212,54 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
         }
         else
         {
-            fields_.solidPressure[i] = 0;
+            fields_.solidPressure[i] = eos_.background;
             fields_.solidDensity[i] = eos_.rho0;
             fields_.ghostVelocity[i] = particles.v[i];
             fields_.active[i] = 0;
         }
+    }
+}
+
+// Continuity with density diffusion (model.md §2) for the fluid. A dummy
+// particle's mass is taken as rho_a V_b here: its extrapolated density is
+// only known after this pass, and differs from rho_a by well under 1 %.
+void LeapFrog::computeDensityRates(const ParticleSet& particles)
+{
+    const std::size_t n = particles.size();
+    const double h = kernel_.h();
+    const double support2 = kernel_.support()*kernel_.support();
+    const double eta2 = 0.01*h*h;
+    const double deltaHc0 = scene_.sph.delta*h*eos_.c0;
+    const Vector2 gHydrostatic = gHydrostatic_;
+    #pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t a = 0; a < n; ++a)
+    {
+        if (particles.kind[a] != Kind::fluid) { fields_.drhodt[a] = 0; continue; }
+        const double rhoA = particles.rho[a];
+        const Vector2 vA = particles.v[a];
+        double drho = 0;
+        cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
+        {
+            const double r2 = r.squaredNorm();
+            if (r2 >= support2 || b == a) return;
+            const double F = kernel_.gradFactor(std::sqrt(r2));
+            if (particles.kind[b] == Kind::fluid)
+            {
+                const double mB = particles.mass[b], rhoB = particles.rho[b];
+                drho += continuity(mB, vA - particles.v[b], r, F);
+                if (deltaHc0 > 0)
+                {
+                    drho += densityDiffusion(deltaHc0, mB/rhoB, rhoA, rhoB,
+                        hydrostaticDensityDifference(eos_, gHydrostatic, r), r2, eta2, F);
+                }
+            }
+            else
+            {
+                const double mB = rhoA*particles.mass[b]/particles.rho[b];
+                drho += continuity(mB, vA - particles.v[b], r, F);
+            }
+        });
+        fields_.drhodt[a] = drho;
     }
 }
 
@@ -229,14 +271,12 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     const double eta2 = 0.01*h*h;
     const double mu = scene_.oil.mu;
     const double alphaC0h = scene_.sph.alpha*eos_.c0*h;
-    const double deltaHc0 = scene_.sph.delta*h*eos_.c0;
     const bool heat = scene_.sph.heatTransfer;
     const double kOil = scene_.oil.kappa;
     const double kGear = scene_.gearMaterial ? scene_.gearMaterial->kappa : 0;
     const double cpOil = scene_.oil.Cp;
     const double cpGear = scene_.gearMaterial ? scene_.gearMaterial->Cp : 1;
     const Vector2 g = scene_.g;
-    const Vector2 gHydrostatic = gHydrostatic_;
     const bool wantGears = !scene_.gears.empty();
 
     #pragma omp parallel for schedule(dynamic, 256)
@@ -248,7 +288,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         if (kindA == Kind::fluid)
         {
             const double pA = particles.p[a];
-            double drho = 0, cpDT = 0;
+            double cpDT = 0;
             Vector2 dv = Vector2::Zero();
             cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
             {
@@ -265,11 +305,6 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                     rhoB = particles.rho[b];
                     pB = particles.p[b];
                     vViscous = vB;
-                    if (deltaHc0 > 0)
-                    {
-                        drho += densityDiffusion(deltaHc0, mB/rhoB, rhoA, rhoB,
-                            hydrostaticDensityDifference(eos_, gHydrostatic, r), r2, eta2, F);
-                    }
                     if (heat)
                     {
                         cpDT += conduction(mB, rhoA, rhoB, kOil, kOil, TA,
@@ -291,7 +326,6 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                     }
                 }
                 const Vector2 vAB = vA - vB;
-                drho += continuity(mB, vAB, r, F);
                 dv += pressureAcceleration(mB, pA, rhoA, pB, rhoB, r, F);
                 if (mu > 0)
                 {
@@ -302,7 +336,6 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                     dv += artificialViscosity(mB, alphaC0h, rhoA, rhoB, vAB, r, r2, eta2, F);
                 }
             });
-            fields_.drhodt[a] = drho;
             fields_.dvdt[a] = dv + g;
             fields_.dTdt[a] = cpDT/cpOil;
         }
@@ -360,12 +393,10 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             });
             fields_.dTdt[a] = cpDT/cpGear;
             fields_.fluidForce[a] = force;
-            fields_.drhodt[a] = 0;
             fields_.dvdt[a] = Vector2::Zero();
         }
         else
         {
-            fields_.drhodt[a] = 0;
             fields_.dvdt[a] = Vector2::Zero();
             fields_.dTdt[a] = 0;
             fields_.fluidForce[a] = Vector2::Zero();
@@ -392,35 +423,16 @@ void LeapFrog::computeRates(const ParticleSet& particles)
 double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT)
 {
     const std::size_t n = particles.size();
-    double vMax2 = 0, aMax2 = 0, rhoVariation = 0;
+    double vMax2 = 0, rhoVariation = 0;
     std::size_t fluid = 0;
-    bool finite = true;
     #pragma omp parallel for schedule(static) \
-        reduction(max: vMax2, aMax2, rhoVariation) reduction(+: fluid) reduction(&&: finite)
+        reduction(max: vMax2, rhoVariation) reduction(+: fluid)
     for (std::size_t i = 0; i < n; ++i)
     {
         if (particles.kind[i] != Kind::fluid) continue;
         ++fluid;
-        const double a2 = fields_.dvdt[i].squaredNorm();
-        finite = finite && std::isfinite(a2) && std::isfinite(fields_.drhodt[i])
-              && std::isfinite(fields_.dTdt[i]);
         vMax2 = std::max(vMax2, particles.v[i].squaredNorm());
-        aMax2 = std::max(aMax2, a2);
         rhoVariation = std::max(rhoVariation, std::abs(particles.rho[i]/eos_.rho0 - 1));
-    }
-    if (!finite)
-    {
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            if (particles.kind[i] != Kind::fluid) continue;
-            if (std::isfinite(fields_.dvdt[i].squaredNorm()) && std::isfinite(fields_.drhodt[i])
-                && std::isfinite(fields_.dTdt[i])) continue;
-            std::ostringstream what;
-            what << "the rates of fluid particle " << i << " at (" << particles.x[i][0]
-                 << ", " << particles.x[i][1] << ") are not finite at t = " << time_ << " s";
-            throw FatalError(what.str(), {}, "the scene is unstable: reduce maxCo or "
-                "deltaT, raise c0, or refine dx where particles are squeezed");
-        }
     }
     diagnostics_.maxSpeed = std::sqrt(vMax2);
     diagnostics_.maxDensityVariation = rhoVariation;
@@ -438,7 +450,12 @@ double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT)
     {
         limit(scene_.sph.maxViscousNumber*h*h*scene_.oil.rho/scene_.oil.mu, "viscous");
     }
-    if (aMax2 > 0) limit(scene_.sph.maxForceNumber*std::sqrt(h/std::sqrt(aMax2)), "force");
+    // The force limit takes the largest acceleration of the previous step:
+    // this step's is known only after its density update.
+    if (maxAcceleration_ > 0)
+    {
+        limit(scene_.sph.maxForceNumber*std::sqrt(h/maxAcceleration_), "force");
+    }
     if (scene_.sph.heatTransfer)
     {
         limit(scene_.sph.maxHeatNumber*scene_.oil.rho*scene_.oil.Cp*h*h/scene_.oil.kappa,
@@ -450,6 +467,36 @@ double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT)
         }
     }
     return dt;
+}
+
+void LeapFrog::checkRates(const ParticleSet& particles)
+{
+    const std::size_t n = particles.size();
+    double aMax2 = 0;
+    bool finite = true;
+    #pragma omp parallel for schedule(static) reduction(max: aMax2) reduction(&&: finite)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (particles.kind[i] == Kind::wall) continue;
+        const double a2 = fields_.dvdt[i].squaredNorm();
+        finite = finite && std::isfinite(a2) && std::isfinite(particles.rho[i])
+              && std::isfinite(fields_.dTdt[i]);
+        if (particles.kind[i] == Kind::fluid) aMax2 = std::max(aMax2, a2);
+    }
+    maxAcceleration_ = std::sqrt(aMax2);
+    if (finite) return;
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (particles.kind[i] == Kind::wall) continue;
+        if (std::isfinite(fields_.dvdt[i].squaredNorm()) && std::isfinite(particles.rho[i])
+            && std::isfinite(fields_.dTdt[i])) continue;
+        std::ostringstream what;
+        what << "the rates of " << kindName(particles.kind[i]) << " particle " << i << " at ("
+             << particles.x[i][0] << ", " << particles.x[i][1] << ") are not finite at t = "
+             << time_ << " s";
+        throw FatalError(what.str(), {}, "the scene is unstable: reduce maxCo or "
+            "deltaT, raise c0, or refine dx where particles are squeezed");
+    }
 }
 
 void LeapFrog::moveSolids(ParticleSet& particles, double t) const
@@ -524,6 +571,12 @@ void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
     diagnostics_.removedThisStep = removed;
     if (removed == 0) return;
     particles.removeIf(remove_);
+    if (!settling_.empty())
+    {
+        std::size_t k = 0;
+        for (std::size_t i = 0; i < n; ++i) if (!remove_[i]) settling_[k++] = settling_[i];
+        settling_.resize(k);
+    }
     state.extra[removedKey] = (state.extra.count(removedKey) ? state.extra[removedKey] : 0) + removed;
 }
 
@@ -535,24 +588,37 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     { return std::chrono::duration<double>(b - a).count(); };
     const auto t0 = Clock::now();
     time_ = state.value;
+    const auto kept = state.extra.find(maxAccelerationKey);
+    maxAcceleration_ = kept == state.extra.end() ? 0 : kept->second;
     sortByCell(particles);
     const auto t1 = Clock::now();
-    extrapolateToSolids(particles, time_);
-    const auto t2 = Clock::now();
-    computeRates(particles);
-    const auto t3 = Clock::now();
-    timings_.neighbours += seconds(t0, t1);
-    timings_.solids += seconds(t1, t2);
-    timings_.rates += seconds(t2, t3);
     double dt = chooseDeltaT(particles, maxDeltaT);
     if (!adjustTimeStep) dt = std::min(fixedDeltaT, maxDeltaT);
 
-    // Leap-frog with variable steps: the half-step quantities are kicked
-    // over the mean of the previous and this step (half a step at the
-    // start, where v, rho and T are the initial values).
-    const double kick = state.index == 0 || state.deltaT0 <= 0
-        ? 0.5*dt : 0.5*(state.deltaT0 + dt);
+    // Symplectic Euler (the paper's leap-frog with rho, v and T half a step
+    // from x): density first, then velocity from the new pressure, then
+    // positions from the new velocity. Updating rho and v from the same
+    // old state instead would amplify every sound wave a little each step.
     const std::size_t n = particles.size();
+    const bool settling = !settling_.empty();
+    computeDensityRates(particles);
+    #pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (particles.kind[i] != Kind::fluid || (settling && !settling_[i])) continue;
+        particles.rho[i] += dt*fields_.drhodt[i];
+        particles.p[i] = eos_.pressure(particles.rho[i]);
+    }
+    const auto t2 = Clock::now();
+    extrapolateToSolids(particles, time_);
+    const auto t3 = Clock::now();
+    computeRates(particles);
+    checkRates(particles);
+    const auto t4 = Clock::now();
+    timings_.neighbours += seconds(t0, t1);
+    timings_.rates += seconds(t1, t2) + seconds(t3, t4);
+    timings_.solids += seconds(t2, t3);
+
     const bool heat = scene_.sph.heatTransfer;
     const Jet* jet = scene_.jet ? &*scene_.jet : nullptr;
     const double inletLength = jet ? jet->inletRows*scene_.dx : 0;
@@ -563,11 +629,10 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
         const Kind kind = particles.kind[i];
         if (kind == Kind::fluid)
         {
-            if (!settling_.empty())
+            if (settling)
             {
                 if (!settling_[i]) continue;  // moving fluid waits for t = 0
-                particles.v[i] = (particles.v[i] + kick*fields_.dvdt[i])*settleDecay_;
-                particles.rho[i] += kick*fields_.drhodt[i];
+                particles.v[i] = (particles.v[i] + dt*fields_.dvdt[i])*settleDecay_;
                 particles.x[i] += dt*particles.v[i];
                 if (periodic.any()) periodic.wrap(particles.x[i]);
                 continue;
@@ -587,20 +652,21 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
                     continue;
                 }
             }
-            particles.v[i] += kick*fields_.dvdt[i];
-            particles.rho[i] += kick*fields_.drhodt[i];
-            if (heat) particles.T[i] += kick*fields_.dTdt[i];
+            particles.v[i] += dt*fields_.dvdt[i];
+            if (heat) particles.T[i] += dt*fields_.dTdt[i];
             particles.x[i] += dt*particles.v[i];
             if (periodic.any()) periodic.wrap(particles.x[i]);
         }
-        else if (kind == Kind::gear && heat && settling_.empty())
+        else if (kind == Kind::gear && heat && !settling)
         {
-            particles.T[i] += kick*fields_.dTdt[i];
+            particles.T[i] += dt*fields_.dTdt[i];
         }
     }
-    if (!settling_.empty())
+    state.extra[maxAccelerationKey] = maxAcceleration_;
+    if (settling)
     {
-        timings_.update += seconds(t3, Clock::now());
+        removeEscaped(particles, state);
+        timings_.update += seconds(t4, Clock::now());
         state.index += 1;
         state.deltaT0 = dt;
         return dt;
@@ -609,7 +675,7 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     feedJet(particles, state, dt);
     removeEscaped(particles, state);
 
-    timings_.update += seconds(t3, Clock::now());
+    timings_.update += seconds(t4, Clock::now());
     state.value = time_ + dt;
     state.index += 1;
     state.deltaT0 = dt;

@@ -5,10 +5,12 @@
 //   neighbours      cell list, particles sorted by cell
 //   solids          pressure, density and no-slip velocity extrapolated
 //                   from the fluid onto wall and gear particles
-//   rates           continuity + density diffusion, momentum, heat
 //   time step       acoustic, viscous, force and conduction limits
-//   update          kick rho, v, T; drift x; move the gears; feed the jet;
-//                   remove fluid that left the domain
+//   density         continuity + density diffusion, then rho and p
+//   solids          (after the density: they mirror the new pressure)
+//   rates           momentum, heat, gear loads
+//   update          v, T, then x from the new v; move the gears; feed the
+//                   jet; remove fluid that left the domain
 
 #include "particles/FieldIO.H"
 #include "particles/ParticleSet.H"
@@ -94,7 +96,10 @@ public:
 private:
     void sortByCell(ParticleSet& particles);
     void extrapolateToSolids(const ParticleSet& particles, double t);
+    void computeDensityRates(const ParticleSet& particles);
     void computeRates(const ParticleSet& particles);
+    // Stops the run on a non-finite rate; records the largest acceleration.
+    void checkRates(const ParticleSet& particles);
     double chooseDeltaT(const ParticleSet& particles, double maxDeltaT);
     void moveSolids(ParticleSet& particles, double t) const;
     void feedJet(ParticleSet& particles, TimeState& state, double dt);
@@ -120,6 +125,7 @@ private:
     std::vector<char> settling_;
     double settleDecay_ = 0;
     double time_ = 0;
+    double maxAcceleration_ = 0;
     Vector2 domainMin_, domainMax_;
     // Gravity less its periodic components: a periodic direction carries no
     // hydrostatic pressure gradient (a body-force-driven channel, say).

@@ -23,6 +23,8 @@ SphParameters SphParameters::read(const std::filesystem::path& file)
     if (dict.found("c0")) s.c0 = dict.getPositive("c0");
     s.c0Factor = dict.getOrDefault<double>("c0Factor", s.c0Factor);
     if (s.c0Factor < 1) dict.fail("c0Factor", "c0Factor must be >= 1 (10 keeps density variation near 1 %)");
+    s.backgroundPressure = dict.getOrDefault<double>("backgroundPressure", s.backgroundPressure);
+    if (s.backgroundPressure < 0) dict.fail("backgroundPressure", "backgroundPressure must be >= 0");
     s.referenceVelocity = dict.getOrDefault<double>("referenceVelocity", s.referenceVelocity);
     s.maxCo = dict.getOrDefault<double>("maxCo", s.maxCo);
     s.maxViscousNumber = dict.getOrDefault<double>("maxViscousNumber", s.maxViscousNumber);

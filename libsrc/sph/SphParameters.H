@@ -19,6 +19,7 @@ struct SphParameters
     double delta = 0.1;             // densityDiffusion      delta-SPH delta [-] (0 = off)
     std::optional<double> c0;       // c0                    [m/s]; else c0Factor x V_max
     double c0Factor = 10;           // c0Factor              [-]
+    double backgroundPressure = 0;  // backgroundPressure    [Pa] only for flows without a free surface
     double referenceVelocity = 0;   // referenceVelocity     [m/s] extra velocity scale for c0
     double maxCo = 0.1;             // maxCo                 acoustic Courant number
     double maxViscousNumber = 0.125;// maxViscousNumber      dt nu/h^2
@@ -31,7 +32,7 @@ struct SphParameters
     // the gaps a lattice leaves against curved solids (gaps under pressure
     // drive a violent start otherwise). 0 = off.
     double settleTime = 0;
-    double maxDensityVariation = 0.03; // maxDensityVariation  |rho/rho0 - 1| that stops the run
+    double maxDensityVariation = 0.05; // maxDensityVariation  |rho/rho0 - 1| that stops the run
     // domain { min (x y); max (x y); periodic (x y); }: fluid leaving it is
     // removed and counted; periodic directions wrap.
     std::optional<Vector2> domainMin, domainMax;
