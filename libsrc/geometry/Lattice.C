@@ -63,22 +63,4 @@ std::vector<Vector2> poolLattice(double width, double depth, double dx)
     return points;
 }
 
-std::vector<Vector2> gearLattice(const Gear& gear, double dx)
-{
-    std::vector<Vector2> points;
-    const int n = static_cast<int>(std::ceil(gear.shape.tipRadius()/dx));
-    const double c = std::cos(gear.phase), s = std::sin(gear.phase);
-    for (int j = -n; j <= n; ++j)
-    {
-        for (int i = -n; i <= n; ++i)
-        {
-            const Vector2 p(i*dx, j*dx);
-            if (!gear.solidContains(p)) continue;
-            points.emplace_back(gear.centre[0] + c*p[0] - s*p[1],
-                                gear.centre[1] + s*p[0] + c*p[1]);
-        }
-    }
-    return points;
-}
-
 }  // namespace gearSPH

@@ -8,10 +8,10 @@
 //               and y = 0 (corners included), up to the height; open at top
 //   pool        cells (i + 1/2, j + 1/2) dx with the whole cell inside
 //               [0, width] x [0, depth]
-//   gear        points (i, j) dx of the gear frame (one on the centre) inside
-//               the solid, rotated by the phase into the world
+//   gear        surface layers that follow the outline, the bore's rings and
+//               a square lattice inside them (geometry/GearParticles.H)
 
-#include "geometry/GearTrain.H"
+#include "geometry/InvoluteGear.H"
 
 #include <vector>
 
@@ -24,7 +24,5 @@ int wallLayers(double hOverDx);
 
 std::vector<Vector2> tankWallLattice(double width, double height, double dx, int layers);
 std::vector<Vector2> poolLattice(double width, double depth, double dx);
-// World positions at t = 0.
-std::vector<Vector2> gearLattice(const Gear& gear, double dx);
 
 }  // namespace gearSPH

@@ -370,6 +370,8 @@ std::vector<BadCase> badCases()
      {"unknown keyword 'tankk'", "did you mean 'tank'"}},
     {"particleGenDictNegativeClearance", Base::gears, "particleGen",
      set(gen, "clearance", "-1e-3"), {}, gen, {"'clearance' must not be negative"}},
+    {"particleGenDictNegativeGearClearance", Base::gears, "particleGen",
+     add(gen, "gearClearance -1e-3;"), {}, gen, {"'gearClearance' must not be negative"}},
     {"particleGenDictWrongType", Base::gears, "particleGen", set(gen, "tank/width", "wide"),
      {}, gen, {"'width' must be a number", "wide"}},
     {"particleGenDictZeroTankHeight", Base::tank, "particleGen", set(gen, "tank/height", "0"),

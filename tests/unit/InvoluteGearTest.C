@@ -1,6 +1,7 @@
 // The involute gear outline on its own: radii, tooth thickness, the
 // generated fillet and undercut, and the fast containment test.
 
+#include "geometry/GearParticles.H"
 #include "geometry/InvoluteGear.H"
 
 #include <gtest/gtest.h>
@@ -214,6 +215,28 @@ TEST(InvoluteGear, containsAgreesWithItsOutlinePolygon)
             ++checked;
         }
         EXPECT_EQ(disagree, 0) << z << " teeth, " << checked << " points";
+    }
+}
+
+TEST(InvoluteGear, binnedDistanceToTheOutlineIsExactWithinItsReach)
+{
+    // What particleGen lays the gears' surface layers and keeps fluid out by.
+    for (int z : {12, 45})
+    {
+        const InvoluteGear gear(paperGear(z));
+        const double reach = 6e-3;
+        const PolygonDistance distance(gear.outline(), reach);
+        EXPECT_NEAR(polygonArea(gear.outline()), signedArea(gear.outline()), 1e-15);
+        std::mt19937 random(z);
+        std::uniform_real_distribution<double> radius(gear.rootRadius() - 8e-3, gear.tipRadius() + 8e-3);
+        std::uniform_real_distribution<double> angle(-pi, pi);
+        for (int i = 0; i < 5000; ++i)
+        {
+            const double r = radius(random), a = angle(random);
+            const Vector2 x(r*std::cos(a), r*std::sin(a));
+            const double exact = distanceToPolygon(gear.outline(), x);
+            ASSERT_NEAR(distance(x), std::min(exact, reach), 1e-15) << x.transpose();
+        }
     }
 }
 

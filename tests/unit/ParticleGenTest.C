@@ -3,6 +3,7 @@
 // validation scenes, the spacing and separation of kinds, the initial
 // fields of regions, and every input mistake it must name.
 
+#include "geometry/GearParticles.H"
 #include "geometry/GearTrain.H"
 #include "geometry/Jet.H"
 #include "geometry/Lattice.H"
@@ -13,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -170,6 +172,58 @@ std::vector<Gear> gearsOf(const TempCase& c)
     return readGears(Dictionary::read(c.dir()/"system/gearDict"));
 }
 
+// Distance from a gear-frame point to the outline polygon, edge by edge
+// (no binning: independent of the library's PolygonDistance).
+double outlineDistance(const InvoluteGear& shape, const Vector2& p)
+{
+    const std::vector<Vector2>& o = shape.outline();
+    double d2 = 1e300;
+    for (std::size_t i = 0, j = o.size() - 1; i < o.size(); j = i++)
+    {
+        const Vector2 e = o[i] - o[j];
+        const double t = std::clamp((p - o[j]).dot(e)/e.squaredNorm(), 0.0, 1.0);
+        d2 = std::min(d2, (o[j] + t*e - p).squaredNorm());
+    }
+    return std::sqrt(d2);
+}
+
+// Points of the outline (gear frame): its vertices and the middles and
+// quarters of its edges.
+std::vector<Vector2> outlinePoints(const InvoluteGear& shape)
+{
+    const std::vector<Vector2>& o = shape.outline();
+    std::vector<Vector2> points;
+    for (std::size_t i = 0; i < o.size(); ++i)
+    {
+        const Vector2& a = o[i];
+        const Vector2& b = o[(i + 1)%o.size()];
+        for (const double f : {0.0, 0.25, 0.5, 0.75}) points.push_back(a + f*(b - a));
+    }
+    return points;
+}
+
+// The paper's pair as particleGen reads it, each gear placed and phased,
+// with or without their bores.
+std::vector<Gear> paperGears(bool bores)
+{
+    InvoluteGearParameters p;
+    p.module = 4e-3;
+    p.pressureAngle = 20*pi/180;
+    p.teeth = 60;
+    Gear wheel{"wheel", 0, InvoluteGear(p)};
+    wheel.centre = Vector2(0.28, 0.14);
+    p.teeth = 45;
+    Gear pinion{"pinion", 1, InvoluteGear(p)};
+    pinion.centre = Vector2(0.49, 0.14);
+    pinion.phase = meshingPhase(wheel.shape, 0, Vector2(1, 0), pinion.shape);
+    if (bores)
+    {
+        wheel.boreRadius = 0.03;
+        pinion.boreRadius = 0.025;
+    }
+    return {wheel, pinion};
+}
+
 }  // namespace
 
 // ----------------------------------------------------------- the lattices
@@ -211,34 +265,156 @@ TEST(ParticleGen, poolCellsLieWhollyInsideTheTank)
     }
 }
 
-TEST(ParticleGen, gearLatticeHasSpacingDxInsideTheSolid)
+// ------------------------------------------------- gears' surface layers
+
+TEST(ParticleGen, gearSurfaceLayersFillTheKernelSupportAndOneMore)
 {
-    InvoluteGearParameters p;
-    p.teeth = 45;
-    p.module = 4e-3;
-    p.pressureAngle = 20*pi/180;
-    Gear g{"pinion", 1, InvoluteGear(p)};
-    g.centre = Vector2(0.49, 0.14);
-    g.phase = 0.3;
-    g.boreRadius = 0.025;
-    const double dx = 1.5e-3;
-    const std::vector<Vector2> points = gearLattice(g, dx);
-    PointGrid grid(2*dx);
-    grid.insert(points);
-    double area = 0;
-    const std::vector<Vector2>& o = g.shape.outline();
-    for (std::size_t i = 0, j = o.size() - 1; i < o.size(); j = i++)
+    EXPECT_EQ(gearSurfaceLayers(1.2), 4);  // 2h = 2.4 dx: 3 wall layers + 1
+    EXPECT_EQ(gearSurfaceLayers(1.5), 4);
+    EXPECT_EQ(gearSurfaceLayers(2.0), 5);
+}
+
+TEST(ParticleGen, gearOuterLayerLiesHalfADxInsideTheOutlineAllRound)
+{
+    for (const double dx : {1.5e-3, 1e-3})
     {
-        area += 0.5*(o[j][0]*o[i][1] - o[i][0]*o[j][1]);
+        for (const Gear& g : paperGears(true))
+        {
+            SCOPED_TRACE(g.name + " at dx " + std::to_string(dx));
+            const GearParticles layout = gearParticles(g, dx, 4);
+            ASSERT_EQ(layout.surfaceLayers, 4);
+            std::size_t outer = 0;
+            for (std::size_t i = 0; i < layout.size(); ++i)
+            {
+                const Vector2 p = g.toGearFrame(layout.x[i], 0);
+                ASSERT_TRUE(g.solidContains(p)) << p.transpose();
+                if (layout.source[i] == GearParticleSource::bore)
+                {
+                    // Rings at the bore radius + (k + 1/2) dx.
+                    ASSERT_NEAR(p.norm() - g.boreRadius, (layout.layer[i] + 0.5)*dx, 1e-9*dx);
+                }
+                if (layout.source[i] != GearParticleSource::surface) continue;
+                ASSERT_GE(layout.layer[i], 0);
+                ASSERT_LT(layout.layer[i], 4);
+                if (layout.layer[i] > 0) continue;
+                ASSERT_NEAR(outlineDistance(g.shape, p)/dx, 0.5, 0.1) << p.transpose();
+                ++outer;
+            }
+            // The whole way round: about one particle per dx of the layer
+            // curve, and a particle of it within 0.8 dx of every point of
+            // the outline.
+            const double perimeter = [&]
+            {
+                const std::vector<Vector2>& o = g.shape.outline();
+                double l = 0;
+                for (std::size_t i = 0, j = o.size() - 1; i < o.size(); j = i++) l += (o[i] - o[j]).norm();
+                return l;
+            }();
+            EXPECT_GT(outer*dx, 0.8*perimeter);
+            PointGrid outerGrid(dx);
+            for (std::size_t i = 0; i < layout.size(); ++i)
+            {
+                if (layout.source[i] == GearParticleSource::surface && layout.layer[i] == 0)
+                {
+                    outerGrid.insert(g.toGearFrame(layout.x[i], 0));
+                }
+            }
+            for (const Vector2& o : outlinePoints(g.shape))
+            {
+                ASSERT_LT(outerGrid.nearestDistance(o), 0.8*dx) << o.transpose();
+            }
+        }
     }
-    area -= pi*g.boreRadius*g.boreRadius;
-    EXPECT_NEAR(points.size()*dx*dx/area, 1.0, 0.01);
-    for (const Vector2& x : points)
+}
+
+TEST(ParticleGen, gearParticlesKeepTheirSpacingAndCoverTheSurface)
+{
+    for (const double dx : {1.5e-3, 1e-3})
     {
-        ASSERT_TRUE(inSolid(g, x)) << x.transpose();
-        // Its lattice neighbour one dx away (rotated by the phase) exists
-        // or lies outside the solid; none is closer.
-        ASSERT_GT(grid.nearestDistanceExcludingSelf(x), 0.999*dx);
+        for (const bool bores : {true, false})
+        {
+            for (const Gear& g : paperGears(bores))
+            {
+                SCOPED_TRACE(g.name + (bores ? " with bore" : " without bore") + " at dx "
+                             + std::to_string(dx));
+                const GearParticles layout = gearParticles(g, dx, 4);
+                PointGrid grid(2*dx);
+                grid.insert(layout.x);
+                for (const Vector2& x : layout.x)
+                {
+                    ASSERT_GE(grid.nearestDistanceExcludingSelf(x), 0.75*dx) << x.transpose();
+                }
+                // Every point of the outline and of the bore circle has a
+                // gear particle within 0.8 dx.
+                const double c = std::cos(g.phase), s = std::sin(g.phase);
+                auto world = [&](const Vector2& p) -> Vector2 { return g.centre + Vector2(c*p[0] - s*p[1], s*p[0] + c*p[1]); };
+                for (const Vector2& o : outlinePoints(g.shape))
+                {
+                    ASSERT_LT(grid.nearestDistance(world(o)), 0.8*dx) << o.transpose();
+                }
+                for (int i = 0; bores && i < 3600; ++i)
+                {
+                    const Vector2 b = g.boreRadius*Vector2(std::cos(i*pi/1800), std::sin(i*pi/1800));
+                    ASSERT_LT(grid.nearestDistance(world(b)), 0.8*dx) << b.transpose();
+                }
+                // Layers, rings and lattice all there.
+                EXPECT_GT(layout.count(GearParticleSource::surface), 0u);
+                EXPECT_EQ(layout.count(GearParticleSource::bore) > 0, bores);
+                EXPECT_GT(layout.count(GearParticleSource::interior), layout.size()/2);
+            }
+        }
+    }
+}
+
+TEST(ParticleGen, gearParticleAreasAddUpToTheSolidWithinOnePercent)
+{
+    for (const double dx : {1.5e-3, 1e-3, 2e-3})
+    {
+        for (const bool bores : {true, false})
+        {
+            for (const Gear& g : paperGears(bores))
+            {
+                SCOPED_TRACE(g.name + (bores ? " with bore" : " without bore") + " at dx "
+                             + std::to_string(dx));
+                const GearParticles layout = gearParticles(g, dx, 4);
+                double area = 0;
+                const std::vector<Vector2>& o = g.shape.outline();
+                for (std::size_t i = 0, j = o.size() - 1; i < o.size(); j = i++)
+                {
+                    area += 0.5*(o[j][0]*o[i][1] - o[i][0]*o[j][1]);
+                }
+                area -= pi*g.boreRadius*g.boreRadius;
+                EXPECT_NEAR(layout.solidArea/area, 1.0, 1e-12);
+                EXPECT_NEAR(layout.totalArea()/area, 1.0, 0.01);
+                // No particle stands for much less or much more than dx^2.
+                for (const double a : layout.area)
+                {
+                    ASSERT_GT(a, 0.5*dx*dx);
+                    ASSERT_LT(a, 3.0*dx*dx);
+                }
+                // The lattice inside is the gear frame's (i, j) dx lattice.
+                for (std::size_t i = 0; i < layout.size(); ++i)
+                {
+                    if (layout.source[i] != GearParticleSource::interior) continue;
+                    const Vector2 p = g.toGearFrame(layout.x[i], 0)/dx;
+                    ASSERT_NEAR(p[0], std::round(p[0]), 1e-9) << p.transpose();
+                    ASSERT_NEAR(p[1], std::round(p[1]), 1e-9) << p.transpose();
+                    ASSERT_DOUBLE_EQ(layout.area[i], dx*dx);
+                }
+            }
+        }
+    }
+}
+
+TEST(ParticleGen, gearLayoutIsDeterministic)
+{
+    const Gear g = paperGears(true)[1];
+    const GearParticles a = gearParticles(g, 1.5e-3, 4), b = gearParticles(g, 1.5e-3, 4);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i)
+    {
+        ASSERT_EQ(a.x[i], b.x[i]);
+        ASSERT_EQ(a.area[i], b.area[i]);
     }
 }
 
@@ -350,14 +526,18 @@ TEST(ParticleGen, latticeSpacingAndClearanceHold)
     ASSERT_EQ(r.code, 0) << r.err;
     const ParticleSet p = readTimeFolder(c.dir()/"0");
     const double dx = 1.5e-3;
-    // Fluid keeps dx from everything; a solid body keeps dx within itself.
-    std::map<int, PointGrid> byBody;  // -1: walls and fluid together
-    PointGrid all(dx);
-    for (std::size_t i = 0; i < p.size(); ++i) all.insert(p.x[i]);
+    // Fluid keeps dx from fluid and walls and 0.9 dx (gearClearance) from
+    // gear particles; a gear's particles keep 0.75 dx within it.
+    PointGrid solids(dx), gearGrid(dx);
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        (p.kind[i] == Kind::gear ? gearGrid : solids).insert(p.x[i]);
+    }
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         if (p.kind[i] != Kind::fluid) continue;
-        ASSERT_GT(all.nearestDistanceExcludingSelf(p.x[i]), dx*(1 - 1e-9)) << p.x[i].transpose();
+        ASSERT_GT(solids.nearestDistanceExcludingSelf(p.x[i]), dx*(1 - 1e-9)) << p.x[i].transpose();
+        ASSERT_GT(gearGrid.nearestDistance(p.x[i]), 0.9*dx*(1 - 1e-9)) << p.x[i].transpose();
     }
     for (int body : {0, 1})
     {
@@ -366,11 +546,14 @@ TEST(ParticleGen, latticeSpacingAndClearanceHold)
         for (std::size_t i = 0; i < p.size(); ++i)
         {
             if (p.body[i] != body) continue;
-            ASSERT_NEAR(grid.nearestDistanceExcludingSelf(p.x[i]), dx, 1e-9) << p.x[i].transpose();
+            const double nearest = grid.nearestDistanceExcludingSelf(p.x[i]);
+            ASSERT_GE(nearest, 0.75*dx) << p.x[i].transpose();
+            ASSERT_LE(nearest, 1.25*dx) << p.x[i].transpose();
         }
     }
     // Masses, densities, temperatures and motion at t = 0.
     const std::vector<Gear> gears = gearsOf(c);
+    std::map<int, double> gearMass;
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         ASSERT_EQ(p.x0[i], p.x[i]);
@@ -378,7 +561,9 @@ TEST(ParticleGen, latticeSpacingAndClearanceHold)
         {
             const Gear& g = gears[p.body[i]];
             ASSERT_DOUBLE_EQ(p.rho[i], 7850);
-            ASSERT_DOUBLE_EQ(p.mass[i], 7850*dx*dx);
+            ASSERT_GT(p.mass[i], 0.5*7850*dx*dx);
+            ASSERT_LT(p.mass[i], 3.0*7850*dx*dx);
+            gearMass[p.body[i]] += p.mass[i];
             ASSERT_DOUBLE_EQ(p.T[i], 333);
             const Vector2 r = p.x[i] - g.centre;
             ASSERT_NEAR((p.v[i] - g.omega*Vector2(-r[1], r[0])).norm(), 0, 1e-12);
@@ -392,6 +577,48 @@ TEST(ParticleGen, latticeSpacingAndClearanceHold)
             ASSERT_NEAR((p.v[i] - Vector2(0, -speed)).norm(), 0, 1e-15);
         }
     }
+    // Each gear's mass: rho_gear times its solid's area, within 1 %.
+    for (const Gear& g : gears)
+    {
+        const double area = gearParticles(g, dx, 4).solidArea;
+        EXPECT_NEAR(gearMass[g.body]/(7850*area), 1.0, 0.01) << g.name;
+    }
+}
+
+TEST(ParticleGen, fluidStartsAtLeastHalfADxOutsideTheGearOutlines)
+{
+    // The pool scene with bores, the jet, and a fluid region over the
+    // wheel; dx 1.5 mm and a spacing off the gears' lattice.
+    for (const char* dx : {"1.5e-3", "1.2e-3"})
+    {
+        SCOPED_TRACE(std::string("dx ") + dx);
+        TempCase c(std::string("halfDx-") + dx);
+        c.writeScene(replace(genDict, "dx      1.5e-3;", std::string("dx ") + dx + ";") + R"(
+regions { film { kind fluid; shape box; min (0.15 0.15 0); max (0.45 0.21 0); } }
+)", replace(replace(gearDict, "temperature 333;\n    }\n    pinion", "temperature 333; bore 0.03;\n    }\n    pinion"),
+            "meshWith wheel;", "meshWith wheel; bore 0.025;"), jetDict);
+        const Result r = particleGen(c);
+        ASSERT_EQ(r.code, 0) << r.err;
+        const ParticleSet p = readTimeFolder(c.dir()/"0");
+        const double h = std::stod(dx);
+        std::size_t near = 0;
+        for (const Gear& g : gearsOf(c))
+        {
+            for (std::size_t i = 0; i < p.size(); ++i)
+            {
+                if (p.kind[i] != Kind::fluid) continue;
+                const Vector2 q = g.toGearFrame(p.x[i], 0);
+                if (q.norm() > g.shape.tipRadius() + h) continue;
+                ASSERT_FALSE(g.shape.contains(q)) << p.x[i].transpose();
+                const double d = outlineDistance(g.shape, q);
+                ASSERT_GE(d, 0.5*h*(1 - 1e-9)) << p.x[i].transpose();
+                near += d < h;
+            }
+        }
+        // And it comes that close: fluid all along the submerged outlines.
+        EXPECT_GT(near, 500u);
+        EXPECT_TRUE(has(r.out, "from gear outlines")) << r.out;
+    }
 }
 
 TEST(ParticleGen, summaryGivesCountsMassesAndGearData)
@@ -403,7 +630,9 @@ TEST(ParticleGen, summaryGivesCountsMassesAndGearData)
     for (const char* part : {"fluid", "wall", "gear", "body 0 wheel", "body 1 pinion", "total",
                              "mass [kg/m]", "pitch diameter [mm]", "base diameter [mm]",
                              "tip diameter [mm]", "root diameter [mm]", "contact ratio 1.76",
-                             "centre distance 210 mm", "3 wall layers"})
+                             "centre distance 210 mm", "3 wall layers", "surface layers",
+                             "surface particles", "interior particles", "mass - rho A [%]",
+                             "from gear particles 0.00135 m"})
     {
         EXPECT_TRUE(has(r.out, part)) << "no '" << part << "' in\n" << r.out;
     }
@@ -846,15 +1075,17 @@ regions
     ASSERT_EQ(r.code, 0) << r.err;
     const ParticleSet p = readTimeFolder(c.dir()/"0");
     const std::vector<Gear> gears = gearsOf(c);
-    PointGrid all(1.5e-3);
-    for (const Vector2& x : p.x) all.insert(x);
+    // Fluid keeps dx from fluid and walls, 0.9 dx from gear particles.
+    PointGrid others(1.5e-3), gearGrid(1.5e-3);
+    for (std::size_t i = 0; i < p.size(); ++i) (p.kind[i] == Kind::gear ? gearGrid : others).insert(p.x[i]);
     std::size_t baffle = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         if (p.kind[i] == Kind::wall && p.x[i][0] > 0.6 && p.x[i][0] < 0.612 && p.x[i][1] > 0) ++baffle;
         if (p.kind[i] != Kind::fluid) continue;
         for (const Gear& g : gears) ASSERT_FALSE(g.outlineContains(p.x[i], 0)) << p.x[i].transpose();
-        ASSERT_GT(all.nearestDistanceExcludingSelf(p.x[i]), 1.5e-3*(1 - 1e-9)) << p.x[i].transpose();
+        ASSERT_GT(others.nearestDistanceExcludingSelf(p.x[i]), 1.5e-3*(1 - 1e-9)) << p.x[i].transpose();
+        ASSERT_GT(gearGrid.nearestDistance(p.x[i]), 0.9*1.5e-3*(1 - 1e-9)) << p.x[i].transpose();
     }
     EXPECT_EQ(baffle, 8u*66);
     EXPECT_TRUE(has(r.out, "inside gears or within the clearance")) << r.out;

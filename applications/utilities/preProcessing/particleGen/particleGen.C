@@ -1,24 +1,30 @@
 // particleGen: the particles of a case at t = 0 (design.md §3), from
 //   system/particleGenDict  spacing dx, tank (optional), pool depth,
-//                           clearance, regions (optional, geometry/Region.H)
+//                           clearance, gearClearance, regions (optional,
+//                           geometry/Region.H)
 //   system/gearDict         the gears (when present)
 //   system/jetDict          the jet (when present)
-//   system/sphDict          hOverDx: the wall layers fill the kernel support;
+//   system/sphDict          hOverDx: the wall layers fill the kernel support,
+//                           the gears' surface layers fill it and one more;
 //                           c0 only when a region has a pressure field
 //   constant/oilProperties, constant/gearProperties
 // and written to the 0/ time folder, in this order:
 //   walls  Kind::wall,  body -1, rho0 of the oil, mass rho0 dx^2, oil's T
-//   gears  Kind::gear,  body = gear index, rho_gear, mass rho_gear dx^2, gear's T,
-//          velocity Omega(0) x (x - X)
+//   gears  Kind::gear,  body = gear index, rho_gear, mass rho_gear A (A: the
+//          particle's area share), gear's T, velocity Omega(0) x (x - X); laid
+//          out in surface layers that follow the outline and the bore, with
+//          a lattice inside (geometry/GearParticles.H)
 //   jet    Kind::fluid, body -1, rho0, mass rho0 dx^2, jet's T and velocity
 //   regions, in file order: Kind::fluid or Kind::wall, body -1, mass rho A
 //          (A: the site's area), the region's velocity and T (default the
 //          oil's); rho = rho0, or for fluid with a pressure field the Tait
 //          density of that pressure (c0 from sphDict)
 //   pool   Kind::fluid, body -1, rho0, mass rho0 dx^2, oil's T, at rest
-// Pool and region fluid keep `clearance` (default dx) from every tank wall,
-// gear and jet particle and never start inside a gear's outline; the pool
-// keeps it from region particles too. A region's site within dx/2 of a
+// Pool and region fluid keep `clearance` (default dx) from every tank wall
+// and jet particle, `gearClearance` (default 0.9 dx, or clearance when only
+// that is given) from every gear particle, and dx/2 from every gear's
+// outline (the outer surface layer lies dx/2 inside it); the pool keeps
+// `clearance` from region particles too. A region's site within dx/2 of a
 // particle made before it (walls, gears, jet, earlier regions) is left
 // empty, so that regions may be written overlapping.
 
@@ -26,6 +32,7 @@
 #include "case/ControlDict.H"
 #include "dictionary/Dictionary.H"
 #include "dictionary/FatalError.H"
+#include "geometry/GearParticles.H"
 #include "geometry/GearTrain.H"
 #include "geometry/Jet.H"
 #include "geometry/Lattice.H"
@@ -63,7 +70,8 @@ struct Layout
     bool tank = false;              // a tank is given
     double width = 0, height = 0;   // [m] tank inside
     std::optional<double> depth;    // [m] pool
-    double clearance = 0;           // [m] fluid to any other particle
+    double clearance = 0;           // [m] fluid to wall, jet (and region) particles
+    double gearClearance = 0;       // [m] fluid to gear particles
     std::vector<Region> regions;    // in file order
 };
 
@@ -105,6 +113,15 @@ Layout readLayout(const Dictionary& d)
     if (!(l.clearance >= 0))
     {
         d.fail("clearance", "'clearance' must not be negative, got " + str(l.clearance));
+    }
+    // A gear's outer surface layer lies dx/2 inside its outline and fluid
+    // starts at least dx/2 outside it: a clearance just under dx keeps the
+    // fluid's lattice sites along a curved surface.
+    l.gearClearance = d.getOrDefault<double>("gearClearance",
+                                             d.found("clearance") ? l.clearance : 0.9*l.dx);  // [m]
+    if (!(l.gearClearance >= 0))
+    {
+        d.fail("gearClearance", "'gearClearance' must not be negative, got " + str(l.gearClearance));
     }
     if (d.found("regions")) l.regions = readRegions(d, l.dx);
     // Unknown keys first: a misspelt 'tank' is named as such, not reported
@@ -313,30 +330,38 @@ int main(int argc, char* argv[])
             ? tankWallLattice(layout.width, layout.height, dx, layers) : std::vector<Vector2>();
         addAll(particles, walls, Vector2::Zero(), oil.rho, oil.T, fluidMass, Kind::wall, -1);
 
-        std::vector<std::vector<Vector2>> gearPoints;
+        const int surfaceLayers = gearSurfaceLayers(hOverDx);
+        std::vector<GearParticles> gearPoints;
         for (const Gear& g : gears)
         {
-            gearPoints.push_back(gearLattice(g, dx));
+            gearPoints.push_back(gearParticles(g, dx, surfaceLayers));
+            const GearParticles& points = gearPoints.back();
             const double omega0 = g.angularVelocity(0);
-            for (const Vector2& x : gearPoints.back())
+            for (std::size_t i = 0; i < points.size(); ++i)
             {
-                const Vector2 r = x - g.centre;
-                particles.add(x, omega0*Vector2(-r[1], r[0]), steel->rho, g.temperature,
-                              steel->rho*dx*dx, Kind::gear, g.body);
+                const Vector2 r = points.x[i] - g.centre;
+                particles.add(points.x[i], omega0*Vector2(-r[1], r[0]), steel->rho, g.temperature,
+                              steel->rho*points.area[i], Kind::gear, g.body);
             }
         }
 
-        // Tank walls, gears and jet, from which the pool and region fluid
-        // keep the clearance (the pool also from region particles).
+        // Tank walls and jet, from which the pool and region fluid keep the
+        // clearance (the pool also from region particles), and the gear
+        // particles, from which they keep the gear clearance.
         PointGrid occupied(std::max(layout.clearance, dx));
         occupied.insert(walls);
-        for (const auto& points : gearPoints) occupied.insert(points);
+        PointGrid gearGrid(std::max(layout.gearClearance, dx));
+        for (const auto& points : gearPoints) gearGrid.insert(points.x);
         // Every particle made so far: a region's site within dx/2 of one is
         // left empty.
         PointGrid created(dx);
         created.insert(walls);
-        for (const auto& points : gearPoints) created.insert(points);
+        for (const auto& points : gearPoints) created.insert(points.x);
 
+        // Fluid starts neither inside a gear's outline nor within dx/2 of it.
+        std::vector<GearOutlineDistance> outlines;
+        for (const Gear& g : gears) outlines.emplace_back(g, dx);
+        const double outlineKeepOut = 0.5*dx*(1 - 1e-9);
         auto insideGear = [&](const Vector2& x) -> const Gear*
         {
             for (const Gear& g : gears)
@@ -345,9 +370,23 @@ int main(int argc, char* argv[])
             }
             return nullptr;
         };
+        auto nearOutline = [&](const Vector2& x) -> const Gear*
+        {
+            for (const GearOutlineDistance& o : outlines)
+            {
+                if (o(x) < outlineKeepOut) return &o.gear();
+            }
+            return nullptr;
+        };
         // The allowance keeps fluid that continues the walls' lattice exactly
         // (at clearance = dx) from being dropped by round-off.
         const double keepOut = layout.clearance*(1 - 1e-9);
+        const double gearKeepOut = layout.gearClearance*(1 - 1e-9);
+        auto cleared = [&](const Vector2& x)
+        {
+            return nearOutline(x) || occupied.anyCloserThan(x, keepOut)
+                || gearGrid.anyCloserThan(x, gearKeepOut);
+        };
 
         // --------------------------------------------------------------- jet
         std::size_t jetCount = 0;
@@ -374,9 +413,23 @@ int main(int argc, char* argv[])
                 },
                 [&](const Vector2& x)
                 {
+                    const Gear* g = nearOutline(x);
+                    return g ? "within dx/2 (" + str(0.5*dx) + " m) of the outline of gear '"
+                               + g->name + "'"
+                             : std::string();
+                },
+                [&](const Vector2& x)
+                {
                     return occupied.anyCloserThan(x, keepOut)
                         ? "closer than the clearance (" + str(layout.clearance)
-                          + " m) to a gear or wall particle"
+                          + " m) to a wall particle"
+                        : std::string();
+                },
+                [&](const Vector2& x)
+                {
+                    return gearGrid.anyCloserThan(x, gearKeepOut)
+                        ? "closer than the gear clearance (" + str(layout.gearClearance)
+                          + " m) to a gear particle"
                         : std::string();
                 },
             };
@@ -425,7 +478,7 @@ int main(int argc, char* argv[])
                     ++c.overlapped;
                     continue;
                 }
-                if (fluid && (insideGear(x) || occupied.anyCloserThan(x, keepOut)))
+                if (fluid && cleared(x))
                 {
                     ++c.cleared;
                     continue;
@@ -458,7 +511,9 @@ int main(int argc, char* argv[])
                 if (c.cleared > 0)
                 {
                     why += " and " + std::to_string(c.cleared) + " inside a gear or within the "
-                           "clearance (" + str(layout.clearance) + " m) of tank wall, gear or jet particles";
+                           "clearance (" + str(layout.clearance) + " m) of tank wall or jet particles, "
+                           "the gear clearance (" + str(layout.gearClearance) + " m) of gear particles "
+                           "or dx/2 of a gear's outline";
                 }
                 genDict.subDict("regions").fail(r.name,
                     "region '" + r.name + "' holds no particle: of its "
@@ -477,7 +532,7 @@ int main(int argc, char* argv[])
         {
             for (const Vector2& x : poolLattice(layout.width, *layout.depth, dx))
             {
-                if (insideGear(x) || occupied.anyCloserThan(x, keepOut))
+                if (cleared(x))
                 {
                     ++poolDropped;
                     continue;
@@ -509,7 +564,13 @@ int main(int argc, char* argv[])
             std::cout << "    no tank\n";
         }
         if (layout.depth) std::cout << "    pool depth " << *layout.depth << " m\n";
-        std::cout << "    clearance of fluid from other particles " << layout.clearance << " m\n";
+        std::cout << "    clearance of fluid from other particles " << layout.clearance << " m";
+        if (!gears.empty())
+        {
+            std::cout << ", from gear particles " << layout.gearClearance << " m, from gear outlines "
+                      << 0.5*dx << " m (dx/2)";
+        }
+        std::cout << "\n";
         std::cout << "    oil " << oil.name << ": rho " << oil.rho << " kg/m^3, T " << oil.T << " K\n";
         if (steel) std::cout << "    gears " << steel->name << ": rho " << steel->rho << " kg/m^3\n";
         if (eos) std::cout << "    Tait equation of state for region pressures: c0 " << eos->c0 << " m/s\n";
@@ -551,6 +612,32 @@ int main(int argc, char* argv[])
             row("temperature [K]", [](const Gear& g) { return str(g.temperature); });
             row("bore radius [m]", [](const Gear& g) { return str(g.boreRadius); });
             row("rim thickness [m]", [](const Gear& g) { return str(g.rimThickness); });
+            auto laid = [&](const Gear& g) -> const GearParticles& { return gearPoints[g.body]; };
+            row("surface layers", [&](const Gear& g)
+            {
+                return std::to_string(laid(g).surfaceLayers)
+                     + (g.innerRadius() > 0 ? " + bore" : "");
+            });
+            row("surface particles", [&](const Gear& g)
+            {
+                return std::to_string(laid(g).count(GearParticleSource::surface));
+            });
+            row("bore particles", [&](const Gear& g)
+            {
+                return std::to_string(laid(g).count(GearParticleSource::bore));
+            });
+            row("interior particles", [&](const Gear& g)
+            {
+                return std::to_string(laid(g).count(GearParticleSource::interior));
+            });
+            row("solid area [mm^2]", [&](const Gear& g) { return str(laid(g).solidArea*1e6, 7); });
+            row("particle area [mm^2]", [&](const Gear& g) { return str(laid(g).totalArea()*1e6, 7); });
+            row("mass - rho A [%]", [&](const Gear& g)
+            {
+                char t[32];
+                std::snprintf(t, sizeof t, "%+.3f", 100*(laid(g).totalArea()/laid(g).solidArea - 1));
+                return std::string(t);
+            });
             for (const Gear& g : gears)
             {
                 if (g.meshesWith < 0) continue;
@@ -580,7 +667,7 @@ int main(int argc, char* argv[])
                 if (c.cleared > 0)
                 {
                     std::cout << "; " << c.cleared << " sites left empty inside gears or within the"
-                              << " clearance of tank wall, gear or jet particles";
+                              << " clearance of tank wall, gear or jet particles (or dx/2 of a gear's outline)";
                 }
                 std::cout << "\n";
             }
@@ -634,7 +721,8 @@ int main(int argc, char* argv[])
         if (poolDropped > 0)
         {
             std::cout << "    (" << poolDropped << " pool lattice sites left empty: inside gears or"
-                      << " within the clearance of gear, wall, jet or region particles)\n";
+                      << " within the clearance of gear, wall, jet or region particles or dx/2 of a"
+                      << " gear's outline)\n";
         }
 
         if (!later.empty())
