@@ -71,22 +71,6 @@ std::string bareName(std::string name)
     return name.substr(0, name.find('='));
 }
 
-// A folder as a message names it: absolute, without "/." or a trailing "/".
-std::string displayPath(const std::filesystem::path& dir)
-{
-    std::error_code ec;
-    std::filesystem::path p = std::filesystem::absolute(dir, ec).lexically_normal();
-    if (ec)
-    {
-        return dir.string();
-    }
-    if (p.filename().empty() && p.has_relative_path())
-    {
-        p = p.parent_path();
-    }
-    return p.string();
-}
-
 }  // namespace
 
 Case::Case(std::filesystem::path dir)

@@ -39,16 +39,6 @@ std::string str(double value)
     return text;
 }
 
-// The case folder as a message names it: absolute, without "/.".
-std::string caseName(const std::filesystem::path& dir)
-{
-    std::error_code ec;
-    std::filesystem::path p = std::filesystem::absolute(dir, ec).lexically_normal();
-    if (ec) return dir.string();
-    if (p.filename().empty() && p.has_relative_path()) p = p.parent_path();
-    return p.string();
-}
-
 // t equals target within round-off of the accumulated steps.
 bool hits(double t, double target)
 {
@@ -91,7 +81,7 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
     const std::filesystem::path controlDict = run.system("controlDict");
     if (times.empty())
     {
-        throw FatalError("no time folder to start from in " + caseName(run.dir()), {},
+        throw FatalError("no time folder to start from in " + displayPath(run.dir()), {},
             "run particleGen first: it writes the 0 folder");
     }
     switch (control_.startFrom)
@@ -118,7 +108,7 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
     if (!overwrite && start_.value < times.back().value)
     {
         throw FatalError("starting from " + start_.name + " would overwrite the later time "
-            "folders up to " + times.back().name + " in " + caseName(run.dir()), {},
+            "folders up to " + times.back().name + " in " + displayPath(run.dir()), {},
             "use startFrom latestTime to continue, delete the later folders, or "
             "give -overwrite to replace them");
     }

@@ -75,19 +75,7 @@ std::string caseName(const std::vector<TimeDirectory>& times)
     {
         return "the case";
     }
-    // Absolute, without "/." or a trailing "/".
-    const std::filesystem::path dir = times.front().path.parent_path();
-    std::error_code ec;
-    std::filesystem::path p = std::filesystem::absolute(dir, ec).lexically_normal();
-    if (ec)
-    {
-        return dir.string();
-    }
-    if (p.filename().empty() && p.has_relative_path())
-    {
-        p = p.parent_path();
-    }
-    return p.string();
+    return displayPath(times.front().path.parent_path());
 }
 
 std::string available(const std::vector<TimeDirectory>& times)
@@ -202,6 +190,21 @@ std::vector<TimeRange> parseRanges(const std::string& ranges)
 }
 
 }  // namespace
+
+std::string displayPath(const std::filesystem::path& dir)
+{
+    std::error_code ec;
+    std::filesystem::path p = std::filesystem::absolute(dir, ec).lexically_normal();
+    if (ec)
+    {
+        return dir.string();
+    }
+    if (p.filename().empty() && p.has_relative_path())
+    {
+        p = p.parent_path();
+    }
+    return p.string();
+}
 
 std::vector<TimeDirectory> findTimes(const std::filesystem::path& caseDir)
 {

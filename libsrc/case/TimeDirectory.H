@@ -22,6 +22,10 @@ struct TimeDirectory
     std::filesystem::path path;  // case/name
 };
 
+// A folder as a message names it: absolute, without "/." or a trailing "/"
+// (dir as given when it cannot be made absolute).
+std::string displayPath(const std::filesystem::path& dir);
+
 // Every sub-folder of caseDir whose whole name is a number, sorted by value.
 // Folders being written (temporary names) are not times.
 std::vector<TimeDirectory> findTimes(const std::filesystem::path& caseDir);

@@ -10,6 +10,8 @@
 // truncated binary, wrong particle count, wrong class); utilities:
 // gearSPHFoam, particleGen, particlesToVTK, postGearTemp, foamSetEntry.
 
+#include "TestSupport.H"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -23,11 +25,10 @@
 #include <string>
 #include <vector>
 
-#include <fcntl.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
+namespace test = gearSPH::test;
 
 namespace
 {
@@ -37,24 +38,12 @@ const fs::path projectDir = GEARSPH_PROJECT_DIR;
 
 fs::path scratch()
 {
-    static const fs::path dir = fs::temp_directory_path()
-        /("gearSPH-BadInputTest-" + std::to_string(::getpid()));
+    static const fs::path dir = test::processScratch("BadInputTest");
     return dir;
 }
 
-std::string slurp(const fs::path& file)
-{
-    std::ifstream in(file, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-void spit(const fs::path& file, const std::string& text)
-{
-    fs::create_directories(file.parent_path());
-    std::ofstream(file, std::ios::binary) << text;
-}
+using test::readFile;
+using test::writeFile;
 
 struct Result
 {
@@ -73,23 +62,13 @@ Result execute(const std::string& application, const std::vector<std::string>& a
     if (pid == 0)
     {
         if (::chdir(dir.c_str()) != 0) ::_exit(125);
-        const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        if (o < 0 || e < 0) ::_exit(126);
-        ::dup2(o, 1);
-        ::dup2(e, 2);
-        std::vector<std::string> argv{binary};
-        argv.insert(argv.end(), args.begin(), args.end());
-        std::vector<char*> cargv;
-        for (std::string& a : argv) cargv.push_back(a.data());
-        cargv.push_back(nullptr);
-        ::execv(binary.c_str(), cargv.data());
-        ::_exit(127);
+        if (!test::redirectOutput(out, err)) ::_exit(126);
+        test::execOrExit(binary, args);
     }
     Result r;
-    while (::waitpid(pid, &r.status, 0) < 0 && errno == EINTR) {}
-    r.out = slurp(out);
-    r.err = slurp(err);
+    r.status = test::waitStatus(pid);
+    r.out = readFile(out);
+    r.err = readFile(err);
     fs::remove(out);
     fs::remove(err);
     return r;
@@ -101,19 +80,19 @@ Result execute(const std::string& application, const std::vector<std::string>& a
 // matches (the tutorial changed) fails the test rather than testing nothing.
 void replaceIn(const fs::path& file, const std::string& pattern, const std::string& with)
 {
-    const std::string text = slurp(file);
+    const std::string text = readFile(file);
     const std::regex re(pattern);
     if (!std::regex_search(text, re))
     {
         throw std::runtime_error("test set-up: no '" + pattern + "' in " + file.string());
     }
-    spit(file, std::regex_replace(text, re, with, std::regex_constants::format_first_only));
+    writeFile(file, std::regex_replace(text, re, with, std::regex_constants::format_first_only));
 }
 
 void append(const fs::path& file, const std::string& text)
 {
     if (!fs::exists(file)) throw std::runtime_error("test set-up: no " + file.string());
-    spit(file, slurp(file) + "\n" + text + "\n");
+    writeFile(file, readFile(file) + "\n" + text + "\n");
 }
 
 // key value; with foamSetEntry's own reader (sub-entries "a/b/key").
@@ -121,7 +100,7 @@ void setEntry(const fs::path& caseDir, const std::string& file, const std::strin
               const std::string& value)
 {
     const Result r = execute("foamSetEntry", {file, "-entry", key, "-add", value}, caseDir);
-    if (!(WIFEXITED(r.status) && WEXITSTATUS(r.status) == 0))
+    if (!test::succeeded(r.status))
     {
         throw std::runtime_error("test set-up: foamSetEntry " + file + " " + key + " " + value
                                  + ": " + r.err);
@@ -191,7 +170,7 @@ fs::path makeBase(Base b)
         }
     }
     const Result r = execute("particleGen", {"-case", "."}, dir);
-    if (!(WIFEXITED(r.status) && WEXITSTATUS(r.status) == 0))
+    if (!test::succeeded(r.status))
     {
         throw std::runtime_error(std::string("particleGen on the ") + baseName(b)
                                  + " base case failed:\n" + r.out + r.err);
@@ -214,7 +193,7 @@ std::map<std::string, std::string> snapshot(const fs::path& dir)
     for (const auto& entry : fs::recursive_directory_iterator(dir))
     {
         const std::string rel = fs::relative(entry.path(), dir).string();
-        s[rel] = entry.is_directory() ? std::string("<folder>") : slurp(entry.path());
+        s[rel] = entry.is_directory() ? std::string("<folder>") : readFile(entry.path());
     }
     return s;
 }
@@ -441,7 +420,7 @@ std::vector<BadCase> badCases()
      [](P c) { fs::resize_file(c/"0/rho", 1000); }, {}, "0/rho",
      {"truncated binary data", "368 values need 2944 bytes"}},
     {"timeFolderWrongParticleCount", Base::tank, "gearSPHFoam",
-     [](P c) { spit(c/"0/T", scalarField("T", 2, 293)); }, {}, "0/T",
+     [](P c) { writeFile(c/"0/T", scalarField("T", 2, 293)); }, {}, "0/T",
      {"field 'T' has 2 values but 'positions' has 368"}},
     {"timeFolderWrongClass", Base::tank, "gearSPHFoam",
      [](P c) { replaceIn(c/"0/rho", "scalarField", "vectorField"); }, {}, "0/rho",
@@ -466,7 +445,7 @@ std::vector<BadCase> badCases()
     {"particlesToVTKTruncatedBinary", Base::tank, "particlesToVTK",
      [](P c) { fs::resize_file(c/"0/rho", 1000); }, {}, "0/rho", {"truncated binary data"}},
     {"particlesToVTKWrongParticleCount", Base::tank, "particlesToVTK",
-     [](P c) { spit(c/"0/p", scalarField("p", 5, 0)); }, {}, "0/p",
+     [](P c) { writeFile(c/"0/p", scalarField("p", 5, 0)); }, {}, "0/p",
      {"field 'p' has 5 values but 'positions' has 368"}},
     {"particlesToVTKEmptyLatestTime", Base::tank, "particlesToVTK",
      [](P c) { fs::create_directory(c/"0.01"); }, {"-latestTime"}, "0.01",
@@ -486,7 +465,7 @@ std::vector<BadCase> badCases()
     {"postGearTempTruncatedBinary", Base::gears, "postGearTemp",
      [](P c) { fs::resize_file(c/"0/T", 1000); }, {}, "0/T", {"truncated binary data"}},
     {"postGearTempWrongParticleCount", Base::gears, "postGearTemp",
-     [](P c) { spit(c/"0/T", scalarField("T", 3, 300)); }, {}, "0/T",
+     [](P c) { writeFile(c/"0/T", scalarField("T", 3, 300)); }, {}, "0/T",
      {"has 3 values but 'positions' has"}},
     {"postGearTempUnknownGear", Base::gears, "postGearTemp", none, {"-gear", "pinon"}, "",
      {"-gear 'pinon'", "did you mean 'pinion'"}},

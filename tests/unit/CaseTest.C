@@ -1,9 +1,8 @@
 #include "case/Case.H"
 #include "dictionary/FatalError.H"
+#include "TestSupport.H"
 
 #include <gtest/gtest.h>
-
-#include <random>
 
 using namespace gearSPH;
 namespace fs = std::filesystem;
@@ -11,16 +10,10 @@ namespace fs = std::filesystem;
 namespace
 {
 
-struct TempCase
+// A fresh case folder with system/, removed at the end.
+struct TempCase : test::TempDir
 {
-    fs::path dir;
-    TempCase()
-    {
-        std::random_device rd;
-        dir = fs::temp_directory_path() / ("gearSPH-CaseTest-" + std::to_string(rd()));
-        fs::create_directories(dir/"system");
-    }
-    ~TempCase() { fs::remove_all(dir); }
+    TempCase() : TempDir("CaseTest", "system") {}
 };
 
 // argv as main receives it.

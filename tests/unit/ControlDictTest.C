@@ -1,10 +1,10 @@
 #include "case/ControlDict.H"
 #include "dictionary/FatalError.H"
+#include "TestSupport.H"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <random>
 
 using namespace gearSPH;
 namespace fs = std::filesystem;
@@ -12,17 +12,9 @@ namespace fs = std::filesystem;
 namespace
 {
 
-struct TempCase
+struct TempCase : test::TempDir
 {
-    fs::path dir;
-    TempCase()
-    {
-        std::random_device rd;
-        dir = fs::temp_directory_path()
-            / ("gearSPH-ControlDictTest-" + std::to_string(rd()));
-        fs::create_directories(dir/"system");
-    }
-    ~TempCase() { fs::remove_all(dir); }
+    TempCase() : TempDir("ControlDictTest", "system") {}
 
     void controlDict(const std::string& entries) const
     {

@@ -1,12 +1,12 @@
 #include "dictionary/Dictionary.H"
 #include "dictionary/FatalError.H"
+#include "TestSupport.H"
 
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
-#include <random>
 
 using namespace gearSPH;
 namespace fs = std::filesystem;
@@ -41,29 +41,12 @@ FatalError parseError(const std::string& text)
     return caught([&] { parse(text); });
 }
 
-bool contains(const std::string& text, const std::string& part)
-{
-    return text.find(part) != std::string::npos;
-}
+using test::contains;
 
 // A fresh folder for files that include each other.
-struct TempDir
+struct TempDir : test::TempDir
 {
-    fs::path dir;
-    TempDir()
-    {
-        std::random_device rd;
-        dir = fs::temp_directory_path()/("gearSPH-DictionaryTest-" + std::to_string(rd()));
-        fs::create_directories(dir);
-    }
-    ~TempDir() { fs::remove_all(dir); }
-    fs::path write(const std::string& name, const std::string& text) const
-    {
-        const fs::path file = dir/name;
-        fs::create_directories(file.parent_path());
-        std::ofstream(file, std::ios::binary) << text;
-        return file;
-    }
+    TempDir() : test::TempDir("DictionaryTest") {}
 };
 
 // Sets an environment variable for one test.

@@ -1,6 +1,7 @@
 #include "particles/FieldIO.H"
 #include "case/TimeDirectory.H"
 #include "dictionary/FatalError.H"
+#include "TestSupport.H"
 
 #include <gtest/gtest.h>
 
@@ -18,16 +19,10 @@ namespace fs = std::filesystem;
 namespace
 {
 
-struct TempCase
+// A fresh empty folder per test, removed at the end.
+struct TempCase : test::TempDir
 {
-    fs::path dir;
-    TempCase()
-    {
-        std::random_device rd;
-        dir = fs::temp_directory_path() / ("gearSPH-FieldIOTest-" + std::to_string(rd()));
-        fs::create_directories(dir);
-    }
-    ~TempCase() { fs::remove_all(dir); }
+    TempCase() : TempDir("FieldIOTest") {}
 };
 
 // Doubles of every kind a run makes: random mantissas over many decades,
@@ -118,18 +113,8 @@ std::string readError(const fs::path& timeDir)
     return "";
 }
 
-std::string contents(const fs::path& file)
-{
-    std::ifstream in(file, std::ios::binary);
-    std::ostringstream os;
-    os << in.rdbuf();
-    return os.str();
-}
-
-void setContents(const fs::path& file, const std::string& text)
-{
-    std::ofstream(file, std::ios::binary) << text;
-}
+using test::readFile;
+using test::writeFile;
 
 const WriteOptions ascii17{WriteFormat::ascii, 17};
 const WriteOptions binary{WriteFormat::binary, 6};
@@ -183,7 +168,7 @@ TEST(FieldIO, writesGenuineOpenFOAMFieldFiles)
     ParticleSet s;
     s.add({0.5, -0.25}, {1, 2}, 900, 300, 1e-3, Kind::gear, 1);
     writeTimeFolder(c.dir, "0.1", s, TimeState{}, {WriteFormat::ascii, 6});
-    const std::string U = contents(c.dir/"0.1"/"U");
+    const std::string U = readFile(c.dir/"0.1"/"U");
     EXPECT_NE(U.find("FoamFile"), std::string::npos);
     EXPECT_NE(U.find("class       vectorField;"), std::string::npos) << U;
     EXPECT_NE(U.find("format      ascii;"), std::string::npos) << U;
@@ -191,11 +176,11 @@ TEST(FieldIO, writesGenuineOpenFOAMFieldFiles)
     EXPECT_NE(U.find("location    \"0.1\";"), std::string::npos) << U;
     EXPECT_NE(U.find("object      U;"), std::string::npos) << U;
     EXPECT_NE(U.find("\n1\n(\n(1 2 0)\n)\n"), std::string::npos) << U;
-    EXPECT_NE(contents(c.dir/"0.1"/"positions").find("\n(0.5 -0.25 0)\n"), std::string::npos);
-    EXPECT_NE(contents(c.dir/"0.1"/"kind").find("class       labelField;"), std::string::npos);
-    EXPECT_NE(contents(c.dir/"0.1"/"kind").find("\n1\n(\n2\n)\n"), std::string::npos);
-    EXPECT_NE(contents(c.dir/"0.1"/"rho").find("class       scalarField;"), std::string::npos);
-    const std::string time = contents(c.dir/"0.1"/"uniform"/"time");
+    EXPECT_NE(readFile(c.dir/"0.1"/"positions").find("\n(0.5 -0.25 0)\n"), std::string::npos);
+    EXPECT_NE(readFile(c.dir/"0.1"/"kind").find("class       labelField;"), std::string::npos);
+    EXPECT_NE(readFile(c.dir/"0.1"/"kind").find("\n1\n(\n2\n)\n"), std::string::npos);
+    EXPECT_NE(readFile(c.dir/"0.1"/"rho").find("class       scalarField;"), std::string::npos);
+    const std::string time = readFile(c.dir/"0.1"/"uniform"/"time");
     EXPECT_NE(time.find("name            \"0.1\";"), std::string::npos) << time;
 }
 
@@ -205,17 +190,17 @@ TEST(FieldIO, writesBinaryAsOpenFOAMRawLists)
     ParticleSet s;
     s.add({0.5, -0.25}, {1, 2}, 900, 300, 1e-3, Kind::gear, 1);
     writeTimeFolder(c.dir, "0", s, TimeState{}, binary);
-    const std::string rho = contents(c.dir/"0"/"rho");
+    const std::string rho = readFile(c.dir/"0"/"rho");
     const double value = 900;
     const std::string raw(reinterpret_cast<const char*>(&value), sizeof value);
     EXPECT_NE(rho.find("format      binary;"), std::string::npos);
     EXPECT_NE(rho.find("\n1\n(" + raw + ")"), std::string::npos);
-    const std::string U = contents(c.dir/"0"/"U");
+    const std::string U = readFile(c.dir/"0"/"U");
     const double u[3] = {1, 2, 0};
     EXPECT_NE(U.find("\n1\n(" + std::string(reinterpret_cast<const char*>(u), sizeof u) + ")"),
               std::string::npos);
     const std::int32_t kind = 2;
-    EXPECT_NE(contents(c.dir/"0"/"kind").find(
+    EXPECT_NE(readFile(c.dir/"0"/"kind").find(
                   "\n1\n(" + std::string(reinterpret_cast<const char*>(&kind), 4) + ")"),
               std::string::npos);
 }
@@ -225,12 +210,12 @@ TEST(FieldIO, readsOpenFOAMUniformAndOneLineLists)
     TempCase c;
     ParticleSet s = someParticles(4);
     writeTimeFolder(c.dir, "0", s, TimeState{}, ascii17);
-    std::string kind = contents(c.dir/"0"/"kind");
+    std::string kind = readFile(c.dir/"0"/"kind");
     kind = kind.substr(0, kind.find("\n4\n(")) + "\n4{1}\n";
-    setContents(c.dir/"0"/"kind", kind);
-    std::string body = contents(c.dir/"0"/"bodyId");
+    writeFile(c.dir/"0"/"kind", kind);
+    std::string body = readFile(c.dir/"0"/"bodyId");
     body = body.substr(0, body.find("\n4\n(")) + "\n4(1 2 -1 3) // one line\n";
-    setContents(c.dir/"0"/"bodyId", body);
+    writeFile(c.dir/"0"/"bodyId", body);
     const ParticleSet read = readTimeFolder(c.dir/"0");
     EXPECT_EQ(read.count(Kind::wall), 4u);
     EXPECT_EQ(read.body, (std::vector<std::int32_t>{1, 2, -1, 3}));
@@ -241,8 +226,8 @@ TEST(FieldIO, reportsTruncatedBinaryData)
     TempCase c;
     writeTimeFolder(c.dir, "0", someParticles(100), TimeState{}, binary);
     const fs::path rho = c.dir/"0"/"rho";
-    const std::string text = contents(rho);
-    setContents(rho, text.substr(0, text.find("\n100\n(") + 6 + 50*8));
+    const std::string text = readFile(rho);
+    writeFile(rho, text.substr(0, text.find("\n100\n(") + 6 + 50*8));
     const std::string error = readError(c.dir/"0");
     EXPECT_NE(error.find("truncated binary data"), std::string::npos) << error;
     EXPECT_NE(error.find(rho.string()), std::string::npos) << error;
@@ -264,10 +249,10 @@ TEST(FieldIO, reportsGarbageInAsciiDataWithItsLine)
     TempCase c;
     writeTimeFolder(c.dir, "0", someParticles(10), TimeState{}, ascii17);
     const fs::path T = c.dir/"0"/"T";
-    std::string text = contents(T);
+    std::string text = readFile(T);
     const std::size_t third = text.find('\n', text.find("\n10\n(\n") + 6);
     text.insert(third + 1, "abc");
-    setContents(T, text);
+    writeFile(T, text);
     try
     {
         readTimeFolder(c.dir/"0");
@@ -287,8 +272,8 @@ TEST(FieldIO, reportsAMissingClosingParenthesis)
     TempCase c;
     writeTimeFolder(c.dir, "0", someParticles(10), TimeState{}, ascii17);
     const fs::path p = c.dir/"0"/"p";
-    std::string text = contents(p);
-    setContents(p, text.substr(0, text.rfind(')')));
+    std::string text = readFile(p);
+    writeFile(p, text.substr(0, text.rfind(')')));
     const std::string error = readError(c.dir/"0");
     EXPECT_NE(error.find("missing ')'"), std::string::npos) << error;
 }
@@ -298,9 +283,9 @@ TEST(FieldIO, reportsMoreValuesThanAnnounced)
     TempCase c;
     writeTimeFolder(c.dir, "0", someParticles(10), TimeState{}, ascii17);
     const fs::path p = c.dir/"0"/"p";
-    std::string text = contents(p);
+    std::string text = readFile(p);
     text.insert(text.rfind(')'), "1.5\n");
-    setContents(p, text);
+    writeFile(p, text);
     EXPECT_NE(readError(c.dir/"0").find("more than it announces"), std::string::npos);
 }
 
@@ -329,9 +314,9 @@ TEST(FieldIO, reportsAnInvalidKind)
     TempCase c;
     ParticleSet s = someParticles(3);
     writeTimeFolder(c.dir, "0", s, TimeState{}, ascii17);
-    std::string kind = contents(c.dir/"0"/"kind");
+    std::string kind = readFile(c.dir/"0"/"kind");
     kind = kind.substr(0, kind.find("\n3\n(")) + "\n3(0 7 1)\n";
-    setContents(c.dir/"0"/"kind", kind);
+    writeFile(c.dir/"0"/"kind", kind);
     EXPECT_NE(readError(c.dir/"0").find("kind 7"), std::string::npos);
 }
 
@@ -423,7 +408,7 @@ TEST(FieldIO, removesFoldersOfWritesThatWereKilled)
 {
     TempCase c;
     fs::create_directories(c.dir/".0.05.writing"/"uniform");
-    setContents(c.dir/".0.05.writing"/"rho", "half a file");
+    writeFile(c.dir/".0.05.writing"/"rho", "half a file");
     EXPECT_TRUE(findTimes(c.dir).empty());
     writeTimeFolder(c.dir, "0.1", someParticles(5), TimeState{}, binary);
     EXPECT_FALSE(fs::exists(c.dir/".0.05.writing"));

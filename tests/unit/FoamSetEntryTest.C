@@ -1,41 +1,24 @@
 // Runs the built foamSetEntry on files in a temporary folder and checks the
 // whole file afterwards: only the value may change.
 
+#include "TestSupport.H"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
-#include <random>
 #include <string>
-#include <sys/wait.h>
 
 namespace fs = std::filesystem;
+namespace test = gearSPH::test;
 
 namespace
 {
 
-struct TempDir
+// A fresh folder with system/, removed at the end.
+struct TempDir : test::TempDir
 {
-    fs::path dir;
-    TempDir()
-    {
-        std::random_device rd;
-        dir = fs::temp_directory_path()/("gearSPH-FoamSetEntryTest-" + std::to_string(rd()));
-        fs::create_directories(dir/"system");
-    }
-    ~TempDir() { fs::remove_all(dir); }
-    fs::path write(const std::string& name, const std::string& text) const
-    {
-        std::ofstream(dir/name, std::ios::binary) << text;
-        return dir/name;
-    }
-    std::string read(const std::string& name) const
-    {
-        std::ifstream in(dir/name, std::ios::binary);
-        return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-    }
+    TempDir() : test::TempDir("FoamSetEntryTest", "system") {}
 };
 
 struct Result
@@ -58,18 +41,14 @@ Result foamSetEntry(const TempDir& tmp, const std::string& args)
     const fs::path err = tmp.dir/"stderr";
     const std::string command = "cd '" + tmp.dir.string() + "' && '" + tool.string() + "' "
         + args + " >'" + out.string() + "' 2>'" + err.string() + "'";
-    const int rc = std::system(command.c_str());
     Result r;
-    r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    r.status = test::runShell(command);
     r.out = tmp.read("stdout");
     r.err = tmp.read("stderr");
     return r;
 }
 
-bool contains(const std::string& text, const std::string& part)
-{
-    return text.find(part) != std::string::npos;
-}
+using test::contains;
 
 const std::string gearDict =
     "/*--------------------------------*- C++ -*----------------------------------*\\\n"

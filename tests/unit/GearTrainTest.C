@@ -2,6 +2,7 @@
 // through a tooth pass, the prescribed rotation, and reading gearDict.
 
 #include "geometry/GearTrain.H"
+#include "TestSupport.H"
 
 #include <gtest/gtest.h>
 
@@ -47,28 +48,7 @@ std::string header(const std::string& object)
     return "FoamFile { version 2.0; format ascii; class dictionary; object " + object + "; }\n";
 }
 
-const std::string paperPair = R"(
-gears
-{
-    wheel
-    {
-        teeth       60;
-        module      4e-3;
-        pressureAngle 20;
-        centre      (0.28 0.14 0);
-        speed       15;
-        sense       clockwise;
-        temperature 333;
-    }
-    pinion
-    {
-        teeth       45;
-        module      4e-3;
-        meshWith    wheel;
-        temperature 333;
-    }
-}
-)";
+const std::string& paperPair = test::paperGears;
 
 std::vector<Gear> read(const std::string& body)
 {

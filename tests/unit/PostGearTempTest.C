@@ -3,6 +3,7 @@
 // the time selection, -gear, the plot, and every error leaving no output.
 
 #include "particles/FieldIO.H"
+#include "TestSupport.H"
 
 #include <gtest/gtest.h>
 
@@ -23,6 +24,7 @@ namespace fs = std::filesystem;
 namespace
 {
 
+// The paper's pair: wheel body 0, pinion body 1.
 const std::string gearDict = R"(FoamFile
 {
     version     2.0;
@@ -30,28 +32,7 @@ const std::string gearDict = R"(FoamFile
     class       dictionary;
     object      gearDict;
 }
-
-gears
-{
-    wheel                       // body 0
-    {
-        teeth       60;
-        module      4e-3;
-        pressureAngle 20;
-        centre      (0.28 0.14 0);
-        speed       15;
-        sense       clockwise;
-        temperature 333;
-    }
-    pinion                      // body 1
-    {
-        teeth       45;
-        module      4e-3;
-        meshWith    wheel;
-        temperature 333;
-    }
-}
-)";
+)" + test::paperGears;
 
 const std::string controlDict = R"(FoamFile
 {
@@ -72,19 +53,8 @@ writeInterval   0.05;
 writeFormat     binary;
 )";
 
-void writeText(const fs::path& file, const std::string& text)
-{
-    fs::create_directories(file.parent_path());
-    std::ofstream(file) << text;
-}
-
-std::string readText(const fs::path& file)
-{
-    std::ifstream in(file);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-}
+using test::readFile;
+using test::writeFile;
 
 // Fluid, wall and gear particles (bodies 0 and 1) with masses and
 // temperatures that differ by particle and by time (seed).
@@ -185,11 +155,10 @@ protected:
 
     void SetUp() override
     {
-        std::random_device rd;
-        root = fs::temp_directory_path()/("gearSPH-PostGearTempTest-" + std::to_string(rd()));
+        root = test::uniqueTempPath("PostGearTempTest");
         dir = root/"case";
-        writeText(dir/"system"/"gearDict", gearDict);
-        writeText(dir/"system"/"controlDict", controlDict);
+        writeFile(dir/"system"/"gearDict", gearDict);
+        writeFile(dir/"system"/"controlDict", controlDict);
         unsigned seed = 1;
         for (const char* name : {"0", "0.05", "0.1"})
         {
@@ -213,8 +182,7 @@ protected:
         const fs::path log = root/"log.postGearTemp";
         const std::string command = "'" + binary.string() + "' -case '" + dir.string() + "' "
                                     + arguments + " > '" + log.string() + "' 2>&1";
-        const int status = std::system(command.c_str());
-        return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readText(log)};
+        return {test::runShell(command), readFile(log)};
     }
 
     fs::path output(const std::string& firstTime) const
@@ -364,7 +332,7 @@ TEST_F(PostGearTemp, plotsTheMeansWithGnuplotWhenInstalled)
 {
     const Result result = run("");
     ASSERT_EQ(result.exitCode, 0) << result.output;
-    const std::string script = readText(output("0")/"gearTemperature.gp");
+    const std::string script = readFile(output("0")/"gearTemperature.gp");
     for (const char* text : {"Time [s]", "Temperature [K]", "'wheel (gear)'",
                              "'pinion (gear)'", "'oil'", "gearTemperature.dat"})
     {
@@ -376,7 +344,7 @@ TEST_F(PostGearTemp, plotsTheMeansWithGnuplotWhenInstalled)
     }
     const fs::path png = output("0")/"gearTemperature.png";
     ASSERT_TRUE(fs::exists(png)) << result.output;
-    EXPECT_EQ(readText(png).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+    EXPECT_EQ(readFile(png).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
     EXPECT_NE(result.output.find(png.string()), std::string::npos) << result.output;
 }
 

@@ -13,6 +13,7 @@
 #include "case/TimeDirectory.H"
 #include "dictionary/FatalError.H"
 #include "particles/FieldIO.H"
+#include "TestSupport.H"
 
 #include <gtest/gtest.h>
 
@@ -29,7 +30,6 @@
 #include <thread>
 #include <vector>
 
-#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -45,18 +45,11 @@ const fs::path projectDir = GEARSPH_PROJECT_DIR;
 
 fs::path scratch()
 {
-    static const fs::path dir = fs::temp_directory_path()
-        /("gearSPH-SolverRunTest-" + std::to_string(::getpid()));
+    static const fs::path dir = test::processScratch("SolverRunTest");
     return dir;
 }
 
-std::string slurp(const fs::path& file)
-{
-    std::ifstream in(file, std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using test::readFile;
 
 // ------------------------------------------------------------ processes
 
@@ -70,22 +63,12 @@ public:
         log_(log)
     {
         const std::string binary = (binDir/application).string();
-        std::vector<std::string> argv{binary};
-        argv.insert(argv.end(), args.begin(), args.end());
         pid_ = ::fork();
         if (pid_ == 0)
         {
-            const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-            if (fd < 0) ::_exit(126);
-            ::dup2(fd, 1);
-            ::dup2(fd, 2);
-            ::close(fd);
+            if (!test::redirectOutput(log, log)) ::_exit(126);
             for (const auto& [key, value] : env) ::setenv(key.c_str(), value.c_str(), 1);
-            std::vector<char*> cargv;
-            for (std::string& a : argv) cargv.push_back(a.data());
-            cargv.push_back(nullptr);
-            ::execv(binary.c_str(), cargv.data());
-            ::_exit(127);
+            test::execOrExit(binary, args);
         }
     }
     ~Process()
@@ -106,7 +89,7 @@ public:
     {
         if (!done_)
         {
-            while (::waitpid(pid_, &status_, 0) < 0 && errno == EINTR) {}
+            status_ = test::waitStatus(pid_);
             done_ = true;
         }
         return status_;
@@ -129,7 +112,7 @@ public:
         }
         return ready();
     }
-    std::string log() const { return slurp(log_); }
+    std::string log() const { return readFile(log_); }
 
 private:
     fs::path log_;
@@ -142,7 +125,7 @@ struct Result
 {
     int status = 0;
     std::string log;
-    bool ok() const { return WIFEXITED(status) && WEXITSTATUS(status) == 0; }
+    bool ok() const { return test::succeeded(status); }
 };
 
 Result run(const std::string& application, const fs::path& caseDir,
@@ -322,7 +305,7 @@ std::string compareFolders(const fs::path& a, const fs::path& b)
     for (const auto& [rel, sides] : files)
     {
         if (sides != "ab") { diff += rel + " only in one of them; "; continue; }
-        if (slurp(a/rel) != slurp(b/rel)) diff += rel + " differs; ";
+        if (readFile(a/rel) != readFile(b/rel)) diff += rel + " differs; ";
     }
     return diff;
 }
@@ -469,7 +452,7 @@ TEST(SolverRun, laterTimeFoldersAreNotOverwrittenSilently)
     const fs::path c = hydrostatic("noOverwrite");
     const Result first = run("gearSPHFoam", c);
     ASSERT_TRUE(first.ok()) << describe(first);
-    const std::string before = slurp(c/"0.02/U");
+    const std::string before = readFile(c/"0.02/U");
 
     for (const char* startFrom : {"firstTime", "startTime"})
     {
@@ -480,7 +463,7 @@ TEST(SolverRun, laterTimeFoldersAreNotOverwrittenSilently)
         EXPECT_NE(again.log.find("would overwrite the later time folders up to 0.02"),
                   std::string::npos) << again.log;
         EXPECT_NE(again.log.find("-overwrite"), std::string::npos) << again.log;
-        EXPECT_EQ(slurp(c/"0.02/U"), before);
+        EXPECT_EQ(readFile(c/"0.02/U"), before);
         EXPECT_EQ(joined(timeNames(c)), "0 0.01 0.02");
     }
 
@@ -488,7 +471,7 @@ TEST(SolverRun, laterTimeFoldersAreNotOverwrittenSilently)
     const Result overwrite = run("gearSPHFoam", c, {"-overwrite"});
     ASSERT_TRUE(overwrite.ok()) << describe(overwrite);
     EXPECT_EQ(joined(timeNames(c)), "0 0.01 0.02");
-    EXPECT_EQ(slurp(c/"0.02/U"), before);
+    EXPECT_EQ(readFile(c/"0.02/U"), before);
     EXPECT_TRUE(temporaries(c).empty()) << joined(temporaries(c));
 }
 
@@ -520,7 +503,7 @@ TEST(SolverRun, stopAtWriteNowEditedAtRunTimeWritesAndStops)
     setEntry(controlDict(c), "stopAt", "writeNow");
     const int status = p.wait();
     const std::string log = p.log();
-    ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << log;
+    ASSERT_TRUE(test::succeeded(status)) << log;
     EXPECT_NE(log.find("Re-read"), std::string::npos) << log;
     EXPECT_NE(log.find("stopAt: endTime -> writeNow"), std::string::npos) << log;
     EXPECT_NE(log.find("End: stopAt writeNow"), std::string::npos) << log;
@@ -700,8 +683,8 @@ TEST(SolverRun, sameOutputRunToRunAndOnOneOrTwoThreads)
                 for (const char* f : {"gearForces/0/gearForces.dat",
                                       "gearTemperature/0/gearTemperature.dat"})
                 {
-                    EXPECT_EQ(slurp(cases[0]/"postProcessing"/f),
-                              slurp(cases[i]/"postProcessing"/f)) << f;
+                    EXPECT_EQ(readFile(cases[0]/"postProcessing"/f),
+                              readFile(cases[i]/"postProcessing"/f)) << f;
                 }
             }
         }

@@ -1,10 +1,10 @@
 #include "case/TimeDirectory.H"
 #include "dictionary/FatalError.H"
+#include "TestSupport.H"
 
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <random>
 #include <sstream>
 
 using namespace gearSPH;
@@ -14,17 +14,9 @@ namespace
 {
 
 // A fresh empty folder per test, removed at the end.
-struct TempCase
+struct TempCase : test::TempDir
 {
-    fs::path dir;
-    TempCase()
-    {
-        std::random_device rd;
-        dir = fs::temp_directory_path()
-            / ("gearSPH-TimeDirectoryTest-" + std::to_string(rd()));
-        fs::create_directories(dir);
-    }
-    ~TempCase() { fs::remove_all(dir); }
+    TempCase() : TempDir("TimeDirectoryTest") {}
 };
 
 std::vector<std::string> names(const std::vector<TimeDirectory>& times)

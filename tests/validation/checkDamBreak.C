@@ -46,6 +46,16 @@ int main(int argc, char* argv[])
             Z.push_back(front/a);
             beyondIdeal = std::max(beyondIdeal, Z.back() - (1 + 2*T.back()));
         }
+        // The front series, for plots: postProcessing/damBreakFront/front.dat.
+        {
+            const std::filesystem::path folder = run.dir()/"postProcessing"/"damBreakFront";
+            std::filesystem::create_directories(folder);
+            std::FILE* out = std::fopen((folder/"front.dat").c_str(), "w");
+            if (!out) throw FatalError("cannot write " + (folder/"front.dat").string());
+            std::fprintf(out, "# Surge front Z = x/a against T = t sqrt(2 g/a)\n# T\tZ\n");
+            for (std::size_t k = 0; k < T.size(); ++k) std::fprintf(out, "%.6g\t%.6g\n", T[k], Z[k]);
+            std::fclose(out);
+        }
         char text[160];
         std::snprintf(text, sizeof text, "a = %.4g m, dx = %.4g m (a/dx = %.0f); front at T = 0: Z = %.4f",
                       a, scene.dx, a/scene.dx, Z.front());

@@ -80,11 +80,13 @@ int main(int argc, char* argv[])
         integrator.prepare(particles, state);
         if (state.index == 0 && scene.sph.settleTime > 0)
         {
+            std::cout << "Settling the resting fluid for " << scene.sph.settleTime
+                      << " s of pseudo-time before t = 0 ..." << std::endl;
             const long steps = integrator.settle(particles);
             std::cout << "Settled the resting fluid for " << scene.sph.settleTime
                       << " s of pseudo-time before t = 0 (settleTime in sphDict): " << steps
                       << " steps, max |rho/rho0 - 1| = "
-                      << integrator.diagnostics().maxDensityVariation << "\n";
+                      << integrator.diagnostics().maxDensityVariation << std::endl;
         }
         FunctionObjects functions(*run, runTime.control(), scene, runTime.startDirectory().name);
 #ifdef _OPENMP
