@@ -108,7 +108,9 @@ GearTemperature::GearTemperature(const Case& run, const Dictionary& dict, const 
                                  const std::string& startTime, const Scene& scene)
 :
     FunctionObject(run, dict, name, startTime), scene_(scene)
-{}
+{
+    for (const Gear& gear : scene.gears) gearNames_.push_back(gear.name);
+}
 
 void GearTemperature::writeHeader()
 {
@@ -124,9 +126,7 @@ void GearTemperature::writeHeader()
 
 void GearTemperature::write(const TimeState& state, const ParticleSet& particles, const LeapFrog&)
 {
-    std::vector<std::string> names;
-    for (const Gear& gear : scene_.gears) names.push_back(gear.name);
-    const GearAndOilTemperatures stats = temperatureStatistics(particles, names);
+    const GearAndOilTemperatures stats = temperatureStatistics(particles, gearNames_);
     const double cpGear = scene_.gearMaterial ? scene_.gearMaterial->Cp : 0;
     char text[64];
     std::snprintf(text, sizeof text, "%.9g", state.value);

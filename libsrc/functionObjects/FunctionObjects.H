@@ -83,6 +83,7 @@ private:
     void writeHeader() override;
     void write(const TimeState&, const ParticleSet&, const LeapFrog&) override;
     const Scene& scene_;
+    std::vector<std::string> gearNames_;
 };
 
 }  // namespace gearSPH

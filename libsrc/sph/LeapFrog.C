@@ -180,16 +180,8 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
     {
         if (particles.kind[i] == Kind::fluid) continue;
         double sumW = 0, sumPW = 0;
-        if (!fluidNear(particles.x[i]))
-        {
-            fields_.solidPressure[i] = eos_.background;
-            fields_.solidDensity[i] = eos_.rho0;
-            fields_.ghostVelocity[i] = particles.v[i];
-            fields_.active[i] = 0;
-            continue;
-        }
         Vector2 sumRhoRW = Vector2::Zero(), sumVW = Vector2::Zero();
-        cells_.forEachNeighbour(particles.x[i], [&](std::size_t j, const Vector2& r)
+        auto addFluid = [&](std::size_t j, const Vector2& r)
         {
             if (particles.kind[j] != Kind::fluid) return;
             const double r2 = r.squaredNorm();
@@ -199,7 +191,9 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
             sumPW += particles.p[j]*w;
             sumRhoRW += particles.rho[j]*w*r;
             sumVW += particles.v[j]*w;
-        });
+        };
+        // Solids with no fluid in their cells skip the sums (sumW stays 0).
+        if (fluidNear(particles.x[i])) cells_.forEachNeighbour(particles.x[i], addFluid);
         if (sumW > 0)
         {
             const Vector2 ga = gHydrostatic_ - solidAcceleration(particles, i, t);
@@ -277,7 +271,6 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     const double cpOil = scene_.oil.Cp;
     const double cpGear = scene_.gearMaterial ? scene_.gearMaterial->Cp : 1;
     const Vector2 g = scene_.g;
-    const bool wantGears = !scene_.gears.empty();
 
     #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t a = 0; a < n; ++a)
@@ -339,7 +332,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             fields_.dvdt[a] = dv + g;
             fields_.dTdt[a] = cpDT/cpOil;
         }
-        else if (kindA == Kind::gear && (heat || (wantGears && fields_.active[a])))
+        else if (kindA == Kind::gear && (heat || fields_.active[a]))
         {
             // Gear particles: conduction (within and between gears, with the
             // oil; walls are adiabatic) and the fluid's force on them,
@@ -420,7 +413,8 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     }
 }
 
-double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT)
+double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT,
+                              double previousMaxAcceleration)
 {
     const std::size_t n = particles.size();
     double vMax2 = 0, rhoVariation = 0;
@@ -452,9 +446,9 @@ double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT)
     }
     // The force limit takes the largest acceleration of the previous step:
     // this step's is known only after its density update.
-    if (maxAcceleration_ > 0)
+    if (previousMaxAcceleration > 0)
     {
-        limit(scene_.sph.maxForceNumber*std::sqrt(h/maxAcceleration_), "force");
+        limit(scene_.sph.maxForceNumber*std::sqrt(h/previousMaxAcceleration), "force");
     }
     if (scene_.sph.heatTransfer)
     {
@@ -469,7 +463,7 @@ double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT)
     return dt;
 }
 
-void LeapFrog::checkRates(const ParticleSet& particles)
+double LeapFrog::checkRates(const ParticleSet& particles)
 {
     const std::size_t n = particles.size();
     double aMax2 = 0;
@@ -483,8 +477,7 @@ void LeapFrog::checkRates(const ParticleSet& particles)
               && std::isfinite(fields_.dTdt[i]);
         if (particles.kind[i] == Kind::fluid) aMax2 = std::max(aMax2, a2);
     }
-    maxAcceleration_ = std::sqrt(aMax2);
-    if (finite) return;
+    if (finite) return std::sqrt(aMax2);
     for (std::size_t i = 0; i < n; ++i)
     {
         if (particles.kind[i] == Kind::wall) continue;
@@ -497,6 +490,7 @@ void LeapFrog::checkRates(const ParticleSet& particles)
         throw FatalError(what.str(), {}, "the scene is unstable: reduce maxCo or "
             "deltaT, raise c0, or refine dx where particles are squeezed");
     }
+    return std::sqrt(aMax2);
 }
 
 void LeapFrog::moveSolids(ParticleSet& particles, double t) const
@@ -588,11 +582,10 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     { return std::chrono::duration<double>(b - a).count(); };
     const auto t0 = Clock::now();
     time_ = state.value;
-    const auto kept = state.extra.find(maxAccelerationKey);
-    maxAcceleration_ = kept == state.extra.end() ? 0 : kept->second;
     sortByCell(particles);
     const auto t1 = Clock::now();
-    double dt = chooseDeltaT(particles, maxDeltaT);
+    const auto kept = state.extra.find(maxAccelerationKey);
+    double dt = chooseDeltaT(particles, maxDeltaT, kept == state.extra.end() ? 0 : kept->second);
     if (!adjustTimeStep) dt = std::min(fixedDeltaT, maxDeltaT);
 
     // Symplectic Euler (the paper's leap-frog with rho, v and T half a step
@@ -605,81 +598,64 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (particles.kind[i] != Kind::fluid || (settling && !settling_[i])) continue;
-        particles.rho[i] += dt*fields_.drhodt[i];
+        if (particles.kind[i] != Kind::fluid) continue;
+        // Moving fluid waits for t = 0 while the rest settles.
+        if (!settling || settling_[i]) particles.rho[i] += dt*fields_.drhodt[i];
         particles.p[i] = eos_.pressure(particles.rho[i]);
     }
     const auto t2 = Clock::now();
     extrapolateToSolids(particles, time_);
     const auto t3 = Clock::now();
     computeRates(particles);
-    checkRates(particles);
+    state.extra[maxAccelerationKey] = checkRates(particles);
     const auto t4 = Clock::now();
     timings_.neighbours += seconds(t0, t1);
     timings_.rates += seconds(t1, t2) + seconds(t3, t4);
     timings_.solids += seconds(t2, t3);
 
-    const bool heat = scene_.sph.heatTransfer;
-    const Jet* jet = scene_.jet ? &*scene_.jet : nullptr;
+    const bool heat = scene_.sph.heatTransfer && !settling;
+    const Jet* jet = scene_.jet && !settling ? &*scene_.jet : nullptr;
     const double inletLength = jet ? jet->inletRows*scene_.dx : 0;
     const Periodicity& periodic = scene_.sph.periodicity;
     #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
     {
         const Kind kind = particles.kind[i];
-        if (kind == Kind::fluid)
+        if (kind == Kind::gear && heat) particles.T[i] += dt*fields_.dTdt[i];
+        if (kind != Kind::fluid || (settling && !settling_[i])) continue;
+        const Vector2 s = jet ? Vector2(particles.x[i] - jet->inlet) : Vector2::Zero();
+        const double along = jet ? s.dot(jet->direction) : -1;
+        if (settling)
         {
-            if (settling)
-            {
-                if (!settling_[i]) continue;  // moving fluid waits for t = 0
-                particles.v[i] = (particles.v[i] + dt*fields_.dvdt[i])*settleDecay_;
-                particles.x[i] += dt*particles.v[i];
-                if (periodic.any()) periodic.wrap(particles.x[i]);
-                continue;
-            }
-            if (jet)
-            {
-                // The inlet zone moves at the jet velocity (model.md §6).
-                const Vector2 s = particles.x[i] - jet->inlet;
-                const double along = s.dot(jet->direction);
-                if (along >= 0 && along < inletLength
-                    && std::abs(s.dot(perpendicular(jet->direction))) <= 0.5*jet->width)
-                {
-                    particles.v[i] = jet->speed*jet->direction;
-                    particles.rho[i] = eos_.rho0;
-                    particles.T[i] = jet->temperature;
-                    particles.x[i] += dt*particles.v[i];
-                    continue;
-                }
-            }
+            particles.v[i] = (particles.v[i] + dt*fields_.dvdt[i])*settleDecay_;
+        }
+        else if (along >= 0 && along < inletLength
+                 && std::abs(s.dot(perpendicular(jet->direction))) <= 0.5*jet->width)
+        {
+            // The inlet zone moves at the jet velocity (model.md §6).
+            particles.v[i] = jet->speed*jet->direction;
+            particles.rho[i] = eos_.rho0;
+            particles.T[i] = jet->temperature;
+        }
+        else
+        {
             particles.v[i] += dt*fields_.dvdt[i];
             if (heat) particles.T[i] += dt*fields_.dTdt[i];
-            particles.x[i] += dt*particles.v[i];
-            if (periodic.any()) periodic.wrap(particles.x[i]);
         }
-        else if (kind == Kind::gear && heat && !settling)
-        {
-            particles.T[i] += dt*fields_.dTdt[i];
-        }
+        particles.x[i] += dt*particles.v[i];
+        if (periodic.any()) periodic.wrap(particles.x[i]);
     }
-    state.extra[maxAccelerationKey] = maxAcceleration_;
-    if (settling)
+    if (!settling)
     {
-        removeEscaped(particles, state);
-        timings_.update += seconds(t4, Clock::now());
-        state.index += 1;
-        state.deltaT0 = dt;
-        return dt;
+        moveSolids(particles, time_ + dt);
+        feedJet(particles, state, dt);
+        state.value = time_ + dt;
+        state.deltaT = dt;
     }
-    moveSolids(particles, time_ + dt);
-    feedJet(particles, state, dt);
     removeEscaped(particles, state);
-
     timings_.update += seconds(t4, Clock::now());
-    state.value = time_ + dt;
     state.index += 1;
     state.deltaT0 = dt;
-    state.deltaT = dt;
     return dt;
 }
 

@@ -98,9 +98,11 @@ private:
     void extrapolateToSolids(const ParticleSet& particles, double t);
     void computeDensityRates(const ParticleSet& particles);
     void computeRates(const ParticleSet& particles);
-    // Stops the run on a non-finite rate; records the largest acceleration.
-    void checkRates(const ParticleSet& particles);
-    double chooseDeltaT(const ParticleSet& particles, double maxDeltaT);
+    // Stops the run on a non-finite rate; returns the largest fluid
+    // acceleration (the next step's force limit).
+    double checkRates(const ParticleSet& particles);
+    double chooseDeltaT(const ParticleSet& particles, double maxDeltaT,
+                        double previousMaxAcceleration);
     void moveSolids(ParticleSet& particles, double t) const;
     void feedJet(ParticleSet& particles, TimeState& state, double dt);
     void removeEscaped(ParticleSet& particles, TimeState& state);
@@ -125,7 +127,6 @@ private:
     std::vector<char> settling_;
     double settleDecay_ = 0;
     double time_ = 0;
-    double maxAcceleration_ = 0;
     Vector2 domainMin_, domainMax_;
     // Gravity less its periodic components: a periodic direction carries no
     // hydrostatic pressure gradient (a body-force-driven channel, say).

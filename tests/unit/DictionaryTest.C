@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdlib>
 #include <fstream>
 
@@ -360,7 +359,9 @@ TEST(Dictionary, acceptsKnownWordsAndNonNegativeZero)
     EXPECT_EQ(d.getNonNegative("mu"), 0);
 }
 
-TEST(Dictionary, parsesOneMegabyteWellUnderASecond)
+// Parse speed is measured, not asserted: a timed test fails on a busy
+// machine and passes on a slow reader. This checks that a large file reads.
+TEST(Dictionary, parsesAOneMegabyteFile)
 {
     std::string text = header;
     for (int i = 0; text.size() < (1u << 20); ++i)
@@ -368,12 +369,9 @@ TEST(Dictionary, parsesOneMegabyteWellUnderASecond)
         text += "block" + std::to_string(i) + "\n{\n    value   " + std::to_string(i)
               + ".5; // comment\n    centre  (1 2);\n    list    3(1 2 3);\n}\n";
     }
-    const auto start = std::chrono::steady_clock::now();
     const Dictionary d = parse(text);
-    const double seconds = std::chrono::duration<double>(
-        std::chrono::steady_clock::now() - start).count();
     EXPECT_EQ(d.get<Vector2>("block100/centre"), Vector2(1, 2));
-    EXPECT_LT(seconds, 1.0) << "a 1 MB dictionary took " << seconds << " s";
+    EXPECT_GT(d.keys().size(), 10000u);
 }
 
 // ---- errors -----------------------------------------------------------------

@@ -33,12 +33,14 @@ std::string duration(double seconds)
     return text;
 }
 
+// RunTime refused at the start to overwrite later folders unless -overwrite
+// was given, so what exists by now is this run's to replace.
 void writeState(const Case& run, const RunTime& runTime, const ParticleSet& particles,
-                const TimeState& state, const LeapFrog& integrator, bool overwrite)
+                const TimeState& state, const LeapFrog& integrator)
 {
     const std::string name = runTime.timeName(state.value);
     WriteOptions options{runTime.control().writeFormat, runTime.control().writePrecision};
-    writeTimeFolder(run.dir(), name, particles, state, options, overwrite);
+    writeTimeFolder(run.dir(), name, particles, state, options, true);
     std::cout << "Writing time " << name << "    fluid inside solids "
               << integrator.countFluidInsideSolids(particles, state.value) << "\n";
     runTime.purge(state.value);
@@ -112,7 +114,7 @@ int main(int argc, char* argv[])
             const StepDiagnostics& d = integrator.diagnostics();
             if (d.maxDensityVariation > scene.sph.maxDensityVariation)
             {
-                writeState(*run, runTime, particles, state, integrator, true);
+                writeState(*run, runTime, particles, state, integrator);
                 throw FatalError("max |rho/rho0 - 1| = " + std::to_string(d.maxDensityVariation)
                     + " at t = " + std::to_string(state.value) + " s exceeds maxDensityVariation "
                     + std::to_string(scene.sph.maxDensityVariation) + " (" + integrator.c0Reason() + ")",
@@ -139,9 +141,7 @@ int main(int argc, char* argv[])
             }
             if (runTime.writeTime())
             {
-                // RunTime refused at the start to overwrite later folders, unless
-                // -overwrite was given: what exists now is this run's to replace.
-                writeState(*run, runTime, particles, state, integrator, true);
+                writeState(*run, runTime, particles, state, integrator);
             }
         }
         const StepTimings& time = integrator.timings();
