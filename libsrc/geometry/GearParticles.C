@@ -378,12 +378,13 @@ std::int64_t PolygonDistance::cellOf(double c) const
     return static_cast<std::int64_t>(std::floor(c/reach_));
 }
 
-double PolygonDistance::operator()(const Vector2& x) const
+std::pair<int, double> PolygonDistance::nearestEdge(const Vector2& x) const
 {
     // An edge within reach of x crosses one of the 3 x 3 cells round it.
     const std::int64_t ci = cellOf(x[0]), cj = cellOf(x[1]);
     const std::size_t n = vertices_.size();
     double d2 = reach_*reach_;
+    int nearest = -1;
     for (std::int64_t i = ci - 1; i <= ci + 1; ++i)
     {
         for (std::int64_t j = cj - 1; j <= cj + 1; ++j)
@@ -392,11 +393,32 @@ double PolygonDistance::operator()(const Vector2& x) const
             if (c == cells_.end()) continue;
             for (const int e : c->second)
             {
-                d2 = std::min(d2, segmentDistance2(x, vertices_[e], vertices_[(e + 1)%n]));
+                const double e2 = segmentDistance2(x, vertices_[e], vertices_[(e + 1)%n]);
+                if (e2 < d2)
+                {
+                    d2 = e2;
+                    nearest = e;
+                }
             }
         }
     }
-    return std::sqrt(d2);
+    return {nearest, d2};
+}
+
+double PolygonDistance::operator()(const Vector2& x) const
+{
+    return std::sqrt(nearestEdge(x).second);
+}
+
+std::optional<Vector2> PolygonDistance::closestPoint(const Vector2& x) const
+{
+    const int e = nearestEdge(x).first;
+    if (e < 0) return std::nullopt;
+    const Vector2& a = vertices_[e];
+    const Vector2 edge = vertices_[(e + 1)%vertices_.size()] - a;
+    const double e2 = edge.squaredNorm();
+    const double t = e2 > 0 ? std::clamp((x - a).dot(edge)/e2, 0.0, 1.0) : 0.0;
+    return a + t*edge;
 }
 
 double polygonArea(const std::vector<Vector2>& o)

@@ -32,6 +32,7 @@
 #include "geometry/GearTrain.H"
 
 #include <cstdint>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -47,10 +48,14 @@ public:
 
     // min(distance from x to the polygon's edges, reach).
     double operator()(const Vector2& x) const;
+    // The point of the edges nearest to x, if one is within reach.
+    std::optional<Vector2> closestPoint(const Vector2& x) const;
     double reach() const { return reach_; }
 
 private:
     std::int64_t cellOf(double c) const;
+    // The nearest edge within reach (-1 if none) and its squared distance.
+    std::pair<int, double> nearestEdge(const Vector2& x) const;
     static std::int64_t key(std::int64_t i, std::int64_t j) { return (i << 32) ^ (j & 0xffffffff); }
 
     double reach_;

@@ -104,6 +104,11 @@ Vector2 Gear::toGearFrame(const Vector2& x, double t) const
     return rotated(x - centre, -(phase + angle(t)));
 }
 
+Vector2 Gear::toWorld(const Vector2& p, double t) const
+{
+    return centre + rotated(p, phase + angle(t));
+}
+
 bool Gear::contains(const Vector2& x, double t) const
 {
     return solidContains(toGearFrame(x, t));

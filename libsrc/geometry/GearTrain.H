@@ -53,6 +53,8 @@ struct Gear
     bool solidContains(const Vector2& xInGearFrame) const;
     // The world point x in the gear frame at time t.
     Vector2 toGearFrame(const Vector2& x, double t) const;
+    // The inverse: a gear-frame point in the world at time t.
+    Vector2 toWorld(const Vector2& xInGearFrame, double t) const;
     // A world point inside the gear solid at time t.
     bool contains(const Vector2& x, double t) const;
     // A world point inside the gear's outline (bore and rim included) at t:

@@ -28,6 +28,9 @@ Vector2 perpendicular(const Vector2& a)
 const char* const jetTopRowKey = "jet.topRowDistance";
 const char* const jetInsertedKey = "jet.inserted";
 const char* const removedKey = "removed";
+// Fluid put back out of the gears since t = 0, and the deepest it had gone.
+const char* const returnedKey = "returnedFromGears";
+const char* const deepestReturnKey = "deepestReturnFromGears";
 // The largest fluid acceleration of the last step, for the force limit.
 const char* const maxAccelerationKey = "maxAcceleration";
 
@@ -59,6 +62,7 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
         state.extra["c0"] = c.c0;
     }
     gearLoads_.resize(scene.gears.size());
+    for (const Gear& gear : scene.gears) outlineDistance_.emplace_back(gear.shape.outline(), 4*scene.dx);
     gHydrostatic_ = scene.g;
     for (int d = 0; d < 2; ++d)
     {
@@ -518,6 +522,50 @@ void LeapFrog::moveSolids(ParticleSet& particles, double t) const
     }
 }
 
+// Where two teeth squeeze oil through a gap narrower than dx, the dummy
+// particles' pressure cannot always hold a fluid particle out (it is pushed
+// by the fluid behind it and by both flanks at once). Such a particle is put
+// back on the outline where it went in, with the gear's velocity there plus
+// its own tangential slip: a collision with the tooth, without bounce.
+void LeapFrog::returnFluidFromGears(ParticleSet& particles, double t)
+{
+    diagnostics_.returnedThisStep = 0;
+    diagnostics_.deepestReturn = 0;
+    if (scene_.gears.empty()) return;
+    const std::size_t n = particles.size();
+    const double outside = 1e-3*scene_.dx;
+    std::size_t returned = 0;
+    double deepest = 0;
+    #pragma omp parallel for schedule(static) reduction(+:returned) reduction(max:deepest)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (particles.kind[i] != Kind::fluid) continue;
+        for (std::size_t g = 0; g < scene_.gears.size(); ++g)
+        {
+            const Gear& gear = scene_.gears[g];
+            const double tip = gear.shape.tipRadius();
+            if ((particles.x[i] - gear.centre).squaredNorm() > tip*tip) continue;
+            const Vector2 p = gear.toGearFrame(particles.x[i], t);
+            if (!gear.solidContains(p)) continue;
+            const std::optional<Vector2> c = outlineDistance_[g].closestPoint(p);
+            if (!c) continue;  // deeper than 4 dx: left for the intrusion count to report
+            const Vector2 out = (*c - p).normalized();
+            deepest = std::max(deepest, (*c - p).norm());
+            ++returned;
+            particles.x[i] = gear.toWorld(*c + outside*out, t);
+            const Vector2 normal = gear.toWorld(out, t) - gear.toWorld(Vector2::Zero(), t);
+            const Vector2 wall = gear.angularVelocity(t)*perpendicular(particles.x[i] - gear.centre);
+            Vector2 relative = particles.v[i] - wall;
+            const double inward = relative.dot(normal);
+            if (inward < 0) relative -= inward*normal;
+            particles.v[i] = wall + relative;
+            break;
+        }
+    }
+    diagnostics_.returnedThisStep = returned;
+    diagnostics_.deepestReturn = deepest;
+}
+
 void LeapFrog::feedJet(ParticleSet& particles, TimeState& state, double dt)
 {
     diagnostics_.insertedThisStep = 0;
@@ -648,6 +696,13 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     if (!settling)
     {
         moveSolids(particles, time_ + dt);
+        returnFluidFromGears(particles, time_ + dt);
+        if (diagnostics_.returnedThisStep > 0)
+        {
+            state.extra[returnedKey] += diagnostics_.returnedThisStep;
+            double& deepest = state.extra[deepestReturnKey];
+            deepest = std::max(deepest, diagnostics_.deepestReturn);
+        }
         feedJet(particles, state, dt);
         state.value = time_ + dt;
         state.deltaT = dt;
@@ -667,6 +722,10 @@ long LeapFrog::settle(ParticleSet& particles)
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         settling_[i] = particles.kind[i] == Kind::fluid && particles.v[i].squaredNorm() == 0;
+        // The gears stand still, and so must their surface velocity: the
+        // fluid would otherwise see teeth moving that stay in place, pile
+        // up at their leading flanks and be drawn into the trailing ones.
+        if (particles.kind[i] == Kind::gear) particles.v[i] = Vector2::Zero();
     }
     TimeState pseudo;
     double s = 0;
@@ -684,21 +743,43 @@ long LeapFrog::settle(ParticleSet& particles)
         if (settling_[i]) particles.v[i] = Vector2::Zero();
     }
     settling_.clear();
+    moveSolids(particles, time_);  // the gears' velocities at t
     return steps;
 }
 
-std::size_t LeapFrog::countFluidInsideSolids(const ParticleSet& particles, double t) const
+LeapFrog::SolidIntrusion LeapFrog::fluidInsideSolids(const ParticleSet& particles, double t) const
 {
-    std::size_t inside = 0;
+    SolidIntrusion found;
+    auto record = [&](double depth, const std::string& solid)
+    {
+        ++found.count;
+        if (depth > found.deepest || found.solid.empty())
+        {
+            found.deepest = depth;
+            found.solid = solid;
+        }
+    };
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         if (particles.kind[i] != Kind::fluid) continue;
         const Vector2& x = particles.x[i];
-        bool in = scene_.tank && scene_.tank->behindWall(x);
-        for (const Gear& gear : scene_.gears) in = in || gear.contains(x, t);
-        inside += in;
+        if (scene_.tank && scene_.tank->behindWall(x))
+        {
+            record(std::max({-x[0], x[0] - scene_.tank->width, -x[1]}), "tank wall");
+            continue;
+        }
+        for (std::size_t g = 0; g < scene_.gears.size(); ++g)
+        {
+            const Gear& gear = scene_.gears[g];
+            const Vector2 p = gear.toGearFrame(x, t);
+            if (!gear.solidContains(p)) continue;
+            double depth = outlineDistance_[g](p);
+            if (gear.innerRadius() > 0) depth = std::min(depth, p.norm() - gear.innerRadius());
+            record(depth, gear.name);
+            break;
+        }
     }
-    return inside;
+    return found;
 }
 
 }  // namespace gearSPH

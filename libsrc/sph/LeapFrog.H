@@ -12,6 +12,7 @@
 //   update          v, T, then x from the new v; move the gears; feed the
 //                   jet; remove fluid that left the domain
 
+#include "geometry/GearParticles.H"
 #include "particles/FieldIO.H"
 #include "particles/ParticleSet.H"
 #include "sph/CellList.H"
@@ -42,6 +43,9 @@ struct StepDiagnostics
     std::size_t fluid = 0;
     std::size_t removedThisStep = 0;
     std::size_t insertedThisStep = 0;
+    // Fluid a step carried into a gear, put back on its outline.
+    std::size_t returnedThisStep = 0;
+    double deepestReturn = 0;        // [m] how deep the deepest of them was
     const char* limitingStep = "";   // which limit set the time step
 };
 
@@ -63,6 +67,7 @@ public:
     LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& state);
 
     double c0() const { return eos_.c0; }
+    double dx() const { return scene_.dx; }
     const std::string& c0Reason() const { return c0Reason_; }
     const TaitEquationOfState& eos() const { return eos_; }
     // Fluid leaving this box is removed (periodic directions excepted).
@@ -90,8 +95,15 @@ public:
     const StepTimings& timings() const { return timings_; }
     const std::vector<GearLoad>& gearLoads() const { return gearLoads_; }
 
-    // Fluid particles inside a gear or behind a tank wall: must stay zero.
-    std::size_t countFluidInsideSolids(const ParticleSet& particles, double t) const;
+    // Fluid particles inside a gear or behind a tank wall (must stay zero),
+    // and how deep the deepest is.
+    struct SolidIntrusion
+    {
+        std::size_t count = 0;
+        double deepest = 0;     // [m], exact up to 4 dx
+        std::string solid;      // where the deepest is: a gear's name or "tank wall"
+    };
+    SolidIntrusion fluidInsideSolids(const ParticleSet& particles, double t) const;
 
 private:
     void sortByCell(ParticleSet& particles);
@@ -104,6 +116,7 @@ private:
     double chooseDeltaT(const ParticleSet& particles, double maxDeltaT,
                         double previousMaxAcceleration);
     void moveSolids(ParticleSet& particles, double t) const;
+    void returnFluidFromGears(ParticleSet& particles, double t);
     void feedJet(ParticleSet& particles, TimeState& state, double dt);
     void removeEscaped(ParticleSet& particles, TimeState& state);
     Vector2 solidAcceleration(const ParticleSet& particles, std::size_t i, double t) const;
@@ -131,6 +144,8 @@ private:
     // Gravity less its periodic components: a periodic direction carries no
     // hydrostatic pressure gradient (a body-force-driven channel, say).
     Vector2 gHydrostatic_;
+    // Distance to each gear's outline in its own frame, for intrusions.
+    std::vector<PolygonDistance> outlineDistance_;
 };
 
 }  // namespace gearSPH

@@ -526,19 +526,34 @@ TEST(ParticleGen, latticeSpacingAndClearanceHold)
     ASSERT_EQ(r.code, 0) << r.err;
     const ParticleSet p = readTimeFolder(c.dir()/"0");
     const double dx = 1.5e-3;
-    // Fluid keeps dx from fluid and walls and 0.9 dx (gearClearance) from
-    // gear particles; a gear's particles keep 0.75 dx within it.
-    PointGrid solids(dx), gearGrid(dx);
+    // Fluid keeps dx from walls and fluid, 0.9 dx (gearClearance) from gear
+    // particles, and dx/2 from gear outlines; packing against the gears may
+    // then bring it to 0.75 dx of walls, 0.6 dx of gear particles and 0.5 dx
+    // of other fluid (the lattice it does not touch keeps dx exactly); a
+    // gear's particles keep 0.75 dx within it.
+    PointGrid walls(dx), fluid(dx), gearGrid(dx);
     for (std::size_t i = 0; i < p.size(); ++i)
     {
-        (p.kind[i] == Kind::gear ? gearGrid : solids).insert(p.x[i]);
+        (p.kind[i] == Kind::gear ? gearGrid : p.kind[i] == Kind::wall ? walls : fluid).insert(p.x[i]);
     }
+    const std::vector<Gear> gears = gearsOf(c);
+    std::size_t closerThanDx = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         if (p.kind[i] != Kind::fluid) continue;
-        ASSERT_GT(solids.nearestDistanceExcludingSelf(p.x[i]), dx*(1 - 1e-9)) << p.x[i].transpose();
-        ASSERT_GT(gearGrid.nearestDistance(p.x[i]), 0.9*dx*(1 - 1e-9)) << p.x[i].transpose();
+        ASSERT_GT(walls.nearestDistance(p.x[i]), 0.75*dx*(1 - 1e-9)) << p.x[i].transpose();
+        ASSERT_GT(gearGrid.nearestDistance(p.x[i]), 0.6*dx*(1 - 1e-9)) << p.x[i].transpose();
+        const double d = fluid.nearestDistanceExcludingSelf(p.x[i]);
+        ASSERT_GT(d, 0.5*dx) << p.x[i].transpose();
+        closerThanDx += d < dx*(1 - 1e-9);
+        for (const Gear& g : gears)
+        {
+            ASSERT_GE(GearOutlineDistance(g, dx)(p.x[i]), 0.5*dx*(1 - 1e-6)) << p.x[i].transpose();
+        }
     }
+    // Only the oil next to the gears is packed.
+    EXPECT_GT(closerThanDx, 0u);
+    EXPECT_LT(closerThanDx, p.count(Kind::fluid)/5);
     for (int body : {0, 1})
     {
         PointGrid grid(dx);
@@ -552,7 +567,6 @@ TEST(ParticleGen, latticeSpacingAndClearanceHold)
         }
     }
     // Masses, densities, temperatures and motion at t = 0.
-    const std::vector<Gear> gears = gearsOf(c);
     std::map<int, double> gearMass;
     for (std::size_t i = 0; i < p.size(); ++i)
     {
@@ -1075,7 +1089,8 @@ regions
     ASSERT_EQ(r.code, 0) << r.err;
     const ParticleSet p = readTimeFolder(c.dir()/"0");
     const std::vector<Gear> gears = gearsOf(c);
-    // Fluid keeps dx from fluid and walls, 0.9 dx from gear particles.
+    // Fluid keeps dx from fluid and walls, 0.9 dx from gear particles, less
+    // where it is packed against the gears (latticeSpacingAndClearanceHold).
     PointGrid others(1.5e-3), gearGrid(1.5e-3);
     for (std::size_t i = 0; i < p.size(); ++i) (p.kind[i] == Kind::gear ? gearGrid : others).insert(p.x[i]);
     std::size_t baffle = 0;
@@ -1084,8 +1099,8 @@ regions
         if (p.kind[i] == Kind::wall && p.x[i][0] > 0.6 && p.x[i][0] < 0.612 && p.x[i][1] > 0) ++baffle;
         if (p.kind[i] != Kind::fluid) continue;
         for (const Gear& g : gears) ASSERT_FALSE(g.outlineContains(p.x[i], 0)) << p.x[i].transpose();
-        ASSERT_GT(others.nearestDistanceExcludingSelf(p.x[i]), 1.5e-3*(1 - 1e-9)) << p.x[i].transpose();
-        ASSERT_GT(gearGrid.nearestDistance(p.x[i]), 0.9*1.5e-3*(1 - 1e-9)) << p.x[i].transpose();
+        ASSERT_GT(others.nearestDistanceExcludingSelf(p.x[i]), 0.5*1.5e-3) << p.x[i].transpose();
+        ASSERT_GT(gearGrid.nearestDistance(p.x[i]), 0.6*1.5e-3*(1 - 1e-9)) << p.x[i].transpose();
     }
     EXPECT_EQ(baffle, 8u*66);
     EXPECT_TRUE(has(r.out, "inside gears or within the clearance")) << r.out;

@@ -41,8 +41,20 @@ void writeState(const Case& run, const RunTime& runTime, const ParticleSet& part
     const std::string name = runTime.timeName(state.value);
     WriteOptions options{runTime.control().writeFormat, runTime.control().writePrecision};
     writeTimeFolder(run.dir(), name, particles, state, options, true);
-    std::cout << "Writing time " << name << "    fluid inside solids "
-              << integrator.countFluidInsideSolids(particles, state.value) << "\n";
+    const LeapFrog::SolidIntrusion intrusion = integrator.fluidInsideSolids(particles, state.value);
+    std::cout << "Writing time " << name << "    fluid inside solids " << intrusion.count;
+    if (intrusion.count > 0)
+    {
+        std::cout << " (deepest " << intrusion.deepest/integrator.dx() << " dx into "
+                  << intrusion.solid << ")";
+    }
+    const auto returned = state.extra.find("returnedFromGears");
+    if (returned != state.extra.end())
+    {
+        std::cout << "; put back out of gears since t = 0: " << returned->second << " (deepest "
+                  << state.extra.at("deepestReturnFromGears")/integrator.dx() << " dx)";
+    }
+    std::cout << "\n";
     runTime.purge(state.value);
 }
 

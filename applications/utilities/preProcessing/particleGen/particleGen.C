@@ -23,7 +23,9 @@
 // Pool and region fluid keep `clearance` (default dx) from every tank wall
 // and jet particle, `gearClearance` (default 0.9 dx, or clearance when only
 // that is given) from every gear particle, and dx/2 from every gear's
-// outline (the outer surface layer lies dx/2 inside it); the pool keeps
+// outline (the outer surface layer lies dx/2 inside it): a pool site
+// outside a gear but nearer than dx/2 to its outline is moved out to dx/2
+// along the normal (it stands for its cell of oil). The pool keeps
 // `clearance` from region particles too. A region's site within dx/2 of a
 // particle made before it (walls, gears, jet, earlier regions) is left
 // empty, so that regions may be written overlapping.
@@ -42,6 +44,7 @@
 #include "particles/ParticleSet.H"
 #include "sph/Equations.H"
 #include "sph/Material.H"
+#include "sph/ParticlePacking.H"
 
 #include <cmath>
 #include <cstdio>
@@ -387,6 +390,34 @@ int main(int argc, char* argv[])
             return nearOutline(x) || occupied.anyCloserThan(x, keepOut)
                 || gearGrid.anyCloserThan(x, gearKeepOut);
         };
+        // A lattice site stands for the cell around it, so a site outside a
+        // gear but within dx/2 of its outline is moved out along the
+        // outline's normal to dx/2 rather than dropped: dropping them left a
+        // strip dx/2 wide empty along every gear (about 3 % of the oil round
+        // the paper's gears), which the oil closed after t = 0 with a
+        // pressure drop of ~1 kPa and slow sloshing through the narrow gaps.
+        // Returns the site (moved or not), or nothing if it is in a gear or
+        // in a gap narrower than dx.
+        auto againstGears = [&](const Vector2& site) -> std::optional<Vector2>
+        {
+            Vector2 x = site;
+            for (const GearOutlineDistance& o : outlines)
+            {
+                const double d = o(x);
+                if (d >= outlineKeepOut) continue;
+                if (d <= 0) return std::nullopt;
+                const double e = 1e-4*dx;
+                for (int k = 0; k < 3 && o(x) < outlineKeepOut; ++k)
+                {
+                    const Vector2 normal(o(x + Vector2(e, 0)) - o(x - Vector2(e, 0)),
+                                         o(x + Vector2(0, e)) - o(x - Vector2(0, e)));
+                    if (!(normal.norm() > 0)) return std::nullopt;
+                    x += (0.5*dx - o(x))*normal.normalized();
+                }
+            }
+            if (insideGear(x) || cleared(x)) return std::nullopt;
+            return x;
+        };
 
         // --------------------------------------------------------------- jet
         std::size_t jetCount = 0;
@@ -527,19 +558,75 @@ int main(int argc, char* argv[])
         occupied.insert(regionPoints);
 
         // -------------------------------------------------------------- pool
-        std::size_t poolCount = 0, poolDropped = 0;
+        std::size_t poolCount = 0, poolDropped = 0, poolMoved = 0;
         if (layout.depth)
         {
-            for (const Vector2& x : poolLattice(layout.width, *layout.depth, dx))
+            PointGrid moved(dx);
+            for (const Vector2& site : poolLattice(layout.width, *layout.depth, dx))
             {
-                if (cleared(x))
+                const std::optional<Vector2> x = againstGears(site);
+                // Two sites moved onto nearly one point keep one.
+                if (!x || (*x != site && moved.anyCloserThan(*x, 0.5*dx)))
                 {
                     ++poolDropped;
                     continue;
                 }
-                particles.add(x, Vector2::Zero(), oil.rho, oil.T, fluidMass, Kind::fluid, -1);
+                if (*x != site)
+                {
+                    moved.insert(*x);
+                    ++poolMoved;
+                }
+                particles.add(*x, Vector2::Zero(), oil.rho, oil.T, fluidMass, Kind::fluid, -1);
                 ++poolCount;
             }
+        }
+
+        // ------------------------------------------- packing against gears
+        // The resting fluid within three kernel supports of a gear outline
+        // is packed against it (sph/ParticlePacking.H); everything else,
+        // and a lattice of air sites continuing the pool above its surface
+        // (so that the surface does not pull the oil up), stays fixed.
+        PackingResult packing;
+        std::size_t packed = 0;
+        if (!gears.empty())
+        {
+            const Kernel kernel(KernelType::wendlandC2, hOverDx*dx);
+            const double reach = 3*kernel.support();
+            std::vector<GearOutlineDistance> near;
+            for (const Gear& g : gears) near.emplace_back(g, reach);
+            std::vector<Vector2> x = particles.x;
+            std::vector<double> volume(x.size());
+            std::vector<char> moving(x.size(), 0);
+            for (std::size_t i = 0; i < x.size(); ++i)
+            {
+                volume[i] = particles.mass[i]/particles.rho[i];
+                if (particles.kind[i] != Kind::fluid || particles.v[i].squaredNorm() > 0) continue;
+                for (const GearOutlineDistance& o : near)
+                {
+                    if (o(x[i]) < reach) moving[i] = 1;
+                }
+                packed += moving[i];
+            }
+            if (layout.depth)
+            {
+                for (const Vector2& site : poolLattice(layout.width, *layout.depth + reach + dx, dx))
+                {
+                    if (site[1] < *layout.depth || insideGear(site) || nearOutline(site)) continue;
+                    x.push_back(site);
+                    volume.push_back(dx*dx);
+                    moving.push_back(0);
+                }
+            }
+            const double wallKeepOut = 0.75*dx, gearParticleKeepOut = 0.6*dx;
+            auto allowed = [&](const Vector2& to)
+            {
+                return !insideGear(to) && !nearOutline(to) && !occupied.anyCloserThan(to, wallKeepOut)
+                    && !gearGrid.anyCloserThan(to, gearParticleKeepOut);
+            };
+            // The residual falls within ~100 iterations; after that it only
+            // creeps (particles held in the gaps between meshing teeth).
+            packing = packParticles(x, volume, moving, kernel, allowed, 200, 1e-3);
+            for (std::size_t i = 0; i < particles.size(); ++i) particles.x[i] = particles.x0[i] = x[i];
         }
 
         // ----------------------------------------------------------- summary
@@ -721,8 +808,20 @@ int main(int argc, char* argv[])
         if (poolDropped > 0)
         {
             std::cout << "    (" << poolDropped << " pool lattice sites left empty: inside gears or"
-                      << " within the clearance of gear, wall, jet or region particles or dx/2 of a"
-                      << " gear's outline)\n";
+                      << " within the clearance of gear, wall, jet or region particles, in a gap"
+                      << " between gears narrower than dx, or moved onto another site)\n";
+        }
+        if (packed > 0)
+        {
+            std::printf("    (%zu resting fluid particles near the gears packed in %d iterations: kernel "
+                        "gradient residual %.3g -> %.3g, largest move %.3g dx)\n", packed,
+                        packing.iterations, packing.initialResidual, packing.finalResidual,
+                        packing.maxDisplacement/dx);
+        }
+        if (poolMoved > 0)
+        {
+            std::cout << "    (" << poolMoved << " pool sites within dx/2 of a gear's outline moved out"
+                      << " to dx/2 along its normal)\n";
         }
 
         if (!later.empty())
