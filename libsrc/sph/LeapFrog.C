@@ -183,7 +183,7 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
     for (std::size_t i = 0; i < n; ++i)
     {
         if (particles.kind[i] == Kind::fluid) continue;
-        double sumW = 0, sumPW = 0;
+        double sumW = 0, sumPW = 0, sumTW = 0;
         Vector2 sumRhoRW = Vector2::Zero(), sumVW = Vector2::Zero();
         auto addFluid = [&](std::size_t j, const Vector2& r)
         {
@@ -195,6 +195,7 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
             sumPW += particles.p[j]*w;
             sumRhoRW += particles.rho[j]*w*r;
             sumVW += particles.v[j]*w;
+            sumTW += particles.T[j]*w;
         };
         // Solids with no fluid in their cells skip the sums (sumW stays 0).
         if (fluidNear(particles.x[i])) cells_.forEachNeighbour(particles.x[i], addFluid);
@@ -206,6 +207,9 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
             fields_.solidPressure[i] = p;
             fields_.solidDensity[i] = eos_.density(p);
             fields_.ghostVelocity[i] = 2*particles.v[i] - sumVW/sumW;
+            // A wall held at its temperature: the ghost mirrors the fluid's
+            // so that the wall surface, between the layers, is at T_wall.
+            fields_.ghostTemperature[i] = 2*particles.T[i] - sumTW/sumW;
             fields_.active[i] = 1;
         }
         else
@@ -213,6 +217,7 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
             fields_.solidPressure[i] = eos_.background;
             fields_.solidDensity[i] = eos_.rho0;
             fields_.ghostVelocity[i] = particles.v[i];
+            fields_.ghostTemperature[i] = particles.T[i];
             fields_.active[i] = 0;
         }
     }
@@ -274,6 +279,14 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     const double kGear = scene_.gearMaterial ? scene_.gearMaterial->kappa : 0;
     const double cpOil = scene_.oil.Cp;
     const double cpGear = scene_.gearMaterial ? scene_.gearMaterial->Cp : 1;
+    // Walls: no conductivity when adiabatic; the oil's when held at a fixed
+    // temperature (the wall surface is then at that temperature); the gear
+    // material's when they conduct.
+    const WallHeat wallHeat = scene_.sph.wallHeat;
+    const double kWall = !heat || wallHeat == WallHeat::adiabatic ? 0
+                       : wallHeat == WallHeat::fixedTemperature ? kOil : kGear;
+    const bool wallsConduct = heat && wallHeat == WallHeat::conducting;
+    const double rhoWall = wallsConduct ? scene_.gearMaterial->rho : 1;
     const Vector2 g = scene_.g;
 
     #pragma omp parallel for schedule(dynamic, 256)
@@ -316,10 +329,14 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                     mB = rhoB*particles.mass[b]/particles.rho[b];
                     pB = fields_.solidPressure[b];
                     vViscous = fields_.ghostVelocity[b];
-                    if (heat && kindB == Kind::gear)
+                    const double kB = kindB == Kind::gear ? kGear : kWall;
+                    if (heat && kB > 0)
                     {
+                        // m_b/rho_b: the particle's volume, for walls too.
+                        const double TB = kindB == Kind::wall && wallHeat == WallHeat::fixedTemperature
+                                        ? fields_.ghostTemperature[b] : particles.T[b];
                         cpDT += conduction(particles.mass[b], rhoA, particles.rho[b],
-                                           kOil, kGear, TA, particles.T[b], r2, eta2, F);
+                                           kOil, kB, TA, TB, r2, eta2, F);
                     }
                 }
                 const Vector2 vAB = vA - vB;
@@ -351,7 +368,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
             {
                 const Kind kindB = particles.kind[b];
-                if (kindB == Kind::wall || b == a) return;
+                if ((kindB == Kind::wall && kWall == 0) || b == a) return;
                 const double r2 = r.squaredNorm();
                 if (r2 >= support2) return;
                 const double F = kernel_.gradFactor(std::sqrt(r2));
@@ -384,13 +401,33 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                 }
                 else if (heat)
                 {
-                    cpDT += conduction(particles.mass[b], rhoA, particles.rho[b],
-                                       kGear, kGear, TA, particles.T[b], r2, eta2, F);
+                    cpDT += conduction(particles.mass[b], rhoA, particles.rho[b], kGear,
+                                       kindB == Kind::gear ? kGear : kWall, TA, particles.T[b],
+                                       r2, eta2, F);
                 }
             });
             fields_.dTdt[a] = cpDT/cpGear;
             fields_.fluidForce[a] = force;
             fields_.dvdt[a] = Vector2::Zero();
+        }
+        else if (kindA == Kind::wall && wallsConduct)
+        {
+            // A wall of the gear material: conduction with everything
+            // within reach. Its own density is the material's (its mass
+            // and rho fields hold the oil's for the pressure extrapolation).
+            double cpDT = 0;
+            cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
+            {
+                const double r2 = r.squaredNorm();
+                if (r2 >= support2 || b == a) return;
+                const Kind kindB = particles.kind[b];
+                const double kB = kindB == Kind::fluid ? kOil : kGear;
+                cpDT += conduction(particles.mass[b], rhoWall, particles.rho[b], kGear, kB, TA,
+                                   particles.T[b], r2, eta2, kernel_.gradFactor(std::sqrt(r2)));
+            });
+            fields_.dTdt[a] = cpDT/cpGear;
+            fields_.dvdt[a] = Vector2::Zero();
+            fields_.fluidForce[a] = Vector2::Zero();
         }
         else
         {
@@ -458,7 +495,8 @@ double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT,
     {
         limit(scene_.sph.maxHeatNumber*scene_.oil.rho*scene_.oil.Cp*h*h/scene_.oil.kappa,
               "conduction");
-        if (scene_.gearMaterial && !scene_.gears.empty())
+        if (scene_.gearMaterial
+            && (!scene_.gears.empty() || scene_.sph.wallHeat == WallHeat::conducting))
         {
             const Material& m = *scene_.gearMaterial;
             limit(scene_.sph.maxHeatNumber*m.rho*m.Cp*h*h/m.kappa, "conduction");
@@ -662,6 +700,7 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     timings_.solids += seconds(t2, t3);
 
     const bool heat = scene_.sph.heatTransfer && !settling;
+    const bool wallsConduct = heat && scene_.sph.wallHeat == WallHeat::conducting;
     const Jet* jet = scene_.jet && !settling ? &*scene_.jet : nullptr;
     const double inletLength = jet ? jet->inletRows*scene_.dx : 0;
     const Periodicity& periodic = scene_.sph.periodicity;
@@ -669,7 +708,10 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     for (std::size_t i = 0; i < n; ++i)
     {
         const Kind kind = particles.kind[i];
-        if (kind == Kind::gear && heat) particles.T[i] += dt*fields_.dTdt[i];
+        if (heat && (kind == Kind::gear || (kind == Kind::wall && wallsConduct)))
+        {
+            particles.T[i] += dt*fields_.dTdt[i];
+        }
         if (kind != Kind::fluid || (settling && !settling_[i])) continue;
         const Vector2 s = jet ? Vector2(particles.x[i] - jet->inlet) : Vector2::Zero();
         const double along = jet ? s.dot(jet->direction) : -1;

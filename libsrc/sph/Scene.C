@@ -39,6 +39,18 @@ Scene Scene::read(const Case& run)
             scene.gearMaterial = Material::read(run.constant("gearProperties"), false);
         }
     }
+    if (scene.sph.wallHeat == WallHeat::conducting && !scene.gearMaterial)
+    {
+        if (!std::filesystem::exists(run.constant("gearProperties")))
+        {
+            Dictionary::read(run.system("sphDict")).fail("wallHeat",
+                "'wallHeat conducting' makes the walls solids of constant/gearProperties, but there "
+                "is no constant/gearProperties",
+                "add constant/gearProperties (e.g. #includeEtc \"materials/steel\"), or set "
+                "wallHeat adiabatic or fixedTemperature");
+        }
+        scene.gearMaterial = Material::read(run.constant("gearProperties"), false);
+    }
     if (std::filesystem::exists(run.system("jetDict")))
     {
         scene.jet = readJet(Dictionary::read(run.system("jetDict")));

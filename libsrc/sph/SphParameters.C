@@ -38,6 +38,10 @@ SphParameters SphParameters::read(const std::filesystem::path& file)
         if (!(value > 0 && value <= 1)) dict.fail(key, std::string(key) + " must lie in (0, 1]");
     }
     s.heatTransfer = dict.getOrDefault<bool>("heatTransfer", s.heatTransfer);
+    const std::string wallHeat = dict.getWordOrDefault(
+        "wallHeat", {"adiabatic", "fixedTemperature", "conducting"}, "adiabatic");
+    s.wallHeat = wallHeat == "fixedTemperature" ? WallHeat::fixedTemperature
+               : wallHeat == "conducting" ? WallHeat::conducting : WallHeat::adiabatic;
     s.hydrostaticStart = dict.getOrDefault<bool>("hydrostaticStart", s.hydrostaticStart);
     s.settleTime = dict.getOrDefault<double>("settleTime", s.settleTime);
     if (s.settleTime < 0) dict.fail("settleTime", "settleTime must be >= 0 (0 = no settling)");

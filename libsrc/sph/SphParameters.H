@@ -11,6 +11,15 @@
 namespace gearSPH
 {
 
+// How the tank walls and wall regions take part in conduction.
+enum class WallHeat
+{
+    adiabatic,         // no heat crosses them (default)
+    fixedTemperature,  // held at their own temperature (particleGen's
+                       // wallTemperature), exchanging heat as the oil would
+    conducting         // solids of constant/gearProperties, warming and cooling
+};
+
 struct SphParameters
 {
     KernelType kernel = KernelType::wendlandC2;  // kernel  WendlandC2 | cubicSpline
@@ -26,6 +35,7 @@ struct SphParameters
     double maxForceNumber = 0.25;   // maxForceNumber        dt sqrt(|a|/h)
     double maxHeatNumber = 0.1;     // maxHeatNumber         dt k/(rho c_p h^2)
     bool heatTransfer = true;       // heatTransfer          on | off
+    WallHeat wallHeat = WallHeat::adiabatic;  // wallHeat  adiabatic | fixedTemperature | conducting
     bool hydrostaticStart = true;   // hydrostaticStart      resting fluid starts at hydrostatic density
     // settleTime [s]: before t = 0, the resting fluid settles with damped
     // motion for this pseudo-time while gears stand still, so that it closes

@@ -18,6 +18,7 @@ struct StepFields
     std::vector<double> solidPressure;    // p_w [Pa]
     std::vector<double> solidDensity;     // rho_w from p_w by the EOS [kg/m^3]
     std::vector<Vector2> ghostVelocity;   // 2 v_wall - v~ (no-slip) [m/s]
+    std::vector<double> ghostTemperature; // 2 T_wall - T~ (walls held at T_wall) [K]
     std::vector<char> active;
 
     // Rates.
@@ -31,6 +32,7 @@ struct StepFields
         solidPressure.resize(n);
         solidDensity.resize(n);
         ghostVelocity.resize(n);
+        ghostTemperature.resize(n);
         active.resize(n);
         drhodt.resize(n);
         dvdt.resize(n);

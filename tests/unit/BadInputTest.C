@@ -300,6 +300,11 @@ std::vector<BadCase> badCases()
     {"sphDictBadPeriodicAxis", Base::tank, "gearSPHFoam",
      add(sph, "domain { min (0 0 0); max (1 1 0); periodic (z); }"), {}, sph,
      {"periodic directions are x and y", "'z'"}},
+    {"sphDictBadWallHeat", Base::tank, "gearSPHFoam", add(sph, "wallHeat insulated;"), {}, sph,
+     {"invalid 'wallHeat' value 'insulated'", "fixedTemperature"}},
+    {"sphDictConductingWallsWithoutGearProperties", Base::tank, "gearSPHFoam",
+     add(sph, "wallHeat conducting;"), {}, sph,
+     {"'wallHeat conducting' makes the walls solids of constant/gearProperties", "materials/steel"}},
     {"sphDictMissing", Base::tank, "gearSPHFoam", remove(sph), {}, sph,
      {"cannot open", "no such file"}},
 

@@ -9,7 +9,8 @@
 //                           c0 only when a region has a pressure field
 //   constant/oilProperties, constant/gearProperties
 // and written to the 0/ time folder, in this order:
-//   walls  Kind::wall,  body -1, rho0 of the oil, mass rho0 dx^2, oil's T
+//   walls  Kind::wall,  body -1, rho0 of the oil, mass rho0 dx^2, the tank's
+//          wallTemperature (default the oil's T)
 //   gears  Kind::gear,  body = gear index, rho_gear, mass rho_gear A (A: the
 //          particle's area share), gear's T, velocity Omega(0) x (x - X); laid
 //          out in surface layers that follow the outline and the bore, with
@@ -72,6 +73,7 @@ struct Layout
     double dx = 0;                  // [m] lattice spacing
     bool tank = false;              // a tank is given
     double width = 0, height = 0;   // [m] tank inside
+    std::optional<double> wallTemperature;  // [K] of the tank walls; default the oil's
     std::optional<double> depth;    // [m] pool
     double clearance = 0;           // [m] fluid to wall, jet (and region) particles
     double gearClearance = 0;       // [m] fluid to gear particles
@@ -105,6 +107,10 @@ Layout readLayout(const Dictionary& d)
         const Dictionary tank = d.subDict("tank");
         l.width = tank.getPositive("width");                     // [m] inside, from x = 0
         l.height = tank.getPositive("height");                   // [m] inside, from y = 0
+        if (tank.found("wallTemperature"))
+        {
+            l.wallTemperature = tank.getPositive("wallTemperature");  // [K]
+        }
     }
     std::optional<Dictionary> pool;
     if (d.found("pool"))
@@ -331,7 +337,8 @@ int main(int argc, char* argv[])
         const double fluidMass = oil.rho*dx*dx;
         const std::vector<Vector2> walls = layout.tank
             ? tankWallLattice(layout.width, layout.height, dx, layers) : std::vector<Vector2>();
-        addAll(particles, walls, Vector2::Zero(), oil.rho, oil.T, fluidMass, Kind::wall, -1);
+        addAll(particles, walls, Vector2::Zero(), oil.rho, layout.wallTemperature.value_or(oil.T),
+               fluidMass, Kind::wall, -1);
 
         const int surfaceLayers = gearSurfaceLayers(hOverDx);
         std::vector<GearParticles> gearPoints;
