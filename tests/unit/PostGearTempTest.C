@@ -333,7 +333,7 @@ TEST_F(PostGearTemp, plotsTheMeansWithGnuplotWhenInstalled)
     const Result result = run("");
     ASSERT_EQ(result.exitCode, 0) << result.output;
     const std::string script = readFile(output("0")/"gearTemperature.gp");
-    for (const char* text : {"Time [s]", "Temperature [K]", "'wheel (gear)'",
+    for (const char* text : {"Time [s]", "Gear temperature [K]", "Oil temperature [K]", "'wheel (gear)'",
                              "'pinion (gear)'", "'oil'", "gearTemperature.dat"})
     {
         EXPECT_NE(script.find(text), std::string::npos) << text << " not in:\n" << script;

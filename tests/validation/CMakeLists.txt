@@ -12,15 +12,16 @@ foreach(source ${checkers})
     GEARSPH_PROJECT_DIR="${GEARSPH_PROJECT_DIR}")
 endforeach()
 
-# gearsph_validation(NAME CASE CHECKER LABEL TIMEOUT [foamSetEntry edits...])
+# gearsph_validation(NAME CASE CHECKER LABEL TIMEOUT [foamSetEntry edits...]),
+# CASE relative to tutorials/.
 function(gearsph_validation name case checker label timeout)
   add_test(NAME ${label}.${name}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/runValidation
-            ${GEARSPH_PROJECT_DIR}/tutorials/validation/${case}
+            ${GEARSPH_PROJECT_DIR}/tutorials/${case}
             ${CMAKE_BINARY_DIR}/validation/${name}
             $<TARGET_FILE:${checker}> ${ARGN})
   set_tests_properties(${label}.${name} PROPERTIES LABELS ${label} TIMEOUT ${timeout}
-    ENVIRONMENT "PATH=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}:$ENV{PATH};OMP_NUM_THREADS=1")
+    ENVIRONMENT "GEARSPH=${GEARSPH_PROJECT_DIR};PATH=${CMAKE_RUNTIME_OUTPUT_DIRECTORY}:$ENV{PATH};OMP_NUM_THREADS=1")
 endfunction()
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/cases.cmake)

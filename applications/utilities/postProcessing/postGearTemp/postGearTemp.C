@@ -199,7 +199,10 @@ std::string quotedForGnuplot(const std::string& text)
 }
 
 // The plot script, to be run in its own folder; `output` may be given
-// (gnuplot -e "output='...'") to plot elsewhere.
+// (gnuplot -e "output='...'") to plot elsewhere. Two panels, gears above
+// and oil below, each on its own scale: in the paper's 0.7 s a gear with
+// real properties changes by hundredths of a kelvin, which one axis from
+// 293 K to 333 K would show as flat lines. The key gives each start value.
 std::string scriptText(const std::vector<std::string>& names, const std::vector<std::size_t>& bodies)
 {
     std::ostringstream os;
@@ -208,18 +211,17 @@ std::string scriptText(const std::vector<std::string>& names, const std::vector<
           "# Edit freely and re-plot in this folder with:  gnuplot " << scriptName << "\n"
           "if (!exists(\"output\")) output = '" << plotName << "'\n"
           "if (strstrt(GPVAL_TERMINALS, \"pngcairo\") > 0) {\n"
-          "    set terminal pngcairo size 1000,640 font \",11\"\n"
+          "    set terminal pngcairo size 1000,800 font \",11\"\n"
           "} else {\n"
-          "    set terminal png size 1000,640\n"
+          "    set terminal png size 1000,800\n"
           "}\n"
           "set output output\n"
           "set datafile separator \"\\t\"\n"
-          "set title \"Mass-weighted mean temperature of the gears and the oil\"\n"
-          "set xlabel \"Time [s]\"\n"
-          "set ylabel \"Temperature [K]\"\n"
           "set grid\n"
-          "set offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05\n"
-          "set key top left noenhanced\n"
+          "set key top right noenhanced\n"
+          "set format y \"%.7g\"\n"
+          "set multiplot layout 2,1 title \"Mass-weighted mean temperature of the gears and the oil\"\n"
+          "set ylabel \"Gear temperature [K]\"\n"
           "plot";
     const char* separator = " ";
     int column = 2;
@@ -230,8 +232,11 @@ std::string scriptText(const std::vector<std::string>& names, const std::vector<
         separator = ", \\\n     ";
         column += 3;
     }
-    os << separator << "'" << datName << "' using 1:" << column
-       << " with linespoints dashtype 2 title 'oil'\n";
+    os << "\nset xlabel \"Time [s]\"\n"
+          "set ylabel \"Oil temperature [K]\"\n"
+          "plot '" << datName << "' using 1:" << column
+       << " with linespoints dashtype 2 title 'oil'\n"
+          "unset multiplot\n";
     return os.str();
 }
 

@@ -1,0 +1,129 @@
+// The oil-pool tutorial at a coarse resolution (docs/validation.md, issue
+// "the paper's three cooling cases"): postGearTemp's table against the
+// mass-weighted gear and oil temperatures computed here from the time
+// folders, and the run's health: no fluid inside a gear at any write,
+// density variation within 1 %, the gears cooling and the oil warming.
+
+#include "ValidationReport.H"
+
+#include "case/Case.H"
+#include "geometry/GearTrain.H"
+#include "sph/Scene.H"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+using namespace gearSPH;
+
+namespace
+{
+
+// postGearTemp's rows: time -> the columns after it.
+std::map<double, std::vector<double>> readTable(const std::filesystem::path& file)
+{
+    std::ifstream in(file);
+    if (!in) throw FatalError("cannot read " + file.string(), {}, "run postGearTemp on the case");
+    std::map<double, std::vector<double>> rows;
+    std::string line;
+    while (std::getline(in, line))
+    {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream s(line);
+        double t, v;
+        s >> t;
+        std::vector<double>& row = rows[t];
+        while (s >> v) row.push_back(v);
+    }
+    return rows;
+}
+
+}  // namespace
+
+int main(int argc, char* argv[])
+{
+    return runGuarded([&]
+    {
+        if (argc != 2) throw FatalError("usage: checkOilPool CASE");
+        const Case run(argv[1]);
+        const Scene scene = Scene::read(run);
+        const std::vector<TimeDirectory> times = requireTimes(run.dir());
+        ValidationReport report("oil-pool tutorial (coarse)", run.dir());
+        const auto table = readTable(run.dir()/"postProcessing"/"postGearTemp"/times.front().name
+                                     /"gearTemperature.dat");
+
+        // Columns: per gear mean, min, max; then the oil's.
+        double worst = 0;
+        std::size_t compared = 0;
+        std::vector<double> first, last;
+        for (const TimeDirectory& time : times)
+        {
+            const ParticleSet p = readTimeFolder(time.path);
+            std::vector<double> expected;
+            auto statistics = [&](auto member)
+            {
+                double mT = 0, m = 0, lo = 1e300, hi = -1e300;
+                for (std::size_t i = 0; i < p.size(); ++i)
+                {
+                    if (!member(i)) continue;
+                    mT += p.mass[i]*p.T[i];
+                    m += p.mass[i];
+                    lo = std::min(lo, p.T[i]);
+                    hi = std::max(hi, p.T[i]);
+                }
+                expected.insert(expected.end(), {mT/m, lo, hi});
+            };
+            for (const Gear& g : scene.gears)
+            {
+                statistics([&](std::size_t i) { return p.kind[i] == Kind::gear && p.body[i] == g.body; });
+            }
+            statistics([&](std::size_t i) { return p.kind[i] == Kind::fluid; });
+            const auto row = table.find(time.value);
+            if (row == table.end() || row->second.size() != expected.size())
+            {
+                throw FatalError("postGearTemp's table has no complete row for time " + time.name);
+            }
+            for (std::size_t k = 0; k < expected.size(); ++k)
+            {
+                worst = std::max(worst, std::abs(row->second[k] - expected[k]));
+            }
+            ++compared;
+            if (first.empty()) first = expected;
+            last = expected;
+        }
+        report.note(std::to_string(compared) + " times compared with postGearTemp");
+        report.check("postGearTemp against the average computed here [K]", worst, 1e-6);
+
+        // The log: fluid inside solids at every write, density variation.
+        std::ifstream log(run.dir()/"log.gearSPHFoam");
+        if (!log) throw FatalError("no log.gearSPHFoam in " + run.dir().string());
+        std::string line;
+        double inside = 0, density = 0;
+        std::size_t writes = 0;
+        while (std::getline(log, line))
+        {
+            const auto w = line.find("fluid inside solids ");
+            if (w != std::string::npos)
+            {
+                inside = std::max(inside, std::stod(line.substr(w + 20)));
+                ++writes;
+            }
+            const auto d = line.find("max |rho/rho0 - 1| = ");
+            if (d != std::string::npos) density = std::max(density, std::stod(line.substr(d + 21)));
+        }
+        report.check("fluid particles inside a gear or wall, at " + std::to_string(writes)
+                     + " writes", inside, 0);
+        report.check("max |rho/rho0 - 1| over the run", density, 0.01);
+        for (std::size_t g = 0; g < scene.gears.size(); ++g)
+        {
+            report.check("change of gear '" + scene.gears[g].name + "' mean temperature [K] (it must cool)",
+                         last[3*g] - first[3*g], 0);
+        }
+        const std::size_t oil = 3*scene.gears.size();
+        report.check("minus the change of the oil mean temperature [K] (it must warm)",
+                     first[oil] - last[oil], 0);
+        return report.finish();
+    });
+}
