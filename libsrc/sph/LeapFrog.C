@@ -458,19 +458,22 @@ double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT,
                               double previousMaxAcceleration)
 {
     const std::size_t n = particles.size();
-    double vMax2 = 0, rhoVariation = 0;
+    double vMax2 = 0, rhoVariation = 0, compression = 0;
     std::size_t fluid = 0;
     #pragma omp parallel for schedule(static) \
-        reduction(max: vMax2, rhoVariation) reduction(+: fluid)
+        reduction(max: vMax2, rhoVariation, compression) reduction(+: fluid)
     for (std::size_t i = 0; i < n; ++i)
     {
         if (particles.kind[i] != Kind::fluid) continue;
         ++fluid;
         vMax2 = std::max(vMax2, particles.v[i].squaredNorm());
-        rhoVariation = std::max(rhoVariation, std::abs(particles.rho[i]/eos_.rho0 - 1));
+        const double variation = particles.rho[i]/eos_.rho0 - 1;
+        rhoVariation = std::max(rhoVariation, std::abs(variation));
+        compression = std::max(compression, variation);
     }
     diagnostics_.maxSpeed = std::sqrt(vMax2);
     diagnostics_.maxDensityVariation = rhoVariation;
+    diagnostics_.maxCompression = compression;
     diagnostics_.fluid = fluid;
 
     const double h = kernel_.h();

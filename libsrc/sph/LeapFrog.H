@@ -40,6 +40,9 @@ struct StepDiagnostics
 {
     double maxSpeed = 0;             // fluid max |v| [m/s]
     double maxDensityVariation = 0;  // fluid max |rho/rho0 - 1|
+    // Compression, max(rho/rho0 - 1): what c0 bounds (a low density is
+    // oil pulling apart, a splash droplet leaving its neighbours).
+    double maxCompression = 0;
     std::size_t fluid = 0;
     std::size_t removedThisStep = 0;
     std::size_t insertedThisStep = 0;

@@ -42,7 +42,7 @@ struct SphParameters
     // the gaps a lattice leaves against curved solids (gaps under pressure
     // drive a violent start otherwise). 0 = off.
     double settleTime = 0;
-    double maxDensityVariation = 0.05; // maxDensityVariation  |rho/rho0 - 1| that stops the run
+    double maxDensityVariation = 0.05; // maxDensityVariation  compression rho/rho0 - 1 that stops the run
     // domain { min (x y); max (x y); periodic (x y); }: fluid leaving it is
     // removed and counted; periodic directions wrap.
     std::optional<Vector2> domainMin, domainMax;

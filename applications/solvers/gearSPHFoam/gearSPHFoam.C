@@ -124,10 +124,10 @@ int main(int argc, char* argv[])
             functions.execute(state, particles, integrator);
 
             const StepDiagnostics& d = integrator.diagnostics();
-            if (d.maxDensityVariation > scene.sph.maxDensityVariation)
+            if (d.maxCompression > scene.sph.maxDensityVariation)
             {
                 writeState(*run, runTime, particles, state, integrator);
-                throw FatalError("max |rho/rho0 - 1| = " + std::to_string(d.maxDensityVariation)
+                throw FatalError("max rho/rho0 - 1 = " + std::to_string(d.maxCompression)
                     + " at t = " + std::to_string(state.value) + " s exceeds maxDensityVariation "
                     + std::to_string(scene.sph.maxDensityVariation) + " (" + integrator.c0Reason() + ")",
                     {}, "raise c0Factor or c0 in system/sphDict; the state was written to "
@@ -146,8 +146,9 @@ int main(int argc, char* argv[])
                 std::printf("deltaT = %.4g (%s limit)  particles %zu (fluid %zu, +%zu -%zu this step)\n",
                     dt, d.limitingStep, particles.size(), d.fluid, d.insertedThisStep,
                     d.removedThisStep);
-                std::printf("max |U| = %.4g m/s  max |rho/rho0 - 1| = %.3g  %.3g particle-steps/s\n",
-                    d.maxSpeed, d.maxDensityVariation, particleSteps/std::max(wall, 1e-9));
+                std::printf("max |U| = %.4g m/s  max |rho/rho0 - 1| = %.3g (compressed %.3g)  "
+                    "%.3g particle-steps/s\n", d.maxSpeed, d.maxDensityVariation,
+                    d.maxCompression, particleSteps/std::max(wall, 1e-9));
                 std::printf("ExecutionTime = %.2f s  ClockTime = %.0f s\n\n", wall, wall);
                 std::fflush(stdout);
             }
