@@ -28,6 +28,8 @@ Vector2 perpendicular(const Vector2& a)
 const char* const jetTopRowKey = "jet.topRowDistance";
 const char* const jetInsertedKey = "jet.inserted";
 const char* const removedKey = "removed";
+// Of them, oil squeezed out of a closing pocket between meshing teeth.
+const char* const squeezedKey = "squeezedOutOfMesh";
 // Fluid put back out of the gears since t = 0, and the deepest it had gone.
 const char* const returnedKey = "returnedFromGears";
 const char* const deepestReturnKey = "deepestReturnFromGears";
@@ -632,12 +634,33 @@ void LeapFrog::feedJet(ParticleSet& particles, TimeState& state, double dt)
     state.extra[jetInsertedKey] = inserted + diagnostics_.insertedThisStep;
 }
 
+// A 2D model has no way out for oil sealed in a pocket that two meshing
+// teeth close (in the gearbox it leaves axially, across the face width).
+// Such a particle, compressed past half the stop bound with particles of
+// both gears within reach, is taken out as squeezed out of the mesh and
+// counted; oil that can flow away (into a pool) never gets so compressed.
+bool LeapFrog::squeezedBetweenGears(const ParticleSet& particles, std::size_t a) const
+{
+    const double support2 = kernel_.support()*kernel_.support();
+    int firstGear = -1;
+    bool twoGears = false;
+    cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
+    {
+        if (twoGears || particles.kind[b] != Kind::gear || r.squaredNorm() >= support2) return;
+        if (firstGear < 0) firstGear = particles.body[b];
+        else if (particles.body[b] != firstGear) twoGears = true;
+    });
+    return twoGears;
+}
+
 void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
 {
     const std::size_t n = particles.size();
     remove_.assign(n, 0);
     std::size_t removed = 0;
     const Periodicity& periodic = scene_.sph.periodicity;
+    std::size_t squeezed = 0;
+    const double squeezeFrom = 0.5*scene_.sph.maxDensityVariation;
     for (std::size_t i = 0; i < n; ++i)
     {
         if (particles.kind[i] != Kind::fluid) continue;
@@ -649,9 +672,17 @@ void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
                 remove_[i] = 1;
             }
         }
+        if (!remove_[i] && particles.rho[i] > eos_.rho0*(1 + squeezeFrom)
+            && squeezedBetweenGears(particles, i))
+        {
+            remove_[i] = 1;
+            ++squeezed;
+        }
         removed += remove_[i];
     }
     diagnostics_.removedThisStep = removed;
+    diagnostics_.squeezedThisStep = squeezed;
+    if (squeezed > 0) state.extra[squeezedKey] += squeezed;
     if (removed == 0) return;
     particles.removeIf(remove_);
     if (!settling_.empty())

@@ -45,6 +45,7 @@ struct StepDiagnostics
     double maxCompression = 0;
     std::size_t fluid = 0;
     std::size_t removedThisStep = 0;
+    std::size_t squeezedThisStep = 0;  // of them, squeezed out of the mesh
     std::size_t insertedThisStep = 0;
     // Fluid a step carried into a gear, put back on its outline.
     std::size_t returnedThisStep = 0;
@@ -122,6 +123,7 @@ private:
     void returnFluidFromGears(ParticleSet& particles, double t);
     void feedJet(ParticleSet& particles, TimeState& state, double dt);
     void removeEscaped(ParticleSet& particles, TimeState& state);
+    bool squeezedBetweenGears(const ParticleSet& particles, std::size_t a) const;
     Vector2 solidAcceleration(const ParticleSet& particles, std::size_t i, double t) const;
 
     const Scene& scene_;

@@ -54,6 +54,11 @@ void writeState(const Case& run, const RunTime& runTime, const ParticleSet& part
         std::cout << "; put back out of gears since t = 0: " << returned->second << " (deepest "
                   << state.extra.at("deepestReturnFromGears")/integrator.dx() << " dx)";
     }
+    const auto squeezed = state.extra.find("squeezedOutOfMesh");
+    if (squeezed != state.extra.end())
+    {
+        std::cout << "; squeezed out of the mesh since t = 0: " << squeezed->second;
+    }
     std::cout << "\n";
     runTime.purge(state.value);
 }
