@@ -642,4 +642,11 @@ double GearOutlineDistance::operator()(const Vector2& x) const
     return distance_(p);
 }
 
+std::optional<Vector2> GearOutlineDistance::closestPoint(const Vector2& x) const
+{
+    const std::optional<Vector2> c = distance_.closestPoint(gear_.toGearFrame(x, 0));
+    if (!c) return std::nullopt;
+    return gear_.toWorld(*c, 0);
+}
+
 }  // namespace gearSPH

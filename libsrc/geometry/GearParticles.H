@@ -99,6 +99,8 @@ public:
 
     // 0 inside the outline (bore included), else min(distance to it, reach).
     double operator()(const Vector2& x) const;
+    // The outline's point nearest to x (world, t = 0), if within reach.
+    std::optional<Vector2> closestPoint(const Vector2& x) const;
     const Gear& gear() const { return gear_; }
 
 private:

@@ -412,15 +412,9 @@ int main(int argc, char* argv[])
             {
                 const double d = o(x);
                 if (d >= outlineKeepOut) continue;
-                if (d <= 0) return std::nullopt;
-                const double e = 1e-4*dx;
-                for (int k = 0; k < 3 && o(x) < outlineKeepOut; ++k)
-                {
-                    const Vector2 normal(o(x + Vector2(e, 0)) - o(x - Vector2(e, 0)),
-                                         o(x + Vector2(0, e)) - o(x - Vector2(0, e)));
-                    if (!(normal.norm() > 0)) return std::nullopt;
-                    x += (0.5*dx - o(x))*normal.normalized();
-                }
+                const std::optional<Vector2> c = o.closestPoint(x);
+                if (d <= 0 || !c) return std::nullopt;
+                x = *c + 0.5*dx*(x - *c)/d;
             }
             if (insideGear(x) || cleared(x)) return std::nullopt;
             return x;
