@@ -61,6 +61,15 @@ inline double hydrostaticDensityDifference(const TaitEquationOfState& eos,
     return eos.rho0*eos.rho0*g.dot(r)/(7.0*eos.B());
 }
 
+// Particle shifting (Lind et al. 2012): b's part of the concentration gradient that shifting moves a
+// down, V_b (1 + R (W_ab/W(dx))^n) grad_a W_ab with R = 0.2, n = 4; the
+// second term repels pairs closer than dx (tensile instability).
+inline Vector2 concentrationGradient(double Vb, double wRatio, const Vector2& r, double F)
+{
+    const double w2 = wRatio*wRatio;
+    return Vb*(1 + 0.2*w2*w2)*F*r;
+}
+
 // Pressure gradient: -m_b (p_a/rho_a^2 + p_b/rho_b^2) grad_a W_ab.
 inline Vector2 pressureAcceleration(double mb, double pa, double rhoA,
                                     double pb, double rhoB,

@@ -37,6 +37,12 @@ SphParameters SphParameters::read(const std::filesystem::path& file)
     {
         if (!(value > 0 && value <= 1)) dict.fail(key, std::string(key) + " must lie in (0, 1]");
     }
+    s.particleShifting = dict.getOrDefault<double>("particleShifting", s.particleShifting);
+    if (s.particleShifting < 0 || s.particleShifting > 10)
+    {
+        dict.fail("particleShifting", "particleShifting must lie in [0, 10]",
+            "Sun et al. (2017) use 4; 0 switches shifting off");
+    }
     s.heatTransfer = dict.getOrDefault<bool>("heatTransfer", s.heatTransfer);
     const std::string wallHeat = dict.getWordOrDefault(
         "wallHeat", {"adiabatic", "fixedTemperature", "conducting"}, "adiabatic");

@@ -34,6 +34,11 @@ struct SphParameters
     double maxViscousNumber = 0.125;// maxViscousNumber      dt nu/h^2
     double maxForceNumber = 0.25;   // maxForceNumber        dt sqrt(|a|/h)
     double maxHeatNumber = 0.1;     // maxHeatNumber         dt k/(rho c_p h^2)
+    // particleShifting [-]: A of Lind et al.'s (2012) shifting, each step
+    // dr = -A h V_max dt grad C (Sun et al. 2017 take A = 4), which keeps
+    // particles from clumping where the flow strains the lattice; no shift
+    // at a free surface. 0 = off.
+    double particleShifting = 0;
     bool heatTransfer = true;       // heatTransfer          on | off
     WallHeat wallHeat = WallHeat::adiabatic;  // wallHeat  adiabatic | fixedTemperature | conducting
     bool hydrostaticStart = true;   // hydrostaticStart      resting fluid starts at hydrostatic density

@@ -27,7 +27,13 @@ struct StepFields
     std::vector<double> dTdt;             // [K/s]
     std::vector<Vector2> fluidForce;      // on solid particles [N/m]
 
-    void resize(std::size_t n)
+    // Particle shifting: grad C and the position divergence sum_b V_b
+    // r_ab . grad_a W_ab (2 inside the fluid, about 1 at a free surface).
+    std::vector<Vector2> concentrationGradient;  // [1/m]
+    std::vector<double> positionDivergence;      // [-]
+    std::vector<Eigen::Matrix2d> velocityGradient; // grad v, (i, j) = d v_j/d x_i [1/s]
+
+    void resize(std::size_t n, bool shifting)
     {
         solidPressure.resize(n);
         solidDensity.resize(n);
@@ -38,6 +44,9 @@ struct StepFields
         dvdt.resize(n);
         dTdt.resize(n);
         fluidForce.resize(n);
+        concentrationGradient.resize(shifting ? n : 0);
+        positionDivergence.resize(shifting ? n : 0);
+        velocityGradient.resize(shifting ? n : 0);
     }
 };
 

@@ -300,6 +300,8 @@ std::vector<BadCase> badCases()
     {"sphDictBadPeriodicAxis", Base::tank, "gearSPHFoam",
      add(sph, "domain { min (0 0 0); max (1 1 0); periodic (z); }"), {}, sph,
      {"periodic directions are x and y", "'z'"}},
+    {"sphDictNegativeParticleShifting", Base::tank, "gearSPHFoam", add(sph, "particleShifting -1;"), {}, sph,
+     {"particleShifting must lie in [0, 10]", "Sun et al. (2017) use 4"}},
     {"sphDictBadWallHeat", Base::tank, "gearSPHFoam", add(sph, "wallHeat insulated;"), {}, sph,
      {"invalid 'wallHeat' value 'insulated'", "fixedTemperature"}},
     {"sphDictConductingWallsWithoutGearProperties", Base::tank, "gearSPHFoam",

@@ -1112,7 +1112,7 @@ TEST(ParticleGen, validationTutorialsGiveTheirParticleCounts)
 {
     struct Expect { const char* name; std::size_t fluid, wall; };
     for (const Expect& e : {Expect{"damBreak", 800, 0}, Expect{"poiseuille", 400, 160},
-                            Expect{"couette", 400, 160}, Expect{"taylorGreen", 1600, 0}})
+                            Expect{"couette", 400, 160}, Expect{"taylorGreen", 6400, 0}})
     {
         SCOPED_TRACE(e.name);
         TempCase c(std::string("tutorial-") + e.name);

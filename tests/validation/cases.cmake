@@ -17,3 +17,5 @@ gearsph_validation(oilPool oilPool checkOilPool tutorial 900
 gearsph_validation(conductionContact validation/conductionContact checkContact validation 300)
 gearsph_validation(steelOil validation/steelOil checkContact validation 300)
 gearsph_validation(coldSquare validation/coldSquare checkColdSquare validation 300)
+# Taylor-Green vortex (Re = 100, periodic) at 1/80 with particle shifting.
+gearsph_validation(taylorGreen validation/taylorGreen checkTaylorGreen validation 600)

@@ -91,6 +91,11 @@ int main(int argc, char* argv[])
         std::printf("Domain (%g %g) to (%g %g) m: fluid leaving it is removed and counted\n",
             integrator.domainMin()[0], integrator.domainMin()[1],
             integrator.domainMax()[0], integrator.domainMax()[1]);
+        if (scene.sph.particleShifting > 0)
+        {
+            std::printf("Particle shifting: dr = -%g h V_max dt grad C (Lind et al. 2012), "
+                        "none at free surfaces\n", scene.sph.particleShifting);
+        }
         if (state.index == 0 && scene.sph.hydrostaticStart)
         {
             integrator.initialiseHydrostatic(particles);
