@@ -60,6 +60,20 @@ void writeState(const Case& run, const RunTime& runTime, const ParticleSet& part
         std::cout << "; squeezed out of the mesh since t = 0: " << squeezed->second;
     }
     std::cout << "\n";
+    const auto atStart = state.extra.find("fluidAtStart");
+    if (atStart != state.extra.end())
+    {
+        // Every fluid particle is accounted for: jet rows in, removals out.
+        auto total = [&](const char* key)
+        {
+            const auto found = state.extra.find(key);
+            return found == state.extra.end() ? 0.0 : found->second;
+        };
+        const double in = total("jet.inserted"), out = total("removed");
+        const double present = static_cast<double>(particles.count(Kind::fluid));
+        std::printf("    fluid balance: %.0f at t = 0 + %.0f inserted - %.0f removed - %.0f present = %.0f\n",
+                    atStart->second, in, out, present, atStart->second + in - out - present);
+    }
     runTime.purge(state.value);
 }
 
@@ -106,12 +120,18 @@ int main(int argc, char* argv[])
         {
             std::cout << "Settling the resting fluid for " << scene.sph.settleTime
                       << " s of pseudo-time before t = 0 ..." << std::endl;
+            const std::size_t fluidBefore = particles.count(Kind::fluid);
             const long steps = integrator.settle(particles);
             std::cout << "Settled the resting fluid for " << scene.sph.settleTime
                       << " s of pseudo-time before t = 0 (settleTime in sphDict): " << steps
                       << " steps, max |rho/rho0 - 1| = "
-                      << integrator.diagnostics().maxDensityVariation << std::endl;
+                      << integrator.diagnostics().maxDensityVariation;
+            const std::size_t lost = fluidBefore - particles.count(Kind::fluid);
+            if (lost > 0) std::cout << "; " << lost << " fluid particles removed while settling";
+            std::cout << std::endl;
         }
+        // The fluid balance of the log counts from the fluid at t = 0.
+        if (state.index == 0) state.extra["fluidAtStart"] = particles.count(Kind::fluid);
         FunctionObjects functions(*run, runTime.control(), scene, runTime.startDirectory().name);
 #ifdef _OPENMP
         std::cout << "Threads " << omp_get_max_threads() << "\n";
