@@ -97,7 +97,9 @@ void warn(const SourceLocation& where, const std::string& message, const std::st
     std::cerr << text << std::endl;
 }
 
-Layout readLayout(const Dictionary& d)
+// hasJet: a system/jetDict makes the fluid, so neither tank nor regions
+// are needed.
+Layout readLayout(const Dictionary& d, bool hasJet)
 {
     Layout l;
     l.dx = d.getPositive("dx");                                  // [m]
@@ -146,12 +148,12 @@ Layout readLayout(const Dictionary& d)
         pool->fail("depth", "the pool (depth " + str(*l.depth) + " m) is deeper than the tank (height "
                    + str(l.height) + " m)", "the tank is open at the top, so its height bounds the pool");
     }
-    if (!l.tank && l.regions.empty())
+    if (!l.tank && l.regions.empty() && !hasJet)
     {
-        d.fail("tank", "system/particleGenDict has neither 'tank' nor 'regions': there is nothing "
-               "to hold or make fluid",
+        d.fail("tank", "system/particleGenDict has neither 'tank' nor 'regions', and there is no "
+               "system/jetDict: there is nothing to hold or make fluid",
                "add tank { width ...; height ...; } (with pool { depth ...; }), or "
-               "regions { name { kind fluid; shape box; min (...); max (...); } }");
+               "regions { name { kind fluid; shape box; min (...); max (...); } }, or a jet");
     }
     return l;
 }
@@ -261,7 +263,7 @@ int main(int argc, char* argv[])
         }
 
         const Dictionary genDict = Dictionary::read(run->system("particleGenDict"));
-        const Layout layout = readLayout(genDict);
+        const Layout layout = readLayout(genDict, fs::exists(run->system("jetDict")));
         const double dx = layout.dx;
 
         // Only hOverDx: the rest of sphDict belongs to the solver.
