@@ -43,17 +43,22 @@ void FunctionObject::execute(const TimeState& state, const ParticleSet& particle
 }
 
 FunctionObjects::FunctionObjects(const Case& run, const ControlDict& control,
-                                 const Scene& scene, const std::string& startTime)
+                                 const Scene& scene, const std::string& startTime,
+                                 LeapFrog& integrator)
 {
     if (!control.functions) return;
     const Dictionary& functions = *control.functions;
     for (const std::string& name : functions.keys())
     {
         const Dictionary dict = functions.subDict(name);
-        const std::string type = dict.getWord("type", {"gearForces", "gearTemperature"});
+        const std::string type = dict.getWord("type", {"gearForces", "gearTemperature", "wallForces"});
         if (type == "gearForces")
         {
             functions_.push_back(std::make_unique<GearForces>(run, dict, name, startTime, scene));
+        }
+        else if (type == "wallForces")
+        {
+            functions_.push_back(std::make_unique<WallForces>(run, dict, name, startTime, integrator));
         }
         else
         {
@@ -102,6 +107,31 @@ void GearForces::write(const TimeState& state, const ParticleSet&, const LeapFro
         }
     }
     file() << '\n';
+}
+
+WallForces::WallForces(const Case& run, const Dictionary& dict, const std::string& name,
+                       const std::string& startTime, LeapFrog& integrator)
+:
+    FunctionObject(run, dict, name, startTime), centre_(dict.get<Vector2>("centre"))
+{
+    integrator.computeWallLoad(centre_);
+}
+
+void WallForces::writeHeader()
+{
+    char text[160];
+    std::snprintf(text, sizeof text, "# Fluid load on all walls, per unit depth: force [N/m], torque"
+                  " about (%.9g %.9g) [N m/m]\n# Time\tFx\tFy\ttorque\n", centre_[0], centre_[1]);
+    file() << text;
+}
+
+void WallForces::write(const TimeState& state, const ParticleSet&, const LeapFrog& integrator)
+{
+    const GearLoad& load = integrator.wallLoad();
+    char text[128];
+    std::snprintf(text, sizeof text, "%.9g\t%.9g\t%.9g\t%.9g\n", state.value, load.force[0],
+                  load.force[1], load.torque);
+    file() << text;
 }
 
 GearTemperature::GearTemperature(const Case& run, const Dictionary& dict, const std::string& name,

@@ -7,6 +7,7 @@
 //   {
 //       gearForces       { type gearForces;      writeInterval 10; }  // steps
 //       gearTemperature  { type gearTemperature; writeInterval 100; }
+//       wallForces       { type wallForces; writeInterval 10; centre (0 0 0); }
 //   }
 
 #include "case/Case.H"
@@ -50,8 +51,9 @@ private:
 class FunctionObjects
 {
 public:
+    // Outputs that need work of the integrator (wallForces) ask it for it.
     FunctionObjects(const Case& run, const ControlDict& control, const Scene& scene,
-                    const std::string& startTime);
+                    const std::string& startTime, LeapFrog& integrator);
     void execute(const TimeState& state, const ParticleSet& particles,
                  const LeapFrog& integrator);
 
@@ -69,6 +71,19 @@ private:
     void writeHeader() override;
     void write(const TimeState&, const ParticleSet&, const LeapFrog&) override;
     const Scene& scene_;
+};
+
+// The fluid's force on all walls together and its torque about `centre`
+// [m] (e.g. the outer cylinder of a Taylor-Couette cell).
+class WallForces : public FunctionObject
+{
+public:
+    WallForces(const Case& run, const Dictionary& dict, const std::string& name,
+               const std::string& startTime, LeapFrog& integrator);
+private:
+    void writeHeader() override;
+    void write(const TimeState&, const ParticleSet&, const LeapFrog&) override;
+    Vector2 centre_;
 };
 
 // Per gear and for the oil: mass-weighted mean, min and max temperature and

@@ -557,7 +557,7 @@ GearParticles gearParticles(const Gear& gear, double dx, int layers)
         std::vector<Sample> samples;
         for (const Curve& part : validParts(inwardOffset(outline, d), valid, coincident*dx))
         {
-            std::vector<Sample> s = resample(part, dx, shape.teeth(), 0);
+            std::vector<Sample> s = resample(part, dx, std::max(1, shape.teeth()), 0);
             const bool free = part.closed
                 && std::find(part.pin.begin(), part.pin.end(), char(1)) == part.pin.end();
             if (k == 0 && free)
@@ -568,7 +568,7 @@ GearParticles gearParticles(const Gear& gear, double dx, int layers)
                 double best = gap(s);
                 for (int c = 1; c < phases; ++c)
                 {
-                    std::vector<Sample> t = resample(part, dx, shape.teeth(), static_cast<double>(c)/phases);
+                    std::vector<Sample> t = resample(part, dx, std::max(1, shape.teeth()), static_cast<double>(c)/phases);
                     const double g = gap(t);
                     if (g < best - 1e-9*dx)
                     {

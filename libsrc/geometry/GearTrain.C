@@ -262,73 +262,105 @@ std::vector<Gear> readGears(const Dictionary& gearDict)
             }
         }
 
-        // Shape. Angles are written in degrees, lengths in metres, the
-        // tooth proportions in modules.
-        InvoluteGearParameters p;
-        p.teeth = d.get<int>("teeth");                         // [-]
-        if (p.teeth <= 0)
+        // Shape: a plain cylinder (radius), or involute teeth.
+        std::optional<InvoluteGear> shape;
+        if (partner && partner->shape.isCylinder())
         {
-            d.fail("teeth", "'teeth' must be a positive whole number, got " + std::to_string(p.teeth));
+            d.fail("meshWith", "'" + partner->name + "' is a plain cylinder (radius): it has no "
+                   "teeth to mesh with", "place '" + name + "' with centre");
         }
-        if (partner)
+        if (d.found("radius"))
         {
-            p.module = d.found("module") ? d.getPositive("module")       // [m]
-                                         : partner->shape.module();
-            p.pressureAngle = d.getOrDefault<double>("pressureAngle",    // [deg]
-                                  partner->shape.pressureAngle()/degree)*degree;
+            if (d.found("teeth"))
+            {
+                d.fail("radius", "gear '" + name + "' has both teeth and radius",
+                       "teeth (with module) make a toothed gear; radius alone a plain cylinder");
+            }
+            if (partner)
+            {
+                d.fail("meshWith", "'" + name + "' is a plain cylinder (radius): it has no teeth "
+                       "to mesh with", "place it with centre");
+            }
+            for (const char* key : {"module", "pressureAngle", "addendum", "dedendum", "rootFillet",
+                                    "profileShift", "backlash"})
+            {
+                if (d.found(key))
+                {
+                    d.fail(key, "'" + name + "' is a plain cylinder (radius): '" + key
+                           + "' describes teeth, which it has not", "remove it, or give teeth");
+                }
+            }
+            shape = InvoluteGear::cylinder(d.getPositive("radius"));   // [m]
         }
         else
         {
-            p.module = d.getPositive("module");                          // [m]
-            p.pressureAngle = d.getOrDefault<double>("pressureAngle", 20.0)*degree;  // [deg]
-        }
-        if (!(p.pressureAngle > 0 && p.pressureAngle < 45*degree))
-        {
-            d.fail("pressureAngle", "the pressure angle must lie between 0 and 45 deg, not "
-                   + str(p.pressureAngle/degree) + " deg", "20 is the standard value");
-        }
-        p.addendum = positiveOrDefault(d, "addendum", 1.0);          // [module]
-        p.dedendum = positiveOrDefault(d, "dedendum", 1.25);         // [module]
-        p.rootFillet = nonNegativeOrDefault(d, "rootFillet", 0.38);  // [module]
-        p.profileShift = d.getOrDefault<double>("profileShift", 0.0);  // [module]
-        p.backlash = nonNegativeOrDefault(d, "backlash", 0.0);       // [m] on the pitch circle
-        if (partner)
-        {
-            const InvoluteGear& q = partner->shape;
-            if (std::abs(p.module - q.module()) > 1e-9*q.module())
+            // Shape. Angles are written in degrees, lengths in metres, the
+            // tooth proportions in modules.
+            InvoluteGearParameters p;
+            p.teeth = d.get<int>("teeth");                         // [-]
+            if (p.teeth <= 0)
             {
-                d.fail(d.found("module") ? "module" : "meshWith",
-                       "gear '" + name + "' (module " + str(p.module) + " m) cannot mesh with '"
-                       + partner->name + "' (module " + str(q.module()) + " m)",
-                       "meshing gears have one module");
+                d.fail("teeth", "'teeth' must be a positive whole number, got " + std::to_string(p.teeth));
             }
-            if (std::abs(p.pressureAngle - q.pressureAngle()) > 1e-9)
+            if (partner)
             {
-                d.fail(d.found("pressureAngle") ? "pressureAngle" : "meshWith",
-                       "gear '" + name + "' (pressure angle " + str(p.pressureAngle/degree)
-                       + " deg) cannot mesh with '" + partner->name + "' ("
-                       + str(q.pressureAngle()/degree) + " deg)",
-                       "meshing gears have one pressure angle");
+                p.module = d.found("module") ? d.getPositive("module")       // [m]
+                                             : partner->shape.module();
+                p.pressureAngle = d.getOrDefault<double>("pressureAngle",    // [deg]
+                                      partner->shape.pressureAngle()/degree)*degree;
             }
-        }
-        std::optional<InvoluteGear> shape;
-        try
-        {
-            shape.emplace(p);
-        }
-        catch (const InvoluteGearError& e)
-        {
-            d.fail(e.parameter(), "gear '" + name + "': " + e.message());
-        }
-        if (shape->undercut())
-        {
-            std::ostringstream m;
-            m << "gear '" << name << "' has " << p.teeth << " teeth, fewer than the undercut limit "
-              << str(shape->undercutLimitTeeth(), 3) << " at profileShift " << p.profileShift
-              << ": the cutter undercuts the tooth roots (thin, weak roots; shorter contact)";
-            const double xMin = p.profileShift
-                + 0.5*std::pow(std::sin(p.pressureAngle), 2)*(shape->undercutLimitTeeth() - p.teeth);
-            warn(d, "teeth", m.str(), "a profileShift of at least " + str(xMin, 3) + " avoids it");
+            else
+            {
+                p.module = d.getPositive("module");                          // [m]
+                p.pressureAngle = d.getOrDefault<double>("pressureAngle", 20.0)*degree;  // [deg]
+            }
+            if (!(p.pressureAngle > 0 && p.pressureAngle < 45*degree))
+            {
+                d.fail("pressureAngle", "the pressure angle must lie between 0 and 45 deg, not "
+                       + str(p.pressureAngle/degree) + " deg", "20 is the standard value");
+            }
+            p.addendum = positiveOrDefault(d, "addendum", 1.0);          // [module]
+            p.dedendum = positiveOrDefault(d, "dedendum", 1.25);         // [module]
+            p.rootFillet = nonNegativeOrDefault(d, "rootFillet", 0.38);  // [module]
+            p.profileShift = d.getOrDefault<double>("profileShift", 0.0);  // [module]
+            p.backlash = nonNegativeOrDefault(d, "backlash", 0.0);       // [m] on the pitch circle
+            if (partner)
+            {
+                const InvoluteGear& q = partner->shape;
+                if (std::abs(p.module - q.module()) > 1e-9*q.module())
+                {
+                    d.fail(d.found("module") ? "module" : "meshWith",
+                           "gear '" + name + "' (module " + str(p.module) + " m) cannot mesh with '"
+                           + partner->name + "' (module " + str(q.module()) + " m)",
+                           "meshing gears have one module");
+                }
+                if (std::abs(p.pressureAngle - q.pressureAngle()) > 1e-9)
+                {
+                    d.fail(d.found("pressureAngle") ? "pressureAngle" : "meshWith",
+                           "gear '" + name + "' (pressure angle " + str(p.pressureAngle/degree)
+                           + " deg) cannot mesh with '" + partner->name + "' ("
+                           + str(q.pressureAngle()/degree) + " deg)",
+                           "meshing gears have one pressure angle");
+                }
+            }
+            try
+            {
+                shape.emplace(p);
+            }
+            catch (const InvoluteGearError& e)
+            {
+                d.fail(e.parameter(), "gear '" + name + "': " + e.message());
+            }
+            if (shape->undercut())
+            {
+                std::ostringstream m;
+                m << "gear '" << name << "' has " << p.teeth << " teeth, fewer than the undercut limit "
+                  << str(shape->undercutLimitTeeth(), 3) << " at profileShift " << p.profileShift
+                  << ": the cutter undercuts the tooth roots (thin, weak roots; shorter contact)";
+                const double xMin = p.profileShift
+                    + 0.5*std::pow(std::sin(p.pressureAngle), 2)*(shape->undercutLimitTeeth() - p.teeth);
+                warn(d, "teeth", m.str(), "a profileShift of at least " + str(xMin, 3) + " avoids it");
+            }
         }
 
         Gear g{name, body, *shape};
@@ -436,6 +468,13 @@ std::vector<Gear> readGears(const Dictionary& gearDict)
             const Gear& a = result[i];
             const double distance = (b.centre - a.centre).norm();
             if (distance >= a.shape.tipRadius() + b.shape.tipRadius()) continue;
+            if (a.shape.isCylinder() || b.shape.isCylinder())
+            {
+                d.fail(placeKey, "'" + a.name + "' and '" + b.name + "' overlap: centre distance "
+                       + str(distance) + " m, less than their outer radii "
+                       + str(a.shape.tipRadius()) + " + " + str(b.shape.tipRadius()) + " m",
+                       "a plain cylinder meshes with nothing: keep it clear of every gear");
+            }
             if (const std::optional<double> turn = overlapOverToothPass(a, b))
             {
                 std::ostringstream m;

@@ -10,6 +10,10 @@
 //       pinion { teeth 45; module 4e-3; meshWith wheel; temperature 333; }
 //   }
 //
+// A plain cylinder (a roller, a shaft; no teeth) gives `radius` instead of
+// teeth and module:   roller { radius 0.05; centre (0 0 0); speed 100;
+// sense clockwise; temperature 333; }   It meshes with nothing.
+//
 // A gear with `meshWith` gets its centre at the working centre distance
 // along `lineOfCentres` from its partner, a phase that puts its teeth into
 // the partner's spaces, and by default the speed Omega2 = Omega1 z1/z2 in

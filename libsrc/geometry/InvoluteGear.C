@@ -105,9 +105,28 @@ InvoluteGear::InvoluteGear(const InvoluteGearParameters& p)
     buildOutline();
 }
 
+InvoluteGear InvoluteGear::cylinder(double radius)
+{
+    if (!(radius > 0))
+    {
+        throw InvoluteGearError("radius", "a cylinder's radius must be positive, not " + str(radius));
+    }
+    InvoluteGear c;
+    c.pitchRadius_ = c.baseRadius_ = c.tipRadius_ = c.rootRadius_ = c.formRadius_ = radius;
+    // Vertices 0.5 deg apart: the chord lies within 1e-5 radius of the arc.
+    const int n = 720;
+    c.outline_.reserve(n);
+    for (int i = 0; i < n; ++i)
+    {
+        const double a = 2*pi*i/n;
+        c.outline_.push_back(Vector2(radius*std::cos(a), radius*std::sin(a)));
+    }
+    return c;
+}
+
 double InvoluteGear::angularPitch() const
 {
-    return 2*pi/parameters_.teeth;
+    return isCylinder() ? 2*pi : 2*pi/parameters_.teeth;
 }
 
 double InvoluteGear::undercutLimitTeeth() const
@@ -141,6 +160,7 @@ double InvoluteGear::tableHalfAngle(double r) const
 
 double InvoluteGear::toothHalfAngle(double r) const
 {
+    if (isCylinder()) return r <= tipRadius_ ? pi : 0;
     if (r < rootRadius_) return pi/parameters_.teeth;
     if (r > tipRadius_) return 0;
     double psi = tableHalfAngle(r);
@@ -349,7 +369,7 @@ bool InvoluteGear::contains(const Vector2& xg) const
 {
     const double r = xg.norm();
     if (r > tipRadius_) return false;
-    if (r < rootRadius_) return true;
+    if (r < rootRadius_ || isCylinder()) return true;
     const double pitch = angularPitch();
     const double theta = std::atan2(xg[1], xg[0]);
     const double local = theta - pitch*std::round(theta/pitch);
@@ -360,7 +380,7 @@ bool InvoluteGear::contains(const Vector2& xg, double inset) const
 {
     const double r = xg.norm();
     if (r > tipRadius_ - inset) return false;
-    if (r < rootRadius_ - inset) return true;
+    if (r < rootRadius_ - inset || isCylinder()) return true;
     const double pitch = angularPitch();
     const double theta = std::atan2(xg[1], xg[0]);
     const double local = theta - pitch*std::round(theta/pitch);

@@ -67,6 +67,13 @@ public:
     // large for the cutter's tip, or pointed teeth (no thickness at the tip).
     explicit InvoluteGear(const InvoluteGearParameters& parameters);
 
+    // A plain cylinder of the given radius: no teeth (teeth() is 0), its
+    // tip, root, pitch, base and form circles all at the radius, one
+    // "tooth" spanning the full turn. For turning parts without teeth
+    // (rollers, shafts, the Taylor-Couette rotor). Radius must be > 0.
+    static InvoluteGear cylinder(double radius);
+    bool isCylinder() const { return parameters_.teeth == 0; }
+
     const InvoluteGearParameters& parameters() const { return parameters_; }
     int teeth() const { return parameters_.teeth; }
     double module() const { return parameters_.module; }
@@ -79,7 +86,7 @@ public:
     // Lowest radius of the involute flank (where the root fillet, or the
     // undercut, begins).
     double formRadius() const { return formRadius_; }
-    // Angular pitch 2 pi / z [rad].
+    // Angular pitch 2 pi / z [rad] (2 pi for a cylinder).
     double angularPitch() const;
 
     // The rack cutter's straight flank reaches inside the base circle:
@@ -110,6 +117,7 @@ public:
     bool contains(const Vector2& xInGearFrame, double inset) const;
 
 private:
+    InvoluteGear() = default;
     double involuteHalfAngle(double r) const;
     double tableHalfAngle(double r) const;
     void tabulateFillet();

@@ -308,6 +308,29 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     const bool wallsConduct = heat && wallHeat == WallHeat::conducting;
     const double rhoWall = wallsConduct ? scene_.gearMaterial->rho : 1;
     const Vector2 g = scene_.g;
+    const bool wallLoad = wallLoadCentre_.has_value();
+    // The fluid particle f's acceleration due to solid particle w, r =
+    // x_w - x_f: the fluid's pair acceleration is linear in r, so the
+    // fluid's own loop (with -r) gives its negative.
+    auto fluidAccelerationBySolid = [&](std::size_t f, std::size_t w, const Vector2& r,
+                                        double r2, double F)
+    {
+        const double rhoW = fields_.solidDensity[w], rhoF = particles.rho[f];
+        const double mW = rhoW*particles.mass[w]/particles.rho[w];
+        Vector2 a = pressureAcceleration(mW, particles.p[f], rhoF, fields_.solidPressure[w],
+                                         rhoW, -r, F);
+        if (mu > 0)
+        {
+            a += laminarViscosity(mW, mu, mu, rhoF, rhoW, particles.v[f] - fields_.ghostVelocity[w],
+                                  r2, eta2, F);
+        }
+        if (alphaC0h > 0)
+        {
+            a += artificialViscosity(mW, alphaC0h, rhoF, rhoW, particles.v[f] - particles.v[w],
+                                     -r, r2, eta2, F);
+        }
+        return a;
+    };
 
     #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t a = 0; a < n; ++a)
@@ -379,10 +402,6 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             // oil; walls are adiabatic) and the fluid's force on them,
             // -m_f times the fluid's acceleration due to this particle.
             const bool active = fields_.active[a];
-            const double rhoW = fields_.solidDensity[a];
-            const double mW = rhoW*particles.mass[a]/rhoA;
-            const double pW = fields_.solidPressure[a];
-            const Vector2 vGhost = fields_.ghostVelocity[a];
             double cpDT = 0;
             Vector2 force = Vector2::Zero();
             cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
@@ -400,24 +419,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                         cpDT += conduction(mF, rhoA, rhoF, kGear, kOil, TA,
                                            particles.T[b], r2, eta2, F);
                     }
-                    if (active)
-                    {
-                        // r = x_w - x_f; the fluid's pair acceleration is
-                        // linear in r, so reversing r gives its negative.
-                        Vector2 onFluid = pressureAcceleration(mW, particles.p[b], rhoF,
-                                                               pW, rhoW, -r, F);
-                        if (mu > 0)
-                        {
-                            onFluid += laminarViscosity(mW, mu, mu, rhoF, rhoW,
-                                                        particles.v[b] - vGhost, r2, eta2, F);
-                        }
-                        if (alphaC0h > 0)
-                        {
-                            onFluid += artificialViscosity(mW, alphaC0h, rhoF, rhoW,
-                                                           particles.v[b] - vA, -r, r2, eta2, F);
-                        }
-                        force -= mF*onFluid;
-                    }
+                    if (active) force -= mF*fluidAccelerationBySolid(b, a, r, r2, F);
                 }
                 else if (heat)
                 {
@@ -430,24 +432,35 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             fields_.fluidForce[a] = force;
             fields_.dvdt[a] = Vector2::Zero();
         }
-        else if (kindA == Kind::wall && wallsConduct)
+        else if (kindA == Kind::wall && (wallsConduct || (wallLoad && fields_.active[a])))
         {
             // A wall of the gear material: conduction with everything
             // within reach. Its own density is the material's (its mass
             // and rho fields hold the oil's for the pressure extrapolation).
+            // And the fluid's force on it, when the wall load is asked for.
+            const bool active = wallLoad && fields_.active[a];
             double cpDT = 0;
+            Vector2 force = Vector2::Zero();
             cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
             {
                 const double r2 = r.squaredNorm();
                 if (r2 >= support2 || b == a) return;
                 const Kind kindB = particles.kind[b];
-                const double kB = kindB == Kind::fluid ? kOil : kGear;
-                cpDT += conduction(particles.mass[b], rhoWall, particles.rho[b], kGear, kB, TA,
-                                   particles.T[b], r2, eta2, kernel_.gradFactor(std::sqrt(r2)));
+                const double F = kernel_.gradFactor(std::sqrt(r2));
+                if (wallsConduct)
+                {
+                    const double kB = kindB == Kind::fluid ? kOil : kGear;
+                    cpDT += conduction(particles.mass[b], rhoWall, particles.rho[b], kGear, kB, TA,
+                                       particles.T[b], r2, eta2, F);
+                }
+                if (active && kindB == Kind::fluid)
+                {
+                    force -= particles.mass[b]*fluidAccelerationBySolid(b, a, r, r2, F);
+                }
             });
             fields_.dTdt[a] = cpDT/cpGear;
             fields_.dvdt[a] = Vector2::Zero();
-            fields_.fluidForce[a] = Vector2::Zero();
+            fields_.fluidForce[a] = force;
         }
         else
         {
@@ -464,6 +477,16 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         gearLoads_[k] = GearLoad{};
         gearLoads_[k].omega = scene_.gears[k].angularVelocity(time_);
     }
+    if (wallLoad)
+    {
+        wallLoad_ = GearLoad{};
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (particles.kind[i] != Kind::wall) continue;
+            wallLoad_.force += fields_.fluidForce[i];
+            wallLoad_.torque += cross(particles.x[i] - *wallLoadCentre_, fields_.fluidForce[i]);
+        }
+    }
     for (std::size_t i = 0; i < n; ++i)
     {
         if (particles.kind[i] != Kind::gear) continue;
@@ -472,6 +495,11 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         load.force += f;
         load.torque += cross(particles.x[i] - scene_.gears[particles.body[i]].centre, f);
     }
+}
+
+void LeapFrog::computeWallLoad(const Vector2& centre)
+{
+    wallLoadCentre_ = centre;
 }
 
 double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT,

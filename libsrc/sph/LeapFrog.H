@@ -22,6 +22,7 @@
 #include "sph/StepFields.H"
 
 #include <string>
+#include <optional>
 #include <vector>
 
 namespace gearSPH
@@ -98,6 +99,10 @@ public:
     const StepDiagnostics& diagnostics() const { return diagnostics_; }
     const StepTimings& timings() const { return timings_; }
     const std::vector<GearLoad>& gearLoads() const { return gearLoads_; }
+    // The fluid load on all walls together, torque about `centre`: computed
+    // from the next step on (only when asked, as a wallForces output does).
+    void computeWallLoad(const Vector2& centre);
+    const GearLoad& wallLoad() const { return wallLoad_; }
 
     // Fluid particles inside a gear or behind a tank wall (must stay zero),
     // and how deep the deepest is.
@@ -133,6 +138,8 @@ private:
     CellList cells_;
     StepFields fields_;
     std::vector<GearLoad> gearLoads_;
+    std::optional<Vector2> wallLoadCentre_;
+    GearLoad wallLoad_;
     StepDiagnostics diagnostics_;
     StepTimings timings_;
     std::vector<char> remove_;

@@ -287,3 +287,57 @@ TEST(GearTrain, rejectsABoreThatReachesTheRoot)
     EXPECT_NE(e.find("bore"), std::string::npos) << e;
     EXPECT_NE(e.find("root circle"), std::string::npos) << e;
 }
+
+// ------------------------------------------------------------ plain cylinders
+
+TEST(GearTrain, radiusInsteadOfTeethMakesAPlainCylinder)
+{
+    const std::vector<Gear> gears = read(
+        "gears { rotor { radius 0.5; centre (0 0 0); speed 9.549296586; sense counterClockwise;"
+        " temperature 293; bore 0.35; } }");
+    ASSERT_EQ(gears.size(), 1u);
+    const InvoluteGear& c = gears[0].shape;
+    EXPECT_TRUE(c.isCylinder());
+    EXPECT_EQ(c.teeth(), 0);
+    EXPECT_DOUBLE_EQ(c.tipRadius(), 0.5);
+    EXPECT_DOUBLE_EQ(c.rootRadius(), 0.5);
+    EXPECT_NEAR(gears[0].omega, 1.0, 1e-9);
+    // Solid between the bore and the radius, at any angle.
+    EXPECT_TRUE(gears[0].contains(Vector2(0, 0.45), 0.3));
+    EXPECT_TRUE(gears[0].contains(Vector2(-0.49, 0), 1.7));
+    EXPECT_FALSE(gears[0].contains(Vector2(0, 0.51), 0));
+    EXPECT_FALSE(gears[0].contains(Vector2(0.3, 0), 0));  // the bore
+    // The outline: a circle, counter-clockwise, vertices on the radius.
+    const std::vector<Vector2>& o = c.outline();
+    ASSERT_GT(o.size(), 100u);
+    double area = 0;
+    for (std::size_t i = 0; i < o.size(); ++i)
+    {
+        EXPECT_NEAR(o[i].norm(), 0.5, 1e-12);
+        const Vector2& a = o[i];
+        const Vector2& b = o[(i + 1)%o.size()];
+        area += 0.5*(a[0]*b[1] - b[0]*a[1]);
+    }
+    EXPECT_NEAR(area, pi*0.25, 1e-4);
+}
+
+TEST(GearTrain, rejectsACylinderWithTeethDataOrAMeshingPartner)
+{
+    const std::string cylinder = "roller { radius 0.05; centre (0.1 0.1 0); speed 10; sense clockwise; temperature 300; }";
+    std::string e = readError("gears { roller { radius 0.05; teeth 20; centre (0 0 0); speed 10;"
+                              " sense clockwise; temperature 300; } }");
+    EXPECT_NE(e.find("both teeth and radius"), std::string::npos) << e;
+    e = readError("gears { roller { radius 0.05; module 4e-3; centre (0 0 0); speed 10;"
+                  " sense clockwise; temperature 300; } }");
+    EXPECT_NE(e.find("'module' describes teeth"), std::string::npos) << e;
+    e = readError("gears { roller { radius -0.05; centre (0 0 0); speed 10; sense clockwise; temperature 300; } }");
+    EXPECT_NE(e.find("radius"), std::string::npos) << e;
+    e = readError("gears { " + cylinder + " gear { teeth 20; module 4e-3; meshWith roller; temperature 300; } }");
+    EXPECT_NE(e.find("no teeth to mesh with"), std::string::npos) << e;
+    EXPECT_NE(e.find("meshWith"), std::string::npos) << e;
+    // A gear whose tips reach into the cylinder.
+    e = readError("gears { " + cylinder + " gear { teeth 20; module 4e-3; centre (0.18 0.1 0); speed 10;"
+                  " sense counterClockwise; temperature 300; } }");
+    EXPECT_NE(e.find("overlap"), std::string::npos) << e;
+    EXPECT_NE(e.find("meshes with nothing"), std::string::npos) << e;
+}

@@ -406,6 +406,27 @@ TEST(ParticleGen, gearParticleAreasAddUpToTheSolidWithinOnePercent)
     }
 }
 
+TEST(ParticleGen, plainCylinderLayersAreRingsWhoseAreasAddUpToTheAnnulus)
+{
+    const double dx = 0.025;
+    Gear g{"rotor", 0, InvoluteGear::cylinder(0.5)};
+    g.boreRadius = 0.35;
+    const GearParticles layout = gearParticles(g, dx, 4);
+    const double area = pi*(0.5*0.5 - 0.35*0.35);
+    EXPECT_NEAR(layout.totalArea()/area, 1.0, 0.005);
+    // The surface layers at (k + 1/2) dx inside the radius, evenly around.
+    for (std::size_t i = 0; i < layout.size(); ++i)
+    {
+        if (layout.source[i] != GearParticleSource::surface) continue;
+        const double depth = 0.5 - layout.x[i].norm();
+        const double k = depth/dx - 0.5;
+        ASSERT_NEAR(k, std::round(k), 0.01) << layout.x[i].transpose();
+    }
+    // About one particle per dx^2 (the rings from the radius and the bore meet).
+    EXPECT_NEAR(static_cast<double>(layout.size())*dx*dx/area, 1.0, 0.02);
+    EXPECT_GT(layout.count(GearParticleSource::surface), 0u);
+}
+
 TEST(ParticleGen, gearLayoutIsDeterministic)
 {
     const Gear g = paperGears(true)[1];

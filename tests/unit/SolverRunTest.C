@@ -339,6 +339,39 @@ bool hasTimeAfter(const fs::path& c, double t)
 
 // ------------------------------------------------------------ restart
 
+// ------------------------------------------------------------ loads and balance
+
+// The fluid at rest in the tank: the walls carry its weight (wallForces),
+// and the fluid balance of every write is exact.
+TEST(SolverRun, wallsCarryTheWeightOfFluidAtRest)
+{
+    const fs::path c = hydrostatic("wallForces");
+    setEntry(controlDict(c), "functions/walls/type", "wallForces");
+    setEntry(controlDict(c), "functions/walls/centre", "(0 0 0)");
+    const Result r = run("gearSPHFoam", c);
+    ASSERT_TRUE(r.ok()) << describe(r);
+    double mass = 0;
+    const ParticleSet start = readTimeFolder(c/"0");
+    for (std::size_t i = 0; i < start.size(); ++i)
+    {
+        if (start.kind[i] == Kind::fluid) mass += start.mass[i];
+    }
+    std::istringstream table(readFile(c/"postProcessing/walls/0/wallForces.dat"));
+    std::string line, last;
+    while (std::getline(table, line)) if (!line.empty() && line[0] != '#') last = line;
+    std::istringstream row(last);
+    double t = 0, fx = 0, fy = 0, torque = 0;
+    ASSERT_TRUE(row >> t >> fx >> fy >> torque) << last;
+    const double weight = mass*9.81;
+    EXPECT_NEAR(t, 0.02, 1e-12);
+    EXPECT_NEAR(fy, -weight, 0.02*weight) << "walls carry " << -fy << " N/m of " << weight;
+    EXPECT_NEAR(fx, 0, 0.01*weight);
+    const std::size_t fluid = start.count(Kind::fluid);
+    const std::string balance = "fluid balance: " + std::to_string(fluid) + " at t = 0 + 0 inserted - 0 removed - "
+                              + std::to_string(fluid) + " present = 0";
+    EXPECT_NE(r.log.find(balance), std::string::npos) << r.log;
+}
+
 TEST(SolverRun, endTimeIsAlwaysWritten)
 {
     // Not a multiple of writeInterval, with each writeControl.

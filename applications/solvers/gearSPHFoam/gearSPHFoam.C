@@ -132,7 +132,8 @@ int main(int argc, char* argv[])
         }
         // The fluid balance of the log counts from the fluid at t = 0.
         if (state.index == 0) state.extra["fluidAtStart"] = particles.count(Kind::fluid);
-        FunctionObjects functions(*run, runTime.control(), scene, runTime.startDirectory().name);
+        FunctionObjects functions(*run, runTime.control(), scene, runTime.startDirectory().name,
+                                  integrator);
 #ifdef _OPENMP
         std::cout << "Threads " << omp_get_max_threads() << "\n";
 #endif

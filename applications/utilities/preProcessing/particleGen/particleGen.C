@@ -177,7 +177,7 @@ void checkGears(const std::vector<Gear>& gears, const Layout& layout,
         // A tooth needs a few particles across it to exist in the fluid's
         // eyes; 3 across the pitch-circle thickness is the least.
         const double thickness = g.shape.toothThicknessAtRadius(g.shape.pitchRadius());
-        if (thickness/layout.dx < 3)
+        if (!g.shape.isCylinder() && thickness/layout.dx < 3)
         {
             genDict.fail("dx", "dx = " + str(layout.dx) + " m is too coarse for gear '" + g.name
                          + "': " + str(thickness/layout.dx, 3) + " particles across its teeth ("
@@ -682,16 +682,24 @@ int main(int argc, char* argv[])
             std::cout << "\nGears\n";
             row("", [](const Gear& g) { return g.name; });
             row("body", [](const Gear& g) { return std::to_string(g.body); });
-            row("teeth", [](const Gear& g) { return std::to_string(g.shape.teeth()); });
-            row("module [mm]", [](const Gear& g) { return str(g.shape.module()*1e3); });
-            row("pressure angle [deg]", [](const Gear& g) { return str(g.shape.pressureAngle()*180/pi); });
-            row("profile shift [module]", [](const Gear& g) { return str(g.shape.parameters().profileShift); });
-            row("pitch diameter [mm]", [&](const Gear& g) { return mm(2*g.shape.pitchRadius()); });
-            row("base diameter [mm]", [&](const Gear& g) { return mm(2*g.shape.baseRadius()); });
+            // Tooth data; a plain cylinder shows "-" there.
+            auto teeth = [&](const std::string& label, std::function<std::string(const Gear&)> cell)
+            {
+                row(label, [&](const Gear& g) { return g.shape.isCylinder() ? std::string("-") : cell(g); });
+            };
+            row("teeth", [](const Gear& g)
+            {
+                return g.shape.isCylinder() ? std::string("0 (cylinder)") : std::to_string(g.shape.teeth());
+            });
+            teeth("module [mm]", [](const Gear& g) { return str(g.shape.module()*1e3); });
+            teeth("pressure angle [deg]", [](const Gear& g) { return str(g.shape.pressureAngle()*180/pi); });
+            teeth("profile shift [module]", [](const Gear& g) { return str(g.shape.parameters().profileShift); });
+            teeth("pitch diameter [mm]", [&](const Gear& g) { return mm(2*g.shape.pitchRadius()); });
+            teeth("base diameter [mm]", [&](const Gear& g) { return mm(2*g.shape.baseRadius()); });
             row("tip diameter [mm]", [&](const Gear& g) { return mm(2*g.shape.tipRadius()); });
-            row("root diameter [mm]", [&](const Gear& g) { return mm(2*g.shape.rootRadius()); });
-            row("form diameter [mm]", [&](const Gear& g) { return mm(2*g.shape.formRadius()); });
-            row("tooth on pitch [mm]", [&](const Gear& g) { return mm(g.shape.toothThicknessAtRadius(g.shape.pitchRadius())); });
+            teeth("root diameter [mm]", [&](const Gear& g) { return mm(2*g.shape.rootRadius()); });
+            teeth("form diameter [mm]", [&](const Gear& g) { return mm(2*g.shape.formRadius()); });
+            teeth("tooth on pitch [mm]", [&](const Gear& g) { return mm(g.shape.toothThicknessAtRadius(g.shape.pitchRadius())); });
             row("centre [m]", [](const Gear& g) { return "(" + str(g.centre[0]) + " " + str(g.centre[1]) + ")"; });
             row("phase [deg]", [](const Gear& g) { return str(g.phase*180/pi, 5); });
             row("speed [rpm]", [](const Gear& g)
