@@ -88,6 +88,20 @@ inline Vector2 laminarViscosity(double mb, double muA, double muB, double rhoA,
     return 4*mb*(muA + muB)/(rs*rs)*r2*F/(r2 + eta2)*vab;
 }
 
+// Morris's form on the strain part of v_ab only, doubled (viscousForm
+// strainRate): the pair's rigid rotation (omega_a + omega_b)/4 e_z x r
+// carries no viscous stress (the stress is 2 mu S, and div(2 S) = lap v for
+// incompressible flow), so fluid turning as a body puts no torque into
+// itself or onto a gear. Morris's own form gives lap v as div(S + W): its
+// rotation half is not central and does not conserve angular momentum.
+inline Vector2 strainRateViscosity(double mb, double muA, double muB, double rhoA,
+                                   double rhoB, const Vector2& vab, const Vector2& r,
+                                   double omegaSum, double r2, double eta2, double F)
+{
+    const Vector2 rotation = 0.25*omegaSum*Vector2(-r[1], r[0]);
+    return 2*laminarViscosity(mb, muA, muB, rhoA, rhoB, vab - rotation, r2, eta2, F);
+}
+
 // Monaghan (1992) artificial viscosity, only for approaching pairs:
 //   -m_b Pi_ab grad_a W_ab, Pi_ab = -alpha c0 h (v_ab . r)/(r^2 + eta^2)/rho_ab
 inline Vector2 artificialViscosity(double mb, double alphaC0h, double rhoA,

@@ -43,7 +43,8 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
     scene_(scene),
     kernel_(scene.sph.kernel, scene.h()),
     eos_{scene.oil.rho, 0, scene.sph.backgroundPressure},
-    cells_(kernel_.support(), scene.sph.periodicity)
+    cells_(kernel_.support(), scene.sph.periodicity),
+    strainRateViscosity_(scene.sph.viscousForm == ViscousForm::strainRate && scene.oil.mu > 0)
 {
     // c0 and the default domain come from the start configuration and are
     // kept in the time state, so that a restart uses exactly the same.
@@ -145,7 +146,7 @@ void LeapFrog::sortByCell(ParticleSet& particles)
         for (std::size_t i = 0; i < order.size(); ++i) settling[i] = settling_[order[i]];
         settling_.swap(settling);
     }
-    fields_.resize(particles.size(), scene_.sph.particleShifting > 0);
+    fields_.resize(particles.size(), scene_.sph.particleShifting > 0, strainRateViscosity_);
     const std::size_t n = particles.size();
     fluidBefore_.resize(n + 1);
     fluidBefore_[0] = 0;
@@ -286,6 +287,30 @@ void LeapFrog::computeDensityRates(const ParticleSet& particles)
     }
 }
 
+// The fluid's vorticity omega = dv_y/dx - dv_x/dy = sum_b V_b grad_a W_ab x
+// (v_b - v_a), solids by their ghost velocity (the fluid's field continued
+// into the wall): 2 Omega for a rigid rotation at Omega.
+void LeapFrog::computeVorticity(const ParticleSet& particles)
+{
+    const std::size_t n = particles.size();
+    const double support2 = kernel_.support()*kernel_.support();
+    #pragma omp parallel for schedule(dynamic, 256)
+    for (std::size_t a = 0; a < n; ++a)
+    {
+        if (particles.kind[a] != Kind::fluid) continue;
+        const Vector2 vA = particles.v[a];
+        double omega = 0;
+        cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
+        {
+            const double r2 = r.squaredNorm();
+            if (r2 >= support2 || b == a) return;
+            const Vector2 vB = particles.kind[b] == Kind::fluid ? particles.v[b] : fields_.ghostVelocity[b];
+            omega += particles.mass[b]/particles.rho[b]*kernel_.gradFactor(std::sqrt(r2))*cross(r, vB - vA);
+        });
+        fields_.vorticity[a] = omega;
+    }
+}
+
 void LeapFrog::computeRates(const ParticleSet& particles)
 {
     const std::size_t n = particles.size();
@@ -309,6 +334,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     const double rhoWall = wallsConduct ? scene_.gearMaterial->rho : 1;
     const Vector2 g = scene_.g;
     const bool wallLoad = wallLoadCentre_.has_value();
+    const bool strainRate = strainRateViscosity_;
     // The fluid particle f's acceleration due to solid particle w, r =
     // x_w - x_f: the fluid's pair acceleration is linear in r, so the
     // fluid's own loop (with -r) gives its negative.
@@ -321,8 +347,11 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                                          rhoW, -r, F);
         if (mu > 0)
         {
-            a += laminarViscosity(mW, mu, mu, rhoF, rhoW, particles.v[f] - fields_.ghostVelocity[w],
-                                  r2, eta2, F);
+            const Vector2 vFW = particles.v[f] - fields_.ghostVelocity[w];
+            // The solid continues the fluid's field: its vorticity is the fluid's.
+            a += strainRate ? strainRateViscosity(mW, mu, mu, rhoF, rhoW, vFW, -r,
+                                                  2*fields_.vorticity[f], r2, eta2, F)
+                            : laminarViscosity(mW, mu, mu, rhoF, rhoW, vFW, r2, eta2, F);
         }
         if (alphaC0h > 0)
         {
@@ -341,6 +370,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         if (kindA == Kind::fluid)
         {
             const double pA = particles.p[a];
+            const double omegaA = strainRate ? fields_.vorticity[a] : 0;
             double cpDT = 0;
             Vector2 dv = Vector2::Zero();
             cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
@@ -384,7 +414,13 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                 }
                 const Vector2 vAB = vA - vB;
                 dv += pressureAcceleration(mB, pA, rhoA, pB, rhoB, r, F);
-                if (mu > 0)
+                if (mu > 0 && strainRate)
+                {
+                    const double omegaB = kindB == Kind::fluid ? fields_.vorticity[b] : omegaA;
+                    dv += strainRateViscosity(mB, mu, mu, rhoA, rhoB, vA - vViscous, r,
+                                              omegaA + omegaB, r2, eta2, F);
+                }
+                else if (mu > 0)
                 {
                     dv += laminarViscosity(mB, mu, mu, rhoA, rhoB, vA - vViscous, r2, eta2, F);
                 }
@@ -771,6 +807,7 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     }
     const auto t2 = Clock::now();
     extrapolateToSolids(particles, time_);
+    if (strainRateViscosity_) computeVorticity(particles);
     const auto t3 = Clock::now();
     computeRates(particles);
     state.extra[maxAccelerationKey] = checkRates(particles);

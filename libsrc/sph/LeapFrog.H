@@ -118,6 +118,7 @@ private:
     void sortByCell(ParticleSet& particles);
     void extrapolateToSolids(const ParticleSet& particles, double t);
     void computeDensityRates(const ParticleSet& particles);
+    void computeVorticity(const ParticleSet& particles);
     void computeRates(const ParticleSet& particles);
     // Stops the run on a non-finite rate; returns the largest fluid
     // acceleration (the next step's force limit).
@@ -139,6 +140,8 @@ private:
     StepFields fields_;
     std::vector<GearLoad> gearLoads_;
     std::optional<Vector2> wallLoadCentre_;
+    // viscousForm strainRate with a viscous fluid: a vorticity pass per step.
+    bool strainRateViscosity_ = false;
     GearLoad wallLoad_;
     StepDiagnostics diagnostics_;
     StepTimings timings_;

@@ -16,6 +16,8 @@ SphParameters SphParameters::read(const std::filesystem::path& file)
         dict.fail("hOverDx", "hOverDx must lie in [1, 3]",
             "the paper found 0.8 unstable and 1.2 as accurate as 2.0 at half the cost");
     }
+    s.viscousForm = dict.getWordOrDefault("viscousForm", {"Morris", "strainRate"}, "Morris") == "strainRate"
+                  ? ViscousForm::strainRate : ViscousForm::Morris;
     s.alpha = dict.getOrDefault<double>("artificialViscosity", s.alpha);
     s.delta = dict.getOrDefault<double>("densityDiffusion", s.delta);
     if (s.alpha < 0) dict.fail("artificialViscosity", "artificialViscosity must be >= 0");

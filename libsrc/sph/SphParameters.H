@@ -20,10 +20,19 @@ enum class WallHeat
     conducting         // solids of constant/gearProperties, warming and cooling
 };
 
+// The physical viscous term (model.md §2).
+enum class ViscousForm
+{
+    Morris,     // Morris et al. (1997), as the paper (default)
+    strainRate  // the same on the strain part of v_ab: conserves angular
+                // momentum to leading order (torque on turning bodies)
+};
+
 struct SphParameters
 {
     KernelType kernel = KernelType::wendlandC2;  // kernel  WendlandC2 | cubicSpline
     double hOverDx = 1.2;           // hOverDx               h/dx [-]
+    ViscousForm viscousForm = ViscousForm::Morris;  // viscousForm  Morris | strainRate
     double alpha = 0.01;            // artificialViscosity   Monaghan alpha [-] (0 = off)
     double delta = 0.1;             // densityDiffusion      delta-SPH delta [-] (0 = off)
     std::optional<double> c0;       // c0                    [m/s]; else c0Factor x V_max

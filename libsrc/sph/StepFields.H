@@ -26,6 +26,7 @@ struct StepFields
     std::vector<Vector2> dvdt;            // [m/s^2]
     std::vector<double> dTdt;             // [K/s]
     std::vector<Vector2> fluidForce;      // on solid particles [N/m]
+    std::vector<double> vorticity;        // fluid, viscousForm strainRate [1/s]
 
     // Particle shifting: grad C and the position divergence sum_b V_b
     // r_ab . grad_a W_ab (2 inside the fluid, about 1 at a free surface).
@@ -33,7 +34,7 @@ struct StepFields
     std::vector<double> positionDivergence;      // [-]
     std::vector<Eigen::Matrix2d> velocityGradient; // grad v, (i, j) = d v_j/d x_i [1/s]
 
-    void resize(std::size_t n, bool shifting)
+    void resize(std::size_t n, bool shifting, bool vorticityNeeded)
     {
         solidPressure.resize(n);
         solidDensity.resize(n);
@@ -44,6 +45,7 @@ struct StepFields
         dvdt.resize(n);
         dTdt.resize(n);
         fluidForce.resize(n);
+        vorticity.resize(vorticityNeeded ? n : 0);
         concentrationGradient.resize(shifting ? n : 0);
         positionDivergence.resize(shifting ? n : 0);
         velocityGradient.resize(shifting ? n : 0);

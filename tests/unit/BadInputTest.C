@@ -305,6 +305,8 @@ std::vector<BadCase> badCases()
      {"periodic directions are x and y", "'z'"}},
     {"sphDictNegativeParticleShifting", Base::tank, "gearSPHFoam", add(sph, "particleShifting -1;"), {}, sph,
      {"particleShifting must lie in [0, 10]", "Sun et al. (2017) use 4"}},
+    {"sphDictBadViscousForm", Base::tank, "gearSPHFoam", add(sph, "viscousForm Newtonian;"), {}, sph,
+     {"invalid 'viscousForm' value 'Newtonian'", "strainRate"}},
     {"sphDictBadWallHeat", Base::tank, "gearSPHFoam", add(sph, "wallHeat insulated;"), {}, sph,
      {"invalid 'wallHeat' value 'insulated'", "fixedTemperature"}},
     {"sphDictConductingWallsWithoutGearProperties", Base::tank, "gearSPHFoam",

@@ -114,3 +114,28 @@ TEST(CellList, findsExactlyTheBruteForceNeighbours)
         }
     }
 }
+
+// The strain-rate viscous form: a rigidly turning pair feels no viscous
+// force; on a lattice, for a linear velocity field v = G x, it gives what
+// Morris's form gives for the strain part (G + G^T)/2 doubled, so that a
+// pure shear (whose strain and rotation halves are equal) gets Morris's force.
+TEST(Viscosity, strainRateFormIgnoresRigidRotationAndMatchesMorrisOnShear)
+{
+    const Kernel kernel(KernelType::wendlandC2, 1.2);
+    const double eta2 = 0.01*1.44, omega = 3.0;
+    for (const Vector2& r : {Vector2(0.7, 0.3), Vector2(-1.1, 0.9), Vector2(0.2, -1.8)})
+    {
+        const double r2 = r.squaredNorm(), F = kernel.gradFactor(r.norm());
+        const Vector2 rigid = omega*Vector2(-r[1], r[0]);  // v_a - v_b for rotation at omega
+        const Vector2 f = strainRateViscosity(1.0, 0.1, 0.1, 1.0, 1.0, rigid, r, 2*2*omega, r2, eta2, F);
+        EXPECT_NEAR(f.norm(), 0, 1e-15) << r.transpose();
+        // Shear v = (gamma y, 0): vorticity -gamma; strain part of v_ab is
+        // (gamma r_y/2, gamma r_x/2).
+        const double gamma = 2.0;
+        const Vector2 shear(gamma*r[1], 0);
+        const Vector2 strainPart(0.5*gamma*r[1], 0.5*gamma*r[0]);
+        const Vector2 g = strainRateViscosity(1.0, 0.1, 0.1, 1.0, 1.0, shear, r, -2*gamma, r2, eta2, F);
+        const Vector2 expected = 2*laminarViscosity(1.0, 0.1, 0.1, 1.0, 1.0, strainPart, r2, eta2, F);
+        EXPECT_NEAR((g - expected).norm(), 0, 1e-12) << r.transpose();
+    }
+}

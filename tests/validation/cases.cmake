@@ -22,3 +22,43 @@ gearsph_validation(taylorGreen validation/taylorGreen checkTaylorGreen validatio
 # A jet onto a turning gear, no gravity: exact fluid balance, no fluid in
 # the gear, the jet reaches the tooth root at V_jet/V_tip = 2.
 gearsph_validation(jetOnGear validation/jetOnGear checkJetOnGear validation 300)
+
+# Hard cases (label stability), coarse: the paper's gear pair at dx 4 mm
+# (module 8 mm, 30/22 teeth: the same size), checked by checkStability for
+# finite fields, no fluid in a gear or behind a wall, density within
+# maxDensityVariation and an exact fluid balance. Full-resolution variants:
+# the same edits without dx/module/teeth; the long run is pool10x with
+# endTime 0.8 (two turns of the wheel at 150 rpm).
+set(stabilityGears
+  system/particleGenDict dx 4e-3
+  system/gearDict gears/wheel/module 8e-3
+  system/gearDict gears/wheel/teeth 30
+  system/gearDict gears/pinion/module 8e-3
+  system/gearDict gears/pinion/teeth 22
+  system/sphDict settleTime 0.02)
+# The gears at 10x the paper's speed in the pool, started suddenly.
+gearsph_validation(pool10x oilPool checkStability stability 600 ${stabilityGears}
+  system/gearDict gears/wheel/speed 150
+  system/controlDict endTime 0.04
+  system/controlDict writeInterval 0.01)
+# The same, ramped up over 0.01 s.
+gearsph_validation(pool10xRamped oilPool checkStability stability 600 ${stabilityGears}
+  system/gearDict gears/wheel/speed 150
+  system/gearDict gears/wheel/rampTime 0.01
+  system/controlDict endTime 0.04
+  system/controlDict writeInterval 0.01)
+# 100x: tips at 20 m/s through the pool.
+gearsph_validation(pool100x oilPool checkStability stability 600 ${stabilityGears}
+  system/gearDict gears/wheel/speed 1500
+  system/controlDict endTime 0.004
+  system/controlDict writeInterval 0.001)
+# No pool: the jet onto the gears at 10x speed.
+gearsph_validation(jet10xGears oilJet checkStability stability 600 ${stabilityGears}
+  system/sphDict settleTime 0
+  system/gearDict gears/wheel/speed 150
+  system/controlDict endTime 0.12
+  system/controlDict writeInterval 0.02)
+# A jet at 10 m/s onto the turning teeth (5x their tip speed).
+gearsph_validation(jet10ms validation/jetOnGear checkStability stability 600
+  system/jetDict speed 10
+  system/controlDict endTime 0.006)

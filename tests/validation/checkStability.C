@@ -1,0 +1,74 @@
+// Hard cases (issue "Robustness"): a run that reached its end time is
+// checked at every write for
+//   - finite positions, velocities, densities, pressures and temperatures;
+//   - no fluid particle inside a gear or behind a tank wall;
+//   - max |rho/rho0 - 1| of the fluid within the case's maxDensityVariation;
+//   - every fluid particle accounted for: at t = 0 + inserted - removed -
+//     present = 0 (particles leaving the domain are counted, never lost).
+
+#include "ValidationReport.H"
+
+#include "case/Case.H"
+#include "sph/Scene.H"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace gearSPH;
+
+int main(int argc, char* argv[])
+{
+    return runGuarded([&]
+    {
+        if (argc != 2) throw FatalError("usage: checkStability CASE");
+        const Case run(argv[1]);
+        const Scene scene = Scene::read(run);
+        const std::vector<TimeDirectory> times = requireTimes(run.dir());
+        ValidationReport report("hard case " + run.dir().filename().string(), run.dir());
+
+        long notFinite = 0, insideGears = 0, behindWalls = 0;
+        double worstDensity = 0, worstImbalance = 0, removed = 0, inserted = 0;
+        for (const TimeDirectory& time : times)
+        {
+            TimeState state;
+            const ParticleSet p = readTimeFolder(time.path, &state);
+            long fluid = 0;
+            for (std::size_t i = 0; i < p.size(); ++i)
+            {
+                const bool finite = p.x[i].allFinite() && p.v[i].allFinite() && std::isfinite(p.rho[i])
+                                 && std::isfinite(p.p[i]) && std::isfinite(p.T[i]);
+                notFinite += !finite;
+                if (p.kind[i] != Kind::fluid) continue;
+                ++fluid;
+                worstDensity = std::max(worstDensity, std::abs(p.rho[i]/scene.oil.rho - 1));
+                for (const Gear& gear : scene.gears) insideGears += gear.contains(p.x[i], time.value);
+                if (scene.tank) behindWalls += scene.tank->behindWall(p.x[i]);
+            }
+            const auto extra = [&](const char* key)
+            {
+                const auto found = state.extra.find(key);
+                return found == state.extra.end() ? 0.0 : found->second;
+            };
+            if (time.value > 0 && state.extra.count("fluidAtStart"))
+            {
+                inserted = extra("jet.inserted");
+                removed = extra("removed");
+                worstImbalance = std::max(worstImbalance,
+                    std::abs(extra("fluidAtStart") + inserted - removed - fluid));
+            }
+        }
+        char text[200];
+        std::snprintf(text, sizeof text, "%zu writes to t = %s s; %.0f fluid particles inserted, "
+                      "%.0f removed (left the domain or squeezed out of the mesh)",
+                      times.size(), times.back().name.c_str(), inserted, removed);
+        report.note(text);
+        report.check("max |rho/rho0 - 1| of the fluid over all writes", worstDensity,
+                     scene.sph.maxDensityVariation);
+        report.check("particles with a non-finite field", static_cast<double>(notFinite), 0);
+        report.check("fluid particles inside a gear, over all writes", static_cast<double>(insideGears), 0);
+        report.check("fluid particles behind a tank wall, over all writes",
+                     static_cast<double>(behindWalls), 0);
+        report.check("fluid balance: |t=0 + inserted - removed - present|", worstImbalance, 0);
+        return report.finish();
+    });
+}
