@@ -372,6 +372,26 @@ TEST(SolverRun, wallsCarryTheWeightOfFluidAtRest)
     EXPECT_NE(r.log.find(balance), std::string::npos) << r.log;
 }
 
+// Gears at ten times the paper's speed started suddenly would compress the
+// oil they strike by Omega r_b/c0 ~ 9 %: refused before the first step,
+// naming the gear's entry and what would do, with nothing written.
+TEST(SolverRun, refusesASuddenStartThatWouldCompressTheOilBeyondTheBound)
+{
+    const fs::path c = gearPair("suddenStart");
+    setEntry(c/"system/gearDict", "gears/wheel/speed", "150");
+    const Result r = run("gearSPHFoam", c);
+    EXPECT_FALSE(r.ok()) << describe(r);
+    EXPECT_NE(r.log.find("gear 'wheel' starts at full speed (rampTime 0)"), std::string::npos) << r.log;
+    EXPECT_NE(r.log.find("system/gearDict"), std::string::npos) << r.log;
+    EXPECT_NE(r.log.find("ramp the speed up"), std::string::npos) << r.log;
+    EXPECT_EQ(joined(timeNames(c)), "0");
+    // Ramped, the same gears start.
+    setEntry(c/"system/gearDict", "gears/wheel/rampTime", "0.01");
+    setEntry(controlDict(c), "endTime", "2e-4");
+    const Result ramped = run("gearSPHFoam", c);
+    EXPECT_TRUE(ramped.ok()) << describe(ramped);
+}
+
 TEST(SolverRun, endTimeIsAlwaysWritten)
 {
     // Not a multiple of writeInterval, with each writeControl.

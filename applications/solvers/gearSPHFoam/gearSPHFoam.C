@@ -77,6 +77,33 @@ void writeState(const Case& run, const RunTime& runTime, const ParticleSet& part
     runTime.purge(state.value);
 }
 
+// A gear at full speed from t = 0 strikes the oil with its flanks; on an
+// involute flank the normal velocity is Omega r_b everywhere, and an impulse
+// at that speed compresses the oil by about Omega r_b/c0 (the acoustic
+// jump). Beyond maxDensityVariation the run would stop in its first steps:
+// say so up front, with what would do. (A plain cylinder's surface moves
+// tangentially and strikes nothing.)
+void refuseSuddenStartBeyondBound(const Case& run, const Scene& scene, double c0)
+{
+    for (const Gear& gear : scene.gears)
+    {
+        if (gear.rampTime > 0 || gear.shape.isCylinder()) continue;
+        const double normal = std::abs(gear.omega)*gear.shape.baseRadius();
+        const double jump = normal/c0;
+        if (jump <= scene.sph.maxDensityVariation) continue;
+        const Dictionary gearDict = Dictionary::read(run.system("gearDict"));
+        char text[400], hint[300];
+        std::snprintf(text, sizeof text, "gear '%s' starts at full speed (rampTime 0): its flanks "
+                      "strike the oil at Omega r_b = %.3g m/s, which compresses it by about "
+                      "Omega r_b/c0 = %.3g, beyond maxDensityVariation %.3g (c0 = %.4g m/s)",
+                      gear.name.c_str(), normal, jump, scene.sph.maxDensityVariation, c0);
+        std::snprintf(hint, sizeof hint, "ramp the speed up (rampTime in gears/%s; a few ms does), "
+                      "or raise c0 to at least %.3g m/s (sphDict c0 or c0Factor)",
+                      gear.name.c_str(), normal/scene.sph.maxDensityVariation);
+        throw FatalError(text, gearDict.subDict("gears").where(gear.name), hint);
+    }
+}
+
 }  // namespace
 
 int main(int argc, char* argv[])
@@ -105,6 +132,7 @@ int main(int argc, char* argv[])
         std::printf("Domain (%g %g) to (%g %g) m: fluid leaving it is removed and counted\n",
             integrator.domainMin()[0], integrator.domainMin()[1],
             integrator.domainMax()[0], integrator.domainMax()[1]);
+        if (state.index == 0) refuseSuddenStartBeyondBound(*run, scene, integrator.c0());
         if (scene.sph.particleShifting > 0)
         {
             std::printf("Particle shifting: dr = -%g h V_max dt grad C (Lind et al. 2012), "
