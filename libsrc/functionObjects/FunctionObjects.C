@@ -114,7 +114,7 @@ WallForces::WallForces(const Case& run, const Dictionary& dict, const std::strin
 :
     FunctionObject(run, dict, name, startTime), centre_(dict.get<Vector2>("centre"))
 {
-    integrator.computeWallLoad(centre_);
+    integrator.computeWallLoad();
 }
 
 void WallForces::writeHeader()
@@ -127,10 +127,12 @@ void WallForces::writeHeader()
 
 void WallForces::write(const TimeState& state, const ParticleSet&, const LeapFrog& integrator)
 {
+    // The integrator's torque is about the origin: T_c = T_0 - c x F.
     const GearLoad& load = integrator.wallLoad();
+    const double torque = load.torque - (centre_[0]*load.force[1] - centre_[1]*load.force[0]);
     char text[128];
     std::snprintf(text, sizeof text, "%.9g\t%.9g\t%.9g\t%.9g\n", state.value, load.force[0],
-                  load.force[1], load.torque);
+                  load.force[1], torque);
     file() << text;
 }
 

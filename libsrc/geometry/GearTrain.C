@@ -297,6 +297,11 @@ std::vector<Gear> readGears(const Dictionary& gearDict)
             // Shape. Angles are written in degrees, lengths in metres, the
             // tooth proportions in modules.
             InvoluteGearParameters p;
+            if (!d.found("teeth"))
+            {
+                gears.fail(name, "gear '" + name + "' has neither teeth nor radius",
+                       "give teeth and module for a toothed gear, or radius for a plain cylinder");
+            }
             p.teeth = d.get<int>("teeth");                         // [-]
             if (p.teeth <= 0)
             {

@@ -333,7 +333,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     const bool wallsConduct = heat && wallHeat == WallHeat::conducting;
     const double rhoWall = wallsConduct ? scene_.gearMaterial->rho : 1;
     const Vector2 g = scene_.g;
-    const bool wallLoad = wallLoadCentre_.has_value();
+    const bool wallLoad = wallLoadWanted_;
     const bool strainRate = strainRateViscosity_;
     // The fluid particle f's acceleration due to solid particle w, r =
     // x_w - x_f: the fluid's pair acceleration is linear in r, so the
@@ -520,7 +520,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         {
             if (particles.kind[i] != Kind::wall) continue;
             wallLoad_.force += fields_.fluidForce[i];
-            wallLoad_.torque += cross(particles.x[i] - *wallLoadCentre_, fields_.fluidForce[i]);
+            wallLoad_.torque += cross(particles.x[i], fields_.fluidForce[i]);
         }
     }
     for (std::size_t i = 0; i < n; ++i)
@@ -533,9 +533,9 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     }
 }
 
-void LeapFrog::computeWallLoad(const Vector2& centre)
+void LeapFrog::computeWallLoad()
 {
-    wallLoadCentre_ = centre;
+    wallLoadWanted_ = true;
 }
 
 double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT,

@@ -99,9 +99,10 @@ public:
     const StepDiagnostics& diagnostics() const { return diagnostics_; }
     const StepTimings& timings() const { return timings_; }
     const std::vector<GearLoad>& gearLoads() const { return gearLoads_; }
-    // The fluid load on all walls together, torque about `centre`: computed
-    // from the next step on (only when asked, as a wallForces output does).
-    void computeWallLoad(const Vector2& centre);
+    // The fluid load on all walls together, torque about the origin:
+    // computed from the next step on (only when asked, as a wallForces
+    // output does; it moves the torque to its own centre).
+    void computeWallLoad();
     const GearLoad& wallLoad() const { return wallLoad_; }
 
     // Fluid particles inside a gear or behind a tank wall (must stay zero),
@@ -139,7 +140,7 @@ private:
     CellList cells_;
     StepFields fields_;
     std::vector<GearLoad> gearLoads_;
-    std::optional<Vector2> wallLoadCentre_;
+    bool wallLoadWanted_ = false;
     // viscousForm strainRate with a viscous fluid: a vorticity pass per step.
     bool strainRateViscosity_ = false;
     GearLoad wallLoad_;

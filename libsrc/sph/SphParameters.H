@@ -46,7 +46,9 @@ struct SphParameters
     // particleShifting [-]: A of Lind et al.'s (2012) shifting, each step
     // dr = -A h V_max dt grad C (Sun et al. 2017 take A = 4), which keeps
     // particles from clumping where the flow strains the lattice; no shift
-    // at a free surface. 0 = off.
+    // where sum_b V_b r.grad W < 1.5 (at a free surface); the rows just
+    // below a surface are still shifted, so it is meant for confined flows
+    // (Taylor-Green) until the normal part is taken out there. 0 = off.
     double particleShifting = 0;
     bool heatTransfer = true;       // heatTransfer          on | off
     WallHeat wallHeat = WallHeat::adiabatic;  // wallHeat  adiabatic | fixedTemperature | conducting

@@ -330,6 +330,8 @@ TEST(GearTrain, rejectsACylinderWithTeethDataOrAMeshingPartner)
     e = readError("gears { roller { radius 0.05; module 4e-3; centre (0 0 0); speed 10;"
                   " sense clockwise; temperature 300; } }");
     EXPECT_NE(e.find("'module' describes teeth"), std::string::npos) << e;
+    e = readError("gears { roller { centre (0 0 0); speed 10; sense clockwise; temperature 300; } }");
+    EXPECT_NE(e.find("neither teeth nor radius"), std::string::npos) << e;
     e = readError("gears { roller { radius -0.05; centre (0 0 0); speed 10; sense clockwise; temperature 300; } }");
     EXPECT_NE(e.find("radius"), std::string::npos) << e;
     e = readError("gears { " + cylinder + " gear { teeth 20; module 4e-3; meshWith roller; temperature 300; } }");

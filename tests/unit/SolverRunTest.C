@@ -348,6 +348,8 @@ TEST(SolverRun, wallsCarryTheWeightOfFluidAtRest)
     const fs::path c = hydrostatic("wallForces");
     setEntry(controlDict(c), "functions/walls/type", "wallForces");
     setEntry(controlDict(c), "functions/walls/centre", "(0 0 0)");
+    setEntry(controlDict(c), "functions/wallsAboutOne/type", "wallForces");
+    setEntry(controlDict(c), "functions/wallsAboutOne/centre", "(1 0 0)");
     const Result r = run("gearSPHFoam", c);
     ASSERT_TRUE(r.ok()) << describe(r);
     double mass = 0;
@@ -366,6 +368,15 @@ TEST(SolverRun, wallsCarryTheWeightOfFluidAtRest)
     EXPECT_NEAR(t, 0.02, 1e-12);
     EXPECT_NEAR(fy, -weight, 0.02*weight) << "walls carry " << -fy << " N/m of " << weight;
     EXPECT_NEAR(fx, 0, 0.01*weight);
+    // Each output takes the torque about its own centre: T_c = T_0 - c x F.
+    std::istringstream other(readFile(c/"postProcessing/wallsAboutOne/0/wallForces.dat"));
+    std::string otherLast;
+    while (std::getline(other, line)) if (!line.empty() && line[0] != '#') otherLast = line;
+    std::istringstream otherRow(otherLast);
+    double t1 = 0, fx1 = 0, fy1 = 0, torque1 = 0;
+    ASSERT_TRUE(otherRow >> t1 >> fx1 >> fy1 >> torque1) << otherLast;
+    EXPECT_EQ(fy1, fy);
+    EXPECT_NEAR(torque1, torque - fy, 1e-8*(std::abs(torque) + std::abs(fy)));  // 9 printed digits
     const std::size_t fluid = start.count(Kind::fluid);
     const std::string balance = "fluid balance: " + std::to_string(fluid) + " at t = 0 + 0 inserted - 0 removed - "
                               + std::to_string(fluid) + " present = 0";

@@ -33,10 +33,11 @@ int main(int argc, char* argv[])
         if (argc != 2) throw FatalError("usage: checkJetOnGear CASE");
         const Case run(argv[1]);
         const Scene scene = Scene::read(run);
-        if (scene.gears.size() != 1 || !scene.jet)
+        if (scene.gears.size() != 1 || !scene.jet || scene.gears.front().shape.isCylinder()
+            || scene.gears.front().omega == 0)
         {
-            throw FatalError("checkJetOnGear: the case needs one gear (system/gearDict) and a jet "
-                             "(system/jetDict)");
+            throw FatalError("checkJetOnGear: the case needs one turning toothed gear "
+                             "(system/gearDict) and a jet (system/jetDict)");
         }
         const Gear& gear = scene.gears.front();
         const Jet& jet = *scene.jet;

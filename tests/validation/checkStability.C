@@ -49,8 +49,13 @@ int main(int argc, char* argv[])
                 const auto found = state.extra.find(key);
                 return found == state.extra.end() ? 0.0 : found->second;
             };
-            if (time.value > 0 && state.extra.count("fluidAtStart"))
+            if (time.value > 0)
             {
+                if (!state.extra.count("fluidAtStart"))
+                {
+                    throw FatalError("checkStability: " + time.path.string()
+                                     + "/uniform/time has no fluidAtStart (written by gearSPHFoam)");
+                }
                 inserted = extra("jet.inserted");
                 removed = extra("removed");
                 worstImbalance = std::max(worstImbalance,

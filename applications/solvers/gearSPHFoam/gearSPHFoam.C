@@ -82,12 +82,21 @@ void writeState(const Case& run, const RunTime& runTime, const ParticleSet& part
 // at that speed compresses the oil by about Omega r_b/c0 (the acoustic
 // jump). Beyond maxDensityVariation the run would stop in its first steps:
 // say so up front, with what would do. (A plain cylinder's surface moves
-// tangentially and strikes nothing.)
-void refuseSuddenStartBeyondBound(const Case& run, const Scene& scene, double c0)
+// tangentially and strikes nothing; a gear with no oil within reach of
+// its teeth at the start strikes none either.)
+void refuseSuddenStartBeyondBound(const Case& run, const Scene& scene, const ParticleSet& particles,
+                                  double c0)
 {
     for (const Gear& gear : scene.gears)
     {
         if (gear.rampTime > 0 || gear.shape.isCylinder()) continue;
+        const double reach = gear.shape.tipRadius() + 2*scene.h();
+        bool oilNear = false;
+        for (std::size_t i = 0; i < particles.size() && !oilNear; ++i)
+        {
+            oilNear = particles.kind[i] == Kind::fluid && (particles.x[i] - gear.centre).norm() < reach;
+        }
+        if (!oilNear) continue;
         const double normal = std::abs(gear.omega)*gear.shape.baseRadius();
         const double jump = normal/c0;
         if (jump <= scene.sph.maxDensityVariation) continue;
@@ -132,11 +141,12 @@ int main(int argc, char* argv[])
         std::printf("Domain (%g %g) to (%g %g) m: fluid leaving it is removed and counted\n",
             integrator.domainMin()[0], integrator.domainMin()[1],
             integrator.domainMax()[0], integrator.domainMax()[1]);
-        if (state.index == 0) refuseSuddenStartBeyondBound(*run, scene, integrator.c0());
+        if (state.index == 0) refuseSuddenStartBeyondBound(*run, scene, particles, integrator.c0());
         if (scene.sph.particleShifting > 0)
         {
-            std::printf("Particle shifting: dr = -%g h V_max dt grad C (Lind et al. 2012), "
-                        "none at free surfaces\n", scene.sph.particleShifting);
+            std::printf("Particle shifting: dr = -%g h V_max dt grad C (Lind et al. 2012), none at "
+                        "free surfaces (the rows below one are shifted: meant for confined flows)\n",
+                        scene.sph.particleShifting);
         }
         if (state.index == 0 && scene.sph.hydrostaticStart)
         {
