@@ -114,7 +114,7 @@ WallForces::WallForces(const Case& run, const Dictionary& dict, const std::strin
 :
     FunctionObject(run, dict, name, startTime), centre_(dict.get<Vector2>("centre"))
 {
-    integrator.computeWallLoad();
+    integrator.requestWallLoad();
 }
 
 void WallForces::writeHeader()

@@ -28,6 +28,7 @@ Vector2 perpendicular(const Vector2& a)
 const char* const jetTopRowKey = "jet.topRowDistance";
 const char* const jetInsertedKey = "jet.inserted";
 const char* const removedKey = "removed";
+const char* const fluidAtStartKey = "fluidAtStart";
 // Of them, oil squeezed out of a closing pocket between meshing teeth.
 const char* const squeezedKey = "squeezedOutOfMesh";
 // Fluid put back out of the gears since t = 0, and the deepest it had gone.
@@ -335,6 +336,14 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     const Vector2 g = scene_.g;
     const bool wallLoad = wallLoadWanted_;
     const bool strainRate = strainRateViscosity_;
+    // The physical viscous term of sphDict's viscousForm (mu > 0); omegaSum
+    // is only read by strainRate.
+    auto viscous = [&](double mB, double rhoA, double rhoB, const Vector2& vab, const Vector2& r,
+                       double omegaSum, double r2, double F)
+    {
+        return strainRate ? strainRateViscosity(mB, mu, mu, rhoA, rhoB, vab, r, omegaSum, r2, eta2, F)
+                          : laminarViscosity(mB, mu, mu, rhoA, rhoB, vab, r2, eta2, F);
+    };
     // The fluid particle f's acceleration due to solid particle w, r =
     // x_w - x_f: the fluid's pair acceleration is linear in r, so the
     // fluid's own loop (with -r) gives its negative.
@@ -347,11 +356,9 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                                          rhoW, -r, F);
         if (mu > 0)
         {
-            const Vector2 vFW = particles.v[f] - fields_.ghostVelocity[w];
             // The solid continues the fluid's field: its vorticity is the fluid's.
-            a += strainRate ? strainRateViscosity(mW, mu, mu, rhoF, rhoW, vFW, -r,
-                                                  2*fields_.vorticity[f], r2, eta2, F)
-                            : laminarViscosity(mW, mu, mu, rhoF, rhoW, vFW, r2, eta2, F);
+            const double omegaSum = strainRate ? 2*fields_.vorticity[f] : 0;
+            a += viscous(mW, rhoF, rhoW, particles.v[f] - fields_.ghostVelocity[w], -r, omegaSum, r2, F);
         }
         if (alphaC0h > 0)
         {
@@ -414,15 +421,10 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                 }
                 const Vector2 vAB = vA - vB;
                 dv += pressureAcceleration(mB, pA, rhoA, pB, rhoB, r, F);
-                if (mu > 0 && strainRate)
+                if (mu > 0)
                 {
-                    const double omegaB = kindB == Kind::fluid ? fields_.vorticity[b] : omegaA;
-                    dv += strainRateViscosity(mB, mu, mu, rhoA, rhoB, vA - vViscous, r,
-                                              omegaA + omegaB, r2, eta2, F);
-                }
-                else if (mu > 0)
-                {
-                    dv += laminarViscosity(mB, mu, mu, rhoA, rhoB, vA - vViscous, r2, eta2, F);
+                    const double omegaB = strainRate && kindB == Kind::fluid ? fields_.vorticity[b] : omegaA;
+                    dv += viscous(mB, rhoA, rhoB, vA - vViscous, r, omegaA + omegaB, r2, F);
                 }
                 if (alphaC0h > 0)
                 {
@@ -513,18 +515,14 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         gearLoads_[k] = GearLoad{};
         gearLoads_[k].omega = scene_.gears[k].angularVelocity(time_);
     }
-    if (wallLoad)
+    wallLoad_ = GearLoad{};
+    for (std::size_t i = 0; i < n; ++i)
     {
-        wallLoad_ = GearLoad{};
-        for (std::size_t i = 0; i < n; ++i)
+        if (wallLoad && particles.kind[i] == Kind::wall)
         {
-            if (particles.kind[i] != Kind::wall) continue;
             wallLoad_.force += fields_.fluidForce[i];
             wallLoad_.torque += cross(particles.x[i], fields_.fluidForce[i]);
         }
-    }
-    for (std::size_t i = 0; i < n; ++i)
-    {
         if (particles.kind[i] != Kind::gear) continue;
         GearLoad& load = gearLoads_[particles.body[i]];
         const Vector2& f = fields_.fluidForce[i];
@@ -533,9 +531,27 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     }
 }
 
-void LeapFrog::computeWallLoad()
+void LeapFrog::requestWallLoad()
 {
     wallLoadWanted_ = true;
+}
+
+void recordFluidAtStart(const ParticleSet& particles, TimeState& state)
+{
+    state.extra[fluidAtStartKey] = static_cast<double>(particles.count(Kind::fluid));
+}
+
+std::optional<FluidBalance> fluidBalance(const ParticleSet& particles, const TimeState& state)
+{
+    const auto start = state.extra.find(fluidAtStartKey);
+    if (start == state.extra.end()) return std::nullopt;
+    auto counter = [&](const char* key)
+    {
+        const auto found = state.extra.find(key);
+        return found == state.extra.end() ? 0.0 : found->second;
+    };
+    return FluidBalance{start->second, counter(jetInsertedKey), counter(removedKey),
+                        static_cast<double>(particles.count(Kind::fluid))};
 }
 
 double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT,

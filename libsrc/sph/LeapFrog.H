@@ -37,6 +37,20 @@ struct GearLoad
     double power() const { return torque*omega; }  // [W/m]
 };
 
+// Every fluid particle accounted for since t = 0, from the counters the
+// integrator keeps in the time state: at t = 0 + inserted (jet rows) -
+// removed (left the domain, squeezed out of the mesh) = present.
+struct FluidBalance
+{
+    double atStart = 0, inserted = 0, removed = 0, present = 0;
+    double imbalance() const { return atStart + inserted - removed - present; }
+};
+// Records the fluid present as the balance's start (at t = 0, after any
+// settling).
+void recordFluidAtStart(const ParticleSet& particles, TimeState& state);
+// Nothing for a state written before the start was recorded.
+std::optional<FluidBalance> fluidBalance(const ParticleSet& particles, const TimeState& state);
+
 struct StepDiagnostics
 {
     double maxSpeed = 0;             // fluid max |v| [m/s]
@@ -102,7 +116,7 @@ public:
     // The fluid load on all walls together, torque about the origin:
     // computed from the next step on (only when asked, as a wallForces
     // output does; it moves the torque to its own centre).
-    void computeWallLoad();
+    void requestWallLoad();
     const GearLoad& wallLoad() const { return wallLoad_; }
 
     // Fluid particles inside a gear or behind a tank wall (must stay zero),

@@ -329,6 +329,15 @@ std::string endTimeName(const std::string& log)
     return log.substr(begin, log.find(' ', begin) - begin);
 }
 
+// The last data row of a function object's .dat file ("" if none).
+std::string lastRow(const fs::path& file)
+{
+    std::istringstream table(readFile(file));
+    std::string line, last;
+    while (std::getline(table, line)) if (!line.empty() && line[0] != '#') last = line;
+    return last;
+}
+
 bool hasTimeAfter(const fs::path& c, double t)
 {
     const std::vector<TimeDirectory> times = findTimes(c);
@@ -337,9 +346,7 @@ bool hasTimeAfter(const fs::path& c, double t)
 
 }  // namespace
 
-// ------------------------------------------------------------ restart
-
-// ------------------------------------------------------------ loads and balance
+// ------------------------------------------------------------ loads, balance, refused starts
 
 // The fluid at rest in the tank: the walls carry its weight (wallForces),
 // and the fluid balance of every write is exact.
@@ -358,23 +365,17 @@ TEST(SolverRun, wallsCarryTheWeightOfFluidAtRest)
     {
         if (start.kind[i] == Kind::fluid) mass += start.mass[i];
     }
-    std::istringstream table(readFile(c/"postProcessing/walls/0/wallForces.dat"));
-    std::string line, last;
-    while (std::getline(table, line)) if (!line.empty() && line[0] != '#') last = line;
-    std::istringstream row(last);
     double t = 0, fx = 0, fy = 0, torque = 0;
-    ASSERT_TRUE(row >> t >> fx >> fy >> torque) << last;
+    const std::string last = lastRow(c/"postProcessing/walls/0/wallForces.dat");
+    ASSERT_TRUE(std::istringstream(last) >> t >> fx >> fy >> torque) << last;
     const double weight = mass*9.81;
     EXPECT_NEAR(t, 0.02, 1e-12);
     EXPECT_NEAR(fy, -weight, 0.02*weight) << "walls carry " << -fy << " N/m of " << weight;
     EXPECT_NEAR(fx, 0, 0.01*weight);
     // Each output takes the torque about its own centre: T_c = T_0 - c x F.
-    std::istringstream other(readFile(c/"postProcessing/wallsAboutOne/0/wallForces.dat"));
-    std::string otherLast;
-    while (std::getline(other, line)) if (!line.empty() && line[0] != '#') otherLast = line;
-    std::istringstream otherRow(otherLast);
     double t1 = 0, fx1 = 0, fy1 = 0, torque1 = 0;
-    ASSERT_TRUE(otherRow >> t1 >> fx1 >> fy1 >> torque1) << otherLast;
+    const std::string otherLast = lastRow(c/"postProcessing/wallsAboutOne/0/wallForces.dat");
+    ASSERT_TRUE(std::istringstream(otherLast) >> t1 >> fx1 >> fy1 >> torque1) << otherLast;
     EXPECT_EQ(fy1, fy);
     EXPECT_NEAR(torque1, torque - fy, 1e-8*(std::abs(torque) + std::abs(fy)));  // 9 printed digits
     const std::size_t fluid = start.count(Kind::fluid);
@@ -402,6 +403,8 @@ TEST(SolverRun, refusesASuddenStartThatWouldCompressTheOilBeyondTheBound)
     const Result ramped = run("gearSPHFoam", c);
     EXPECT_TRUE(ramped.ok()) << describe(ramped);
 }
+
+// ------------------------------------------------------------ restart
 
 TEST(SolverRun, endTimeIsAlwaysWritten)
 {

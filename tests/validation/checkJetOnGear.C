@@ -18,6 +18,7 @@
 #include "ValidationReport.H"
 
 #include "case/Case.H"
+#include "sph/LeapFrog.H"
 #include "sph/Scene.H"
 
 #include <algorithm>
@@ -56,29 +57,22 @@ int main(int argc, char* argv[])
         {
             TimeState state;
             const ParticleSet p = readTimeFolder(time.path, &state);
-            auto extra = [&](const char* key)
-            {
-                const auto found = state.extra.find(key);
-                return found == state.extra.end() ? 0.0 : found->second;
-            };
-            long present = 0;
             for (std::size_t i = 0; i < p.size(); ++i)
             {
                 if (p.kind[i] != Kind::fluid) continue;
-                ++present;
                 if (gear.contains(p.x[i], time.value)) ++inside;
                 deepest = std::min(deepest, (p.x[i] - gear.centre).norm());
             }
             if (time.value == 0) continue;  // the balance starts at t = 0
-            if (!state.extra.count("fluidAtStart"))
+            const std::optional<FluidBalance> balance = fluidBalance(p, state);
+            if (!balance)
             {
                 throw FatalError("checkJetOnGear: " + time.path.string()
                                  + "/uniform/time has no fluidAtStart (written by gearSPHFoam)");
             }
-            inserted = extra("jet.inserted");
-            removed = extra("removed");
-            const double imbalance = extra("fluidAtStart") + inserted - removed - present;
-            worstImbalance = std::max(worstImbalance, std::abs(imbalance));
+            inserted = balance->inserted;
+            removed = balance->removed;
+            worstImbalance = std::max(worstImbalance, std::abs(balance->imbalance()));
         }
 
         char text[200];

@@ -9,6 +9,7 @@
 #include "ValidationReport.H"
 
 #include "case/Case.H"
+#include "sph/LeapFrog.H"
 #include "sph/Scene.H"
 
 #include <algorithm>
@@ -32,34 +33,27 @@ int main(int argc, char* argv[])
         {
             TimeState state;
             const ParticleSet p = readTimeFolder(time.path, &state);
-            long fluid = 0;
             for (std::size_t i = 0; i < p.size(); ++i)
             {
                 const bool finite = p.x[i].allFinite() && p.v[i].allFinite() && std::isfinite(p.rho[i])
                                  && std::isfinite(p.p[i]) && std::isfinite(p.T[i]);
                 notFinite += !finite;
                 if (p.kind[i] != Kind::fluid) continue;
-                ++fluid;
                 worstDensity = std::max(worstDensity, std::abs(p.rho[i]/scene.oil.rho - 1));
                 for (const Gear& gear : scene.gears) insideGears += gear.contains(p.x[i], time.value);
                 if (scene.tank) behindWalls += scene.tank->behindWall(p.x[i]);
             }
-            const auto extra = [&](const char* key)
-            {
-                const auto found = state.extra.find(key);
-                return found == state.extra.end() ? 0.0 : found->second;
-            };
             if (time.value > 0)
             {
-                if (!state.extra.count("fluidAtStart"))
+                const std::optional<FluidBalance> balance = fluidBalance(p, state);
+                if (!balance)
                 {
                     throw FatalError("checkStability: " + time.path.string()
                                      + "/uniform/time has no fluidAtStart (written by gearSPHFoam)");
                 }
-                inserted = extra("jet.inserted");
-                removed = extra("removed");
-                worstImbalance = std::max(worstImbalance,
-                    std::abs(extra("fluidAtStart") + inserted - removed - fluid));
+                inserted = balance->inserted;
+                removed = balance->removed;
+                worstImbalance = std::max(worstImbalance, std::abs(balance->imbalance()));
             }
         }
         char text[200];

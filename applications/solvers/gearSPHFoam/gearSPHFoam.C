@@ -60,19 +60,10 @@ void writeState(const Case& run, const RunTime& runTime, const ParticleSet& part
         std::cout << "; squeezed out of the mesh since t = 0: " << squeezed->second;
     }
     std::cout << "\n";
-    const auto atStart = state.extra.find("fluidAtStart");
-    if (atStart != state.extra.end())
+    if (const std::optional<FluidBalance> b = fluidBalance(particles, state))
     {
-        // Every fluid particle is accounted for: jet rows in, removals out.
-        auto total = [&](const char* key)
-        {
-            const auto found = state.extra.find(key);
-            return found == state.extra.end() ? 0.0 : found->second;
-        };
-        const double in = total("jet.inserted"), out = total("removed");
-        const double present = static_cast<double>(particles.count(Kind::fluid));
         std::printf("    fluid balance: %.0f at t = 0 + %.0f inserted - %.0f removed - %.0f present = %.0f\n",
-                    atStart->second, in, out, present, atStart->second + in - out - present);
+                    b->atStart, b->inserted, b->removed, b->present, b->imbalance());
     }
     runTime.purge(state.value);
 }
@@ -169,7 +160,7 @@ int main(int argc, char* argv[])
             std::cout << std::endl;
         }
         // The fluid balance of the log counts from the fluid at t = 0.
-        if (state.index == 0) state.extra["fluidAtStart"] = particles.count(Kind::fluid);
+        if (state.index == 0) recordFluidAtStart(particles, state);
         FunctionObjects functions(*run, runTime.control(), scene, runTime.startDirectory().name,
                                   integrator);
 #ifdef _OPENMP
