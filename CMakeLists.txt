@@ -20,6 +20,18 @@ find_package(Boost 1.71 REQUIRED COMPONENTS program_options)
 # The project root, so that #includeEtc finds etc/ from any build folder.
 set(GEARSPH_PROJECT_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
+# -DGEARSPH_FUZZ=ON (with clang; tests/fuzz/run does it): the library with
+# sanitizers and libFuzzer's coverage, and only the fuzz targets.
+option(GEARSPH_FUZZ "build the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(GEARSPH_FUZZ)
+  add_compile_options(-g -fsanitize=fuzzer-no-link,address,undefined
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(libsrc)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 add_subdirectory(libsrc)
 add_subdirectory(applications)
 

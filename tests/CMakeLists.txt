@@ -26,3 +26,5 @@ endforeach()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/validation/CMakeLists.txt)
   add_subdirectory(validation)
 endif()
+
+add_subdirectory(fuzz)

@@ -32,6 +32,10 @@ namespace fs = std::filesystem;
 using boost::property_tree::ptree;
 
 const int maxIncludeDepth = 32;
+// Lists and sub-dictionaries are read by recursion: nesting beyond this is
+// refused with an error instead of overflowing the stack (no real file comes
+// near it; the fuzzer found ((((... crashing the reader).
+const int maxNesting = 256;
 // N{v} beyond this is a typo, not a list anyone means to write by hand.
 const unsigned long maxUniformListSize = 10000000;
 
@@ -157,6 +161,23 @@ private:
     Item parseList(Body& body, Scope& scope, const Token& open, const std::string& key);
     std::string parseBraceGroup(Body& body, const Token& open);
     void skipBlock(Body& body, const Token& open, const std::string& key);
+    // Counts one level of nesting while alive; past maxNesting, an error at open.
+    struct Nested
+    {
+        Nested(Parser& parser, Tokenizer& tokens, const Token& open) : depth(parser.nesting_)
+        {
+            if (++depth > maxNesting)
+            {
+                --depth;
+                tokens.fail(open, "lists or dictionaries nested more than "
+                            + std::to_string(maxNesting) + " deep",
+                            "a bracket is probably not closed where it should be");
+            }
+        }
+        ~Nested() { --depth; }
+        int& depth;
+    };
+    int nesting_ = 0;
 
     ptree& claim(Body& body, Scope& scope, const Token& keyToken,
                  const std::string& key, bool dict);
@@ -304,6 +325,7 @@ void Parser::parseEntry(Body& body, Scope& scope, const Token& keyToken)
         info.isDict = true;
         shared_.entries[full] = info;
         Scope child{plus(scope.path, key), full, &node};
+        const Nested nested(*this, tokens, open);
         const std::size_t close = parseStatements(body, child, &open, key);
         shared_.entries[full].valueEnd = close;
         return;
@@ -508,6 +530,7 @@ Item Parser::parseItem(Body& body, Scope& scope, const Token& t, const std::stri
 Item Parser::parseList(Body& body, Scope& scope, const Token& open, const std::string& key)
 {
     Tokenizer& tokens = body.tokens;
+    const Nested nested(*this, tokens, open);
     const char close = open.is('(') ? ')' : ']';
     const std::string unclosed = "'" + open.text + "' of '" + key + "' is never closed";
     Item list;

@@ -473,6 +473,22 @@ TEST(Dictionary, suggestsWhereTheMissingBraceBelongs)
         << e.hint();
 }
 
+// Found by tests/fuzz (DictionaryFuzz): the reader recursed once per bracket
+// and overflowed the stack on ((((... .
+TEST(Dictionary, refusesNestingDeeperThanAnyRealFile)
+{
+    const FatalError lists = parseError("a " + std::string(100000, '(') + ";\n");
+    EXPECT_EQ(lists.message(), "lists or dictionaries nested more than 256 deep");
+    EXPECT_EQ(lists.where().line, 1);
+    EXPECT_EQ(lists.where().column, 3 + 256);
+    std::string dicts;
+    for (int i = 0; i < 100000; ++i) dicts += "a{";
+    EXPECT_EQ(parseError(dicts).message(), "lists or dictionaries nested more than 256 deep");
+    // 256 deep is still read.
+    const Dictionary deep = parse("a " + std::string(256, '(') + std::string(256, ')') + ";\n");
+    EXPECT_EQ(deep.get<std::string>("a").size(), 512u);
+}
+
 TEST(Dictionary, reportsStrayClosingBrace)
 {
     const FatalError e = parseError("a 1;\n}\n");
