@@ -36,6 +36,8 @@ const char* const returnedKey = "returnedFromGears";
 const char* const deepestReturnKey = "deepestReturnFromGears";
 // The largest fluid acceleration of the last step, for the force limit.
 const char* const maxAccelerationKey = "maxAcceleration";
+// Time since heat was last advanced (sphDict heatInterval > 1).
+const char* const heatElapsedKey = "heat.elapsed";
 
 }  // namespace
 
@@ -320,7 +322,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     const double eta2 = 0.01*h*h;
     const double mu = scene_.oil.mu;
     const double alphaC0h = scene_.sph.alpha*eos_.c0*h;
-    const bool heat = scene_.sph.heatTransfer;
+    const bool heat = heatDeltaT_ > 0;  // this step advances heat
     const double kOil = scene_.oil.kappa;
     const double kGear = scene_.gearMaterial ? scene_.gearMaterial->kappa : 0;
     const double cpOil = scene_.oil.Cp;
@@ -596,13 +598,14 @@ double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT,
     }
     if (scene_.sph.heatTransfer)
     {
-        limit(scene_.sph.maxHeatNumber*scene_.oil.rho*scene_.oil.Cp*h*h/scene_.oil.kappa,
-              "conduction");
+        // Heat advances by heatInterval flow steps at once.
+        const double heatNumber = scene_.sph.maxHeatNumber/scene_.sph.heatInterval;
+        limit(heatNumber*scene_.oil.rho*scene_.oil.Cp*h*h/scene_.oil.kappa, "conduction");
         if (scene_.gearMaterial
             && (!scene_.gears.empty() || scene_.sph.wallHeat == WallHeat::conducting))
         {
             const Material& m = *scene_.gearMaterial;
-            limit(scene_.sph.maxHeatNumber*m.rho*m.Cp*h*h/m.kappa, "conduction");
+            limit(heatNumber*m.rho*m.Cp*h*h/m.kappa, "conduction");
         }
     }
     return dt;
@@ -812,6 +815,7 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     // old state instead would amplify every sound wave a little each step.
     const std::size_t n = particles.size();
     const bool settling = !settling_.empty();
+    heatDeltaT_ = heatDeltaT(state, dt, settling);
     computeDensityRates(particles);
     #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
@@ -832,8 +836,8 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     timings_.rates += seconds(t1, t2) + seconds(t3, t4);
     timings_.solids += seconds(t2, t3);
 
-    const bool heat = scene_.sph.heatTransfer && !settling;
-    const bool wallsConduct = heat && scene_.sph.wallHeat == WallHeat::conducting;
+    const double heatDt = heatDeltaT_;
+    const bool heat = heatDt > 0;
     const Jet* jet = scene_.jet && !settling ? &*scene_.jet : nullptr;
     const double inletLength = jet ? jet->inletRows*scene_.dx : 0;
     const Periodicity& periodic = scene_.sph.periodicity;
@@ -843,14 +847,11 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     // sum_b V_b r_ab . grad W_ab is 2 inside 2D fluid and about 1 at its
     // surface; 1.5 is the usual threshold between (Lind et al. 2012).
     constexpr double freeSurfaceDivergence = 1.5;
+    if (heat) advanceTemperatures(particles, heatDt);
     #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
     {
         const Kind kind = particles.kind[i];
-        if (heat && (kind == Kind::gear || (kind == Kind::wall && wallsConduct)))
-        {
-            particles.T[i] += dt*fields_.dTdt[i];
-        }
         if (kind != Kind::fluid || (settling && !settling_[i])) continue;
         const Vector2 s = jet ? Vector2(particles.x[i] - jet->inlet) : Vector2::Zero();
         const double along = jet ? s.dot(jet->direction) : -1;
@@ -861,7 +862,8 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
         else if (along >= 0 && along < inletLength
                  && std::abs(s.dot(perpendicular(jet->direction))) <= 0.5*jet->width)
         {
-            // The inlet zone moves at the jet velocity (model.md §6).
+            // The inlet zone moves at the jet velocity (model.md §6) and
+            // keeps the jet's temperature.
             particles.v[i] = jet->speed*jet->direction;
             particles.rho[i] = eos_.rho0;
             particles.T[i] = jet->temperature;
@@ -869,7 +871,6 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
         else
         {
             particles.v[i] += dt*fields_.dvdt[i];
-            if (heat) particles.T[i] += dt*fields_.dTdt[i];
             // Shifting stops short of a free surface, where the missing
             // neighbours would pull particles out of the fluid. A shifted
             // particle takes the velocity of where it lands (to first
@@ -904,6 +905,44 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     state.index += 1;
     state.deltaT0 = dt;
     return dt;
+}
+
+void LeapFrog::advanceTemperatures(ParticleSet& particles, double heatDt) const
+{
+    const bool wallsConduct = scene_.sph.wallHeat == WallHeat::conducting;
+    const std::size_t n = particles.size();
+    #pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        const Kind kind = particles.kind[i];
+        if (kind != Kind::wall || wallsConduct) particles.T[i] += heatDt*fields_.dTdt[i];
+    }
+}
+
+void LeapFrog::catchUpHeat(ParticleSet& particles, TimeState& state)
+{
+    const auto elapsed = state.extra.find(heatElapsedKey);
+    if (elapsed == state.extra.end() || elapsed->second == 0) return;
+    time_ = state.value;
+    sortByCell(particles);
+    extrapolateToSolids(particles, time_);
+    heatDeltaT_ = elapsed->second;
+    elapsed->second = 0;
+    computeRates(particles);
+    advanceTemperatures(particles, heatDeltaT_);
+}
+
+double LeapFrog::heatDeltaT(TimeState& state, double dt, bool settling) const
+{
+    if (!scene_.sph.heatTransfer || settling) return 0;
+    const int interval = scene_.sph.heatInterval;
+    if (interval == 1) return dt;
+    double& elapsed = state.extra[heatElapsedKey];
+    elapsed += dt;
+    if ((state.index + 1) % interval != 0) return 0;
+    const double heatDt = elapsed;
+    elapsed = 0;
+    return heatDt;
 }
 
 long LeapFrog::settle(ParticleSet& particles)

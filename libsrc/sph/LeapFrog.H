@@ -110,6 +110,11 @@ public:
     double step(ParticleSet& particles, TimeState& state, double maxDeltaT,
                 bool adjustTimeStep, double fixedDeltaT);
 
+    // With sphDict heatInterval > 1: advances heat by the time since its
+    // last advance, so that a time about to be written holds the
+    // temperatures of its time (a no-op when heat is up to date).
+    void catchUpHeat(ParticleSet& particles, TimeState& state);
+
     const StepDiagnostics& diagnostics() const { return diagnostics_; }
     const StepTimings& timings() const { return timings_; }
     const std::vector<GearLoad>& gearLoads() const { return gearLoads_; }
@@ -140,6 +145,11 @@ private:
     double checkRates(const ParticleSet& particles);
     double chooseDeltaT(const ParticleSet& particles, double maxDeltaT,
                         double previousMaxAcceleration);
+    // T += heatDt dT/dt for the fluid, the gears and conducting walls.
+    void advanceTemperatures(ParticleSet& particles, double heatDt) const;
+    // The time this step advances heat by: dt, or 0 and then the time since
+    // heat was last advanced every heatInterval steps (kept in state).
+    double heatDeltaT(TimeState& state, double dt, bool settling) const;
     void moveSolids(ParticleSet& particles, double t) const;
     void returnFluidFromGears(ParticleSet& particles, double t);
     void feedJet(ParticleSet& particles, TimeState& state, double dt);
@@ -157,6 +167,7 @@ private:
     bool wallLoadWanted_ = false;
     // viscousForm strainRate with a viscous fluid: a vorticity pass per step.
     bool strainRateViscosity_ = false;
+    double heatDeltaT_ = 0;  // this step's heatDeltaT (0: no heat work)
     GearLoad wallLoad_;
     StepDiagnostics diagnostics_;
     StepTimings timings_;

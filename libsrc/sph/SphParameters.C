@@ -46,6 +46,13 @@ SphParameters SphParameters::read(const std::filesystem::path& file)
             "Sun et al. (2017) use 4; 0 switches shifting off");
     }
     s.heatTransfer = dict.getOrDefault<bool>("heatTransfer", s.heatTransfer);
+    s.heatInterval = dict.getOrDefault<int>("heatInterval", s.heatInterval);
+    if (s.heatInterval < 1 || s.heatInterval > 10000)
+    {
+        dict.fail("heatInterval", "heatInterval must lie in [1, 10000] flow steps",
+            "1 advances heat every step; the conduction limit of the time step"
+            " is shared out over the interval");
+    }
     const std::string wallHeat = dict.getWordOrDefault(
         "wallHeat", {"adiabatic", "fixedTemperature", "conducting"}, "adiabatic");
     s.wallHeat = wallHeat == "fixedTemperature" ? WallHeat::fixedTemperature

@@ -51,6 +51,12 @@ struct SphParameters
     // (Taylor-Green) until the normal part is taken out there. 0 = off.
     double particleShifting = 0;
     bool heatTransfer = true;       // heatTransfer          on | off
+    // heatInterval [steps]: conduction is advanced every N flow steps by the
+    // time since it was last advanced (explicit Euler with that step; the
+    // pair terms stay antisymmetric, so heat is conserved exactly). Heat's
+    // stable step is ~1000 flow steps in oil with steel gears, so N of 10
+    // to 100 changes little but the cost of the gears' inner conduction.
+    int heatInterval = 1;
     WallHeat wallHeat = WallHeat::adiabatic;  // wallHeat  adiabatic | fixedTemperature | conducting
     bool hydrostaticStart = true;   // hydrostaticStart      resting fluid starts at hydrostatic density
     // settleTime [s]: before t = 0, the resting fluid settles with damped

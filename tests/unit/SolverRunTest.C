@@ -23,6 +23,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <map>
 #include <random>
 #include <sstream>
@@ -512,6 +513,42 @@ TEST(SolverRun, restartWithAGivenSoundSpeedIsBitIdentical)
     giveSoundSpeed(gWhole, "18");
     giveSoundSpeed(gPieces, "18");
     expectRestartBitIdentical(gWhole, gPieces, "0.0005", "0.001");
+}
+
+// sphDict heatInterval: heat advanced every third step by the time since
+// its last advance, and brought up to date at every write. A restart
+// continues exactly; what is written at a time is the heat of that time;
+// and the pair terms still move heat between particles without making or
+// losing any. (Its accuracy against heat on every step: the speed-against-
+// error table of the README.)
+TEST(SolverRun, heatAdvancedEveryFewStepsRestartsExactlyIsWrittenCurrentAndConserved)
+{
+    const fs::path whole = gearPair("heatInterval-whole"), pieces = gearPair("heatInterval-pieces");
+    for (const fs::path& c : {whole, pieces})
+    {
+        giveSoundSpeed(c, "18");
+        setEntry(c/"system/sphDict", "heatInterval", "3");
+    }
+    expectRestartBitIdentical(whole, pieces, "0.0005", "0.001");
+    const TimeState end = stateOf(whole/"0.001");
+    ASSERT_NE(end.index % 3, 0) << "the end is a heat step anyway: nothing to bring up to date";
+    ASSERT_TRUE(end.extra.count("heat.elapsed"));
+    EXPECT_EQ(end.extra.at("heat.elapsed"), 0) << "heat written behind its time";
+
+    // gearTemperature.dat: Time, then mean min max heat per gear and the
+    // oil, then total; its first and last rows.
+    std::istringstream table(readFile(whole/"postProcessing/gearTemperature/0/gearTemperature.dat"));
+    std::string line;
+    std::vector<std::vector<std::string>> rows;
+    while (std::getline(table, line))
+    {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream cells(line);
+        rows.emplace_back(std::istream_iterator<std::string>(cells), std::istream_iterator<std::string>());
+    }
+    ASSERT_GE(rows.size(), 2u);
+    EXPECT_NE(rows.front()[4], rows.back()[4]) << "the wheel's heat content never changed";
+    EXPECT_EQ(rows.front().back(), rows.back().back()) << "total heat content changed";
 }
 
 TEST(SolverRun, laterTimeFoldersAreNotOverwrittenSilently)

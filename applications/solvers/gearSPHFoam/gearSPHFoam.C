@@ -34,10 +34,12 @@ std::string duration(double seconds)
 }
 
 // RunTime refused at the start to overwrite later folders unless -overwrite
-// was given, so what exists by now is this run's to replace.
-void writeState(const Case& run, const RunTime& runTime, const ParticleSet& particles,
-                const TimeState& state, const LeapFrog& integrator)
+// was given, so what exists by now is this run's to replace. Heat advanced
+// only every heatInterval steps is first brought up to the time written.
+void writeState(const Case& run, const RunTime& runTime, ParticleSet& particles,
+                TimeState& state, LeapFrog& integrator)
 {
+    integrator.catchUpHeat(particles, state);
     const std::string name = runTime.timeName(state.value);
     WriteOptions options{runTime.control().writeFormat, runTime.control().writePrecision};
     writeTimeFolder(run.dir(), name, particles, state, options, true);
@@ -139,6 +141,11 @@ int main(int argc, char* argv[])
                         "free surfaces (the rows below one are shifted: meant for confined flows)\n",
                         scene.sph.particleShifting);
         }
+        if (scene.sph.heatTransfer && scene.sph.heatInterval > 1)
+        {
+            std::printf("Heat advanced every %d flow steps by the time since its last advance"
+                        " (heatInterval)\n", scene.sph.heatInterval);
+        }
         if (state.index == 0 && scene.sph.hydrostaticStart)
         {
             integrator.initialiseHydrostatic(particles);
@@ -181,6 +188,8 @@ int main(int argc, char* argv[])
                 runTime.control().deltaT);
             particleSteps += particles.size();
             runTime.stepDone(state.value, state.index);
+            // The outputs of a write step see the temperatures written.
+            if (runTime.writeTime()) integrator.catchUpHeat(particles, state);
             functions.execute(state, particles, integrator);
 
             const StepDiagnostics& d = integrator.diagnostics();
