@@ -46,11 +46,17 @@ gearsph_validation(pool10xRamped oilPool checkStability stability 600 ${stabilit
   system/controlDict endTime 0.04
   system/controlDict writeInterval 0.01)
 # Not yet a test: 100x (wheel 1500 rpm, tips 20 m/s, rampTime 0.001,
-# c0Factor 20, endTime 0.004) keeps the density within 1.6 % but ends with
-# one fluid particle inside a gear and one behind a tank wall.
+# c0Factor 20) passes checkStability to endTime 0.004 (density 2.9 %), but
+# run on to 0.02 the fastest oil reaches 36 m/s by 0.01 s and 63 m/s at
+# 0.013 s (three times the tips), up to 3 particles are behind a tank wall
+# (0.16 dx) at the writes from 0.01 s, and it stops at 0.0132 s on
+# compression.
 # No pool: the jet onto the gears at 10x speed.
+# (c0Factor 20, as it was tested before the tutorial's became 30: 30 is for
+# the paper's dx, and CI time.)
 gearsph_validation(jet10xGears oilJet checkStability stability 600 ${stabilityGears}
   system/sphDict settleTime 0
+  system/sphDict c0Factor 20
   system/gearDict gears/wheel/speed 150
   system/controlDict endTime 0.12
   system/controlDict writeInterval 0.02)
