@@ -183,12 +183,11 @@ Vector2 LeapFrog::solidAcceleration(const ParticleSet& particles, std::size_t i,
 // mirrors the fluid's so that the viscous term sees no-slip.
 void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
 {
-    const std::size_t n = particles.size();
     const double support2 = kernel_.support()*kernel_.support();
-    #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
+    // Solid particle i's pressure, density, ghost velocity and temperature
+    // from the fluid around it (its defaults when fluidWithinReach is false).
+    auto extrapolate = [&](std::size_t i, bool fluidWithinReach)
     {
-        if (particles.kind[i] == Kind::fluid) continue;
         double sumW = 0, sumPW = 0, sumTW = 0;
         Vector2 sumRhoRW = Vector2::Zero(), sumVW = Vector2::Zero();
         auto addFluid = [&](std::size_t j, const Vector2& r)
@@ -203,8 +202,7 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
             sumVW += particles.v[j]*w;
             sumTW += particles.T[j]*w;
         };
-        // Solids with no fluid in their cells skip the sums (sumW stays 0).
-        if (fluidNear(particles.x[i])) cells_.forEachNeighbour(particles.x[i], addFluid);
+        if (fluidWithinReach) cells_.forEachNeighbour(particles.x[i], addFluid);
         if (sumW > 0)
         {
             const Vector2 ga = gHydrostatic_ - solidAcceleration(particles, i, t);
@@ -225,6 +223,22 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
             fields_.ghostVelocity[i] = particles.v[i];
             fields_.ghostTemperature[i] = particles.T[i];
             fields_.active[i] = 0;
+        }
+    };
+    // By cell (the particles are sorted by cell): whether any fluid is in
+    // the 3x3 cells is asked once per cell, not per solid particle. Per
+    // particle it was a sixth of the quick jet's step (perf), most of whose
+    // solids are far from the oil.
+    const int cellCount = static_cast<int>(cells_.cellCount());
+    #pragma omp parallel for schedule(dynamic, 64)
+    for (int c = 0; c < cellCount; ++c)
+    {
+        const std::size_t begin = cells_.begin(c), end = cells_.end(c);
+        if (begin == end) continue;
+        const bool fluidWithinReach = fluidNear(particles.x[begin]);
+        for (std::size_t i = begin; i < end; ++i)
+        {
+            if (particles.kind[i] != Kind::fluid) extrapolate(i, fluidWithinReach);
         }
     }
 }
@@ -696,7 +710,15 @@ void LeapFrog::returnFluidFromGears(ParticleSet& particles, double t)
             const Vector2 out = (*c - p).normalized();
             deepest = std::max(deepest, (*c - p).norm());
             ++returned;
-            particles.x[i] = gear.toWorld(*c + outside*out, t);
+            // The outline is a polygon, the solid test exact: a point just
+            // off a chord of a curved stretch can still be inside the gear
+            // (the count at writes found such particles 0.001 dx deep).
+            Vector2 q = *c + outside*out;
+            for (double step = outside; gear.solidContains(q) && step < 0.1*scene_.dx; step *= 2)
+            {
+                q += step*out;
+            }
+            particles.x[i] = gear.toWorld(q, t);
             const Vector2 normal = gear.toWorld(out, t) - gear.toWorld(Vector2::Zero(), t);
             const Vector2 wall = gear.angularVelocity(t)*perpendicular(particles.x[i] - gear.centre);
             Vector2 relative = particles.v[i] - wall;
