@@ -34,6 +34,8 @@ const char* const squeezedKey = "squeezedOutOfMesh";
 // Fluid put back out of the gears since t = 0, and the deepest it had gone.
 const char* const returnedKey = "returnedFromGears";
 const char* const deepestReturnKey = "deepestReturnFromGears";
+const char* const wallReturnedKey = "returnedFromWalls";
+const char* const deepestWallReturnKey = "deepestReturnFromWalls";
 // The largest fluid acceleration of the last step, for the force limit.
 const char* const maxAccelerationKey = "maxAcceleration";
 // Time since heat was last advanced (sphDict heatInterval > 1).
@@ -710,15 +712,7 @@ void LeapFrog::returnFluidFromGears(ParticleSet& particles, double t)
             const Vector2 out = (*c - p).normalized();
             deepest = std::max(deepest, (*c - p).norm());
             ++returned;
-            // The outline is a polygon, the solid test exact: a point just
-            // off a chord of a curved stretch can still be inside the gear
-            // (the count at writes found such particles 0.001 dx deep).
-            Vector2 q = *c + outside*out;
-            for (double step = outside; gear.solidContains(q) && step < 0.1*scene_.dx; step *= 2)
-            {
-                q += step*out;
-            }
-            particles.x[i] = gear.toWorld(q, t);
+            particles.x[i] = gear.toWorld(*c + outside*out, t);
             const Vector2 normal = gear.toWorld(out, t) - gear.toWorld(Vector2::Zero(), t);
             const Vector2 wall = gear.angularVelocity(t)*perpendicular(particles.x[i] - gear.centre);
             Vector2 relative = particles.v[i] - wall;
@@ -730,6 +724,37 @@ void LeapFrog::returnFluidFromGears(ParticleSet& particles, double t)
     }
     diagnostics_.returnedThisStep = returned;
     diagnostics_.deepestReturn = deepest;
+}
+
+// The tank's dummy particles hold the oil off its walls by pressure, but a
+// thin fast film (the full-resolution jet run: oil at 3.5 m/s spreading
+// over the floor) can still cross one within a step. Such a particle is put
+// back on the wall's surface with the velocity into the wall removed: a
+// collision without bounce, as for the gears.
+void LeapFrog::returnFluidFromTankWalls(ParticleSet& particles)
+{
+    diagnostics_.wallReturnedThisStep = 0;
+    diagnostics_.deepestWallReturn = 0;
+    if (!scene_.tank) return;
+    const Tank& tank = *scene_.tank;
+    const double inside = 1e-3*scene_.dx;
+    const std::size_t n = particles.size();
+    std::size_t returned = 0;
+    double deepest = 0;
+    #pragma omp parallel for schedule(static) reduction(+:returned) reduction(max:deepest)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (particles.kind[i] != Kind::fluid || !tank.behindWall(particles.x[i])) continue;
+        Vector2& x = particles.x[i];
+        Vector2& v = particles.v[i];
+        deepest = std::max({deepest, -x[0], x[0] - tank.width, -x[1]});
+        ++returned;
+        if (x[0] < 0) { x[0] = inside; v[0] = std::max(v[0], 0.0); }
+        if (x[0] > tank.width) { x[0] = tank.width - inside; v[0] = std::min(v[0], 0.0); }
+        if (x[1] < 0) { x[1] = inside; v[1] = std::max(v[1], 0.0); }
+    }
+    diagnostics_.wallReturnedThisStep = returned;
+    diagnostics_.deepestWallReturn = deepest;
 }
 
 void LeapFrog::feedJet(ParticleSet& particles, TimeState& state, double dt)
@@ -912,12 +937,18 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     {
         moveSolids(particles, time_ + dt);
         returnFluidFromGears(particles, time_ + dt);
-        if (diagnostics_.returnedThisStep > 0)
+        returnFluidFromTankWalls(particles);
+        auto tally = [&state](std::size_t count, double depth, const char* countKey,
+                              const char* deepestKey)
         {
-            state.extra[returnedKey] += diagnostics_.returnedThisStep;
-            double& deepest = state.extra[deepestReturnKey];
-            deepest = std::max(deepest, diagnostics_.deepestReturn);
-        }
+            if (count == 0) return;
+            state.extra[countKey] += count;
+            double& deepest = state.extra[deepestKey];
+            deepest = std::max(deepest, depth);
+        };
+        tally(diagnostics_.returnedThisStep, diagnostics_.deepestReturn, returnedKey, deepestReturnKey);
+        tally(diagnostics_.wallReturnedThisStep, diagnostics_.deepestWallReturn, wallReturnedKey,
+              deepestWallReturnKey);
         feedJet(particles, state, dt);
         state.value = time_ + dt;
         state.deltaT = dt;

@@ -65,6 +65,9 @@ struct StepDiagnostics
     // Fluid a step carried into a gear, put back on its outline.
     std::size_t returnedThisStep = 0;
     double deepestReturn = 0;        // [m] how deep the deepest of them was
+    // Fluid a step carried behind a tank wall, put back on its surface.
+    std::size_t wallReturnedThisStep = 0;
+    double deepestWallReturn = 0;    // [m]
     const char* limitingStep = "";   // which limit set the time step
 };
 
@@ -152,6 +155,7 @@ private:
     double heatDeltaT(TimeState& state, double dt, bool settling) const;
     void moveSolids(ParticleSet& particles, double t) const;
     void returnFluidFromGears(ParticleSet& particles, double t);
+    void returnFluidFromTankWalls(ParticleSet& particles);
     void feedJet(ParticleSet& particles, TimeState& state, double dt);
     void removeEscaped(ParticleSet& particles, TimeState& state);
     bool squeezedBetweenGears(const ParticleSet& particles, std::size_t a) const;

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <tuple>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -50,11 +51,14 @@ void writeState(const Case& run, const RunTime& runTime, ParticleSet& particles,
         std::cout << " (deepest " << intrusion.deepest/integrator.dx() << " dx into "
                   << intrusion.solid << ")";
     }
-    const auto returned = state.extra.find("returnedFromGears");
-    if (returned != state.extra.end())
+    for (const auto& [solids, key, deepestKey] :
+         {std::tuple{"gears", "returnedFromGears", "deepestReturnFromGears"},
+          std::tuple{"tank walls", "returnedFromWalls", "deepestReturnFromWalls"}})
     {
-        std::cout << "; put back out of gears since t = 0: " << returned->second << " (deepest "
-                  << state.extra.at("deepestReturnFromGears")/integrator.dx() << " dx)";
+        const auto returned = state.extra.find(key);
+        if (returned == state.extra.end()) continue;
+        std::cout << "; put back out of " << solids << " since t = 0: " << returned->second
+                  << " (deepest " << state.extra.at(deepestKey)/integrator.dx() << " dx)";
     }
     const auto squeezed = state.extra.find("squeezedOutOfMesh");
     if (squeezed != state.extra.end())
