@@ -19,6 +19,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -383,6 +384,49 @@ TEST(SolverRun, wallsCarryTheWeightOfFluidAtRest)
     const std::string balance = "fluid balance: " + std::to_string(fluid) + " at t = 0 + 0 inserted - 0 removed - "
                               + std::to_string(fluid) + " present = 0";
     EXPECT_NE(r.log.find(balance), std::string::npos) << r.log;
+}
+
+// A fluid particle a step carried behind a tank wall (here: placed there,
+// moving into the wall) is put back on the wall's surface and counted, and
+// no fluid is behind a wall at any write.
+TEST(SolverRun, fluidBehindATankWallIsPutBackAndCounted)
+{
+    const fs::path c = hydrostatic("wallReturn");
+    TimeState state;
+    ParticleSet particles = readTimeFolder(c/"0", &state);
+    std::size_t leftmost = particles.size();
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] != Kind::fluid) continue;
+        if (leftmost == particles.size() || particles.x[i][0] < particles.x[leftmost][0]) leftmost = i;
+    }
+    ASSERT_LT(leftmost, particles.size());
+    particles.x[leftmost][0] = -0.25e-2;  // a quarter dx behind the left wall's surface
+    particles.x0[leftmost] = particles.x[leftmost];
+    particles.v[leftmost] = Vector2(-0.1, 0);
+    writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);
+
+    const Result r = run("gearSPHFoam", c);
+    ASSERT_TRUE(r.ok()) << describe(r);
+    // Returned in its first step (0.25 dx and a step deep); it may strike
+    // the wall once more before the wall's pressure turns it.
+    const std::string said = "put back out of tank walls since t = 0: ";
+    const std::size_t at = r.log.rfind(said);
+    ASSERT_NE(at, std::string::npos) << r.log;
+    int count = 0;
+    double deepest = 0;
+    ASSERT_EQ(std::sscanf(r.log.c_str() + at + said.size(), "%d (deepest %lf dx)", &count, &deepest), 2);
+    EXPECT_GE(count, 1);
+    EXPECT_LE(count, 3);
+    EXPECT_NEAR(deepest, 0.25, 0.01);
+    for (const char* t : {"0.01", "0.02"})
+    {
+        EXPECT_NE(r.log.find(std::string("Writing time ") + t + "    fluid inside solids 0;"),
+                  std::string::npos) << t << "\n" << r.log;
+    }
+    const std::size_t fluid = particles.count(Kind::fluid);
+    EXPECT_NE(r.log.find("fluid balance: " + std::to_string(fluid) + " at t = 0 + 0 inserted - 0 removed - "
+                         + std::to_string(fluid) + " present = 0"), std::string::npos) << r.log;
 }
 
 // Gears at ten times the paper's speed started suddenly would compress the
