@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <tuple>
 
 namespace gearSPH
 {
@@ -572,6 +573,19 @@ std::optional<FluidBalance> fluidBalance(const ParticleSet& particles, const Tim
                         static_cast<double>(particles.count(Kind::fluid))};
 }
 
+std::vector<FluidReturn> fluidReturns(const TimeState& state)
+{
+    std::vector<FluidReturn> found;
+    for (const auto& [solids, countKey, deepestKey] :
+         {std::tuple{"gears", returnedKey, deepestReturnKey},
+          std::tuple{"tank walls", wallReturnedKey, deepestWallReturnKey}})
+    {
+        const auto count = state.extra.find(countKey);
+        if (count != state.extra.end()) found.push_back({solids, count->second, state.extra.at(deepestKey)});
+    }
+    return found;
+}
+
 double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT,
                               double previousMaxAcceleration)
 {
@@ -747,7 +761,7 @@ void LeapFrog::returnFluidFromTankWalls(ParticleSet& particles)
         if (particles.kind[i] != Kind::fluid || !tank.behindWall(particles.x[i])) continue;
         Vector2& x = particles.x[i];
         Vector2& v = particles.v[i];
-        deepest = std::max({deepest, -x[0], x[0] - tank.width, -x[1]});
+        deepest = std::max(deepest, tank.depthBehindWall(x));
         ++returned;
         if (x[0] < 0) { x[0] = inside; v[0] = std::max(v[0], 0.0); }
         if (x[0] > tank.width) { x[0] = tank.width - inside; v[0] = std::min(v[0], 0.0); }
@@ -981,7 +995,13 @@ void LeapFrog::catchUpHeat(ParticleSet& particles, TimeState& state)
     extrapolateToSolids(particles, time_);
     heatDeltaT_ = elapsed->second;
     elapsed->second = 0;
+    // The rates pass also sums the fluid's loads on gears and walls; the
+    // outputs must report the step's, not this pass's at the moved positions.
+    const std::vector<GearLoad> gearLoads = gearLoads_;
+    const GearLoad wallLoad = wallLoad_;
     computeRates(particles);
+    gearLoads_ = gearLoads;
+    wallLoad_ = wallLoad;
     advanceTemperatures(particles, heatDeltaT_);
 }
 
@@ -1049,7 +1069,7 @@ LeapFrog::SolidIntrusion LeapFrog::fluidInsideSolids(const ParticleSet& particle
         const Vector2& x = particles.x[i];
         if (scene_.tank && scene_.tank->behindWall(x))
         {
-            record(std::max({-x[0], x[0] - scene_.tank->width, -x[1]}), "tank wall");
+            record(scene_.tank->depthBehindWall(x), "tank wall");
             continue;
         }
         for (std::size_t g = 0; g < scene_.gears.size(); ++g)

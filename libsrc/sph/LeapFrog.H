@@ -51,6 +51,16 @@ void recordFluidAtStart(const ParticleSet& particles, TimeState& state);
 // Nothing for a state written before the start was recorded.
 std::optional<FluidBalance> fluidBalance(const ParticleSet& particles, const TimeState& state);
 
+// Fluid put back out of solids since t = 0 (from the time state's counters):
+// one entry for the gears and one for the tank walls, where any was.
+struct FluidReturn
+{
+    const char* solids;  // "gears", "tank walls"
+    double count = 0;
+    double deepest = 0;  // [m]
+};
+std::vector<FluidReturn> fluidReturns(const TimeState& state);
+
 struct StepDiagnostics
 {
     double maxSpeed = 0;             // fluid max |v| [m/s]

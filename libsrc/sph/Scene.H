@@ -10,6 +10,7 @@
 #include "sph/Material.H"
 #include "sph/SphParameters.H"
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,6 +28,9 @@ struct Tank
     // Below the top of the walls and outside the inner box: inside a wall.
     bool behindWall(const Vector2& x) const
     { return x[1] < height && (x[0] < 0 || x[0] > width || x[1] < 0); }
+    // How far behind the nearest wall surface a point behindWall is [m].
+    double depthBehindWall(const Vector2& x) const
+    { return std::max({-x[0], x[0] - width, -x[1]}); }
 };
 
 struct Scene

@@ -13,7 +13,6 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
-#include <tuple>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -51,14 +50,10 @@ void writeState(const Case& run, const RunTime& runTime, ParticleSet& particles,
         std::cout << " (deepest " << intrusion.deepest/integrator.dx() << " dx into "
                   << intrusion.solid << ")";
     }
-    for (const auto& [solids, key, deepestKey] :
-         {std::tuple{"gears", "returnedFromGears", "deepestReturnFromGears"},
-          std::tuple{"tank walls", "returnedFromWalls", "deepestReturnFromWalls"}})
+    for (const FluidReturn& r : fluidReturns(state))
     {
-        const auto returned = state.extra.find(key);
-        if (returned == state.extra.end()) continue;
-        std::cout << "; put back out of " << solids << " since t = 0: " << returned->second
-                  << " (deepest " << state.extra.at(deepestKey)/integrator.dx() << " dx)";
+        std::cout << "; put back out of " << r.solids << " since t = 0: " << r.count
+                  << " (deepest " << r.deepest/integrator.dx() << " dx)";
     }
     const auto squeezed = state.extra.find("squeezedOutOfMesh");
     if (squeezed != state.extra.end())
