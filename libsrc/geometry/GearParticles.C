@@ -357,7 +357,7 @@ private:
 // ------------------------------------------------------------ distance
 
 PolygonDistance::PolygonDistance(const std::vector<Vector2>& polygon, double reach)
-    : reach_(reach), vertices_(cleaned(polygon))
+    : reach_(reach), vertices_(cleaned(polygon)), orientation_(polygonArea(vertices_) < 0 ? -1 : 1)
 {
     const std::size_t n = vertices_.size();
     for (std::size_t e = 0; e < n; ++e)
@@ -412,13 +412,30 @@ double PolygonDistance::operator()(const Vector2& x) const
 
 std::optional<Vector2> PolygonDistance::closestPoint(const Vector2& x) const
 {
+    const std::optional<Nearest> found = nearest(x);
+    if (!found) return std::nullopt;
+    return found->point;
+}
+
+std::optional<PolygonDistance::Nearest> PolygonDistance::nearest(const Vector2& x) const
+{
     const int e = nearestEdge(x).first;
     if (e < 0) return std::nullopt;
+    const std::size_t n = vertices_.size();
+    auto cross = [](const Vector2& u, const Vector2& v) { return u[0]*v[1] - u[1]*v[0]; };
+    // Left of an edge is inside when the polygon runs counter-clockwise.
+    auto leftOf = [&](std::size_t k) { return orientation_*cross(vertices_[(k + 1)%n] - vertices_[k], x - vertices_[k]) > 0; };
     const Vector2& a = vertices_[e];
-    const Vector2 edge = vertices_[(e + 1)%vertices_.size()] - a;
+    const Vector2 edge = vertices_[(e + 1)%n] - a;
     const double e2 = edge.squaredNorm();
     const double t = e2 > 0 ? std::clamp((x - a).dot(edge)/e2, 0.0, 1.0) : 0.0;
-    return a + t*edge;
+    if (t > 0 && t < 1) return Nearest{a + t*edge, leftOf(e)};
+    // Nearest to a vertex: inside a convex corner means left of both of its
+    // edges, inside a reflex one left of either.
+    const std::size_t v = t <= 0 ? e : (e + 1)%n, before = (v + n - 1)%n;
+    const bool convex = orientation_*cross(vertices_[v] - vertices_[before], vertices_[(v + 1)%n] - vertices_[v]) > 0;
+    const bool inside = convex ? leftOf(before) && leftOf(v) : leftOf(before) || leftOf(v);
+    return Nearest{vertices_[v], inside};
 }
 
 double polygonArea(const std::vector<Vector2>& o)
@@ -628,6 +645,34 @@ GearParticles gearParticles(const Gear& gear, double dx, int layers)
 }
 
 // ------------------------------------------------------- fluid clearance
+
+GearSolid::GearSolid(const Gear& gear, double reach)
+    : gear_(gear), outline_(gear.shape.outline(), reach)
+{}
+
+std::optional<GearSolid::Intrusion> GearSolid::intrusion(const Vector2& p) const
+{
+    const double inner = gear_.innerRadius();
+    if (p.squaredNorm() < inner*inner) return std::nullopt;
+    std::optional<Intrusion> found;
+    if (const std::optional<PolygonDistance::Nearest> near = outline_.nearest(p))
+    {
+        if (near->inside) found = Intrusion{(near->point - p).norm(), near->point};
+    }
+    else if (gear_.shape.contains(p))
+    {
+        found = Intrusion{outline_.reach(), std::nullopt};
+    }
+    if (found && inner > 0) found->depth = std::min(found->depth, p.norm() - inner);
+    return found;
+}
+
+bool GearSolid::contains(const Vector2& x, double t) const
+{
+    const double tip = gear_.shape.tipRadius();
+    if ((x - gear_.centre).squaredNorm() > tip*tip) return false;
+    return intrusion(gear_.toGearFrame(x, t)).has_value();
+}
 
 GearOutlineDistance::GearOutlineDistance(const Gear& gear, double reach)
     : gear_(gear), distance_(gear.shape.outline(), reach)

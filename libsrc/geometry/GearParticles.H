@@ -50,6 +50,13 @@ public:
     double operator()(const Vector2& x) const;
     // The point of the edges nearest to x, if one is within reach.
     std::optional<Vector2> closestPoint(const Vector2& x) const;
+    // That point and which side of the polygon x is on, if within reach.
+    struct Nearest
+    {
+        Vector2 point;
+        bool inside;
+    };
+    std::optional<Nearest> nearest(const Vector2& x) const;
     double reach() const { return reach_; }
 
 private:
@@ -60,6 +67,7 @@ private:
 
     double reach_;
     std::vector<Vector2> vertices_;
+    double orientation_;  // +1 counter-clockwise, -1 clockwise
     std::unordered_map<std::int64_t, std::vector<int>> cells_;  // edge i: vertex i to i + 1
 };
 
@@ -106,6 +114,32 @@ public:
 private:
     Gear gear_;
     PolygonDistance distance_;
+};
+
+// A gear's solid as its particles stand for it: the outline polygon they
+// are laid along (not the exact involute, a few um away on the flanks:
+// fluid put back just outside the polygon must not count as inside), less
+// the bore or the rim's inside.
+class GearSolid
+{
+public:
+    // Depths and nearest points exact up to reach.
+    GearSolid(const Gear& gear, double reach);
+
+    // How deep a point (gear frame) inside the solid is, and the outline's
+    // nearest point to it (none deeper than reach).
+    struct Intrusion
+    {
+        double depth;
+        std::optional<Vector2> surface;
+    };
+    std::optional<Intrusion> intrusion(const Vector2& xInGearFrame) const;
+    // A world point inside the solid at time t.
+    bool contains(const Vector2& x, double t) const;
+
+private:
+    Gear gear_;
+    PolygonDistance outline_;
 };
 
 }  // namespace gearSPH

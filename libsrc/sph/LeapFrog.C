@@ -71,7 +71,7 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
         state.extra["c0"] = c.c0;
     }
     gearLoads_.resize(scene.gears.size());
-    for (const Gear& gear : scene.gears) outlineDistance_.emplace_back(gear.shape.outline(), 4*scene.dx);
+    for (const Gear& gear : scene.gears) gearSolids_.emplace_back(gear, 4*scene.dx);
     gHydrostatic_ = scene.g;
     for (int d = 0; d < 2; ++d)
     {
@@ -192,7 +192,7 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
     auto extrapolate = [&](std::size_t i, bool fluidWithinReach)
     {
         double sumW = 0, sumPW = 0, sumTW = 0;
-        Vector2 sumRhoRW = Vector2::Zero(), sumVW = Vector2::Zero();
+        Vector2 sumRhoRW = Vector2::Zero(), sumVW = Vector2::Zero(), sumRW = Vector2::Zero();
         auto addFluid = [&](std::size_t j, const Vector2& r)
         {
             if (particles.kind[j] != Kind::fluid) return;
@@ -202,6 +202,7 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
             sumW += w;
             sumPW += particles.p[j]*w;
             sumRhoRW += particles.rho[j]*w*r;
+            sumRW += w*r;
             sumVW += particles.v[j]*w;
             sumTW += particles.T[j]*w;
         };
@@ -213,7 +214,11 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
             const double p = std::max((sumPW + ga.dot(sumRhoRW))/sumW, eos_.background - 0.9*eos_.B());
             fields_.solidPressure[i] = p;
             fields_.solidDensity[i] = eos_.density(p);
-            fields_.ghostVelocity[i] = 2*particles.v[i] - sumVW/sumW;
+            // The fluid's velocity relative to the solid's rigid motion,
+            // mirrored: fluid turning with a gear sees it at rest.
+            const double omega = particles.kind[i] == Kind::gear
+                               ? scene_.gears[particles.body[i]].angularVelocity(t) : 0;
+            fields_.ghostVelocity[i] = 2*particles.v[i] - sumVW/sumW - omega*perpendicular(sumRW/sumW);
             // A wall held at its temperature: the ghost mirrors the fluid's
             // so that the wall surface, between the layers, is at T_wall.
             fields_.ghostTemperature[i] = 2*particles.T[i] - sumTW/sumW;
@@ -459,7 +464,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             // oil; walls are adiabatic) and the fluid's force on them,
             // -m_f times the fluid's acceleration due to this particle.
             const bool active = fields_.active[a];
-            double cpDT = 0;
+            double cpDT = 0, couple = 0;
             Vector2 force = Vector2::Zero();
             cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
             {
@@ -476,7 +481,12 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                         cpDT += conduction(mF, rhoA, rhoF, kGear, kOil, TA,
                                            particles.T[b], r2, eta2, F);
                     }
-                    if (active) force -= mF*fluidAccelerationBySolid(b, a, r, r2, F);
+                    if (active)
+                    {
+                        const Vector2 f = -mF*fluidAccelerationBySolid(b, a, r, r2, F);
+                        force += f;
+                        couple -= cross(r, f);
+                    }
                 }
                 else if (heat)
                 {
@@ -487,6 +497,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             });
             fields_.dTdt[a] = cpDT/cpGear;
             fields_.fluidForce[a] = force;
+            fields_.fluidCouple[a] = couple;
             fields_.dvdt[a] = Vector2::Zero();
         }
         else if (kindA == Kind::wall && (wallsConduct || (wallLoad && fields_.active[a])))
@@ -496,7 +507,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             // and rho fields hold the oil's for the pressure extrapolation).
             // And the fluid's force on it, when the wall load is asked for.
             const bool active = wallLoad && fields_.active[a];
-            double cpDT = 0;
+            double cpDT = 0, couple = 0;
             Vector2 force = Vector2::Zero();
             cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
             {
@@ -512,18 +523,22 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                 }
                 if (active && kindB == Kind::fluid)
                 {
-                    force -= particles.mass[b]*fluidAccelerationBySolid(b, a, r, r2, F);
+                    const Vector2 f = -particles.mass[b]*fluidAccelerationBySolid(b, a, r, r2, F);
+                    force += f;
+                    couple -= cross(r, f);
                 }
             });
             fields_.dTdt[a] = cpDT/cpGear;
             fields_.dvdt[a] = Vector2::Zero();
             fields_.fluidForce[a] = force;
+            fields_.fluidCouple[a] = couple;
         }
         else
         {
             fields_.dvdt[a] = Vector2::Zero();
             fields_.dTdt[a] = 0;
             fields_.fluidForce[a] = Vector2::Zero();
+            fields_.fluidCouple[a] = 0;
         }
     }
 
@@ -540,13 +555,14 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         if (wallLoad && particles.kind[i] == Kind::wall)
         {
             wallLoad_.force += fields_.fluidForce[i];
-            wallLoad_.torque += cross(particles.x[i], fields_.fluidForce[i]);
+            wallLoad_.torque += cross(particles.x[i], fields_.fluidForce[i]) + fields_.fluidCouple[i];
         }
         if (particles.kind[i] != Kind::gear) continue;
         GearLoad& load = gearLoads_[particles.body[i]];
         const Vector2& f = fields_.fluidForce[i];
         load.force += f;
-        load.torque += cross(particles.x[i] - scene_.gears[particles.body[i]].centre, f);
+        load.torque += cross(particles.x[i] - scene_.gears[particles.body[i]].centre, f)
+                     + fields_.fluidCouple[i];
     }
 }
 
@@ -720,13 +736,15 @@ void LeapFrog::returnFluidFromGears(ParticleSet& particles, double t)
             const double tip = gear.shape.tipRadius();
             if ((particles.x[i] - gear.centre).squaredNorm() > tip*tip) continue;
             const Vector2 p = gear.toGearFrame(particles.x[i], t);
-            if (!gear.solidContains(p)) continue;
-            const std::optional<Vector2> c = outlineDistance_[g].closestPoint(p);
-            if (!c) continue;  // deeper than 4 dx: left for the intrusion count to report
-            const Vector2 out = (*c - p).normalized();
-            deepest = std::max(deepest, (*c - p).norm());
+            const std::optional<GearSolid::Intrusion> in = gearSolids_[g].intrusion(p);
+            if (!in) continue;
+            // Deeper than 4 dx: left for the intrusion count to report.
+            if (!in->surface) break;
+            const Vector2 c = *in->surface;
+            const Vector2 out = (c - p).normalized();
+            deepest = std::max(deepest, (c - p).norm());
             ++returned;
-            particles.x[i] = gear.toWorld(*c + outside*out, t);
+            particles.x[i] = gear.toWorld(c + outside*out, t);
             const Vector2 normal = gear.toWorld(out, t) - gear.toWorld(Vector2::Zero(), t);
             const Vector2 wall = gear.angularVelocity(t)*perpendicular(particles.x[i] - gear.centre);
             Vector2 relative = particles.v[i] - wall;
@@ -1075,11 +1093,9 @@ LeapFrog::SolidIntrusion LeapFrog::fluidInsideSolids(const ParticleSet& particle
         for (std::size_t g = 0; g < scene_.gears.size(); ++g)
         {
             const Gear& gear = scene_.gears[g];
-            const Vector2 p = gear.toGearFrame(x, t);
-            if (!gear.solidContains(p)) continue;
-            double depth = outlineDistance_[g](p);
-            if (gear.innerRadius() > 0) depth = std::min(depth, p.norm() - gear.innerRadius());
-            record(depth, gear.name);
+            const std::optional<GearSolid::Intrusion> in = gearSolids_[g].intrusion(gear.toGearFrame(x, t));
+            if (!in) continue;
+            record(in->depth, gear.name);
             break;
         }
     }

@@ -199,8 +199,8 @@ private:
     // Gravity less its periodic components: a periodic direction carries no
     // hydrostatic pressure gradient (a body-force-driven channel, say).
     Vector2 gHydrostatic_;
-    // Distance to each gear's outline in its own frame, for intrusions.
-    std::vector<PolygonDistance> outlineDistance_;
+    // Each gear's solid, for fluid that gets into it (reach 4 dx).
+    std::vector<GearSolid> gearSolids_;
 };
 
 }  // namespace gearSPH

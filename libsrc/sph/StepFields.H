@@ -26,6 +26,7 @@ struct StepFields
     std::vector<Vector2> dvdt;            // [m/s^2]
     std::vector<double> dTdt;             // [K/s]
     std::vector<Vector2> fluidForce;      // on solid particles [N/m]
+    std::vector<double> fluidCouple;      // sum of (x_f - x_w) x f over its fluid pairs [N]
     std::vector<double> vorticity;        // fluid, viscousForm strainRate [1/s]
 
     // Particle shifting: grad C and the position divergence sum_b V_b
@@ -45,6 +46,7 @@ struct StepFields
         dvdt.resize(n);
         dTdt.resize(n);
         fluidForce.resize(n);
+        fluidCouple.resize(n);
         vorticity.resize(vorticityNeeded ? n : 0);
         concentrationGradient.resize(shifting ? n : 0);
         positionDivergence.resize(shifting ? n : 0);

@@ -240,6 +240,39 @@ TEST(InvoluteGear, binnedDistanceToTheOutlineIsExactWithinItsReach)
     }
 }
 
+TEST(InvoluteGear, nearestPointOfTheOutlineKnowsWhichSideItIsOn)
+{
+    // What fluid is put back out of a gear by and counted inside one by: the
+    // same polygon, so that fluid put back is never counted.
+    const InvoluteGear gear(paperGear(12));
+    std::vector<Vector2> reversed(gear.outline().rbegin(), gear.outline().rend());
+    // An L: five convex corners and one reflex (at (1, 1)).
+    const std::vector<Vector2> ell{{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
+    for (const auto& [polygon, reach, spread] :
+         {std::tuple{gear.outline(), 6e-3, 8e-3}, std::tuple{reversed, 6e-3, 8e-3},
+          std::tuple{ell, 0.5, 0.0}})
+    {
+        const PolygonDistance distance(polygon, reach);
+        std::mt19937 random(7);
+        std::uniform_real_distribution<double> radius(gear.rootRadius() - spread, gear.tipRadius() + spread);
+        std::uniform_real_distribution<double> angle(-pi, pi), square(-0.3, 2.3);
+        int inside = 0, outside = 0;
+        for (int i = 0; i < 20000; ++i)
+        {
+            const double r = radius(random), a = angle(random);
+            const Vector2 x = spread > 0 ? Vector2(r*std::cos(a), r*std::sin(a))
+                                         : Vector2(square(random), square(random));
+            const std::optional<PolygonDistance::Nearest> near = distance.nearest(x);
+            if (!near) continue;
+            ASSERT_EQ(near->inside, insidePolygon(polygon, x)) << x.transpose();
+            ASSERT_NEAR((near->point - x).norm(), distance(x), 1e-15);
+            ++(near->inside ? inside : outside);
+        }
+        EXPECT_GT(inside, 1000);
+        EXPECT_GT(outside, 1000);
+    }
+}
+
 TEST(InvoluteGear, outlineIsCounterClockwiseWithToothZeroOnPlusX)
 {
     const InvoluteGear gear(paperGear(45));

@@ -19,6 +19,9 @@ gearsph_validation(steelOil validation/steelOil checkContact validation 300)
 gearsph_validation(coldSquare validation/coldSquare checkColdSquare validation 300)
 # Taylor-Green vortex (Re = 100, periodic) at 1/80 with particle shifting.
 gearsph_validation(taylorGreen validation/taylorGreen checkTaylorGreen validation 600)
+# Taylor-Couette: a turning cylinder of gear particles inside a fixed wall,
+# R1/20 (12 s on 2 threads): profile and both torques.
+gearsph_validation(taylorCouette validation/taylorCouette checkTaylorCouette validation 300)
 # A jet onto a turning gear, no gravity: exact fluid balance, no fluid in
 # the gear, the jet reaches the tooth root at V_jet/V_tip = 2.
 gearsph_validation(jetOnGear validation/jetOnGear checkJetOnGear validation 300)

@@ -52,6 +52,7 @@ int main(int argc, char* argv[])
 
         double worstImbalance = 0, deepest = std::numeric_limits<double>::max();
         double removed = 0, inserted = 0;
+        const GearSolid solid(gear, 4*scene.dx);
         long inside = 0;
         for (const TimeDirectory& time : times)
         {
@@ -60,7 +61,7 @@ int main(int argc, char* argv[])
             for (std::size_t i = 0; i < p.size(); ++i)
             {
                 if (p.kind[i] != Kind::fluid) continue;
-                if (gear.contains(p.x[i], time.value)) ++inside;
+                if (solid.contains(p.x[i], time.value)) ++inside;
                 deepest = std::min(deepest, (p.x[i] - gear.centre).norm());
             }
             if (time.value == 0) continue;  // the balance starts at t = 0

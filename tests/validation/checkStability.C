@@ -27,6 +27,8 @@ int main(int argc, char* argv[])
         const std::vector<TimeDirectory> times = requireTimes(run.dir());
         ValidationReport report("hard case " + run.dir().filename().string(), run.dir());
 
+        std::vector<GearSolid> solids;
+        for (const Gear& gear : scene.gears) solids.emplace_back(gear, 4*scene.dx);
         long notFinite = 0, insideGears = 0, behindWalls = 0;
         double worstDensity = 0, worstImbalance = 0, removed = 0, inserted = 0;
         for (const TimeDirectory& time : times)
@@ -40,7 +42,7 @@ int main(int argc, char* argv[])
                 notFinite += !finite;
                 if (p.kind[i] != Kind::fluid) continue;
                 worstDensity = std::max(worstDensity, std::abs(p.rho[i]/scene.oil.rho - 1));
-                for (const Gear& gear : scene.gears) insideGears += gear.contains(p.x[i], time.value);
+                for (const GearSolid& solid : solids) insideGears += solid.contains(p.x[i], time.value);
                 if (scene.tank) behindWalls += scene.tank->behindWall(p.x[i]);
             }
             if (time.value > 0)

@@ -83,20 +83,6 @@ int main(int argc, char* argv[])
         auto exact = [&](double r) { return A*r + B/r; };
         const double torque = 4*M_PI*mu*R1*R1*R2*R2*std::abs(omega)/(R2*R2 - R1*R1);
 
-        // The formula against the reference table, where the case is the
-        // reference's (R1 0.5, R2 1, Omega1 1).
-        if (std::abs(R1 - 0.5) < 1e-9 && std::abs(R2 - 1) < 1e-9 && std::abs(omega - 1) < 1e-6)
-        {
-            const ReferenceTable table = ReferenceTable::read("taylor_couette_steady.csv");
-            double worst = 0;
-            for (const auto& row : table.rows)
-            {
-                const double r = std::stod(row[table.column("r")]);
-                worst = std::max(worst, std::abs(exact(r) - std::stod(row[table.column("u_theta")])));
-            }
-            report.check("formula here against taylor_couette_steady.csv", worst, 1e-4);
-        }
-
         double sumTheta = 0, sumRadial = 0;
         long n = 0;
         for (std::size_t i = 0; i < p.size(); ++i)
@@ -121,12 +107,25 @@ int main(int argc, char* argv[])
                       "inner %.5g, outer %.5g, exact -/+ %.5g N m/m", R1, R2, omega,
                       times.back().name.c_str(), inner, outer, torque);
         report.note(text);
-        report.check("RMS(u_theta - exact)/(Omega1 R1)", std::sqrt(sumTheta/n)/scale, 0.02);
-        report.check("RMS(u_r)/(Omega1 R1)", std::sqrt(sumRadial/n)/scale, 0.01);
         // The fluid resists the rotor: its torque opposes Omega1.
         const double sign = omega > 0 ? 1 : -1;
         report.check("|inner torque - (-T)|/T", std::abs(inner + sign*torque)/torque, 0.05);
         report.check("|outer torque - T|/T", std::abs(outer - sign*torque)/torque, 0.05);
+        report.check("RMS(u_theta - exact)/(Omega1 R1)", std::sqrt(sumTheta/n)/scale, 0.02);
+        report.check("RMS(u_r)/(Omega1 R1)", std::sqrt(sumRadial/n)/scale, 0.01);
+        // The formula against the reference table, where the case is the
+        // reference's (R1 0.5, R2 1, Omega1 1).
+        if (std::abs(R1 - 0.5) < 1e-9 && std::abs(R2 - 1) < 1e-9 && std::abs(omega - 1) < 1e-6)
+        {
+            const ReferenceTable table = ReferenceTable::read("taylor_couette_steady.csv");
+            double worst = 0;
+            for (const auto& row : table.rows)
+            {
+                const double r = std::stod(row[table.column("r")]);
+                worst = std::max(worst, std::abs(exact(r) - std::stod(row[table.column("u_theta")])));
+            }
+            report.check("formula here against taylor_couette_steady.csv", worst, 1e-4);
+        }
         return report.finish();
     });
 }
