@@ -654,14 +654,18 @@ std::optional<GearSolid::Intrusion> GearSolid::intrusion(const Vector2& p) const
 {
     const double inner = gear_.innerRadius();
     if (p.squaredNorm() < inner*inner) return std::nullopt;
+    // The exact shape grown by a hundredth of reach holds the polygon (its
+    // chords are a few um off): a cheap test first for the many points in
+    // the tooth spaces.
+    if (!gear_.shape.contains(p, -0.01*outline_.reach())) return std::nullopt;
     std::optional<Intrusion> found;
     if (const std::optional<PolygonDistance::Nearest> near = outline_.nearest(p))
     {
         if (near->inside) found = Intrusion{(near->point - p).norm(), near->point};
     }
-    else if (gear_.shape.contains(p))
+    else
     {
-        found = Intrusion{outline_.reach(), std::nullopt};
+        found = Intrusion{outline_.reach(), std::nullopt};  // deeper than reach
     }
     if (found && inner > 0) found->depth = std::min(found->depth, p.norm() - inner);
     return found;

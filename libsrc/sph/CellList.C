@@ -8,9 +8,9 @@
 namespace gearSPH
 {
 
-CellList::CellList(double cellSize, Periodicity periodicity)
+CellList::CellList(double reach, Periodicity periodicity)
 :
-    cellSize_(cellSize), periodicity_(periodicity)
+    cellSize_(reach/reachInCells), periodicity_(periodicity)
 {}
 
 const std::vector<std::size_t>& CellList::build(const std::vector<Vector2>& x)
@@ -36,10 +36,11 @@ const std::vector<std::size_t>& CellList::build(const std::vector<Vector2>& x)
     {
         if (!periodicity_.periodic[d]) continue;
         // floor(L/width) cells span the period; clamping makes the last one
-        // wider, never narrower, so every neighbour stays in the 3x3 block.
+        // wider, never narrower, so every neighbour stays in the 5x5 block
+        // (which must not wrap onto itself).
         const double L = periodicity_.length()[d];
         const int cells = static_cast<int>(L/cellSize_);
-        if (cells < 3)
+        if (cells < 3*reachInCells)
         {
             throw FatalError("the periodic length " + std::to_string(L)
                 + " m holds fewer than 3 kernel supports",

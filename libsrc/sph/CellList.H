@@ -1,9 +1,11 @@
 #pragma once
-// Cell-linked neighbour search. Cells are one kernel support wide, so the
-// neighbours of a particle lie in its own and the 8 surrounding cells.
+// Cell-linked neighbour search. Cells are half a kernel support wide, so the
+// neighbours of a particle lie in the 5 x 5 cells around its own: 6.25
+// supports squared of candidates instead of the 9 of one-support cells (a
+// third fewer pairs to test; the circle of reach covers 3.14).
 // build() also returns the order that sorts particles by cell: after the
 // caller applies it, each cell's particles are contiguous in memory and the
-// three cells of a row are one contiguous range.
+// five cells of a row are one contiguous range.
 
 #include <Eigen/Core>
 
@@ -34,7 +36,8 @@ struct Periodicity
 class CellList
 {
 public:
-    explicit CellList(double cellSize, Periodicity periodicity = {});
+    // Neighbours are the particles within reach (the kernel support).
+    explicit CellList(double reach, Periodicity periodicity = {});
 
     // Bins x and returns the stable order that sorts it by cell; the cell
     // ranges refer to the particles in that order.
@@ -43,13 +46,13 @@ public:
     // the edge cells), so that one runaway particle cannot make it huge.
     void limitTo(const Vector2& min, const Vector2& max) { limitMin_ = min; limitMax_ = max; }
 
-    // Calls f(j, x_i - x_j) for every particle j in the 3x3 cells around xi
+    // Calls f(j, x_i - x_j) for every particle j in the 5x5 cells around xi
     // (i itself included; the caller checks the distance). Deterministic:
     // always the same order for the same particles.
     template<class F>
     void forEachNeighbour(const Vector2& xi, F&& f) const;
-    // Calls f(begin, end) for each range of sorted particles in the 3x3
-    // cells around xi (one range per row, three at a periodic seam).
+    // Calls f(begin, end) for each range of sorted particles in the 5x5
+    // cells around xi (one range per row, five at a periodic seam).
     template<class F>
     void forEachNeighbourRange(const Vector2& xi, F&& f) const;
 
@@ -62,6 +65,7 @@ public:
     const Periodicity& periodicity() const { return periodicity_; }
 
 private:
+    static constexpr int reachInCells = 2;  // cells are reach/2 wide
     double cellSize_;
     Periodicity periodicity_;
     Vector2 origin_ = Vector2::Zero();
@@ -110,7 +114,8 @@ void CellList::forEachNeighbourRange(const Vector2& xi, F&& f) const
 {
     const int c = cellOf(xi);
     const int ci = c % nx_, cj = c / nx_;
-    for (int dj = -1; dj <= 1; ++dj)
+    constexpr int k = reachInCells;
+    for (int dj = -k; dj <= k; ++dj)
     {
         int j = cj + dj;
         if (j < 0 || j >= ny_)
@@ -118,15 +123,15 @@ void CellList::forEachNeighbourRange(const Vector2& xi, F&& f) const
             if (!periodicity_.periodic[1]) continue;
             j = (j + ny_) % ny_;
         }
-        if (!periodicity_.periodic[0] || (ci > 0 && ci < nx_ - 1))
+        if (!periodicity_.periodic[0] || (ci >= k && ci < nx_ - k))
         {
-            // The three cells of this row are one contiguous range.
-            const int i0 = ci > 0 ? ci - 1 : 0;
-            const int i1 = ci < nx_ - 1 ? ci + 1 : nx_ - 1;
+            // The cells of this row are one contiguous range.
+            const int i0 = ci >= k ? ci - k : 0;
+            const int i1 = ci < nx_ - k ? ci + k : nx_ - 1;
             f(std::size_t(start_[j*nx_ + i0]), std::size_t(start_[j*nx_ + i1 + 1]));
             continue;
         }
-        for (int di = -1; di <= 1; ++di)
+        for (int di = -k; di <= k; ++di)
         {
             const int i = (ci + di + nx_) % nx_;
             f(std::size_t(start_[j*nx_ + i]), std::size_t(start_[j*nx_ + i + 1]));

@@ -1,7 +1,8 @@
 #pragma once
 // The equations of model.md, each a small named function of one pair.
 // Notation: a is the particle updated, b its neighbour, r = x_a - x_b,
-// F = (1/r) dW/dr so that grad_a W_ab = r F, eta2 = 0.01 h^2.
+// F = (1/r) dW/dr so that grad_a W_ab = r F; invR2Eta2 = 1/(r^2 + eta^2),
+// eta^2 = 0.01 h^2, computed once per pair.
 
 #include <Eigen/Core>
 
@@ -49,16 +50,21 @@ inline double continuity(double mb, const Vector2& vab, const Vector2& r, double
 //   D = delta h c0 V_b 2 (rho_ab - rho_ab^H) (r . grad W)/(r^2 + eta^2)
 // rho_ab^H = rho0 ((1 + rho0 g.r/B)^(1/7) - 1)  (g.r: hydrostatic p_a - p_b)
 inline double densityDiffusion(double deltaHc0, double Vb, double rhoA, double rhoB,
-                               double rhoHab, double r2, double eta2, double F)
+                               double rhoHab, double r2, double invR2Eta2, double F)
 {
-    return deltaHc0*Vb*2*((rhoA - rhoB) - rhoHab)*r2*F/(r2 + eta2);
+    return deltaHc0*Vb*2*((rhoA - rhoB) - rhoHab)*r2*F*invR2Eta2;
 }
 
-inline double hydrostaticDensityDifference(const TaitEquationOfState& eos,
-                                           const Vector2& g, const Vector2& r)
+// Linearised: (1 + x)^(1/7) - 1 = x/7 to within 1e-6 for |x| < 1e-2, so
+// rho_ab^H = rho0^2/(7 B) g.r; the coefficient is the pass's constant.
+inline double hydrostaticCoefficient(const TaitEquationOfState& eos)
 {
-    // Linearised: (1 + x)^(1/7) - 1 = x/7 to within 1e-6 for |x| < 1e-2.
-    return eos.rho0*eos.rho0*g.dot(r)/(7.0*eos.B());
+    return eos.rho0*eos.rho0/(7.0*eos.B());
+}
+
+inline double hydrostaticDensityDifference(double coefficient, const Vector2& g, const Vector2& r)
+{
+    return coefficient*g.dot(r);
 }
 
 // Particle shifting (Lind et al. 2012): b's part of the concentration gradient that shifting moves a
@@ -70,22 +76,22 @@ inline Vector2 concentrationGradient(double Vb, double wRatio, const Vector2& r,
     return Vb*(1 + 0.2*w2*w2)*F*r;
 }
 
-// Pressure gradient: -m_b (p_a/rho_a^2 + p_b/rho_b^2) grad_a W_ab.
-inline Vector2 pressureAcceleration(double mb, double pa, double rhoA,
-                                    double pb, double rhoB,
+// Pressure gradient: -m_b (p_a/rho_a^2 + p_b/rho_b^2) grad_a W_ab, with
+// each particle's p/rho^2 computed once per step, not once per pair.
+inline Vector2 pressureAcceleration(double mb, double pOverRho2A, double pOverRho2B,
                                     const Vector2& r, double F)
 {
-    return -mb*(pa/(rhoA*rhoA) + pb/(rhoB*rhoB))*F*r;
+    return -mb*(pOverRho2A + pOverRho2B)*F*r;
 }
 
 // Morris et al. (1997) laminar viscosity in the form of model.md §2:
 //   4 m_b (mu_a + mu_b)/(rho_a + rho_b)^2 (r . grad W)/(r^2 + eta^2) v_ab
 inline Vector2 laminarViscosity(double mb, double muA, double muB, double rhoA,
                                 double rhoB, const Vector2& vab, double r2,
-                                double eta2, double F)
+                                double invR2Eta2, double F)
 {
     const double rs = rhoA + rhoB;
-    return 4*mb*(muA + muB)/(rs*rs)*r2*F/(r2 + eta2)*vab;
+    return 4*mb*(muA + muB)/(rs*rs)*r2*F*invR2Eta2*vab;
 }
 
 // Morris's form on the strain part of v_ab only, doubled (viscousForm
@@ -96,22 +102,21 @@ inline Vector2 laminarViscosity(double mb, double muA, double muB, double rhoA,
 // rotation half is not central and does not conserve angular momentum.
 inline Vector2 strainRateViscosity(double mb, double muA, double muB, double rhoA,
                                    double rhoB, const Vector2& vab, const Vector2& r,
-                                   double omegaSum, double r2, double eta2, double F)
+                                   double omegaSum, double r2, double invR2Eta2, double F)
 {
     const Vector2 rotation = 0.25*omegaSum*Vector2(-r[1], r[0]);
-    return 2*laminarViscosity(mb, muA, muB, rhoA, rhoB, vab - rotation, r2, eta2, F);
+    return 2*laminarViscosity(mb, muA, muB, rhoA, rhoB, vab - rotation, r2, invR2Eta2, F);
 }
 
 // Monaghan (1992) artificial viscosity, only for approaching pairs:
 //   -m_b Pi_ab grad_a W_ab, Pi_ab = -alpha c0 h (v_ab . r)/(r^2 + eta^2)/rho_ab
 inline Vector2 artificialViscosity(double mb, double alphaC0h, double rhoA,
                                    double rhoB, const Vector2& vab,
-                                   const Vector2& r, double r2, double eta2,
-                                   double F)
+                                   const Vector2& r, double invR2Eta2, double F)
 {
     const double vr = vab.dot(r);
     if (vr >= 0) return Vector2::Zero();
-    const double Pi = -alphaC0h*vr/(r2 + eta2)/(0.5*(rhoA + rhoB));
+    const double Pi = -alphaC0h*vr*invR2Eta2/(0.5*(rhoA + rhoB));
     return -mb*Pi*F*r;
 }
 
@@ -121,9 +126,9 @@ inline Vector2 artificialViscosity(double mb, double alphaC0h, double rhoA,
 // the arithmetic mean would overstate it about 80 times (model.md §4).
 inline double conduction(double mb, double rhoA, double rhoB, double kA,
                          double kB, double TA, double TB, double r2,
-                         double eta2, double F)
+                         double invR2Eta2, double F)
 {
-    return 4*mb/(rhoA*rhoB)*(kA*kB/(kA + kB))*(TA - TB)*r2*F/(r2 + eta2);
+    return 4*mb/(rhoA*rhoB)*(kA*kB/(kA + kB))*(TA - TB)*r2*F*invR2Eta2;
 }
 
 }  // namespace gearSPH

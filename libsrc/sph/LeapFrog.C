@@ -214,6 +214,7 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
             const double p = std::max((sumPW + ga.dot(sumRhoRW))/sumW, eos_.background - 0.9*eos_.B());
             fields_.solidPressure[i] = p;
             fields_.solidDensity[i] = eos_.density(p);
+            fields_.pOverRho2[i] = p/(fields_.solidDensity[i]*fields_.solidDensity[i]);
             // The fluid's velocity relative to the solid's rigid motion,
             // mirrored: fluid turning with a gear sees it at rest.
             const double omega = particles.kind[i] == Kind::gear
@@ -228,6 +229,7 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
         {
             fields_.solidPressure[i] = eos_.background;
             fields_.solidDensity[i] = eos_.rho0;
+            fields_.pOverRho2[i] = eos_.background/(eos_.rho0*eos_.rho0);
             fields_.ghostVelocity[i] = particles.v[i];
             fields_.ghostTemperature[i] = particles.T[i];
             fields_.active[i] = 0;
@@ -242,7 +244,7 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
     for (int c = 0; c < cellCount; ++c)
     {
         const std::size_t begin = cells_.begin(c), end = cells_.end(c);
-        if (begin == end) continue;
+        if (fluidBefore_[end] - fluidBefore_[begin] == end - begin) continue;  // no solid here
         const bool fluidWithinReach = fluidNear(particles.x[begin]);
         for (std::size_t i = begin; i < end; ++i)
         {
@@ -262,6 +264,7 @@ void LeapFrog::computeDensityRates(const ParticleSet& particles)
     const double eta2 = 0.01*h*h;
     const double deltaHc0 = scene_.sph.delta*h*eos_.c0;
     const Vector2 gHydrostatic = gHydrostatic_;
+    const double hydrostatic = hydrostaticCoefficient(eos_);
     const bool shifting = scene_.sph.particleShifting > 0;
     const double wDx = kernel_.w(scene_.dx);
     #pragma omp parallel for schedule(dynamic, 256)
@@ -279,6 +282,7 @@ void LeapFrog::computeDensityRates(const ParticleSet& particles)
             if (r2 >= support2 || b == a) return;
             const double distance = std::sqrt(r2);
             const double F = kernel_.gradFactor(distance);
+            const double inv = 1/(r2 + eta2);
             if (shifting)
             {
                 const double Vb = particles.mass[b]/particles.rho[b];
@@ -293,7 +297,7 @@ void LeapFrog::computeDensityRates(const ParticleSet& particles)
                 if (deltaHc0 > 0)
                 {
                     drho += densityDiffusion(deltaHc0, mB/rhoB, rhoA, rhoB,
-                        hydrostaticDensityDifference(eos_, gHydrostatic, r), r2, eta2, F);
+                        hydrostaticDensityDifference(hydrostatic, gHydrostatic, r), r2, inv, F);
                 }
             }
             else
@@ -363,35 +367,40 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     // The physical viscous term of sphDict's viscousForm (mu > 0); omegaSum
     // is only read by strainRate.
     auto viscous = [&](double mB, double rhoA, double rhoB, const Vector2& vab, const Vector2& r,
-                       double omegaSum, double r2, double F)
+                       double omegaSum, double r2, double inv, double F)
     {
-        return strainRate ? strainRateViscosity(mB, mu, mu, rhoA, rhoB, vab, r, omegaSum, r2, eta2, F)
-                          : laminarViscosity(mB, mu, mu, rhoA, rhoB, vab, r2, eta2, F);
+        return strainRate ? strainRateViscosity(mB, mu, mu, rhoA, rhoB, vab, r, omegaSum, r2, inv, F)
+                          : laminarViscosity(mB, mu, mu, rhoA, rhoB, vab, r2, inv, F);
     };
     // The fluid particle f's acceleration due to solid particle w, r =
     // x_w - x_f: the fluid's pair acceleration is linear in r, so the
     // fluid's own loop (with -r) gives its negative.
     auto fluidAccelerationBySolid = [&](std::size_t f, std::size_t w, const Vector2& r,
-                                        double r2, double F)
+                                        double r2, double inv, double F)
     {
         const double rhoW = fields_.solidDensity[w], rhoF = particles.rho[f];
         const double mW = rhoW*particles.mass[w]/particles.rho[w];
-        Vector2 a = pressureAcceleration(mW, particles.p[f], rhoF, fields_.solidPressure[w],
-                                         rhoW, -r, F);
+        Vector2 a = pressureAcceleration(mW, fields_.pOverRho2[f], fields_.pOverRho2[w], -r, F);
         if (mu > 0)
         {
             // The solid continues the fluid's field: its vorticity is the fluid's.
             const double omegaSum = strainRate ? 2*fields_.vorticity[f] : 0;
-            a += viscous(mW, rhoF, rhoW, particles.v[f] - fields_.ghostVelocity[w], -r, omegaSum, r2, F);
+            a += viscous(mW, rhoF, rhoW, particles.v[f] - fields_.ghostVelocity[w], -r, omegaSum, r2, inv, F);
         }
         if (alphaC0h > 0)
         {
             a += artificialViscosity(mW, alphaC0h, rhoF, rhoW, particles.v[f] - particles.v[w],
-                                     -r, r2, eta2, F);
+                                     -r, inv, F);
         }
         return a;
     };
 
+    // The solids' p/rho^2 come from extrapolateToSolids.
+    #pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a)
+    {
+        if (particles.kind[a] == Kind::fluid) fields_.pOverRho2[a] = particles.p[a]/(particles.rho[a]*particles.rho[a]);
+    }
     #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t a = 0; a < n; ++a)
     {
@@ -400,7 +409,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         const Vector2 vA = particles.v[a];
         if (kindA == Kind::fluid)
         {
-            const double pA = particles.p[a];
+            const double pOverRho2A = fields_.pOverRho2[a];
             const double omegaA = strainRate ? fields_.vorticity[a] : 0;
             double cpDT = 0;
             Vector2 dv = Vector2::Zero();
@@ -409,20 +418,20 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                 const double r2 = r.squaredNorm();
                 if (r2 >= support2 || b == a) return;
                 const double F = kernel_.gradFactor(std::sqrt(r2));
+                const double inv = 1/(r2 + eta2);
                 const Kind kindB = particles.kind[b];
-                double mB, rhoB, pB;
+                double mB, rhoB;
                 Vector2 vViscous;
                 const Vector2 vB = particles.v[b];
                 if (kindB == Kind::fluid)
                 {
                     mB = particles.mass[b];
                     rhoB = particles.rho[b];
-                    pB = particles.p[b];
                     vViscous = vB;
                     if (heat)
                     {
                         cpDT += conduction(mB, rhoA, rhoB, kOil, kOil, TA,
-                                           particles.T[b], r2, eta2, F);
+                                           particles.T[b], r2, inv, F);
                     }
                 }
                 else
@@ -431,7 +440,6 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                     // density and pressure are the extrapolated ones.
                     rhoB = fields_.solidDensity[b];
                     mB = rhoB*particles.mass[b]/particles.rho[b];
-                    pB = fields_.solidPressure[b];
                     vViscous = fields_.ghostVelocity[b];
                     const double kB = kindB == Kind::gear ? kGear : kWall;
                     if (heat && kB > 0)
@@ -440,19 +448,19 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                         const double TB = kindB == Kind::wall && wallHeat == WallHeat::fixedTemperature
                                         ? fields_.ghostTemperature[b] : particles.T[b];
                         cpDT += conduction(particles.mass[b], rhoA, particles.rho[b],
-                                           kOil, kB, TA, TB, r2, eta2, F);
+                                           kOil, kB, TA, TB, r2, inv, F);
                     }
                 }
                 const Vector2 vAB = vA - vB;
-                dv += pressureAcceleration(mB, pA, rhoA, pB, rhoB, r, F);
+                dv += pressureAcceleration(mB, pOverRho2A, fields_.pOverRho2[b], r, F);
                 if (mu > 0)
                 {
                     const double omegaB = strainRate && kindB == Kind::fluid ? fields_.vorticity[b] : omegaA;
-                    dv += viscous(mB, rhoA, rhoB, vA - vViscous, r, omegaA + omegaB, r2, F);
+                    dv += viscous(mB, rhoA, rhoB, vA - vViscous, r, omegaA + omegaB, r2, inv, F);
                 }
                 if (alphaC0h > 0)
                 {
-                    dv += artificialViscosity(mB, alphaC0h, rhoA, rhoB, vAB, r, r2, eta2, F);
+                    dv += artificialViscosity(mB, alphaC0h, rhoA, rhoB, vAB, r, inv, F);
                 }
             });
             fields_.dvdt[a] = dv + g;
@@ -473,17 +481,18 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                 const double r2 = r.squaredNorm();
                 if (r2 >= support2) return;
                 const double F = kernel_.gradFactor(std::sqrt(r2));
+                const double inv = 1/(r2 + eta2);
                 if (kindB == Kind::fluid)
                 {
                     const double mF = particles.mass[b], rhoF = particles.rho[b];
                     if (heat)
                     {
                         cpDT += conduction(mF, rhoA, rhoF, kGear, kOil, TA,
-                                           particles.T[b], r2, eta2, F);
+                                           particles.T[b], r2, inv, F);
                     }
                     if (active)
                     {
-                        const Vector2 f = -mF*fluidAccelerationBySolid(b, a, r, r2, F);
+                        const Vector2 f = -mF*fluidAccelerationBySolid(b, a, r, r2, inv, F);
                         force += f;
                         couple -= cross(r, f);
                     }
@@ -492,7 +501,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                 {
                     cpDT += conduction(particles.mass[b], rhoA, particles.rho[b], kGear,
                                        kindB == Kind::gear ? kGear : kWall, TA, particles.T[b],
-                                       r2, eta2, F);
+                                       r2, inv, F);
                 }
             });
             fields_.dTdt[a] = cpDT/cpGear;
@@ -515,15 +524,16 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                 if (r2 >= support2 || b == a) return;
                 const Kind kindB = particles.kind[b];
                 const double F = kernel_.gradFactor(std::sqrt(r2));
+                const double inv = 1/(r2 + eta2);
                 if (wallsConduct)
                 {
                     const double kB = kindB == Kind::fluid ? kOil : kGear;
                     cpDT += conduction(particles.mass[b], rhoWall, particles.rho[b], kGear, kB, TA,
-                                       particles.T[b], r2, eta2, F);
+                                       particles.T[b], r2, inv, F);
                 }
                 if (active && kindB == Kind::fluid)
                 {
-                    const Vector2 f = -particles.mass[b]*fluidAccelerationBySolid(b, a, r, r2, F);
+                    const Vector2 f = -particles.mass[b]*fluidAccelerationBySolid(b, a, r, r2, inv, F);
                     force += f;
                     couple -= cross(r, f);
                 }

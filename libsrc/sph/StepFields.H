@@ -17,6 +17,7 @@ struct StepFields
     // 2012). active = has fluid within the kernel support.
     std::vector<double> solidPressure;    // p_w [Pa]
     std::vector<double> solidDensity;     // rho_w from p_w by the EOS [kg/m^3]
+    std::vector<double> pOverRho2;        // p/rho^2, solids p_w/rho_w^2 [m^5/(kg s^2)]
     std::vector<Vector2> ghostVelocity;   // 2 v_wall - v~ (no-slip) [m/s]
     std::vector<double> ghostTemperature; // 2 T_wall - T~ (walls held at T_wall) [K]
     std::vector<char> active;
@@ -39,6 +40,7 @@ struct StepFields
     {
         solidPressure.resize(n);
         solidDensity.resize(n);
+        pOverRho2.resize(n);
         ghostVelocity.resize(n);
         ghostTemperature.resize(n);
         active.resize(n);

@@ -2,6 +2,7 @@
 // generated fillet and undercut, and the fast containment test.
 
 #include "geometry/GearParticles.H"
+#include "geometry/GearTrain.H"
 #include "geometry/InvoluteGear.H"
 
 #include <gtest/gtest.h>
@@ -271,6 +272,33 @@ TEST(InvoluteGear, nearestPointOfTheOutlineKnowsWhichSideItIsOn)
         EXPECT_GT(inside, 1000);
         EXPECT_GT(outside, 1000);
     }
+}
+
+TEST(InvoluteGear, gearSolidIsItsOutlinePolygonLessTheBore)
+{
+    Gear gear{"g", 0, InvoluteGear(paperGear(12))};
+    gear.boreRadius = 5e-3;
+    const double reach = 6e-3;
+    const GearSolid solid(gear, reach);
+    std::mt19937 random(12);
+    std::uniform_real_distribution<double> radius(0, gear.shape.tipRadius() + 2e-3);
+    std::uniform_real_distribution<double> angle(-pi, pi);
+    int inside = 0;
+    for (int i = 0; i < 20000; ++i)
+    {
+        const double r = radius(random), a = angle(random);
+        const Vector2 x(r*std::cos(a), r*std::sin(a));
+        const bool expected = r >= gear.boreRadius && insidePolygon(gear.shape.outline(), x);
+        const std::optional<GearSolid::Intrusion> in = solid.intrusion(x);
+        ASSERT_EQ(in.has_value(), expected) << x.transpose();
+        ASSERT_EQ(solid.contains(x, 0), expected);
+        if (!in) continue;
+        ++inside;
+        const double depth = std::min({distanceToPolygon(gear.shape.outline(), x), r - gear.boreRadius, reach});
+        ASSERT_NEAR(in->depth, depth, 1e-15);
+        ASSERT_EQ(in->surface.has_value(), distanceToPolygon(gear.shape.outline(), x) < reach);
+    }
+    EXPECT_GT(inside, 1000);
 }
 
 TEST(InvoluteGear, outlineIsCounterClockwiseWithToothZeroOnPlusX)

@@ -127,15 +127,15 @@ TEST(Viscosity, strainRateFormIgnoresRigidRotationAndMatchesMorrisOnShear)
     {
         const double r2 = r.squaredNorm(), F = kernel.gradFactor(r.norm());
         const Vector2 rigid = omega*Vector2(-r[1], r[0]);  // v_a - v_b for rotation at omega
-        const Vector2 f = strainRateViscosity(1.0, 0.1, 0.1, 1.0, 1.0, rigid, r, 2*2*omega, r2, eta2, F);
+        const Vector2 f = strainRateViscosity(1.0, 0.1, 0.1, 1.0, 1.0, rigid, r, 2*2*omega, r2, 1/(r2 + eta2), F);
         EXPECT_NEAR(f.norm(), 0, 1e-15) << r.transpose();
         // Shear v = (gamma y, 0): vorticity -gamma; strain part of v_ab is
         // (gamma r_y/2, gamma r_x/2).
         const double gamma = 2.0;
         const Vector2 shear(gamma*r[1], 0);
         const Vector2 strainPart(0.5*gamma*r[1], 0.5*gamma*r[0]);
-        const Vector2 g = strainRateViscosity(1.0, 0.1, 0.1, 1.0, 1.0, shear, r, -2*gamma, r2, eta2, F);
-        const Vector2 expected = 2*laminarViscosity(1.0, 0.1, 0.1, 1.0, 1.0, strainPart, r2, eta2, F);
+        const Vector2 g = strainRateViscosity(1.0, 0.1, 0.1, 1.0, 1.0, shear, r, -2*gamma, r2, 1/(r2 + eta2), F);
+        const Vector2 expected = 2*laminarViscosity(1.0, 0.1, 0.1, 1.0, 1.0, strainPart, r2, 1/(r2 + eta2), F);
         EXPECT_NEAR((g - expected).norm(), 0, 1e-12) << r.transpose();
     }
 }
