@@ -13,7 +13,7 @@ gearsph_library(gearSPHDictionary dictionary Boost::boost Eigen3::Eigen)
 target_compile_definitions(gearSPHDictionary PRIVATE
   GEARSPH_DEFAULT_ETC="${GEARSPH_PROJECT_DIR}/etc")
 gearsph_library(gearSPHCase case gearSPHDictionary Boost::program_options)
-gearsph_library(gearSPHParticles particles gearSPHCase Eigen3::Eigen)
+gearsph_library(gearSPHParticles particles gearSPHCase Eigen3::Eigen OpenMP::OpenMP_CXX)
 gearsph_library(gearSPHGeometry geometry gearSPHDictionary Eigen3::Eigen)
 gearsph_library(gearSPHSph sph gearSPHParticles gearSPHGeometry OpenMP::OpenMP_CXX)
 gearsph_library(gearSPHFunctionObjects functionObjects gearSPHSph)

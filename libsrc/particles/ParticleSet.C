@@ -36,16 +36,20 @@ void forEachField(Set& s, F&& f)
     f(s.x0);
 }
 
+// Gathered in parallel into a buffer kept between calls: the solver sorts
+// every step, and allocates nothing for it once the buffers have grown.
 template<class T>
 void permuteField(std::vector<T>& field, const std::vector<std::size_t>& order)
 {
-    std::vector<T> result;
-    result.reserve(order.size());
-    for (const std::size_t i : order)
-    {
-        result.push_back(field[i]);
-    }
-    field.swap(result);
+    thread_local std::vector<T> buffer;
+    // The calling thread's buffer: inside the parallel loop the name
+    // `buffer` would be each worker thread's own.
+    std::vector<T>& gathered = buffer;
+    gathered.resize(order.size());
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(order.size());
+    #pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) gathered[i] = field[order[i]];
+    field.swap(gathered);
 }
 
 template<class T>
@@ -101,7 +105,8 @@ void ParticleSet::permute(const std::vector<std::size_t>& order)
     }
     // A repeated or missing index would silently duplicate or lose
     // particles; checking costs one pass.
-    std::vector<char> seen(n, false);
+    thread_local std::vector<char> seen;
+    seen.assign(n, false);
     for (const std::size_t i : order)
     {
         if (i >= n || seen[i])

@@ -62,8 +62,8 @@ const std::vector<std::size_t>& CellList::build(const std::vector<Vector2>& x)
     // Stable counting sort: equal cells keep their relative order, so the
     // order depends only on the particles, never on threads or history.
     order_.resize(n);
-    std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order_[fill[cell_[i]]++] = i;
+    fill_.assign(start_.begin(), start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) order_[fill_[cell_[i]]++] = i;
     return order_;
 }
 

@@ -74,6 +74,7 @@ private:
     std::vector<std::uint32_t> start_;   // size nx*ny + 1
     std::vector<std::size_t> order_;
     std::vector<std::uint32_t> cell_;    // scratch: cell of each particle
+    std::vector<std::uint32_t> fill_;    // scratch: next free place per cell
     std::vector<Vector2> const* x_ = nullptr;
 };
 

@@ -160,6 +160,38 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     {
         fluidBefore_[i + 1] = fluidBefore_[i] + (particles.kind[i] == Kind::fluid);
     }
+    listValid_ = false;
+    const std::size_t fluid = fluidBefore_[n];
+    listed_.resize(fluid*listCapacity);
+    listedF_.resize(fluid*listCapacity);
+    listedCount_.resize(fluid);
+}
+
+template<class Pair>
+void LeapFrog::forEachFluidNeighbour(const ParticleSet& particles, std::size_t a, Pair&& f) const
+{
+    const std::size_t rank = fluidBefore_[a];
+    if (listValid_ && listedCount_[rank] <= listCapacity)
+    {
+        const Vector2& xA = particles.x[a];
+        const bool wrapped = cells_.periodicity().any();
+        const std::size_t first = rank*listCapacity, last = first + listedCount_[rank];
+        for (std::size_t k = first; k < last; ++k)
+        {
+            const std::size_t b = listed_[k];
+            Vector2 r = xA - particles.x[b];
+            if (wrapped) r = cells_.periodicity().nearestImage(r);
+            f(b, r, r.squaredNorm(), listedF_[k]);
+        }
+        return;
+    }
+    const double support2 = kernel_.support()*kernel_.support();
+    cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
+    {
+        const double r2 = r.squaredNorm();
+        if (r2 >= support2 || b == a) return;
+        f(b, r, r2, kernel_.gradFactor(std::sqrt(r2)));
+    });
 }
 
 bool LeapFrog::fluidNear(const Vector2& x) const
@@ -276,12 +308,20 @@ void LeapFrog::computeDensityRates(const ParticleSet& particles)
         double drho = 0, divergence = 0;
         Vector2 gradC = Vector2::Zero();
         Eigen::Matrix2d gradV = Eigen::Matrix2d::Zero();
+        const std::size_t first = fluidBefore_[a]*listCapacity;
+        std::size_t count = 0;
         cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
         {
             const double r2 = r.squaredNorm();
             if (r2 >= support2 || b == a) return;
             const double distance = std::sqrt(r2);
             const double F = kernel_.gradFactor(distance);
+            if (count < listCapacity)
+            {
+                listed_[first + count] = static_cast<std::uint32_t>(b);
+                listedF_[first + count] = F;
+            }
+            ++count;
             const double inv = 1/(r2 + eta2);
             if (shifting)
             {
@@ -307,6 +347,7 @@ void LeapFrog::computeDensityRates(const ParticleSet& particles)
             }
         });
         fields_.drhodt[a] = drho;
+        listedCount_[fluidBefore_[a]] = static_cast<std::uint8_t>(std::min(count, listCapacity + 1));
         if (shifting)
         {
             fields_.concentrationGradient[a] = gradC;
@@ -314,6 +355,7 @@ void LeapFrog::computeDensityRates(const ParticleSet& particles)
             fields_.velocityGradient[a] = gradV;
         }
     }
+    listValid_ = true;
 }
 
 // The fluid's vorticity omega = dv_y/dx - dv_x/dy = sum_b V_b grad_a W_ab x
@@ -322,19 +364,16 @@ void LeapFrog::computeDensityRates(const ParticleSet& particles)
 void LeapFrog::computeVorticity(const ParticleSet& particles)
 {
     const std::size_t n = particles.size();
-    const double support2 = kernel_.support()*kernel_.support();
     #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t a = 0; a < n; ++a)
     {
         if (particles.kind[a] != Kind::fluid) continue;
         const Vector2 vA = particles.v[a];
         double omega = 0;
-        cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
+        forEachFluidNeighbour(particles, a, [&](std::size_t b, const Vector2& r, double, double F)
         {
-            const double r2 = r.squaredNorm();
-            if (r2 >= support2 || b == a) return;
             const Vector2 vB = particles.kind[b] == Kind::fluid ? particles.v[b] : fields_.ghostVelocity[b];
-            omega += particles.mass[b]/particles.rho[b]*kernel_.gradFactor(std::sqrt(r2))*cross(r, vB - vA);
+            omega += particles.mass[b]/particles.rho[b]*F*cross(r, vB - vA);
         });
         fields_.vorticity[a] = omega;
     }
@@ -413,11 +452,8 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             const double omegaA = strainRate ? fields_.vorticity[a] : 0;
             double cpDT = 0;
             Vector2 dv = Vector2::Zero();
-            cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
+            forEachFluidNeighbour(particles, a, [&](std::size_t b, const Vector2& r, double r2, double F)
             {
-                const double r2 = r.squaredNorm();
-                if (r2 >= support2 || b == a) return;
-                const double F = kernel_.gradFactor(std::sqrt(r2));
                 const double inv = 1/(r2 + eta2);
                 const Kind kindB = particles.kind[b];
                 double mB, rhoB;

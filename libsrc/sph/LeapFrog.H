@@ -190,6 +190,19 @@ private:
     // that a cell range [b, e) holds fluid iff fluidBefore_[e] > fluidBefore_[b].
     std::vector<std::uint32_t> fluidBefore_;
     bool fluidNear(const Vector2& x) const;
+    // The fluid's neighbours within the support (b != a, in the cell
+    // search's order) and their F, kept by the density pass for the passes
+    // after it at the same positions: listCapacity per fluid particle, by
+    // its rank fluidBefore_[a]; a count above capacity means "search".
+    static constexpr std::size_t listCapacity = 40;
+    std::vector<std::uint32_t> listed_;
+    std::vector<double> listedF_;
+    std::vector<std::uint8_t> listedCount_;
+    bool listValid_ = false;  // false from sortByCell until the density pass
+    // Calls f(b, r, r2, F) for each neighbour of fluid particle a within the
+    // support, from the list when it is valid, else by the cell search.
+    template<class Pair>
+    void forEachFluidNeighbour(const ParticleSet& particles, std::size_t a, Pair&& f) const;
     // While settling: which particles settle (resting fluid), in the
     // particles' current order, and the velocity decay time.
     std::vector<char> settling_;
