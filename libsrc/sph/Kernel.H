@@ -18,7 +18,10 @@ public:
         // 2D normalisations: Wendland (1995) 7/(4 pi h^2); Monaghan &
         // Lattanzio (1985) cubic spline 10/(7 pi h^2).
         alpha_(type == KernelType::wendlandC2
-            ? 7.0/(4.0*M_PI*h*h) : 10.0/(7.0*M_PI*h*h))
+            ? 7.0/(4.0*M_PI*h*h) : 10.0/(7.0*M_PI*h*h)),
+        // Divisions done once: the kernel is evaluated for every pair.
+        invH_(1/h),
+        gradScale_(alpha_/(h*h))
     {}
 
     KernelType type() const { return type_; }
@@ -27,7 +30,7 @@ public:
 
     double w(double r) const
     {
-        const double q = r/h_;
+        const double q = r*invH_;
         if (q >= 2) return 0;
         if (type_ == KernelType::wendlandC2)
         {
@@ -42,14 +45,14 @@ public:
     // (1/r) dW/dr, finite at r = 0 for the Wendland kernel.
     double gradFactor(double r) const
     {
-        const double q = r/h_;
+        const double q = r*invH_;
         if (q >= 2) return 0;
         if (type_ == KernelType::wendlandC2)
         {
             const double s = 1 - 0.5*q;
-            return -5*alpha_*s*s*s/(h_*h_);
+            return -5*gradScale_*s*s*s;
         }
-        if (q < 1) return alpha_*(-3 + 2.25*q)/(h_*h_);
+        if (q < 1) return gradScale_*(-3 + 2.25*q);
         if (r <= 0) return 0;
         const double s = 2 - q;
         return -0.75*alpha_*s*s/(h_*r);
@@ -59,6 +62,8 @@ private:
     KernelType type_;
     double h_;
     double alpha_;
+    double invH_;       // 1/h
+    double gradScale_;  // alpha/h^2
 };
 
 }  // namespace gearSPH
