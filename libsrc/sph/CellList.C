@@ -20,12 +20,20 @@ const std::vector<std::size_t>& CellList::build(const std::vector<Vector2>& x)
     Vector2 lo = Vector2::Constant(0), hi = Vector2::Constant(0);
     if (n > 0)
     {
-        lo = hi = x[0];
-        for (const Vector2& p : x)
+        // The bounding box and each particle's cell in parallel (the rest of
+        // the sort is a sequential pass): the sort every step was a sixth of
+        // the step on two threads.
+        double loX = x[0][0], loY = x[0][1], hiX = loX, hiY = loY;
+        #pragma omp parallel for schedule(static) reduction(min: loX, loY) reduction(max: hiX, hiY)
+        for (std::size_t i = 0; i < n; ++i)
         {
-            lo = lo.cwiseMin(p);
-            hi = hi.cwiseMax(p);
+            loX = std::min(loX, x[i][0]);
+            loY = std::min(loY, x[i][1]);
+            hiX = std::max(hiX, x[i][0]);
+            hiY = std::max(hiY, x[i][1]);
         }
+        lo = Vector2(loX, loY);
+        hi = Vector2(hiX, hiY);
     }
     lo = lo.cwiseMax(limitMin_);
     hi = hi.cwiseMin(limitMax_).cwiseMax(lo);
@@ -53,11 +61,9 @@ const std::vector<std::size_t>& CellList::build(const std::vector<Vector2>& x)
     const std::size_t cells = static_cast<std::size_t>(nx_)*ny_;
     start_.assign(cells + 1, 0);
     cell_.resize(n);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        cell_[i] = static_cast<std::uint32_t>(cellOf(x[i]));
-        ++start_[cell_[i] + 1];
-    }
+    #pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) cell_[i] = static_cast<std::uint32_t>(cellOf(x[i]));
+    for (std::size_t i = 0; i < n; ++i) ++start_[cell_[i] + 1];
     for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
     // Stable counting sort: equal cells keep their relative order, so the
     // order depends only on the particles, never on threads or history.
