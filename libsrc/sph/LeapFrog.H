@@ -32,7 +32,10 @@ namespace gearSPH
 struct GearLoad
 {
     Vector2 force = Vector2::Zero();  // [N/m]
-    double torque = 0;                // about the gear centre [N m/m]
+    // About the gear centre, each pair force at the fluid particle: the
+    // gear gets the angular momentum the fluid loses (the viscous pair
+    // force is not central, so the arm matters) [N m/m].
+    double torque = 0;
     double omega = 0;                 // [rad/s]
     double power() const { return torque*omega; }  // [W/m]
 };
