@@ -76,6 +76,10 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
 {
     std::signal(SIGINT, requestStop);
     std::signal(SIGTERM, requestStop);
+    // Ctrl-C on ./Allrun also stops the `tee` that copies the log: the next
+    // line to it would kill the solver by SIGPIPE before it wrote its state.
+    // Ignored, a write to a closed pipe just fails.
+    std::signal(SIGPIPE, SIG_IGN);
 
     const std::vector<TimeDirectory> times = run.times();
     const std::filesystem::path controlDict = run.system("controlDict");

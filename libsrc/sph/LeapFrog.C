@@ -204,12 +204,20 @@ bool LeapFrog::fluidNear(const Vector2& x) const
     return any;
 }
 
+double LeapFrog::solidOmega(const ParticleSet& particles, std::size_t i, double t) const
+{
+    // The gears wait for t = 0 while the oil settles (moveSolids is not
+    // called): at rest, whatever their speed at t = 0.
+    if (particles.kind[i] != Kind::gear || !settling_.empty()) return 0;
+    return scene_.gears[particles.body[i]].angularVelocity(t);
+}
+
 Vector2 LeapFrog::solidAcceleration(const ParticleSet& particles, std::size_t i, double t) const
 {
-    if (particles.kind[i] != Kind::gear) return Vector2::Zero();
+    if (particles.kind[i] != Kind::gear || !settling_.empty()) return Vector2::Zero();
     const Gear& gear = scene_.gears[particles.body[i]];
     const Vector2 r = particles.x[i] - gear.centre;
-    const double omega = gear.angularVelocity(t);
+    const double omega = solidOmega(particles, i, t);
     return -omega*omega*r + gear.angularAcceleration(t)*perpendicular(r);
 }
 
@@ -249,8 +257,7 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
             fields_.pOverRho2[i] = p/(fields_.solidDensity[i]*fields_.solidDensity[i]);
             // The fluid's velocity relative to the solid's rigid motion,
             // mirrored: fluid turning with a gear sees it at rest.
-            const double omega = particles.kind[i] == Kind::gear
-                               ? scene_.gears[particles.body[i]].angularVelocity(t) : 0;
+            const double omega = solidOmega(particles, i, t);
             fields_.ghostVelocity[i] = 2*particles.v[i] - sumVW/sumW - omega*perpendicular(sumRW/sumW);
             // A wall held at its temperature: the ghost mirrors the fluid's
             // so that the wall surface, between the layers, is at T_wall.

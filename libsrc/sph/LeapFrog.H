@@ -172,6 +172,9 @@ private:
     void feedJet(ParticleSet& particles, TimeState& state, double dt);
     void removeEscaped(ParticleSet& particles, TimeState& state);
     bool squeezedBetweenGears(const ParticleSet& particles, std::size_t a) const;
+    // A solid particle's angular velocity and acceleration (0 but for a
+    // turning gear).
+    double solidOmega(const ParticleSet& particles, std::size_t i, double t) const;
     Vector2 solidAcceleration(const ParticleSet& particles, std::size_t i, double t) const;
 
     const Scene& scene_;
