@@ -28,3 +28,8 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/validation/CMakeLists.txt)
 endif()
 
 add_subdirectory(fuzz)
+
+# Ctrl-C on ./Allrun: the whole process group gets SIGINT (label unit).
+add_test(NAME signals.allrunInterrupt
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/signals/allrunInterrupt ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(signals.allrunInterrupt PROPERTIES LABELS unit TIMEOUT 120)
