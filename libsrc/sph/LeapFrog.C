@@ -447,6 +447,13 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     {
         if (particles.kind[a] == Kind::fluid) fields_.pOverRho2[a] = particles.p[a]/(particles.rho[a]*particles.rho[a]);
     }
+    // A pair force f on solid particle w from fluid at x_w - r: summed, and
+    // its couple (x_f - x_w) x f, so that the torque takes the fluid's arm.
+    auto addLoad = [](Vector2& force, double& couple, const Vector2& f, const Vector2& r)
+    {
+        force += f;
+        couple -= cross(r, f);
+    };
     #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t a = 0; a < n; ++a)
     {
@@ -533,12 +540,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                         cpDT += conduction(mF, rhoA, rhoF, kGear, kOil, TA,
                                            particles.T[b], r2, inv, F);
                     }
-                    if (active)
-                    {
-                        const Vector2 f = -mF*fluidAccelerationBySolid(b, a, r, r2, inv, F);
-                        force += f;
-                        couple -= cross(r, f);
-                    }
+                    if (active) addLoad(force, couple, -mF*fluidAccelerationBySolid(b, a, r, r2, inv, F), r);
                 }
                 else if (heat)
                 {
@@ -576,9 +578,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                 }
                 if (active && kindB == Kind::fluid)
                 {
-                    const Vector2 f = -particles.mass[b]*fluidAccelerationBySolid(b, a, r, r2, inv, F);
-                    force += f;
-                    couple -= cross(r, f);
+                    addLoad(force, couple, -particles.mass[b]*fluidAccelerationBySolid(b, a, r, r2, inv, F), r);
                 }
             });
             fields_.dTdt[a] = cpDT/cpGear;
