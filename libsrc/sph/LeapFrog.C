@@ -227,6 +227,10 @@ Vector2 LeapFrog::solidAcceleration(const ParticleSet& particles, std::size_t i,
 void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
 {
     const double support2 = kernel_.support()*kernel_.support();
+    // sphDict solidPressureFloor; else only 1 + p/B > 0, so that the
+    // density stays real.
+    const double solidPressureMin = scene_.sph.solidPressureFloor ? eos_.background
+                                                                  : eos_.background - 0.9*eos_.B();
     // Solid particle i's pressure, density, ghost velocity and temperature
     // from the fluid around it (its defaults when fluidWithinReach is false).
     auto extrapolate = [&](std::size_t i, bool fluidWithinReach)
@@ -250,8 +254,7 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
         if (sumW > 0)
         {
             const Vector2 ga = gHydrostatic_ - solidAcceleration(particles, i, t);
-            // Keep 1 + p/B > 0 so that the density stays real.
-            const double p = std::max((sumPW + ga.dot(sumRhoRW))/sumW, eos_.background - 0.9*eos_.B());
+            const double p = std::max((sumPW + ga.dot(sumRhoRW))/sumW, solidPressureMin);
             fields_.solidPressure[i] = p;
             fields_.solidDensity[i] = eos_.density(p);
             fields_.pOverRho2[i] = p/(fields_.solidDensity[i]*fields_.solidDensity[i]);

@@ -57,6 +57,8 @@ SphParameters SphParameters::read(const std::filesystem::path& file)
         "wallHeat", {"adiabatic", "fixedTemperature", "conducting"}, "adiabatic");
     s.wallHeat = wallHeat == "fixedTemperature" ? WallHeat::fixedTemperature
                : wallHeat == "conducting" ? WallHeat::conducting : WallHeat::adiabatic;
+    s.solidPressureFloor = dict.getWordOrDefault(
+        "solidPressureFloor", {"none", "ambient"}, "none") == "ambient";
     s.hydrostaticStart = dict.getOrDefault<bool>("hydrostaticStart", s.hydrostaticStart);
     s.settleTime = dict.getOrDefault<double>("settleTime", s.settleTime);
     if (s.settleTime < 0) dict.fail("settleTime", "settleTime must be >= 0 (0 = no settling)");

@@ -313,6 +313,8 @@ std::vector<BadCase> badCases()
      {"invalid 'viscousForm' value 'Newtonian'", "strainRate"}},
     {"sphDictBadWallHeat", Base::tank, "gearSPHFoam", add(sph, "wallHeat insulated;"), {}, sph,
      {"invalid 'wallHeat' value 'insulated'", "fixedTemperature"}},
+    {"sphDictBadSolidPressureFloor", Base::tank, "gearSPHFoam", add(sph, "solidPressureFloor zero;"), {}, sph,
+     {"invalid 'solidPressureFloor' value 'zero'", "ambient"}},
     {"sphDictConductingWallsWithoutGearProperties", Base::tank, "gearSPHFoam",
      add(sph, "wallHeat conducting;"), {}, sph,
      {"'wallHeat conducting' makes the walls solids of constant/gearProperties", "materials/steel"}},

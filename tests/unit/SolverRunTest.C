@@ -429,6 +429,46 @@ TEST(SolverRun, fluidBehindATankWallIsPutBackAndCounted)
                          + std::to_string(fluid) + " present = 0"), std::string::npos) << r.log;
 }
 
+// Oil in tension (rho 1 % below rho0, no gravity) at rest in the tank pulls
+// the walls toward it. With solidPressureFloor none the wall particles take
+// the oil's (negative) pressure and the pair pull is p_f/rho_f^2 twice; with
+// ambient they are at 0 Pa and only the oil's own half remains:
+// rho0/(2 rho_f) = 0.505 of the pull.
+TEST(SolverRun, solidPressureFloorAmbientLetsOilInTensionPullOnlyByItsOwnPressure)
+{
+    auto pull = [](const std::string& floor)
+    {
+        const fs::path c = hydrostatic("tension-" + floor);
+        setEntry(c/"constant/g", "value", "(0 0 0)");
+        giveSoundSpeed(c, "20");
+        setEntry(c/"system/sphDict", "hydrostaticStart", "no");
+        setEntry(c/"system/sphDict", "solidPressureFloor", floor);
+        setEntry(controlDict(c), "endTime", "1e-4");
+        setEntry(controlDict(c), "functions/walls/type", "wallForces");
+        setEntry(controlDict(c), "functions/walls/centre", "(0 0 0)");
+        setEntry(controlDict(c), "functions/walls/writeInterval", "1");
+        TimeState state;
+        ParticleSet particles = readTimeFolder(c/"0", &state);
+        for (std::size_t i = 0; i < particles.size(); ++i)
+        {
+            if (particles.kind[i] == Kind::fluid) particles.rho[i] = 0.99*800;
+        }
+        writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);
+        const Result r = run("gearSPHFoam", c);
+        EXPECT_TRUE(r.ok()) << describe(r);
+        // The first row: the pull before the oil has moved.
+        std::istringstream table(readFile(c/"postProcessing/walls/0/wallForces.dat"));
+        std::string line;
+        while (std::getline(table, line) && (line.empty() || line[0] == '#')) {}
+        double t = 0, fx = 0, fy = 0;
+        EXPECT_TRUE(std::istringstream(line) >> t >> fx >> fy) << line;
+        return fy;
+    };
+    const double none = pull("none"), ambient = pull("ambient");
+    ASSERT_GT(none, 0) << "the oil above the bottom pulls it up";
+    EXPECT_NEAR(ambient/none, 0.505, 0.02) << ambient << " N/m against " << none;
+}
+
 // Gears at ten times the paper's speed started suddenly would compress the
 // oil they strike by Omega r_b/c0 ~ 9 %: refused before the first step,
 // naming the gear's entry and what would do, with nothing written.

@@ -7,6 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
+#include <algorithm>
+#include <numeric>
 #include <random>
 #include <set>
 
@@ -113,6 +117,42 @@ TEST(CellList, findsExactlyTheBruteForceNeighbours)
             EXPECT_EQ(found, expected) << "particle " << i << (periodic ? " (periodic)" : "");
         }
     }
+}
+
+// The parallel counting sort is the serial stable sort by cell, for any
+// number of threads (the run's bits must not depend on them).
+TEST(CellList, orderIsTheStableSortByCellOnAnyNumberOfThreads)
+{
+    std::mt19937 random(11);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<Vector2> x(5003);
+    for (Vector2& p : x) p = Vector2(2*u(random), u(random));
+    // Particles in a few cells only, many to a cell, and outside the limits.
+    for (std::size_t i = 0; i < 600; ++i) x[i] = Vector2(0.5 + 0.001*(i % 3), 0.5);
+    x[7] = Vector2(-5, 9);
+    const int threadsBefore = omp_get_max_threads();
+    for (int threads : {1, 2, 3, 7})
+    {
+        omp_set_num_threads(threads);
+        CellList cells(0.05);
+        cells.limitTo(Vector2(0, 0), Vector2(2, 1));
+        const std::vector<std::size_t> order = cells.build(x);
+        std::vector<std::size_t> expected(x.size());
+        std::iota(expected.begin(), expected.end(), std::size_t(0));
+        std::stable_sort(expected.begin(), expected.end(), [&](std::size_t i, std::size_t j)
+        {
+            return cells.cellOf(x[i]) < cells.cellOf(x[j]);
+        });
+        EXPECT_EQ(order, expected) << threads << " threads";
+        for (std::size_t c = 0; c < cells.cellCount(); ++c)
+        {
+            for (std::size_t k = cells.begin(c); k < cells.end(c); ++k)
+            {
+                ASSERT_EQ(std::size_t(cells.cellOf(x[order[k]])), c) << threads << " threads";
+            }
+        }
+    }
+    omp_set_num_threads(threadsBefore);
 }
 
 // The strain-rate viscous form: a rigidly turning pair feels no viscous

@@ -145,6 +145,12 @@ int main(int argc, char* argv[])
             std::printf("Heat advanced every %d flow steps by the time since its last advance"
                         " (heatInterval)\n", scene.sph.heatInterval);
         }
+        if (scene.sph.solidPressureFloor)
+        {
+            std::printf("Gear and wall particles' pressure floored at the free surface's, %g Pa"
+                        " (solidPressureFloor ambient): oil cannot pull on a solid\n",
+                        scene.sph.backgroundPressure);
+        }
         if (state.index == 0 && scene.sph.hydrostaticStart)
         {
             integrator.initialiseHydrostatic(particles);
