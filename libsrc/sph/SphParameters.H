@@ -59,11 +59,11 @@ struct SphParameters
     int heatInterval = 1;
     WallHeat wallHeat = WallHeat::adiabatic;  // wallHeat  adiabatic | fixedTemperature | conducting
     // solidPressureFloor none | ambient: with ambient, the pressure of gear
-    // and wall particles (extrapolated from the oil) is never below the free
-    // surface's, so oil cannot pull on a solid. A film that a tooth lifts
-    // out of the pool otherwise holds a tension of c0^2 times its expansion
-    // (~1e5 Pa at c0 = 100 m/s) and a few particles in a tooth gap can
-    // oscillate with growing amplitude until they burst (model.md §3).
+    // and wall particles (extrapolated from the oil) is never below the
+    // ambient pressure (backgroundPressure, 0 for a free surface), so oil
+    // cannot pull on a solid: a film a tooth lifts out of the pool otherwise
+    // holds a tension of up to c0^2 times its expansion (README, "Oil
+    // against solids").
     bool solidPressureFloor = false;
     bool hydrostaticStart = true;   // hydrostaticStart      resting fluid starts at hydrostatic density
     // settleTime [s]: before t = 0, the resting fluid settles with damped

@@ -432,8 +432,9 @@ TEST(SolverRun, fluidBehindATankWallIsPutBackAndCounted)
 // Oil in tension (rho 1 % below rho0, no gravity) at rest in the tank pulls
 // the walls toward it. With solidPressureFloor none the wall particles take
 // the oil's (negative) pressure and the pair pull is p_f/rho_f^2 twice; with
-// ambient they are at 0 Pa and only the oil's own half remains:
-// rho0/(2 rho_f) = 0.505 of the pull.
+// ambient they are at 0 Pa and only the oil's own half remains, with the
+// wall particle's mass rho_w V_w at the density of its floored pressure,
+// rho0: rho0/(2 rho_f) = 0.505 of the pull.
 TEST(SolverRun, solidPressureFloorAmbientLetsOilInTensionPullOnlyByItsOwnPressure)
 {
     auto pull = [](const std::string& floor)
@@ -466,7 +467,8 @@ TEST(SolverRun, solidPressureFloorAmbientLetsOilInTensionPullOnlyByItsOwnPressur
     };
     const double none = pull("none"), ambient = pull("ambient");
     ASSERT_GT(none, 0) << "the oil above the bottom pulls it up";
-    EXPECT_NEAR(ambient/none, 0.505, 0.02) << ambient << " N/m against " << none;
+    std::printf("wall pull %.6g N/m (none), %.6g N/m (ambient): ratio %.6f\n", none, ambient, ambient/none);
+    EXPECT_NEAR(ambient/none, 800/(2*0.99*800), 2e-3) << ambient << " N/m against " << none;
 }
 
 // Gears at ten times the paper's speed started suddenly would compress the

@@ -119,18 +119,23 @@ TEST(CellList, findsExactlyTheBruteForceNeighbours)
     }
 }
 
-// The parallel counting sort is the serial stable sort by cell, for any
-// number of threads (the run's bits must not depend on them).
+// The cell sort is the stable sort by cell for any number of threads (its
+// bounding box and cells are found in parallel; the run's bits must not
+// depend on the thread count).
 TEST(CellList, orderIsTheStableSortByCellOnAnyNumberOfThreads)
 {
     std::mt19937 random(11);
     std::uniform_real_distribution<double> u(0, 1);
     std::vector<Vector2> x(5003);
     for (Vector2& p : x) p = Vector2(2*u(random), u(random));
-    // Particles in a few cells only, many to a cell, and outside the limits.
+    // Many particles in one cell, and one outside the limits.
     for (std::size_t i = 0; i < 600; ++i) x[i] = Vector2(0.5 + 0.001*(i % 3), 0.5);
     x[7] = Vector2(-5, 9);
-    const int threadsBefore = omp_get_max_threads();
+    struct RestoreThreads
+    {
+        int threads = omp_get_max_threads();
+        ~RestoreThreads() { omp_set_num_threads(threads); }
+    } restore;
     for (int threads : {1, 2, 3, 7})
     {
         omp_set_num_threads(threads);
@@ -152,7 +157,6 @@ TEST(CellList, orderIsTheStableSortByCellOnAnyNumberOfThreads)
             }
         }
     }
-    omp_set_num_threads(threadsBefore);
 }
 
 // The strain-rate viscous form: a rigidly turning pair feels no viscous

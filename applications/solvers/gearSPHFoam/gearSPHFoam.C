@@ -147,7 +147,7 @@ int main(int argc, char* argv[])
         }
         if (scene.sph.solidPressureFloor)
         {
-            std::printf("Gear and wall particles' pressure floored at the free surface's, %g Pa"
+            std::printf("Gear and wall particles' pressure floored at the ambient, %g Pa"
                         " (solidPressureFloor ambient): oil cannot pull on a solid\n",
                         scene.sph.backgroundPressure);
         }
