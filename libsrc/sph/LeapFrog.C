@@ -214,10 +214,11 @@ double LeapFrog::solidOmega(const ParticleSet& particles, std::size_t i, double 
 
 Vector2 LeapFrog::solidAcceleration(const ParticleSet& particles, std::size_t i, double t) const
 {
+    // At rest while settling, as in solidOmega.
     if (particles.kind[i] != Kind::gear || !settling_.empty()) return Vector2::Zero();
     const Gear& gear = scene_.gears[particles.body[i]];
     const Vector2 r = particles.x[i] - gear.centre;
-    const double omega = solidOmega(particles, i, t);
+    const double omega = gear.angularVelocity(t);
     return -omega*omega*r + gear.angularAcceleration(t)*perpendicular(r);
 }
 

@@ -331,13 +331,27 @@ std::string endTimeName(const std::string& log)
     return log.substr(begin, log.find(' ', begin) - begin);
 }
 
-// The last data row of a function object's .dat file ("" if none).
-std::string lastRow(const fs::path& file)
+// The data rows of a function object's .dat file, and the first and last
+// of them ("" if none).
+std::vector<std::string> dataRows(const fs::path& file)
 {
     std::istringstream table(readFile(file));
-    std::string line, last;
-    while (std::getline(table, line)) if (!line.empty() && line[0] != '#') last = line;
-    return last;
+    std::vector<std::string> rows;
+    std::string line;
+    while (std::getline(table, line)) if (!line.empty() && line[0] != '#') rows.push_back(line);
+    return rows;
+}
+
+std::string firstRow(const fs::path& file)
+{
+    const std::vector<std::string> rows = dataRows(file);
+    return rows.empty() ? "" : rows.front();
+}
+
+std::string lastRow(const fs::path& file)
+{
+    const std::vector<std::string> rows = dataRows(file);
+    return rows.empty() ? "" : rows.back();
 }
 
 bool hasTimeAfter(const fs::path& c, double t)
@@ -458,9 +472,7 @@ TEST(SolverRun, solidPressureFloorAmbientLetsOilInTensionPullOnlyByItsOwnPressur
         const Result r = run("gearSPHFoam", c);
         EXPECT_TRUE(r.ok()) << describe(r);
         // The first row: the pull before the oil has moved.
-        std::istringstream table(readFile(c/"postProcessing/walls/0/wallForces.dat"));
-        std::string line;
-        while (std::getline(table, line) && (line.empty() || line[0] == '#')) {}
+        const std::string line = firstRow(c/"postProcessing/walls/0/wallForces.dat");
         double t = 0, fx = 0, fy = 0;
         EXPECT_TRUE(std::istringstream(line) >> t >> fx >> fy) << line;
         return fy;
