@@ -1,5 +1,6 @@
 #include "sph/Scene.H"
 
+#include "geometry/Lattice.H"
 #include "particles/ParticleSet.H"
 
 #include <algorithm>
@@ -28,7 +29,8 @@ Scene Scene::read(const Case& run)
         if (gen.found("tank"))
         {
             const Dictionary tank = gen.subDict("tank");
-            scene.tank = Tank{tank.getPositive("width"), tank.getPositive("height")};
+            scene.tank = Tank{tank.getPositive("width"), tank.getPositive("height"),
+                              wallLayers(scene.sph.hOverDx)*scene.dx};
         }
     }
     if (std::filesystem::exists(run.system("gearDict")))

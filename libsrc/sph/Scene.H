@@ -25,9 +25,15 @@ struct Tank
 {
     double width = 0;
     double height = 0;
-    // Below the top of the walls and outside the inner box: inside a wall.
+    double wallThickness = 0;  // the wall layers' depth outside the inner box [m]
+    // Inside a wall: below the top of the walls, outside the inner box, and
+    // within the walls' thickness. Farther out is outside the tank: oil
+    // splashed over the top of a wall falls there until it leaves the domain.
     bool behindWall(const Vector2& x) const
-    { return x[1] < height && (x[0] < 0 || x[0] > width || x[1] < 0); }
+    {
+        return x[1] < height && (x[0] < 0 || x[0] > width || x[1] < 0)
+            && x[0] >= -wallThickness && x[0] <= width + wallThickness && x[1] >= -wallThickness;
+    }
     // How far behind the nearest wall surface a point behindWall is [m].
     double depthBehindWall(const Vector2& x) const
     { return std::max({-x[0], x[0] - width, -x[1]}); }

@@ -400,6 +400,23 @@ TEST(SolverRun, wallsCarryTheWeightOfFluidAtRest)
     EXPECT_NE(r.log.find(balance), std::string::npos) << r.log;
 }
 
+namespace
+{
+
+// The fluid particle nearest the left wall (particles.size() if none).
+std::size_t leftmostFluid(const ParticleSet& particles)
+{
+    std::size_t leftmost = particles.size();
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] != Kind::fluid) continue;
+        if (leftmost == particles.size() || particles.x[i][0] < particles.x[leftmost][0]) leftmost = i;
+    }
+    return leftmost;
+}
+
+}  // namespace
+
 // A fluid particle a step carried behind a tank wall (here: placed there,
 // moving into the wall) is put back on the wall's surface and counted, and
 // no fluid is behind a wall at any write.
@@ -408,12 +425,7 @@ TEST(SolverRun, fluidBehindATankWallIsPutBackAndCounted)
     const fs::path c = hydrostatic("wallReturn");
     TimeState state;
     ParticleSet particles = readTimeFolder(c/"0", &state);
-    std::size_t leftmost = particles.size();
-    for (std::size_t i = 0; i < particles.size(); ++i)
-    {
-        if (particles.kind[i] != Kind::fluid) continue;
-        if (leftmost == particles.size() || particles.x[i][0] < particles.x[leftmost][0]) leftmost = i;
-    }
+    const std::size_t leftmost = leftmostFluid(particles);
     ASSERT_LT(leftmost, particles.size());
     particles.x[leftmost][0] = -0.25e-2;  // a quarter dx behind the left wall's surface
     particles.x0[leftmost] = particles.x[leftmost];
@@ -441,6 +453,32 @@ TEST(SolverRun, fluidBehindATankWallIsPutBackAndCounted)
     const std::size_t fluid = particles.count(Kind::fluid);
     EXPECT_NE(r.log.find("fluid balance: " + std::to_string(fluid) + " at t = 0 + 0 inserted - 0 removed - "
                          + std::to_string(fluid) + " present = 0"), std::string::npos) << r.log;
+}
+
+// Oil outside the tank beyond a wall's layers (splashed over its top) is
+// outside, not inside the wall: it falls on, is not put back into the tank
+// through the wall, and is removed and counted once it leaves the domain.
+TEST(SolverRun, fluidBeyondATankWallFallsOnAndLeavesTheDomain)
+{
+    const fs::path c = hydrostatic("beyondWall");
+    setEntry(controlDict(c), "endTime", "0.2");
+    TimeState state;
+    ParticleSet particles = readTimeFolder(c/"0", &state);
+    const std::size_t leftmost = leftmostFluid(particles);
+    ASSERT_LT(leftmost, particles.size());
+    // The left wall's three layers (dx 1 cm) end at x = -0.03: this is three
+    // dx beyond them, out of the kernel's reach (2.4 dx).
+    particles.x[leftmost] = Vector2(-0.06, 0.1);
+    particles.x0[leftmost] = particles.x[leftmost];
+    particles.v[leftmost] = Vector2(0, -1);
+    writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);
+
+    const Result r = run("gearSPHFoam", c);
+    ASSERT_TRUE(r.ok()) << describe(r);
+    EXPECT_EQ(r.log.find("put back out of tank walls"), std::string::npos) << r.log;
+    const std::size_t fluid = particles.count(Kind::fluid);
+    EXPECT_NE(r.log.find("fluid balance: " + std::to_string(fluid) + " at t = 0 + 0 inserted - 1 removed - "
+                         + std::to_string(fluid - 1) + " present = 0"), std::string::npos) << r.log;
 }
 
 // Oil in tension (rho 1 % below rho0, no gravity) at rest in the tank pulls
