@@ -818,9 +818,10 @@ void LeapFrog::returnFluidFromGears(ParticleSet& particles, double t)
 // The tank's dummy particles hold the oil off its walls by pressure, but a
 // thin fast film (the full-resolution jet run: oil at 3.5 m/s spreading
 // over the floor) can still cross one within a step. Such a particle is put
-// back on the wall's surface with the velocity into the wall removed: a
-// collision without bounce, as for the gears.
-void LeapFrog::returnFluidFromTankWalls(ParticleSet& particles)
+// back on the face of the wall it came through (Tank::putOutOfWall) with
+// the velocity into the wall removed: a collision without bounce, as for
+// the gears.
+void LeapFrog::returnFluidFromTankWalls(ParticleSet& particles, double dt)
 {
     diagnostics_.wallReturnedThisStep = 0;
     diagnostics_.deepestWallReturn = 0;
@@ -834,13 +835,10 @@ void LeapFrog::returnFluidFromTankWalls(ParticleSet& particles)
     for (std::size_t i = 0; i < n; ++i)
     {
         if (particles.kind[i] != Kind::fluid || !tank.behindWall(particles.x[i])) continue;
-        Vector2& x = particles.x[i];
-        Vector2& v = particles.v[i];
-        deepest = std::max(deepest, tank.depthBehindWall(x));
+        // Where it was before this step's drift x += dt v.
+        const Vector2 from = particles.x[i] - dt*particles.v[i];
+        deepest = std::max(deepest, tank.putOutOfWall(particles.x[i], particles.v[i], from, inside));
         ++returned;
-        if (x[0] < 0) { x[0] = inside; v[0] = std::max(v[0], 0.0); }
-        if (x[0] > tank.width) { x[0] = tank.width - inside; v[0] = std::min(v[0], 0.0); }
-        if (x[1] < 0) { x[1] = inside; v[1] = std::max(v[1], 0.0); }
     }
     diagnostics_.wallReturnedThisStep = returned;
     diagnostics_.deepestWallReturn = deepest;
@@ -1026,7 +1024,7 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     {
         moveSolids(particles, time_ + dt);
         returnFluidFromGears(particles, time_ + dt);
-        returnFluidFromTankWalls(particles);
+        returnFluidFromTankWalls(particles, dt);
         auto tally = [&state](std::size_t count, double depth, const char* countKey,
                               const char* deepestKey)
         {

@@ -168,7 +168,7 @@ private:
     double heatDeltaT(TimeState& state, double dt, bool settling) const;
     void moveSolids(ParticleSet& particles, double t) const;
     void returnFluidFromGears(ParticleSet& particles, double t);
-    void returnFluidFromTankWalls(ParticleSet& particles);
+    void returnFluidFromTankWalls(ParticleSet& particles, double dt);
     void feedJet(ParticleSet& particles, TimeState& state, double dt);
     void removeEscaped(ParticleSet& particles, TimeState& state);
     bool squeezedBetweenGears(const ParticleSet& particles, std::size_t a) const;

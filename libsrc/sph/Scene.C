@@ -5,10 +5,85 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace gearSPH
 {
+
+namespace
+{
+
+// One way out of a tank wall: how far, where to, and the face normal(s)
+// pointing out of the wall.
+struct WallExit
+{
+    double depth = std::numeric_limits<double>::infinity();
+    Vector2 to = Vector2::Zero();
+    Vector2 outward = Vector2::Zero();
+};
+
+enum class WallSide { inside, left, right, below, above, none };
+
+// Where a point is relative to the walls: in the tank, beyond a wall's
+// outer face, above the walls, or (none) in the wall itself.
+WallSide sideOf(const Tank& tank, const Vector2& x)
+{
+    const double t = tank.wallThickness;
+    if (x[0] >= 0 && x[0] <= tank.width && x[1] >= 0) return WallSide::inside;
+    if (x[1] >= tank.height) return WallSide::above;
+    if (x[0] < -t) return WallSide::left;
+    if (x[0] > tank.width + t) return WallSide::right;
+    if (x[1] < -t) return WallSide::below;
+    return WallSide::none;
+}
+
+// The way out of the wall for a point behind it, back to the side it came
+// from; from within the wall (side none), the nearest: into the tank (in a
+// bottom corner across both inner faces at once), out across an outer face,
+// or up across the top. `clearance` past the face.
+WallExit wallExit(const Tank& tank, const Vector2& x, WallSide from, double clearance)
+{
+    const double t = tank.wallThickness;
+    WallExit best;
+    auto consider = [&](WallSide side, double depth, const Vector2& to, const Vector2& outward)
+    {
+        if ((from == WallSide::none || from == side) && depth < best.depth) best = WallExit{depth, to, outward};
+    };
+    Vector2 in = x, inward = Vector2::Zero();
+    if (x[0] < 0) { in[0] = clearance; inward[0] = 1; }
+    if (x[0] > tank.width) { in[0] = tank.width - clearance; inward[0] = -1; }
+    if (x[1] < 0) { in[1] = clearance; inward[1] = 1; }
+    const double behindInner = Vector2(std::max({-x[0], x[0] - tank.width, 0.0}), std::max(-x[1], 0.0)).norm();
+    consider(WallSide::inside, behindInner, in, inward);
+    if (x[0] < 0) consider(WallSide::left, x[0] + t, Vector2(-t - clearance, x[1]), Vector2(-1, 0));
+    if (x[0] > tank.width)
+    {
+        consider(WallSide::right, tank.width + t - x[0], Vector2(tank.width + t + clearance, x[1]), Vector2(1, 0));
+    }
+    if (x[1] < 0) consider(WallSide::below, x[1] + t, Vector2(x[0], -t - clearance), Vector2(0, -1));
+    if (x[1] >= 0) consider(WallSide::above, tank.height - x[1], Vector2(x[0], tank.height + clearance), Vector2(0, 1));
+    return best.depth < std::numeric_limits<double>::infinity() ? best : wallExit(tank, x, WallSide::none, clearance);
+}
+
+}  // namespace
+
+double Tank::putOutOfWall(Vector2& x, Vector2& v, const Vector2& from, double clearance) const
+{
+    const WallExit exit = wallExit(*this, x, sideOf(*this, from), clearance);
+    x = exit.to;
+    for (int d = 0; d < 2; ++d)
+    {
+        if (exit.outward[d] > 0) v[d] = std::max(v[d], 0.0);
+        if (exit.outward[d] < 0) v[d] = std::min(v[d], 0.0);
+    }
+    return exit.depth;
+}
+
+double Tank::depthBehindWall(const Vector2& x) const
+{
+    return wallExit(*this, x, WallSide::none, 0).depth;
+}
 
 Scene Scene::read(const Case& run)
 {

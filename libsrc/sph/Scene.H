@@ -34,9 +34,14 @@ struct Tank
         return x[1] < height && (x[0] < 0 || x[0] > width || x[1] < 0)
             && x[0] >= -wallThickness && x[0] <= width + wallThickness && x[1] >= -wallThickness;
     }
-    // How far behind the nearest wall surface a point behindWall is [m].
-    double depthBehindWall(const Vector2& x) const
-    { return std::max({-x[0], x[0] - width, -x[1]}); }
+    // Fluid found behind a wall, at `from` before the step, leaves it back
+    // to that side (into the tank, out beyond the wall, or up over its top;
+    // from within the wall, through its nearest face), placed `clearance`
+    // past the face with its velocity into the wall removed. Returns how
+    // deep behind that face it was [m].
+    double putOutOfWall(Vector2& x, Vector2& v, const Vector2& from, double clearance) const;
+    // How deep behind the wall's nearest face a point behindWall is [m].
+    double depthBehindWall(const Vector2& x) const;
 };
 
 struct Scene

@@ -466,16 +466,28 @@ TEST(SolverRun, fluidBeyondATankWallFallsOnAndLeavesTheDomain)
     ParticleSet particles = readTimeFolder(c/"0", &state);
     const std::size_t leftmost = leftmostFluid(particles);
     ASSERT_LT(leftmost, particles.size());
-    // The left wall's three layers (dx 1 cm) end at x = -0.03: this is three
-    // dx beyond them, out of the kernel's reach (2.4 dx).
+    // The left wall's three layers (dx 1 cm) end at x = -0.03: this is 3.5
+    // dx from their outer particles, out of the kernel's reach (2h = 3 dx).
     particles.x[leftmost] = Vector2(-0.06, 0.1);
     particles.x0[leftmost] = particles.x[leftmost];
     particles.v[leftmost] = Vector2(0, -1);
     writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);
 
+    setEntry(controlDict(c), "writeInterval", "0.05");
     const Result r = run("gearSPHFoam", c);
     ASSERT_TRUE(r.ok()) << describe(r);
     EXPECT_EQ(r.log.find("put back out of tank walls"), std::string::npos) << r.log;
+    // At t = 0.05 s it is still there, beside the wall, and lower.
+    const ParticleSet later = readTimeFolder(c/"0.05");
+    std::size_t outside = 0;
+    for (std::size_t i = 0; i < later.size(); ++i)
+    {
+        if (later.kind[i] != Kind::fluid || later.x[i][0] > -0.03) continue;
+        ++outside;
+        EXPECT_NEAR(later.x[i][0], -0.06, 1e-9);
+        EXPECT_NEAR(later.x[i][1], 0.1 - 0.05 - 0.5*9.81*0.05*0.05, 1e-4);
+    }
+    EXPECT_EQ(outside, 1u);
     const std::size_t fluid = particles.count(Kind::fluid);
     EXPECT_NE(r.log.find("fluid balance: " + std::to_string(fluid) + " at t = 0 + 0 inserted - 1 removed - "
                          + std::to_string(fluid - 1) + " present = 0"), std::string::npos) << r.log;
