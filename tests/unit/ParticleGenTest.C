@@ -11,6 +11,7 @@
 #include "geometry/Region.H"
 #include "particles/FieldIO.H"
 #include "particles/ParticleSet.H"
+#include "TestSupport.H"
 
 #include <gtest/gtest.h>
 
@@ -23,7 +24,6 @@
 #include <sstream>
 #include <string>
 
-#include <unistd.h>
 
 using namespace gearSPH;
 namespace fs = std::filesystem;
@@ -80,21 +80,20 @@ void write(const fs::path& file, const std::string& text)
     std::ofstream(file) << text;
 }
 
-// A case folder of its own for each test, removed afterwards.
+// A case folder of its own for each test (NAME in a folder of its own),
+// removed afterwards with that folder.
 class TempCase
 {
 public:
     explicit TempCase(const std::string& name)
-        : dir_(fs::temp_directory_path()
-               /("gearSPH-ParticleGenTest-" + std::to_string(::getpid()))/name)
+        : root_(test::uniqueTempPath("ParticleGenTest")), dir_(root_/name)
     {
-        fs::remove_all(dir_);
         fs::create_directories(dir_);
     }
     ~TempCase()
     {
         std::error_code ec;
-        fs::remove_all(dir_, ec);
+        fs::remove_all(root_, ec);
     }
     const fs::path& dir() const { return dir_; }
 
@@ -122,7 +121,7 @@ public:
     }
 
 private:
-    fs::path dir_;
+    fs::path root_, dir_;
 };
 
 struct Result
