@@ -835,7 +835,7 @@ void LeapFrog::returnFluidFromTankWalls(ParticleSet& particles, double dt)
     for (std::size_t i = 0; i < n; ++i)
     {
         if (particles.kind[i] != Kind::fluid || !tank.behindWall(particles.x[i])) continue;
-        // Where it was before this step's drift x += dt v.
+        // Where it was before this step's drift x += dt v (less any shift).
         const Vector2 from = particles.x[i] - dt*particles.v[i];
         deepest = std::max(deepest, tank.putOutOfWall(particles.x[i], particles.v[i], from, inside));
         ++returned;

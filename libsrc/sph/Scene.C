@@ -50,10 +50,12 @@ WallExit wallExit(const Tank& tank, const Vector2& x, WallSide from, double clea
     {
         if ((from == WallSide::none || from == side) && depth < best.depth) best = WallExit{depth, to, outward};
     };
+    // On an inner face's plane (a corner's edge) counts as behind it too,
+    // so that the point does not leave across one face into the next wall.
     Vector2 in = x, inward = Vector2::Zero();
-    if (x[0] < 0) { in[0] = clearance; inward[0] = 1; }
-    if (x[0] > tank.width) { in[0] = tank.width - clearance; inward[0] = -1; }
-    if (x[1] < 0) { in[1] = clearance; inward[1] = 1; }
+    if (x[0] <= 0) { in[0] = clearance; inward[0] = 1; }
+    if (x[0] >= tank.width) { in[0] = tank.width - clearance; inward[0] = -1; }
+    if (x[1] <= 0) { in[1] = clearance; inward[1] = 1; }
     const double behindInner = Vector2(std::max({-x[0], x[0] - tank.width, 0.0}), std::max(-x[1], 0.0)).norm();
     consider(WallSide::inside, behindInner, in, inward);
     if (x[0] < 0) consider(WallSide::left, x[0] + t, Vector2(-t - clearance, x[1]), Vector2(-1, 0));

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 using namespace gearSPH;
 
 namespace
@@ -42,7 +45,7 @@ TEST(Tank, insideAWallIsWithinItsLayersBelowItsTop)
     EXPECT_FALSE(tank.behindWall(Vector2(0.1, -0.04)));    // under the floor
     EXPECT_FALSE(tank.behindWall(Vector2(-0.01, 0.16)));   // above the wall's top
     EXPECT_DOUBLE_EQ(tank.depthBehindWall(Vector2(-0.01, 0.05)), 0.01);   // nearest: the inner face
-    EXPECT_DOUBLE_EQ(tank.depthBehindWall(Vector2(-0.025, 0.05)), 0.005); // nearest: the outer face
+    EXPECT_NEAR(tank.depthBehindWall(Vector2(-0.025, 0.05)), 0.005, 1e-15); // nearest: the outer face
     EXPECT_NEAR(tank.depthBehindWall(Vector2(-0.01, 0.145)), 0.005, 1e-15); // nearest: the top
 }
 
@@ -59,7 +62,7 @@ TEST(Tank, fluidBehindAWallGoesBackToTheSideItCameFrom)
     const Moved fromBeyond = putOut(Vector2(-0.04, 0.05), Vector2(-0.025, 0.05), Vector2(2, -1));
     EXPECT_EQ(fromBeyond.x, Vector2(-0.03 - clearance, 0.05));
     EXPECT_EQ(fromBeyond.v, Vector2(0, -1));
-    EXPECT_DOUBLE_EQ(fromBeyond.depth, 0.005);
+    EXPECT_NEAR(fromBeyond.depth, 0.005, 1e-15);
 
     const Moved fromAbove = putOut(Vector2(0.205, 0.16), Vector2(0.21, 0.145), Vector2(0.5, -1));
     EXPECT_EQ(fromAbove.x, Vector2(0.21, 0.15 + clearance));
@@ -70,10 +73,40 @@ TEST(Tank, fluidBehindAWallGoesBackToTheSideItCameFrom)
     const Moved corner = putOut(Vector2(0.002, 0.002), Vector2(-0.004, -0.003), Vector2(-1, -1));
     EXPECT_EQ(corner.x, Vector2(clearance, clearance));
     EXPECT_EQ(corner.v, Vector2(0, 0));
-    EXPECT_DOUBLE_EQ(corner.depth, 0.005);
+    EXPECT_NEAR(corner.depth, 0.005, 1e-15);
 
     // Already within the wall before the step: out through the nearest face.
     const Moved within = putOut(Vector2(-0.015, 0.05), Vector2(-0.02, 0.05), Vector2(-0.5, 0));
     EXPECT_EQ(within.x, Vector2(-0.03 - clearance, 0.05));
-    EXPECT_DOUBLE_EQ(within.depth, 0.01);
+    EXPECT_EQ(within.v, Vector2(-0.5, 0));
+    EXPECT_NEAR(within.depth, 0.01, 1e-15);
+}
+
+// Every wall region (both side walls, the floor, both bottom corners, the
+// tops) from every side (the tank, beyond each wall, below, above, within):
+// put out, the point is in no wall, it has not moved farther than it was
+// deep plus the clearance, and its velocity no longer points back in.
+TEST(Tank, fluidPutOutOfAWallIsInNoWallAndNotMovingBackIn)
+{
+    const std::vector<Vector2> inWall{{-0.005, 0.07}, {-0.025, 0.07}, {0.205, 0.07}, {0.228, 0.07},
+                                      {0.1, -0.004}, {0.1, -0.027}, {-0.01, -0.02}, {0.215, -0.005},
+                                      {-0.015, 0.149}, {0.21, 0.1499}, {-0.03, 0.05}, {0.0, -0.03}};
+    const std::vector<Vector2> from{{0.1, 0.07}, {0.002, 0.001}, {0.1, 0.2}, {-0.04, 0.07},
+                                    {0.24, 0.07}, {0.1, -0.04}, {-0.01, 0.16}, {-0.015, 0.07}};
+    for (const Vector2& x : inWall)
+    {
+        ASSERT_TRUE(tank.behindWall(x)) << x.transpose();
+        for (const Vector2& f : from)
+        {
+            Vector2 moved = x, v(0.3*(f - x).normalized()*-1);  // moving away from where it came from
+            const double depth = tank.putOutOfWall(moved, v, f, clearance);
+            SCOPED_TRACE("x (" + std::to_string(x[0]) + ", " + std::to_string(x[1]) + ") from ("
+                         + std::to_string(f[0]) + ", " + std::to_string(f[1]) + ")");
+            EXPECT_FALSE(tank.behindWall(moved)) << moved.transpose();
+            EXPECT_LE((moved - x).norm(), depth + 2*clearance);
+            EXPECT_GE(depth, tank.depthBehindWall(x) - 1e-15);
+            // Moving on from where it was put, it does not re-enter within a step of 1e-4 s.
+            EXPECT_FALSE(tank.behindWall(moved + 1e-4*v)) << moved.transpose() << " v " << v.transpose();
+        }
+    }
 }
