@@ -25,30 +25,29 @@ struct WallExit
 
 enum class WallSide { inside, left, right, below, above, none };
 
-// Where a point is relative to the walls: in the tank, beyond a wall's
-// outer face, above the walls, or (none) in the wall itself.
+// Where a point is relative to the walls: in a wall (none), in the tank,
+// above the walls, or beyond a wall's outer face.
 WallSide sideOf(const Tank& tank, const Vector2& x)
 {
-    const double t = tank.wallThickness;
+    if (tank.behindWall(x)) return WallSide::none;
     if (x[0] >= 0 && x[0] <= tank.width && x[1] >= 0) return WallSide::inside;
     if (x[1] >= tank.height) return WallSide::above;
-    if (x[0] < -t) return WallSide::left;
-    if (x[0] > tank.width + t) return WallSide::right;
-    if (x[1] < -t) return WallSide::below;
-    return WallSide::none;
+    if (x[1] < -tank.wallThickness) return WallSide::below;
+    return x[0] < 0 ? WallSide::left : WallSide::right;
 }
 
 // The way out of the wall for a point behind it, back to the side it came
-// from; from within the wall (side none), the nearest: into the tank (in a
-// bottom corner across both inner faces at once), out across an outer face,
-// or up across the top. `clearance` past the face.
+// from; if none leads there (it came from within the wall), the nearest:
+// into the tank (in a bottom corner across both inner faces at once), out
+// across an outer face, or up across the top. `clearance` past the face.
 WallExit wallExit(const Tank& tank, const Vector2& x, WallSide from, double clearance)
 {
     const double t = tank.wallThickness;
-    WallExit best;
-    auto consider = [&](WallSide side, double depth, const Vector2& to, const Vector2& outward)
+    WallExit nearest, back;
+    auto consider = [&](WallSide side, const WallExit& exit)
     {
-        if ((from == WallSide::none || from == side) && depth < best.depth) best = WallExit{depth, to, outward};
+        if (exit.depth < nearest.depth) nearest = exit;
+        if (side == from && exit.depth < back.depth) back = exit;
     };
     // On an inner face's plane (a corner's edge) counts as behind it too,
     // so that the point does not leave across one face into the next wall.
@@ -57,15 +56,15 @@ WallExit wallExit(const Tank& tank, const Vector2& x, WallSide from, double clea
     if (x[0] >= tank.width) { in[0] = tank.width - clearance; inward[0] = -1; }
     if (x[1] <= 0) { in[1] = clearance; inward[1] = 1; }
     const double behindInner = Vector2(std::max({-x[0], x[0] - tank.width, 0.0}), std::max(-x[1], 0.0)).norm();
-    consider(WallSide::inside, behindInner, in, inward);
-    if (x[0] < 0) consider(WallSide::left, x[0] + t, Vector2(-t - clearance, x[1]), Vector2(-1, 0));
+    consider(WallSide::inside, {behindInner, in, inward});
+    if (x[0] < 0) consider(WallSide::left, {x[0] + t, Vector2(-t - clearance, x[1]), Vector2(-1, 0)});
     if (x[0] > tank.width)
     {
-        consider(WallSide::right, tank.width + t - x[0], Vector2(tank.width + t + clearance, x[1]), Vector2(1, 0));
+        consider(WallSide::right, {tank.width + t - x[0], Vector2(tank.width + t + clearance, x[1]), Vector2(1, 0)});
     }
-    if (x[1] < 0) consider(WallSide::below, x[1] + t, Vector2(x[0], -t - clearance), Vector2(0, -1));
-    if (x[1] >= 0) consider(WallSide::above, tank.height - x[1], Vector2(x[0], tank.height + clearance), Vector2(0, 1));
-    return best.depth < std::numeric_limits<double>::infinity() ? best : wallExit(tank, x, WallSide::none, clearance);
+    if (x[1] < 0) consider(WallSide::below, {x[1] + t, Vector2(x[0], -t - clearance), Vector2(0, -1)});
+    if (x[1] >= 0) consider(WallSide::above, {tank.height - x[1], Vector2(x[0], tank.height + clearance), Vector2(0, 1)});
+    return back.depth < std::numeric_limits<double>::infinity() ? back : nearest;
 }
 
 }  // namespace

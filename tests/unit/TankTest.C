@@ -85,7 +85,7 @@ TEST(Tank, fluidBehindAWallGoesBackToTheSideItCameFrom)
 // Every wall region (both side walls, the floor, both bottom corners, the
 // tops) from every side (the tank, beyond each wall, below, above, within):
 // put out, the point is in no wall, it has not moved farther than it was
-// deep plus the clearance, and its velocity no longer points back in.
+// deep plus the clearance, and it does not move straight back in.
 TEST(Tank, fluidPutOutOfAWallIsInNoWallAndNotMovingBackIn)
 {
     const std::vector<Vector2> inWall{{-0.005, 0.07}, {-0.025, 0.07}, {0.205, 0.07}, {0.228, 0.07},
@@ -98,7 +98,7 @@ TEST(Tank, fluidPutOutOfAWallIsInNoWallAndNotMovingBackIn)
         ASSERT_TRUE(tank.behindWall(x)) << x.transpose();
         for (const Vector2& f : from)
         {
-            Vector2 moved = x, v(0.3*(f - x).normalized()*-1);  // moving away from where it came from
+            Vector2 moved = x, v(0.3*(x - f).normalized());  // moving as it came in, from f to x
             const double depth = tank.putOutOfWall(moved, v, f, clearance);
             SCOPED_TRACE("x (" + std::to_string(x[0]) + ", " + std::to_string(x[1]) + ") from ("
                          + std::to_string(f[0]) + ", " + std::to_string(f[1]) + ")");
