@@ -1,8 +1,9 @@
 #pragma once
-// Cell-linked neighbour search. Cells are half a kernel support wide, so the
-// neighbours of a particle lie in the 5 x 5 cells around its own: 6.25
-// supports squared of candidates instead of the 9 of one-support cells (a
-// third fewer pairs to test; the circle of reach covers 3.14).
+// Cell-linked neighbour search. Cells are half the reach wide (the kernel
+// support, plus LeapFrog's skin), so the neighbours of a particle lie in the
+// 5 x 5 cells around its own: 6.25 reaches squared of candidates instead of
+// the 9 of one-reach cells (a third fewer pairs to test; the circle of reach
+// covers 3.14).
 // build() also returns the order that sorts particles by cell: after the
 // caller applies it, each cell's particles are contiguous in memory and the
 // five cells of a row are one contiguous range.
@@ -36,7 +37,8 @@ struct Periodicity
 class CellList
 {
 public:
-    // Neighbours are the particles within reach (the kernel support).
+    // Neighbours are the particles within reach (the kernel support, plus
+    // a skin where the bins are kept while particles move: LeapFrog).
     explicit CellList(double reach, Periodicity periodicity = {});
 
     // Bins x and returns the stable order that sorts it by cell; the cell
@@ -54,18 +56,26 @@ public:
     // Calls f(begin, end) for each range of sorted particles in the 5x5
     // cells around xi (one range per row, five at a periodic seam).
     template<class F>
-    void forEachNeighbourRange(const Vector2& xi, F&& f) const;
+    void forEachNeighbourRange(const Vector2& xi, F&& f) const { forEachRangeAround(cellOf(xi), f); }
+    // The same around a cell: everything binned within reach of any point
+    // of it.
+    template<class F>
+    void forEachRangeAround(int cell, F&& f) const;
 
     double cellSize() const { return cellSize_; }
     // Cell index of a point (clamped to the grid).
     int cellOf(const Vector2& x) const;
     std::size_t cellCount() const { return nx_*ny_; }
+    int rows() const { return ny_; }
+    // The first sorted particle of cell row j.
+    std::size_t rowBegin(int j) const { return start_[j*nx_]; }
     std::size_t begin(int cell) const { return start_[cell]; }
     std::size_t end(int cell) const { return start_[cell + 1]; }
     const Periodicity& periodicity() const { return periodicity_; }
 
-private:
     static constexpr int reachInCells = 2;  // cells are reach/2 wide
+
+private:
     double cellSize_;
     Periodicity periodicity_;
     Vector2 origin_ = Vector2::Zero();
@@ -111,9 +121,8 @@ inline int CellList::cellOf(const Vector2& x) const
 }
 
 template<class F>
-void CellList::forEachNeighbourRange(const Vector2& xi, F&& f) const
+void CellList::forEachRangeAround(int c, F&& f) const
 {
-    const int c = cellOf(xi);
     const int ci = c % nx_, cj = c / nx_;
     constexpr int k = reachInCells;
     for (int dj = -k; dj <= k; ++dj)

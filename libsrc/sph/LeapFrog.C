@@ -42,6 +42,22 @@ const char* const maxAccelerationKey = "maxAcceleration";
 // Time since heat was last advanced (sphDict heatInterval > 1).
 const char* const heatElapsedKey = "heat.elapsed";
 
+// The Verlet lists' skin: a tenth of the support (the full pool's 250 steps
+// from 0.3 s, three runs each: 0.05 3.4-4.1 s, 0.1 3.1-3.9 s, 0.15 3.2-3.8
+// s, 0.2 3.2-3.9 s, 0.3 3.2-3.7 s; benchmarks/steps.md), less where a
+// periodic length would then hold fewer than the three reaches the cell
+// list needs (no skin at all, sorted every step, at worst).
+double verletSkin(const Scene& scene, double support)
+{
+    double skin = 0.1*support;
+    for (int d = 0; d < 2; ++d)
+    {
+        if (scene.sph.periodicity.periodic[d])
+            skin = std::min(skin, scene.sph.periodicity.length()[d]/3.01 - support);
+    }
+    return std::max(skin, 0.0);
+}
+
 }  // namespace
 
 LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& state)
@@ -49,7 +65,8 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
     scene_(scene),
     kernel_(scene.sph.kernel, scene.h()),
     eos_{scene.oil.rho, 0, scene.sph.backgroundPressure},
-    cells_(kernel_.support(), scene.sph.periodicity),
+    skin_(verletSkin(scene, kernel_.support())),
+    cells_(kernel_.support() + skin_, scene.sph.periodicity),
     strainRateViscosity_(scene.sph.viscousForm == ViscousForm::strainRate && scene.oil.mu > 0)
 {
     // c0 and the default domain come from the start configuration and are
@@ -142,6 +159,28 @@ void LeapFrog::prepare(ParticleSet& particles, const TimeState& state) const
     }
 }
 
+void LeapFrog::updateNeighbours(ParticleSet& particles)
+{
+    listValid_ = false;
+    // The count also changes when a caller adds or removes particles.
+    bool outdated = neighboursWanted_ || particles.size() != xAtSort_.size();
+    if (!outdated)
+    {
+        const std::size_t n = particles.size();
+        double moved2 = 0;
+        #pragma omp parallel for schedule(static) reduction(max: moved2)
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            moved2 = std::max(moved2, (particles.x[i] - xAtSort_[i]).squaredNorm());
+        }
+        outdated = moved2 > 0.25*skin_*skin_;
+    }
+    if (!outdated) return;
+    sortByCell(particles);
+    neighboursWanted_ = false;
+    ++timings_.neighbourBuilds;
+}
+
 void LeapFrog::sortByCell(ParticleSet& particles)
 {
     const std::vector<std::size_t>& order = cells_.build(particles.x);
@@ -160,11 +199,67 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     {
         fluidBefore_[i + 1] = fluidBefore_[i] + (particles.kind[i] == Kind::fluid);
     }
-    listValid_ = false;
     const std::size_t fluid = fluidBefore_[n];
     listed_.resize(fluid*listCapacity);
     listedF_.resize(fluid*listCapacity);
     listedCount_.resize(fluid);
+
+    // Strips of whole cell rows, at least a reach high, so that a pair's
+    // particle after the first (b > a) lies in the first's strip or the
+    // next; with a periodic y the last strip's next is the first, hence
+    // three phases and a multiple of three strips.
+    const int rows = cells_.rows(), rowsPerStrip = cells_.reachInCells;
+    stripPhases_ = cells_.periodicity().periodic[1] ? 3 : 2;
+    int strips = std::max(1, rows/rowsPerStrip);
+    if (stripPhases_ == 3) strips -= strips % 3;
+    strips_.resize(strips + 1);
+    for (int k = 0; k < strips; ++k) strips_[k] = cells_.rowBegin(k*rowsPerStrip);
+    strips_[strips] = n;
+
+    xAtSort_ = particles.x;
+    candidates_.resize(fluid*candidateCapacity);
+    candidateCount_.resize(fluid);
+    candidatesListed_ = false;
+}
+
+template<class Pair>
+void LeapFrog::forEachCandidate(const ParticleSet& particles, std::size_t a, Pair&& f)
+{
+    const std::size_t rank = fluidBefore_[a];
+    if (!candidatesListed_)
+    {
+        // The first pass after a sort lists them on its own cell search.
+        const double reach = kernel_.support() + skin_;
+        const std::size_t first = rank*candidateCapacity;
+        std::size_t count = 0;
+        cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
+        {
+            if (!handles(particles, a, b) || r.squaredNorm() >= reach*reach) return;
+            if (count < candidateCapacity) candidates_[first + count] = static_cast<std::uint32_t>(b);
+            ++count;
+            f(b, r);
+        });
+        candidateCount_[rank] = static_cast<std::uint8_t>(std::min(count, candidateCapacity + 1));
+        return;
+    }
+    if (candidateCount_[rank] > candidateCapacity)
+    {
+        cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
+        {
+            if (handles(particles, a, b)) f(b, r);
+        });
+        return;
+    }
+    const Vector2& xA = particles.x[a];
+    const bool wrapped = cells_.periodicity().any();
+    const std::size_t first = rank*candidateCapacity, last = first + candidateCount_[rank];
+    for (std::size_t k = first; k < last; ++k)
+    {
+        const std::size_t b = candidates_[k];
+        Vector2 r = xA - particles.x[b];
+        if (wrapped) r = cells_.periodicity().nearestImage(r);
+        f(b, r);
+    }
 }
 
 template<class Pair>
@@ -189,15 +284,35 @@ void LeapFrog::forEachFluidNeighbour(const ParticleSet& particles, std::size_t a
     cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
     {
         const double r2 = r.squaredNorm();
-        if (r2 >= support2 || b == a) return;
+        if (r2 >= support2 || !handles(particles, a, b)) return;
         f(b, r, r2, kernel_.gradFactor(std::sqrt(r2)));
     });
 }
 
-bool LeapFrog::fluidNear(const Vector2& x) const
+template<class Each>
+void LeapFrog::forEachFluidByStrip(const ParticleSet& particles, Each&& f)
+{
+    const int strips = static_cast<int>(strips_.size()) - 1;
+    const int phases = stripPhases_;
+    #pragma omp parallel
+    for (int phase = 0; phase < phases; ++phase)
+    {
+        // The barrier at the end of each phase's loop keeps phases apart.
+        #pragma omp for schedule(dynamic, 1)
+        for (int s = phase; s < strips; s += phases)
+        {
+            for (std::size_t a = strips_[s]; a < strips_[s + 1]; ++a)
+            {
+                if (particles.kind[a] == Kind::fluid) f(a);
+            }
+        }
+    }
+}
+
+bool LeapFrog::fluidNear(int c) const
 {
     bool any = false;
-    cells_.forEachNeighbourRange(x, [&](std::size_t b, std::size_t e)
+    cells_.forEachRangeAround(c, [&](std::size_t b, std::size_t e)
     {
         any = any || fluidBefore_[e] > fluidBefore_[b];
     });
@@ -288,7 +403,7 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
     {
         const std::size_t begin = cells_.begin(c), end = cells_.end(c);
         if (fluidBefore_[end] - fluidBefore_[begin] == end - begin) continue;  // no solid here
-        const bool fluidWithinReach = fluidNear(particles.x[begin]);
+        const bool fluidWithinReach = fluidNear(c);
         for (std::size_t i = begin; i < end; ++i)
         {
             if (particles.kind[i] != Kind::fluid) extrapolate(i, fluidWithinReach);
@@ -299,6 +414,9 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
 // Continuity with density diffusion (model.md §2) for the fluid. A dummy
 // particle's mass is taken as rho_a V_b here: its extrapolated density is
 // only known after this pass, and differs from rho_a by well under 1 %.
+// Each fluid pair is evaluated once, by the particle before the other, and
+// added to both: continuity is symmetric in the pair (m_a for b, m_b for a),
+// the diffusion antisymmetric (V_a, V_b); so are the shifting sums.
 void LeapFrog::computeDensityRates(const ParticleSet& particles)
 {
     const std::size_t n = particles.size();
@@ -310,21 +428,29 @@ void LeapFrog::computeDensityRates(const ParticleSet& particles)
     const double hydrostatic = hydrostaticCoefficient(eos_);
     const bool shifting = scene_.sph.particleShifting > 0;
     const double wDx = kernel_.w(scene_.dx);
-    #pragma omp parallel for schedule(dynamic, 256)
+    #pragma omp parallel for schedule(static)
     for (std::size_t a = 0; a < n; ++a)
     {
-        if (particles.kind[a] != Kind::fluid) { fields_.drhodt[a] = 0; continue; }
-        const double rhoA = particles.rho[a];
+        fields_.drhodt[a] = 0;
+        if (!shifting) continue;
+        fields_.concentrationGradient[a] = Vector2::Zero();
+        fields_.positionDivergence[a] = 0;
+        fields_.kernelGradientSum[a] = Vector2::Zero();
+        fields_.velocityGradient[a] = Eigen::Matrix2d::Zero();
+    }
+    forEachFluidByStrip(particles, [&](std::size_t a)
+    {
+        const double rhoA = particles.rho[a], mA = particles.mass[a], VA = mA/rhoA;
         const Vector2 vA = particles.v[a];
         double drho = 0, divergence = 0;
         Vector2 gradC = Vector2::Zero(), gradW = Vector2::Zero();
         Eigen::Matrix2d gradV = Eigen::Matrix2d::Zero();
         const std::size_t first = fluidBefore_[a]*listCapacity;
         std::size_t count = 0;
-        cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
+        forEachCandidate(particles, a, [&](std::size_t b, const Vector2& r)
         {
             const double r2 = r.squaredNorm();
-            if (r2 >= support2 || b == a) return;
+            if (r2 >= support2) return;
             const double distance = std::sqrt(r2);
             const double F = kernel_.gradFactor(distance);
             if (count < listCapacity)
@@ -333,24 +459,38 @@ void LeapFrog::computeDensityRates(const ParticleSet& particles)
                 listedF_[first + count] = F;
             }
             ++count;
-            const double inv = 1/(r2 + eta2);
+            const bool fluidB = particles.kind[b] == Kind::fluid;
             if (shifting)
             {
                 const double Vb = particles.mass[b]/particles.rho[b];
-                gradC += concentrationGradient(Vb, kernel_.w(distance)/wDx, r, F);
+                const Vector2 c = concentrationGradient(1, kernel_.w(distance)/wDx, r, F);
+                const Eigen::Matrix2d v = F*r*(particles.v[b] - vA).transpose();
+                gradC += Vb*c;
                 gradW += Vb*F*r;
                 divergence -= Vb*r2*F;
-                gradV += Vb*F*r*(particles.v[b] - vA).transpose();
+                gradV += Vb*v;
+                if (fluidB)
+                {
+                    fields_.concentrationGradient[b] -= VA*c;
+                    fields_.kernelGradientSum[b] -= VA*F*r;
+                    fields_.positionDivergence[b] -= VA*r2*F;
+                    fields_.velocityGradient[b] += VA*v;
+                }
             }
-            if (particles.kind[b] == Kind::fluid)
+            if (fluidB)
             {
                 const double mB = particles.mass[b], rhoB = particles.rho[b];
-                drho += continuity(mB, vA - particles.v[b], r, F);
+                const double c = continuity(1, vA - particles.v[b], r, F);
+                double forA = mB*c, forB = mA*c;
                 if (deltaHc0 > 0)
                 {
-                    drho += densityDiffusion(deltaHc0, mB/rhoB, rhoA, rhoB,
-                        hydrostaticDensityDifference(hydrostatic, gHydrostatic, r), r2, inv, F);
+                    const double d = densityDiffusion(deltaHc0, 1, rhoA, rhoB,
+                        hydrostaticDensityDifference(hydrostatic, gHydrostatic, r), r2, 1/(r2 + eta2), F);
+                    forA += mB/rhoB*d;
+                    forB -= VA*d;
                 }
+                drho += forA;
+                fields_.drhodt[b] += forB;
             }
             else
             {
@@ -358,38 +498,48 @@ void LeapFrog::computeDensityRates(const ParticleSet& particles)
                 drho += continuity(mB, vA - particles.v[b], r, F);
             }
         });
-        fields_.drhodt[a] = drho;
+        fields_.drhodt[a] += drho;
         listedCount_[fluidBefore_[a]] = static_cast<std::uint8_t>(std::min(count, listCapacity + 1));
         if (shifting)
         {
-            fields_.concentrationGradient[a] = gradC;
-            fields_.positionDivergence[a] = divergence;
-            fields_.kernelGradientSum[a] = gradW;
-            fields_.velocityGradient[a] = gradV;
+            fields_.concentrationGradient[a] += gradC;
+            fields_.positionDivergence[a] += divergence;
+            fields_.kernelGradientSum[a] += gradW;
+            fields_.velocityGradient[a] += gradV;
         }
-    }
+    });
     listValid_ = true;
+    candidatesListed_ = true;
 }
 
 // The fluid's vorticity omega = dv_y/dx - dv_x/dy = sum_b V_b grad_a W_ab x
 // (v_b - v_a), solids by their ghost velocity (the fluid's field continued
-// into the wall): 2 Omega for a rigid rotation at Omega.
+// into the wall): 2 Omega for a rigid rotation at Omega. A fluid pair's
+// part is symmetric (V_a for b).
 void LeapFrog::computeVorticity(const ParticleSet& particles)
 {
     const std::size_t n = particles.size();
-    #pragma omp parallel for schedule(dynamic, 256)
-    for (std::size_t a = 0; a < n; ++a)
+    #pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a) fields_.vorticity[a] = 0;
+    forEachFluidByStrip(particles, [&](std::size_t a)
     {
-        if (particles.kind[a] != Kind::fluid) continue;
         const Vector2 vA = particles.v[a];
+        const double VA = particles.mass[a]/particles.rho[a];
         double omega = 0;
         forEachFluidNeighbour(particles, a, [&](std::size_t b, const Vector2& r, double, double F)
         {
-            const Vector2 vB = particles.kind[b] == Kind::fluid ? particles.v[b] : fields_.ghostVelocity[b];
-            omega += particles.mass[b]/particles.rho[b]*F*cross(r, vB - vA);
+            const double Vb = particles.mass[b]/particles.rho[b];
+            if (particles.kind[b] != Kind::fluid)
+            {
+                omega += Vb*F*cross(r, fields_.ghostVelocity[b] - vA);
+                return;
+            }
+            const double w = F*cross(r, particles.v[b] - vA);
+            omega += Vb*w;
+            fields_.vorticity[b] += VA*w;
         });
-        fields_.vorticity[a] = omega;
-    }
+        fields_.vorticity[a] += omega;
+    });
 }
 
 void LeapFrog::computeRates(const ParticleSet& particles)
@@ -460,69 +610,84 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         force += f;
         couple -= cross(r, f);
     };
+    // The fluid: each fluid pair evaluated once, by the particle before the
+    // other, and added to both: every term is antisymmetric in the pair
+    // (m_a for b, m_b for a).
+    #pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a)
+    {
+        if (particles.kind[a] != Kind::fluid) continue;
+        fields_.dvdt[a] = Vector2::Zero();
+        fields_.dTdt[a] = 0;
+    }
+    forEachFluidByStrip(particles, [&](std::size_t a)
+    {
+        const double rhoA = particles.rho[a], TA = particles.T[a], mA = particles.mass[a];
+        const Vector2 vA = particles.v[a];
+        const double pOverRho2A = fields_.pOverRho2[a];
+        const double omegaA = strainRate ? fields_.vorticity[a] : 0;
+        double cpDT = 0;
+        Vector2 dv = Vector2::Zero();
+        forEachFluidNeighbour(particles, a, [&](std::size_t b, const Vector2& r, double r2, double F)
+        {
+            const double inv = 1/(r2 + eta2);
+            const Kind kindB = particles.kind[b];
+            const Vector2 vB = particles.v[b];
+            if (kindB == Kind::fluid)
+            {
+                const double mB = particles.mass[b], rhoB = particles.rho[b];
+                Vector2 pair = pressureAcceleration(1, pOverRho2A, fields_.pOverRho2[b], r, F);
+                if (mu > 0)
+                {
+                    const double omegaB = strainRate ? fields_.vorticity[b] : 0;
+                    pair += viscous(1, rhoA, rhoB, vA - vB, r, omegaA + omegaB, r2, inv, F);
+                }
+                if (alphaC0h > 0) pair += artificialViscosity(1, alphaC0h, rhoA, rhoB, vA - vB, r, inv, F);
+                dv += mB*pair;
+                fields_.dvdt[b] -= mA*pair;
+                if (heat)
+                {
+                    const double q = conduction(1, rhoA, rhoB, kOil, kOil, TA, particles.T[b], r2, inv, F);
+                    cpDT += mB*q;
+                    fields_.dTdt[b] -= mA*q;
+                }
+                return;
+            }
+            // The dummy particle's volume is its lattice cell; its density
+            // and pressure are the extrapolated ones.
+            const double rhoB = fields_.solidDensity[b];
+            const double mB = rhoB*particles.mass[b]/particles.rho[b];
+            const double kB = kindB == Kind::gear ? kGear : kWall;
+            if (heat && kB > 0)
+            {
+                // m_b/rho_b: the particle's volume, for walls too.
+                const double TB = kindB == Kind::wall && wallHeat == WallHeat::fixedTemperature
+                                ? fields_.ghostTemperature[b] : particles.T[b];
+                cpDT += conduction(particles.mass[b], rhoA, particles.rho[b], kOil, kB, TA, TB, r2, inv, F);
+            }
+            dv += pressureAcceleration(mB, pOverRho2A, fields_.pOverRho2[b], r, F);
+            if (mu > 0) dv += viscous(mB, rhoA, rhoB, vA - fields_.ghostVelocity[b], r, 2*omegaA, r2, inv, F);
+            if (alphaC0h > 0) dv += artificialViscosity(mB, alphaC0h, rhoA, rhoB, vA - vB, r, inv, F);
+        });
+        fields_.dvdt[a] += dv;
+        fields_.dTdt[a] += cpDT;
+    });
+    #pragma omp parallel for schedule(static)
+    for (std::size_t a = 0; a < n; ++a)
+    {
+        if (particles.kind[a] != Kind::fluid) continue;
+        fields_.dvdt[a] += g;
+        fields_.dTdt[a] /= cpOil;
+    }
+
+    // The solids.
     #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t a = 0; a < n; ++a)
     {
         const Kind kindA = particles.kind[a];
+        if (kindA == Kind::fluid) continue;
         const double rhoA = particles.rho[a], TA = particles.T[a];
-        const Vector2 vA = particles.v[a];
-        if (kindA == Kind::fluid)
-        {
-            const double pOverRho2A = fields_.pOverRho2[a];
-            const double omegaA = strainRate ? fields_.vorticity[a] : 0;
-            double cpDT = 0;
-            Vector2 dv = Vector2::Zero();
-            forEachFluidNeighbour(particles, a, [&](std::size_t b, const Vector2& r, double r2, double F)
-            {
-                const double inv = 1/(r2 + eta2);
-                const Kind kindB = particles.kind[b];
-                double mB, rhoB;
-                Vector2 vViscous;
-                const Vector2 vB = particles.v[b];
-                if (kindB == Kind::fluid)
-                {
-                    mB = particles.mass[b];
-                    rhoB = particles.rho[b];
-                    vViscous = vB;
-                    if (heat)
-                    {
-                        cpDT += conduction(mB, rhoA, rhoB, kOil, kOil, TA,
-                                           particles.T[b], r2, inv, F);
-                    }
-                }
-                else
-                {
-                    // The dummy particle's volume is its lattice cell; its
-                    // density and pressure are the extrapolated ones.
-                    rhoB = fields_.solidDensity[b];
-                    mB = rhoB*particles.mass[b]/particles.rho[b];
-                    vViscous = fields_.ghostVelocity[b];
-                    const double kB = kindB == Kind::gear ? kGear : kWall;
-                    if (heat && kB > 0)
-                    {
-                        // m_b/rho_b: the particle's volume, for walls too.
-                        const double TB = kindB == Kind::wall && wallHeat == WallHeat::fixedTemperature
-                                        ? fields_.ghostTemperature[b] : particles.T[b];
-                        cpDT += conduction(particles.mass[b], rhoA, particles.rho[b],
-                                           kOil, kB, TA, TB, r2, inv, F);
-                    }
-                }
-                const Vector2 vAB = vA - vB;
-                dv += pressureAcceleration(mB, pOverRho2A, fields_.pOverRho2[b], r, F);
-                if (mu > 0)
-                {
-                    const double omegaB = strainRate && kindB == Kind::fluid ? fields_.vorticity[b] : omegaA;
-                    dv += viscous(mB, rhoA, rhoB, vA - vViscous, r, omegaA + omegaB, r2, inv, F);
-                }
-                if (alphaC0h > 0)
-                {
-                    dv += artificialViscosity(mB, alphaC0h, rhoA, rhoB, vAB, r, inv, F);
-                }
-            });
-            fields_.dvdt[a] = dv + g;
-            fields_.dTdt[a] = cpDT/cpOil;
-        }
-        else if (kindA == Kind::gear && (heat || fields_.active[a]))
+        if (kindA == Kind::gear && (heat || fields_.active[a]))
         {
             // Gear particles: conduction (within and between gears, with the
             // oil; walls are adiabatic) and the fluid's force on them,
@@ -869,6 +1034,7 @@ void LeapFrog::feedJet(ParticleSet& particles, TimeState& state, double dt)
     }
     state.extra[jetTopRowKey] = topRow;
     state.extra[jetInsertedKey] = inserted + diagnostics_.insertedThisStep;
+    if (diagnostics_.insertedThisStep > 0) neighboursWanted_ = true;
 }
 
 // A 2D model has no way out for oil sealed in a pocket that two meshing
@@ -922,6 +1088,7 @@ void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
     if (squeezed > 0) state.extra[squeezedKey] += squeezed;
     if (removed == 0) return;
     particles.removeIf(remove_);
+    neighboursWanted_ = true;
     if (!settling_.empty())
     {
         std::size_t k = 0;
@@ -939,7 +1106,7 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     { return std::chrono::duration<double>(b - a).count(); };
     const auto t0 = Clock::now();
     time_ = state.value;
-    sortByCell(particles);
+    updateNeighbours(particles);
     const auto t1 = Clock::now();
     const auto kept = state.extra.find(maxAccelerationKey);
     double dt = chooseDeltaT(particles, maxDeltaT, kept == state.extra.end() ? 0 : kept->second);
@@ -1066,7 +1233,7 @@ void LeapFrog::catchUpHeat(ParticleSet& particles, TimeState& state)
     const auto elapsed = state.extra.find(heatElapsedKey);
     if (elapsed == state.extra.end() || elapsed->second == 0) return;
     time_ = state.value;
-    sortByCell(particles);
+    updateNeighbours(particles);
     extrapolateToSolids(particles, time_);
     heatDeltaT_ = elapsed->second;
     elapsed->second = 0;

@@ -2,13 +2,18 @@
 // One time step of weakly-compressible SPH (model.md §2-§6) with the
 // paper's leap-frog: rho, v and T are half a step behind x.
 //
-//   neighbours      cell list, particles sorted by cell
+//   neighbours      cell list, particles sorted by cell, and each fluid
+//                   particle's candidates within support + skin: redone
+//                   only when a particle has moved half the skin since
 //   solids          pressure, density and no-slip velocity extrapolated
 //                   from the fluid onto wall and gear particles
 //   time step       acoustic, viscous, force and conduction limits
 //   density         continuity + density diffusion, then rho and p
 //   solids          (after the density: they mirror the new pressure)
 //   rates           momentum, heat, gear loads
+// The fluid passes evaluate each fluid pair once, for both particles, by
+// strips of cell rows (forEachFluidByStrip): the same sums in the same
+// order on any number of threads.
 //   update          v, T, then x from the new v; move the gears; feed the
 //                   jet; remove fluid that left the domain
 
@@ -87,7 +92,8 @@ struct StepDiagnostics
 // Wall-clock seconds spent in each part of the step, summed over steps.
 struct StepTimings
 {
-    double neighbours = 0;   // cell list and sort
+    double neighbours = 0;   // cell list, sort and candidate lists
+    long neighbourBuilds = 0; // steps that sorted and listed anew (Verlet lists)
     double solids = 0;       // extrapolation onto wall and gear particles
     double rates = 0;        // continuity, momentum, heat, gear loads
     double update = 0;       // time step, kick, drift, gears, jet, removal
@@ -131,6 +137,11 @@ public:
     // temperatures of its time (a no-op when heat is up to date).
     void catchUpHeat(ParticleSet& particles, TimeState& state);
 
+    // A written state is where a restart begins, and a restart sorts and
+    // lists the neighbours anew: the run goes on from it the same way, so
+    // that both give the same bits.
+    void rebuildNeighboursNextStep() { neighboursWanted_ = true; }
+
     const StepDiagnostics& diagnostics() const { return diagnostics_; }
     const StepTimings& timings() const { return timings_; }
     const std::vector<GearLoad>& gearLoads() const { return gearLoads_; }
@@ -151,6 +162,11 @@ public:
     SolidIntrusion fluidInsideSolids(const ParticleSet& particles, double t) const;
 
 private:
+    // Sorts by cell and lists candidates when the particle count changed,
+    // when asked, or when some particle has moved more than half the skin
+    // since the last sort (a pair within the support now was then within
+    // support + skin); else keeps them.
+    void updateNeighbours(ParticleSet& particles);
     void sortByCell(ParticleSet& particles);
     void extrapolateToSolids(const ParticleSet& particles, double t);
     void computeDensityRates(const ParticleSet& particles);
@@ -179,6 +195,8 @@ private:
 
     const Scene& scene_;
     Kernel kernel_;
+    // The Verlet lists' skin: the cells bin what lies within support + skin.
+    double skin_;
     TaitEquationOfState eos_;
     std::string c0Reason_;
     CellList cells_;
@@ -195,20 +213,54 @@ private:
     // fluidBefore_[k]: fluid particles among the first k (cell order), so
     // that a cell range [b, e) holds fluid iff fluidBefore_[e] > fluidBefore_[b].
     std::vector<std::uint32_t> fluidBefore_;
-    bool fluidNear(const Vector2& x) const;
-    // The fluid's neighbours within the support (b != a, in the cell
-    // search's order) and their F, kept by the density pass for the passes
+    // Whether any fluid was binned within reach of cell c.
+    bool fluidNear(int c) const;
+    // Verlet lists: the cells are binned and each fluid particle's
+    // candidates (within support + skin, those it handles, in the cell
+    // search's order)
+    // listed at the positions xAtSort_, then kept while no particle has
+    // moved half the skin. candidateCapacity per fluid particle by its rank;
+    // a count above capacity means "search the cells".
+    static constexpr std::size_t candidateCapacity = 40;
+    std::vector<Vector2> xAtSort_;
+    std::vector<std::uint32_t> candidates_;
+    std::vector<std::uint8_t> candidateCount_;
+    bool neighboursWanted_ = true;
+    bool candidatesListed_ = false;  // false from sortByCell until the density pass
+    // Calls f(b, r) for each candidate b that fluid particle a handles (the
+    // caller checks the distance); lists them if the sort has not been followed
+    // by a density pass yet.
+    template<class Pair>
+    void forEachCandidate(const ParticleSet& particles, std::size_t a, Pair&& f);
+    // The fluid's neighbours within the support (those it handles, in the
+    // cell search's order) and their F, kept by the density pass for the passes
     // after it at the same positions: listCapacity per fluid particle, by
     // its rank fluidBefore_[a]; a count above capacity means "search".
-    static constexpr std::size_t listCapacity = 40;
+    static constexpr std::size_t listCapacity = 32;
     std::vector<std::uint32_t> listed_;
     std::vector<double> listedF_;
     std::vector<std::uint8_t> listedCount_;
-    bool listValid_ = false;  // false from sortByCell until the density pass
-    // Calls f(b, r, r2, F) for each neighbour of fluid particle a within the
-    // support, from the list when it is valid, else by the cell search.
+    bool listValid_ = false;  // false from updateNeighbours until the density pass
+    // Fluid particle a's pass handles its pairs with solids and with fluid
+    // after it (b > a); it adds a fluid pair's part to b as well, so that
+    // each fluid pair is evaluated once.
+    static bool handles(const ParticleSet& particles, std::size_t a, std::size_t b)
+    {
+        return b > a || (b < a && particles.kind[b] != Kind::fluid);
+    }
+    // Calls f(b, r, r2, F) for each neighbour b of fluid particle a within
+    // the support that a handles, from the list when it is valid, else by
+    // the cell search.
     template<class Pair>
     void forEachFluidNeighbour(const ParticleSet& particles, std::size_t a, Pair&& f) const;
+    // Calls f(a) for each fluid particle, by strips of cell rows in phases:
+    // a pass adding to both particles of a pair then never writes one
+    // particle from two threads, and each sum is added up in the same order
+    // on any number of threads.
+    std::vector<std::size_t> strips_;  // strip k is [strips_[k], strips_[k + 1])
+    int stripPhases_ = 2;
+    template<class Each>
+    void forEachFluidByStrip(const ParticleSet& particles, Each&& f);
     // While settling: which particles settle (resting fluid), in the
     // particles' current order, and the velocity decay time.
     std::vector<char> settling_;

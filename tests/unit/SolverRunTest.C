@@ -12,7 +12,10 @@
 
 #include "case/TimeDirectory.H"
 #include "dictionary/FatalError.H"
+#include "case/Case.H"
 #include "particles/FieldIO.H"
+#include "sph/LeapFrog.H"
+#include "sph/Scene.H"
 #include "TestSupport.H"
 
 #include <gtest/gtest.h>
@@ -543,6 +546,60 @@ TEST(SolverRun, solidPressureFloorAmbientLetsOilInTensionPullOnlyByItsOwnPressur
 // A shift across the surface (down the concentration gradient the missing
 // neighbours above make) lifts the surface 5.9 dx; shifting none of the
 // surface particles leaves them clumping (19 pairs).
+// LeapFrog keeps the sort and the neighbour lists while no particle has
+// moved half the skin, and evaluates each fluid pair once for both: stirred
+// oil around turning gears must come out as from a sort and fresh lists
+// every step, up to the order of the sums.
+TEST(SolverRun, neighbourListsKeptBetweenSortsMissNoPair)
+{
+    const fs::path c = gearPair("verletLists");
+    giveSoundSpeed(c, "18");
+    TimeState start;
+    ParticleSet initial = readTimeFolder(c/"0", &start);
+    for (std::size_t i = 0; i < initial.size(); ++i)
+    {
+        const Vector2& x = initial.x[i];
+        if (initial.kind[i] == Kind::fluid) initial.v[i] = 0.5*Vector2(std::sin(40*x[1]), std::cos(40*x[0]));
+    }
+    const Scene scene = Scene::read(Case(c));
+    constexpr int steps = 60;
+    auto advance = [&](bool sortEveryStep, long& builds)
+    {
+        ParticleSet particles = initial;
+        TimeState state = start;
+        LeapFrog integrator(scene, particles, state);
+        integrator.prepare(particles, state);
+        for (int k = 0; k < steps; ++k)
+        {
+            if (sortEveryStep) integrator.rebuildNeighboursNextStep();
+            integrator.step(particles, state, 1, true, 0);
+        }
+        builds = integrator.timings().neighbourBuilds;
+        return particles;
+    };
+    long keptBuilds = 0, freshBuilds = 0;
+    const ParticleSet kept = advance(false, keptBuilds), fresh = advance(true, freshBuilds);
+    EXPECT_EQ(freshBuilds, steps);
+    EXPECT_GE(keptBuilds, 2) << "the oil never moved half the skin: the test tests nothing";
+    EXPECT_LE(keptBuilds, steps/2) << "the lists were hardly ever kept";
+    ASSERT_EQ(kept.size(), fresh.size());
+    // The sorts differ: match the particles by where they started.
+    std::map<std::pair<double, double>, std::size_t> byStart;
+    for (std::size_t i = 0; i < fresh.size(); ++i) byStart[{fresh.x0[i][0], fresh.x0[i][1]}] = i;
+    double dx = 0, drho = 0, moved = 0;
+    for (std::size_t i = 0; i < kept.size(); ++i)
+    {
+        const auto j = byStart.find({kept.x0[i][0], kept.x0[i][1]});
+        ASSERT_NE(j, byStart.end());
+        dx = std::max(dx, (kept.x[i] - fresh.x[j->second]).norm());
+        drho = std::max(drho, std::abs(kept.rho[i] - fresh.rho[j->second]));
+        if (kept.kind[i] == Kind::fluid) moved = std::max(moved, (kept.x[i] - kept.x0[i]).norm());
+    }
+    EXPECT_GT(moved, 1e-3);
+    EXPECT_LT(dx, 1e-10) << "m";
+    EXPECT_LT(drho, 1e-8) << "kg/m^3";
+}
+
 TEST(SolverRun, particleShiftingKeepsAFreeSurfaceWhereItIsAndItsParticlesApart)
 {
     constexpr double dx = 1e-2;

@@ -43,6 +43,7 @@ void writeState(const Case& run, const RunTime& runTime, ParticleSet& particles,
     const std::string name = runTime.timeName(state.value);
     WriteOptions options{runTime.control().writeFormat, runTime.control().writePrecision};
     writeTimeFolder(run.dir(), name, particles, state, options, true);
+    integrator.rebuildNeighboursNextStep();
     const LeapFrog::SolidIntrusion intrusion = integrator.fluidInsideSolids(particles, state.value);
     std::cout << "Writing time " << name << "    fluid inside solids " << intrusion.count;
     if (intrusion.count > 0)
@@ -184,6 +185,8 @@ int main(int argc, char* argv[])
         const auto wallStart = Clock::now();
         auto lastReport = wallStart;
         const double tStart = state.value;
+        const long indexStart = state.index;
+        const long buildsStart = integrator.timings().neighbourBuilds;
         const double tEnd = runTime.control().endTime;
         double particleSteps = 0;
         std::cout << "\nStarting time loop\n\n";
@@ -236,6 +239,8 @@ int main(int argc, char* argv[])
         std::printf("Step time: neighbours %.1f %%, solids %.1f %%, rates %.1f %%, update %.1f %% of %.2f s\n",
             100*time.neighbours/time.total(), 100*time.solids/time.total(),
             100*time.rates/time.total(), 100*time.update/time.total(), time.total());
+        std::printf("Neighbours sorted and listed on %ld of the %ld steps (kept while no particle "
+            "moved half the skin)\n", time.neighbourBuilds - buildsStart, state.index - indexStart);
         std::cout << "End: " << runTime.stopReason() << " at time "
                   << runTime.timeName(state.value) << " (step " << state.index << ")\n";
         return 0;
