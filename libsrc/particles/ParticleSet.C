@@ -37,7 +37,7 @@ void forEachField(Set& s, F&& f)
 }
 
 // Gathered in parallel into a buffer kept between calls: the solver sorts
-// every step, and allocates nothing for it once the buffers have grown.
+// every few steps, and allocates nothing for it once the buffers have grown.
 template<class T>
 void permuteField(std::vector<T>& field, const std::vector<std::size_t>& order)
 {

@@ -44,6 +44,10 @@ public:
     // Bins x and returns the stable order that sorts it by cell; the cell
     // ranges refer to the particles in that order.
     const std::vector<std::size_t>& build(const std::vector<Vector2>& x);
+    // The positions the searches measure from (build's, or the same
+    // particles moved since: the bins are then kept, so they must not have
+    // moved farther than the caller's skin allows).
+    void measureFrom(const std::vector<Vector2>& x) { x_ = &x; }
     // The grid never extends beyond this box (particles outside it share
     // the edge cells), so that one runaway particle cannot make it huge.
     void limitTo(const Vector2& min, const Vector2& max) { limitMin_ = min; limitMax_ = max; }

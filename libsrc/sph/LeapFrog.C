@@ -42,7 +42,7 @@ const char* const maxAccelerationKey = "maxAcceleration";
 // Time since heat was last advanced (sphDict heatInterval > 1).
 const char* const heatElapsedKey = "heat.elapsed";
 
-// The Verlet lists' skin: a tenth of the support (the full pool's 250 steps
+// The Verlet lists' skin: a tenth of the support (the full pool's 252 steps
 // from 0.3 s, three runs each: 0.05 3.4-4.1 s, 0.1 3.1-3.9 s, 0.15 3.2-3.8
 // s, 0.2 3.2-3.9 s, 0.3 3.2-3.7 s; benchmarks/steps.md), less where a
 // periodic length would then hold fewer than the three reaches the cell
@@ -162,6 +162,7 @@ void LeapFrog::prepare(ParticleSet& particles, const TimeState& state) const
 void LeapFrog::updateNeighbours(ParticleSet& particles)
 {
     listValid_ = false;
+    cells_.measureFrom(particles.x);
     // The count also changes when a caller adds or removes particles.
     bool outdated = neighboursWanted_ || particles.size() != xAtSort_.size();
     if (!outdated)
@@ -394,7 +395,7 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
         }
     };
     // By cell (the particles are sorted by cell): whether any fluid is in
-    // the 3x3 cells is asked once per cell, not per solid particle. Per
+    // the 5x5 cells is asked once per cell, not per solid particle. Per
     // particle it was a sixth of the quick jet's step (perf), most of whose
     // solids are far from the oil.
     const int cellCount = static_cast<int>(cells_.cellCount());
@@ -416,7 +417,9 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
 // only known after this pass, and differs from rho_a by well under 1 %.
 // Each fluid pair is evaluated once, by the particle before the other, and
 // added to both: continuity is symmetric in the pair (m_a for b, m_b for a),
-// the diffusion antisymmetric (V_a, V_b); so are the shifting sums.
+// the diffusion antisymmetric (V_a, V_b); of the shifting sums, the
+// divergence and the velocity gradient are symmetric, grad C and the kernel
+// gradient sum antisymmetric.
 void LeapFrog::computeDensityRates(const ParticleSet& particles)
 {
     const std::size_t n = particles.size();

@@ -4,18 +4,19 @@
 //
 //   neighbours      cell list, particles sorted by cell, and each fluid
 //                   particle's candidates within support + skin: redone
-//                   only when a particle has moved half the skin since
+//                   only when a particle has moved half the skin since the
+//                   last sort (the candidates listed by the density pass)
 //   solids          pressure, density and no-slip velocity extrapolated
 //                   from the fluid onto wall and gear particles
 //   time step       acoustic, viscous, force and conduction limits
 //   density         continuity + density diffusion, then rho and p
 //   solids          (after the density: they mirror the new pressure)
 //   rates           momentum, heat, gear loads
+//   update          v, T, then x from the new v; move the gears; feed the
+//                   jet; remove fluid that left the domain
 // The fluid passes evaluate each fluid pair once, for both particles, by
 // strips of cell rows (forEachFluidByStrip): the same sums in the same
 // order on any number of threads.
-//   update          v, T, then x from the new v; move the gears; feed the
-//                   jet; remove fluid that left the domain
 
 #include "geometry/GearParticles.H"
 #include "particles/FieldIO.H"
@@ -92,8 +93,8 @@ struct StepDiagnostics
 // Wall-clock seconds spent in each part of the step, summed over steps.
 struct StepTimings
 {
-    double neighbours = 0;   // cell list, sort and candidate lists
-    long neighbourBuilds = 0; // steps that sorted and listed anew (Verlet lists)
+    double neighbours = 0;   // the movement check, cell list and sort
+    long neighbourBuilds = 0; // sorts (Verlet lists: not every step)
     double solids = 0;       // extrapolation onto wall and gear particles
     double rates = 0;        // continuity, momentum, heat, gear loads
     double update = 0;       // time step, kick, drift, gears, jet, removal

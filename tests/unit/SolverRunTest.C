@@ -538,14 +538,6 @@ TEST(SolverRun, solidPressureFloorAmbientLetsOilInTensionPullOnlyByItsOwnPressur
     EXPECT_NEAR(ambient/none, 800/(2*0.99*800), 2e-3) << ambient << " N/m against " << none;
 }
 
-// Particle shifting at a free surface moves particles only along it: the
-// pool of the hydrostatic tank (dx 1 cm, 20 x 10 particles), set sloshing
-// at 0.3 m/s, keeps the surface it has without shifting (by t = 0.2 s each
-// 1 cm column's highest oil 0.28 dx from there on average), and its oil
-// particles apart: 9 pairs closer than 0.8 dx against 22 without shifting.
-// A shift across the surface (down the concentration gradient the missing
-// neighbours above make) lifts the surface 5.9 dx; shifting none of the
-// surface particles leaves them clumping (19 pairs).
 // LeapFrog keeps the sort and the neighbour lists while no particle has
 // moved half the skin, and evaluates each fluid pair once for both: stirred
 // oil around turning gears must come out as from a sort and fresh lists
@@ -600,6 +592,14 @@ TEST(SolverRun, neighbourListsKeptBetweenSortsMissNoPair)
     EXPECT_LT(drho, 1e-8) << "kg/m^3";
 }
 
+// Particle shifting at a free surface moves particles only along it: the
+// pool of the hydrostatic tank (dx 1 cm, 20 x 10 particles), set sloshing
+// at 0.3 m/s, keeps the surface it has without shifting (by t = 0.2 s each
+// 1 cm column's highest oil 0.28 dx from there on average), and its oil
+// particles apart: 9 pairs closer than 0.8 dx against 22 without shifting.
+// A shift across the surface (down the concentration gradient the missing
+// neighbours above make) lifts the surface 5.9 dx; shifting none of the
+// surface particles leaves them clumping (19 pairs).
 TEST(SolverRun, particleShiftingKeepsAFreeSurfaceWhereItIsAndItsParticlesApart)
 {
     constexpr double dx = 1e-2;
@@ -1024,17 +1024,33 @@ TEST(SolverRun, sigkillNeverLeavesAHalfWrittenTimeFolder)
 
 // ------------------------------------------------------------ reproducibility
 
+// Taylor-Green's periodic square at dx 1/25 to t = 0.1 s: periodic in y, so
+// the pair-once passes run in three phases of strips.
+fs::path periodicVortices(const std::string& name)
+{
+    const fs::path dir = scratch()/name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const fs::path tg = projectDir/"tutorials/validation/taylorGreen";
+    for (const char* sub : {"system", "constant"}) fs::copy(tg/sub, dir/sub, fs::copy_options::recursive);
+    setEntry(dir/"system/particleGenDict", "dx", "0.04");
+    setEntry(controlDict(dir), "endTime", "0.1");
+    const Result gen = run("particleGen", dir);
+    if (!gen.ok()) throw std::runtime_error("particleGen (Taylor-Green): " + describe(gen));
+    return dir;
+}
+
 TEST(SolverRun, sameOutputRunToRunAndOnOneOrTwoThreads)
 {
-    for (const bool gears : {false, true})
+    for (const std::string kind : {"tank", "gears", "periodic"})
     {
-        const std::string kind = gears ? "gears" : "tank";
+        const bool gears = kind == "gears";
         std::vector<fs::path> cases;
         const std::vector<std::string> threads{"2", "2", "1"};
         for (std::size_t i = 0; i < threads.size(); ++i)
         {
             const std::string name = "repro-" + kind + "-" + std::to_string(i);
-            cases.push_back(gears ? gearPair(name) : hydrostatic(name));
+            cases.push_back(gears ? gearPair(name) : kind == "tank" ? hydrostatic(name) : periodicVortices(name));
             const Result r = run("gearSPHFoam", cases.back(), {}, {{"OMP_NUM_THREADS", threads[i]}});
             ASSERT_TRUE(r.ok()) << describe(r);
             EXPECT_NE(r.log.find("Threads " + threads[i]), std::string::npos) << r.log;

@@ -239,7 +239,7 @@ int main(int argc, char* argv[])
         std::printf("Step time: neighbours %.1f %%, solids %.1f %%, rates %.1f %%, update %.1f %% of %.2f s\n",
             100*time.neighbours/time.total(), 100*time.solids/time.total(),
             100*time.rates/time.total(), 100*time.update/time.total(), time.total());
-        std::printf("Neighbours sorted and listed on %ld of the %ld steps (kept while no particle "
+        std::printf("Neighbours sorted anew %ld times in %ld steps (kept while no particle "
             "moved half the skin)\n", time.neighbourBuilds - buildsStart, state.index - indexStart);
         std::cout << "End: " << runTime.stopReason() << " at time "
                   << runTime.timeName(state.value) << " (step " << state.index << ")\n";
