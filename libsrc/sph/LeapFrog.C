@@ -251,15 +251,23 @@ void LeapFrog::forEachCandidate(const ParticleSet& particles, std::size_t a, Pai
         });
         return;
     }
+    forEachListed(particles, a, candidates_, rank*candidateCapacity, candidateCount_[rank],
+                  [&](std::size_t, std::size_t b, const Vector2& r) { f(b, r); });
+}
+
+template<class Pair>
+void LeapFrog::forEachListed(const ParticleSet& particles, std::size_t a,
+                             const std::vector<std::uint32_t>& list, std::size_t first,
+                             std::size_t count, Pair&& f) const
+{
     const Vector2& xA = particles.x[a];
     const bool wrapped = cells_.periodicity().any();
-    const std::size_t first = rank*candidateCapacity, last = first + candidateCount_[rank];
-    for (std::size_t k = first; k < last; ++k)
+    for (std::size_t k = first; k < first + count; ++k)
     {
-        const std::size_t b = candidates_[k];
+        const std::size_t b = list[k];
         Vector2 r = xA - particles.x[b];
         if (wrapped) r = cells_.periodicity().nearestImage(r);
-        f(b, r);
+        f(k, b, r);
     }
 }
 
@@ -269,16 +277,9 @@ void LeapFrog::forEachFluidNeighbour(const ParticleSet& particles, std::size_t a
     const std::size_t rank = fluidBefore_[a];
     if (listValid_ && listedCount_[rank] <= listCapacity)
     {
-        const Vector2& xA = particles.x[a];
-        const bool wrapped = cells_.periodicity().any();
-        const std::size_t first = rank*listCapacity, last = first + listedCount_[rank];
-        for (std::size_t k = first; k < last; ++k)
-        {
-            const std::size_t b = listed_[k];
-            Vector2 r = xA - particles.x[b];
-            if (wrapped) r = cells_.periodicity().nearestImage(r);
-            f(b, r, r.squaredNorm(), listedF_[k]);
-        }
+        forEachListed(particles, a, listed_, rank*listCapacity, listedCount_[rank],
+                      [&](std::size_t k, std::size_t b, const Vector2& r)
+                      { f(b, r, r.squaredNorm(), listedF_[k]); });
         return;
     }
     const double support2 = kernel_.support()*kernel_.support();
@@ -600,11 +601,15 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         return a;
     };
 
-    // The solids' p/rho^2 come from extrapolateToSolids.
+    // The solids' p/rho^2 come from extrapolateToSolids. The fluid's rates
+    // are sums over pairs that both particles of a fluid pair add to.
     #pragma omp parallel for schedule(static)
     for (std::size_t a = 0; a < n; ++a)
     {
-        if (particles.kind[a] == Kind::fluid) fields_.pOverRho2[a] = particles.p[a]/(particles.rho[a]*particles.rho[a]);
+        if (particles.kind[a] != Kind::fluid) continue;
+        fields_.pOverRho2[a] = particles.p[a]/(particles.rho[a]*particles.rho[a]);
+        fields_.dvdt[a] = Vector2::Zero();
+        fields_.dTdt[a] = 0;
     }
     // A pair force f on solid particle w from fluid at x_w - r: summed, and
     // its couple (x_f - x_w) x f, so that the torque takes the fluid's arm.
@@ -616,13 +621,6 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     // The fluid: each fluid pair evaluated once, by the particle before the
     // other, and added to both: every term is antisymmetric in the pair
     // (m_a for b, m_b for a).
-    #pragma omp parallel for schedule(static)
-    for (std::size_t a = 0; a < n; ++a)
-    {
-        if (particles.kind[a] != Kind::fluid) continue;
-        fields_.dvdt[a] = Vector2::Zero();
-        fields_.dTdt[a] = 0;
-    }
     forEachFluidByStrip(particles, [&](std::size_t a)
     {
         const double rhoA = particles.rho[a], TA = particles.T[a], mA = particles.mass[a];

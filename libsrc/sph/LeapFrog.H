@@ -254,6 +254,11 @@ private:
     // the cell search.
     template<class Pair>
     void forEachFluidNeighbour(const ParticleSet& particles, std::size_t a, Pair&& f) const;
+    // Calls f(k, b, r) for list[k] = b, k in [first, first + count), r =
+    // x_a - x_b (nearest image): the candidates and the neighbours alike.
+    template<class Pair>
+    void forEachListed(const ParticleSet& particles, std::size_t a, const std::vector<std::uint32_t>& list,
+                       std::size_t first, std::size_t count, Pair&& f) const;
     // Calls f(a) for each fluid particle, by strips of cell rows in phases:
     // a pass adding to both particles of a pair then never writes one
     // particle from two threads, and each sum is added up in the same order
