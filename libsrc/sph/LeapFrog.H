@@ -48,7 +48,8 @@ struct GearLoad
 
 // Every fluid particle accounted for since t = 0, from the counters the
 // integrator keeps in the time state: at t = 0 + inserted (jet rows) -
-// removed (left the domain, squeezed out of the mesh) = present.
+// removed (left the domain, squeezed out of the mesh, expanded beyond
+// sphDict maxExpansion) = present.
 struct FluidBalance
 {
     double atStart = 0, inserted = 0, removed = 0, present = 0;
@@ -80,6 +81,7 @@ struct StepDiagnostics
     std::size_t fluid = 0;
     std::size_t removedThisStep = 0;
     std::size_t squeezedThisStep = 0;  // of them, squeezed out of the mesh
+    std::size_t expandedThisStep = 0;  // of them, expanded beyond sphDict maxExpansion
     std::size_t insertedThisStep = 0;
     // Fluid a step carried into a gear, put back on its outline.
     std::size_t returnedThisStep = 0;

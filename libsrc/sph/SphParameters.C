@@ -64,6 +64,16 @@ SphParameters SphParameters::read(const std::filesystem::path& file)
     if (s.settleTime < 0) dict.fail("settleTime", "settleTime must be >= 0 (0 = no settling)");
     s.maxDensityVariation = dict.getOrDefault<double>("maxDensityVariation", s.maxDensityVariation);
     if (!(s.maxDensityVariation > 0)) dict.fail("maxDensityVariation", "maxDensityVariation must be > 0");
+    if (dict.found("maxExpansion"))
+    {
+        s.maxExpansion = dict.get<double>("maxExpansion");
+        if (!(*s.maxExpansion > 0 && *s.maxExpansion < 1))
+        {
+            dict.fail("maxExpansion", "maxExpansion must lie in (0, 1)",
+                "0.3 removes only splash clumps (DualSPHysics's default range for water is"
+                " 700 to 1300 kg/m^3); leave it out to remove none");
+        }
+    }
 
     if (dict.found("domain"))
     {

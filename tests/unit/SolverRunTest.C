@@ -498,6 +498,51 @@ TEST(SolverRun, fluidBeyondATankWallFallsOnAndLeavesTheDomain)
                          + std::to_string(fluid - 1) + " present = 0"), std::string::npos) << r.log;
 }
 
+// sphDict maxExpansion 0.3: a particle alone above the oil at 0.65 rho0 is
+// removed in the first step and counted (in the write report and the fluid
+// balance); one at 0.75 rho0 is kept, as is everything without the key.
+TEST(SolverRun, maxExpansionRemovesAndCountsOnlyFluidExpandedBeyondIt)
+{
+    auto runWith = [](const std::string& name, bool bound)
+    {
+        const fs::path c = hydrostatic(name);
+        setEntry(c/"constant/g", "value", "(0 0 0)");
+        giveSoundSpeed(c, "20");
+        setEntry(c/"system/sphDict", "hydrostaticStart", "no");
+        if (bound) setEntry(c/"system/sphDict", "maxExpansion", "0.3");
+        setEntry(controlDict(c), "endTime", "0.01");
+        TimeState state;
+        ParticleSet particles = readTimeFolder(c/"0", &state);
+        const std::size_t oil = leftmostFluid(particles);
+        for (const auto& [x, rho] : {std::pair{Vector2(0.05, 0.13), 0.65*800}, {Vector2(0.15, 0.13), 0.75*800}})
+        {
+            particles.add(x, Vector2::Zero(), rho, particles.T[oil], particles.mass[oil], Kind::fluid,
+                          particles.body[oil]);
+        }
+        writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);
+        const Result r = run("gearSPHFoam", c);
+        std::vector<double> above;  // the densities of the fluid left above the oil
+        EXPECT_TRUE(r.ok()) << describe(r);
+        if (!r.ok()) return std::pair{r.log, above};
+        const ParticleSet later = readTimeFolder(c/"0.01");
+        for (std::size_t i = 0; i < later.size(); ++i)
+        {
+            if (later.kind[i] == Kind::fluid && later.x[i][1] > 0.12) above.push_back(later.rho[i]/800);
+        }
+        return std::pair{r.log, above};
+    };
+    const auto [log, above] = runWith("maxExpansion", true);
+    ASSERT_EQ(above.size(), 1u) << log;
+    EXPECT_NEAR(above[0], 0.75, 1e-9) << "alone, its density cannot change";
+    EXPECT_NE(log.find("removed as expanded beyond maxExpansion since t = 0: 1\n"), std::string::npos) << log;
+    EXPECT_NE(log.find("(maxExpansion)"), std::string::npos) << "the solver does not say it removes";
+    const std::string balance = "+ 0 inserted - 1 removed - ";
+    EXPECT_NE(log.find(balance), std::string::npos) << log;
+    const auto [logWithout, aboveWithout] = runWith("noMaxExpansion", false);
+    EXPECT_EQ(aboveWithout.size(), 2u) << logWithout;
+    EXPECT_EQ(logWithout.find("expanded beyond"), std::string::npos) << logWithout;
+}
+
 // Oil in tension (rho 1 % below rho0, no gravity) at rest in the tank pulls
 // the walls toward it. With solidPressureFloor none the wall particles take
 // the oil's (negative) pressure and the pair pull is p_f/rho_f^2 twice; with

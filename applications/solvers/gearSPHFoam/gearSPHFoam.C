@@ -61,6 +61,11 @@ void writeState(const Case& run, const RunTime& runTime, ParticleSet& particles,
     {
         std::cout << "; squeezed out of the mesh since t = 0: " << squeezed->second;
     }
+    const auto expanded = state.extra.find("expandedBeyondBound");
+    if (expanded != state.extra.end())
+    {
+        std::cout << "; removed as expanded beyond maxExpansion since t = 0: " << expanded->second;
+    }
     std::cout << "\n";
     if (const std::optional<FluidBalance> b = fluidBalance(particles, state))
     {
@@ -152,6 +157,11 @@ int main(int argc, char* argv[])
             std::printf("Gear and wall particles' pressure floored at the ambient, %g Pa"
                         " (solidPressureFloor ambient): oil cannot pull on a solid\n",
                         scene.sph.backgroundPressure);
+        }
+        if (scene.sph.maxExpansion)
+        {
+            std::printf("Fluid expanded by more than %g (rho < %g rho0: splash clumps) is removed"
+                        " and counted (maxExpansion)\n", *scene.sph.maxExpansion, 1 - *scene.sph.maxExpansion);
         }
         if (state.index == 0 && scene.sph.hydrostaticStart)
         {
