@@ -33,7 +33,7 @@ const char* const fluidAtStartKey = "fluidAtStart";
 // Of them, oil squeezed out of a closing pocket between meshing teeth.
 const char* const squeezedKey = "squeezedOutOfMesh";
 // Of them, splash clumps expanded beyond sphDict maxExpansion.
-const char* const tornKey = "expandedBeyondBound";
+const char* const expandedKey = "expandedBeyondBound";
 // Fluid put back out of the gears since t = 0, and the deepest it had gone.
 const char* const returnedKey = "returnedFromGears";
 const char* const deepestReturnKey = "deepestReturnFromGears";
@@ -1065,7 +1065,7 @@ void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
     remove_.assign(n, 0);
     std::size_t removed = 0;
     const Periodicity& periodic = scene_.sph.periodicity;
-    std::size_t squeezed = 0, torn = 0;
+    std::size_t squeezed = 0, expanded = 0;
     const double squeezeFrom = 0.5*scene_.sph.maxDensityVariation;
     const double rhoMin = scene_.sph.maxExpansion ? eos_.rho0*(1 - *scene_.sph.maxExpansion) : 0;
     for (std::size_t i = 0; i < n; ++i)
@@ -1088,15 +1088,14 @@ void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
         if (!remove_[i] && particles.rho[i] < rhoMin)
         {
             remove_[i] = 1;
-            ++torn;
+            ++expanded;
         }
         removed += remove_[i];
     }
     diagnostics_.removedThisStep = removed;
     diagnostics_.squeezedThisStep = squeezed;
-    diagnostics_.expandedThisStep = torn;
     if (squeezed > 0) state.extra[squeezedKey] += squeezed;
-    if (torn > 0) state.extra[tornKey] += torn;
+    if (expanded > 0) state.extra[expandedKey] += expanded;
     if (removed == 0) return;
     particles.removeIf(remove_);
     neighboursWanted_ = true;

@@ -13,7 +13,8 @@
 //   solids          (after the density: they mirror the new pressure)
 //   rates           momentum, heat, gear loads
 //   update          v, T, then x from the new v; move the gears; feed the
-//                   jet; remove fluid that left the domain
+//                   jet; remove fluid that left the domain (or was squeezed
+//                   out of the mesh, or expanded beyond sphDict maxExpansion)
 // The fluid passes evaluate each fluid pair once, for both particles, by
 // strips of cell rows (forEachFluidByStrip): the same sums in the same
 // order on any number of threads.
@@ -81,7 +82,6 @@ struct StepDiagnostics
     std::size_t fluid = 0;
     std::size_t removedThisStep = 0;
     std::size_t squeezedThisStep = 0;  // of them, squeezed out of the mesh
-    std::size_t expandedThisStep = 0;  // of them, expanded beyond sphDict maxExpansion
     std::size_t insertedThisStep = 0;
     // Fluid a step carried into a gear, put back on its outline.
     std::size_t returnedThisStep = 0;

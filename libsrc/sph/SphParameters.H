@@ -75,7 +75,7 @@ struct SphParameters
     // removed and counted (DualSPHysics's RhopOutMin). Only splash clumps
     // get there: a few particles nearly on top of each other, alone, whose
     // tension pulls them ever closer until they burst (the tensile
-    // instability; README, "Splash clumps"). Absent: never.
+    // instability; README, "Hard cases"). Absent: never.
     std::optional<double> maxExpansion;
     // domain { min (x y); max (x y); periodic (x y); }: fluid leaving it is
     // removed and counted; periodic directions wrap.
