@@ -829,6 +829,18 @@ std::vector<FluidReturn> fluidReturns(const TimeState& state)
     return found;
 }
 
+std::vector<FluidRemoval> fluidRemovals(const TimeState& state)
+{
+    std::vector<FluidRemoval> found;
+    for (const auto& [why, key] : {std::pair{"squeezed out of the mesh", squeezedKey},
+                                   std::pair{"removed as expanded beyond maxExpansion", expandedKey}})
+    {
+        const auto count = state.extra.find(key);
+        if (count != state.extra.end()) found.push_back({why, count->second});
+    }
+    return found;
+}
+
 double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT,
                               double previousMaxAcceleration)
 {

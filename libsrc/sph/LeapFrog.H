@@ -72,6 +72,15 @@ struct FluidReturn
 };
 std::vector<FluidReturn> fluidReturns(const TimeState& state);
 
+// Fluid removed since t = 0 other than by leaving the domain (from the time
+// state's counters), one entry per reason that removed any.
+struct FluidRemoval
+{
+    const char* reason;  // "squeezed out of the mesh", ...
+    double count = 0;
+};
+std::vector<FluidRemoval> fluidRemovals(const TimeState& state);
+
 struct StepDiagnostics
 {
     double maxSpeed = 0;             // fluid max |v| [m/s]

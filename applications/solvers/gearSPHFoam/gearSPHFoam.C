@@ -56,15 +56,9 @@ void writeState(const Case& run, const RunTime& runTime, ParticleSet& particles,
         std::cout << "; put back out of " << r.solids << " since t = 0: " << r.count
                   << " (deepest " << r.deepest/integrator.dx() << " dx)";
     }
-    const auto squeezed = state.extra.find("squeezedOutOfMesh");
-    if (squeezed != state.extra.end())
+    for (const FluidRemoval& r : fluidRemovals(state))
     {
-        std::cout << "; squeezed out of the mesh since t = 0: " << squeezed->second;
-    }
-    const auto expanded = state.extra.find("expandedBeyondBound");
-    if (expanded != state.extra.end())
-    {
-        std::cout << "; removed as expanded beyond maxExpansion since t = 0: " << expanded->second;
+        std::cout << "; " << r.reason << " since t = 0: " << r.count;
     }
     std::cout << "\n";
     if (const std::optional<FluidBalance> b = fluidBalance(particles, state))
