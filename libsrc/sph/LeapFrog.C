@@ -423,8 +423,16 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
 // the diffusion antisymmetric (V_a, V_b); of the shifting sums, the
 // divergence and the velocity gradient are symmetric, grad C and the kernel
 // gradient sum antisymmetric.
-void LeapFrog::computeDensityRates(const ParticleSet& particles)
+// Continuity takes a pair's separation half the last drift back, r - dt/2
+// v_ab, the midpoint of the step the velocity v_ab made: the density then
+// changes by the kernel's change along the drift (to second order). At the
+// drift's end instead, each step round a circle looks like a step outward
+// (v.r = r^2 (1 - cos dtheta)/dt > 0): a splash pair circling alone expanded
+// without end, its tension drew it round ever faster, and it burst at up to
+// 10^4 m/s (SolverRun.aPairCirclingAloneKeepsItsDensity).
+void LeapFrog::computeDensityRates(const ParticleSet& particles, double previousDeltaT)
 {
+    const double halfDrift = 0.5*previousDeltaT;
     const std::size_t n = particles.size();
     const double h = kernel_.h();
     const double support2 = kernel_.support()*kernel_.support();
@@ -486,7 +494,8 @@ void LeapFrog::computeDensityRates(const ParticleSet& particles)
             if (fluidB)
             {
                 const double mB = particles.mass[b], rhoB = particles.rho[b];
-                const double c = continuity(1, vA - particles.v[b], r, F);
+                const Vector2 vab = vA - particles.v[b];
+                const double c = continuity(1, vab, r - halfDrift*vab, F);
                 double forA = mB*c, forB = mA*c;
                 if (deltaHc0 > 0)
                 {
@@ -501,7 +510,8 @@ void LeapFrog::computeDensityRates(const ParticleSet& particles)
             else
             {
                 const double mB = rhoA*particles.mass[b]/particles.rho[b];
-                drho += continuity(mB, vA - particles.v[b], r, F);
+                const Vector2 vab = vA - particles.v[b];
+                drho += continuity(mB, vab, r - halfDrift*vab, F);
             }
         });
         fields_.drhodt[a] += drho;
@@ -1141,7 +1151,7 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     const std::size_t n = particles.size();
     const bool settling = !settling_.empty();
     heatDeltaT_ = heatDeltaT(state, dt, settling);
-    computeDensityRates(particles);
+    computeDensityRates(particles, state.deltaT0);
     #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
     {

@@ -181,7 +181,7 @@ private:
     void updateNeighbours(ParticleSet& particles);
     void sortByCell(ParticleSet& particles);
     void extrapolateToSolids(const ParticleSet& particles, double t);
-    void computeDensityRates(const ParticleSet& particles);
+    void computeDensityRates(const ParticleSet& particles, double previousDeltaT);
     void computeVorticity(const ParticleSet& particles);
     void computeRates(const ParticleSet& particles);
     // Stops the run on a non-finite rate; returns the largest fluid
