@@ -66,8 +66,8 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
 :
     scene_(scene),
     kernel_(scene.sph.kernel, scene.h()),
-    eos_{scene.oil.rho, 0, scene.sph.backgroundPressure},
     skin_(verletSkin(scene, kernel_.support())),
+    eos_{scene.oil.rho, 0, scene.sph.backgroundPressure},
     cells_(kernel_.support() + skin_, scene.sph.periodicity),
     strainRateViscosity_(scene.sph.viscousForm == ViscousForm::strainRate && scene.oil.mu > 0)
 {
@@ -429,10 +429,14 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
 // drift's end instead, each step round a circle looks like a step outward
 // (v.r = r^2 (1 - cos dtheta)/dt > 0): a splash pair circling alone expanded
 // without end, its tension drew it round ever faster, and it burst at up to
-// 10^4 m/s (SolverRun.aPairCirclingAloneKeepsItsDensity).
+// 10^4 m/s (SolverRun.aPairCirclingAloneKeepsItsDensity). Fluid-solid pairs
+// too: the midpoint for fluid pairs alone, beside solids taken at the end,
+// stopped the gears at ten times their speed (stability.pool10xRamped at
+// maxCo 0.4 +- 0.001: four of five runs) where both forms alike pass.
+// sphDict continuity endOfDrift takes r itself (SphParameters.H).
 void LeapFrog::computeDensityRates(const ParticleSet& particles, double previousDeltaT)
 {
-    const double halfDrift = 0.5*previousDeltaT;
+    const double halfDrift = scene_.sph.continuityAtMidpoint ? 0.5*previousDeltaT : 0;
     const std::size_t n = particles.size();
     const double h = kernel_.h();
     const double support2 = kernel_.support()*kernel_.support();

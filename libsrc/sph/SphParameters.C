@@ -18,6 +18,8 @@ SphParameters SphParameters::read(const std::filesystem::path& file)
     }
     s.viscousForm = dict.getWordOrDefault("viscousForm", {"Morris", "strainRate"}, "Morris") == "strainRate"
                   ? ViscousForm::strainRate : ViscousForm::Morris;
+    s.continuityAtMidpoint = dict.getWordOrDefault("continuity", {"midpoint", "endOfDrift"}, "midpoint")
+                           == "midpoint";
     s.alpha = dict.getOrDefault<double>("artificialViscosity", s.alpha);
     s.delta = dict.getOrDefault<double>("densityDiffusion", s.delta);
     if (s.alpha < 0) dict.fail("artificialViscosity", "artificialViscosity must be >= 0");

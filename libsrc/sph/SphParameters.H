@@ -33,6 +33,15 @@ struct SphParameters
     KernelType kernel = KernelType::wendlandC2;  // kernel  WendlandC2 | cubicSpline
     double hOverDx = 1.2;           // hOverDx               h/dx [-]
     ViscousForm viscousForm = ViscousForm::Morris;  // viscousForm  Morris | strainRate
+    // continuity midpoint | endOfDrift: where the continuity equation takes
+    // a pair's separation. midpoint (default): half the last drift back,
+    // r - dt/2 v_ab, where the velocity v_ab lived, so that density follows
+    // the kernel along the drift. endOfDrift: at the drift's end, r, which
+    // adds an expansion dt/2 |v_ab|^2 per pair: it spins up splash pairs
+    // until they burst, and cushions oil striking a solid, which the pool
+    // tutorial's c0 (17 m/s) needs where the mesh throws oil onto the teeth
+    // at 1.2-1.4 m/s (README, "Hard cases").
+    bool continuityAtMidpoint = true;
     double alpha = 0.01;            // artificialViscosity   Monaghan alpha [-] (0 = off)
     double delta = 0.1;             // densityDiffusion      delta-SPH delta [-] (0 = off)
     std::optional<double> c0;       // c0                    [m/s]; else c0Factor x V_max

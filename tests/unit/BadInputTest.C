@@ -311,6 +311,8 @@ std::vector<BadCase> badCases()
      {"heatInterval"}},
     {"sphDictBadViscousForm", Base::tank, "gearSPHFoam", add(sph, "viscousForm Newtonian;"), {}, sph,
      {"invalid 'viscousForm' value 'Newtonian'", "strainRate"}},
+    {"sphDictBadContinuity", Base::tank, "gearSPHFoam", add(sph, "continuity centred;"), {}, sph,
+     {"invalid 'continuity' value 'centred'", "endOfDrift"}},
     {"sphDictBadWallHeat", Base::tank, "gearSPHFoam", add(sph, "wallHeat insulated;"), {}, sph,
      {"invalid 'wallHeat' value 'insulated'", "fixedTemperature"}},
     {"sphDictBadSolidPressureFloor", Base::tank, "gearSPHFoam", add(sph, "solidPressureFloor zero;"), {}, sph,

@@ -548,39 +548,54 @@ TEST(SolverRun, maxExpansionRemovesAndCountsOnlyFluidExpandedBeyondIt)
 // close and part. Continuity taken at the positions after the drift that the
 // velocity made counts each step round the circle as a step outward: the
 // pair then expanded without end (to 0.943, 0.901, 0.849 rho0 at 0.15, 0.3,
-// 0.45 s here; with the midpoint 0.975 rho0 at 0.45 s), and its tension drew
-// it round ever faster until it burst (the full-resolution jet at 1.25 m/s).
+// 0.45 s here, sphDict continuity endOfDrift; with the default midpoint
+// 0.975 rho0), and its tension drew it round ever faster until it burst
+// (the full-resolution jet at 1.25 m/s).
 TEST(SolverRun, aPairCirclingAloneKeepsItsDensity)
 {
-    const fs::path c = hydrostatic("circlingPair");
-    setEntry(c/"constant/g", "value", "(0 0 0)");
-    giveSoundSpeed(c, "20");
-    setEntry(c/"system/sphDict", "maxCo", "0.25");  // the gear tutorials' (the drift grows with dt)
-    setEntry(c/"system/sphDict", "hydrostaticStart", "no");
-    setEntry(controlDict(c), "endTime", "0.45");
-    setEntry(controlDict(c), "writeInterval", "0.15");
-    TimeState state;
-    ParticleSet particles = readTimeFolder(c/"0", &state);
-    const std::size_t oil = leftmostFluid(particles);
-    const double dx = 1e-2, rho0 = 800;
-    for (const double side : {-1.0, 1.0})
+    // The densities and speeds of the two particles at 0.45 s.
+    auto circle = [](const std::string& continuity)
     {
-        particles.add(Vector2(0.1 + side*0.1*dx, 0.13), Vector2(0, side*0.2), 0.97*rho0,
-                      particles.T[oil], particles.mass[oil], Kind::fluid, particles.body[oil]);
-    }
-    writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);
-    const Result r = run("gearSPHFoam", c);
-    ASSERT_TRUE(r.ok()) << describe(r);
-    const ParticleSet later = readTimeFolder(c/"0.45");
-    std::size_t pair = 0;
-    for (std::size_t i = 0; i < later.size(); ++i)
+        const fs::path c = hydrostatic("circlingPair-" + continuity);
+        setEntry(c/"constant/g", "value", "(0 0 0)");
+        giveSoundSpeed(c, "20");
+        setEntry(c/"system/sphDict", "maxCo", "0.25");  // the gear tutorials' (the drift grows with dt)
+        setEntry(c/"system/sphDict", "hydrostaticStart", "no");
+        setEntry(c/"system/sphDict", "continuity", continuity);
+        setEntry(controlDict(c), "endTime", "0.45");
+        setEntry(controlDict(c), "writeInterval", "0.15");
+        TimeState state;
+        ParticleSet particles = readTimeFolder(c/"0", &state);
+        const std::size_t oil = leftmostFluid(particles);
+        const double dx = 1e-2;
+        for (const double side : {-1.0, 1.0})
+        {
+            particles.add(Vector2(0.1 + side*0.1*dx, 0.13), Vector2(0, side*0.2), 0.97*800,
+                          particles.T[oil], particles.mass[oil], Kind::fluid, particles.body[oil]);
+        }
+        writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);
+        const Result r = run("gearSPHFoam", c);
+        std::vector<std::pair<double, double>> pair;
+        EXPECT_TRUE(r.ok()) << describe(r);
+        if (!r.ok()) return pair;
+        const ParticleSet later = readTimeFolder(c/"0.45");
+        for (std::size_t i = 0; i < later.size(); ++i)
+        {
+            if (later.kind[i] == Kind::fluid && later.x[i][1] > 0.12)
+                pair.emplace_back(later.rho[i]/800, later.v[i].norm());
+        }
+        return pair;
+    };
+    const auto midpoint = circle("midpoint");
+    ASSERT_EQ(midpoint.size(), 2u);
+    for (const auto& [rho, speed] : midpoint)
     {
-        if (later.kind[i] != Kind::fluid || later.x[i][1] < 0.12) continue;
-        ++pair;
-        EXPECT_NEAR(later.rho[i]/rho0, 1, 0.05) << "at (" << later.x[i].transpose() << ")";
-        EXPECT_LT(later.v[i].norm(), 1.0) << "m/s, from 0.2 m/s";
+        EXPECT_NEAR(rho, 1, 0.05) << "rho/rho0";
+        EXPECT_LT(speed, 1.0) << "m/s, from 0.2 m/s";
     }
-    EXPECT_EQ(pair, 2u) << r.log;
+    const auto endOfDrift = circle("endOfDrift");
+    ASSERT_EQ(endOfDrift.size(), 2u);
+    for (const auto& [rho, speed] : endOfDrift) EXPECT_LT(rho, 0.9) << "the expansion it adds";
 }
 
 // Oil in tension (rho 1 % below rho0, no gravity) at rest in the tank pulls

@@ -135,6 +135,11 @@ int main(int argc, char* argv[])
             integrator.domainMin()[0], integrator.domainMin()[1],
             integrator.domainMax()[0], integrator.domainMax()[1]);
         if (state.index == 0) refuseSuddenStartBeyondBound(*run, scene, particles, integrator.c0());
+        if (!scene.sph.continuityAtMidpoint)
+        {
+            std::cout << "Continuity at the end of each drift (continuity endOfDrift): an expansion"
+                         " dt/2 |v_ab|^2 per pair\n";
+        }
         if (scene.sph.particleShifting > 0)
         {
             std::printf("Particle shifting: dr = -%g h V_max dt grad C (Lind et al. 2012); at free "
