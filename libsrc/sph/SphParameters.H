@@ -81,10 +81,9 @@ struct SphParameters
     double settleTime = 0;
     double maxDensityVariation = 0.05; // maxDensityVariation  compression rho/rho0 - 1 that stops the run
     // maxExpansion [-]: fluid expanded by more than this, 1 - rho/rho0, is
-    // removed and counted (DualSPHysics's RhopOutMin). Only splash clumps
-    // get there: a few particles nearly on top of each other, alone, whose
-    // tension pulls them ever closer until they burst (the tensile
-    // instability; README, "Hard cases"). Absent: never.
+    // removed and counted (DualSPHysics's RhopOutMin). A guard: splash pairs
+    // got there, circling alone until they burst, with continuity endOfDrift
+    // (README, "Hard cases"). Absent: never.
     std::optional<double> maxExpansion;
     // domain { min (x y); max (x y); periodic (x y); }: fluid leaving it is
     // removed and counted; periodic directions wrap.
