@@ -478,11 +478,13 @@ void LeapFrog::computeDensityRates(const ParticleSet& particles, double previous
             }
             ++count;
             const bool fluidB = particles.kind[b] == Kind::fluid;
+            const Vector2 vab = vA - particles.v[b];
+            const Vector2 rMidDrift = r - halfDrift*vab;  // where continuity takes the pair
             if (shifting)
             {
                 const double Vb = particles.mass[b]/particles.rho[b];
                 const Vector2 c = concentrationGradient(1, kernel_.w(distance)/wDx, r, F);
-                const Eigen::Matrix2d v = F*r*(particles.v[b] - vA).transpose();
+                const Eigen::Matrix2d v = -F*r*vab.transpose();
                 gradC += Vb*c;
                 gradW += Vb*F*r;
                 divergence -= Vb*r2*F;
@@ -498,8 +500,7 @@ void LeapFrog::computeDensityRates(const ParticleSet& particles, double previous
             if (fluidB)
             {
                 const double mB = particles.mass[b], rhoB = particles.rho[b];
-                const Vector2 vab = vA - particles.v[b];
-                const double c = continuity(1, vab, r - halfDrift*vab, F);
+                const double c = continuity(1, vab, rMidDrift, F);
                 double forA = mB*c, forB = mA*c;
                 if (deltaHc0 > 0)
                 {
@@ -514,8 +515,7 @@ void LeapFrog::computeDensityRates(const ParticleSet& particles, double previous
             else
             {
                 const double mB = rhoA*particles.mass[b]/particles.rho[b];
-                const Vector2 vab = vA - particles.v[b];
-                drho += continuity(mB, vab, r - halfDrift*vab, F);
+                drho += continuity(mB, vab, rMidDrift, F);
             }
         });
         fields_.drhodt[a] += drho;
