@@ -54,12 +54,18 @@ gearsph_validation(pool10xRamped oilPool checkStability stability 600 ${stabilit
   system/sphDict c0Factor 20
   system/controlDict endTime 0.04
   system/controlDict writeInterval 0.01)
-# Not yet a test: 100x (wheel 1500 rpm, tips 20 m/s, rampTime 0.001,
-# c0Factor 20) passes checkStability to endTime 0.004 (density 2.9 %), but
-# run on to 0.02 the fastest oil reaches 36 m/s by 0.01 s and 63 m/s at
-# 0.013 s (three times the tips), up to 3 particles are behind a tank wall
-# (0.16 dx) at the writes from 0.01 s, and it stops at 0.0132 s on
-# compression.
+# 100x (wheel 1500 rpm, tips 20 m/s, ramped over 0.001 s, c0Factor 20),
+# 2.5 turns of the wheel. With the time-centred continuity: the pool
+# tutorial's endOfDrift (chosen for the paper's c0, 17 m/s) stops here at
+# t = 0.0403 s on an 8.1 % compression; c0 is 411 m/s, so the midpoint
+# form needs no cushion (2.5 % at the writes, 48 s on 2 threads).
+gearsph_validation(pool100xRamped oilPool checkStability stability 600 ${stabilityGears}
+  system/sphDict continuity midpoint
+  system/gearDict gears/wheel/speed 1500
+  system/gearDict gears/wheel/rampTime 0.001
+  system/sphDict c0Factor 20
+  system/controlDict endTime 0.1
+  system/controlDict writeInterval 0.01)
 # No pool: the jet onto the gears at 10x speed.
 # (c0Factor 20, as it was tested before the tutorial's became 30: 30 is for
 # the paper's dx, and CI time.)
@@ -69,6 +75,15 @@ gearsph_validation(jet10xGears oilJet checkStability stability 600 ${stabilityGe
   system/gearDict gears/wheel/speed 150
   system/controlDict endTime 0.12
   system/controlDict writeInterval 0.02)
+# The same at 100x (wheel 1500 rpm): the jet reaches the teeth at 0.094 s,
+# then six turns of the wheel (3.8 % at the writes, 21 s on 2 threads).
+gearsph_validation(jet100xGears oilJet checkStability stability 600 ${stabilityGears}
+  system/sphDict settleTime 0
+  system/sphDict c0Factor 20
+  system/gearDict gears/wheel/speed 1500
+  system/gearDict gears/wheel/rampTime 0.001
+  system/controlDict endTime 0.25
+  system/controlDict writeInterval 0.01)
 # A jet at 10 m/s onto the turning teeth (5x their tip speed).
 gearsph_validation(jet10ms validation/jetOnGear checkStability stability 600
   system/jetDict speed 10
