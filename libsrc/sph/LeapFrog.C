@@ -9,6 +9,10 @@
 #include <sstream>
 #include <tuple>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace gearSPH
 {
 
@@ -218,6 +222,7 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     strips_.resize(strips + 1);
     for (int k = 0; k < strips; ++k) strips_[k] = cells_.rowBegin(k*rowsPerStrip);
     strips_[strips] = n;
+    weighStrips([&](std::size_t b, std::size_t e) { return fluidBefore_[e] - fluidBefore_[b]; });
 
     xAtSort_ = particles.x;
     candidates_.resize(fluid*candidateCapacity);
@@ -299,17 +304,43 @@ void LeapFrog::forEachFluidByStrip(const ParticleSet& particles, Each&& f)
     const int strips = static_cast<int>(strips_.size()) - 1;
     const int phases = stripPhases_;
     #pragma omp parallel
-    for (int phase = 0; phase < phases; ++phase)
     {
-        // The barrier at the end of each phase's loop keeps phases apart.
-        #pragma omp for schedule(dynamic, 1)
-        for (int s = phase; s < strips; s += phases)
+        int thread = 0, threads = 1;
+#ifdef _OPENMP
+        thread = omp_get_thread_num();
+        threads = omp_get_num_threads();
+#endif
+        for (int phase = 0; phase < phases; ++phase)
         {
-            for (std::size_t a = strips_[s]; a < strips_[s + 1]; ++a)
+            // Each thread takes the strips that hold its share of the
+            // work, bottom to top: the same particles in every pass and
+            // step, so they stay in its own cache (handed out dynamically,
+            // strips moved between the cores' caches on every pass).
+            const std::size_t work = stripWorkBefore_[strips];
+            const std::size_t from = work*thread/threads, to = work*(thread + 1)/threads;
+            for (int s = phase; s < strips; s += phases)
             {
-                if (particles.kind[a] == Kind::fluid) f(a);
+                if (stripWorkBefore_[s] < from || stripWorkBefore_[s] >= to) continue;
+                for (std::size_t a = strips_[s]; a < strips_[s + 1]; ++a)
+                {
+                    if (particles.kind[a] == Kind::fluid) f(a);
+                }
             }
+            // Keeps the phases apart.
+            #pragma omp barrier
         }
+    }
+}
+
+template<class Weight>
+void LeapFrog::weighStrips(Weight&& weight)
+{
+    const std::size_t strips = strips_.size() - 1;
+    stripWorkBefore_.resize(strips + 1);
+    stripWorkBefore_[0] = 0;
+    for (std::size_t s = 0; s < strips; ++s)
+    {
+        stripWorkBefore_[s + 1] = stripWorkBefore_[s] + weight(strips_[s], strips_[s + 1]);
     }
 }
 
@@ -529,6 +560,19 @@ void LeapFrog::computeDensityRates(const ParticleSet& particles, double previous
         }
     });
     listValid_ = true;
+    if (!candidatesListed_)
+    {
+        // A fluid particle's share of a pass is about its pairs.
+        weighStrips([&](std::size_t b, std::size_t e)
+        {
+            std::size_t pairs = 0;
+            for (std::size_t rank = fluidBefore_[b]; rank < fluidBefore_[e]; ++rank)
+            {
+                pairs += 1 + candidateCount_[rank];
+            }
+            return pairs;
+        });
+    }
     candidatesListed_ = true;
 }
 
@@ -1247,6 +1291,8 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     }
     removeEscaped(particles, state);
     timings_.update += seconds(t4, Clock::now());
+    if (!firstStepDone_) firstStepTimings_ = timings_;
+    firstStepDone_ = true;
     state.index += 1;
     state.deltaT0 = dt;
     return dt;

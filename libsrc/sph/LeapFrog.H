@@ -110,6 +110,12 @@ struct StepTimings
     double rates = 0;        // continuity, momentum, heat, gear loads
     double update = 0;       // time step, kick, drift, gears, jet, removal
     double total() const { return neighbours + solids + rates + update; }
+    // The time spent since an earlier reading of these.
+    StepTimings since(const StepTimings& earlier) const
+    {
+        return {neighbours - earlier.neighbours, neighbourBuilds - earlier.neighbourBuilds,
+                solids - earlier.solids, rates - earlier.rates, update - earlier.update};
+    }
 };
 
 class LeapFrog
@@ -156,6 +162,10 @@ public:
 
     const StepDiagnostics& diagnostics() const { return diagnostics_; }
     const StepTimings& timings() const { return timings_; }
+    // The timings after the first step: it sorts from the order the
+    // particles came in and touches every buffer for the first time (at
+    // 1 M particles as long as 16 steps after it).
+    const StepTimings& firstStepTimings() const { return firstStepTimings_; }
     const std::vector<GearLoad>& gearLoads() const { return gearLoads_; }
     // The fluid load on all walls together, torque about the origin:
     // computed from the next step on (only when asked, as a wallForces
@@ -221,6 +231,8 @@ private:
     GearLoad wallLoad_;
     StepDiagnostics diagnostics_;
     StepTimings timings_;
+    StepTimings firstStepTimings_;
+    bool firstStepDone_ = false;
     std::vector<char> remove_;
     // fluidBefore_[k]: fluid particles among the first k (cell order), so
     // that a cell range [b, e) holds fluid iff fluidBefore_[e] > fluidBefore_[b].
@@ -276,6 +288,12 @@ private:
     // on any number of threads.
     std::vector<std::size_t> strips_;  // strip k is [strips_[k], strips_[k + 1])
     int stripPhases_ = 2;
+    // The work of the strips before strip k (by their fluid, then, once the
+    // candidates are listed, by their pairs): each thread takes the strips
+    // of one share of it.
+    std::vector<std::size_t> stripWorkBefore_;
+    template<class Weight>
+    void weighStrips(Weight&& weight);  // weight(begin, end) of a strip
     template<class Each>
     void forEachFluidByStrip(const ParticleSet& particles, Each&& f);
     // While settling: which particles settle (resting fluid), in the

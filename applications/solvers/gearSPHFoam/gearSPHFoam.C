@@ -245,9 +245,25 @@ int main(int argc, char* argv[])
             }
         }
         const StepTimings& time = integrator.timings();
-        std::printf("Step time: neighbours %.1f %%, solids %.1f %%, rates %.1f %%, update %.1f %% of %.2f s\n",
-            100*time.neighbours/time.total(), 100*time.solids/time.total(),
-            100*time.rates/time.total(), 100*time.update/time.total(), time.total());
+        const auto printShares = [](const StepTimings& t)
+        {
+            std::printf("neighbours %.1f %%, solids %.1f %%, rates %.1f %%, update %.1f %% of %.2f s\n",
+                100*t.neighbours/t.total(), 100*t.solids/t.total(), 100*t.rates/t.total(),
+                100*t.update/t.total(), t.total());
+        };
+        if (time.total() > 0)
+        {
+            std::printf("Step time: ");
+            printShares(time);
+            const StepTimings& first = integrator.firstStepTimings();
+            const StepTimings after = time.since(first);
+            if (after.total() > 0)
+            {
+                std::printf("  the first step %.3g s (a sort from the order read and the first touch "
+                    "of every buffer); the steps after it: ", first.total());
+                printShares(after);
+            }
+        }
         std::printf("Neighbours sorted anew %ld times in %ld steps (kept while no particle "
             "moved half the skin)\n", time.neighbourBuilds - buildsStart, state.index - indexStart);
         std::cout << "End: " << runTime.stopReason() << " at time "
