@@ -224,10 +224,25 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     strips_[strips] = n;
     weighStrips([&](std::size_t b, std::size_t e) { return fluidBefore_[e] - fluidBefore_[b]; });
 
+    opensStrip_.assign(fluid, 0);
+    for (int k = 0; k < strips; ++k)
+    {
+        if (fluidBefore_[strips_[k + 1]] > fluidBefore_[strips_[k]]) opensStrip_[fluidBefore_[strips_[k]]] = 1;
+    }
+    listedBegin_.resize(fluid);
+
     xAtSort_ = particles.x;
     candidates_.resize(fluid*candidateCapacity);
     candidateCount_.resize(fluid);
+    candidateBegin_.resize(fluid);
     candidatesListed_ = false;
+}
+
+std::size_t LeapFrog::packedBegin(std::size_t rank, const std::vector<std::uint32_t>& begin,
+                                  const std::vector<std::uint8_t>& count, std::size_t capacity) const
+{
+    if (opensStrip_[rank]) return rank*capacity;
+    return begin[rank - 1] + std::min<std::size_t>(count[rank - 1], capacity);
 }
 
 template<class Pair>
@@ -238,7 +253,8 @@ void LeapFrog::forEachCandidate(const ParticleSet& particles, std::size_t a, Pai
     {
         // The first pass after a sort lists them on its own cell search.
         const double reach = kernel_.support() + skin_;
-        const std::size_t first = rank*candidateCapacity;
+        const std::size_t first = packedBegin(rank, candidateBegin_, candidateCount_, candidateCapacity);
+        candidateBegin_[rank] = static_cast<std::uint32_t>(first);
         std::size_t count = 0;
         cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
         {
@@ -258,7 +274,7 @@ void LeapFrog::forEachCandidate(const ParticleSet& particles, std::size_t a, Pai
         });
         return;
     }
-    forEachListed(particles, a, candidates_, rank*candidateCapacity, candidateCount_[rank],
+    forEachListed(particles, a, candidates_, candidateBegin_[rank], candidateCount_[rank],
                   [&](std::size_t, std::size_t b, const Vector2& r) { f(b, r); });
 }
 
@@ -284,7 +300,7 @@ void LeapFrog::forEachFluidNeighbour(const ParticleSet& particles, std::size_t a
     const std::size_t rank = fluidBefore_[a];
     if (listValid_ && listedCount_[rank] <= listCapacity)
     {
-        forEachListed(particles, a, listed_, rank*listCapacity, listedCount_[rank],
+        forEachListed(particles, a, listed_, listedBegin_[rank], listedCount_[rank],
                       [&](std::size_t k, std::size_t b, const Vector2& r)
                       { f(b, r, r.squaredNorm(), listedF_[k]); });
         return;
@@ -494,7 +510,8 @@ void LeapFrog::computeDensityRates(const ParticleSet& particles, double previous
         double drho = 0, divergence = 0;
         Vector2 gradC = Vector2::Zero(), gradW = Vector2::Zero();
         Eigen::Matrix2d gradV = Eigen::Matrix2d::Zero();
-        const std::size_t first = fluidBefore_[a]*listCapacity;
+        const std::size_t first = packedBegin(fluidBefore_[a], listedBegin_, listedCount_, listCapacity);
+        listedBegin_[fluidBefore_[a]] = static_cast<std::uint32_t>(first);
         std::size_t count = 0;
         forEachCandidate(particles, a, [&](std::size_t b, const Vector2& r)
         {

@@ -248,7 +248,17 @@ private:
     static constexpr std::size_t candidateCapacity = 40;
     std::vector<Vector2> xAtSort_;
     std::vector<std::uint32_t> candidates_;
+    std::vector<std::uint32_t> candidateBegin_;
     std::vector<std::uint8_t> candidateCount_;
+    // The lists of a strip's fluid are packed one after the other from the
+    // place of its first (each is at most its capacity long), so that a
+    // pass streams only the entries in use: a list's slot was 2 to 4 times
+    // its length. opensStrip_[rank]: the strip's first fluid particle.
+    std::vector<std::uint8_t> opensStrip_;
+    // Where fluid particle `rank`'s list begins: after its predecessor's in
+    // the strip (listed before it by the same thread), or at its own slot.
+    std::size_t packedBegin(std::size_t rank, const std::vector<std::uint32_t>& begin,
+                            const std::vector<std::uint8_t>& count, std::size_t capacity) const;
     bool neighboursWanted_ = true;
     bool candidatesListed_ = false;  // false from sortByCell until the density pass
     // Calls f(b, r) for each candidate b that fluid particle a handles (the
@@ -263,6 +273,7 @@ private:
     static constexpr std::size_t listCapacity = 32;
     std::vector<std::uint32_t> listed_;
     std::vector<double> listedF_;
+    std::vector<std::uint32_t> listedBegin_;  // packed as the candidates
     std::vector<std::uint8_t> listedCount_;
     bool listValid_ = false;  // false from updateNeighbours until the density pass
     // Fluid particle a's pass handles its pairs with solids and with fluid
