@@ -296,7 +296,8 @@ private:
     // Calls f(a) for each fluid particle, by strips of cell rows in phases:
     // a pass adding to both particles of a pair then never writes one
     // particle from two threads, and each sum is added up in the same order
-    // on any number of threads.
+    // on any number of threads. A strip is one thread's, taken from its
+    // first particle to its last (the packed lists rely on that).
     std::vector<std::size_t> strips_;  // strip k is [strips_[k], strips_[k + 1])
     int stripPhases_ = 2;
     // The work of the strips before strip k (by their fluid, then, once the
