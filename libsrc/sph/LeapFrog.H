@@ -162,7 +162,8 @@ public:
 
     const StepDiagnostics& diagnostics() const { return diagnostics_; }
     const StepTimings& timings() const { return timings_; }
-    // The timings after the first step: it sorts from the order the
+    // The timings as they stood when the first step ended (timings() less
+    // these: the steps after it). The first step sorts from the order the
     // particles came in and touches every buffer for the first time (at
     // 1 M particles as long as 16 steps after it).
     const StepTimings& firstStepTimings() const { return firstStepTimings_; }
