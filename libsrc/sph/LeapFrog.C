@@ -238,11 +238,12 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     candidatesListed_ = false;
 }
 
-std::size_t LeapFrog::packedBegin(std::size_t rank, const std::vector<std::uint32_t>& begin,
-                                  const std::vector<std::uint8_t>& count, std::size_t capacity) const
+std::size_t LeapFrog::placeList(std::size_t rank, std::vector<std::uint32_t>& begin,
+                                const std::vector<std::uint8_t>& count, std::size_t capacity) const
 {
-    if (opensStrip_[rank]) return rank*capacity;
-    return begin[rank - 1] + std::min<std::size_t>(count[rank - 1], capacity);
+    begin[rank] = static_cast<std::uint32_t>(opensStrip_[rank] ? rank*capacity
+        : begin[rank - 1] + std::min<std::size_t>(count[rank - 1], capacity));
+    return begin[rank];
 }
 
 template<class Pair>
@@ -253,8 +254,7 @@ void LeapFrog::forEachCandidate(const ParticleSet& particles, std::size_t a, Pai
     {
         // The first pass after a sort lists them on its own cell search.
         const double reach = kernel_.support() + skin_;
-        const std::size_t first = packedBegin(rank, candidateBegin_, candidateCount_, candidateCapacity);
-        candidateBegin_[rank] = static_cast<std::uint32_t>(first);
+        const std::size_t first = placeList(rank, candidateBegin_, candidateCount_, candidateCapacity);
         std::size_t count = 0;
         cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
         {
@@ -326,14 +326,14 @@ void LeapFrog::forEachFluidByStrip(const ParticleSet& particles, Each&& f)
         thread = omp_get_thread_num();
         threads = omp_get_num_threads();
 #endif
+        // Each thread takes the strips that hold its share of the work,
+        // bottom to top: the same particles in every pass and step, so they
+        // stay in its own cache (handed out dynamically, strips moved
+        // between the cores' caches on every pass).
+        const std::size_t work = stripWorkBefore_[strips];
+        const std::size_t from = work*thread/threads, to = work*(thread + 1)/threads;
         for (int phase = 0; phase < phases; ++phase)
         {
-            // Each thread takes the strips that hold its share of the
-            // work, bottom to top: the same particles in every pass and
-            // step, so they stay in its own cache (handed out dynamically,
-            // strips moved between the cores' caches on every pass).
-            const std::size_t work = stripWorkBefore_[strips];
-            const std::size_t from = work*thread/threads, to = work*(thread + 1)/threads;
             for (int s = phase; s < strips; s += phases)
             {
                 if (stripWorkBefore_[s] < from || stripWorkBefore_[s] >= to) continue;
@@ -510,8 +510,7 @@ void LeapFrog::computeDensityRates(const ParticleSet& particles, double previous
         double drho = 0, divergence = 0;
         Vector2 gradC = Vector2::Zero(), gradW = Vector2::Zero();
         Eigen::Matrix2d gradV = Eigen::Matrix2d::Zero();
-        const std::size_t first = packedBegin(fluidBefore_[a], listedBegin_, listedCount_, listCapacity);
-        listedBegin_[fluidBefore_[a]] = static_cast<std::uint32_t>(first);
+        const std::size_t first = placeList(fluidBefore_[a], listedBegin_, listedCount_, listCapacity);
         std::size_t count = 0;
         forEachCandidate(particles, a, [&](std::size_t b, const Vector2& r)
         {

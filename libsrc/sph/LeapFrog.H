@@ -256,10 +256,11 @@ private:
     // pass streams only the entries in use: a list's slot was 2 to 4 times
     // its length. opensStrip_[rank]: the strip's first fluid particle.
     std::vector<std::uint8_t> opensStrip_;
-    // Where fluid particle `rank`'s list begins: after its predecessor's in
-    // the strip (listed before it by the same thread), or at its own slot.
-    std::size_t packedBegin(std::size_t rank, const std::vector<std::uint32_t>& begin,
-                            const std::vector<std::uint8_t>& count, std::size_t capacity) const;
+    // Sets and returns where fluid particle `rank`'s list begins: after its
+    // predecessor's in the strip (listed before it by the same thread), or
+    // at its own slot.
+    std::size_t placeList(std::size_t rank, std::vector<std::uint32_t>& begin,
+                          const std::vector<std::uint8_t>& count, std::size_t capacity) const;
     bool neighboursWanted_ = true;
     bool candidatesListed_ = false;  // false from sortByCell until the density pass
     // Calls f(b, r) for each candidate b that fluid particle a handles (the
