@@ -207,6 +207,17 @@ void LeapFrog::sortByCell(ParticleSet& particles)
         fluidBefore_[i + 1] = fluidBefore_[i] + (particles.kind[i] == Kind::fluid);
     }
     const std::size_t fluid = fluidBefore_[n];
+    // The cells whose solids may have fluid within reach until the next
+    // sort (the bins, and so fluidNear, hold till then); every solid is
+    // inactive until extrapolateToSolids finds fluid around it.
+    solidCellsNearFluid_.clear();
+    for (int c = 0; c < static_cast<int>(cells_.cellCount()); ++c)
+    {
+        const std::size_t begin = cells_.begin(c), end = cells_.end(c);
+        const bool solids = fluidBefore_[end] - fluidBefore_[begin] < end - begin;
+        if (solids && fluidNear(c)) solidCellsNearFluid_.push_back(c);
+    }
+    std::fill(fields_.active.begin(), fields_.active.end(), 0);
     listed_.resize(fluid*listCapacity);
     listedF_.resize(fluid*listCapacity);
     listedCount_.resize(fluid);
@@ -399,8 +410,8 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
     const double solidPressureMin = scene_.sph.solidPressureFloor ? eos_.background
                                                                   : eos_.background - 0.9*eos_.B();
     // Solid particle i's pressure, density, ghost velocity and temperature
-    // from the fluid around it (its defaults when fluidWithinReach is false).
-    auto extrapolate = [&](std::size_t i, bool fluidWithinReach)
+    // from the fluid around it, or inactive.
+    auto extrapolate = [&](std::size_t i)
     {
         double sumW = 0, sumPW = 0, sumTW = 0;
         Vector2 sumRhoRW = Vector2::Zero(), sumVW = Vector2::Zero(), sumRW = Vector2::Zero();
@@ -417,12 +428,11 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
             sumVW += particles.v[j]*w;
             sumTW += particles.T[j]*w;
         };
-        if (fluidWithinReach) cells_.forEachNeighbour(particles.x[i], addFluid);
+        cells_.forEachNeighbour(particles.x[i], addFluid);
         if (sumW > 0)
         {
             const Vector2 ga = gHydrostatic_ - solidAcceleration(particles, i, t);
             const double p = std::max((sumPW + ga.dot(sumRhoRW))/sumW, solidPressureMin);
-            fields_.solidPressure[i] = p;
             fields_.solidDensity[i] = eos_.density(p);
             fields_.pOverRho2[i] = p/(fields_.solidDensity[i]*fields_.solidDensity[i]);
             // The fluid's velocity relative to the solid's rigid motion,
@@ -436,28 +446,21 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
         }
         else
         {
-            fields_.solidPressure[i] = eos_.background;
-            fields_.solidDensity[i] = eos_.rho0;
-            fields_.pOverRho2[i] = eos_.background/(eos_.rho0*eos_.rho0);
-            fields_.ghostVelocity[i] = particles.v[i];
-            fields_.ghostTemperature[i] = particles.T[i];
             fields_.active[i] = 0;
         }
     };
-    // By cell (the particles are sorted by cell): whether any fluid is in
-    // the 5x5 cells is asked once per cell, not per solid particle. Per
-    // particle it was a sixth of the quick jet's step (perf), most of whose
-    // solids are far from the oil.
-    const int cellCount = static_cast<int>(cells_.cellCount());
-    #pragma omp parallel for schedule(dynamic, 64)
-    for (int c = 0; c < cellCount; ++c)
+    // Only the solids of the cells that sortByCell found with fluid binned
+    // within reach: the others stay inactive until the next sort. Over all
+    // cells, the solids far from the oil took most of this pass: in the
+    // full jet, whose gears are solid discs, a fifth of the step (perf).
+    const int cells = static_cast<int>(solidCellsNearFluid_.size());
+    #pragma omp parallel for schedule(dynamic, 16)
+    for (int k = 0; k < cells; ++k)
     {
-        const std::size_t begin = cells_.begin(c), end = cells_.end(c);
-        if (fluidBefore_[end] - fluidBefore_[begin] == end - begin) continue;  // no solid here
-        const bool fluidWithinReach = fluidNear(c);
-        for (std::size_t i = begin; i < end; ++i)
+        const int c = solidCellsNearFluid_[k];
+        for (std::size_t i = cells_.begin(c); i < cells_.end(c); ++i)
         {
-            if (particles.kind[i] != Kind::fluid) extrapolate(i, fluidWithinReach);
+            if (particles.kind[i] != Kind::fluid) extrapolate(i);
         }
     }
 }

@@ -240,6 +240,8 @@ private:
     std::vector<std::uint32_t> fluidBefore_;
     // Whether any fluid was binned within reach of cell c.
     bool fluidNear(int c) const;
+    // The cells with solids near fluid (fluidNear), from the last sort.
+    std::vector<int> solidCellsNearFluid_;
     // Verlet lists: the cells are binned and each fluid particle's
     // candidates (within support + skin, those it handles, in the cell
     // search's order)

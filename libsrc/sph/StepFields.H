@@ -14,8 +14,8 @@ using Vector2 = Eigen::Vector2d;
 struct StepFields
 {
     // Solid particles: the fluid state extrapolated onto them (Adami et al.
-    // 2012). active = has fluid within the kernel support.
-    std::vector<double> solidPressure;    // p_w [Pa]
+    // 2012). active = has fluid within the kernel support; an inactive
+    // solid's other fields are left as they were (no fluid pair reads them).
     std::vector<double> solidDensity;     // rho_w from p_w by the EOS [kg/m^3]
     std::vector<double> pOverRho2;        // p/rho^2, solids p_w/rho_w^2 [m^5/(kg s^2)]
     std::vector<Vector2> ghostVelocity;   // 2 v_wall - v~ (no-slip) [m/s]
@@ -42,7 +42,6 @@ struct StepFields
 
     void resize(std::size_t n, bool shifting, bool vorticityNeeded)
     {
-        solidPressure.resize(n);
         solidDensity.resize(n);
         pOverRho2.resize(n);
         ghostVelocity.resize(n);
