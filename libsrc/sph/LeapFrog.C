@@ -3,9 +3,11 @@
 #include "dictionary/FatalError.H"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <tuple>
 
@@ -218,6 +220,7 @@ void LeapFrog::sortByCell(ParticleSet& particles)
         if (solids && fluidNear(c)) solidCellsNearFluid_.push_back(c);
     }
     std::fill(fields_.active.begin(), fields_.active.end(), 0);
+    followGearParticles(particles, order);
     listed_.resize(fluid*listCapacity);
     listedF_.resize(fluid*listCapacity);
     listedCount_.resize(fluid);
@@ -247,6 +250,121 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     candidateCount_.resize(fluid);
     candidateBegin_.resize(fluid);
     candidatesListed_ = false;
+}
+
+void LeapFrog::pairGearParticles(const ParticleSet& particles)
+{
+    const std::size_t n = particles.size();
+    gearNumber_.assign(n, -1);
+    gearRank_.clear();
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (particles.kind[i] != Kind::gear) continue;
+        gearNumber_[i] = static_cast<std::int32_t>(gearRank_.size());
+        gearRank_.push_back(static_cast<std::uint32_t>(i));
+    }
+    // The pairs by x0, binned per gear in cells a support wide.
+    const double support = kernel_.support(), support2 = support*support;
+    const double eta2 = 0.01*kernel_.h()*kernel_.h();
+    auto binOf = [&](std::uint32_t g)
+    {
+        const std::size_t i = gearRank_[g];
+        const std::int64_t bi = static_cast<std::int64_t>(std::floor(particles.x0[i][0]/support));
+        const std::int64_t bj = static_cast<std::int64_t>(std::floor(particles.x0[i][1]/support));
+        return std::array<std::int64_t, 3>{particles.body[i], bi, bj};
+    };
+    std::map<std::array<std::int64_t, 3>, std::vector<std::uint32_t>> bins;
+    for (std::uint32_t g = 0; g < gearRank_.size(); ++g) bins[binOf(g)].push_back(g);
+    const double k = scene_.gearMaterial->kappa;
+    rigidBegin_.assign(1, 0);
+    rigidOther_.clear();
+    rigidFactor_.clear();
+    std::vector<std::uint32_t> near;
+    for (std::uint32_t g = 0; g < gearRank_.size(); ++g)
+    {
+        const std::size_t a = gearRank_[g];
+        const auto [body, bi, bj] = binOf(g);
+        near.clear();
+        for (std::int64_t di = -1; di <= 1; ++di)
+        {
+            for (std::int64_t dj = -1; dj <= 1; ++dj)
+            {
+                const auto bin = bins.find({body, bi + di, bj + dj});
+                if (bin == bins.end()) continue;
+                for (std::uint32_t o : bin->second)
+                {
+                    const double r2 = (particles.x0[a] - particles.x0[gearRank_[o]]).squaredNorm();
+                    if (o != g && r2 < support2) near.push_back(o);
+                }
+            }
+        }
+        auto x0Of = [&](std::uint32_t o)
+        {
+            const Vector2& x = particles.x0[gearRank_[o]];
+            return std::make_pair(x[0], x[1]);
+        };
+        std::sort(near.begin(), near.end(), [&](std::uint32_t p, std::uint32_t q) { return x0Of(p) < x0Of(q); });
+        for (std::uint32_t o : near)
+        {
+            const std::size_t b = gearRank_[o];
+            const double r2 = (particles.x0[a] - particles.x0[b]).squaredNorm();
+            const double F = kernel_.gradFactor(std::sqrt(r2));
+            rigidOther_.push_back(o);
+            // The pair's conduction per kelvin of T_a - T_b.
+            rigidFactor_.push_back(conduction(particles.mass[b], particles.rho[a], particles.rho[b], k, k,
+                                              1, 0, r2, 1/(r2 + eta2), F));
+        }
+        rigidBegin_.push_back(static_cast<std::uint32_t>(rigidOther_.size()));
+    }
+}
+
+void LeapFrog::followGearParticles(const ParticleSet& particles, const std::vector<std::size_t>& order)
+{
+    if (!scene_.sph.heatTransfer || scene_.gears.empty() || !scene_.gearMaterial) return;
+    const std::size_t n = particles.size();
+    bool same = gearNumber_.size() <= n;
+    gearNumber_.resize(n, -1);
+    std::vector<std::int32_t> number(n);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        number[i] = gearNumber_[order[i]];
+        same = same && (number[i] >= 0) == (particles.kind[i] == Kind::gear);
+    }
+    if (same)
+    {
+        gearNumber_.swap(number);
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (gearNumber_[i] >= 0) gearRank_[gearNumber_[i]] = static_cast<std::uint32_t>(i);
+        }
+    }
+    else
+    {
+        pairGearParticles(particles);
+    }
+    // A gear particle's bins hold only its gear's particles when each row
+    // range of them (cells_.forEachRangeAround) lies within one run of it.
+    bodyRunEnd_.resize(n);
+    auto bodyCode = [&](std::size_t i) { return particles.kind[i] == Kind::gear ? particles.body[i] : -1; };
+    for (std::size_t i = n; i-- > 0;)
+    {
+        bodyRunEnd_[i] = i + 1 < n && bodyCode(i + 1) == bodyCode(i) ? bodyRunEnd_[i + 1]
+                                                                   : static_cast<std::uint32_t>(i + 1);
+    }
+    rigidOnly_.assign(n, 0);
+    for (int c = 0; c < static_cast<int>(cells_.cellCount()); ++c)
+    {
+        const std::size_t begin = cells_.begin(c), end = cells_.end(c);
+        if (begin == end || particles.kind[begin] != Kind::gear) continue;
+        const std::int32_t body = particles.body[begin];
+        bool only = true;
+        cells_.forEachRangeAround(c, [&](std::size_t b, std::size_t e)
+        {
+            only = only && (b == e || (bodyCode(b) == body && bodyRunEnd_[b] >= e));
+        });
+        if (!only) continue;
+        for (std::size_t i = begin; i < end; ++i) rigidOnly_[i] = 1;
+    }
 }
 
 std::size_t LeapFrog::placeList(std::size_t rank, std::vector<std::uint32_t>& begin,
@@ -775,10 +893,21 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             const bool active = fields_.active[a];
             double cpDT = 0, couple = 0;
             Vector2 force = Vector2::Zero();
-            cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
+            // Within its gear from the pair lists (pairGearParticles).
+            const bool listed = !gearRank_.empty();
+            if (heat && listed)
+            {
+                const std::size_t g = gearNumber_[a];
+                for (std::size_t k = rigidBegin_[g]; k < rigidBegin_[g + 1]; ++k)
+                {
+                    cpDT += rigidFactor_[k]*(TA - particles.T[gearRank_[rigidOther_[k]]]);
+                }
+            }
+            if (!(listed && rigidOnly_[a])) cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
             {
                 const Kind kindB = particles.kind[b];
                 if ((kindB == Kind::wall && kWall == 0) || b == a) return;
+                if (listed && kindB == Kind::gear && particles.body[b] == particles.body[a]) return;
                 const double r2 = r.squaredNorm();
                 if (r2 >= support2) return;
                 const double F = kernel_.gradFactor(std::sqrt(r2));
@@ -1188,12 +1317,16 @@ void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
     if (removed == 0) return;
     particles.removeIf(remove_);
     neighboursWanted_ = true;
-    if (!settling_.empty())
+    auto keepUnremoved = [&](auto& perParticle)
     {
+        if (perParticle.empty()) return;
         std::size_t k = 0;
-        for (std::size_t i = 0; i < n; ++i) if (!remove_[i]) settling_[k++] = settling_[i];
-        settling_.resize(k);
-    }
+        for (std::size_t i = 0; i < n; ++i) if (!remove_[i]) perParticle[k++] = perParticle[i];
+        perParticle.resize(k);
+    };
+    keepUnremoved(settling_);
+    if (!gearNumber_.empty()) gearNumber_.resize(n, -1);  // feedJet's fluid since the sort
+    keepUnremoved(gearNumber_);
     state.extra[removedKey] = (state.extra.count(removedKey) ? state.extra[removedKey] : 0) + removed;
 }
 

@@ -312,6 +312,26 @@ private:
     void weighStrips(Weight&& weight);  // weight(begin, end) of a strip
     template<class Each>
     void forEachFluidByStrip(const ParticleSet& particles, Each&& f);
+    // Conduction within a gear: its particles never move relative to one
+    // another, so each one's pairs with its own gear's particles within the
+    // support, and their factors, are found once, from x0 (the cell search
+    // for them was a fifth of the jet's step). By gear particle number:
+    // gearNumber_ per particle (-1 for others), gearRank_ per number. A list
+    // is in its particles' x0 order, so that a restart, which numbers them
+    // anew, sums in the same order. Only for scenes with gears and heat.
+    std::vector<std::int32_t> gearNumber_;
+    std::vector<std::uint32_t> gearRank_;
+    std::vector<std::uint32_t> rigidBegin_;  // number g's pairs: [rigidBegin_[g], rigidBegin_[g + 1])
+    std::vector<std::uint32_t> rigidOther_;  // the other particle's number
+    std::vector<double> rigidFactor_;        // c_p dT/dt of g = sum factor (T_g - T_other)
+    // From the sort: the bins within reach of a gear particle hold only its
+    // own gear's particles (so the lists are all its pairs till the next).
+    std::vector<char> rigidOnly_;
+    std::vector<std::uint32_t> bodyRunEnd_;  // scratch: where each particle's run of one body ends
+    void pairGearParticles(const ParticleSet& particles);
+    // After the sort's permutation (feedJet's fluid appended since the last
+    // one); numbers and pairs anew when the particles are not those numbered.
+    void followGearParticles(const ParticleSet& particles, const std::vector<std::size_t>& order);
     // While settling: which particles settle (resting fluid), in the
     // particles' current order, and the velocity decay time.
     std::vector<char> settling_;

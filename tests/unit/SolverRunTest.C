@@ -14,6 +14,8 @@
 #include "dictionary/FatalError.H"
 #include "case/Case.H"
 #include "particles/FieldIO.H"
+#include "sph/Equations.H"
+#include "sph/Kernel.H"
 #include "sph/LeapFrog.H"
 #include "sph/Scene.H"
 #include "TestSupport.H"
@@ -690,6 +692,80 @@ TEST(SolverRun, neighbourListsKeptBetweenSortsMissNoPair)
     EXPECT_GT(moved, 1e-3);
     EXPECT_LT(dx, 1e-10) << "m";
     EXPECT_LT(drho, 1e-8) << "kg/m^3";
+}
+
+// Heat within a gear comes from pair lists made once from x0 (its particles
+// never move relative to one another), renumbered across every sort: after
+// sorts and turns, each gear particle's temperature change over a step must
+// be the one the sum over every particle within the support gives. A list
+// that missed a pair, or followed the wrong particle after a sort, fails.
+TEST(SolverRun, gearConductionFromPairListsIsTheSumOverEveryPair)
+{
+    const fs::path c = gearPair("gearPairLists");
+    giveSoundSpeed(c, "18");
+    setEntry(c/"system/sphDict", "heatInterval", "1");
+    TimeState state;
+    ParticleSet particles = readTimeFolder(c/"0", &state);
+    // Temperatures that vary across each gear and the oil.
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        const Vector2& x = particles.x0[i];
+        particles.T[i] = particles.kind[i] == Kind::gear ? 333 + 5*std::sin(90*x[0])*std::cos(70*x[1])
+                                                        : 293 + 3*std::sin(40*x[1]);
+    }
+    const Scene scene = Scene::read(Case(c));
+    ASSERT_TRUE(scene.gearMaterial && scene.sph.wallHeat == WallHeat::adiabatic);
+    LeapFrog integrator(scene, particles, state);
+    integrator.prepare(particles, state);
+    for (int k = 0; k < 12; ++k)
+    {
+        if (k % 3 == 0) integrator.rebuildNeighboursNextStep();
+        integrator.step(particles, state, 1, true, 0);
+    }
+    const ParticleSet before = particles;
+    const double dt = integrator.step(particles, state, 1, true, 0);
+    ASSERT_GE(integrator.timings().neighbourBuilds, 4);
+
+    // The rates take the oil's density after the step's density update:
+    // the one it ends with.
+    std::map<std::pair<double, double>, double> rhoAfter;
+    for (std::size_t i = 0; i < particles.size(); ++i) rhoAfter[{particles.x0[i][0], particles.x0[i][1]}] = particles.rho[i];
+    const Kernel kernel(scene.sph.kernel, scene.h());
+    const double support2 = kernel.support()*kernel.support(), eta2 = 0.01*kernel.h()*kernel.h();
+    const double kGear = scene.gearMaterial->kappa, kOil = scene.oil.kappa;
+    std::map<std::pair<double, double>, std::pair<double, double>> expected;  // T and dT by x0
+    double largest = 0;
+    std::size_t pairs = 0;
+    for (std::size_t a = 0; a < before.size(); ++a)
+    {
+        if (before.kind[a] != Kind::gear) continue;
+        double cpDT = 0;
+        for (std::size_t b = 0; b < before.size(); ++b)
+        {
+            const double r2 = (before.x[a] - before.x[b]).squaredNorm();
+            if (b == a || r2 >= support2 || before.kind[b] == Kind::wall) continue;
+            const double kB = before.kind[b] == Kind::fluid ? kOil : kGear;
+            const double rhoB = rhoAfter.at({before.x0[b][0], before.x0[b][1]});
+            cpDT += conduction(before.mass[b], before.rho[a], rhoB, kGear, kB, before.T[a],
+                               before.T[b], r2, 1/(r2 + eta2), kernel.gradFactor(std::sqrt(r2)));
+            ++pairs;
+        }
+        const double dT = dt*cpDT/scene.gearMaterial->Cp;
+        expected[{before.x0[a][0], before.x0[a][1]}] = {before.T[a], dT};
+        largest = std::max(largest, std::abs(dT));
+    }
+    ASSERT_GT(pairs, 10*expected.size());
+    ASSERT_GT(largest, 0);
+    double worst = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] != Kind::gear) continue;
+        const auto e = expected.find({particles.x0[i][0], particles.x0[i][1]});
+        ASSERT_NE(e, expected.end());
+        const auto [T, dT] = e->second;
+        worst = std::max(worst, std::abs(particles.T[i] - T - dT));
+    }
+    EXPECT_LT(worst, 1e-9*largest) << "K, of a largest change " << largest << " K";
 }
 
 // Particle shifting at a free surface moves particles only along it: the
