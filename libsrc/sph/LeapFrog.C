@@ -320,7 +320,9 @@ void LeapFrog::pairGearParticles(const ParticleSet& particles)
 
 void LeapFrog::followGearParticles(const ParticleSet& particles, const std::vector<std::size_t>& order)
 {
-    if (!scene_.sph.heatTransfer || scene_.gears.empty() || !scene_.gearMaterial) return;
+    // x0 knows no periodic images: a periodic scene keeps the cell search.
+    if (!scene_.sph.heatTransfer || scene_.gears.empty() || !scene_.gearMaterial
+        || scene_.sph.periodicity.any()) return;
     const std::size_t n = particles.size();
     bool same = gearNumber_.size() <= n;
     gearNumber_.resize(n, -1);

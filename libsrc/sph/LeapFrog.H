@@ -318,7 +318,8 @@ private:
     // for them was a fifth of the jet's step). By gear particle number:
     // gearNumber_ per particle (-1 for others), gearRank_ per number. A list
     // is in its particles' x0 order, so that a restart, which numbers them
-    // anew, sums in the same order. Only for scenes with gears and heat.
+    // anew, sums in the same order. Only for scenes with gears and heat (and
+    // not periodic).
     std::vector<std::int32_t> gearNumber_;
     std::vector<std::uint32_t> gearRank_;
     std::vector<std::uint32_t> rigidBegin_;  // number g's pairs: [rigidBegin_[g], rigidBegin_[g + 1])
