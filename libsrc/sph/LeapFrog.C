@@ -257,11 +257,13 @@ void LeapFrog::pairGearParticles(const ParticleSet& particles)
     const std::size_t n = particles.size();
     gearNumber_.assign(n, -1);
     gearRank_.clear();
+    gearX0_.clear();
     for (std::size_t i = 0; i < n; ++i)
     {
         if (particles.kind[i] != Kind::gear) continue;
         gearNumber_[i] = static_cast<std::int32_t>(gearRank_.size());
         gearRank_.push_back(static_cast<std::uint32_t>(i));
+        gearX0_.push_back(particles.x0[i]);
     }
     // The pairs by x0, binned per gear in cells a support wide.
     const double support = kernel_.support(), support2 = support*support;
@@ -326,11 +328,13 @@ void LeapFrog::followGearParticles(const ParticleSet& particles, const std::vect
     const std::size_t n = particles.size();
     bool same = gearNumber_.size() <= n;
     gearNumber_.resize(n, -1);
-    std::vector<std::int32_t> number(n);
+    std::vector<std::int32_t>& number = gearNumberScratch_;
+    number.resize(n);
     for (std::size_t i = 0; i < n; ++i)
     {
         number[i] = gearNumber_[order[i]];
-        same = same && (number[i] >= 0) == (particles.kind[i] == Kind::gear);
+        const bool gear = particles.kind[i] == Kind::gear;
+        same = same && (number[i] >= 0) == gear && (!gear || particles.x0[i] == gearX0_[number[i]]);
     }
     if (same)
     {

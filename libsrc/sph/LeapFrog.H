@@ -320,8 +320,9 @@ private:
     // is in its particles' x0 order, so that a restart, which numbers them
     // anew, sums in the same order. Only for scenes with gears and heat (and
     // not periodic).
-    std::vector<std::int32_t> gearNumber_;
-    std::vector<std::uint32_t> gearRank_;
+    std::vector<std::int32_t> gearNumber_, gearNumberScratch_;
+    std::vector<std::uint32_t> gearRank_;    // from a sort to the next removal
+    std::vector<Vector2> gearX0_;            // per number: whom it was given to
     std::vector<std::uint32_t> rigidBegin_;  // number g's pairs: [rigidBegin_[g], rigidBegin_[g + 1])
     std::vector<std::uint32_t> rigidOther_;  // the other particle's number
     std::vector<double> rigidFactor_;        // c_p dT/dt of g = sum factor (T_g - T_other)
