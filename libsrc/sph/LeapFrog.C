@@ -3,11 +3,9 @@
 #include "dictionary/FatalError.H"
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <sstream>
 #include <tuple>
 
@@ -265,18 +263,14 @@ void LeapFrog::pairGearParticles(const ParticleSet& particles)
         gearRank_.push_back(static_cast<std::uint32_t>(i));
         gearX0_.push_back(particles.x0[i]);
     }
-    // The pairs by x0, binned per gear in cells a support wide.
-    const double support = kernel_.support(), support2 = support*support;
+    // The pairs by x0: the cell search over the gear particles' x0.
+    const double support2 = kernel_.support()*kernel_.support();
     const double eta2 = 0.01*kernel_.h()*kernel_.h();
-    auto binOf = [&](std::uint32_t g)
-    {
-        const std::size_t i = gearRank_[g];
-        const std::int64_t bi = static_cast<std::int64_t>(std::floor(particles.x0[i][0]/support));
-        const std::int64_t bj = static_cast<std::int64_t>(std::floor(particles.x0[i][1]/support));
-        return std::array<std::int64_t, 3>{particles.body[i], bi, bj};
-    };
-    std::map<std::array<std::int64_t, 3>, std::vector<std::uint32_t>> bins;
-    for (std::uint32_t g = 0; g < gearRank_.size(); ++g) bins[binOf(g)].push_back(g);
+    CellList byX0(kernel_.support());
+    const std::vector<std::size_t> order = byX0.build(gearX0_);
+    std::vector<Vector2> x0InOrder(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) x0InOrder[k] = gearX0_[order[k]];
+    byX0.measureFrom(x0InOrder);
     const double k = scene_.gearMaterial->kappa;
     rigidBegin_.assign(1, 0);
     rigidOther_.clear();
@@ -285,26 +279,16 @@ void LeapFrog::pairGearParticles(const ParticleSet& particles)
     for (std::uint32_t g = 0; g < gearRank_.size(); ++g)
     {
         const std::size_t a = gearRank_[g];
-        const auto [body, bi, bj] = binOf(g);
         near.clear();
-        for (std::int64_t di = -1; di <= 1; ++di)
+        byX0.forEachNeighbour(gearX0_[g], [&](std::size_t j, const Vector2& r)
         {
-            for (std::int64_t dj = -1; dj <= 1; ++dj)
+            const auto o = static_cast<std::uint32_t>(order[j]);
+            if (o != g && particles.body[gearRank_[o]] == particles.body[a] && r.squaredNorm() < support2)
             {
-                const auto bin = bins.find({body, bi + di, bj + dj});
-                if (bin == bins.end()) continue;
-                for (std::uint32_t o : bin->second)
-                {
-                    const double r2 = (particles.x0[a] - particles.x0[gearRank_[o]]).squaredNorm();
-                    if (o != g && r2 < support2) near.push_back(o);
-                }
+                near.push_back(o);
             }
-        }
-        auto x0Of = [&](std::uint32_t o)
-        {
-            const Vector2& x = particles.x0[gearRank_[o]];
-            return std::make_pair(x[0], x[1]);
-        };
+        });
+        auto x0Of = [&](std::uint32_t o) { return std::make_pair(gearX0_[o][0], gearX0_[o][1]); };
         std::sort(near.begin(), near.end(), [&](std::uint32_t p, std::uint32_t q) { return x0Of(p) < x0Of(q); });
         for (std::uint32_t o : near)
         {
@@ -885,6 +869,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     }
 
     // The solids.
+    const bool listed = !gearRank_.empty();  // a gear's inner pairs
     #pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t a = 0; a < n; ++a)
     {
@@ -900,7 +885,6 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             double cpDT = 0, couple = 0;
             Vector2 force = Vector2::Zero();
             // Within its gear from the pair lists (pairGearParticles).
-            const bool listed = !gearRank_.empty();
             if (heat && listed)
             {
                 const std::size_t g = gearNumber_[a];
