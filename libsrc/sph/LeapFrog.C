@@ -1550,4 +1550,60 @@ LeapFrog::SolidIntrusion LeapFrog::fluidInsideSolids(const ParticleSet& particle
     return found;
 }
 
+std::string LeapFrog::describeMostCompressed(const ParticleSet& particles) const
+{
+    std::size_t a = particles.size();
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] == Kind::fluid && (a == particles.size() || particles.rho[i] > particles.rho[a])) a = i;
+    }
+    if (a == particles.size()) return "no fluid";
+    // Every particle, not the cell list: particles may have been removed
+    // since the last sort, and this runs once, as the run stops.
+    const double support2 = kernel_.support()*kernel_.support();
+    std::vector<std::size_t> gearCount(scene_.gears.size(), 0);
+    std::size_t wallCount = 0, fluidCount = 0;
+    double closing = 0;
+    std::string closingOn = "oil";
+    for (std::size_t b = 0; b < particles.size(); ++b)
+    {
+        Vector2 r = particles.x[a] - particles.x[b];
+        if (cells_.periodicity().any()) r = cells_.periodicity().nearestImage(r);
+        const double r2 = r.squaredNorm();
+        if (b == a || r2 >= support2) continue;
+        std::string name = "oil";
+        if (particles.kind[b] == Kind::fluid) ++fluidCount;
+        else if (particles.kind[b] == Kind::wall) { ++wallCount; name = "the wall"; }
+        else { ++gearCount[particles.body[b]]; name = "the " + scene_.gears[particles.body[b]].name; }
+        const double approach = -(particles.v[a] - particles.v[b]).dot(r)/std::sqrt(std::max(r2, 1e-300));
+        if (approach > closing) { closing = approach; closingOn = name; }
+    }
+    std::ostringstream what;
+    what << "in the state written, the most compressed is fluid particle " << a << " at (" << particles.x[a][0] << ", "
+         << particles.x[a][1] << "), rho/rho0 - 1 = " << particles.rho[a]/eos_.rho0 - 1
+         << ", |U| = " << particles.v[a].norm() << " m/s; within its reach: " << fluidCount << " oil";
+    std::size_t gearsNear = 0;
+    for (std::size_t g = 0; g < gearCount.size(); ++g)
+    {
+        if (gearCount[g] == 0) continue;
+        ++gearsNear;
+        what << ", " << gearCount[g] << " " << scene_.gears[g].name;
+    }
+    if (wallCount > 0) what << ", " << wallCount << " wall";
+    what << " particles; it closes on " << closingOn << " at " << closing << " m/s";
+    if (gearsNear > 1) what << " (oil in a closing pocket between the meshing teeth)";
+    // A strike at v0 compresses by v0/c0 when it has stopped; on the way it
+    // trades closing speed for compression, v0^2 = v^2 + (c0 compression)^2.
+    // SPH compresses a fifth more than that: the tank's oil dropped onto its
+    // floor at 1.5 m/s needs c0 36 m/s for 5 %, not 30 (SolverRunTest).
+    const double compression = particles.rho[a]/eos_.rho0 - 1;
+    const double strike = std::hypot(closing, eos_.c0*compression);
+    const double overshoot = 1.25;
+    what << "; as a strike it began at about sqrt(v^2 + (c0 (rho/rho0 - 1))^2) = " << strike
+         << " m/s, which compresses by about " << overshoot << " strike/c0: within maxDensityVariation "
+         << scene_.sph.maxDensityVariation << " it needs c0 >= "
+         << overshoot*strike/scene_.sph.maxDensityVariation << " m/s";
+    return what.str();
+}
+
 }  // namespace gearSPH

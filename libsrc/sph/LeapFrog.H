@@ -184,6 +184,12 @@ public:
     };
     SolidIntrusion fluidInsideSolids(const ParticleSet& particles, double t) const;
 
+    // The most compressed fluid particle, for the message that stops a run
+    // past maxDensityVariation: where it is, what is within its reach, how
+    // fast it closes on its neighbours, and the c0 that would hold such a
+    // strike within the bound (a strike at v compresses by about v/c0).
+    std::string describeMostCompressed(const ParticleSet& particles) const;
+
 private:
     // Sorts by cell and lists candidates when the particle count changed,
     // when asked, or when some particle has moved more than half the skin

@@ -849,6 +849,49 @@ TEST(SolverRun, refusesASuddenStartThatWouldCompressTheOilBeyondTheBound)
     EXPECT_TRUE(ramped.ok()) << describe(ramped);
 }
 
+// The oil of the tank dropped onto its floor at 1.5 m/s: the water hammer
+// compresses it by 1.5/c0, so at c0 20 m/s the run stops past
+// maxDensityVariation (5 %), naming the most compressed particle and the c0
+// that would hold the strike; at that c0 the run holds it, while at 75 %
+// of it the run stops again.
+TEST(SolverRun, aCompressionStopNamesTheParticleAndTheSoundSpeedItNeeds)
+{
+    const fs::path c = hydrostatic("strike");
+    setEntry(controlDict(c), "endTime", "0.01");
+    setEntry(controlDict(c), "writeInterval", "0.01");
+    TimeState state;
+    ParticleSet particles = readTimeFolder(c/"0", &state);
+    const double v0 = 1.5;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] == Kind::fluid) particles.v[i] = Vector2(0, -v0);
+    }
+    writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);
+    auto runFromZero = [&](const std::string& c0)
+    {
+        for (const std::string& t : timeNames(c)) if (t != "0") fs::remove_all(c/t);
+        giveSoundSpeed(c, c0);
+        return run("gearSPHFoam", c);
+    };
+
+    const Result stopped = runFromZero("20");
+    ASSERT_FALSE(stopped.ok()) << describe(stopped);
+    EXPECT_NE(stopped.log.find("exceeds maxDensityVariation"), std::string::npos) << stopped.log;
+    EXPECT_NE(stopped.log.find("the most compressed is fluid particle"), std::string::npos) << stopped.log;
+    EXPECT_NE(stopped.log.find("wall particles; it closes on "), std::string::npos) << stopped.log;
+    const std::string needs = "it needs c0 >= ";
+    const std::size_t at = stopped.log.find(needs);
+    ASSERT_NE(at, std::string::npos) << stopped.log;
+    const double needed = std::atof(stopped.log.c_str() + at + needs.size());
+    EXPECT_GT(needed, 1.25*20) << stopped.log;
+    EXPECT_LT(needed, 1.6*v0/0.05) << stopped.log;
+
+    const Result held = runFromZero(std::to_string(needed));
+    EXPECT_TRUE(held.ok()) << "at the c0 it asked for: " << describe(held);
+    const Result short_ = runFromZero(std::to_string(0.75*needed));
+    EXPECT_FALSE(short_.ok()) << "at 0.75 x the c0 it asked for: " << describe(short_);
+}
+
 // ------------------------------------------------------------ restart
 
 TEST(SolverRun, endTimeIsAlwaysWritten)

@@ -216,9 +216,12 @@ int main(int argc, char* argv[])
                 writeState(*run, runTime, particles, state, integrator);
                 throw FatalError("max rho/rho0 - 1 = " + std::to_string(d.maxCompression)
                     + " at t = " + std::to_string(state.value) + " s exceeds maxDensityVariation "
-                    + std::to_string(scene.sph.maxDensityVariation) + " (" + integrator.c0Reason() + ")",
-                    {}, "raise c0Factor or c0 in system/sphDict; the state was written to "
-                    + runTime.timeName(state.value));
+                    + std::to_string(scene.sph.maxDensityVariation) + " (" + integrator.c0Reason() + "); "
+                    + integrator.describeMostCompressed(particles),
+                    {}, "give that c0 (or a c0Factor that gives it) in system/sphDict and run again from a "
+                    "write before the stop; the state at the stop, written to " + runTime.timeName(state.value)
+                    + " to be looked at, is compressed past the bound already: remove it, or startFrom "
+                    "latestTime takes it");
             }
             const auto now = Clock::now();
             const double wall = std::chrono::duration<double>(now - wallStart).count();
