@@ -1116,7 +1116,7 @@ double LeapFrog::checkRates(const ParticleSet& particles)
         what << "the rates of " << kindName(particles.kind[i]) << " particle " << i << " at ("
              << particles.x[i][0] << ", " << particles.x[i][1] << ") are not finite at t = "
              << time_ << " s";
-        throw FatalError(what.str(), {}, "the scene is unstable: reduce maxCo or "
+        throw NonFiniteRates(what.str(), {}, "the scene is unstable: reduce maxCo or "
             "deltaT, raise c0, or refine dx where particles are squeezed");
     }
     return std::sqrt(aMax2);
@@ -1340,12 +1340,17 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     // old state instead would amplify every sound wave a little each step.
     const std::size_t n = particles.size();
     const bool settling = !settling_.empty();
+    // What a step whose rates are not finite puts back (with the fluid's rho).
+    const auto heatElapsed = state.extra.find(heatElapsedKey);
+    const double heatElapsedAtStart = heatElapsed == state.extra.end() ? 0 : heatElapsed->second;
     heatDeltaT_ = heatDeltaT(state, dt, settling);
     computeDensityRates(particles, state.deltaT0);
+    rhoAtStepStart_.resize(n);
     #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
     {
         if (particles.kind[i] != Kind::fluid) continue;
+        rhoAtStepStart_[i] = particles.rho[i];
         // Moving fluid waits for t = 0 while the rest settles.
         if (!settling || settling_[i]) particles.rho[i] += dt*fields_.drhodt[i];
         particles.p[i] = eos_.pressure(particles.rho[i]);
@@ -1355,7 +1360,22 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     if (strainRateViscosity_) computeVorticity(particles);
     const auto t3 = Clock::now();
     computeRates(particles);
-    state.extra[maxAccelerationKey] = checkRates(particles);
+    try
+    {
+        state.extra[maxAccelerationKey] = checkRates(particles);
+    }
+    catch (const NonFiniteRates&)
+    {
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (particles.kind[i] != Kind::fluid) continue;
+            particles.rho[i] = rhoAtStepStart_[i];
+            particles.p[i] = eos_.pressure(particles.rho[i]);
+        }
+        if (heatElapsed == state.extra.end()) state.extra.erase(heatElapsedKey);
+        else state.extra[heatElapsedKey] = heatElapsedAtStart;
+        throw;
+    }
     const auto t4 = Clock::now();
     timings_.neighbours += seconds(t0, t1);
     timings_.rates += seconds(t1, t2) + seconds(t3, t4);
@@ -1468,6 +1488,15 @@ void LeapFrog::catchUpHeat(ParticleSet& particles, TimeState& state)
     computeRates(particles);
     gearLoads_ = gearLoads;
     wallLoad_ = wallLoad;
+    try
+    {
+        checkRates(particles);
+    }
+    catch (const NonFiniteRates&)
+    {
+        elapsed->second = heatDeltaT_;  // nothing advanced: the state as it was
+        throw;
+    }
     advanceTemperatures(particles, heatDeltaT_);
 }
 

@@ -19,6 +19,7 @@
 // strips of cell rows (forEachFluidByStrip): the same sums in the same
 // order on any number of threads.
 
+#include "dictionary/FatalError.H"
 #include "geometry/GearParticles.H"
 #include "particles/FieldIO.H"
 #include "particles/ParticleSet.H"
@@ -118,6 +119,15 @@ struct StepTimings
     }
 };
 
+// Thrown by LeapFrog::step when a rate is not finite, with the particles
+// and the time state put back as the step found them: the last state with
+// finite rates (its heat not caught up: catching up would take the rates).
+class NonFiniteRates : public FatalError
+{
+public:
+    using FatalError::FatalError;
+};
+
 class LeapFrog
 {
 public:
@@ -152,7 +162,8 @@ public:
 
     // With sphDict heatInterval > 1: advances heat by the time since its
     // last advance, so that a time about to be written holds the
-    // temperatures of its time (a no-op when heat is up to date).
+    // temperatures of its time (a no-op when heat is up to date). Throws
+    // NonFiniteRates, advancing nothing, if a rate is not finite.
     void catchUpHeat(ParticleSet& particles, TimeState& state);
 
     // A written state is where a restart begins, and a restart sorts and
@@ -201,7 +212,7 @@ private:
     void computeDensityRates(const ParticleSet& particles, double previousDeltaT);
     void computeVorticity(const ParticleSet& particles);
     void computeRates(const ParticleSet& particles);
-    // Stops the run on a non-finite rate; returns the largest fluid
+    // Throws NonFiniteRates on a non-finite rate; returns the largest fluid
     // acceleration (the next step's force limit).
     double checkRates(const ParticleSet& particles);
     double chooseDeltaT(const ParticleSet& particles, double maxDeltaT,
@@ -283,6 +294,7 @@ private:
     static constexpr std::size_t listCapacity = 32;
     std::vector<std::uint32_t> listed_;
     std::vector<double> listedF_;
+    std::vector<double> rhoAtStepStart_;  // the fluid's, to undo a step whose rates are not finite
     std::vector<std::uint32_t> listedBegin_;  // packed as the candidates
     std::vector<std::uint8_t> listedCount_;
     bool listValid_ = false;  // false from updateNeighbours until the density pass

@@ -892,6 +892,64 @@ TEST(SolverRun, aCompressionStopNamesTheParticleAndTheSoundSpeedItNeeds)
     EXPECT_FALSE(short_.ok()) << "at 0.75 x the c0 it asked for: " << describe(short_);
 }
 
+// A gear particle far too hot for heat to advance (heat is advanced every
+// tenth step, and at writes): the run stops, naming the particle, its
+// position and the time, after writing the state it stopped in, whose
+// fields are finite and from which startFrom latestTime resumes (to stop
+// at the next heat step).
+TEST(SolverRun, nonFiniteRatesStopTheRunAfterWritingTheLastGoodState)
+{
+    const fs::path c = gearPair("nonFinite");
+    TimeState state;
+    ParticleSet particles = readTimeFolder(c/"0", &state);
+    std::size_t hot = particles.size();
+    for (std::size_t i = 0; i < particles.size() && hot == particles.size(); ++i)
+    {
+        if (particles.kind[i] == Kind::gear) hot = i;
+    }
+    ASSERT_LT(hot, particles.size());
+    particles.T[hot] = 1e308;
+    writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);
+
+    // Each stop writes the state it stopped in: the one hot particle and
+    // every field finite.
+    auto lastGoodStateOf = [&](const std::string& log)
+    {
+        EXPECT_NE(log.find("are not finite at t = "), std::string::npos) << log;
+        EXPECT_NE(log.find("the rates of gear particle "), std::string::npos) << log;
+        const std::string said = "the last state with finite rates was written to ";
+        const std::size_t at = log.find(said);
+        if (at == std::string::npos) return std::string();
+        const std::string name = log.substr(at + said.size(),
+            log.find_first_of(" \n", at + said.size()) - at - said.size());
+        EXPECT_EQ(timeNames(c).back(), name);
+        TimeState written;
+        const ParticleSet last = readTimeFolder(c/name, &written);
+        EXPECT_GT(written.index, 0);
+        std::size_t stillHot = 0, notFinite = 0;
+        for (std::size_t i = 0; i < last.size(); ++i)
+        {
+            notFinite += !(std::isfinite(last.rho[i]) && std::isfinite(last.p[i]) && std::isfinite(last.T[i])
+                           && std::isfinite(last.v[i].squaredNorm()) && std::isfinite(last.x[i].squaredNorm()));
+            stillHot += last.T[i] == 1e308;
+        }
+        EXPECT_EQ(notFinite, 0u) << name;
+        EXPECT_EQ(stillHot, 1u) << name;
+        return name;
+    };
+    const Result stopped = run("gearSPHFoam", c);
+    ASSERT_FALSE(stopped.ok()) << describe(stopped);
+    const std::string first = lastGoodStateOf(stopped.log);
+    ASSERT_NE(first, "") << stopped.log;
+
+    const Result again = run("gearSPHFoam", c);
+    ASSERT_FALSE(again.ok()) << describe(again);
+    EXPECT_NE(again.log.find("Starting from time " + first), std::string::npos) << again.log;
+    const std::string second = lastGoodStateOf(again.log);
+    EXPECT_NE(second, "") << again.log;
+    EXPECT_NE(second, first);
+}
+
 // ------------------------------------------------------------ restart
 
 TEST(SolverRun, endTimeIsAlwaysWritten)

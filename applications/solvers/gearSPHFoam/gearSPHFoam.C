@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #ifdef _OPENMP
@@ -35,11 +36,12 @@ std::string duration(double seconds)
 
 // RunTime refused at the start to overwrite later folders unless -overwrite
 // was given, so what exists by now is this run's to replace. Heat advanced
-// only every heatInterval steps is first brought up to the time written.
+// only every heatInterval steps is first brought up to the time written
+// (unless told not to: the state then keeps the time heat lags by).
 void writeState(const Case& run, const RunTime& runTime, ParticleSet& particles,
-                TimeState& state, LeapFrog& integrator)
+                TimeState& state, LeapFrog& integrator, bool catchUpHeat = true)
 {
-    integrator.catchUpHeat(particles, state);
+    if (catchUpHeat) integrator.catchUpHeat(particles, state);
     const std::string name = runTime.timeName(state.value);
     WriteOptions options{runTime.control().writeFormat, runTime.control().writePrecision};
     writeTimeFolder(run.dir(), name, particles, state, options, true);
@@ -201,13 +203,30 @@ int main(int argc, char* argv[])
         std::cout << "\nStarting time loop\n\n";
         while (runTime.running())
         {
-            const double dt = integrator.step(particles, state,
-                runTime.maxDeltaT(state.value), runTime.control().adjustTimeStep,
-                runTime.control().deltaT);
+            double dt = 0;
+            try
+            {
+                dt = integrator.step(particles, state, runTime.maxDeltaT(state.value),
+                                     runTime.control().adjustTimeStep, runTime.control().deltaT);
+                runTime.stepDone(state.value, state.index);
+                // The outputs of a write step see the temperatures written.
+                if (runTime.writeTime()) integrator.catchUpHeat(particles, state);
+            }
+            catch (const NonFiniteRates& e)
+            {
+                // The particles are as the step or the catch-up found them:
+                // the last state with finite rates, written unless a time
+                // folder has it.
+                const std::string name = runTime.timeName(state.value);
+                std::string last = "the last state with finite rates is time " + name;
+                if (state.index > indexStart && !std::filesystem::exists(run->dir()/name))
+                {
+                    writeState(*run, runTime, particles, state, integrator, false);
+                    last = "the last state with finite rates was written to " + name;
+                }
+                throw FatalError(e.message() + "; " + last, e.where(), e.hint());
+            }
             particleSteps += particles.size();
-            runTime.stepDone(state.value, state.index);
-            // The outputs of a write step see the temperatures written.
-            if (runTime.writeTime()) integrator.catchUpHeat(particles, state);
             functions.execute(state, particles, integrator);
 
             const StepDiagnostics& d = integrator.diagnostics();
