@@ -54,6 +54,20 @@ gearsph_validation(pool10xRamped oilPool checkStability stability 600 ${stabilit
   system/sphDict c0Factor 20
   system/controlDict endTime 0.04
   system/controlDict writeInterval 0.01)
+# The long run: the same for 0.8 s, two turns of the wheel (and about 3
+# of the pinion). At c0Factor 20 it stops at 0.39 s (0.35 s with the
+# tutorial's endOfDrift) on a droplet flung off the teeth at 4.9 m/s, 2.4
+# times their tip speed, striking oil at 3.5 m/s; the stop asks for
+# c0 >= 105 m/s. At c0Factor 50 (103 m/s), with the default continuity
+# (midpoint; at this c0 the strikes need no cushion), it passes, 2.0 % at
+# the writes (90 s on 2 threads).
+gearsph_validation(pool10xLong oilPool checkStability stability 900 ${stabilityGears}
+  system/sphDict continuity midpoint
+  system/gearDict gears/wheel/speed 150
+  system/gearDict gears/wheel/rampTime 0.01
+  system/sphDict c0Factor 50
+  system/controlDict endTime 0.8
+  system/controlDict writeInterval 0.05)
 # 100x (wheel 1500 rpm, tips 20 m/s, ramped over 0.001 s, c0Factor 20),
 # 2.5 turns of the wheel. With the time-centred continuity: the pool
 # tutorial's endOfDrift (chosen for the paper's c0, 17 m/s) stops here at
