@@ -14,6 +14,7 @@
 #include "dictionary/FatalError.H"
 #include "case/Case.H"
 #include "particles/FieldIO.H"
+#include "geometry/GearParticles.H"
 #include "sph/Equations.H"
 #include "sph/Kernel.H"
 #include "sph/LeapFrog.H"
@@ -948,6 +949,65 @@ TEST(SolverRun, nonFiniteRatesStopTheRunAfterWritingTheLastGoodState)
     const std::string second = lastGoodStateOf(again.log);
     EXPECT_NE(second, "") << again.log;
     EXPECT_NE(second, first);
+}
+
+// The meshing zone: the tip clearance on the line of centres is a gap
+// narrower than dx. Oil compressed there (past half of maxDensityVariation,
+// both gears within reach) has no way out in 2D: it is taken out and
+// counted as squeezed out of the mesh, and the fluid balance holds. The
+// same oil beside one gear only, in the open pool, stays. (4.5 %: at 3 %
+// the open pool's particle relaxed below half the bound in its first step,
+// and the control would pass even if every compressed particle went.)
+TEST(SolverRun, oilCompressedInTheMeshingGapIsSqueezedOutAndCounted)
+{
+    auto runWithCompressedOilAt = [](const std::string& name, bool inTheGap)
+    {
+        const fs::path c = gearPair(name);
+        setEntry(controlDict(c), "endTime", "2e-4");
+        // The oil as written: no settling, no hydrostatic density.
+        setEntry(c/"system/sphDict", "settleTime", "0");
+        setEntry(c/"system/sphDict", "hydrostaticStart", "no");
+        TimeState state;
+        ParticleSet particles = readTimeFolder(c/"0", &state);
+        const Scene scene = Scene::read(Case(c));
+        const Gear& wheel = scene.gears[0];
+        const Gear& pinion = scene.gears[1];
+        const GearSolid wheelSolid(wheel, 4*scene.dx), pinionSolid(pinion, 4*scene.dx);
+        // The gap along the line of centres: outside both gears.
+        const Vector2 along = (pinion.centre - wheel.centre).normalized();
+        double gapFrom = -1, gapTo = -1;
+        for (double s = wheel.shape.rootRadius(); s < (pinion.centre - wheel.centre).norm(); s += 1e-5)
+        {
+            const Vector2 x = wheel.centre + s*along;
+            const bool outside = !wheelSolid.contains(x, 0) && !pinionSolid.contains(x, 0);
+            if (outside && gapFrom < 0) gapFrom = s;
+            if (outside) gapTo = s;
+            if (!outside && gapFrom >= 0) break;
+        }
+        EXPECT_GT(gapFrom, 0);
+        EXPECT_LT(gapTo - gapFrom, scene.dx) << "the gap is narrower than dx";
+        const double middle = 0.5*(gapFrom + gapTo);
+        const Vector2 x = inTheGap ? Vector2(wheel.centre + middle*along)
+                                   : Vector2(wheel.centre - (middle + 0.25*scene.dx)*along);
+        std::size_t fluid = 0;
+        while (particles.kind[fluid] != Kind::fluid) ++fluid;
+        particles.add(x, Vector2::Zero(), 1.045*scene.oil.rho, particles.T[fluid], particles.mass[fluid],
+                      Kind::fluid, -1);
+        writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);
+        const Result r = run("gearSPHFoam", c);
+        EXPECT_TRUE(r.ok()) << describe(r);
+        EXPECT_NE(r.log.find("fluid inside solids 0"), std::string::npos) << r.log;
+        const std::string present = std::to_string(particles.count(Kind::fluid));
+        EXPECT_NE(r.log.find("fluid balance: " + present + " at t = 0"), std::string::npos) << r.log;
+        EXPECT_NE(r.log.find(" present = 0"), std::string::npos) << r.log;
+        return r.log;
+    };
+    const std::string gap = runWithCompressedOilAt("meshGap", true);
+    EXPECT_NE(gap.find("squeezed out of the mesh since t = 0: 1\n"), std::string::npos) << gap;
+    EXPECT_NE(gap.find(" - 1 removed - "), std::string::npos) << gap;
+    const std::string open = runWithCompressedOilAt("meshGapControl", false);
+    EXPECT_EQ(open.find("squeezed out of the mesh"), std::string::npos) << open;
+    EXPECT_NE(open.find(" - 0 removed - "), std::string::npos) << open;
 }
 
 // ------------------------------------------------------------ restart
