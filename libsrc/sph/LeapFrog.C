@@ -1411,6 +1411,7 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
             // keeps the jet's temperature.
             particles.v[i] = jet->speed*jet->direction;
             particles.rho[i] = eos_.rho0;
+            particles.p[i] = eos_.pressure(eos_.rho0);
             particles.T[i] = jet->temperature;
         }
         else
@@ -1584,7 +1585,8 @@ std::string LeapFrog::describeMostCompressed(const ParticleSet& particles) const
     std::size_t a = particles.size();
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
-        if (particles.kind[i] == Kind::fluid && (a == particles.size() || particles.rho[i] > particles.rho[a])) a = i;
+        const bool denser = a == particles.size() || particles.rho[i] > particles.rho[a];
+        if (particles.kind[i] == Kind::fluid && denser) a = i;
     }
     if (a == particles.size()) return "no fluid";
     // Every particle, not the cell list: particles may have been removed
@@ -1608,30 +1610,25 @@ std::string LeapFrog::describeMostCompressed(const ParticleSet& particles) const
         if (approach > closing) { closing = approach; closingOn = name; }
     }
     std::ostringstream what;
-    what << "in the state written, the most compressed is fluid particle " << a << " at (" << particles.x[a][0] << ", "
-         << particles.x[a][1] << "), rho/rho0 - 1 = " << particles.rho[a]/eos_.rho0 - 1
+    what << "in the state written, the most compressed is fluid particle " << a << " at ("
+         << particles.x[a][0] << ", " << particles.x[a][1] << "), rho/rho0 - 1 = " << particles.rho[a]/eos_.rho0 - 1
          << ", |U| = " << particles.v[a].norm() << " m/s; within its reach: " << fluidCount << " oil";
-    std::size_t gearsNear = 0;
     for (std::size_t g = 0; g < gearCount.size(); ++g)
     {
-        if (gearCount[g] == 0) continue;
-        ++gearsNear;
-        what << ", " << gearCount[g] << " " << scene_.gears[g].name;
+        if (gearCount[g] > 0) what << ", " << gearCount[g] << " " << scene_.gears[g].name;
     }
     if (wallCount > 0) what << ", " << wallCount << " wall";
-    what << " particles; it closes on " << closingOn << " at " << closing << " m/s";
-    if (gearsNear > 1) what << " (oil in a closing pocket between the meshing teeth)";
-    // A strike at v0 compresses by v0/c0 when it has stopped; on the way it
+    what << " particles; ";
+    if (closing > 0) what << "it closes on " << closingOn << " at " << closing << " m/s";
+    else what << "it closes on nothing";
+    // A strike at v0 compresses by about v0/c0 once stopped; on the way it
     // trades closing speed for compression, v0^2 = v^2 + (c0 compression)^2.
-    // SPH compresses a fifth more than that: the tank's oil dropped onto its
-    // floor at 1.5 m/s needs c0 36 m/s for 5 %, not 30 (SolverRunTest).
     const double compression = particles.rho[a]/eos_.rho0 - 1;
-    const double strike = std::hypot(closing, eos_.c0*compression);
-    const double overshoot = 1.25;
+    const double strike = std::hypot(closing, eos_.c0*std::max(0.0, compression));
     what << "; as a strike it began at about sqrt(v^2 + (c0 (rho/rho0 - 1))^2) = " << strike
-         << " m/s, which compresses by about " << overshoot << " strike/c0: within maxDensityVariation "
+         << " m/s, which compresses by about " << strikeOvershoot << " strike/c0: within maxDensityVariation "
          << scene_.sph.maxDensityVariation << " it needs c0 >= "
-         << overshoot*strike/scene_.sph.maxDensityVariation << " m/s";
+         << soundSpeedHolding(strike, scene_.sph.maxDensityVariation) << " m/s";
     return what.str();
 }
 

@@ -119,9 +119,9 @@ struct StepTimings
     }
 };
 
-// Thrown by LeapFrog::step when a rate is not finite, with the particles
-// and the time state put back as the step found them: the last state with
-// finite rates (its heat not caught up: catching up would take the rates).
+// A rate that is not finite. LeapFrog::step throws it with the particles
+// and the time state put back as the step found them (in the order of the
+// step's sort), catchUpHeat with nothing advanced: every field finite.
 class NonFiniteRates : public FatalError
 {
 public:

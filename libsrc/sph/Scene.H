@@ -70,6 +70,15 @@ struct SoundSpeed
 };
 SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles);
 
+// Oil struck at v (a flank, a wall, other oil) is compressed by about v/c0
+// once stopped (the acoustic jump), and by SPH somewhat more: the tank's
+// oil dropped onto its floor at 1.5 m/s stays within 5 % from c0 = 34-38
+// m/s, where v/c0 says 30 (SolverRunTest): 1.25 v/c0, with a margin.
+constexpr double strikeOvershoot = 1.25;
+inline double strikeCompression(double v, double c0) { return strikeOvershoot*v/c0; }
+// The c0 that holds a strike at v within a compression bound.
+inline double soundSpeedHolding(double v, double bound) { return strikeOvershoot*v/bound; }
+
 // particleGen lays the tank walls wallLayers(hOverDx) deep at dx, and the
 // solver takes that depth for the walls' (farther out is outside the
 // tank): a FatalError at sphDict's hOverDx if the floor in particles (the

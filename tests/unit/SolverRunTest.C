@@ -831,7 +831,7 @@ TEST(SolverRun, particleShiftingKeepsAFreeSurfaceWhereItIsAndItsParticlesApart)
 }
 
 // Gears at ten times the paper's speed started suddenly would compress the
-// oil they strike by Omega r_b/c0 ~ 9 %: refused before the first step,
+// oil they strike by 1.25 Omega r_b/c0 ~ 11 %: refused before the first step,
 // naming the gear's entry and what would do, with nothing written.
 TEST(SolverRun, refusesASuddenStartThatWouldCompressTheOilBeyondTheBound)
 {
@@ -893,14 +893,62 @@ TEST(SolverRun, aCompressionStopNamesTheParticleAndTheSoundSpeedItNeeds)
     EXPECT_FALSE(short_.ok()) << "at 0.75 x the c0 it asked for: " << describe(short_);
 }
 
-// A gear particle far too hot for heat to advance (heat is advanced every
-// tenth step, and at writes): the run stops, naming the particle, its
-// position and the time, after writing the state it stopped in, whose
-// fields are finite and from which startFrom latestTime resumes (to stop
-// at the next heat step).
+// A step whose rates are not finite puts back every field and the time
+// state as it found them (matched by x0: its sort may have reordered the
+// particles): the density update and the heat bookkeeping are undone.
+TEST(SolverRun, aStepWhoseRatesAreNotFiniteIsUndone)
+{
+    const fs::path c = gearPair("undoneStep");
+    setEntry(c/"system/sphDict", "heatInterval", "10");
+    TimeState state;
+    ParticleSet particles = readTimeFolder(c/"0", &state);
+    std::size_t hot = 0;
+    while (particles.kind[hot] != Kind::gear) ++hot;
+    particles.T[hot] = 1e308;
+    const Scene scene = Scene::read(Case(c));
+    LeapFrog integrator(scene, particles, state);
+    integrator.prepare(particles, state);
+    for (int k = 0; k < 9; ++k) integrator.step(particles, state, 1, true, 0);
+    ASSERT_EQ(state.index, 9);  // the next step advances heat
+    ASSERT_GT(state.extra["heat.elapsed"], 0);
+    const ParticleSet before = particles;
+    const TimeState stateBefore = state;
+    integrator.rebuildNeighboursNextStep();  // a sort in the failing step
+    EXPECT_THROW(integrator.step(particles, state, 1, true, 0), NonFiniteRates);
+
+    EXPECT_EQ(state.value, stateBefore.value);
+    EXPECT_EQ(state.index, stateBefore.index);
+    EXPECT_EQ(state.deltaT0, stateBefore.deltaT0);
+    EXPECT_EQ(state.extra, stateBefore.extra);
+    std::map<std::pair<double, double>, std::size_t> at;
+    for (std::size_t i = 0; i < before.size(); ++i) at[{before.x0[i][0], before.x0[i][1]}] = i;
+    ASSERT_EQ(at.size(), before.size());
+    ASSERT_EQ(particles.size(), before.size());
+    std::size_t differ = 0, fluid = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        const std::size_t j = at.at({particles.x0[i][0], particles.x0[i][1]});
+        fluid += particles.kind[i] == Kind::fluid;
+        differ += particles.x[i] != before.x[j] || particles.v[i] != before.v[j]
+                  || particles.rho[i] != before.rho[j] || particles.p[i] != before.p[j]
+                  || particles.T[i] != before.T[j] || particles.kind[i] != before.kind[j];
+    }
+    EXPECT_GT(fluid, 0u);
+    EXPECT_EQ(differ, 0u) << "of " << particles.size() << " particles";
+}
+
+// A gear particle far too hot for heat to advance: the run stops, naming
+// the particle, its position and the time, after writing the state it
+// stopped in, whose fields are finite. Heat is advanced every tenth step
+// and at writes, and the first write (5e-4 s, step 5 at the acoustic step
+// of dx 4 mm) comes first: the first stop is that catch-up's, and the run
+// from it (startFrom latestTime) stops at its next heat step (index 9).
+// Both states lag in heat: the time state keeps by how much.
 TEST(SolverRun, nonFiniteRatesStopTheRunAfterWritingTheLastGoodState)
 {
     const fs::path c = gearPair("nonFinite");
+    setEntry(c/"system/sphDict", "heatInterval", "10");
+    setEntry(controlDict(c), "writeInterval", "5e-4");
     TimeState state;
     ParticleSet particles = readTimeFolder(c/"0", &state);
     std::size_t hot = particles.size();
@@ -918,7 +966,7 @@ TEST(SolverRun, nonFiniteRatesStopTheRunAfterWritingTheLastGoodState)
     {
         EXPECT_NE(log.find("are not finite at t = "), std::string::npos) << log;
         EXPECT_NE(log.find("the rates of gear particle "), std::string::npos) << log;
-        const std::string said = "the last state with finite rates was written to ";
+        const std::string said = "the state it stopped in (every field finite, heat not brought up to date) was written to ";
         const std::size_t at = log.find(said);
         if (at == std::string::npos) return std::string();
         const std::string name = log.substr(at + said.size(),
@@ -927,6 +975,7 @@ TEST(SolverRun, nonFiniteRatesStopTheRunAfterWritingTheLastGoodState)
         TimeState written;
         const ParticleSet last = readTimeFolder(c/name, &written);
         EXPECT_GT(written.index, 0);
+        EXPECT_GT(written.extra["heat.elapsed"], 0) << name << ": heat lags, and the state says by how much";
         std::size_t stillHot = 0, notFinite = 0;
         for (std::size_t i = 0; i < last.size(); ++i)
         {

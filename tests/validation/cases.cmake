@@ -36,8 +36,8 @@ gearsph_validation(jetOnGear validation/jetOnGear checkJetOnGear validation 300)
 # (module 8 mm, 30/22 teeth: the same size), checked by checkStability for
 # finite fields, no fluid in a gear or behind a wall, density within
 # maxDensityVariation and an exact fluid balance. Full-resolution variants:
-# the same edits without dx/module/teeth; the long run is pool10x with
-# endTime 0.8 (two turns of the wheel at 150 rpm).
+# the same edits without dx/module/teeth (pool10xLong's c0 is for dx 4 mm:
+# at the paper's dx take the c0 its stop asks for).
 set(stabilityGears
   system/particleGenDict dx 4e-3
   system/gearDict gears/wheel/module 8e-3

@@ -12,7 +12,6 @@
 
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <iostream>
 
 #ifdef _OPENMP
@@ -34,14 +33,20 @@ std::string duration(double seconds)
     return text;
 }
 
+// How a state is written: at a write time (heat advanced only every
+// heatInterval steps brought up to the time written, older times purged as
+// purgeWrite says); where a run stops (no purge: the times before are where
+// to go on from); where it stops on rates that are not finite (heat as it
+// stands too: bringing it up to date would take those rates; the state
+// keeps the time heat lags by).
+enum class StateWrite { regular, stop, stopAsFound };
+
 // RunTime refused at the start to overwrite later folders unless -overwrite
-// was given, so what exists by now is this run's to replace. Heat advanced
-// only every heatInterval steps is first brought up to the time written
-// (unless told not to: the state then keeps the time heat lags by).
+// was given, so what exists by now is this run's to replace.
 void writeState(const Case& run, const RunTime& runTime, ParticleSet& particles,
-                TimeState& state, LeapFrog& integrator, bool catchUpHeat = true)
+                TimeState& state, LeapFrog& integrator, StateWrite how = StateWrite::regular)
 {
-    if (catchUpHeat) integrator.catchUpHeat(particles, state);
+    if (how != StateWrite::stopAsFound) integrator.catchUpHeat(particles, state);
     const std::string name = runTime.timeName(state.value);
     WriteOptions options{runTime.control().writeFormat, runTime.control().writePrecision};
     writeTimeFolder(run.dir(), name, particles, state, options, true);
@@ -68,13 +73,13 @@ void writeState(const Case& run, const RunTime& runTime, ParticleSet& particles,
         std::printf("    fluid balance: %.0f at t = 0 + %.0f inserted - %.0f removed - %.0f present = %.0f\n",
                     b->atStart, b->inserted, b->removed, b->present, b->imbalance());
     }
-    runTime.purge(state.value);
+    if (how == StateWrite::regular) runTime.purge(state.value);
 }
 
 // A gear at full speed from t = 0 strikes the oil with its flanks; on an
-// involute flank the normal velocity is Omega r_b everywhere, and an impulse
-// at that speed compresses the oil by about Omega r_b/c0 (the acoustic
-// jump). Beyond maxDensityVariation the run would stop in its first steps:
+// involute flank the normal velocity is Omega r_b everywhere, and a strike
+// at that speed compresses the oil by about 1.25 Omega r_b/c0
+// (strikeCompression). Beyond maxDensityVariation the run would stop in its first steps:
 // say so up front, with what would do. (A plain cylinder's surface moves
 // tangentially and strikes nothing; a gear with no oil within reach of
 // its teeth at the start strikes none either.)
@@ -92,17 +97,17 @@ void refuseSuddenStartBeyondBound(const Case& run, const Scene& scene, const Par
         }
         if (!oilNear) continue;
         const double normal = std::abs(gear.omega)*gear.shape.baseRadius();
-        const double jump = normal/c0;
+        const double jump = strikeCompression(normal, c0);
         if (jump <= scene.sph.maxDensityVariation) continue;
         const Dictionary gearDict = Dictionary::read(run.system("gearDict"));
         char text[400], hint[300];
         std::snprintf(text, sizeof text, "gear '%s' starts at full speed (rampTime 0): its flanks "
                       "strike the oil at Omega r_b = %.3g m/s, which compresses it by about "
-                      "Omega r_b/c0 = %.3g, beyond maxDensityVariation %.3g (c0 = %.4g m/s)",
-                      gear.name.c_str(), normal, jump, scene.sph.maxDensityVariation, c0);
+                      "%.3g Omega r_b/c0 = %.3g, beyond maxDensityVariation %.3g (c0 = %.4g m/s)",
+                      gear.name.c_str(), normal, strikeOvershoot, jump, scene.sph.maxDensityVariation, c0);
         std::snprintf(hint, sizeof hint, "ramp the speed up (rampTime in gears/%s; a few ms does), "
                       "or raise c0 to at least %.3g m/s (sphDict c0 or c0Factor)",
-                      gear.name.c_str(), normal/scene.sph.maxDensityVariation);
+                      gear.name.c_str(), soundSpeedHolding(normal, scene.sph.maxDensityVariation));
         throw FatalError(text, gearDict.subDict("gears").where(gear.name), hint);
     }
 }
@@ -197,6 +202,7 @@ int main(int argc, char* argv[])
         auto lastReport = wallStart;
         const double tStart = state.value;
         const long indexStart = state.index;
+        std::string lastWritten;  // by this run
         const long buildsStart = integrator.timings().neighbourBuilds;
         const double tEnd = runTime.control().endTime;
         double particleSteps = 0;
@@ -214,17 +220,28 @@ int main(int argc, char* argv[])
             }
             catch (const NonFiniteRates& e)
             {
-                // The particles are as the step or the catch-up found them:
-                // the last state with finite rates, written unless a time
-                // folder has it.
+                // The particles are as the failing pass found them, every
+                // field finite: written, unless this run has written this
+                // time already or made no step (the start's folder then
+                // holds the state before any settling).
                 const std::string name = runTime.timeName(state.value);
-                std::string last = "the last state with finite rates is time " + name;
-                if (state.index > indexStart && !std::filesystem::exists(run->dir()/name))
+                std::string found;
+                if (state.index == indexStart)
                 {
-                    writeState(*run, runTime, particles, state, integrator, false);
-                    last = "the last state with finite rates was written to " + name;
+                    found = "no step was made from the start time " + name;
                 }
-                throw FatalError(e.message() + "; " + last, e.where(), e.hint());
+                else if (name == lastWritten)
+                {
+                    found = "the state it stopped in is time " + name + ", written before (particle "
+                            "numbers here are this step's, after its sort)";
+                }
+                else
+                {
+                    writeState(*run, runTime, particles, state, integrator, StateWrite::stopAsFound);
+                    found = "the state it stopped in (every field finite, heat not brought up to date) "
+                            "was written to " + name;
+                }
+                throw FatalError(e.message() + "; " + found, e.where(), e.hint());
             }
             particleSteps += particles.size();
             functions.execute(state, particles, integrator);
@@ -232,15 +249,17 @@ int main(int argc, char* argv[])
             const StepDiagnostics& d = integrator.diagnostics();
             if (d.maxCompression > scene.sph.maxDensityVariation)
             {
-                writeState(*run, runTime, particles, state, integrator);
+                writeState(*run, runTime, particles, state, integrator, StateWrite::stop);
+                // The compression is the step's start's (the time step is
+                // chosen there); the state written and described, its end's.
                 throw FatalError("max rho/rho0 - 1 = " + std::to_string(d.maxCompression)
-                    + " at t = " + std::to_string(state.value) + " s exceeds maxDensityVariation "
-                    + std::to_string(scene.sph.maxDensityVariation) + " (" + integrator.c0Reason() + "); "
-                    + integrator.describeMostCompressed(particles),
-                    {}, "give that c0 (or a c0Factor that gives it) in system/sphDict and run again from a "
-                    "write before the stop; the state at the stop, written to " + runTime.timeName(state.value)
-                    + " to be looked at, is compressed past the bound already: remove it, or startFrom "
-                    "latestTime takes it");
+                    + " at the start of the step to t = " + std::to_string(state.value)
+                    + " s exceeds maxDensityVariation " + std::to_string(scene.sph.maxDensityVariation)
+                    + " (" + integrator.c0Reason() + "); " + integrator.describeMostCompressed(particles),
+                    {}, "give that c0 in system/sphDict (c0, not c0Factor: a restart keeps the c0 "
+                    "that c0Factor chose at t = 0) and run again from a write before the stop; the "
+                    "state at the stop, written to " + runTime.timeName(state.value) + " to be looked "
+                    "at, is at or near the bound already: remove it, or startFrom latestTime takes it");
             }
             const auto now = Clock::now();
             const double wall = std::chrono::duration<double>(now - wallStart).count();
@@ -264,6 +283,7 @@ int main(int argc, char* argv[])
             if (runTime.writeTime())
             {
                 writeState(*run, runTime, particles, state, integrator);
+                lastWritten = runTime.timeName(state.value);
             }
         }
         const StepTimings& time = integrator.timings();
