@@ -102,3 +102,8 @@ gearsph_validation(jet100xGears oilJet checkStability stability 600 ${stabilityG
 gearsph_validation(jet10ms validation/jetOnGear checkStability stability 600
   system/jetDict speed 10
   system/controlDict endTime 0.006)
+# And at 20 m/s (c0 800 m/s; 0.95 % at the writes, 9 s on 2 threads). At
+# 40 m/s it passes as well: 0.23 %, 20 s.
+gearsph_validation(jet20ms validation/jetOnGear checkStability stability 600
+  system/jetDict speed 20
+  system/controlDict endTime 0.006)
