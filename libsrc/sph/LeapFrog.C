@@ -218,6 +218,12 @@ void LeapFrog::sortByCell(ParticleSet& particles)
         if (solids && fluidNear(c)) solidCellsNearFluid_.push_back(c);
     }
     std::fill(fields_.active.begin(), fields_.active.end(), 0);
+    // The solids' rates start at zero: between heat steps only those near
+    // the oil are computed (computeRates).
+    std::fill(fields_.dvdt.begin(), fields_.dvdt.end(), Vector2::Zero());
+    std::fill(fields_.dTdt.begin(), fields_.dTdt.end(), 0.0);
+    std::fill(fields_.fluidForce.begin(), fields_.fluidForce.end(), Vector2::Zero());
+    std::fill(fields_.fluidCouple.begin(), fields_.fluidCouple.end(), 0.0);
     followGearParticles(particles, order);
     listed_.resize(fluid*listCapacity);
     listedF_.resize(fluid*listCapacity);
@@ -870,11 +876,9 @@ void LeapFrog::computeRates(const ParticleSet& particles)
 
     // The solids.
     const bool listed = !gearRank_.empty();  // a gear's inner pairs
-    #pragma omp parallel for schedule(dynamic, 256)
-    for (std::size_t a = 0; a < n; ++a)
+    auto solidRates = [&](std::size_t a)
     {
         const Kind kindA = particles.kind[a];
-        if (kindA == Kind::fluid) continue;
         const double rhoA = particles.rho[a], TA = particles.T[a];
         if (kindA == Kind::gear && (heat || fields_.active[a]))
         {
@@ -963,29 +967,59 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             fields_.fluidForce[a] = Vector2::Zero();
             fields_.fluidCouple[a] = 0;
         }
+    };
+    // Conduction reaches every solid; without it only the solids of the
+    // cells near the oil have work (a force), and the others keep the zeros
+    // sortByCell gave them. In the jet, whose gears are solid discs, the
+    // loop over them all took a tenth of a flow step (perf).
+    const int nearCells = static_cast<int>(solidCellsNearFluid_.size());
+    if (heat)
+    {
+        #pragma omp parallel for schedule(dynamic, 256)
+        for (std::size_t a = 0; a < n; ++a)
+        {
+            if (particles.kind[a] != Kind::fluid) solidRates(a);
+        }
+    }
+    else
+    {
+        #pragma omp parallel for schedule(dynamic, 16)
+        for (int k = 0; k < nearCells; ++k)
+        {
+            const int c = solidCellsNearFluid_[k];
+            for (std::size_t a = cells_.begin(c); a < cells_.end(c); ++a)
+            {
+                if (particles.kind[a] != Kind::fluid) solidRates(a);
+            }
+        }
     }
 
     // Loads per gear, summed in particle order: the same bits on any number
-    // of threads.
+    // of threads. Only solids near the oil carry a force, and the cells
+    // near it come in particle order (the others' zeros would add nothing).
     for (std::size_t k = 0; k < gearLoads_.size(); ++k)
     {
         gearLoads_[k] = GearLoad{};
         gearLoads_[k].omega = scene_.gears[k].angularVelocity(time_);
     }
     wallLoad_ = GearLoad{};
-    for (std::size_t i = 0; i < n; ++i)
+    for (int k = 0; k < nearCells; ++k)
     {
-        if (wallLoad && particles.kind[i] == Kind::wall)
+        const int c = solidCellsNearFluid_[k];
+        for (std::size_t i = cells_.begin(c); i < cells_.end(c); ++i)
         {
-            wallLoad_.force += fields_.fluidForce[i];
-            wallLoad_.torque += cross(particles.x[i], fields_.fluidForce[i]) + fields_.fluidCouple[i];
+            if (wallLoad && particles.kind[i] == Kind::wall)
+            {
+                wallLoad_.force += fields_.fluidForce[i];
+                wallLoad_.torque += cross(particles.x[i], fields_.fluidForce[i]) + fields_.fluidCouple[i];
+            }
+            if (particles.kind[i] != Kind::gear) continue;
+            GearLoad& load = gearLoads_[particles.body[i]];
+            const Vector2& f = fields_.fluidForce[i];
+            load.force += f;
+            load.torque += cross(particles.x[i] - scene_.gears[particles.body[i]].centre, f)
+                         + fields_.fluidCouple[i];
         }
-        if (particles.kind[i] != Kind::gear) continue;
-        GearLoad& load = gearLoads_[particles.body[i]];
-        const Vector2& f = fields_.fluidForce[i];
-        load.force += f;
-        load.torque += cross(particles.x[i] - scene_.gears[particles.body[i]].centre, f)
-                     + fields_.fluidCouple[i];
     }
 }
 
