@@ -495,6 +495,21 @@ bool LeapFrog::fluidNear(int c) const
     return any;
 }
 
+template<class Each>
+void LeapFrog::forEachSolidNearFluid(const ParticleSet& particles, bool inParallel, Each&& f) const
+{
+    const int cells = static_cast<int>(solidCellsNearFluid_.size());
+    #pragma omp parallel for schedule(dynamic, 16) if(inParallel)
+    for (int k = 0; k < cells; ++k)
+    {
+        const int c = solidCellsNearFluid_[k];
+        for (std::size_t i = cells_.begin(c); i < cells_.end(c); ++i)
+        {
+            if (particles.kind[i] != Kind::fluid) f(i);
+        }
+    }
+}
+
 double LeapFrog::solidOmega(const ParticleSet& particles, std::size_t i, double t) const
 {
     // The gears wait for t = 0 while the oil settles (moveSolids is not
@@ -567,16 +582,7 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
     // within reach: the others stay inactive until the next sort. Over all
     // cells, the solids far from the oil took most of this pass: in the
     // full jet, whose gears are solid discs, a fifth of the step (perf).
-    const int cells = static_cast<int>(solidCellsNearFluid_.size());
-    #pragma omp parallel for schedule(dynamic, 16)
-    for (int k = 0; k < cells; ++k)
-    {
-        const int c = solidCellsNearFluid_[k];
-        for (std::size_t i = cells_.begin(c); i < cells_.end(c); ++i)
-        {
-            if (particles.kind[i] != Kind::fluid) extrapolate(i);
-        }
-    }
+    forEachSolidNearFluid(particles, true, extrapolate);
 }
 
 // Continuity with density diffusion (model.md §2) for the fluid. A dummy
@@ -972,7 +978,6 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     // cells near the oil have work (a force), and the others keep the zeros
     // sortByCell gave them. In the jet, whose gears are solid discs, the
     // loop over them all took a tenth of a flow step (perf).
-    const int nearCells = static_cast<int>(solidCellsNearFluid_.size());
     if (heat)
     {
         #pragma omp parallel for schedule(dynamic, 256)
@@ -983,15 +988,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     }
     else
     {
-        #pragma omp parallel for schedule(dynamic, 16)
-        for (int k = 0; k < nearCells; ++k)
-        {
-            const int c = solidCellsNearFluid_[k];
-            for (std::size_t a = cells_.begin(c); a < cells_.end(c); ++a)
-            {
-                if (particles.kind[a] != Kind::fluid) solidRates(a);
-            }
-        }
+        forEachSolidNearFluid(particles, true, solidRates);
     }
 
     // Loads per gear, summed in particle order: the same bits on any number
@@ -1003,24 +1000,21 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         gearLoads_[k].omega = scene_.gears[k].angularVelocity(time_);
     }
     wallLoad_ = GearLoad{};
-    for (int k = 0; k < nearCells; ++k)
+    forEachSolidNearFluid(particles, false, [&](std::size_t i)
     {
-        const int c = solidCellsNearFluid_[k];
-        for (std::size_t i = cells_.begin(c); i < cells_.end(c); ++i)
+        const Vector2& f = fields_.fluidForce[i];
+        if (particles.kind[i] == Kind::wall)
         {
-            if (wallLoad && particles.kind[i] == Kind::wall)
-            {
-                wallLoad_.force += fields_.fluidForce[i];
-                wallLoad_.torque += cross(particles.x[i], fields_.fluidForce[i]) + fields_.fluidCouple[i];
-            }
-            if (particles.kind[i] != Kind::gear) continue;
-            GearLoad& load = gearLoads_[particles.body[i]];
-            const Vector2& f = fields_.fluidForce[i];
-            load.force += f;
-            load.torque += cross(particles.x[i] - scene_.gears[particles.body[i]].centre, f)
-                         + fields_.fluidCouple[i];
+            if (!wallLoad) return;
+            wallLoad_.force += f;
+            wallLoad_.torque += cross(particles.x[i], f) + fields_.fluidCouple[i];
+            return;
         }
-    }
+        GearLoad& load = gearLoads_[particles.body[i]];
+        load.force += f;
+        load.torque += cross(particles.x[i] - scene_.gears[particles.body[i]].centre, f)
+                     + fields_.fluidCouple[i];
+    });
 }
 
 void LeapFrog::requestWallLoad()
@@ -1407,7 +1401,7 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
             particles.p[i] = eos_.pressure(particles.rho[i]);
         }
         if (heatElapsed == state.extra.end()) state.extra.erase(heatElapsedKey);
-        else state.extra[heatElapsedKey] = heatElapsedAtStart;
+        else heatElapsed->second = heatElapsedAtStart;
         throw;
     }
     const auto t4 = Clock::now();

@@ -198,7 +198,7 @@ public:
     // The most compressed fluid particle, for the message that stops a run
     // past maxDensityVariation: where it is, what is within its reach, how
     // fast it closes on its neighbours, and the c0 that would hold such a
-    // strike within the bound (a strike at v compresses by about v/c0).
+    // strike within the bound (strikeCompression, Scene.H).
     std::string describeMostCompressed(const ParticleSet& particles) const;
 
 private:
@@ -259,6 +259,10 @@ private:
     bool fluidNear(int c) const;
     // The cells with solids near fluid (fluidNear), from the last sort.
     std::vector<int> solidCellsNearFluid_;
+    // f(i) for each solid particle of those cells, in particle order when
+    // not in parallel (the cells come in ascending order).
+    template<class Each>
+    void forEachSolidNearFluid(const ParticleSet& particles, bool inParallel, Each&& f) const;
     // Verlet lists: the cells are binned and each fluid particle's
     // candidates (within support + skin, those it handles, in the cell
     // search's order)

@@ -411,6 +411,14 @@ TEST(SolverRun, wallsCarryTheWeightOfFluidAtRest)
 namespace
 {
 
+// The first particle of a kind (particles.size() if none).
+std::size_t firstOfKind(const ParticleSet& particles, Kind kind)
+{
+    std::size_t i = 0;
+    while (i < particles.size() && particles.kind[i] != kind) ++i;
+    return i;
+}
+
 // The fluid particle nearest the left wall (particles.size() if none).
 std::size_t leftmostFluid(const ParticleSet& particles)
 {
@@ -902,8 +910,8 @@ TEST(SolverRun, aStepWhoseRatesAreNotFiniteIsUndone)
     setEntry(c/"system/sphDict", "heatInterval", "10");
     TimeState state;
     ParticleSet particles = readTimeFolder(c/"0", &state);
-    std::size_t hot = 0;
-    while (particles.kind[hot] != Kind::gear) ++hot;
+    const std::size_t hot = firstOfKind(particles, Kind::gear);
+    ASSERT_LT(hot, particles.size());
     particles.T[hot] = 1e308;
     const Scene scene = Scene::read(Case(c));
     LeapFrog integrator(scene, particles, state);
@@ -951,11 +959,7 @@ TEST(SolverRun, nonFiniteRatesStopTheRunAfterWritingTheLastGoodState)
     setEntry(controlDict(c), "writeInterval", "5e-4");
     TimeState state;
     ParticleSet particles = readTimeFolder(c/"0", &state);
-    std::size_t hot = particles.size();
-    for (std::size_t i = 0; i < particles.size() && hot == particles.size(); ++i)
-    {
-        if (particles.kind[i] == Kind::gear) hot = i;
-    }
+    const std::size_t hot = firstOfKind(particles, Kind::gear);
     ASSERT_LT(hot, particles.size());
     particles.T[hot] = 1e308;
     writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);
@@ -1038,8 +1042,7 @@ TEST(SolverRun, oilCompressedInTheMeshingGapIsSqueezedOutAndCounted)
         const double middle = 0.5*(gapFrom + gapTo);
         const Vector2 x = inTheGap ? Vector2(wheel.centre + middle*along)
                                    : Vector2(wheel.centre - (middle + 0.25*scene.dx)*along);
-        std::size_t fluid = 0;
-        while (particles.kind[fluid] != Kind::fluid) ++fluid;
+        const std::size_t fluid = firstOfKind(particles, Kind::fluid);
         particles.add(x, Vector2::Zero(), 1.045*scene.oil.rho, particles.T[fluid], particles.mass[fluid],
                       Kind::fluid, -1);
         writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);

@@ -47,10 +47,11 @@ set(stabilityGears
   system/sphDict settleTime 0.02)
 # The gears at 10x the paper's speed in the pool, ramped up over 0.01 s.
 # (Started suddenly the solver refuses them up front: SolverRunTest.)
-# c0Factor 20: at 10 the splash off the 2 m/s teeth compressed the oil 5 %.
-gearsph_validation(pool10xRamped oilPool checkStability stability 600 ${stabilityGears}
+set(stabilityPool10x ${stabilityGears}
   system/gearDict gears/wheel/speed 150
-  system/gearDict gears/wheel/rampTime 0.01
+  system/gearDict gears/wheel/rampTime 0.01)
+# c0Factor 20: at 10 the splash off the 2 m/s teeth compressed the oil 5 %.
+gearsph_validation(pool10xRamped oilPool checkStability stability 600 ${stabilityPool10x}
   system/sphDict c0Factor 20
   system/controlDict endTime 0.04
   system/controlDict writeInterval 0.01)
@@ -61,10 +62,8 @@ gearsph_validation(pool10xRamped oilPool checkStability stability 600 ${stabilit
 # c0 >= 105 m/s. At c0Factor 50 (103 m/s), with the default continuity
 # (midpoint; at this c0 the strikes need no cushion), it passes, 2.0 % at
 # the writes (90 s on 2 threads).
-gearsph_validation(pool10xLong oilPool checkStability stability 900 ${stabilityGears}
+gearsph_validation(pool10xLong oilPool checkStability stability 900 ${stabilityPool10x}
   system/sphDict continuity midpoint
-  system/gearDict gears/wheel/speed 150
-  system/gearDict gears/wheel/rampTime 0.01
   system/sphDict c0Factor 50
   system/controlDict endTime 0.8
   system/controlDict writeInterval 0.05)
