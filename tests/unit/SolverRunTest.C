@@ -945,6 +945,35 @@ TEST(SolverRun, aStepWhoseRatesAreNotFiniteIsUndone)
     EXPECT_EQ(differ, 0u) << "of " << particles.size() << " particles";
 }
 
+// A run stopped on rates that are not finite wrote the state it stopped
+// in, with the one hot particle (T = 1e308) and every field finite: the
+// name of that time, or "" if it wrote none.
+std::string lastGoodStateOf(const fs::path& c, const std::string& log)
+{
+    EXPECT_NE(log.find("are not finite at t = "), std::string::npos) << log;
+    EXPECT_NE(log.find("the rates of gear particle "), std::string::npos) << log;
+    const std::string said = "the state it stopped in (every field finite, heat not brought up to date) was written to ";
+    const std::size_t at = log.find(said);
+    if (at == std::string::npos) return std::string();
+    const std::string name = log.substr(at + said.size(),
+        log.find_first_of(" ;\n", at + said.size()) - at - said.size());
+    EXPECT_EQ(timeNames(c).back(), name);
+    TimeState written;
+    const ParticleSet last = readTimeFolder(c/name, &written);
+    EXPECT_GT(written.index, 0);
+    EXPECT_GT(written.extra["heat.elapsed"], 0) << name << ": heat lags, and the state says by how much";
+    std::size_t stillHot = 0, notFinite = 0;
+    for (std::size_t i = 0; i < last.size(); ++i)
+    {
+        notFinite += !(std::isfinite(last.rho[i]) && std::isfinite(last.p[i]) && std::isfinite(last.T[i])
+                       && std::isfinite(last.v[i].squaredNorm()) && std::isfinite(last.x[i].squaredNorm()));
+        stillHot += last.T[i] == 1e308;
+    }
+    EXPECT_EQ(notFinite, 0u) << name;
+    EXPECT_EQ(stillHot, 1u) << name;
+    return name;
+}
+
 // A gear particle far too hot for heat to advance: the run stops, naming
 // the particle, its position and the time, after writing the state it
 // stopped in, whose fields are finite. Heat is advanced every tenth step
@@ -964,44 +993,43 @@ TEST(SolverRun, nonFiniteRatesStopTheRunAfterWritingTheLastGoodState)
     particles.T[hot] = 1e308;
     writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);
 
-    // Each stop writes the state it stopped in: the one hot particle and
-    // every field finite.
-    auto lastGoodStateOf = [&](const std::string& log)
-    {
-        EXPECT_NE(log.find("are not finite at t = "), std::string::npos) << log;
-        EXPECT_NE(log.find("the rates of gear particle "), std::string::npos) << log;
-        const std::string said = "the state it stopped in (every field finite, heat not brought up to date) was written to ";
-        const std::size_t at = log.find(said);
-        if (at == std::string::npos) return std::string();
-        const std::string name = log.substr(at + said.size(),
-            log.find_first_of(" \n", at + said.size()) - at - said.size());
-        EXPECT_EQ(timeNames(c).back(), name);
-        TimeState written;
-        const ParticleSet last = readTimeFolder(c/name, &written);
-        EXPECT_GT(written.index, 0);
-        EXPECT_GT(written.extra["heat.elapsed"], 0) << name << ": heat lags, and the state says by how much";
-        std::size_t stillHot = 0, notFinite = 0;
-        for (std::size_t i = 0; i < last.size(); ++i)
-        {
-            notFinite += !(std::isfinite(last.rho[i]) && std::isfinite(last.p[i]) && std::isfinite(last.T[i])
-                           && std::isfinite(last.v[i].squaredNorm()) && std::isfinite(last.x[i].squaredNorm()));
-            stillHot += last.T[i] == 1e308;
-        }
-        EXPECT_EQ(notFinite, 0u) << name;
-        EXPECT_EQ(stillHot, 1u) << name;
-        return name;
-    };
     const Result stopped = run("gearSPHFoam", c);
     ASSERT_FALSE(stopped.ok()) << describe(stopped);
-    const std::string first = lastGoodStateOf(stopped.log);
+    const std::string first = lastGoodStateOf(c, stopped.log);
     ASSERT_NE(first, "") << stopped.log;
 
     const Result again = run("gearSPHFoam", c);
     ASSERT_FALSE(again.ok()) << describe(again);
     EXPECT_NE(again.log.find("Starting from time " + first), std::string::npos) << again.log;
-    const std::string second = lastGoodStateOf(again.log);
+    const std::string second = lastGoodStateOf(c, again.log);
     EXPECT_NE(second, "") << again.log;
     EXPECT_NE(second, first);
+}
+
+// A compression stop brings heat up to date before its write: rates that
+// are not finite there stop the run as in a step, writing the state it
+// stopped in and saying that the oil was compressed past the bound too.
+// (One particle compressed 6 % at t = 0; heat is not advanced before.)
+TEST(SolverRun, aCompressionStopWhoseHeatCannotBeBroughtUpToDateWritesTheStateItStoppedIn)
+{
+    const fs::path c = gearPair("compressedAndNonFinite");
+    setEntry(c/"system/sphDict", "heatInterval", "1000");
+    setEntry(c/"system/sphDict", "settleTime", "0");
+    setEntry(c/"system/sphDict", "hydrostaticStart", "no");
+    TimeState state;
+    ParticleSet particles = readTimeFolder(c/"0", &state);
+    const std::size_t hot = firstOfKind(particles, Kind::gear);
+    const std::size_t compressed = firstOfKind(particles, Kind::fluid);
+    ASSERT_LT(hot, particles.size());
+    ASSERT_LT(compressed, particles.size());
+    particles.T[hot] = 1e308;
+    particles.rho[compressed] *= 1.06;
+    writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);
+
+    const Result stopped = run("gearSPHFoam", c);
+    ASSERT_FALSE(stopped.ok()) << describe(stopped);
+    EXPECT_NE(stopped.log.find("past maxDensityVariation"), std::string::npos) << stopped.log;
+    EXPECT_NE(lastGoodStateOf(c, stopped.log), "") << stopped.log;
 }
 
 // The meshing zone: the tip clearance on the line of centres is a gap

@@ -206,10 +206,29 @@ int main(int argc, char* argv[])
         const long buildsStart = integrator.timings().neighbourBuilds;
         const double tEnd = runTime.control().endTime;
         double particleSteps = 0;
+        auto stopIfTooCompressed = [&]
+        {
+            const StepDiagnostics& d = integrator.diagnostics();
+            if (d.maxCompression <= scene.sph.maxDensityVariation) return;
+            writeState(*run, runTime, particles, state, integrator, StateWrite::stop);
+            // The compression is the step's start's (the time step is
+            // chosen there); the state written and described, its end's.
+            throw FatalError("max rho/rho0 - 1 = " + std::to_string(d.maxCompression)
+                + " at the start of the step to t = " + std::to_string(state.value)
+                + " s exceeds maxDensityVariation " + std::to_string(scene.sph.maxDensityVariation)
+                + " (" + integrator.c0Reason() + "); " + integrator.describeMostCompressed(particles),
+                {}, "give that c0 in system/sphDict (c0, not c0Factor: a restart keeps the c0 "
+                "that c0Factor chose at t = 0) and run again from a write before the stop; the "
+                "state at the stop, written to " + runTime.timeName(state.value) + " to be looked "
+                "at, is at or near the bound already: remove it, or startFrom latestTime takes it");
+        };
         std::cout << "\nStarting time loop\n\n";
         while (runTime.running())
         {
             double dt = 0;
+            // Every heat update that may meet rates that are not finite is
+            // in here: the step's, the catch-up of a write step's and that
+            // of the write at a compression stop.
             try
             {
                 dt = integrator.step(particles, state, runTime.maxDeltaT(state.value),
@@ -217,6 +236,9 @@ int main(int argc, char* argv[])
                 runTime.stepDone(state.value, state.index);
                 // The outputs of a write step see the temperatures written.
                 if (runTime.writeTime()) integrator.catchUpHeat(particles, state);
+                particleSteps += particles.size();
+                functions.execute(state, particles, integrator);
+                stopIfTooCompressed();
             }
             catch (const NonFiniteRates& e)
             {
@@ -241,26 +263,16 @@ int main(int argc, char* argv[])
                     found = "the state it stopped in (every field finite, heat not brought up to date) "
                             "was written to " + name;
                 }
+                const double compression = integrator.diagnostics().maxCompression;
+                if (compression > scene.sph.maxDensityVariation)
+                {
+                    found += "; at the start of that step the oil was compressed by "
+                        + std::to_string(compression) + ", past maxDensityVariation "
+                        + std::to_string(scene.sph.maxDensityVariation) + " (" + integrator.c0Reason() + ")";
+                }
                 throw FatalError(e.message() + "; " + found, e.where(), e.hint());
             }
-            particleSteps += particles.size();
-            functions.execute(state, particles, integrator);
-
             const StepDiagnostics& d = integrator.diagnostics();
-            if (d.maxCompression > scene.sph.maxDensityVariation)
-            {
-                writeState(*run, runTime, particles, state, integrator, StateWrite::stop);
-                // The compression is the step's start's (the time step is
-                // chosen there); the state written and described, its end's.
-                throw FatalError("max rho/rho0 - 1 = " + std::to_string(d.maxCompression)
-                    + " at the start of the step to t = " + std::to_string(state.value)
-                    + " s exceeds maxDensityVariation " + std::to_string(scene.sph.maxDensityVariation)
-                    + " (" + integrator.c0Reason() + "); " + integrator.describeMostCompressed(particles),
-                    {}, "give that c0 in system/sphDict (c0, not c0Factor: a restart keeps the c0 "
-                    "that c0Factor chose at t = 0) and run again from a write before the stop; the "
-                    "state at the stop, written to " + runTime.timeName(state.value) + " to be looked "
-                    "at, is at or near the bound already: remove it, or startFrom latestTime takes it");
-            }
             const auto now = Clock::now();
             const double wall = std::chrono::duration<double>(now - wallStart).count();
             if (runTime.writeTime() || !runTime.running()
