@@ -451,20 +451,64 @@ void LeapFrog::forEachFluidByStrip(const ParticleSet& particles, Each&& f)
         thread = omp_get_thread_num();
         threads = omp_get_num_threads();
 #endif
-        // Each thread takes the strips that hold its share of the work,
-        // bottom to top: the same particles in every pass and step, so they
-        // stay in its own cache (handed out dynamically, strips moved
-        // between the cores' caches on every pass).
-        const std::size_t work = stripWorkBefore_[strips];
-        const std::size_t from = work*thread/threads, to = work*(thread + 1)/threads;
+        // Each thread owns the strips of an equal share of each phase's
+        // work, bottom to top: about the same particles in every pass and
+        // step, so that they stay in its own cache (all handed out one by
+        // one, strips moved between the cores' caches on every pass). It
+        // takes its own from the bottom; done, it takes the others' from
+        // their top, so that a slow core or costly strips keep no thread
+        // waiting at the barrier. (On this VM one core ran at two thirds
+        // of the other's speed for minutes at a time; on fixed shares two
+        // threads then ran the pool 1.3 times as fast as one, where two
+        // single-threaded copies at once ran 1.7 times as fast.)
+        #pragma omp single
+        {
+            if (stripClaimCount_ != static_cast<std::size_t>(phases*threads))
+            {
+                stripClaimCount_ = phases*threads;
+                stripClaims_ = std::make_unique<std::atomic<std::uint64_t>[]>(stripClaimCount_);
+            }
+            for (int phase = 0; phase < phases; ++phase)
+            {
+                const std::uint64_t count = (strips - phase + phases - 1)/phases;
+                std::uint64_t j = 0;
+                for (int t = 0; t < threads; ++t)
+                {
+                    const std::uint64_t first = j;
+                    const std::size_t to = phaseWork_[phase]*(t + 1)/threads;
+                    while (j < count && (t == threads - 1 || stripWorkBefore_[phase + j*phases] < to)) ++j;
+                    stripClaims_[phase*threads + t].store(first | j << 32, std::memory_order_relaxed);
+                }
+            }
+        }
+        // Strip j of the phase from range r: its lowest if `own`, else its
+        // highest; -1 once the range is empty.
+        auto claim = [&](std::atomic<std::uint64_t>& range, bool own)
+        {
+            std::uint64_t now = range.load(std::memory_order_relaxed);
+            for (;;)
+            {
+                const std::uint64_t lo = now & 0xffffffffu, hi = now >> 32;
+                if (lo >= hi) return std::int64_t(-1);
+                const std::uint64_t next = own ? (lo + 1) | hi << 32 : lo | (hi - 1) << 32;
+                if (range.compare_exchange_weak(now, next, std::memory_order_relaxed))
+                {
+                    return static_cast<std::int64_t>(own ? lo : hi - 1);
+                }
+            }
+        };
         for (int phase = 0; phase < phases; ++phase)
         {
-            for (int s = phase; s < strips; s += phases)
+            for (int k = 0; k < threads; ++k)
             {
-                if (stripWorkBefore_[s] < from || stripWorkBefore_[s] >= to) continue;
-                for (std::size_t a = strips_[s]; a < strips_[s + 1]; ++a)
+                std::atomic<std::uint64_t>& range = stripClaims_[phase*threads + (thread + k)%threads];
+                for (std::int64_t j; (j = claim(range, k == 0)) >= 0;)
                 {
-                    if (particles.kind[a] == Kind::fluid) f(a);
+                    const int s = phase + static_cast<int>(j)*phases;
+                    for (std::size_t a = strips_[s]; a < strips_[s + 1]; ++a)
+                    {
+                        if (particles.kind[a] == Kind::fluid) f(a);
+                    }
                 }
             }
             // Keeps the phases apart.
@@ -477,11 +521,13 @@ template<class Weight>
 void LeapFrog::weighStrips(Weight&& weight)
 {
     const std::size_t strips = strips_.size() - 1;
-    stripWorkBefore_.resize(strips + 1);
-    stripWorkBefore_[0] = 0;
+    stripWorkBefore_.resize(strips);
+    phaseWork_.assign(stripPhases_, 0);
     for (std::size_t s = 0; s < strips; ++s)
     {
-        stripWorkBefore_[s + 1] = stripWorkBefore_[s] + weight(strips_[s], strips_[s + 1]);
+        std::size_t& phase = phaseWork_[s % stripPhases_];
+        stripWorkBefore_[s] = phase;
+        phase += weight(strips_[s], strips_[s + 1]);
     }
 }
 

@@ -29,6 +29,9 @@
 #include "sph/Scene.H"
 #include "sph/StepFields.H"
 
+#include <atomic>
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <optional>
 #include <vector>
@@ -326,10 +329,16 @@ private:
     // first particle to its last (the packed lists rely on that).
     std::vector<std::size_t> strips_;  // strip k is [strips_[k], strips_[k + 1])
     int stripPhases_ = 2;
-    // The work of the strips before strip k (by their fluid, then, once the
-    // candidates are listed, by their pairs): each thread takes the strips
-    // of one share of it.
+    // The work of the strips of strip k's phase before it, and each
+    // phase's (by their fluid, then, once the candidates are listed, by
+    // their pairs). stripClaims_[phase*threads + thread]: the strips (by
+    // their place j in the phase) of that thread's share of the phase's
+    // work not yet taken, [lo, hi) packed as lo | hi << 32. Which thread
+    // takes a strip changes no sum: their order is the strips' and phases'.
     std::vector<std::size_t> stripWorkBefore_;
+    std::vector<std::size_t> phaseWork_;
+    std::unique_ptr<std::atomic<std::uint64_t>[]> stripClaims_;
+    std::size_t stripClaimCount_ = 0;
     template<class Weight>
     void weighStrips(Weight&& weight);  // weight(begin, end) of a strip
     template<class Each>

@@ -8,7 +8,7 @@
 //   faults     signals sent to a running solver; SIGKILL at random moments,
 //              during writes too, never leaves a time folder that does not
 //              read, and startFrom latestTime resumes from the last one
-//   reproducibility  bit-identical output run to run and on 1 or 2 threads
+//   reproducibility  bit-identical output run to run and on 1, 2 or 3 threads
 
 #include "case/TimeDirectory.H"
 #include "dictionary/FatalError.H"
@@ -1457,13 +1457,15 @@ fs::path periodicVortices(const std::string& name)
     return dir;
 }
 
-TEST(SolverRun, sameOutputRunToRunAndOnOneOrTwoThreads)
+// Three threads on this machine's two cores: strips taken from a slowed
+// thread by the others (forEachFluidByStrip) on every pass.
+TEST(SolverRun, sameOutputRunToRunAndOnOneTwoOrThreeThreads)
 {
     for (const std::string kind : {"tank", "gears", "periodic"})
     {
         const bool gears = kind == "gears";
         std::vector<fs::path> cases;
-        const std::vector<std::string> threads{"2", "2", "1"};
+        const std::vector<std::string> threads{"2", "2", "1", "3"};
         for (std::size_t i = 0; i < threads.size(); ++i)
         {
             const std::string name = "repro-" + kind + "-" + std::to_string(i);
