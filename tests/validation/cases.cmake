@@ -37,7 +37,11 @@ gearsph_validation(jetOnGear validation/jetOnGear checkJetOnGear validation 300)
 # finite fields, no fluid in a gear or behind a wall, density within
 # maxDensityVariation and an exact fluid balance. Full-resolution variants:
 # the same edits without dx/module/teeth (pool10xLong's c0 is for dx 4 mm:
-# at the paper's dx take the c0 its stop asks for).
+# at the paper's dx take the c0 its stop asks for). Measured at the
+# paper's dx (runValidation by hand, 2 threads): pool10xRamped passes
+# (0.95 %, 24 s); jet10xGears stops at 0.103 s, where the jet after its
+# fall (3.4 m/s) meets the teeth coming up at 2 m/s, and asks for c0 >=
+# 159 m/s; with c0Factor 48 (162 m/s) it passes (0.17 %, 35 s).
 set(stabilityGears
   system/particleGenDict dx 4e-3
   system/gearDict gears/wheel/module 8e-3
