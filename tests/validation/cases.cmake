@@ -41,7 +41,9 @@ gearsph_validation(jetOnGear validation/jetOnGear checkJetOnGear validation 300)
 # paper's dx (runValidation by hand, 2 threads): pool10xRamped passes
 # (0.95 %, 24 s); jet10xGears stops at 0.103 s, where the jet after its
 # fall (3.4 m/s) meets the teeth coming up at 2 m/s, and asks for c0 >=
-# 159 m/s; with c0Factor 48 (162 m/s) it passes (0.17 %, 35 s).
+# 159 m/s; with c0Factor 48 (162 m/s) it passes (0.17 %, 35 s);
+# pool100xRamped passes (2.2 %, 9.2 min; 6,271 of the 35,811 oil
+# particles thrown out of the domain by 0.1 s, 64 squeezed out of the mesh).
 set(stabilityGears
   system/particleGenDict dx 4e-3
   system/gearDict gears/wheel/module 8e-3
