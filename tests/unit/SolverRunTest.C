@@ -1028,7 +1028,9 @@ TEST(SolverRun, aCompressionStopWhoseHeatCannotBeBroughtUpToDateWritesTheStateIt
 
     const Result stopped = run("gearSPHFoam", c);
     ASSERT_FALSE(stopped.ok()) << describe(stopped);
-    EXPECT_NE(stopped.log.find("past maxDensityVariation"), std::string::npos) << stopped.log;
+    EXPECT_NE(stopped.log.find("the oil was compressed past the bound: max rho/rho0 - 1 = "), std::string::npos)
+        << stopped.log;
+    EXPECT_NE(stopped.log.find("it needs c0 >= "), std::string::npos) << stopped.log;
     EXPECT_NE(lastGoodStateOf(c, stopped.log), "") << stopped.log;
 }
 
@@ -1457,8 +1459,8 @@ fs::path periodicVortices(const std::string& name)
     return dir;
 }
 
-// Three threads on this machine's two cores: strips taken from a slowed
-// thread by the others (forEachFluidByStrip) on every pass.
+// Three threads (on this machine's two cores one is often descheduled,
+// and the others take its strips: forEachFluidByStrip) as well.
 TEST(SolverRun, sameOutputRunToRunAndOnOneTwoOrThreeThreads)
 {
     for (const std::string kind : {"tank", "gears", "periodic"})

@@ -206,21 +206,24 @@ int main(int argc, char* argv[])
         const long buildsStart = integrator.timings().neighbourBuilds;
         const double tEnd = runTime.control().endTime;
         double particleSteps = 0;
-        auto stopIfTooCompressed = [&]
+        // The compression is the step's start's (the time step is chosen
+        // there); the particles described, as they stand.
+        auto compressionPastTheBound = [&]
         {
-            const StepDiagnostics& d = integrator.diagnostics();
-            if (d.maxCompression <= scene.sph.maxDensityVariation) return;
-            writeState(*run, runTime, particles, state, integrator, StateWrite::stop);
-            // The compression is the step's start's (the time step is
-            // chosen there); the state written and described, its end's.
-            throw FatalError("max rho/rho0 - 1 = " + std::to_string(d.maxCompression)
+            return "max rho/rho0 - 1 = " + std::to_string(integrator.diagnostics().maxCompression)
                 + " at the start of the step to t = " + std::to_string(state.value)
                 + " s exceeds maxDensityVariation " + std::to_string(scene.sph.maxDensityVariation)
-                + " (" + integrator.c0Reason() + "); " + integrator.describeMostCompressed(particles),
-                {}, "give that c0 in system/sphDict (c0, not c0Factor: a restart keeps the c0 "
-                "that c0Factor chose at t = 0) and run again from a write before the stop; the "
-                "state at the stop, written to " + runTime.timeName(state.value) + " to be looked "
-                "at, is at or near the bound already: remove it, or startFrom latestTime takes it");
+                + " (" + integrator.c0Reason() + "); " + integrator.describeMostCompressed(particles);
+        };
+        const std::string c0Hint = "give that c0 in system/sphDict (c0, not c0Factor: a restart "
+            "keeps the c0 that c0Factor chose at t = 0) and run again from a write before the stop";
+        auto stopIfTooCompressed = [&]
+        {
+            if (integrator.diagnostics().maxCompression <= scene.sph.maxDensityVariation) return;
+            writeState(*run, runTime, particles, state, integrator, StateWrite::stop);
+            throw FatalError(compressionPastTheBound(), {}, c0Hint + "; the state at the stop, written to "
+                + runTime.timeName(state.value) + " to be looked at, is at or near the bound already: "
+                "remove it, or startFrom latestTime takes it");
         };
         std::cout << "\nStarting time loop\n\n";
         while (runTime.running())
@@ -263,14 +266,14 @@ int main(int argc, char* argv[])
                     found = "the state it stopped in (every field finite, heat not brought up to date) "
                             "was written to " + name;
                 }
-                const double compression = integrator.diagnostics().maxCompression;
-                if (compression > scene.sph.maxDensityVariation)
+                std::string hint = e.hint();
+                if (integrator.diagnostics().maxCompression > scene.sph.maxDensityVariation)
                 {
-                    found += "; at the start of that step the oil was compressed by "
-                        + std::to_string(compression) + ", past maxDensityVariation "
-                        + std::to_string(scene.sph.maxDensityVariation) + " (" + integrator.c0Reason() + ")";
+                    // A compression stop's write met them in its heat catch-up.
+                    found += "; and the oil was compressed past the bound: " + compressionPastTheBound();
+                    hint += "; for the compression, " + c0Hint;
                 }
-                throw FatalError(e.message() + "; " + found, e.where(), e.hint());
+                throw FatalError(e.message() + "; " + found, e.where(), hint);
             }
             const StepDiagnostics& d = integrator.diagnostics();
             const auto now = Clock::now();
