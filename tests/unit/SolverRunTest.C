@@ -1031,6 +1031,8 @@ TEST(SolverRun, aCompressionStopWhoseHeatCannotBeBroughtUpToDateWritesTheStateIt
     EXPECT_NE(stopped.log.find("the oil was compressed past the bound: max rho/rho0 - 1 = "), std::string::npos)
         << stopped.log;
     EXPECT_NE(stopped.log.find("it needs c0 >= "), std::string::npos) << stopped.log;
+    EXPECT_NE(stopped.log.find("for the compression, give that c0 in system/sphDict"), std::string::npos)
+        << stopped.log;
     EXPECT_NE(lastGoodStateOf(c, stopped.log), "") << stopped.log;
 }
 

@@ -207,13 +207,12 @@ int main(int argc, char* argv[])
         const double tEnd = runTime.control().endTime;
         double particleSteps = 0;
         // The compression is the step's start's (the time step is chosen
-        // there); the particles described, as they stand.
-        auto compressionPastTheBound = [&]
+        // there); `when` says which step that was.
+        auto compressionPastTheBound = [&](const std::string& when)
         {
             return "max rho/rho0 - 1 = " + std::to_string(integrator.diagnostics().maxCompression)
-                + " at the start of the step to t = " + std::to_string(state.value)
-                + " s exceeds maxDensityVariation " + std::to_string(scene.sph.maxDensityVariation)
-                + " (" + integrator.c0Reason() + "); " + integrator.describeMostCompressed(particles);
+                + " at the start of " + when + " exceeds maxDensityVariation "
+                + std::to_string(scene.sph.maxDensityVariation) + " (" + integrator.c0Reason() + ")";
         };
         const std::string c0Hint = "give that c0 in system/sphDict (c0, not c0Factor: a restart "
             "keeps the c0 that c0Factor chose at t = 0) and run again from a write before the stop";
@@ -221,7 +220,8 @@ int main(int argc, char* argv[])
         {
             if (integrator.diagnostics().maxCompression <= scene.sph.maxDensityVariation) return;
             writeState(*run, runTime, particles, state, integrator, StateWrite::stop);
-            throw FatalError(compressionPastTheBound(), {}, c0Hint + "; the state at the stop, written to "
+            throw FatalError(compressionPastTheBound("the step to t = " + std::to_string(state.value) + " s")
+                + "; " + integrator.describeMostCompressed(particles), {}, c0Hint + "; the state at the stop, written to "
                 + runTime.timeName(state.value) + " to be looked at, is at or near the bound already: "
                 "remove it, or startFrom latestTime takes it");
         };
@@ -269,8 +269,13 @@ int main(int argc, char* argv[])
                 std::string hint = e.hint();
                 if (integrator.diagnostics().maxCompression > scene.sph.maxDensityVariation)
                 {
-                    // A compression stop's write met them in its heat catch-up.
-                    found += "; and the oil was compressed past the bound: " + compressionPastTheBound();
+                    // Met by a compression stop's write, or by a step that
+                    // began compressed past the bound.
+                    found += "; and the oil was compressed past the bound: " + compressionPastTheBound("that step");
+                    if (name != lastWritten && state.index != indexStart)
+                    {
+                        found += "; " + integrator.describeMostCompressed(particles);
+                    }
                     hint += "; for the compression, " + c0Hint;
                 }
                 throw FatalError(e.message() + "; " + found, e.where(), hint);
