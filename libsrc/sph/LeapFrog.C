@@ -463,10 +463,9 @@ void LeapFrog::forEachFluidByStrip(const ParticleSet& particles, Each&& f)
         // single-threaded copies at once ran 1.7 times as fast.)
         #pragma omp single
         {
-            if (stripClaimCount_ != static_cast<std::size_t>(phases*threads))
+            if (stripClaims_.size() != static_cast<std::size_t>(phases*threads))
             {
-                stripClaimCount_ = phases*threads;
-                stripClaims_ = std::make_unique<std::atomic<std::uint64_t>[]>(stripClaimCount_);
+                stripClaims_ = std::vector<std::atomic<std::uint64_t>>(phases*threads);
             }
             for (int phase = 0; phase < phases; ++phase)
             {

@@ -31,7 +31,6 @@
 
 #include <atomic>
 #include <cstdint>
-#include <memory>
 #include <string>
 #include <optional>
 #include <vector>
@@ -337,8 +336,7 @@ private:
     // takes a strip changes no sum: their order is the strips' and phases'.
     std::vector<std::size_t> stripWorkBefore_;
     std::vector<std::size_t> phaseWork_;
-    std::unique_ptr<std::atomic<std::uint64_t>[]> stripClaims_;
-    std::size_t stripClaimCount_ = 0;
+    std::vector<std::atomic<std::uint64_t>> stripClaims_;
     template<class Weight>
     void weighStrips(Weight&& weight);  // weight(begin, end) of a strip
     template<class Each>

@@ -251,6 +251,7 @@ int main(int argc, char* argv[])
                 // holds the state before any settling).
                 const std::string name = runTime.timeName(state.value);
                 std::string found;
+                bool wrote = false;
                 if (state.index == indexStart)
                 {
                     found = "no step was made from the start time " + name;
@@ -263,6 +264,7 @@ int main(int argc, char* argv[])
                 else
                 {
                     writeState(*run, runTime, particles, state, integrator, StateWrite::stopAsFound);
+                    wrote = true;
                     found = "the state it stopped in (every field finite, heat not brought up to date) "
                             "was written to " + name;
                 }
@@ -272,10 +274,7 @@ int main(int argc, char* argv[])
                     // Met by a compression stop's write, or by a step that
                     // began compressed past the bound.
                     found += "; and the oil was compressed past the bound: " + compressionPastTheBound("that step");
-                    if (name != lastWritten && state.index != indexStart)
-                    {
-                        found += "; " + integrator.describeMostCompressed(particles);
-                    }
+                    if (wrote) found += "; " + integrator.describeMostCompressed(particles);
                     hint += "; for the compression, " + c0Hint;
                 }
                 throw FatalError(e.message() + "; " + found, e.where(), hint);
