@@ -179,17 +179,17 @@ SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles)
         }
     }
     const double gNorm = scene.g.norm();
+    double jetArrival = scene.jet ? scene.jet->speed : 0;  // where it lands
     if (anyFluid && gNorm > 0)
     {
         const double H = std::max(0.0, yHigh - yLow);
         const double fall = std::sqrt(2*gNorm*H);
         // A jet speeds up as it falls.
-        const double jetFall = scene.jet
-            ? std::sqrt(scene.jet->speed*scene.jet->speed + 2*gNorm*H) : 0;
-        vMax = std::max({vMax, fall, jetFall});
+        if (scene.jet) jetArrival = std::sqrt(scene.jet->speed*scene.jet->speed + 2*gNorm*H);
+        vMax = std::max({vMax, fall, jetArrival});
         parts << (parts.tellp() > 0 ? ", " : "") << "free fall sqrt(2 g " << H
               << " m) = " << fall << " m/s";
-        if (scene.jet) parts << ", jet after the fall " << jetFall << " m/s";
+        if (scene.jet) parts << ", jet after the fall " << jetArrival << " m/s";
     }
     if (!(vMax > 0))
     {
@@ -197,8 +197,38 @@ SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles)
             "velocity scale (no gears, jet or gravity)", {},
             "give c0 or referenceVelocity in system/sphDict");
     }
-    const double c0 = scene.sph.c0Factor*vMax;
-    why << "c0 = " << c0 << " m/s = " << scene.sph.c0Factor << " x max(" << parts.str() << ")";
+    const double c0Flow = scene.sph.c0Factor*vMax;
+    std::ostringstream flow;
+    flow << scene.sph.c0Factor << " x max(" << parts.str() << ")";
+    if (!scene.jet)
+    {
+        why << "c0 = " << c0Flow << " m/s = " << flow.str();
+        return {c0Flow, why.str()};
+    }
+
+    // c0Factor keeps flow at Mach 1/c0Factor; a jet does not flow onto
+    // what it lands on but strikes it, and a strike at v compresses the oil
+    // by strikeCompression(v, c0) whatever the factor. It lands at
+    // jetArrival on the oil or floor below, or on a flank coming towards it
+    // at Omega r_b (an involute flank's normal speed); c0 holds the faster
+    // within maxDensityVariation.
+    double flank = 0;
+    std::string flankOf;
+    for (const Gear& gear : scene.gears)
+    {
+        const double normal = std::abs(gear.omega)*gear.shape.baseRadius();
+        if (gear.shape.isCylinder() || normal <= flank) continue;
+        flank = normal;
+        flankOf = gear.name;
+    }
+    const double c0Strike = soundSpeedHolding(jetArrival + flank, scene.sph.maxDensityVariation);
+    std::ostringstream strike;
+    strike << strikeOvershoot << " x (jet " << jetArrival << " m/s";
+    if (flank > 0) strike << " + " << flankOf << " flank Omega r_b " << flank << " m/s";
+    strike << ")/maxDensityVariation " << scene.sph.maxDensityVariation << " = " << c0Strike << " m/s";
+    const double c0 = std::max(c0Flow, c0Strike);
+    why << "c0 = " << c0 << " m/s: the larger of " << flow.str() << " = " << c0Flow
+        << " m/s and the c0 that holds the jet's strike, " << strike.str();
     return {c0, why.str()};
 }
 

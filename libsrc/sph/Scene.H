@@ -62,7 +62,10 @@ struct Scene
 
 // The speed of sound, c0 = c0Factor x V_max unless the case gives c0; V_max
 // covers every velocity scale of the scene (model.md §2): gear tip speeds,
-// the jet, free fall over the fluid's height, and referenceVelocity.
+// the jet, free fall over the fluid's height, and referenceVelocity. A jet
+// also strikes what it lands on: c0 is at least the c0 that holds that
+// strike (soundSpeedHolding below; the jet after its fall plus the fastest
+// flank's normal speed).
 struct SoundSpeed
 {
     double c0;

@@ -39,11 +39,13 @@ gearsph_validation(jetOnGear validation/jetOnGear checkJetOnGear validation 300)
 # the same edits without dx/module/teeth (pool10xLong's c0 is for dx 4 mm:
 # at the paper's dx take the c0 its stop asks for). Measured at the
 # paper's dx (runValidation by hand, 2 threads): pool10xRamped passes
-# (0.95 %, 24 s); jet10xGears stops at 0.103 s, where the jet after its
-# fall (3.4 m/s) meets the teeth coming up at 2 m/s, and asks for c0 >=
-# 159 m/s; with c0Factor 48 (162 m/s) it passes (0.17 %, 35 s);
-# pool100xRamped passes (2.2 %, 9.2 min; 6,271 of the 35,811 oil
-# particles thrown out of the domain by 0.1 s, 64 squeezed out of the mesh).
+# (0.95 %, 24 s); jet10xGears passes at the c0 the jet's strike takes,
+# 129 m/s (0.26 %, 26 s; before that rule c0Factor 20 gave 68 m/s and it
+# stopped at 0.103 s asking for 159 m/s); pool100xRamped passes (2.2 %,
+# 9.2 min; 6,271 of the 35,811 oil particles thrown out of the domain by
+# 0.1 s, 64 squeezed out of the mesh);
+# jet100xGears stops at 0.158 s (c0 527 m/s, 3.5 min): oil flung off the
+# teeth at 57 m/s strikes the pinion, and the stop asks for c0 >= 1,390 m/s.
 set(stabilityGears
   system/particleGenDict dx 4e-3
   system/gearDict gears/wheel/module 8e-3
@@ -85,9 +87,9 @@ gearsph_validation(pool100xRamped oilPool checkStability stability 600 ${stabili
   system/sphDict c0Factor 20
   system/controlDict endTime 0.1
   system/controlDict writeInterval 0.01)
-# No pool: the jet onto the gears at 10x speed.
-# (c0Factor 20, as it was tested before the tutorial's became 30: 30 is for
-# the paper's dx, and CI time.)
+# No pool: the jet onto the gears at 10x speed. (c0Factor 20, as it was
+# tested before the tutorial's became 30; the jet's strike on the flanks
+# takes c0 to 129 m/s anyway: 0.19 % at the writes, 2.4 s on 2 threads.)
 gearsph_validation(jet10xGears oilJet checkStability stability 600 ${stabilityGears}
   system/sphDict settleTime 0
   system/sphDict c0Factor 20
@@ -95,7 +97,8 @@ gearsph_validation(jet10xGears oilJet checkStability stability 600 ${stabilityGe
   system/controlDict endTime 0.12
   system/controlDict writeInterval 0.02)
 # The same at 100x (wheel 1500 rpm): the jet reaches the teeth at 0.094 s,
-# then six turns of the wheel (3.8 % at the writes, 21 s on 2 threads).
+# then six turns of the wheel (c0 528 m/s from the strike on the flanks;
+# 2.4 % at the writes, 19 s on 2 threads; at 411 m/s, before, 3.8 %).
 gearsph_validation(jet100xGears oilJet checkStability stability 600 ${stabilityGears}
   system/sphDict settleTime 0
   system/sphDict c0Factor 20
