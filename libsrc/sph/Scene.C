@@ -179,7 +179,7 @@ SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles)
         }
     }
     const double gNorm = scene.g.norm();
-    double jetArrival = scene.jet ? scene.jet->speed : 0;  // where it lands
+    double jetArrival = scene.jet ? scene.jet->speed : 0;  // its speed where it lands
     if (anyFluid && gNorm > 0)
     {
         const double H = std::max(0.0, yHigh - yLow);

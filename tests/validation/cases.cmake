@@ -45,7 +45,8 @@ gearsph_validation(jetOnGear validation/jetOnGear checkJetOnGear validation 300)
 # 9.2 min; 6,271 of the 35,811 oil particles thrown out of the domain by
 # 0.1 s, 64 squeezed out of the mesh);
 # jet100xGears stops at 0.158 s (c0 527 m/s, 3.5 min): oil flung off the
-# teeth at 57 m/s strikes the pinion, and the stop asks for c0 >= 1,390 m/s.
+# teeth at 57 m/s strikes the pinion, and the stop asks for c0 >= 1,390 m/s
+# (given c0 1400 and restarted from 0.15 s, it passes: 2.2 %, 5.4 min).
 set(stabilityGears
   system/particleGenDict dx 4e-3
   system/gearDict gears/wheel/module 8e-3
