@@ -1349,6 +1349,7 @@ void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
     std::size_t squeezed = 0, expanded = 0;
     const double squeezeFrom = 0.5*scene_.sph.maxDensityVariation;
     const double rhoMin = scene_.sph.maxExpansion ? eos_.rho0*(1 - *scene_.sph.maxExpansion) : 0;
+    #pragma omp parallel for schedule(static) reduction(+: removed, squeezed, expanded)
     for (std::size_t i = 0; i < n; ++i)
     {
         if (particles.kind[i] != Kind::fluid) continue;
