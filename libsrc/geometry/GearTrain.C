@@ -82,6 +82,11 @@ double Gear::angularVelocity(double t) const
     return omega;
 }
 
+double Gear::flankNormalSpeed() const
+{
+    return shape.isCylinder() ? 0 : std::abs(omega)*shape.baseRadius();
+}
+
 double Gear::angularAcceleration(double t) const
 {
     return t >= 0 && t < rampTime ? omega/rampTime : 0;

@@ -49,6 +49,10 @@ struct Gear
     double angle(double t) const;
     double angularVelocity(double t) const;      // [rad/s]
     double angularAcceleration(double t) const;  // [rad/s^2]
+    // At full speed, how fast a flank moves along its normal [m/s]: Omega r_b
+    // all over an involute flank; 0 for a cylinder, whose surface moves
+    // along itself.
+    double flankNormalSpeed() const;
 
     // The solid's inner radius: the bore, or the rim's inside (0 for a disc).
     double innerRadius() const;

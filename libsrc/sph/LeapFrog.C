@@ -82,7 +82,7 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
     {
         eos_.c0 = kept->second;
         std::ostringstream why;
-        why << "c0 = " << eos_.c0 << " m/s (chosen by the c0Factor rule at the start of the run, "
+        why << "c0 = " << eos_.c0 << " m/s (chosen from the scene at the start of the run, "
                "kept on restart)";
         c0Reason_ = why.str();
     }

@@ -206,25 +206,20 @@ SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles)
         return {c0Flow, why.str()};
     }
 
-    // c0Factor keeps flow at Mach 1/c0Factor; a jet does not flow onto
-    // what it lands on but strikes it, and a strike at v compresses the oil
-    // by strikeCompression(v, c0) whatever the factor. It lands at
-    // jetArrival on the oil or floor below, or on a flank coming towards it
-    // at Omega r_b (an involute flank's normal speed); c0 holds the faster
-    // within maxDensityVariation.
-    double flank = 0;
-    std::string flankOf;
+    // The factor sets the Mach number of flow; a jet strikes what it lands
+    // on (strikeCompression), the oil below or a flank coming towards it.
+    double flankSpeed = 0;
+    std::string fastestFlankGear;
     for (const Gear& gear : scene.gears)
     {
-        const double normal = std::abs(gear.omega)*gear.shape.baseRadius();
-        if (gear.shape.isCylinder() || normal <= flank) continue;
-        flank = normal;
-        flankOf = gear.name;
+        if (gear.flankNormalSpeed() <= flankSpeed) continue;
+        flankSpeed = gear.flankNormalSpeed();
+        fastestFlankGear = gear.name;
     }
-    const double c0Strike = soundSpeedHolding(jetArrival + flank, scene.sph.maxDensityVariation);
+    const double c0Strike = soundSpeedHolding(jetArrival + flankSpeed, scene.sph.maxDensityVariation);
     std::ostringstream strike;
-    strike << strikeOvershoot << " x (jet " << jetArrival << " m/s";
-    if (flank > 0) strike << " + " << flankOf << " flank Omega r_b " << flank << " m/s";
+    strike << strikeOvershoot << " x (jet on landing " << jetArrival << " m/s";
+    if (flankSpeed > 0) strike << " + " << fastestFlankGear << " flank Omega r_b " << flankSpeed << " m/s";
     strike << ")/maxDensityVariation " << scene.sph.maxDensityVariation << " = " << c0Strike << " m/s";
     const double c0 = std::max(c0Flow, c0Strike);
     why << "c0 = " << c0 << " m/s: the larger of " << flow.str() << " = " << c0Flow

@@ -8,6 +8,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
 
 using namespace gearSPH;
 
@@ -18,13 +21,13 @@ constexpr double pi = 3.14159265358979323846;
 
 // A 20 deg gear of 30 teeth, module 4 mm, turning so that its flanks move
 // at flankSpeed along their normal (Omega r_b).
-Gear gearWithFlankSpeed(double flankSpeed)
+Gear gearWithFlankSpeed(double flankSpeed, const std::string& name = "wheel")
 {
     InvoluteGearParameters p;
     p.teeth = 30;
     p.module = 4e-3;
     p.pressureAngle = 20*pi/180;
-    Gear gear{"wheel", 0, InvoluteGear(p)};
+    Gear gear{name, 0, InvoluteGear(p)};
     gear.omega = flankSpeed/gear.shape.baseRadius();
     return gear;
 }
@@ -69,8 +72,8 @@ TEST(SoundSpeed, aJetOnTurningTeethTakesTheCThatHoldsItsStrike)
     const SoundSpeed c = soundSpeed(scene, jetColumn());
     EXPECT_NEAR(c.c0, 125, 1e-9);
     EXPECT_NE(c.reason.find("c0 = 125 m/s: the larger of 20 x max("), std::string::npos) << c.reason;
-    EXPECT_NE(c.reason.find("1.25 x (jet 3 m/s + wheel flank Omega r_b 2 m/s)/maxDensityVariation "
-                            "0.05 = 125 m/s"), std::string::npos) << c.reason;
+    EXPECT_NE(c.reason.find("1.25 x (jet on landing 3 m/s + wheel flank Omega r_b 2 m/s)/"
+                            "maxDensityVariation 0.05 = 125 m/s"), std::string::npos) << c.reason;
 }
 
 // Where the factor rule already gives more, it stands.
@@ -96,6 +99,25 @@ TEST(SoundSpeed, onlyAJetAndTheFlanksItMeetsSetTheStrike)
     const double tip = gear.omega*gear.shape.tipRadius();
     const SoundSpeed noJet = soundSpeed(sceneWith(20, {gear}, std::nullopt), jetColumn());
     EXPECT_NEAR(noJet.c0, 20*tip, 1e-9);
+    EXPECT_EQ(noJet.reason.rfind("c0 = ", 0), 0u) << noJet.reason;
+    EXPECT_NE(noJet.reason.find(" m/s = 20 x max(wheel tip "), std::string::npos) << noJet.reason;
+}
+
+// The fastest flank counts, in whichever order the gears come; a gear at
+// rest strikes nothing.
+TEST(SoundSpeed, theFastestFlankSetsTheStrike)
+{
+    const Gear slow = gearWithFlankSpeed(1, "slow"), fast = gearWithFlankSpeed(2, "fast"),
+               still = gearWithFlankSpeed(0, "still");
+    for (const std::vector<Gear>& gears : {std::vector<Gear>{slow, fast}, std::vector<Gear>{fast, slow}})
+    {
+        const SoundSpeed c = soundSpeed(sceneWith(20, gears, jetAt(3)), jetColumn());
+        EXPECT_NEAR(c.c0, 125, 1e-9);
+        EXPECT_NE(c.reason.find("fast flank Omega r_b 2 m/s"), std::string::npos) << c.reason;
+    }
+    const SoundSpeed atRest = soundSpeed(sceneWith(20, {still}, jetAt(3)), jetColumn());
+    EXPECT_NEAR(atRest.c0, 75, 1e-9);
+    EXPECT_EQ(atRest.reason.find("flank"), std::string::npos) << atRest.reason;
 }
 
 // Under gravity the jet lands after falling from its highest particle to
@@ -107,7 +129,7 @@ TEST(SoundSpeed, theJetStrikesAtItsSpeedAfterTheFall)
     const double arrival = std::sqrt(1 + 2*9.81*0.1);
     const SoundSpeed c = soundSpeed(scene, jetColumn());
     EXPECT_NEAR(c.c0, 1.25*(arrival + 0.5)/0.05, 1e-9);
-    EXPECT_NE(c.reason.find("jet after the fall"), std::string::npos) << c.reason;
+    EXPECT_NE(c.reason.find("jet on landing 1.7"), std::string::npos) << c.reason;
 }
 
 // A given c0 is used as given.

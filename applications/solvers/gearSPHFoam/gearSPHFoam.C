@@ -96,7 +96,7 @@ void refuseSuddenStartBeyondBound(const Case& run, const Scene& scene, const Par
             oilNear = particles.kind[i] == Kind::fluid && (particles.x[i] - gear.centre).norm() < reach;
         }
         if (!oilNear) continue;
-        const double normal = std::abs(gear.omega)*gear.shape.baseRadius();
+        const double normal = gear.flankNormalSpeed();
         const double jump = strikeCompression(normal, c0);
         if (jump <= scene.sph.maxDensityVariation) continue;
         const Dictionary gearDict = Dictionary::read(run.system("gearDict"));
