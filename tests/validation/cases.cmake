@@ -37,7 +37,8 @@ gearsph_validation(jetOnGear validation/jetOnGear checkJetOnGear validation 300)
 # finite fields, no fluid in a gear or behind a wall, density within
 # maxDensityVariation and an exact fluid balance. Full-resolution variants:
 # the same edits without dx/module/teeth (pool10xLong's c0 is for dx 4 mm:
-# at the paper's dx take the c0 its stop asks for). Measured at the
+# at the paper's dx, below, each c0 its stops ask for leads to a faster
+# splash). Measured at the
 # paper's dx (runValidation by hand, 2 threads): pool10xRamped passes
 # (0.95 %, 24 s); jet10xGears passes at the c0 the jet's strike takes,
 # 129 m/s (0.26 %, 26 s; before that rule c0Factor 20 gave 68 m/s and it
@@ -46,7 +47,11 @@ gearsph_validation(jetOnGear validation/jetOnGear checkJetOnGear validation 300)
 # 0.1 s, 64 squeezed out of the mesh);
 # jet100xGears stops at 0.158 s (c0 527 m/s, 3.5 min): oil flung off the
 # teeth at 57 m/s strikes the pinion, and the stop asks for c0 >= 1,390 m/s
-# (given c0 1400 and restarted from 0.15 s, it passes: 2.2 %, 5.4 min).
+# (given c0 1400 and restarted from 0.15 s, it passes: 2.2 %, 5.4 min);
+# pool10xLong at c0Factor 50 (98 m/s) stops at 0.520 s asking for 189 m/s,
+# given 190 from 0.5 s at 0.798 s asking for 342, given 345 from 0.75 s it
+# reaches 0.8 s: the oil squeezed out of the 2D mesh leaves faster the
+# stiffer it is (README, "Hard cases").
 set(stabilityGears
   system/particleGenDict dx 4e-3
   system/gearDict gears/wheel/module 8e-3
