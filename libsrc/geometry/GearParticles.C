@@ -30,12 +30,6 @@ constexpr int phases = 16;
 Vector2 leftNormal(const Vector2& t) { return {-t[1], t[0]}; }
 double cross(const Vector2& a, const Vector2& b) { return a[0]*b[1] - a[1]*b[0]; }
 
-Vector2 rotated(const Vector2& v, double angle)
-{
-    const double c = std::cos(angle), s = std::sin(angle);
-    return {c*v[0] - s*v[1], s*v[0] + c*v[1]};
-}
-
 double segmentDistance2(const Vector2& x, const Vector2& a, const Vector2& b)
 {
     const Vector2 e = b - a;

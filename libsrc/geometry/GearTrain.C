@@ -23,12 +23,6 @@ std::string str(double v, int precision = 6)
     return s.str();
 }
 
-Vector2 rotated(const Vector2& v, double angle)
-{
-    const double c = std::cos(angle), s = std::sin(angle);
-    return {c*v[0] - s*v[1], s*v[0] + c*v[1]};
-}
-
 // A FatalError's report, printed as a warning: same place, same form.
 void warn(const Dictionary& dict, const std::string& key,
           const std::string& message, const std::string& hint = {})

@@ -21,6 +21,7 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
 #include <string>
 #include <utility>
 #include <vector>
@@ -29,6 +30,13 @@ namespace gearSPH
 {
 
 using Vector2 = Eigen::Vector2d;
+
+// v turned counter-clockwise by angle [rad].
+inline Vector2 rotated(const Vector2& v, double angle)
+{
+    const double c = std::cos(angle), s = std::sin(angle);
+    return {c*v[0] - s*v[1], s*v[0] + c*v[1]};
+}
 
 struct InvoluteGearParameters
 {
