@@ -3,6 +3,7 @@
 #include "dictionary/FatalError.H"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -442,43 +443,29 @@ void LeapFrog::forEachFluidNeighbour(const ParticleSet& particles, std::size_t a
 template<class Each>
 void LeapFrog::forEachFluidByStrip(const ParticleSet& particles, Each&& f)
 {
-    const int strips = static_cast<int>(strips_.size()) - 1;
-    const int phases = stripPhases_;
-    #pragma omp parallel
+    const int phases = stripPhases_, shares = stripShareThreads_;
+    // A team smaller than the shares (OMP_DYNAMIC) takes the missing
+    // threads' shares as it takes any other's.
+    #pragma omp parallel num_threads(shares)
     {
-        int thread = 0, threads = 1;
+        int thread = 0;
 #ifdef _OPENMP
         thread = omp_get_thread_num();
-        threads = omp_get_num_threads();
 #endif
-        // Each thread owns the strips of an equal share of each phase's
-        // work, bottom to top: about the same particles in every pass and
-        // step, so that they stay in its own cache (all handed out one by
-        // one, strips moved between the cores' caches on every pass). It
-        // takes its own from the bottom; done, it takes the others' from
-        // their top, so that a slow core or costly strips keep no thread
-        // waiting at the barrier. (On this VM one core ran at two thirds
-        // of the other's speed for minutes at a time; on fixed shares two
-        // threads then ran the pool 1.3 times as fast as one, where two
+        // Each thread owns a share of each phase's strips (weighStrips),
+        // bottom to top: about the same particles in every pass and step,
+        // so that they stay in its own cache (all handed out one by one,
+        // strips moved between the cores' caches on every pass). It takes
+        // its own from the bottom; done, it takes the others' from their
+        // top, so that a slow core or costly strips keep no thread waiting
+        // at the barrier. (On this VM one core ran at two thirds of the
+        // other's speed for minutes at a time; on fixed shares two threads
+        // then ran the pool 1.3 times as fast as one, where two
         // single-threaded copies at once ran 1.7 times as fast.)
         #pragma omp single
+        for (std::size_t k = 0; k < stripShares_.size(); ++k)
         {
-            if (stripClaims_.size() != static_cast<std::size_t>(phases*threads))
-            {
-                stripClaims_ = std::vector<std::atomic<std::uint64_t>>(phases*threads);
-            }
-            for (int phase = 0; phase < phases; ++phase)
-            {
-                const std::uint64_t count = (strips - phase + phases - 1)/phases;
-                std::uint64_t j = 0;
-                for (int t = 0; t < threads; ++t)
-                {
-                    const std::uint64_t first = j;
-                    const std::size_t to = phaseWork_[phase]*(t + 1)/threads;
-                    while (j < count && (t == threads - 1 || stripWorkBefore_[phase + j*phases] < to)) ++j;
-                    stripClaims_[phase*threads + t].store(first | j << 32, std::memory_order_relaxed);
-                }
-            }
+            stripClaims_[k].store(stripShares_[k], std::memory_order_relaxed);
         }
         // Strip j of the phase from range r: its lowest if `own`, else its
         // highest; -1 once the range is empty.
@@ -498,9 +485,9 @@ void LeapFrog::forEachFluidByStrip(const ParticleSet& particles, Each&& f)
         };
         for (int phase = 0; phase < phases; ++phase)
         {
-            for (int k = 0; k < threads; ++k)
+            for (int k = 0; k < shares; ++k)
             {
-                std::atomic<std::uint64_t>& range = stripClaims_[phase*threads + (thread + k)%threads];
+                std::atomic<std::uint64_t>& range = stripClaims_[phase*shares + (thread + k)%shares];
                 for (std::int64_t j; (j = claim(range, k == 0)) >= 0;)
                 {
                     const int s = phase + static_cast<int>(j)*phases;
@@ -520,13 +507,38 @@ template<class Weight>
 void LeapFrog::weighStrips(Weight&& weight)
 {
     const std::size_t strips = strips_.size() - 1;
-    stripWorkBefore_.resize(strips);
-    phaseWork_.assign(stripPhases_, 0);
+    const int phases = stripPhases_;
+#ifdef _OPENMP
+    stripShareThreads_ = omp_get_max_threads();
+#endif
+    const int threads = stripShareThreads_;
+    stripWork_.resize(strips);
+    std::array<std::size_t, 3> phaseWork{};
     for (std::size_t s = 0; s < strips; ++s)
     {
-        std::size_t& phase = phaseWork_[s % stripPhases_];
-        stripWorkBefore_[s] = phase;
-        phase += weight(strips_[s], strips_[s + 1]);
+        stripWork_[s] = weight(strips_[s], strips_[s + 1]);
+        phaseWork[s % phases] += stripWork_[s];
+    }
+    // Thread t's share of a phase: its strips from the first whose work
+    // before it (in the phase) reaches t/threads of the phase's, to the
+    // next thread's first; the last thread takes the rest.
+    stripShares_.resize(phases*threads);
+    if (stripClaims_.size() != stripShares_.size())
+    {
+        stripClaims_ = std::vector<std::atomic<std::uint64_t>>(stripShares_.size());
+    }
+    for (int phase = 0; phase < phases; ++phase)
+    {
+        std::uint64_t j = 0, first = 0;
+        std::size_t before = 0;
+        int t = 0;
+        auto endShare = [&] { stripShares_[phase*threads + t++] = first | j << 32; first = j; };
+        for (std::size_t s = phase; s < strips; s += phases, ++j)
+        {
+            while (t < threads - 1 && before >= phaseWork[phase]*(t + 1)/threads) endShare();
+            before += stripWork_[s];
+        }
+        while (t < threads) endShare();
     }
 }
 

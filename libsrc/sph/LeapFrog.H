@@ -328,15 +328,17 @@ private:
     // first particle to its last (the packed lists rely on that).
     std::vector<std::size_t> strips_;  // strip k is [strips_[k], strips_[k + 1])
     int stripPhases_ = 2;
-    // The work of the strips of strip k's phase before it, and each
-    // phase's (by their fluid, then, once the candidates are listed, by
-    // their pairs). stripClaims_[phase*threads + thread]: the strips (by
-    // their place j in the phase) of that thread's share of the phase's
-    // work not yet taken, [lo, hi) packed as lo | hi << 32. Which thread
-    // takes a strip changes no sum: their order is the strips' and phases'.
-    std::vector<std::size_t> stripWorkBefore_;
-    std::vector<std::size_t> phaseWork_;
+    // Each strip's work (its fluid, then, once the candidates are listed,
+    // its pairs), and stripShares_[phase*stripShareThreads_ + thread]: the
+    // strips (by their place j in the phase) of that thread's equal share
+    // of the phase's work, [lo, hi) packed as lo | hi << 32, set at each
+    // weighing; stripClaims_: what of each share a pass has not yet taken.
+    // Which thread takes a strip changes no sum: their order is the strips'
+    // and phases'.
+    std::vector<std::size_t> stripWork_;
+    std::vector<std::uint64_t> stripShares_;
     std::vector<std::atomic<std::uint64_t>> stripClaims_;
+    int stripShareThreads_ = 1;
     template<class Weight>
     void weighStrips(Weight&& weight);  // weight(begin, end) of a strip
     template<class Each>
