@@ -438,6 +438,9 @@ std::vector<Gear> readGears(const Dictionary& gearDict)
             g.temperature = d.getPositive("temperature");            // [K]
         }
 
+        if (d.found("faceWidth")) g.faceWidth = d.getPositive("faceWidth");   // [m]
+        else if (partner) g.faceWidth = partner->faceWidth;
+
         // Solid: a disc, or a rim of given thickness, optionally with a bore.
         g.boreRadius = nonNegativeOrDefault(d, "bore", 0.0);         // [m] radius
         g.rimThickness = nonNegativeOrDefault(d, "rim", 0.0);        // [m] below the root circle

@@ -39,6 +39,15 @@ const char* const fluidAtStartKey = "fluidAtStart";
 const char* const squeezedKey = "squeezedOutOfMesh";
 // Of them, splash clumps expanded beyond sphDict maxExpansion.
 const char* const expandedKey = "expandedBeyondBound";
+// Of them, particles the axial leak left with less than a tenth of the
+// lattice's mass.
+const char* const emptiedKey = "emptiedByAxialLeak";
+// The fluid's mass at t = 0 [kg/m], the mass and heat content [J/m] the
+// axial leak has taken since, and the pool's surface it leaks against.
+const char* const fluidMassAtStartKey = "fluidMassAtStart";
+const char* const leakedMassKey = "axialLeak.mass";
+const char* const leakedHeatKey = "axialLeak.heat";
+const char* const poolSurfaceKey = "axialLeak.poolSurface";
 // Fluid put back out of the gears since t = 0, and the deepest it had gone.
 const char* const returnedKey = "returnedFromGears";
 const char* const deepestReturnKey = "deepestReturnFromGears";
@@ -101,6 +110,27 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
     {
         if (scene.sph.periodicity.periodic[d]) gHydrostatic_[d] = 0;
     }
+    axialLeak_ = std::count_if(scene.gears.begin(), scene.gears.end(),
+                               [](const Gear& g) { return g.faceWidth.has_value(); }) >= 2;
+    if (axialLeak_)
+    {
+        // The log's axial leak line from the start, 0 until oil leaks.
+        state.extra.emplace(leakedMassKey, 0.0);
+        state.extra.emplace(leakedHeatKey, 0.0);
+        // The surface the leak's outside pressure is measured from is the
+        // start's, so that a restart leaks exactly as the run would have.
+        const auto surface = state.extra.find(poolSurfaceKey);
+        if (surface != state.extra.end()) poolSurface_ = surface->second;
+        else if (state.index == 0 && (poolSurface_ = restingSurface(particles)))
+            state.extra[poolSurfaceKey] = *poolSurface_;
+        else if (state.index > 0 && restingSurface(particles))
+        {
+            throw FatalError("the time state at t = " + std::to_string(state.value)
+                             + " holds no pool surface for the axial leak (it was written by a run "
+                             "without faceWidth in system/gearDict)",
+                             {}, "start from 0 with faceWidth, or restart without it");
+        }
+    }
     if (scene.sph.domainMin)
     {
         domainMin_ = *scene.sph.domainMin;
@@ -135,24 +165,34 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
 const Vector2& LeapFrog::domainMin() const { return domainMin_; }
 const Vector2& LeapFrog::domainMax() const { return domainMax_; }
 
-void LeapFrog::initialiseHydrostatic(ParticleSet& particles) const
+// One free surface for all resting fluid: fluid under a gear is connected
+// to the pool around it, so a column-by-column surface would leave it
+// without its pressure.
+std::optional<double> LeapFrog::restingSurface(const ParticleSet& particles) const
 {
     const double gNorm = gHydrostatic_.norm();
-    if (gNorm == 0) return;
+    if (gNorm == 0) return std::nullopt;
     const Vector2 up = -gHydrostatic_/gNorm;
-    // One free surface for all resting fluid, half a spacing above its top
-    // particle: fluid under a gear is connected to the pool around it, so a
-    // column-by-column surface would leave it without its pressure.
-    double surface = -std::numeric_limits<double>::max();
+    std::optional<double> surface;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         if (particles.kind[i] != Kind::fluid || particles.v[i].squaredNorm() > 0) continue;
-        surface = std::max(surface, particles.x[i].dot(up) + 0.5*scene_.dx);
+        surface = std::max(surface.value_or(-std::numeric_limits<double>::max()),
+                           particles.x[i].dot(up) + 0.5*scene_.dx);
     }
+    return surface;
+}
+
+void LeapFrog::initialiseHydrostatic(ParticleSet& particles) const
+{
+    const std::optional<double> surface = restingSurface(particles);
+    if (!surface) return;
+    const double gNorm = gHydrostatic_.norm();
+    const Vector2 up = -gHydrostatic_/gNorm;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         if (particles.kind[i] != Kind::fluid || particles.v[i].squaredNorm() > 0) continue;
-        const double depth = surface - particles.x[i].dot(up);
+        const double depth = *surface - particles.x[i].dot(up);
         particles.rho[i] = eos_.density(eos_.rho0*gNorm*depth);
     }
 }
@@ -1082,6 +1122,21 @@ void LeapFrog::requestWallLoad()
 void recordFluidAtStart(const ParticleSet& particles, TimeState& state)
 {
     state.extra[fluidAtStartKey] = static_cast<double>(particles.count(Kind::fluid));
+    double mass = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] == Kind::fluid) mass += particles.mass[i];
+    }
+    state.extra[fluidMassAtStartKey] = mass;
+}
+
+std::optional<AxialLeak> axialLeak(const TimeState& state)
+{
+    const auto mass = state.extra.find(leakedMassKey);
+    if (mass == state.extra.end()) return std::nullopt;
+    const auto start = state.extra.find(fluidMassAtStartKey);
+    return AxialLeak{mass->second, state.extra.at(leakedHeatKey),
+                     start == state.extra.end() ? 0.0 : start->second};
 }
 
 std::optional<FluidBalance> fluidBalance(const ParticleSet& particles, const TimeState& state)
@@ -1114,7 +1169,8 @@ std::vector<FluidRemoval> fluidRemovals(const TimeState& state)
 {
     std::vector<FluidRemoval> found;
     for (const auto& [why, key] : {std::pair{"squeezed out of the mesh", squeezedKey},
-                                   std::pair{"removed as expanded beyond maxExpansion", expandedKey}})
+                                   std::pair{"removed as expanded beyond maxExpansion", expandedKey},
+                                   std::pair{"emptied by the axial leak", emptiedKey}})
     {
         const auto count = state.extra.find(key);
         if (count != state.extra.end()) found.push_back({why, count->second});
@@ -1236,7 +1292,9 @@ void LeapFrog::moveSolids(ParticleSet& particles, double t) const
 // particles' pressure cannot always hold a fluid particle out (it is pushed
 // by the fluid behind it and by both flanks at once). Such a particle is put
 // back on the outline where it went in, with the gear's velocity there plus
-// its own tangential slip: a collision with the tooth, without bounce.
+// its own tangential slip: a collision with the tooth, without bounce. With
+// the axial leak, one that lands in the other gear has no room left between
+// the teeth: it has gone out axially (removeEscaped takes it).
 void LeapFrog::returnFluidFromGears(ParticleSet& particles, double t)
 {
     diagnostics_.returnedThisStep = 0;
@@ -1246,6 +1304,7 @@ void LeapFrog::returnFluidFromGears(ParticleSet& particles, double t)
     const double outside = 1e-3*scene_.dx;
     std::size_t returned = 0;
     double deepest = 0;
+    if (axialLeak_) sealed_.assign(n, 0);
     #pragma omp parallel for schedule(static) reduction(+:returned) reduction(max:deepest)
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -1271,6 +1330,10 @@ void LeapFrog::returnFluidFromGears(ParticleSet& particles, double t)
             const double inward = relative.dot(normal);
             if (inward < 0) relative -= inward*normal;
             particles.v[i] = wall + relative;
+            for (std::size_t other = 0; axialLeak_ && other < scene_.gears.size(); ++other)
+            {
+                if (other != g && gearSolids_[other].contains(particles.x[i], t)) sealed_[i] = 1;
+            }
             break;
         }
     }
@@ -1333,23 +1396,140 @@ void LeapFrog::feedJet(ParticleSet& particles, TimeState& state, double dt)
     if (diagnostics_.insertedThisStep > 0) neighboursWanted_ = true;
 }
 
-// A 2D model has no way out for oil sealed in a pocket that two meshing
-// teeth close (in the gearbox it leaves axially, across the face width).
-// Such a particle, compressed past half the stop bound with particles of
-// both gears within reach, is taken out as squeezed out of the mesh and
-// counted; oil that can flow away (into a pool) never gets so compressed.
-bool LeapFrog::squeezedBetweenGears(const ParticleSet& particles, std::size_t a) const
+template<class EachFluid>
+std::pair<int, int> LeapFrog::gearsWithinReach(const ParticleSet& particles, std::size_t a,
+                                               EachFluid&& eachFluid) const
 {
     const double support2 = kernel_.support()*kernel_.support();
-    int firstGear = -1;
-    bool twoGears = false;
+    std::pair<int, int> gears{-1, -1};
     cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
     {
-        if (twoGears || particles.kind[b] != Kind::gear || r.squaredNorm() >= support2) return;
-        if (firstGear < 0) firstGear = particles.body[b];
-        else if (particles.body[b] != firstGear) twoGears = true;
+        const double r2 = r.squaredNorm();
+        if (r2 >= support2) return;
+        if (particles.kind[b] == Kind::fluid) eachFluid(b, r2);
+        if (gears.second >= 0 || particles.kind[b] != Kind::gear) return;
+        if (gears.first < 0) gears.first = particles.body[b];
+        else if (particles.body[b] != gears.first) gears.second = particles.body[b];
     });
-    return twoGears;
+    return gears;
+}
+
+// Without the axial leak a 2D model has no way out for oil sealed in a
+// pocket that two meshing teeth close (in the gearbox it leaves axially,
+// across the face width). Such a particle, compressed past half the stop
+// bound with particles of both gears within reach, is taken out as
+// squeezed out of the mesh and counted; oil that can flow away (into a
+// pool) never gets so compressed.
+bool LeapFrog::squeezedBetweenGears(const ParticleSet& particles, std::size_t a) const
+{
+    return gearsWithinReach(particles, a, [](std::size_t, double) {}).second >= 0;
+}
+
+double LeapFrog::outsidePressure(const Vector2& x) const
+{
+    if (!poolSurface_) return eos_.background;
+    const double gNorm = gHydrostatic_.norm();
+    const double depth = *poolSurface_ + x.dot(gHydrostatic_)/gNorm;
+    return eos_.background + eos_.rho0*gNorm*std::max(depth, 0.0);
+}
+
+std::optional<double> LeapFrog::leakedDensity(const ParticleSet& particles, std::size_t a,
+                                              double dt) const
+{
+    // Only oil between two gears' tip circles can be sealed by their teeth:
+    // a cheap test before the neighbour search.
+    int near = 0;
+    for (const Gear& gear : scene_.gears)
+    {
+        const double reach = gear.shape.tipRadius() + kernel_.support();
+        near += gear.faceWidth && (particles.x[a] - gear.centre).squaredNorm() < reach*reach;
+    }
+    if (near < 2) return std::nullopt;
+    // The pocket's pressure drives the flow, not one particle's: the
+    // fluid's kernel average (Shepard; each particle's own, noisier, stopped
+    // the paper-speed pools sooner: README, "Hard cases").
+    double sumPW = 0, sumW = 0;
+    const auto [first, second] = gearsWithinReach(particles, a, [&](std::size_t j, double r2)
+    {
+        const double vw = particles.mass[j]/particles.rho[j]*kernel_.w(std::sqrt(r2));
+        sumPW += vw*particles.p[j];
+        sumW += vw;
+    });
+    if (second < 0) return std::nullopt;
+    const std::optional<double>& b1 = scene_.gears[first].faceWidth;
+    const std::optional<double>& b2 = scene_.gears[second].faceWidth;
+    if (!b1 || !b2) return std::nullopt;
+    const double b = std::min(*b1, *b2);
+    const double pOut = outsidePressure(particles.x[a]);
+    const double excess = sumPW/sumW - pOut;
+    const double rho = particles.rho[a];
+    const double rhoOut = eos_.density(pOut);
+    // Never past the outside's density (the leak only relieves): out of a
+    // closing pocket, into an opening one, exact for the step's rate.
+    const double rate = 2*std::sqrt(2*std::abs(excess)/rho)/b;
+    if (excess > 0 && rho > rhoOut) return std::max(rhoOut, rho*std::exp(-rate*dt));
+    if (excess < 0 && rho < rhoOut) return std::min(rhoOut, rho*std::exp(rate*dt));
+    return std::nullopt;
+}
+
+std::size_t LeapFrog::leakAxially(ParticleSet& particles, double dt)
+{
+    const std::size_t n = particles.size();
+    leaked_.assign(n, 0.0);
+    leakedDensity_.assign(n, 0.0);
+    massBeforeLeak_.resize(n);
+    std::size_t leaking = 0;
+    // Every pocket's pressure from the densities before any leak of the
+    // step; then each particle's own.
+    #pragma omp parallel for schedule(static) reduction(+: leaking)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (particles.kind[i] != Kind::fluid) continue;
+        if (const std::optional<double> rho = leakedDensity(particles, i, dt))
+        {
+            leakedDensity_[i] = *rho;
+            ++leaking;
+        }
+    }
+    if (leaking == 0) return 0;
+    #pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (leakedDensity_[i] == 0) continue;
+        const double kept = leakedDensity_[i]/particles.rho[i];
+        massBeforeLeak_[i] = particles.mass[i];
+        particles.mass[i] *= kept;
+        leaked_[i] = massBeforeLeak_[i] - particles.mass[i];
+        particles.rho[i] = leakedDensity_[i];
+        particles.p[i] = eos_.pressure(particles.rho[i]);
+    }
+    return leaking;
+}
+
+std::string LeapFrog::axialLeakReason() const
+{
+    std::vector<const Gear*> toothed;
+    for (const Gear& gear : scene_.gears) if (!gear.shape.isCylinder()) toothed.push_back(&gear);
+    if (toothed.size() < 2) return "";
+    if (!axialLeak_)
+    {
+        return "No axial leak: no two gears have a faceWidth in system/gearDict, so oil sealed "
+               "between meshing teeth can only be squeezed out in the plane";
+    }
+    std::ostringstream why;
+    why << "Axial leak: oil within reach of two gears flows across the narrower faceWidth (";
+    bool firstGear = true;
+    for (const Gear& gear : scene_.gears)
+    {
+        if (!gear.faceWidth) continue;
+        why << (firstGear ? "" : ", ") << gear.name << " " << *gear.faceWidth << " m";
+        firstGear = false;
+    }
+    why << ") at sqrt(2 |p - p_out|/rho) through both ends, out where p > p_out, in where "
+           "p < p_out; p_out is ";
+    if (poolSurface_) why << "the pool's hydrostatic pressure below its surface at height " << *poolSurface_ << " m";
+    else why << "the ambient (no pool)";
+    return why.str();
 }
 
 void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
@@ -1358,10 +1538,14 @@ void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
     remove_.assign(n, 0);
     std::size_t removed = 0;
     const Periodicity& periodic = scene_.sph.periodicity;
-    std::size_t squeezed = 0, expanded = 0;
+    std::size_t squeezed = 0, expanded = 0, emptied = 0;
     const double squeezeFrom = 0.5*scene_.sph.maxDensityVariation;
     const double rhoMin = scene_.sph.maxExpansion ? eos_.rho0*(1 - *scene_.sph.maxExpansion) : 0;
-    #pragma omp parallel for schedule(static) reduction(+: removed, squeezed, expanded)
+    // A particle the leak has nearly emptied weighs next to nothing in its
+    // neighbours' sums: it goes, and what it held counts as leaked, as does
+    // what a particle sealed between the teeth held.
+    const double massMin = axialLeak_ ? 0.1*eos_.rho0*scene_.dx*scene_.dx : 0;
+    #pragma omp parallel for schedule(static) reduction(+: removed, squeezed, expanded, emptied)
     for (std::size_t i = 0; i < n; ++i)
     {
         if (particles.kind[i] != Kind::fluid) continue;
@@ -1373,10 +1557,15 @@ void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
                 remove_[i] = 1;
             }
         }
-        if (!remove_[i] && particles.rho[i] > eos_.rho0*(1 + squeezeFrom)
+        if (!remove_[i] && !axialLeak_ && particles.rho[i] > eos_.rho0*(1 + squeezeFrom)
             && squeezedBetweenGears(particles, i))
         {
             remove_[i] = 1;
+            ++squeezed;
+        }
+        if (!remove_[i] && i < sealed_.size() && sealed_[i])
+        {
+            remove_[i] = 2;
             ++squeezed;
         }
         if (!remove_[i] && particles.rho[i] < rhoMin)
@@ -1384,12 +1573,27 @@ void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
             remove_[i] = 1;
             ++expanded;
         }
-        removed += remove_[i];
+        if (!remove_[i] && particles.mass[i] < massMin)
+        {
+            remove_[i] = 2;
+            ++emptied;
+        }
+        removed += remove_[i] != 0;
     }
     diagnostics_.removedThisStep = removed;
     diagnostics_.squeezedThisStep = squeezed;
     if (squeezed > 0) state.extra[squeezedKey] += squeezed;
     if (expanded > 0) state.extra[expandedKey] += expanded;
+    if (emptied > 0) state.extra[emptiedKey] += emptied;
+    if (axialLeak_ && squeezed + emptied > 0)
+    {
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (remove_[i] != 2) continue;
+            state.extra[leakedMassKey] += particles.mass[i];
+            state.extra[leakedHeatKey] += particles.mass[i]*scene_.oil.Cp*particles.T[i];
+        }
+    }
     if (removed == 0) return;
     particles.removeIf(remove_);
     neighboursWanted_ = true;
@@ -1441,6 +1645,7 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
         if (!settling || settling_[i]) particles.rho[i] += dt*fields_.drhodt[i];
         particles.p[i] = eos_.pressure(particles.rho[i]);
     }
+    const std::size_t leakingParticles = axialLeak_ && !settling ? leakAxially(particles, dt) : 0;
     const auto t2 = Clock::now();
     extrapolateToSolids(particles, time_);
     if (strainRateViscosity_) computeVorticity(particles);
@@ -1457,10 +1662,23 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
             if (particles.kind[i] != Kind::fluid) continue;
             particles.rho[i] = rhoAtStepStart_[i];
             particles.p[i] = eos_.pressure(particles.rho[i]);
+            if (leakingParticles > 0 && leakedDensity_[i] != 0) particles.mass[i] = massBeforeLeak_[i];
         }
         if (heatElapsed == state.extra.end()) state.extra.erase(heatElapsedKey);
         else heatElapsed->second = heatElapsedAtStart;
         throw;
+    }
+    // Added up in particle order, the same on any number of threads.
+    if (leakingParticles > 0)
+    {
+        double mass = 0, heat = 0;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            mass += leaked_[i];
+            heat += leaked_[i]*scene_.oil.Cp*particles.T[i];
+        }
+        state.extra[leakedMassKey] += mass;
+        state.extra[leakedHeatKey] += heat;
     }
     const auto t4 = Clock::now();
     timings_.neighbours += seconds(t0, t1);

@@ -9,7 +9,9 @@
 //   solids          pressure, density and no-slip velocity extrapolated
 //                   from the fluid onto wall and gear particles
 //   time step       acoustic, viscous, force and conduction limits
-//   density         continuity + density diffusion, then rho and p
+//   density         continuity + density diffusion, then rho and p; oil
+//                   sealed between meshing teeth leaks axially (gearDict
+//                   faceWidth)
 //   solids          (after the density: they mirror the new pressure)
 //   rates           momentum, heat, gear loads
 //   update          v, T, then x from the new v; move the gears; feed the
@@ -33,6 +35,7 @@
 #include <cstdint>
 #include <string>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace gearSPH
@@ -53,17 +56,27 @@ struct GearLoad
 // Every fluid particle accounted for since t = 0, from the counters the
 // integrator keeps in the time state: at t = 0 + inserted (jet rows) -
 // removed (left the domain, squeezed out of the mesh, expanded beyond
-// sphDict maxExpansion) = present.
+// sphDict maxExpansion, emptied by the axial leak) = present.
 struct FluidBalance
 {
     double atStart = 0, inserted = 0, removed = 0, present = 0;
     double imbalance() const { return atStart + inserted - removed - present; }
 };
-// Records the fluid present as the balance's start (at t = 0, after any
-// settling).
+// Records the fluid present (and its mass) as the balance's start (at
+// t = 0, after any settling).
 void recordFluidAtStart(const ParticleSet& particles, TimeState& state);
 // Nothing for a state written before the start was recorded.
 std::optional<FluidBalance> fluidBalance(const ParticleSet& particles, const TimeState& state);
+
+// The net oil that has left the 2D plane across the gears' face width since
+// t = 0, out less in (from the time state's counters; with the leak only).
+struct AxialLeak
+{
+    double mass = 0;         // [kg/m]
+    double heat = 0;         // [J/m] the heat content it took, sum dm Cp T
+    double massAtStart = 0;  // [kg/m] the fluid's at t = 0 (0: not recorded)
+};
+std::optional<AxialLeak> axialLeak(const TimeState& state);
 
 // Fluid put back out of solids since t = 0 (from the time state's counters):
 // one entry for the gears and one for the tank walls, where any was.
@@ -147,6 +160,11 @@ public:
 
     // Sets resting fluid to the hydrostatic density (t = 0 only).
     void initialiseHydrostatic(ParticleSet& particles) const;
+    // The free surface of the resting fluid along -g, half a spacing above
+    // its top particle; nothing without gravity or resting fluid.
+    std::optional<double> restingSurface(const ParticleSet& particles) const;
+    // How the axial leak is set up, for the log ("" without two gears).
+    std::string axialLeakReason() const;
     // Places the gears at state.value and sets their velocities; wraps
     // periodic positions. Called once before the first step.
     void prepare(ParticleSet& particles, const TimeState& state) const;
@@ -229,7 +247,37 @@ private:
     void returnFluidFromTankWalls(ParticleSet& particles, double dt);
     void feedJet(ParticleSet& particles, TimeState& state, double dt);
     void removeEscaped(ParticleSet& particles, TimeState& state);
+    // The first two gears (bodies) with a particle within the support of
+    // fluid particle a, -1 for each not found; eachFluid(b, r^2) for the
+    // fluid within it, in the same search.
+    template<class EachFluid>
+    std::pair<int, int> gearsWithinReach(const ParticleSet& particles, std::size_t a,
+                                         EachFluid&& eachFluid) const;
     bool squeezedBetweenGears(const ParticleSet& particles, std::size_t a) const;
+    // The axial leak (gearDict faceWidth): oil within reach of two gears at
+    // a pressure other than the oil's outside the gear faces flows through
+    // both ends of the face at Bernoulli's speed u = sqrt(2 |p - p_out|/rho):
+    // dm/dt = -+m 2u/b, b the narrower face; out of a closing pocket, into
+    // an opening one (in 2D its oil would otherwise be flung out of the
+    // first and sucked into the second in the plane). The particle keeps
+    // its volume, so rho changes with m, never past the outside's. Returns
+    // how many particles leaked, their masses taken in leaked_ (negative:
+    // taken in).
+    std::size_t leakAxially(ParticleSet& particles, double dt);
+    // Fluid particle a's density after the step's leak, if it leaks.
+    std::optional<double> leakedDensity(const ParticleSet& particles, std::size_t a, double dt) const;
+    // The pressure at the gears' faces at x: the pool's hydrostatic pressure
+    // below its surface (at t = 0, kept in the time state), the ambient
+    // above it.
+    double outsidePressure(const Vector2& x) const;
+    bool axialLeak_ = false;  // two gears have a faceWidth
+    std::optional<double> poolSurface_;  // along -g [m]
+    std::vector<double> leaked_;  // this step's per fluid particle [kg/m]
+    std::vector<double> leakedDensity_;  // 0: not leaking this step
+    std::vector<double> massBeforeLeak_;  // to undo a step whose rates are not finite
+    // With the leak: fluid the returns from the gears could not place
+    // outside them all this step (returnFluidFromGears).
+    std::vector<char> sealed_;
     // A solid particle's angular velocity and acceleration (0 but for a
     // turning gear).
     double solidOmega(const ParticleSet& particles, std::size_t i, double t) const;

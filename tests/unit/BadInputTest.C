@@ -416,6 +416,8 @@ std::vector<BadCase> badCases()
      set(gd, "gears/wheel/pressureAngel", "20"), {}, gd, {"unknown keyword 'pressureAngel'"}},
     {"gearDictBoreReachesRoot", Base::gears, "particleGen", set(gd, "gears/wheel/bore", "0.2"),
      {}, gd, {"bore", "reaches its root circle"}},
+    {"gearDictZeroFaceWidthInSolver", Base::gears, "gearSPHFoam",
+     set(gd, "gears/wheel/faceWidth", "0"), {}, gd, {"'faceWidth' must be positive"}},
     {"gearDictMisspeltGears", Base::gears, "particleGen",
      [=](P c) { replaceIn(c/gd, R"(\ngears\b)", "\ngear"); }, {}, gd,
      {"missing required sub-dictionary 'gears'"}},

@@ -288,6 +288,27 @@ TEST(GearTrain, rejectsABoreThatReachesTheRoot)
     EXPECT_NE(e.find("root circle"), std::string::npos) << e;
 }
 
+// faceWidth: the pinion takes its partner's unless it gives its own; absent
+// on both, neither has one (no axial leak); it must be positive.
+TEST(GearTrain, faceWidthIsInheritedFromThePartnerAndMustBePositive)
+{
+    std::vector<Gear> gears = read(replace(paperPair, "temperature 333;\n    }\n    pinion",
+                                           "temperature 333; faceWidth 0.04;\n    }\n    pinion"));
+    ASSERT_EQ(gears.size(), 2u);
+    EXPECT_EQ(gears[0].faceWidth, 0.04);
+    EXPECT_EQ(gears[1].faceWidth, 0.04);
+    gears = read(replace(replace(paperPair, "temperature 333;\n    }\n    pinion",
+                                 "temperature 333; faceWidth 0.04;\n    }\n    pinion"),
+                         "meshWith    wheel;", "meshWith wheel; faceWidth 0.03;"));
+    EXPECT_EQ(gears[1].faceWidth, 0.03);
+    gears = read(paperPair);
+    EXPECT_FALSE(gears[0].faceWidth.has_value());
+    EXPECT_FALSE(gears[1].faceWidth.has_value());
+    const std::string e = readError(replace(paperPair, "temperature 333;\n    }\n    pinion",
+                                            "temperature 333; faceWidth -0.04;\n    }\n    pinion"));
+    EXPECT_NE(e.find("'faceWidth' must be positive"), std::string::npos) << e;
+}
+
 // ------------------------------------------------------------ plain cylinders
 
 TEST(GearTrain, radiusInsteadOfTeethMakesAPlainCylinder)

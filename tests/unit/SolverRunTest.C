@@ -255,6 +255,21 @@ fs::path copyOf(const fs::path& from, const std::string& name)
 fs::path hydrostatic(const std::string& name) { return copyOf(hydrostaticTemplate(), name); }
 fs::path gearPair(const std::string& name) { return copyOf(gearTemplate(), name); }
 
+// The gear pair started at ten times its speed with a faceWidth: the
+// sudden start's strikes seal oil between the teeth, and 0.09 % of it
+// leaks axially, net, by t = 4 ms (c0 50 m/s, as the sudden-start refusal
+// asks).
+fs::path leakingGearPair(const std::string& name)
+{
+    const fs::path c = gearPair(name);
+    setEntry(c/"system/gearDict", "gears/wheel/speed", "150");
+    setEntry(c/"system/gearDict", "gears/wheel/faceWidth", "0.04");
+    setEntry(c/"system/sphDict", "c0", "50");
+    setEntry(c/"system/controlDict", "endTime", "4e-3");
+    setEntry(c/"system/controlDict", "writeInterval", "2e-3");
+    return c;
+}
+
 fs::path controlDict(const fs::path& c) { return c/"system/controlDict"; }
 
 // The sound speed given rather than derived from the particles (see
@@ -1036,6 +1051,32 @@ TEST(SolverRun, aCompressionStopWhoseHeatCannotBeBroughtUpToDateWritesTheStateIt
     EXPECT_NE(lastGoodStateOf(c, stopped.log), "") << stopped.log;
 }
 
+// The middle of the meshing gap of gearPair's gears at t = 0 (the tip
+// clearance on the line of centres, narrower than dx), or as far from the
+// wheel's centre on its other side, within reach of the wheel alone.
+Vector2 meshGapOrBeyond(const Scene& scene, bool inTheGap)
+{
+    const Gear& wheel = scene.gears[0];
+    const Gear& pinion = scene.gears[1];
+    const GearSolid wheelSolid(wheel, 4*scene.dx), pinionSolid(pinion, 4*scene.dx);
+    // The gap along the line of centres: outside both gears.
+    const Vector2 along = (pinion.centre - wheel.centre).normalized();
+    double gapFrom = -1, gapTo = -1;
+    for (double s = wheel.shape.rootRadius(); s < (pinion.centre - wheel.centre).norm(); s += 1e-5)
+    {
+        const Vector2 x = wheel.centre + s*along;
+        const bool outside = !wheelSolid.contains(x, 0) && !pinionSolid.contains(x, 0);
+        if (outside && gapFrom < 0) gapFrom = s;
+        if (outside) gapTo = s;
+        if (!outside && gapFrom >= 0) break;
+    }
+    EXPECT_GT(gapFrom, 0);
+    EXPECT_LT(gapTo - gapFrom, scene.dx) << "the gap is narrower than dx";
+    const double middle = 0.5*(gapFrom + gapTo);
+    return inTheGap ? Vector2(wheel.centre + middle*along)
+                    : Vector2(wheel.centre - (middle + 0.25*scene.dx)*along);
+}
+
 // The meshing zone: the tip clearance on the line of centres is a gap
 // narrower than dx. Oil compressed there (past half of maxDensityVariation,
 // both gears within reach) has no way out in 2D: it is taken out and
@@ -1055,25 +1096,7 @@ TEST(SolverRun, oilCompressedInTheMeshingGapIsSqueezedOutAndCounted)
         TimeState state;
         ParticleSet particles = readTimeFolder(c/"0", &state);
         const Scene scene = Scene::read(Case(c));
-        const Gear& wheel = scene.gears[0];
-        const Gear& pinion = scene.gears[1];
-        const GearSolid wheelSolid(wheel, 4*scene.dx), pinionSolid(pinion, 4*scene.dx);
-        // The gap along the line of centres: outside both gears.
-        const Vector2 along = (pinion.centre - wheel.centre).normalized();
-        double gapFrom = -1, gapTo = -1;
-        for (double s = wheel.shape.rootRadius(); s < (pinion.centre - wheel.centre).norm(); s += 1e-5)
-        {
-            const Vector2 x = wheel.centre + s*along;
-            const bool outside = !wheelSolid.contains(x, 0) && !pinionSolid.contains(x, 0);
-            if (outside && gapFrom < 0) gapFrom = s;
-            if (outside) gapTo = s;
-            if (!outside && gapFrom >= 0) break;
-        }
-        EXPECT_GT(gapFrom, 0);
-        EXPECT_LT(gapTo - gapFrom, scene.dx) << "the gap is narrower than dx";
-        const double middle = 0.5*(gapFrom + gapTo);
-        const Vector2 x = inTheGap ? Vector2(wheel.centre + middle*along)
-                                   : Vector2(wheel.centre - (middle + 0.25*scene.dx)*along);
+        const Vector2 x = meshGapOrBeyond(scene, inTheGap);
         const std::size_t fluid = firstOfKind(particles, Kind::fluid);
         particles.add(x, Vector2::Zero(), 1.045*scene.oil.rho, particles.T[fluid], particles.mass[fluid],
                       Kind::fluid, -1);
@@ -1092,6 +1115,110 @@ TEST(SolverRun, oilCompressedInTheMeshingGapIsSqueezedOutAndCounted)
     const std::string open = runWithCompressedOilAt("meshGapControl", false);
     EXPECT_EQ(open.find("squeezed out of the mesh"), std::string::npos) << open;
     EXPECT_NE(open.find(" - 0 removed - "), std::string::npos) << open;
+}
+
+// The axial leak (gearDict faceWidth): oil sealed in the meshing gap at a
+// pressure other than the outside's flows through both ends of the face at
+// Bernoulli's speed, dm/dt = -+m 2 sqrt(2 |p - p_out|/rho)/b, out of a
+// compressed pocket and into an expanded one, keeping its volume, so that
+// rho changes with m. One particle alone in the gap of gears at rest
+// (nothing else moves it or changes its density), 4.5 % compressed and
+// 3 % expanded, against that ODE, integrated here, about half way to the
+// outside's density: the mass the log reports, the particle's mass and
+// density in the last write. Beside one gear only the same particle keeps
+// its mass. Without the leak the compressed one would be squeezed out (the
+// test above).
+TEST(SolverRun, oilSealedInTheMeshingGapLeaksAxiallyAtBernoullisRate)
+{
+    constexpr double faceWidth = 0.04, c0 = 20, endTime = 1e-4;
+    struct Outcome { std::string log; double leaked = -1, mass0 = 0, mass = 0, rho = 0; };
+    auto runAlone = [&](const std::string& name, double startDensity, bool inTheGap)
+    {
+        const fs::path c = gearPair(name);
+        setEntry(controlDict(c), "endTime", std::to_string(endTime));
+        // 100 steps: the run's steps resolve the drain as the ODE's do.
+        setEntry(controlDict(c), "maxDeltaT", std::to_string(endTime/100));
+        setEntry(c/"system/sphDict", "settleTime", "0");
+        setEntry(c/"system/sphDict", "hydrostaticStart", "no");
+        setEntry(c/"system/gearDict", "gears/wheel/speed", "0");
+        setEntry(c/"system/gearDict", "gears/wheel/faceWidth", std::to_string(faceWidth));
+        giveSoundSpeed(c, std::to_string(c0));
+        TimeState state;
+        const ParticleSet generated = readTimeFolder(c/"0", &state);
+        const Scene scene = Scene::read(Case(c));
+        const Vector2 x = meshGapOrBeyond(scene, inTheGap);
+        ParticleSet particles;
+        std::size_t fluid = firstOfKind(generated, Kind::fluid);
+        for (std::size_t i = 0; i < generated.size(); ++i)
+        {
+            if (generated.kind[i] == Kind::fluid) continue;
+            particles.add(generated.x[i], generated.v[i], generated.rho[i], generated.T[i],
+                          generated.mass[i], generated.kind[i], generated.body[i]);
+        }
+        Outcome o;
+        o.mass0 = generated.mass[fluid];
+        particles.add(x, Vector2::Zero(), startDensity, generated.T[fluid], o.mass0, Kind::fluid, -1);
+        writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);
+        const Result r = run("gearSPHFoam", c);
+        EXPECT_TRUE(r.ok()) << describe(r);
+        o.log = r.log;
+        const ParticleSet last = readTimeFolder(c/findTimes(c).back().name);
+        fluid = firstOfKind(last, Kind::fluid);
+        EXPECT_LT(fluid, last.size()) << r.log;
+        if (fluid == last.size()) return o;
+        o.mass = last.mass[fluid];
+        o.rho = last.rho[fluid];
+        const std::string said = "axial leak since t = 0 (out less in): ";
+        const std::size_t at = r.log.rfind(said);
+        EXPECT_NE(at, std::string::npos) << r.log;
+        if (at != std::string::npos) o.leaked = std::stod(r.log.substr(at + said.size()));
+        return o;
+    };
+
+    // The ODE: rho' = -+rho (2/b) sqrt(2 |p(rho) - p_out|/rho), RK4; p_out
+    // is the hydrostatic pressure half a spacing below the surface, which
+    // the particle alone at rest makes.
+    const Scene scene = Scene::read(Case(gearTemplate()));
+    const TaitEquationOfState eos{scene.oil.rho, c0, scene.sph.backgroundPressure};
+    const double pOut = eos.background + eos.rho0*scene.g.norm()*0.5*scene.dx;
+    const double rhoOut = eos.density(pOut);
+    auto rate = [&](double rho)
+    {
+        const double excess = eos.pressure(rho) - pOut;
+        return (excess > 0 ? -1 : 1)*rho*2/faceWidth*std::sqrt(2*std::abs(excess)/rho);
+    };
+    for (const double start : {1.045, 0.97})
+    {
+        const double rhoStart = start*eos.rho0;
+        double rho = rhoStart;
+        constexpr int steps = 100000;
+        const double h = endTime/steps;
+        for (int k = 0; k < steps; ++k)
+        {
+            const double k1 = rate(rho), k2 = rate(rho + 0.5*h*k1), k3 = rate(rho + 0.5*h*k2),
+                         k4 = rate(rho + h*k3);
+            rho += h/6*(k1 + 2*k2 + 2*k3 + k4);
+        }
+        // About half way: the rate matters, and the drain is not over.
+        EXPECT_GT((rho - rhoOut)/(rhoStart - rhoOut), 0.3) << start;
+        EXPECT_LT((rho - rhoOut)/(rhoStart - rhoOut), 0.7) << start;
+
+        const std::string name = start > 1 ? "meshGapLeakOut" : "meshGapLeakIn";
+        const Outcome gap = runAlone(name, rhoStart, true);
+        const double expected = gap.mass0*(1 - rho/rhoStart);
+        EXPECT_NEAR(gap.leaked, expected, 0.03*std::abs(expected)) << gap.log;
+        EXPECT_NEAR(gap.mass, gap.mass0 - gap.leaked, 1e-5*gap.mass0);
+        EXPECT_NEAR(gap.rho, rho, 0.03*std::abs(rhoStart - rho)) << gap.log;
+        EXPECT_NE(gap.log.find("Axial leak: oil within reach of two gears flows across the narrower "
+                               "faceWidth (wheel 0.04 m, pinion 0.04 m)"), std::string::npos) << gap.log;
+        EXPECT_EQ(gap.log.find("squeezed out of the mesh"), std::string::npos) << gap.log;
+        std::printf("start %g rho0: leaked %.6g kg/m, the ODE %.6g; rho %.6g, the ODE %.6g\n",
+                    start, gap.leaked, expected, gap.rho, rho);
+
+        const Outcome open = runAlone(name + "Control", rhoStart, false);
+        EXPECT_EQ(open.leaked, 0) << open.log;
+        EXPECT_EQ(open.mass, open.mass0) << open.log;
+    }
 }
 
 // ------------------------------------------------------------ restart
@@ -1202,6 +1329,11 @@ TEST(SolverRun, restartWithAGivenSoundSpeedIsBitIdentical)
     giveSoundSpeed(gWhole, "18");
     giveSoundSpeed(gPieces, "18");
     expectRestartBitIdentical(gWhole, gPieces, "0.0005", "0.001");
+
+    // Oil leaking out of the mesh axially (its counters and the pool
+    // surface it leaks against are part of the time state).
+    expectRestartBitIdentical(leakingGearPair("restart-leak-whole"), leakingGearPair("restart-leak-pieces"),
+                              "0.002", "0.004");
 }
 
 // sphDict heatInterval: heat advanced every third step by the time since
@@ -1465,18 +1597,25 @@ fs::path periodicVortices(const std::string& name)
 // and the others take its strips: forEachFluidByStrip) as well.
 TEST(SolverRun, sameOutputRunToRunAndOnOneTwoOrThreeThreads)
 {
-    for (const std::string kind : {"tank", "gears", "periodic"})
+    for (const std::string kind : {"tank", "gears", "leakingGears", "periodic"})
     {
-        const bool gears = kind == "gears";
+        const bool gears = kind == "gears" || kind == "leakingGears";
         std::vector<fs::path> cases;
         const std::vector<std::string> threads{"2", "2", "1", "3"};
         for (std::size_t i = 0; i < threads.size(); ++i)
         {
             const std::string name = "repro-" + kind + "-" + std::to_string(i);
-            cases.push_back(gears ? gearPair(name) : kind == "tank" ? hydrostatic(name) : periodicVortices(name));
+            cases.push_back(kind == "gears" ? gearPair(name)
+                            : kind == "leakingGears" ? leakingGearPair(name)
+                            : kind == "tank" ? hydrostatic(name) : periodicVortices(name));
             const Result r = run("gearSPHFoam", cases.back(), {}, {{"OMP_NUM_THREADS", threads[i]}});
             ASSERT_TRUE(r.ok()) << describe(r);
             EXPECT_NE(r.log.find("Threads " + threads[i]), std::string::npos) << r.log;
+            // The leak's sums are added up in particle order: many leak here.
+            if (kind == "leakingGears")
+            {
+                EXPECT_EQ(r.log.find("axial leak since t = 0 (out less in): 0 kg/m"), std::string::npos) << r.log;
+            }
         }
         const std::vector<std::string> names = timeNames(cases[0]);
         ASSERT_GE(names.size(), 3u);

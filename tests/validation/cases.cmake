@@ -48,10 +48,11 @@ gearsph_validation(jetOnGear validation/jetOnGear checkJetOnGear validation 300)
 # jet100xGears stops at 0.158 s (c0 527 m/s, 3.5 min): oil flung off the
 # teeth at 57 m/s strikes the pinion, and the stop asks for c0 >= 1,390 m/s
 # (given c0 1400 and restarted from 0.15 s, it passes: 2.2 %, 5.4 min);
-# pool10xLong at c0Factor 50 (98 m/s) stops at 0.520 s asking for 189 m/s,
-# given 190 from 0.5 s at 0.798 s asking for 342, given 345 from 0.75 s it
-# reaches 0.8 s: the oil squeezed out of the 2D mesh leaves faster the
-# stiffer it is (README, "Hard cases").
+# pool10xLong passes with the axial leak (faceWidth 0.04: 1.6 % at the
+# writes, 17.5 min); without it, at c0Factor 50 (98 m/s) it stopped at
+# 0.520 s asking for 189 m/s, given 190 from 0.5 s at 0.798 s asking for
+# 342, given 345 from 0.75 s it reached 0.8 s: the oil squeezed out of the
+# 2D mesh left faster the stiffer it was (README, "Hard cases").
 set(stabilityGears
   system/particleGenDict dx 4e-3
   system/gearDict gears/wheel/module 8e-3
@@ -70,15 +71,18 @@ gearsph_validation(pool10xRamped oilPool checkStability stability 600 ${stabilit
   system/controlDict endTime 0.04
   system/controlDict writeInterval 0.01)
 # The long run: the same for 0.8 s, two turns of the wheel (and about 3
-# of the pinion). At c0Factor 20 it stops at 0.39 s (0.35 s with the
-# tutorial's endOfDrift) on a droplet flung off the teeth at 4.9 m/s, 2.4
-# times their tip speed, striking oil at 3.5 m/s; the stop asks for
-# c0 >= 105 m/s. At c0Factor 50 (103 m/s), with the default continuity
-# (midpoint; at this c0 the strikes need no cushion), it passes, 2.0 % at
-# the writes (90 s on 2 threads).
+# of the pinion), with the axial leak out of the mesh (faceWidth 0.04, ten
+# modules of the paper's gears; the pinion takes the wheel's). At
+# c0Factor 20 it stops at 0.28 s (0.39 s without the leak) on oil closing
+# at 2.8 m/s on oil by the wheel's teeth in the pool, far from the mesh;
+# the stop asks for c0 >= 88 m/s. At c0Factor 50 (103 m/s), with the
+# default continuity (midpoint; at this c0 the strikes need no cushion), it
+# passes, 0.54 % at the writes (70 s on 2 threads; 2.0 % and 90 s without
+# the leak).
 gearsph_validation(pool10xLong oilPool checkStability stability 900 ${stabilityPool10x}
   system/sphDict continuity midpoint
   system/sphDict c0Factor 50
+  system/gearDict +gears/wheel/faceWidth 0.04
   system/controlDict endTime 0.8
   system/controlDict writeInterval 0.05)
 # 100x (wheel 1500 rpm, tips 20 m/s, ramped over 0.001 s, c0Factor 20),

@@ -73,6 +73,12 @@ void writeState(const Case& run, const RunTime& runTime, ParticleSet& particles,
         std::printf("    fluid balance: %.0f at t = 0 + %.0f inserted - %.0f removed - %.0f present = %.0f\n",
                     b->atStart, b->inserted, b->removed, b->present, b->imbalance());
     }
+    if (const std::optional<AxialLeak> leak = axialLeak(state))
+    {
+        std::printf("    axial leak since t = 0 (out less in): %.6g kg/m", leak->mass);
+        if (leak->massAtStart > 0) std::printf(" (%.3g %% of the fluid at t = 0)", 100*leak->mass/leak->massAtStart);
+        std::printf(", with %.6g J/m of heat content\n", leak->heat);
+    }
     if (how == StateWrite::regular) runTime.purge(state.value);
 }
 
@@ -168,6 +174,10 @@ int main(int argc, char* argv[])
         {
             std::printf("Fluid expanded by more than %g (rho < %g rho0: splash clumps) is removed"
                         " and counted (maxExpansion)\n", *scene.sph.maxExpansion, 1 - *scene.sph.maxExpansion);
+        }
+        if (const std::string leak = integrator.axialLeakReason(); !leak.empty())
+        {
+            std::cout << leak << "\n";
         }
         if (state.index == 0 && scene.sph.hydrostaticStart)
         {
