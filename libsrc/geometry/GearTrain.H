@@ -43,9 +43,10 @@ struct Gear
     double rimThickness = 0;   // [m] below the root circle; 0 = full disc
     int meshesWith = -1;       // body of the partner given by meshWith, -1 none
     double centreDistance = 0; // [m] to the partner (0 without one)
-    // [m] along the axis. Oil sealed between this gear's teeth and a
-    // partner's leaves axially across the narrower face (LeapFrog's axial
-    // leak); absent: the 2D plane has no way out of the mesh.
+    // [m] along the axis (a gear placed by meshWith takes its partner's
+    // unless it gives its own). Oil sealed between this gear's teeth and
+    // another's that has one too leaks axially across the narrower face
+    // (LeapFrog's axial leak); absent: the 2D plane has no way out there.
     std::optional<double> faceWidth = std::nullopt;
 
     // Rotation [rad] from the t = 0 configuration: omega t^2/(2 ramp) during

@@ -112,24 +112,28 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
     }
     axialLeak_ = std::count_if(scene.gears.begin(), scene.gears.end(),
                                [](const Gear& g) { return g.faceWidth.has_value(); }) >= 2;
-    if (axialLeak_)
+    if (axialLeak_ && state.index == 0)
     {
-        // The log's axial leak line from the start, 0 until oil leaks.
-        state.extra.emplace(leakedMassKey, 0.0);
-        state.extra.emplace(leakedHeatKey, 0.0);
-        // The surface the leak's outside pressure is measured from is the
-        // start's, so that a restart leaks exactly as the run would have.
-        const auto surface = state.extra.find(poolSurfaceKey);
-        if (surface != state.extra.end()) poolSurface_ = surface->second;
-        else if (state.index == 0 && (poolSurface_ = restingSurface(particles)))
-            state.extra[poolSurfaceKey] = *poolSurface_;
-        else if (state.index > 0 && restingSurface(particles))
+        // The log's axial leak line from the start, 0 until oil leaks; the
+        // surface the outside pressure is measured from is the start's
+        // (none without a pool), so that a restart leaks as the run would.
+        state.extra[leakedMassKey] = 0;
+        state.extra[leakedHeatKey] = 0;
+        poolSurface_ = restingSurface(particles);
+        if (poolSurface_) state.extra[poolSurfaceKey] = *poolSurface_;
+    }
+    else if (axialLeak_)
+    {
+        if (!state.extra.count(leakedMassKey))
         {
             throw FatalError("the time state at t = " + std::to_string(state.value)
-                             + " holds no pool surface for the axial leak (it was written by a run "
-                             "without faceWidth in system/gearDict)",
+                             + " was written by a run without the axial leak (no two gears had a "
+                             "faceWidth in system/gearDict), so it holds neither what has leaked "
+                             "nor the pool surface the leak needs",
                              {}, "start from 0 with faceWidth, or restart without it");
         }
+        const auto surface = state.extra.find(poolSurfaceKey);
+        if (surface != state.extra.end()) poolSurface_ = surface->second;
     }
     if (scene.sph.domainMin)
     {
@@ -183,17 +187,22 @@ std::optional<double> LeapFrog::restingSurface(const ParticleSet& particles) con
     return surface;
 }
 
+double LeapFrog::hydrostaticPressure(const Vector2& x, double surface) const
+{
+    const double gNorm = gHydrostatic_.norm();
+    const Vector2 up = -gHydrostatic_/gNorm;
+    const double depth = surface - x.dot(up);
+    return eos_.background + eos_.rho0*gNorm*std::max(depth, 0.0);
+}
+
 void LeapFrog::initialiseHydrostatic(ParticleSet& particles) const
 {
     const std::optional<double> surface = restingSurface(particles);
     if (!surface) return;
-    const double gNorm = gHydrostatic_.norm();
-    const Vector2 up = -gHydrostatic_/gNorm;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         if (particles.kind[i] != Kind::fluid || particles.v[i].squaredNorm() > 0) continue;
-        const double depth = *surface - particles.x[i].dot(up);
-        particles.rho[i] = eos_.density(eos_.rho0*gNorm*depth);
+        particles.rho[i] = eos_.density(hydrostaticPressure(particles.x[i], *surface));
     }
 }
 
@@ -1332,7 +1341,8 @@ void LeapFrog::returnFluidFromGears(ParticleSet& particles, double t)
             particles.v[i] = wall + relative;
             for (std::size_t other = 0; axialLeak_ && other < scene_.gears.size(); ++other)
             {
-                if (other != g && gearSolids_[other].contains(particles.x[i], t)) sealed_[i] = 1;
+                if (other != g && leaksBetween(g, other) && gearSolids_[other].contains(particles.x[i], t))
+                    sealed_[i] = 1;
             }
             break;
         }
@@ -1414,23 +1424,14 @@ std::pair<int, int> LeapFrog::gearsWithinReach(const ParticleSet& particles, std
     return gears;
 }
 
-// Without the axial leak a 2D model has no way out for oil sealed in a
-// pocket that two meshing teeth close (in the gearbox it leaves axially,
-// across the face width). Such a particle, compressed past half the stop
-// bound with particles of both gears within reach, is taken out as
-// squeezed out of the mesh and counted; oil that can flow away (into a
-// pool) never gets so compressed.
-bool LeapFrog::squeezedBetweenGears(const ParticleSet& particles, std::size_t a) const
-{
-    return gearsWithinReach(particles, a, [](std::size_t, double) {}).second >= 0;
-}
-
 double LeapFrog::outsidePressure(const Vector2& x) const
 {
-    if (!poolSurface_) return eos_.background;
-    const double gNorm = gHydrostatic_.norm();
-    const double depth = *poolSurface_ + x.dot(gHydrostatic_)/gNorm;
-    return eos_.background + eos_.rho0*gNorm*std::max(depth, 0.0);
+    return poolSurface_ ? hydrostaticPressure(x, *poolSurface_) : eos_.background;
+}
+
+bool LeapFrog::leaksBetween(int gear, int other) const
+{
+    return axialLeak_ && scene_.gears[gear].faceWidth && scene_.gears[other].faceWidth;
 }
 
 std::optional<double> LeapFrog::leakedDensity(const ParticleSet& particles, std::size_t a,
@@ -1455,11 +1456,8 @@ std::optional<double> LeapFrog::leakedDensity(const ParticleSet& particles, std:
         sumPW += vw*particles.p[j];
         sumW += vw;
     });
-    if (second < 0) return std::nullopt;
-    const std::optional<double>& b1 = scene_.gears[first].faceWidth;
-    const std::optional<double>& b2 = scene_.gears[second].faceWidth;
-    if (!b1 || !b2) return std::nullopt;
-    const double b = std::min(*b1, *b2);
+    if (second < 0 || !leaksBetween(first, second)) return std::nullopt;
+    const double b = std::min(*scene_.gears[first].faceWidth, *scene_.gears[second].faceWidth);
     const double pOut = outsidePressure(particles.x[a]);
     const double excess = sumPW/sumW - pOut;
     const double rho = particles.rho[a];
@@ -1475,7 +1473,6 @@ std::optional<double> LeapFrog::leakedDensity(const ParticleSet& particles, std:
 std::size_t LeapFrog::leakAxially(ParticleSet& particles, double dt)
 {
     const std::size_t n = particles.size();
-    leaked_.assign(n, 0.0);
     leakedDensity_.assign(n, 0.0);
     massBeforeLeak_.resize(n);
     std::size_t leaking = 0;
@@ -1499,7 +1496,6 @@ std::size_t LeapFrog::leakAxially(ParticleSet& particles, double dt)
         const double kept = leakedDensity_[i]/particles.rho[i];
         massBeforeLeak_[i] = particles.mass[i];
         particles.mass[i] *= kept;
-        leaked_[i] = massBeforeLeak_[i] - particles.mass[i];
         particles.rho[i] = leakedDensity_[i];
         particles.p[i] = eos_.pressure(particles.rho[i]);
     }
@@ -1508,9 +1504,9 @@ std::size_t LeapFrog::leakAxially(ParticleSet& particles, double dt)
 
 std::string LeapFrog::axialLeakReason() const
 {
-    std::vector<const Gear*> toothed;
-    for (const Gear& gear : scene_.gears) if (!gear.shape.isCylinder()) toothed.push_back(&gear);
-    if (toothed.size() < 2) return "";
+    const auto toothed = std::count_if(scene_.gears.begin(), scene_.gears.end(),
+                                       [](const Gear& g) { return !g.shape.isCylinder(); });
+    if (!axialLeak_ && toothed < 2) return "";
     if (!axialLeak_)
     {
         return "No axial leak: no two gears have a faceWidth in system/gearDict, so oil sealed "
@@ -1557,11 +1553,21 @@ void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
                 remove_[i] = 1;
             }
         }
-        if (!remove_[i] && !axialLeak_ && particles.rho[i] > eos_.rho0*(1 + squeezeFrom)
-            && squeezedBetweenGears(particles, i))
+        // Without the axial leak a 2D model has no way out for oil sealed
+        // in a pocket that two meshing teeth close (in the gearbox it
+        // leaves axially, across the face width). Such a particle,
+        // compressed past half the stop bound with particles of both gears
+        // within reach, is taken out as squeezed out of the mesh; oil that
+        // can flow away (into a pool) never gets so compressed. Where the
+        // pair leaks (not while settling) the leak is the way out.
+        if (!remove_[i] && particles.rho[i] > eos_.rho0*(1 + squeezeFrom))
         {
-            remove_[i] = 1;
-            ++squeezed;
+            const auto [first, second] = gearsWithinReach(particles, i, [](std::size_t, double) {});
+            if (second >= 0 && !(settling_.empty() && leaksBetween(first, second)))
+            {
+                remove_[i] = 1;
+                ++squeezed;
+            }
         }
         if (!remove_[i] && i < sealed_.size() && sealed_[i])
         {
@@ -1674,8 +1680,10 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
         double mass = 0, heat = 0;
         for (std::size_t i = 0; i < n; ++i)
         {
-            mass += leaked_[i];
-            heat += leaked_[i]*scene_.oil.Cp*particles.T[i];
+            if (leakedDensity_[i] == 0) continue;
+            const double leaked = massBeforeLeak_[i] - particles.mass[i];
+            mass += leaked;
+            heat += leaked*scene_.oil.Cp*particles.T[i];
         }
         state.extra[leakedMassKey] += mass;
         state.extra[leakedHeatKey] += heat;

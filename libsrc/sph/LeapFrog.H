@@ -16,7 +16,8 @@
 //   rates           momentum, heat, gear loads
 //   update          v, T, then x from the new v; move the gears; feed the
 //                   jet; remove fluid that left the domain (or was squeezed
-//                   out of the mesh, or expanded beyond sphDict maxExpansion)
+//                   out of the mesh, or expanded beyond sphDict maxExpansion,
+//                   or was emptied by the axial leak)
 // The fluid passes evaluate each fluid pair once, for both particles, by
 // strips of cell rows (forEachFluidByStrip): the same sums in the same
 // order on any number of threads.
@@ -253,7 +254,9 @@ private:
     template<class EachFluid>
     std::pair<int, int> gearsWithinReach(const ParticleSet& particles, std::size_t a,
                                          EachFluid&& eachFluid) const;
-    bool squeezedBetweenGears(const ParticleSet& particles, std::size_t a) const;
+    // Whether oil between these two gears leaks axially (both have a
+    // faceWidth).
+    bool leaksBetween(int gear, int other) const;
     // The axial leak (gearDict faceWidth): oil within reach of two gears at
     // a pressure other than the oil's outside the gear faces flows through
     // both ends of the face at Bernoulli's speed u = sqrt(2 |p - p_out|/rho):
@@ -261,18 +264,19 @@ private:
     // an opening one (in 2D its oil would otherwise be flung out of the
     // first and sucked into the second in the plane). The particle keeps
     // its volume, so rho changes with m, never past the outside's. Returns
-    // how many particles leaked, their masses taken in leaked_ (negative:
-    // taken in).
+    // how many particles leaked (leakedDensity_ non-zero), their masses
+    // before it in massBeforeLeak_.
     std::size_t leakAxially(ParticleSet& particles, double dt);
     // Fluid particle a's density after the step's leak, if it leaks.
     std::optional<double> leakedDensity(const ParticleSet& particles, std::size_t a, double dt) const;
     // The pressure at the gears' faces at x: the pool's hydrostatic pressure
     // below its surface (at t = 0, kept in the time state), the ambient
-    // above it.
+    // above it or without a pool.
     double outsidePressure(const Vector2& x) const;
+    // The ambient plus rho0 |g| times the depth below a surface (along -g).
+    double hydrostaticPressure(const Vector2& x, double surface) const;
     bool axialLeak_ = false;  // two gears have a faceWidth
     std::optional<double> poolSurface_;  // along -g [m]
-    std::vector<double> leaked_;  // this step's per fluid particle [kg/m]
     std::vector<double> leakedDensity_;  // 0: not leaking this step
     std::vector<double> massBeforeLeak_;  // to undo a step whose rates are not finite
     // With the leak: fluid the returns from the gears could not place

@@ -1221,6 +1221,26 @@ TEST(SolverRun, oilSealedInTheMeshingGapLeaksAxiallyAtBernoullisRate)
     }
 }
 
+// A state written without the axial leak holds neither what has leaked
+// nor the pool surface the leak measures from: a restart from it with a
+// faceWidth is refused, saying so, and writes nothing.
+TEST(SolverRun, restartWithAFaceWidthFromAStateWithoutTheLeakIsRefused)
+{
+    const fs::path c = gearPair("leakRestartRefused");
+    setEntry(controlDict(c), "endTime", "5e-4");
+    const Result first = run("gearSPHFoam", c);
+    ASSERT_TRUE(first.ok()) << describe(first);
+    setEntry(controlDict(c), "endTime", "1e-3");
+    setEntry(controlDict(c), "startFrom", "latestTime");
+    setEntry(c/"system/gearDict", "gears/wheel/faceWidth", "0.04");
+    const Result again = run("gearSPHFoam", c);
+    EXPECT_FALSE(again.ok()) << describe(again);
+    EXPECT_NE(again.log.find("was written by a run without the axial leak"), std::string::npos) << again.log;
+    EXPECT_NE(again.log.find("start from 0 with faceWidth, or restart without it"), std::string::npos)
+        << again.log;
+    EXPECT_EQ(joined(timeNames(c)), "0 0.0005");
+}
+
 // ------------------------------------------------------------ restart
 
 TEST(SolverRun, endTimeIsAlwaysWritten)
