@@ -48,8 +48,10 @@ gearsph_validation(jetOnGear validation/jetOnGear checkJetOnGear validation 300)
 # jet100xGears stops at 0.158 s (c0 527 m/s, 3.5 min): oil flung off the
 # teeth at 57 m/s strikes the pinion, and the stop asks for c0 >= 1,390 m/s
 # (given c0 1400 and restarted from 0.15 s, it passes: 2.2 %, 5.4 min);
-# pool10xLong passes with the axial leak (faceWidth 0.04: 1.6 % at the
-# writes, 17.5 min); without it, at c0Factor 50 (98 m/s) it stopped at
+# pool10xLong with the axial leak (faceWidth 0.04) reached 0.8 s with two
+# builds of it (1.6 and 2.1 % at the writes, 17.5-18.8 min) and stopped at
+# 0.711 s with the final code, which differs from the first only in
+# rounding (asking for 191 m/s); without it, at c0Factor 50 (98 m/s) it stopped at
 # 0.520 s asking for 189 m/s, given 190 from 0.5 s at 0.798 s asking for
 # 342, given 345 from 0.75 s it reached 0.8 s: the oil squeezed out of the
 # 2D mesh left faster the stiffer it was (README, "Hard cases").
