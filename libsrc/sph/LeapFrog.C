@@ -48,6 +48,15 @@ const char* const fluidMassAtStartKey = "fluidMassAtStart";
 const char* const leakedMassKey = "axialLeak.mass";
 const char* const leakedHeatKey = "axialLeak.heat";
 const char* const poolSurfaceKey = "axialLeak.poolSurface";
+// Both ways oil leaves by the leak (the flow through the face ends, and the
+// oil removed for want of room or mass) count here, added up in particle
+// order by the caller.
+void countLeak(TimeState& state, double mass, double heat)
+{
+    state.extra[leakedMassKey] += mass;
+    state.extra[leakedHeatKey] += heat;
+}
+
 // Fluid put back out of the gears since t = 0, and the deepest it had gone.
 const char* const returnedKey = "returnedFromGears";
 const char* const deepestReturnKey = "deepestReturnFromGears";
@@ -181,8 +190,8 @@ std::optional<double> LeapFrog::restingSurface(const ParticleSet& particles) con
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         if (particles.kind[i] != Kind::fluid || particles.v[i].squaredNorm() > 0) continue;
-        surface = std::max(surface.value_or(-std::numeric_limits<double>::max()),
-                           particles.x[i].dot(up) + 0.5*scene_.dx);
+        const double top = particles.x[i].dot(up) + 0.5*scene_.dx;
+        if (!surface || top > *surface) surface = top;
     }
     return surface;
 }
@@ -1593,12 +1602,14 @@ void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
     if (emptied > 0) state.extra[emptiedKey] += emptied;
     if (axialLeak_ && squeezed + emptied > 0)
     {
+        double mass = 0, heat = 0;
         for (std::size_t i = 0; i < n; ++i)
         {
             if (remove_[i] != 2) continue;
-            state.extra[leakedMassKey] += particles.mass[i];
-            state.extra[leakedHeatKey] += particles.mass[i]*scene_.oil.Cp*particles.T[i];
+            mass += particles.mass[i];
+            heat += particles.mass[i]*scene_.oil.Cp*particles.T[i];
         }
+        countLeak(state, mass, heat);
     }
     if (removed == 0) return;
     particles.removeIf(remove_);
@@ -1685,8 +1696,7 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
             mass += leaked;
             heat += leaked*scene_.oil.Cp*particles.T[i];
         }
-        state.extra[leakedMassKey] += mass;
-        state.extra[leakedHeatKey] += heat;
+        countLeak(state, mass, heat);
     }
     const auto t4 = Clock::now();
     timings_.neighbours += seconds(t0, t1);
