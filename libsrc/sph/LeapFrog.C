@@ -1310,9 +1310,10 @@ void LeapFrog::moveSolids(ParticleSet& particles, double t) const
 // particles' pressure cannot always hold a fluid particle out (it is pushed
 // by the fluid behind it and by both flanks at once). Such a particle is put
 // back on the outline where it went in, with the gear's velocity there plus
-// its own tangential slip: a collision with the tooth, without bounce. With
-// the axial leak, one that lands in the other gear has no room left between
-// the teeth: it has gone out axially (removeEscaped takes it).
+// its own tangential slip: a collision with the tooth, without bounce. One
+// that lands in the other gear has no room left between the teeth: in the
+// gearbox it has gone out axially, and removeEscaped takes it (as leaked
+// where the pair leaks).
 void LeapFrog::returnFluidFromGears(ParticleSet& particles, double t)
 {
     diagnostics_.returnedThisStep = 0;
@@ -1322,7 +1323,7 @@ void LeapFrog::returnFluidFromGears(ParticleSet& particles, double t)
     const double outside = 1e-3*scene_.dx;
     std::size_t returned = 0;
     double deepest = 0;
-    if (axialLeak_) sealed_.assign(n, 0);
+    sealed_.assign(n, 0);
     #pragma omp parallel for schedule(static) reduction(+:returned) reduction(max:deepest)
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -1348,10 +1349,10 @@ void LeapFrog::returnFluidFromGears(ParticleSet& particles, double t)
             const double inward = relative.dot(normal);
             if (inward < 0) relative -= inward*normal;
             particles.v[i] = wall + relative;
-            for (std::size_t other = 0; axialLeak_ && other < scene_.gears.size(); ++other)
+            for (std::size_t other = 0; other < scene_.gears.size(); ++other)
             {
-                if (other != g && leaksBetween(g, other) && gearSolids_[other].contains(particles.x[i], t))
-                    sealed_[i] = 1;
+                if (other != g && gearSolids_[other].contains(particles.x[i], t))
+                    sealed_[i] = leaksBetween(g, other) ? 2 : 1;
             }
             break;
         }
@@ -1580,7 +1581,7 @@ void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
         }
         if (!remove_[i] && i < sealed_.size() && sealed_[i])
         {
-            remove_[i] = 2;
+            remove_[i] = sealed_[i];
             ++squeezed;
         }
         if (!remove_[i] && particles.rho[i] < rhoMin)

@@ -279,8 +279,9 @@ private:
     std::optional<double> poolSurface_;  // along -g [m]
     std::vector<double> leakedDensity_;  // 0: not leaking this step
     std::vector<double> massBeforeLeak_;  // to undo a step whose rates are not finite
-    // With the leak: fluid the returns from the gears could not place
-    // outside them all this step (returnFluidFromGears).
+    // Fluid the returns from the gears could not place outside them all this
+    // step (returnFluidFromGears): 1, or 2 where the pair leaks (its mass
+    // counts as leaked); removeEscaped takes it out, as remove_ says.
     std::vector<char> sealed_;
     // A solid particle's angular velocity and acceleration (0 but for a
     // turning gear).
@@ -305,6 +306,7 @@ private:
     StepTimings timings_;
     StepTimings firstStepTimings_;
     bool firstStepDone_ = false;
+    // removeEscaped's verdict: 0 stays; 1 goes; 2 goes, its mass counted as leaked.
     std::vector<char> remove_;
     // fluidBefore_[k]: fluid particles among the first k (cell order), so
     // that a cell range [b, e) holds fluid iff fluidBefore_[e] > fluidBefore_[b].

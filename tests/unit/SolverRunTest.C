@@ -1117,6 +1117,68 @@ TEST(SolverRun, oilCompressedInTheMeshingGapIsSqueezedOutAndCounted)
     EXPECT_NE(open.find(" - 0 removed - "), std::string::npos) << open;
 }
 
+// Oil inside the wheel near the flanks' contact on the line of action
+// (gears at rest), where the wheel's outline point nearest to it lies in
+// the pinion: put back out of the wheel it would land in the pinion. In 2D
+// there is no room for it between the teeth (in the gearbox it goes out
+// axially): it is taken out as squeezed out of the mesh, at once, and the
+// fluid balance holds. (Before, it went from one gear into the other and
+// back, 10 returns in the 10 steps, and the write found it in the wheel.)
+TEST(SolverRun, oilPutOutOfOneGearIntoTheOtherIsSqueezedOutAndCounted)
+{
+    const fs::path c = gearPair("outOfOneGearIntoTheOther");
+    setEntry(controlDict(c), "endTime", "1e-5");
+    setEntry(controlDict(c), "writeInterval", "1e-5");
+    setEntry(controlDict(c), "maxDeltaT", "1e-6");
+    setEntry(c/"system/sphDict", "settleTime", "0");
+    setEntry(c/"system/sphDict", "hydrostaticStart", "no");
+    setEntry(c/"system/gearDict", "gears/wheel/speed", "0");
+    TimeState state;
+    ParticleSet particles = readTimeFolder(c/"0", &state);
+    const Scene scene = Scene::read(Case(c));
+    const Gear& wheel = scene.gears[0];
+    const Gear& pinion = scene.gears[1];
+    const GearSolid wheelSolid(wheel, 4*scene.dx), pinionSolid(pinion, 4*scene.dx);
+    // As returnFluidFromGears puts it: just outside the nearest outline point.
+    auto landsInThePinion = [&](const Vector2& x)
+    {
+        const Vector2 p = wheel.toGearFrame(x, 0);
+        const std::optional<GearSolid::Intrusion> in = wheelSolid.intrusion(p);
+        if (!in || !in->surface) return false;
+        const Vector2 out = (*in->surface - p).normalized();
+        return pinionSolid.contains(wheel.toWorld(*in->surface + 1e-3*scene.dx*out, 0), 0);
+    };
+    // A point that lands there, and so do its neighbours 0.05 dx away.
+    const Vector2 along = (pinion.centre - wheel.centre).normalized();
+    const Vector2 pitchPoint = wheel.centre + wheel.shape.pitchRadius()*along;
+    const double step = 0.02*scene.dx, near = 0.05*scene.dx;
+    std::optional<Vector2> inside;
+    for (double u = -3*scene.dx; u <= 3*scene.dx && !inside; u += step)
+    {
+        for (double w = -3*scene.dx; w <= 3*scene.dx && !inside; w += step)
+        {
+            const Vector2 x = pitchPoint + u*along + w*Vector2(-along[1], along[0]);
+            bool all = landsInThePinion(x);
+            for (const Vector2& d : {Vector2(near, 0), Vector2(-near, 0), Vector2(0, near), Vector2(0, -near)})
+                all = all && landsInThePinion(x + d);
+            if (all) inside = x;
+        }
+    }
+    ASSERT_TRUE(inside) << "no point in the wheel whose way out lies in the pinion";
+    const std::size_t fluid = firstOfKind(particles, Kind::fluid);
+    particles.add(*inside, Vector2::Zero(), scene.oil.rho, particles.T[fluid], particles.mass[fluid],
+                  Kind::fluid, -1);
+    writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);
+    const Result r = run("gearSPHFoam", c);
+    EXPECT_TRUE(r.ok()) << describe(r);
+    EXPECT_NE(r.log.find("fluid inside solids 0"), std::string::npos) << r.log;
+    EXPECT_NE(r.log.find("squeezed out of the mesh since t = 0: 1\n"), std::string::npos) << r.log;
+    const std::string present = std::to_string(particles.count(Kind::fluid));
+    EXPECT_NE(r.log.find("fluid balance: " + present + " at t = 0"), std::string::npos) << r.log;
+    EXPECT_NE(r.log.find(" - 1 removed - "), std::string::npos) << r.log;
+    EXPECT_NE(r.log.find(" present = 0"), std::string::npos) << r.log;
+}
+
 // The axial leak (gearDict faceWidth): oil sealed in the meshing gap at a
 // pressure other than the outside's flows through both ends of the face at
 // Bernoulli's speed, dm/dt = -+m 2 sqrt(2 |p - p_out|/rho)/b, out of a
