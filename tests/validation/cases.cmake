@@ -47,11 +47,13 @@ gearsph_validation(jetOnGear validation/jetOnGear checkJetOnGear validation 300)
 # 0.1 s, 64 squeezed out of the mesh);
 # jet100xGears stops at 0.158 s (c0 527 m/s, 3.5 min): oil flung off the
 # teeth at 57 m/s strikes the pinion, and the stop asks for c0 >= 1,390 m/s
-# (given c0 1400 and restarted from 0.15 s, it passes: 2.2 %, 5.4 min);
-# pool10xLong with the axial leak (faceWidth 0.04) reached 0.8 s with two
-# builds of it (1.6 and 2.1 % at the writes, 17.5-18.8 min) and stopped at
-# 0.711 s with the final code, which differs from the first only in
-# rounding (asking for 191 m/s); without it, at c0Factor 50 (98 m/s) it stopped at
+# (given c0 1400, from t = 0 or restarted from 0.15 s, it passes: 2.2 %,
+# 11.7 and 5.4 min);
+# pool10xLong passes at c0Factor 100 (197 m/s; 0.62 %, 35 min; README,
+# "Hard cases", gives the command); at c0Factor 50 (98 m/s) two builds of
+# the leak reached 0.8 s (1.6 and 2.1 % at the writes, 17.5-18.8 min) and
+# the code now stops at 0.711 s asking for 191 m/s (given it from 0.7 s,
+# it passes: 1.5 %); without the leak, at c0Factor 50 it stopped at
 # 0.520 s asking for 189 m/s, given 190 from 0.5 s at 0.798 s asking for
 # 342, given 345 from 0.75 s it reached 0.8 s: the oil squeezed out of the
 # 2D mesh left faster the stiffer it was (README, "Hard cases").
