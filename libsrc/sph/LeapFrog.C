@@ -1352,7 +1352,7 @@ void LeapFrog::returnFluidFromGears(ParticleSet& particles, double t)
             for (std::size_t other = 0; other < scene_.gears.size(); ++other)
             {
                 if (other != g && gearSolids_[other].contains(particles.x[i], t))
-                    sealed_[i] = leaksBetween(g, other) ? 2 : 1;
+                    sealed_[i] = std::max<char>(sealed_[i], leaksBetween(g, other) ? 2 : 1);
             }
             break;
         }
@@ -1549,7 +1549,7 @@ void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
     const double rhoMin = scene_.sph.maxExpansion ? eos_.rho0*(1 - *scene_.sph.maxExpansion) : 0;
     // A particle the leak has nearly emptied weighs next to nothing in its
     // neighbours' sums: it goes, and what it held counts as leaked, as does
-    // what a particle sealed between the teeth held.
+    // what a particle sealed between the teeth of a leaking pair held.
     const double massMin = axialLeak_ ? 0.1*eos_.rho0*scene_.dx*scene_.dx : 0;
     #pragma omp parallel for schedule(static) reduction(+: removed, squeezed, expanded, emptied)
     for (std::size_t i = 0; i < n; ++i)
@@ -1596,6 +1596,7 @@ void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
         }
         removed += remove_[i] != 0;
     }
+    sealed_.clear();  // this step's verdict is in remove_
     diagnostics_.removedThisStep = removed;
     diagnostics_.squeezedThisStep = squeezed;
     if (squeezed > 0) state.extra[squeezedKey] += squeezed;

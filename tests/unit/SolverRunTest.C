@@ -1121,21 +1121,16 @@ TEST(SolverRun, oilCompressedInTheMeshingGapIsSqueezedOutAndCounted)
 // (gears at rest), where the wheel's outline point nearest to it lies in
 // the pinion: put back out of the wheel it would land in the pinion. In 2D
 // there is no room for it between the teeth (in the gearbox it goes out
-// axially): it is taken out as squeezed out of the mesh, at once, and the
-// fluid balance holds. (Before, it went from one gear into the other and
-// back, 10 returns in the 10 steps, and the write found it in the wheel.)
+// axially): it is taken out at its first return, as squeezed out of the
+// mesh, and the fluid balance holds; with a face width its mass counts as
+// leaked. The same oil inside the wheel on its far side is put back out
+// and stays. (Before, without a face width, it went from one gear into
+// the other and back, 10 returns in the 10 steps, and the write found it
+// in the wheel.)
 TEST(SolverRun, oilPutOutOfOneGearIntoTheOtherIsSqueezedOutAndCounted)
 {
-    const fs::path c = gearPair("outOfOneGearIntoTheOther");
-    setEntry(controlDict(c), "endTime", "1e-5");
-    setEntry(controlDict(c), "writeInterval", "1e-5");
-    setEntry(controlDict(c), "maxDeltaT", "1e-6");
-    setEntry(c/"system/sphDict", "settleTime", "0");
-    setEntry(c/"system/sphDict", "hydrostaticStart", "no");
-    setEntry(c/"system/gearDict", "gears/wheel/speed", "0");
-    TimeState state;
-    ParticleSet particles = readTimeFolder(c/"0", &state);
-    const Scene scene = Scene::read(Case(c));
+    const fs::path generated = gearPair("outOfOneGearIntoTheOther");
+    const Scene scene = Scene::read(Case(generated));
     const Gear& wheel = scene.gears[0];
     const Gear& pinion = scene.gears[1];
     const GearSolid wheelSolid(wheel, 4*scene.dx), pinionSolid(pinion, 4*scene.dx);
@@ -1152,31 +1147,66 @@ TEST(SolverRun, oilPutOutOfOneGearIntoTheOtherIsSqueezedOutAndCounted)
     const Vector2 along = (pinion.centre - wheel.centre).normalized();
     const Vector2 pitchPoint = wheel.centre + wheel.shape.pitchRadius()*along;
     const double step = 0.02*scene.dx, near = 0.05*scene.dx;
-    std::optional<Vector2> inside;
-    for (double u = -3*scene.dx; u <= 3*scene.dx && !inside; u += step)
+    std::optional<Vector2> inTheMesh;
+    for (double u = -3*scene.dx; u <= 3*scene.dx && !inTheMesh; u += step)
     {
-        for (double w = -3*scene.dx; w <= 3*scene.dx && !inside; w += step)
+        for (double w = -3*scene.dx; w <= 3*scene.dx && !inTheMesh; w += step)
         {
             const Vector2 x = pitchPoint + u*along + w*Vector2(-along[1], along[0]);
             bool all = landsInThePinion(x);
             for (const Vector2& d : {Vector2(near, 0), Vector2(-near, 0), Vector2(0, near), Vector2(0, -near)})
                 all = all && landsInThePinion(x + d);
-            if (all) inside = x;
+            if (all) inTheMesh = x;
         }
     }
-    ASSERT_TRUE(inside) << "no point in the wheel whose way out lies in the pinion";
-    const std::size_t fluid = firstOfKind(particles, Kind::fluid);
-    particles.add(*inside, Vector2::Zero(), scene.oil.rho, particles.T[fluid], particles.mass[fluid],
-                  Kind::fluid, -1);
-    writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);
-    const Result r = run("gearSPHFoam", c);
-    EXPECT_TRUE(r.ok()) << describe(r);
-    EXPECT_NE(r.log.find("fluid inside solids 0"), std::string::npos) << r.log;
-    EXPECT_NE(r.log.find("squeezed out of the mesh since t = 0: 1\n"), std::string::npos) << r.log;
-    const std::string present = std::to_string(particles.count(Kind::fluid));
-    EXPECT_NE(r.log.find("fluid balance: " + present + " at t = 0"), std::string::npos) << r.log;
-    EXPECT_NE(r.log.find(" - 1 removed - "), std::string::npos) << r.log;
-    EXPECT_NE(r.log.find(" present = 0"), std::string::npos) << r.log;
+    ASSERT_TRUE(inTheMesh) << "no point in the wheel whose way out lies in the pinion";
+    // A third of dx inside the wheel's root circle, opposite the pinion.
+    const Vector2 farSide = wheel.centre - (wheel.shape.rootRadius() - scene.dx/3)*along;
+    ASSERT_TRUE(wheelSolid.contains(farSide, 0));
+
+    struct Outcome { std::string log; double mass = 0; };
+    auto runWithOilAt = [&](const std::string& name, const Vector2& x, bool faceWidth)
+    {
+        const fs::path c = copyOf(generated, name);
+        setEntry(controlDict(c), "endTime", "1e-5");
+        setEntry(controlDict(c), "writeInterval", "1e-5");
+        setEntry(controlDict(c), "maxDeltaT", "1e-6");
+        setEntry(c/"system/sphDict", "settleTime", "0");
+        setEntry(c/"system/sphDict", "hydrostaticStart", "no");
+        setEntry(c/"system/gearDict", "gears/wheel/speed", "0");
+        if (faceWidth) setEntry(c/"system/gearDict", "gears/wheel/faceWidth", "0.04");
+        TimeState state;
+        ParticleSet particles = readTimeFolder(c/"0", &state);
+        const std::size_t fluid = firstOfKind(particles, Kind::fluid);
+        Outcome o;
+        o.mass = particles.mass[fluid];
+        particles.add(x, Vector2::Zero(), scene.oil.rho, particles.T[fluid], o.mass, Kind::fluid, -1);
+        writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);
+        const Result r = run("gearSPHFoam", c);
+        EXPECT_TRUE(r.ok()) << describe(r);
+        EXPECT_NE(r.log.find("fluid inside solids 0; put back out of gears since t = 0: 1 ("),
+                  std::string::npos) << r.log;
+        const std::string present = std::to_string(particles.count(Kind::fluid));
+        EXPECT_NE(r.log.find("fluid balance: " + present + " at t = 0"), std::string::npos) << r.log;
+        o.log = r.log;
+        return o;
+    };
+    const Outcome mesh = runWithOilAt("outOfOneGearIntoTheOtherNoLeak", *inTheMesh, false);
+    EXPECT_NE(mesh.log.find("squeezed out of the mesh since t = 0: 1\n"), std::string::npos) << mesh.log;
+    EXPECT_NE(mesh.log.find(" - 1 removed - "), std::string::npos) << mesh.log;
+
+    const Outcome open = runWithOilAt("outOfOneGearIntoTheOtherControl", farSide, false);
+    EXPECT_EQ(open.log.find("squeezed out of the mesh"), std::string::npos) << open.log;
+    EXPECT_NE(open.log.find(" - 0 removed - "), std::string::npos) << open.log;
+
+    // With the leak: the particle's mass, give or take what the oil at rest
+    // in the pockets leaks in ten steps.
+    const Outcome leak = runWithOilAt("outOfOneGearIntoTheOtherLeak", *inTheMesh, true);
+    EXPECT_NE(leak.log.find("squeezed out of the mesh since t = 0: 1\n"), std::string::npos) << leak.log;
+    const std::string said = "axial leak since t = 0 (out less in): ";
+    const std::size_t at = leak.log.rfind(said);
+    ASSERT_NE(at, std::string::npos) << leak.log;
+    EXPECT_NEAR(std::stod(leak.log.substr(at + said.size())), leak.mass, 0.05*leak.mass) << leak.log;
 }
 
 // The axial leak (gearDict faceWidth): oil sealed in the meshing gap at a
