@@ -49,10 +49,20 @@ const char* const leakedMassKey = "axialLeak.mass";
 const char* const leakedHeatKey = "axialLeak.heat";
 const char* const poolSurfaceKey = "axialLeak.poolSurface";
 // Both ways oil leaves by the leak (the flow through the face ends, and the
-// oil removed for want of room or mass) count here, added up in particle
-// order by the caller.
-void countLeak(TimeState& state, double mass, double heat)
+// oil removed for want of room or mass) count here: the mass particle i
+// lost (0: none) and its heat content, added up in particle order, the same
+// on any number of threads.
+template<class LeakedMass>
+void countLeak(TimeState& state, const ParticleSet& particles, double Cp, LeakedMass&& leakedMass)
 {
+    double mass = 0, heat = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        const double leaked = leakedMass(i);
+        if (leaked == 0) continue;
+        mass += leaked;
+        heat += leaked*Cp*particles.T[i];
+    }
     state.extra[leakedMassKey] += mass;
     state.extra[leakedHeatKey] += heat;
 }
@@ -1604,14 +1614,8 @@ void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
     if (emptied > 0) state.extra[emptiedKey] += emptied;
     if (axialLeak_ && squeezed + emptied > 0)
     {
-        double mass = 0, heat = 0;
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            if (remove_[i] != 2) continue;
-            mass += particles.mass[i];
-            heat += particles.mass[i]*scene_.oil.Cp*particles.T[i];
-        }
-        countLeak(state, mass, heat);
+        countLeak(state, particles, scene_.oil.Cp,
+                  [&](std::size_t i) { return remove_[i] == 2 ? particles.mass[i] : 0.0; });
     }
     if (removed == 0) return;
     particles.removeIf(remove_);
@@ -1687,18 +1691,12 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
         else heatElapsed->second = heatElapsedAtStart;
         throw;
     }
-    // Added up in particle order, the same on any number of threads.
     if (leakingParticles > 0)
     {
-        double mass = 0, heat = 0;
-        for (std::size_t i = 0; i < n; ++i)
+        countLeak(state, particles, scene_.oil.Cp, [&](std::size_t i)
         {
-            if (leakedDensity_[i] == 0) continue;
-            const double leaked = massBeforeLeak_[i] - particles.mass[i];
-            mass += leaked;
-            heat += leaked*scene_.oil.Cp*particles.T[i];
-        }
-        countLeak(state, mass, heat);
+            return leakedDensity_[i] == 0 ? 0.0 : massBeforeLeak_[i] - particles.mass[i];
+        });
     }
     const auto t4 = Clock::now();
     timings_.neighbours += seconds(t0, t1);
