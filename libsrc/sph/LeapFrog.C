@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <thread>
 #include <tuple>
 
 #ifdef _OPENMP
@@ -512,6 +513,17 @@ template<class Each>
 void LeapFrog::forEachFluidByStrip(const ParticleSet& particles, Each&& f)
 {
     const int phases = stripPhases_, shares = stripShareThreads_;
+    const int strips = static_cast<int>(strips_.size()) - 1;
+    for (std::size_t k = 0; k < stripShares_.size(); ++k)
+    {
+        stripClaims_[k].store(stripShares_[k], std::memory_order_relaxed);
+    }
+    if (stripDone_.size() != static_cast<std::size_t>(strips))
+    {
+        stripDone_ = std::vector<std::atomic<std::uint32_t>>(strips);
+        stripPass_ = 0;
+    }
+    const std::uint32_t pass = ++stripPass_;
     // A team smaller than the shares (OMP_DYNAMIC) takes the missing
     // threads' shares as it takes any other's.
     #pragma omp parallel num_threads(shares)
@@ -525,16 +537,11 @@ void LeapFrog::forEachFluidByStrip(const ParticleSet& particles, Each&& f)
         // so that they stay in its own cache (all handed out one by one,
         // strips moved between the cores' caches on every pass). It takes
         // its own from the bottom; done, it takes the others' from their
-        // top, so that a slow core or costly strips keep no thread waiting
-        // at the barrier. (On this VM one core ran at two thirds of the
-        // other's speed for minutes at a time; on fixed shares two threads
-        // then ran the pool 1.3 times as fast as one, where two
-        // single-threaded copies at once ran 1.7 times as fast.)
-        #pragma omp single
-        for (std::size_t k = 0; k < stripShares_.size(); ++k)
-        {
-            stripClaims_[k].store(stripShares_[k], std::memory_order_relaxed);
-        }
+        // top, so that a slow core or costly strips keep no thread waiting.
+        // (On this VM one core ran at two thirds of the other's speed for
+        // minutes at a time; on fixed shares two threads then ran the pool
+        // 1.3 times as fast as one, where two single-threaded copies at
+        // once ran 1.7 times as fast.)
         // Strip j of the phase from range r: its lowest if `own`, else its
         // highest; -1 once the range is empty.
         auto claim = [&](std::atomic<std::uint64_t>& range, bool own)
@@ -551,6 +558,26 @@ void LeapFrog::forEachFluidByStrip(const ParticleSet& particles, Each&& f)
                 }
             }
         };
+        // A strip adds to its own particles and the next strip's; with a
+        // periodic y, strip 0 (whose pairs across the wrap are its own)
+        // adds to the last strip's too. Of two strips that add to the same
+        // particles, the one of the earlier phase goes first. A strip
+        // waits only for those strips, not for the whole phase (a barrier):
+        // a thread done with its part of a phase goes on with the next
+        // wherever the strips it shares particles with are done. Each
+        // particle still gets its sums in the same order, whichever thread
+        // runs which strip.
+        const bool wrapped = phases == 3;
+        auto waitIfEarlier = [&](int other, int phase)
+        {
+            if (other < 0 || other >= strips || other % phases >= phase) return;
+            // With more threads than cores, the thread running it may
+            // itself be waiting for a core.
+            for (int spins = 0; stripDone_[other].load(std::memory_order_acquire) != pass; ++spins)
+            {
+                if (spins > 1000) std::this_thread::yield();
+            }
+        };
         for (int phase = 0; phase < phases; ++phase)
         {
             for (int k = 0; k < shares; ++k)
@@ -559,14 +586,16 @@ void LeapFrog::forEachFluidByStrip(const ParticleSet& particles, Each&& f)
                 for (std::int64_t j; (j = claim(range, k == 0)) >= 0;)
                 {
                     const int s = phase + static_cast<int>(j)*phases;
+                    waitIfEarlier(s - 1, phase);
+                    waitIfEarlier(s + 1, phase);
+                    if (wrapped && s >= strips - 2) waitIfEarlier(0, phase);
                     for (std::size_t a = strips_[s]; a < strips_[s + 1]; ++a)
                     {
                         if (particles.kind[a] == Kind::fluid) f(a);
                     }
+                    stripDone_[s].store(pass, std::memory_order_release);
                 }
             }
-            // Keeps the phases apart.
-            #pragma omp barrier
         }
     }
 }
