@@ -573,9 +573,10 @@ void LeapFrog::forEachFluidByStrip(const ParticleSet& particles, Each&& f)
             if (other < 0 || other >= strips || other % phases >= phase) return;
             // With more threads than cores, the thread running it may
             // itself be waiting for a core.
-            for (int spins = 0; stripDone_[other].load(std::memory_order_acquire) != pass; ++spins)
+            for (int spins = 0; stripDone_[other].load(std::memory_order_acquire) != pass;)
             {
-                if (spins > 1000) std::this_thread::yield();
+                if (spins < 1000) ++spins;
+                else std::this_thread::yield();
             }
         };
         for (int phase = 0; phase < phases; ++phase)

@@ -1706,21 +1706,24 @@ fs::path periodicVortices(const std::string& name)
 }
 
 // Three threads (on this machine's two cores one is often descheduled,
-// and the others take its strips: forEachFluidByStrip) as well.
+// and the others take its strips: forEachFluidByStrip) as well, and three
+// shares of strips taken by a team of one (OMP_THREAD_LIMIT 1).
 TEST(SolverRun, sameOutputRunToRunAndOnOneTwoOrThreeThreads)
 {
     for (const std::string kind : {"tank", "gears", "leakingGears", "periodic"})
     {
         const bool gears = kind == "gears" || kind == "leakingGears";
         std::vector<fs::path> cases;
-        const std::vector<std::string> threads{"2", "2", "1", "3"};
+        const std::vector<std::string> threads{"2", "2", "1", "3", "3"};
         for (std::size_t i = 0; i < threads.size(); ++i)
         {
             const std::string name = "repro-" + kind + "-" + std::to_string(i);
             cases.push_back(kind == "gears" ? gearPair(name)
                             : kind == "leakingGears" ? leakingGearPair(name)
                             : kind == "tank" ? hydrostatic(name) : periodicVortices(name));
-            const Result r = run("gearSPHFoam", cases.back(), {}, {{"OMP_NUM_THREADS", threads[i]}});
+            std::map<std::string, std::string> env{{"OMP_NUM_THREADS", threads[i]}};
+            if (i == 4) env["OMP_THREAD_LIMIT"] = "1";
+            const Result r = run("gearSPHFoam", cases.back(), {}, env);
             ASSERT_TRUE(r.ok()) << describe(r);
             EXPECT_NE(r.log.find("Threads " + threads[i]), std::string::npos) << r.log;
             // The leak's sums are added up in particle order: many leak here.
