@@ -310,6 +310,11 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     strips_.resize(strips + 1);
     for (int k = 0; k < strips; ++k) strips_[k] = cells_.rowBegin(k*rowsPerStrip);
     strips_[strips] = n;
+    if (stripDone_.size() != static_cast<std::size_t>(strips))
+    {
+        stripDone_ = std::vector<std::atomic<std::uint32_t>>(strips);
+        stripPass_ = 0;
+    }
     weighStrips([&](std::size_t b, std::size_t e) { return fluidBefore_[e] - fluidBefore_[b]; });
 
     opensStrip_.assign(fluid, 0);
@@ -517,11 +522,6 @@ void LeapFrog::forEachFluidByStrip(const ParticleSet& particles, Each&& f)
     for (std::size_t k = 0; k < stripShares_.size(); ++k)
     {
         stripClaims_[k].store(stripShares_[k], std::memory_order_relaxed);
-    }
-    if (stripDone_.size() != static_cast<std::size_t>(strips))
-    {
-        stripDone_ = std::vector<std::atomic<std::uint32_t>>(strips);
-        stripPass_ = 0;
     }
     const std::uint32_t pass = ++stripPass_;
     // A team smaller than the shares (OMP_DYNAMIC) takes the missing

@@ -1715,6 +1715,7 @@ TEST(SolverRun, sameOutputRunToRunAndOnOneTwoOrThreeThreads)
         const bool gears = kind == "gears" || kind == "leakingGears";
         std::vector<fs::path> cases;
         const std::vector<std::string> threads{"2", "2", "1", "3", "3"};
+        const std::vector<std::string> threadLimit{"", "", "", "", "1"};  // OMP_THREAD_LIMIT
         for (std::size_t i = 0; i < threads.size(); ++i)
         {
             const std::string name = "repro-" + kind + "-" + std::to_string(i);
@@ -1722,7 +1723,7 @@ TEST(SolverRun, sameOutputRunToRunAndOnOneTwoOrThreeThreads)
                             : kind == "leakingGears" ? leakingGearPair(name)
                             : kind == "tank" ? hydrostatic(name) : periodicVortices(name));
             std::map<std::string, std::string> env{{"OMP_NUM_THREADS", threads[i]}};
-            if (i == 4) env["OMP_THREAD_LIMIT"] = "1";
+            if (!threadLimit[i].empty()) env["OMP_THREAD_LIMIT"] = threadLimit[i];
             const Result r = run("gearSPHFoam", cases.back(), {}, env);
             ASSERT_TRUE(r.ok()) << describe(r);
             EXPECT_NE(r.log.find("Threads " + threads[i]), std::string::npos) << r.log;
@@ -1740,8 +1741,9 @@ TEST(SolverRun, sameOutputRunToRunAndOnOneTwoOrThreeThreads)
             for (const std::string& t : names)
             {
                 EXPECT_EQ(compareFolders(cases[0]/t, cases[i]/t), "")
-                    << kind << " time " << t << ": run " << i << " (" << threads[i]
-                    << " threads) differs from run 0 (2 threads)";
+                    << kind << " time " << t << ": run " << i << " (" << threads[i] << " threads"
+                    << (threadLimit[i].empty() ? "" : ", thread limit " + threadLimit[i])
+                    << ") differs from run 0 (2 threads)";
             }
             if (gears)
             {
