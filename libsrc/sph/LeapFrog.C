@@ -277,6 +277,12 @@ void LeapFrog::sortByCell(ParticleSet& particles)
         fluidBefore_[i + 1] = fluidBefore_[i] + (particles.kind[i] == Kind::fluid);
     }
     const std::size_t fluid = fluidBefore_[n];
+    fluidIndex_.resize(fluid);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (particles.kind[i] == Kind::fluid) fluidIndex_[fluidBefore_[i]] = static_cast<std::uint32_t>(i);
+    }
+    fluidIndexed_ = n;
     // The cells whose solids may have fluid within reach until the next
     // sort (the bins, and so fluidNear, hold till then); every solid is
     // inactive until extrapolateToSolids finds fluid around it.
@@ -444,6 +450,17 @@ std::size_t LeapFrog::placeList(std::size_t rank, std::vector<std::uint32_t>& be
     begin[rank] = static_cast<std::uint32_t>(opensStrip_[rank] ? rank*capacity
         : begin[rank - 1] + std::min<std::size_t>(count[rank - 1], capacity));
     return begin[rank];
+}
+
+const std::vector<std::uint32_t>& LeapFrog::fluidParticles(const ParticleSet& particles) const
+{
+    if (fluidIndexed_ != particles.size())
+    {
+        throw FatalError("the solver's fluid index is out of date: particles were added or "
+                         "removed since the last sort", {}, "this is a gearSPH bug; please "
+                         "report it with the case");
+    }
+    return fluidIndex_;
 }
 
 template<class Pair>
@@ -957,10 +974,11 @@ void LeapFrog::computeRates(const ParticleSet& particles)
 
     // The solids' p/rho^2 come from extrapolateToSolids. The fluid's rates
     // are sums over pairs that both particles of a fluid pair add to.
+    const std::vector<std::uint32_t>& fluid = fluidParticles(particles);
     #pragma omp parallel for schedule(static)
-    for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t k = 0; k < fluid.size(); ++k)
     {
-        if (particles.kind[a] != Kind::fluid) continue;
+        const std::size_t a = fluid[k];
         fields_.pOverRho2[a] = particles.p[a]/(particles.rho[a]*particles.rho[a]);
         fields_.dvdt[a] = Vector2::Zero();
         fields_.dTdt[a] = 0;
@@ -1028,9 +1046,9 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         fields_.dTdt[a] += cpDT;
     });
     #pragma omp parallel for schedule(static)
-    for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t k = 0; k < fluid.size(); ++k)
     {
-        if (particles.kind[a] != Kind::fluid) continue;
+        const std::size_t a = fluid[k];
         fields_.dvdt[a] += g;
         fields_.dTdt[a] /= cpOil;
     }
@@ -1239,15 +1257,12 @@ std::vector<FluidRemoval> fluidRemovals(const TimeState& state)
 double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT,
                               double previousMaxAcceleration)
 {
-    const std::size_t n = particles.size();
+    const std::vector<std::uint32_t>& fluid = fluidParticles(particles);
     double vMax2 = 0, rhoVariation = 0, compression = 0;
-    std::size_t fluid = 0;
-    #pragma omp parallel for schedule(static) \
-        reduction(max: vMax2, rhoVariation, compression) reduction(+: fluid)
-    for (std::size_t i = 0; i < n; ++i)
+    #pragma omp parallel for schedule(static) reduction(max: vMax2, rhoVariation, compression)
+    for (std::size_t k = 0; k < fluid.size(); ++k)
     {
-        if (particles.kind[i] != Kind::fluid) continue;
-        ++fluid;
+        const std::size_t i = fluid[k];
         vMax2 = std::max(vMax2, particles.v[i].squaredNorm());
         const double variation = particles.rho[i]/eos_.rho0 - 1;
         rhoVariation = std::max(rhoVariation, std::abs(variation));
@@ -1256,7 +1271,7 @@ double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT,
     diagnostics_.maxSpeed = std::sqrt(vMax2);
     diagnostics_.maxDensityVariation = rhoVariation;
     diagnostics_.maxCompression = compression;
-    diagnostics_.fluid = fluid;
+    diagnostics_.fluid = fluid.size();
 
     const double h = kernel_.h();
     double dt = maxDeltaT;
@@ -1364,10 +1379,11 @@ void LeapFrog::returnFluidFromGears(ParticleSet& particles, double t)
     std::size_t returned = 0;
     double deepest = 0;
     sealed_.assign(n, 0);
+    const std::vector<std::uint32_t>& fluid = fluidParticles(particles);
     #pragma omp parallel for schedule(static) reduction(+:returned) reduction(max:deepest)
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < fluid.size(); ++k)
     {
-        if (particles.kind[i] != Kind::fluid) continue;
+        const std::size_t i = fluid[k];
         for (std::size_t g = 0; g < scene_.gears.size(); ++g)
         {
             const Gear& gear = scene_.gears[g];
@@ -1414,13 +1430,14 @@ void LeapFrog::returnFluidFromTankWalls(ParticleSet& particles, double dt)
     if (!scene_.tank) return;
     const Tank& tank = *scene_.tank;
     const double inside = 1e-3*scene_.dx;
-    const std::size_t n = particles.size();
+    const std::vector<std::uint32_t>& fluid = fluidParticles(particles);
     std::size_t returned = 0;
     double deepest = 0;
     #pragma omp parallel for schedule(static) reduction(+:returned) reduction(max:deepest)
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < fluid.size(); ++k)
     {
-        if (particles.kind[i] != Kind::fluid || !tank.behindWall(particles.x[i])) continue;
+        const std::size_t i = fluid[k];
+        if (!tank.behindWall(particles.x[i])) continue;
         // Where it was before this step's drift x += dt v (less any shift).
         const Vector2 from = particles.x[i] - dt*particles.v[i];
         deepest = std::max(deepest, tank.putOutOfWall(particles.x[i], particles.v[i], from, inside));
@@ -1448,6 +1465,8 @@ void LeapFrog::feedJet(ParticleSet& particles, TimeState& state, double dt)
         {
             particles.add(x, jet.speed*jet.direction, eos_.rho0, jet.temperature,
                           eos_.rho0*dx*dx, Kind::fluid, -1);
+            fluidIndex_.push_back(static_cast<std::uint32_t>(particles.size() - 1));
+            ++fluidIndexed_;
             ++diagnostics_.insertedThisStep;
         }
     }
@@ -1528,10 +1547,11 @@ std::size_t LeapFrog::leakAxially(ParticleSet& particles, double dt)
     std::size_t leaking = 0;
     // Every pocket's pressure from the densities before any leak of the
     // step; then each particle's own.
+    const std::vector<std::uint32_t>& fluid = fluidParticles(particles);
     #pragma omp parallel for schedule(static) reduction(+: leaking)
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < fluid.size(); ++k)
     {
-        if (particles.kind[i] != Kind::fluid) continue;
+        const std::size_t i = fluid[k];
         if (const std::optional<double> rho = leakedDensity(particles, i, dt))
         {
             leakedDensity_[i] = *rho;
@@ -1591,10 +1611,11 @@ void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
     // neighbours' sums: it goes, and what it held counts as leaked, as does
     // what a particle sealed between the teeth of a leaking pair held.
     const double massMin = axialLeak_ ? 0.1*eos_.rho0*scene_.dx*scene_.dx : 0;
+    const std::vector<std::uint32_t>& fluid = fluidParticles(particles);
     #pragma omp parallel for schedule(static) reduction(+: removed, squeezed, expanded, emptied)
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < fluid.size(); ++k)
     {
-        if (particles.kind[i] != Kind::fluid) continue;
+        const std::size_t i = fluid[k];
         const Vector2& x = particles.x[i];
         for (int d = 0; d < 2; ++d)
         {
@@ -1649,6 +1670,7 @@ void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
     }
     if (removed == 0) return;
     particles.removeIf(remove_);
+    fluidIndexed_ = std::numeric_limits<std::size_t>::max();  // till the next sort
     neighboursWanted_ = true;
     auto keepUnremoved = [&](auto& perParticle)
     {
@@ -1689,10 +1711,11 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     heatDeltaT_ = heatDeltaT(state, dt, settling);
     computeDensityRates(particles, state.deltaT0);
     rhoAtStepStart_.resize(n);
+    const std::vector<std::uint32_t>& fluid = fluidParticles(particles);
     #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < fluid.size(); ++k)
     {
-        if (particles.kind[i] != Kind::fluid) continue;
+        const std::size_t i = fluid[k];
         rhoAtStepStart_[i] = particles.rho[i];
         // Moving fluid waits for t = 0 while the rest settles.
         if (!settling || settling_[i]) particles.rho[i] += dt*fields_.drhodt[i];
@@ -1710,9 +1733,8 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     }
     catch (const NonFiniteRates&)
     {
-        for (std::size_t i = 0; i < n; ++i)
+        for (const std::size_t i : fluid)
         {
-            if (particles.kind[i] != Kind::fluid) continue;
             particles.rho[i] = rhoAtStepStart_[i];
             particles.p[i] = eos_.pressure(particles.rho[i]);
             if (leakingParticles > 0 && leakedDensity_[i] != 0) particles.mass[i] = massBeforeLeak_[i];
@@ -1746,10 +1768,10 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     constexpr double freeSurfaceDivergence = 1.5;
     if (heat) advanceTemperatures(particles, heatDt);
     #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < fluid.size(); ++k)
     {
-        const Kind kind = particles.kind[i];
-        if (kind != Kind::fluid || (settling && !settling_[i])) continue;
+        const std::size_t i = fluid[k];
+        if (settling && !settling_[i]) continue;
         const Vector2 s = jet ? Vector2(particles.x[i] - jet->inlet) : Vector2::Zero();
         const double along = jet ? s.dot(jet->direction) : -1;
         if (settling)

@@ -311,6 +311,14 @@ private:
     // fluidBefore_[k]: fluid particles among the first k (cell order), so
     // that a cell range [b, e) holds fluid iff fluidBefore_[e] > fluidBefore_[b].
     std::vector<std::uint32_t> fluidBefore_;
+    // The fluid particles in cell order, from the last sort (feedJet's new
+    // ones after them), for the loops over the fluid: a static share of
+    // these gives each thread as much fluid, where a share of all particles
+    // gave one thread three quarters of the pool's (it fills the lowest
+    // cell rows). Valid while the particle count is fluidIndexed_.
+    std::vector<std::uint32_t> fluidIndex_;
+    std::size_t fluidIndexed_ = 0;
+    const std::vector<std::uint32_t>& fluidParticles(const ParticleSet& particles) const;
     // Whether any fluid was binned within reach of cell c.
     bool fluidNear(int c) const;
     // The cells with solids near fluid (fluidNear), from the last sort.
