@@ -283,16 +283,23 @@ void LeapFrog::sortByCell(ParticleSet& particles)
         if (particles.kind[i] == Kind::fluid) fluidIndex_[fluidBefore_[i]] = static_cast<std::uint32_t>(i);
     }
     fluidIndexed_ = n;
-    // The cells whose solids may have fluid within reach until the next
-    // sort (the bins, and so fluidNear, hold till then); every solid is
-    // inactive until extrapolateToSolids finds fluid around it.
-    solidCellsNearFluid_.clear();
+    // The solids of the cells that may have fluid within reach until the
+    // next sort (the bins, and so fluidNear, hold till then); every solid
+    // is inactive until extrapolateToSolids finds fluid around it.
+    solidsNearFluid_.clear();
     for (int c = 0; c < static_cast<int>(cells_.cellCount()); ++c)
     {
         const std::size_t begin = cells_.begin(c), end = cells_.end(c);
         const bool solids = fluidBefore_[end] - fluidBefore_[begin] < end - begin;
-        if (solids && fluidNear(c)) solidCellsNearFluid_.push_back(c);
+        if (!solids || !fluidNear(c)) continue;
+        for (std::size_t i = begin; i < end; ++i)
+        {
+            if (particles.kind[i] != Kind::fluid) solidsNearFluid_.push_back(static_cast<std::uint32_t>(i));
+        }
     }
+    solidFluid_.resize(solidsNearFluid_.size()*solidFluidCapacity);
+    solidFluidCount_.resize(solidsNearFluid_.size());
+    solidFluidListed_ = false;
     std::fill(fields_.active.begin(), fields_.active.end(), 0);
     // The solids' rates start at zero: between heat steps only those near
     // the oil are computed (computeRates).
@@ -668,18 +675,38 @@ bool LeapFrog::fluidNear(int c) const
 }
 
 template<class Each>
-void LeapFrog::forEachSolidNearFluid(const ParticleSet& particles, bool inParallel, Each&& f) const
+void LeapFrog::forEachSolidNearFluid(bool inParallel, Each&& f) const
 {
-    const int cells = static_cast<int>(solidCellsNearFluid_.size());
-    #pragma omp parallel for schedule(dynamic, 16) if(inParallel)
-    for (int k = 0; k < cells; ++k)
+    const std::size_t count = solidsNearFluid_.size();
+    #pragma omp parallel for schedule(dynamic, 64) if(inParallel)
+    for (std::size_t rank = 0; rank < count; ++rank) f(rank, solidsNearFluid_[rank]);
+}
+
+template<class Pair>
+void LeapFrog::forEachFluidNearSolid(const ParticleSet& particles, std::size_t rank, std::size_t i,
+                                     Pair&& f)
+{
+    const std::size_t first = rank*solidFluidCapacity;
+    if (solidFluidListed_ && solidFluidCount_[rank] <= solidFluidCapacity)
     {
-        const int c = solidCellsNearFluid_[k];
-        for (std::size_t i = cells_.begin(c); i < cells_.end(c); ++i)
-        {
-            if (particles.kind[i] != Kind::fluid) f(i);
-        }
+        forEachListed(particles, i, solidFluid_, first, solidFluidCount_[rank],
+                      [&](std::size_t, std::size_t b, const Vector2& r) { f(b, r); });
+        return;
     }
+    const bool listing = !solidFluidListed_;
+    const double reach = kernel_.support() + skin_;
+    std::size_t count = 0;
+    cells_.forEachNeighbour(particles.x[i], [&](std::size_t b, const Vector2& r)
+    {
+        if (particles.kind[b] != Kind::fluid) return;
+        if (listing && r.squaredNorm() < reach*reach)
+        {
+            if (count < solidFluidCapacity) solidFluid_[first + count] = static_cast<std::uint32_t>(b);
+            ++count;
+        }
+        f(b, r);
+    });
+    if (listing) solidFluidCount_[rank] = static_cast<std::uint8_t>(std::min(count, solidFluidCapacity + 1));
 }
 
 double LeapFrog::solidOmega(const ParticleSet& particles, std::size_t i, double t) const
@@ -712,13 +739,12 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
                                                                   : eos_.background - 0.9*eos_.B();
     // Solid particle i's pressure, density, ghost velocity and temperature
     // from the fluid around it, or inactive.
-    auto extrapolate = [&](std::size_t i)
+    auto extrapolate = [&](std::size_t rank, std::size_t i)
     {
         double sumW = 0, sumPW = 0, sumTW = 0;
         Vector2 sumRhoRW = Vector2::Zero(), sumVW = Vector2::Zero(), sumRW = Vector2::Zero();
-        auto addFluid = [&](std::size_t j, const Vector2& r)
+        forEachFluidNearSolid(particles, rank, i, [&](std::size_t j, const Vector2& r)
         {
-            if (particles.kind[j] != Kind::fluid) return;
             const double r2 = r.squaredNorm();
             if (r2 >= support2) return;
             const double w = kernel_.w(std::sqrt(r2));
@@ -728,8 +754,7 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
             sumRW += w*r;
             sumVW += particles.v[j]*w;
             sumTW += particles.T[j]*w;
-        };
-        cells_.forEachNeighbour(particles.x[i], addFluid);
+        });
         if (sumW > 0)
         {
             const Vector2 ga = gHydrostatic_ - solidAcceleration(particles, i, t);
@@ -754,7 +779,8 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
     // within reach: the others stay inactive until the next sort. Over all
     // cells, the solids far from the oil took most of this pass: in the
     // full jet, whose gears are solid discs, a fifth of the step (perf).
-    forEachSolidNearFluid(particles, true, extrapolate);
+    forEachSolidNearFluid(true, extrapolate);
+    solidFluidListed_ = true;
 }
 
 // Continuity with density diffusion (model.md §2) for the fluid. A dummy
@@ -1055,8 +1081,17 @@ void LeapFrog::computeRates(const ParticleSet& particles)
 
     // The solids.
     const bool listed = !gearRank_.empty();  // a gear's inner pairs
-    auto solidRates = [&](std::size_t a)
+    // Solid a's neighbours: where only the fluid adds (no conduction), its
+    // fluid list (rank: its place among the solids near fluid), else the
+    // cell search.
+    constexpr std::size_t unranked = std::numeric_limits<std::size_t>::max();
+    auto solidRates = [&](std::size_t rank, std::size_t a)
     {
+        auto aroundSolid = [&](bool fluidOnly, auto&& f)
+        {
+            if (fluidOnly && rank != unranked) forEachFluidNearSolid(particles, rank, a, f);
+            else cells_.forEachNeighbour(particles.x[a], f);
+        };
         const Kind kindA = particles.kind[a];
         const double rhoA = particles.rho[a], TA = particles.T[a];
         if (kindA == Kind::gear && (heat || fields_.active[a]))
@@ -1076,7 +1111,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                     cpDT += rigidFactor_[k]*(TA - particles.T[gearRank_[rigidOther_[k]]]);
                 }
             }
-            if (!(listed && rigidOnly_[a])) cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
+            if (!(listed && rigidOnly_[a])) aroundSolid(!heat, [&](std::size_t b, const Vector2& r)
             {
                 const Kind kindB = particles.kind[b];
                 if ((kindB == Kind::wall && kWall == 0) || b == a) return;
@@ -1116,7 +1151,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             const bool active = wallLoad && fields_.active[a];
             double cpDT = 0, couple = 0;
             Vector2 force = Vector2::Zero();
-            cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
+            aroundSolid(!wallsConduct, [&](std::size_t b, const Vector2& r)
             {
                 const double r2 = r.squaredNorm();
                 if (r2 >= support2 || b == a) return;
@@ -1156,12 +1191,12 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         #pragma omp parallel for schedule(dynamic, 256)
         for (std::size_t a = 0; a < n; ++a)
         {
-            if (particles.kind[a] != Kind::fluid) solidRates(a);
+            if (particles.kind[a] != Kind::fluid) solidRates(unranked, a);
         }
     }
     else
     {
-        forEachSolidNearFluid(particles, true, solidRates);
+        forEachSolidNearFluid(true, solidRates);
     }
 
     // Loads per gear, summed in particle order: the same bits on any number
@@ -1173,7 +1208,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         gearLoads_[k].omega = scene_.gears[k].angularVelocity(time_);
     }
     wallLoad_ = GearLoad{};
-    forEachSolidNearFluid(particles, false, [&](std::size_t i)
+    forEachSolidNearFluid(false, [&](std::size_t, std::size_t i)
     {
         const Vector2& f = fields_.fluidForce[i];
         if (particles.kind[i] == Kind::wall)

@@ -321,12 +321,25 @@ private:
     const std::vector<std::uint32_t>& fluidParticles(const ParticleSet& particles) const;
     // Whether any fluid was binned within reach of cell c.
     bool fluidNear(int c) const;
-    // The cells with solids near fluid (fluidNear), from the last sort.
-    std::vector<int> solidCellsNearFluid_;
-    // f(i) for each solid particle of those cells, in particle order when
-    // not in parallel (the cells come in ascending order).
+    // The solid particles of the cells with fluid binned within reach
+    // (fluidNear), in particle order, from the last sort.
+    std::vector<std::uint32_t> solidsNearFluid_;
+    // f(rank, i) for each of them (rank: its place among them), in
+    // particle order when not in parallel.
     template<class Each>
-    void forEachSolidNearFluid(const ParticleSet& particles, bool inParallel, Each&& f) const;
+    void forEachSolidNearFluid(bool inParallel, Each&& f) const;
+    // Their fluid within support + skin, in the cell search's order, listed
+    // by the extrapolation after a sort and kept as the fluid's candidates
+    // are: solidFluidCapacity per rank; a count above capacity means
+    // "search the cells" (which mostly finds other solids).
+    static constexpr std::size_t solidFluidCapacity = 32;
+    std::vector<std::uint32_t> solidFluid_;
+    std::vector<std::uint8_t> solidFluidCount_;
+    bool solidFluidListed_ = false;  // false from sortByCell until extrapolateToSolids
+    // f(b, r) for the fluid b around solid i of that rank (listing it first
+    // if it is not yet): the caller checks the distance.
+    template<class Pair>
+    void forEachFluidNearSolid(const ParticleSet& particles, std::size_t rank, std::size_t i, Pair&& f);
     // Verlet lists: the cells are binned and each fluid particle's
     // candidates (within support + skin, those it handles, in the cell
     // search's order)
