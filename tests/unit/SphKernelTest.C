@@ -13,6 +13,7 @@
 #include <numeric>
 #include <random>
 #include <set>
+#include <string>
 
 using namespace gearSPH;
 
@@ -83,38 +84,47 @@ TEST(TaitEquationOfState, densityInvertsPressure)
 
 TEST(CellList, findsExactlyTheBruteForceNeighbours)
 {
-    std::mt19937 random(7);
-    std::uniform_real_distribution<double> u(0, 1);
-    std::vector<Vector2> x(2000);
-    for (Vector2& p : x) p = Vector2(3*u(random), 2*u(random));
     const double support = 0.11;
-    for (bool periodic : {false, true})
+    // An even and an odd number of cell rows, with and without periodicity.
+    for (double height : {2.0, 1.95})
     {
-        Periodicity box;
-        if (periodic)
+        std::mt19937 random(7);
+        std::uniform_real_distribution<double> u(0, 1);
+        std::vector<Vector2> x(2000);
+        for (Vector2& p : x) p = Vector2(3*u(random), height*u(random));
+        for (bool periodic : {false, true})
         {
-            box.periodic = {true, true};
-            box.min = Vector2(0, 0);
-            box.max = Vector2(3, 2);
-        }
-        CellList cells(support, box);
-        std::vector<Vector2> sorted = x;
-        const std::vector<std::size_t> order = cells.build(x);
-        for (std::size_t i = 0; i < x.size(); ++i) sorted[i] = x[order[i]];
-        cells.build(sorted);
-        for (std::size_t i = 0; i < sorted.size(); i += 7)
-        {
-            std::set<std::size_t> found, expected;
-            cells.forEachNeighbour(sorted[i], [&](std::size_t j, const Vector2& r)
+            Periodicity box;
+            if (periodic)
             {
-                if (r.norm() < support) found.insert(j);
-            });
-            for (std::size_t j = 0; j < sorted.size(); ++j)
-            {
-                const Vector2 r = box.nearestImage(sorted[i] - sorted[j]);
-                if ((periodic ? r : Vector2(sorted[i] - sorted[j])).norm() < support) expected.insert(j);
+                box.periodic = {true, true};
+                box.min = Vector2(0, 0);
+                box.max = Vector2(3, height);
             }
-            EXPECT_EQ(found, expected) << "particle " << i << (periodic ? " (periodic)" : "");
+            CellList cells(support, box);
+            std::vector<Vector2> sorted = x;
+            const std::vector<std::size_t> order = cells.build(x);
+            for (std::size_t i = 0; i < x.size(); ++i) sorted[i] = x[order[i]];
+            cells.build(sorted);
+            const std::string where = std::to_string(cells.rows()) + " rows" + (periodic ? ", periodic" : "");
+            for (std::size_t i = 0; i < sorted.size(); i += 7)
+            {
+                std::set<std::size_t> found, expected;
+                std::size_t visits = 0;
+                cells.forEachNeighbour(sorted[i], [&](std::size_t j, const Vector2& r)
+                {
+                    if (r.norm() >= support) return;
+                    found.insert(j);
+                    ++visits;
+                });
+                for (std::size_t j = 0; j < sorted.size(); ++j)
+                {
+                    const Vector2 r = box.nearestImage(sorted[i] - sorted[j]);
+                    if ((periodic ? r : Vector2(sorted[i] - sorted[j])).norm() < support) expected.insert(j);
+                }
+                EXPECT_EQ(found, expected) << "particle " << i << ", " << where;
+                EXPECT_EQ(visits, found.size()) << "particle " << i << " visited twice, " << where;
+            }
         }
     }
 }
