@@ -805,7 +805,6 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
 void LeapFrog::computeDensityRates(const ParticleSet& particles, double previousDeltaT)
 {
     const double halfDrift = scene_.sph.continuityAtMidpoint ? 0.5*previousDeltaT : 0;
-    const std::size_t n = particles.size();
     const double h = kernel_.h();
     const double support2 = kernel_.support()*kernel_.support();
     const double eta2 = 0.01*h*h;
@@ -814,9 +813,12 @@ void LeapFrog::computeDensityRates(const ParticleSet& particles, double previous
     const double hydrostatic = hydrostaticCoefficient(eos_);
     const bool shifting = scene_.sph.particleShifting > 0;
     const double wDx = kernel_.w(scene_.dx);
+    // The fluid's only: nothing reads a solid's.
+    const std::vector<std::uint32_t>& fluid = fluidParticles(particles);
     #pragma omp parallel for schedule(static)
-    for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t k = 0; k < fluid.size(); ++k)
     {
+        const std::size_t a = fluid[k];
         fields_.drhodt[a] = 0;
         if (!shifting) continue;
         fields_.concentrationGradient[a] = Vector2::Zero();
@@ -919,9 +921,9 @@ void LeapFrog::computeDensityRates(const ParticleSet& particles, double previous
 // part is symmetric (V_a for b).
 void LeapFrog::computeVorticity(const ParticleSet& particles)
 {
-    const std::size_t n = particles.size();
+    const std::vector<std::uint32_t>& fluid = fluidParticles(particles);
     #pragma omp parallel for schedule(static)
-    for (std::size_t a = 0; a < n; ++a) fields_.vorticity[a] = 0;
+    for (std::size_t k = 0; k < fluid.size(); ++k) fields_.vorticity[fluid[k]] = 0;
     forEachFluidByStrip(particles, [&](std::size_t a)
     {
         const Vector2 vA = particles.v[a];
