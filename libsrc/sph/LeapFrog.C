@@ -675,8 +675,9 @@ bool LeapFrog::fluidNear(int c) const
 }
 
 template<class Each>
-void LeapFrog::forEachSolidNearFluid(bool inParallel, Each&& f) const
+void LeapFrog::forEachSolidNearFluid(const ParticleSet& particles, bool inParallel, Each&& f) const
 {
+    fluidParticles(particles);  // the same sort's: stale after a removal, as the fluid index is
     const std::size_t count = solidsNearFluid_.size();
     #pragma omp parallel for schedule(dynamic, 64) if(inParallel)
     for (std::size_t rank = 0; rank < count; ++rank) f(rank, solidsNearFluid_[rank]);
@@ -779,7 +780,7 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
     // within reach: the others stay inactive until the next sort. Over all
     // cells, the solids far from the oil took most of this pass: in the
     // full jet, whose gears are solid discs, a fifth of the step (perf).
-    forEachSolidNearFluid(true, extrapolate);
+    forEachSolidNearFluid(particles, true, extrapolate);
     solidFluidListed_ = true;
 }
 
@@ -1198,19 +1199,20 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     }
     else
     {
-        forEachSolidNearFluid(true, solidRates);
+        forEachSolidNearFluid(particles, true, solidRates);
     }
 
     // Loads per gear, summed in particle order: the same bits on any number
-    // of threads. Only solids near the oil carry a force, and the cells
-    // near it come in particle order (the others' zeros would add nothing).
+    // of threads. Only solids near the oil carry a force, and
+    // solidsNearFluid_ is in particle order (the others' zeros would add
+    // nothing).
     for (std::size_t k = 0; k < gearLoads_.size(); ++k)
     {
         gearLoads_[k] = GearLoad{};
         gearLoads_[k].omega = scene_.gears[k].angularVelocity(time_);
     }
     wallLoad_ = GearLoad{};
-    forEachSolidNearFluid(false, [&](std::size_t, std::size_t i)
+    forEachSolidNearFluid(particles, false, [&](std::size_t, std::size_t i)
     {
         const Vector2& f = fields_.fluidForce[i];
         if (particles.kind[i] == Kind::wall)

@@ -327,7 +327,7 @@ private:
     // f(rank, i) for each of them (rank: its place among them), in
     // particle order when not in parallel.
     template<class Each>
-    void forEachSolidNearFluid(bool inParallel, Each&& f) const;
+    void forEachSolidNearFluid(const ParticleSet& particles, bool inParallel, Each&& f) const;
     // Their fluid within support + skin, in the cell search's order, listed
     // by the extrapolation after a sort and kept as the fluid's candidates
     // are: solidFluidCapacity per rank; a count above capacity means

@@ -23,7 +23,7 @@ struct StepFields
     std::vector<char> active;
 
     // Rates.
-    std::vector<double> drhodt;           // [kg/m^3/s]
+    std::vector<double> drhodt;           // fluid [kg/m^3/s]
     std::vector<Vector2> dvdt;            // [m/s^2]
     std::vector<double> dTdt;             // [K/s]
     std::vector<Vector2> fluidForce;      // on solid particles [N/m]
@@ -34,7 +34,8 @@ struct StepFields
     // r_ab . grad_a W_ab (2 inside the fluid, about 1 at a free surface),
     // and the plain kernel gradient sum_b V_b grad_a W_ab over fluid and
     // solid neighbours (where a free surface cuts the support it points
-    // across the surface into the fluid; not normalised).
+    // across the surface into the fluid; not normalised). Fluid only: a
+    // solid's entries hold whatever they held.
     std::vector<Vector2> concentrationGradient;  // [1/m]
     std::vector<double> positionDivergence;      // [-]
     std::vector<Vector2> kernelGradientSum;      // [1/m]

@@ -85,8 +85,9 @@ TEST(TaitEquationOfState, densityInvertsPressure)
 TEST(CellList, findsExactlyTheBruteForceNeighbours)
 {
     const double support = 0.11;
-    // An even and an odd number of cell rows, with and without periodicity.
-    for (double height : {2.0, 1.95})
+    // An even and an odd number of cell rows, with and without periodicity,
+    // and a period of only 6 cells (the 5 x 5 block nearly wraps onto itself).
+    for (double height : {2.0, 1.95, 0.34})
     {
         std::mt19937 random(7);
         std::uniform_real_distribution<double> u(0, 1);
