@@ -272,17 +272,15 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     const std::size_t n = particles.size();
     fluidBefore_.resize(n + 1);
     fluidBefore_[0] = 0;
+    fluidIndex_.clear();
     for (std::size_t i = 0; i < n; ++i)
     {
-        fluidBefore_[i + 1] = fluidBefore_[i] + (particles.kind[i] == Kind::fluid);
-    }
-    const std::size_t fluid = fluidBefore_[n];
-    fluidIndex_.resize(fluid);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        if (particles.kind[i] == Kind::fluid) fluidIndex_[fluidBefore_[i]] = static_cast<std::uint32_t>(i);
+        const bool isFluid = particles.kind[i] == Kind::fluid;
+        fluidBefore_[i + 1] = fluidBefore_[i] + isFluid;
+        if (isFluid) fluidIndex_.push_back(static_cast<std::uint32_t>(i));
     }
     fluidIndexed_ = n;
+    const std::size_t fluid = fluidBefore_[n];
     // The solids of the cells that may have fluid within reach until the
     // next sort (the bins, and so fluidNear, hold till then); every solid
     // is inactive until extrapolateToSolids finds fluid around it.
@@ -459,47 +457,54 @@ std::size_t LeapFrog::placeList(std::size_t rank, std::vector<std::uint32_t>& be
     return begin[rank];
 }
 
-const std::vector<std::uint32_t>& LeapFrog::fluidParticles(const ParticleSet& particles) const
+void LeapFrog::requireCurrentSort(const ParticleSet& particles) const
 {
     if (fluidIndexed_ != particles.size())
     {
-        throw FatalError("the solver's fluid index is out of date: particles were added or "
+        throw FatalError("the solver's particle lists are out of date: particles were added or "
                          "removed since the last sort", {}, "this is a gearSPH bug; please "
                          "report it with the case");
     }
+}
+
+const std::vector<std::uint32_t>& LeapFrog::fluidParticles(const ParticleSet& particles) const
+{
+    requireCurrentSort(particles);
     return fluidIndex_;
+}
+
+template<class Keep, class Pair>
+void LeapFrog::forEachWithinReach(const ParticleSet& particles, std::size_t a, bool listing,
+                                  std::vector<std::uint32_t>& list, std::size_t first,
+                                  std::uint8_t& count, std::size_t capacity, Keep&& keep, Pair&& f)
+{
+    if (!listing && count <= capacity)
+    {
+        forEachListed(particles, a, list, first, count,
+                      [&](std::size_t, std::size_t b, const Vector2& r) { f(b, r); });
+        return;
+    }
+    const double reach = kernel_.support() + skin_;
+    std::size_t found = 0;
+    cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
+    {
+        if (!keep(b) || r.squaredNorm() >= reach*reach) return;
+        if (listing && found < capacity) list[first + found] = static_cast<std::uint32_t>(b);
+        ++found;
+        f(b, r);
+    });
+    if (listing) count = static_cast<std::uint8_t>(std::min(found, capacity + 1));
 }
 
 template<class Pair>
 void LeapFrog::forEachCandidate(const ParticleSet& particles, std::size_t a, Pair&& f)
 {
+    // The first pass after a sort lists them on its own cell search.
     const std::size_t rank = fluidBefore_[a];
-    if (!candidatesListed_)
-    {
-        // The first pass after a sort lists them on its own cell search.
-        const double reach = kernel_.support() + skin_;
-        const std::size_t first = placeList(rank, candidateBegin_, candidateCount_, candidateCapacity);
-        std::size_t count = 0;
-        cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
-        {
-            if (!handles(particles, a, b) || r.squaredNorm() >= reach*reach) return;
-            if (count < candidateCapacity) candidates_[first + count] = static_cast<std::uint32_t>(b);
-            ++count;
-            f(b, r);
-        });
-        candidateCount_[rank] = static_cast<std::uint8_t>(std::min(count, candidateCapacity + 1));
-        return;
-    }
-    if (candidateCount_[rank] > candidateCapacity)
-    {
-        cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
-        {
-            if (handles(particles, a, b)) f(b, r);
-        });
-        return;
-    }
-    forEachListed(particles, a, candidates_, candidateBegin_[rank], candidateCount_[rank],
-                  [&](std::size_t, std::size_t b, const Vector2& r) { f(b, r); });
+    const std::size_t first = candidatesListed_ ? candidateBegin_[rank]
+                            : placeList(rank, candidateBegin_, candidateCount_, candidateCapacity);
+    forEachWithinReach(particles, a, !candidatesListed_, candidates_, first, candidateCount_[rank],
+                       candidateCapacity, [&](std::size_t b) { return handles(particles, a, b); }, f);
 }
 
 template<class Pair>
@@ -677,7 +682,7 @@ bool LeapFrog::fluidNear(int c) const
 template<class Each>
 void LeapFrog::forEachSolidNearFluid(const ParticleSet& particles, bool inParallel, Each&& f) const
 {
-    fluidParticles(particles);  // the same sort's: stale after a removal, as the fluid index is
+    requireCurrentSort(particles);
     const std::size_t count = solidsNearFluid_.size();
     #pragma omp parallel for schedule(dynamic, 64) if(inParallel)
     for (std::size_t rank = 0; rank < count; ++rank) f(rank, solidsNearFluid_[rank]);
@@ -687,27 +692,9 @@ template<class Pair>
 void LeapFrog::forEachFluidNearSolid(const ParticleSet& particles, std::size_t rank, std::size_t i,
                                      Pair&& f)
 {
-    const std::size_t first = rank*solidFluidCapacity;
-    if (solidFluidListed_ && solidFluidCount_[rank] <= solidFluidCapacity)
-    {
-        forEachListed(particles, i, solidFluid_, first, solidFluidCount_[rank],
-                      [&](std::size_t, std::size_t b, const Vector2& r) { f(b, r); });
-        return;
-    }
-    const bool listing = !solidFluidListed_;
-    const double reach = kernel_.support() + skin_;
-    std::size_t count = 0;
-    cells_.forEachNeighbour(particles.x[i], [&](std::size_t b, const Vector2& r)
-    {
-        if (particles.kind[b] != Kind::fluid) return;
-        if (listing && r.squaredNorm() < reach*reach)
-        {
-            if (count < solidFluidCapacity) solidFluid_[first + count] = static_cast<std::uint32_t>(b);
-            ++count;
-        }
-        f(b, r);
-    });
-    if (listing) solidFluidCount_[rank] = static_cast<std::uint8_t>(std::min(count, solidFluidCapacity + 1));
+    forEachWithinReach(particles, i, !solidFluidListed_, solidFluid_, rank*solidFluidCapacity,
+                       solidFluidCount_[rank], solidFluidCapacity,
+                       [&](std::size_t b) { return particles.kind[b] == Kind::fluid; }, f);
 }
 
 double LeapFrog::solidOmega(const ParticleSet& particles, std::size_t i, double t) const

@@ -319,6 +319,9 @@ private:
     std::vector<std::uint32_t> fluidIndex_;
     std::size_t fluidIndexed_ = 0;
     const std::vector<std::uint32_t>& fluidParticles(const ParticleSet& particles) const;
+    // Throws unless the particles are those of the last sort (with
+    // feedJet's after them), as the lists made by it need.
+    void requireCurrentSort(const ParticleSet& particles) const;
     // Whether any fluid was binned within reach of cell c.
     bool fluidNear(int c) const;
     // The solid particles of the cells with fluid binned within reach
@@ -368,6 +371,14 @@ private:
     // by a density pass yet.
     template<class Pair>
     void forEachCandidate(const ParticleSet& particles, std::size_t a, Pair&& f);
+    // The Verlet lists' common part: f(b, r) for each b that keep(b)
+    // accepts within support + skin of particle a, from its list (count
+    // entries from first) or, when listing or the count is above capacity
+    // (too many to list), by the cell search, which lists them when listing.
+    template<class Keep, class Pair>
+    void forEachWithinReach(const ParticleSet& particles, std::size_t a, bool listing,
+                            std::vector<std::uint32_t>& list, std::size_t first, std::uint8_t& count,
+                            std::size_t capacity, Keep&& keep, Pair&& f);
     // The fluid's neighbours within the support (those it handles, in the
     // cell search's order) and their F, kept by the density pass for the passes
     // after it at the same positions: listCapacity per fluid particle, by
