@@ -318,7 +318,7 @@ int main(int argc, char* argv[])
         const StepTimings& time = integrator.timings();
         const auto printShares = [](const StepTimings& t)
         {
-            std::printf("neighbours %.1f %%, solids %.1f %%, rates %.1f %%, update %.1f %% of %.2f s\n",
+            std::printf("neighbours %.1f %%, solids %.1f %%, rates %.1f %%, update %.1f %% of %.3f s\n",
                 100*t.neighbours/t.total(), 100*t.solids/t.total(), 100*t.rates/t.total(),
                 100*t.update/t.total(), t.total());
         };
