@@ -1853,7 +1853,18 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
         state.deltaT = dt;
     }
     removeEscaped(particles, state);
-    timings_.update += seconds(t4, Clock::now());
+    const auto t5 = Clock::now();
+    timings_.update += seconds(t4, t5);
+    if (heat)
+    {
+        ++timings_.heatSteps;
+        timings_.heatStepSeconds += seconds(t1, t5);
+    }
+    else if (!settling)  // settling does other work than a flow step
+    {
+        ++timings_.flowSteps;
+        timings_.flowStepSeconds += seconds(t1, t5);
+    }
     if (!firstStepDone_) firstStepTimings_ = timings_;
     firstStepDone_ = true;
     state.index += 1;

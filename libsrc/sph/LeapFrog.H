@@ -126,12 +126,26 @@ struct StepTimings
     double solids = 0;       // extrapolation onto wall and gear particles
     double rates = 0;        // continuity, momentum, heat, gear loads
     double update = 0;       // time step, kick, drift, gears, jet, removal
+    // Heat rides in the passes above (its pair terms in the fluid's), so
+    // its cost is that of the steps that advance it (heatInterval) over as
+    // many flow steps that do not (settling left out): solids, rates and
+    // update, the sort left out.
+    long heatSteps = 0, flowSteps = 0;
+    double heatStepSeconds = 0, flowStepSeconds = 0;
     double total() const { return neighbours + solids + rates + update; }
+    // Heat's part of total(); none where no step, or every step, advanced heat.
+    std::optional<double> heat() const
+    {
+        if (heatSteps == 0 || flowSteps == 0) return std::nullopt;
+        return heatStepSeconds - heatSteps*flowStepSeconds/flowSteps;
+    }
     // The time spent since an earlier reading of these.
     StepTimings since(const StepTimings& earlier) const
     {
         return {neighbours - earlier.neighbours, neighbourBuilds - earlier.neighbourBuilds,
-                solids - earlier.solids, rates - earlier.rates, update - earlier.update};
+                solids - earlier.solids, rates - earlier.rates, update - earlier.update,
+                heatSteps - earlier.heatSteps, flowSteps - earlier.flowSteps,
+                heatStepSeconds - earlier.heatStepSeconds, flowStepSeconds - earlier.flowStepSeconds};
     }
 };
 

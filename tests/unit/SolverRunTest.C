@@ -1484,6 +1484,50 @@ TEST(SolverRun, heatAdvancedEveryFewStepsRestartsExactlyIsWrittenCurrentAndConse
     EXPECT_EQ(rows.front().back(), rows.back().back()) << "total heat content changed";
 }
 
+// Heat's cost in the log is that of the steps that advance it over as many
+// flow steps: each step is counted once, as the one or the other.
+TEST(SolverRun, stepTimingsCountTheStepsThatAdvanceHeatApart)
+{
+    const fs::path c = gearPair("heatTimings");
+    giveSoundSpeed(c, "18");
+    setEntry(c/"system/sphDict", "heatInterval", "3");
+    TimeState state;
+    ParticleSet particles = readTimeFolder(c/"0", &state);
+    const Scene scene = Scene::read(Case(c));
+    LeapFrog integrator(scene, particles, state);
+    integrator.prepare(particles, state);
+    for (int k = 0; k < 12; ++k) integrator.step(particles, state, 1, true, 0);
+    const StepTimings& t = integrator.timings();
+    EXPECT_EQ(t.heatSteps, 4);
+    EXPECT_EQ(t.flowSteps, 8);
+    EXPECT_GT(t.heatStepSeconds, 0);
+    EXPECT_GT(t.flowStepSeconds, 0);
+    EXPECT_LE(t.heatStepSeconds + t.flowStepSeconds, t.total() + 1e-12) << "the sort is left out";
+    ASSERT_TRUE(t.heat());
+    EXPECT_DOUBLE_EQ(*t.heat(), t.heatStepSeconds - 4*t.flowStepSeconds/8);
+
+    StepTimings earlier = t;
+    earlier.heatSteps = 1;
+    earlier.heatStepSeconds = 0.25*t.heatStepSeconds;
+    const StepTimings later = t.since(earlier);
+    EXPECT_EQ(later.heatSteps, 3);
+    EXPECT_EQ(later.flowSteps, 0);
+    EXPECT_DOUBLE_EQ(later.heatStepSeconds, 0.75*t.heatStepSeconds);
+    EXPECT_FALSE(later.heat()) << "no flow step to set against the heat steps";
+    EXPECT_FALSE(StepTimings{}.heat());
+}
+
+// The log says what the time folders and the run-time outputs took.
+TEST(SolverRun, theLogGivesTheTimeTheOutputsTook)
+{
+    const fs::path c = hydrostatic("outputTime");
+    const Result r = run("gearSPHFoam", c);
+    ASSERT_TRUE(r.ok()) << describe(r);
+    EXPECT_EQ(joined(timeNames(c)), "0 0.01 0.02");
+    EXPECT_NE(r.log.find("\nOutput: 2 time folders written in "), std::string::npos) << r.log;
+    EXPECT_EQ(r.log.find("  heat: "), std::string::npos) << "a scene without heat has no heat line";
+}
+
 TEST(SolverRun, laterTimeFoldersAreNotOverwrittenSilently)
 {
     const fs::path c = hydrostatic("noOverwrite");

@@ -216,6 +216,12 @@ int main(int argc, char* argv[])
         const long buildsStart = integrator.timings().neighbourBuilds;
         const double tEnd = runTime.control().endTime;
         double particleSteps = 0;
+        // Outside the steps: the time folders, the run-time outputs and,
+        // for a write, heat brought up to date (heatInterval).
+        double writeSeconds = 0, functionSeconds = 0, catchUpSeconds = 0;
+        long writes = 0;
+        auto secondsSince = [](Clock::time_point from)
+        { return std::chrono::duration<double>(Clock::now() - from).count(); };
         // The compression is the step's start's (the time step is chosen
         // there); `when` says which step that was.
         auto compressionPastTheBound = [&](const std::string& when)
@@ -248,9 +254,16 @@ int main(int argc, char* argv[])
                                      runTime.control().adjustTimeStep, runTime.control().deltaT);
                 runTime.stepDone(state.value, state.index);
                 // The outputs of a write step see the temperatures written.
-                if (runTime.writeTime()) integrator.catchUpHeat(particles, state);
+                if (runTime.writeTime())
+                {
+                    const auto from = Clock::now();
+                    integrator.catchUpHeat(particles, state);
+                    catchUpSeconds += secondsSince(from);
+                }
                 particleSteps += particles.size();
+                const auto from = Clock::now();
                 functions.execute(state, particles, integrator);
+                functionSeconds += secondsSince(from);
                 stopIfTooCompressed();
             }
             catch (const NonFiniteRates& e)
@@ -311,7 +324,10 @@ int main(int argc, char* argv[])
             }
             if (runTime.writeTime())
             {
+                const auto from = Clock::now();
                 writeState(*run, runTime, particles, state, integrator);
+                writeSeconds += secondsSince(from);
+                ++writes;
                 lastWritten = runTime.timeName(state.value);
             }
         }
@@ -334,7 +350,24 @@ int main(int argc, char* argv[])
                     "of every buffer); the steps after it: ", first.total());
                 printShares(after);
             }
+            const StepTimings& counted = after.total() > 0 ? after : time;
+            if (const std::optional<double> heat = counted.heat())
+            {
+                std::printf("  heat: %.1f %% of that (%ld of %ld steps advanced it, %.2f ms each "
+                    "against %.2f ms a step that did not, the sort left out)\n",
+                    100*std::max(0.0, *heat)/counted.total(), counted.heatSteps,
+                    counted.heatSteps + counted.flowSteps,
+                    1e3*counted.heatStepSeconds/counted.heatSteps,
+                    1e3*counted.flowStepSeconds/counted.flowSteps);
+            }
+            else if (counted.heatSteps > 0)
+            {
+                std::printf("  heat: in the shares above (every step advanced it: heatInterval 1)\n");
+            }
         }
+        std::printf("Output: %ld time folder%s written in %.3f s, run-time outputs %.3f s, heat "
+            "brought up to date for the writes %.3f s\n", writes, writes == 1 ? "" : "s",
+            writeSeconds, functionSeconds, catchUpSeconds);
         std::printf("Neighbours sorted anew %ld times in %ld steps (kept while no particle "
             "moved half the skin)\n", time.neighbourBuilds - buildsStart, state.index - indexStart);
         std::cout << "End: " << runTime.stopReason() << " at time "
