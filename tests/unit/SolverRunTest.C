@@ -1502,7 +1502,8 @@ TEST(SolverRun, stepTimingsCountTheStepsThatAdvanceHeatApart)
     EXPECT_EQ(t.flowSteps, 8);
     EXPECT_GT(t.heatStepSeconds, 0);
     EXPECT_GT(t.flowStepSeconds, 0);
-    EXPECT_LE(t.heatStepSeconds + t.flowStepSeconds, t.total() + 1e-12) << "the sort is left out";
+    EXPECT_NEAR(t.heatStepSeconds + t.flowStepSeconds, t.solids + t.rates + t.update, 1e-9)
+        << "the steps' time but the sort, once each";
     ASSERT_TRUE(t.heat());
     EXPECT_DOUBLE_EQ(*t.heat(), t.heatStepSeconds - 4*t.flowStepSeconds/8);
 
@@ -1515,6 +1516,19 @@ TEST(SolverRun, stepTimingsCountTheStepsThatAdvanceHeatApart)
     EXPECT_DOUBLE_EQ(later.heatStepSeconds, 0.75*t.heatStepSeconds);
     EXPECT_FALSE(later.heat()) << "no flow step to set against the heat steps";
     EXPECT_FALSE(StepTimings{}.heat());
+
+    // heatInterval 1: every step a heat step, no share of its own (the
+    // log says it is in the shares).
+    setEntry(c/"system/sphDict", "heatInterval", "1");
+    TimeState fresh;
+    ParticleSet again = readTimeFolder(c/"0", &fresh);
+    const Scene heatEveryStep = Scene::read(Case(c));
+    LeapFrog everyStep(heatEveryStep, again, fresh);
+    everyStep.prepare(again, fresh);
+    for (int k = 0; k < 3; ++k) everyStep.step(again, fresh, 1, true, 0);
+    EXPECT_EQ(everyStep.timings().heatSteps, 3);
+    EXPECT_EQ(everyStep.timings().flowSteps, 0);
+    EXPECT_FALSE(everyStep.timings().heat());
 }
 
 // The log says what the time folders and the run-time outputs took.

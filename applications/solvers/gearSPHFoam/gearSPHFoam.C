@@ -353,9 +353,10 @@ int main(int argc, char* argv[])
             const StepTimings& counted = after.total() > 0 ? after : time;
             if (const std::optional<double> heat = counted.heat())
             {
-                std::printf("  heat: %.1f %% of that (%ld of %ld steps advanced it, %.2f ms each "
-                    "against %.2f ms a step that did not, the sort left out)\n",
-                    100*std::max(0.0, *heat)/counted.total(), counted.heatSteps,
+                // Of all the steps' time, settling's included (heat has none).
+                std::printf("  heat: %.1f %% of that, %.3f s (%ld of %ld steps advanced it, %.2f ms "
+                    "each against %.2f ms a flow step, the sort left out)\n",
+                    100*std::max(0.0, *heat)/counted.total(), std::max(0.0, *heat), counted.heatSteps,
                     counted.heatSteps + counted.flowSteps,
                     1e3*counted.heatStepSeconds/counted.heatSteps,
                     1e3*counted.flowStepSeconds/counted.flowSteps);
