@@ -363,7 +363,7 @@ int main(int argc, char* argv[])
             }
             else if (counted.heatSteps > 0)
             {
-                std::printf("  heat: in the shares above (every step advanced it: heatInterval 1)\n");
+                std::printf("  heat: in the shares above (every step advanced it: no flow step to set against)\n");
             }
         }
         std::printf("Output: %ld time folder%s written in %.3f s, run-time outputs %.3f s, heat "
