@@ -1490,14 +1490,19 @@ TEST(SolverRun, stepTimingsCountTheStepsThatAdvanceHeatApart)
 {
     const fs::path c = gearPair("heatTimings");
     giveSoundSpeed(c, "18");
-    setEntry(c/"system/sphDict", "heatInterval", "3");
-    TimeState state;
-    ParticleSet particles = readTimeFolder(c/"0", &state);
-    const Scene scene = Scene::read(Case(c));
-    LeapFrog integrator(scene, particles, state);
-    integrator.prepare(particles, state);
-    for (int k = 0; k < 12; ++k) integrator.step(particles, state, 1, true, 0);
-    const StepTimings& t = integrator.timings();
+    // The timings of `steps` steps from the start, heat every `interval`.
+    auto timingsOf = [&](const char* interval, int steps)
+    {
+        setEntry(c/"system/sphDict", "heatInterval", interval);
+        TimeState state;
+        ParticleSet particles = readTimeFolder(c/"0", &state);
+        const Scene scene = Scene::read(Case(c));
+        LeapFrog integrator(scene, particles, state);
+        integrator.prepare(particles, state);
+        for (int k = 0; k < steps; ++k) integrator.step(particles, state, 1, true, 0);
+        return integrator.timings();
+    };
+    const StepTimings t = timingsOf("3", 12);
     EXPECT_EQ(t.heatSteps, 4);
     EXPECT_EQ(t.flowSteps, 8);
     EXPECT_GT(t.heatStepSeconds, 0);
@@ -1519,16 +1524,10 @@ TEST(SolverRun, stepTimingsCountTheStepsThatAdvanceHeatApart)
 
     // heatInterval 1: every step a heat step, no share of its own (the
     // log says it is in the shares).
-    setEntry(c/"system/sphDict", "heatInterval", "1");
-    TimeState fresh;
-    ParticleSet again = readTimeFolder(c/"0", &fresh);
-    const Scene heatEveryStep = Scene::read(Case(c));
-    LeapFrog everyStep(heatEveryStep, again, fresh);
-    everyStep.prepare(again, fresh);
-    for (int k = 0; k < 3; ++k) everyStep.step(again, fresh, 1, true, 0);
-    EXPECT_EQ(everyStep.timings().heatSteps, 3);
-    EXPECT_EQ(everyStep.timings().flowSteps, 0);
-    EXPECT_FALSE(everyStep.timings().heat());
+    const StepTimings everyStep = timingsOf("1", 3);
+    EXPECT_EQ(everyStep.heatSteps, 3);
+    EXPECT_EQ(everyStep.flowSteps, 0);
+    EXPECT_FALSE(everyStep.heat());
 }
 
 // The log says what the time folders and the run-time outputs took.

@@ -220,8 +220,12 @@ int main(int argc, char* argv[])
         // for a write, heat brought up to date (heatInterval).
         double writeSeconds = 0, functionSeconds = 0, catchUpSeconds = 0;
         long writes = 0;
-        auto secondsSince = [](Clock::time_point from)
-        { return std::chrono::duration<double>(Clock::now() - from).count(); };
+        auto timed = [](double& seconds, auto&& work)
+        {
+            const auto from = Clock::now();
+            work();
+            seconds += std::chrono::duration<double>(Clock::now() - from).count();
+        };
         // The compression is the step's start's (the time step is chosen
         // there); `when` says which step that was.
         auto compressionPastTheBound = [&](const std::string& when)
@@ -256,14 +260,10 @@ int main(int argc, char* argv[])
                 // The outputs of a write step see the temperatures written.
                 if (runTime.writeTime())
                 {
-                    const auto from = Clock::now();
-                    integrator.catchUpHeat(particles, state);
-                    catchUpSeconds += secondsSince(from);
+                    timed(catchUpSeconds, [&] { integrator.catchUpHeat(particles, state); });
                 }
                 particleSteps += particles.size();
-                const auto from = Clock::now();
-                functions.execute(state, particles, integrator);
-                functionSeconds += secondsSince(from);
+                timed(functionSeconds, [&] { functions.execute(state, particles, integrator); });
                 stopIfTooCompressed();
             }
             catch (const NonFiniteRates& e)
@@ -324,9 +324,7 @@ int main(int argc, char* argv[])
             }
             if (runTime.writeTime())
             {
-                const auto from = Clock::now();
-                writeState(*run, runTime, particles, state, integrator);
-                writeSeconds += secondsSince(from);
+                timed(writeSeconds, [&] { writeState(*run, runTime, particles, state, integrator); });
                 ++writes;
                 lastWritten = runTime.timeName(state.value);
             }
@@ -351,12 +349,13 @@ int main(int argc, char* argv[])
                 printShares(after);
             }
             const StepTimings& counted = after.total() > 0 ? after : time;
-            if (const std::optional<double> heat = counted.heat())
+            if (const std::optional<double> estimate = counted.heat())
             {
                 // Of all the steps' time, settling's included (heat has none).
+                const double heat = std::max(0.0, *estimate);
                 std::printf("  heat: %.1f %% of that, %.3f s (%ld of %ld steps advanced it, %.2f ms "
                     "each against %.2f ms a flow step, the sort left out)\n",
-                    100*std::max(0.0, *heat)/counted.total(), std::max(0.0, *heat), counted.heatSteps,
+                    100*heat/counted.total(), heat, counted.heatSteps,
                     counted.heatSteps + counted.flowSteps,
                     1e3*counted.heatStepSeconds/counted.heatSteps,
                     1e3*counted.flowStepSeconds/counted.flowSteps);
