@@ -134,23 +134,22 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
         running_ = false;
         stopReason_ = "end time " + start_.name + " already reached";
     }
+    controlDict_ = controlDict;
     controlDictStamp_ = stamp(controlDict);
     previousT_ = start_.value;
     lastName_ = start_.name;
     lastValue_ = start_.value;
 }
 
-std::string RunTime::stamp(const std::filesystem::path& file)
+RunTime::FileStamp RunTime::stamp(const std::filesystem::path& file)
 {
     // Modification time, size and inode: an edit within the file system's
     // time resolution, or a file replaced by rename (foamSetEntry, editors),
     // is still noticed.
     struct stat s;
     if (::stat(file.c_str(), &s) != 0) return {};
-    std::ostringstream os;
-    os << s.st_mtim.tv_sec << '.' << s.st_mtim.tv_nsec << ':' << s.st_size << ':' << s.st_ino
-       << ':' << s.st_dev;
-    return os.str();
+    return {s.st_mtim.tv_sec, s.st_mtim.tv_nsec, s.st_size, static_cast<std::int64_t>(s.st_ino),
+            static_cast<std::int64_t>(s.st_dev)};
 }
 
 double RunTime::nextWriteTime(double t) const
@@ -255,9 +254,8 @@ void RunTime::distinctName(double t)
 
 void RunTime::reread(double t)
 {
-    const std::filesystem::path file = case_.system("controlDict");
-    const std::string now = stamp(file);
-    if (now.empty() || now == controlDictStamp_) return;
+    const FileStamp now = stamp(controlDict_);
+    if (now == FileStamp{} || now == controlDictStamp_) return;
     controlDictStamp_ = now;
     try
     {
@@ -304,7 +302,7 @@ void RunTime::reread(double t)
                     << t << ": the run writes and stops now\n";
         }
         control_ = std::move(fresh);
-        log_ << "Re-read " << file.string() << " at t = " << t << ":\n"
+        log_ << "Re-read " << controlDict_.string() << " at t = " << t << ":\n"
              << (changes.str().empty() ? std::string("    no value changed\n") : changes.str());
         if (control_.endTime <= t)
         {
@@ -315,7 +313,7 @@ void RunTime::reread(double t)
     }
     catch (const FatalError& error)
     {
-        log_ << "Warning: " << file.string() << " was modified but cannot be read; "
+        log_ << "Warning: " << controlDict_.string() << " was modified but cannot be read; "
              << "keeping the previous settings:\n" << error.report() << "\n";
     }
 }

@@ -9,6 +9,8 @@
 #include "case/Case.H"
 #include "case/ControlDict.H"
 
+#include <array>
+#include <cstdint>
 #include <filesystem>
 #include <iosfwd>
 #include <string>
@@ -54,14 +56,18 @@ private:
     // Raises timePrecision where the folder name of t would not tell it
     // from the time last written (or started from).
     void distinctName(double t);
-    // What identifies the file's present version (mtime, size, inode).
-    static std::string stamp(const std::filesystem::path& file);
+    // What identifies a file's present version: modification time, size,
+    // inode and device (all 0: it cannot be read). Plain numbers, so that
+    // the check every step allocates nothing.
+    using FileStamp = std::array<std::int64_t, 5>;
+    static FileStamp stamp(const std::filesystem::path& file);
 
     const Case& case_;
     ControlDict control_;
     std::ostream& log_;
     TimeDirectory start_;
-    std::string controlDictStamp_;
+    std::filesystem::path controlDict_;  // the file reread checks each step
+    FileStamp controlDictStamp_;
     double previousT_ = 0;
     std::string lastName_;   // of the time last written, or the start
     double lastValue_ = 0;

@@ -41,17 +41,19 @@ int jetColumnRows(const Jet& jet, double dx)
     return std::max(1, static_cast<int>(std::lround(jet.length/dx)));
 }
 
-std::vector<Vector2> jetRow(const Jet& jet, double distanceDownstream, double dx)
+Vector2 jetRowPoint(const Jet& jet, double distanceDownstream, double dx, int j)
 {
     const int m = jetRowParticles(jet, dx);
     const Vector2 centre = jet.inlet + distanceDownstream*jet.direction;
-    const Vector2 across = jet.across();
+    return centre + (j + 0.5 - 0.5*m)*dx*jet.across();
+}
+
+std::vector<Vector2> jetRow(const Jet& jet, double distanceDownstream, double dx)
+{
+    const int m = jetRowParticles(jet, dx);
     std::vector<Vector2> row;
     row.reserve(m);
-    for (int j = 0; j < m; ++j)
-    {
-        row.push_back(centre + (j + 0.5 - 0.5*m)*dx*across);
-    }
+    for (int j = 0; j < m; ++j) row.push_back(jetRowPoint(jet, distanceDownstream, dx, j));
     return row;
 }
 

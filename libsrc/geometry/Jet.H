@@ -40,8 +40,11 @@ int jetRowParticles(const Jet& jet, double dx);
 // Rows of the column at t = 0, N = max(1, round(length/dx)).
 int jetColumnRows(const Jet& jet, double dx);
 
-// The particle centres of one row across the width at distanceDownstream
-// [m] from the inlet plane (the lattice above).
+// The centre of particle j (0 .. M-1) of the row across the width at
+// distanceDownstream [m] from the inlet plane (the lattice above): the
+// solver's inflow places its rows with this, without building a list.
+Vector2 jetRowPoint(const Jet& jet, double distanceDownstream, double dx, int j);
+// The particle centres of that row, j = 0 .. M-1.
 std::vector<Vector2> jetRow(const Jet& jet, double distanceDownstream, double dx);
 
 // The whole column at t = 0: rows i = 0 .. N-1 at (i + 1/2) dx.

@@ -20,6 +20,7 @@
 #include "particles/ParticleSet.H"
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 
@@ -36,7 +37,16 @@ struct TimeState
     // Counters and state of run-time parts, by name (e.g. "jet.inserted",
     // "removed"): entries of uniform/time next to the ones above, written
     // with 17 significant digits so that they read back exactly.
-    std::map<std::string, double> extra;
+    // std::less<>: found by a const char* key without making a string.
+    std::map<std::string, double, std::less<>> extra;
+
+    // extra[key], made 0 where missing: only making an entry allocates,
+    // so that the counters a step adds to cost no allocation after.
+    double& entry(const char* key)
+    {
+        const auto found = extra.find(key);
+        return found != extra.end() ? found->second : extra.emplace(key, 0.0).first->second;
+    }
 };
 
 struct WriteOptions

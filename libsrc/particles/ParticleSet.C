@@ -1,5 +1,7 @@
 #include "particles/ParticleSet.H"
 
+#include "particles/Buffers.H"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -106,7 +108,7 @@ void ParticleSet::permute(const std::vector<std::size_t>& order)
     // A repeated or missing index would silently duplicate or lose
     // particles; checking costs one pass.
     thread_local std::vector<char> seen;
-    seen.assign(n, false);
+    refill(seen, n, false);
     for (const std::size_t i : order)
     {
         if (i >= n || seen[i])

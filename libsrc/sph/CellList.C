@@ -1,6 +1,7 @@
 #include "sph/CellList.H"
 
 #include "dictionary/FatalError.H"
+#include "particles/Buffers.H"
 
 #include <algorithm>
 #include <string>
@@ -59,7 +60,7 @@ const std::vector<std::size_t>& CellList::build(const std::vector<Vector2>& x)
     }
 
     const std::size_t cells = static_cast<std::size_t>(nx_)*ny_;
-    start_.assign(cells + 1, 0);
+    refill(start_, cells + 1, 0);
     cell_.resize(n);
     #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) cell_[i] = static_cast<std::uint32_t>(cellOf(x[i]));
@@ -68,6 +69,7 @@ const std::vector<std::size_t>& CellList::build(const std::vector<Vector2>& x)
     // Stable counting sort: equal cells keep their relative order, so the
     // order depends only on the particles, never on threads or history.
     order_.resize(n);
+    reserveGrowing(fill_, cells);
     fill_.assign(start_.begin(), start_.end() - 1);
     for (std::size_t i = 0; i < n; ++i) order_[fill_[cell_[i]]++] = i;
     return order_;

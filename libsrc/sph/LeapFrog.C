@@ -1,6 +1,7 @@
 #include "sph/LeapFrog.H"
 
 #include "dictionary/FatalError.H"
+#include "particles/Buffers.H"
 
 #include <algorithm>
 #include <array>
@@ -64,8 +65,8 @@ void countLeak(TimeState& state, const ParticleSet& particles, double Cp, Leaked
         mass += leaked;
         heat += leaked*Cp*particles.T[i];
     }
-    state.extra[leakedMassKey] += mass;
-    state.extra[leakedHeatKey] += heat;
+    state.entry(leakedMassKey) += mass;
+    state.entry(leakedHeatKey) += heat;
 }
 
 // Fluid put back out of the gears since t = 0, and the deepest it had gone.
@@ -121,9 +122,10 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
         const SoundSpeed c = soundSpeed(scene, particles);
         eos_.c0 = c.c0;
         c0Reason_ = c.reason;
-        state.extra["c0"] = c.c0;
+        state.entry("c0") = c.c0;
     }
     gearLoads_.resize(scene.gears.size());
+    gearPoses_.resize(scene.gears.size());
     for (const Gear& gear : scene.gears) gearSolids_.emplace_back(gear, 4*scene.dx);
     gHydrostatic_ = scene.g;
     for (int d = 0; d < 2; ++d)
@@ -137,10 +139,10 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
         // The log's axial leak line from the start, 0 until oil leaks; the
         // surface the outside pressure is measured from is the start's
         // (none without a pool), so that a restart leaks as the run would.
-        state.extra[leakedMassKey] = 0;
-        state.extra[leakedHeatKey] = 0;
+        state.entry(leakedMassKey) = 0;
+        state.entry(leakedHeatKey) = 0;
         poolSurface_ = restingSurface(particles);
-        if (poolSurface_) state.extra[poolSurfaceKey] = *poolSurface_;
+        if (poolSurface_) state.entry(poolSurfaceKey) = *poolSurface_;
     }
     else if (axialLeak_)
     {
@@ -162,8 +164,8 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
     }
     else if (state.extra.count("domainMinX"))
     {
-        domainMin_ = Vector2(state.extra["domainMinX"], state.extra["domainMinY"]);
-        domainMax_ = Vector2(state.extra["domainMaxX"], state.extra["domainMaxY"]);
+        domainMin_ = Vector2(state.entry("domainMinX"), state.entry("domainMinY"));
+        domainMax_ = Vector2(state.entry("domainMaxX"), state.entry("domainMaxY"));
     }
     else
     {
@@ -177,10 +179,10 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
         const Vector2 margin = 0.2*(domainMax_ - domainMin_);
         domainMin_ -= margin;
         domainMax_ += margin;
-        state.extra["domainMinX"] = domainMin_[0];
-        state.extra["domainMinY"] = domainMin_[1];
-        state.extra["domainMaxX"] = domainMax_[0];
-        state.extra["domainMaxY"] = domainMax_[1];
+        state.entry("domainMinX") = domainMin_[0];
+        state.entry("domainMinY") = domainMin_[1];
+        state.entry("domainMaxX") = domainMax_[0];
+        state.entry("domainMaxY") = domainMax_[1];
     }
     const Vector2 margin = Vector2::Constant(kernel_.support());
     cells_.limitTo(domainMin_ - margin, domainMax_ + margin);
@@ -226,7 +228,7 @@ void LeapFrog::initialiseHydrostatic(ParticleSet& particles) const
     }
 }
 
-void LeapFrog::prepare(ParticleSet& particles, const TimeState& state) const
+void LeapFrog::prepare(ParticleSet& particles, const TimeState& state)
 {
     moveSolids(particles, state.value);
     if (scene_.sph.periodicity.any())
@@ -264,9 +266,9 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     particles.permute(order);
     if (!settling_.empty())
     {
-        std::vector<char> settling(order.size());
-        for (std::size_t i = 0; i < order.size(); ++i) settling[i] = settling_[order[i]];
-        settling_.swap(settling);
+        settlingSorted_.resize(order.size());
+        for (std::size_t i = 0; i < order.size(); ++i) settlingSorted_[i] = settling_[order[i]];
+        settling_.swap(settlingSorted_);
     }
     fields_.resize(particles.size(), scene_.sph.particleShifting > 0, strainRateViscosity_);
     const std::size_t n = particles.size();
@@ -328,14 +330,14 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     }
     weighStrips([&](std::size_t b, std::size_t e) { return fluidBefore_[e] - fluidBefore_[b]; });
 
-    opensStrip_.assign(fluid, 0);
+    refill(opensStrip_, fluid, 0);
     for (int k = 0; k < strips; ++k)
     {
         if (fluidBefore_[strips_[k + 1]] > fluidBefore_[strips_[k]]) opensStrip_[fluidBefore_[strips_[k]]] = 1;
     }
     listedBegin_.resize(fluid);
 
-    xAtSort_ = particles.x;
+    copyInto(xAtSort_, particles.x);
     candidates_.resize(fluid*candidateCapacity);
     candidateCount_.resize(fluid);
     candidateBegin_.resize(fluid);
@@ -345,7 +347,7 @@ void LeapFrog::sortByCell(ParticleSet& particles)
 void LeapFrog::pairGearParticles(const ParticleSet& particles)
 {
     const std::size_t n = particles.size();
-    gearNumber_.assign(n, -1);
+    refill(gearNumber_, n, -1);
     gearRank_.clear();
     gearX0_.clear();
     for (std::size_t i = 0; i < n; ++i)
@@ -433,7 +435,7 @@ void LeapFrog::followGearParticles(const ParticleSet& particles, const std::vect
         bodyRunEnd_[i] = i + 1 < n && bodyCode(i + 1) == bodyCode(i) ? bodyRunEnd_[i + 1]
                                                                    : static_cast<std::uint32_t>(i + 1);
     }
-    rigidOnly_.assign(n, 0);
+    refill(rigidOnly_, n, 0);
     for (int c = 0; c < static_cast<int>(cells_.cellCount()); ++c)
     {
         const std::size_t begin = cells_.begin(c), end = cells_.end(c);
@@ -1223,13 +1225,13 @@ void LeapFrog::requestWallLoad()
 
 void recordFluidAtStart(const ParticleSet& particles, TimeState& state)
 {
-    state.extra[fluidAtStartKey] = static_cast<double>(particles.count(Kind::fluid));
+    state.entry(fluidAtStartKey) = static_cast<double>(particles.count(Kind::fluid));
     double mass = 0;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         if (particles.kind[i] == Kind::fluid) mass += particles.mass[i];
     }
-    state.extra[fluidMassAtStartKey] = mass;
+    state.entry(fluidMassAtStartKey) = mass;
 }
 
 std::optional<AxialLeak> axialLeak(const TimeState& state)
@@ -1362,16 +1364,14 @@ double LeapFrog::checkRates(const ParticleSet& particles)
     return std::sqrt(aMax2);
 }
 
-void LeapFrog::moveSolids(ParticleSet& particles, double t) const
+void LeapFrog::moveSolids(ParticleSet& particles, double t)
 {
     if (scene_.gears.empty()) return;
-    std::vector<Eigen::Matrix2d> rotation(scene_.gears.size());
-    std::vector<double> omega(scene_.gears.size());
     for (std::size_t k = 0; k < scene_.gears.size(); ++k)
     {
         const double angle = scene_.gears[k].angle(t);
-        rotation[k] << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
-        omega[k] = scene_.gears[k].angularVelocity(t);
+        gearPoses_[k].rotation << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
+        gearPoses_[k].omega = scene_.gears[k].angularVelocity(t);
     }
     const std::size_t n = particles.size();
     #pragma omp parallel for schedule(static)
@@ -1381,9 +1381,9 @@ void LeapFrog::moveSolids(ParticleSet& particles, double t) const
         const int body = particles.body[i];
         const Vector2& centre = scene_.gears[body].centre;
         // Rotating the reference position: no drift over many turns.
-        const Vector2 r = rotation[body]*(particles.x0[i] - centre);
+        const Vector2 r = gearPoses_[body].rotation*(particles.x0[i] - centre);
         particles.x[i] = centre + r;
-        particles.v[i] = omega[body]*perpendicular(r);
+        particles.v[i] = gearPoses_[body].omega*perpendicular(r);
     }
 }
 
@@ -1404,7 +1404,7 @@ void LeapFrog::returnFluidFromGears(ParticleSet& particles, double t)
     const double outside = 1e-3*scene_.dx;
     std::size_t returned = 0;
     double deepest = 0;
-    sealed_.assign(n, 0);
+    refill(sealed_, n, 0);
     const std::vector<std::uint32_t>& fluid = fluidParticles(particles);
     #pragma omp parallel for schedule(static) reduction(+:returned) reduction(max:deepest)
     for (std::size_t k = 0; k < fluid.size(); ++k)
@@ -1482,22 +1482,22 @@ void LeapFrog::feedJet(ParticleSet& particles, TimeState& state, double dt)
     auto top = state.extra.find(jetTopRowKey);
     double topRow = top == state.extra.end() ? 0.5*dx : top->second;
     topRow += jet.speed*dt;
-    double inserted = state.extra.count(jetInsertedKey) ? state.extra[jetInsertedKey] : 0;
+    double& inserted = state.entry(jetInsertedKey);
     // A new row whenever the top row has moved one spacing (model.md §6).
     while (topRow >= 1.5*dx)
     {
         topRow -= dx;
-        for (const Vector2& x : jetRow(jet, topRow, dx))
+        for (int j = 0; j < jetRowParticles(jet, dx); ++j)
         {
-            particles.add(x, jet.speed*jet.direction, eos_.rho0, jet.temperature,
-                          eos_.rho0*dx*dx, Kind::fluid, -1);
+            particles.add(jetRowPoint(jet, topRow, dx, j), jet.speed*jet.direction, eos_.rho0,
+                          jet.temperature, eos_.rho0*dx*dx, Kind::fluid, -1);
             fluidIndex_.push_back(static_cast<std::uint32_t>(particles.size() - 1));
             ++fluidIndexed_;
             ++diagnostics_.insertedThisStep;
         }
     }
-    state.extra[jetTopRowKey] = topRow;
-    state.extra[jetInsertedKey] = inserted + diagnostics_.insertedThisStep;
+    state.entry(jetTopRowKey) = topRow;
+    inserted += diagnostics_.insertedThisStep;
     if (diagnostics_.insertedThisStep > 0) neighboursWanted_ = true;
 }
 
@@ -1568,7 +1568,7 @@ std::optional<double> LeapFrog::leakedDensity(const ParticleSet& particles, std:
 std::size_t LeapFrog::leakAxially(ParticleSet& particles, double dt)
 {
     const std::size_t n = particles.size();
-    leakedDensity_.assign(n, 0.0);
+    refill(leakedDensity_, n, 0.0);
     massBeforeLeak_.resize(n);
     std::size_t leaking = 0;
     // Every pocket's pressure from the densities before any leak of the
@@ -1627,7 +1627,7 @@ std::string LeapFrog::axialLeakReason() const
 void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
 {
     const std::size_t n = particles.size();
-    remove_.assign(n, 0);
+    refill(remove_, n, 0);
     std::size_t removed = 0;
     const Periodicity& periodic = scene_.sph.periodicity;
     std::size_t squeezed = 0, expanded = 0, emptied = 0;
@@ -1686,9 +1686,9 @@ void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
     sealed_.clear();  // this step's verdict is in remove_
     diagnostics_.removedThisStep = removed;
     diagnostics_.squeezedThisStep = squeezed;
-    if (squeezed > 0) state.extra[squeezedKey] += squeezed;
-    if (expanded > 0) state.extra[expandedKey] += expanded;
-    if (emptied > 0) state.extra[emptiedKey] += emptied;
+    if (squeezed > 0) state.entry(squeezedKey) += squeezed;
+    if (expanded > 0) state.entry(expandedKey) += expanded;
+    if (emptied > 0) state.entry(emptiedKey) += emptied;
     if (axialLeak_ && squeezed + emptied > 0)
     {
         countLeak(state, particles, scene_.oil.Cp,
@@ -1708,7 +1708,7 @@ void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
     keepUnremoved(settling_);
     if (!gearNumber_.empty()) gearNumber_.resize(n, -1);  // feedJet's fluid since the sort
     keepUnremoved(gearNumber_);
-    state.extra[removedKey] = (state.extra.count(removedKey) ? state.extra[removedKey] : 0) + removed;
+    state.entry(removedKey) += removed;
 }
 
 double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT,
@@ -1755,7 +1755,7 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     computeRates(particles);
     try
     {
-        state.extra[maxAccelerationKey] = checkRates(particles);
+        state.entry(maxAccelerationKey) = checkRates(particles);
     }
     catch (const NonFiniteRates&)
     {
@@ -1841,8 +1841,8 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
                               const char* deepestKey)
         {
             if (count == 0) return;
-            state.extra[countKey] += count;
-            double& deepest = state.extra[deepestKey];
+            state.entry(countKey) += count;
+            double& deepest = state.entry(deepestKey);
             deepest = std::max(deepest, depth);
         };
         tally(diagnostics_.returnedThisStep, diagnostics_.deepestReturn, returnedKey, deepestReturnKey);
@@ -1917,7 +1917,7 @@ double LeapFrog::heatDeltaT(TimeState& state, double dt, bool settling) const
     if (!scene_.sph.heatTransfer || settling) return 0;
     const int interval = scene_.sph.heatInterval;
     if (interval == 1) return dt;
-    double& elapsed = state.extra[heatElapsedKey];
+    double& elapsed = state.entry(heatElapsedKey);
     elapsed += dt;
     if ((state.index + 1) % interval != 0) return 0;
     const double heatDt = elapsed;

@@ -182,7 +182,7 @@ public:
     std::string axialLeakReason() const;
     // Places the gears at state.value and sets their velocities; wraps
     // periodic positions. Called once before the first step.
-    void prepare(ParticleSet& particles, const TimeState& state) const;
+    void prepare(ParticleSet& particles, const TimeState& state);
 
     // Lets the resting fluid settle for scene.sph.settleTime of pseudo-time
     // (t stays 0): gears stand still, the jet is not fed, other moving
@@ -257,7 +257,8 @@ private:
     // The time this step advances heat by: dt, or 0 and then the time since
     // heat was last advanced every heatInterval steps (kept in state).
     double heatDeltaT(TimeState& state, double dt, bool settling) const;
-    void moveSolids(ParticleSet& particles, double t) const;
+    // The gears' particles to their rigid positions and velocities at t.
+    void moveSolids(ParticleSet& particles, double t);
     void returnFluidFromGears(ParticleSet& particles, double t);
     void returnFluidFromTankWalls(ParticleSet& particles, double dt);
     void feedJet(ParticleSet& particles, TimeState& state, double dt);
@@ -311,6 +312,14 @@ private:
     CellList cells_;
     StepFields fields_;
     std::vector<GearLoad> gearLoads_;
+    // moveSolids' rotation and angular velocity per gear, kept so that a
+    // step allocates nothing.
+    struct GearPose
+    {
+        Eigen::Matrix2d rotation = Eigen::Matrix2d::Identity();
+        double omega = 0;
+    };
+    std::vector<GearPose> gearPoses_;
     bool wallLoadWanted_ = false;
     // viscousForm strainRate with a viscous fluid: a vorticity pass per step.
     bool strainRateViscosity_ = false;
@@ -471,6 +480,7 @@ private:
     // While settling: which particles settle (resting fluid), in the
     // particles' current order, and the velocity decay time.
     std::vector<char> settling_;
+    std::vector<char> settlingSorted_;  // sortByCell's scratch for it
     double settleDecay_ = 0;
     double time_ = 0;
     Vector2 domainMin_, domainMax_;

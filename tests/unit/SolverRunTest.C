@@ -9,7 +9,10 @@
 //              during writes too, never leaves a time folder that does not
 //              read, and startFrom latestTime resumes from the last one
 //   reproducibility  bit-identical output run to run and on 1, 2 or 3 threads
+//   allocation  a time step allocates nothing once its buffers are made
+//              (this program's operator new counts, below)
 
+#include "case/RunTime.H"
 #include "case/TimeDirectory.H"
 #include "dictionary/FatalError.H"
 #include "case/Case.H"
@@ -24,6 +27,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -32,8 +36,10 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <initializer_list>
 #include <iterator>
 #include <map>
+#include <new>
 #include <random>
 #include <sstream>
 #include <string>
@@ -42,6 +48,29 @@
 
 #include <sys/wait.h>
 #include <unistd.h>
+
+// Every operator new of this program, on any thread, counted while
+// countingAllocations is on (the allocation tests). The array and nothrow
+// forms of the standard library call this one.
+namespace
+{
+std::atomic<bool> countingAllocations{false};
+std::atomic<long> allocations{0};
+}
+
+// All out of line: inlined, GCC would see malloc's pointers meet operator
+// delete, or operator new's meet free() (-Wmismatched-new-delete).
+[[gnu::noinline]] void* operator new(std::size_t size)
+{
+    if (countingAllocations.load(std::memory_order_relaxed))
+    {
+        allocations.fetch_add(1, std::memory_order_relaxed);
+    }
+    if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+    throw std::bad_alloc();
+}
+[[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace gearSPH;
 namespace fs = std::filesystem;
@@ -177,6 +206,12 @@ void setEntry(const fs::path& file, const std::string& key, const std::string& v
                         << describe(r);
 }
 
+void setEntries(const fs::path& file,
+                std::initializer_list<std::pair<const char*, const char*>> entries)
+{
+    for (const auto& [key, value] : entries) setEntry(file, key, value);
+}
+
 // ------------------------------------------------------------ cases
 
 // The prepared cases (0/ written by particleGen), each made once per test
@@ -184,62 +219,61 @@ void setEntry(const fs::path& file, const std::string& key, const std::string& v
 //   hydrostatic  dx 1e-2, endTime 0.02, writeInterval 0.01, binary
 //   gears        oilPool coarsened: dx 4e-3, 30/22 teeth of module 8 mm,
 //                endTime 1e-3, writeInterval 5e-4, function objects every step
+// scratch()/name made anew with the system and constant folders of
+// tutorials/<tutorial>, for setEntry to change before withParticles().
+fs::path tutorialCopy(const std::string& tutorial, const std::string& name)
+{
+    ::setenv("GEARSPH_ETC", (projectDir/"etc").c_str(), 0);
+    const fs::path dir = scratch()/name;
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    for (const char* sub : {"system", "constant"})
+    {
+        fs::copy(projectDir/"tutorials"/tutorial/sub, dir/sub, fs::copy_options::recursive);
+    }
+    return dir;
+}
+
+// The case's 0 folder by particleGen.
+fs::path withParticles(const fs::path& dir)
+{
+    const Result gen = run("particleGen", dir);
+    if (!gen.ok()) throw std::runtime_error("particleGen in " + dir.string() + ": " + describe(gen));
+    return dir;
+}
+
 const fs::path& hydrostaticTemplate()
 {
     static const fs::path dir = []
     {
-        ::setenv("GEARSPH_ETC", (projectDir/"etc").c_str(), 0);
-        const fs::path dir = scratch()/"template-hydrostatic";
-        fs::remove_all(dir);
-        fs::create_directories(dir);
-        const fs::path hydro = projectDir/"tutorials/validation/hydrostatic";
-        for (const char* sub : {"system", "constant"})
-        {
-            fs::copy(hydro/sub, dir/sub, fs::copy_options::recursive);
-        }
+        const fs::path dir = tutorialCopy("validation/hydrostatic", "template-hydrostatic");
         setEntry(dir/"system/particleGenDict", "dx", "1e-2");
-        const fs::path cd = dir/"system/controlDict";
-        setEntry(cd, "endTime", "0.02");
-        setEntry(cd, "writeInterval", "0.01");
-        setEntry(cd, "writeFormat", "binary");
-        setEntry(cd, "startFrom", "latestTime");
-        const Result gen = run("particleGen", dir);
-        if (!gen.ok()) throw std::runtime_error("particleGen (hydrostatic): " + describe(gen));
-        return dir;
+        setEntries(dir/"system/controlDict", {{"endTime", "0.02"}, {"writeInterval", "0.01"},
+                                              {"writeFormat", "binary"}, {"startFrom", "latestTime"}});
+        return withParticles(dir);
     }();
     return dir;
 }
 
+// A gearbox tutorial coarsened in scratch()/name: dx 4e-3 needs teeth at
+// least 12 mm thick, so module 8 mm, with the wheel and pinion the same
+// size as the paper's; endTime 1e-3, writeInterval 5e-4, the function
+// objects every step; then particleGen.
+fs::path coarseGearCase(const std::string& tutorial, const std::string& name)
+{
+    const fs::path dir = tutorialCopy(tutorial, name);
+    setEntry(dir/"system/particleGenDict", "dx", "4e-3");
+    setEntries(dir/"system/gearDict", {{"gears/wheel/module", "8e-3"}, {"gears/wheel/teeth", "30"},
+                                       {"gears/pinion/module", "8e-3"}, {"gears/pinion/teeth", "22"}});
+    setEntries(dir/"system/controlDict", {{"endTime", "1e-3"}, {"writeInterval", "5e-4"},
+                                          {"functions/gearForces/writeInterval", "1"},
+                                          {"functions/gearTemperature/writeInterval", "1"}});
+    return withParticles(dir);
+}
+
 const fs::path& gearTemplate()
 {
-    static const fs::path dir = []
-    {
-        ::setenv("GEARSPH_ETC", (projectDir/"etc").c_str(), 0);
-        const fs::path dir = scratch()/"template-gears";
-        fs::remove_all(dir);
-        fs::create_directories(dir);
-        const fs::path pool = projectDir/"tutorials/oilPool";
-        for (const char* sub : {"system", "constant"})
-        {
-            fs::copy(pool/sub, dir/sub, fs::copy_options::recursive);
-        }
-        // dx 4e-3 needs teeth at least 12 mm thick: module 8 mm, with the
-        // wheel and pinion the same size as the paper's.
-        setEntry(dir/"system/particleGenDict", "dx", "4e-3");
-        const fs::path gd = dir/"system/gearDict";
-        setEntry(gd, "gears/wheel/module", "8e-3");
-        setEntry(gd, "gears/wheel/teeth", "30");
-        setEntry(gd, "gears/pinion/module", "8e-3");
-        setEntry(gd, "gears/pinion/teeth", "22");
-        const fs::path cd = dir/"system/controlDict";
-        setEntry(cd, "endTime", "1e-3");
-        setEntry(cd, "writeInterval", "5e-4");
-        setEntry(cd, "functions/gearForces/writeInterval", "1");
-        setEntry(cd, "functions/gearTemperature/writeInterval", "1");
-        const Result gen = run("particleGen", dir);
-        if (!gen.ok()) throw std::runtime_error("particleGen (gears): " + describe(gen));
-        return dir;
-    }();
+    static const fs::path dir = coarseGearCase("oilPool", "template-gears");
     return dir;
 }
 
@@ -1530,6 +1564,99 @@ TEST(SolverRun, stepTimingsCountTheStepsThatAdvanceHeatApart)
     EXPECT_FALSE(everyStep.heat());
 }
 
+// A case stepped in this process as gearSPHFoam steps it, from its 0
+// folder without settling, writing nothing.
+struct SteppedCase
+{
+    TimeState state;
+    ParticleSet particles;
+    Case run;
+    Scene scene;
+    std::ostringstream log;
+    RunTime runTime;
+    LeapFrog integrator;
+
+    explicit SteppedCase(const fs::path& c)
+    :
+        particles(readTimeFolder(c/"0", &state)),
+        run(c),
+        scene(Scene::read(run)),
+        runTime(run, ControlDict::read(c), false, log),
+        integrator(scene, particles, state)
+    {
+        integrator.prepare(particles, state);
+    }
+    void step()
+    {
+        integrator.step(particles, state, runTime.maxDeltaT(state.value), true, 0);
+        runTime.stepDone(state.value, state.index);
+    }
+};
+
+// How many times work() called operator new.
+template<class Work>
+long allocationsIn(Work&& work)
+{
+    allocations = 0;
+    countingAllocations = true;
+    work();
+    countingAllocations = false;
+    return allocations;
+}
+
+// Issue 7's "no allocation inside the time step": once the first steps have
+// made the buffers (the first sort and heat step), the
+// steps of a scene whose particle count does not grow allocate nothing,
+// their sorts and heat steps included, nor does the run time's check of
+// controlDict for edits.
+TEST(SolverRun, aStepAllocatesNothingOnceItsBuffersAreMade)
+{
+    const fs::path c = gearPair("allocations");
+    giveSoundSpeed(c, "18");
+    setEntry(controlDict(c), "endTime", "1");
+    SteppedCase run(c);
+    for (int k = 0; k < 20; ++k) run.step();
+    const StepTimings before = run.integrator.timings();
+    const std::size_t particles = run.particles.size();
+    const long made = allocationsIn([&] { for (int k = 0; k < 200; ++k) run.step(); });
+    const StepTimings after = run.integrator.timings();
+    EXPECT_EQ(made, 0) << "allocations in 200 steps";
+    EXPECT_GT(after.neighbourBuilds, before.neighbourBuilds) << "the steps sorted";
+    EXPECT_GT(after.heatSteps, before.heatSteps) << "the steps advanced heat";
+    EXPECT_EQ(run.particles.size(), particles) << "no particle came or went";
+    EXPECT_TRUE(run.runTime.running());
+}
+
+// A jet adds a row of particles every dx of its travel. The buffers grow
+// geometrically with them (particles/Buffers.H): once the first row has
+// grown them, the jet's steps allocate nothing either, until the particles
+// have doubled.
+TEST(SolverRun, aJetStepAllocatesNothingOnceItsFirstRowHasGrownTheBuffers)
+{
+    const fs::path c = coarseGearCase("oilJet", "allocationsJet");
+    giveSoundSpeed(c, "30");
+    setEntry(c/"system/jetDict", "speed", "3");
+    setEntry(controlDict(c), "endTime", "1");
+    SteppedCase run(c);
+    // To the first row, and the step after it, whose sort takes it in.
+    for (int k = 0; k < 1000 && run.integrator.diagnostics().insertedThisStep == 0; ++k) run.step();
+    ASSERT_GT(run.integrator.diagnostics().insertedThisStep, 0u) << "no row in 1000 steps";
+    run.step();
+    const std::size_t particles = run.particles.size();
+    int rows = 0;
+    const long made = allocationsIn([&]
+    {
+        for (int k = 0; k < 400; ++k)
+        {
+            run.step();
+            rows += run.integrator.diagnostics().insertedThisStep > 0;
+        }
+    });
+    EXPECT_EQ(made, 0) << "allocations in 400 steps that added " << rows << " rows";
+    EXPECT_GE(rows, 3) << "the steps added rows";
+    EXPECT_GT(run.particles.size(), particles);
+}
+
 // The log says what the time folders and the run-time outputs took.
 TEST(SolverRun, theLogGivesTheTimeTheOutputsTook)
 {
@@ -1750,16 +1877,10 @@ TEST(SolverRun, sigkillNeverLeavesAHalfWrittenTimeFolder)
 // the pair-once passes run in three phases of strips.
 fs::path periodicVortices(const std::string& name)
 {
-    const fs::path dir = scratch()/name;
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    const fs::path tg = projectDir/"tutorials/validation/taylorGreen";
-    for (const char* sub : {"system", "constant"}) fs::copy(tg/sub, dir/sub, fs::copy_options::recursive);
+    const fs::path dir = tutorialCopy("validation/taylorGreen", name);
     setEntry(dir/"system/particleGenDict", "dx", "0.04");
     setEntry(controlDict(dir), "endTime", "0.1");
-    const Result gen = run("particleGen", dir);
-    if (!gen.ok()) throw std::runtime_error("particleGen (Taylor-Green): " + describe(gen));
-    return dir;
+    return withParticles(dir);
 }
 
 // Three threads (on this machine's two cores one is often descheduled,
