@@ -275,11 +275,13 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     fluidBefore_.resize(n + 1);
     fluidBefore_[0] = 0;
     fluidIndex_.clear();
+    gearIndex_.clear();
     for (std::size_t i = 0; i < n; ++i)
     {
         const bool isFluid = particles.kind[i] == Kind::fluid;
         fluidBefore_[i + 1] = fluidBefore_[i] + isFluid;
         if (isFluid) fluidIndex_.push_back(static_cast<std::uint32_t>(i));
+        if (particles.kind[i] == Kind::gear) gearIndex_.push_back(static_cast<std::uint32_t>(i));
     }
     fluidIndexed_ = n;
     const std::size_t fluid = fluidBefore_[n];
@@ -1373,17 +1375,29 @@ void LeapFrog::moveSolids(ParticleSet& particles, double t)
         gearPoses_[k].rotation << std::cos(angle), -std::sin(angle), std::sin(angle), std::cos(angle);
         gearPoses_[k].omega = scene_.gears[k].angularVelocity(t);
     }
-    const std::size_t n = particles.size();
-    #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
+    auto place = [&](std::size_t i)
     {
-        if (particles.kind[i] != Kind::gear) continue;
         const int body = particles.body[i];
         const Vector2& centre = scene_.gears[body].centre;
         // Rotating the reference position: no drift over many turns.
         const Vector2 r = gearPoses_[body].rotation*(particles.x0[i] - centre);
         particles.x[i] = centre + r;
         particles.v[i] = gearPoses_[body].omega*perpendicular(r);
+    };
+    // The last sort's list of them while it holds (feedJet's fluid after
+    // them changes nothing): a test of every particle's kind, in cell order,
+    // mispredicts; else (before the first sort) every particle.
+    if (fluidIndexed_ == particles.size())
+    {
+        #pragma omp parallel for schedule(static)
+        for (std::size_t k = 0; k < gearIndex_.size(); ++k) place(gearIndex_[k]);
+        return;
+    }
+    const std::size_t n = particles.size();
+    #pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (particles.kind[i] == Kind::gear) place(i);
     }
 }
 

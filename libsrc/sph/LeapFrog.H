@@ -341,6 +341,7 @@ private:
     // cell rows). Valid while the particle count is fluidIndexed_.
     std::vector<std::uint32_t> fluidIndex_;
     std::size_t fluidIndexed_ = 0;
+    std::vector<std::uint32_t> gearIndex_;  // the gears' particles, from the same sort
     const std::vector<std::uint32_t>& fluidParticles(const ParticleSet& particles) const;
     // Throws unless the particles are those of the last sort (with
     // feedJet's after them), as the lists made by it need.
