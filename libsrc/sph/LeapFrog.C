@@ -1021,6 +1021,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         const double omegaA = strainRate ? fields_.vorticity[a] : 0;
         double cpDT = 0;
         Vector2 dv = Vector2::Zero();
+        bool nearGear = false;
         forEachFluidNeighbour(particles, a, [&](std::size_t b, const Vector2& r, double r2, double F)
         {
             const double inv = 1/(r2 + eta2);
@@ -1050,6 +1051,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             // and pressure are the extrapolated ones.
             const double rhoB = fields_.solidDensity[b];
             const double mB = rhoB*particles.mass[b]/particles.rho[b];
+            nearGear = nearGear || kindB == Kind::gear;
             const double kB = kindB == Kind::gear ? kGear : kWall;
             if (heat && kB > 0)
             {
@@ -1064,6 +1066,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         });
         fields_.dvdt[a] += dv;
         fields_.dTdt[a] += cpDT;
+        fields_.nearGear[a] = nearGear;
     });
     #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < fluid.size(); ++k)
@@ -1424,6 +1427,7 @@ void LeapFrog::returnFluidFromGears(ParticleSet& particles, double t)
     for (std::size_t k = 0; k < fluid.size(); ++k)
     {
         const std::size_t i = fluid[k];
+        if (!fields_.nearGear[i]) continue;  // StepFields::nearGear
         for (std::size_t g = 0; g < scene_.gears.size(); ++g)
         {
             const Gear& gear = scene_.gears[g];
