@@ -67,7 +67,7 @@ private:
     std::ostream& log_;
     TimeDirectory start_;
     std::filesystem::path controlDict_;  // the file reread checks each step
-    FileStamp controlDictStamp_;
+    FileStamp controlDictStamp_{};
     double previousT_ = 0;
     std::string lastName_;   // of the time last written, or the start
     double lastValue_ = 0;

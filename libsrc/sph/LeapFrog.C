@@ -230,7 +230,7 @@ void LeapFrog::initialiseHydrostatic(ParticleSet& particles) const
 
 void LeapFrog::prepare(ParticleSet& particles, const TimeState& state)
 {
-    moveSolids(particles, state.value);
+    moveSolids(particles, state.value, false);
     if (scene_.sph.periodicity.any())
     {
         for (Vector2& x : particles.x) scene_.sph.periodicity.wrap(x);
@@ -325,9 +325,13 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     strips_.resize(strips + 1);
     for (int k = 0; k < strips; ++k) strips_[k] = cells_.rowBegin(k*rowsPerStrip);
     strips_[strips] = n;
-    if (stripDone_.size() != static_cast<std::size_t>(strips))
+    // Grown only, and at least twofold (no allocation in a step where the
+    // strips merely change): a strip's mark from an earlier pass is below
+    // the present pass's number either way.
+    if (stripDone_.size() < static_cast<std::size_t>(strips))
     {
-        stripDone_ = std::vector<std::atomic<std::uint32_t>>(strips);
+        const std::size_t room = std::max<std::size_t>(strips, 2*stripDone_.size());
+        stripDone_ = std::vector<std::atomic<std::uint32_t>>(room);
         stripPass_ = 0;
     }
     weighStrips([&](std::size_t b, std::size_t e) { return fluidBefore_[e] - fluidBefore_[b]; });
@@ -1369,7 +1373,7 @@ double LeapFrog::checkRates(const ParticleSet& particles)
     return std::sqrt(aMax2);
 }
 
-void LeapFrog::moveSolids(ParticleSet& particles, double t)
+void LeapFrog::moveSolids(ParticleSet& particles, double t, bool fromSortList)
 {
     if (scene_.gears.empty()) return;
     for (std::size_t k = 0; k < scene_.gears.size(); ++k)
@@ -1387,11 +1391,12 @@ void LeapFrog::moveSolids(ParticleSet& particles, double t)
         particles.x[i] = centre + r;
         particles.v[i] = gearPoses_[body].omega*perpendicular(r);
     };
-    // The last sort's list of them while it holds (feedJet's fluid after
-    // them changes nothing): a test of every particle's kind, in cell order,
-    // mispredicts; else (before the first sort) every particle.
-    if (fluidIndexed_ == particles.size())
+    // In a step the last sort's list of them (feedJet's fluid after them
+    // changes nothing): a test of every particle's kind, in cell order,
+    // mispredicts.
+    if (fromSortList)
     {
+        requireCurrentSort(particles);
         #pragma omp parallel for schedule(static)
         for (std::size_t k = 0; k < gearIndex_.size(); ++k) place(gearIndex_[k]);
         return;
@@ -1412,13 +1417,25 @@ void LeapFrog::moveSolids(ParticleSet& particles, double t)
 // that lands in the other gear has no room left between the teeth: in the
 // gearbox it has gone out axially, and removeEscaped takes it (as leaked
 // where the pair leaks).
-void LeapFrog::returnFluidFromGears(ParticleSet& particles, double t)
+void LeapFrog::returnFluidFromGears(ParticleSet& particles, double t, double drift)
 {
     diagnostics_.returnedThisStep = 0;
     diagnostics_.deepestReturn = 0;
     if (scene_.gears.empty()) return;
     const std::size_t n = particles.size();
     const double outside = 1e-3*scene_.dx;
+    // Only fluid with a gear particle within the support in the momentum
+    // pass (StepFields::nearGear) can have reached a gear's solid, every
+    // point of which lies within dx of its particles, while the step has
+    // moved oil and teeth less than the support less 1.5 dx towards each
+    // other (a few hundredths of the support at the acoustic limit); else,
+    // a step of a fixed deltaT too long, every fluid particle is tested.
+    double teeth = 0;
+    for (const Gear& gear : scene_.gears)
+    {
+        teeth = std::max(teeth, std::abs(gear.angle(t) - gear.angle(time_))*gear.shape.tipRadius());
+    }
+    const bool nearGearOnly = drift + teeth < kernel_.support() - 1.5*scene_.dx;
     std::size_t returned = 0;
     double deepest = 0;
     refill(sealed_, n, 0);
@@ -1427,7 +1444,7 @@ void LeapFrog::returnFluidFromGears(ParticleSet& particles, double t)
     for (std::size_t k = 0; k < fluid.size(); ++k)
     {
         const std::size_t i = fluid[k];
-        if (!fields_.nearGear[i]) continue;  // StepFields::nearGear
+        if (nearGearOnly && !fields_.nearGear[i]) continue;
         for (std::size_t g = 0; g < scene_.gears.size(); ++g)
         {
             const Gear& gear = scene_.gears[g];
@@ -1502,10 +1519,11 @@ void LeapFrog::feedJet(ParticleSet& particles, TimeState& state, double dt)
     topRow += jet.speed*dt;
     double& inserted = state.entry(jetInsertedKey);
     // A new row whenever the top row has moved one spacing (model.md §6).
+    const int rowParticles = jetRowParticles(jet, dx);
     while (topRow >= 1.5*dx)
     {
         topRow -= dx;
-        for (int j = 0; j < jetRowParticles(jet, dx); ++j)
+        for (int j = 0; j < rowParticles; ++j)
         {
             particles.add(jetRowPoint(jet, topRow, dx, j), jet.speed*jet.direction, eos_.rho0,
                           jet.temperature, eos_.rho0*dx*dx, Kind::fluid, -1);
@@ -1811,11 +1829,13 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     // surface; 1.5 is the usual threshold between (Lind et al. 2012).
     constexpr double freeSurfaceDivergence = 1.5;
     if (heat) advanceTemperatures(particles, heatDt);
-    #pragma omp parallel for schedule(static)
+    double drift2 = 0;  // the fluid's farthest move in the step, squared
+    #pragma omp parallel for schedule(static) reduction(max: drift2)
     for (std::size_t k = 0; k < fluid.size(); ++k)
     {
         const std::size_t i = fluid[k];
         if (settling && !settling_[i]) continue;
+        const Vector2 before = particles.x[i];
         const Vector2 s = jet ? Vector2(particles.x[i] - jet->inlet) : Vector2::Zero();
         const double along = jet ? s.dot(jet->direction) : -1;
         if (settling)
@@ -1848,12 +1868,13 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
             }
         }
         particles.x[i] += dt*particles.v[i];
+        drift2 = std::max(drift2, (particles.x[i] - before).squaredNorm());
         if (periodic.any()) periodic.wrap(particles.x[i]);
     }
     if (!settling)
     {
-        moveSolids(particles, time_ + dt);
-        returnFluidFromGears(particles, time_ + dt);
+        moveSolids(particles, time_ + dt, true);
+        returnFluidFromGears(particles, time_ + dt, std::sqrt(drift2));
         returnFluidFromTankWalls(particles, dt);
         auto tally = [&state](std::size_t count, double depth, const char* countKey,
                               const char* deepestKey)
@@ -1972,7 +1993,9 @@ long LeapFrog::settle(ParticleSet& particles)
         if (settling_[i]) particles.v[i] = Vector2::Zero();
     }
     settling_.clear();
-    moveSolids(particles, time_);  // the gears' velocities at t
+    // The gears' velocities at t (settling may have removed fluid since the
+    // last sort).
+    moveSolids(particles, time_, false);
     return steps;
 }
 

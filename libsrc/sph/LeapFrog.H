@@ -257,9 +257,12 @@ private:
     // The time this step advances heat by: dt, or 0 and then the time since
     // heat was last advanced every heatInterval steps (kept in state).
     double heatDeltaT(TimeState& state, double dt, bool settling) const;
-    // The gears' particles to their rigid positions and velocities at t.
-    void moveSolids(ParticleSet& particles, double t);
-    void returnFluidFromGears(ParticleSet& particles, double t);
+    // The gears' particles to their rigid positions and velocities at t:
+    // those of the last sort's list (gearIndex_), or every particle's kind
+    // tested (before the first sort).
+    void moveSolids(ParticleSet& particles, double t, bool fromSortList);
+    // drift: the fluid's farthest move in the step [m].
+    void returnFluidFromGears(ParticleSet& particles, double t, double drift);
     void returnFluidFromTankWalls(ParticleSet& particles, double dt);
     void feedJet(ParticleSet& particles, TimeState& state, double dt);
     void removeEscaped(ParticleSet& particles, TimeState& state);

@@ -29,12 +29,9 @@ struct StepFields
     std::vector<Vector2> fluidForce;      // on solid particles [N/m]
     std::vector<double> fluidCouple;      // sum of (x_f - x_w) x f over its fluid pairs [N]
     std::vector<double> vorticity;        // fluid, viscousForm strainRate [1/s]
-    // Fluid: a gear particle within the support in the momentum pass. Only
-    // such fluid can drift into a gear in the step (a point inside a gear's
-    // outline is within dx of its particles, and one 4 dx deep or less
-    // within the support of them; a step moves the oil and the teeth by a
-    // few hundredths of the support), so the return from the gears tests
-    // no other.
+    // Fluid: a gear particle within the support in the momentum pass, so
+    // that the return from the gears need test no other fluid
+    // (LeapFrog::returnFluidFromGears says when).
     std::vector<char> nearGear;
 
     // Particle shifting: grad C, the position divergence sum_b V_b

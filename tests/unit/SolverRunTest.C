@@ -50,27 +50,43 @@
 #include <unistd.h>
 
 // Every operator new of this program, on any thread, counted while
-// countingAllocations is on (the allocation tests). The array and nothrow
-// forms of the standard library call this one.
+// countingAllocations is on (the allocation tests): the plain and the
+// over-aligned forms; the standard library's array and nothrow forms call
+// these. (malloc called directly, as by OpenMP's runtime, is not counted.)
 namespace
 {
 std::atomic<bool> countingAllocations{false};
 std::atomic<long> allocations{0};
+
+void countAllocation()
+{
+    if (countingAllocations.load(std::memory_order_relaxed))
+    {
+        allocations.fetch_add(1, std::memory_order_relaxed);
+    }
+}
 }
 
 // All out of line: inlined, GCC would see malloc's pointers meet operator
 // delete, or operator new's meet free() (-Wmismatched-new-delete).
 [[gnu::noinline]] void* operator new(std::size_t size)
 {
-    if (countingAllocations.load(std::memory_order_relaxed))
-    {
-        allocations.fetch_add(1, std::memory_order_relaxed);
-    }
+    countAllocation();
     if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+    throw std::bad_alloc();
+}
+[[gnu::noinline]] void* operator new(std::size_t size, std::align_val_t alignment)
+{
+    countAllocation();
+    const std::size_t a = static_cast<std::size_t>(alignment);
+    // aligned_alloc wants a multiple of the alignment.
+    if (void* p = std::aligned_alloc(a, (std::max<std::size_t>(size, 1) + a - 1)/a*a)) return p;
     throw std::bad_alloc();
 }
 [[gnu::noinline]] void operator delete(void* p) noexcept { std::free(p); }
 [[gnu::noinline]] void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
+[[gnu::noinline]] void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
 using namespace gearSPH;
 namespace fs = std::filesystem;
@@ -1564,8 +1580,8 @@ TEST(SolverRun, stepTimingsCountTheStepsThatAdvanceHeatApart)
     EXPECT_FALSE(everyStep.heat());
 }
 
-// A case stepped in this process as gearSPHFoam steps it, from its 0
-// folder without settling, writing nothing.
+// A case stepped in this process as gearSPHFoam steps it with
+// adjustTimeStep on, from its 0 folder without settling, writing nothing.
 struct SteppedCase
 {
     TimeState state;
@@ -1592,6 +1608,17 @@ struct SteppedCase
         runTime.stepDone(state.value, state.index);
     }
 };
+
+// The oilJet tutorial coarsened (coarseGearCase), its jet at 3 m/s (a row
+// every 1.3 ms: every 40 steps or so), to t = 1 s.
+fs::path fastCoarseJet(const std::string& name)
+{
+    const fs::path c = coarseGearCase("oilJet", name);
+    giveSoundSpeed(c, "30");
+    setEntry(c/"system/jetDict", "speed", "3");
+    setEntry(controlDict(c), "endTime", "1");
+    return c;
+}
 
 // How many times work() called operator new.
 template<class Work>
@@ -1633,11 +1660,7 @@ TEST(SolverRun, aStepAllocatesNothingOnceItsBuffersAreMade)
 // have doubled.
 TEST(SolverRun, aJetStepAllocatesNothingOnceItsFirstRowHasGrownTheBuffers)
 {
-    const fs::path c = coarseGearCase("oilJet", "allocationsJet");
-    giveSoundSpeed(c, "30");
-    setEntry(c/"system/jetDict", "speed", "3");
-    setEntry(controlDict(c), "endTime", "1");
-    SteppedCase run(c);
+    SteppedCase run(fastCoarseJet("allocationsJet"));
     // To the first row, and the step after it, whose sort takes it in.
     for (int k = 0; k < 1000 && run.integrator.diagnostics().insertedThisStep == 0; ++k) run.step();
     ASSERT_GT(run.integrator.diagnostics().insertedThisStep, 0u) << "no row in 1000 steps";
@@ -1655,6 +1678,41 @@ TEST(SolverRun, aJetStepAllocatesNothingOnceItsFirstRowHasGrownTheBuffers)
     EXPECT_EQ(made, 0) << "allocations in 400 steps that added " << rows << " rows";
     EXPECT_GE(rows, 3) << "the steps added rows";
     EXPECT_GT(run.particles.size(), particles);
+}
+
+// The gears' particles are where their gears' rotation puts them after
+// steps whose sorts reorder them and whose jet rows add fluid after them
+// (moveSolids walks the sort's list of them).
+TEST(SolverRun, gearParticlesStayWhereTheirGearsTurnThem)
+{
+    SteppedCase run(fastCoarseJet("gearParticlesTurn"));
+    const std::size_t gearParticles = run.particles.count(Kind::gear);
+    int rows = 0;
+    for (int k = 0; k < 150; ++k)
+    {
+        run.step();
+        rows += run.integrator.diagnostics().insertedThisStep > 0;
+    }
+    ASSERT_GE(rows, 2) << "the steps added rows";
+    ASSERT_GE(run.integrator.timings().neighbourBuilds, 3) << "the steps sorted";
+    std::size_t checked = 0;
+    double worst = 0;
+    for (std::size_t i = 0; i < run.particles.size(); ++i)
+    {
+        if (run.particles.kind[i] != Kind::gear) continue;
+        const Gear& gear = run.scene.gears[run.particles.body[i]];
+        const double angle = gear.angle(run.state.value);
+        const Vector2 r0 = run.particles.x0[i] - gear.centre;
+        const Vector2 r(std::cos(angle)*r0[0] - std::sin(angle)*r0[1],
+                        std::sin(angle)*r0[0] + std::cos(angle)*r0[1]);
+        worst = std::max(worst, (run.particles.x[i] - gear.centre - r).norm());
+        worst = std::max(worst, (run.particles.v[i] - gear.angularVelocity(run.state.value)
+                                 *Vector2(-r[1], r[0])).norm());
+        ++checked;
+    }
+    EXPECT_EQ(checked, gearParticles);
+    EXPECT_LT(worst, 1e-12) << "the farthest a gear particle is from its place [m], or its "
+                               "velocity from its gear's [m/s]";
 }
 
 // The log says what the time folders and the run-time outputs took.
