@@ -554,6 +554,7 @@ void LeapFrog::forEachFluidNeighbour(const ParticleSet& particles, std::size_t a
 template<class Each>
 void LeapFrog::forEachFluidByStrip(const ParticleSet& particles, Each&& f)
 {
+    requireCurrentSort(particles);
     const int phases = stripPhases_, shares = stripShareThreads_;
     const int strips = static_cast<int>(strips_.size()) - 1;
     for (std::size_t k = 0; k < stripShares_.size(); ++k)
@@ -627,10 +628,10 @@ void LeapFrog::forEachFluidByStrip(const ParticleSet& particles, Each&& f)
                     waitIfEarlier(s - 1, phase);
                     waitIfEarlier(s + 1, phase);
                     if (wrapped && s >= strips - 2) waitIfEarlier(0, phase);
-                    for (std::size_t a = strips_[s]; a < strips_[s + 1]; ++a)
-                    {
-                        if (particles.kind[a] == Kind::fluid) f(a);
-                    }
+                    // The strip's fluid, in particle order, from the sort's
+                    // list (a test of every particle's kind mispredicts).
+                    const std::size_t end = fluidBefore_[strips_[s + 1]];
+                    for (std::size_t r = fluidBefore_[strips_[s]]; r < end; ++r) f(fluidIndex_[r]);
                     stripDone_[s].store(pass, std::memory_order_release);
                 }
             }
@@ -1829,13 +1830,12 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     // surface; 1.5 is the usual threshold between (Lind et al. 2012).
     constexpr double freeSurfaceDivergence = 1.5;
     if (heat) advanceTemperatures(particles, heatDt);
-    double drift2 = 0;  // the fluid's farthest move in the step, squared
-    #pragma omp parallel for schedule(static) reduction(max: drift2)
-    for (std::size_t k = 0; k < fluid.size(); ++k)
+    // On the strips' threads (forEachFluidByStrip): each thread moves the
+    // particles whose rates it summed, still in its cache (the strips'
+    // waits, which only the pair passes need, cost it little).
+    forEachFluidByStrip(particles, [&](std::size_t i)
     {
-        const std::size_t i = fluid[k];
-        if (settling && !settling_[i]) continue;
-        const Vector2 before = particles.x[i];
+        if (settling && !settling_[i]) return;
         const Vector2 s = jet ? Vector2(particles.x[i] - jet->inlet) : Vector2::Zero();
         const double along = jet ? s.dot(jet->direction) : -1;
         if (settling)
@@ -1868,13 +1868,17 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
             }
         }
         particles.x[i] += dt*particles.v[i];
-        drift2 = std::max(drift2, (particles.x[i] - before).squaredNorm());
         if (periodic.any()) periodic.wrap(particles.x[i]);
-    }
+    });
     if (!settling)
     {
         moveSolids(particles, time_ + dt, true);
-        returnFluidFromGears(particles, time_ + dt, std::sqrt(drift2));
+        // The farthest the fluid can have drifted, from its largest speed
+        // at the step's start and its largest acceleration; with shifting,
+        // which moves it besides, no bound (every fluid particle is tested).
+        const double drift = shiftingAhVdt > 0 ? std::numeric_limits<double>::infinity()
+                           : (diagnostics_.maxSpeed + dt*state.entry(maxAccelerationKey))*dt;
+        returnFluidFromGears(particles, time_ + dt, drift);
         returnFluidFromTankWalls(particles, dt);
         auto tally = [&state](std::size_t count, double depth, const char* countKey,
                               const char* deepestKey)

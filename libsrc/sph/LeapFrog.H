@@ -261,7 +261,7 @@ private:
     // those of the last sort's list (gearIndex_), or every particle's kind
     // tested (before the first sort).
     void moveSolids(ParticleSet& particles, double t, bool fromSortList);
-    // drift: the fluid's farthest move in the step [m].
+    // drift: the farthest the fluid can have moved in the step [m].
     void returnFluidFromGears(ParticleSet& particles, double t, double drift);
     void returnFluidFromTankWalls(ParticleSet& particles, double dt);
     void feedJet(ParticleSet& particles, TimeState& state, double dt);
