@@ -465,9 +465,10 @@ std::size_t LeapFrog::placeList(std::size_t rank, std::vector<std::uint32_t>& be
     return begin[rank];
 }
 
-void LeapFrog::requireCurrentSort(const ParticleSet& particles) const
+void LeapFrog::requireCurrentSort(const ParticleSet& particles, bool noneAdded) const
 {
-    if (fluidIndexed_ != particles.size())
+    if (fluidIndexed_ != particles.size()
+        || (noneAdded && (strips_.empty() || strips_.back() != particles.size())))
     {
         throw FatalError("the solver's particle lists are out of date: particles were added or "
                          "removed since the last sort", {}, "this is a gearSPH bug; please "
@@ -477,7 +478,7 @@ void LeapFrog::requireCurrentSort(const ParticleSet& particles) const
 
 const std::vector<std::uint32_t>& LeapFrog::fluidParticles(const ParticleSet& particles) const
 {
-    requireCurrentSort(particles);
+    requireCurrentSort(particles, false);
     return fluidIndex_;
 }
 
@@ -554,7 +555,7 @@ void LeapFrog::forEachFluidNeighbour(const ParticleSet& particles, std::size_t a
 template<class Each>
 void LeapFrog::forEachFluidByStrip(const ParticleSet& particles, Each&& f)
 {
-    requireCurrentSort(particles);
+    requireCurrentSort(particles, true);  // the strips end at the sort's particles
     const int phases = stripPhases_, shares = stripShareThreads_;
     const int strips = static_cast<int>(strips_.size()) - 1;
     for (std::size_t k = 0; k < stripShares_.size(); ++k)
@@ -691,7 +692,7 @@ bool LeapFrog::fluidNear(int c) const
 template<class Each>
 void LeapFrog::forEachSolidNearFluid(const ParticleSet& particles, bool inParallel, Each&& f) const
 {
-    requireCurrentSort(particles);
+    requireCurrentSort(particles, false);
     const std::size_t count = solidsNearFluid_.size();
     #pragma omp parallel for schedule(dynamic, 64) if(inParallel)
     for (std::size_t rank = 0; rank < count; ++rank) f(rank, solidsNearFluid_[rank]);
@@ -1397,7 +1398,7 @@ void LeapFrog::moveSolids(ParticleSet& particles, double t, bool fromSortList)
     // mispredicts.
     if (fromSortList)
     {
-        requireCurrentSort(particles);
+        requireCurrentSort(particles, false);
         #pragma omp parallel for schedule(static)
         for (std::size_t k = 0; k < gearIndex_.size(); ++k) place(gearIndex_[k]);
         return;
@@ -1876,8 +1877,9 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
         // The farthest the fluid can have drifted, from its largest speed
         // at the step's start and its largest acceleration; with shifting,
         // which moves it besides, no bound (every fluid particle is tested).
-        const double drift = shiftingAhVdt > 0 ? std::numeric_limits<double>::infinity()
-                           : (diagnostics_.maxSpeed + dt*state.entry(maxAccelerationKey))*dt;
+        const double speed = std::max(diagnostics_.maxSpeed + dt*state.entry(maxAccelerationKey),
+                                      jet ? jet->speed : 0.0);  // the inlet zone's
+        const double drift = shiftingAhVdt > 0 ? std::numeric_limits<double>::infinity() : speed*dt;
         returnFluidFromGears(particles, time_ + dt, drift);
         returnFluidFromTankWalls(particles, dt);
         auto tally = [&state](std::size_t count, double depth, const char* countKey,

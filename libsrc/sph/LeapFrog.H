@@ -348,7 +348,8 @@ private:
     const std::vector<std::uint32_t>& fluidParticles(const ParticleSet& particles) const;
     // Throws unless the particles are those of the last sort (with
     // feedJet's after them), as the lists made by it need.
-    void requireCurrentSort(const ParticleSet& particles) const;
+    // noneAdded: nor feedJet's since (the strips hold only the sort's).
+    void requireCurrentSort(const ParticleSet& particles, bool noneAdded) const;
     // Whether any fluid was binned within reach of cell c.
     bool fluidNear(int c) const;
     // The solid particles of the cells with fluid binned within reach

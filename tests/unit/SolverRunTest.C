@@ -1687,32 +1687,39 @@ TEST(SolverRun, gearParticlesStayWhereTheirGearsTurnThem)
 {
     SteppedCase run(fastCoarseJet("gearParticlesTurn"));
     const std::size_t gearParticles = run.particles.count(Kind::gear);
+    // The farthest a gear particle is from its place [m], or its velocity
+    // from its gear's [m/s], and how many it checked.
+    auto offPlace = [&]
+    {
+        std::size_t checked = 0;
+        double worst = 0;
+        for (std::size_t i = 0; i < run.particles.size(); ++i)
+        {
+            if (run.particles.kind[i] != Kind::gear) continue;
+            const Gear& gear = run.scene.gears[run.particles.body[i]];
+            const double angle = gear.angle(run.state.value);
+            const Vector2 r0 = run.particles.x0[i] - gear.centre;
+            const Vector2 r(std::cos(angle)*r0[0] - std::sin(angle)*r0[1],
+                            std::sin(angle)*r0[0] + std::cos(angle)*r0[1]);
+            worst = std::max(worst, (run.particles.x[i] - gear.centre - r).norm());
+            worst = std::max(worst, (run.particles.v[i] - gear.angularVelocity(run.state.value)
+                                     *Vector2(-r[1], r[0])).norm());
+            ++checked;
+        }
+        EXPECT_EQ(checked, gearParticles);
+        return worst;
+    };
     int rows = 0;
+    double worst = 0;
     for (int k = 0; k < 150; ++k)
     {
         run.step();
         rows += run.integrator.diagnostics().insertedThisStep > 0;
+        worst = std::max(worst, offPlace());
     }
     ASSERT_GE(rows, 2) << "the steps added rows";
     ASSERT_GE(run.integrator.timings().neighbourBuilds, 3) << "the steps sorted";
-    std::size_t checked = 0;
-    double worst = 0;
-    for (std::size_t i = 0; i < run.particles.size(); ++i)
-    {
-        if (run.particles.kind[i] != Kind::gear) continue;
-        const Gear& gear = run.scene.gears[run.particles.body[i]];
-        const double angle = gear.angle(run.state.value);
-        const Vector2 r0 = run.particles.x0[i] - gear.centre;
-        const Vector2 r(std::cos(angle)*r0[0] - std::sin(angle)*r0[1],
-                        std::sin(angle)*r0[0] + std::cos(angle)*r0[1]);
-        worst = std::max(worst, (run.particles.x[i] - gear.centre - r).norm());
-        worst = std::max(worst, (run.particles.v[i] - gear.angularVelocity(run.state.value)
-                                 *Vector2(-r[1], r[0])).norm());
-        ++checked;
-    }
-    EXPECT_EQ(checked, gearParticles);
-    EXPECT_LT(worst, 1e-12) << "the farthest a gear particle is from its place [m], or its "
-                               "velocity from its gear's [m/s]";
+    EXPECT_LT(worst, 1e-12) << "after any of the steps";
 }
 
 // The log says what the time folders and the run-time outputs took.
