@@ -6,6 +6,7 @@
 // than at every row.
 
 #include <algorithm>
+#include <cstddef>
 #include <vector>
 
 namespace gearSPH
@@ -32,6 +33,23 @@ void copyInto(std::vector<T>& buffer, const std::vector<T>& source)
 {
     reserveGrowing(buffer, source.size());
     buffer.assign(source.begin(), source.end());
+}
+
+// field[i] = field[order[i]] for every i, gathered in parallel into a
+// buffer kept between calls: the solver sorts every few steps, and
+// allocates nothing for it once the buffers have grown.
+template<class T>
+void permuteField(std::vector<T>& field, const std::vector<std::size_t>& order)
+{
+    thread_local std::vector<T> buffer;
+    // The calling thread's buffer: inside the parallel loop the name
+    // `buffer` would be each worker thread's own.
+    std::vector<T>& gathered = buffer;
+    gathered.resize(order.size());
+    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(order.size());
+    #pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) gathered[i] = field[order[i]];
+    field.swap(gathered);
 }
 
 }  // namespace gearSPH

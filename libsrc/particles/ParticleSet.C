@@ -38,22 +38,6 @@ void forEachField(Set& s, F&& f)
     f(s.x0);
 }
 
-// Gathered in parallel into a buffer kept between calls: the solver sorts
-// every few steps, and allocates nothing for it once the buffers have grown.
-template<class T>
-void permuteField(std::vector<T>& field, const std::vector<std::size_t>& order)
-{
-    thread_local std::vector<T> buffer;
-    // The calling thread's buffer: inside the parallel loop the name
-    // `buffer` would be each worker thread's own.
-    std::vector<T>& gathered = buffer;
-    gathered.resize(order.size());
-    const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(order.size());
-    #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) gathered[i] = field[order[i]];
-    field.swap(gathered);
-}
-
 template<class T>
 void removeFrom(std::vector<T>& field, const std::vector<char>& remove)
 {

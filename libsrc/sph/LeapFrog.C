@@ -264,12 +264,7 @@ void LeapFrog::sortByCell(ParticleSet& particles)
 {
     const std::vector<std::size_t>& order = cells_.build(particles.x);
     particles.permute(order);
-    if (!settling_.empty())
-    {
-        settlingSorted_.resize(order.size());
-        for (std::size_t i = 0; i < order.size(); ++i) settlingSorted_[i] = settling_[order[i]];
-        settling_.swap(settlingSorted_);
-    }
+    if (!settling_.empty()) permuteField(settling_, order);
     fields_.resize(particles.size(), scene_.sph.particleShifting > 0, strainRateViscosity_);
     const std::size_t n = particles.size();
     fluidBefore_.resize(n + 1);
@@ -1791,9 +1786,10 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     if (strainRateViscosity_) computeVorticity(particles);
     const auto t3 = Clock::now();
     computeRates(particles);
+    double maxAcceleration = 0;  // the fluid's, this step's
     try
     {
-        state.entry(maxAccelerationKey) = checkRates(particles);
+        maxAcceleration = checkRates(particles);
     }
     catch (const NonFiniteRates&)
     {
@@ -1807,6 +1803,7 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
         else heatElapsed->second = heatElapsedAtStart;
         throw;
     }
+    state.entry(maxAccelerationKey) = maxAcceleration;
     if (leakingParticles > 0)
     {
         countLeak(state, particles, scene_.oil.Cp, [&](std::size_t i)
@@ -1877,7 +1874,7 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
         // The farthest the fluid can have drifted, from its largest speed
         // at the step's start and its largest acceleration; with shifting,
         // which moves it besides, no bound (every fluid particle is tested).
-        const double speed = std::max(diagnostics_.maxSpeed + dt*state.entry(maxAccelerationKey),
+        const double speed = std::max(diagnostics_.maxSpeed + dt*maxAcceleration,
                                       jet ? jet->speed : 0.0);  // the inlet zone's
         const double drift = shiftingAhVdt > 0 ? std::numeric_limits<double>::infinity() : speed*dt;
         returnFluidFromGears(particles, time_ + dt, drift);

@@ -485,7 +485,6 @@ private:
     // While settling: which particles settle (resting fluid), in the
     // particles' current order, and the velocity decay time.
     std::vector<char> settling_;
-    std::vector<char> settlingSorted_;  // sortByCell's scratch for it
     double settleDecay_ = 0;
     double time_ = 0;
     Vector2 domainMin_, domainMax_;
