@@ -54,7 +54,8 @@ FunctionObjects::FunctionObjects(const Case& run, const ControlDict& control,
         const std::string type = dict.getWord("type", {"gearForces", "gearTemperature", "wallForces"});
         if (type == "gearForces")
         {
-            functions_.push_back(std::make_unique<GearForces>(run, dict, name, startTime, scene));
+            functions_.push_back(std::make_unique<GearForces>(run, dict, name, startTime, scene,
+                                                              integrator));
         }
         else if (type == "wallForces")
         {
@@ -75,11 +76,12 @@ void FunctionObjects::execute(const TimeState& state, const ParticleSet& particl
 }
 
 GearForces::GearForces(const Case& run, const Dictionary& dict, const std::string& name,
-                       const std::string& startTime, const Scene& scene)
+                       const std::string& startTime, const Scene& scene, LeapFrog& integrator)
 :
     FunctionObject(run, dict, name, startTime), scene_(scene)
 {
     if (scene.gears.empty()) dict.fail("type", "gearForces needs gears, and this case has none");
+    integrator.requestGearLoads(interval());
 }
 
 void GearForces::writeHeader()
@@ -98,7 +100,7 @@ void GearForces::write(const TimeState& state, const ParticleSet&, const LeapFro
     char text[64];
     std::snprintf(text, sizeof text, "%.9g", state.value);
     file() << text;
-    for (const GearLoad& load : integrator.gearLoads())
+    for (const GearLoad& load : integrator.gearLoads(state.index))
     {
         for (double q : {load.force[0], load.force[1], load.torque, load.power()})
         {
@@ -114,7 +116,7 @@ WallForces::WallForces(const Case& run, const Dictionary& dict, const std::strin
 :
     FunctionObject(run, dict, name, startTime), centre_(dict.get<Vector2>("centre"))
 {
-    integrator.requestWallLoad();
+    integrator.requestWallLoad(interval());
 }
 
 void WallForces::writeHeader()
@@ -128,7 +130,7 @@ void WallForces::writeHeader()
 void WallForces::write(const TimeState& state, const ParticleSet&, const LeapFrog& integrator)
 {
     // The integrator's torque is about the origin: T_c = T_0 - c x F.
-    const GearLoad& load = integrator.wallLoad();
+    const GearLoad& load = integrator.wallLoad(state.index);
     const double torque = load.torque - (centre_[0]*load.force[1] - centre_[1]*load.force[0]);
     char text[128];
     std::snprintf(text, sizeof text, "%.9g\t%.9g\t%.9g\t%.9g\n", state.value, load.force[0],

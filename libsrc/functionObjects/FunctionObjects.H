@@ -37,6 +37,7 @@ protected:
     FunctionObject(const Case& run, const Dictionary& dict, const std::string& name,
                    const std::string& startTime);
     std::ofstream& file() { return file_; }
+    long interval() const { return interval_; }  // writeInterval [steps]
     virtual void writeHeader() = 0;
     virtual void write(const TimeState& state, const ParticleSet& particles,
                        const LeapFrog& integrator) = 0;
@@ -51,7 +52,8 @@ private:
 class FunctionObjects
 {
 public:
-    // Outputs that need work of the integrator (wallForces) ask it for it.
+    // Outputs that need work of the integrator (gearForces, wallForces) ask
+    // it for it.
     FunctionObjects(const Case& run, const ControlDict& control, const Scene& scene,
                     const std::string& startTime, LeapFrog& integrator);
     void execute(const TimeState& state, const ParticleSet& particles,
@@ -66,7 +68,7 @@ class GearForces : public FunctionObject
 {
 public:
     GearForces(const Case& run, const Dictionary& dict, const std::string& name,
-               const std::string& startTime, const Scene& scene);
+               const std::string& startTime, const Scene& scene, LeapFrog& integrator);
 private:
     void writeHeader() override;
     void write(const TimeState&, const ParticleSet&, const LeapFrog&) override;

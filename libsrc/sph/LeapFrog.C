@@ -960,7 +960,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     const bool wallsConduct = heat && wallHeat == WallHeat::conducting;
     const double rhoWall = wallsConduct ? scene_.gearMaterial->rho : 1;
     const Vector2 g = scene_.g;
-    const bool wallLoad = wallLoadWanted_;
+    const bool gearLoads = gearLoadsDue_, wallLoad = wallLoadDue_;
     const bool strainRate = strainRateViscosity_;
     // The physical viscous term of sphDict's viscousForm (mu > 0); omegaSum
     // is only read by strainRate.
@@ -1092,12 +1092,12 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         };
         const Kind kindA = particles.kind[a];
         const double rhoA = particles.rho[a], TA = particles.T[a];
-        if (kindA == Kind::gear && (heat || fields_.active[a]))
+        if (kindA == Kind::gear && (heat || (gearLoads && fields_.active[a])))
         {
             // Gear particles: conduction (within and between gears, with the
             // oil; walls are adiabatic) and the fluid's force on them,
             // -m_f times the fluid's acceleration due to this particle.
-            const bool active = fields_.active[a];
+            const bool active = gearLoads && fields_.active[a];
             double cpDT = 0, couple = 0;
             Vector2 force = Vector2::Zero();
             // Within its gear from the pair lists (pairGearParticles).
@@ -1183,7 +1183,9 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     // Conduction reaches every solid; without it only the solids of the
     // cells near the oil have work (a force), and the others keep the zeros
     // sortByCell gave them. In the jet, whose gears are solid discs, the
-    // loop over them all took a tenth of a flow step (perf).
+    // loop over them all took a tenth of a flow step (perf). With neither
+    // heat nor a load this step, no solid has work: their rates are read by
+    // heat steps and loads alone (a solid's velocity rate is always zero).
     if (heat)
     {
         #pragma omp parallel for schedule(dynamic, 256)
@@ -1192,21 +1194,25 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             if (particles.kind[a] != Kind::fluid) solidRates(unranked, a);
         }
     }
-    else
+    else if (gearLoads || wallLoad)
     {
         forEachSolidNearFluid(particles, true, solidRates);
     }
+    if (!gearLoads && !wallLoad) return;
 
     // Loads per gear, summed in particle order: the same bits on any number
     // of threads. Only solids near the oil carry a force, and
     // solidsNearFluid_ is in particle order (the others' zeros would add
     // nothing).
-    for (std::size_t k = 0; k < gearLoads_.size(); ++k)
+    if (gearLoads)
     {
-        gearLoads_[k] = GearLoad{};
-        gearLoads_[k].omega = scene_.gears[k].angularVelocity(time_);
+        for (std::size_t k = 0; k < gearLoads_.size(); ++k)
+        {
+            gearLoads_[k] = GearLoad{};
+            gearLoads_[k].omega = scene_.gears[k].angularVelocity(time_);
+        }
     }
-    wallLoad_ = GearLoad{};
+    if (wallLoad) wallLoad_ = GearLoad{};
     forEachSolidNearFluid(particles, false, [&](std::size_t, std::size_t i)
     {
         const Vector2& f = fields_.fluidForce[i];
@@ -1217,6 +1223,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             wallLoad_.torque += cross(particles.x[i], f) + fields_.fluidCouple[i];
             return;
         }
+        if (!gearLoads) return;
         GearLoad& load = gearLoads_[particles.body[i]];
         load.force += f;
         load.torque += cross(particles.x[i] - scene_.gears[particles.body[i]].centre, f)
@@ -1224,9 +1231,34 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     });
 }
 
-void LeapFrog::requestWallLoad()
+void LeapFrog::requestGearLoads(long everySteps)
 {
-    wallLoadWanted_ = true;
+    gearLoadSteps_.push_back(everySteps);
+}
+
+void LeapFrog::requestWallLoad(long everySteps)
+{
+    wallLoadSteps_.push_back(everySteps);
+}
+
+void LeapFrog::requireLoadsOf(long index, long summedAt)
+{
+    if (index == summedAt) return;
+    throw FatalError("the fluid's loads of step " + std::to_string(index) + " were not summed "
+                     "(an output reads them at a step it did not ask for)", {},
+                     "this is a gearSPH bug; please report it with the case");
+}
+
+const std::vector<GearLoad>& LeapFrog::gearLoads(long index) const
+{
+    requireLoadsOf(index, gearLoadsIndex_);
+    return gearLoads_;
+}
+
+const GearLoad& LeapFrog::wallLoad(long index) const
+{
+    requireLoadsOf(index, wallLoadIndex_);
+    return wallLoad_;
 }
 
 void recordFluidAtStart(const ParticleSet& particles, TimeState& state)
@@ -1785,6 +1817,15 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     extrapolateToSolids(particles, time_);
     if (strainRateViscosity_) computeVorticity(particles);
     const auto t3 = Clock::now();
+    // The outputs read the loads after the step, at its index then.
+    const long index = state.index + 1;
+    auto due = [&](const std::vector<long>& everySteps)
+    {
+        return !settling && std::any_of(everySteps.begin(), everySteps.end(),
+                                        [&](long k) { return index % k == 0; });
+    };
+    gearLoadsDue_ = due(gearLoadSteps_);
+    wallLoadDue_ = due(wallLoadSteps_);
     computeRates(particles);
     double maxAcceleration = 0;  // the fluid's, this step's
     try
@@ -1804,6 +1845,8 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
         throw;
     }
     state.entry(maxAccelerationKey) = maxAcceleration;
+    if (gearLoadsDue_) gearLoadsIndex_ = index;
+    if (wallLoadDue_) wallLoadIndex_ = index;
     if (leakingParticles > 0)
     {
         countLeak(state, particles, scene_.oil.Cp, [&](std::size_t i)
@@ -1935,13 +1978,10 @@ void LeapFrog::catchUpHeat(ParticleSet& particles, TimeState& state)
     extrapolateToSolids(particles, time_);
     heatDeltaT_ = elapsed->second;
     elapsed->second = 0;
-    // The rates pass also sums the fluid's loads on gears and walls; the
-    // outputs must report the step's, not this pass's at the moved positions.
-    const std::vector<GearLoad> gearLoads = gearLoads_;
-    const GearLoad wallLoad = wallLoad_;
+    // The outputs report the step's loads, not this pass's at the moved
+    // positions.
+    gearLoadsDue_ = wallLoadDue_ = false;
     computeRates(particles);
-    gearLoads_ = gearLoads;
-    wallLoad_ = wallLoad;
     try
     {
         checkRates(particles);

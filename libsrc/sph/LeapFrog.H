@@ -213,12 +213,17 @@ public:
     // particles came in and touches every buffer for the first time (at
     // 1 M particles as long as 16 steps after it).
     const StepTimings& firstStepTimings() const { return firstStepTimings_; }
-    const std::vector<GearLoad>& gearLoads() const { return gearLoads_; }
-    // The fluid load on all walls together, torque about the origin:
-    // computed from the next step on (only when asked, as a wallForces
-    // output does; it moves the torque to its own centre).
-    void requestWallLoad();
-    const GearLoad& wallLoad() const { return wallLoad_; }
+    // The fluid's loads on each gear, and on all walls together (torque
+    // about the origin; wallForces moves it to its own centre), are summed
+    // only in the steps an output asks for: those that end at a step index
+    // that is a multiple of everySteps (gearForces and wallForces ask at
+    // their writeInterval). Read back with the index a step ended at, one
+    // asked for: a step in between sums no load (about a twentieth of a
+    // flow step in the pool).
+    void requestGearLoads(long everySteps);
+    void requestWallLoad(long everySteps);
+    const std::vector<GearLoad>& gearLoads(long index) const;
+    const GearLoad& wallLoad(long index) const;
 
     // Fluid particles inside a gear or behind a tank wall (must stay zero),
     // and how deep the deepest is.
@@ -323,7 +328,13 @@ private:
         double omega = 0;
     };
     std::vector<GearPose> gearPoses_;
-    bool wallLoadWanted_ = false;
+    // The step intervals the outputs asked for (requestGearLoads,
+    // requestWallLoad), whether this step sums each load, and the index of
+    // the step that last summed each (-1: none yet).
+    std::vector<long> gearLoadSteps_, wallLoadSteps_;
+    bool gearLoadsDue_ = false, wallLoadDue_ = false;
+    long gearLoadsIndex_ = -1, wallLoadIndex_ = -1;
+    static void requireLoadsOf(long index, long summedAt);
     // viscousForm strainRate with a viscous fluid: a vorticity pass per step.
     bool strainRateViscosity_ = false;
     double heatDeltaT_ = 0;  // this step's heatDeltaT (0: no heat work)

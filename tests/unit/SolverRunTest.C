@@ -473,6 +473,46 @@ TEST(SolverRun, wallsCarryTheWeightOfFluidAtRest)
     EXPECT_NE(r.log.find(balance), std::string::npos) << r.log;
 }
 
+// The loads are summed only in the steps whose outputs write them: every
+// 3rd step's gear loads (and every 2nd's wall load) are those of a run that
+// sums them in every step, to the bit, and so is the state they leave.
+TEST(SolverRun, loadsSummedOnlyForTheirOutputsAreThoseOfEveryStep)
+{
+    const fs::path everyStep = gearPair("loadsEveryStep");
+    const fs::path sparse = gearPair("loadsSparse");
+    for (const fs::path& c : {everyStep, sparse})
+    {
+        setEntries(controlDict(c), {{"functions/walls/type", "wallForces"},
+                                    {"functions/walls/centre", "(0 0 0)"}});
+    }
+    setEntries(controlDict(sparse), {{"functions/gearForces/writeInterval", "3"},
+                                     {"functions/walls/writeInterval", "2"}});
+    for (const fs::path& c : {everyStep, sparse})
+    {
+        const Result r = run("gearSPHFoam", c);
+        ASSERT_TRUE(r.ok()) << describe(r);
+    }
+    for (const auto& [output, interval] : {std::pair{"gearForces/0/gearForces.dat", 3},
+                                           std::pair{"walls/0/wallForces.dat", 2}})
+    {
+        const std::vector<std::string> all = dataRows(everyStep/"postProcessing"/output);
+        const std::vector<std::string> some = dataRows(sparse/"postProcessing"/output);
+        ASSERT_GE(some.size(), 3u) << output;
+        ASSERT_EQ(some.size(), all.size()/interval) << output;
+        for (std::size_t k = 0; k < some.size(); ++k)
+        {
+            EXPECT_EQ(some[k], all[interval*(k + 1) - 1]) << output << ", row " << k;
+            // Summed, not left at zero: the oil presses on the teeth and walls.
+            double t = 0, fx = 0, fy = 0;
+            ASSERT_TRUE(std::istringstream(some[k]) >> t >> fx >> fy) << some[k];
+            EXPECT_NE(fy, 0) << output << ", row " << k;
+        }
+    }
+    const std::vector<std::string> names = timeNames(everyStep);
+    EXPECT_EQ(joined(timeNames(sparse)), joined(names));
+    EXPECT_EQ(compareFolders(everyStep/names.back(), sparse/names.back()), "");
+}
+
 namespace
 {
 
