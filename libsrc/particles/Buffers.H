@@ -1,13 +1,17 @@
 #pragma once
-// Per-particle buffers kept between time steps. assign() and copy
-// assignment allocate exactly n whenever n passes the capacity; these grow
-// it at least twofold, so that a jet, whose particle count grows a row at
-// a time, allocates again only when the particles have doubled rather
-// than at every row.
+// Per-particle buffers kept between time steps, and the parallel passes
+// that fill them at a sort. assign() and copy assignment allocate exactly
+// n whenever n passes the capacity; these grow it at least twofold, so
+// that a jet, whose particle count grows a row at a time, allocates again
+// only when the particles have doubled rather than at every row.
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <vector>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace gearSPH
 {
@@ -52,4 +56,42 @@ void permuteField(std::vector<T>& field, const std::vector<std::size_t>& order)
     field.swap(gathered);
 }
 
+// A sequential pass that appends to lists, made on every thread: each
+// thread calls count(lo, hi) on its chunk [lo, hi) of [0, n), which returns
+// how many entries the chunk adds to each of K lists; one thread calls
+// sized(totals) to size the lists; then each calls fill(lo, hi, at) with
+// `at` the entries before its chunk. The lists are those of the sequential
+// pass on any number of threads, and each thread reads the chunk that a
+// static loop over [0, n) (permuteField's) gave it: a pass on one thread
+// read what the other core had just written. Returns the totals.
+template<std::size_t K, class Count, class Sized, class Fill>
+std::array<std::size_t, K> scanInChunks(std::size_t n, Count&& count, Sized&& sized, Fill&& fill)
+{
+    using Counts = std::array<std::size_t, K>;
+    thread_local std::vector<Counts> chunkCounts;
+    std::vector<Counts>& before = chunkCounts;  // the calling thread's, as in permuteField
+    #pragma omp parallel
+    {
+        int thread = 0, team = 1;
+#ifdef _OPENMP
+        thread = omp_get_thread_num();
+        team = omp_get_num_threads();
+#endif
+        #pragma omp single
+        before.assign(team + 1, Counts{});
+        const std::size_t lo = n*thread/team, hi = n*(thread + 1)/team;
+        before[thread + 1] = count(lo, hi);
+        #pragma omp barrier
+        #pragma omp single
+        {
+            for (int t = 0; t < team; ++t)
+            {
+                for (std::size_t k = 0; k < K; ++k) before[t + 1][k] += before[t][k];
+            }
+            sized(before[team]);
+        }
+        fill(lo, hi, before[thread]);
+    }
+    return before.back();
+}
 }  // namespace gearSPH

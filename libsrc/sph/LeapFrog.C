@@ -267,43 +267,93 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     if (!settling_.empty()) permuteField(settling_, order);
     fields_.resize(particles.size(), scene_.sph.particleShifting > 0, strainRateViscosity_);
     const std::size_t n = particles.size();
+    // The passes of a sort run on every thread, each over the chunk of the
+    // particles it permuted: on one thread they read what the other core
+    // had just written, and took longer on two threads than on one.
     fluidBefore_.resize(n + 1);
     fluidBefore_[0] = 0;
-    fluidIndex_.clear();
-    gearIndex_.clear();
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        const bool isFluid = particles.kind[i] == Kind::fluid;
-        fluidBefore_[i + 1] = fluidBefore_[i] + isFluid;
-        if (isFluid) fluidIndex_.push_back(static_cast<std::uint32_t>(i));
-        if (particles.kind[i] == Kind::gear) gearIndex_.push_back(static_cast<std::uint32_t>(i));
-    }
+    const std::size_t fluid = scanInChunks<2>(n,
+        [&](std::size_t lo, std::size_t hi)
+        {
+            std::array<std::size_t, 2> count{};
+            for (std::size_t i = lo; i < hi; ++i)
+            {
+                count[0] += particles.kind[i] == Kind::fluid;
+                count[1] += particles.kind[i] == Kind::gear;
+            }
+            return count;
+        },
+        [&](const std::array<std::size_t, 2>& totals)
+        {
+            reserveGrowing(fluidIndex_, totals[0]);
+            fluidIndex_.resize(totals[0]);
+            reserveGrowing(gearIndex_, totals[1]);
+            gearIndex_.resize(totals[1]);
+        },
+        [&](std::size_t lo, std::size_t hi, std::array<std::size_t, 2> at)
+        {
+            for (std::size_t i = lo; i < hi; ++i)
+            {
+                const Kind kind = particles.kind[i];
+                if (kind == Kind::fluid) fluidIndex_[at[0]++] = static_cast<std::uint32_t>(i);
+                if (kind == Kind::gear) gearIndex_[at[1]++] = static_cast<std::uint32_t>(i);
+                fluidBefore_[i + 1] = static_cast<std::uint32_t>(at[0]);
+            }
+        })[0];
     fluidIndexed_ = n;
-    const std::size_t fluid = fluidBefore_[n];
     // The solids of the cells that may have fluid within reach until the
     // next sort (the bins, and so fluidNear, hold till then); every solid
     // is inactive until extrapolateToSolids finds fluid around it.
-    solidsNearFluid_.clear();
-    for (int c = 0; c < static_cast<int>(cells_.cellCount()); ++c)
-    {
-        const std::size_t begin = cells_.begin(c), end = cells_.end(c);
-        const bool solids = fluidBefore_[end] - fluidBefore_[begin] < end - begin;
-        if (!solids || !fluidNear(c)) continue;
-        for (std::size_t i = begin; i < end; ++i)
+    const std::size_t cells = cells_.cellCount();
+    refill(cellNearFluid_, cells, 0);
+    const std::size_t nearFluid = scanInChunks<1>(cells,
+        [&](std::size_t lo, std::size_t hi)
         {
-            if (particles.kind[i] != Kind::fluid) solidsNearFluid_.push_back(static_cast<std::uint32_t>(i));
-        }
-    }
-    solidFluid_.resize(solidsNearFluid_.size()*solidFluidCapacity);
-    solidFluidCount_.resize(solidsNearFluid_.size());
+            std::array<std::size_t, 1> count{};
+            for (std::size_t c = lo; c < hi; ++c)
+            {
+                const std::size_t begin = cells_.begin(c), end = cells_.end(c);
+                const std::size_t solids = end - begin - (fluidBefore_[end] - fluidBefore_[begin]);
+                if (solids == 0 || !fluidNear(static_cast<int>(c))) continue;
+                cellNearFluid_[c] = 1;
+                count[0] += solids;
+            }
+            return count;
+        },
+        [&](const std::array<std::size_t, 1>& totals)
+        {
+            reserveGrowing(solidsNearFluid_, totals[0]);
+            solidsNearFluid_.resize(totals[0]);
+        },
+        [&](std::size_t lo, std::size_t hi, std::array<std::size_t, 1> at)
+        {
+            for (std::size_t c = lo; c < hi; ++c)
+            {
+                if (!cellNearFluid_[c]) continue;
+                for (std::size_t i = cells_.begin(c); i < cells_.end(c); ++i)
+                {
+                    if (particles.kind[i] != Kind::fluid) solidsNearFluid_[at[0]++] = static_cast<std::uint32_t>(i);
+                }
+            }
+        })[0];
+    solidFluid_.resize(nearFluid*solidFluidCapacity);
+    solidFluidCount_.resize(nearFluid);
     solidFluidListed_ = false;
-    std::fill(fields_.active.begin(), fields_.active.end(), 0);
     // The solids' rates start at zero: between heat steps only those near
-    // the oil are computed (computeRates).
-    std::fill(fields_.dvdt.begin(), fields_.dvdt.end(), Vector2::Zero());
-    std::fill(fields_.dTdt.begin(), fields_.dTdt.end(), 0.0);
-    std::fill(fields_.fluidForce.begin(), fields_.fluidForce.end(), Vector2::Zero());
-    std::fill(fields_.fluidCouple.begin(), fields_.fluidCouple.end(), 0.0);
+    // the oil are computed (computeRates). And the positions the next
+    // sort's test measures from.
+    reserveGrowing(xAtSort_, n);
+    xAtSort_.resize(n);
+    #pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        fields_.active[i] = 0;
+        fields_.dvdt[i] = Vector2::Zero();
+        fields_.dTdt[i] = 0;
+        fields_.fluidForce[i] = Vector2::Zero();
+        fields_.fluidCouple[i] = 0;
+        xAtSort_[i] = particles.x[i];
+    }
     followGearParticles(particles, order);
     listed_.resize(fluid*listCapacity);
     listedF_.resize(fluid*listCapacity);
@@ -338,7 +388,6 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     }
     listedBegin_.resize(fluid);
 
-    copyInto(xAtSort_, particles.x);
     candidates_.resize(fluid*candidateCapacity);
     candidateCount_.resize(fluid);
     candidateBegin_.resize(fluid);
@@ -409,6 +458,8 @@ void LeapFrog::followGearParticles(const ParticleSet& particles, const std::vect
     gearNumber_.resize(n, -1);
     std::vector<std::int32_t>& number = gearNumberScratch_;
     number.resize(n);
+    // On every thread, as the sort's other passes (sortByCell).
+    #pragma omp parallel for schedule(static) reduction(&&: same)
     for (std::size_t i = 0; i < n; ++i)
     {
         number[i] = gearNumber_[order[i]];
@@ -418,6 +469,7 @@ void LeapFrog::followGearParticles(const ParticleSet& particles, const std::vect
     if (same)
     {
         gearNumber_.swap(number);
+        #pragma omp parallel for schedule(static)
         for (std::size_t i = 0; i < n; ++i)
         {
             if (gearNumber_[i] >= 0) gearRank_[gearNumber_[i]] = static_cast<std::uint32_t>(i);
@@ -437,7 +489,9 @@ void LeapFrog::followGearParticles(const ParticleSet& particles, const std::vect
                                                                    : static_cast<std::uint32_t>(i + 1);
     }
     refill(rigidOnly_, n, 0);
-    for (int c = 0; c < static_cast<int>(cells_.cellCount()); ++c)
+    const int cells = static_cast<int>(cells_.cellCount());
+    #pragma omp parallel for schedule(static)
+    for (int c = 0; c < cells; ++c)
     {
         const std::size_t begin = cells_.begin(c), end = cells_.end(c);
         if (begin == end || particles.kind[begin] != Kind::gear) continue;

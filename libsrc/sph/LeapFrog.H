@@ -366,6 +366,7 @@ private:
     // The solid particles of the cells with fluid binned within reach
     // (fluidNear), in particle order, from the last sort.
     std::vector<std::uint32_t> solidsNearFluid_;
+    std::vector<char> cellNearFluid_;  // scratch of the sort: a cell's solids are among them
     // f(rank, i) for each of them (rank: its place among them), in
     // particle order when not in parallel.
     template<class Each>
