@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <exception>
 #include <vector>
 #ifdef _OPENMP
 #include <omp.h>
@@ -60,25 +61,33 @@ void permuteField(std::vector<T>& field, const std::vector<std::size_t>& order)
 // thread calls count(lo, hi) on its chunk [lo, hi) of [0, n), which returns
 // how many entries the chunk adds to each of K lists; one thread calls
 // sized(totals) to size the lists; then each calls fill(lo, hi, at) with
-// `at` the entries before its chunk. The lists are those of the sequential
-// pass on any number of threads, and each thread reads the chunk that a
-// static loop over [0, n) (permuteField's) gave it: a pass on one thread
-// read what the other core had just written. Returns the totals.
+// `at` the entries before its chunk. count and fill run once per chunk,
+// the chunks at once (count may note what fill needs, per item). The lists
+// are those of the sequential pass on any number of threads, and each
+// thread reads about the chunk that a static loop over [0, n)
+// (permuteField's) gave it: a pass on one thread read what the other
+// threads had just written. Returns the totals; what sized throws (memory
+// for the lists) is thrown here, after the threads.
 template<std::size_t K, class Count, class Sized, class Fill>
 std::array<std::size_t, K> scanInChunks(std::size_t n, Count&& count, Sized&& sized, Fill&& fill)
 {
     using Counts = std::array<std::size_t, K>;
     thread_local std::vector<Counts> chunkCounts;
     std::vector<Counts>& before = chunkCounts;  // the calling thread's, as in permuteField
-    #pragma omp parallel
+    int most = 1;  // threads: no team is larger
+#ifdef _OPENMP
+    most = omp_get_max_threads();
+#endif
+    before.assign(most + 1, Counts{});
+    Counts totals{};
+    std::exception_ptr failed;
+    #pragma omp parallel num_threads(most)
     {
         int thread = 0, team = 1;
 #ifdef _OPENMP
         thread = omp_get_thread_num();
         team = omp_get_num_threads();
 #endif
-        #pragma omp single
-        before.assign(team + 1, Counts{});
         const std::size_t lo = n*thread/team, hi = n*(thread + 1)/team;
         before[thread + 1] = count(lo, hi);
         #pragma omp barrier
@@ -88,10 +97,19 @@ std::array<std::size_t, K> scanInChunks(std::size_t n, Count&& count, Sized&& si
             {
                 for (std::size_t k = 0; k < K; ++k) before[t + 1][k] += before[t][k];
             }
-            sized(before[team]);
+            totals = before[team];
+            try
+            {
+                sized(totals);
+            }
+            catch (...)
+            {
+                failed = std::current_exception();  // an exception may not leave the region
+            }
         }
-        fill(lo, hi, before[thread]);
+        if (!failed) fill(lo, hi, before[thread]);
     }
-    return before.back();
+    if (failed) std::rethrow_exception(failed);
+    return totals;
 }
 }  // namespace gearSPH

@@ -267,9 +267,9 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     if (!settling_.empty()) permuteField(settling_, order);
     fields_.resize(particles.size(), scene_.sph.particleShifting > 0, strainRateViscosity_);
     const std::size_t n = particles.size();
-    // The passes of a sort run on every thread, each over the chunk of the
-    // particles it permuted: on one thread they read what the other core
-    // had just written, and took longer on two threads than on one.
+    // The passes of a sort run on every thread, each over about the chunk
+    // of the particles it permuted: on one thread they read what the other
+    // threads had just written, and took longer on two threads than on one.
     fluidBefore_.resize(n + 1);
     fluidBefore_[0] = 0;
     const std::size_t fluid = scanInChunks<2>(n,
@@ -312,9 +312,10 @@ void LeapFrog::sortByCell(ParticleSet& particles)
             std::array<std::size_t, 1> count{};
             for (std::size_t c = lo; c < hi; ++c)
             {
-                const std::size_t begin = cells_.begin(c), end = cells_.end(c);
+                const int cell = static_cast<int>(c);
+                const std::size_t begin = cells_.begin(cell), end = cells_.end(cell);
                 const std::size_t solids = end - begin - (fluidBefore_[end] - fluidBefore_[begin]);
-                if (solids == 0 || !fluidNear(static_cast<int>(c))) continue;
+                if (solids == 0 || !fluidNear(cell)) continue;
                 cellNearFluid_[c] = 1;
                 count[0] += solids;
             }
@@ -330,7 +331,8 @@ void LeapFrog::sortByCell(ParticleSet& particles)
             for (std::size_t c = lo; c < hi; ++c)
             {
                 if (!cellNearFluid_[c]) continue;
-                for (std::size_t i = cells_.begin(c); i < cells_.end(c); ++i)
+                const int cell = static_cast<int>(c);
+                for (std::size_t i = cells_.begin(cell); i < cells_.end(cell); ++i)
                 {
                     if (particles.kind[i] != Kind::fluid) solidsNearFluid_[at[0]++] = static_cast<std::uint32_t>(i);
                 }
@@ -339,9 +341,9 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     solidFluid_.resize(nearFluid*solidFluidCapacity);
     solidFluidCount_.resize(nearFluid);
     solidFluidListed_ = false;
-    // The solids' rates start at zero: between heat steps only those near
-    // the oil are computed (computeRates). And the positions the next
-    // sort's test measures from.
+    // The solids' rates start at zero (computeRates computes them for all
+    // in heat steps, for those near the oil in load steps, else for none),
+    // and the positions the next sort's test measures from.
     reserveGrowing(xAtSort_, n);
     xAtSort_.resize(n);
     #pragma omp parallel for schedule(static)
@@ -1235,11 +1237,13 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         }
     };
     // Conduction reaches every solid; without it only the solids of the
-    // cells near the oil have work (a force), and the others keep the zeros
-    // sortByCell gave them. In the jet, whose gears are solid discs, the
-    // loop over them all took a tenth of a flow step (perf). With neither
-    // heat nor a load this step, no solid has work: their rates are read by
-    // heat steps and loads alone (a solid's velocity rate is always zero).
+    // cells near the oil have work (a force), and the others keep what they
+    // had. In the jet, whose gears are solid discs, the loop over them all
+    // took a tenth of a flow step (perf). With neither heat nor a load this
+    // step, no solid has work: a solid's velocity rate is always zero, its
+    // temperature rate is used by heat steps alone (which compute it), and
+    // checkRates sees the last one computed, finite when computed.
+    const bool loads = gearLoads || wallLoad;
     if (heat)
     {
         #pragma omp parallel for schedule(dynamic, 256)
@@ -1248,11 +1252,11 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             if (particles.kind[a] != Kind::fluid) solidRates(unranked, a);
         }
     }
-    else if (gearLoads || wallLoad)
+    else if (loads)
     {
         forEachSolidNearFluid(particles, true, solidRates);
     }
-    if (!gearLoads && !wallLoad) return;
+    if (!loads) return;
 
     // Loads per gear, summed in particle order: the same bits on any number
     // of threads. Only solids near the oil carry a force, and
@@ -1287,12 +1291,12 @@ void LeapFrog::computeRates(const ParticleSet& particles)
 
 void LeapFrog::requestGearLoads(long everySteps)
 {
-    gearLoadSteps_.push_back(everySteps);
+    gearLoadIntervals_.push_back(everySteps);
 }
 
 void LeapFrog::requestWallLoad(long everySteps)
 {
-    wallLoadSteps_.push_back(everySteps);
+    wallLoadIntervals_.push_back(everySteps);
 }
 
 void LeapFrog::requireLoadsOf(long index, long summedAt)
@@ -1878,8 +1882,11 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
         return !settling && std::any_of(everySteps.begin(), everySteps.end(),
                                         [&](long k) { return index % k == 0; });
     };
-    gearLoadsDue_ = due(gearLoadSteps_);
-    wallLoadDue_ = due(wallLoadSteps_);
+    gearLoadsDue_ = due(gearLoadIntervals_);
+    wallLoadDue_ = due(wallLoadIntervals_);
+    // Sums that a failing step leaves behind are no step's.
+    if (gearLoadsDue_) gearLoadsIndex_ = -1;
+    if (wallLoadDue_) wallLoadIndex_ = -1;
     computeRates(particles);
     double maxAcceleration = 0;  // the fluid's, this step's
     try

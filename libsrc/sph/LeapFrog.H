@@ -331,7 +331,7 @@ private:
     // The step intervals the outputs asked for (requestGearLoads,
     // requestWallLoad), whether this step sums each load, and the index of
     // the step that last summed each (-1: none yet).
-    std::vector<long> gearLoadSteps_, wallLoadSteps_;
+    std::vector<long> gearLoadIntervals_, wallLoadIntervals_;
     bool gearLoadsDue_ = false, wallLoadDue_ = false;
     long gearLoadsIndex_ = -1, wallLoadIndex_ = -1;
     static void requireLoadsOf(long index, long summedAt);
@@ -366,7 +366,7 @@ private:
     // The solid particles of the cells with fluid binned within reach
     // (fluidNear), in particle order, from the last sort.
     std::vector<std::uint32_t> solidsNearFluid_;
-    std::vector<char> cellNearFluid_;  // scratch of the sort: a cell's solids are among them
+    std::vector<char> cellNearFluid_;  // the sort's scratch: 1 where a cell's solids are among them
     // f(rank, i) for each of them (rank: its place among them), in
     // particle order when not in parallel.
     template<class Each>
