@@ -32,12 +32,13 @@ void refill(std::vector<T>& buffer, std::size_t n, const V& value)
     buffer.assign(n, value);
 }
 
-// buffer = source.
+// Room for n as reserveGrowing gives it, and n entries (those kept keep
+// their values).
 template<class T>
-void copyInto(std::vector<T>& buffer, const std::vector<T>& source)
+void resizeGrowing(std::vector<T>& buffer, std::size_t n)
 {
-    reserveGrowing(buffer, source.size());
-    buffer.assign(source.begin(), source.end());
+    reserveGrowing(buffer, n);
+    buffer.resize(n);
 }
 
 // field[i] = field[order[i]] for every i, gathered in parallel into a

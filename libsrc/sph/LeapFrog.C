@@ -285,10 +285,8 @@ void LeapFrog::sortByCell(ParticleSet& particles)
         },
         [&](const std::array<std::size_t, 2>& totals)
         {
-            reserveGrowing(fluidIndex_, totals[0]);
-            fluidIndex_.resize(totals[0]);
-            reserveGrowing(gearIndex_, totals[1]);
-            gearIndex_.resize(totals[1]);
+            resizeGrowing(fluidIndex_, totals[0]);
+            resizeGrowing(gearIndex_, totals[1]);
         },
         [&](std::size_t lo, std::size_t hi, std::array<std::size_t, 2> at)
         {
@@ -323,8 +321,7 @@ void LeapFrog::sortByCell(ParticleSet& particles)
         },
         [&](const std::array<std::size_t, 1>& totals)
         {
-            reserveGrowing(solidsNearFluid_, totals[0]);
-            solidsNearFluid_.resize(totals[0]);
+            resizeGrowing(solidsNearFluid_, totals[0]);
         },
         [&](std::size_t lo, std::size_t hi, std::array<std::size_t, 1> at)
         {
@@ -344,8 +341,7 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     // The solids' rates start at zero (computeRates computes them for all
     // in heat steps, for those near the oil in load steps, else for none),
     // and the positions the next sort's test measures from.
-    reserveGrowing(xAtSort_, n);
-    xAtSort_.resize(n);
+    resizeGrowing(xAtSort_, n);
     #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
     {
@@ -1148,12 +1144,13 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         };
         const Kind kindA = particles.kind[a];
         const double rhoA = particles.rho[a], TA = particles.T[a];
-        if (kindA == Kind::gear && (heat || (gearLoads && fields_.active[a])))
+        // The fluid's force on it, where its kind's load is summed this step.
+        const bool active = fields_.active[a] && (kindA == Kind::gear ? gearLoads : wallLoad);
+        if (kindA == Kind::gear && (heat || active))
         {
             // Gear particles: conduction (within and between gears, with the
             // oil; walls are adiabatic) and the fluid's force on them,
             // -m_f times the fluid's acceleration due to this particle.
-            const bool active = gearLoads && fields_.active[a];
             double cpDT = 0, couple = 0;
             Vector2 force = Vector2::Zero();
             // Within its gear from the pair lists (pairGearParticles).
@@ -1196,13 +1193,12 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             fields_.fluidCouple[a] = couple;
             fields_.dvdt[a] = Vector2::Zero();
         }
-        else if (kindA == Kind::wall && (wallsConduct || (wallLoad && fields_.active[a])))
+        else if (kindA == Kind::wall && (wallsConduct || active))
         {
             // A wall of the gear material: conduction with everything
             // within reach. Its own density is the material's (its mass
             // and rho fields hold the oil's for the pressure extrapolation).
             // And the fluid's force on it, when the wall load is asked for.
-            const bool active = wallLoad && fields_.active[a];
             double cpDT = 0, couple = 0;
             Vector2 force = Vector2::Zero();
             aroundSolid(!wallsConduct, [&](std::size_t b, const Vector2& r)

@@ -218,8 +218,8 @@ public:
     // only in the steps an output asks for: those that end at a step index
     // that is a multiple of everySteps (gearForces and wallForces ask at
     // their writeInterval). Read back with the index a step ended at, one
-    // asked for: a step in between sums no load (about a twentieth of a
-    // flow step in the pool).
+    // asked for: a step in between sums no load (the pool at dx 2 mm 1 %
+    // faster on one thread, 3 % on two, with gearForces every 10 steps).
     void requestGearLoads(long everySteps);
     void requestWallLoad(long everySteps);
     const std::vector<GearLoad>& gearLoads(long index) const;

@@ -3,6 +3,8 @@
 
 #include "particles/Buffers.H"
 
+#include "TestSupport.H"
+
 #include <gtest/gtest.h>
 
 #include <omp.h>
@@ -16,20 +18,10 @@
 #include <vector>
 
 using namespace gearSPH;
+using gearSPH::test::RestoreThreads;
 
 namespace
 {
-
-struct RestoreThreads
-{
-    int threads = omp_get_max_threads();
-    int dynamic = omp_get_dynamic();
-    ~RestoreThreads()
-    {
-        omp_set_num_threads(threads);
-        omp_set_dynamic(dynamic);
-    }
-};
 
 // The lists of the 1s and of the 2s and the running count of the 1s, as
 // sortByCell makes the fluid's and the gears' lists and fluidBefore, by

@@ -5,6 +5,8 @@
 #include "sph/Equations.H"
 #include "sph/Kernel.H"
 
+#include "TestSupport.H"
+
 #include <gtest/gtest.h>
 
 #include <omp.h>
@@ -16,6 +18,7 @@
 #include <string>
 
 using namespace gearSPH;
+using gearSPH::test::RestoreThreads;
 
 namespace
 {
@@ -142,11 +145,7 @@ TEST(CellList, orderIsTheStableSortByCellOnAnyNumberOfThreads)
     // Many particles in one cell, and one outside the limits.
     for (std::size_t i = 0; i < 600; ++i) x[i] = Vector2(0.5 + 0.001*(i % 3), 0.5);
     x[7] = Vector2(-5, 9);
-    struct RestoreThreads
-    {
-        int threads = omp_get_max_threads();
-        ~RestoreThreads() { omp_set_num_threads(threads); }
-    } restore;
+    RestoreThreads restore;
     for (int threads : {1, 2, 3, 7})
     {
         omp_set_num_threads(threads);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <fcntl.h>
+#include <omp.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -63,6 +64,19 @@ inline std::filesystem::path processScratch(const std::string& owner)
     return std::filesystem::temp_directory_path()
         /("gearSPH-" + owner + "-" + std::to_string(::getpid()));
 }
+
+// Puts OpenMP's thread count and dynamic teams back as they were when a
+// test that changes them ends.
+struct RestoreThreads
+{
+    int threads = omp_get_max_threads();
+    int dynamic = omp_get_dynamic();
+    ~RestoreThreads()
+    {
+        omp_set_num_threads(threads);
+        omp_set_dynamic(dynamic);
+    }
+};
 
 // A fresh folder (with an optional sub-folder, e.g. "system") for one test,
 // removed with everything in it when the test ends.
