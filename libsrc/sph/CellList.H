@@ -76,6 +76,16 @@ public:
     std::size_t begin(int cell) const { return start_[cell]; }
     std::size_t end(int cell) const { return start_[cell + 1]; }
     const Periodicity& periodicity() const { return periodicity_; }
+    // The function (xi, xj) -> xi - xj, the nearest image in a periodic
+    // box: made once for a loop of pairs, which then tests no periodicity.
+    auto separation() const
+    {
+        return [&periodicity = periodicity_, wrapped = periodicity_.any()](const Vector2& xi, const Vector2& xj)
+        {
+            const Vector2 r = xi - xj;
+            return wrapped ? periodicity.nearestImage(r) : r;
+        };
+    }
 
     static constexpr int reachInCells = 2;  // cells are reach/2 wide
 
@@ -157,15 +167,10 @@ template<class F>
 void CellList::forEachNeighbour(const Vector2& xi, F&& f) const
 {
     const std::vector<Vector2>& x = *x_;
-    const bool wrapped = periodicity_.any();
+    const auto separation = this->separation();
     forEachNeighbourRange(xi, [&](std::size_t b, std::size_t e)
     {
-        for (std::size_t k = b; k < e; ++k)
-        {
-            Vector2 r = xi - x[k];
-            if (wrapped) r = periodicity_.nearestImage(r);
-            f(k, r);
-        }
+        for (std::size_t k = b; k < e; ++k) f(k, separation(xi, x[k]));
     });
 }
 

@@ -272,28 +272,31 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     // threads had just written, and took longer on two threads than on one.
     fluidBefore_.resize(n + 1);
     fluidBefore_[0] = 0;
-    const std::size_t fluid = scanInChunks<2>(n,
+    const std::size_t fluid = scanInChunks<3>(n,
         [&](std::size_t lo, std::size_t hi)
         {
-            std::array<std::size_t, 2> count{};
+            std::array<std::size_t, 3> count{};
             for (std::size_t i = lo; i < hi; ++i)
             {
                 count[0] += particles.kind[i] == Kind::fluid;
                 count[1] += particles.kind[i] == Kind::gear;
             }
+            count[2] = hi - lo - count[0];
             return count;
         },
-        [&](const std::array<std::size_t, 2>& totals)
+        [&](const std::array<std::size_t, 3>& totals)
         {
             resizeGrowing(fluidIndex_, totals[0]);
             resizeGrowing(gearIndex_, totals[1]);
+            resizeGrowing(solidIndex_, totals[2]);
         },
-        [&](std::size_t lo, std::size_t hi, std::array<std::size_t, 2> at)
+        [&](std::size_t lo, std::size_t hi, std::array<std::size_t, 3> at)
         {
             for (std::size_t i = lo; i < hi; ++i)
             {
                 const Kind kind = particles.kind[i];
                 if (kind == Kind::fluid) fluidIndex_[at[0]++] = static_cast<std::uint32_t>(i);
+                else solidIndex_[at[2]++] = static_cast<std::uint32_t>(i);
                 if (kind == Kind::gear) gearIndex_[at[1]++] = static_cast<std::uint32_t>(i);
                 fluidBefore_[i + 1] = static_cast<std::uint32_t>(at[0]);
             }
@@ -529,10 +532,32 @@ const std::vector<std::uint32_t>& LeapFrog::fluidParticles(const ParticleSet& pa
     return fluidIndex_;
 }
 
-template<class Keep, class Pair>
+template<class Each>
+void LeapFrog::forEachHandledAround(const ParticleSet& particles, std::size_t a, Each&& f) const
+{
+    cells_.forEachNeighbourRange(particles.x[a], [&](std::size_t b, std::size_t e)
+    {
+        // Below a, only the solids (the fluid there handles its pair with
+        // a): without a test of every particle's kind, in the same order.
+        const std::size_t split = std::clamp(a + 1, b, e);
+        for (std::size_t k = b - fluidBefore_[b]; k < split - fluidBefore_[split]; ++k) f(solidIndex_[k]);
+        for (std::size_t k = split; k < e; ++k) f(k);
+    });
+}
+
+template<class Each>
+void LeapFrog::forEachFluidAround(const ParticleSet& particles, std::size_t i, Each&& f) const
+{
+    cells_.forEachNeighbourRange(particles.x[i], [&](std::size_t b, std::size_t e)
+    {
+        for (std::size_t rank = fluidBefore_[b]; rank < fluidBefore_[e]; ++rank) f(fluidIndex_[rank]);
+    });
+}
+
+template<class Around, class Pair>
 void LeapFrog::forEachWithinReach(const ParticleSet& particles, std::size_t a, bool listing,
                                   std::vector<std::uint32_t>& list, std::size_t first,
-                                  std::uint8_t& count, std::size_t capacity, Keep&& keep, Pair&& f)
+                                  std::uint8_t& count, std::size_t capacity, Around&& around, Pair&& f)
 {
     if (!listing && count <= capacity)
     {
@@ -541,10 +566,13 @@ void LeapFrog::forEachWithinReach(const ParticleSet& particles, std::size_t a, b
         return;
     }
     const double reach = kernel_.support() + skin_;
+    const Vector2& xA = particles.x[a];
+    const auto separation = cells_.separation();
     std::size_t found = 0;
-    cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
+    around([&](std::size_t b)
     {
-        if (!keep(b) || r.squaredNorm() >= reach*reach) return;
+        const Vector2 r = separation(xA, particles.x[b]);
+        if (r.squaredNorm() >= reach*reach) return;
         if (listing && found < capacity) list[first + found] = static_cast<std::uint32_t>(b);
         ++found;
         f(b, r);
@@ -560,7 +588,7 @@ void LeapFrog::forEachCandidate(const ParticleSet& particles, std::size_t a, Pai
     const std::size_t first = candidatesListed_ ? candidateBegin_[rank]
                             : placeList(rank, candidateBegin_, candidateCount_, candidateCapacity);
     forEachWithinReach(particles, a, !candidatesListed_, candidates_, first, candidateCount_[rank],
-                       candidateCapacity, [&](std::size_t b) { return handles(particles, a, b); }, f);
+                       candidateCapacity, [&](auto&& each) { forEachHandledAround(particles, a, each); }, f);
 }
 
 template<class Pair>
@@ -569,13 +597,11 @@ void LeapFrog::forEachListed(const ParticleSet& particles, std::size_t a,
                              std::size_t count, Pair&& f) const
 {
     const Vector2& xA = particles.x[a];
-    const bool wrapped = cells_.periodicity().any();
+    const auto separation = cells_.separation();
     for (std::size_t k = first; k < first + count; ++k)
     {
         const std::size_t b = list[k];
-        Vector2 r = xA - particles.x[b];
-        if (wrapped) r = cells_.periodicity().nearestImage(r);
-        f(k, b, r);
+        f(k, b, separation(xA, particles.x[b]));
     }
 }
 
@@ -591,10 +617,13 @@ void LeapFrog::forEachFluidNeighbour(const ParticleSet& particles, std::size_t a
         return;
     }
     const double support2 = kernel_.support()*kernel_.support();
-    cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
+    const Vector2& xA = particles.x[a];
+    const auto separation = cells_.separation();
+    forEachHandledAround(particles, a, [&](std::size_t b)
     {
+        const Vector2 r = separation(xA, particles.x[b]);
         const double r2 = r.squaredNorm();
-        if (r2 >= support2 || !handles(particles, a, b)) return;
+        if (r2 >= support2) return;
         f(b, r, r2, kernel_.gradFactor(std::sqrt(r2)));
     });
 }
@@ -751,7 +780,7 @@ void LeapFrog::forEachFluidNearSolid(const ParticleSet& particles, std::size_t r
 {
     forEachWithinReach(particles, i, !solidFluidListed_, solidFluid_, rank*solidFluidCapacity,
                        solidFluidCount_[rank], solidFluidCapacity,
-                       [&](std::size_t b) { return particles.kind[b] == Kind::fluid; }, f);
+                       [&](auto&& each) { forEachFluidAround(particles, i, each); }, f);
 }
 
 double LeapFrog::solidOmega(const ParticleSet& particles, std::size_t i, double t) const
@@ -2148,10 +2177,10 @@ std::string LeapFrog::describeMostCompressed(const ParticleSet& particles) const
     std::size_t wallCount = 0, fluidCount = 0;
     double closing = 0;
     std::string closingOn = "oil";
+    const auto separation = cells_.separation();
     for (std::size_t b = 0; b < particles.size(); ++b)
     {
-        Vector2 r = particles.x[a] - particles.x[b];
-        if (cells_.periodicity().any()) r = cells_.periodicity().nearestImage(r);
+        const Vector2 r = separation(particles.x[a], particles.x[b]);
         const double r2 = r.squaredNorm();
         if (b == a || r2 >= support2) continue;
         std::string name = "oil";

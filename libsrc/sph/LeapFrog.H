@@ -356,6 +356,10 @@ private:
     std::vector<std::uint32_t> fluidIndex_;
     std::size_t fluidIndexed_ = 0;
     std::vector<std::uint32_t> gearIndex_;  // the gears' particles, from the same sort
+    // The solids (gears and walls) in cell order, from the same sort: those
+    // of a cell range [b, e) are solidIndex_[b - fluidBefore_[b]] up to
+    // [e - fluidBefore_[e]].
+    std::vector<std::uint32_t> solidIndex_;
     const std::vector<std::uint32_t>& fluidParticles(const ParticleSet& particles) const;
     // Throws unless the particles are those of the last sort (with
     // feedJet's after them), as the lists made by it need.
@@ -411,14 +415,16 @@ private:
     // by a density pass yet.
     template<class Pair>
     void forEachCandidate(const ParticleSet& particles, std::size_t a, Pair&& f);
-    // The Verlet lists' common part: f(b, r) for each b that keep(b)
-    // accepts within support + skin of particle a, from its list (count
-    // entries from first) or, when listing or the count is above capacity
-    // (too many to list), by the cell search, which lists them when listing.
-    template<class Keep, class Pair>
+    // The Verlet lists' common part: f(b, r) for each b within support +
+    // skin of particle a, from its list (count entries from first) or,
+    // when listing or the count is above capacity (too many to list), from
+    // around(each), which calls each(b) for the particles of the cells
+    // around a that it wants (forEachHandledAround, forEachFluidAround);
+    // lists them when listing.
+    template<class Around, class Pair>
     void forEachWithinReach(const ParticleSet& particles, std::size_t a, bool listing,
                             std::vector<std::uint32_t>& list, std::size_t first, std::uint8_t& count,
-                            std::size_t capacity, Keep&& keep, Pair&& f);
+                            std::size_t capacity, Around&& around, Pair&& f);
     // The fluid's neighbours within the support (those it handles, in the
     // cell search's order) and their F, kept by the density pass for the passes
     // after it at the same positions: listCapacity per fluid particle, by
@@ -432,11 +438,14 @@ private:
     bool listValid_ = false;  // false from updateNeighbours until the density pass
     // Fluid particle a's pass handles its pairs with solids and with fluid
     // after it (b > a); it adds a fluid pair's part to b as well, so that
-    // each fluid pair is evaluated once.
-    static bool handles(const ParticleSet& particles, std::size_t a, std::size_t b)
-    {
-        return b > a || (b < a && particles.kind[b] != Kind::fluid);
-    }
+    // each fluid pair is evaluated once. f(b) for each particle b in the
+    // cells around a that a handles, in cell order.
+    template<class Each>
+    void forEachHandledAround(const ParticleSet& particles, std::size_t a, Each&& f) const;
+    // f(b) for each fluid particle b in the cells around particle i, in
+    // cell order.
+    template<class Each>
+    void forEachFluidAround(const ParticleSet& particles, std::size_t i, Each&& f) const;
     // Calls f(b, r, r2, F) for each neighbour b of fluid particle a within
     // the support that a handles, from the list when it is valid, else by
     // the cell search.
