@@ -554,8 +554,11 @@ void LeapFrog::forEachFluidAround(const ParticleSet& particles, std::size_t i, E
     });
 }
 
+// flatten: the pair's function, called from the list and from the
+// search, is inlined at both; GCC called it once per pair, which cost a
+// tenth of a run (benchmarks/steps.md, Session 24).
 template<class Around, class Pair>
-void LeapFrog::forEachWithinReach(const ParticleSet& particles, std::size_t a, bool listing,
+[[gnu::flatten]] void LeapFrog::forEachWithinReach(const ParticleSet& particles, std::size_t a, bool listing,
                                   std::vector<std::uint32_t>& list, std::size_t first,
                                   std::uint8_t& count, std::size_t capacity, Around&& around, Pair&& f)
 {
@@ -605,8 +608,8 @@ void LeapFrog::forEachListed(const ParticleSet& particles, std::size_t a,
     }
 }
 
-template<class Pair>
-void LeapFrog::forEachFluidNeighbour(const ParticleSet& particles, std::size_t a, Pair&& f) const
+template<class Pair>  // flatten: as forEachWithinReach
+[[gnu::flatten]] void LeapFrog::forEachFluidNeighbour(const ParticleSet& particles, std::size_t a, Pair&& f) const
 {
     const std::size_t rank = fluidBefore_[a];
     if (listValid_ && listedCount_[rank] <= listCapacity)
