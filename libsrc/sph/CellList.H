@@ -77,7 +77,8 @@ public:
     std::size_t end(int cell) const { return start_[cell + 1]; }
     const Periodicity& periodicity() const { return periodicity_; }
     // The function (xi, xj) -> xi - xj, the nearest image in a periodic
-    // box: made once for a loop of pairs, which then tests no periodicity.
+    // box: made once for a loop of pairs, which then reads the periodicity
+    // no more.
     auto separation() const
     {
         return [&periodicity = periodicity_, wrapped = periodicity_.any()](const Vector2& xi, const Vector2& xj)

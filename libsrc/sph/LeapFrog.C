@@ -315,7 +315,7 @@ void LeapFrog::sortByCell(ParticleSet& particles)
             {
                 const int cell = static_cast<int>(c);
                 const std::size_t begin = cells_.begin(cell), end = cells_.end(cell);
-                const std::size_t solids = end - begin - (fluidBefore_[end] - fluidBefore_[begin]);
+                const std::size_t solids = solidRank(end) - solidRank(begin);
                 if (solids == 0 || !fluidNear(cell)) continue;
                 cellNearFluid_[c] = 1;
                 count[0] += solids;
@@ -332,9 +332,9 @@ void LeapFrog::sortByCell(ParticleSet& particles)
             {
                 if (!cellNearFluid_[c]) continue;
                 const int cell = static_cast<int>(c);
-                for (std::size_t i = cells_.begin(cell); i < cells_.end(cell); ++i)
+                for (std::size_t k = solidRank(cells_.begin(cell)); k < solidRank(cells_.end(cell)); ++k)
                 {
-                    if (particles.kind[i] != Kind::fluid) solidsNearFluid_[at[0]++] = static_cast<std::uint32_t>(i);
+                    solidsNearFluid_[at[0]++] = solidIndex_[k];
                 }
             }
         })[0];
@@ -537,10 +537,10 @@ void LeapFrog::forEachHandledAround(const ParticleSet& particles, std::size_t a,
 {
     cells_.forEachNeighbourRange(particles.x[a], [&](std::size_t b, std::size_t e)
     {
-        // Below a, only the solids (the fluid there handles its pair with
-        // a): without a test of every particle's kind, in the same order.
+        // Up to a (fluid itself), only the solids: the fluid there handles
+        // its pair with a. In cell order, with no test of a particle's kind.
         const std::size_t split = std::clamp(a + 1, b, e);
-        for (std::size_t k = b - fluidBefore_[b]; k < split - fluidBefore_[split]; ++k) f(solidIndex_[k]);
+        for (std::size_t k = solidRank(b); k < solidRank(split); ++k) f(solidIndex_[k]);
         for (std::size_t k = split; k < e; ++k) f(k);
     });
 }
@@ -555,8 +555,8 @@ void LeapFrog::forEachFluidAround(const ParticleSet& particles, std::size_t i, E
 }
 
 // flatten: the pair's function, called from the list and from the
-// search, is inlined at both; GCC called it once per pair, which cost a
-// tenth of a run (benchmarks/steps.md, Session 24).
+// search, is inlined at both; GCC called it once per pair, which cost 15
+// to 25 % of a run (benchmarks/steps.md, Session 24).
 template<class Around, class Pair>
 [[gnu::flatten]] void LeapFrog::forEachWithinReach(const ParticleSet& particles, std::size_t a, bool listing,
                                   std::vector<std::uint32_t>& list, std::size_t first,
@@ -1024,7 +1024,6 @@ void LeapFrog::computeVorticity(const ParticleSet& particles)
 
 void LeapFrog::computeRates(const ParticleSet& particles)
 {
-    const std::size_t n = particles.size();
     const double h = kernel_.h();
     const double support2 = kernel_.support()*kernel_.support();
     const double eta2 = 0.01*h*h;
@@ -1274,11 +1273,10 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     const bool loads = gearLoads || wallLoad;
     if (heat)
     {
-        #pragma omp parallel for schedule(dynamic, 256)
-        for (std::size_t a = 0; a < n; ++a)
-        {
-            if (particles.kind[a] != Kind::fluid) solidRates(unranked, a);
-        }
+        requireCurrentSort(particles, false);
+        const std::size_t solids = solidIndex_.size();
+        #pragma omp parallel for schedule(dynamic, 128)
+        for (std::size_t k = 0; k < solids; ++k) solidRates(unranked, solidIndex_[k]);
     }
     else if (loads)
     {

@@ -357,9 +357,10 @@ private:
     std::size_t fluidIndexed_ = 0;
     std::vector<std::uint32_t> gearIndex_;  // the gears' particles, from the same sort
     // The solids (gears and walls) in cell order, from the same sort: those
-    // of a cell range [b, e) are solidIndex_[b - fluidBefore_[b]] up to
-    // [e - fluidBefore_[e]].
+    // of a cell range [b, e) are solidIndex_[solidRank(b)] up to
+    // [solidRank(e)].
     std::vector<std::uint32_t> solidIndex_;
+    std::size_t solidRank(std::size_t k) const { return k - fluidBefore_[k]; }
     const std::vector<std::uint32_t>& fluidParticles(const ParticleSet& particles) const;
     // Throws unless the particles are those of the last sort (with
     // feedJet's after them), as the lists made by it need.
@@ -378,7 +379,7 @@ private:
     // Their fluid within support + skin, in the cell search's order, listed
     // by the extrapolation after a sort and kept as the fluid's candidates
     // are: solidFluidCapacity per rank; a count above capacity means
-    // "search the cells" (which mostly finds other solids).
+    // "search the cells' fluid".
     static constexpr std::size_t solidFluidCapacity = 32;
     std::vector<std::uint32_t> solidFluid_;
     std::vector<std::uint8_t> solidFluidCount_;
