@@ -314,8 +314,7 @@ void LeapFrog::sortByCell(ParticleSet& particles)
             for (std::size_t c = lo; c < hi; ++c)
             {
                 const int cell = static_cast<int>(c);
-                const std::size_t begin = cells_.begin(cell), end = cells_.end(cell);
-                const std::size_t solids = solidRank(end) - solidRank(begin);
+                const std::size_t solids = solidRank(cells_.end(cell)) - solidRank(cells_.begin(cell));
                 if (solids == 0 || !fluidNear(cell)) continue;
                 cellNearFluid_[c] = 1;
                 count[0] += solids;
