@@ -11,6 +11,7 @@
 #include <sstream>
 #include <thread>
 #include <tuple>
+#include <type_traits>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -30,6 +31,22 @@ double cross(const Vector2& a, const Vector2& b)
 Vector2 perpendicular(const Vector2& a)
 {
     return Vector2(-a[1], a[0]);
+}
+
+// Calls f with each flag as a compile-time constant (std::bool_constant),
+// in order: a pair loop compiled for the terms the scene has, instead of
+// testing them in every pair.
+template<class F>
+void withConstants(F&& f)
+{
+    f();
+}
+
+template<class F, class... Flags>
+void withConstants(F&& f, bool first, Flags... rest)
+{
+    if (first) withConstants([&](auto... constants) { f(std::true_type{}, constants...); }, rest...);
+    else withConstants([&](auto... constants) { f(std::false_type{}, constants...); }, rest...);
 }
 
 // Downstream distance of the inlet row the jet fed last (state.extra).
@@ -1045,12 +1062,13 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     const bool gearLoads = gearLoadsDue_, wallLoad = wallLoadDue_;
     const bool strainRate = strainRateViscosity_;
     // The physical viscous term of sphDict's viscousForm (mu > 0); omegaSum
-    // is only read by strainRate.
-    auto viscous = [&](double mB, double rhoA, double rhoB, const Vector2& vab, const Vector2& r,
-                       double omegaSum, double r2, double inv, double F)
+    // is only read by the strain-rate form. strainRateForm: a bool, or the
+    // fluid pass's constant.
+    auto viscous = [&](auto strainRateForm, double mB, double rhoA, double rhoB, const Vector2& vab,
+                       const Vector2& r, double omegaSum, double r2, double inv, double F)
     {
-        return strainRate ? strainRateViscosity(mB, mu, mu, rhoA, rhoB, vab, r, omegaSum, r2, inv, F)
-                          : laminarViscosity(mB, mu, mu, rhoA, rhoB, vab, r2, inv, F);
+        return strainRateForm ? strainRateViscosity(mB, mu, mu, rhoA, rhoB, vab, r, omegaSum, r2, inv, F)
+                              : laminarViscosity(mB, mu, mu, rhoA, rhoB, vab, r2, inv, F);
     };
     // The fluid particle f's acceleration due to solid particle w, r =
     // x_w - x_f: the fluid's pair acceleration is linear in r, so the
@@ -1065,7 +1083,8 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         {
             // The solid continues the fluid's field: its vorticity is the fluid's.
             const double omegaSum = strainRate ? 2*fields_.vorticity[f] : 0;
-            a += viscous(mW, rhoF, rhoW, particles.v[f] - fields_.ghostVelocity[w], -r, omegaSum, r2, inv, F);
+            a += viscous(strainRate, mW, rhoF, rhoW, particles.v[f] - fields_.ghostVelocity[w], -r, omegaSum,
+                         r2, inv, F);
         }
         if (alphaC0h > 0)
         {
@@ -1095,62 +1114,84 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     };
     // The fluid: each fluid pair evaluated once, by the particle before the
     // other, and added to both: every term is antisymmetric in the pair
-    // (m_a for b, m_b for a).
-    forEachFluidByStrip(particles, [&](std::size_t a)
+    // (m_a for b, m_b for a). Compiled for the terms of the scene and of
+    // this step (withConstants): tested in every pair instead, they took a
+    // tenth of the paper's pool.
+    auto fluidPass = [&](auto viscousTerm, auto strainRateTerm, auto artificialTerm, auto heatTerm)
     {
-        const double rhoA = particles.rho[a], TA = particles.T[a], mA = particles.mass[a];
-        const Vector2 vA = particles.v[a];
-        const double pOverRho2A = fields_.pOverRho2[a];
-        const double omegaA = strainRate ? fields_.vorticity[a] : 0;
-        double cpDT = 0;
-        Vector2 dv = Vector2::Zero();
-        bool nearGear = false;
-        forEachFluidNeighbour(particles, a, [&](std::size_t b, const Vector2& r, double r2, double F)
+        constexpr bool viscousOn = decltype(viscousTerm)::value, strainRateOn = decltype(strainRateTerm)::value;
+        constexpr bool artificialOn = decltype(artificialTerm)::value, heatOn = decltype(heatTerm)::value;
+        forEachFluidByStrip(particles, [&](std::size_t a)
         {
-            const double inv = 1/(r2 + eta2);
-            const Kind kindB = particles.kind[b];
-            const Vector2 vB = particles.v[b];
-            if (kindB == Kind::fluid)
+            const double rhoA = particles.rho[a], TA = particles.T[a], mA = particles.mass[a];
+            const Vector2 vA = particles.v[a];
+            const double pOverRho2A = fields_.pOverRho2[a];
+            const double omegaA = strainRateOn ? fields_.vorticity[a] : 0;
+            double cpDT = 0;
+            Vector2 dv = Vector2::Zero();
+            bool nearGear = false;
+            forEachFluidNeighbour(particles, a, [&](std::size_t b, const Vector2& r, double r2, double F)
             {
-                const double mB = particles.mass[b], rhoB = particles.rho[b];
-                Vector2 pair = pressureAcceleration(1, pOverRho2A, fields_.pOverRho2[b], r, F);
-                if (mu > 0)
+                const double inv = 1/(r2 + eta2);
+                const Kind kindB = particles.kind[b];
+                const Vector2 vB = particles.v[b];
+                if (kindB == Kind::fluid)
                 {
-                    const double omegaB = strainRate ? fields_.vorticity[b] : 0;
-                    pair += viscous(1, rhoA, rhoB, vA - vB, r, omegaA + omegaB, r2, inv, F);
+                    const double mB = particles.mass[b], rhoB = particles.rho[b];
+                    Vector2 pair = pressureAcceleration(1, pOverRho2A, fields_.pOverRho2[b], r, F);
+                    if constexpr (viscousOn)
+                    {
+                        const double omegaB = strainRateOn ? fields_.vorticity[b] : 0;
+                        pair += viscous(strainRateOn, 1, rhoA, rhoB, vA - vB, r, omegaA + omegaB, r2, inv, F);
+                    }
+                    if constexpr (artificialOn)
+                    {
+                        pair += artificialViscosity(1, alphaC0h, rhoA, rhoB, vA - vB, r, inv, F);
+                    }
+                    dv += mB*pair;
+                    fields_.dvdt[b] -= mA*pair;
+                    if constexpr (heatOn)
+                    {
+                        const double q = conduction(1, rhoA, rhoB, kOil, kOil, TA, particles.T[b], r2, inv, F);
+                        cpDT += mB*q;
+                        fields_.dTdt[b] -= mA*q;
+                    }
+                    return;
                 }
-                if (alphaC0h > 0) pair += artificialViscosity(1, alphaC0h, rhoA, rhoB, vA - vB, r, inv, F);
-                dv += mB*pair;
-                fields_.dvdt[b] -= mA*pair;
-                if (heat)
+                // The dummy particle's volume is its lattice cell; its density
+                // and pressure are the extrapolated ones.
+                const double rhoB = fields_.solidDensity[b];
+                const double mB = rhoB*particles.mass[b]/particles.rho[b];
+                nearGear = nearGear || kindB == Kind::gear;
+                if constexpr (heatOn)
                 {
-                    const double q = conduction(1, rhoA, rhoB, kOil, kOil, TA, particles.T[b], r2, inv, F);
-                    cpDT += mB*q;
-                    fields_.dTdt[b] -= mA*q;
+                    const double kB = kindB == Kind::gear ? kGear : kWall;
+                    if (kB > 0)
+                    {
+                        // m_b/rho_b: the particle's volume, for walls too.
+                        const double TB = kindB == Kind::wall && wallHeat == WallHeat::fixedTemperature
+                                        ? fields_.ghostTemperature[b] : particles.T[b];
+                        cpDT += conduction(particles.mass[b], rhoA, particles.rho[b], kOil, kB, TA, TB, r2,
+                                           inv, F);
+                    }
                 }
-                return;
-            }
-            // The dummy particle's volume is its lattice cell; its density
-            // and pressure are the extrapolated ones.
-            const double rhoB = fields_.solidDensity[b];
-            const double mB = rhoB*particles.mass[b]/particles.rho[b];
-            nearGear = nearGear || kindB == Kind::gear;
-            const double kB = kindB == Kind::gear ? kGear : kWall;
-            if (heat && kB > 0)
-            {
-                // m_b/rho_b: the particle's volume, for walls too.
-                const double TB = kindB == Kind::wall && wallHeat == WallHeat::fixedTemperature
-                                ? fields_.ghostTemperature[b] : particles.T[b];
-                cpDT += conduction(particles.mass[b], rhoA, particles.rho[b], kOil, kB, TA, TB, r2, inv, F);
-            }
-            dv += pressureAcceleration(mB, pOverRho2A, fields_.pOverRho2[b], r, F);
-            if (mu > 0) dv += viscous(mB, rhoA, rhoB, vA - fields_.ghostVelocity[b], r, 2*omegaA, r2, inv, F);
-            if (alphaC0h > 0) dv += artificialViscosity(mB, alphaC0h, rhoA, rhoB, vA - vB, r, inv, F);
+                dv += pressureAcceleration(mB, pOverRho2A, fields_.pOverRho2[b], r, F);
+                if constexpr (viscousOn)
+                {
+                    dv += viscous(strainRateOn, mB, rhoA, rhoB, vA - fields_.ghostVelocity[b], r, 2*omegaA,
+                                  r2, inv, F);
+                }
+                if constexpr (artificialOn)
+                {
+                    dv += artificialViscosity(mB, alphaC0h, rhoA, rhoB, vA - vB, r, inv, F);
+                }
+            });
+            fields_.dvdt[a] += dv;
+            fields_.dTdt[a] += cpDT;
+            fields_.nearGear[a] = nearGear;
         });
-        fields_.dvdt[a] += dv;
-        fields_.dTdt[a] += cpDT;
-        fields_.nearGear[a] = nearGear;
-    });
+    };
+    withConstants(fluidPass, mu > 0, strainRate, alphaC0h > 0, heat);
     #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < fluid.size(); ++k)
     {
