@@ -37,7 +37,7 @@ void FunctionObject::execute(const TimeState& state, const ParticleSet& particle
         writeHeader();
         headerWritten_ = true;
     }
-    if (state.index % interval_ != 0) return;
+    if (!LeapFrog::endsInterval(state.index, interval_)) return;
     write(state, particles, integrator);
     file_.flush();
 }

@@ -1946,7 +1946,7 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     auto due = [&](const std::vector<long>& everySteps)
     {
         return !settling && std::any_of(everySteps.begin(), everySteps.end(),
-                                        [&](long k) { return index % k == 0; });
+                                        [&](long k) { return endsInterval(index, k); });
     };
     gearLoadsDue_ = due(gearLoadIntervals_);
     wallLoadDue_ = due(wallLoadIntervals_);

@@ -222,6 +222,9 @@ public:
     // faster on one thread, 3 % on two, with gearForces every 10 steps).
     void requestGearLoads(long everySteps);
     void requestWallLoad(long everySteps);
+    // The one rule for the steps that sum the loads and the outputs that
+    // read them: the step that ends at index is one of every everySteps.
+    static bool endsInterval(long index, long everySteps) { return index % everySteps == 0; }
     const std::vector<GearLoad>& gearLoads(long index) const;
     const GearLoad& wallLoad(long index) const;
 
