@@ -1498,19 +1498,27 @@ double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT,
 
 double LeapFrog::checkRates(const ParticleSet& particles)
 {
-    const std::size_t n = particles.size();
+    // The fluid's rates, and the gears' in a heat step: a gear's density
+    // never changes and its velocity rate is zero, and computeRates
+    // computes its temperature rate in heat steps alone. Walls are not
+    // checked. From the sort's lists: a test of every particle's kind, in
+    // the jet mostly solids, took a twentieth of its steps (perf).
+    const std::vector<std::uint32_t>& fluid = fluidParticles(particles);
+    const std::size_t fluidCount = fluid.size();
+    const std::size_t count = fluidCount + (heatDeltaT_ > 0 ? gearIndex_.size() : 0);
     double aMax2 = 0;
     bool finite = true;
     #pragma omp parallel for schedule(static) reduction(max: aMax2) reduction(&&: finite)
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < count; ++k)
     {
-        if (particles.kind[i] == Kind::wall) continue;
+        const std::size_t i = k < fluidCount ? fluid[k] : gearIndex_[k - fluidCount];
         const double a2 = fields_.dvdt[i].squaredNorm();
         finite = finite && std::isfinite(a2) && std::isfinite(particles.rho[i])
               && std::isfinite(fields_.dTdt[i]);
-        if (particles.kind[i] == Kind::fluid) aMax2 = std::max(aMax2, a2);
+        if (k < fluidCount) aMax2 = std::max(aMax2, a2);
     }
     if (finite) return std::sqrt(aMax2);
+    const std::size_t n = particles.size();
     for (std::size_t i = 0; i < n; ++i)
     {
         if (particles.kind[i] == Kind::wall) continue;
