@@ -1115,8 +1115,8 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     // The fluid: each fluid pair evaluated once, by the particle before the
     // other, and added to both: every term is antisymmetric in the pair
     // (m_a for b, m_b for a). Compiled for the terms of the scene and of
-    // this step (withConstants): tested in every pair instead, they took a
-    // tenth of the paper's pool.
+    // this step (withConstants): tested in every pair instead, they made
+    // the paper's pool 10 % slower on one thread.
     auto fluidPass = [&](auto viscousTerm, auto strainRateTerm, auto artificialTerm, auto heatTerm)
     {
         constexpr bool viscousOn = decltype(viscousTerm)::value, strainRateOn = decltype(strainRateTerm)::value;
