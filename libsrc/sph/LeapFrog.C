@@ -1062,9 +1062,9 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     const bool gearLoads = gearLoadsDue_, wallLoad = wallLoadDue_;
     const bool strainRate = strainRateViscosity_;
     // The physical viscous term of sphDict's viscousForm (mu > 0); omegaSum
-    // is only read by the strain-rate form. strainRateForm: a bool, or the
-    // fluid pass's constant.
-    auto viscous = [&](auto strainRateForm, double mB, double rhoA, double rhoB, const Vector2& vab,
+    // is only read by the strain-rate form (the fluid pass gives its
+    // constant, the solids' loads strainRate).
+    auto viscous = [&](bool strainRateForm, double mB, double rhoA, double rhoB, const Vector2& vab,
                        const Vector2& r, double omegaSum, double r2, double inv, double F)
     {
         return strainRateForm ? strainRateViscosity(mB, mu, mu, rhoA, rhoB, vab, r, omegaSum, r2, inv, F)
@@ -1506,24 +1506,25 @@ double LeapFrog::checkRates(const ParticleSet& particles)
     const std::vector<std::uint32_t>& fluid = fluidParticles(particles);
     const std::size_t fluidCount = fluid.size();
     const std::size_t count = fluidCount + (heatDeltaT_ > 0 ? gearIndex_.size() : 0);
+    auto ratesFinite = [&](std::size_t i)
+    {
+        return std::isfinite(fields_.dvdt[i].squaredNorm()) && std::isfinite(particles.rho[i])
+            && std::isfinite(fields_.dTdt[i]);
+    };
     double aMax2 = 0;
     bool finite = true;
     #pragma omp parallel for schedule(static) reduction(max: aMax2) reduction(&&: finite)
     for (std::size_t k = 0; k < count; ++k)
     {
         const std::size_t i = k < fluidCount ? fluid[k] : gearIndex_[k - fluidCount];
-        const double a2 = fields_.dvdt[i].squaredNorm();
-        finite = finite && std::isfinite(a2) && std::isfinite(particles.rho[i])
-              && std::isfinite(fields_.dTdt[i]);
-        if (k < fluidCount) aMax2 = std::max(aMax2, a2);
+        finite = finite && ratesFinite(i);
+        if (k < fluidCount) aMax2 = std::max(aMax2, fields_.dvdt[i].squaredNorm());
     }
     if (finite) return std::sqrt(aMax2);
     const std::size_t n = particles.size();
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (particles.kind[i] == Kind::wall) continue;
-        if (std::isfinite(fields_.dvdt[i].squaredNorm()) && std::isfinite(particles.rho[i])
-            && std::isfinite(fields_.dTdt[i])) continue;
+        if (particles.kind[i] == Kind::wall || ratesFinite(i)) continue;
         std::ostringstream what;
         what << "the rates of " << kindName(particles.kind[i]) << " particle " << i << " at ("
              << particles.x[i][0] << ", " << particles.x[i][1] << ") are not finite at t = "
