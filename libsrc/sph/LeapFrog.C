@@ -463,6 +463,8 @@ void LeapFrog::pairGearParticles(const ParticleSet& particles)
         }
         rigidBegin_.push_back(static_cast<std::uint32_t>(rigidOther_.size()));
     }
+    resizeGrowing(gearT_, gearRank_.size());
+    resizeGrowing(rigidSum_, gearRank_.size());
 }
 
 void LeapFrog::followGearParticles(const ParticleSet& particles, const std::vector<std::size_t>& order)
@@ -1222,17 +1224,10 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             // Gear particles: conduction (within and between gears, with the
             // oil; walls are adiabatic) and the fluid's force on them,
             // -m_f times the fluid's acceleration due to this particle.
-            double cpDT = 0, couple = 0;
+            // Within its gear from the pair lists (pairGearParticles),
+            // summed before this loop.
+            double cpDT = heat && listed ? rigidSum_[gearNumber_[a]] : 0, couple = 0;
             Vector2 force = Vector2::Zero();
-            // Within its gear from the pair lists (pairGearParticles).
-            if (heat && listed)
-            {
-                const std::size_t g = gearNumber_[a];
-                for (std::size_t k = rigidBegin_[g]; k < rigidBegin_[g + 1]; ++k)
-                {
-                    cpDT += rigidFactor_[k]*(TA - particles.T[gearRank_[rigidOther_[k]]]);
-                }
-            }
             if (!(listed && rigidOnly_[a])) aroundSolid(!heat, [&](std::size_t b, const Vector2& r)
             {
                 const Kind kindB = particles.kind[b];
@@ -1311,6 +1306,26 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     // temperature rate is used by heat steps alone (which compute it), and
     // checkRates sees the last one computed, finite when computed.
     const bool loads = gearLoads || wallLoad;
+    if (heat && listed)
+    {
+        // Each gear particle's conduction within its gear, by number: the
+        // pairs' temperatures from one array in x0 order (by particle, two
+        // reads scattered over the gears for each pair took half the jet's
+        // solids loop). The same sum in the same order as the pair list.
+        const std::size_t gears = gearRank_.size();
+        #pragma omp parallel for schedule(static)
+        for (std::size_t g = 0; g < gears; ++g) gearT_[g] = particles.T[gearRank_[g]];
+        #pragma omp parallel for schedule(static)
+        for (std::size_t g = 0; g < gears; ++g)
+        {
+            double cpDT = 0;
+            for (std::size_t k = rigidBegin_[g]; k < rigidBegin_[g + 1]; ++k)
+            {
+                cpDT += rigidFactor_[k]*(gearT_[g] - gearT_[rigidOther_[k]]);
+            }
+            rigidSum_[g] = cpDT;
+        }
+    }
     if (heat)
     {
         requireCurrentSort(particles, false);

@@ -499,6 +499,7 @@ private:
     std::vector<std::uint32_t> rigidBegin_;  // number g's pairs: [rigidBegin_[g], rigidBegin_[g + 1])
     std::vector<std::uint32_t> rigidOther_;  // the other particle's number
     std::vector<double> rigidFactor_;        // c_p dT/dt of g = sum factor (T_g - T_other)
+    std::vector<double> gearT_, rigidSum_;   // a heat step's: T and that sum by number
     // From the sort: the bins within reach of a gear particle hold only its
     // own gear's particles (so the lists are all its pairs till the next).
     std::vector<char> rigidOnly_;
