@@ -1306,28 +1306,30 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     // temperature rate is used by heat steps alone (which compute it), and
     // checkRates sees the last one computed, finite when computed.
     const bool loads = gearLoads || wallLoad;
-    if (heat && listed)
-    {
-        // Each gear particle's conduction within its gear, by number: the
-        // pairs' temperatures from one array in x0 order (by particle, two
-        // reads scattered over the gears for each pair took half the jet's
-        // solids loop). The same sum in the same order as the pair list.
-        const std::size_t gears = gearRank_.size();
-        #pragma omp parallel for schedule(static)
-        for (std::size_t g = 0; g < gears; ++g) gearT_[g] = particles.T[gearRank_[g]];
-        #pragma omp parallel for schedule(static)
-        for (std::size_t g = 0; g < gears; ++g)
-        {
-            double cpDT = 0;
-            for (std::size_t k = rigidBegin_[g]; k < rigidBegin_[g + 1]; ++k)
-            {
-                cpDT += rigidFactor_[k]*(gearT_[g] - gearT_[rigidOther_[k]]);
-            }
-            rigidSum_[g] = cpDT;
-        }
-    }
     if (heat)
     {
+        if (listed)
+        {
+            // Each gear particle's conduction within its gear, in number
+            // (x0) order, from the temperatures gathered so: the same sum in
+            // the same order as the pair list. By particle, each pair read
+            // two arrays scattered over the gears (half the jet's solids
+            // loop); the gathered temperatures summed in the solids' loop
+            // order took 2.4-2.5 ms a jet heat step against 2.0-2.1.
+            const std::size_t gears = gearRank_.size();
+            #pragma omp parallel for schedule(static)
+            for (std::size_t g = 0; g < gears; ++g) gearT_[g] = particles.T[gearRank_[g]];
+            #pragma omp parallel for schedule(static)
+            for (std::size_t g = 0; g < gears; ++g)
+            {
+                double cpDT = 0;
+                for (std::size_t k = rigidBegin_[g]; k < rigidBegin_[g + 1]; ++k)
+                {
+                    cpDT += rigidFactor_[k]*(gearT_[g] - gearT_[rigidOther_[k]]);
+                }
+                rigidSum_[g] = cpDT;
+            }
+        }
         requireCurrentSort(particles, false);
         const std::size_t solids = solidIndex_.size();
         #pragma omp parallel for schedule(dynamic, 128)
