@@ -121,7 +121,13 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
     skin_(verletSkin(scene, kernel_.support())),
     eos_{scene.oil.rho, 0, scene.sph.backgroundPressure},
     cells_(kernel_.support() + skin_, scene.sph.periodicity),
-    strainRateViscosity_(scene.sph.viscousForm == ViscousForm::strainRate && scene.oil.mu > 0)
+    strainRateViscosity_(scene.sph.viscousForm == ViscousForm::strainRate && scene.oil.mu > 0),
+    // Not where every gear particle's position is read: in a periodic box
+    // (x0 knows no images; no pair lists), or with heat but no gear
+    // material (a heat step searches each gear particle's cells for its
+    // own gear's, pairGearParticles' lists being made only with one).
+    lagRigidOnly_(!scene.gears.empty() && !scene.sph.periodicity.any()
+                  && (!scene.sph.heatTransfer || scene.gearMaterial))
 {
     // c0 and the default domain come from the start configuration and are
     // kept in the time state, so that a restart uses exactly the same.
@@ -143,6 +149,14 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
     }
     gearLoads_.resize(scene.gears.size());
     gearPoses_.resize(scene.gears.size());
+    gearRadius_.assign(scene.gears.size(), 0);
+    angleAtSort_.assign(scene.gears.size(), 0);
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] != Kind::gear) continue;
+        double& radius = gearRadius_[particles.body[i]];
+        radius = std::max(radius, (particles.x0[i] - scene.gears[particles.body[i]].centre).norm());
+    }
     for (const Gear& gear : scene.gears) gearSolids_.emplace_back(gear, 4*scene.dx);
     gHydrostatic_ = scene.g;
     for (int d = 0; d < 2; ++d)
@@ -247,7 +261,7 @@ void LeapFrog::initialiseHydrostatic(ParticleSet& particles) const
 
 void LeapFrog::prepare(ParticleSet& particles, const TimeState& state)
 {
-    moveSolids(particles, state.value, false);
+    moveSolids(particles, state.value, GearSet::all);
     if (scene_.sph.periodicity.any())
     {
         for (Vector2& x : particles.x) scene_.sph.periodicity.wrap(x);
@@ -269,9 +283,11 @@ void LeapFrog::updateNeighbours(ParticleSet& particles)
         {
             moved2 = std::max(moved2, (particles.x[i] - xAtSort_[i]).squaredNorm());
         }
+        moved2 = std::max(moved2, unmovedGearsMoved2(time_));
         outdated = moved2 > 0.25*skin_*skin_;
     }
     if (!outdated) return;
+    placeGears(particles);  // the sort bins them where they are
     sortByCell(particles);
     neighboursWanted_ = false;
     ++timings_.neighbourBuilds;
@@ -289,35 +305,51 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     // threads had just written, and took longer on two threads than on one.
     fluidBefore_.resize(n + 1);
     fluidBefore_[0] = 0;
-    const std::size_t fluid = scanInChunks<3>(n,
+    if (lagRigidOnly_) markRigidOnly(particles);
+    auto moved = [&](std::size_t i) { return !lagRigidOnly_ || !rigidOnly_[i]; };
+    const std::size_t fluid = scanInChunks<4>(n,
         [&](std::size_t lo, std::size_t hi)
         {
-            std::array<std::size_t, 3> count{};
+            std::array<std::size_t, 4> count{};
             for (std::size_t i = lo; i < hi; ++i)
             {
                 count[0] += particles.kind[i] == Kind::fluid;
                 count[1] += particles.kind[i] == Kind::gear;
+                count[3] += particles.kind[i] == Kind::gear && moved(i);
             }
             count[2] = hi - lo - count[0];
             return count;
         },
-        [&](const std::array<std::size_t, 3>& totals)
+        [&](const std::array<std::size_t, 4>& totals)
         {
             resizeGrowing(fluidIndex_, totals[0]);
             resizeGrowing(gearIndex_, totals[1]);
             resizeGrowing(solidIndex_, totals[2]);
+            // Room for every gear particle in each: their split changes
+            // from sort to sort, their count never.
+            movedGears_.reserve(totals[1]);
+            unmovedGears_.reserve(totals[1]);
+            movedGears_.resize(totals[3]);
+            unmovedGears_.resize(totals[1] - totals[3]);
         },
-        [&](std::size_t lo, std::size_t hi, std::array<std::size_t, 3> at)
+        [&](std::size_t lo, std::size_t hi, std::array<std::size_t, 4> at)
         {
+            std::size_t unmoved = at[1] - at[3];
             for (std::size_t i = lo; i < hi; ++i)
             {
                 const Kind kind = particles.kind[i];
                 if (kind == Kind::fluid) fluidIndex_[at[0]++] = static_cast<std::uint32_t>(i);
                 else solidIndex_[at[2]++] = static_cast<std::uint32_t>(i);
-                if (kind == Kind::gear) gearIndex_[at[1]++] = static_cast<std::uint32_t>(i);
+                if (kind == Kind::gear)
+                {
+                    gearIndex_[at[1]++] = static_cast<std::uint32_t>(i);
+                    if (moved(i)) movedGears_[at[3]++] = static_cast<std::uint32_t>(i);
+                    else unmovedGears_[unmoved++] = static_cast<std::uint32_t>(i);
+                }
                 fluidBefore_[i + 1] = static_cast<std::uint32_t>(at[0]);
             }
         })[0];
+    for (std::size_t g = 0; g < scene_.gears.size(); ++g) angleAtSort_[g] = scene_.gears[g].angle(gearsPlacedAt_);
     fluidIndexed_ = n;
     // The solids of the cells that may have fluid within reach until the
     // next sort (the bins, and so fluidNear, hold till then); every solid
@@ -498,6 +530,11 @@ void LeapFrog::followGearParticles(const ParticleSet& particles, const std::vect
     {
         pairGearParticles(particles);
     }
+}
+
+void LeapFrog::markRigidOnly(const ParticleSet& particles)
+{
+    const std::size_t n = particles.size();
     // A gear particle's bins hold only its gear's particles when each row
     // range of them (cells_.forEachRangeAround) lies within one run of it.
     bodyRunEnd_.resize(n);
@@ -1552,9 +1589,10 @@ double LeapFrog::checkRates(const ParticleSet& particles)
     return std::sqrt(aMax2);
 }
 
-void LeapFrog::moveSolids(ParticleSet& particles, double t, bool fromSortList)
+void LeapFrog::moveSolids(ParticleSet& particles, double t, GearSet which)
 {
     if (scene_.gears.empty()) return;
+    gearsPlacedAt_ = t;
     for (std::size_t k = 0; k < scene_.gears.size(); ++k)
     {
         const double angle = scene_.gears[k].angle(t);
@@ -1570,22 +1608,46 @@ void LeapFrog::moveSolids(ParticleSet& particles, double t, bool fromSortList)
         particles.x[i] = centre + r;
         particles.v[i] = gearPoses_[body].omega*perpendicular(r);
     };
-    // In a step the last sort's list of them (feedJet's fluid after them
+    // In a step the last sort's lists of them (feedJet's fluid after them
     // changes nothing): a test of every particle's kind, in cell order,
-    // mispredicts.
-    if (fromSortList)
+    // mispredicts. One loop for both lists, so that a particle gets the
+    // same bits from either.
+    if (which != GearSet::all)
     {
         requireCurrentSort(particles, false);
+        const std::vector<std::uint32_t>& list = which == GearSet::moved ? movedGears_ : unmovedGears_;
         #pragma omp parallel for schedule(static)
-        for (std::size_t k = 0; k < gearIndex_.size(); ++k) place(gearIndex_[k]);
+        for (std::size_t k = 0; k < list.size(); ++k) place(list[k]);
+        gearsLag_ = which == GearSet::moved && !unmovedGears_.empty();
         return;
     }
+    gearsLag_ = false;
     const std::size_t n = particles.size();
     #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
     {
         if (particles.kind[i] == Kind::gear) place(i);
     }
+}
+
+void LeapFrog::placeGears(ParticleSet& particles)
+{
+    if (gearsLag_) moveSolids(particles, gearsPlacedAt_, GearSet::unmoved);
+}
+
+double LeapFrog::unmovedGearsMoved2(double t) const
+{
+    if (unmovedGears_.empty()) return 0;
+    double moved2 = 0;
+    for (std::size_t g = 0; g < scene_.gears.size(); ++g)
+    {
+        // A point at radius r turned by a moved 2 r sin(a/2): no particle
+        // left behind is farther out than the gear's farthest.
+        const double turn = std::abs(scene_.gears[g].angle(t) - angleAtSort_[g]);
+        const double chord = 2*gearRadius_[g]*std::sin(0.5*turn);
+        moved2 = std::max(moved2, chord*chord);
+    }
+    return moved2;
 }
 
 // Where two teeth squeeze oil through a gap narrower than dx, the dummy
@@ -1910,6 +1972,7 @@ void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
                   [&](std::size_t i) { return remove_[i] == 2 ? particles.mass[i] : 0.0; });
     }
     if (removed == 0) return;
+    placeGears(particles);  // while the sort's lists of them hold
     particles.removeIf(remove_);
     fluidIndexed_ = std::numeric_limits<std::size_t>::max();  // till the next sort
     neighboursWanted_ = true;
@@ -2066,7 +2129,7 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     });
     if (!settling)
     {
-        moveSolids(particles, time_ + dt, true);
+        moveSolids(particles, time_ + dt, GearSet::moved);
         // The farthest the fluid can have drifted, from its largest speed
         // at the step's start and its largest acceleration; with shifting,
         // which moves it besides, no bound (every fluid particle is tested).
@@ -2191,7 +2254,7 @@ long LeapFrog::settle(ParticleSet& particles)
     settling_.clear();
     // The gears' velocities at t (settling may have removed fluid since the
     // last sort).
-    moveSolids(particles, time_, false);
+    moveSolids(particles, time_, GearSet::all);
     return steps;
 }
 

@@ -191,9 +191,17 @@ public:
     long settle(ParticleSet& particles);
 
     // Computes the rates at state.value, chooses Δt (at most maxDeltaT),
-    // advances particles and state by it, and returns it.
+    // advances particles and state by it, and returns it. The gear
+    // particles with nothing but their own gear within reach (those inside
+    // a gear, away from the oil and the other gear) are read by no pass
+    // between sorts, so a step moves them only for a sort: after steps,
+    // placeGears puts them where their gear stands before their positions
+    // or velocities are read.
     double step(ParticleSet& particles, TimeState& state, double maxDeltaT,
                 bool adjustTimeStep, double fixedDeltaT);
+    // Every gear particle where the last step left its gear (a no-op
+    // unless steps left some behind).
+    void placeGears(ParticleSet& particles);
 
     // With sphDict heatInterval > 1: advances heat by the time since its
     // last advance, so that a time about to be written holds the
@@ -266,9 +274,21 @@ private:
     // heat was last advanced every heatInterval steps (kept in state).
     double heatDeltaT(TimeState& state, double dt, bool settling) const;
     // The gears' particles to their rigid positions and velocities at t:
-    // those of the last sort's list (gearIndex_), or every particle's kind
-    // tested (before the first sort).
-    void moveSolids(ParticleSet& particles, double t, bool fromSortList);
+    // every particle's kind tested (before the first sort, after settling),
+    // or one of the last sort's lists of them.
+    enum class GearSet { all, moved, unmoved };
+    void moveSolids(ParticleSet& particles, double t, GearSet which);
+    // The last sort's gear particles that a step moves: with lagRigidOnly_
+    // only those not rigid-only; the rest (unmovedGears_) are read by no
+    // pass till the next sort, which, like the writes, has placeGears put
+    // them where their gear stands. The sort's test takes how far each
+    // gear's farthest particle (gearRadius_) has turned since the sort
+    // (angleAtSort_) for theirs.
+    std::vector<std::uint32_t> movedGears_, unmovedGears_;
+    std::vector<double> gearRadius_, angleAtSort_;
+    double unmovedGearsMoved2(double t) const;
+    double gearsPlacedAt_ = 0;  // moveSolids' t
+    bool gearsLag_ = false;  // a step has moved only movedGears_ since the gears were all placed
     // drift: the farthest the fluid can have moved in the step [m].
     void returnFluidFromGears(ParticleSet& particles, double t, double drift);
     void returnFluidFromTankWalls(ParticleSet& particles, double dt);
@@ -340,6 +360,7 @@ private:
     static void requireLoadsOf(long index, long summedAt);
     // viscousForm strainRate with a viscous fluid: a vorticity pass per step.
     bool strainRateViscosity_ = false;
+    const bool lagRigidOnly_;  // see movedGears_
     double heatDeltaT_ = 0;  // this step's heatDeltaT (0: no heat work)
     GearLoad wallLoad_;
     StepDiagnostics diagnostics_;
@@ -501,9 +522,11 @@ private:
     std::vector<double> rigidFactor_;        // c_p dT/dt of g = sum factor (T_g - T_other)
     std::vector<double> gearT_, rigidSum_;   // a heat step's: T and that sum by number
     // From the sort: the bins within reach of a gear particle hold only its
-    // own gear's particles (so the lists are all its pairs till the next).
+    // own gear's particles (so its pair lists are all its pairs, and no
+    // other particle's pass reads it, till the next).
     std::vector<char> rigidOnly_;
     std::vector<std::uint32_t> bodyRunEnd_;  // scratch: where each particle's run of one body ends
+    void markRigidOnly(const ParticleSet& particles);
     void pairGearParticles(const ParticleSet& particles);
     // After the sort's permutation (feedJet's fluid appended since the last
     // one); numbers and pairs anew when the particles are not those numbered.

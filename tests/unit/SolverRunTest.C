@@ -782,6 +782,7 @@ TEST(SolverRun, neighbourListsKeptBetweenSortsMissNoPair)
             if (sortEveryStep) integrator.rebuildNeighboursNextStep();
             integrator.step(particles, state, 1, true, 0);
         }
+        integrator.placeGears(particles);  // the far ones move only for a sort
         builds = integrator.timings().neighbourBuilds;
         return particles;
     };
@@ -836,6 +837,7 @@ TEST(SolverRun, gearConductionFromPairListsIsTheSumOverEveryPair)
         if (k % 3 == 0) integrator.rebuildNeighboursNextStep();
         integrator.step(particles, state, 1, true, 0);
     }
+    integrator.placeGears(particles);
     const ParticleSet before = particles;
     const double dt = integrator.step(particles, state, 1, true, 0);
     ASSERT_GE(integrator.timings().neighbourBuilds, 4);
@@ -1024,6 +1026,7 @@ TEST(SolverRun, aStepWhoseRatesAreNotFiniteIsUndone)
     for (int k = 0; k < 9; ++k) integrator.step(particles, state, 1, true, 0);
     ASSERT_EQ(state.index, 9);  // the next step advances heat
     ASSERT_GT(state.extra["heat.elapsed"], 0);
+    integrator.placeGears(particles);  // else the failing step's sort places them
     const ParticleSet before = particles;
     const TimeState stateBefore = state;
     integrator.rebuildNeighboursNextStep();  // a sort in the failing step
@@ -1755,11 +1758,99 @@ TEST(SolverRun, gearParticlesStayWhereTheirGearsTurnThem)
     {
         run.step();
         rows += run.integrator.diagnostics().insertedThisStep > 0;
+        run.integrator.placeGears(run.particles);
         worst = std::max(worst, offPlace());
     }
     ASSERT_GE(rows, 2) << "the steps added rows";
     ASSERT_GE(run.integrator.timings().neighbourBuilds, 3) << "the steps sorted";
     EXPECT_LT(worst, 1e-12) << "after any of the steps";
+}
+
+// A step moves only the gear particles that some pass reads before the
+// next sort: those inside a gear, with nothing but their own gear within
+// reach, are left where the last sort or placeGears put them. Placing them
+// after every step instead changes no bit of any particle (no pass read
+// them), and placeGears then makes the two runs the same.
+TEST(SolverRun, gearParticlesNoPassReadsAreMovedOnlyForASortOrAReader)
+{
+    // The pair in its pool (the oil on the teeth, heat within and between
+    // the gears) and the jet (rows added after the sort's lists).
+    const fs::path pool = gearPair("gearParticlesLeft");
+    giveSoundSpeed(pool, "18");
+    setEntry(controlDict(pool), "endTime", "1");
+    for (const fs::path& c : {pool, fastCoarseJet("gearParticlesLeftByAJet")})
+    {
+        SCOPED_TRACE(c.filename().string());
+        fs::remove_all(c.string() + "-placed");
+        fs::copy(c, c.string() + "-placed", fs::copy_options::recursive);
+        SteppedCase lazy(c), eager(c.string() + "-placed");
+        auto differ = [&](Kind kind)
+        {
+            std::size_t count = 0;
+            for (std::size_t i = 0; i < lazy.particles.size(); ++i)
+            {
+                if (lazy.particles.kind[i] != kind) continue;
+                count += lazy.particles.x[i] != eager.particles.x[i] || lazy.particles.v[i] != eager.particles.v[i]
+                         || lazy.particles.rho[i] != eager.particles.rho[i]
+                         || lazy.particles.p[i] != eager.particles.p[i]
+                         || lazy.particles.T[i] != eager.particles.T[i]
+                         || lazy.particles.x0[i] != eager.particles.x0[i];
+            }
+            return count;
+        };
+        std::size_t left = 0;
+        for (int k = 0; k < 200; ++k)
+        {
+            lazy.step();
+            eager.step();
+            eager.integrator.placeGears(eager.particles);
+            ASSERT_EQ(lazy.particles.size(), eager.particles.size());
+            ASSERT_EQ(differ(Kind::fluid), 0u) << "fluid, after step " << k + 1;
+            left = std::max(left, differ(Kind::gear));
+        }
+        ASSERT_GE(lazy.integrator.timings().neighbourBuilds, 3) << "the steps sorted";
+        ASSERT_GT(lazy.integrator.timings().heatSteps, 3) << "the steps advanced heat";
+        EXPECT_GT(left, lazy.particles.count(Kind::gear)/4) << "gear particles a step left behind";
+        lazy.integrator.placeGears(lazy.particles);
+        EXPECT_EQ(differ(Kind::gear), 0u);
+        EXPECT_EQ(differ(Kind::wall), 0u);
+    }
+}
+
+// The sort's test bounds how far the gear particles a step leaves behind
+// have turned since the sort by their gear's farthest particle: a gear
+// turning with nothing within reach (the pair's wheel alone, its oil and
+// its pinion taken away) has all its particles left behind, and is still
+// sorted as often as when they are placed after every step.
+TEST(SolverRun, aGearLeftBehindAwayFromEverythingIsStillSortedAsItTurns)
+{
+    const fs::path c = gearPair("gearAlone");
+    giveSoundSpeed(c, "18");
+    TimeState start;
+    ParticleSet initial = readTimeFolder(c/"0", &start);
+    std::vector<char> away(initial.size(), 0);
+    for (std::size_t i = 0; i < initial.size(); ++i)
+    {
+        away[i] = initial.kind[i] == Kind::fluid || (initial.kind[i] == Kind::gear && initial.body[i] != 0);
+    }
+    initial.removeIf(away);
+    const Scene scene = Scene::read(Case(c));
+    auto sorts = [&](bool placeEveryStep)
+    {
+        ParticleSet particles = initial;
+        TimeState state = start;
+        LeapFrog integrator(scene, particles, state);
+        integrator.prepare(particles, state);
+        for (int k = 0; k < 400; ++k)
+        {
+            integrator.step(particles, state, 1e-4, true, 0);
+            if (placeEveryStep) integrator.placeGears(particles);
+        }
+        return integrator.timings().neighbourBuilds;
+    };
+    const long left = sorts(false);
+    EXPECT_GE(left, 3) << "the wheel's turn sorted";
+    EXPECT_EQ(left, sorts(true));
 }
 
 // The log says what the time folders and the run-time outputs took.

@@ -47,6 +47,7 @@ void writeState(const Case& run, const RunTime& runTime, ParticleSet& particles,
                 TimeState& state, LeapFrog& integrator, StateWrite how = StateWrite::regular)
 {
     if (how != StateWrite::stopAsFound) integrator.catchUpHeat(particles, state);
+    integrator.placeGears(particles);
     const std::string name = runTime.timeName(state.value);
     WriteOptions options{runTime.control().writeFormat, runTime.control().writePrecision};
     writeTimeFolder(run.dir(), name, particles, state, options, true);
