@@ -1632,7 +1632,11 @@ void LeapFrog::moveSolids(ParticleSet& particles, double t, GearSet which)
 
 void LeapFrog::placeGears(ParticleSet& particles)
 {
-    if (gearsLag_) moveSolids(particles, gearsPlacedAt_, GearSet::unmoved);
+    if (!gearsLag_) return;
+    // The sort's list of them, unless a caller has added or removed
+    // particles since (then every particle's kind is tested).
+    const bool listed = fluidIndexed_ == particles.size();
+    moveSolids(particles, gearsPlacedAt_, listed ? GearSet::unmoved : GearSet::all);
 }
 
 double LeapFrog::unmovedGearsMoved2(double t) const

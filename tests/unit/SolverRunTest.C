@@ -1853,6 +1853,44 @@ TEST(SolverRun, aGearLeftBehindAwayFromEverythingIsStillSortedAsItTurns)
     EXPECT_EQ(left, sorts(true));
 }
 
+// A caller may add or remove particles between steps (the next step sorts
+// anew) while steps have left gear particles behind: placeGears then tests
+// every particle's kind, the sort's lists of them being out of date.
+TEST(SolverRun, particlesAddedOrRemovedBetweenStepsWhileGearsLagBreakNothing)
+{
+    const fs::path c = gearPair("gearsLagAndParticlesChange");
+    giveSoundSpeed(c, "18");
+    setEntry(controlDict(c), "endTime", "1");
+    SteppedCase run(c);
+    for (int k = 0; k < 10; ++k) run.step();
+    const std::size_t fluid = firstOfKind(run.particles, Kind::fluid);
+    std::vector<char> remove(run.particles.size(), 0);
+    remove[fluid] = 1;
+    run.particles.removeIf(remove);
+    for (int k = 0; k < 10; ++k) run.step();
+    const std::size_t oil = firstOfKind(run.particles, Kind::fluid);
+    run.particles.add(run.particles.x[oil] + Vector2(0, 1e-4), run.particles.v[oil], run.particles.rho[oil],
+                      run.particles.T[oil], run.particles.mass[oil], Kind::fluid, -1);
+    run.integrator.placeGears(run.particles);
+    for (int k = 0; k < 10; ++k) run.step();
+    run.integrator.placeGears(run.particles);
+    double worst = 0;
+    std::size_t checked = 0;
+    for (std::size_t i = 0; i < run.particles.size(); ++i)
+    {
+        if (run.particles.kind[i] != Kind::gear) continue;
+        const Gear& gear = run.scene.gears[run.particles.body[i]];
+        const double angle = gear.angle(run.state.value);
+        const Vector2 r0 = run.particles.x0[i] - gear.centre;
+        const Vector2 r(std::cos(angle)*r0[0] - std::sin(angle)*r0[1],
+                        std::sin(angle)*r0[0] + std::cos(angle)*r0[1]);
+        worst = std::max(worst, (run.particles.x[i] - gear.centre - r).norm());
+        ++checked;
+    }
+    EXPECT_GT(checked, 0u);
+    EXPECT_LT(worst, 1e-12) << "m";
+}
+
 // The log says what the time folders and the run-time outputs took.
 TEST(SolverRun, theLogGivesTheTimeTheOutputsTook)
 {
