@@ -192,11 +192,11 @@ public:
 
     // Computes the rates at state.value, chooses Δt (at most maxDeltaT),
     // advances particles and state by it, and returns it. The gear
-    // particles with nothing but their own gear within reach (those inside
-    // a gear, away from the oil and the other gear) are read by no pass
-    // between sorts, so a step moves them only for a sort: after steps,
-    // placeGears puts them where their gear stands before their positions
-    // or velocities are read.
+    // particles with nothing but their own gear within reach (inside a
+    // gear, away from the oil, the walls and the other gear) are read by
+    // no pass between sorts, so a step moves them only for a sort: after
+    // steps, placeGears puts them where their gear stands before their
+    // positions or velocities are read.
     double step(ParticleSet& particles, TimeState& state, double maxDeltaT,
                 bool adjustTimeStep, double fixedDeltaT);
     // Every gear particle where the last step left its gear (a no-op
@@ -274,8 +274,9 @@ private:
     // heat was last advanced every heatInterval steps (kept in state).
     double heatDeltaT(TimeState& state, double dt, bool settling) const;
     // The gears' particles to their rigid positions and velocities at t:
-    // every particle's kind tested (before the first sort, after settling),
-    // or one of the last sort's lists of them.
+    // every particle's kind tested (before the first sort, after settling,
+    // after a caller added or removed particles), or one of the last sort's
+    // lists of them.
     enum class GearSet { all, moved, unmoved };
     void moveSolids(ParticleSet& particles, double t, GearSet which);
     // The last sort's gear particles that a step moves: with lagRigidOnly_

@@ -1723,35 +1723,38 @@ TEST(SolverRun, aJetStepAllocatesNothingOnceItsFirstRowHasGrownTheBuffers)
     EXPECT_GT(run.particles.size(), particles);
 }
 
+// The farthest a gear particle of the run is from where its gear's turn
+// at the run's time puts it [m], or its velocity from its gear's [m/s];
+// every gear particle checked.
+double gearParticlesOffPlace(const SteppedCase& run)
+{
+    std::size_t checked = 0;
+    double worst = 0;
+    for (std::size_t i = 0; i < run.particles.size(); ++i)
+    {
+        if (run.particles.kind[i] != Kind::gear) continue;
+        const Gear& gear = run.scene.gears[run.particles.body[i]];
+        const double angle = gear.angle(run.state.value);
+        const Vector2 r0 = run.particles.x0[i] - gear.centre;
+        const Vector2 r(std::cos(angle)*r0[0] - std::sin(angle)*r0[1],
+                        std::sin(angle)*r0[0] + std::cos(angle)*r0[1]);
+        worst = std::max(worst, (run.particles.x[i] - gear.centre - r).norm());
+        worst = std::max(worst, (run.particles.v[i] - gear.angularVelocity(run.state.value)
+                                 *Vector2(-r[1], r[0])).norm());
+        ++checked;
+    }
+    EXPECT_GT(checked, 0u);
+    return worst;
+}
+
 // The gears' particles are where their gears' rotation puts them after
 // steps whose sorts reorder them and whose jet rows add fluid after them
-// (moveSolids walks the sort's list of them).
+// (moveSolids walks the sort's lists of them), once placeGears has placed
+// those the steps left behind.
 TEST(SolverRun, gearParticlesStayWhereTheirGearsTurnThem)
 {
     SteppedCase run(fastCoarseJet("gearParticlesTurn"));
     const std::size_t gearParticles = run.particles.count(Kind::gear);
-    // The farthest a gear particle is from its place [m], or its velocity
-    // from its gear's [m/s], and how many it checked.
-    auto offPlace = [&]
-    {
-        std::size_t checked = 0;
-        double worst = 0;
-        for (std::size_t i = 0; i < run.particles.size(); ++i)
-        {
-            if (run.particles.kind[i] != Kind::gear) continue;
-            const Gear& gear = run.scene.gears[run.particles.body[i]];
-            const double angle = gear.angle(run.state.value);
-            const Vector2 r0 = run.particles.x0[i] - gear.centre;
-            const Vector2 r(std::cos(angle)*r0[0] - std::sin(angle)*r0[1],
-                            std::sin(angle)*r0[0] + std::cos(angle)*r0[1]);
-            worst = std::max(worst, (run.particles.x[i] - gear.centre - r).norm());
-            worst = std::max(worst, (run.particles.v[i] - gear.angularVelocity(run.state.value)
-                                     *Vector2(-r[1], r[0])).norm());
-            ++checked;
-        }
-        EXPECT_EQ(checked, gearParticles);
-        return worst;
-    };
     int rows = 0;
     double worst = 0;
     for (int k = 0; k < 150; ++k)
@@ -1759,8 +1762,9 @@ TEST(SolverRun, gearParticlesStayWhereTheirGearsTurnThem)
         run.step();
         rows += run.integrator.diagnostics().insertedThisStep > 0;
         run.integrator.placeGears(run.particles);
-        worst = std::max(worst, offPlace());
+        worst = std::max(worst, gearParticlesOffPlace(run));
     }
+    EXPECT_EQ(run.particles.count(Kind::gear), gearParticles);
     ASSERT_GE(rows, 2) << "the steps added rows";
     ASSERT_GE(run.integrator.timings().neighbourBuilds, 3) << "the steps sorted";
     EXPECT_LT(worst, 1e-12) << "after any of the steps";
@@ -1874,21 +1878,7 @@ TEST(SolverRun, particlesAddedOrRemovedBetweenStepsWhileGearsLagBreakNothing)
     run.integrator.placeGears(run.particles);
     for (int k = 0; k < 10; ++k) run.step();
     run.integrator.placeGears(run.particles);
-    double worst = 0;
-    std::size_t checked = 0;
-    for (std::size_t i = 0; i < run.particles.size(); ++i)
-    {
-        if (run.particles.kind[i] != Kind::gear) continue;
-        const Gear& gear = run.scene.gears[run.particles.body[i]];
-        const double angle = gear.angle(run.state.value);
-        const Vector2 r0 = run.particles.x0[i] - gear.centre;
-        const Vector2 r(std::cos(angle)*r0[0] - std::sin(angle)*r0[1],
-                        std::sin(angle)*r0[0] + std::cos(angle)*r0[1]);
-        worst = std::max(worst, (run.particles.x[i] - gear.centre - r).norm());
-        ++checked;
-    }
-    EXPECT_GT(checked, 0u);
-    EXPECT_LT(worst, 1e-12) << "m";
+    EXPECT_LT(gearParticlesOffPlace(run), 1e-12);
 }
 
 // The log says what the time folders and the run-time outputs took.
