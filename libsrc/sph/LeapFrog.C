@@ -122,12 +122,13 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
     eos_{scene.oil.rho, 0, scene.sph.backgroundPressure},
     cells_(kernel_.support() + skin_, scene.sph.periodicity),
     strainRateViscosity_(scene.sph.viscousForm == ViscousForm::strainRate && scene.oil.mu > 0),
-    // Not where every gear particle's position is read: in a periodic box
-    // (x0 knows no images; no pair lists), or with heat but no gear
-    // material (a heat step searches each gear particle's cells for its
-    // own gear's, pairGearParticles' lists being made only with one).
+    // x0 knows no periodic images: a periodic scene keeps the cell search.
+    gearPairLists_(scene.sph.heatTransfer && !scene.gears.empty() && scene.gearMaterial
+                   && !scene.sph.periodicity.any()),
+    // Not where every gear particle's position is read: in a periodic box,
+    // or where heat conducts within a gear by the cell search.
     lagRigidOnly_(!scene.gears.empty() && !scene.sph.periodicity.any()
-                  && (!scene.sph.heatTransfer || scene.gearMaterial))
+                  && (!scene.sph.heatTransfer || gearPairLists_))
 {
     // c0 and the default domain come from the start configuration and are
     // kept in the time state, so that a restart uses exactly the same.
@@ -501,9 +502,7 @@ void LeapFrog::pairGearParticles(const ParticleSet& particles)
 
 void LeapFrog::followGearParticles(const ParticleSet& particles, const std::vector<std::size_t>& order)
 {
-    // x0 knows no periodic images: a periodic scene keeps the cell search.
-    if (!scene_.sph.heatTransfer || scene_.gears.empty() || !scene_.gearMaterial
-        || scene_.sph.periodicity.any()) return;
+    if (!gearPairLists_) return;
     const std::size_t n = particles.size();
     bool same = gearNumber_.size() <= n;
     gearNumber_.resize(n, -1);

@@ -361,6 +361,9 @@ private:
     static void requireLoadsOf(long index, long summedAt);
     // viscousForm strainRate with a viscous fluid: a vorticity pass per step.
     bool strainRateViscosity_ = false;
+    // Heat within a gear from pair lists made from x0 (pairGearParticles)
+    // rather than the cell search.
+    const bool gearPairLists_;
     const bool lagRigidOnly_;  // see movedGears_
     double heatDeltaT_ = 0;  // this step's heatDeltaT (0: no heat work)
     GearLoad wallLoad_;

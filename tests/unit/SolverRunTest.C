@@ -1663,6 +1663,16 @@ fs::path fastCoarseJet(const std::string& name)
     return c;
 }
 
+// The gear pair stepped for many steps (SteppedCase): its sound speed
+// given, its end time far beyond them.
+fs::path steppedGearPair(const std::string& name)
+{
+    const fs::path c = gearPair(name);
+    giveSoundSpeed(c, "18");
+    setEntry(controlDict(c), "endTime", "1");
+    return c;
+}
+
 // How many times work() called operator new.
 template<class Work>
 long allocationsIn(Work&& work)
@@ -1681,10 +1691,7 @@ long allocationsIn(Work&& work)
 // controlDict for edits.
 TEST(SolverRun, aStepAllocatesNothingOnceItsBuffersAreMade)
 {
-    const fs::path c = gearPair("allocations");
-    giveSoundSpeed(c, "18");
-    setEntry(controlDict(c), "endTime", "1");
-    SteppedCase run(c);
+    SteppedCase run(steppedGearPair("allocations"));
     for (int k = 0; k < 20; ++k) run.step();
     const StepTimings before = run.integrator.timings();
     const std::size_t particles = run.particles.size();
@@ -1779,10 +1786,7 @@ TEST(SolverRun, gearParticlesNoPassReadsAreMovedOnlyForASortOrAReader)
 {
     // The pair in its pool (the oil on the teeth, heat within and between
     // the gears) and the jet (rows added after the sort's lists).
-    const fs::path pool = gearPair("gearParticlesLeft");
-    giveSoundSpeed(pool, "18");
-    setEntry(controlDict(pool), "endTime", "1");
-    for (const fs::path& c : {pool, fastCoarseJet("gearParticlesLeftByAJet")})
+    for (const fs::path& c : {steppedGearPair("gearParticlesLeft"), fastCoarseJet("gearParticlesLeftByAJet")})
     {
         SCOPED_TRACE(c.filename().string());
         fs::remove_all(c.string() + "-placed");
@@ -1862,10 +1866,7 @@ TEST(SolverRun, aGearLeftBehindAwayFromEverythingIsStillSortedAsItTurns)
 // every particle's kind, the sort's lists of them being out of date.
 TEST(SolverRun, particlesAddedOrRemovedBetweenStepsWhileGearsLagBreakNothing)
 {
-    const fs::path c = gearPair("gearsLagAndParticlesChange");
-    giveSoundSpeed(c, "18");
-    setEntry(controlDict(c), "endTime", "1");
-    SteppedCase run(c);
+    SteppedCase run(steppedGearPair("gearsLagAndParticlesChange"));
     for (int k = 0; k < 10; ++k) run.step();
     const std::size_t fluid = firstOfKind(run.particles, Kind::fluid);
     std::vector<char> remove(run.particles.size(), 0);
