@@ -41,11 +41,13 @@
 #include <map>
 #include <new>
 #include <random>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -1891,6 +1893,50 @@ TEST(SolverRun, theLogGivesTheTimeTheOutputsTook)
     EXPECT_EQ(joined(timeNames(c)), "0 0.01 0.02");
     EXPECT_NE(r.log.find("\nOutput: 2 time folders written in "), std::string::npos) << r.log;
     EXPECT_EQ(r.log.find("  heat: "), std::string::npos) << "a scene without heat has no heat line";
+}
+
+// ExecutionTime and ClockTime as OpenFOAM's, from the application's start:
+// the process's CPU time (every thread's) and its wall time; the last lines
+// give both at the end and the time loop's wall time (what the speed tables
+// set against the error).
+TEST(SolverRun, theLogsClocksAreOpenFOAMs)
+{
+    const fs::path c = hydrostatic("clocks");
+    setEntries(c/"system/controlDict", {{"endTime", "0.3"}, {"writeInterval", "0.1"}});
+    auto childrenCpu = []
+    {
+        rusage usage{};
+        ::getrusage(RUSAGE_CHILDREN, &usage);
+        auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6*static_cast<double>(t.tv_usec); };
+        return seconds(usage.ru_utime) + seconds(usage.ru_stime);
+    };
+    const double before = childrenCpu();
+    const Result r = run("gearSPHFoam", c, {}, {{"OMP_NUM_THREADS", "2"}});
+    const double cpu = childrenCpu() - before;
+    ASSERT_TRUE(r.ok()) << describe(r);
+    ASSERT_GT(cpu, 0.2) << "too short a run to tell CPU time from wall time";
+    const std::size_t at = r.log.rfind("\nRun time: ");
+    ASSERT_NE(at, std::string::npos) << r.log;
+    double loop = 0, clock = 0, execution = 0;
+    ASSERT_EQ(std::sscanf(r.log.c_str() + at, "\nRun time: the time loop %lf s; in all, ClockTime %lf s "
+                          "and ExecutionTime %lf s", &loop, &clock, &execution), 3) << r.log;
+    EXPECT_LE(loop, clock);
+    EXPECT_NEAR(execution, cpu, 0.05 + 0.1*cpu) << "ExecutionTime is the process's CPU time";
+    const std::regex progress(R"(\nExecutionTime = ([0-9]+\.[0-9]{2}) s  ClockTime = ([0-9]+) s\n)");
+    double lastExecution = 0, lastClock = 0;
+    int lines = 0;
+    for (auto m = std::sregex_iterator(r.log.begin(), r.log.end(), progress); m != std::sregex_iterator(); ++m)
+    {
+        const double e = std::stod((*m)[1]), w = std::stod((*m)[2]);
+        EXPECT_GE(e, lastExecution);
+        EXPECT_GE(w, lastClock);
+        lastExecution = e;
+        lastClock = w;
+        ++lines;
+    }
+    EXPECT_GE(lines, 3) << r.log;
+    EXPECT_LE(lastExecution, execution);
+    EXPECT_LE(lastClock, std::round(clock) + 1);
 }
 
 TEST(SolverRun, laterTimeFoldersAreNotOverwrittenSilently)

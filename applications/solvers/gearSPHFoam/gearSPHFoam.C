@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 
 #ifdef _OPENMP
@@ -22,6 +23,23 @@ using namespace gearSPH;
 
 namespace
 {
+
+// OpenFOAM's two clocks, both from the application's start: ExecutionTime
+// the process's CPU time (every thread's: what a run costs), ClockTime the
+// wall time (what it takes).
+class RunClocks
+{
+public:
+    double executionTime() const { return static_cast<double>(std::clock() - cpuStart_)/CLOCKS_PER_SEC; }
+    double clockTime() const
+    {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart_).count();
+    }
+
+private:
+    std::clock_t cpuStart_ = std::clock();
+    std::chrono::steady_clock::time_point wallStart_ = std::chrono::steady_clock::now();
+};
 
 std::string duration(double seconds)
 {
@@ -123,6 +141,7 @@ void refuseSuddenStartBeyondBound(const Case& run, const Scene& scene, const Par
 
 int main(int argc, char* argv[])
 {
+    const RunClocks clocks;
     return runGuarded([&]
     {
         ApplicationInfo info{"gearSPHFoam",
@@ -320,7 +339,8 @@ int main(int argc, char* argv[])
                 std::printf("max |U| = %.4g m/s  max |rho/rho0 - 1| = %.3g (compressed %.3g)  "
                     "%.3g particle-steps/s\n", d.maxSpeed, d.maxDensityVariation,
                     d.maxCompression, particleSteps/std::max(wall, 1e-9));
-                std::printf("ExecutionTime = %.2f s  ClockTime = %.0f s\n\n", wall, wall);
+                std::printf("ExecutionTime = %.2f s  ClockTime = %.0f s\n\n", clocks.executionTime(),
+                            clocks.clockTime());
                 std::fflush(stdout);
             }
             if (runTime.writeTime())
@@ -371,6 +391,12 @@ int main(int argc, char* argv[])
             writeSeconds, functionSeconds, catchUpSeconds);
         std::printf("Neighbours sorted anew %ld times in %ld steps (kept while no particle "
             "moved half the skin)\n", time.neighbourBuilds - buildsStart, state.index - indexStart);
+        // The time loop's wall time is what the speed tables set against
+        // the error (tutorials/validation/speedVsError).
+        std::printf("Run time: the time loop %.2f s; in all, ClockTime %.2f s and ExecutionTime "
+            "%.2f s (CPU, every thread's)\n",
+            std::chrono::duration<double>(Clock::now() - wallStart).count(), clocks.clockTime(),
+            clocks.executionTime());
         std::cout << "End: " << runTime.stopReason() << " at time "
                   << runTime.timeName(state.value) << " (step " << state.index << ")\n";
         return 0;
