@@ -1907,7 +1907,10 @@ TEST(SolverRun, theLogsClocksAreOpenFOAMs)
     {
         rusage usage{};
         ::getrusage(RUSAGE_CHILDREN, &usage);
-        auto seconds = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6*static_cast<double>(t.tv_usec); };
+        auto seconds = [](const timeval& t)
+        {
+            return static_cast<double>(t.tv_sec) + 1e-6*static_cast<double>(t.tv_usec);
+        };
         return seconds(usage.ru_utime) + seconds(usage.ru_stime);
     };
     const double before = childrenCpu();
@@ -1925,7 +1928,8 @@ TEST(SolverRun, theLogsClocksAreOpenFOAMs)
     const std::regex progress(R"(\nExecutionTime = ([0-9]+\.[0-9]{2}) s  ClockTime = ([0-9]+) s\n)");
     double lastExecution = 0, lastClock = 0;
     int lines = 0;
-    for (auto m = std::sregex_iterator(r.log.begin(), r.log.end(), progress); m != std::sregex_iterator(); ++m)
+    for (auto m = std::sregex_iterator(r.log.begin(), r.log.end(), progress); m != std::sregex_iterator();
+         ++m)
     {
         const double e = std::stod((*m)[1]), w = std::stod((*m)[2]);
         EXPECT_GE(e, lastExecution);
