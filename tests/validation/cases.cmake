@@ -110,6 +110,11 @@ gearsph_validation(jet10xGears oilJet checkStability stability 600 ${stabilityGe
   system/gearDict gears/wheel/speed 150
   system/controlDict endTime 0.12
   system/controlDict writeInterval 0.02)
+# The jet tutorial as its ./Allrun -quick runs it (dx 2 mm, 0.2 s, c0Factor
+# 50): at the tutorial's c0Factor 30 it stopped at t = 0.132 s on 5.1 %
+# compression, the oil flung off the jet's landing striking the oil beside
+# it (and the quick combined case alike).
+gearsph_validation(jetQuick oilJet checkStability stability 600 -quick)
 # The same at 100x (wheel 1500 rpm): the jet reaches the teeth at 0.094 s,
 # then six turns of the wheel (c0 528 m/s from the strike on the flanks;
 # 2.4 % at the writes, 19 s on 2 threads; at 411 m/s, before, 3.8 %).
