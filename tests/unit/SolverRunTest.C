@@ -1743,10 +1743,7 @@ double gearParticlesOffPlace(const SteppedCase& run)
     {
         if (run.particles.kind[i] != Kind::gear) continue;
         const Gear& gear = run.scene.gears[run.particles.body[i]];
-        const double angle = gear.angle(run.state.value);
-        const Vector2 r0 = run.particles.x0[i] - gear.centre;
-        const Vector2 r(std::cos(angle)*r0[0] - std::sin(angle)*r0[1],
-                        std::sin(angle)*r0[0] + std::cos(angle)*r0[1]);
+        const Vector2 r = rotated(run.particles.x0[i] - gear.centre, gear.angle(run.state.value));
         worst = std::max(worst, (run.particles.x[i] - gear.centre - r).norm());
         worst = std::max(worst, (run.particles.v[i] - gear.angularVelocity(run.state.value)
                                  *Vector2(-r[1], r[0])).norm());
