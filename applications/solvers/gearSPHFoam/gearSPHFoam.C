@@ -24,6 +24,13 @@ using namespace gearSPH;
 namespace
 {
 
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start)
+{
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
 // OpenFOAM's two clocks, both from the application's start: ExecutionTime
 // the process's CPU time (every thread's: what a run costs), ClockTime the
 // wall time (what it takes).
@@ -31,14 +38,11 @@ class RunClocks
 {
 public:
     double executionTime() const { return static_cast<double>(std::clock() - cpuStart_)/CLOCKS_PER_SEC; }
-    double clockTime() const
-    {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - wallStart_).count();
-    }
+    double clockTime() const { return secondsSince(wallStart_); }
 
 private:
     std::clock_t cpuStart_ = std::clock();
-    std::chrono::steady_clock::time_point wallStart_ = std::chrono::steady_clock::now();
+    Clock::time_point wallStart_ = Clock::now();
 };
 
 std::string duration(double seconds)
@@ -227,7 +231,6 @@ int main(int argc, char* argv[])
         std::cout << "Threads " << omp_get_max_threads() << "\n";
 #endif
 
-        using Clock = std::chrono::steady_clock;
         const auto wallStart = Clock::now();
         auto lastReport = wallStart;
         const double tStart = state.value;
@@ -244,7 +247,7 @@ int main(int argc, char* argv[])
         {
             const auto from = Clock::now();
             work();
-            seconds += std::chrono::duration<double>(Clock::now() - from).count();
+            seconds += secondsSince(from);
         };
         // The compression is the step's start's (the time step is chosen
         // there); `when` says which step that was.
@@ -323,12 +326,10 @@ int main(int argc, char* argv[])
                 throw FatalError(e.message() + "; " + found, e.where(), hint);
             }
             const StepDiagnostics& d = integrator.diagnostics();
-            const auto now = Clock::now();
-            const double wall = std::chrono::duration<double>(now - wallStart).count();
-            if (runTime.writeTime() || !runTime.running()
-                || std::chrono::duration<double>(now - lastReport).count() >= 2.0)
+            const double wall = secondsSince(wallStart);
+            if (runTime.writeTime() || !runTime.running() || secondsSince(lastReport) >= 2.0)
             {
-                lastReport = now;
+                lastReport = Clock::now();
                 const double done = (state.value - tStart)/std::max(1e-300, tEnd - tStart);
                 std::printf("Time = %s  (%.1f %%, about %s left)\n",
                     runTime.timeName(state.value).c_str(), 100*done,
@@ -395,7 +396,7 @@ int main(int argc, char* argv[])
         // the error (tutorials/validation/speedVsError).
         std::printf("Run time: the time loop %.2f s; in all, ClockTime %.2f s and ExecutionTime "
             "%.2f s (CPU, every thread's)\n",
-            std::chrono::duration<double>(Clock::now() - wallStart).count(), clocks.clockTime(),
+            secondsSince(wallStart), clocks.clockTime(),
             clocks.executionTime());
         std::cout << "End: " << runTime.stopReason() << " at time "
                   << runTime.timeName(state.value) << " (step " << state.index << ")\n";
