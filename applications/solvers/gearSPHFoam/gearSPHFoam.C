@@ -232,7 +232,7 @@ int main(int argc, char* argv[])
 #endif
 
         const auto wallStart = Clock::now();
-        auto lastReport = wallStart;
+        double lastReport = 0;  // the time loop's seconds at the last progress report
         const double tStart = state.value;
         const long indexStart = state.index;
         std::string lastWritten;  // by this run
@@ -327,9 +327,9 @@ int main(int argc, char* argv[])
             }
             const StepDiagnostics& d = integrator.diagnostics();
             const double wall = secondsSince(wallStart);
-            if (runTime.writeTime() || !runTime.running() || secondsSince(lastReport) >= 2.0)
+            if (runTime.writeTime() || !runTime.running() || wall - lastReport >= 2.0)
             {
-                lastReport = Clock::now();
+                lastReport = wall;
                 const double done = (state.value - tStart)/std::max(1e-300, tEnd - tStart);
                 std::printf("Time = %s  (%.1f %%, about %s left)\n",
                     runTime.timeName(state.value).c_str(), 100*done,
