@@ -38,6 +38,18 @@ std::string timeName(double t, TimeFormat format, int precision)
     return buffer;
 }
 
+bool namesTime(const std::string& name, double t)
+{
+    for (const TimeFormat format : {TimeFormat::general, TimeFormat::fixed, TimeFormat::scientific})
+    {
+        for (int precision = 0; precision <= 17; ++precision)
+        {
+            if (timeName(t, format, precision) == name) return true;
+        }
+    }
+    return false;
+}
+
 namespace
 {
 

@@ -15,6 +15,10 @@ enum class TimeFormat { general, fixed, scientific };
 // significant digits; fixed = %.{precision}f; scientific = %.{precision}e.
 std::string timeName(double t, TimeFormat format, int precision);
 
+// Whether some timeFormat and timePrecision name time t so: a time folder's
+// name is its time (the folder a run raised timePrecision for included).
+bool namesTime(const std::string& name, double t);
+
 struct TimeDirectory
 {
     double value;                // the time, parsed from the name

@@ -10,6 +10,18 @@ namespace gearSPH
 namespace
 {
 
+// Control characters shown as '?' (one for one, so the carets still line
+// up): a NUL in a damaged file would end the report where what() stops.
+std::string printable(std::string text)
+{
+    for (char& c : text)
+    {
+        const unsigned char u = static_cast<unsigned char>(c);
+        if ((u < 0x20 && c != '\t' && c != '\n') || u == 0x7f) c = '?';
+    }
+    return text;
+}
+
 // The format of style.md: where, the line as written, carets under the
 // offending text, then what went wrong and what to do.
 std::string formatReport(const std::string& message, const SourceLocation& where,
@@ -29,7 +41,7 @@ std::string formatReport(const std::string& message, const SourceLocation& where
     os << ":\n";
     if (where.line > 0 && !where.lineText.empty())
     {
-        os << "    " << where.lineText << '\n';
+        os << "    " << printable(where.lineText) << '\n';
         if (where.column > 0)
         {
             // Copy tabs so that the carets stay under the text however the
@@ -42,8 +54,8 @@ std::string formatReport(const std::string& message, const SourceLocation& where
             os << "    " << pad << std::string(std::max(1, where.width), '^') << '\n';
         }
     }
-    os << "    " << message;
-    std::istringstream lines(hint);
+    os << "    " << printable(message);
+    std::istringstream lines(printable(hint));
     for (std::string line; std::getline(lines, line);)
     {
         os << "\n    " << line;

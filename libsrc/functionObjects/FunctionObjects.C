@@ -141,10 +141,8 @@ void WallForces::write(const TimeState& state, const ParticleSet&, const LeapFro
 GearTemperature::GearTemperature(const Case& run, const Dictionary& dict, const std::string& name,
                                  const std::string& startTime, const Scene& scene)
 :
-    FunctionObject(run, dict, name, startTime), scene_(scene)
-{
-    for (const Gear& gear : scene.gears) gearNames_.push_back(gear.name);
-}
+    FunctionObject(run, dict, name, startTime), scene_(scene), gearNames_(gearNames(scene.gears))
+{}
 
 void GearTemperature::writeHeader()
 {

@@ -203,6 +203,13 @@ std::optional<double> overlapOverToothPass(const Gear& a, const Gear& b, int ste
     return std::nullopt;
 }
 
+std::vector<std::string> gearNames(const std::vector<Gear>& gears)
+{
+    std::vector<std::string> names;
+    for (const Gear& gear : gears) names.push_back(gear.name);
+    return names;
+}
+
 std::vector<Gear> readGears(const Dictionary& gearDict)
 {
     const Dictionary gears = gearDict.subDict("gears");

@@ -80,6 +80,9 @@ struct Gear
 // kinematically). body = index in file order.
 std::vector<Gear> readGears(const Dictionary& gearDict);
 
+// The gears' names, by body id.
+std::vector<std::string> gearNames(const std::vector<Gear>& gears);
+
 // Centre distance at which two external gears of one module and pressure
 // angle mesh without backlash from their profile shifts alone (their
 // backlash thinning then shows as play):

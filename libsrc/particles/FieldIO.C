@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <charconv>
 #include <cstdio>
 #include <cstring>
@@ -598,6 +599,12 @@ Header readHeader(const InputFile& in, FieldClass expected)
     return h;
 }
 
+// A field's values are finite: a nan or inf read in (from_chars takes
+// both) would be carried through a run, or a statistic, without a word.
+inline bool isFinite(double v) { return std::isfinite(v); }
+inline bool isFinite(const Vector2& v) { return v.allFinite(); }
+inline bool isFinite(std::int32_t) { return true; }
+
 // Reads the list of a field file. parse(p, end, value) reads one ascii
 // value from p and returns the position after it, or nullptr.
 template<class T, class Parse, class FromRaw>
@@ -655,6 +662,11 @@ std::vector<T> readList(const InputFile& in, FieldClass cls, std::size_t rawByte
         for (std::size_t i = 0; i < count; ++i)
         {
             values[i] = fromRaw(begin + pos + i*rawBytes);
+            if (!isFinite(values[i]))
+            {
+                in.fail(pos + i*rawBytes, "value " + std::to_string(i) + " of " + in.file.string()
+                        + " is not finite (nan or inf)", false);
+            }
         }
         pos += need + 1;
     }
@@ -671,6 +683,7 @@ std::vector<T> readList(const InputFile& in, FieldClass cls, std::size_t rawByte
                 in.fail(pos + 1, "expected a " + std::string(className(cls)).substr(0, 6)
                         + " value in " + in.file.string());
             }
+            if (!isFinite(value)) in.fail(pos + 1, "the uniform value of " + in.file.string() + " is not finite");
             pos = skipSpace(t, std::size_t(p - begin));
             if (pos >= t.size() || t[pos] != '}')
             {
@@ -719,6 +732,11 @@ std::vector<T> readList(const InputFile& in, FieldClass cls, std::size_t rawByte
                             + " of " + in.file.string() + " is not a "
                             + (cls == FieldClass::vector ? "vector (x y z)"
                                : cls == FieldClass::scalar ? "number" : "whole number"));
+                }
+                if (!isFinite(values[i]))
+                {
+                    in.fail(std::size_t(p - begin), "value " + std::to_string(i) + " of "
+                            + in.file.string() + " is not finite (nan or inf)");
                 }
                 p = next;
             }
@@ -842,6 +860,7 @@ double exactNumber(const Dictionary& dict, const std::string& key, const std::st
     {
         dict.fail(key, "'" + text + "' is not a number");
     }
+    if (!std::isfinite(value)) dict.fail(key, "'" + text + "' is not finite");
     return value;
 }
 

@@ -1,5 +1,6 @@
 #include "particles/ParticleSet.H"
 
+#include "dictionary/FatalError.H"
 #include "particles/Buffers.H"
 
 #include <algorithm>
@@ -120,6 +121,35 @@ void ParticleSet::removeIf(const std::vector<char>& remove)
 std::size_t ParticleSet::count(Kind k) const
 {
     return static_cast<std::size_t>(std::count(kind.begin(), kind.end(), k));
+}
+
+void checkGearBodies(const ParticleSet& particles, const std::vector<std::string>& gearNames,
+                     const std::string& bodyIdSource)
+{
+    std::string names;
+    for (const std::string& name : gearNames) names += (names.empty() ? "" : ", ") + name;
+    const std::string gears = names.empty() ? "no gears" : "gears: " + names;
+    const std::string hint = "body ids count the gears of gearDict from 0. Were the particles made "
+                             "(particleGen) with another gearDict?";
+    std::vector<std::size_t> count(gearNames.size(), 0);
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] != Kind::gear) continue;
+        const std::int32_t body = particles.body[i];
+        if (body < 0 || static_cast<std::size_t>(body) >= gearNames.size())
+        {
+            throw FatalError("particle body id " + std::to_string(body) + " in " + bodyIdSource
+                             + " has no gear in system/gearDict (" + gears + ")",
+                             {}, "gear particle " + std::to_string(i) + " has it; " + hint);
+        }
+        ++count[static_cast<std::size_t>(body)];
+    }
+    for (std::size_t g = 0; g < gearNames.size(); ++g)
+    {
+        if (count[g] > 0) continue;
+        throw FatalError("gear '" + gearNames[g] + "' of system/gearDict (body id " + std::to_string(g)
+                         + ") has no particles in " + bodyIdSource, {}, hint);
+    }
 }
 
 }  // namespace gearSPH

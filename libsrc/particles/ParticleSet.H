@@ -52,4 +52,13 @@ struct ParticleSet
     std::size_t count(Kind k) const;
 };
 
+// Every gear particle's body id names one of gearNames (system/gearDict's
+// gears, counted from 0), and every gear has particles; else a FatalError
+// naming bodyIdSource (the field read, e.g. "0.1/bodyId"), as when the
+// particles were made (particleGen) with another gearDict:
+//   particle body id 2 in 0.1/bodyId has no gear in system/gearDict
+//   (gears: wheel, pinion)
+void checkGearBodies(const ParticleSet& particles, const std::vector<std::string>& gearNames,
+                     const std::string& bodyIdSource);
+
 }  // namespace gearSPH

@@ -1,7 +1,5 @@
 #include "particles/TemperatureStatistics.H"
 
-#include "dictionary/FatalError.H"
-
 #include <algorithm>
 
 namespace gearSPH
@@ -25,6 +23,7 @@ GearAndOilTemperatures temperatureStatistics(const ParticleSet& particles,
                                              const std::vector<std::string>& gearNames,
                                              const std::string& bodyIdSource)
 {
+    checkGearBodies(particles, gearNames, bodyIdSource);
     GearAndOilTemperatures result;
     result.gears.resize(gearNames.size());
     for (std::size_t i = 0; i < particles.size(); ++i)
@@ -36,24 +35,7 @@ GearAndOilTemperatures temperatureStatistics(const ParticleSet& particles,
         }
         else if (particles.kind[i] == Kind::gear)
         {
-            const std::int32_t body = particles.body[i];
-            if (body < 0 || std::size_t(body) >= gearNames.size())
-            {
-                std::string names;
-                for (const std::string& name : gearNames)
-                {
-                    names += (names.empty() ? "" : ", ") + name;
-                }
-                throw FatalError(
-                    "particle body id " + std::to_string(body) + " in " + bodyIdSource
-                    + " has no gear in system/gearDict ("
-                    + (names.empty() ? "no gears" : "gears: " + names) + ")",
-                    {},
-                    "gear particle " + std::to_string(i) + " has it; body ids count the"
-                    " gears of gearDict from 0. Were the particles made (particleGen)"
-                    " with another gearDict?");
-            }
-            result.gears[std::size_t(body)].add(m, T);
+            result.gears[std::size_t(particles.body[i])].add(m, T);
         }
     }
     return result;

@@ -285,6 +285,9 @@ std::vector<BadCase> badCases()
      {}, cd, {"'runTimeModifiable' must be on/off"}},
 
     // ---------------------------------------------------- sphDict
+    // A NUL in a damaged file: what() stopped the report at it.
+    {"sphDictNulByte", Base::tank, "gearSPHFoam", add(sph, std::string("\0\1", 2)), {}, sph,
+     {"line", "entry '?" "?' has no value"}},
     {"sphDictUnknownKey", Base::tank, "gearSPHFoam", add(sph, "kernal WendlandC2;"), {}, sph,
      {"unknown keyword 'kernal'", "did you mean 'kernel'"}},
     {"sphDictBadKernel", Base::tank, "gearSPHFoam", set(sph, "kernel", "gaussian"), {}, sph,
@@ -463,6 +466,25 @@ std::vector<BadCase> badCases()
      {"rho holds a vectorField; expected a scalarField"}},
     {"timeFolderNone", Base::tank, "gearSPHFoam", remove("0"), {}, "",
      {"no time folder to start from", "run particleGen first"}},
+    // from_chars reads "nan" and "inf": such a value would be run with.
+    {"timeFolderNotFinite", Base::tank, "gearSPHFoam",
+     [](P c) { writeFile(c/"0/T", scalarField("T", 368, 293));
+               replaceIn(c/"0/T", "293\\.000000", "nan"); }, {}, "0/T",
+     {"value 0 of", "is not finite"}},
+    // A copied folder whose state is another time's would start the run
+    // there (a negative first step), or take a later folder for the start.
+    {"timeFolderOfAnotherTime", Base::tank, "gearSPHFoam",
+     [](P c) { fs::copy(c/"0", c/"0.01", fs::copy_options::recursive);
+               replaceIn(c/"0.01/uniform/time", "value +0;", "value 0.5;"); }, {}, "0.01/uniform/time",
+     {"time folder 0.01 holds the state of t = 0.5", "copied or renamed"}},
+    // Particles made with another gearDict: a body id that names no gear
+    // was read past the gears' arrays.
+    {"gearParticlesWithoutGearDict", Base::gears, "gearSPHFoam", remove(gd), {}, "0/bodyId",
+     {"particle body id 0 in 0/bodyId has no gear in system/gearDict (no gears)", "particleGen"}},
+    {"gearDictGearWithoutParticles", Base::gears, "gearSPHFoam",
+     [=](P c) { replaceIn(c/gd, "\n\\}\n\n//", "\n    idler { radius 0.01; centre (0.5 0.5 0); speed 0;"
+                          " sense clockwise; temperature 293; }\n}\n\n//"); }, {}, "0/bodyId",
+     {"gear 'idler' of system/gearDict (body id 2) has no particles in 0/bodyId", "particleGen"}},
     {"laterTimesWouldBeOverwritten", Base::tank, "gearSPHFoam",
      [=](P c) { fs::copy(c/"0", c/"0.01", fs::copy_options::recursive);
                 setEntry(c, cd, "startFrom", "firstTime"); }, {}, "",

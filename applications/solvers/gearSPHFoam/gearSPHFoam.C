@@ -105,6 +105,21 @@ void writeState(const Case& run, const RunTime& runTime, ParticleSet& particles,
     if (how == StateWrite::regular) runTime.purge(state.value);
 }
 
+// A time folder holds the state of the time it names: one copied or renamed
+// would start the run at another time than its name (a negative first
+// step, or a later folder taken for the start).
+void requireStateOfItsTime(const TimeDirectory& start, const TimeState& state)
+{
+    if (namesTime(start.name, state.value)) return;
+    const std::filesystem::path file = start.path/"uniform"/"time";
+    char text[300];
+    std::snprintf(text, sizeof text, "time folder %s holds the state of t = %.17g (value in "
+                  "uniform/time), not of the time its name says", start.name.c_str(), state.value);
+    throw FatalError(text, Dictionary::read(file).where("value"),
+                     "was the folder copied or renamed? Name it after its value, or start from "
+                     "another time (startFrom, startTime in system/controlDict)");
+}
+
 // A gear at full speed from t = 0 strikes the oil with its flanks; on an
 // involute flank the normal velocity is Omega r_b everywhere, and a strike
 // at that speed compresses the oil by about 1.25 Omega r_b/c0
@@ -160,11 +175,13 @@ int main(int argc, char* argv[])
         RunTime runTime(*run, ControlDict::read(run->dir()), overwrite, std::cout);
         TimeState state;
         ParticleSet particles = readTimeFolder(runTime.startDirectory().path, &state);
+        requireStateOfItsTime(runTime.startDirectory(), state);
         std::cout << "Starting from time " << runTime.startDirectory().name
                   << " (step " << state.index << ", " << particles.size() << " particles: "
                   << particles.count(Kind::fluid) << " fluid, " << particles.count(Kind::wall)
                   << " wall, " << particles.count(Kind::gear) << " gear)\n";
         checkTankWalls(*run, scene, particles, runTime.startDirectory().name);
+        checkGearBodies(particles, gearNames(scene.gears), runTime.startDirectory().name + "/bodyId");
 
         LeapFrog integrator(scene, particles, state);
         std::cout << integrator.c0Reason() << "\n";

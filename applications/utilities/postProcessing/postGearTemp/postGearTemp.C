@@ -366,11 +366,7 @@ int main(int argc, char* argv[])
             return 0;
         }
 
-        std::vector<std::string> names;
-        for (const Gear& gear : gearsOf(*run))
-        {
-            names.push_back(gear.name);
-        }
+        const std::vector<std::string> names = gearNames(gearsOf(*run));
         const std::vector<std::size_t> bodies = chosenGears(*run, names);
 
         std::vector<Sample> samples;
