@@ -224,6 +224,16 @@ void RunTime::stepDone(double& t, long index)
     if (write_) distinctName(t);
 }
 
+bool RunTime::stopSignalledBeforeTheLoop()
+{
+    const int signal = pendingSignal.exchange(0);
+    if (signal == 0) return false;
+    running_ = false;
+    stopReason_ = std::string(signal == SIGINT ? "SIGINT" : "SIGTERM")
+                + " received before the time loop";
+    return true;
+}
+
 void RunTime::distinctName(double t)
 {
     // A folder name must tell its time from the time last written (or

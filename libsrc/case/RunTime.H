@@ -39,6 +39,11 @@ public:
     // decides whether to write and whether to go on.
     void stepDone(double& t, long index);
 
+    // Before the time loop (while the fluid settles): whether a signal asks
+    // to stop. The run then ends with nothing written: the start folder
+    // still holds the state to begin from.
+    bool stopSignalledBeforeTheLoop();
+
     bool writeTime() const { return write_; }
     bool running() const { return running_; }
     // Why the run stopped ("end time reached", "SIGINT received",

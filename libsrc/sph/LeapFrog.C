@@ -2226,7 +2226,7 @@ double LeapFrog::heatDeltaT(TimeState& state, double dt, bool settling) const
     return heatDt;
 }
 
-long LeapFrog::settle(ParticleSet& particles)
+long LeapFrog::settle(ParticleSet& particles, const std::function<bool(long, double)>& goOn)
 {
     const double settleTime = scene_.sph.settleTime;
     if (settleTime <= 0) return 0;
@@ -2249,6 +2249,7 @@ long LeapFrog::settle(ParticleSet& particles)
         settleDecay_ = std::exp(-(pseudo.deltaT0 > 0 ? pseudo.deltaT0 : 0)*5/settleTime);
         s += step(particles, pseudo, dtMax, true, 0);
         ++steps;
+        if (!goOn(steps, s)) break;
     }
     for (std::size_t i = 0; i < particles.size(); ++i)
     {

@@ -34,6 +34,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <optional>
 #include <utility>
@@ -187,8 +188,10 @@ public:
     // Lets the resting fluid settle for scene.sph.settleTime of pseudo-time
     // (t stays 0): gears stand still, the jet is not fed, other moving
     // fluid is held, and velocities decay with time scale settleTime/5.
-    // Ends with the settled fluid at rest. Returns the pseudo-steps taken.
-    long settle(ParticleSet& particles);
+    // Ends with the settled fluid at rest. After each pseudo-step,
+    // goOn(steps, pseudo-time) says whether to go on (the caller's progress
+    // and stop signals). Returns the pseudo-steps taken.
+    long settle(ParticleSet& particles, const std::function<bool(long, double)>& goOn);
 
     // Computes the rates at state.value, chooses Δt (at most maxDeltaT),
     // advances particles and state by it, and returns it. The gear

@@ -2071,6 +2071,30 @@ INSTANTIATE_TEST_SUITE_P(SolverRun, SolverSignal, ::testing::Values(SIGINT, SIGT
     { return std::string(info.param == SIGINT ? "SIGINT" : "SIGTERM"); });
 
 // Ctrl-C twice: the second stops at once; whatever is on disk reads.
+// A signal while the fluid settles (before t = 0, possibly long) stops the
+// run there: nothing written, the start folder untouched, a clean exit.
+TEST(SolverRun, aSignalWhileSettlingStopsWithTheStartFolderUntouched)
+{
+    const fs::path c = hydrostatic("signalSettling");
+    setEntry(c/"system/sphDict", "settleTime", "1000");
+    const fs::path before = scratch()/"signalSettling-0";
+    fs::remove_all(before);
+    fs::copy(c/"0", before, fs::copy_options::recursive);
+    Process p("gearSPHFoam", {"-case", c.string()}, scratch()/"signalSettling.log");
+    ASSERT_TRUE(p.waitFor([&] { return p.log().find("Settling the resting fluid") != std::string::npos; }))
+        << p.log();
+    std::this_thread::sleep_for(100ms);
+    p.signal(SIGINT);
+    const int status = p.wait();
+    const std::string log = p.log();
+    ASSERT_TRUE(test::succeeded(status)) << log;
+    EXPECT_NE(log.find("End: SIGINT received before the time loop, while settling"), std::string::npos)
+        << log;
+    EXPECT_EQ(log.find("Starting time loop"), std::string::npos) << log;
+    EXPECT_EQ(joined(timeNames(c)), "0");
+    EXPECT_EQ(compareFolders(before, c/"0"), "");
+}
+
 TEST(SolverRun, aSecondSignalStopsAtOnceAndLeavesOnlyWholeFolders)
 {
     const fs::path c = hydrostatic("twoSignals");

@@ -231,7 +231,34 @@ int main(int argc, char* argv[])
             std::cout << "Settling the resting fluid for " << scene.sph.settleTime
                       << " s of pseudo-time before t = 0 ..." << std::endl;
             const std::size_t fluidBefore = particles.count(Kind::fluid);
-            const long steps = integrator.settle(particles);
+            const auto settleStart = Clock::now();
+            double lastSettleReport = 0;
+            bool stopped = false;
+            const long steps = integrator.settle(particles, [&](long steps, double s)
+            {
+                if (runTime.stopSignalledBeforeTheLoop())
+                {
+                    stopped = true;
+                    return false;
+                }
+                const double wall = secondsSince(settleStart);
+                if (wall - lastSettleReport < 2.0) return true;
+                lastSettleReport = wall;
+                const double done = std::min(1.0, s/scene.sph.settleTime);
+                std::printf("Settling: %.4g of %g s of pseudo-time (%.1f %%, about %s left), %ld steps, "
+                            "max |rho/rho0 - 1| = %.3g\n", s, scene.sph.settleTime, 100*done,
+                            duration(done > 0 ? wall*(1 - done)/done : 0).c_str(), steps,
+                            integrator.diagnostics().maxDensityVariation);
+                std::fflush(stdout);
+                return true;
+            });
+            if (stopped)
+            {
+                std::cout << "\nEnd: " << runTime.stopReason() << ", while settling (" << steps
+                          << " steps): nothing written, the start folder "
+                          << runTime.startDirectory().name << " is as it was\n";
+                return 0;
+            }
             std::cout << "Settled the resting fluid for " << scene.sph.settleTime
                       << " s of pseudo-time before t = 0 (settleTime in sphDict): " << steps
                       << " steps, max |rho/rho0 - 1| = "
