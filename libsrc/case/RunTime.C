@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -21,7 +22,7 @@ namespace
 
 std::atomic<int> pendingSignal{0};
 
-// The first SIGINT/SIGTERM asks for write-and-stop at the end of the step;
+// The first SIGINT/SIGTERM asks for write-and-stop (stepDone);
 // a second one stops at once (the default action), as a second Ctrl-C is
 // meant to: a time folder appears whole or not at all, so nothing is left
 // half written. signal() is async-signal-safe.
@@ -172,7 +173,7 @@ double RunTime::maxDeltaT(double t) const
     return dt;
 }
 
-void RunTime::stepDone(double& t, long index)
+void RunTime::stepDone(double& t, long index, bool restartRepeats)
 {
     write_ = false;
     const double interval = control_.writeInterval;
@@ -200,26 +201,53 @@ void RunTime::stepDone(double& t, long index)
     previousT_ = t;
 
     if (control_.runTimeModifiable) reread(t);
+    // A stop made at once would not be repeated by a restart: where heat
+    // lags (heatInterval) its write brings it up to date, and the restart
+    // sorts the particles anew where the run kept its neighbour lists; the
+    // sums then add in another order.
+    auto askStop = [&](const std::string& reason, const std::string& also)
+    {
+        if (stopPending()) return;
+        pendingStop_ = reason;
+        pendingSince_ = std::chrono::steady_clock::now();
+        pendingIndex_ = index;
+        log_ << "\n" << reason << " at t = " << str(t) << " (step " << index << "): writing and "
+             << "stopping at the next step a restart repeats exactly (within " << exactStopWait
+             << " s" << also << ")" << std::endl;
+    };
     if (const int signal = pendingSignal.exchange(0))
     {
-        write_ = true;
-        running_ = false;
-        stopReason_ = signal == SIGINT ? "SIGINT received" : "SIGTERM received";
-        log_ << "\n" << stopReason_ << " at t = " << str(t) << " (step " << index
-             << "): writing time " << timeName(t)
-             << " and stopping (a second signal stops at once, without writing)"
-             << std::endl;
+        askStop(signal == SIGINT ? "SIGINT received" : "SIGTERM received",
+                "; a second signal stops at once, without writing");
     }
     switch (control_.stopAt)
     {
         case StopAt::endTime: break;
-        case StopAt::writeNow:
-            write_ = true; running_ = false; stopReason_ = "stopAt writeNow"; break;
+        case StopAt::writeNow: askStop("stopAt writeNow", ""); break;
         case StopAt::noWriteNow:
             running_ = false; stopReason_ = "stopAt noWriteNow (not written)"; break;
         case StopAt::nextWrite:
             if (write_) { running_ = false; stopReason_ = "stopAt nextWrite"; }
             break;
+    }
+    if (stopPending() && running_)
+    {
+        // A write time's write is one the run makes anyway.
+        const bool exact = write_ || restartRepeats;
+        const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now()
+                                                            - pendingSince_).count();
+        if (exact || waited >= exactStopWait)
+        {
+            write_ = true;
+            running_ = false;
+            stopReason_ = pendingStop_;
+            log_ << "Stopping at t = " << str(t) << " (step " << index << ", " << index - pendingIndex_
+                 << " after the " << (pendingStop_ == "stopAt writeNow" ? "request" : "signal") << "): "
+                 << (exact ? "a restart from it repeats the uninterrupted run exactly"
+                           : "no step a restart repeats exactly came within " + str(exactStopWait)
+                             + " s; a restart from it goes on within round-off of the uninterrupted run")
+                 << std::endl;
+        }
     }
     if (write_) distinctName(t);
 }

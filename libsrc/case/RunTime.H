@@ -10,6 +10,7 @@
 #include "case/ControlDict.H"
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <iosfwd>
@@ -22,7 +23,7 @@ class RunTime
 {
 public:
     // Installs the SIGINT/SIGTERM handlers (the first signal writes and
-    // stops at the end of the step, a second stops at once); chooses the
+    // stops, see stepDone; a second stops at once); chooses the
     // start folder from startFrom. Refuses (FatalError) to start where
     // later time folders exist, unless overwrite.
     RunTime(const Case& run, ControlDict control, bool overwrite, std::ostream& log);
@@ -36,8 +37,14 @@ public:
 
     // After a step: snaps t onto a write or end time it hit within
     // round-off, re-reads a modified controlDict, notices signals, and
-    // decides whether to write and whether to go on.
-    void stepDone(double& t, long index);
+    // decides whether to write and whether to go on. A signal or `stopAt
+    // writeNow` stops at the first step after it whose state a restart
+    // repeats exactly (restartRepeats, which the caller works out while
+    // stopPending(); a write time's is anyway), or after exactStopWait
+    // seconds of waiting for one.
+    void stepDone(double& t, long index, bool restartRepeats);
+    bool stopPending() const { return !pendingStop_.empty(); }
+    static constexpr double exactStopWait = 10;  // [s]
 
     // Before the time loop (while the fluid settles): whether a signal asks
     // to stop. The run then ends with nothing written: the start folder
@@ -79,6 +86,10 @@ private:
     bool write_ = false;
     bool running_ = true;
     std::string stopReason_;
+    // A stop asked for (its reason) and not made yet, since when, at which step.
+    std::string pendingStop_;
+    std::chrono::steady_clock::time_point pendingSince_;
+    long pendingIndex_ = 0;
 };
 
 }  // namespace gearSPH

@@ -269,25 +269,33 @@ void LeapFrog::prepare(ParticleSet& particles, const TimeState& state)
     }
 }
 
+bool LeapFrog::neighboursOutdated(const ParticleSet& particles, double t) const
+{
+    // The count also changes when a caller adds or removes particles.
+    if (neighboursWanted_ || particles.size() != xAtSort_.size()) return true;
+    const std::size_t n = particles.size();
+    double moved2 = 0;
+    #pragma omp parallel for schedule(static) reduction(max: moved2)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        moved2 = std::max(moved2, (particles.x[i] - xAtSort_[i]).squaredNorm());
+    }
+    moved2 = std::max(moved2, unmovedGearsMoved2(t));
+    return moved2 > 0.25*skin_*skin_;
+}
+
+bool LeapFrog::restartRepeatsFrom(const ParticleSet& particles, const TimeState& state) const
+{
+    const auto heatElapsed = state.extra.find(heatElapsedKey);
+    if (heatElapsed != state.extra.end() && heatElapsed->second != 0) return false;
+    return neighboursOutdated(particles, state.value);
+}
+
 void LeapFrog::updateNeighbours(ParticleSet& particles)
 {
     listValid_ = false;
     cells_.measureFrom(particles.x);
-    // The count also changes when a caller adds or removes particles.
-    bool outdated = neighboursWanted_ || particles.size() != xAtSort_.size();
-    if (!outdated)
-    {
-        const std::size_t n = particles.size();
-        double moved2 = 0;
-        #pragma omp parallel for schedule(static) reduction(max: moved2)
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            moved2 = std::max(moved2, (particles.x[i] - xAtSort_[i]).squaredNorm());
-        }
-        moved2 = std::max(moved2, unmovedGearsMoved2(time_));
-        outdated = moved2 > 0.25*skin_*skin_;
-    }
-    if (!outdated) return;
+    if (!neighboursOutdated(particles, time_)) return;
     placeGears(particles);  // the sort bins them where they are
     sortByCell(particles);
     neighboursWanted_ = false;

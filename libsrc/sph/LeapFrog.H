@@ -216,6 +216,11 @@ public:
     // lists the neighbours anew: the run goes on from it the same way, so
     // that both give the same bits.
     void rebuildNeighboursNextStep() { neighboursWanted_ = true; }
+    // Whether a restart from this state (written now) repeats the run
+    // exactly: heat is up to date (a write would bring it up to a time the
+    // run never does), and the next step sorts the particles anyway, as a
+    // restart's first step does.
+    bool restartRepeatsFrom(const ParticleSet& particles, const TimeState& state) const;
 
     const StepDiagnostics& diagnostics() const { return diagnostics_; }
     const StepTimings& timings() const { return timings_; }
@@ -261,6 +266,8 @@ private:
     // since the last sort (a pair within the support now was then within
     // support + skin); else keeps them.
     void updateNeighbours(ParticleSet& particles);
+    // Whether the next updateNeighbours at time t sorts.
+    bool neighboursOutdated(const ParticleSet& particles, double t) const;
     void sortByCell(ParticleSet& particles);
     void extrapolateToSolids(const ParticleSet& particles, double t);
     void computeDensityRates(const ParticleSet& particles, double previousDeltaT);

@@ -1650,7 +1650,7 @@ struct SteppedCase
     void step()
     {
         integrator.step(particles, state, runTime.maxDeltaT(state.value), true, 0);
-        runTime.stepDone(state.value, state.index);
+        runTime.stepDone(state.value, state.index, false);
     }
 };
 
@@ -2022,9 +2022,10 @@ TEST(SolverRun, stopAtWriteNowEditedAtRunTimeWritesAndStops)
 
 class SolverSignal : public ::testing::TestWithParam<int> {};
 
-// SIGINT or SIGTERM to a running solver: the current time is written whole,
-// the log says why, the exit is clean (0); a restart from that folder ends
-// with the bits of the uninterrupted run.
+// SIGINT or SIGTERM to a running solver: the time it stops at (the first
+// step after the signal that a restart repeats) is written whole, the log
+// says why, the exit is clean (0); a restart from that folder ends with the
+// bits of the uninterrupted run.
 TEST_P(SolverSignal, writesTheCurrentTimeAndStopsCleanly)
 {
     const int sig = GetParam();
@@ -2052,18 +2053,20 @@ TEST_P(SolverSignal, writesTheCurrentTimeAndStopsCleanly)
     EXPECT_GT(s.value, 0.01);
     EXPECT_TRUE(temporaries(c).empty()) << joined(temporaries(c));
 
-    // Restart from the signal's time to 0.03 against a run straight through.
+    // Restart from the signal's time to the second write after it against
+    // a run straight through.
+    char end[32];
+    std::snprintf(end, sizeof end, "%g", 0.01*(std::floor(s.value/0.01 + 1e-6) + 2));
     const fs::path whole = hydrostatic("signal-" + name + "-whole");
     giveSoundSpeed(whole, "15");
-    setEntry(controlDict(whole), "endTime", "0.03");
-    if (s.value >= 0.03) GTEST_SKIP() << "the signal came late (t = " << s.value << ")";
-    setEntry(controlDict(c), "endTime", "0.03");
+    setEntry(controlDict(whole), "endTime", end);
+    setEntry(controlDict(c), "endTime", end);
     const Result resumed = run("gearSPHFoam", c);
     ASSERT_TRUE(resumed.ok()) << describe(resumed);
     EXPECT_NE(resumed.log.find("Starting from time " + last), std::string::npos) << resumed.log;
     const Result straight = run("gearSPHFoam", whole);
     ASSERT_TRUE(straight.ok()) << describe(straight);
-    EXPECT_EQ(compareFolders(whole/"0.03", c/"0.03"), "");
+    EXPECT_EQ(compareFolders(whole/end, c/end), "");
 }
 
 INSTANTIATE_TEST_SUITE_P(SolverRun, SolverSignal, ::testing::Values(SIGINT, SIGTERM),
@@ -2093,6 +2096,42 @@ TEST(SolverRun, aSignalWhileSettlingStopsWithTheStartFolderUntouched)
     EXPECT_EQ(log.find("Starting time loop"), std::string::npos) << log;
     EXPECT_EQ(joined(timeNames(c)), "0");
     EXPECT_EQ(compareFolders(before, c/"0"), "");
+}
+
+// The stop a signal asks for is made at a step whose state a restart
+// repeats: on turning, heated gears with heat every third step, the
+// restart from it ends with the bits of the run straight through. (Stopped
+// at once, the write brought heat up to a time the run never did, and the
+// restart sorted where the run had kept its neighbour lists.)
+TEST(SolverRun, aRestartFromASignalsStopRepeatsTheRunExactly)
+{
+    const fs::path whole = gearPair("signalExact-whole"), pieces = gearPair("signalExact-pieces");
+    for (const fs::path& c : {whole, pieces})
+    {
+        giveSoundSpeed(c, "18");
+        setEntry(c/"system/sphDict", "heatInterval", "3");
+        setEntry(controlDict(c), "endTime", "0.1");
+        setEntry(controlDict(c), "writeInterval", "0.1");
+    }
+    Process p("gearSPHFoam", {"-case", pieces.string()}, scratch()/"signalExact.log");
+    ASSERT_TRUE(p.waitFor([&] { return p.log().find("Starting time loop") != std::string::npos; }))
+        << p.log();
+    std::this_thread::sleep_for(300ms);
+    p.signal(SIGINT);
+    const int status = p.wait();
+    const std::string log = p.log();
+    ASSERT_TRUE(test::succeeded(status)) << log;
+    ASSERT_NE(log.find("a restart from it repeats the uninterrupted run exactly"), std::string::npos)
+        << log;
+    const std::string last = endTimeName(log);
+    ASSERT_NE(last, "0.1") << "the run ended before the signal came:\n" << log;
+
+    const Result resumed = run("gearSPHFoam", pieces);
+    ASSERT_TRUE(resumed.ok()) << describe(resumed);
+    EXPECT_NE(resumed.log.find("Starting from time " + last), std::string::npos) << resumed.log;
+    const Result straight = run("gearSPHFoam", whole);
+    ASSERT_TRUE(straight.ok()) << describe(straight);
+    EXPECT_EQ(compareFolders(whole/"0.1", pieces/"0.1"), "");
 }
 
 TEST(SolverRun, aSecondSignalStopsAtOnceAndLeavesOnlyWholeFolders)

@@ -312,7 +312,7 @@ int main(int argc, char* argv[])
                 + runTime.timeName(state.value) + " to be looked at, is at or near the bound already: "
                 "remove it, or startFrom latestTime takes it");
         };
-        std::cout << "\nStarting time loop\n\n";
+        std::cout << "\nStarting time loop\n" << std::endl;
         while (runTime.running())
         {
             double dt = 0;
@@ -323,7 +323,8 @@ int main(int argc, char* argv[])
             {
                 dt = integrator.step(particles, state, runTime.maxDeltaT(state.value),
                                      runTime.control().adjustTimeStep, runTime.control().deltaT);
-                runTime.stepDone(state.value, state.index);
+                runTime.stepDone(state.value, state.index,
+                                 runTime.stopPending() && integrator.restartRepeatsFrom(particles, state));
                 // The outputs of a write step see the temperatures written.
                 if (runTime.writeTime())
                 {
