@@ -313,6 +313,15 @@ std::vector<Gear> readGears(const Dictionary& gearDict)
             {
                 d.fail("teeth", "'teeth' must be a positive whole number, got " + std::to_string(p.teeth));
             }
+            // The outline holds some 140 points a tooth, made when it is read:
+            // 10^5 teeth took 10 s and 440 MB, 2^31 ran out of memory.
+            constexpr int mostTeeth = 10000;
+            if (p.teeth > mostTeeth)
+            {
+                d.fail("teeth", "'teeth' " + std::to_string(p.teeth) + " is more than gearSPH's "
+                       + std::to_string(mostTeeth) + " (each tooth's outline is made point by point)",
+                       "is it a gear's tooth count? Spur gears have tens to a few hundred");
+            }
             if (partner)
             {
                 p.module = d.found("module") ? d.getPositive("module")       // [m]

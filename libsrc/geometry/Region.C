@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace gearSPH
@@ -29,9 +30,12 @@ std::string vec(const Vector2& v)
 }
 
 // Cells of dx in length: 0 if less than half a cell, -1 if not a whole
-// number of cells (to the tolerance).
+// number of cells (to the tolerance), tooManyCells past what a lattice
+// side counts (an int).
+constexpr long tooManyCells = -2;
 long cellsOf(double length, double dx)
 {
+    if (!(length/dx < std::numeric_limits<int>::max())) return tooManyCells;
     const long n = std::lround(length/dx);
     if (n < 1) return 0;
     if (std::abs(n*dx - length) > wholeTolerance*length) return -1;
@@ -106,6 +110,11 @@ void readBox(const Dictionary& d, Region& r, double dx)
                    + " (max - min), less than dx = " + str(dx, 6) + " m",
                    "make each side a whole number of dx, e.g. max " + vec(nearest));
         }
+        if (n[a] == tooManyCells)
+        {
+            d.fail("max", "the box is " + str(size/dx, 3) + " dx in " + axis + " (max - min), more "
+                   "particles than a lattice side holds (2^31)", "raise dx in system/particleGenDict");
+        }
         if (n[a] < 0)
         {
             const double cells = std::round(size/dx);
@@ -146,6 +155,11 @@ void readAnnulus(const Dictionary& d, Region& r, double dx)
         d.fail("outerRadius", "the annulus holds no particle: it is " + str(thickness, 6)
                + " m thick (outerRadius - innerRadius), less than dx = " + str(dx, 6) + " m",
                "make it a whole number of dx thick, e.g. outerRadius " + str(r.innerRadius + dx));
+    }
+    if (n == tooManyCells)
+    {
+        d.fail("outerRadius", "the annulus is " + str(thickness/dx, 3) + " dx thick (outerRadius - "
+               "innerRadius), more rings than a lattice holds (2^31)", "raise dx in system/particleGenDict");
     }
     if (n < 0)
     {

@@ -3,6 +3,17 @@
 namespace gearSPH
 {
 
+double SphParameters::readHOverDx(const Dictionary& sphDict)
+{
+    const double hOverDx = sphDict.getOrDefault<double>("hOverDx", SphParameters{}.hOverDx);
+    if (!(hOverDx >= 1.0 && hOverDx <= 3.0))
+    {
+        sphDict.fail("hOverDx", "hOverDx must lie in [1, 3]",
+            "the paper found 0.8 unstable and 1.2 as accurate as 2.0 at half the cost");
+    }
+    return hOverDx;
+}
+
 SphParameters SphParameters::read(const std::filesystem::path& file)
 {
     const Dictionary dict = Dictionary::read(file);
@@ -10,12 +21,7 @@ SphParameters SphParameters::read(const std::filesystem::path& file)
     const std::string kernel = dict.getWordOrDefault(
         "kernel", {"WendlandC2", "cubicSpline"}, "WendlandC2");
     s.kernel = kernel == "cubicSpline" ? KernelType::cubicSpline : KernelType::wendlandC2;
-    s.hOverDx = dict.getOrDefault<double>("hOverDx", s.hOverDx);
-    if (s.hOverDx < 1.0 || s.hOverDx > 3.0)
-    {
-        dict.fail("hOverDx", "hOverDx must lie in [1, 3]",
-            "the paper found 0.8 unstable and 1.2 as accurate as 2.0 at half the cost");
-    }
+    s.hOverDx = readHOverDx(dict);
     s.viscousForm = dict.getWordOrDefault("viscousForm", {"Morris", "strainRate"}, "Morris") == "strainRate"
                   ? ViscousForm::strainRate : ViscousForm::Morris;
     s.continuityAtMidpoint = dict.getWordOrDefault("continuity", {"midpoint", "endOfDrift"}, "midpoint")

@@ -91,6 +91,8 @@ struct SphParameters
     Periodicity periodicity;
 
     static SphParameters read(const std::filesystem::path& sphDict);
+    // sphDict's hOverDx (default 1.2), checked: particleGen lays the walls by it.
+    static double readHOverDx(const Dictionary& sphDict);
 };
 
 }  // namespace gearSPH

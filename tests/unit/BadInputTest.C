@@ -340,6 +340,18 @@ std::vector<BadCase> badCases()
     {"particleGenDictDxChangedSlightlyAfterParticleGen", Base::tank, "gearSPHFoam", set(gen, "dx", "1.05e-2"), {},
      sph, {"means 3 layers at y = -0.00525 ... -0.02625 m", "run particleGen again"}},
 
+    // Sizes no memory holds: a dx of 1e-12 m ran for minutes, a tank 10^12 m
+    // wide failed in vector::reserve, 2^31 teeth ran out of memory.
+    {"particleGenDictDxTooFine", Base::gears, "particleGen", set(gen, "dx", "1e-12"), {}, gen,
+     {"dx = 1e-12 m makes up to", "more than this machine's", "raise dx"}},
+    {"particleGenDictTankTooWide", Base::tank, "particleGen", set(gen, "tank/width", "1e12"), {}, gen,
+     {"particles (tank", "more than this machine's"}},
+    {"gearDictTooManyTeeth", Base::gears, "particleGen", set(gd, "gears/wheel/teeth", "2147483647"), {},
+     gd, {"'teeth' 2147483647 is more than gearSPH's 10000"}},
+    // particleGen checks hOverDx as the solver does (1e5 ran without end).
+    {"sphDictHOverDxOutOfRangeInParticleGen", Base::tank, "particleGen", set(sph, "hOverDx", "1e5"), {},
+     sph, {"hOverDx must lie in [1, 3]"}},
+
     // ---------------------------------------------------- constant/g
     {"gMissing", Base::tank, "gearSPHFoam", remove(g), {}, g, {"cannot open", "no such file"}},
     {"gScalarValue", Base::tank, "gearSPHFoam", set(g, "value", "9.81"), {}, g,

@@ -46,6 +46,7 @@
 #include "sph/Equations.H"
 #include "sph/Material.H"
 #include "sph/ParticlePacking.H"
+#include "sph/SphParameters.H"
 
 #include <cmath>
 #include <cstdio>
@@ -57,6 +58,8 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 using namespace gearSPH;
 
@@ -169,6 +172,45 @@ SourceLocation placeOf(const Dictionary& gearDict, const Gear& g)
     return d.where(g.name);
 }
 
+// The particles these settings make, at most (the tank with its walls, the
+// regions, the gears' tip discs and the jet column, each of dx^2 a
+// particle), against what this machine's memory holds in the solver (under
+// 1 KiB a particle): refused before any is made. A dx of 1e-12 m ran for
+// minutes, a tank 10^12 m wide failed in vector::reserve.
+void refuseMoreParticlesThanMemory(const Layout& layout, int wallLayers, const std::vector<Gear>& gears,
+                                   const std::optional<Jet>& jet, const Dictionary& genDict)
+{
+    const double dx = layout.dx;
+    std::map<std::string, double> area;  // [m^2] by what fills it
+    if (layout.tank)
+    {
+        const double wall = wallLayers*dx;
+        area["tank"] = (layout.width + 2*wall)*(layout.height + wall);
+    }
+    for (const Region& r : layout.regions)
+    {
+        area["regions"] += r.shape == RegionShape::box
+            ? (r.max[0] - r.min[0])*(r.max[1] - r.min[1])
+            : pi*(r.outerRadius*r.outerRadius - r.innerRadius*r.innerRadius);
+    }
+    for (const Gear& g : gears) area["gears"] += pi*g.shape.tipRadius()*g.shape.tipRadius();
+    if (jet) area["jet"] = jet->width*jet->length;
+    double particles = 0;
+    std::string parts;
+    for (const auto& [what, a] : area)
+    {
+        particles += a/(dx*dx);
+        parts += (parts.empty() ? "" : ", ") + what + " " + str(a/(dx*dx), 3);
+    }
+    const double memory = static_cast<double>(::sysconf(_SC_PHYS_PAGES))*::sysconf(_SC_PAGE_SIZE);
+    const double most = memory/1024;
+    if (!(particles > most)) return;
+    genDict.fail("dx", "dx = " + str(dx) + " m makes up to " + str(particles, 3) + " particles ("
+                 + parts + "): more than this machine's " + str(memory/(1u << 30), 3)
+                 + " GiB of memory holds in the solver, about " + str(most, 3) + " at 1 KiB each",
+                 "raise dx (the count goes as 1/dx^2), or make the tank, regions or gears smaller");
+}
+
 void checkGears(const std::vector<Gear>& gears, const Layout& layout,
                 const Dictionary& genDict, const Dictionary& gearDict)
 {
@@ -266,14 +308,14 @@ int main(int argc, char* argv[])
         const Layout layout = readLayout(genDict, fs::exists(run->system("jetDict")));
         const double dx = layout.dx;
 
-        // Only hOverDx: the rest of sphDict belongs to the solver.
-        double hOverDx = 1.2;
+        // Only hOverDx (the walls' depth, read as the solver reads it) and c0
+        // (a region's pressure): the rest of sphDict belongs to the solver.
+        double hOverDx = SphParameters{}.hOverDx;
         std::optional<Dictionary> sphDict;
         if (fs::exists(run->system("sphDict")))
         {
             sphDict = Dictionary::read(run->system("sphDict"));
-            hOverDx = sphDict->getOrDefault<double>("hOverDx", 1.2);   // [-] h/dx
-            if (!(hOverDx > 0)) sphDict->fail("hOverDx", "'hOverDx' must be positive, got " + str(hOverDx));
+            hOverDx = SphParameters::readHOverDx(*sphDict);
         }
         const int layers = wallLayers(hOverDx);
 
@@ -325,6 +367,8 @@ int main(int argc, char* argv[])
                               "make length at least inletRows x dx = " + str(jet->inletRows*dx) + " m");
             }
         }
+
+        refuseMoreParticlesThanMemory(layout, layers, gears, jet, genDict);
 
         WriteOptions writeOptions;
         if (fs::exists(run->system("controlDict")))
