@@ -332,6 +332,17 @@ void RunTime::reread(double t)
         }
         fresh.startFrom = control_.startFrom;
         fresh.startTime = control_.startTime;
+        // The run-time outputs are made once, at the start, from functions.
+        const auto functionsTree = [](const ControlDict& c)
+        {
+            return c.functions ? c.functions->tree() : boost::property_tree::ptree();
+        };
+        if (functionsTree(fresh) != functionsTree(control_))
+        {
+            changes << "    functions: changed; used at the next start, not by this run (its "
+                       "run-time outputs keep the settings they started with)\n";
+        }
+        fresh.functions = control_.functions;
         // A precision raised to keep time names apart stays raised.
         fresh.timePrecision = std::max(fresh.timePrecision, control_.timePrecision);
         if (fresh.endTime <= t)

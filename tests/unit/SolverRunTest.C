@@ -2018,6 +2018,27 @@ TEST(SolverRun, stopAtWriteNowEditedAtRunTimeWritesAndStops)
     EXPECT_NE(resumed.log.find("End: end time reached"), std::string::npos) << resumed.log;
 }
 
+// The run-time outputs are made at the start: an edit of functions while
+// the run goes on is logged as kept for the next start, not ignored
+// without a word.
+TEST(SolverRun, functionsEditedAtRunTimeAreLoggedAsForTheNextStart)
+{
+    const fs::path c = hydrostatic("functionsEdited");
+    giveSoundSpeed(c, "15");
+    setEntry(controlDict(c), "endTime", "10");
+    Process p("gearSPHFoam", {"-case", c.string()}, scratch()/"functionsEdited.log");
+    ASSERT_TRUE(p.waitFor([&] { return hasTimeAfter(c, 0); })) << p.log();
+    setEntry(controlDict(c), "functions/load/type", "wallForces");
+    ASSERT_TRUE(p.waitFor([&] { return p.log().find("functions: changed") != std::string::npos; }, 10s))
+        << p.log();
+    setEntry(controlDict(c), "stopAt", "writeNow");
+    const int status = p.wait();
+    const std::string log = p.log();
+    ASSERT_TRUE(test::succeeded(status)) << log;
+    EXPECT_NE(log.find("functions: changed; used at the next start, not by this run"), std::string::npos)
+        << log;
+}
+
 // ------------------------------------------------------------ faults
 
 class SolverSignal : public ::testing::TestWithParam<int> {};

@@ -281,7 +281,6 @@ int main(int argc, char* argv[])
         const long indexStart = state.index;
         std::string lastWritten;  // by this run
         const long buildsStart = integrator.timings().neighbourBuilds;
-        const double tEnd = runTime.control().endTime;
         double particleSteps = 0;
         // Outside the steps: the time folders, the run-time outputs and,
         // for a write, heat brought up to date (heatInterval).
@@ -375,6 +374,8 @@ int main(int argc, char* argv[])
             if (runTime.writeTime() || !runTime.running() || wall - lastReport >= 2.0)
             {
                 lastReport = wall;
+                // endTime as it stands (controlDict may have been edited).
+                const double tEnd = runTime.control().endTime;
                 const double done = (state.value - tStart)/std::max(1e-300, tEnd - tStart);
                 std::printf("Time = %s  (%.1f %%, about %s left)\n",
                     runTime.timeName(state.value).c_str(), 100*done,
