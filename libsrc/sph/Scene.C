@@ -92,6 +92,7 @@ Scene Scene::read(const Case& run)
 {
     Scene scene;
     scene.sph = SphParameters::read(run.system("sphDict"));
+    scene.defaultsUsed = scene.sph.defaultsUsed;
     scene.oil = Material::read(run.constant("oilProperties"), true);
     {
         const Dictionary g = Dictionary::read(run.constant("g"));
@@ -113,7 +114,9 @@ Scene Scene::read(const Case& run)
     }
     if (std::filesystem::exists(run.system("gearDict")))
     {
-        scene.gears = readGears(Dictionary::read(run.system("gearDict")));
+        const Dictionary gearDict = Dictionary::read(run.system("gearDict"));
+        scene.gears = readGears(gearDict);
+        for (std::string& line : gearDict.defaultsUsed()) scene.defaultsUsed.push_back(std::move(line));
         if (!scene.gears.empty())
         {
             scene.gearMaterial = Material::read(run.constant("gearProperties"), false);
@@ -133,7 +136,9 @@ Scene Scene::read(const Case& run)
     }
     if (std::filesystem::exists(run.system("jetDict")))
     {
-        scene.jet = readJet(Dictionary::read(run.system("jetDict")));
+        const Dictionary jetDict = Dictionary::read(run.system("jetDict"));
+        scene.jet = readJet(jetDict);
+        for (std::string& line : jetDict.defaultsUsed()) scene.defaultsUsed.push_back(std::move(line));
     }
     return scene;
 }

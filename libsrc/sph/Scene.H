@@ -54,6 +54,9 @@ struct Scene
     std::vector<Gear> gears;
     std::optional<Jet> jet;
     std::optional<Tank> tank;
+    // "file: key value" for every entry of sphDict, gearDict and jetDict not
+    // given (its default taken), for the log.
+    std::vector<std::string> defaultsUsed;
 
     static Scene read(const Case& run);
 

@@ -106,6 +106,7 @@ SphParameters SphParameters::read(const std::filesystem::path& file)
         domain.rejectUnknownKeys();
     }
     dict.rejectUnknownKeys();
+    s.defaultsUsed = dict.defaultsUsed();
     return s;
 }
 

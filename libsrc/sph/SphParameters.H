@@ -7,6 +7,8 @@
 
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace gearSPH
 {
@@ -89,6 +91,9 @@ struct SphParameters
     // removed and counted; periodic directions wrap.
     std::optional<Vector2> domainMin, domainMax;
     Periodicity periodicity;
+
+    // "sphDict: key value" for every entry not given (its default taken).
+    std::vector<std::string> defaultsUsed;
 
     static SphParameters read(const std::filesystem::path& sphDict);
     // sphDict's hOverDx (default 1.2), checked: particleGen lays the walls by it.

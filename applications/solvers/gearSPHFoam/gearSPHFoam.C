@@ -185,6 +185,13 @@ int main(int argc, char* argv[])
 
         LeapFrog integrator(scene, particles, state);
         std::cout << integrator.c0Reason() << "\n";
+        std::vector<std::string> defaults = runTime.control().defaultsUsed;
+        defaults.insert(defaults.end(), scene.defaultsUsed.begin(), scene.defaultsUsed.end());
+        if (!defaults.empty())
+        {
+            std::cout << "Defaults taken for entries not given:\n";
+            for (const std::string& line : defaults) std::cout << "    " << line << "\n";
+        }
         std::printf("Domain (%g %g) to (%g %g) m: fluid leaving it is removed and counted\n",
             integrator.domainMin()[0], integrator.domainMin()[1],
             integrator.domainMax()[0], integrator.domainMax()[1]);
