@@ -93,6 +93,8 @@ const char* const wallReturnedKey = "returnedFromWalls";
 const char* const deepestWallReturnKey = "deepestReturnFromWalls";
 // The largest fluid acceleration of the last step, for the force limit.
 const char* const maxAccelerationKey = "maxAcceleration";
+const char* const largestVariationKey = "density.largestVariation";
+const char* const largestCompressionKey = "density.largestCompression";
 // Time since heat was last advanced (sphDict heatInterval > 1).
 const char* const heatElapsedKey = "heat.elapsed";
 
@@ -1492,6 +1494,13 @@ std::vector<FluidReturn> fluidReturns(const TimeState& state)
     return found;
 }
 
+std::optional<DensityExtremes> densityExtremes(const TimeState& state)
+{
+    const auto variation = state.extra.find(largestVariationKey);
+    if (variation == state.extra.end()) return std::nullopt;
+    return DensityExtremes{variation->second, state.extra.at(largestCompressionKey)};
+}
+
 std::vector<FluidRemoval> fluidRemovals(const TimeState& state)
 {
     std::vector<FluidRemoval> found;
@@ -2013,6 +2022,13 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     const auto kept = state.extra.find(maxAccelerationKey);
     double dt = chooseDeltaT(particles, maxDeltaT, kept == state.extra.end() ? 0 : kept->second);
     if (!adjustTimeStep) dt = std::min(fixedDeltaT, maxDeltaT);
+    if (settling_.empty())
+    {
+        double& variation = state.entry(largestVariationKey);
+        double& compression = state.entry(largestCompressionKey);
+        variation = std::max(variation, diagnostics_.maxDensityVariation);
+        compression = std::max(compression, diagnostics_.maxCompression);
+    }
 
     // Symplectic Euler (the paper's leap-frog with rho, v and T half a step
     // from x): density first, then velocity from the new pressure, then

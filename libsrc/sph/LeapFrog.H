@@ -90,6 +90,15 @@ struct FluidReturn
 };
 std::vector<FluidReturn> fluidReturns(const TimeState& state);
 
+// The fluid's largest density variation and compression at any step's start
+// since t = 0 (the time state's; the writes see a few steps of many).
+struct DensityExtremes
+{
+    double variation = 0;    // max |rho/rho0 - 1|
+    double compression = 0;  // max rho/rho0 - 1
+};
+std::optional<DensityExtremes> densityExtremes(const TimeState& state);
+
 // Fluid removed since t = 0 other than by leaving the domain (from the time
 // state's counters), one entry per reason that removed any.
 struct FluidRemoval

@@ -2212,6 +2212,8 @@ TEST(SolverRun, sigkillNeverLeavesAHalfWrittenTimeFolder)
     }
     std::cout << "[          ] " << runs << " runs killed, " << killedMidWrite
               << " of them during a write or purge (seed " << seed << ")\n";
+    // Kills that all landed between writes would test the folders only.
+    EXPECT_GE(killedMidWrite, 1) << "no kill of " << runs << " landed during a write (seed " << seed << ")";
 
     // Resumes from the newest whole folder and ends, clearing what the
     // kills left.

@@ -5,6 +5,7 @@
 #include "case/TimeDirectory.H"
 #include "dictionary/FatalError.H"
 #include "particles/FieldIO.H"
+#include "sph/LeapFrog.H"
 
 #include <cstdio>
 #include <filesystem>
@@ -63,6 +64,37 @@ inline std::vector<TimeDirectory> requireTimes(const std::filesystem::path& case
         throw FatalError("the run in " + caseDir.string() + " wrote no time folder after 0");
     }
     return times;
+}
+
+// What the run's time state at `time` (gearSPHFoam's, t > 0) says of
+// every step since t = 0, where the writes see only a few:
+//   - the deepest a fluid particle was put back out of a solid (gears, tank
+//     walls) is within a tenth of dx (the hard cases reach 0.011 dx): the
+//     writes find none inside, as the put-back runs every step;
+//   - the largest max |rho/rho0 - 1| at a step's start, and its largest
+//     compression, noted: the solver stops on compression past
+//     maxDensityVariation, and expansion (splash fragments) it does not
+//     bound (the 100x hard cases reach 5.2-5.3 % between writes).
+inline void checkEveryStepSinceStart(ValidationReport& report, const TimeDirectory& time, double dx)
+{
+    TimeState state;
+    readTimeFolder(time.path, &state);
+    for (const FluidReturn& r : fluidReturns(state))
+    {
+        report.check("deepest fluid put back out of the " + std::string(r.solids) + " since t = 0 ["
+                     "dx] (" + std::to_string(static_cast<long>(r.count)) + " put back)",
+                     r.deepest/dx, 0.1);
+    }
+    const std::optional<DensityExtremes> d = densityExtremes(state);
+    if (!d)
+    {
+        throw FatalError(time.path.string() + "/uniform/time holds no largest density variation "
+                         "since t = 0 (written by gearSPHFoam)");
+    }
+    char text[200];
+    std::snprintf(text, sizeof text, "at every step's start since t = 0: max |rho/rho0 - 1| %.4g, "
+                  "compressed %.4g", d->variation, d->compression);
+    report.note(text);
 }
 
 }  // namespace gearSPH

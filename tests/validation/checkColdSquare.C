@@ -64,10 +64,12 @@ int main(int argc, char* argv[])
         // The centre: the mean of the fluid particles within dx of it (the
         // four around it on an even lattice), against the exact mean there.
         double worst = 0;
+        int compared = 0;
         for (std::size_t k = 1; k < times.size(); ++k)
         {
             const double Fo = alpha*(times[k].value - times.front().value)/(L*L);
             if (Fo > 0.2 + 1e-9) continue;
+            ++compared;
             const ParticleSet p = readTimeFolder(times[k].path);
             double sum = 0, exact = 0;
             int n = 0;
@@ -86,6 +88,7 @@ int main(int argc, char* argv[])
                         + ", exact " + std::to_string(exact/n));
             worst = std::max(worst, error);
         }
+        if (compared == 0) throw FatalError("no write after the start with Fo <= 0.2: nothing to compare");
         report.check("centre theta error, Fo <= 0.2", worst, 0.01);
         return report.finish();
     });

@@ -88,6 +88,7 @@ int main(int argc, char* argv[])
         report.note(text);
         report.check("max |Z - Z_exp|/Z_exp for 1 <= T <= 3", worst, 0.15);
         report.check("max (Z - (1 + 2T)) (ideal-fluid limit)", std::max(0.0, beyondIdeal), 0);
+        checkEveryStepSinceStart(report, times.back(), scene.dx);
         return report.finish();
     });
 }

@@ -46,9 +46,10 @@ int main(int argc, char* argv[])
         }
         double M = 0;
         const double eLast = kinetic(last, &M);
-        report.note("H = " + std::to_string(H) + " m, t sqrt(g/H) = "
-            + std::to_string(times.back().value*std::sqrt(g/H)) + ", "
+        const double tau = times.back().value*std::sqrt(g/H);
+        report.note("H = " + std::to_string(H) + " m, t sqrt(g/H) = " + std::to_string(tau) + ", "
             + std::to_string(last.count(Kind::fluid)) + " fluid particles");
+        report.check("99 - t sqrt(g/H) at the last write (run to about 100)", 99 - tau, 0);
 
         // Pressure against depth, in bins one dx high, below the top 2h.
         std::map<long, std::pair<double, int>> bins;
@@ -61,13 +62,20 @@ int main(int argc, char* argv[])
             bin.first += last.p[i];
             bin.second += 1;
         }
-        double worst = 0;
+        if (bins.empty()) throw FatalError("no fluid below the top 2h at time " + times.back().name);
+        double worst = 0, worstLocal = 0;
         for (const auto& [k, bin] : bins)
         {
             const double y = (k + 0.5)*dx;
             const double exact = rho0*g*(H - y);
-            worst = std::max(worst, std::abs(bin.first/bin.second - exact)/(rho0*g*H));
+            const double error = std::abs(bin.first/bin.second - exact);
+            worst = std::max(worst, error/(rho0*g*H));
+            worstLocal = std::max(worstLocal, error/exact);
         }
+        // Of the local pressure the error is larger near the top (kernel
+        // truncation at the surface), so it is reported, not asserted.
+        report.note("max |p - rho g (H - y)|/(rho g (H - y)) over the same bins: "
+                    + std::to_string(worstLocal));
         report.check("max |p - rho g (H - y)|/(rho g H) over depth bins", worst, 0.02);
         report.check("kinetic energy/(M g H) at the end", eLast/(M*g*H), 1e-4);
 
@@ -104,6 +112,7 @@ int main(int argc, char* argv[])
             behind += last.kind[i] == Kind::fluid && scene.tank && scene.tank->behindWall(last.x[i]);
         }
         report.check("fluid particles behind a wall", double(behind), 0);
+        checkEveryStepSinceStart(report, times.back(), dx);
         return report.finish();
     });
 }

@@ -88,6 +88,7 @@ int main(int argc, char* argv[])
         report.check("fluid balance at every write: |t=0 + inserted - removed - present|",
                      worstImbalance, 0);
         report.check("fluid particles inside the gear, over all writes", static_cast<double>(inside), 0);
+        checkEveryStepSinceStart(report, times.back(), scene.dx);
         if (jet.speed >= 2*vTip*(1 - 1e-3))
         {
             report.check("deepest fluid above the root circle / dx (reaches the root)",

@@ -1,10 +1,13 @@
 // Hard cases (issue "Robustness"): a run that reached its end time is
 // checked at every write for
-//   - finite positions, velocities, densities, pressures and temperatures;
+//   - finite positions, velocities, densities, pressures and temperatures
+//     (reading refuses a field that is not: the checker then fails);
 //   - no fluid particle inside a gear or behind a tank wall;
 //   - max |rho/rho0 - 1| of the fluid within the case's maxDensityVariation;
 //   - every fluid particle accounted for: at t = 0 + inserted - removed -
-//     present = 0 (particles leaving the domain are counted, never lost).
+//     present = 0 (particles leaving the domain are counted, never lost);
+// and, from the time state, at every step since t = 0 for no fluid put
+// back out of a solid from deeper than dx/10 (its density noted).
 
 #include "ValidationReport.H"
 
@@ -29,7 +32,7 @@ int main(int argc, char* argv[])
 
         std::vector<GearSolid> solids;
         for (const Gear& gear : scene.gears) solids.emplace_back(gear, 4*scene.dx);
-        long notFinite = 0, insideGears = 0, behindWalls = 0;
+        long insideGears = 0, behindWalls = 0;
         double worstDensity = 0, worstImbalance = 0, removed = 0, inserted = 0;
         for (const TimeDirectory& time : times)
         {
@@ -37,9 +40,6 @@ int main(int argc, char* argv[])
             const ParticleSet p = readTimeFolder(time.path, &state);
             for (std::size_t i = 0; i < p.size(); ++i)
             {
-                const bool finite = p.x[i].allFinite() && p.v[i].allFinite() && std::isfinite(p.rho[i])
-                                 && std::isfinite(p.p[i]) && std::isfinite(p.T[i]);
-                notFinite += !finite;
                 if (p.kind[i] != Kind::fluid) continue;
                 worstDensity = std::max(worstDensity, std::abs(p.rho[i]/scene.oil.rho - 1));
                 for (const GearSolid& solid : solids) insideGears += solid.contains(p.x[i], time.value);
@@ -65,11 +65,11 @@ int main(int argc, char* argv[])
         report.note(text);
         report.check("max |rho/rho0 - 1| of the fluid over all writes", worstDensity,
                      scene.sph.maxDensityVariation);
-        report.check("particles with a non-finite field", static_cast<double>(notFinite), 0);
         report.check("fluid particles inside a gear, over all writes", static_cast<double>(insideGears), 0);
         report.check("fluid particles behind a tank wall, over all writes",
                      static_cast<double>(behindWalls), 0);
         report.check("fluid balance: |t=0 + inserted - removed - present|", worstImbalance, 0);
+        checkEveryStepSinceStart(report, times.back(), scene.dx);
         return report.finish();
     });
 }

@@ -91,6 +91,11 @@ void writeState(const Case& run, const RunTime& runTime, ParticleSet& particles,
         std::cout << "; " << r.reason << " since t = 0: " << r.count;
     }
     std::cout << "\n";
+    if (const std::optional<DensityExtremes> d = densityExtremes(state))
+    {
+        std::printf("    density at the steps since t = 0: largest max |rho/rho0 - 1| %.3g (compressed %.3g)\n",
+                    d->variation, d->compression);
+    }
     if (const std::optional<FluidBalance> b = fluidBalance(particles, state))
     {
         std::printf("    fluid balance: %.0f at t = 0 + %.0f inserted - %.0f removed - %.0f present = %.0f\n",
