@@ -64,6 +64,18 @@ set(stabilityGears
   system/gearDict gears/pinion/module 8e-3
   system/gearDict gears/pinion/teeth 22
   system/sphDict settleTime 0.02)
+# The sanity check of validation.md: the pool at rest with the gears not
+# turning (c0 from the free fall alone), 0.2 s: below 1 % at every step,
+# nothing moves. The gears of the hard cases, the tutorial's settling.
+gearsph_validation(poolAtRest oilPool checkPoolAtRest validation 300
+  system/particleGenDict dx 4e-3
+  system/gearDict gears/wheel/module 8e-3
+  system/gearDict gears/wheel/teeth 30
+  system/gearDict gears/pinion/module 8e-3
+  system/gearDict gears/pinion/teeth 22
+  system/gearDict gears/wheel/speed 0
+  system/controlDict endTime 0.4
+  system/controlDict writeInterval 0.05)
 # The gears at 10x the paper's speed in the pool, ramped up over 0.01 s.
 # (Started suddenly the solver refuses them up front: SolverRunTest.)
 set(stabilityPool10x ${stabilityGears}
