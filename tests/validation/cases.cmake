@@ -22,7 +22,7 @@ gearsph_validation(steelOil validation/steelOil checkContact validation 300)
 gearsph_validation(coldSquare validation/coldSquare checkColdSquare validation 300)
 # Taylor-Green vortex (Re = 100, periodic) at 1/80 with particle shifting.
 gearsph_validation(taylorGreen validation/taylorGreen checkTaylorGreen validation 600)
-# The same at 1/40, where clumps open holes that look like free surfaces: 4.5 %.
+# The same at 1/40, where clumps open holes that look like free surfaces: 4.4 %.
 gearsph_validation(taylorGreenCoarse validation/taylorGreen checkTaylorGreen validation 300
   system/particleGenDict dx 0.025)
 # Taylor-Couette: a turning cylinder of gear particles inside a fixed wall,
