@@ -218,6 +218,11 @@ std::string displayPath(const std::filesystem::path& dir)
     return p.string();
 }
 
+std::string setAsideName(const std::string& timeName)
+{
+    return "." + timeName + ".old.writing";
+}
+
 std::vector<TimeDirectory> findTimes(const std::filesystem::path& caseDir)
 {
     std::vector<TimeDirectory> times;
@@ -228,21 +233,35 @@ std::vector<TimeDirectory> findTimes(const std::filesystem::path& caseDir)
         throw FatalError("cannot list the case folder " + caseDir.string()
                          + ": " + ec.message());
     }
-    for (const auto& entry : it)
+    // Listed first: a folder put back is renamed while the list is made.
+    std::vector<std::string> names;
+    for (const auto& entry : it) names.push_back(entry.path().filename().string());
+    const std::string setAside = setAsideName("").substr(1);  // ".old.writing"
+    for (std::string name : names)
     {
-        const std::string name = entry.path().filename().string();
         double value = 0;
+        if (name.size() > setAside.size() + 1 && name[0] == '.'
+            && name.compare(name.size() - setAside.size(), setAside.size(), setAside) == 0)
+        {
+            const std::string time = name.substr(1, name.size() - 1 - setAside.size());
+            std::error_code putBack;
+            if (parseTime(time, value) && !std::filesystem::exists(caseDir/time, putBack) && !putBack)
+            {
+                std::filesystem::rename(caseDir/name, caseDir/time, putBack);
+                if (!putBack) name = time;
+            }
+        }
         // Hidden names are folders being written (FieldIO's ".0.1.writing").
         if (name.empty() || name[0] == '.' || !parseTime(name, value))
         {
             continue;
         }
         std::error_code dirEc;
-        if (!entry.is_directory(dirEc))
+        if (!std::filesystem::is_directory(caseDir/name, dirEc))
         {
             continue;
         }
-        times.push_back({value, name, entry.path()});
+        times.push_back({value, name, caseDir/name});
     }
     std::sort(times.begin(), times.end(),
               [](const TimeDirectory& a, const TimeDirectory& b)

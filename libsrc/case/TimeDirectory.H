@@ -30,7 +30,13 @@ struct TimeDirectory
 // (dir as given when it cannot be made absolute).
 std::string displayPath(const std::filesystem::path& dir);
 
+// Where a write that cannot exchange folders in one step (FieldIO) puts the
+// time folder it replaces, before it renames the new one in: ".0.1.old.writing".
+std::string setAsideName(const std::string& timeName);
+
 // Every sub-folder of caseDir whose whole name is a number, sorted by value.
+// A time folder set aside by a write killed before the new one took its
+// place is put back first (it is the whole old time).
 // Folders being written (temporary names) are not times.
 std::vector<TimeDirectory> findTimes(const std::filesystem::path& caseDir);
 

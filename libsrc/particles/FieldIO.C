@@ -1,5 +1,6 @@
 #include "particles/FieldIO.H"
 
+#include "case/TimeDirectory.H"
 #include "dictionary/Dictionary.H"
 #include "dictionary/FatalError.H"
 
@@ -927,7 +928,7 @@ void writeTimeFolder(const fs::path& caseDir, const std::string& timeName,
 
     removeStaleTemporaries(caseDir);
     const fs::path temp = caseDir/("." + timeName + ".writing");
-    const fs::path aside = caseDir/("." + timeName + ".old.writing");
+    const fs::path aside = caseDir/setAsideName(timeName);
     try
     {
         fs::create_directories(temp/"uniform");

@@ -110,6 +110,25 @@ TEST(FindTimes, sortsNumericallyAndSkipsOtherFolders)
     EXPECT_EQ(times[3].path, c.dir/"0.1");
 }
 
+// A write that cannot exchange folders sets the old time aside, then
+// renames the new one in: killed between the two, the time was missing and
+// the next write removed the old one as stale. It is put back.
+TEST(FindTimes, putsBackATimeSetAsideByAKilledWrite)
+{
+    TempCase c;
+    fs::create_directories(c.dir/"0");
+    fs::create_directories(c.dir/setAsideName("0.5"));
+    std::ofstream(c.dir/setAsideName("0.5")/"U") << "the old time's field\n";
+    // Where the new folder took its place, the old one set aside is not a time.
+    fs::create_directories(c.dir/"0.7");
+    fs::create_directories(c.dir/setAsideName("0.7"));
+    const auto times = findTimes(c.dir);
+    EXPECT_EQ(names(times), (std::vector<std::string>{"0", "0.5", "0.7"}));
+    EXPECT_TRUE(fs::exists(c.dir/"0.5"/"U"));
+    EXPECT_FALSE(fs::exists(c.dir/setAsideName("0.5")));
+    EXPECT_TRUE(fs::exists(c.dir/setAsideName("0.7")));
+}
+
 TEST(FindTimes, isEmptyForACaseWithoutTimes)
 {
     TempCase c;
