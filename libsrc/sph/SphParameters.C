@@ -36,6 +36,11 @@ SphParameters SphParameters::read(const std::filesystem::path& file)
     s.backgroundPressure = dict.getOrDefault<double>("backgroundPressure", s.backgroundPressure);
     if (s.backgroundPressure < 0) dict.fail("backgroundPressure", "backgroundPressure must be >= 0");
     s.referenceVelocity = dict.getOrDefault<double>("referenceVelocity", s.referenceVelocity);
+    if (!(s.referenceVelocity >= 0))
+    {
+        dict.fail("referenceVelocity", "referenceVelocity must be >= 0 (a speed the c0 rule takes "
+                  "besides the scene's)");
+    }
     s.maxCo = dict.getOrDefault<double>("maxCo", s.maxCo);
     s.maxViscousNumber = dict.getOrDefault<double>("maxViscousNumber", s.maxViscousNumber);
     s.maxForceNumber = dict.getOrDefault<double>("maxForceNumber", s.maxForceNumber);

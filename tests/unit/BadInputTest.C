@@ -298,6 +298,8 @@ std::vector<BadCase> badCases()
      {"'heatTransfer' must be on/off"}},
     {"sphDictNegativeSoundSpeed", Base::tank, "gearSPHFoam", set(sph, "c0", "-3"), {}, sph,
      {"'c0' must be positive"}},
+    {"sphDictNegativeReferenceVelocity", Base::tank, "gearSPHFoam", set(sph, "referenceVelocity", "-1"),
+     {}, sph, {"referenceVelocity must be >= 0"}},
     {"sphDictCourantAboveOne", Base::tank, "gearSPHFoam", set(sph, "maxCo", "2"), {}, sph,
      {"maxCo must lie in (0, 1]"}},
     {"sphDictInvertedDomain", Base::tank, "gearSPHFoam",
