@@ -29,7 +29,9 @@ std::atomic<int> pendingSignal{0};
 extern "C" void requestStop(int signal)
 {
     pendingSignal = signal;
-    std::signal(signal, SIG_DFL);
+    // Either signal second: a SIGTERM after Ctrl-C too.
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
 }
 
 // A number as a message shows it: "0.5", not std::to_string's "0.500000".
@@ -82,6 +84,9 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
     // Ignored, a write to a closed pipe just fails.
     std::signal(SIGPIPE, SIG_IGN);
 
+    // The writer (this run) repairs what its own killed write left; the
+    // tools that only read the times leave it be.
+    putBackSetAsideTimes(run.dir());
     const std::vector<TimeDirectory> times = run.times();
     const std::filesystem::path controlDict = run.system("controlDict");
     if (times.empty())

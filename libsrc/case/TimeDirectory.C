@@ -223,6 +223,32 @@ std::string setAsideName(const std::string& timeName)
     return "." + timeName + ".old.writing";
 }
 
+void putBackSetAsideTimes(const std::filesystem::path& caseDir)
+{
+    std::error_code ec;
+    std::vector<std::string> names;  // listed first: the put-back renames
+    for (const auto& entry : std::filesystem::directory_iterator(caseDir, ec))
+    {
+        names.push_back(entry.path().filename().string());
+    }
+    const std::string setAside = setAsideName("").substr(1);  // ".old.writing"
+    for (const std::string& name : names)
+    {
+        if (name.size() <= setAside.size() + 1 || name[0] != '.'
+            || name.compare(name.size() - setAside.size(), setAside.size(), setAside) != 0)
+        {
+            continue;
+        }
+        const std::string time = name.substr(1, name.size() - 1 - setAside.size());
+        double value = 0;
+        std::error_code putBack;
+        if (parseTime(time, value) && !std::filesystem::exists(caseDir/time, putBack) && !putBack)
+        {
+            std::filesystem::rename(caseDir/name, caseDir/time, putBack);
+        }
+    }
+}
+
 std::vector<TimeDirectory> findTimes(const std::filesystem::path& caseDir)
 {
     std::vector<TimeDirectory> times;
@@ -233,35 +259,21 @@ std::vector<TimeDirectory> findTimes(const std::filesystem::path& caseDir)
         throw FatalError("cannot list the case folder " + caseDir.string()
                          + ": " + ec.message());
     }
-    // Listed first: a folder put back is renamed while the list is made.
-    std::vector<std::string> names;
-    for (const auto& entry : it) names.push_back(entry.path().filename().string());
-    const std::string setAside = setAsideName("").substr(1);  // ".old.writing"
-    for (std::string name : names)
+    for (const auto& entry : it)
     {
+        const std::string name = entry.path().filename().string();
         double value = 0;
-        if (name.size() > setAside.size() + 1 && name[0] == '.'
-            && name.compare(name.size() - setAside.size(), setAside.size(), setAside) == 0)
-        {
-            const std::string time = name.substr(1, name.size() - 1 - setAside.size());
-            std::error_code putBack;
-            if (parseTime(time, value) && !std::filesystem::exists(caseDir/time, putBack) && !putBack)
-            {
-                std::filesystem::rename(caseDir/name, caseDir/time, putBack);
-                if (!putBack) name = time;
-            }
-        }
         // Hidden names are folders being written (FieldIO's ".0.1.writing").
         if (name.empty() || name[0] == '.' || !parseTime(name, value))
         {
             continue;
         }
         std::error_code dirEc;
-        if (!std::filesystem::is_directory(caseDir/name, dirEc))
+        if (!entry.is_directory(dirEc))
         {
             continue;
         }
-        times.push_back({value, name, caseDir/name});
+        times.push_back({value, name, entry.path()});
     }
     std::sort(times.begin(), times.end(),
               [](const TimeDirectory& a, const TimeDirectory& b)

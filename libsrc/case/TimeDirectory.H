@@ -34,9 +34,13 @@ std::string displayPath(const std::filesystem::path& dir);
 // time folder it replaces, before it renames the new one in: ".0.1.old.writing".
 std::string setAsideName(const std::string& timeName);
 
-// Every sub-folder of caseDir whose whole name is a number, sorted by value.
 // A time folder set aside by a write killed before the new one took its
-// place is put back first (it is the whole old time).
+// place is put back (it is the whole old time): for the writer at its
+// start, never for tools that only read (the writer may be between its two
+// renames).
+void putBackSetAsideTimes(const std::filesystem::path& caseDir);
+
+// Every sub-folder of caseDir whose whole name is a number, sorted by value.
 // Folders being written (temporary names) are not times.
 std::vector<TimeDirectory> findTimes(const std::filesystem::path& caseDir);
 

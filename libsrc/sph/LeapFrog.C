@@ -1497,8 +1497,9 @@ std::vector<FluidReturn> fluidReturns(const TimeState& state)
 std::optional<DensityExtremes> densityExtremes(const TimeState& state)
 {
     const auto variation = state.extra.find(largestVariationKey);
-    if (variation == state.extra.end()) return std::nullopt;
-    return DensityExtremes{variation->second, state.extra.at(largestCompressionKey)};
+    const auto compression = state.extra.find(largestCompressionKey);
+    if (variation == state.extra.end() || compression == state.extra.end()) return std::nullopt;
+    return DensityExtremes{variation->second, compression->second};
 }
 
 std::vector<FluidRemoval> fluidRemovals(const TimeState& state)

@@ -347,7 +347,7 @@ std::vector<BadCase> badCases()
     {"particleGenDictDxTooFine", Base::gears, "particleGen", set(gen, "dx", "1e-12"), {}, gen,
      {"dx = 1e-12 m makes up to", "more than this machine's", "raise dx"}},
     {"particleGenDictTankTooWide", Base::tank, "particleGen", set(gen, "tank/width", "1e12"), {}, gen,
-     {"particles (tank", "more than this machine's"}},
+     {"particles (", "tank walls", "more than this machine's"}},
     {"gearDictTooManyTeeth", Base::gears, "particleGen", set(gd, "gears/wheel/teeth", "2147483647"), {},
      gd, {"'teeth' 2147483647 is more than gearSPH's 10000"}},
     // particleGen checks hOverDx as the solver does (1e5 ran without end).

@@ -2094,7 +2094,45 @@ INSTANTIATE_TEST_SUITE_P(SolverRun, SolverSignal, ::testing::Values(SIGINT, SIGT
     [](const ::testing::TestParamInfo<int>& info)
     { return std::string(info.param == SIGINT ? "SIGINT" : "SIGTERM"); });
 
-// Ctrl-C twice: the second stops at once; whatever is on disk reads.
+// A signal asks RunTime for a stop, made at the first step whose state a
+// restart repeats (restartRepeats) or, where none comes, after
+// RunTime::exactStopWait seconds, with what it was in the log.
+TEST(SolverRun, aStopWaitsForAStepARestartRepeatsButNotLongerThanTheExactStopWait)
+{
+    const fs::path c = hydrostatic("stopWait");
+    setEntry(controlDict(c), "endTime", "10");
+    const Case run(c);
+    {
+        std::ostringstream log;
+        RunTime runTime(run, ControlDict::read(c), false, log);
+        double t = 0.001;
+        std::raise(SIGINT);
+        runTime.stepDone(t, 1, false);
+        EXPECT_TRUE(runTime.running() && runTime.stopPending() && !runTime.writeTime()) << log.str();
+        t = 0.002;
+        runTime.stepDone(t, 2, false);
+        EXPECT_TRUE(runTime.running()) << log.str();
+        t = 0.003;
+        runTime.stepDone(t, 3, true);
+        EXPECT_TRUE(!runTime.running() && runTime.writeTime()) << log.str();
+        EXPECT_EQ(runTime.stopReason(), "SIGINT received");
+        EXPECT_NE(log.str().find("Stopping at t = 0.003 (step 3, 2 after the signal): a restart from it "
+                                 "repeats the uninterrupted run exactly"), std::string::npos) << log.str();
+    }
+    std::ostringstream log;
+    RunTime runTime(run, ControlDict::read(c), false, log);
+    double t = 0.001;
+    std::raise(SIGTERM);
+    runTime.stepDone(t, 1, false);
+    std::this_thread::sleep_for(std::chrono::duration<double>(RunTime::exactStopWait));
+    t = 0.002;
+    runTime.stepDone(t, 2, false);
+    EXPECT_TRUE(!runTime.running() && runTime.writeTime()) << log.str();
+    EXPECT_EQ(runTime.stopReason(), "SIGTERM received");
+    EXPECT_NE(log.str().find("no step a restart repeats exactly came within 10 s; a restart from it goes "
+                             "on within round-off"), std::string::npos) << log.str();
+}
+
 // A signal while the fluid settles (before t = 0, possibly long) stops the
 // run there: nothing written, the start folder untouched, a clean exit.
 TEST(SolverRun, aSignalWhileSettlingStopsWithTheStartFolderUntouched)
@@ -2155,6 +2193,7 @@ TEST(SolverRun, aRestartFromASignalsStopRepeatsTheRunExactly)
     EXPECT_EQ(compareFolders(whole/"0.1", pieces/"0.1"), "");
 }
 
+// Ctrl-C twice: the second stops at once; whatever is on disk reads.
 TEST(SolverRun, aSecondSignalStopsAtOnceAndLeavesOnlyWholeFolders)
 {
     const fs::path c = hydrostatic("twoSignals");

@@ -113,7 +113,7 @@ TEST(FindTimes, sortsNumericallyAndSkipsOtherFolders)
 // A write that cannot exchange folders sets the old time aside, then
 // renames the new one in: killed between the two, the time was missing and
 // the next write removed the old one as stale. It is put back.
-TEST(FindTimes, putsBackATimeSetAsideByAKilledWrite)
+TEST(PutBackSetAsideTimes, putsBackATimeSetAsideByAKilledWrite)
 {
     TempCase c;
     fs::create_directories(c.dir/"0");
@@ -122,6 +122,8 @@ TEST(FindTimes, putsBackATimeSetAsideByAKilledWrite)
     // Where the new folder took its place, the old one set aside is not a time.
     fs::create_directories(c.dir/"0.7");
     fs::create_directories(c.dir/setAsideName("0.7"));
+    EXPECT_EQ(names(findTimes(c.dir)), (std::vector<std::string>{"0", "0.7"})) << "listing repairs nothing";
+    putBackSetAsideTimes(c.dir);
     const auto times = findTimes(c.dir);
     EXPECT_EQ(names(times), (std::vector<std::string>{"0", "0.5", "0.7"}));
     EXPECT_TRUE(fs::exists(c.dir/"0.5"/"U"));

@@ -65,7 +65,7 @@ set(stabilityGears
   system/gearDict gears/pinion/teeth 22
   system/sphDict settleTime 0.02)
 # The sanity check of validation.md: the pool at rest with the gears not
-# turning (c0 from the free fall alone), 0.2 s: below 1 % at every step,
+# turning (c0 from the free fall alone), 0.4 s: below 1 % at every step,
 # nothing moves. The gears of the hard cases, the tutorial's settling.
 gearsph_validation(poolAtRest oilPool checkPoolAtRest validation 300
   system/particleGenDict dx 4e-3

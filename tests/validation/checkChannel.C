@@ -86,6 +86,7 @@ int main(int argc, char* argv[])
             report.check("density spread (max - min)/rho0 at t = " + time->name,
                          (rhoMax - rhoMin)/scene.oil.rho, 0.01);
         }
+        checkEveryStepSinceStart(report, times.back(), scene.dx);
         return report.finish();
     });
 }

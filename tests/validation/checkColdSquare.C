@@ -90,6 +90,7 @@ int main(int argc, char* argv[])
         }
         if (compared == 0) throw FatalError("no write after the start with Fo <= 0.2: nothing to compare");
         report.check("centre theta error, Fo <= 0.2", worst, 0.01);
+        checkEveryStepSinceStart(report, times.back(), scene.dx);
         return report.finish();
     });
 }

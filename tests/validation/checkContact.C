@@ -125,6 +125,7 @@ int main(int argc, char* argv[])
         }
         report.check("total heat content drift (relative, adiabatic outer ends)",
                      std::abs(contentEnd - contentStart)/std::abs(contentStart), 1e-12);
+        checkEveryStepSinceStart(report, times.back(), scene.dx);
         return report.finish();
     });
 }

@@ -126,6 +126,7 @@ int main(int argc, char* argv[])
             }
             report.check("formula here against taylor_couette_steady.csv", worst, 1e-4);
         }
+        checkEveryStepSinceStart(report, times.back(), scene.dx);
         return report.finish();
     });
 }

@@ -56,6 +56,7 @@ int main(int argc, char* argv[])
         report.note(text);
         report.check("|fitted - exact|/exact decay rate", std::abs(lambda - exact)/exact, 0.05);
         report.check("largest growth of max |u| between writes (relative)", std::max(0.0, grow), 0);
+        checkEveryStepSinceStart(report, times.back(), scene.dx);
         return report.finish();
     });
 }

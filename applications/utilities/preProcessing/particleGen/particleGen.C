@@ -172,8 +172,8 @@ SourceLocation placeOf(const Dictionary& gearDict, const Gear& g)
     return d.where(g.name);
 }
 
-// The particles these settings make, at most (the tank with its walls, the
-// regions, the gears' tip discs and the jet column, each of dx^2 a
+// The particles these settings make, at most (the tank's walls and pool,
+// the regions, the gears' tip discs and the jet column, each of dx^2 a
 // particle), against what this machine's memory holds in the solver (under
 // 1 KiB a particle): refused before any is made. A dx of 1e-12 m ran for
 // minutes, a tank 10^12 m wide failed in vector::reserve.
@@ -185,7 +185,8 @@ void refuseMoreParticlesThanMemory(const Layout& layout, int wallLayers, const s
     if (layout.tank)
     {
         const double wall = wallLayers*dx;
-        area["tank"] = (layout.width + 2*wall)*(layout.height + wall);
+        area["tank walls"] = (layout.width + 2*wall)*(layout.height + wall) - layout.width*layout.height;
+        if (layout.depth) area["pool"] = layout.width*std::min(*layout.depth, layout.height);
     }
     for (const Region& r : layout.regions)
     {
