@@ -89,6 +89,12 @@ std::string canonical(const std::string& key, const std::string& value)
     try
     {
         const Dictionary d = Dictionary::parse(key + " " + value + ";\n", "-set value");
+        // "1; foo 2" would write a second entry, foo, beside the one asked for.
+        if (d.tree().size() != 1)
+        {
+            throw FatalError("it holds more than one entry (a ';' inside it)", {},
+                             "give the value alone, e.g. -set 0.5");
+        }
         return d.isDict(key) ? std::string() : d.get<std::string>(key);
     }
     catch (const FatalError& e)
