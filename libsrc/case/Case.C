@@ -147,8 +147,13 @@ std::optional<Case> Case::fromCommandLine(int argc, char* argv[],
     }
     catch (const po::error& e)
     {
-        throw FatalError(std::string("bad command line for ") + info.name
-                         + ": " + e.what(), {}, hint);
+        // Options are written -case, as OpenFOAM's, not boost's --case.
+        std::string what = e.what();
+        for (std::size_t at = what.find("'--"); at != std::string::npos; at = what.find("'--", at))
+        {
+            what.erase(at + 1, 1);
+        }
+        throw FatalError(std::string("bad command line for ") + info.name + ": " + what, {}, hint);
     }
 
     Case run(vm.count("case") ? vm["case"].as<std::string>() : std::string("."));

@@ -539,6 +539,9 @@ std::vector<BadCase> badCases()
     {"postGearTempWrongParticleCount", Base::gears, "postGearTemp",
      [](P c) { writeFile(c/"0/T", scalarField("T", 3, 300)); }, {}, "0/T",
      {"has 3 values but 'positions' has"}},
+    // Named as the user writes options, -gear (boost says --gear).
+    {"postGearTempOptionWithoutValue", Base::gears, "postGearTemp", none, {"-gear"}, "",
+     {"the required argument for option '-gear' is missing"}},
     {"postGearTempUnknownGear", Base::gears, "postGearTemp", none, {"-gear", "pinon"}, "",
      {"-gear 'pinon'", "did you mean 'pinion'"}},
     {"postGearTempBadGearDict", Base::gears, "postGearTemp",
