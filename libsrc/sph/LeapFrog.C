@@ -150,6 +150,9 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
         c0Reason_ = c.reason;
         state.entry("c0") = c.c0;
     }
+    // Since t = 0 or not at all: a state written before they were kept
+    // knows nothing of the steps up to it.
+    densityExtremesKept_ = state.index == 0 || state.extra.count(largestVariationKey) > 0;
     gearLoads_.resize(scene.gears.size());
     gearPoses_.resize(scene.gears.size());
     gearRadius_.assign(scene.gears.size(), 0);
@@ -2023,7 +2026,7 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     const auto kept = state.extra.find(maxAccelerationKey);
     double dt = chooseDeltaT(particles, maxDeltaT, kept == state.extra.end() ? 0 : kept->second);
     if (!adjustTimeStep) dt = std::min(fixedDeltaT, maxDeltaT);
-    if (settling_.empty())
+    if (settling_.empty() && densityExtremesKept_)
     {
         double& variation = state.entry(largestVariationKey);
         double& compression = state.entry(largestCompressionKey);

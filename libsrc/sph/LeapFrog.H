@@ -558,6 +558,7 @@ private:
     // particles' current order, and the velocity decay time.
     std::vector<char> settling_;
     double settleDecay_ = 0;
+    bool densityExtremesKept_ = true;  // in the time state (densityExtremes)
     double time_ = 0;
     Vector2 domainMin_, domainMax_;
     // Gravity less its periodic components: a periodic direction carries no
