@@ -126,7 +126,9 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
     {
         log_ << "Warning: stopAt " << stopAtName(control_.stopAt) << " in "
              << controlDict.string() << " at start (left over from stopping an earlier run?)"
-             << ": running to endTime " << control_.endTime << "; edit it to stop this run\n";
+             << ": running to endTime " << control_.endTime << "; while it stays in the file it "
+                "is ignored (set another stopAt, or Ctrl-C, to stop this run)\n";
+        leftoverStopAt_ = control_.stopAt;
         control_.stopAt = StopAt::endTime;
     }
     if (start_.value >= control_.endTime && !hits(start_.value, control_.endTime))
@@ -316,6 +318,10 @@ void RunTime::reread(double t)
         note("writeControl", writeControlName(control_.writeControl),
              writeControlName(fresh.writeControl));
         note("purgeWrite", control_.purgeWrite, fresh.purgeWrite);
+        // The start's leftover stays ignored until stopAt is edited (an
+        // edit of endTime alone read it as a new request and stopped).
+        if (leftoverStopAt_ && fresh.stopAt == *leftoverStopAt_) fresh.stopAt = control_.stopAt;
+        else leftoverStopAt_.reset();
         note("stopAt", stopAtName(control_.stopAt), stopAtName(fresh.stopAt));
         note("writeFormat", std::string(control_.writeFormat == WriteFormat::binary
              ? "binary" : "ascii"), std::string(fresh.writeFormat == WriteFormat::binary

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <iosfwd>
+#include <optional>
 #include <string>
 
 namespace gearSPH
@@ -86,6 +87,9 @@ private:
     bool write_ = false;
     bool running_ = true;
     std::string stopReason_;
+    // A stopAt other than endTime found at the start, ignored while the file
+    // keeps it.
+    std::optional<StopAt> leftoverStopAt_;
     // A stop asked for (its reason) and not made yet, since when, at which step.
     std::string pendingStop_;
     std::chrono::steady_clock::time_point pendingSince_;

@@ -2016,6 +2016,20 @@ TEST(SolverRun, stopAtWriteNowEditedAtRunTimeWritesAndStops)
     EXPECT_NE(resumed.log.find("Warning: stopAt writeNow"), std::string::npos) << resumed.log;
     EXPECT_NE(resumed.log.find("Starting from time " + last), std::string::npos) << resumed.log;
     EXPECT_NE(resumed.log.find("End: end time reached"), std::string::npos) << resumed.log;
+
+    // Nor when controlDict is edited during that run: the leftover is not
+    // read as a new request (an edit of endTime alone stopped the run).
+    const double tResumed = findTimes(c).back().value;
+    setEntry(controlDict(c), "endTime", "10");
+    Process again("gearSPHFoam", {"-case", c.string()}, scratch()/"writeNow-again.log");
+    ASSERT_TRUE(again.waitFor([&] { return hasTimeAfter(c, tResumed); })) << again.log();
+    char end[32];
+    std::snprintf(end, sizeof end, "%g", tResumed + 2);
+    setEntry(controlDict(c), "endTime", end);
+    ASSERT_TRUE(test::succeeded(again.wait())) << again.log();
+    EXPECT_NE(again.log().find("endTime: 10 -> " + std::string(end)), std::string::npos) << again.log();
+    EXPECT_EQ(again.log().find("stopAt: endTime -> writeNow"), std::string::npos) << again.log();
+    EXPECT_NE(again.log().find("End: end time reached"), std::string::npos) << again.log();
 }
 
 // The run-time outputs are made at the start: an edit of functions while
