@@ -333,7 +333,16 @@ void RunTime::reread(double t)
                                : f == TimeFormat::scientific ? "scientific" : "general");
         };
         note("timeFormat", formatName(control_.timeFormat), formatName(fresh.timeFormat));
-        note("timePrecision", control_.timePrecision, fresh.timePrecision);
+        if (fresh.timePrecision < control_.timePrecision)
+        {
+            changes << "    timePrecision: " << control_.timePrecision << " -> " << fresh.timePrecision
+                    << ": kept at " << control_.timePrecision << " (a run raises it, never lowers it, "
+                       "so that the times it writes keep apart)\n";
+        }
+        else
+        {
+            note("timePrecision", control_.timePrecision, fresh.timePrecision);
+        }
         note("runTimeModifiable", control_.runTimeModifiable, fresh.runTimeModifiable);
         // Where this run started is history: a new startFrom or startTime
         // applies to the next start.
