@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.17)
 project(gearSPH VERSION 0.1 LANGUAGES CXX)
 
 # Release by default: a solver built without optimisation is 10x slower.

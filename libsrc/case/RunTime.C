@@ -77,6 +77,7 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
 :
     case_(run), control_(std::move(control)), log_(log)
 {
+    filePrecision_ = control_.timePrecision;
     std::signal(SIGINT, requestStop);
     std::signal(SIGTERM, requestStop);
     // Ctrl-C on ./Allrun also stops the `tee` that copies the log: the next
@@ -333,15 +334,17 @@ void RunTime::reread(double t)
                                : f == TimeFormat::scientific ? "scientific" : "general");
         };
         note("timeFormat", formatName(control_.timeFormat), formatName(fresh.timeFormat));
-        if (fresh.timePrecision < control_.timePrecision)
+        // Against the file's last value: a precision this run raised is no edit.
+        if (fresh.timePrecision != filePrecision_)
         {
-            changes << "    timePrecision: " << control_.timePrecision << " -> " << fresh.timePrecision
-                    << ": kept at " << control_.timePrecision << " (a run raises it, never lowers it, "
-                       "so that the times it writes keep apart)\n";
-        }
-        else
-        {
-            note("timePrecision", control_.timePrecision, fresh.timePrecision);
+            changes << "    timePrecision: " << filePrecision_ << " -> " << fresh.timePrecision;
+            if (fresh.timePrecision < control_.timePrecision)
+            {
+                changes << ": kept at " << control_.timePrecision << " (a run raises it, never "
+                           "lowers it, so that the times it writes keep apart)";
+            }
+            changes << "\n";
+            filePrecision_ = fresh.timePrecision;
         }
         note("runTimeModifiable", control_.runTimeModifiable, fresh.runTimeModifiable);
         // Where this run started is history: a new startFrom or startTime

@@ -90,6 +90,7 @@ private:
     // A stopAt other than endTime found at the start, ignored while the file
     // keeps it.
     std::optional<StopAt> leftoverStopAt_;
+    int filePrecision_ = 0;  // controlDict's timePrecision as last read
     // A stop asked for (its reason) and not made yet, since when, at which step.
     std::string pendingStop_;
     std::chrono::steady_clock::time_point pendingSince_;
