@@ -34,6 +34,12 @@ extern "C" void requestStop(int signal)
     std::signal(SIGTERM, SIG_DFL);
 }
 
+// "SIGINT received" or "SIGTERM received": the stop's reason.
+std::string signalReceived(int signal)
+{
+    return signal == SIGINT ? "SIGINT received" : "SIGTERM received";
+}
+
 // A number as a message shows it: "0.5", not std::to_string's "0.500000".
 std::string str(double value)
 {
@@ -225,8 +231,7 @@ void RunTime::stepDone(double& t, long index, bool restartRepeats)
     };
     if (const int signal = pendingSignal.exchange(0))
     {
-        askStop(signal == SIGINT ? "SIGINT received" : "SIGTERM received",
-                "; a second signal stops at once, without writing");
+        askStop(signalReceived(signal), "; a second signal stops at once, without writing");
     }
     switch (control_.stopAt)
     {
@@ -265,8 +270,7 @@ bool RunTime::stopSignalledBeforeTheLoop()
     const int signal = pendingSignal.exchange(0);
     if (signal == 0) return false;
     running_ = false;
-    stopReason_ = std::string(signal == SIGINT ? "SIGINT" : "SIGTERM")
-                + " received before the time loop";
+    stopReason_ = signalReceived(signal) + " before the time loop";
     return true;
 }
 

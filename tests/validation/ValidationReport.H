@@ -74,8 +74,10 @@ inline std::vector<TimeDirectory> requireTimes(const std::filesystem::path& case
 //   - the largest max |rho/rho0 - 1| at a step's start, and its largest
 //     compression, noted: the solver stops on compression past
 //     maxDensityVariation, and expansion (splash fragments) it does not
-//     bound (the 100x hard cases reach 5.2-5.3 % between writes).
-inline void checkEveryStepSinceStart(ValidationReport& report, const TimeDirectory& time, double dx)
+//     bound (the 100x hard cases reach 5.2-5.3 % between writes);
+//     returned, for a case whose bound holds them.
+inline DensityExtremes checkEveryStepSinceStart(ValidationReport& report, const TimeDirectory& time,
+                                                double dx)
 {
     TimeState state;
     readTimeFolder(time.path, &state);
@@ -95,6 +97,7 @@ inline void checkEveryStepSinceStart(ValidationReport& report, const TimeDirecto
     std::snprintf(text, sizeof text, "at every step's start since t = 0: max |rho/rho0 - 1| %.4g, "
                   "compressed %.4g", d->variation, d->compression);
     report.note(text);
+    return *d;
 }
 
 }  // namespace gearSPH

@@ -62,16 +62,12 @@ int main(int argc, char* argv[])
         }
         report.note("H = " + std::to_string(H) + " m, " + std::to_string(times.size() - 1)
                     + " writes to t = " + times.back().name + " s");
-        TimeState last;
-        readTimeFolder(times.back().path, &last);
-        const std::optional<DensityExtremes> d = densityExtremes(last);
-        if (!d) throw FatalError(times.back().path.string() + "/uniform/time holds no density extremes");
-        report.check("max |rho/rho0 - 1| at every step's start since t = 0", d->variation, 0.01);
+        const DensityExtremes d = checkEveryStepSinceStart(report, times.back(), scene.dx);
+        report.check("max |rho/rho0 - 1| at every step's start since t = 0", d.variation, 0.01);
         report.check("kinetic energy/(M g H) at the last write", lastEnergy, 1e-4);
         report.check("kinetic energy growth from one write to the next, /(M g H)", growth, 1e-5);
         report.check("largest gear particle displacement from where it was made [m]", gearsMoved, 1e-12);
         report.check("fluid particles inside a gear, over all writes", static_cast<double>(inside), 0);
-        checkEveryStepSinceStart(report, times.back(), scene.dx);
         return report.finish();
     });
 }

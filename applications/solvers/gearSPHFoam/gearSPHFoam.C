@@ -55,6 +55,15 @@ std::string duration(double seconds)
     return text;
 }
 
+// "(40.0 %, about 6s left)": done of the work in wall seconds so far.
+std::string progress(double done, double wall)
+{
+    char text[96];
+    std::snprintf(text, sizeof text, "(%.1f %%, about %s left)", 100*done,
+                  duration(done > 0 ? wall*(1 - done)/done : 0).c_str());
+    return text;
+}
+
 // How a state is written: at a write time (heat advanced only every
 // heatInterval steps brought up to the time written, older times purged as
 // purgeWrite says); where a run stops (no purge: the times before are where
@@ -257,9 +266,8 @@ int main(int argc, char* argv[])
                 if (wall - lastSettleReport < 2.0) return true;
                 lastSettleReport = wall;
                 const double done = std::min(1.0, s/scene.sph.settleTime);
-                std::printf("Settling: %.4g of %g s of pseudo-time (%.1f %%, about %s left), %ld steps, "
-                            "max |rho/rho0 - 1| = %.3g\n", s, scene.sph.settleTime, 100*done,
-                            duration(done > 0 ? wall*(1 - done)/done : 0).c_str(), steps,
+                std::printf("Settling: %.4g of %g s of pseudo-time %s, %ld steps, max |rho/rho0 - 1| = %.3g\n",
+                            s, scene.sph.settleTime, progress(done, wall).c_str(), steps,
                             integrator.diagnostics().maxDensityVariation);
                 std::fflush(stdout);
                 return true;
@@ -389,9 +397,8 @@ int main(int argc, char* argv[])
                 // endTime as it stands (controlDict may have been edited).
                 const double tEnd = runTime.control().endTime;
                 const double done = (state.value - tStart)/std::max(1e-300, tEnd - tStart);
-                std::printf("Time = %s  (%.1f %%, about %s left)\n",
-                    runTime.timeName(state.value).c_str(), 100*done,
-                    duration(done > 0 ? wall*(1 - done)/done : 0).c_str());
+                std::printf("Time = %s  %s\n", runTime.timeName(state.value).c_str(),
+                            progress(done, wall).c_str());
                 std::printf("deltaT = %.4g (%s limit)  particles %zu (fluid %zu, +%zu -%zu this step)\n",
                     dt, d.limitingStep, particles.size(), d.fluid, d.insertedThisStep,
                     d.removedThisStep);
