@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
+#include <type_traits>
 
 #ifndef GEARSPH_DEFAULT_ETC
 #define GEARSPH_DEFAULT_ETC "etc"
@@ -636,9 +637,24 @@ const boost::property_tree::ptree& Dictionary::tree() const
 // ---- typed access ---------------------------------------------------------
 
 template<class T>
+T Dictionary::convert(const std::string& key, const std::string& text) const
+{
+    if constexpr (!std::is_same_v<T, std::string>)
+    {
+        if (shared_->entries.at(fullKey(key)).quoted)
+        {
+            fail(key, q(key) + " is the quoted string \"" + text + "\", not a "
+                 + (std::is_same_v<T, bool> ? "switch" : "number or list"),
+                 "remove the quotes: OpenFOAM reads no number or switch from a string");
+        }
+    }
+    return Convert<T>::from(*this, key, text);
+}
+
+template<class T>
 T Dictionary::get(const std::string& key) const
 {
-    return Convert<T>::from(*this, key, valueText(key));
+    return convert<T>(key, valueText(key));
 }
 
 template<class T>
@@ -650,7 +666,7 @@ T Dictionary::getOrDefault(const std::string& key, const T& fallback) const
         recordDefault(key, Convert<T>::show(fallback));
         return fallback;
     }
-    return Convert<T>::from(*this, key, *text);
+    return convert<T>(key, *text);
 }
 
 template double Dictionary::get<double>(const std::string&) const;

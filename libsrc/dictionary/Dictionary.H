@@ -122,6 +122,8 @@ private:
     // A primitive entry's text: required (an error if absent), or nullptr.
     const std::string& valueText(const std::string& key) const;
     const std::string* optionalText(const std::string& key) const;
+    // text read as T; a quoted string is only ever a string (or word).
+    template<class T> T convert(const std::string& key, const std::string& text) const;
     [[noreturn]] void failMissing(const std::string& key, const std::string& what) const;
     void recordDefault(const std::string& key, const std::string& value) const;
     std::shared_ptr<Shared> shared_;

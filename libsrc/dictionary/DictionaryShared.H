@@ -32,6 +32,9 @@ struct EntryInfo
     // entry is how OpenFOAM users set defaults and change them.
     int origin = 0;
     bool isDict = false;
+    // A value written as one "quoted string" (its quotes are not in the
+    // tree): OpenFOAM reads no number or switch from a string.
+    bool quoted = false;
     bool copied = false;  // brought in by a $macro: the offsets are the original's
 };
 

@@ -383,6 +383,7 @@ void Parser::parseEntry(Body& body, Scope& scope, const Token& keyToken)
     if (items.size() == 1 && items[0].kind == Item::Kind::string)
     {
         text = items[0].text;
+        info.quoted = true;
     }
     else
     {
@@ -457,7 +458,10 @@ Item Parser::parseItem(Body& body, Scope& scope, const Token& t, const std::stri
         }
         else
         {
-            item.kind = Item::Kind::macroValue;
+            // $x of a quoted entry is that string, as in OpenFOAM.
+            const auto source = shared_.entries.find(joinPath(path));
+            const bool quotedSource = source != shared_.entries.end() && source->second.quoted;
+            item.kind = quotedSource ? Item::Kind::string : Item::Kind::macroValue;
             item.text = nodeAt(path).data();
         }
         return item;

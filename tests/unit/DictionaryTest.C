@@ -607,6 +607,25 @@ TEST(Dictionary, reportsInvalidSwitch)
               "'adjustTimeStep' must be on/off, yes/no or true/false, got 'maybe'");
 }
 
+TEST(Dictionary, reportsANumberOrSwitchWrittenAsAQuotedString)
+{
+    // OpenFOAM reads no scalar from a string token; neither do we, nor from
+    // a $macro of one. A quoted word is still a word.
+    const Dictionary d = parse(
+        "endTime \"0.002\";\nwriteCompression \"on\";\ng \"(0 -9.81)\";\n"
+        "t \"0.1\"; copy $t; format \"ascii\";");
+    const FatalError e = caught([&] { d.get<double>("endTime"); });
+    EXPECT_EQ(e.message(), "'endTime' is the quoted string \"0.002\", not a number or list");
+    EXPECT_EQ(e.where().line, 1);
+    EXPECT_TRUE(contains(e.hint(), "remove the quotes"));
+    EXPECT_EQ(caught([&] { d.get<bool>("writeCompression"); }).message(),
+              "'writeCompression' is the quoted string \"on\", not a switch");
+    EXPECT_TRUE(contains(caught([&] { d.get<Vector2>("g"); }).message(), "quoted string"));
+    EXPECT_TRUE(contains(caught([&] { d.getOrDefault<double>("copy", 1.0); }).message(),
+                         "quoted string"));
+    EXPECT_EQ(d.get<std::string>("format"), "ascii");
+}
+
 TEST(Dictionary, reportsWrongVectorComponentCount)
 {
     const Dictionary d = parse("centre (1 2 3 4);\nx 5;");
