@@ -369,7 +369,11 @@ std::vector<Gear> readGears(const Dictionary& gearDict)
             }
             catch (const InvoluteGearError& e)
             {
-                d.fail(e.parameter(), "gear '" + name + "': " + e.message());
+                const auto& keys = e.parameters();
+                const auto written = std::find_if(keys.begin(), keys.end(),
+                    [&](const std::string& k) { return d.found(k); });
+                d.fail(written != keys.end() ? *written : keys.front(),
+                       "gear '" + name + "': " + e.message());
             }
             if (shape->undercut())
             {

@@ -86,7 +86,7 @@ InvoluteGear::InvoluteGear(const InvoluteGearParameters& p)
     rootRadius_ = pitchRadius_ - (p.dedendum - x)*m;
     if (!(rootRadius_ > 0))
     {
-        throw InvoluteGearError("dedendum",
+        throw InvoluteGearError({"profileShift", "dedendum", "teeth"},
             "the root circle (radius " + str(rootRadius_) + " m = r - (dedendum - x) m) "
             "does not lie outside the centre: too few teeth for this dedendum and profile shift");
     }
@@ -98,7 +98,7 @@ InvoluteGear::InvoluteGear(const InvoluteGearParameters& p)
 
     if (!(toothHalfAngle(tipRadius_) > 0))
     {
-        throw InvoluteGearError("addendum",
+        throw InvoluteGearError({"profileShift", "addendum", "teeth"},
             "the teeth are pointed: their flanks meet below the tip circle (radius "
             + str(tipRadius_) + " m); lower the addendum or the profile shift");
     }

@@ -59,11 +59,16 @@ struct InvoluteGearParameters
 class InvoluteGearError : public FatalError
 {
 public:
+    // parameters: those that set what is wrong, the likeliest first; a
+    // reader points at the first of them its input states.
+    InvoluteGearError(std::vector<std::string> parameters, const std::string& message)
+        : FatalError(message), parameters_(std::move(parameters)) {}
     InvoluteGearError(std::string parameter, const std::string& message)
-        : FatalError(message), parameter_(std::move(parameter)) {}
-    const std::string& parameter() const { return parameter_; }
+        : InvoluteGearError(std::vector<std::string>{std::move(parameter)}, message) {}
+    const std::string& parameter() const { return parameters_.front(); }
+    const std::vector<std::string>& parameters() const { return parameters_; }
 private:
-    std::string parameter_;
+    std::vector<std::string> parameters_;
 };
 
 class InvoluteGear

@@ -251,6 +251,22 @@ TEST(GearTrain, rejectsNonPositiveModuleAndTeethAtTheirKeyword)
     EXPECT_NE(e.find("teeth"), std::string::npos) << e;
 }
 
+TEST(GearTrain, pointsAtTheProfileShiftThatMakesNoGear)
+{
+    // The root circle or the tip's thickness depends on several keys: the
+    // error points at the one written, the shift before the defaults.
+    std::string e = readError(replace(paperPair, "temperature 333;\n    }\n    pinion",
+                                      "temperature 333;\n        profileShift -50;\n    }\n    pinion"));
+    EXPECT_NE(e.find("line 14"), std::string::npos) << e;
+    EXPECT_NE(e.find("root circle"), std::string::npos) << e;
+    e = readError(replace(paperPair, "teeth       60;", "teeth       60; profileShift 20;"));
+    EXPECT_NE(e.find("line 7"), std::string::npos) << e;
+    EXPECT_NE(e.find("pointed"), std::string::npos) << e;
+    e = readError(replace(paperPair, "teeth       45;", "teeth       45; dedendum 30;"));
+    EXPECT_NE(e.find("dedendum"), std::string::npos) << e;
+    EXPECT_NE(e.find("root circle"), std::string::npos) << e;
+}
+
 TEST(GearTrain, rejectsGearsThatOverlap)
 {
     const std::string e = readError(replace(paperPair, "meshWith    wheel;",

@@ -336,7 +336,7 @@ TEST(InvoluteGear, rejectsParametersThatGiveNoGear)
     EXPECT_EQ(parameterOf(p), "rootFillet");
     p = paperGear(8);
     p.profileShift = 1.0;  // the flanks meet below the tip circle
-    EXPECT_EQ(parameterOf(p), "addendum");
+    EXPECT_EQ(parameterOf(p), "profileShift");
     p = paperGear(1);
-    EXPECT_EQ(parameterOf(p), "dedendum");
+    EXPECT_EQ(parameterOf(p), "profileShift");  // then dedendum, then teeth
 }
