@@ -629,6 +629,17 @@ std::vector<std::string> Dictionary::keys() const
     return keys;
 }
 
+std::vector<std::string> Dictionary::subDictKeys() const
+{
+    std::vector<std::string> keys;
+    for (const std::string& key : this->keys())
+    {
+        const auto it = shared_->entries.find(fullKey(key));
+        if (it != shared_->entries.end() && it->second.isDict) keys.push_back(key);
+    }
+    return keys;
+}
+
 const boost::property_tree::ptree& Dictionary::tree() const
 {
     return *findNode(shared_->tree, scope_);

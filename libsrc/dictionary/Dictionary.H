@@ -56,6 +56,10 @@ public:
     bool isDict(const std::string& key) const;
     Dictionary subDict(const std::string& key) const;  // required
     std::vector<std::string> keys() const;             // file order, no FoamFile
+    // The keys of sub-dictionaries, in file order; asks for none of them
+    // (rejectUnknownKeys): for readers whose sub-dictionaries are named by
+    // the user, beside fixed keys.
+    std::vector<std::string> subDictKeys() const;
 
     // Typed access. T is one of: double, int, long, bool, std::string,
     // Vector2 (written `(x y)` or `(x y 0)`), std::vector<double>,

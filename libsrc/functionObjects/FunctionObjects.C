@@ -159,7 +159,6 @@ void GearTemperature::writeHeader()
 void GearTemperature::write(const TimeState& state, const ParticleSet& particles, const LeapFrog&)
 {
     const GearAndOilTemperatures stats = temperatureStatistics(particles, gearNames_);
-    const double cpGear = scene_.gearMaterial ? scene_.gearMaterial->Cp : 0;
     char text[64];
     std::snprintf(text, sizeof text, "%.9g", state.value);
     file() << text;
@@ -175,7 +174,7 @@ void GearTemperature::write(const TimeState& state, const ParticleSet& particles
         file() << text;
         total += cp*s.massT;
     };
-    for (const TemperatureStatistics& s : stats.gears) put(s, cpGear);
+    for (std::size_t g = 0; g < stats.gears.size(); ++g) put(stats.gears[g], scene_.gearMaterials[g].Cp);
     put(stats.oil, scene_.oil.Cp);
     std::snprintf(text, sizeof text, "\t%.12g\n", total);
     file() << text;

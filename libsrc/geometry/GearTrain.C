@@ -460,6 +460,12 @@ std::vector<Gear> readGears(const Dictionary& gearDict)
 
         if (d.found("faceWidth")) g.faceWidth = d.getPositive("faceWidth");   // [m]
         else if (partner) g.faceWidth = partner->faceWidth;
+        // Named in constant/gearProperties (readSolidMaterials); none: its own.
+        if (d.found("material"))
+        {
+            g.material = d.get<std::string>("material");
+            if (g.material.empty()) d.fail("material", "'material' is empty", "name a material of constant/gearProperties, or remove it");
+        }
 
         // Solid: a disc, or a rim of given thickness, optionally with a bore.
         g.boreRadius = nonNegativeOrDefault(d, "bore", 0.0);         // [m] radius

@@ -48,6 +48,9 @@ struct Gear
     // another's that has one too leaks axially across the narrower face
     // (LeapFrog's axial leak); absent: the 2D plane has no way out there.
     std::optional<double> faceWidth = std::nullopt;
+    // gearDict's `material NAME;`: a material of constant/gearProperties
+    // (sph/Material.H); empty: that file's own.
+    std::string material = "";
 
     // Rotation [rad] from the t = 0 configuration: omega t^2/(2 ramp) during
     // the ramp, omega (t - ramp/2) after it.

@@ -125,8 +125,7 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
     cells_(kernel_.support() + skin_, scene.sph.periodicity),
     strainRateViscosity_(scene.sph.viscousForm == ViscousForm::strainRate && scene.oil.mu > 0),
     // x0 knows no periodic images: a periodic scene keeps the cell search.
-    gearPairLists_(scene.sph.heatTransfer && !scene.gears.empty() && scene.gearMaterial
-                   && !scene.sph.periodicity.any()),
+    gearPairLists_(scene.sph.heatTransfer && !scene.gears.empty() && !scene.sph.periodicity.any()),
     // Not where every gear particle's position is read: in a periodic box,
     // or where heat conducts within a gear by the cell search.
     lagRigidOnly_(!scene.gears.empty() && !scene.sph.periodicity.any()
@@ -478,7 +477,6 @@ void LeapFrog::pairGearParticles(const ParticleSet& particles)
     std::vector<Vector2> x0InOrder(order.size());
     for (std::size_t k = 0; k < order.size(); ++k) x0InOrder[k] = gearX0_[order[k]];
     byX0.measureFrom(x0InOrder);
-    const double k = scene_.gearMaterial->kappa;
     rigidBegin_.assign(1, 0);
     rigidOther_.clear();
     rigidFactor_.clear();
@@ -502,6 +500,7 @@ void LeapFrog::pairGearParticles(const ParticleSet& particles)
             const std::size_t b = gearRank_[o];
             const double r2 = (particles.x0[a] - particles.x0[b]).squaredNorm();
             const double F = kernel_.gradFactor(std::sqrt(r2));
+            const double k = scene_.gearMaterials[particles.body[a]].kappa;  // one gear: one material
             rigidOther_.push_back(o);
             // The pair's conduction per kelvin of T_a - T_b.
             rigidFactor_.push_back(conduction(particles.mass[b], particles.rho[a], particles.rho[b], k, k,
@@ -1098,17 +1097,18 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     const double alphaC0h = scene_.sph.alpha*eos_.c0*h;
     const bool heat = heatDeltaT_ > 0;  // this step advances heat
     const double kOil = scene_.oil.kappa;
-    const double kGear = scene_.gearMaterial ? scene_.gearMaterial->kappa : 0;
     const double cpOil = scene_.oil.Cp;
-    const double cpGear = scene_.gearMaterial ? scene_.gearMaterial->Cp : 1;
+    // Each gear's material, by body id.
+    const std::vector<Material>& gearMaterial = scene_.gearMaterials;
     // Walls: no conductivity when adiabatic; the oil's when held at a fixed
-    // temperature (the wall surface is then at that temperature); the gear
+    // temperature (the wall surface is then at that temperature); their
     // material's when they conduct.
     const WallHeat wallHeat = scene_.sph.wallHeat;
-    const double kWall = !heat || wallHeat == WallHeat::adiabatic ? 0
-                       : wallHeat == WallHeat::fixedTemperature ? kOil : kGear;
     const bool wallsConduct = heat && wallHeat == WallHeat::conducting;
-    const double rhoWall = wallsConduct ? scene_.gearMaterial->rho : 1;
+    const double kWall = !heat || wallHeat == WallHeat::adiabatic ? 0
+                       : wallHeat == WallHeat::fixedTemperature ? kOil : scene_.wallMaterial->kappa;
+    const double rhoWall = wallsConduct ? scene_.wallMaterial->rho : 1;
+    const double cpWall = wallsConduct ? scene_.wallMaterial->Cp : 1;
     const Vector2 g = scene_.g;
     const bool gearLoads = gearLoadsDue_, wallLoad = wallLoadDue_;
     const bool strainRate = strainRateViscosity_;
@@ -1216,7 +1216,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                 nearGear = nearGear || kindB == Kind::gear;
                 if constexpr (heatOn)
                 {
-                    const double kB = kindB == Kind::gear ? kGear : kWall;
+                    const double kB = kindB == Kind::gear ? gearMaterial[particles.body[b]].kappa : kWall;
                     if (kB > 0)
                     {
                         // m_b/rho_b: the particle's volume, for walls too.
@@ -1275,6 +1275,8 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             // -m_f times the fluid's acceleration due to this particle.
             // Within its gear from the pair lists (pairGearParticles),
             // summed before this loop.
+            const Material& materialA = gearMaterial[particles.body[a]];
+            const double kA = materialA.kappa;
             double cpDT = heat && listed ? rigidSum_[gearNumber_[a]] : 0, couple = 0;
             Vector2 force = Vector2::Zero();
             if (!(listed && rigidOnly_[a])) aroundSolid(!heat, [&](std::size_t b, const Vector2& r)
@@ -1291,19 +1293,19 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                     const double mF = particles.mass[b], rhoF = particles.rho[b];
                     if (heat)
                     {
-                        cpDT += conduction(mF, rhoA, rhoF, kGear, kOil, TA,
+                        cpDT += conduction(mF, rhoA, rhoF, kA, kOil, TA,
                                            particles.T[b], r2, inv, F);
                     }
                     if (active) addLoad(force, couple, -mF*fluidAccelerationBySolid(b, a, r, r2, inv, F), r);
                 }
                 else if (heat)
                 {
-                    cpDT += conduction(particles.mass[b], rhoA, particles.rho[b], kGear,
-                                       kindB == Kind::gear ? kGear : kWall, TA, particles.T[b],
-                                       r2, inv, F);
+                    const double kB = kindB == Kind::gear ? gearMaterial[particles.body[b]].kappa : kWall;
+                    cpDT += conduction(particles.mass[b], rhoA, particles.rho[b], kA, kB, TA,
+                                       particles.T[b], r2, inv, F);
                 }
             });
-            fields_.dTdt[a] = cpDT/cpGear;
+            fields_.dTdt[a] = cpDT/materialA.Cp;
             fields_.fluidForce[a] = force;
             fields_.fluidCouple[a] = couple;
             fields_.dvdt[a] = Vector2::Zero();
@@ -1325,8 +1327,9 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                 const double inv = 1/(r2 + eta2);
                 if (wallsConduct)
                 {
-                    const double kB = kindB == Kind::fluid ? kOil : kGear;
-                    cpDT += conduction(particles.mass[b], rhoWall, particles.rho[b], kGear, kB, TA,
+                    const double kB = kindB == Kind::fluid ? kOil
+                                    : kindB == Kind::gear ? gearMaterial[particles.body[b]].kappa : kWall;
+                    cpDT += conduction(particles.mass[b], rhoWall, particles.rho[b], kWall, kB, TA,
                                        particles.T[b], r2, inv, F);
                 }
                 if (active && kindB == Kind::fluid)
@@ -1334,7 +1337,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                     addLoad(force, couple, -particles.mass[b]*fluidAccelerationBySolid(b, a, r, r2, inv, F), r);
                 }
             });
-            fields_.dTdt[a] = cpDT/cpGear;
+            fields_.dTdt[a] = cpDT/cpWall;
             fields_.dvdt[a] = Vector2::Zero();
             fields_.fluidForce[a] = force;
             fields_.fluidCouple[a] = couple;
@@ -1560,10 +1563,10 @@ double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT,
         // Heat advances by heatInterval flow steps at once.
         const double heatNumber = scene_.sph.maxHeatNumber/scene_.sph.heatInterval;
         limit(heatNumber*scene_.oil.rho*scene_.oil.Cp*h*h/scene_.oil.kappa, "conduction");
-        if (scene_.gearMaterial
-            && (!scene_.gears.empty() || scene_.sph.wallHeat == WallHeat::conducting))
+        for (const Material& m : scene_.gearMaterials) limit(heatNumber*m.rho*m.Cp*h*h/m.kappa, "conduction");
+        if (scene_.wallMaterial)
         {
-            const Material& m = *scene_.gearMaterial;
+            const Material& m = *scene_.wallMaterial;
             limit(heatNumber*m.rho*m.Cp*h*h/m.kappa, "conduction");
         }
     }

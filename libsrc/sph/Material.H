@@ -1,12 +1,15 @@
 #pragma once
-// Material properties of the oil (constant/oilProperties) and of the gears
+// Material properties of the oil (constant/oilProperties) and of the solids
 // (constant/gearProperties). Both files may #includeEtc a material of the
 // library in etc/materials/.
 
 #include "dictionary/Dictionary.H"
+#include "geometry/GearTrain.H"
 
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace gearSPH
 {
@@ -20,9 +23,28 @@ struct Material
     double Cp = 0;          // Cp     [J/kg/K]  specific heat capacity
     double T = 0;           // T      [K]       start temperature (oil); gears
                             //                   take theirs from gearDict
-    // Reads constant/oilProperties (fluid = true: mu and T required) or
-    // constant/gearProperties (fluid = false).
+    // Reads constant/oilProperties (fluid = true: mu and T required); every
+    // other key is an error.
     static Material read(const std::filesystem::path& file, bool fluid);
+    // The material entries of dict (rho, kappa, Cp, and name, else
+    // fallbackName); leaves dict's other keys to its reader.
+    static Material read(const Dictionary& dict, const std::string& fallbackName, bool fluid);
 };
+
+// The solids' materials, from constant/gearProperties: its own entries (rho,
+// kappa, Cp) are the material of the walls that conduct and of every gear
+// that names none; a gear's `material NAME;` in gearDict names one of its
+// sub-dictionaries (`NAME { #includeEtc "materials/NAME" }`) or its own
+// material by its name.
+struct SolidMaterials
+{
+    std::vector<Material> gears;   // by body id
+    std::optional<Material> walls; // wallsConduct only
+};
+// gearDict: where the gears were read (their 'material' is reported there);
+// nullptr without gears. Throws FatalError naming the file, line and key.
+SolidMaterials readSolidMaterials(const std::filesystem::path& gearProperties,
+                                  const std::vector<Gear>& gears, const Dictionary* gearDict,
+                                  bool wallsConduct);
 
 }  // namespace gearSPH

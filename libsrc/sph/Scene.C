@@ -112,27 +112,28 @@ Scene Scene::read(const Case& run)
                               wallLayers(scene.sph.hOverDx)*scene.dx};
         }
     }
+    std::optional<Dictionary> gearDict;
     if (std::filesystem::exists(run.system("gearDict")))
     {
-        const Dictionary gearDict = Dictionary::read(run.system("gearDict"));
-        scene.gears = readGears(gearDict);
-        for (std::string& line : gearDict.defaultsUsed()) scene.defaultsUsed.push_back(std::move(line));
-        if (!scene.gears.empty())
-        {
-            scene.gearMaterial = Material::read(run.constant("gearProperties"), false);
-        }
+        gearDict = Dictionary::read(run.system("gearDict"));
+        scene.gears = readGears(*gearDict);
+        for (std::string& line : gearDict->defaultsUsed()) scene.defaultsUsed.push_back(std::move(line));
     }
-    if (scene.sph.wallHeat == WallHeat::conducting && !scene.gearMaterial)
+    const bool wallsConduct = scene.sph.wallHeat == WallHeat::conducting;
+    if (wallsConduct && !std::filesystem::exists(run.constant("gearProperties")))
     {
-        if (!std::filesystem::exists(run.constant("gearProperties")))
-        {
-            Dictionary::read(run.system("sphDict")).fail("wallHeat",
-                "'wallHeat conducting' makes the walls solids of constant/gearProperties, but there "
-                "is no constant/gearProperties",
-                "add constant/gearProperties (e.g. #includeEtc \"materials/steel\"), or set "
-                "wallHeat adiabatic or fixedTemperature");
-        }
-        scene.gearMaterial = Material::read(run.constant("gearProperties"), false);
+        Dictionary::read(run.system("sphDict")).fail("wallHeat",
+            "'wallHeat conducting' makes the walls solids of constant/gearProperties, but there "
+            "is no constant/gearProperties",
+            "add constant/gearProperties (e.g. #includeEtc \"materials/steel\"), or set "
+            "wallHeat adiabatic or fixedTemperature");
+    }
+    if (!scene.gears.empty() || wallsConduct)
+    {
+        SolidMaterials solids = readSolidMaterials(run.constant("gearProperties"), scene.gears,
+                                                   gearDict ? &*gearDict : nullptr, wallsConduct);
+        scene.gearMaterials = std::move(solids.gears);
+        scene.wallMaterial = std::move(solids.walls);
     }
     if (std::filesystem::exists(run.system("jetDict")))
     {
@@ -234,6 +235,27 @@ SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles)
 
 // The floor's column nearest the tank's middle: its layers lie exactly at
 // wallLayerDepth below the floor (walls never move), counted from the top.
+void checkGearDensities(const Case& run, const Scene& scene, const ParticleSet& particles,
+                        const std::string& timeName)
+{
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] != Kind::gear) continue;
+        const auto body = static_cast<std::size_t>(particles.body[i]);
+        const Material& m = scene.gearMaterials[body];
+        if (std::abs(particles.rho[i] - m.rho) <= 1e-3*m.rho) continue;
+        const Dictionary file = Dictionary::read(run.constant("gearProperties"));
+        const std::string& named = scene.gears[body].material;  // empty: the file's own
+        const bool own = named.empty() || !file.isDict(named);
+        std::ostringstream text;
+        text << "gear '" << scene.gears[body].name << "' (material " << m.name << ", rho " << m.rho
+             << " kg/m^3) has particles of rho " << particles.rho[i] << " kg/m^3 in time folder "
+             << timeName << " (particle " << i << "): they were made of another material";
+        (own ? file : file.subDict(named)).fail("rho", text.str(),
+            "run particleGen again after changing a gear's material (the gears' mass is made there)");
+    }
+}
+
 void checkTankWalls(const Case& run, const Scene& scene, const ParticleSet& particles,
                     const std::string& timeName)
 {

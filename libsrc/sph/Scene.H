@@ -48,7 +48,10 @@ struct Scene
 {
     SphParameters sph;
     Material oil;
-    std::optional<Material> gearMaterial;
+    // constant/gearProperties (readSolidMaterials): each gear's, by body id,
+    // and the walls' when wallHeat is conducting.
+    std::vector<Material> gearMaterials;
+    std::optional<Material> wallMaterial;
     Vector2 g = Vector2::Zero();   // [m/s^2]
     double dx = 0;                 // lattice spacing [m]
     std::vector<Gear> gears;
@@ -92,5 +95,13 @@ inline double soundSpeedHolding(double v, double bound) { return strikeOvershoot
 // hOverDx or dx.
 void checkTankWalls(const Case& run, const Scene& scene, const ParticleSet& particles,
                     const std::string& timeName);
+
+// particleGen gives each gear's particles its material's density, and the
+// solver takes their mass and volume from the particles: a FatalError at
+// the material's rho in constant/gearProperties if a gear's particles in
+// the time folder timeName hold another (beyond the 0.1 % a coarse
+// writePrecision may round it by). Call after checkGearBodies.
+void checkGearDensities(const Case& run, const Scene& scene, const ParticleSet& particles,
+                        const std::string& timeName);
 
 }  // namespace gearSPH

@@ -383,6 +383,22 @@ std::vector<BadCase> badCases()
      {}, steel, {"'kappa' must be positive"}},
     {"gearPropertiesUnknownKey", Base::gears, "gearSPHFoam", add(steel, "mu 1;"), {}, steel,
      {"unknown keyword 'mu'"}},
+    {"gearPropertiesMaterialUnknownKey", Base::gears, "gearSPHFoam",
+     add(steel, "bronze { rho 8800; kappa 79; Cp 380; mu 1; }"), {}, steel,
+     {"unknown keyword 'mu' in bronze"}},
+    {"gearPropertiesMaterialNegativeDensity", Base::gears, "particleGen",
+     add(steel, "bronze { rho -8800; kappa 79; Cp 380; }"), {}, steel, {"'rho' must be positive"}},
+    // The gears' mass is made by particleGen: a material changed since.
+    {"gearPropertiesChangedSinceParticleGen", Base::gears, "gearSPHFoam",
+     [=](P c) { replaceIn(c/steel, R"(#includeEtc "materials/steel")", "rho 8800; kappa 79; Cp 380;"); },
+     {}, steel, {"gear 'wheel' (material gearProperties, rho 8800", "particles of rho 7850", "run particleGen again"}},
+    {"gearDictMaterialNotInGearProperties", Base::gears, "particleGen",
+     set(gd, "gears/pinion/material", "bronz"), {}, gd,
+     {"gear 'pinion': material 'bronz' is not in", "gearProperties (it has steel)", "bronz { rho"}},
+    {"gearDictMaterialMisspelt", Base::gears, "gearSPHFoam",
+     [=](P c) { append(c/steel, "bronze { rho 7850; kappa 79; Cp 380; }");
+                setEntry(c, gd, "gears/pinion/material", "bronz"); },
+     {}, gd, {"material 'bronz' is not in", "did you mean 'bronze'"}},
 
     // ---------------------------------------------------- particleGenDict
     {"particleGenDictZeroDx", Base::gears, "particleGen", set(gen, "dx", "0"), {}, gen,

@@ -322,6 +322,33 @@ fs::path leakingGearPair(const std::string& name)
     return c;
 }
 
+// The gear pair with the pinion of bronze (constant/gearProperties'
+// bronze, named by gearDict's material), its particles made anew.
+fs::path withBronzePinion(const fs::path& c)
+{
+    const std::string properties = test::readFile(c/"constant/gearProperties");
+    test::writeFile(c/"constant/gearProperties", properties + "bronze { rho 8800; kappa 79; Cp 380; }\n");
+    setEntry(c/"system/gearDict", "gears/pinion/material", "bronze");
+    fs::remove_all(c/"0");
+    return withParticles(c);
+}
+
+// postGearTemp's gearTemperature.dat rows: Time, then mean min max heat per
+// gear and the oil, then total.
+std::vector<std::vector<std::string>> gearTemperatureRows(const fs::path& c)
+{
+    std::istringstream table(readFile(c/"postProcessing/gearTemperature/0/gearTemperature.dat"));
+    std::string line;
+    std::vector<std::vector<std::string>> rows;
+    while (std::getline(table, line))
+    {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream cells(line);
+        rows.emplace_back(std::istream_iterator<std::string>(cells), std::istream_iterator<std::string>());
+    }
+    return rows;
+}
+
 fs::path controlDict(const fs::path& c) { return c/"system/controlDict"; }
 
 // The sound speed given rather than derived from the particles (see
@@ -816,9 +843,12 @@ TEST(SolverRun, neighbourListsKeptBetweenSortsMissNoPair)
 // sorts and turns, each gear particle's temperature change over a step must
 // be the one the sum over every particle within the support gives. A list
 // that missed a pair, or followed the wrong particle after a sort, fails.
-TEST(SolverRun, gearConductionFromPairListsIsTheSumOverEveryPair)
+// The pinion is of another material than the wheel (gearDict's material):
+// a sum that took one gear's conductivity or heat capacity for the other's,
+// with the oil or across the mesh, fails too.
+TEST(SolverRun, gearConductionFromPairListsIsTheSumOverEveryPairWithEachGearsMaterial)
 {
-    const fs::path c = gearPair("gearPairLists");
+    const fs::path c = withBronzePinion(gearPair("gearPairLists"));
     giveSoundSpeed(c, "18");
     setEntry(c/"system/sphDict", "heatInterval", "1");
     TimeState state;
@@ -831,7 +861,15 @@ TEST(SolverRun, gearConductionFromPairListsIsTheSumOverEveryPair)
                                                         : 293 + 3*std::sin(40*x[1]);
     }
     const Scene scene = Scene::read(Case(c));
-    ASSERT_TRUE(scene.gearMaterial && scene.sph.wallHeat == WallHeat::adiabatic);
+    ASSERT_EQ(scene.sph.wallHeat, WallHeat::adiabatic);
+    ASSERT_EQ(scene.gearMaterials.size(), 2u);
+    EXPECT_EQ(scene.gearMaterials[0].name, "steel");
+    EXPECT_EQ(scene.gearMaterials[1].name, "bronze");
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] != Kind::gear) continue;
+        ASSERT_EQ(particles.rho[i], particles.body[i] == 1 ? 8800 : 7850);
+    }
     LeapFrog integrator(scene, particles, state);
     integrator.prepare(particles, state);
     for (int k = 0; k < 12; ++k)
@@ -850,10 +888,11 @@ TEST(SolverRun, gearConductionFromPairListsIsTheSumOverEveryPair)
     for (std::size_t i = 0; i < particles.size(); ++i) rhoAfter[{particles.x0[i][0], particles.x0[i][1]}] = particles.rho[i];
     const Kernel kernel(scene.sph.kernel, scene.h());
     const double support2 = kernel.support()*kernel.support(), eta2 = 0.01*kernel.h()*kernel.h();
-    const double kGear = scene.gearMaterial->kappa, kOil = scene.oil.kappa;
+    const double kOil = scene.oil.kappa;
+    auto materialOf = [&](std::size_t i) -> const Material& { return scene.gearMaterials[before.body[i]]; };
     std::map<std::pair<double, double>, std::pair<double, double>> expected;  // T and dT by x0
     double largest = 0;
-    std::size_t pairs = 0;
+    std::size_t pairs = 0, acrossTheMesh = 0;
     for (std::size_t a = 0; a < before.size(); ++a)
     {
         if (before.kind[a] != Kind::gear) continue;
@@ -862,17 +901,19 @@ TEST(SolverRun, gearConductionFromPairListsIsTheSumOverEveryPair)
         {
             const double r2 = (before.x[a] - before.x[b]).squaredNorm();
             if (b == a || r2 >= support2 || before.kind[b] == Kind::wall) continue;
-            const double kB = before.kind[b] == Kind::fluid ? kOil : kGear;
+            const double kB = before.kind[b] == Kind::fluid ? kOil : materialOf(b).kappa;
             const double rhoB = rhoAfter.at({before.x0[b][0], before.x0[b][1]});
-            cpDT += conduction(before.mass[b], before.rho[a], rhoB, kGear, kB, before.T[a],
+            if (before.kind[b] == Kind::gear && before.body[b] != before.body[a]) ++acrossTheMesh;
+            cpDT += conduction(before.mass[b], before.rho[a], rhoB, materialOf(a).kappa, kB, before.T[a],
                                before.T[b], r2, 1/(r2 + eta2), kernel.gradFactor(std::sqrt(r2)));
             ++pairs;
         }
-        const double dT = dt*cpDT/scene.gearMaterial->Cp;
+        const double dT = dt*cpDT/materialOf(a).Cp;
         expected[{before.x0[a][0], before.x0[a][1]}] = {before.T[a], dT};
         largest = std::max(largest, std::abs(dT));
     }
     ASSERT_GT(pairs, 10*expected.size());
+    ASSERT_GT(acrossTheMesh, 0u);
     ASSERT_GT(largest, 0);
     double worst = 0;
     for (std::size_t i = 0; i < particles.size(); ++i)
@@ -1563,19 +1604,40 @@ TEST(SolverRun, heatAdvancedEveryFewStepsRestartsExactlyIsWrittenCurrentAndConse
     ASSERT_TRUE(end.extra.count("heat.elapsed"));
     EXPECT_EQ(end.extra.at("heat.elapsed"), 0) << "heat written behind its time";
 
-    // gearTemperature.dat: Time, then mean min max heat per gear and the
-    // oil, then total; its first and last rows.
-    std::istringstream table(readFile(whole/"postProcessing/gearTemperature/0/gearTemperature.dat"));
-    std::string line;
-    std::vector<std::vector<std::string>> rows;
-    while (std::getline(table, line))
-    {
-        if (line.empty() || line[0] == '#') continue;
-        std::istringstream cells(line);
-        rows.emplace_back(std::istream_iterator<std::string>(cells), std::istream_iterator<std::string>());
-    }
+    // gearTemperature.dat's first and last rows.
+    const auto rows = gearTemperatureRows(whole);
     ASSERT_GE(rows.size(), 2u);
     EXPECT_NE(rows.front()[4], rows.back()[4]) << "the wheel's heat content never changed";
+    EXPECT_EQ(rows.front().back(), rows.back().back()) << "total heat content changed";
+}
+
+// Gears of two materials (gearDict's material): the pinion, of bronze,
+// cooler than the wheel, of steel, so that heat crosses the mesh as well as
+// into the oil. Each gear's heat content m Cp T takes its own Cp, and the
+// total is kept: a rate or a table that took the other gear's conductivity
+// or heat capacity makes or loses heat.
+TEST(SolverRun, heatIsConservedBetweenGearsOfTwoMaterials)
+{
+    const fs::path c = gearPair("twoMaterials");
+    setEntry(c/"system/gearDict", "gears/pinion/temperature", "313");
+    withBronzePinion(c);
+    giveSoundSpeed(c, "18");
+    setEntry(c/"system/sphDict", "heatInterval", "1");
+    const Result r = run("gearSPHFoam", c);
+    ASSERT_TRUE(r.ok()) << describe(r);
+    const auto rows = gearTemperatureRows(c);
+    ASSERT_GE(rows.size(), 2u);
+    // The end: its time folder and the table's last row are of one time.
+    ASSERT_EQ(rows.back()[0], "0.001");
+    const ParticleSet end = readTimeFolder(c/"0.001");
+    double pinionHeat = 0;  // m Cp T [J/m] with bronze's Cp
+    for (std::size_t i = 0; i < end.size(); ++i)
+    {
+        if (end.kind[i] == Kind::gear && end.body[i] == 1) pinionHeat += end.mass[i]*380*end.T[i];
+    }
+    EXPECT_NEAR(std::stod(rows.back()[8]), pinionHeat, 1e-9*pinionHeat) << "the pinion's heat content";
+    EXPECT_GT(std::stod(rows.back()[5]), 313) << "the pinion did not warm";
+    EXPECT_LT(std::stod(rows.back()[1]), 333) << "the wheel did not cool";
     EXPECT_EQ(rows.front().back(), rows.back().back()) << "total heat content changed";
 }
 

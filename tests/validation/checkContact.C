@@ -28,11 +28,11 @@ int main(int argc, char* argv[])
         if (argc != 2) throw FatalError("usage: checkContact CASE");
         const Case run(argv[1]);
         const Scene scene = Scene::read(run);
-        if (!scene.gearMaterial) throw FatalError("checkContact: the case has no constant/gearProperties");
+        if (!scene.wallMaterial) throw FatalError("checkContact: the case's walls do not conduct (wallHeat conducting)");
         const std::vector<TimeDirectory> times = requireTimes(run.dir());
         ValidationReport report("two materials in contact", run.dir());
 
-        const Material& solid = *scene.gearMaterial;
+        const Material& solid = *scene.wallMaterial;
         const Material& fluid = scene.oil;
         const double rc1 = solid.rho*solid.Cp, rc2 = fluid.rho*fluid.Cp;
         const double k1 = solid.kappa, k2 = fluid.kappa;

@@ -345,12 +345,14 @@ int main(int argc, char* argv[])
 
         std::vector<Gear> gears;
         std::optional<Dictionary> gearDict;
-        std::optional<Material> steel;
+        std::vector<Material> gearMaterials;  // by body id
         if (fs::exists(run->system("gearDict")))
         {
             gearDict = Dictionary::read(run->system("gearDict"));
             gears = readGears(*gearDict);
-            steel = Material::read(run->constant("gearProperties"), false);
+            // The walls are lattice of the oil's density here, whatever
+            // sphDict's wallHeat: their material is the solver's.
+            gearMaterials = readSolidMaterials(run->constant("gearProperties"), gears, &*gearDict, false).gears;
             checkGears(gears, layout, genDict, *gearDict);
         }
 
@@ -397,8 +399,9 @@ int main(int argc, char* argv[])
             for (std::size_t i = 0; i < points.size(); ++i)
             {
                 const Vector2 r = points.x[i] - g.centre;
-                particles.add(points.x[i], omega0*Vector2(-r[1], r[0]), steel->rho, g.temperature,
-                              steel->rho*points.area[i], Kind::gear, g.body);
+                const double rho = gearMaterials[g.body].rho;
+                particles.add(points.x[i], omega0*Vector2(-r[1], r[0]), rho, g.temperature,
+                              rho*points.area[i], Kind::gear, g.body);
             }
         }
 
@@ -707,7 +710,11 @@ int main(int argc, char* argv[])
         }
         std::cout << "\n";
         std::cout << "    oil " << oil.name << ": rho " << oil.rho << " kg/m^3, T " << oil.T << " K\n";
-        if (steel) std::cout << "    gears " << steel->name << ": rho " << steel->rho << " kg/m^3\n";
+        for (const Gear& g : gears)
+        {
+            const Material& m = gearMaterials[g.body];
+            std::cout << "    gear " << g.name << " of " << m.name << ": rho " << m.rho << " kg/m^3\n";
+        }
         if (eos) std::cout << "    Tait equation of state for region pressures: c0 " << eos->c0 << " m/s\n";
         printDefaults(genDict);
         if (sphDict) printDefaults(*sphDict);
