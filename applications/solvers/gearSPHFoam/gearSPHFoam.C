@@ -222,6 +222,24 @@ int main(int argc, char* argv[])
                         "surfaces only along them\n",
                         scene.sph.particleShifting);
         }
+        if (scene.sph.heatTransfer)
+        {
+            // The materials heat moves through (gearDict's material, constant/*Properties).
+            auto properties = [](const Material& m)
+            {
+                char text[160];
+                std::snprintf(text, sizeof text, "%s (rho %g kg/m^3, kappa %g W/m/K, Cp %g J/kg/K)",
+                              m.name.c_str(), m.rho, m.kappa, m.Cp);
+                return std::string(text);
+            };
+            std::cout << "Heat transfer: oil " << properties(scene.oil);
+            for (std::size_t g = 0; g < scene.gears.size(); ++g)
+            {
+                std::cout << "; " << scene.gears[g].name << " " << properties(scene.gearMaterials[g]);
+            }
+            if (scene.wallMaterial) std::cout << "; walls " << properties(*scene.wallMaterial);
+            std::cout << "\n";
+        }
         if (scene.sph.heatTransfer && scene.sph.heatInterval > 1)
         {
             std::printf("Heat advanced every %d flow steps by the time since its last advance"
