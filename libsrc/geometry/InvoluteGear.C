@@ -86,7 +86,9 @@ InvoluteGear::InvoluteGear(const InvoluteGearParameters& p)
     rootRadius_ = pitchRadius_ - (p.dedendum - x)*m;
     if (!(rootRadius_ > 0))
     {
-        throw InvoluteGearError({"profileShift", "dedendum", "teeth"},
+        // A negative shift lowers the root circle; a positive one raises it.
+        throw InvoluteGearError(x < 0 ? std::vector<std::string>{"profileShift", "dedendum", "teeth"}
+                                      : std::vector<std::string>{"dedendum", "teeth"},
             "the root circle (radius " + str(rootRadius_) + " m = r - (dedendum - x) m) "
             "does not lie outside the centre: too few teeth for this dedendum and profile shift");
     }
@@ -98,7 +100,9 @@ InvoluteGear::InvoluteGear(const InvoluteGearParameters& p)
 
     if (!(toothHalfAngle(tipRadius_) > 0))
     {
-        throw InvoluteGearError({"profileShift", "addendum", "teeth"},
+        // A positive shift thins the tip; a negative one thickens it.
+        throw InvoluteGearError(x > 0 ? std::vector<std::string>{"profileShift", "addendum", "teeth", "pressureAngle"}
+                                      : std::vector<std::string>{"addendum", "teeth", "pressureAngle"},
             "the teeth are pointed: their flanks meet below the tip circle (radius "
             + str(tipRadius_) + " m); lower the addendum or the profile shift");
     }

@@ -495,12 +495,12 @@ void LeapFrog::pairGearParticles(const ParticleSet& particles)
         });
         auto x0Of = [&](std::uint32_t o) { return std::make_pair(gearX0_[o][0], gearX0_[o][1]); };
         std::sort(near.begin(), near.end(), [&](std::uint32_t p, std::uint32_t q) { return x0Of(p) < x0Of(q); });
+        const double k = scene_.gearMaterials[particles.body[a]].kappa;  // one gear: one material
         for (std::uint32_t o : near)
         {
             const std::size_t b = gearRank_[o];
             const double r2 = (particles.x0[a] - particles.x0[b]).squaredNorm();
             const double F = kernel_.gradFactor(std::sqrt(r2));
-            const double k = scene_.gearMaterials[particles.body[a]].kappa;  // one gear: one material
             rigidOther_.push_back(o);
             // The pair's conduction per kelvin of T_a - T_b.
             rigidFactor_.push_back(conduction(particles.mass[b], particles.rho[a], particles.rho[b], k, k,
@@ -1109,6 +1109,11 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                        : wallHeat == WallHeat::fixedTemperature ? kOil : scene_.wallMaterial->kappa;
     const double rhoWall = wallsConduct ? scene_.wallMaterial->rho : 1;
     const double cpWall = wallsConduct ? scene_.wallMaterial->Cp : 1;
+    // A solid particle's conductivity: its gear's material's, or the walls'.
+    auto solidKappa = [&](Kind kind, std::size_t b)
+    {
+        return kind == Kind::gear ? gearMaterial[particles.body[b]].kappa : kWall;
+    };
     const Vector2 g = scene_.g;
     const bool gearLoads = gearLoadsDue_, wallLoad = wallLoadDue_;
     const bool strainRate = strainRateViscosity_;
@@ -1216,7 +1221,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                 nearGear = nearGear || kindB == Kind::gear;
                 if constexpr (heatOn)
                 {
-                    const double kB = kindB == Kind::gear ? gearMaterial[particles.body[b]].kappa : kWall;
+                    const double kB = solidKappa(kindB, b);
                     if (kB > 0)
                     {
                         // m_b/rho_b: the particle's volume, for walls too.
@@ -1271,7 +1276,8 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         if (kindA == Kind::gear && (heat || active))
         {
             // Gear particles: conduction (within and between gears, with the
-            // oil; walls are adiabatic) and the fluid's force on them,
+            // oil, and with walls that are not adiabatic), each gear of its
+            // own material, and the fluid's force on them,
             // -m_f times the fluid's acceleration due to this particle.
             // Within its gear from the pair lists (pairGearParticles),
             // summed before this loop.
@@ -1300,8 +1306,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                 }
                 else if (heat)
                 {
-                    const double kB = kindB == Kind::gear ? gearMaterial[particles.body[b]].kappa : kWall;
-                    cpDT += conduction(particles.mass[b], rhoA, particles.rho[b], kA, kB, TA,
+                    cpDT += conduction(particles.mass[b], rhoA, particles.rho[b], kA, solidKappa(kindB, b), TA,
                                        particles.T[b], r2, inv, F);
                 }
             });
@@ -1312,7 +1317,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         }
         else if (kindA == Kind::wall && (wallsConduct || active))
         {
-            // A wall of the gear material: conduction with everything
+            // A wall of gearProperties' own material: conduction with everything
             // within reach. Its own density is the material's (its mass
             // and rho fields hold the oil's for the pressure extrapolation).
             // And the fluid's force on it, when the wall load is asked for.
@@ -1327,8 +1332,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                 const double inv = 1/(r2 + eta2);
                 if (wallsConduct)
                 {
-                    const double kB = kindB == Kind::fluid ? kOil
-                                    : kindB == Kind::gear ? gearMaterial[particles.body[b]].kappa : kWall;
+                    const double kB = kindB == Kind::fluid ? kOil : solidKappa(kindB, b);
                     cpDT += conduction(particles.mass[b], rhoWall, particles.rho[b], kWall, kB, TA,
                                        particles.T[b], r2, inv, F);
                 }

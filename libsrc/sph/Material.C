@@ -12,6 +12,7 @@ Material Material::read(const Dictionary& dict, const std::string& fallbackName,
     m.rho = dict.getPositive("rho");
     m.kappa = dict.getPositive("kappa");
     m.Cp = dict.getPositive("Cp");
+    m.densityWhere = dict.where("rho");
     if (fluid)
     {
         m.mu = dict.getNonNegative("mu");
@@ -27,6 +28,36 @@ Material Material::read(const std::filesystem::path& file, bool fluid)
     dict.rejectUnknownKeys();
     return m;
 }
+
+namespace
+{
+
+std::string joined(const std::vector<std::string>& words)
+{
+    std::string text;
+    for (const std::string& w : words) text += (text.empty() ? "" : ", ") + w;
+    return text.empty() ? "none" : text;
+}
+
+// The solids of the library, what #includeEtc "materials/NAME" finds for
+// a solid (the oils have a viscosity).
+std::vector<std::string> solidsInLibrary()
+{
+    std::vector<std::string> names;
+    std::error_code error;
+    for (const auto& f : std::filesystem::directory_iterator(etcDirectory()/"materials", error))
+    {
+        try
+        {
+            if (!Dictionary::read(f.path()).found("mu")) names.push_back(f.path().filename().string());
+        }
+        catch (const FatalError&) {}  // not a material file
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+}  // namespace
 
 SolidMaterials readSolidMaterials(const std::filesystem::path& gearProperties,
                                   const std::vector<Gear>& gears, const Dictionary* gearDict,
@@ -46,13 +77,27 @@ SolidMaterials readSolidMaterials(const std::filesystem::path& gearProperties,
         sub.rejectUnknownKeys();
     }
     // The file's own material, where something takes it (or it is written).
-    const bool ownNeeded = wallsConduct
-        || std::any_of(gears.begin(), gears.end(), [](const Gear& g) { return g.material.empty(); });
+    const auto namesNone = std::find_if(gears.begin(), gears.end(),
+                                        [](const Gear& g) { return g.material.empty(); });
     const bool ownWritten = dict.found("rho") || dict.found("kappa") || dict.found("Cp")
                          || dict.found("name");
+    if (!ownWritten && (wallsConduct || namesNone != gears.end()))
+    {
+        const std::string who = wallsConduct ? std::string("the walls (sphDict's wallHeat conducting) are")
+                                             : "gear '" + namesNone->name + "' (it names no material) is";
+        dict.fail("rho", who + " of the file's own material, but " + gearProperties.string()
+                  + " gives none (its rho, kappa and Cp)",
+                  "give it, e.g. #includeEtc \"materials/steel\" at the top");
+    }
     std::optional<Material> own;
-    if (ownNeeded || ownWritten) own = Material::read(dict, gearProperties.filename().string(), false);
+    if (ownWritten) own = Material::read(dict, gearProperties.filename().string(), false);
     dict.rejectUnknownKeys();
+    if (own && dict.isDict(own->name))
+    {
+        dict.fail("name", "material '" + own->name + "' is both the file's own (its name) and a "
+                  "sub-dictionary of " + gearProperties.string() + ": a gear naming it would be ambiguous",
+                  "rename one of them");
+    }
 
     SolidMaterials materials;
     if (wallsConduct) materials.walls = own;
@@ -72,27 +117,15 @@ SolidMaterials readSolidMaterials(const std::filesystem::path& gearProperties,
             std::vector<std::string> names;
             for (const Material& m : named) names.push_back(m.name);
             if (own) names.push_back(own->name);
-            std::string listed;
-            for (const std::string& n : names) listed += (listed.empty() ? "" : ", ") + n;
             const std::string nearest = Dictionary::nearest(g.material, names);
-            std::vector<std::string> inLibrary;  // what #includeEtc "materials/..." finds
-            std::error_code error;
-            for (const auto& f : std::filesystem::directory_iterator(etcDirectory()/"materials", error))
-            {
-                inLibrary.push_back(f.path().filename().string());
-            }
-            std::sort(inLibrary.begin(), inLibrary.end());
-            std::string library;
-            for (const std::string& n : inLibrary) library += (library.empty() ? "" : ", ") + n;
             if (!gearDict) throw FatalError("gear '" + g.name + "': no material '" + g.material + "'");
-            const Dictionary gearEntry = gearDict->subDict("gears").subDict(g.name);
-            gearEntry.fail("material", "gear '" + g.name + "': material '" + g.material + "' is not in "
-                           + gearProperties.string() + " (it has "
-                           + (listed.empty() ? std::string("none") : listed) + ")",
-                           !nearest.empty() ? "did you mean '" + nearest + "'?"
-                           : "add it there as " + g.material + " { rho ...; kappa ...; Cp ...; }, "
-                             "or as " + g.material + " { #includeEtc \"materials/NAME\" } (etc/materials has: "
-                             + (library.empty() ? std::string("none") : library) + ")");
+            gearDict->subDict("gears").subDict(g.name).fail("material",
+                "gear '" + g.name + "': material '" + g.material + "' is not in "
+                + gearProperties.string() + " (it has " + joined(names) + ")",
+                !nearest.empty() ? "did you mean '" + nearest + "'?"
+                : "add it there as " + g.material + " { rho ...; kappa ...; Cp ...; }, or as "
+                  + g.material + " { #includeEtc \"materials/NAME\" } (solids in etc/materials: "
+                  + joined(solidsInLibrary()) + ")");
         }
     }
     return materials;

@@ -23,6 +23,7 @@ struct Material
     double Cp = 0;          // Cp     [J/kg/K]  specific heat capacity
     double T = 0;           // T      [K]       start temperature (oil); gears
                             //                   take theirs from gearDict
+    SourceLocation densityWhere;  // its rho entry, for errors about the density
     // Reads constant/oilProperties (fluid = true: mu and T required); every
     // other key is an error.
     static Material read(const std::filesystem::path& file, bool fluid);

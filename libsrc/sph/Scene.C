@@ -233,10 +233,7 @@ SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles)
     return {c0, why.str()};
 }
 
-// The floor's column nearest the tank's middle: its layers lie exactly at
-// wallLayerDepth below the floor (walls never move), counted from the top.
-void checkGearDensities(const Case& run, const Scene& scene, const ParticleSet& particles,
-                        const std::string& timeName)
+void checkGearDensities(const Scene& scene, const ParticleSet& particles, const std::string& timeName)
 {
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
@@ -244,18 +241,18 @@ void checkGearDensities(const Case& run, const Scene& scene, const ParticleSet& 
         const auto body = static_cast<std::size_t>(particles.body[i]);
         const Material& m = scene.gearMaterials[body];
         if (std::abs(particles.rho[i] - m.rho) <= 1e-3*m.rho) continue;
-        const Dictionary file = Dictionary::read(run.constant("gearProperties"));
-        const std::string& named = scene.gears[body].material;  // empty: the file's own
-        const bool own = named.empty() || !file.isDict(named);
         std::ostringstream text;
         text << "gear '" << scene.gears[body].name << "' (material " << m.name << ", rho " << m.rho
              << " kg/m^3) has particles of rho " << particles.rho[i] << " kg/m^3 in time folder "
              << timeName << " (particle " << i << "): they were made of another material";
-        (own ? file : file.subDict(named)).fail("rho", text.str(),
-            "run particleGen again after changing a gear's material (the gears' mass is made there)");
+        throw FatalError(text.str(), m.densityWhere,
+                         "run particleGen again after changing a gear's density (the gears' mass is "
+                         "made there; kappa and Cp are read at each start)");
     }
 }
 
+// The floor's column nearest the tank's middle: its layers lie exactly at
+// wallLayerDepth below the floor (walls never move), counted from the top.
 void checkTankWalls(const Case& run, const Scene& scene, const ParticleSet& particles,
                     const std::string& timeName)
 {

@@ -101,7 +101,6 @@ void checkTankWalls(const Case& run, const Scene& scene, const ParticleSet& part
 // the material's rho in constant/gearProperties if a gear's particles in
 // the time folder timeName hold another (beyond the 0.1 % a coarse
 // writePrecision may round it by). Call after checkGearBodies.
-void checkGearDensities(const Case& run, const Scene& scene, const ParticleSet& particles,
-                        const std::string& timeName);
+void checkGearDensities(const Scene& scene, const ParticleSet& particles, const std::string& timeName);
 
 }  // namespace gearSPH

@@ -338,5 +338,7 @@ TEST(InvoluteGear, rejectsParametersThatGiveNoGear)
     p.profileShift = 1.0;  // the flanks meet below the tip circle
     EXPECT_EQ(parameterOf(p), "profileShift");
     p = paperGear(1);
-    EXPECT_EQ(parameterOf(p), "profileShift");  // then dedendum, then teeth
+    EXPECT_EQ(parameterOf(p), "dedendum");  // then teeth: no shift to blame
+    p.profileShift = -0.1;
+    EXPECT_EQ(parameterOf(p), "profileShift");  // a negative shift lowers the root
 }

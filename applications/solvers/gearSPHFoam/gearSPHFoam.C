@@ -196,7 +196,7 @@ int main(int argc, char* argv[])
                   << " wall, " << particles.count(Kind::gear) << " gear)\n";
         checkTankWalls(*run, scene, particles, runTime.startDirectory().name);
         checkGearBodies(particles, gearNames(scene.gears), runTime.startDirectory().name + "/bodyId");
-        checkGearDensities(*run, scene, particles, runTime.startDirectory().name);
+        checkGearDensities(scene, particles, runTime.startDirectory().name);
 
         LeapFrog integrator(scene, particles, state);
         std::cout << integrator.c0Reason() << "\n";

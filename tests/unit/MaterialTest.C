@@ -1,0 +1,135 @@
+// The solids' materials of constant/gearProperties (readSolidMaterials):
+// the file's own, named ones for gears that name them (gearDict's
+// material), the walls', and what is refused.
+
+#include "TestSupport.H"
+
+#include "dictionary/Dictionary.H"
+#include "geometry/GearTrain.H"
+#include "sph/Material.H"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+using namespace gearSPH;
+
+namespace
+{
+
+const std::string header =
+    "FoamFile { version 2.0; format ascii; class dictionary; object gearProperties; }\n";
+
+// The paper's pair, the pinion naming pinionMaterial ("" for none).
+struct Pair
+{
+    Dictionary gearDict;
+    std::vector<Gear> gears;
+    explicit Pair(const std::string& pinionMaterial)
+    :
+        gearDict(Dictionary::parse(
+            "FoamFile { version 2.0; format ascii; class dictionary; object gearDict; }\n"
+            + (pinionMaterial.empty() ? test::paperGears
+               : std::string(test::paperGears).replace(test::paperGears.find("meshWith"), 0,
+                                                       "material " + pinionMaterial + "; ")),
+            "system/gearDict")),
+        gears(readGears(gearDict))
+    {}
+};
+
+struct MaterialTest : ::testing::Test
+{
+    test::TempDir dir{"MaterialTest"};
+    std::filesystem::path properties(const std::string& body) const
+    {
+        return dir.write("gearProperties", header + body);
+    }
+};
+
+std::string errorOf(const std::function<void()>& f)
+{
+    try { f(); }
+    catch (const FatalError& e) { return e.report(); }
+    return "";
+}
+
+}  // namespace
+
+TEST_F(MaterialTest, aGearNamingNoMaterialIsOfTheFilesOwn)
+{
+    const Pair pair("bronze");
+    const SolidMaterials m = readSolidMaterials(
+        properties("name steel; rho 7850; kappa 46; Cp 470;\nbronze { rho 8800; kappa 62; Cp 380; }\n"),
+        pair.gears, &pair.gearDict, false);
+    ASSERT_EQ(m.gears.size(), 2u);
+    EXPECT_EQ(m.gears[0].name, "steel");
+    EXPECT_EQ(m.gears[0].rho, 7850);
+    EXPECT_EQ(m.gears[1].name, "bronze");
+    EXPECT_EQ(m.gears[1].kappa, 62);
+    EXPECT_FALSE(m.walls);
+}
+
+TEST_F(MaterialTest, aGearMayNameTheFilesOwnMaterialByItsName)
+{
+    const Pair pair("steel");
+    const SolidMaterials m = readSolidMaterials(properties("name steel; rho 7850; kappa 46; Cp 470;\n"),
+                                                pair.gears, &pair.gearDict, false);
+    EXPECT_EQ(m.gears[1].name, "steel");
+    EXPECT_EQ(m.gears[1].Cp, 470);
+}
+
+TEST_F(MaterialTest, theFilesOwnIsNeededOnlyWhereSomethingTakesIt)
+{
+    // Every gear names its material, the walls do not conduct: no own one.
+    const Pair pair("bronze");
+    Dictionary gearDict = pair.gearDict;
+    std::vector<Gear> gears = pair.gears;
+    gears[0].material = "bronze";
+    const auto file = properties("bronze { rho 8800; kappa 62; Cp 380; }\n");
+    EXPECT_EQ(readSolidMaterials(file, gears, &gearDict, false).gears[0].name, "bronze");
+    // Conducting walls take it, and say so.
+    const std::string walls = errorOf([&] { readSolidMaterials(file, gears, &gearDict, true); });
+    EXPECT_NE(walls.find("the walls (sphDict's wallHeat conducting) are of the file's own material"),
+              std::string::npos) << walls;
+    // So does a gear naming none.
+    const std::string wheel = errorOf([&] { readSolidMaterials(file, pair.gears, &gearDict, false); });
+    EXPECT_NE(wheel.find("gear 'wheel' (it names no material) is of the file's own material"),
+              std::string::npos) << wheel;
+}
+
+TEST_F(MaterialTest, theWallsAreOfTheFilesOwnMaterial)
+{
+    const Pair pair("bronze");
+    const SolidMaterials m = readSolidMaterials(
+        properties("rho 7850; kappa 46; Cp 470;\nbronze { rho 8800; kappa 62; Cp 380; }\n"),
+        pair.gears, &pair.gearDict, true);
+    ASSERT_TRUE(m.walls);
+    EXPECT_EQ(m.walls->kappa, 46);
+    EXPECT_EQ(m.walls->name, "gearProperties");  // no name: the file's
+}
+
+TEST_F(MaterialTest, refusesANameBothOwnAndASubDictionaryAndBadSubDictionaries)
+{
+    const Pair pair("steel");
+    std::string e = errorOf([&] { readSolidMaterials(
+        properties("name steel; rho 7850; kappa 46; Cp 470;\nsteel { rho 8000; kappa 15; Cp 500; }\n"),
+        pair.gears, &pair.gearDict, false); });
+    EXPECT_NE(e.find("is both the file's own"), std::string::npos) << e;
+    e = errorOf([&] { readSolidMaterials(properties("rho 7850; kappa 46; Cp 470;\nbronze { rho 8800; Cp 380; }\n"),
+                                         pair.gears, &pair.gearDict, false); });
+    EXPECT_NE(e.find("missing required entry 'kappa'"), std::string::npos) << e;
+    EXPECT_NE(e.find("bronze"), std::string::npos) << e;
+}
+
+TEST_F(MaterialTest, aMaterialNotInTheFileIsReportedAtTheGearsEntryWithTheSolidsOfTheLibrary)
+{
+    const Pair pair("copper");
+    const std::string e = errorOf([&] { readSolidMaterials(properties("rho 7850; kappa 46; Cp 470;\n"),
+                                                           pair.gears, &pair.gearDict, false); });
+    EXPECT_NE(e.find("system/gearDict"), std::string::npos) << e;
+    EXPECT_NE(e.find("material 'copper' is not in"), std::string::npos) << e;
+    EXPECT_NE(e.find("solids in etc/materials: steel"), std::string::npos) << e;
+    EXPECT_EQ(e.find("gearOil"), std::string::npos) << "an oil offered for a solid: " << e;
+}
