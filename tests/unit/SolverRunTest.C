@@ -927,6 +927,32 @@ TEST(SolverRun, gearConductionFromPairListsIsTheSumOverEveryPairWithEachGearsMat
     EXPECT_LT(worst, 1e-9*largest) << "K, of a largest change " << largest << " K";
 }
 
+// The heat step's limit takes every gear's material: the pinion of a
+// conductor so good (kappa 1e5 W/m/K) that its limit, maxHeatNumber/
+// heatInterval rho Cp h^2/kappa, is some twenty times below the acoustic
+// one, while the wheel's steel limits nothing.
+TEST(SolverRun, theHeatStepLimitTakesEachGearsMaterial)
+{
+    const fs::path c = gearPair("materialStepLimit");
+    const std::string properties = test::readFile(c/"constant/gearProperties");
+    test::writeFile(c/"constant/gearProperties", properties + "conductor { rho 8800; kappa 1e5; Cp 380; }\n");
+    setEntry(c/"system/gearDict", "gears/pinion/material", "conductor");
+    fs::remove_all(c/"0");
+    withParticles(c);
+    giveSoundSpeed(c, "18");
+    setEntry(c/"system/sphDict", "settleTime", "0");  // settling takes the step too
+    setEntries(controlDict(c), {{"endTime", "1e-4"}, {"writeControl", "timeStep"}, {"writeInterval", "10"}});
+    const Result r = run("gearSPHFoam", c);
+    ASSERT_TRUE(r.ok()) << describe(r);
+    const Scene scene = Scene::read(Case(c));
+    const double h = scene.h();
+    const double expected = scene.sph.maxHeatNumber/scene.sph.heatInterval*8800*380*h*h/1e5;
+    const std::regex line(R"(deltaT = ([0-9.e+-]+) \(conduction limit\))");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(r.log, m, line)) << r.log;
+    EXPECT_NEAR(std::stod(m[1]), expected, 1e-3*expected);
+}
+
 // Particle shifting at a free surface moves particles only along it: the
 // pool of the hydrostatic tank (dx 1 cm, 20 x 10 particles), set sloshing
 // at 0.3 m/s, keeps the surface it has without shifting (by t = 0.2 s each
