@@ -725,11 +725,9 @@ std::string Dictionary::getWord(const std::string& key,
     const std::string word = get<std::string>(key);
     if (std::find(valid.begin(), valid.end(), word) != valid.end()) return word;
     const std::string near = nearest(word, valid);
-    std::string list;
-    for (const auto& v : valid) list += (list.empty() ? "" : ", ") + v;
     fail(key, "invalid " + q(key) + " value " + q(word)
          + (near.empty() ? "" : "; did you mean " + q(near) + "?"),
-         "valid values: " + list);
+         "valid values: " + joined(valid));
 }
 
 std::string Dictionary::getWordOrDefault(const std::string& key,

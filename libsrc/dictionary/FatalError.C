@@ -100,4 +100,11 @@ int runGuarded(const std::function<int()>& body)
     return 1;
 }
 
+std::string joined(const std::vector<std::string>& words)
+{
+    std::string list;
+    for (const std::string& word : words) list += (list.empty() ? "" : ", ") + word;
+    return list;
+}
+
 }  // namespace gearSPH

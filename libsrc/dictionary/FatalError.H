@@ -6,6 +6,7 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace gearSPH
 {
@@ -47,5 +48,8 @@ private:
 // Runs an application's body; prints a FatalError's report (or any other
 // exception's text) to stderr and returns 1, else returns what body returns.
 int runGuarded(const std::function<int()>& body);
+
+// "a, b, c": words as a message lists them ("" for none).
+std::string joined(const std::vector<std::string>& words);
 
 }  // namespace gearSPH

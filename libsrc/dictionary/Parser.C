@@ -644,11 +644,9 @@ void Parser::parseDirective(Body& body, Scope& scope, const Token& d)
         return;
     }
     const std::string near = Dictionary::nearest(d.text, known);
-    std::string list;
-    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
     tokens.fail(d, "unknown directive '" + d.text + "'"
                 + (near.empty() ? "" : "; did you mean '" + near + "'?"),
-                "known directives: " + list);
+                "known directives: " + joined(known));
 }
 
 void Parser::includeFile(Body& body, Scope& scope, const Token& d, const Token& name)

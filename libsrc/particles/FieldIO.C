@@ -1000,8 +1000,7 @@ ParticleSet readTimeFolder(const fs::path& timeDir, TimeState* state)
         }
         if (!missing.empty())
         {
-            std::string list;
-            for (const std::string& name : missing) list += (list.empty() ? "" : ", ") + name;
+            const std::string list = joined(missing);
             const std::string hint = "every time folder holds positions, U, rho, p, T, mass,"
                 " kind, bodyId, referencePositions and uniform/time; remove the folder"
                 " if it is not a time of this case";

@@ -126,8 +126,7 @@ std::size_t ParticleSet::count(Kind k) const
 void checkGearBodies(const ParticleSet& particles, const std::vector<std::string>& gearNames,
                      const std::string& bodyIdSource)
 {
-    std::string names;
-    for (const std::string& name : gearNames) names += (names.empty() ? "" : ", ") + name;
+    const std::string names = joined(gearNames);
     const std::string gears = names.empty() ? "no gears" : "gears: " + names;
     const std::string hint = "body ids count the gears of gearDict from 0. Were the particles made "
                              "(particleGen) with another gearDict?";

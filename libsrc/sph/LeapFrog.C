@@ -152,6 +152,17 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
     // Since t = 0 or not at all: a state written before they were kept
     // knows nothing of the steps up to it.
     densityExtremesKept_ = state.index == 0 || state.extra.count(largestVariationKey) > 0;
+    if (scene.sph.heatTransfer)
+    {
+        // Heat advances by heatInterval flow steps at once; each material's
+        // stable step, rho Cp h^2/kappa, is fixed for the run.
+        const double heatNumber = scene.sph.maxHeatNumber/scene.sph.heatInterval;
+        const double h = kernel_.h();
+        auto stable = [&](const Material& m) { return heatNumber*m.rho*m.Cp*h*h/m.kappa; };
+        conductionDeltaT_ = stable(scene.oil);
+        for (const Material& m : scene.gearMaterials) conductionDeltaT_ = std::min(conductionDeltaT_, stable(m));
+        if (scene.wallMaterial) conductionDeltaT_ = std::min(conductionDeltaT_, stable(*scene.wallMaterial));
+    }
     gearLoads_.resize(scene.gears.size());
     gearPoses_.resize(scene.gears.size());
     gearRadius_.assign(scene.gears.size(), 0);
@@ -1562,18 +1573,7 @@ double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT,
     {
         limit(scene_.sph.maxForceNumber*std::sqrt(h/previousMaxAcceleration), "force");
     }
-    if (scene_.sph.heatTransfer)
-    {
-        // Heat advances by heatInterval flow steps at once.
-        const double heatNumber = scene_.sph.maxHeatNumber/scene_.sph.heatInterval;
-        limit(heatNumber*scene_.oil.rho*scene_.oil.Cp*h*h/scene_.oil.kappa, "conduction");
-        for (const Material& m : scene_.gearMaterials) limit(heatNumber*m.rho*m.Cp*h*h/m.kappa, "conduction");
-        if (scene_.wallMaterial)
-        {
-            const Material& m = *scene_.wallMaterial;
-            limit(heatNumber*m.rho*m.Cp*h*h/m.kappa, "conduction");
-        }
-    }
+    limit(conductionDeltaT_, "conduction");
     return dt;
 }
 

@@ -35,6 +35,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <string>
 #include <optional>
 #include <utility>
@@ -360,6 +361,9 @@ private:
     double skin_;
     TaitEquationOfState eos_;
     std::string c0Reason_;
+    // The heat's stable step over every material (the oil, each gear, the
+    // walls), infinite without heat: fixed for the run.
+    double conductionDeltaT_ = std::numeric_limits<double>::infinity();
     CellList cells_;
     StepFields fields_;
     std::vector<GearLoad> gearLoads_;

@@ -32,11 +32,10 @@ Material Material::read(const std::filesystem::path& file, bool fluid)
 namespace
 {
 
-std::string joined(const std::vector<std::string>& words)
+// A list for a message, "none" when empty.
+std::string listedOrNone(const std::vector<std::string>& words)
 {
-    std::string text;
-    for (const std::string& w : words) text += (text.empty() ? "" : ", ") + w;
-    return text.empty() ? "none" : text;
+    return words.empty() ? "none" : joined(words);
 }
 
 // The solids of the library, what #includeEtc "materials/NAME" finds for
@@ -121,11 +120,11 @@ SolidMaterials readSolidMaterials(const std::filesystem::path& gearProperties,
             if (!gearDict) throw FatalError("gear '" + g.name + "': no material '" + g.material + "'");
             gearDict->subDict("gears").subDict(g.name).fail("material",
                 "gear '" + g.name + "': material '" + g.material + "' is not in "
-                + gearProperties.string() + " (it has " + joined(names) + ")",
+                + gearProperties.string() + " (it has " + listedOrNone(names) + ")",
                 !nearest.empty() ? "did you mean '" + nearest + "'?"
                 : "add it there as " + g.material + " { rho ...; kappa ...; Cp ...; }, or as "
                   + g.material + " { #includeEtc \"materials/NAME\" } (solids in etc/materials: "
-                  + joined(solidsInLibrary()) + ")");
+                  + listedOrNone(solidsInLibrary()) + ")");
         }
     }
     return materials;

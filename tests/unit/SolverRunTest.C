@@ -365,7 +365,7 @@ std::vector<std::string> timeNames(const fs::path& c)
     return names;
 }
 
-std::string joined(const std::vector<std::string>& words)
+std::string spaceSeparated(const std::vector<std::string>& words)
 {
     std::string s;
     for (const std::string& w : words) s += (s.empty() ? "" : " ") + w;
@@ -538,7 +538,7 @@ TEST(SolverRun, loadsSummedOnlyForTheirOutputsAreThoseOfEveryStep)
         }
     }
     const std::vector<std::string> names = timeNames(everyStep);
-    EXPECT_EQ(joined(timeNames(sparse)), joined(names));
+    EXPECT_EQ(spaceSeparated(timeNames(sparse)), spaceSeparated(names));
     EXPECT_EQ(compareFolders(everyStep/names.back(), sparse/names.back()), "");
 }
 
@@ -1026,7 +1026,7 @@ TEST(SolverRun, refusesASuddenStartThatWouldCompressTheOilBeyondTheBound)
     EXPECT_NE(r.log.find("gear 'wheel' starts at full speed (rampTime 0)"), std::string::npos) << r.log;
     EXPECT_NE(r.log.find("system/gearDict"), std::string::npos) << r.log;
     EXPECT_NE(r.log.find("ramp the speed up"), std::string::npos) << r.log;
-    EXPECT_EQ(joined(timeNames(c)), "0");
+    EXPECT_EQ(spaceSeparated(timeNames(c)), "0");
     // Ramped, the same gears start.
     setEntry(c/"system/gearDict", "gears/wheel/rampTime", "0.01");
     setEntry(controlDict(c), "endTime", "2e-4");
@@ -1492,7 +1492,7 @@ TEST(SolverRun, restartWithAFaceWidthFromAStateWithoutTheLeakIsRefused)
     EXPECT_NE(again.log.find("was written by a run without the axial leak"), std::string::npos) << again.log;
     EXPECT_NE(again.log.find("start from 0 with faceWidth, or restart without it"), std::string::npos)
         << again.log;
-    EXPECT_EQ(joined(timeNames(c)), "0 0.0005");
+    EXPECT_EQ(spaceSeparated(timeNames(c)), "0 0.0005");
 }
 
 // ------------------------------------------------------------ restart
@@ -1512,12 +1512,12 @@ TEST(SolverRun, endTimeIsAlwaysWritten)
         ASSERT_TRUE(r.ok()) << describe(r);
         const std::vector<std::string> names = timeNames(c);
         ASSERT_FALSE(names.empty());
-        EXPECT_EQ(names.back(), "0.025") << v.writeControl << ": " << joined(names);
+        EXPECT_EQ(names.back(), "0.025") << v.writeControl << ": " << spaceSeparated(names);
         EXPECT_EQ(stateOf(c/"0.025").value, 0.025) << v.writeControl;
         EXPECT_NE(r.log.find("End: end time reached at time 0.025"), std::string::npos) << r.log;
         if (std::string(v.writeControl) == "adjustableRunTime")
         {
-            EXPECT_EQ(joined(names), "0 0.01 0.02 0.025");
+            EXPECT_EQ(spaceSeparated(names), "0 0.01 0.02 0.025");
         }
     }
 }
@@ -1528,7 +1528,7 @@ TEST(SolverRun, latestTimeContinuesARun)
     setEntry(controlDict(c), "endTime", "0.01");
     const Result first = run("gearSPHFoam", c);
     ASSERT_TRUE(first.ok()) << describe(first);
-    ASSERT_EQ(joined(timeNames(c)), "0 0.01");
+    ASSERT_EQ(spaceSeparated(timeNames(c)), "0 0.01");
     const TimeState at001 = stateOf(c/"0.01");
 
     setEntry(controlDict(c), "endTime", "0.02");
@@ -1536,14 +1536,14 @@ TEST(SolverRun, latestTimeContinuesARun)
     ASSERT_TRUE(second.ok()) << describe(second);
     EXPECT_NE(second.log.find("Starting from time 0.01 (step " + std::to_string(at001.index)),
               std::string::npos) << second.log;
-    EXPECT_EQ(joined(timeNames(c)), "0 0.01 0.02");
+    EXPECT_EQ(spaceSeparated(timeNames(c)), "0 0.01 0.02");
     EXPECT_GT(stateOf(c/"0.02").index, at001.index);
 
     // At the end time already: says so, writes nothing, exits 0.
     const Result third = run("gearSPHFoam", c);
     ASSERT_TRUE(third.ok()) << describe(third);
     EXPECT_NE(third.log.find("already reached"), std::string::npos) << third.log;
-    EXPECT_EQ(joined(timeNames(c)), "0 0.01 0.02");
+    EXPECT_EQ(spaceSeparated(timeNames(c)), "0 0.01 0.02");
 }
 
 // Uninterrupted 0 -> 0.02 against 0 -> 0.01, then 0.01 -> 0.02 with
@@ -1573,7 +1573,7 @@ void expectRestartBitIdentical(const fs::path& whole, const fs::path& pieces,
         << "the restart from " << mid << " chose another sound speed than the run from 0"
            " (LeapFrog derives c0 from the present particle positions)";
 
-    ASSERT_EQ(joined(timeNames(whole)), joined(timeNames(pieces)));
+    ASSERT_EQ(spaceSeparated(timeNames(whole)), spaceSeparated(timeNames(pieces)));
     for (const std::string& t : timeNames(whole))
     {
         EXPECT_EQ(compareFolders(whole/t, pieces/t), "")
@@ -1975,7 +1975,7 @@ TEST(SolverRun, theLogGivesTheTimeTheOutputsTook)
     const fs::path c = hydrostatic("outputTime");
     const Result r = run("gearSPHFoam", c);
     ASSERT_TRUE(r.ok()) << describe(r);
-    EXPECT_EQ(joined(timeNames(c)), "0 0.01 0.02");
+    EXPECT_EQ(spaceSeparated(timeNames(c)), "0 0.01 0.02");
     EXPECT_NE(r.log.find("\nOutput: 2 time folders written in "), std::string::npos) << r.log;
     EXPECT_EQ(r.log.find("  heat: "), std::string::npos) << "a scene without heat has no heat line";
 }
@@ -2045,15 +2045,15 @@ TEST(SolverRun, laterTimeFoldersAreNotOverwrittenSilently)
                   std::string::npos) << again.log;
         EXPECT_NE(again.log.find("-overwrite"), std::string::npos) << again.log;
         EXPECT_EQ(readFile(c/"0.02/U"), before);
-        EXPECT_EQ(joined(timeNames(c)), "0 0.01 0.02");
+        EXPECT_EQ(spaceSeparated(timeNames(c)), "0 0.01 0.02");
     }
 
     // Asked for explicitly: replaced, with the same results.
     const Result overwrite = run("gearSPHFoam", c, {"-overwrite"});
     ASSERT_TRUE(overwrite.ok()) << describe(overwrite);
-    EXPECT_EQ(joined(timeNames(c)), "0 0.01 0.02");
+    EXPECT_EQ(spaceSeparated(timeNames(c)), "0 0.01 0.02");
     EXPECT_EQ(readFile(c/"0.02/U"), before);
-    EXPECT_TRUE(temporaries(c).empty()) << joined(temporaries(c));
+    EXPECT_TRUE(temporaries(c).empty()) << spaceSeparated(temporaries(c));
 }
 
 // Times that would share a folder name at timePrecision 1 (0.016 and 0.02
@@ -2066,7 +2066,7 @@ TEST(SolverRun, timesNeverShareAFolderName)
     const Result r = run("gearSPHFoam", c);
     ASSERT_TRUE(r.ok()) << describe(r);
     const std::vector<TimeDirectory> times = findTimes(c);
-    ASSERT_EQ(times.size(), 6u) << joined(timeNames(c));
+    ASSERT_EQ(times.size(), 6u) << spaceSeparated(timeNames(c));
     for (std::size_t i = 0; i < times.size(); ++i)
     {
         EXPECT_NEAR(stateOf(times[i].path).value, 0.004*i, 1e-12) << times[i].name;
@@ -2093,7 +2093,7 @@ TEST(SolverRun, stopAtWriteNowEditedAtRunTimeWritesAndStops)
     EXPECT_EQ(timeNames(c).back(), last) << log;
     EXPECT_GT(findTimes(c).back().value, 0.01);
     EXPECT_NO_THROW(stateOf(c/last));
-    EXPECT_TRUE(temporaries(c).empty()) << joined(temporaries(c));
+    EXPECT_TRUE(temporaries(c).empty()) << spaceSeparated(temporaries(c));
 
     // The stopAt writeNow left in controlDict does not stop the next run
     // after one step (OpenFOAM's trap): it warns and runs to endTime.
@@ -2174,7 +2174,7 @@ TEST_P(SolverSignal, writesTheCurrentTimeAndStopsCleanly)
     TimeState s;
     ASSERT_NO_THROW(s = stateOf(c/last));
     EXPECT_GT(s.value, 0.01);
-    EXPECT_TRUE(temporaries(c).empty()) << joined(temporaries(c));
+    EXPECT_TRUE(temporaries(c).empty()) << spaceSeparated(temporaries(c));
 
     // Restart from the signal's time to the second write after it against
     // a run straight through.
@@ -2255,7 +2255,7 @@ TEST(SolverRun, aSignalWhileSettlingStopsWithTheStartFolderUntouched)
     EXPECT_NE(log.find("End: SIGINT received before the time loop, while settling"), std::string::npos)
         << log;
     EXPECT_EQ(log.find("Starting time loop"), std::string::npos) << log;
-    EXPECT_EQ(joined(timeNames(c)), "0");
+    EXPECT_EQ(spaceSeparated(timeNames(c)), "0");
     EXPECT_EQ(compareFolders(before, c/"0"), "");
 }
 
@@ -2367,7 +2367,7 @@ TEST(SolverRun, sigkillNeverLeavesAHalfWrittenTimeFolder)
     EXPECT_NE(resumed.log.find("Starting from time " + latest.name + " "), std::string::npos)
         << resumed.log;
     EXPECT_NE(resumed.log.find("End: end time reached"), std::string::npos) << resumed.log;
-    EXPECT_TRUE(temporaries(c).empty()) << joined(temporaries(c));
+    EXPECT_TRUE(temporaries(c).empty()) << spaceSeparated(temporaries(c));
 }
 
 // ------------------------------------------------------------ reproducibility
@@ -2414,7 +2414,7 @@ TEST(SolverRun, sameOutputRunToRunAndOnOneTwoOrThreeThreads)
         ASSERT_GE(names.size(), 3u);
         for (std::size_t i = 1; i < cases.size(); ++i)
         {
-            EXPECT_EQ(joined(timeNames(cases[i])), joined(names));
+            EXPECT_EQ(spaceSeparated(timeNames(cases[i])), spaceSeparated(names));
             for (const std::string& t : names)
             {
                 EXPECT_EQ(compareFolders(cases[0]/t, cases[i]/t), "")

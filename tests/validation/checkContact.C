@@ -28,7 +28,7 @@ int main(int argc, char* argv[])
         if (argc != 2) throw FatalError("usage: checkContact CASE");
         const Case run(argv[1]);
         const Scene scene = Scene::read(run);
-        if (!scene.wallMaterial) throw FatalError("checkContact: the case's walls do not conduct (wallHeat conducting)");
+        if (!scene.wallMaterial) throw FatalError("checkContact: the case's walls must conduct (sphDict's wallHeat conducting)");
         const std::vector<TimeDirectory> times = requireTimes(run.dir());
         ValidationReport report("two materials in contact", run.dir());
 

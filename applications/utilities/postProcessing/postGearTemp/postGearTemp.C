@@ -50,16 +50,6 @@ std::string number(double value, int digits = 12)
     return text;
 }
 
-std::string joined(const std::vector<std::string>& words)
-{
-    std::string list;
-    for (const std::string& word : words)
-    {
-        list += (list.empty() ? "" : ", ") + word;
-    }
-    return list;
-}
-
 // The gears of system/gearDict, in body order.
 std::vector<Gear> gearsOf(const Case& run)
 {
