@@ -6,8 +6,9 @@
 // Syntax read: FoamFile header; `key value;`; sub-dictionaries `key { ... }`;
 // lists and vectors `( ... )`, nested, `N( ... )` and `N{v}`; "quoted
 // strings"; on/off/yes/no/true/false; // and /* */ comments;
-// #include "file" (relative to the including file); #includeEtc "file"
-// (in the project's etc/); $macro, scoped $a/b, $../x and $:top/x.
+// #include "file" (relative to the including file; a leading <case>,
+// <system>, <constant>, <etc> or ~ and $VAR / ${VAR} from the environment
+// expanded as OpenFOAM does); #includeEtc "file" (in the project's etc/); $macro, scoped $a/b, $../x and $:top/x.
 //
 // Storage: every entry is a ptree node. A sub-dictionary is a node with
 // children; a primitive entry is a leaf whose data is its value text with

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -649,13 +650,94 @@ void Parser::parseDirective(Body& body, Scope& scope, const Token& d)
                 "known directives: " + joined(known));
 }
 
+namespace
+{
+
+// The file name as OpenFOAM's #include expands it: a leading <case>,
+// <system>, <constant> or <etc>, a leading ~ (the home folder), and $VAR or
+// ${VAR} from the environment, where an unset one is an error. The
+// applications set $FOAM_CASE to the case folder, as OpenFOAM's do; an
+// unset $GEARSPH_ETC is the etc folder the tools use (etcDirectory()).
+std::string expandedFileName(Tokenizer& tokens, const Token& name)
+{
+    const std::string& text = name.text;
+    auto variable = [&](const std::string& var) -> std::string
+    {
+        if (var == "GEARSPH_ETC") return etcDirectory().string();
+        const char* value = std::getenv(var.c_str());
+        if (value == nullptr || *value == '\0')
+        {
+            tokens.fail(name, "$" + var + " in '" + text + "' is not set",
+                        var == "FOAM_CASE"
+                            ? "the applications set it to their case folder (-case); a script"
+                              " reading the file alone must export FOAM_CASE=DIR"
+                            : "export " + var + "=... first, or write the path out");
+        }
+        return value;
+    };
+    auto startsWith = [&](const std::string& prefix) { return text.rfind(prefix, 0) == 0; };
+    static const std::pair<std::string, std::string> caseTags[] = {
+        {"<case>", ""}, {"<system>", "/system"}, {"<constant>", "/constant"}};
+    std::string expanded;
+    std::size_t i = 0;
+    if (startsWith("<etc>"))
+    {
+        expanded = etcDirectory().string();
+        i = 5;
+    }
+    for (const auto& [tag, folder] : caseTags)
+    {
+        if (!startsWith(tag)) continue;
+        expanded = variable("FOAM_CASE") + folder;
+        i = tag.size();
+    }
+    if (text == "~" || startsWith("~/"))
+    {
+        expanded = variable("HOME");
+        i = 1;
+    }
+    while (i < text.size())
+    {
+        if (text[i] != '$')
+        {
+            expanded += text[i++];
+            continue;
+        }
+        std::size_t end = i + 1;
+        std::string var;
+        if (end < text.size() && text[end] == '{')
+        {
+            end = text.find('}', i);
+            if (end == std::string::npos)
+            {
+                tokens.fail(name, "'${' in '" + text + "' is never closed", "write ${NAME}");
+            }
+            var = text.substr(i + 2, end - i - 2);
+            ++end;
+        }
+        else
+        {
+            while (end < text.size() && (std::isalnum(static_cast<unsigned char>(text[end]))
+                                         || text[end] == '_')) ++end;
+            var = text.substr(i + 1, end - i - 1);
+        }
+        if (var.empty()) tokens.fail(name, "'$' in '" + text + "' names no variable",
+                                     "write $NAME or ${NAME}");
+        expanded += variable(var);
+        i = end;
+    }
+    return expanded;
+}
+
+}  // namespace
+
 void Parser::includeFile(Body& body, Scope& scope, const Token& d, const Token& name)
 {
     Tokenizer& tokens = body.tokens;
     const bool etc = d.text.find("Etc") != std::string::npos;
     const bool optional = d.text.size() > 9
         && d.text.compare(d.text.size() - 9, 9, "IfPresent") == 0;
-    const fs::path file = name.text;
+    const fs::path file = expandedFileName(tokens, name);
     fs::path resolved;
     if (etc) resolved = etcDirectory()/file;
     else if (file.is_absolute()) resolved = file;

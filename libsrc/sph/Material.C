@@ -38,7 +38,7 @@ std::string listedOrNone(const std::vector<std::string>& words)
     return words.empty() ? "none" : joined(words);
 }
 
-// The solids of the library, what #includeEtc "materials/NAME" finds for
+// The solids of the library, what #include "$GEARSPH_ETC/materials/NAME" finds for
 // a solid (the oils have a viscosity).
 std::vector<std::string> solidsInLibrary()
 {
@@ -70,7 +70,7 @@ SolidMaterials readSolidMaterials(const std::filesystem::path& gearProperties,
     {
         const Dictionary sub = dict.subDict(key);
         named.push_back(Material::read(sub, key, false));
-        // Gears name it by its key: `bronze { #includeEtc "materials/steel" }`
+        // Gears name it by its key: `bronze { #include "$GEARSPH_ETC/materials/steel" }`
         // is bronze, whatever the included file calls itself.
         named.back().name = key;
         sub.rejectUnknownKeys();
@@ -86,7 +86,7 @@ SolidMaterials readSolidMaterials(const std::filesystem::path& gearProperties,
                                              : "gear '" + namesNone->name + "' (it names no material) is";
         dict.fail("rho", who + " of the file's own material, but " + gearProperties.string()
                   + " gives none (its rho, kappa and Cp)",
-                  "give it, e.g. #includeEtc \"materials/steel\" at the top");
+                  "give it, e.g. #include \"$GEARSPH_ETC/materials/steel\" at the top");
     }
     std::optional<Material> own;
     if (ownWritten) own = Material::read(dict, gearProperties.filename().string(), false);
@@ -123,7 +123,7 @@ SolidMaterials readSolidMaterials(const std::filesystem::path& gearProperties,
                 + gearProperties.string() + " (it has " + listedOrNone(names) + ")",
                 !nearest.empty() ? "did you mean '" + nearest + "'?"
                 : "add it there as " + g.material + " { rho ...; kappa ...; Cp ...; }, or as "
-                  + g.material + " { #includeEtc \"materials/NAME\" } (solids in etc/materials: "
+                  + g.material + " { #include \"$GEARSPH_ETC/materials/NAME\" } (solids in etc/materials: "
                   + listedOrNone(solidsInLibrary()) + ")");
         }
     }

@@ -1,7 +1,7 @@
 #pragma once
 // Material properties of the oil (constant/oilProperties) and of the solids
-// (constant/gearProperties). Both files may #includeEtc a material of the
-// library in etc/materials/.
+// (constant/gearProperties). Both files may #include a material of the
+// library in etc/materials/ ("$GEARSPH_ETC/materials/NAME").
 
 #include "dictionary/Dictionary.H"
 #include "geometry/GearTrain.H"
@@ -35,7 +35,7 @@ struct Material
 // The solids' materials, from constant/gearProperties: its own entries (rho,
 // kappa, Cp) are the material of the walls that conduct and of every gear
 // that names none; a gear's `material NAME;` in gearDict names one of its
-// sub-dictionaries (`NAME { #includeEtc "materials/NAME" }`) or its own
+// sub-dictionaries (`NAME { #include "$GEARSPH_ETC/materials/NAME" }`) or its own
 // material by its name.
 struct SolidMaterials
 {

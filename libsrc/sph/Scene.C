@@ -125,7 +125,7 @@ Scene Scene::read(const Case& run)
         Dictionary::read(run.system("sphDict")).fail("wallHeat",
             "'wallHeat conducting' makes the walls solids of constant/gearProperties, but there "
             "is no constant/gearProperties",
-            "add constant/gearProperties (e.g. #includeEtc \"materials/steel\"), or set "
+            "add constant/gearProperties (e.g. #include \"$GEARSPH_ETC/materials/steel\"), or set "
             "wallHeat adiabatic or fixedTemperature");
     }
     if (!scene.gears.empty() || wallsConduct)

@@ -373,7 +373,7 @@ std::vector<BadCase> badCases()
      {"'T' must be positive"}},
     {"oilMissingInclude", Base::tank, "gearSPHFoam",
      [=](P c) { replaceIn(c/oil, "gearOil", "gearOyl"); }, {}, oil,
-     {"cannot find included file 'materials/gearOyl'"}},
+     {"cannot find included file '$GEARSPH_ETC/materials/gearOyl'"}},
     {"oilMissing", Base::tank, "particleGen", remove(oil), {}, oil, {"cannot open"}},
 
     // ---------------------------------------------------- gearProperties
@@ -390,7 +390,7 @@ std::vector<BadCase> badCases()
      add(steel, "bronze { rho -8800; kappa 79; Cp 380; }"), {}, steel, {"'rho' must be positive"}},
     // The gears' mass is made by particleGen: a material changed since.
     {"gearPropertiesChangedSinceParticleGen", Base::gears, "gearSPHFoam",
-     [=](P c) { replaceIn(c/steel, R"(#includeEtc "materials/steel")", "rho 8800; kappa 79; Cp 380;"); },
+     [=](P c) { replaceIn(c/steel, R"(#include "\$GEARSPH_ETC/materials/steel")", "rho 8800; kappa 79; Cp 380;"); },
      {}, steel, {"gear 'wheel' (material gearProperties, rho 8800", "particles of rho 7850", "run particleGen again"}},
     {"gearDictMaterialNotInGearProperties", Base::gears, "particleGen",
      set(gd, "gears/pinion/material", "bronz"), {}, gd,

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 using namespace gearSPH;
 namespace fs = std::filesystem;
 
@@ -89,6 +91,14 @@ TEST(Case, takesTheCaseWithOneOrTwoDashes)
         EXPECT_EQ(run->dir(), c.dir);
         EXPECT_EQ(run->constant("g"), c.dir/"constant"/"g");
     }
+}
+
+TEST(Case, setsFoamCaseToTheCaseFolderAsOpenFoamDoes)
+{
+    TempCase c;
+    ASSERT_TRUE(parse({"gearSPHFoam", "-case", (c.dir/".").string()}, solverApp()));
+    EXPECT_EQ(fs::path(std::getenv("FOAM_CASE")), fs::absolute(c.dir).lexically_normal());
+    EXPECT_EQ(std::string(std::getenv("FOAM_CASENAME")), c.dir.filename().string());
 }
 
 TEST(Case, readsThePostProcessingTimeOptions)

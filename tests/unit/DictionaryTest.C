@@ -48,19 +48,21 @@ struct TempDir : test::TempDir
     TempDir() : test::TempDir("DictionaryTest") {}
 };
 
-// Sets an environment variable for one test.
+// Sets an environment variable (or unsets it: nullptr) for one test.
 struct ScopedEnv
 {
     std::string name;
     std::string old;
     bool had;
-    ScopedEnv(std::string n, const std::string& value) : name(std::move(n))
+    ScopedEnv(std::string n, const char* value) : name(std::move(n))
     {
         const char* o = std::getenv(name.c_str());
         had = o != nullptr;
         if (had) old = o;
-        setenv(name.c_str(), value.c_str(), 1);
+        if (value) setenv(name.c_str(), value, 1);
+        else unsetenv(name.c_str());
     }
+    ScopedEnv(std::string n, const std::string& value) : ScopedEnv(std::move(n), value.c_str()) {}
     ~ScopedEnv()
     {
         if (had) setenv(name.c_str(), old.c_str(), 1);
@@ -286,6 +288,55 @@ TEST(Dictionary, includeEtcFindsTheProjectMaterialLibrary)
     const ScopedEnv etc("GEARSPH_ETC", GEARSPH_PROJECT_DIR "/etc");
     const Dictionary d = parse("#includeEtc \"materials/steel\"\n");
     EXPECT_DOUBLE_EQ(d.get<double>("rho"), 7850);
+}
+
+TEST(Dictionary, includeExpandsEnvironmentVariablesAndCaseTagsAsOpenFoamDoes)
+{
+    const TempDir tmp;
+    tmp.write("constant/shared", "rho 850;\n");
+    const fs::path main = tmp.write("system/gearDict", "#include \"defaults\"\n");
+    const ScopedEnv foamCase("FOAM_CASE", tmp.dir.string());
+    for (const std::string name : {"$FOAM_CASE/constant/shared", "${FOAM_CASE}/constant/shared",
+                                   "<case>/constant/shared", "<constant>/shared",
+                                   "<system>/../constant/shared"})
+    {
+        tmp.write("system/defaults", "#include \"" + name + "\"\n");
+        const Dictionary d = Dictionary::read(main);
+        EXPECT_DOUBLE_EQ(d.get<double>("rho"), 850) << name;
+        EXPECT_EQ(fs::path(d.where("rho").file), (tmp.dir/"constant/shared").lexically_normal())
+            << name;
+    }
+}
+
+TEST(Dictionary, includeFindsTheEtcFolderByGearsphEtcOrEtcTagSetOrNot)
+{
+    const TempDir tmp;
+    tmp.write("materials/testOil", "rho 850;\n");
+    {
+        const ScopedEnv etc("GEARSPH_ETC", tmp.dir.string());
+        EXPECT_DOUBLE_EQ(parse("#include \"$GEARSPH_ETC/materials/testOil\"\n").get<double>("rho"),
+                         850);
+        EXPECT_DOUBLE_EQ(parse("#include \"<etc>/materials/testOil\"\n").get<double>("rho"), 850);
+    }
+    // Unset, it is the etc folder #includeEtc reads: the project's.
+    const ScopedEnv etc("GEARSPH_ETC", nullptr);
+    EXPECT_DOUBLE_EQ(parse("#include \"$GEARSPH_ETC/materials/steel\"\n").get<double>("rho"), 7850);
+}
+
+TEST(Dictionary, reportsAnUnsetVariableInAnIncludeAtItsName)
+{
+    const ScopedEnv unset("GEARSPH_TEST_UNSET", nullptr);
+    FatalError e = parseError("a 1;\n#include \"$GEARSPH_TEST_UNSET/x\"\n");
+    EXPECT_EQ(e.message(), "$GEARSPH_TEST_UNSET in '$GEARSPH_TEST_UNSET/x' is not set");
+    EXPECT_EQ(e.where().line, 2);
+    EXPECT_EQ(e.where().column, 10);
+    const ScopedEnv foamCase("FOAM_CASE", nullptr);
+    e = parseError("#include \"<constant>/x\"\n");
+    EXPECT_EQ(e.message(), "$FOAM_CASE in '<constant>/x' is not set");
+    EXPECT_TRUE(contains(e.hint(), "-case")) << e.hint();
+    EXPECT_EQ(parseError("#include \"${FOAM_CASE/x\"\n").message(),
+              "'${' in '${FOAM_CASE/x' is never closed");
+    EXPECT_EQ(parseError("#include \"$/x\"\n").message(), "'$' in '$/x' names no variable");
 }
 
 TEST(Dictionary, expandsMacroToValue)

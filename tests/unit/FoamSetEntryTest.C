@@ -121,6 +121,17 @@ TEST(FoamSetEntry, setsValueInIncludedFileAndSaysSo)
     EXPECT_TRUE(contains(r.out, "system/gearDefaults (#include'd by system/gearDict)")) << r.out;
 }
 
+TEST(FoamSetEntry, findsTheCaseOfTheFileForItsIncludes)
+{
+    // The case is the folder above the file's system/, not the current one.
+    const TempDir tmp;
+    tmp.write("myCase/constant/gearDefaults", "speed 30;\n");
+    tmp.write("myCase/system/gearDict", "#include \"<constant>/gearDefaults\"\nteeth 20;\n");
+    const Result r = foamSetEntry(tmp, "myCase/system/gearDict -entry speed -set 45");
+    EXPECT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(tmp.read("myCase/constant/gearDefaults"), "speed 45;\n");
+}
+
 TEST(FoamSetEntry, reportsUnknownEntryWithSuggestion)
 {
     const TempDir tmp;

@@ -11,6 +11,7 @@
 
 #include <boost/program_options.hpp>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -286,6 +287,16 @@ int run(int argc, char* argv[])
     }
     if (parts.empty()) throw FatalError("-entry needs a path like a/b/key");
 
+    // $FOAM_CASE and <case> in the file's #includes, as the applications
+    // set them: the folder above system/ or constant/, else this one.
+    {
+        std::error_code ec;
+        const fs::path folder = fs::absolute(file, ec).lexically_normal().parent_path();
+        const bool inCase = folder.filename() == "system" || folder.filename() == "constant";
+        const fs::path caseDir = inCase ? folder.parent_path() : fs::current_path(ec);
+        ::setenv("FOAM_CASE", caseDir.string().c_str(), 1);
+        ::setenv("FOAM_CASENAME", caseDir.filename().string().c_str(), 1);
+    }
     const Dictionary dict = Dictionary::read(file);
 
     // The deepest part of the path that exists.
