@@ -45,6 +45,26 @@ int precisionEntry(const Dictionary& dict, const std::string& key, int fallback)
 
 }  // namespace
 
+WriteSchedule readWriteSchedule(const Dictionary& dict, const std::string& fallback,
+                                std::optional<double> defaultInterval)
+{
+    // In the order of the C++ enum, so that the index of a word is its value.
+    const std::vector<std::string> writeControls{"timeStep", "runTime", "adjustableRunTime"};
+    WriteSchedule s;
+    s.control = toEnum<WriteControl>(dict.getWordOrDefault("writeControl", writeControls, fallback),
+                                     writeControls);
+    s.interval = defaultInterval && !dict.found("writeInterval") ? *defaultInterval
+                                                                : dict.getPositive("writeInterval");
+    if (s.control == WriteControl::timeStep && s.interval != std::floor(s.interval))
+    {
+        dict.fail("writeInterval",
+                  "writeInterval counts time steps with writeControl timeStep"
+                  " and must be a whole number",
+                  "use writeControl adjustableRunTime to write every so many seconds");
+    }
+    return s;
+}
+
 ControlDict ControlDict::read(const std::filesystem::path& caseDir)
 {
     const Dictionary dict = Dictionary::read(caseDir/"system"/"controlDict");
@@ -54,7 +74,6 @@ ControlDict ControlDict::read(const std::filesystem::path& caseDir)
     // a word is its value.
     const std::vector<std::string> startFroms{"startTime", "firstTime", "latestTime"};
     const std::vector<std::string> stopAts{"endTime", "writeNow", "nextWrite", "noWriteNow"};
-    const std::vector<std::string> writeControls{"timeStep", "runTime", "adjustableRunTime"};
     const std::vector<std::string> writeFormats{"ascii", "binary"};
     const std::vector<std::string> timeFormats{"general", "fixed", "scientific"};
 
@@ -78,18 +97,9 @@ ControlDict ControlDict::read(const std::filesystem::path& caseDir)
     {
         dict.fail("maxDeltaT", "maxDeltaT must be > 0");
     }
-    c.writeControl = toEnum<WriteControl>(
-        dict.getWordOrDefault("writeControl", writeControls, "adjustableRunTime"),
-        writeControls);
-    c.writeInterval = dict.getPositive("writeInterval");
-    if (c.writeControl == WriteControl::timeStep
-        && c.writeInterval != std::floor(c.writeInterval))
-    {
-        dict.fail("writeInterval",
-                  "writeInterval counts time steps with writeControl timeStep"
-                  " and must be a whole number",
-                  "use writeControl adjustableRunTime to write every so many seconds");
-    }
+    const WriteSchedule write = readWriteSchedule(dict, "adjustableRunTime");
+    c.writeControl = write.control;
+    c.writeInterval = write.interval;
     c.purgeWrite = dict.getOrDefault<int>("purgeWrite", 0);
     if (c.purgeWrite < 0)
     {

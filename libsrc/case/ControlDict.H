@@ -17,6 +17,18 @@ enum class StopAt { endTime, writeNow, nextWrite, noWriteNow };
 enum class WriteControl { timeStep, runTime, adjustableRunTime };
 enum class WriteFormat { ascii, binary };
 
+// writeControl and writeInterval, as controlDict and the run-time outputs
+// read them: writeInterval positive, and a whole number of steps with
+// timeStep; absent, writeControl is fallback and writeInterval
+// defaultInterval (required when that is not given).
+struct WriteSchedule
+{
+    WriteControl control;
+    double interval;  // [s], or steps for timeStep
+};
+WriteSchedule readWriteSchedule(const Dictionary& dict, const std::string& fallback,
+                                std::optional<double> defaultInterval = std::nullopt);
+
 struct ControlDict
 {
     std::string application;

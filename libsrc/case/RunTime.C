@@ -48,11 +48,6 @@ std::string str(double value)
     return text;
 }
 
-// t equals target within round-off of the accumulated steps.
-bool hits(double t, double target)
-{
-    return std::abs(t - target) <= 1e-9*std::max(1.0, std::abs(target));
-}
 
 const char* writeControlName(WriteControl w)
 {
@@ -167,13 +162,27 @@ RunTime::FileStamp RunTime::stamp(const std::filesystem::path& file)
             static_cast<std::int64_t>(s.st_dev)};
 }
 
-double RunTime::nextWriteTime(double t) const
+bool hits(double t, double target)
 {
-    const double interval = control_.writeInterval;
+    return std::abs(t - target) <= 1e-9*std::max(1.0, std::abs(target));
+}
+
+double nextMultiple(double t, double interval)
+{
     const double k = std::floor(t/interval + 1e-9);
     double next = (k + 1)*interval;
     if (hits(t, next)) next += interval;
     return next;
+}
+
+bool reachesMultiple(double tBefore, double t, double interval)
+{
+    return std::floor(t/interval + 1e-9) > std::floor(tBefore/interval + 1e-9);
+}
+
+double RunTime::nextWriteTime(double t) const
+{
+    return nextMultiple(t, control_.writeInterval);
 }
 
 double RunTime::maxDeltaT(double t) const
@@ -198,7 +207,7 @@ void RunTime::stepDone(double& t, long index, bool restartRepeats)
         {
             const double k = std::round(t/interval);
             if (hits(t, k*interval)) t = k*interval;
-            write_ = std::floor(t/interval + 1e-9) > std::floor(previousT_/interval + 1e-9);
+            write_ = reachesMultiple(previousT_, t, interval);
             break;
         }
         case WriteControl::timeStep:

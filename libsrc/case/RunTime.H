@@ -20,6 +20,14 @@
 namespace gearSPH
 {
 
+// The rules of writing every so many seconds, for the time folders and the
+// run-time outputs alike: t equals target within the round-off of the
+// accumulated steps; the first multiple of interval after t (t itself
+// left out); a step from tBefore to t reaches a multiple it had not.
+bool hits(double t, double target);
+double nextMultiple(double t, double interval);
+bool reachesMultiple(double tBefore, double t, double interval);
+
 class RunTime
 {
 public:

@@ -1,9 +1,11 @@
 #include "functionObjects/FunctionObjects.H"
 
+#include "case/RunTime.H"
 #include "dictionary/FatalError.H"
 #include "particles/TemperatureStatistics.H"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
@@ -11,14 +13,52 @@
 namespace gearSPH
 {
 
+OutputSchedule::OutputSchedule(const Dictionary& dict)
+{
+    const WriteSchedule write = readWriteSchedule(dict, "timeStep", 1.0);
+    control = write.control;
+    interval = write.interval;
+    constexpr double always = std::numeric_limits<double>::infinity();
+    timeStart = dict.getOrDefault<double>("timeStart", -always);
+    timeEnd = dict.getOrDefault<double>("timeEnd", always);
+    if (!(timeEnd > timeStart))
+    {
+        dict.fail(dict.found("timeEnd") ? "timeEnd" : "timeStart",
+                  "timeEnd must be after timeStart: the output would never write");
+    }
+}
+
+bool OutputSchedule::due(long index, double stepStart, double deltaT) const
+{
+    const double t = stepStart + deltaT;
+    if ((t < timeStart && !hits(t, timeStart)) || (t > timeEnd && !hits(t, timeEnd))) return false;
+    if (control == WriteControl::timeStep) return index % std::lround(interval) == 0;
+    return reachesMultiple(stepStart, t, interval);
+}
+
+double OutputSchedule::maxDeltaT(double t) const
+{
+    constexpr double unlimited = std::numeric_limits<double>::infinity();
+    if (control != WriteControl::adjustableRunTime) return unlimited;
+    const double next = nextMultiple(t, interval);
+    return next > timeEnd && !hits(next, timeEnd) ? unlimited : next - t;
+}
+
 FunctionObject::FunctionObject(const Case& run, const Dictionary& dict,
                                const std::string& name, const std::string& startTime)
+:
+    schedule_(dict)
 {
-    const long interval = dict.getOrDefault<long>("writeInterval", 1);
-    if (interval < 1) dict.fail("writeInterval", "writeInterval (in time steps) must be >= 1");
-    interval_ = interval;
     const std::string type = dict.get<std::string>("type");
     path_ = (run.dir()/"postProcessing"/name/startTime/(type + ".dat")).string();
+}
+
+LeapFrog::LoadsDue FunctionObject::loadsDue() const
+{
+    return [schedule = schedule_](long index, double stepStart, double deltaT)
+    {
+        return schedule.due(index, stepStart, deltaT);
+    };
 }
 
 void FunctionObject::execute(const TimeState& state, const ParticleSet& particles,
@@ -37,7 +77,7 @@ void FunctionObject::execute(const TimeState& state, const ParticleSet& particle
         writeHeader();
         headerWritten_ = true;
     }
-    if (!LeapFrog::endsInterval(state.index, interval_)) return;
+    if (!schedule_.due(state.index, integrator.stepStart(), state.deltaT)) return;
     write(state, particles, integrator);
     file_.flush();
 }
@@ -52,6 +92,8 @@ FunctionObjects::FunctionObjects(const Case& run, const ControlDict& control,
     {
         const Dictionary dict = functions.subDict(name);
         const std::string type = dict.getWord("type", {"gearForces", "gearTemperature", "wallForces"});
+        // As OpenFOAM's: a disabled output is not read further.
+        if (!dict.getOrDefault<bool>("enabled", true)) continue;
         if (type == "gearForces")
         {
             functions_.push_back(std::make_unique<GearForces>(run, dict, name, startTime, scene,
@@ -75,13 +117,20 @@ void FunctionObjects::execute(const TimeState& state, const ParticleSet& particl
     for (const auto& f : functions_) f->execute(state, particles, integrator);
 }
 
+double FunctionObjects::maxDeltaT(double t) const
+{
+    double dt = std::numeric_limits<double>::infinity();
+    for (const auto& f : functions_) dt = std::min(dt, f->schedule().maxDeltaT(t));
+    return dt;
+}
+
 GearForces::GearForces(const Case& run, const Dictionary& dict, const std::string& name,
                        const std::string& startTime, const Scene& scene, LeapFrog& integrator)
 :
     FunctionObject(run, dict, name, startTime), scene_(scene)
 {
     if (scene.gears.empty()) dict.fail("type", "gearForces needs gears, and this case has none");
-    integrator.requestGearLoads(interval());
+    integrator.requestGearLoads(loadsDue());
 }
 
 void GearForces::writeHeader()
@@ -116,7 +165,7 @@ WallForces::WallForces(const Case& run, const Dictionary& dict, const std::strin
 :
     FunctionObject(run, dict, name, startTime), centre_(dict.get<Vector2>("centre"))
 {
-    integrator.requestWallLoad(interval());
+    integrator.requestWallLoad(loadsDue());
 }
 
 void WallForces::writeHeader()

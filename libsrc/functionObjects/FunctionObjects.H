@@ -1,13 +1,16 @@
 #pragma once
 // Run-time outputs, as OpenFOAM's function objects: each entry of
 // controlDict's `functions` names a type and writes a time series to
-// postProcessing/<name>/<startTime>/<type>.dat ('#' header, tab-separated).
+// postProcessing/<name>/<startTime>/<type>.dat ('#' header, tab-separated),
+// when its writeControl says (OutputSchedule).
 //
 //   functions
 //   {
 //       gearForces       { type gearForces;      writeInterval 10; }  // steps
 //       gearTemperature  { type gearTemperature; writeInterval 100; }
 //       wallForces       { type wallForces; writeInterval 10; centre (0 0 0); }
+//       torque           { type gearForces; writeControl adjustableRunTime;
+//                          writeInterval 1e-3; timeStart 0.2; }
 //   }
 
 #include "case/Case.H"
@@ -25,19 +28,42 @@
 namespace gearSPH
 {
 
+// When an output writes, with OpenFOAM's function-object entries:
+// writeControl timeStep (the default) every writeInterval steps (default 1);
+// runTime at the first step to reach each multiple of writeInterval seconds;
+// adjustableRunTime there too, the time step shortened to land on it; in
+// either, only steps that end within timeStart and timeEnd.
+struct OutputSchedule
+{
+    explicit OutputSchedule(const Dictionary& dict);
+    // The step to the index given, from stepStart by deltaT: the integrator
+    // asks before it sums the loads, the output after the step, with the
+    // same numbers, so that both agree to the bit.
+    bool due(long index, double stepStart, double deltaT) const;
+    // The longest step from t that passes no write time of adjustableRunTime
+    // (infinite for the others).
+    double maxDeltaT(double t) const;
+
+    WriteControl control;
+    double interval;  // [steps] or [s]
+    double timeStart, timeEnd;
+};
+
 class FunctionObject
 {
 public:
     virtual ~FunctionObject() = default;
-    // Called after every step; writes every writeInterval steps.
+    // Called after every step; writes when its schedule says.
     void execute(const TimeState& state, const ParticleSet& particles,
                  const LeapFrog& integrator);
+    const OutputSchedule& schedule() const { return schedule_; }
 
 protected:
     FunctionObject(const Case& run, const Dictionary& dict, const std::string& name,
                    const std::string& startTime);
     std::ofstream& file() { return file_; }
-    long interval() const { return interval_; }  // writeInterval [steps]
+    // For the integrator's loads: the steps this output writes.
+    LeapFrog::LoadsDue loadsDue() const;
     virtual void writeHeader() = 0;
     virtual void write(const TimeState& state, const ParticleSet& particles,
                        const LeapFrog& integrator) = 0;
@@ -45,7 +71,7 @@ protected:
 
 private:
     std::ofstream file_;
-    long interval_;
+    OutputSchedule schedule_;
     bool headerWritten_ = false;
 };
 
@@ -58,6 +84,9 @@ public:
                     const std::string& startTime, LeapFrog& integrator);
     void execute(const TimeState& state, const ParticleSet& particles,
                  const LeapFrog& integrator);
+    // The longest step from t that passes no output's write time (those of
+    // writeControl adjustableRunTime).
+    double maxDeltaT(double t) const;
 
 private:
     std::vector<std::unique_ptr<FunctionObject>> functions_;

@@ -1439,14 +1439,14 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     });
 }
 
-void LeapFrog::requestGearLoads(long everySteps)
+void LeapFrog::requestGearLoads(LoadsDue due)
 {
-    gearLoadIntervals_.push_back(everySteps);
+    gearLoadRequests_.push_back(std::move(due));
 }
 
-void LeapFrog::requestWallLoad(long everySteps)
+void LeapFrog::requestWallLoad(LoadsDue due)
 {
-    wallLoadIntervals_.push_back(everySteps);
+    wallLoadRequests_.push_back(std::move(due));
 }
 
 void LeapFrog::requireLoadsOf(long index, long summedAt)
@@ -2070,13 +2070,14 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     const auto t3 = Clock::now();
     // The outputs read the loads after the step, at its index then.
     const long index = state.index + 1;
-    auto due = [&](const std::vector<long>& everySteps)
+    stepStart_ = time_;
+    auto due = [&](const std::vector<LoadsDue>& requests)
     {
-        return !settling && std::any_of(everySteps.begin(), everySteps.end(),
-                                        [&](long k) { return endsInterval(index, k); });
+        return !settling && std::any_of(requests.begin(), requests.end(),
+                                        [&](const LoadsDue& d) { return d(index, time_, dt); });
     };
-    gearLoadsDue_ = due(gearLoadIntervals_);
-    wallLoadDue_ = due(wallLoadIntervals_);
+    gearLoadsDue_ = due(gearLoadRequests_);
+    wallLoadDue_ = due(wallLoadRequests_);
     // Sums that a failing step leaves behind are no step's.
     if (gearLoadsDue_) gearLoadsIndex_ = -1;
     if (wallLoadDue_) wallLoadIndex_ = -1;

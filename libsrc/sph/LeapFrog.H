@@ -241,18 +241,20 @@ public:
     const StepTimings& firstStepTimings() const { return firstStepTimings_; }
     // The fluid's loads on each gear, and on all walls together (torque
     // about the origin; wallForces moves it to its own centre), are summed
-    // only in the steps an output asks for: those that end at a step index
-    // that is a multiple of everySteps (gearForces and wallForces ask at
-    // their writeInterval). Read back with the index a step ended at, one
-    // asked for: a step in between sums no load (the pool at dx 2 mm 1 %
-    // faster on one thread, 3 % on two, with gearForces every 10 steps).
-    void requestGearLoads(long everySteps);
-    void requestWallLoad(long everySteps);
-    // The one rule for the steps that sum the loads and the outputs that
-    // read them: the step that ends at index is one of every everySteps.
-    static bool endsInterval(long index, long everySteps) { return index % everySteps == 0; }
+    // only in the steps an output asks for: those for which one of the
+    // outputs' `due` says yes, asked with the step's index (the one it
+    // ends at), stepStart() and its time step (gearForces and wallForces
+    // ask with their writeControl). Read back with the index a step ended
+    // at, one asked for: a step in between sums no load (the pool at dx
+    // 2 mm 1 % faster on one thread, 3 % on two, with gearForces every 10
+    // steps).
+    using LoadsDue = std::function<bool(long index, double stepStart, double deltaT)>;
+    void requestGearLoads(LoadsDue due);
+    void requestWallLoad(LoadsDue due);
     const std::vector<GearLoad>& gearLoads(long index) const;
     const GearLoad& wallLoad(long index) const;
+    // The time the last step started from: what the outputs ask `due` with.
+    double stepStart() const { return stepStart_; }
 
     // Fluid particles inside a gear or behind a tank wall (must stay zero),
     // and how deep the deepest is.
@@ -375,10 +377,11 @@ private:
         double omega = 0;
     };
     std::vector<GearPose> gearPoses_;
-    // The step intervals the outputs asked for (requestGearLoads,
+    // The outputs' rules for the steps that sum the loads (requestGearLoads,
     // requestWallLoad), whether this step sums each load, and the index of
     // the step that last summed each (-1: none yet).
-    std::vector<long> gearLoadIntervals_, wallLoadIntervals_;
+    std::vector<LoadsDue> gearLoadRequests_, wallLoadRequests_;
+    double stepStart_ = 0;
     bool gearLoadsDue_ = false, wallLoadDue_ = false;
     long gearLoadsIndex_ = -1, wallLoadIndex_ = -1;
     static void requireLoadsOf(long index, long summedAt);

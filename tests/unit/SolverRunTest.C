@@ -542,6 +542,64 @@ TEST(SolverRun, loadsSummedOnlyForTheirOutputsAreThoseOfEveryStep)
     EXPECT_EQ(compareFolders(everyStep/names.back(), sparse/names.back()), "");
 }
 
+// OpenFOAM's controls of the outputs: writeControl runTime writes at the
+// first step to reach each multiple of writeInterval seconds, the rows (to
+// the bit) of the run that writes every step; adjustableRunTime shortens
+// the steps to land on them; timeStart and timeEnd bound the rows; a
+// disabled output writes nothing.
+TEST(SolverRun, outputsTakeOpenFoamsWriteControlTimeWindowAndEnabled)
+{
+    const fs::path everyStep = gearPair("outputsEveryStep");
+    const fs::path timed = gearPair("outputsTimed");
+    const fs::path landed = gearPair("outputsLanded");
+    for (const fs::path& c : {everyStep, timed})
+    {
+        setEntries(controlDict(c), {{"functions/walls/type", "wallForces"},
+                                    {"functions/walls/centre", "(0 0 0)"}});
+    }
+    const double interval = 2.5e-4, timeStart = 3e-4, timeEnd = 7e-4;
+    setEntries(controlDict(timed), {{"functions/gearForces/writeControl", "runTime"},
+                                    {"functions/gearForces/writeInterval", "2.5e-4"},
+                                    {"functions/walls/timeStart", "3e-4"},
+                                    {"functions/walls/timeEnd", "7e-4"},
+                                    {"functions/gearTemperature/enabled", "false"}});
+    setEntries(controlDict(landed), {{"functions/gearForces/writeControl", "adjustableRunTime"},
+                                     {"functions/gearForces/writeInterval", "2.5e-4"}});
+    for (const fs::path& c : {everyStep, timed, landed})
+    {
+        const Result r = run("gearSPHFoam", c);
+        ASSERT_TRUE(r.ok()) << describe(r);
+    }
+    auto timeOf = [](const std::string& row) { return std::stod(row.substr(0, row.find('\t'))); };
+    const std::vector<std::string> all = dataRows(everyStep/"postProcessing/gearForces/0/gearForces.dat");
+    std::vector<std::string> firstAtEachMultiple;
+    double before = 0;
+    for (const std::string& row : all)
+    {
+        if (reachesMultiple(before, timeOf(row), interval)) firstAtEachMultiple.push_back(row);
+        before = timeOf(row);
+    }
+    // The steps are of 1e-4 s: the rows at 3, 5, 8 and 10 x 1e-4 s.
+    EXPECT_EQ(firstAtEachMultiple.size(), 4u);
+    EXPECT_EQ(dataRows(timed/"postProcessing/gearForces/0/gearForces.dat"), firstAtEachMultiple);
+
+    std::vector<std::string> inWindow;
+    for (const std::string& row : dataRows(everyStep/"postProcessing/walls/0/wallForces.dat"))
+    {
+        if (timeOf(row) >= timeStart && timeOf(row) <= timeEnd) inWindow.push_back(row);
+    }
+    ASSERT_GE(inWindow.size(), 2u);
+    EXPECT_EQ(dataRows(timed/"postProcessing/walls/0/wallForces.dat"), inWindow);
+    EXPECT_FALSE(fs::exists(timed/"postProcessing/gearTemperature"));
+
+    const std::vector<std::string> landedRows = dataRows(landed/"postProcessing/gearForces/0/gearForces.dat");
+    ASSERT_EQ(landedRows.size(), 4u);
+    for (std::size_t k = 0; k < landedRows.size(); ++k)
+    {
+        EXPECT_NEAR(timeOf(landedRows[k]), (k + 1)*interval, 1e-12) << landedRows[k];
+    }
+}
+
 namespace
 {
 

@@ -10,6 +10,7 @@
 #include "sph/LeapFrog.H"
 #include "sph/Scene.H"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -359,7 +360,9 @@ int main(int argc, char* argv[])
             // of the write at a compression stop.
             try
             {
-                dt = integrator.step(particles, state, runTime.maxDeltaT(state.value),
+                const double maxDeltaT = std::min(runTime.maxDeltaT(state.value),
+                                                  functions.maxDeltaT(state.value));
+                dt = integrator.step(particles, state, maxDeltaT,
                                      runTime.control().adjustTimeStep, runTime.control().deltaT);
                 runTime.stepDone(state.value, state.index,
                                  runTime.stopPending() && integrator.restartRepeatsFrom(particles, state));
