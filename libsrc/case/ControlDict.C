@@ -91,13 +91,13 @@ ControlDict ControlDict::read(const std::filesystem::path& caseDir)
                   + ": there is nothing to run");
     }
     c.deltaT = dict.getPositive("deltaT");
-    c.adjustTimeStep = dict.getOrDefault<bool>("adjustTimeStep", true);
+    c.adjustTimeStep = dict.getOrDefault<bool>("adjustTimeStep", false);
     c.maxDeltaT = dict.getOrDefault<double>("maxDeltaT", 1.0);
     if (!(c.maxDeltaT > 0))
     {
         dict.fail("maxDeltaT", "maxDeltaT must be > 0");
     }
-    const WriteSchedule write = readWriteSchedule(dict, "adjustableRunTime");
+    const WriteSchedule write = readWriteSchedule(dict, "timeStep");
     c.writeControl = write.control;
     c.writeInterval = write.interval;
     c.purgeWrite = dict.getOrDefault<int>("purgeWrite", 0);
@@ -106,7 +106,7 @@ ControlDict ControlDict::read(const std::filesystem::path& caseDir)
         dict.fail("purgeWrite", "purgeWrite must be >= 0 (0 keeps every time)");
     }
     c.writeFormat = toEnum<WriteFormat>(
-        dict.getWordOrDefault("writeFormat", writeFormats, "binary"), writeFormats);
+        dict.getWordOrDefault("writeFormat", writeFormats, "ascii"), writeFormats);
     c.writePrecision = precisionEntry(dict, "writePrecision", 6);
     c.timeFormat = toEnum<TimeFormat>(
         dict.getWordOrDefault("timeFormat", timeFormats, "general"), timeFormats);

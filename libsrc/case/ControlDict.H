@@ -37,12 +37,12 @@ struct ControlDict
     StopAt stopAt = StopAt::endTime;
     double endTime = 0;           // [s]
     double deltaT = 0;            // [s] initial (or fixed) time step
-    bool adjustTimeStep = true;
+    bool adjustTimeStep = false;
     double maxDeltaT = 1;         // [s]
-    WriteControl writeControl = WriteControl::adjustableRunTime;
+    WriteControl writeControl = WriteControl::timeStep;
     double writeInterval = 0;     // [s], or steps for timeStep
     int purgeWrite = 0;           // keep only the newest N time folders; 0 = all
-    WriteFormat writeFormat = WriteFormat::binary;
+    WriteFormat writeFormat = WriteFormat::ascii;
     int writePrecision = 6;       // significant digits in ascii files
     TimeFormat timeFormat = TimeFormat::general;
     int timePrecision = 6;

@@ -2031,7 +2031,10 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     updateNeighbours(particles);
     const auto t1 = Clock::now();
     const auto kept = state.extra.find(maxAccelerationKey);
-    double dt = chooseDeltaT(particles, maxDeltaT, kept == state.extra.end() ? 0 : kept->second);
+    const double unlimited = std::numeric_limits<double>::infinity();
+    double dt = chooseDeltaT(particles, adjustTimeStep ? maxDeltaT : unlimited,
+                             kept == state.extra.end() ? 0 : kept->second);
+    diagnostics_.stableDeltaT = dt;
     if (!adjustTimeStep) dt = std::min(fixedDeltaT, maxDeltaT);
     if (settling_.empty() && densityExtremesKept_)
     {

@@ -127,6 +127,8 @@ struct StepDiagnostics
     std::size_t wallReturnedThisStep = 0;
     double deepestWallReturn = 0;    // [m]
     const char* limitingStep = "";   // which limit set the time step
+    // The step the limits allow (with adjustTimeStep no, beside the fixed one).
+    double stableDeltaT = 0;         // [s]
 };
 
 // Wall-clock seconds spent in each part of the step, summed over steps.

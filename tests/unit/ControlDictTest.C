@@ -28,7 +28,7 @@ struct TempCase : test::TempDir
 const std::string minimal =
     "endTime 1.4;\n"
     "deltaT 1e-5;\n"
-    "writeInterval 0.05;\n";
+    "writeInterval 5000;\n";
 
 // The report of reading the case's controlDict, or "" when it reads.
 std::string readError(const TempCase& c)
@@ -98,8 +98,9 @@ TEST(ControlDict, takesOpenFOAMDefaultsAndRecordsThem)
     const ControlDict d = ControlDict::read(c.dir);
     EXPECT_EQ(d.startFrom, StartFrom::latestTime);
     EXPECT_EQ(d.stopAt, StopAt::endTime);
-    EXPECT_EQ(d.writeControl, WriteControl::adjustableRunTime);
-    EXPECT_EQ(d.writeFormat, WriteFormat::binary);
+    EXPECT_EQ(d.writeControl, WriteControl::timeStep);
+    EXPECT_FALSE(d.adjustTimeStep);
+    EXPECT_EQ(d.writeFormat, WriteFormat::ascii);
     EXPECT_EQ(d.timeFormat, TimeFormat::general);
     EXPECT_EQ(d.writePrecision, 6);
     EXPECT_EQ(d.timeName(0.05), "0.05");
@@ -183,9 +184,14 @@ TEST(ControlDict, rejectsAnEndTimeBeforeTheStartTime)
 
 TEST(ControlDict, rejectsAFractionalStepCountWithWriteControlTimeStep)
 {
-    TempCase c;
-    c.controlDict("writeControl timeStep;\n" + minimal);
-    EXPECT_NE(readError(c).find("whole number"), std::string::npos) << readError(c);
+    // timeStep is OpenFOAM's default: seconds need adjustableRunTime or runTime.
+    for (const std::string control : {"writeControl timeStep;\n", ""})
+    {
+        TempCase c;
+        c.controlDict(control + "endTime 1.4;\ndeltaT 1e-5;\nwriteInterval 0.05;\n");
+        EXPECT_NE(readError(c).find("whole number"), std::string::npos) << readError(c);
+        EXPECT_NE(readError(c).find("adjustableRunTime"), std::string::npos) << readError(c);
+    }
 }
 
 TEST(ControlDict, reportsAMissingFile)

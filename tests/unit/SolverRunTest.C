@@ -44,6 +44,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <thread>
 #include <vector>
 
@@ -540,6 +541,26 @@ TEST(SolverRun, loadsSummedOnlyForTheirOutputsAreThoseOfEveryStep)
     const std::vector<std::string> names = timeNames(everyStep);
     EXPECT_EQ(spaceSeparated(timeNames(sparse)), spaceSeparated(names));
     EXPECT_EQ(compareFolders(everyStep/names.back(), sparse/names.back()), "");
+}
+
+// adjustTimeStep no (OpenFOAM's default) runs the fixed deltaT; one past the
+// step sphDict's limits allow is warned of once, one within them not at all.
+TEST(SolverRun, aFixedDeltaTPastTheLimitsIsWarnedOfOnce)
+{
+    const std::string warning = "(adjustTimeStep no) is past the step the acoustic limit allows";
+    for (const auto& [deltaT, printed, warned] : {std::tuple{"1e-3", "0.001", true},
+                                                  std::tuple{"1e-5", "1e-05", false}})
+    {
+        const fs::path c = hydrostatic(std::string("fixedStep") + deltaT);
+        setEntries(controlDict(c), {{"adjustTimeStep", "no"}, {"deltaT", deltaT}});
+        const Result r = run("gearSPHFoam", c);
+        ASSERT_TRUE(r.ok()) << describe(r);
+        const std::size_t at = r.log.find(warning);
+        EXPECT_EQ(at != std::string::npos, warned) << deltaT << ": " << r.log;
+        if (warned) EXPECT_EQ(r.log.find(warning, at + 1), std::string::npos) << r.log;
+        EXPECT_NE(r.log.find(std::string("deltaT = ") + printed + " (fixed; the acoustic limit"),
+                  std::string::npos) << r.log;
+    }
 }
 
 // OpenFOAM's controls of the outputs: writeControl runTime writes at the

@@ -351,6 +351,7 @@ int main(int argc, char* argv[])
                 + runTime.timeName(state.value) + " to be looked at, is at or near the bound already: "
                 "remove it, or startFrom latestTime takes it");
         };
+        bool fixedStepWarned = false;  // once a run: a fixed deltaT past the limits
         std::cout << "\nStarting time loop\n" << std::endl;
         while (runTime.running())
         {
@@ -364,6 +365,17 @@ int main(int argc, char* argv[])
                                                   functions.maxDeltaT(state.value));
                 dt = integrator.step(particles, state, maxDeltaT,
                                      runTime.control().adjustTimeStep, runTime.control().deltaT);
+                const StepDiagnostics& limits = integrator.diagnostics();
+                if (!runTime.control().adjustTimeStep && !fixedStepWarned
+                    && dt > limits.stableDeltaT*(1 + 1e-9))
+                {
+                    fixedStepWarned = true;
+                    std::printf("\nWarning: deltaT %.4g (adjustTimeStep no) is past the step the %s "
+                                "limit allows, %.4g, at t = %.6g: the run may blow up; set "
+                                "adjustTimeStep yes (sphDict's limits then choose each step) or a "
+                                "smaller deltaT in system/controlDict\n\n",
+                                dt, limits.limitingStep, limits.stableDeltaT, state.value);
+                }
                 runTime.stepDone(state.value, state.index,
                                  runTime.stopPending() && integrator.restartRepeatsFrom(particles, state));
                 // The outputs of a write step see the temperatures written.
@@ -421,9 +433,11 @@ int main(int argc, char* argv[])
                 const double done = (state.value - tStart)/std::max(1e-300, tEnd - tStart);
                 std::printf("Time = %s  %s\n", runTime.timeName(state.value).c_str(),
                             progress(done, wall).c_str());
-                std::printf("deltaT = %.4g (%s limit)  particles %zu (fluid %zu, +%zu -%zu this step)\n",
-                    dt, d.limitingStep, particles.size(), d.fluid, d.insertedThisStep,
-                    d.removedThisStep);
+                char limit[96];
+                if (runTime.control().adjustTimeStep) std::snprintf(limit, sizeof limit, "%s limit", d.limitingStep);
+                else std::snprintf(limit, sizeof limit, "fixed; the %s limit %.4g", d.limitingStep, d.stableDeltaT);
+                std::printf("deltaT = %.4g (%s)  particles %zu (fluid %zu, +%zu -%zu this step)\n",
+                    dt, limit, particles.size(), d.fluid, d.insertedThisStep, d.removedThisStep);
                 std::printf("max |U| = %.4g m/s  max |rho/rho0 - 1| = %.3g (compressed %.3g)  "
                     "%.3g particle-steps/s\n", d.maxSpeed, d.maxDensityVariation,
                     d.maxCompression, particleSteps/std::max(wall, 1e-9));
