@@ -2,6 +2,8 @@
 // max temperature of each gear and of the oil against an independent sum,
 // the time selection, -gear, the plot, and every error leaving no output.
 
+#include "dictionary/Dictionary.H"
+#include "geometry/GearTrain.H"
 #include "particles/FieldIO.H"
 #include "TestSupport.H"
 
@@ -16,6 +18,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 using namespace gearSPH;
@@ -324,8 +327,93 @@ TEST_F(PostGearTemp, rerunReplacesTheFileAndLeavesNoTemporaryFiles)
     std::sort(files.begin(), files.end());
     std::vector<std::string> want{"gearTemperature.dat", "gearTemperature.gp"};
     if (haveGnuplot()) want.push_back("gearTemperature.png");
+    want.insert(want.end(), {"toothTemperature.dat", "toothTemperature.gp"});
+    if (haveGnuplot()) want.push_back("toothTemperature.png");
     EXPECT_EQ(files, want);
     expectRows(readDat(output("0")/"gearTemperature.dat"), {"0", "0.05", "0.1"});
+}
+
+// The gears turned to time t with, per tooth k, two particles of masses 1
+// and 3 midway up the tooth (one at its centre line, one 0.4 of a pitch off
+// it, still nearest it) at 333 K less drop(body, k), and one in the rim
+// below that cools by 5 K, which the tooth table leaves out.
+template<class Drop>
+ParticleSet turnedGears(const std::vector<Gear>& gears, double t, Drop drop)
+{
+    ParticleSet s;
+    for (const Gear& gear : gears)
+    {
+        const int teeth = gear.shape.teeth();
+        const double pitch = 2*M_PI/teeth;
+        const double r = 0.5*(gear.shape.rootRadius() + gear.shape.tipRadius());
+        for (int k = 0; k < teeth; ++k)
+        {
+            const double T = 333 - drop(gear.body, k);
+            for (const auto& [offset, mass, dT] : {std::tuple{0.0, 1.0, 0.3}, std::tuple{0.4, 3.0, -0.1}})
+            {
+                const double a = (k + offset)*pitch;
+                s.add(gear.toWorld(Vector2(r*std::cos(a), r*std::sin(a)), t), {0, 0}, 7850, T + dT,
+                      mass, Kind::gear, gear.body);
+            }
+            const double rim = 0.8*gear.shape.rootRadius();
+            s.add(gear.toWorld(Vector2(rim*std::cos(k*pitch), rim*std::sin(k*pitch)), t), {0, 0}, 7850,
+                  t > 0 ? 328.0 : 333.0, 2.0, Kind::gear, gear.body);
+        }
+    }
+    s.add({0.05, 0.05}, {0, 0}, 800, 293, 1e-3, Kind::fluid, -1);
+    return s;
+}
+
+TEST_F(PostGearTemp, writesEachToothsTemperatureAndTheTeethTheOilCooled)
+{
+    for (const char* name : {"0", "0.05", "0.1"}) fs::remove_all(dir/name);
+    times.clear();
+    const std::vector<Gear> gears = readGears(Dictionary::parse(gearDict, "gearDict"));
+    // The wheel: teeth 0-29 cooled by 0.02 K, tooth 7 by 0.03, tooth 30 by
+    // 0.001 (under a tenth of 0.03); the pinion: teeth 0-33 by 0.01 K.
+    auto drop = [](int body, int k)
+    {
+        if (body == 1) return k < 34 ? 0.01 : 0.0;
+        return k == 7 ? 0.03 : k < 30 ? 0.02 : k == 30 ? 0.001 : 0.0;
+    };
+    writeTime("0", turnedGears(gears, 0, [](int, int) { return 0.0; }));
+    writeTime("0.1", turnedGears(gears, 0.1, drop));
+    const Result result = run("");
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    const std::string summary = "Teeth cooled since 0 at 0.1 (a drop of more than 0.1 of the most-cooled "
+                                "tooth's): wheel 30 of 60 (50 %; tooth 7 the most, by 0.03 K), pinion "
+                                "34 of 45 (76 %; tooth 0 the most, by 0.01 K)";
+    EXPECT_NE(result.output.find(summary), std::string::npos) << result.output;
+    Dat dat = readDat(output("0")/"toothTemperature.dat");
+    EXPECT_NE(dat.header[1].find(summary), std::string::npos) << dat.header[1];
+    // Blank lines part the times and the gears (gnuplot's blocks).
+    dat.rows.erase(std::remove_if(dat.rows.begin(), dat.rows.end(),
+                                  [](const std::vector<double>& r) { return r.empty(); }),
+                   dat.rows.end());
+    ASSERT_EQ(dat.rows.size(), 2u*(60 + 45));
+    std::size_t row = 0;
+    for (const Gear& gear : gears)
+    {
+        for (double t : {0.0, 0.1})
+        {
+            for (int k = 0; k < gear.shape.teeth(); ++k, ++row)
+            {
+                const std::vector<double>& r = dat.rows[row];
+                ASSERT_EQ(r.size(), 5u);
+                const double change = t > 0 ? -drop(gear.body, k) : 0.0;
+                EXPECT_DOUBLE_EQ(r[0], t);
+                EXPECT_EQ(r[1], k);
+                EXPECT_NEAR(r[2], 360.0*k/gear.shape.teeth(), 1e-9);
+                // (1 (T + 0.3) + 3 (T - 0.1))/4 = T
+                EXPECT_NEAR(r[3], 333 + change, 1e-9) << gear.name << " tooth " << k << " at " << t;
+                EXPECT_NEAR(r[4], change, 1e-9) << gear.name << " tooth " << k << " at " << t;
+            }
+        }
+    }
+    if (!haveGnuplot()) GTEST_SKIP() << "gnuplot is not installed: no PNG to check";
+    const fs::path png = output("0")/"toothTemperature.png";
+    ASSERT_TRUE(fs::exists(png)) << result.output;
+    EXPECT_EQ(readFile(png).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
 }
 
 TEST_F(PostGearTemp, plotsTheMeansWithGnuplotWhenInstalled)

@@ -5,6 +5,11 @@
 //         tab-separated, as OpenFOAM's postProcessing files)
 //     .../gearTemperature.gp   gnuplot script of the mean temperatures
 //     .../gearTemperature.png  its plot, when gnuplot is installed
+//     .../toothTemperature.dat the mass-weighted temperature of each tooth
+//         of each gear (its particles above the root circle, by the tooth
+//         whose centre line is nearest, in the gear's own frame) and its
+//         change since the first time; which teeth the oil has cooled
+//     .../toothTemperature.gp, .png  the change by tooth and time, a map
 //
 // Everything is read before anything is written, and each file is written
 // under a temporary name and renamed: an error leaves no partial output.
@@ -36,12 +41,56 @@ namespace
 const char* const datName = "gearTemperature.dat";
 const char* const plotName = "gearTemperature.png";
 const char* const scriptName = "gearTemperature.gp";
+const char* const toothDatName = "toothTemperature.dat";
+const char* const toothPlotName = "toothTemperature.png";
+const char* const toothScriptName = "toothTemperature.gp";
+
+// A tooth counts as cooled when its drop since the first time is more than
+// this share of the most-cooled tooth's (the paper's "about 3/4 of the
+// small gear's circumference shows cooling", model.md §7).
+constexpr double cooledShare = 0.1;
 
 struct Sample
 {
     TimeDirectory time;
     GearAndOilTemperatures temperatures;
+    std::vector<std::vector<TemperatureStatistics>> teeth;  // by body, by tooth
 };
+
+// The parts of a gear's surface that the tooth table averages: one per tooth
+// (the particles above the root circle), or for a cylinder 36 sectors of
+// 10 degrees over its outer tenth of radius.
+struct Sectors
+{
+    int count;
+    double innerRadius;  // [m] particles nearer the centre are left out
+};
+
+Sectors sectorsOf(const Gear& gear)
+{
+    if (gear.shape.isCylinder()) return {36, 0.9*gear.shape.tipRadius()};
+    return {gear.shape.teeth(), gear.shape.rootRadius()};
+}
+
+// The temperature of each sector of a gear's particles at time t, each
+// particle taken back to the gear's own frame (tooth 0 on +x at t = 0,
+// counted counter-clockwise) by the gear's prescribed rotation.
+std::vector<TemperatureStatistics> toothTemperatures(const ParticleSet& particles,
+                                                     const Gear& gear, double t)
+{
+    const Sectors sectors = sectorsOf(gear);
+    std::vector<TemperatureStatistics> teeth(sectors.count);
+    const double pitch = 2*M_PI/sectors.count;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] != Kind::gear || particles.body[i] != gear.body) continue;
+        const Vector2 p = gear.toGearFrame(particles.x[i], t);
+        if (p.norm() < sectors.innerRadius) continue;
+        const long k = std::lround(std::atan2(p.y(), p.x())/pitch) % sectors.count;
+        teeth[(k + sectors.count) % sectors.count].add(particles.mass[i], particles.T[i]);
+    }
+    return teeth;
+}
 
 std::string number(double value, int digits = 12)
 {
@@ -97,7 +146,8 @@ std::vector<std::size_t> chosenGears(const Case& run, const std::vector<std::str
                      {}, "gears: " + joined(names));
 }
 
-Sample readSample(const TimeDirectory& time, const std::vector<std::string>& names)
+Sample readSample(const TimeDirectory& time, const std::vector<Gear>& gears,
+                  const std::vector<std::string>& names)
 {
     ParticleSet particles;
     try
@@ -109,7 +159,9 @@ Sample readSample(const TimeDirectory& time, const std::vector<std::string>& nam
         throw FatalError("cannot read time " + time.name + " (" + time.path.string()
                          + "): " + e.message(), e.where(), e.hint());
     }
-    return {time, temperatureStatistics(particles, names, time.name + "/bodyId")};
+    Sample sample{time, temperatureStatistics(particles, names, time.name + "/bodyId"), {}};
+    for (const Gear& gear : gears) sample.teeth.push_back(toothTemperatures(particles, gear, time.value));
+    return sample;
 }
 
 // Writes text to file through a temporary file in the same folder, so that
@@ -193,21 +245,30 @@ std::string quotedForGnuplot(const std::string& text)
 // and oil below, each on its own scale: in the paper's 0.7 s a gear with
 // real properties changes by hundredths of a kelvin, which one axis from
 // 293 K to 333 K would show as flat lines. The key gives each start value.
+// The opening of a plot script: where it writes (`output` may be given
+// with gnuplot -e "output='...'") and the PNG terminal of that size.
+std::string scriptOpening(const std::string& what, const char* dat, const char* script,
+                          const char* png, int width, int height)
+{
+    const std::string size = std::to_string(width) + "," + std::to_string(height);
+    return "# " + what + ", from " + dat + " (written by postGearTemp).\n"
+           "# Edit freely and re-plot in this folder with:  gnuplot " + script + "\n"
+           "if (!exists(\"output\")) output = '" + png + "'\n"
+           "if (strstrt(GPVAL_TERMINALS, \"pngcairo\") > 0) {\n"
+           "    set terminal pngcairo size " + size + " font \",11\"\n"
+           "} else {\n"
+           "    set terminal png size " + size + "\n"
+           "}\n"
+           "set output output\n"
+           "set datafile separator \"\\t\"\n";
+}
+
 std::string scriptText(const std::vector<std::string>& names, const std::vector<std::size_t>& bodies)
 {
     std::ostringstream os;
-    os << "# Gear and oil mean temperature against time, from " << datName
-       << " (written by postGearTemp).\n"
-          "# Edit freely and re-plot in this folder with:  gnuplot " << scriptName << "\n"
-          "if (!exists(\"output\")) output = '" << plotName << "'\n"
-          "if (strstrt(GPVAL_TERMINALS, \"pngcairo\") > 0) {\n"
-          "    set terminal pngcairo size 1000,800 font \",11\"\n"
-          "} else {\n"
-          "    set terminal png size 1000,800\n"
-          "}\n"
-          "set output output\n"
-          "set datafile separator \"\\t\"\n"
-          "set grid\n"
+    os << scriptOpening("Gear and oil mean temperature against time", datName, scriptName,
+                        plotName, 1000, 800)
+       << "set grid\n"
           "set key top right noenhanced\n"
           "set format y \"%.7g\"\n"
           "set multiplot layout 2,1 title \"Mass-weighted mean temperature of the gears and the oil\"\n"
@@ -230,6 +291,134 @@ std::string scriptText(const std::vector<std::string>& names, const std::vector<
     return os.str();
 }
 
+// A tooth's change since the first sample, at sample s (NaN where it has
+// no particles then or at the first).
+double toothChange(const std::vector<Sample>& samples, std::size_t s, std::size_t body,
+                   std::size_t tooth)
+{
+    return samples[s].teeth[body][tooth].mean() - samples.front().teeth[body][tooth].mean();
+}
+
+// The teeth of a gear the oil has cooled by the last sample: those whose
+// drop is more than cooledShare of the most-cooled tooth's.
+struct CooledTeeth
+{
+    int cooled = 0;
+    int teeth = 0;
+    int mostCooled = -1;  // none cooled
+    double largestDrop = 0;  // [K]
+};
+
+CooledTeeth cooledTeeth(const std::vector<Sample>& samples, std::size_t body)
+{
+    CooledTeeth c;
+    const std::size_t last = samples.size() - 1;
+    c.teeth = int(samples.front().teeth[body].size());
+    for (int k = 0; k < c.teeth; ++k)
+    {
+        const double drop = -toothChange(samples, last, body, k);
+        if (drop > c.largestDrop) { c.largestDrop = drop; c.mostCooled = k; }
+    }
+    for (int k = 0; k < c.teeth && c.largestDrop > 0; ++k)
+    {
+        if (-toothChange(samples, last, body, k) > cooledShare*c.largestDrop) ++c.cooled;
+    }
+    return c;
+}
+
+std::string cooledSummary(const std::vector<Sample>& samples, const std::vector<std::string>& names,
+                          const std::vector<std::size_t>& bodies)
+{
+    std::ostringstream os;
+    os << "Teeth cooled since " << samples.front().time.name << " at " << samples.back().time.name
+       << " (a drop of more than " << cooledShare << " of the most-cooled tooth's):";
+    const char* separator = " ";
+    for (std::size_t body : bodies)
+    {
+        const CooledTeeth c = cooledTeeth(samples, body);
+        os << separator << names[body] << " " << c.cooled << " of " << c.teeth << " ("
+           << std::lround(100.0*c.cooled/std::max(1, c.teeth)) << " %";
+        if (c.mostCooled >= 0)
+        {
+            os << "; tooth " << c.mostCooled << " the most, by " << number(c.largestDrop, 4) << " K";
+        }
+        os << ")";
+        separator = ", ";
+    }
+    return os.str();
+}
+
+std::string toothDatText(const std::vector<Sample>& samples, const std::vector<std::string>& names,
+                         const std::vector<std::size_t>& bodies)
+{
+    std::ostringstream os;
+    os << "# Temperature of each tooth, mass-weighted over its particles above the root circle"
+          " (a cylinder: 36 sectors of its outer tenth), in the gear's own frame (tooth 0 on +x at"
+          " t = 0, counted counter-clockwise), and its change since time "
+       << samples.front().time.name << "\n# " << cooledSummary(samples, names, bodies)
+       << "\n# One gnuplot block a gear (index";
+    for (std::size_t b = 0; b < bodies.size(); ++b)
+    {
+        os << (b == 0 ? " " : ", ") << b << " " << names[bodies[b]];
+    }
+    os << "), a line of teeth a time\n# Time [s]\ttooth\tangle [deg]\tT [K]\tchange [K]\n";
+    for (std::size_t b = 0; b < bodies.size(); ++b)
+    {
+        if (b > 0) os << "\n\n";
+        const std::size_t teeth = samples.front().teeth[bodies[b]].size();
+        for (std::size_t s = 0; s < samples.size(); ++s)
+        {
+            if (s > 0) os << '\n';
+            for (std::size_t k = 0; k < teeth; ++k)
+            {
+                os << number(samples[s].time.value) << '\t' << k << '\t' << number(360.0*k/teeth)
+                   << '\t' << number(samples[s].teeth[bodies[b]][k].mean()) << '\t'
+                   << number(toothChange(samples, s, bodies[b], k)) << '\n';
+            }
+        }
+    }
+    return os.str();
+}
+
+// The change by tooth and time, a map a gear, on one colour scale centred
+// on no change (blue cooled, red heated).
+std::string toothScriptText(const std::vector<Sample>& samples, const std::vector<std::string>& names,
+                            const std::vector<std::size_t>& bodies)
+{
+    double largest = 0;
+    for (std::size_t body : bodies)
+    {
+        for (std::size_t s = 0; s < samples.size(); ++s)
+        {
+            for (std::size_t k = 0; k < samples[s].teeth[body].size(); ++k)
+            {
+                const double change = std::abs(toothChange(samples, s, body, k));
+                if (change == change) largest = std::max(largest, change);
+            }
+        }
+    }
+    if (!(largest > 0)) largest = 1;
+    std::ostringstream os;
+    os << scriptOpening("Each tooth's temperature change against time", toothDatName,
+                        toothScriptName, toothPlotName, 1000, 150 + 350*int(bodies.size()))
+       << "set view map\n"
+          "set palette defined (-1 \"blue\", 0 \"white\", 1 \"red\")\n"
+          "set cbrange [" << number(-largest, 4) << ":" << number(largest, 4) << "]\n"
+          "set cblabel \"Change since " << samples.front().time.name << " [K]\"\n"
+          "set xlabel \"Time [s]\"\n"
+          "set ylabel \"Tooth, in the gear's frame [deg]\"\n"
+          "set yrange [0:360]\n"
+          "set ytics 45\n"
+          "set multiplot layout " << bodies.size() << ",1 title \"Temperature change of each tooth\"\n";
+    for (std::size_t b = 0; b < bodies.size(); ++b)
+    {
+        os << "set title " << quotedForGnuplot(names[bodies[b]]) << " noenhanced\n"
+           << "splot '" << toothDatName << "' index " << b << " using 1:3:5 with pm3d notitle\n";
+    }
+    os << "unset multiplot\n";
+    return os.str();
+}
+
 // A shell single-quoted word.
 std::string quotedForShell(const std::string& text)
 {
@@ -243,7 +432,7 @@ std::string quotedForShell(const std::string& text)
 
 // Runs the script in dir into a temporary PNG and renames it; returns false
 // (having said why, and left no PNG) if gnuplot fails.
-bool plot(const fs::path& dir)
+bool plot(const fs::path& dir, const char* scriptName, const char* plotName)
 {
     const std::string pid = std::to_string(::getpid());
     const std::string temporary = "." + std::string(plotName) + ".tmp" + pid;
@@ -345,7 +534,9 @@ int main(int argc, char* argv[])
             "Writes the mass-weighted mean, min and max temperature of each gear of"
             " system/gearDict and of the oil over the selected times to"
             " CASE/postProcessing/postGearTemp/<firstTime>/gearTemperature.dat, and"
-            " plots the means (gearTemperature.png) when gnuplot is installed.";
+            " plots the means (gearTemperature.png) when gnuplot is installed; and each"
+            " tooth's temperature and change (toothTemperature.dat, .png), with the teeth"
+            " the oil has cooled.";
         info.postProcessing = true;
         info.extra.add_options()
             ("gear", boost::program_options::value<std::string>()->value_name("NAME"),
@@ -356,13 +547,14 @@ int main(int argc, char* argv[])
             return 0;
         }
 
-        const std::vector<std::string> names = gearNames(gearsOf(*run));
+        const std::vector<Gear> gears = gearsOf(*run);
+        const std::vector<std::string> names = gearNames(gears);
         const std::vector<std::size_t> bodies = chosenGears(*run, names);
 
         std::vector<Sample> samples;
         for (const TimeDirectory& time : run->selectedTimes())
         {
-            samples.push_back(readSample(time, names));
+            samples.push_back(readSample(time, gears, names));
         }
         warnEmpty(samples, names, bodies);
         printTable(samples, names, bodies);
@@ -371,21 +563,34 @@ int main(int argc, char* argv[])
         fs::create_directories(dir);
         writeAtomically(dir/datName, datText(samples, names, bodies));
         writeAtomically(dir/scriptName, scriptText(names, bodies));
-        std::cout << "\nWrote " << (dir/datName).string() << std::endl;
-        if (std::system("command -v gnuplot > /dev/null 2>&1") == 0)
+        writeAtomically(dir/toothDatName, toothDatText(samples, names, bodies));
+        // A map of change against time needs two times.
+        const bool toothMap = samples.size() >= 2;
+        if (toothMap) writeAtomically(dir/toothScriptName, toothScriptText(samples, names, bodies));
+        std::cout << '\n' << cooledSummary(samples, names, bodies) << '\n'
+                  << "\nWrote " << (dir/datName).string() << "\nWrote "
+                  << (dir/toothDatName).string() << std::endl;
+        const bool gnuplot = std::system("command -v gnuplot > /dev/null 2>&1") == 0;
+        std::error_code ec;
+        for (const auto& [script, png] : {std::pair{scriptName, plotName},
+                                          std::pair{toothScriptName, toothPlotName}})
         {
-            if (plot(dir))
+            if (script == toothScriptName && !toothMap)
             {
-                std::cout << "Wrote " << (dir/plotName).string() << std::endl;
+                fs::remove(dir/toothScriptName, ec);  // they would show older data
+                fs::remove(dir/toothPlotName, ec);
+                std::cout << "One time selected: no map of the teeth's change" << std::endl;
             }
-        }
-        else
-        {
-            std::error_code ec;
-            fs::remove(dir/plotName, ec);  // it would show older data
-            std::cout << "gnuplot is not installed: no plot; " << (dir/scriptName).string()
-                      << " plots " << datName << " once it is (Debian: gnuplot-nox)"
-                      << std::endl;
+            else if (gnuplot)
+            {
+                if (plot(dir, script, png)) std::cout << "Wrote " << (dir/png).string() << std::endl;
+            }
+            else
+            {
+                fs::remove(dir/png, ec);  // it would show older data
+                std::cout << "gnuplot is not installed: no plot; " << (dir/script).string()
+                          << " plots it once it is (Debian: gnuplot-nox)" << std::endl;
+            }
         }
         return 0;
     });
