@@ -130,6 +130,32 @@ TEST_F(MaterialTest, aMaterialNotInTheFileIsReportedAtTheGearsEntryWithTheSolids
                                                            pair.gears, &pair.gearDict, false); });
     EXPECT_NE(e.find("system/gearDict"), std::string::npos) << e;
     EXPECT_NE(e.find("material 'copper' is not in"), std::string::npos) << e;
-    EXPECT_NE(e.find("solids in etc/materials: steel"), std::string::npos) << e;
+    EXPECT_NE(e.find("solids in etc/materials: aluminium, bronze, stainlessSteel, steel"), std::string::npos) << e;
     EXPECT_EQ(e.find("gearOil"), std::string::npos) << "an oil offered for a solid: " << e;
+}
+
+// Every file of the library reads as the material it names, an oil (with a
+// viscosity) or a solid, its name its file's, its values physical.
+TEST(MaterialLibrary, everyFileIsAMaterialNamedAsItsFile)
+{
+    std::size_t oils = 0, solids = 0;
+    for (const auto& f : std::filesystem::directory_iterator(etcDirectory()/"materials"))
+    {
+        const bool fluid = Dictionary::read(f.path()).found("mu");
+        // An oil's start temperature is the case's (constant/oilProperties).
+        const Material m = fluid ? Material::read(Dictionary::parse("#include \"" + f.path().string()
+                                                                    + "\"\nT 293;\n", "oilProperties"),
+                                                  "", true)
+                                 : Material::read(f.path(), false);
+        const std::string file = f.path().filename().string();
+        EXPECT_EQ(m.name, file);
+        EXPECT_GT(m.rho, 500) << file;
+        EXPECT_LT(m.rho, 20000) << file;
+        EXPECT_GT(m.kappa, 0) << file;
+        EXPECT_GT(m.Cp, 100) << file;
+        if (fluid) EXPECT_GT(m.mu, 0) << file;
+        ++(fluid ? oils : solids);
+    }
+    EXPECT_GE(oils, 3u);
+    EXPECT_GE(solids, 4u);
 }
