@@ -416,6 +416,46 @@ TEST_F(PostGearTemp, writesEachToothsTemperatureAndTheTeethTheOilCooled)
     EXPECT_EQ(readFile(png).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
 }
 
+// A cylinder has no teeth: 36 sectors of 10 degrees over its outer tenth.
+TEST_F(PostGearTemp, splitsACylinderIntoSectorsOfItsOuterTenth)
+{
+    for (const char* name : {"0", "0.05", "0.1"}) fs::remove_all(dir/name);
+    const std::string roller = "FoamFile { version 2.0; format ascii; class dictionary; object gearDict; }\n"
+        "gears { roller { radius 0.05; centre (0.1 0.1 0); speed 100; sense clockwise; temperature 333; } }\n";
+    writeFile(dir/"system"/"gearDict", roller);
+    const Gear gear = readGears(Dictionary::parse(roller, "gearDict")).front();
+    auto particles = [&](double t, double dropAtSector3)
+    {
+        ParticleSet s;
+        for (int k = 0; k < 36; ++k)
+        {
+            const double a = k*M_PI/18;
+            for (const double r : {0.048, 0.03})  // in the outer tenth, and not
+            {
+                s.add(gear.toWorld(Vector2(r*std::cos(a), r*std::sin(a)), t), {0, 0}, 7850,
+                      333 - (k == 3 && r > 0.045 ? dropAtSector3 : 0.0) - (r < 0.045 ? t : 0.0),
+                      1.0, Kind::gear, 0);
+            }
+        }
+        s.add({0.2, 0.2}, {0, 0}, 800, 293, 1e-3, Kind::fluid, -1);
+        return s;
+    };
+    writeTime("0", particles(0, 0));
+    writeTime("0.1", particles(0.1, 0.5));
+    const Result result = run("");
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    EXPECT_NE(result.output.find("roller 1 of 36 (3 %; tooth 3 the most, by 0.5 K)"), std::string::npos)
+        << result.output;
+    Dat dat = readDat(output("0")/"toothTemperature.dat");
+    dat.rows.erase(std::remove_if(dat.rows.begin(), dat.rows.end(),
+                                  [](const std::vector<double>& r) { return r.empty(); }),
+                   dat.rows.end());
+    ASSERT_EQ(dat.rows.size(), 2u*36);
+    EXPECT_NEAR(dat.rows[36 + 3][2], 30, 1e-9);
+    EXPECT_NEAR(dat.rows[36 + 3][4], -0.5, 1e-9);
+    EXPECT_NEAR(dat.rows[36 + 4][4], 0, 1e-9);
+}
+
 TEST_F(PostGearTemp, plotsTheMeansWithGnuplotWhenInstalled)
 {
     const Result result = run("");
