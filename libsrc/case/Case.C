@@ -74,6 +74,15 @@ std::string bareName(std::string name)
 
 }  // namespace
 
+void setFoamCase(const std::filesystem::path& dir)
+{
+    std::error_code ec;
+    std::filesystem::path absolute = std::filesystem::absolute(dir, ec).lexically_normal();
+    if (!absolute.has_filename()) absolute = absolute.parent_path();  // "DIR/." is "DIR/"
+    ::setenv("FOAM_CASE", absolute.string().c_str(), 1);
+    ::setenv("FOAM_CASENAME", absolute.filename().string().c_str(), 1);
+}
+
 Case::Case(std::filesystem::path dir)
 :
     dir_(std::move(dir))
@@ -165,11 +174,7 @@ std::optional<Case> Case::fromCommandLine(int argc, char* argv[],
                          + (std::filesystem::exists(run.dir_, ec) ? " (it is a file)" : ""),
                          {}, "-case names the folder that holds system/ and constant/");
     }
-    // As OpenFOAM's applications do, for $FOAM_CASE and <case> in #include.
-    std::filesystem::path absolute = std::filesystem::absolute(run.dir_, ec).lexically_normal();
-    if (!absolute.has_filename()) absolute = absolute.parent_path();  // "DIR/." is "DIR/"
-    ::setenv("FOAM_CASE", absolute.string().c_str(), 1);
-    ::setenv("FOAM_CASENAME", absolute.filename().string().c_str(), 1);
+    setFoamCase(run.dir_);
     if (info.postProcessing)
     {
         run.selection_.latestTime = vm["latestTime"].as<bool>();

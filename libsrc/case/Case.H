@@ -24,6 +24,10 @@ struct ApplicationInfo
     boost::program_options::options_description extra{"Application options"};
 };
 
+// $FOAM_CASE and $FOAM_CASENAME, as OpenFOAM's applications set them, for
+// #include "$FOAM_CASE/..." and "<case>/...": the folder made absolute.
+void setFoamCase(const std::filesystem::path& dir);
+
 class Case
 {
 public:

@@ -59,7 +59,8 @@ WriteSchedule readWriteSchedule(const Dictionary& dict, const std::string& fallb
     {
         dict.fail("writeInterval",
                   "writeInterval counts time steps with writeControl timeStep"
-                  " and must be a whole number",
+                  + std::string(dict.found("writeControl") ? "" : " (OpenFOAM's default, as no"
+                                " writeControl is given)") + " and must be a whole number",
                   "use writeControl adjustableRunTime to write every so many seconds");
     }
     return s;

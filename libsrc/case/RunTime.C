@@ -48,7 +48,6 @@ std::string str(double value)
     return text;
 }
 
-
 const char* writeControlName(WriteControl w)
 {
     switch (w)
@@ -180,6 +179,11 @@ bool reachesMultiple(double tBefore, double t, double interval)
     return std::floor(t/interval + 1e-9) > std::floor(tBefore/interval + 1e-9);
 }
 
+bool endsStepInterval(long index, double everySteps)
+{
+    return index % std::max(1L, std::lround(everySteps)) == 0;
+}
+
 double RunTime::nextWriteTime(double t) const
 {
     return nextMultiple(t, control_.writeInterval);
@@ -211,7 +215,7 @@ void RunTime::stepDone(double& t, long index, bool restartRepeats)
             break;
         }
         case WriteControl::timeStep:
-            write_ = index % std::max(1L, std::lround(interval)) == 0;
+            write_ = endsStepInterval(index, interval);
             break;
     }
     if (hits(t, control_.endTime) || t > control_.endTime)

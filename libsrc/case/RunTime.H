@@ -20,13 +20,15 @@
 namespace gearSPH
 {
 
-// The rules of writing every so many seconds, for the time folders and the
-// run-time outputs alike: t equals target within the round-off of the
-// accumulated steps; the first multiple of interval after t (t itself
-// left out); a step from tBefore to t reaches a multiple it had not.
+// The rules of writing every so many seconds or steps, for the time
+// folders and the run-time outputs alike: t equals target within the
+// round-off of the accumulated steps; the first multiple of interval after
+// t (t itself left out); a step from tBefore to t reaches a multiple it had
+// not; the step that ends at index is one of every everySteps.
 bool hits(double t, double target);
 double nextMultiple(double t, double interval);
 bool reachesMultiple(double tBefore, double t, double interval);
+bool endsStepInterval(long index, double everySteps);
 
 class RunTime
 {

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <sstream>
 
 namespace gearSPH
@@ -655,25 +656,30 @@ namespace
 
 // The file name as OpenFOAM's #include expands it: a leading <case>,
 // <system>, <constant> or <etc>, a leading ~ (the home folder), and $VAR or
-// ${VAR} from the environment, where an unset one is an error. The
+// ${VAR} from the environment, where an unset or empty one is an error
+// (nothing for an optional include, which is then left out). The
 // applications set $FOAM_CASE to the case folder, as OpenFOAM's do; an
 // unset $GEARSPH_ETC is the etc folder the tools use (etcDirectory()).
-std::string expandedFileName(Tokenizer& tokens, const Token& name)
+std::optional<std::string> expandedFileName(Tokenizer& tokens, const Token& name, bool optional)
 {
     const std::string& text = name.text;
+    bool unset = false;
     auto variable = [&](const std::string& var) -> std::string
     {
         if (var == "GEARSPH_ETC") return etcDirectory().string();
         const char* value = std::getenv(var.c_str());
-        if (value == nullptr || *value == '\0')
+        if (value != nullptr && *value != '\0') return value;
+        if (!optional)
         {
-            tokens.fail(name, "$" + var + " in '" + text + "' is not set",
+            tokens.fail(name, "$" + var + " in '" + text + "' is not set (or empty)",
                         var == "FOAM_CASE"
                             ? "the applications set it to their case folder (-case); a script"
                               " reading the file alone must export FOAM_CASE=DIR"
-                            : "export " + var + "=... first, or write the path out");
+                            : "only environment variables expand in an #include's file name:"
+                              " export " + var + "=... first, or write the path out");
         }
-        return value;
+        unset = true;
+        return "";
     };
     auto startsWith = [&](const std::string& prefix) { return text.rfind(prefix, 0) == 0; };
     static const std::pair<std::string, std::string> caseTags[] = {
@@ -726,6 +732,7 @@ std::string expandedFileName(Tokenizer& tokens, const Token& name)
         expanded += variable(var);
         i = end;
     }
+    if (unset) return std::nullopt;
     return expanded;
 }
 
@@ -737,7 +744,9 @@ void Parser::includeFile(Body& body, Scope& scope, const Token& d, const Token& 
     const bool etc = d.text.find("Etc") != std::string::npos;
     const bool optional = d.text.size() > 9
         && d.text.compare(d.text.size() - 9, 9, "IfPresent") == 0;
-    const fs::path file = expandedFileName(tokens, name);
+    const std::optional<std::string> expanded = expandedFileName(tokens, name, optional);
+    if (!expanded) return;  // an optional include naming an unset variable
+    const fs::path file = *expanded;
     fs::path resolved;
     if (etc) resolved = etcDirectory()/file;
     else if (file.is_absolute()) resolved = file;

@@ -15,16 +15,19 @@ namespace gearSPH
 
 OutputSchedule::OutputSchedule(const Dictionary& dict)
 {
-    const WriteSchedule write = readWriteSchedule(dict, "timeStep", 1.0);
+    // Every step by default; seconds are the user's to give.
+    const bool seconds = dict.found("writeControl") && dict.get<std::string>("writeControl") != "timeStep";
+    const WriteSchedule write = readWriteSchedule(dict, "timeStep",
+                                                  seconds ? std::nullopt : std::optional<double>(1.0));
     control = write.control;
     interval = write.interval;
     constexpr double always = std::numeric_limits<double>::infinity();
     timeStart = dict.getOrDefault<double>("timeStart", -always);
     timeEnd = dict.getOrDefault<double>("timeEnd", always);
-    if (!(timeEnd > timeStart))
+    if (timeEnd < timeStart)
     {
         dict.fail(dict.found("timeEnd") ? "timeEnd" : "timeStart",
-                  "timeEnd must be after timeStart: the output would never write");
+                  "timeEnd is before timeStart: the output would never write");
     }
 }
 
@@ -32,7 +35,7 @@ bool OutputSchedule::due(long index, double stepStart, double deltaT) const
 {
     const double t = stepStart + deltaT;
     if ((t < timeStart && !hits(t, timeStart)) || (t > timeEnd && !hits(t, timeEnd))) return false;
-    if (control == WriteControl::timeStep) return index % std::lround(interval) == 0;
+    if (control == WriteControl::timeStep) return endsStepInterval(index, interval);
     return reachesMultiple(stepStart, t, interval);
 }
 
@@ -40,8 +43,11 @@ double OutputSchedule::maxDeltaT(double t) const
 {
     constexpr double unlimited = std::numeric_limits<double>::infinity();
     if (control != WriteControl::adjustableRunTime) return unlimited;
+    // Only the write times it writes at: outside its window the run goes
+    // as it would without it.
     const double next = nextMultiple(t, interval);
-    return next > timeEnd && !hits(next, timeEnd) ? unlimited : next - t;
+    const bool inWindow = (next >= timeStart || hits(next, timeStart)) && (next <= timeEnd || hits(next, timeEnd));
+    return inWindow ? next - t : unlimited;
 }
 
 FunctionObject::FunctionObject(const Case& run, const Dictionary& dict,

@@ -30,9 +30,9 @@ namespace gearSPH
 
 // When an output writes, with OpenFOAM's function-object entries:
 // writeControl timeStep (the default) every writeInterval steps (default 1);
-// runTime at the first step to reach each multiple of writeInterval seconds;
-// adjustableRunTime there too, the time step shortened to land on it; in
-// either, only steps that end within timeStart and timeEnd.
+// runTime at the first step to reach each multiple of writeInterval seconds
+// (required then); adjustableRunTime there too, the time step shortened to
+// land on it; in any, only steps that end within timeStart and timeEnd.
 struct OutputSchedule
 {
     explicit OutputSchedule(const Dictionary& dict);
@@ -41,7 +41,7 @@ struct OutputSchedule
     // same numbers, so that both agree to the bit.
     bool due(long index, double stepStart, double deltaT) const;
     // The longest step from t that passes no write time of adjustableRunTime
-    // (infinite for the others).
+    // within timeStart and timeEnd (infinite for the others).
     double maxDeltaT(double t) const;
 
     WriteControl control;

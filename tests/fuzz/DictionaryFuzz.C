@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -81,9 +82,15 @@ void visit(const Dictionary& dict, int depth)
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
     // Parsed as a file of an empty folder: an #include finds nothing beside
-    // it, and #includeEtc reads the project's etc/.
-    static const std::string file =
-        (std::filesystem::temp_directory_path()/"gearSPH-fuzz-dictionary"/"fuzzDict").string();
+    // it, and #includeEtc reads the project's etc/. The variables an
+    // #include may expand ($FOAM_CASE, <case>, ~) are pinned to that folder,
+    // so that a run reads the same files wherever it runs.
+    static const std::filesystem::path folder =
+        std::filesystem::temp_directory_path()/"gearSPH-fuzz-dictionary";
+    static const std::string file = (folder/"fuzzDict").string();
+    static const bool pinned = ::setenv("FOAM_CASE", folder.c_str(), 1) == 0
+                               && ::setenv("HOME", folder.c_str(), 1) == 0;
+    (void)pinned;
     const std::string text(reinterpret_cast<const char*>(data), size);
     try
     {

@@ -270,10 +270,14 @@ std::vector<BadCase> badCases()
     {"controlDictFunctionFractionalSteps", Base::gears, "gearSPHFoam",
      set(cd, "functions/gearForces/writeInterval", "0.001"), {}, cd,
      {"writeInterval counts time steps with writeControl timeStep", "adjustableRunTime"}},
+    {"controlDictFunctionSecondsWithoutInterval", Base::gears, "gearSPHFoam",
+     [=](P c) { setEntry(c, cd, "functions/gearForces/writeControl", "runTime");
+                replaceIn(c/cd, R"(writeInterval\s+10;)", ""); }, {}, cd,
+     {"missing required entry 'writeInterval'"}},
     {"controlDictFunctionTimeEndBeforeTimeStart", Base::gears, "gearSPHFoam",
      [=](P c) { setEntry(c, cd, "functions/gearForces/timeStart", "0.5");
                 setEntry(c, cd, "functions/gearForces/timeEnd", "0.1"); }, {}, cd,
-     {"timeEnd must be after timeStart"}},
+     {"timeEnd is before timeStart"}},
     {"controlDictGearForcesWithoutGears", Base::tank, "gearSPHFoam",
      add(cd, "functions { forces { type gearForces; } }"), {}, cd,
      {"gearForces needs gears"}},

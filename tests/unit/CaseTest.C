@@ -95,6 +95,27 @@ TEST(Case, takesTheCaseWithOneOrTwoDashes)
 
 TEST(Case, setsFoamCaseToTheCaseFolderAsOpenFoamDoes)
 {
+    // Put back as found, for the tests after this one.
+    struct Restored
+    {
+        std::vector<std::pair<std::string, std::optional<std::string>>> old;
+        Restored()
+        {
+            for (const char* name : {"FOAM_CASE", "FOAM_CASENAME"})
+            {
+                const char* value = std::getenv(name);
+                old.emplace_back(name, value ? std::optional<std::string>(value) : std::nullopt);
+            }
+        }
+        ~Restored()
+        {
+            for (const auto& [name, value] : old)
+            {
+                if (value) ::setenv(name.c_str(), value->c_str(), 1);
+                else ::unsetenv(name.c_str());
+            }
+        }
+    } restored;
     TempCase c;
     ASSERT_TRUE(parse({"gearSPHFoam", "-case", (c.dir/".").string()}, solverApp()));
     EXPECT_EQ(fs::path(std::getenv("FOAM_CASE")), fs::absolute(c.dir).lexically_normal());

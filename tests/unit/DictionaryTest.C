@@ -327,16 +327,19 @@ TEST(Dictionary, reportsAnUnsetVariableInAnIncludeAtItsName)
 {
     const ScopedEnv unset("GEARSPH_TEST_UNSET", nullptr);
     FatalError e = parseError("a 1;\n#include \"$GEARSPH_TEST_UNSET/x\"\n");
-    EXPECT_EQ(e.message(), "$GEARSPH_TEST_UNSET in '$GEARSPH_TEST_UNSET/x' is not set");
+    EXPECT_EQ(e.message(), "$GEARSPH_TEST_UNSET in '$GEARSPH_TEST_UNSET/x' is not set (or empty)");
     EXPECT_EQ(e.where().line, 2);
     EXPECT_EQ(e.where().column, 10);
     const ScopedEnv foamCase("FOAM_CASE", nullptr);
     e = parseError("#include \"<constant>/x\"\n");
-    EXPECT_EQ(e.message(), "$FOAM_CASE in '<constant>/x' is not set");
+    EXPECT_EQ(e.message(), "$FOAM_CASE in '<constant>/x' is not set (or empty)");
     EXPECT_TRUE(contains(e.hint(), "-case")) << e.hint();
     EXPECT_EQ(parseError("#include \"${FOAM_CASE/x\"\n").message(),
               "'${' in '${FOAM_CASE/x' is never closed");
     EXPECT_EQ(parseError("#include \"$/x\"\n").message(), "'$' in '$/x' names no variable");
+    // An optional include of an unset variable is left out, as of a missing file.
+    EXPECT_EQ(parse("#includeIfPresent \"$GEARSPH_TEST_UNSET/x\"\na 1;\n").keys(),
+              (std::vector<std::string>{"a"}));
 }
 
 TEST(Dictionary, expandsMacroToValue)

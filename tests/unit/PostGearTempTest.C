@@ -334,8 +334,8 @@ TEST_F(PostGearTemp, rerunReplacesTheFileAndLeavesNoTemporaryFiles)
 }
 
 // The gears turned to time t with, per tooth k, two particles of masses 1
-// and 3 midway up the tooth (one at its centre line, one 0.4 of a pitch off
-// it, still nearest it) at 333 K less drop(body, k), and one in the rim
+// and 3 midway up the tooth, 0.4 of a pitch behind and ahead of its centre
+// line (still nearest it), at 333 K less drop(body, k), and one in the rim
 // below that cools by 5 K, which the tooth table leaves out.
 template<class Drop>
 ParticleSet turnedGears(const std::vector<Gear>& gears, double t, Drop drop)
@@ -349,7 +349,7 @@ ParticleSet turnedGears(const std::vector<Gear>& gears, double t, Drop drop)
         for (int k = 0; k < teeth; ++k)
         {
             const double T = 333 - drop(gear.body, k);
-            for (const auto& [offset, mass, dT] : {std::tuple{0.0, 1.0, 0.3}, std::tuple{0.4, 3.0, -0.1}})
+            for (const auto& [offset, mass, dT] : {std::tuple{-0.4, 1.0, 0.3}, std::tuple{0.4, 3.0, -0.1}})
             {
                 const double a = (k + offset)*pitch;
                 s.add(gear.toWorld(Vector2(r*std::cos(a), r*std::sin(a)), t), {0, 0}, 7850, T + dT,
@@ -381,8 +381,8 @@ TEST_F(PostGearTemp, writesEachToothsTemperatureAndTheTeethTheOilCooled)
     const Result result = run("");
     ASSERT_EQ(result.exitCode, 0) << result.output;
     const std::string summary = "Teeth cooled since 0 at 0.1 (a drop of more than 0.1 of the most-cooled "
-                                "tooth's): wheel 30 of 60 (50 %; tooth 7 the most, by 0.03 K), pinion "
-                                "34 of 45 (76 %; tooth 0 the most, by 0.01 K)";
+                                "tooth's): wheel 30 of 60 teeth (50 %; tooth 7 the most, by 0.03 K), "
+                                "pinion 34 of 45 teeth (76 %; tooth 0 the most, by 0.01 K)";
     EXPECT_NE(result.output.find(summary), std::string::npos) << result.output;
     Dat dat = readDat(output("0")/"toothTemperature.dat");
     EXPECT_NE(dat.header[1].find(summary), std::string::npos) << dat.header[1];
@@ -403,7 +403,10 @@ TEST_F(PostGearTemp, writesEachToothsTemperatureAndTheTeethTheOilCooled)
                 const double change = t > 0 ? -drop(gear.body, k) : 0.0;
                 EXPECT_DOUBLE_EQ(r[0], t);
                 EXPECT_EQ(r[1], k);
-                EXPECT_NEAR(r[2], 360.0*k/gear.shape.teeth(), 1e-9);
+                // The tooth's centre line at t = 0 from +x: the pinion's phase
+                // (meshWith) turns its tooth 0 off +x.
+                const double angle = std::fmod(gear.phase*180/M_PI + 360.0*k/gear.shape.teeth() + 720, 360);
+                EXPECT_NEAR(r[2], angle, 1e-9) << gear.name << " tooth " << k;
                 // (1 (T + 0.3) + 3 (T - 0.1))/4 = T
                 EXPECT_NEAR(r[3], 333 + change, 1e-9) << gear.name << " tooth " << k << " at " << t;
                 EXPECT_NEAR(r[4], change, 1e-9) << gear.name << " tooth " << k << " at " << t;
@@ -444,7 +447,7 @@ TEST_F(PostGearTemp, splitsACylinderIntoSectorsOfItsOuterTenth)
     writeTime("0.1", particles(0.1, 0.5));
     const Result result = run("");
     ASSERT_EQ(result.exitCode, 0) << result.output;
-    EXPECT_NE(result.output.find("roller 1 of 36 (3 %; tooth 3 the most, by 0.5 K)"), std::string::npos)
+    EXPECT_NE(result.output.find("roller 1 of 36 sectors (3 %; sector 3 the most, by 0.5 K)"), std::string::npos)
         << result.output;
     Dat dat = readDat(output("0")/"toothTemperature.dat");
     dat.rows.erase(std::remove_if(dat.rows.begin(), dat.rows.end(),

@@ -557,7 +557,10 @@ TEST(SolverRun, aFixedDeltaTPastTheLimitsIsWarnedOfOnce)
         ASSERT_TRUE(r.ok()) << describe(r);
         const std::size_t at = r.log.find(warning);
         EXPECT_EQ(at != std::string::npos, warned) << deltaT << ": " << r.log;
-        if (warned) EXPECT_EQ(r.log.find(warning, at + 1), std::string::npos) << r.log;
+        if (warned)
+        {
+            EXPECT_EQ(r.log.find(warning, at + 1), std::string::npos) << r.log;
+        }
         EXPECT_NE(r.log.find(std::string("deltaT = ") + printed + " (fixed; the acoustic limit"),
                   std::string::npos) << r.log;
     }
@@ -585,7 +588,8 @@ TEST(SolverRun, outputsTakeOpenFoamsWriteControlTimeWindowAndEnabled)
                                     {"functions/walls/timeEnd", "7e-4"},
                                     {"functions/gearTemperature/enabled", "false"}});
     setEntries(controlDict(landed), {{"functions/gearForces/writeControl", "adjustableRunTime"},
-                                     {"functions/gearForces/writeInterval", "2.5e-4"}});
+                                     {"functions/gearForces/writeInterval", "2.5e-4"},
+                                     {"functions/gearForces/timeStart", "4e-4"}});
     for (const fs::path& c : {everyStep, timed, landed})
     {
         const Result r = run("gearSPHFoam", c);
@@ -613,12 +617,25 @@ TEST(SolverRun, outputsTakeOpenFoamsWriteControlTimeWindowAndEnabled)
     EXPECT_EQ(dataRows(timed/"postProcessing/walls/0/wallForces.dat"), inWindow);
     EXPECT_FALSE(fs::exists(timed/"postProcessing/gearTemperature"));
 
+    // From timeStart 4e-4 on: the steps land on 5, 7.5 and 10 x 1e-4 s, and
+    // before it go as without the output (no step to 2.5e-4 s).
     const std::vector<std::string> landedRows = dataRows(landed/"postProcessing/gearForces/0/gearForces.dat");
-    ASSERT_EQ(landedRows.size(), 4u);
+    ASSERT_EQ(landedRows.size(), 3u);
     for (std::size_t k = 0; k < landedRows.size(); ++k)
     {
-        EXPECT_NEAR(timeOf(landedRows[k]), (k + 1)*interval, 1e-12) << landedRows[k];
+        EXPECT_NEAR(timeOf(landedRows[k]), (k + 2)*interval, 1e-12) << landedRows[k];
     }
+    std::vector<double> stepEnds;  // gearTemperature writes every step
+    for (const std::string& row : dataRows(landed/"postProcessing/gearTemperature/0/gearTemperature.dat"))
+    {
+        stepEnds.push_back(timeOf(row));
+    }
+    auto stepEndsAt = [&](double t)
+    {
+        return std::any_of(stepEnds.begin(), stepEnds.end(), [&](double s) { return std::abs(s - t) < 1e-12; });
+    };
+    EXPECT_FALSE(stepEndsAt(interval));
+    EXPECT_TRUE(stepEndsAt(3*interval));
 }
 
 namespace

@@ -6,12 +6,12 @@
 //   foamSetEntry system/gearDict -entry gears/pinion/speed        (prints it)
 //   foamSetEntry system/controlDict -entry writeInterval -add 0.05
 
+#include "case/Case.H"
 #include "dictionary/Dictionary.H"
 #include "dictionary/FatalError.H"
 
 #include <boost/program_options.hpp>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -287,15 +287,13 @@ int run(int argc, char* argv[])
     }
     if (parts.empty()) throw FatalError("-entry needs a path like a/b/key");
 
-    // $FOAM_CASE and <case> in the file's #includes, as the applications
-    // set them: the folder above system/ or constant/, else this one.
+    // $FOAM_CASE and <case> in the file's #includes: the folder above its
+    // system/ or constant/, else this one.
     {
         std::error_code ec;
         const fs::path folder = fs::absolute(file, ec).lexically_normal().parent_path();
         const bool inCase = folder.filename() == "system" || folder.filename() == "constant";
-        const fs::path caseDir = inCase ? folder.parent_path() : fs::current_path(ec);
-        ::setenv("FOAM_CASE", caseDir.string().c_str(), 1);
-        ::setenv("FOAM_CASENAME", caseDir.filename().string().c_str(), 1);
+        setFoamCase(inCase ? folder.parent_path() : fs::current_path(ec));
     }
     const Dictionary dict = Dictionary::read(file);
 

@@ -24,6 +24,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -31,6 +32,7 @@
 #include <iostream>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 using namespace gearSPH;
 namespace fs = std::filesystem;
@@ -73,8 +75,8 @@ Sectors sectorsOf(const Gear& gear)
 }
 
 // The temperature of each sector of a gear's particles at time t, each
-// particle taken back to the gear's own frame (tooth 0 on +x at t = 0,
-// counted counter-clockwise) by the gear's prescribed rotation.
+// particle taken back to the gear's own frame (gearDict's tooth 0 on its
+// +x, counted counter-clockwise) by the gear's prescribed rotation.
 std::vector<TemperatureStatistics> toothTemperatures(const ParticleSet& particles,
                                                      const Gear& gear, double t)
 {
@@ -299,8 +301,24 @@ double toothChange(const std::vector<Sample>& samples, std::size_t s, std::size_
     return samples[s].teeth[body][tooth].mean() - samples.front().teeth[body][tooth].mean();
 }
 
+// The centre line of a gear's tooth (or sector) k at t = 0, from +x,
+// counter-clockwise in [0, 360) degrees: gearDict's tooth 0 lies at the
+// gear's phase (on +x unless meshWith turned it).
+double toothAngle(const Gear& gear, std::size_t k, std::size_t teeth)
+{
+    const double degrees = std::fmod(gear.phase*180/M_PI + 360.0*k/teeth, 360.0);
+    return degrees < 0 ? degrees + 360 : degrees;
+}
+
+// What a gear's table parts are called: teeth, or a cylinder's sectors.
+std::pair<const char*, const char*> partWords(const Gear& gear)
+{
+    return gear.shape.isCylinder() ? std::pair{"sector", "sectors"} : std::pair{"tooth", "teeth"};
+}
+
 // The teeth of a gear the oil has cooled by the last sample: those whose
-// drop is more than cooledShare of the most-cooled tooth's.
+// drop is more than cooledShare of the most-cooled tooth's, of the teeth
+// that have particles at the first and the last time.
 struct CooledTeeth
 {
     int cooled = 0;
@@ -313,20 +331,21 @@ CooledTeeth cooledTeeth(const std::vector<Sample>& samples, std::size_t body)
 {
     CooledTeeth c;
     const std::size_t last = samples.size() - 1;
-    c.teeth = int(samples.front().teeth[body].size());
-    for (int k = 0; k < c.teeth; ++k)
+    const int teeth = int(samples.front().teeth[body].size());
+    for (int k = 0; k < teeth; ++k)
     {
         const double drop = -toothChange(samples, last, body, k);
+        if (drop == drop) ++c.teeth;  // not NaN: particles at both times
         if (drop > c.largestDrop) { c.largestDrop = drop; c.mostCooled = k; }
     }
-    for (int k = 0; k < c.teeth && c.largestDrop > 0; ++k)
+    for (int k = 0; k < teeth && c.largestDrop > 0; ++k)
     {
         if (-toothChange(samples, last, body, k) > cooledShare*c.largestDrop) ++c.cooled;
     }
     return c;
 }
 
-std::string cooledSummary(const std::vector<Sample>& samples, const std::vector<std::string>& names,
+std::string cooledSummary(const std::vector<Sample>& samples, const std::vector<Gear>& gears,
                           const std::vector<std::size_t>& bodies)
 {
     std::ostringstream os;
@@ -336,11 +355,13 @@ std::string cooledSummary(const std::vector<Sample>& samples, const std::vector<
     for (std::size_t body : bodies)
     {
         const CooledTeeth c = cooledTeeth(samples, body);
-        os << separator << names[body] << " " << c.cooled << " of " << c.teeth << " ("
-           << std::lround(100.0*c.cooled/std::max(1, c.teeth)) << " %";
+        const auto [one, many] = partWords(gears[body]);
+        os << separator << gears[body].name << " " << c.cooled << " of " << c.teeth << " " << many
+           << " (" << std::lround(100.0*c.cooled/std::max(1, c.teeth)) << " %";
         if (c.mostCooled >= 0)
         {
-            os << "; tooth " << c.mostCooled << " the most, by " << number(c.largestDrop, 4) << " K";
+            os << "; " << one << " " << c.mostCooled << " the most, by " << number(c.largestDrop, 4)
+               << " K";
         }
         os << ")";
         separator = ", ";
@@ -348,18 +369,19 @@ std::string cooledSummary(const std::vector<Sample>& samples, const std::vector<
     return os.str();
 }
 
-std::string toothDatText(const std::vector<Sample>& samples, const std::vector<std::string>& names,
+std::string toothDatText(const std::vector<Sample>& samples, const std::vector<Gear>& gears,
                          const std::vector<std::size_t>& bodies)
 {
     std::ostringstream os;
     os << "# Temperature of each tooth, mass-weighted over its particles above the root circle"
-          " (a cylinder: 36 sectors of its outer tenth), in the gear's own frame (tooth 0 on +x at"
-          " t = 0, counted counter-clockwise), and its change since time "
-       << samples.front().time.name << "\n# " << cooledSummary(samples, names, bodies)
+          " (a cylinder: 36 sectors of its outer tenth), taken in the gear's own frame, and its"
+          " change since time " << samples.front().time.name << "; tooth 0 is gearDict's (at the"
+          " gear's phase), counted counter-clockwise; angle: the tooth's centre line at t = 0,"
+          " from +x\n# " << cooledSummary(samples, gears, bodies)
        << "\n# One gnuplot block a gear (index";
     for (std::size_t b = 0; b < bodies.size(); ++b)
     {
-        os << (b == 0 ? " " : ", ") << b << " " << names[bodies[b]];
+        os << (b == 0 ? " " : ", ") << b << " " << gears[bodies[b]].name;
     }
     os << "), a line of teeth a time\n# Time [s]\ttooth\tangle [deg]\tT [K]\tchange [K]\n";
     for (std::size_t b = 0; b < bodies.size(); ++b)
@@ -371,8 +393,9 @@ std::string toothDatText(const std::vector<Sample>& samples, const std::vector<s
             if (s > 0) os << '\n';
             for (std::size_t k = 0; k < teeth; ++k)
             {
-                os << number(samples[s].time.value) << '\t' << k << '\t' << number(360.0*k/teeth)
-                   << '\t' << number(samples[s].teeth[bodies[b]][k].mean()) << '\t'
+                os << number(samples[s].time.value) << '\t' << k << '\t'
+                   << number(toothAngle(gears[bodies[b]], k, teeth)) << '\t'
+                   << number(samples[s].teeth[bodies[b]][k].mean()) << '\t'
                    << number(toothChange(samples, s, bodies[b], k)) << '\n';
             }
         }
@@ -380,9 +403,10 @@ std::string toothDatText(const std::vector<Sample>& samples, const std::vector<s
     return os.str();
 }
 
-// The change by tooth and time, a map a gear, on one colour scale centred
-// on no change (blue cooled, red heated).
-std::string toothScriptText(const std::vector<Sample>& samples, const std::vector<std::string>& names,
+// The change by tooth and time, a map a gear: each (time, tooth) a box of
+// its own colour, a tooth pitch high and the mean write interval wide, on
+// one scale centred on no change (blue cooled, red heated).
+std::string toothScriptText(const std::vector<Sample>& samples, const std::vector<Gear>& gears,
                             const std::vector<std::size_t>& bodies)
 {
     double largest = 0;
@@ -398,22 +422,28 @@ std::string toothScriptText(const std::vector<Sample>& samples, const std::vecto
         }
     }
     if (!(largest > 0)) largest = 1;
+    const double halfInterval = 0.5*(samples.back().time.value - samples.front().time.value)
+                                /double(samples.size() - 1);
     std::ostringstream os;
     os << scriptOpening("Each tooth's temperature change against time", toothDatName,
                         toothScriptName, toothPlotName, 1000, 150 + 350*int(bodies.size()))
-       << "set view map\n"
-          "set palette defined (-1 \"blue\", 0 \"white\", 1 \"red\")\n"
+       << "set palette defined (-1 \"blue\", 0 \"white\", 1 \"red\")\n"
           "set cbrange [" << number(-largest, 4) << ":" << number(largest, 4) << "]\n"
           "set cblabel \"Change since " << samples.front().time.name << " [K]\"\n"
           "set xlabel \"Time [s]\"\n"
-          "set ylabel \"Tooth, in the gear's frame [deg]\"\n"
+          "set ylabel \"Tooth's centre at t = 0, from +x [deg]\"\n"
+          "set xrange [" << number(samples.front().time.value - halfInterval) << ":"
+       << number(samples.back().time.value + halfInterval) << "]\n"
           "set yrange [0:360]\n"
           "set ytics 45\n"
           "set multiplot layout " << bodies.size() << ",1 title \"Temperature change of each tooth\"\n";
     for (std::size_t b = 0; b < bodies.size(); ++b)
     {
-        os << "set title " << quotedForGnuplot(names[bodies[b]]) << " noenhanced\n"
-           << "splot '" << toothDatName << "' index " << b << " using 1:3:5 with pm3d notitle\n";
+        const double halfPitch = 180.0/double(samples.front().teeth[bodies[b]].size());
+        os << "set title " << quotedForGnuplot(gears[bodies[b]].name) << " noenhanced\n"
+           << "plot '" << toothDatName << "' index " << b << " using 1:3:(" << number(halfInterval)
+           << "):(" << number(halfPitch) << "):5 with boxxyerror fillstyle solid noborder"
+              " fillcolor palette notitle\n";
     }
     os << "unset multiplot\n";
     return os.str();
@@ -563,11 +593,11 @@ int main(int argc, char* argv[])
         fs::create_directories(dir);
         writeAtomically(dir/datName, datText(samples, names, bodies));
         writeAtomically(dir/scriptName, scriptText(names, bodies));
-        writeAtomically(dir/toothDatName, toothDatText(samples, names, bodies));
+        writeAtomically(dir/toothDatName, toothDatText(samples, gears, bodies));
         // A map of change against time needs two times.
         const bool toothMap = samples.size() >= 2;
-        if (toothMap) writeAtomically(dir/toothScriptName, toothScriptText(samples, names, bodies));
-        std::cout << '\n' << cooledSummary(samples, names, bodies) << '\n'
+        if (toothMap) writeAtomically(dir/toothScriptName, toothScriptText(samples, gears, bodies));
+        std::cout << '\n' << cooledSummary(samples, gears, bodies) << '\n'
                   << "\nWrote " << (dir/datName).string() << "\nWrote "
                   << (dir/toothDatName).string() << std::endl;
         const bool gnuplot = std::system("command -v gnuplot > /dev/null 2>&1") == 0;
