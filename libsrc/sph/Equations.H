@@ -133,14 +133,17 @@ inline Vector2 artificialViscosity(double mb, double alphaC0h, double rhoA,
 }
 
 // Cleary & Monaghan (1999) conduction, b's part of c_p,a dT_a/dt:
-//   4 m_b/(rho_a rho_b) k_a k_b/(k_a + k_b) (T_a - T_b) (r . grad W)/(r^2 + eta^2)
-// The harmonic mean keeps the flux continuous across a steel-oil interface;
-// the arithmetic mean would overstate it about 80 times (model.md §4).
+//   4 m_b/(rho_a rho_b) k_a k_b/(k_a + k_b) (T_a - T_b) (r . grad W)/r^2
+// with (r . grad W)/r^2 = F, finite at r = 0 for both kernels: the usual
+// eta^2 = 0.01 h^2 in the denominator is not needed here, and it made the
+// Laplacian 1.5 % small at h = 1.5 dx (coldSquare's centre error then stood
+// at 0.0085 whatever dx). The harmonic mean keeps the flux continuous
+// across a steel-oil interface; the arithmetic mean would overstate it
+// about 80 times (model.md §4).
 inline double conduction(double mb, double rhoA, double rhoB, double kA,
-                         double kB, double TA, double TB, double r2,
-                         double invR2Eta2, double F)
+                         double kB, double TA, double TB, double F)
 {
-    return 4*mb/(rhoA*rhoB)*(kA*kB/(kA + kB))*(TA - TB)*r2*F*invR2Eta2;
+    return 4*mb/(rhoA*rhoB)*(kA*kB/(kA + kB))*(TA - TB)*F;
 }
 
 }  // namespace gearSPH

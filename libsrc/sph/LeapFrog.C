@@ -482,7 +482,6 @@ void LeapFrog::pairGearParticles(const ParticleSet& particles)
     }
     // The pairs by x0: the cell search over the gear particles' x0.
     const double support2 = kernel_.support()*kernel_.support();
-    const double eta2 = 0.01*kernel_.h()*kernel_.h();
     CellList byX0(kernel_.support());
     const std::vector<std::size_t> order = byX0.build(gearX0_);
     std::vector<Vector2> x0InOrder(order.size());
@@ -515,7 +514,7 @@ void LeapFrog::pairGearParticles(const ParticleSet& particles)
             rigidOther_.push_back(o);
             // The pair's conduction per kelvin of T_a - T_b.
             rigidFactor_.push_back(conduction(particles.mass[b], particles.rho[a], particles.rho[b], k, k,
-                                              1, 0, r2, 1/(r2 + eta2), F));
+                                              1, 0, F));
         }
         rigidBegin_.push_back(static_cast<std::uint32_t>(rigidOther_.size()));
     }
@@ -1219,7 +1218,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                     fields_.dvdt[b] -= mA*pair;
                     if constexpr (heatOn)
                     {
-                        const double q = conduction(1, rhoA, rhoB, kOil, kOil, TA, particles.T[b], r2, inv, F);
+                        const double q = conduction(1, rhoA, rhoB, kOil, kOil, TA, particles.T[b], F);
                         cpDT += mB*q;
                         fields_.dTdt[b] -= mA*q;
                     }
@@ -1238,8 +1237,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                         // m_b/rho_b: the particle's volume, for walls too.
                         const double TB = kindB == Kind::wall && wallHeat == WallHeat::fixedTemperature
                                         ? fields_.ghostTemperature[b] : particles.T[b];
-                        cpDT += conduction(particles.mass[b], rhoA, particles.rho[b], kOil, kB, TA, TB, r2,
-                                           inv, F);
+                        cpDT += conduction(particles.mass[b], rhoA, particles.rho[b], kOil, kB, TA, TB, F);
                     }
                 }
                 dv += pressureAcceleration(mB, pOverRho2A, fields_.pOverRho2[b], r, F);
@@ -1310,15 +1308,14 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                     const double mF = particles.mass[b], rhoF = particles.rho[b];
                     if (heat)
                     {
-                        cpDT += conduction(mF, rhoA, rhoF, kA, kOil, TA,
-                                           particles.T[b], r2, inv, F);
+                        cpDT += conduction(mF, rhoA, rhoF, kA, kOil, TA, particles.T[b], F);
                     }
                     if (active) addLoad(force, couple, -mF*fluidAccelerationBySolid(b, a, r, r2, inv, F), r);
                 }
                 else if (heat)
                 {
                     cpDT += conduction(particles.mass[b], rhoA, particles.rho[b], kA, solidKappa(kindB, b), TA,
-                                       particles.T[b], r2, inv, F);
+                                       particles.T[b], F);
                 }
             });
             fields_.dTdt[a] = cpDT/materialA.Cp;
@@ -1345,7 +1342,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                 {
                     const double kB = kindB == Kind::fluid ? kOil : solidKappa(kindB, b);
                     cpDT += conduction(particles.mass[b], rhoWall, particles.rho[b], kWall, kB, TA,
-                                       particles.T[b], r2, inv, F);
+                                       particles.T[b], F);
                 }
                 if (active && kindB == Kind::fluid)
                 {

@@ -983,7 +983,7 @@ TEST(SolverRun, gearConductionFromPairListsIsTheSumOverEveryPairWithEachGearsMat
     std::map<std::pair<double, double>, double> rhoAfter;
     for (std::size_t i = 0; i < particles.size(); ++i) rhoAfter[{particles.x0[i][0], particles.x0[i][1]}] = particles.rho[i];
     const Kernel kernel(scene.sph.kernel, scene.h());
-    const double support2 = kernel.support()*kernel.support(), eta2 = 0.01*kernel.h()*kernel.h();
+    const double support2 = kernel.support()*kernel.support();
     const double kOil = scene.oil.kappa;
     auto materialOf = [&](std::size_t i) -> const Material& { return scene.gearMaterials[before.body[i]]; };
     std::map<std::pair<double, double>, std::pair<double, double>> expected;  // T and dT by x0
@@ -1001,7 +1001,7 @@ TEST(SolverRun, gearConductionFromPairListsIsTheSumOverEveryPairWithEachGearsMat
             const double rhoB = rhoAfter.at({before.x0[b][0], before.x0[b][1]});
             if (before.kind[b] == Kind::gear && before.body[b] != before.body[a]) ++acrossTheMesh;
             cpDT += conduction(before.mass[b], before.rho[a], rhoB, materialOf(a).kappa, kB, before.T[a],
-                               before.T[b], r2, 1/(r2 + eta2), kernel.gradFactor(std::sqrt(r2)));
+                               before.T[b], kernel.gradFactor(std::sqrt(r2)));
             ++pairs;
         }
         const double dT = dt*cpDT/materialOf(a).Cp;
