@@ -45,16 +45,16 @@ int precisionEntry(const Dictionary& dict, const std::string& key, int fallback)
 
 }  // namespace
 
-WriteSchedule readWriteSchedule(const Dictionary& dict, const std::string& fallback,
-                                std::optional<double> defaultInterval)
+WriteSchedule readWriteSchedule(const Dictionary& dict, std::optional<double> defaultInterval)
 {
     // In the order of the C++ enum, so that the index of a word is its value.
     const std::vector<std::string> writeControls{"timeStep", "runTime", "adjustableRunTime"};
     WriteSchedule s;
-    s.control = toEnum<WriteControl>(dict.getWordOrDefault("writeControl", writeControls, fallback),
+    s.control = toEnum<WriteControl>(dict.getWordOrDefault("writeControl", writeControls, "timeStep"),
                                      writeControls);
-    s.interval = defaultInterval && !dict.found("writeInterval") ? *defaultInterval
-                                                                : dict.getPositive("writeInterval");
+    const bool defaulted = defaultInterval && s.control == WriteControl::timeStep
+                           && !dict.found("writeInterval");
+    s.interval = defaulted ? *defaultInterval : dict.getPositive("writeInterval");
     if (s.control == WriteControl::timeStep && s.interval != std::floor(s.interval))
     {
         dict.fail("writeInterval",
@@ -98,7 +98,7 @@ ControlDict ControlDict::read(const std::filesystem::path& caseDir)
     {
         dict.fail("maxDeltaT", "maxDeltaT must be > 0");
     }
-    const WriteSchedule write = readWriteSchedule(dict, "timeStep");
+    const WriteSchedule write = readWriteSchedule(dict);
     c.writeControl = write.control;
     c.writeInterval = write.interval;
     c.purgeWrite = dict.getOrDefault<int>("purgeWrite", 0);

@@ -18,15 +18,15 @@ enum class WriteControl { timeStep, runTime, adjustableRunTime };
 enum class WriteFormat { ascii, binary };
 
 // writeControl and writeInterval, as controlDict and the run-time outputs
-// read them: writeInterval positive, and a whole number of steps with
-// timeStep; absent, writeControl is fallback and writeInterval
-// defaultInterval (required when that is not given).
+// read them: writeControl timeStep when absent (OpenFOAM's default);
+// writeInterval positive, and a whole number of steps with timeStep, where
+// defaultInterval stands for it when absent (seconds always need it).
 struct WriteSchedule
 {
     WriteControl control;
     double interval;  // [s], or steps for timeStep
 };
-WriteSchedule readWriteSchedule(const Dictionary& dict, const std::string& fallback,
+WriteSchedule readWriteSchedule(const Dictionary& dict,
                                 std::optional<double> defaultInterval = std::nullopt);
 
 struct ControlDict

@@ -5,7 +5,6 @@
 #include "particles/TemperatureStatistics.H"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
@@ -15,10 +14,7 @@ namespace gearSPH
 
 OutputSchedule::OutputSchedule(const Dictionary& dict)
 {
-    // Every step by default; seconds are the user's to give.
-    const bool seconds = dict.found("writeControl") && dict.get<std::string>("writeControl") != "timeStep";
-    const WriteSchedule write = readWriteSchedule(dict, "timeStep",
-                                                  seconds ? std::nullopt : std::optional<double>(1.0));
+    const WriteSchedule write = readWriteSchedule(dict, 1.0);  // every step by default
     control = write.control;
     interval = write.interval;
     constexpr double always = std::numeric_limits<double>::infinity();
@@ -31,10 +27,15 @@ OutputSchedule::OutputSchedule(const Dictionary& dict)
     }
 }
 
+bool OutputSchedule::within(double t) const
+{
+    return (t >= timeStart || hits(t, timeStart)) && (t <= timeEnd || hits(t, timeEnd));
+}
+
 bool OutputSchedule::due(long index, double stepStart, double deltaT) const
 {
     const double t = stepStart + deltaT;
-    if ((t < timeStart && !hits(t, timeStart)) || (t > timeEnd && !hits(t, timeEnd))) return false;
+    if (!within(t)) return false;
     if (control == WriteControl::timeStep) return endsStepInterval(index, interval);
     return reachesMultiple(stepStart, t, interval);
 }
@@ -46,8 +47,7 @@ double OutputSchedule::maxDeltaT(double t) const
     // Only the write times it writes at: outside its window the run goes
     // as it would without it.
     const double next = nextMultiple(t, interval);
-    const bool inWindow = (next >= timeStart || hits(next, timeStart)) && (next <= timeEnd || hits(next, timeEnd));
-    return inWindow ? next - t : unlimited;
+    return within(next) ? next - t : unlimited;
 }
 
 FunctionObject::FunctionObject(const Case& run, const Dictionary& dict,

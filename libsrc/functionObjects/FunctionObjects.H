@@ -47,6 +47,9 @@ struct OutputSchedule
     WriteControl control;
     double interval;  // [steps] or [s]
     double timeStart, timeEnd;
+
+private:
+    bool within(double t) const;  // in [timeStart, timeEnd], within round-off
 };
 
 class FunctionObject

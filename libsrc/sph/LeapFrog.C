@@ -1302,7 +1302,6 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                 const double r2 = r.squaredNorm();
                 if (r2 >= support2) return;
                 const double F = kernel_.gradFactor(std::sqrt(r2));
-                const double inv = 1/(r2 + eta2);
                 if (kindB == Kind::fluid)
                 {
                     const double mF = particles.mass[b], rhoF = particles.rho[b];
@@ -1310,7 +1309,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                     {
                         cpDT += conduction(mF, rhoA, rhoF, kA, kOil, TA, particles.T[b], F);
                     }
-                    if (active) addLoad(force, couple, -mF*fluidAccelerationBySolid(b, a, r, r2, inv, F), r);
+                    if (active) addLoad(force, couple, -mF*fluidAccelerationBySolid(b, a, r, r2, 1/(r2 + eta2), F), r);
                 }
                 else if (heat)
                 {
@@ -1337,7 +1336,6 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                 if (r2 >= support2 || b == a) return;
                 const Kind kindB = particles.kind[b];
                 const double F = kernel_.gradFactor(std::sqrt(r2));
-                const double inv = 1/(r2 + eta2);
                 if (wallsConduct)
                 {
                     const double kB = kindB == Kind::fluid ? kOil : solidKappa(kindB, b);
@@ -1346,7 +1344,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                 }
                 if (active && kindB == Kind::fluid)
                 {
-                    addLoad(force, couple, -particles.mass[b]*fluidAccelerationBySolid(b, a, r, r2, inv, F), r);
+                    addLoad(force, couple, -particles.mass[b]*fluidAccelerationBySolid(b, a, r, r2, 1/(r2 + eta2), F), r);
                 }
             });
             fields_.dTdt[a] = cpDT/cpWall;

@@ -331,16 +331,17 @@ CooledTeeth cooledTeeth(const std::vector<Sample>& samples, std::size_t body)
 {
     CooledTeeth c;
     const std::size_t last = samples.size() - 1;
-    const int teeth = int(samples.front().teeth[body].size());
-    for (int k = 0; k < teeth; ++k)
+    std::vector<double> drops;
+    for (std::size_t k = 0; k < samples.front().teeth[body].size(); ++k)
     {
-        const double drop = -toothChange(samples, last, body, k);
-        if (drop == drop) ++c.teeth;  // not NaN: particles at both times
-        if (drop > c.largestDrop) { c.largestDrop = drop; c.mostCooled = k; }
+        drops.push_back(-toothChange(samples, last, body, k));
+        if (drops.back() == drops.back()) ++c.teeth;  // not NaN: particles at both times
+        if (drops.back() > c.largestDrop) { c.largestDrop = drops.back(); c.mostCooled = int(k); }
     }
-    for (int k = 0; k < teeth && c.largestDrop > 0; ++k)
+    if (c.largestDrop > 0)
     {
-        if (-toothChange(samples, last, body, k) > cooledShare*c.largestDrop) ++c.cooled;
+        c.cooled = int(std::count_if(drops.begin(), drops.end(),
+                                     [&](double drop) { return drop > cooledShare*c.largestDrop; }));
     }
     return c;
 }
@@ -370,14 +371,14 @@ std::string cooledSummary(const std::vector<Sample>& samples, const std::vector<
 }
 
 std::string toothDatText(const std::vector<Sample>& samples, const std::vector<Gear>& gears,
-                         const std::vector<std::size_t>& bodies)
+                         const std::vector<std::size_t>& bodies, const std::string& summary)
 {
     std::ostringstream os;
     os << "# Temperature of each tooth, mass-weighted over its particles above the root circle"
           " (a cylinder: 36 sectors of its outer tenth), taken in the gear's own frame, and its"
           " change since time " << samples.front().time.name << "; tooth 0 is gearDict's (at the"
           " gear's phase), counted counter-clockwise; angle: the tooth's centre line at t = 0,"
-          " from +x\n# " << cooledSummary(samples, gears, bodies)
+          " from +x\n# " << summary
        << "\n# One gnuplot block a gear (index";
     for (std::size_t b = 0; b < bodies.size(); ++b)
     {
@@ -593,25 +594,28 @@ int main(int argc, char* argv[])
         fs::create_directories(dir);
         writeAtomically(dir/datName, datText(samples, names, bodies));
         writeAtomically(dir/scriptName, scriptText(names, bodies));
-        writeAtomically(dir/toothDatName, toothDatText(samples, gears, bodies));
-        // A map of change against time needs two times.
-        const bool toothMap = samples.size() >= 2;
-        if (toothMap) writeAtomically(dir/toothScriptName, toothScriptText(samples, gears, bodies));
-        std::cout << '\n' << cooledSummary(samples, gears, bodies) << '\n'
-                  << "\nWrote " << (dir/datName).string() << "\nWrote "
+        const std::string summary = cooledSummary(samples, gears, bodies);
+        writeAtomically(dir/toothDatName, toothDatText(samples, gears, bodies, summary));
+        std::cout << '\n' << summary << '\n' << "\nWrote " << (dir/datName).string() << "\nWrote "
                   << (dir/toothDatName).string() << std::endl;
-        const bool gnuplot = std::system("command -v gnuplot > /dev/null 2>&1") == 0;
+        std::vector<std::pair<const char*, const char*>> plots{{scriptName, plotName}};
         std::error_code ec;
-        for (const auto& [script, png] : {std::pair{scriptName, plotName},
-                                          std::pair{toothScriptName, toothPlotName}})
+        // A map of change against time needs two times.
+        if (samples.size() >= 2)
         {
-            if (script == toothScriptName && !toothMap)
-            {
-                fs::remove(dir/toothScriptName, ec);  // they would show older data
-                fs::remove(dir/toothPlotName, ec);
-                std::cout << "One time selected: no map of the teeth's change" << std::endl;
-            }
-            else if (gnuplot)
+            writeAtomically(dir/toothScriptName, toothScriptText(samples, gears, bodies));
+            plots.emplace_back(toothScriptName, toothPlotName);
+        }
+        else
+        {
+            fs::remove(dir/toothScriptName, ec);  // they would show older data
+            fs::remove(dir/toothPlotName, ec);
+            std::cout << "One time selected: no map of the teeth's change" << std::endl;
+        }
+        const bool gnuplot = std::system("command -v gnuplot > /dev/null 2>&1") == 0;
+        for (const auto& [script, png] : plots)
+        {
+            if (gnuplot)
             {
                 if (plot(dir, script, png)) std::cout << "Wrote " << (dir/png).string() << std::endl;
             }
