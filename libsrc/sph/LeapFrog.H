@@ -21,6 +21,13 @@
 // The fluid passes evaluate each fluid pair once, for both particles, by
 // strips of cell rows (forEachFluidByStrip): the same sums in the same
 // order on any number of threads.
+//
+// Where each part is: LeapFrog.C (setting up, the step, its time step,
+// heat's interval, settling), LeapFrogNeighbours.C (the sort, the Verlet
+// lists, the strips), LeapFrogSolids.C (the walls' and gears' particles,
+// the gears' motion), LeapFrogRates.C (the pair passes), and
+// LeapFrogInflowOutflow.C (jet, axial leak, removal and their counters);
+// LeapFrogInternal.H holds what they share.
 
 #include "dictionary/FatalError.H"
 #include "geometry/GearParticles.H"

@@ -1,0 +1,349 @@
+// LeapFrog and the fluid that comes and goes: the jet's rows fed in, the
+// axial leak between meshing teeth, fluid removed (out of the domain,
+// squeezed out of the mesh, expanded, emptied), and the time state's
+// counters of it all since t = 0.
+
+#include "sph/LeapFrog.H"
+#include "sph/LeapFrogInternal.H"
+#include "particles/Buffers.H"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <tuple>
+
+namespace gearSPH
+{
+
+using namespace leapFrogInternal;
+
+namespace
+{
+
+// Downstream distance of the inlet row the jet fed last (state.extra).
+const char* const jetTopRowKey = "jet.topRowDistance";
+const char* const jetInsertedKey = "jet.inserted";
+// The fluid removed since t = 0, and the fluid at t = 0.
+const char* const removedKey = "removed";
+const char* const fluidAtStartKey = "fluidAtStart";
+// Of them, oil squeezed out of a closing pocket between meshing teeth.
+const char* const squeezedKey = "squeezedOutOfMesh";
+// Of them, splash clumps expanded beyond sphDict maxExpansion.
+const char* const expandedKey = "expandedBeyondBound";
+// Of them, particles the axial leak left with less than a tenth of the
+// lattice's mass.
+const char* const emptiedKey = "emptiedByAxialLeak";
+// The fluid's mass at t = 0 [kg/m].
+const char* const fluidMassAtStartKey = "fluidMassAtStart";
+
+}  // namespace
+
+void recordFluidAtStart(const ParticleSet& particles, TimeState& state)
+{
+    state.entry(fluidAtStartKey) = static_cast<double>(particles.count(Kind::fluid));
+    double mass = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] == Kind::fluid) mass += particles.mass[i];
+    }
+    state.entry(fluidMassAtStartKey) = mass;
+}
+
+std::optional<AxialLeak> axialLeak(const TimeState& state)
+{
+    const auto mass = state.extra.find(leakedMassKey);
+    if (mass == state.extra.end()) return std::nullopt;
+    const auto start = state.extra.find(fluidMassAtStartKey);
+    return AxialLeak{mass->second, state.extra.at(leakedHeatKey),
+                     start == state.extra.end() ? 0.0 : start->second};
+}
+
+std::optional<FluidBalance> fluidBalance(const ParticleSet& particles, const TimeState& state)
+{
+    const auto start = state.extra.find(fluidAtStartKey);
+    if (start == state.extra.end()) return std::nullopt;
+    auto counter = [&](const char* key)
+    {
+        const auto found = state.extra.find(key);
+        return found == state.extra.end() ? 0.0 : found->second;
+    };
+    return FluidBalance{start->second, counter(jetInsertedKey), counter(removedKey),
+                        static_cast<double>(particles.count(Kind::fluid))};
+}
+
+std::vector<FluidReturn> fluidReturns(const TimeState& state)
+{
+    std::vector<FluidReturn> found;
+    for (const auto& [solids, countKey, deepestKey] :
+         {std::tuple{"gears", returnedKey, deepestReturnKey},
+          std::tuple{"tank walls", wallReturnedKey, deepestWallReturnKey}})
+    {
+        const auto count = state.extra.find(countKey);
+        if (count != state.extra.end()) found.push_back({solids, count->second, state.extra.at(deepestKey)});
+    }
+    return found;
+}
+
+std::optional<DensityExtremes> densityExtremes(const TimeState& state)
+{
+    const auto variation = state.extra.find(largestVariationKey);
+    const auto compression = state.extra.find(largestCompressionKey);
+    if (variation == state.extra.end() || compression == state.extra.end()) return std::nullopt;
+    return DensityExtremes{variation->second, compression->second};
+}
+
+std::vector<FluidRemoval> fluidRemovals(const TimeState& state)
+{
+    std::vector<FluidRemoval> found;
+    for (const auto& [why, key] : {std::pair{"squeezed out of the mesh", squeezedKey},
+                                   std::pair{"removed as expanded beyond maxExpansion", expandedKey},
+                                   std::pair{"emptied by the axial leak", emptiedKey}})
+    {
+        const auto count = state.extra.find(key);
+        if (count != state.extra.end()) found.push_back({why, count->second});
+    }
+    return found;
+}
+
+void LeapFrog::feedJet(ParticleSet& particles, TimeState& state, double dt)
+{
+    diagnostics_.insertedThisStep = 0;
+    if (!scene_.jet) return;
+    const Jet& jet = *scene_.jet;
+    const double dx = scene_.dx;
+    auto top = state.extra.find(jetTopRowKey);
+    double topRow = top == state.extra.end() ? 0.5*dx : top->second;
+    topRow += jet.speed*dt;
+    double& inserted = state.entry(jetInsertedKey);
+    // A new row whenever the top row has moved one spacing (model.md §6).
+    const int rowParticles = jetRowParticles(jet, dx);
+    while (topRow >= 1.5*dx)
+    {
+        topRow -= dx;
+        for (int j = 0; j < rowParticles; ++j)
+        {
+            particles.add(jetRowPoint(jet, topRow, dx, j), jet.speed*jet.direction, eos_.rho0,
+                          jet.temperature, eos_.rho0*dx*dx, Kind::fluid, -1);
+            fluidIndex_.push_back(static_cast<std::uint32_t>(particles.size() - 1));
+            ++fluidIndexed_;
+            ++diagnostics_.insertedThisStep;
+        }
+    }
+    state.entry(jetTopRowKey) = topRow;
+    inserted += diagnostics_.insertedThisStep;
+    if (diagnostics_.insertedThisStep > 0) neighboursWanted_ = true;
+}
+
+template<class EachFluid>
+std::pair<int, int> LeapFrog::gearsWithinReach(const ParticleSet& particles, std::size_t a,
+                                               EachFluid&& eachFluid) const
+{
+    const double support2 = kernel_.support()*kernel_.support();
+    std::pair<int, int> gears{-1, -1};
+    cells_.forEachNeighbour(particles.x[a], [&](std::size_t b, const Vector2& r)
+    {
+        const double r2 = r.squaredNorm();
+        if (r2 >= support2) return;
+        if (particles.kind[b] == Kind::fluid) eachFluid(b, r2);
+        if (gears.second >= 0 || particles.kind[b] != Kind::gear) return;
+        if (gears.first < 0) gears.first = particles.body[b];
+        else if (particles.body[b] != gears.first) gears.second = particles.body[b];
+    });
+    return gears;
+}
+
+double LeapFrog::outsidePressure(const Vector2& x) const
+{
+    return poolSurface_ ? hydrostaticPressure(x, *poolSurface_) : eos_.background;
+}
+
+bool LeapFrog::leaksBetween(int gear, int other) const
+{
+    return axialLeak_ && scene_.gears[gear].faceWidth && scene_.gears[other].faceWidth;
+}
+
+std::optional<double> LeapFrog::leakedDensity(const ParticleSet& particles, std::size_t a,
+                                              double dt) const
+{
+    // Only oil between two gears' tip circles can be sealed by their teeth:
+    // a cheap test before the neighbour search.
+    int near = 0;
+    for (const Gear& gear : scene_.gears)
+    {
+        const double reach = gear.shape.tipRadius() + kernel_.support();
+        near += gear.faceWidth && (particles.x[a] - gear.centre).squaredNorm() < reach*reach;
+    }
+    if (near < 2) return std::nullopt;
+    // The pocket's pressure drives the flow, not one particle's: the
+    // fluid's kernel average (Shepard; each particle's own, noisier, stopped
+    // the paper-speed pools sooner: README, "Hard cases").
+    double sumPW = 0, sumW = 0;
+    const auto [first, second] = gearsWithinReach(particles, a, [&](std::size_t j, double r2)
+    {
+        const double vw = particles.mass[j]/particles.rho[j]*kernel_.w(std::sqrt(r2));
+        sumPW += vw*particles.p[j];
+        sumW += vw;
+    });
+    if (second < 0 || !leaksBetween(first, second)) return std::nullopt;
+    const double b = std::min(*scene_.gears[first].faceWidth, *scene_.gears[second].faceWidth);
+    const double pOut = outsidePressure(particles.x[a]);
+    const double excess = sumPW/sumW - pOut;
+    const double rho = particles.rho[a];
+    const double rhoOut = eos_.density(pOut);
+    // Never past the outside's density (the leak only relieves): out of a
+    // closing pocket, into an opening one, exact for the step's rate.
+    const double rate = 2*std::sqrt(2*std::abs(excess)/rho)/b;
+    if (excess > 0 && rho > rhoOut) return std::max(rhoOut, rho*std::exp(-rate*dt));
+    if (excess < 0 && rho < rhoOut) return std::min(rhoOut, rho*std::exp(rate*dt));
+    return std::nullopt;
+}
+
+std::size_t LeapFrog::leakAxially(ParticleSet& particles, double dt)
+{
+    const std::size_t n = particles.size();
+    refill(leakedDensity_, n, 0.0);
+    massBeforeLeak_.resize(n);
+    std::size_t leaking = 0;
+    // Every pocket's pressure from the densities before any leak of the
+    // step; then each particle's own.
+    const std::vector<std::uint32_t>& fluid = fluidParticles(particles);
+    #pragma omp parallel for schedule(static) reduction(+: leaking)
+    for (std::size_t k = 0; k < fluid.size(); ++k)
+    {
+        const std::size_t i = fluid[k];
+        if (const std::optional<double> rho = leakedDensity(particles, i, dt))
+        {
+            leakedDensity_[i] = *rho;
+            ++leaking;
+        }
+    }
+    if (leaking == 0) return 0;
+    #pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+    {
+        if (leakedDensity_[i] == 0) continue;
+        const double kept = leakedDensity_[i]/particles.rho[i];
+        massBeforeLeak_[i] = particles.mass[i];
+        particles.mass[i] *= kept;
+        particles.rho[i] = leakedDensity_[i];
+        particles.p[i] = eos_.pressure(particles.rho[i]);
+    }
+    return leaking;
+}
+
+std::string LeapFrog::axialLeakReason() const
+{
+    const auto toothed = std::count_if(scene_.gears.begin(), scene_.gears.end(),
+                                       [](const Gear& g) { return !g.shape.isCylinder(); });
+    if (!axialLeak_ && toothed < 2) return "";
+    if (!axialLeak_)
+    {
+        return "No axial leak: no two gears have a faceWidth in system/gearDict, so oil sealed "
+               "between meshing teeth can only be squeezed out in the plane";
+    }
+    std::ostringstream why;
+    why << "Axial leak: oil within reach of two gears flows across the narrower faceWidth (";
+    bool firstGear = true;
+    for (const Gear& gear : scene_.gears)
+    {
+        if (!gear.faceWidth) continue;
+        why << (firstGear ? "" : ", ") << gear.name << " " << *gear.faceWidth << " m";
+        firstGear = false;
+    }
+    why << ") at sqrt(2 |p - p_out|/rho) through both ends, out where p > p_out, in where "
+           "p < p_out; p_out is ";
+    if (poolSurface_) why << "the pool's hydrostatic pressure below its surface at height " << *poolSurface_ << " m";
+    else why << "the ambient (no pool)";
+    return why.str();
+}
+
+void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
+{
+    const std::size_t n = particles.size();
+    refill(remove_, n, 0);
+    std::size_t removed = 0;
+    const Periodicity& periodic = scene_.sph.periodicity;
+    std::size_t squeezed = 0, expanded = 0, emptied = 0;
+    const double squeezeFrom = 0.5*scene_.sph.maxDensityVariation;
+    const double rhoMin = scene_.sph.maxExpansion ? eos_.rho0*(1 - *scene_.sph.maxExpansion) : 0;
+    // A particle the leak has nearly emptied weighs next to nothing in its
+    // neighbours' sums: it goes, and what it held counts as leaked, as does
+    // what a particle sealed between the teeth of a leaking pair held.
+    const double massMin = axialLeak_ ? 0.1*eos_.rho0*scene_.dx*scene_.dx : 0;
+    const std::vector<std::uint32_t>& fluid = fluidParticles(particles);
+    #pragma omp parallel for schedule(static) reduction(+: removed, squeezed, expanded, emptied)
+    for (std::size_t k = 0; k < fluid.size(); ++k)
+    {
+        const std::size_t i = fluid[k];
+        const Vector2& x = particles.x[i];
+        for (int d = 0; d < 2; ++d)
+        {
+            if (!periodic.periodic[d] && (x[d] < domainMin_[d] || x[d] > domainMax_[d]))
+            {
+                remove_[i] = 1;
+            }
+        }
+        // Without the axial leak a 2D model has no way out for oil sealed
+        // in a pocket that two meshing teeth close (in the gearbox it
+        // leaves axially, across the face width). Such a particle,
+        // compressed past half the stop bound with particles of both gears
+        // within reach, is taken out as squeezed out of the mesh; oil that
+        // can flow away (into a pool) never gets so compressed. Where the
+        // pair leaks (not while settling) the leak is the way out.
+        if (!remove_[i] && particles.rho[i] > eos_.rho0*(1 + squeezeFrom))
+        {
+            const auto [first, second] = gearsWithinReach(particles, i, [](std::size_t, double) {});
+            if (second >= 0 && !(settling_.empty() && leaksBetween(first, second)))
+            {
+                remove_[i] = 1;
+                ++squeezed;
+            }
+        }
+        if (!remove_[i] && i < sealed_.size() && sealed_[i])
+        {
+            remove_[i] = sealed_[i];
+            ++squeezed;
+        }
+        if (!remove_[i] && particles.rho[i] < rhoMin)
+        {
+            remove_[i] = 1;
+            ++expanded;
+        }
+        if (!remove_[i] && particles.mass[i] < massMin)
+        {
+            remove_[i] = 2;
+            ++emptied;
+        }
+        removed += remove_[i] != 0;
+    }
+    sealed_.clear();  // this step's verdict is in remove_
+    diagnostics_.removedThisStep = removed;
+    diagnostics_.squeezedThisStep = squeezed;
+    if (squeezed > 0) state.entry(squeezedKey) += squeezed;
+    if (expanded > 0) state.entry(expandedKey) += expanded;
+    if (emptied > 0) state.entry(emptiedKey) += emptied;
+    if (axialLeak_ && squeezed + emptied > 0)
+    {
+        countLeak(state, particles, scene_.oil.Cp,
+                  [&](std::size_t i) { return remove_[i] == 2 ? particles.mass[i] : 0.0; });
+    }
+    if (removed == 0) return;
+    placeGears(particles);  // while the sort's lists of them hold
+    particles.removeIf(remove_);
+    fluidIndexed_ = std::numeric_limits<std::size_t>::max();  // till the next sort
+    neighboursWanted_ = true;
+    auto keepUnremoved = [&](auto& perParticle)
+    {
+        if (perParticle.empty()) return;
+        std::size_t k = 0;
+        for (std::size_t i = 0; i < n; ++i) if (!remove_[i]) perParticle[k++] = perParticle[i];
+        perParticle.resize(k);
+    };
+    keepUnremoved(settling_);
+    if (!gearNumber_.empty()) gearNumber_.resize(n, -1);  // feedJet's fluid since the sort
+    keepUnremoved(gearNumber_);
+    state.entry(removedKey) += removed;
+}
+
+}  // namespace gearSPH
