@@ -614,7 +614,8 @@ long LeapFrog::settle(ParticleSet& particles, const std::function<bool(long, dou
     return steps;
 }
 
-std::string LeapFrog::describeMostCompressed(const ParticleSet& particles) const
+std::string LeapFrog::describeMostCompressed(const ParticleSet& particles, const char* boundKey,
+                                             double bound) const
 {
     std::size_t a = particles.size();
     for (std::size_t i = 0; i < particles.size(); ++i)
@@ -644,7 +645,7 @@ std::string LeapFrog::describeMostCompressed(const ParticleSet& particles) const
         if (approach > closing) { closing = approach; closingOn = name; }
     }
     std::ostringstream what;
-    what << "in the state written, the most compressed is fluid particle " << a << " at ("
+    what << "the most compressed is fluid particle " << a << " at ("
          << particles.x[a][0] << ", " << particles.x[a][1] << "), rho/rho0 - 1 = " << particles.rho[a]/eos_.rho0 - 1
          << ", |U| = " << particles.v[a].norm() << " m/s; within its reach: " << fluidCount << " oil";
     for (std::size_t g = 0; g < gearCount.size(); ++g)
@@ -660,9 +661,8 @@ std::string LeapFrog::describeMostCompressed(const ParticleSet& particles) const
     const double compression = particles.rho[a]/eos_.rho0 - 1;
     const double strike = std::hypot(closing, eos_.c0*std::max(0.0, compression));
     what << "; as a strike it began at about sqrt(v^2 + (c0 (rho/rho0 - 1))^2) = " << strike
-         << " m/s, which compresses by about " << strikeOvershoot << " strike/c0: within maxDensityVariation "
-         << scene_.sph.maxDensityVariation << " it needs c0 >= "
-         << soundSpeedHolding(strike, scene_.sph.maxDensityVariation) << " m/s";
+         << " m/s, which compresses by about " << strikeOvershoot << " strike/c0: within " << boundKey
+         << " " << bound << " it needs c0 >= " << soundSpeedHolding(strike, bound) << " m/s";
     return what.str();
 }
 

@@ -276,10 +276,12 @@ public:
     SolidIntrusion fluidInsideSolids(const ParticleSet& particles, double t) const;
 
     // The most compressed fluid particle, for the message that stops a run
-    // past maxDensityVariation: where it is, what is within its reach, how
-    // fast it closes on its neighbours, and the c0 that would hold such a
-    // strike within the bound (strikeCompression, Scene.H).
-    std::string describeMostCompressed(const ParticleSet& particles) const;
+    // past maxDensityVariation (or warns past warnDensityVariation): where
+    // it is, what is within its reach, how fast it closes on its
+    // neighbours, and the c0 that would hold such a strike within the bound
+    // (strikeCompression, Scene.H), which boundKey names.
+    std::string describeMostCompressed(const ParticleSet& particles, const char* boundKey,
+                                       double bound) const;
 
 private:
     // Sorts by cell and lists candidates when the particle count changed,

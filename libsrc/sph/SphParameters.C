@@ -77,6 +77,12 @@ SphParameters SphParameters::read(const std::filesystem::path& file)
     if (s.settleTime < 0) dict.fail("settleTime", "settleTime must be >= 0 (0 = no settling)");
     s.maxDensityVariation = dict.getOrDefault<double>("maxDensityVariation", s.maxDensityVariation);
     if (!(s.maxDensityVariation > 0)) dict.fail("maxDensityVariation", "maxDensityVariation must be > 0");
+    s.warnDensityVariation = dict.getOrDefault<double>("warnDensityVariation", s.warnDensityVariation);
+    if (!(s.warnDensityVariation > 0))
+    {
+        dict.fail("warnDensityVariation", "warnDensityVariation must be > 0 (at or above "
+                  "maxDensityVariation it never warns: the run stops first)");
+    }
     if (dict.found("maxExpansion"))
     {
         s.maxExpansion = dict.get<double>("maxExpansion");

@@ -82,6 +82,9 @@ struct SphParameters
     // drive a violent start otherwise). 0 = off.
     double settleTime = 0;
     double maxDensityVariation = 0.05; // maxDensityVariation  compression rho/rho0 - 1 that stops the run
+    // warnDensityVariation: the compression past which a run warns, once
+    // (model.md: the density should stay within about 1 %).
+    double warnDensityVariation = 0.01;
     // maxExpansion [-]: fluid expanded by more than this, 1 - rho/rho0, is
     // removed and counted (DualSPHysics's RhopOutMin). A guard: splash pairs
     // got there, circling alone until they burst, with continuity endOfDrift

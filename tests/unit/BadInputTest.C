@@ -314,6 +314,8 @@ std::vector<BadCase> badCases()
      {"'c0' must be positive"}},
     {"sphDictNegativeReferenceVelocity", Base::tank, "gearSPHFoam", set(sph, "referenceVelocity", "-1"),
      {}, sph, {"referenceVelocity must be >= 0"}},
+    {"sphDictZeroDensityWarning", Base::tank, "gearSPHFoam", add(sph, "warnDensityVariation 0;"), {}, sph,
+     {"warnDensityVariation must be > 0", "never warns"}},
     {"sphDictCourantAboveOne", Base::tank, "gearSPHFoam", set(sph, "maxCo", "2"), {}, sph,
      {"maxCo must lie in (0, 1]"}},
     {"sphDictInvertedDomain", Base::tank, "gearSPHFoam",

@@ -1130,6 +1130,47 @@ TEST(SolverRun, refusesASuddenStartThatWouldCompressTheOilBeyondTheBound)
     EXPECT_TRUE(ramped.ok()) << describe(ramped);
 }
 
+namespace
+{
+
+// The tank's oil moving down onto its floor at v0 (a copy of the
+// hydrostatic case); run(c0) runs it from t = 0 to 0.01 s at that c0.
+struct DroppedOil
+{
+    fs::path c;
+    Result run(const std::string& c0) const
+    {
+        for (const std::string& t : timeNames(c)) if (t != "0") fs::remove_all(c/t);
+        giveSoundSpeed(c, c0);
+        return ::run("gearSPHFoam", c);
+    }
+};
+
+DroppedOil droppedOil(const std::string& name, double v0)
+{
+    const fs::path c = hydrostatic(name);
+    setEntry(controlDict(c), "endTime", "0.01");
+    setEntry(controlDict(c), "writeInterval", "0.01");
+    TimeState state;
+    ParticleSet particles = readTimeFolder(c/"0", &state);
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] == Kind::fluid) particles.v[i] = Vector2(0, -v0);
+    }
+    writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);
+    return {c};
+}
+
+// The c0 a message asks for: the number after `needs` in the log.
+double soundSpeedAskedFor(const Result& r, const std::string& needs)
+{
+    const std::size_t at = r.log.find(needs);
+    if (at == std::string::npos) return 0;
+    return std::atof(r.log.c_str() + at + needs.size());
+}
+
+}  // namespace
+
 // The oil of the tank dropped onto its floor at 1.5 m/s: the water hammer
 // compresses it by 1.5/c0, so at c0 20 m/s the run stops past
 // maxDensityVariation (5 %), naming the most compressed particle and the c0
@@ -1137,40 +1178,50 @@ TEST(SolverRun, refusesASuddenStartThatWouldCompressTheOilBeyondTheBound)
 // of it the run stops again.
 TEST(SolverRun, aCompressionStopNamesTheParticleAndTheSoundSpeedItNeeds)
 {
-    const fs::path c = hydrostatic("strike");
-    setEntry(controlDict(c), "endTime", "0.01");
-    setEntry(controlDict(c), "writeInterval", "0.01");
-    TimeState state;
-    ParticleSet particles = readTimeFolder(c/"0", &state);
     const double v0 = 1.5;
-    for (std::size_t i = 0; i < particles.size(); ++i)
-    {
-        if (particles.kind[i] == Kind::fluid) particles.v[i] = Vector2(0, -v0);
-    }
-    writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);
-    auto runFromZero = [&](const std::string& c0)
-    {
-        for (const std::string& t : timeNames(c)) if (t != "0") fs::remove_all(c/t);
-        giveSoundSpeed(c, c0);
-        return run("gearSPHFoam", c);
-    };
-
-    const Result stopped = runFromZero("20");
+    const DroppedOil oil = droppedOil("strike", v0);
+    const Result stopped = oil.run("20");
     ASSERT_FALSE(stopped.ok()) << describe(stopped);
     EXPECT_NE(stopped.log.find("exceeds maxDensityVariation"), std::string::npos) << stopped.log;
-    EXPECT_NE(stopped.log.find("the most compressed is fluid particle"), std::string::npos) << stopped.log;
+    EXPECT_NE(stopped.log.find("in the state written, the most compressed is fluid particle"),
+              std::string::npos) << stopped.log;
     EXPECT_NE(stopped.log.find("wall particles; it closes on "), std::string::npos) << stopped.log;
-    const std::string needs = "it needs c0 >= ";
-    const std::size_t at = stopped.log.find(needs);
-    ASSERT_NE(at, std::string::npos) << stopped.log;
-    const double needed = std::atof(stopped.log.c_str() + at + needs.size());
+    const double needed = soundSpeedAskedFor(stopped, "within maxDensityVariation 0.05 it needs c0 >= ");
     EXPECT_GT(needed, 1.25*20) << stopped.log;
     EXPECT_LT(needed, 1.6*v0/0.05) << stopped.log;
 
-    const Result held = runFromZero(std::to_string(needed));
+    const Result held = oil.run(std::to_string(needed));
     EXPECT_TRUE(held.ok()) << "at the c0 it asked for: " << describe(held);
-    const Result short_ = runFromZero(std::to_string(0.75*needed));
+    const Result short_ = oil.run(std::to_string(0.75*needed));
     EXPECT_FALSE(short_.ok()) << "at 0.75 x the c0 it asked for: " << describe(short_);
+}
+
+// The same strike at c0 100 m/s compresses the oil by about 2 %: within
+// maxDensityVariation, past warnDensityVariation (1 %). The run goes on,
+// warning once, with the c0 that holds the strike within 1 %; at that c0
+// it does not warn, at 75 % of it it warns again.
+TEST(SolverRun, aCompressionPastTheGuidelineIsWarnedOfOnce)
+{
+    const double v0 = 1.5;
+    const DroppedOil oil = droppedOil("guideline", v0);
+    const std::string warning = "is past warnDensityVariation 0.01";
+    const Result warned = oil.run("100");
+    ASSERT_TRUE(warned.ok()) << describe(warned);
+    const std::size_t at = warned.log.find(warning);
+    ASSERT_NE(at, std::string::npos) << warned.log;
+    EXPECT_EQ(warned.log.find(warning, at + 1), std::string::npos) << "warned twice: " << warned.log;
+    EXPECT_NE(warned.log.find("after that step, the most compressed is fluid particle"),
+              std::string::npos) << warned.log;
+    const double needed = soundSpeedAskedFor(warned, "within warnDensityVariation 0.01 it needs c0 >= ");
+    EXPECT_GT(needed, 100) << warned.log;
+    EXPECT_LT(needed, 1.6*v0/0.01) << warned.log;
+
+    const Result held = oil.run(std::to_string(needed));
+    ASSERT_TRUE(held.ok()) << describe(held);
+    EXPECT_EQ(held.log.find(warning), std::string::npos) << "at the c0 it asked for: " << held.log;
+    const Result short_ = oil.run(std::to_string(0.75*needed));
+    ASSERT_TRUE(short_.ok()) << describe(short_);
+    EXPECT_NE(short_.log.find(warning), std::string::npos) << "at 0.75 x the c0 it asked for: " << short_.log;
 }
 
 // A step whose rates are not finite puts back every field and the time

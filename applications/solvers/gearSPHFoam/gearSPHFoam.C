@@ -342,14 +342,37 @@ int main(int argc, char* argv[])
         };
         const std::string c0Hint = "give that c0 in system/sphDict (c0, not c0Factor: a restart "
             "keeps the c0 that c0Factor chose at t = 0) and run again from a write before the stop";
+        auto mostCompressed = [&]
+        {
+            return integrator.describeMostCompressed(particles, "maxDensityVariation",
+                                                     scene.sph.maxDensityVariation);
+        };
         auto stopIfTooCompressed = [&]
         {
             if (integrator.diagnostics().maxCompression <= scene.sph.maxDensityVariation) return;
             writeState(*run, runTime, particles, state, integrator, StateWrite::stop);
             throw FatalError(compressionPastTheBound("the step to t = " + std::to_string(state.value) + " s")
-                + "; " + integrator.describeMostCompressed(particles), {}, c0Hint + "; the state at the stop, written to "
+                + "; in the state written, " + mostCompressed(), {}, c0Hint + "; the state at the stop, written to "
                 + runTime.timeName(state.value) + " to be looked at, is at or near the bound already: "
                 "remove it, or startFrom latestTime takes it");
+        };
+        // Once a run, past model.md's guideline: the run goes on (strikes
+        // at the mesh pass it for a step or two), but the user should know.
+        bool compressionWarned = false;
+        auto warnIfCompressed = [&]
+        {
+            const double compression = integrator.diagnostics().maxCompression;
+            if (compressionWarned || compression <= scene.sph.warnDensityVariation) return;
+            compressionWarned = true;
+            std::printf("\nWarning: max rho/rho0 - 1 = %.3g at the start of the step to t = %.6g s is "
+                        "past warnDensityVariation %.3g (the density should stay within about 1 %%; "
+                        "the run stops past maxDensityVariation %.3g); after that step, %s. A larger "
+                        "c0 in system/sphDict holds it (now %s); this is said once a run\n\n",
+                        compression, state.value, scene.sph.warnDensityVariation,
+                        scene.sph.maxDensityVariation,
+                        integrator.describeMostCompressed(particles, "warnDensityVariation",
+                                                          scene.sph.warnDensityVariation).c_str(),
+                        integrator.c0Reason().c_str());
         };
         bool fixedStepWarned = false;  // once a run: a fixed deltaT past the limits
         std::cout << "\nStarting time loop\n" << std::endl;
@@ -386,6 +409,7 @@ int main(int argc, char* argv[])
                 particleSteps += particles.size();
                 timed(functionSeconds, [&] { functions.execute(state, particles, integrator); });
                 stopIfTooCompressed();
+                warnIfCompressed();
             }
             catch (const NonFiniteRates& e)
             {
@@ -418,7 +442,7 @@ int main(int argc, char* argv[])
                     // Met by a compression stop's write, or by a step that
                     // began compressed past the bound.
                     found += "; and the oil was compressed past the bound: " + compressionPastTheBound("that step");
-                    if (wrote) found += "; " + integrator.describeMostCompressed(particles);
+                    if (wrote) found += "; in the state written, " + mostCompressed();
                     hint += "; for the compression, " + c0Hint;
                 }
                 throw FatalError(e.message() + "; " + found, e.where(), hint);
