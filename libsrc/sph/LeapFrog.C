@@ -1,7 +1,9 @@
 // LeapFrog: setting up (c0, the domain, the hydrostatic start), the step
 // in its order (LeapFrog.H), its time step and the check of its rates, heat
-// advanced every heatInterval steps, and settling. The passes the step
-// calls are in LeapFrogNeighbours.C, LeapFrogSolids.C, LeapFrogRates.C and
+// advanced every heatInterval steps, settling, and what the step records
+// for the log (the fluid put back out of solids, the density's extremes,
+// the most compressed particle). The passes the step calls are in
+// LeapFrogNeighbours.C, LeapFrogSolids.C, LeapFrogRates.C and
 // LeapFrogInflowOutflow.C.
 
 #include "sph/LeapFrog.H"
@@ -28,6 +30,15 @@ const char* const poolSurfaceKey = "axialLeak.poolSurface";
 const char* const maxAccelerationKey = "maxAcceleration";
 // Time since heat was last advanced (sphDict heatInterval > 1).
 const char* const heatElapsedKey = "heat.elapsed";
+
+// Fluid put back out of the gears since t = 0, and the deepest it had gone.
+const char* const returnedKey = "returnedFromGears";
+const char* const deepestReturnKey = "deepestReturnFromGears";
+const char* const wallReturnedKey = "returnedFromWalls";
+const char* const deepestWallReturnKey = "deepestReturnFromWalls";
+// The fluid's largest density variation and compression since t = 0.
+const char* const largestVariationKey = "density.largestVariation";
+const char* const largestCompressionKey = "density.largestCompression";
 
 // The Verlet lists' skin: a tenth of the support (the full pool's 252 steps
 // from 0.3 s, three runs each: 0.05 3.4-4.1 s, 0.1 3.1-3.9 s, 0.15 3.2-3.8
@@ -223,42 +234,15 @@ bool LeapFrog::restartRepeatsFrom(const ParticleSet& particles, const TimeState&
     return neighboursOutdated(particles, state.value);
 }
 
-void LeapFrog::requestGearLoads(LoadsDue due)
-{
-    gearLoadRequests_.push_back(std::move(due));
-}
-
-void LeapFrog::requestWallLoad(LoadsDue due)
-{
-    wallLoadRequests_.push_back(std::move(due));
-}
-
-void LeapFrog::requireLoadsOf(long index, long summedAt)
-{
-    if (index == summedAt) return;
-    throw FatalError("the fluid's loads of step " + std::to_string(index) + " were not summed "
-                     "(an output reads them at a step it did not ask for)", {},
-                     "this is a gearSPH bug; please report it with the case");
-}
-
-const std::vector<GearLoad>& LeapFrog::gearLoads(long index) const
-{
-    requireLoadsOf(index, gearLoadsIndex_);
-    return gearLoads_;
-}
-
-const GearLoad& LeapFrog::wallLoad(long index) const
-{
-    requireLoadsOf(index, wallLoadIndex_);
-    return wallLoad_;
-}
-
 double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT,
                               double previousMaxAcceleration)
 {
     const std::vector<std::uint32_t>& fluid = fluidParticles(particles);
     double vMax2 = 0, rhoVariation = 0, compression = 0;
-    #pragma omp parallel for schedule(static) reduction(max: vMax2, rhoVariation, compression)
+    std::size_t pastWarning = 0;
+    const double warning = scene_.sph.warnDensityVariation;
+    #pragma omp parallel for schedule(static) reduction(max: vMax2, rhoVariation, compression) \
+                                               reduction(+: pastWarning)
     for (std::size_t k = 0; k < fluid.size(); ++k)
     {
         const std::size_t i = fluid[k];
@@ -266,10 +250,12 @@ double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT,
         const double variation = particles.rho[i]/eos_.rho0 - 1;
         rhoVariation = std::max(rhoVariation, std::abs(variation));
         compression = std::max(compression, variation);
+        pastWarning += variation > warning;
     }
     diagnostics_.maxSpeed = std::sqrt(vMax2);
     diagnostics_.maxDensityVariation = rhoVariation;
     diagnostics_.maxCompression = compression;
+    diagnostics_.compressedPastWarning = pastWarning;
     diagnostics_.fluid = fluid.size();
 
     const double h = kernel_.h();
@@ -614,6 +600,27 @@ long LeapFrog::settle(ParticleSet& particles, const std::function<bool(long, dou
     return steps;
 }
 
+std::vector<FluidReturn> fluidReturns(const TimeState& state)
+{
+    std::vector<FluidReturn> found;
+    for (const auto& [solids, countKey, deepestKey] :
+         {std::tuple{"gears", returnedKey, deepestReturnKey},
+          std::tuple{"tank walls", wallReturnedKey, deepestWallReturnKey}})
+    {
+        const auto count = state.extra.find(countKey);
+        if (count != state.extra.end()) found.push_back({solids, count->second, state.extra.at(deepestKey)});
+    }
+    return found;
+}
+
+std::optional<DensityExtremes> densityExtremes(const TimeState& state)
+{
+    const auto variation = state.extra.find(largestVariationKey);
+    const auto compression = state.extra.find(largestCompressionKey);
+    if (variation == state.extra.end() || compression == state.extra.end()) return std::nullopt;
+    return DensityExtremes{variation->second, compression->second};
+}
+
 std::string LeapFrog::describeMostCompressed(const ParticleSet& particles, const char* boundKey,
                                              double bound) const
 {
@@ -625,7 +632,7 @@ std::string LeapFrog::describeMostCompressed(const ParticleSet& particles, const
     }
     if (a == particles.size()) return "no fluid";
     // Every particle, not the cell list: particles may have been removed
-    // since the last sort, and this runs once, as the run stops.
+    // since the last sort, and this runs once a run, as it stops or warns.
     const double support2 = kernel_.support()*kernel_.support();
     std::vector<std::size_t> gearCount(scene_.gears.size(), 0);
     std::size_t wallCount = 0, fluidCount = 0;

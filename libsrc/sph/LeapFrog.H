@@ -23,9 +23,10 @@
 // order on any number of threads.
 //
 // Where each part is: LeapFrog.C (setting up, the step, its time step,
-// heat's interval, settling), LeapFrogNeighbours.C (the sort, the Verlet
-// lists, the strips), LeapFrogSolids.C (the walls' and gears' particles,
-// the gears' motion), LeapFrogRates.C (the pair passes), and
+// heat's interval, settling, what the step records for the log),
+// LeapFrogNeighbours.C (the sort, the Verlet lists, the strips),
+// LeapFrogSolids.C (the walls' and gears' particles, the gears' motion),
+// LeapFrogRates.C (the pair passes and the loads they sum), and
 // LeapFrogInflowOutflow.C (jet, axial leak, removal and their counters);
 // LeapFrogInternal.H holds what they share.
 
@@ -123,6 +124,7 @@ struct StepDiagnostics
     // Compression, max(rho/rho0 - 1): what c0 bounds (a low density is
     // oil pulling apart, a splash droplet leaving its neighbours).
     double maxCompression = 0;
+    std::size_t compressedPastWarning = 0;  // fluid past sphDict warnDensityVariation
     std::size_t fluid = 0;
     std::size_t removedThisStep = 0;
     std::size_t squeezedThisStep = 0;  // of them, squeezed out of the mesh

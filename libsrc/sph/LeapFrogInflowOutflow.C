@@ -72,27 +72,6 @@ std::optional<FluidBalance> fluidBalance(const ParticleSet& particles, const Tim
                         static_cast<double>(particles.count(Kind::fluid))};
 }
 
-std::vector<FluidReturn> fluidReturns(const TimeState& state)
-{
-    std::vector<FluidReturn> found;
-    for (const auto& [solids, countKey, deepestKey] :
-         {std::tuple{"gears", returnedKey, deepestReturnKey},
-          std::tuple{"tank walls", wallReturnedKey, deepestWallReturnKey}})
-    {
-        const auto count = state.extra.find(countKey);
-        if (count != state.extra.end()) found.push_back({solids, count->second, state.extra.at(deepestKey)});
-    }
-    return found;
-}
-
-std::optional<DensityExtremes> densityExtremes(const TimeState& state)
-{
-    const auto variation = state.extra.find(largestVariationKey);
-    const auto compression = state.extra.find(largestCompressionKey);
-    if (variation == state.extra.end() || compression == state.extra.end()) return std::nullopt;
-    return DensityExtremes{variation->second, compression->second};
-}
-
 std::vector<FluidRemoval> fluidRemovals(const TimeState& state)
 {
     std::vector<FluidRemoval> found;

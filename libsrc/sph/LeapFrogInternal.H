@@ -1,8 +1,7 @@
 #pragma once
 // Private to the LeapFrog*.C files: what more than one of them needs. A
-// vector helper, the time state's keys that two of them use, the leak's
-// count, and the loops the passes run over neighbours and strips
-// (LeapFrog's member templates).
+// vector helper, the axial leak's count and its keys, and the loops the
+// passes run over neighbours and strips (LeapFrog's member templates).
 
 #include "sph/LeapFrog.H"
 
@@ -28,8 +27,8 @@ inline Vector2 perpendicular(const Vector2& a)
 }
 
 // The mass and heat content [J/m] the axial leak has taken since t = 0.
-const char* const leakedMassKey = "axialLeak.mass";
-const char* const leakedHeatKey = "axialLeak.heat";
+inline constexpr const char* leakedMassKey = "axialLeak.mass";
+inline constexpr const char* leakedHeatKey = "axialLeak.heat";
 // Both ways oil leaves by the leak (the flow through the face ends, and the
 // oil removed for want of room or mass) count here: the mass particle i
 // lost (0: none) and its heat content, added up in particle order, the same
@@ -48,15 +47,6 @@ void countLeak(TimeState& state, const ParticleSet& particles, double Cp, Leaked
     state.entry(leakedMassKey) += mass;
     state.entry(leakedHeatKey) += heat;
 }
-
-// Fluid put back out of the gears since t = 0, and the deepest it had gone.
-const char* const returnedKey = "returnedFromGears";
-const char* const deepestReturnKey = "deepestReturnFromGears";
-const char* const wallReturnedKey = "returnedFromWalls";
-const char* const deepestWallReturnKey = "deepestReturnFromWalls";
-// The fluid's largest density variation and compression since t = 0.
-const char* const largestVariationKey = "density.largestVariation";
-const char* const largestCompressionKey = "density.largestCompression";
 
 }  // namespace leapFrogInternal
 

@@ -1,6 +1,6 @@
 // LeapFrog's rate passes over the fluid's pairs: continuity with density
 // diffusion, the vorticity (viscousForm strainRate), and momentum, heat and
-// the gear and wall loads.
+// the gear and wall loads (summed in the steps the outputs ask for).
 
 #include "sph/LeapFrog.H"
 #include "sph/LeapFrogInternal.H"
@@ -537,6 +537,36 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         load.torque += cross(particles.x[i] - scene_.gears[particles.body[i]].centre, f)
                      + fields_.fluidCouple[i];
     });
+}
+
+void LeapFrog::requestGearLoads(LoadsDue due)
+{
+    gearLoadRequests_.push_back(std::move(due));
+}
+
+void LeapFrog::requestWallLoad(LoadsDue due)
+{
+    wallLoadRequests_.push_back(std::move(due));
+}
+
+void LeapFrog::requireLoadsOf(long index, long summedAt)
+{
+    if (index == summedAt) return;
+    throw FatalError("the fluid's loads of step " + std::to_string(index) + " were not summed "
+                     "(an output reads them at a step it did not ask for)", {},
+                     "this is a gearSPH bug; please report it with the case");
+}
+
+const std::vector<GearLoad>& LeapFrog::gearLoads(long index) const
+{
+    requireLoadsOf(index, gearLoadsIndex_);
+    return gearLoads_;
+}
+
+const GearLoad& LeapFrog::wallLoad(long index) const
+{
+    requireLoadsOf(index, wallLoadIndex_);
+    return wallLoad_;
 }
 
 }  // namespace gearSPH

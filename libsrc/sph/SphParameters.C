@@ -80,8 +80,8 @@ SphParameters SphParameters::read(const std::filesystem::path& file)
     s.warnDensityVariation = dict.getOrDefault<double>("warnDensityVariation", s.warnDensityVariation);
     if (!(s.warnDensityVariation > 0))
     {
-        dict.fail("warnDensityVariation", "warnDensityVariation must be > 0 (at or above "
-                  "maxDensityVariation it never warns: the run stops first)");
+        dict.fail("warnDensityVariation", "warnDensityVariation must be > 0; to turn the warning "
+                  "off, set it at or above maxDensityVariation (the run stops first)");
     }
     if (dict.found("maxExpansion"))
     {

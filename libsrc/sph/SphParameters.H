@@ -82,9 +82,13 @@ struct SphParameters
     // drive a violent start otherwise). 0 = off.
     double settleTime = 0;
     double maxDensityVariation = 0.05; // maxDensityVariation  compression rho/rho0 - 1 that stops the run
-    // warnDensityVariation: the compression past which a run warns, once
-    // (model.md: the density should stay within about 1 %).
+    // warnDensityVariation: a run warns, once, when more than
+    // warnedFluidFraction of its fluid is compressed past this (model.md:
+    // the density should stay within about 1 %). A share, not the most
+    // compressed particle: splash striking a tooth compresses a few
+    // particles 2-3 % at any c0 (the quick jet's asked for c0 872 m/s).
     double warnDensityVariation = 0.01;
+    static constexpr double warnedFluidFraction = 0.01;
     // maxExpansion [-]: fluid expanded by more than this, 1 - rho/rho0, is
     // removed and counted (DualSPHysics's RhopOutMin). A guard: splash pairs
     // got there, circling alone until they burst, with continuity endOfDrift

@@ -315,7 +315,7 @@ std::vector<BadCase> badCases()
     {"sphDictNegativeReferenceVelocity", Base::tank, "gearSPHFoam", set(sph, "referenceVelocity", "-1"),
      {}, sph, {"referenceVelocity must be >= 0"}},
     {"sphDictZeroDensityWarning", Base::tank, "gearSPHFoam", add(sph, "warnDensityVariation 0;"), {}, sph,
-     {"warnDensityVariation must be > 0", "never warns"}},
+     {"warnDensityVariation must be > 0", "to turn the warning off"}},
     {"sphDictCourantAboveOne", Base::tank, "gearSPHFoam", set(sph, "maxCo", "2"), {}, sph,
      {"maxCo must lie in (0, 1]"}},
     {"sphDictInvertedDomain", Base::tank, "gearSPHFoam",

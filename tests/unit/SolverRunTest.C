@@ -1187,7 +1187,7 @@ TEST(SolverRun, aCompressionStopNamesTheParticleAndTheSoundSpeedItNeeds)
               std::string::npos) << stopped.log;
     EXPECT_NE(stopped.log.find("wall particles; it closes on "), std::string::npos) << stopped.log;
     const double needed = soundSpeedAskedFor(stopped, "within maxDensityVariation 0.05 it needs c0 >= ");
-    EXPECT_GT(needed, 1.25*20) << stopped.log;
+    ASSERT_GT(needed, 1.25*20) << stopped.log;
     EXPECT_LT(needed, 1.6*v0/0.05) << stopped.log;
 
     const Result held = oil.run(std::to_string(needed));
@@ -1197,14 +1197,16 @@ TEST(SolverRun, aCompressionStopNamesTheParticleAndTheSoundSpeedItNeeds)
 }
 
 // The same strike at c0 100 m/s compresses the oil by about 2 %: within
-// maxDensityVariation, past warnDensityVariation (1 %). The run goes on,
-// warning once, with the c0 that holds the strike within 1 %; at that c0
-// it does not warn, at 75 % of it it warns again.
+// maxDensityVariation, past warnDensityVariation (1 %) in more than 1 % of
+// the fluid. The run goes on, warning once, with the c0 that holds the
+// strike within 1 %; at that c0 it does not warn, at 75 % of it it warns
+// again. One particle alone striking the floor at 3 m/s compresses itself
+// past 1 % but not the bulk: no warning.
 TEST(SolverRun, aCompressionPastTheGuidelineIsWarnedOfOnce)
 {
     const double v0 = 1.5;
     const DroppedOil oil = droppedOil("guideline", v0);
-    const std::string warning = "is past warnDensityVariation 0.01";
+    const std::string warning = "were compressed past warnDensityVariation 0.01";
     const Result warned = oil.run("100");
     ASSERT_TRUE(warned.ok()) << describe(warned);
     const std::size_t at = warned.log.find(warning);
@@ -1213,7 +1215,7 @@ TEST(SolverRun, aCompressionPastTheGuidelineIsWarnedOfOnce)
     EXPECT_NE(warned.log.find("after that step, the most compressed is fluid particle"),
               std::string::npos) << warned.log;
     const double needed = soundSpeedAskedFor(warned, "within warnDensityVariation 0.01 it needs c0 >= ");
-    EXPECT_GT(needed, 100) << warned.log;
+    ASSERT_GT(needed, 100) << warned.log;
     EXPECT_LT(needed, 1.6*v0/0.01) << warned.log;
 
     const Result held = oil.run(std::to_string(needed));
@@ -1222,6 +1224,32 @@ TEST(SolverRun, aCompressionPastTheGuidelineIsWarnedOfOnce)
     const Result short_ = oil.run(std::to_string(0.75*needed));
     ASSERT_TRUE(short_.ok()) << describe(short_);
     EXPECT_NE(short_.log.find(warning), std::string::npos) << "at 0.75 x the c0 it asked for: " << short_.log;
+
+    // At dx 2.5 mm (3,200 fluid particles): 1 % of the tank's 200 at dx 1 cm
+    // is two particles, fewer than one strike compresses.
+    const fs::path lone = tutorialCopy("validation/hydrostatic", "loneStrike");
+    setEntry(lone/"system/particleGenDict", "dx", "2.5e-3");
+    setEntries(controlDict(lone), {{"endTime", "0.005"}, {"writeInterval", "0.005"}});
+    withParticles(lone);
+    giveSoundSpeed(lone, "30");
+    TimeState state;
+    ParticleSet particles = readTimeFolder(lone/"0", &state);
+    std::size_t lowest = particles.size();
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] != Kind::fluid) continue;
+        if (lowest == particles.size() || particles.x[i][1] < particles.x[lowest][1]) lowest = i;
+    }
+    ASSERT_LT(lowest, particles.size());
+    particles.v[lowest] = Vector2(0, -3);
+    writeTimeFolder(lone, "0", particles, state, WriteOptions{}, true);
+    const Result alone = run("gearSPHFoam", lone);
+    ASSERT_TRUE(alone.ok()) << describe(alone);
+    const std::string largest = "(compressed ";
+    const std::size_t largestAt = alone.log.rfind(largest);
+    ASSERT_NE(largestAt, std::string::npos) << alone.log;
+    EXPECT_GT(std::atof(alone.log.c_str() + largestAt + largest.size()), 0.01) << alone.log;
+    EXPECT_EQ(alone.log.find(warning), std::string::npos) << "one particle alone: " << alone.log;
 }
 
 // A step whose rates are not finite puts back every field and the time

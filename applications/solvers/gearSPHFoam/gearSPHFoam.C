@@ -356,20 +356,35 @@ int main(int argc, char* argv[])
                 + runTime.timeName(state.value) + " to be looked at, is at or near the bound already: "
                 "remove it, or startFrom latestTime takes it");
         };
-        // Once a run, past model.md's guideline: the run goes on (strikes
-        // at the mesh pass it for a step or two), but the user should know.
+        // Once a run, past model.md's guideline for the bulk of the oil:
+        // the run goes on, but the user should know that c0 is low for
+        // the flow.
+        auto pastTheGuideline = [&]
+        {
+            const StepDiagnostics& d = integrator.diagnostics();
+            return d.compressedPastWarning > SphParameters::warnedFluidFraction*d.fluid;
+        };
+        auto compressedShare = [&]
+        {
+            const StepDiagnostics& d = integrator.diagnostics();
+            char text[200];
+            std::snprintf(text, sizeof text, "%zu of the %zu fluid particles (%.4g %%, more than %.3g %%) "
+                          "were compressed past warnDensityVariation %.3g", d.compressedPastWarning, d.fluid,
+                          100.0*d.compressedPastWarning/d.fluid, 100*SphParameters::warnedFluidFraction,
+                          scene.sph.warnDensityVariation);
+            return std::string(text);
+        };
         bool compressionWarned = false;
         auto warnIfCompressed = [&]
         {
-            const double compression = integrator.diagnostics().maxCompression;
-            if (compressionWarned || compression <= scene.sph.warnDensityVariation) return;
+            if (compressionWarned || !pastTheGuideline()) return;
             compressionWarned = true;
-            std::printf("\nWarning: max rho/rho0 - 1 = %.3g at the start of the step to t = %.6g s is "
-                        "past warnDensityVariation %.3g (the density should stay within about 1 %%; "
-                        "the run stops past maxDensityVariation %.3g); after that step, %s. A larger "
-                        "c0 in system/sphDict holds it (now %s); this is said once a run\n\n",
-                        compression, state.value, scene.sph.warnDensityVariation,
-                        scene.sph.maxDensityVariation,
+            std::printf("\nWarning: at the start of the step to t = %.6g s, %s (model.md's guideline: "
+                        "the density within about 1 %%; the run stops past maxDensityVariation %.3g), "
+                        "the most by %.3g; after that step, %s. A larger c0 in system/sphDict holds it "
+                        "(now %s); this is said once a run\n\n",
+                        state.value, compressedShare().c_str(), scene.sph.maxDensityVariation,
+                        integrator.diagnostics().maxCompression,
                         integrator.describeMostCompressed(particles, "warnDensityVariation",
                                                           scene.sph.warnDensityVariation).c_str(),
                         integrator.c0Reason().c_str());
@@ -444,6 +459,10 @@ int main(int argc, char* argv[])
                     found += "; and the oil was compressed past the bound: " + compressionPastTheBound("that step");
                     if (wrote) found += "; in the state written, " + mostCompressed();
                     hint += "; for the compression, " + c0Hint;
+                }
+                else if (pastTheGuideline())
+                {
+                    found += "; at that step's start " + compressedShare();
                 }
                 throw FatalError(e.message() + "; " + found, e.where(), hint);
             }
