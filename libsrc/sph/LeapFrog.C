@@ -1,8 +1,8 @@
 // LeapFrog: setting up (c0, the domain, the hydrostatic start), the step
 // in its order (LeapFrog.H), its time step and the check of its rates, heat
 // advanced every heatInterval steps, settling, and what the step records
-// for the log (the fluid put back out of solids, the density's extremes,
-// the most compressed particle). The passes the step calls are in
+// for the log (the tallies of fluid put back out of solids, the density's
+// extremes, the most compressed particle). The passes the step calls are in
 // LeapFrogNeighbours.C, LeapFrogSolids.C, LeapFrogRates.C and
 // LeapFrogInflowOutflow.C.
 

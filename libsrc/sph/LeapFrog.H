@@ -24,8 +24,9 @@
 //
 // Where each part is: LeapFrog.C (setting up, the step, its time step,
 // heat's interval, settling, what the step records for the log),
-// LeapFrogNeighbours.C (the sort, the Verlet lists, the strips),
-// LeapFrogSolids.C (the walls' and gears' particles, the gears' motion),
+// LeapFrogNeighbours.C (the sort, the Verlet lists, the strips, the gears'
+// own pair lists), LeapFrogSolids.C (the walls' and gears' particles, the
+// gears' motion, fluid put back out of solids, fluid found inside them),
 // LeapFrogRates.C (the pair passes and the loads they sum), and
 // LeapFrogInflowOutflow.C (jet, axial leak, removal and their counters);
 // LeapFrogInternal.H holds what they share.

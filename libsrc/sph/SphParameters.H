@@ -86,7 +86,7 @@ struct SphParameters
     // warnedFluidFraction of its fluid is compressed past this (model.md:
     // the density should stay within about 1 %). A share, not the most
     // compressed particle: splash striking a tooth compresses a few
-    // particles 2-3 % at any c0 (the quick jet's asked for c0 872 m/s).
+    // particles 2-3.4 % at any c0 (the quick jet's asked for c0 872 m/s).
     double warnDensityVariation = 0.01;
     static constexpr double warnedFluidFraction = 0.01;
     // maxExpansion [-]: fluid expanded by more than this, 1 - rho/rho0, is

@@ -381,8 +381,9 @@ int main(int argc, char* argv[])
             compressionWarned = true;
             std::printf("\nWarning: at the start of the step to t = %.6g s, %s (model.md's guideline: "
                         "the density within about 1 %%; the run stops past maxDensityVariation %.3g), "
-                        "the most by %.3g; after that step, %s. A larger c0 in system/sphDict holds it "
-                        "(now %s); this is said once a run\n\n",
+                        "the most by %.3g; after that step, %s (that c0 is what the most compressed "
+                        "particle asks; the share past the bound falls with any larger c0 in "
+                        "system/sphDict; now %s); this is said once a run\n\n",
                         state.value, compressedShare().c_str(), scene.sph.maxDensityVariation,
                         integrator.diagnostics().maxCompression,
                         integrator.describeMostCompressed(particles, "warnDensityVariation",
