@@ -649,16 +649,17 @@ std::size_t firstOfKind(const ParticleSet& particles, Kind kind)
     return i;
 }
 
-// The fluid particle nearest the left wall (particles.size() if none).
-std::size_t leftmostFluid(const ParticleSet& particles)
+// The fluid particle with the smallest x[axis]: nearest the left wall (0)
+// or the floor (1); particles.size() if none.
+std::size_t fluidNearest(const ParticleSet& particles, int axis)
 {
-    std::size_t leftmost = particles.size();
+    std::size_t nearest = particles.size();
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         if (particles.kind[i] != Kind::fluid) continue;
-        if (leftmost == particles.size() || particles.x[i][0] < particles.x[leftmost][0]) leftmost = i;
+        if (nearest == particles.size() || particles.x[i][axis] < particles.x[nearest][axis]) nearest = i;
     }
-    return leftmost;
+    return nearest;
 }
 
 }  // namespace
@@ -671,7 +672,7 @@ TEST(SolverRun, fluidBehindATankWallIsPutBackAndCounted)
     const fs::path c = hydrostatic("wallReturn");
     TimeState state;
     ParticleSet particles = readTimeFolder(c/"0", &state);
-    const std::size_t leftmost = leftmostFluid(particles);
+    const std::size_t leftmost = fluidNearest(particles, 0);
     ASSERT_LT(leftmost, particles.size());
     particles.x[leftmost][0] = -0.25e-2;  // a quarter dx behind the left wall's surface
     particles.x0[leftmost] = particles.x[leftmost];
@@ -710,7 +711,7 @@ TEST(SolverRun, fluidBeyondATankWallFallsOnAndLeavesTheDomain)
     setEntry(controlDict(c), "endTime", "0.2");
     TimeState state;
     ParticleSet particles = readTimeFolder(c/"0", &state);
-    const std::size_t leftmost = leftmostFluid(particles);
+    const std::size_t leftmost = fluidNearest(particles, 0);
     ASSERT_LT(leftmost, particles.size());
     // The left wall's three layers (dx 1 cm) end at x = -0.03: this is 3.5
     // dx from their outer particles, out of the kernel's reach (2h = 3 dx).
@@ -754,7 +755,7 @@ TEST(SolverRun, maxExpansionRemovesAndCountsOnlyFluidExpandedBeyondIt)
         setEntry(controlDict(c), "endTime", "0.01");
         TimeState state;
         ParticleSet particles = readTimeFolder(c/"0", &state);
-        const std::size_t oil = leftmostFluid(particles);
+        const std::size_t oil = fluidNearest(particles, 0);
         for (const auto& [x, rho] : {std::pair{Vector2(0.05, 0.13), 0.65*800}, {Vector2(0.15, 0.13), 0.75*800}})
         {
             particles.add(x, Vector2::Zero(), rho, particles.T[oil], particles.mass[oil], Kind::fluid,
@@ -807,7 +808,7 @@ TEST(SolverRun, aPairCirclingAloneKeepsItsDensity)
         setEntry(controlDict(c), "writeInterval", "0.15");
         TimeState state;
         ParticleSet particles = readTimeFolder(c/"0", &state);
-        const std::size_t oil = leftmostFluid(particles);
+        const std::size_t oil = fluidNearest(particles, 0);
         const double dx = 1e-2;
         for (const double side : {-1.0, 1.0})
         {
@@ -1234,12 +1235,7 @@ TEST(SolverRun, aCompressionPastTheGuidelineIsWarnedOfOnce)
     giveSoundSpeed(lone, "30");
     TimeState state;
     ParticleSet particles = readTimeFolder(lone/"0", &state);
-    std::size_t lowest = particles.size();
-    for (std::size_t i = 0; i < particles.size(); ++i)
-    {
-        if (particles.kind[i] != Kind::fluid) continue;
-        if (lowest == particles.size() || particles.x[i][1] < particles.x[lowest][1]) lowest = i;
-    }
+    const std::size_t lowest = fluidNearest(particles, 1);
     ASSERT_LT(lowest, particles.size());
     particles.v[lowest] = Vector2(0, -3);
     writeTimeFolder(lone, "0", particles, state, WriteOptions{}, true);

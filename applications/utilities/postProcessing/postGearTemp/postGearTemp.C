@@ -335,7 +335,7 @@ CooledTeeth cooledTeeth(const std::vector<Sample>& samples, std::size_t body)
     for (std::size_t k = 0; k < samples.front().teeth[body].size(); ++k)
     {
         drops.push_back(-toothChange(samples, last, body, k));
-        if (drops.back() == drops.back()) ++c.teeth;  // not NaN: particles at both times
+        if (!std::isnan(drops.back())) ++c.teeth;  // particles at both times
         if (drops.back() > c.largestDrop) { c.largestDrop = drops.back(); c.mostCooled = int(k); }
     }
     if (c.largestDrop > 0)
