@@ -181,7 +181,10 @@ bool reachesMultiple(double tBefore, double t, double interval)
 
 bool endsStepInterval(long index, double everySteps)
 {
-    return index % std::max(1L, std::lround(everySteps)) == 0;
+    // everySteps is a whole number (ControlDict) but may be more than a long
+    // holds, which lround would make 1 (every step): fmod is exact on whole
+    // numbers below 2^53, as every step index is.
+    return std::fmod(static_cast<double>(index), everySteps) == 0;
 }
 
 double RunTime::nextWriteTime(double t) const

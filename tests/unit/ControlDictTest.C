@@ -1,4 +1,5 @@
 #include "case/ControlDict.H"
+#include "case/RunTime.H"
 #include "dictionary/FatalError.H"
 #include "TestSupport.H"
 
@@ -192,6 +193,18 @@ TEST(ControlDict, rejectsAFractionalStepCountWithWriteControlTimeStep)
         EXPECT_NE(readError(c).find("whole number"), std::string::npos) << readError(c);
         EXPECT_NE(readError(c).find("adjustableRunTime"), std::string::npos) << readError(c);
     }
+}
+
+TEST(ControlDict, aStepIntervalLongerThanAnyRunNeverFalls)
+{
+    // "Write only at the end" written as a huge count: lround would make it 1.
+    for (const double steps : {1e19, 1e30, 1e300})
+    {
+        for (const long index : {1L, 2L, 1000L, 123456789L}) EXPECT_FALSE(endsStepInterval(index, steps));
+    }
+    EXPECT_TRUE(endsStepInterval(15, 5));
+    EXPECT_FALSE(endsStepInterval(16, 5));
+    EXPECT_TRUE(endsStepInterval(7, 1));
 }
 
 TEST(ControlDict, reportsAMissingFile)
