@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <ctime>
 #include <iostream>
+#include <sstream>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -336,9 +337,11 @@ int main(int argc, char* argv[])
         // there); `when` says which step that was.
         auto compressionPastTheBound = [&](const std::string& when)
         {
-            return "max rho/rho0 - 1 = " + std::to_string(integrator.diagnostics().maxCompression)
-                + " at the start of " + when + " exceeds maxDensityVariation "
-                + std::to_string(scene.sph.maxDensityVariation) + " (" + integrator.c0Reason() + ")";
+            std::ostringstream text;  // six digits, as the warning's
+            text << "max rho/rho0 - 1 = " << integrator.diagnostics().maxCompression << " at the start of "
+                 << when << " exceeds maxDensityVariation " << scene.sph.maxDensityVariation << " ("
+                 << integrator.c0Reason() << ")";
+            return text.str();
         };
         const std::string c0Hint = "give that c0 in system/sphDict (c0, not c0Factor: a restart "
             "keeps the c0 that c0Factor chose at t = 0) and run again from a write before the stop";
@@ -351,7 +354,7 @@ int main(int argc, char* argv[])
         {
             if (integrator.diagnostics().maxCompression <= scene.sph.maxDensityVariation) return;
             writeState(*run, runTime, particles, state, integrator, StateWrite::stop);
-            throw FatalError(compressionPastTheBound("the step to t = " + std::to_string(state.value) + " s")
+            throw FatalError(compressionPastTheBound("the step to t = " + runTime.timeName(state.value) + " s")
                 + "; in the state written, " + mostCompressed(), {}, c0Hint + "; the state at the stop, written to "
                 + runTime.timeName(state.value) + " to be looked at, is at or near the bound already: "
                 "remove it, or startFrom latestTime takes it");
@@ -379,12 +382,13 @@ int main(int argc, char* argv[])
         {
             if (compressionWarned || !pastTheGuideline()) return;
             compressionWarned = true;
-            std::printf("\nWarning: at the start of the step to t = %.6g s, %s (model.md's guideline: "
+            std::printf("\nWarning: at the start of the step to t = %s s, %s (model.md's guideline: "
                         "the density within about 1 %%; the run stops past maxDensityVariation %.3g), "
                         "the most by %.3g; after that step, %s (that c0 is what the most compressed "
                         "particle asks; the share past the bound falls with any larger c0 in "
                         "system/sphDict; now %s); this is said once a run\n\n",
-                        state.value, compressedShare().c_str(), scene.sph.maxDensityVariation,
+                        runTime.timeName(state.value).c_str(), compressedShare().c_str(),
+                        scene.sph.maxDensityVariation,
                         integrator.diagnostics().maxCompression,
                         integrator.describeMostCompressed(particles, "warnDensityVariation",
                                                           scene.sph.warnDensityVariation).c_str(),
