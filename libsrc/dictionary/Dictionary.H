@@ -7,8 +7,8 @@
 // lists and vectors `( ... )`, nested, `N( ... )` and `N{v}`; "quoted
 // strings"; on/off/yes/no/true/false; // and /* */ comments;
 // #include "file" (relative to the including file; a leading <case>,
-// <system>, <constant>, <etc> or ~ and $VAR / ${VAR} from the environment
-// expanded as OpenFOAM does); #includeEtc "file" (in the project's etc/); $macro, scoped $a/b, $../x and $:top/x.
+// <system>, <constant>, <etc> or ~ and $VAR / ${VAR}, an entry read before
+// it or else the environment, expanded as OpenFOAM does); #includeEtc "file" (in the project's etc/); $macro, scoped $a/b, $../x and $:top/x.
 //
 // Storage: every entry is a ptree node. A sub-dictionary is a node with
 // children; a primitive entry is a leaf whose data is its value text with

@@ -190,6 +190,10 @@ private:
                    const std::string& relative, Scope& dest, bool fromTop);
     std::vector<std::string> resolveMacro(Body& body, const Scope& scope,
                                           const Token& macro);
+    // The value of the entry name read so far, here or in an enclosing
+    // dictionary, as an unscoped $name finds it; none where there is none.
+    std::optional<std::string> visibleValue(Body& body, const Scope& scope,
+                                            const Token& at, const std::string& name);
     [[noreturn]] void undefinedMacro(Body& body, const Token& macro,
                                      const std::string& prefix,
                                      const std::vector<std::string>& parts,
@@ -656,27 +660,33 @@ namespace
 
 // The file name as OpenFOAM's #include expands it: a leading <case>,
 // <system>, <constant> or <etc>, a leading ~ (the home folder), and $VAR or
-// ${VAR} from the environment, where an unset or empty one is an error
-// (nothing for an optional include, which is then left out). The
-// applications set $FOAM_CASE to the case folder, as OpenFOAM's do; an
-// unset $GEARSPH_ETC is the etc folder the tools use (etcDirectory()).
-std::optional<std::string> expandedFileName(Tokenizer& tokens, const Token& name, bool optional)
+// ${VAR}: an entry read before it (entryValue), else the environment, where
+// an unset or empty one is an error (nothing for an optional include, which
+// is then left out). The applications set $FOAM_CASE to the case folder, as
+// OpenFOAM's do; an unset $GEARSPH_ETC is the etc folder the tools use
+// (etcDirectory()).
+template<class EntryValue>
+std::optional<std::string> expandedFileName(Tokenizer& tokens, const Token& name, bool optional,
+                                            EntryValue&& entryValue)
 {
     const std::string& text = name.text;
     bool unset = false;
     auto variable = [&](const std::string& var) -> std::string
     {
+        if (const std::optional<std::string> entry = entryValue(var)) return *entry;
         if (var == "GEARSPH_ETC") return etcDirectory().string();
         const char* value = std::getenv(var.c_str());
         if (value != nullptr && *value != '\0') return value;
         if (!optional)
         {
-            tokens.fail(name, "$" + var + " in '" + text + "' is not set (or empty)",
+            tokens.fail(name, "$" + var + " in '" + text + "' is neither an entry above it nor a set "
+                        "(non-empty) environment variable",
                         var == "FOAM_CASE"
                             ? "the applications set it to their case folder (-case); a script"
                               " reading the file alone must export FOAM_CASE=DIR"
-                            : "only environment variables expand in an #include's file name:"
-                              " export " + var + "=... first, or write the path out");
+                            : "an #include's file name takes the entries written before it, here"
+                              " or in an enclosing dictionary, then the environment: define "
+                              + var + " above the #include, export it, or write the path out");
         }
         unset = true;
         return "";
@@ -744,7 +754,8 @@ void Parser::includeFile(Body& body, Scope& scope, const Token& d, const Token& 
     const bool etc = d.text.find("Etc") != std::string::npos;
     const bool optional = d.text.size() > 9
         && d.text.compare(d.text.size() - 9, 9, "IfPresent") == 0;
-    const std::optional<std::string> expanded = expandedFileName(tokens, name, optional);
+    const std::optional<std::string> expanded = expandedFileName(tokens, name, optional,
+        [&](const std::string& var) { return visibleValue(body, scope, name, var); });
     if (!expanded) return;  // an optional include naming an unset variable
     const fs::path file = *expanded;
     fs::path resolved;
@@ -988,6 +999,25 @@ std::vector<std::string> Parser::resolveMacro(Body& body, const Scope& scope,
         at.push_back(p);
     }
     return at;
+}
+
+std::optional<std::string> Parser::visibleValue(Body& body, const Scope& scope, const Token& at,
+                                                const std::string& name)
+{
+    for (std::vector<std::string> s = scope.path;; s.pop_back())
+    {
+        const std::vector<std::string> path = plus(s, name);
+        if (exists(joinPath(path)))
+        {
+            if (isDict(joinPath(path)))
+            {
+                body.tokens.fail(at, "$" + name + " in '" + at.text + "' is the dictionary '"
+                                 + joinPath(path) + "', not a value", "a file name takes a value's text");
+            }
+            return nodeAt(path).data();
+        }
+        if (s.empty()) return std::nullopt;
+    }
 }
 
 void Parser::undefinedMacro(Body& body, const Token& macro, const std::string& prefix,

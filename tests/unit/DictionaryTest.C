@@ -308,6 +308,35 @@ TEST(Dictionary, includeExpandsEnvironmentVariablesAndCaseTagsAsOpenFoamDoes)
     }
 }
 
+TEST(Dictionary, includeExpandsEntriesReadBeforeItThenTheEnvironmentAsOpenFoamDoes)
+{
+    const TempDir tmp;
+    tmp.write("system/shared files/gear", "teeth 20;\n");
+    tmp.write("system/env/gear", "teeth 17;\n");
+    const ScopedEnv shared("sharedDir", (tmp.dir/"system/env").string());
+    // An entry before the #include, at the top or in an enclosing
+    // dictionary, a quoted string without its quotes; it hides a variable of
+    // the environment of the same name, as OpenFOAM's stringOps::inplaceExpand.
+    for (const std::string text : {"sharedDir \"shared files\";\n#include \"$sharedDir/gear\"\n",
+                                   "sharedDir \"shared files\";\npinion { #include \"${sharedDir}/gear\" }\n"})
+    {
+        const Dictionary d = Dictionary::read(tmp.write("system/gearDict", text));
+        const std::string teeth = d.found("teeth") ? "teeth" : "pinion/teeth";
+        EXPECT_EQ(d.get<int>(teeth), 20) << text;
+        EXPECT_EQ(fs::path(d.where(teeth).file), (tmp.dir/"system/shared files/gear").lexically_normal());
+    }
+    // Written after the #include, or only in a dictionary beside it, it is
+    // not seen: the environment's is.
+    for (const std::string text : {"#include \"$sharedDir/gear\"\nsharedDir \"shared files\";\n",
+                                   "wheel { sharedDir \"shared files\"; }\n#include \"$sharedDir/gear\"\n"})
+    {
+        EXPECT_EQ(Dictionary::read(tmp.write("system/gearDict", text)).get<int>("teeth"), 17) << text;
+    }
+    const FatalError e = parseError("sharedDir { a 1; }\n#include \"$sharedDir/gear\"\n");
+    EXPECT_EQ(e.message(), "$sharedDir in '$sharedDir/gear' is the dictionary 'sharedDir', not a value");
+    EXPECT_EQ(e.where().line, 2);
+}
+
 TEST(Dictionary, includeFindsTheEtcFolderByGearsphEtcOrEtcTagSetOrNot)
 {
     const TempDir tmp;
@@ -327,12 +356,14 @@ TEST(Dictionary, reportsAnUnsetVariableInAnIncludeAtItsName)
 {
     const ScopedEnv unset("GEARSPH_TEST_UNSET", nullptr);
     FatalError e = parseError("a 1;\n#include \"$GEARSPH_TEST_UNSET/x\"\n");
-    EXPECT_EQ(e.message(), "$GEARSPH_TEST_UNSET in '$GEARSPH_TEST_UNSET/x' is not set (or empty)");
+    EXPECT_EQ(e.message(), "$GEARSPH_TEST_UNSET in '$GEARSPH_TEST_UNSET/x' is neither an entry above "
+                           "it nor a set (non-empty) environment variable");
     EXPECT_EQ(e.where().line, 2);
     EXPECT_EQ(e.where().column, 10);
     const ScopedEnv foamCase("FOAM_CASE", nullptr);
     e = parseError("#include \"<constant>/x\"\n");
-    EXPECT_EQ(e.message(), "$FOAM_CASE in '<constant>/x' is not set (or empty)");
+    EXPECT_EQ(e.message(), "$FOAM_CASE in '<constant>/x' is neither an entry above it nor a set "
+                           "(non-empty) environment variable");
     EXPECT_TRUE(contains(e.hint(), "-case")) << e.hint();
     EXPECT_EQ(parseError("#include \"${FOAM_CASE/x\"\n").message(),
               "'${' in '${FOAM_CASE/x' is never closed");
