@@ -242,8 +242,10 @@ void RunTime::stepDone(double& t, long index, bool restartRepeats)
         pendingSince_ = std::chrono::steady_clock::now();
         pendingIndex_ = index;
         log_ << "\n" << reason << " at t = " << str(t) << " (step " << index << "): writing and "
-             << "stopping at the next step a restart repeats exactly (within " << exactStopWait
-             << " s" << also << ")" << std::endl;
+             << (writesExactly() ? "stopping at the next step a restart repeats exactly (within "
+                                   + str(exactStopWait) + " s" + also + ")"
+                                 : "stopping now")
+             << std::endl;
     };
     if (const int signal = pendingSignal.exchange(0))
     {
@@ -262,10 +264,10 @@ void RunTime::stepDone(double& t, long index, bool restartRepeats)
     if (stopPending() && running_)
     {
         // A write time's write is one the run makes anyway.
-        const bool exact = write_ || restartRepeats;
+        const bool exact = writesExactly() && (write_ || restartRepeats);
         const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now()
                                                             - pendingSince_).count();
-        if (exact || waited >= exactStopWait)
+        if (exact || !writesExactly() || waited >= exactStopWait)
         {
             write_ = true;
             running_ = false;
@@ -273,12 +275,20 @@ void RunTime::stepDone(double& t, long index, bool restartRepeats)
             log_ << "Stopping at t = " << str(t) << " (step " << index << ", " << index - pendingIndex_
                  << " after the " << (pendingStop_ == "stopAt writeNow" ? "request" : "signal") << "): "
                  << (exact ? "a restart from it repeats the uninterrupted run exactly"
-                           : "no step a restart repeats exactly came within " + str(exactStopWait)
-                             + " s; a restart from it goes on within round-off of the uninterrupted run")
+                     : !writesExactly() ? roundedWrite()
+                     : "no step a restart repeats exactly came within " + str(exactStopWait)
+                       + " s; a restart from it goes on within round-off of the uninterrupted run")
                  << std::endl;
         }
     }
     if (write_) distinctName(t);
+}
+
+std::string RunTime::roundedWrite() const
+{
+    return "writeFormat ascii at writePrecision " + std::to_string(control_.writePrecision)
+        + " rounds the state, so a restart goes on from rounded values, not as the uninterrupted run; "
+          "writeFormat binary (or writePrecision 17) restarts exactly";
 }
 
 bool RunTime::stopSignalledBeforeTheLoop()

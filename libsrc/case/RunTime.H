@@ -52,10 +52,14 @@ public:
     // writeNow` stops at the first step after it whose state a restart
     // repeats exactly (restartRepeats, which the caller works out while
     // stopPending(); a write time's is anyway), or after exactStopWait
-    // seconds of waiting for one.
+    // seconds of waiting for one. Where the fields are written rounded
+    // (!writesExactly()), no restart repeats the run: it stops at once.
     void stepDone(double& t, long index, bool restartRepeats);
     bool stopPending() const { return !pendingStop_.empty(); }
     static constexpr double exactStopWait = 10;  // [s]
+    // Binary, or ascii at 17 digits: a restart reads back the state's bits.
+    bool writesExactly() const
+    { return control_.writeFormat == WriteFormat::binary || control_.writePrecision >= 17; }
 
     // Before the time loop (while the fluid settles): whether a signal asks
     // to stop. The run then ends with nothing written: the start folder
@@ -74,6 +78,8 @@ public:
     void purge(double latestWritten) const;
 
 private:
+    // Why a restart from this run's writes is not exact (!writesExactly()).
+    std::string roundedWrite() const;
     void reread(double t);
     double nextWriteTime(double t) const;
     // Raises timePrecision where the folder name of t would not tell it

@@ -2404,6 +2404,32 @@ TEST(SolverRun, aStopWaitsForAStepARestartRepeatsButNotLongerThanTheExactStopWai
     EXPECT_EQ(runTime.stopReason(), "SIGTERM received");
     EXPECT_NE(log.str().find("no step a restart repeats exactly came within 10 s; a restart from it goes "
                              "on within round-off"), std::string::npos) << log.str();
+
+    // Written in ascii at 8 digits no restart repeats the run (at 17 one
+    // does): there is nothing to wait for, and the stop is made at once,
+    // saying why.
+    for (const std::string precision : {"8", "17"})
+    {
+        setEntries(controlDict(c), {{"writeFormat", "ascii"}, {"writePrecision", precision.c_str()}});
+        std::ostringstream rounded;
+        RunTime asAscii(run, ControlDict::read(c), false, rounded);
+        t = 0.001;
+        std::raise(SIGINT);
+        asAscii.stepDone(t, 1, false);
+        EXPECT_EQ(asAscii.running(), precision == "17") << rounded.str();
+        EXPECT_EQ(asAscii.writeTime(), precision == "8") << rounded.str();
+        const bool saysRounded = rounded.str().find("Stopping at t = 0.001 (step 1, 0 after the signal): "
+            "writeFormat ascii at writePrecision 8 rounds the state, so a restart goes on from rounded "
+            "values") != std::string::npos;
+        EXPECT_EQ(saysRounded, precision == "8") << rounded.str();
+        if (precision == "17")
+        {
+            t = 0.002;
+            asAscii.stepDone(t, 2, true);
+            EXPECT_NE(rounded.str().find("repeats the uninterrupted run exactly"), std::string::npos)
+                << rounded.str();
+        }
+    }
 }
 
 // A signal while the fluid settles (before t = 0, possibly long) stops the
