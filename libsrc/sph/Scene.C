@@ -1,6 +1,9 @@
 #include "sph/Scene.H"
 
+#include "geometry/GearParticles.H"
 #include "geometry/Lattice.H"
+#include "geometry/PointGrid.H"
+#include "particles/FieldIO.H"
 #include "particles/ParticleSet.H"
 
 #include <algorithm>
@@ -249,6 +252,58 @@ void checkGearDensities(const Scene& scene, const ParticleSet& particles, const 
                          "run particleGen again after changing a gear's density (the gears' mass is "
                          "made there; kappa and Cp are read at each start)");
     }
+}
+
+std::vector<std::string> checkGearParticles(const Case& run, const Scene& scene, const ParticleSet& particles,
+                                            const TimeState& state, const std::string& timeName)
+{
+    std::vector<std::string> warnings;
+    const double dx = scene.dx, matched = 0.01*dx;  // far below the 0.8 dx between particles
+    const bool asMade = state.index == 0 && state.value == 0;
+    for (const Gear& gear : scene.gears)
+    {
+        const GearParticles made = gearParticles(gear, dx, gearSurfaceLayers(scene.sph.hOverDx));
+        PointGrid grid(dx);
+        grid.insert(made.x);
+        std::size_t count = 0, unmatched = particles.size(), warm = particles.size();
+        for (std::size_t i = 0; i < particles.size(); ++i)
+        {
+            if (particles.kind[i] != Kind::gear || particles.body[i] != gear.body) continue;
+            ++count;
+            if (unmatched == particles.size() && !grid.anyCloserThan(particles.x0[i], matched)) unmatched = i;
+            if (warm == particles.size() && std::abs(particles.T[i] - gear.temperature) > 1e-6*gear.temperature)
+            {
+                warm = i;
+            }
+        }
+        const std::string key = "gears/" + gear.name;
+        if (count != made.size() || unmatched != particles.size())
+        {
+            std::ostringstream text;
+            text << "gear '" << gear.name << "' in time folder " << timeName << " is not the gear system/gearDict "
+                 << "describes: its " << count << " particles (where they stood at t = 0) are not the "
+                 << made.size() << " particleGen lays of it at dx " << dx << " m and hOverDx " << scene.sph.hOverDx;
+            if (unmatched != particles.size())
+            {
+                text << " (particle " << unmatched << " stood at (" << particles.x0[unmatched][0] << ", "
+                     << particles.x0[unmatched][1] << ") m, where gearDict's gear has none)";
+            }
+            Dictionary::read(run.system("gearDict")).fail(key, text.str(),
+                "run particleGen again after changing a gear's teeth, module, profile, centre, phase or bore "
+                "(or dx, hOverDx) (./Allclean; ./Allrun), or set gearDict back to what it was run with");
+        }
+        if (asMade && warm != particles.size())
+        {
+            std::ostringstream text;
+            text << "gear '" << gear.name << "' starts at temperature " << gear.temperature << " K in "
+                 << "system/gearDict, but not all its particles in time folder " << timeName << " are (particle "
+                 << warm << " is at " << particles.T[warm] << " K): the run starts from the folder's "
+                 << "temperatures (0/T edited, or made for another gearDict); to start from gearDict's, "
+                 << "run particleGen again";
+            warnings.push_back(text.str());
+        }
+    }
+    return warnings;
 }
 
 // The floor's column nearest the tank's middle: its layers lie exactly at

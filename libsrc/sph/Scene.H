@@ -19,6 +19,7 @@ namespace gearSPH
 {
 
 struct ParticleSet;
+struct TimeState;
 
 // The tank's inner box [0, width] x [0, height], open at the top.
 struct Tank
@@ -102,5 +103,16 @@ void checkTankWalls(const Case& run, const Scene& scene, const ParticleSet& part
 // the time folder timeName hold another (beyond the 0.1 % a coarse
 // writePrecision may round it by). Call after checkGearBodies.
 void checkGearDensities(const Scene& scene, const ParticleSet& particles, const std::string& timeName);
+
+// particleGen lays each gear's particles from gearDict at dx, and the
+// solver moves them as they are (x0, where they stood at t = 0): a
+// FatalError at the gear in system/gearDict if they are not what
+// particleGen makes of it now (its teeth, module, profile, centre, phase or
+// bore, or dx or hOverDx, changed since). Returns a warning for each gear
+// whose particles in a folder at step 0, t = 0, are not all at its
+// gearDict temperature (0/T may be edited as an initial condition, so it
+// is no error). Call after checkGearBodies.
+std::vector<std::string> checkGearParticles(const Case& run, const Scene& scene, const ParticleSet& particles,
+                                            const TimeState& state, const std::string& timeName);
 
 }  // namespace gearSPH

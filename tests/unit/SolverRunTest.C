@@ -1329,6 +1329,39 @@ std::string lastGoodStateOf(const fs::path& c, const std::string& log)
 // of dx 4 mm) comes first: the first stop is that catch-up's, and the run
 // from it (startFrom latestTime) stops at its next heat step (index 9).
 // Both states lag in heat: the time state keeps by how much.
+// gearDict's temperature is particleGen's: the run starts from the
+// folder's (0/T an initial condition one may edit), warning at t = 0 where
+// they differ; a restart from a later folder has the run's own.
+TEST(SolverRun, aGearTemperatureChangedSinceParticleGenIsWarnedOfAtTheStart)
+{
+    const fs::path c = gearPair("gearTemperatureChanged");
+    setEntry(c/"system/controlDict", "endTime", "5e-4");
+    setEntry(c/"system/gearDict", "gears/pinion/temperature", "400");
+    const std::string warning = "Warning: gear 'pinion' starts at temperature 400 K in system/gearDict, "
+                                "but not all its particles in time folder 0 are";
+    const Result started = run("gearSPHFoam", c);
+    ASSERT_TRUE(started.ok()) << describe(started);
+    EXPECT_NE(started.log.find(warning), std::string::npos) << started.log;
+    EXPECT_EQ(started.log.find("gear 'wheel' starts at"), std::string::npos) << started.log;
+    TimeState state;
+    const ParticleSet written = readTimeFolder(c/"0.0005", &state);
+    const std::size_t pinion = [&]
+    {
+        for (std::size_t i = 0; i < written.size(); ++i)
+        {
+            if (written.kind[i] == Kind::gear && written.body[i] == 1) return i;
+        }
+        return written.size();
+    }();
+    ASSERT_LT(pinion, written.size());
+    EXPECT_LT(written.T[pinion], 334) << "the folder's 333 K, not gearDict's 400 K";
+
+    setEntry(c/"system/controlDict", "endTime", "1e-3");
+    const Result restarted = run("gearSPHFoam", c);
+    ASSERT_TRUE(restarted.ok()) << describe(restarted);
+    EXPECT_EQ(restarted.log.find("starts at temperature"), std::string::npos) << restarted.log;
+}
+
 TEST(SolverRun, nonFiniteRatesStopTheRunAfterWritingTheLastGoodState)
 {
     const fs::path c = gearPair("nonFinite");

@@ -199,6 +199,11 @@ int main(int argc, char* argv[])
         checkTankWalls(*run, scene, particles, runTime.startDirectory().name);
         checkGearBodies(particles, gearNames(scene.gears), runTime.startDirectory().name + "/bodyId");
         checkGearDensities(scene, particles, runTime.startDirectory().name);
+        for (const std::string& warning : checkGearParticles(*run, scene, particles, state,
+                                                             runTime.startDirectory().name))
+        {
+            std::cout << "\nWarning: " << warning << "\n\n";
+        }
 
         LeapFrog integrator(scene, particles, state);
         std::cout << integrator.c0Reason() << "\n";
