@@ -340,17 +340,34 @@ void checkTankWalls(const Case& run, const Scene& scene, const ParticleSet& part
         ++layers;
     }
     const int expected = wallLayers(scene.sph.hOverDx);
-    if (layers == expected) return;
-    std::ostringstream text;
-    text << "the tank floor in time folder " << timeName << " lies at y = " << column.front() << " ... "
-         << column.back() << " m (" << column.size() << " wall particles in the column at x = "
-         << particles.x[nearest][0] << " m), but hOverDx " << scene.sph.hOverDx << " (system/sphDict) at dx "
-         << dx << " m (system/particleGenDict) means " << expected << " layers at y = "
-         << -wallLayerDepth(0, dx) << " ... " << -wallLayerDepth(expected - 1, dx)
-         << " m: the walls were laid for another hOverDx or dx";
-    Dictionary::read(run.system("sphDict")).fail("hOverDx", text.str(),
-        "run particleGen again after changing hOverDx or dx (./Allclean; ./Allrun), or set them back "
-        "to the values it was run with");
+    if (layers != expected)
+    {
+        std::ostringstream text;
+        text << "the tank floor in time folder " << timeName << " lies at y = " << column.front() << " ... "
+             << column.back() << " m (" << column.size() << " wall particles in the column at x = "
+             << particles.x[nearest][0] << " m), but hOverDx " << scene.sph.hOverDx << " (system/sphDict) at dx "
+             << dx << " m (system/particleGenDict) means " << expected << " layers at y = "
+             << -wallLayerDepth(0, dx) << " ... " << -wallLayerDepth(expected - 1, dx)
+             << " m: the walls were laid for another hOverDx or dx";
+        Dictionary::read(run.system("sphDict")).fail("hOverDx", text.str(),
+            "run particleGen again after changing hOverDx or dx (./Allclean; ./Allrun), or set them back "
+            "to the values it was run with");
+    }
+    // With the layers at dx: particleGen gives the tank's particles the
+    // oil's rho0 dx^2, as the pool's and the jet's, so masses of another
+    // rho0 are another oil's.
+    const double wallMass = scene.oil.rho*dx*dx;
+    if (std::abs(particles.mass[nearest] - wallMass) > 1e-4*wallMass)
+    {
+        std::ostringstream text;
+        text << "the oil's rho is " << scene.oil.rho << " kg/m^3, but the particles in time folder " << timeName
+             << " were made for rho " << particles.mass[nearest]/(dx*dx) << " kg/m^3 (the tank wall particle "
+             << nearest << " has mass " << particles.mass[nearest] << " kg/m = rho dx^2 at dx " << dx
+             << " m): the oil's mass is made by particleGen";
+        throw FatalError(text.str(), scene.oil.densityWhere,
+                         "run particleGen again after changing the oil's density (./Allclean; ./Allrun), or set "
+                         "rho back to what it was run with");
+    }
 }
 
 }  // namespace gearSPH

@@ -93,7 +93,8 @@ inline double soundSpeedHolding(double v, double bound) { return strikeOvershoot
 // solver takes that depth for the walls' (farther out is outside the
 // tank): a FatalError at sphDict's hOverDx if the floor in particles (the
 // time folder timeName) has another number of layers, laid for another
-// hOverDx or dx.
+// hOverDx or dx; and at the oil's rho if the floor's particles do not have
+// its rho0 dx^2, the mass particleGen gives the oil's particles too.
 void checkTankWalls(const Case& run, const Scene& scene, const ParticleSet& particles,
                     const std::string& timeName);
 

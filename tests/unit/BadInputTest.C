@@ -383,6 +383,10 @@ std::vector<BadCase> badCases()
     // ---------------------------------------------------- oilProperties
     {"oilUnknownKey", Base::tank, "gearSPHFoam", add(oil, "viscosity 0.1;"), {}, oil,
      {"unknown keyword 'viscosity'"}},
+    // The oil's mass is made by particleGen: a density changed since.
+    {"oilDensityChangedSinceParticleGen", Base::tank, "gearSPHFoam", add(oil, "rho 900;"), {}, oil,
+     {"the oil's rho is 900 kg/m^3, but the particles in time folder 0 were made for rho 800 kg/m^3",
+      "run particleGen again"}},
     {"oilNegativeDensity", Base::tank, "gearSPHFoam", add(oil, "rho -800;"), {}, oil,
      {"'rho' must be positive", "-800"}},
     {"oilZeroTemperature", Base::tank, "particleGen", set(oil, "T", "0"), {}, oil,
