@@ -2465,6 +2465,33 @@ TEST(SolverRun, aStopWaitsForAStepARestartRepeatsButNotLongerThanTheExactStopWai
     }
 }
 
+// The log says where a step was shortened to land on a write time or on
+// endTime (both were labelled "maxDeltaT limit"); an endTime
+// too far for the time left to fit a long (1e300) says so, not -9e18 s.
+TEST(SolverRun, theLogSaysWhatCappedAStepAndTheTimeLeftOfAnEndlessRun)
+{
+    const fs::path c = hydrostatic("stepCaps");
+    setEntries(controlDict(c), {{"endTime", "0.025"}, {"writeInterval", "0.01"}});
+    const Result r = run("gearSPHFoam", c);
+    ASSERT_TRUE(r.ok()) << describe(r);
+    for (const std::string& at : {"Time = 0.01 ", "Time = 0.02 ", "Time = 0.025 "})
+    {
+        const std::size_t line = r.log.find("\n" + at);
+        ASSERT_NE(line, std::string::npos) << at << r.log;
+        const std::string deltaT = r.log.substr(line, r.log.find("particles", r.log.find("deltaT = ", line)) - line);
+        EXPECT_NE(deltaT.find(at == "Time = 0.025 " ? "(to land on endTime)" : "(to land on a write time)"),
+                  std::string::npos) << deltaT;
+    }
+
+    setEntries(controlDict(c), {{"endTime", "1e300"}, {"writeInterval", "1"}});
+    Process p("gearSPHFoam", {"-case", c.string()}, scratch()/"stepCaps.log");
+    ASSERT_TRUE(p.waitFor([&] { return p.log().find("left)") != std::string::npos; })) << p.log();
+    p.signal(SIGINT);
+    ASSERT_TRUE(test::succeeded(p.wait())) << p.log();
+    EXPECT_NE(p.log().find("%, more than 3 years left)"), std::string::npos) << p.log();
+    EXPECT_EQ(p.log().find("-9223372036854775808"), std::string::npos) << p.log();
+}
+
 // A signal while the fluid settles (before t = 0, possibly long) stops the
 // run there: nothing written, the start folder untouched, a clean exit.
 TEST(SolverRun, aSignalWhileSettlingStopsWithTheStartFolderUntouched)

@@ -61,8 +61,10 @@ std::string duration(double seconds)
 std::string progress(double done, double wall)
 {
     char text[96];
-    std::snprintf(text, sizeof text, "(%.1f %%, about %s left)", 100*done,
-                  duration(done > 0 ? wall*(1 - done)/done : 0).c_str());
+    const double left = done > 0 ? wall*(1 - done)/done : 0;
+    // Past this (endTime 1e300) the seconds would not fit a long.
+    if (!(left < 1e8)) std::snprintf(text, sizeof text, "(%.1f %%, more than 3 years left)", 100*done);
+    else std::snprintf(text, sizeof text, "(%.1f %%, about %s left)", 100*done, duration(left).c_str());
     return text;
 }
 
@@ -404,13 +406,22 @@ int main(int argc, char* argv[])
         while (runTime.running())
         {
             double dt = 0;
+            // What caps the step before the solver's limits: controlDict's
+            // maxDeltaT, or landing on endTime or a write time.
+            const char* cap = "maxDeltaT limit";
             // Every heat update that may meet rates that are not finite is
             // in here: the step's, the catch-up of a write step's and that
             // of the write at a compression stop.
             try
             {
-                const double maxDeltaT = std::min(runTime.maxDeltaT(state.value),
-                                                  functions.maxDeltaT(state.value));
+                const double runCap = runTime.maxDeltaT(state.value), outputCap = functions.maxDeltaT(state.value);
+                const double maxDeltaT = std::min(runCap, outputCap);
+                const ControlDict& control = runTime.control();
+                if (maxDeltaT < (control.adjustTimeStep ? control.maxDeltaT : control.deltaT))
+                {
+                    cap = maxDeltaT == control.endTime - state.value ? "to land on endTime"
+                        : maxDeltaT == runCap ? "to land on a write time" : "to land on an output's write time";
+                }
                 dt = integrator.step(particles, state, maxDeltaT,
                                      runTime.control().adjustTimeStep, runTime.control().deltaT);
                 const StepDiagnostics& limits = integrator.diagnostics();
@@ -487,7 +498,11 @@ int main(int argc, char* argv[])
                 std::printf("Time = %s  %s\n", runTime.timeName(state.value).c_str(),
                             progress(done, wall).c_str());
                 char limit[96];
-                if (runTime.control().adjustTimeStep) std::snprintf(limit, sizeof limit, "%s limit", d.limitingStep);
+                if (runTime.control().adjustTimeStep)
+                {
+                    if (std::string(d.limitingStep) == "maxDeltaT") std::snprintf(limit, sizeof limit, "%s", cap);
+                    else std::snprintf(limit, sizeof limit, "%s limit", d.limitingStep);
+                }
                 else std::snprintf(limit, sizeof limit, "fixed; the %s limit %.4g", d.limitingStep, d.stableDeltaT);
                 std::printf("deltaT = %.4g (%s)  particles %zu (fluid %zu, +%zu -%zu this step)\n",
                     dt, limit, particles.size(), d.fluid, d.insertedThisStep, d.removedThisStep);
