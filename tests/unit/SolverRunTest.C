@@ -1187,6 +1187,7 @@ TEST(SolverRun, aCompressionStopNamesTheParticleAndTheSoundSpeedItNeeds)
     EXPECT_NE(stopped.log.find("in the state written, the most compressed is fluid particle"),
               std::string::npos) << stopped.log;
     EXPECT_NE(stopped.log.find("wall particles; it closes on "), std::string::npos) << stopped.log;
+    EXPECT_EQ(stopped.log.find("first the time step"), std::string::npos) << stopped.log;
     const double needed = soundSpeedAskedFor(stopped, "within maxDensityVariation 0.05 it needs c0 >= ");
     ASSERT_GT(needed, 1.25*20) << stopped.log;
     EXPECT_LT(needed, 1.6*v0/0.05) << stopped.log;
@@ -1195,6 +1196,19 @@ TEST(SolverRun, aCompressionStopNamesTheParticleAndTheSoundSpeedItNeeds)
     EXPECT_TRUE(held.ok()) << "at the c0 it asked for: " << describe(held);
     const Result short_ = oil.run(std::to_string(0.75*needed));
     EXPECT_FALSE(short_.ok()) << "at 0.75 x the c0 it asked for: " << describe(short_);
+}
+
+// A fixed deltaT far past the stable step (adjustTimeStep no) blows the
+// tank's oil apart: the stop blames the step before it asks for a c0.
+TEST(SolverRun, aCompressionStopAfterATooLongFixedStepBlamesTheStep)
+{
+    const fs::path c = hydrostatic("fixedStepBlowUp");
+    setEntries(controlDict(c), {{"adjustTimeStep", "no"}, {"deltaT", "3e-3"}, {"endTime", "0.5"}});
+    const Result stopped = run("gearSPHFoam", c);
+    ASSERT_FALSE(stopped.ok()) << describe(stopped);
+    EXPECT_NE(stopped.log.find("exceeds maxDensityVariation"), std::string::npos) << stopped.log;
+    EXPECT_NE(stopped.log.find("first the time step: the fixed deltaT 0.003 (adjustTimeStep no) was up to "),
+              std::string::npos) << stopped.log;
 }
 
 // The same strike at c0 100 m/s compresses the oil by about 2 %: within

@@ -350,8 +350,21 @@ int main(int argc, char* argv[])
                  << integrator.c0Reason() << ")";
             return text.str();
         };
-        const std::string c0Hint = "give that c0 in system/sphDict (c0, not c0Factor: a restart "
-            "keeps the c0 that c0Factor chose at t = 0) and run again from a write before the stop";
+        // The most a fixed deltaT (adjustTimeStep no) was past the stable
+        // step: a blow-up it causes asks no larger c0.
+        double fixedStepExcess = 0;
+        auto c0Hint = [&]
+        {
+            std::string hint = "give that c0 in system/sphDict (c0, not c0Factor: a restart "
+                "keeps the c0 that c0Factor chose at t = 0) and run again from a write before the stop";
+            if (fixedStepExcess <= 1) return hint;
+            char text[256];
+            std::snprintf(text, sizeof text, "first the time step: the fixed deltaT %.4g (adjustTimeStep no) was "
+                          "up to %.3g times the stable step, which alone can compress the oil: set adjustTimeStep "
+                          "yes or a smaller deltaT in system/controlDict; if it still stops, ",
+                          runTime.control().deltaT, fixedStepExcess);
+            return text + hint;
+        };
         auto mostCompressed = [&]
         {
             return integrator.describeMostCompressed(particles, "maxDensityVariation",
@@ -362,7 +375,7 @@ int main(int argc, char* argv[])
             if (integrator.diagnostics().maxCompression <= scene.sph.maxDensityVariation) return;
             writeState(*run, runTime, particles, state, integrator, StateWrite::stop);
             throw FatalError(compressionPastTheBound("the step to t = " + runTime.timeName(state.value) + " s")
-                + "; in the state written, " + mostCompressed(), {}, c0Hint + "; the state at the stop, written to "
+                + "; in the state written, " + mostCompressed(), {}, c0Hint() + "; the state at the stop, written to "
                 + runTime.timeName(state.value) + " to be looked at, is at or near the bound already: "
                 "remove it, or startFrom latestTime takes it");
         };
@@ -425,6 +438,10 @@ int main(int argc, char* argv[])
                 dt = integrator.step(particles, state, maxDeltaT,
                                      runTime.control().adjustTimeStep, runTime.control().deltaT);
                 const StepDiagnostics& limits = integrator.diagnostics();
+                if (!runTime.control().adjustTimeStep)
+                {
+                    fixedStepExcess = std::max(fixedStepExcess, dt/limits.stableDeltaT);
+                }
                 if (!runTime.control().adjustTimeStep && !fixedStepWarned
                     && dt > limits.stableDeltaT*(1 + 1e-9))
                 {
@@ -479,7 +496,7 @@ int main(int argc, char* argv[])
                     // began compressed past the bound.
                     found += "; and the oil was compressed past the bound: " + compressionPastTheBound("that step");
                     if (wrote) found += "; in the state written, " + mostCompressed();
-                    hint += "; for the compression, " + c0Hint;
+                    hint += "; for the compression, " + c0Hint();
                 }
                 else if (pastTheGuideline())
                 {
