@@ -91,6 +91,49 @@ double Tank::depthBehindWall(const Vector2& x) const
     return wallExit(*this, x, WallSide::none, 0).depth;
 }
 
+namespace
+{
+
+// Fluid that leaves sphDict's domain is removed: a domain that leaves out
+// part of the tank's inside or of the jet's column would remove oil the
+// case is made of, as the run starts.
+void requireOilInsideDomain(const Case& run, const Scene& scene)
+{
+    if (!scene.sph.domainMin) return;
+    auto str = [](double v) { std::ostringstream s; s << v; return s.str(); };
+    const Vector2 lo = *scene.sph.domainMin, hi = *scene.sph.domainMax;
+    std::vector<std::pair<std::string, std::vector<Vector2>>> oil;
+    if (scene.tank)
+    {
+        const double w = scene.tank->width, h = scene.tank->height;
+        oil.push_back({"the tank's inside [0, " + str(w) + "] x [0, " + str(h) + "] m (system/particleGenDict)",
+                       {Vector2(0, 0), Vector2(w, 0), Vector2(0, h), Vector2(w, h)}});
+    }
+    if (scene.jet)
+    {
+        const Jet& jet = *scene.jet;
+        const Vector2 side = 0.5*jet.width*jet.across(), end = jet.inlet + jet.length*jet.direction;
+        oil.push_back({"the jet's column at t = 0 (system/jetDict: inlet, direction, width, length)",
+                       {jet.inlet + side, jet.inlet - side, end + side, end - side}});
+    }
+    for (const auto& [what, corners] : oil)
+    {
+        for (const Vector2& x : corners)
+        {
+            const bool below = (x.array() < lo.array() - 1e-12).any(), above = (x.array() > hi.array() + 1e-12).any();
+            if (!below && !above) continue;
+            Dictionary::read(run.system("sphDict")).fail(below ? "domain/min" : "domain/max",
+                "the domain (" + str(lo[0]) + " " + str(lo[1]) + ") ... (" + str(hi[0]) + " " + str(hi[1])
+                + ") leaves out part of " + what + ", at (" + str(x[0]) + " " + str(x[1]) + "): fluid outside the "
+                "domain is removed, so that oil would be lost as the run starts",
+                "widen the domain to hold the tank's inside and the jet (fluid that leaves it during the run is "
+                "removed and counted)");
+        }
+    }
+}
+
+}  // namespace
+
 Scene Scene::read(const Case& run)
 {
     Scene scene;
@@ -144,6 +187,7 @@ Scene Scene::read(const Case& run)
         scene.jet = readJet(jetDict);
         for (std::string& line : jetDict.defaultsUsed()) scene.defaultsUsed.push_back(std::move(line));
     }
+    requireOilInsideDomain(run, scene);
     return scene;
 }
 

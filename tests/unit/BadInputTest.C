@@ -321,6 +321,12 @@ std::vector<BadCase> badCases()
     {"sphDictInvertedDomain", Base::tank, "gearSPHFoam",
      add(sph, "domain { min (0 0 0); max (-1 1 0); }"), {}, sph,
      {"domain max must lie above and right of min"}},
+    // Fluid outside the domain is removed: one that cuts the tank or the jet.
+    {"sphDictDomainCutsTheTank", Base::tank, "gearSPHFoam",
+     add(sph, "domain { min (-0.01 -0.01 0); max (0.1 0.3 0); }"), {}, sph,
+     {"leaves out part of the tank's inside [0, 0.2] x [0, 0.15] m", "at (0.2 0)", "widen the domain"}},
+    {"sphDictDomainBelowTheJet", Base::gearsAndJet, "gearSPHFoam", set(sph, "domain/max", "(0.81 0.5 0)"), {},
+     sph, {"leaves out part of the jet's column at t = 0 (system/jetDict", "at (0.4475 0.53)"}},
     {"sphDictBadPeriodicAxis", Base::tank, "gearSPHFoam",
      add(sph, "domain { min (0 0 0); max (1 1 0); periodic (z); }"), {}, sph,
      {"periodic directions are x and y", "'z'"}},
