@@ -369,6 +369,15 @@ int main(int argc, char* argv[])
                               + std::to_string(jet->inletRows) + " rows)",
                               "make length at least inletRows x dx = " + str(jet->inletRows*dx) + " m");
             }
+            // As a tooth, a column needs a few particles across to be one
+            // in the kernel's eyes.
+            if (jet->width/dx < 3)
+            {
+                jetDict->fail("width", "the jet is " + str(jet->width/dx, 3) + " particles wide (width "
+                              + str(jet->width) + " m at dx = " + str(dx) + " m), at least 3 are needed",
+                              "make width at least 3 dx = " + str(3*dx) + " m, or dx at most " + str(jet->width/3, 3)
+                              + " m in system/particleGenDict");
+            }
         }
 
         refuseMoreParticlesThanMemory(layout, layers, gears, jet, genDict);
@@ -829,6 +838,15 @@ int main(int argc, char* argv[])
                       << jet->length << " m = " << jetRowParticles(*jet, dx) << " x "
                       << jetColumnRows(*jet, dx) << " particles, " << jet->speed << " m/s, "
                       << jet->temperature << " K, inlet zone " << jet->inletRows << " rows\n";
+            // Whole particles across: the flow is the laid width's.
+            const double laid = jetRowParticles(*jet, dx)*dx;
+            if (std::abs(laid - jet->width) > 0.01*jet->width)
+            {
+                const double change = 100*(laid/jet->width - 1);
+                std::cout << "    laid " << laid << " m wide (whole particles across): the jet's flow is "
+                          << (change > 0 ? "+" : "") << str(change, 2) << " % against width " << jet->width
+                          << " m's\n";
+            }
         }
 
         std::cout << "\nParticles\n";
