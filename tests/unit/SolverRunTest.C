@@ -2488,7 +2488,7 @@ TEST(SolverRun, theLogSaysWhatCappedAStepAndTheTimeLeftOfAnEndlessRun)
     setEntries(controlDict(c), {{"endTime", "0.025"}, {"writeInterval", "0.01"}});
     const Result r = run("gearSPHFoam", c);
     ASSERT_TRUE(r.ok()) << describe(r);
-    for (const std::string& at : {"Time = 0.01 ", "Time = 0.02 ", "Time = 0.025 "})
+    for (const std::string at : {"Time = 0.01 ", "Time = 0.02 ", "Time = 0.025 "})
     {
         const std::size_t line = r.log.find("\n" + at);
         ASSERT_NE(line, std::string::npos) << at << r.log;
