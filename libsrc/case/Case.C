@@ -74,6 +74,15 @@ std::string bareName(std::string name)
 
 }  // namespace
 
+std::string singleDashed(std::string message)
+{
+    for (std::size_t at = message.find("'--"); at != std::string::npos; at = message.find("'--", at))
+    {
+        message.erase(at + 1, 1);
+    }
+    return message;
+}
+
 void setFoamCase(const std::filesystem::path& dir)
 {
     std::error_code ec;
@@ -157,13 +166,8 @@ std::optional<Case> Case::fromCommandLine(int argc, char* argv[],
     }
     catch (const po::error& e)
     {
-        // Options are written -case, as OpenFOAM's, not boost's --case.
-        std::string what = e.what();
-        for (std::size_t at = what.find("'--"); at != std::string::npos; at = what.find("'--", at))
-        {
-            what.erase(at + 1, 1);
-        }
-        throw FatalError(std::string("bad command line for ") + info.name + ": " + what, {}, hint);
+        throw FatalError(std::string("bad command line for ") + info.name + ": " + singleDashed(e.what()), {},
+                         hint);
     }
 
     Case run(vm.count("case") ? vm["case"].as<std::string>() : std::string("."));

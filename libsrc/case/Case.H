@@ -28,6 +28,10 @@ struct ApplicationInfo
 // #include "$FOAM_CASE/..." and "<case>/...": the folder made absolute.
 void setFoamCase(const std::filesystem::path& dir);
 
+// A boost::program_options message with its options as OpenFOAM writes
+// them: '--case' -> '-case'.
+std::string singleDashed(std::string message);
+
 class Case
 {
 public:

@@ -49,9 +49,13 @@ WriteSchedule readWriteSchedule(const Dictionary& dict, std::optional<double> de
 {
     // In the order of the C++ enum, so that the index of a word is its value.
     const std::vector<std::string> writeControls{"timeStep", "runTime", "adjustableRunTime"};
+    // ESI OpenFOAM also takes "adjustable" for adjustableRunTime.
+    std::vector<std::string> accepted = writeControls;
+    accepted.push_back("adjustable");
+    std::string control = dict.getWordOrDefault("writeControl", accepted, "timeStep");
+    if (control == "adjustable") control = "adjustableRunTime";
     WriteSchedule s;
-    s.control = toEnum<WriteControl>(dict.getWordOrDefault("writeControl", writeControls, "timeStep"),
-                                     writeControls);
+    s.control = toEnum<WriteControl>(control, writeControls);
     const bool defaulted = defaultInterval && s.control == WriteControl::timeStep
                            && !dict.found("writeInterval");
     s.interval = defaulted ? *defaultInterval : dict.getPositive("writeInterval");

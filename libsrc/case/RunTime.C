@@ -316,13 +316,14 @@ void RunTime::distinctName(double t)
         return name == lastName_ || !(std::abs(std::strtod(name.c_str(), nullptr) - t) < 0.1*spacing);
     };
     const int before = control_.timePrecision;
+    const std::string wouldBe = timeName(t);
     while (control_.timePrecision < 17 && unclear()) ++control_.timePrecision;
     if (control_.timePrecision != before)
     {
-        log_ << "Warning: at timePrecision " << before << " the folder name of time " << str(t)
-             << " would not tell it from time " << str(lastValue_) << " (" << lastName_
-             << "); raised timePrecision to " << control_.timePrecision
-             << " for this run (raise it in system/controlDict)\n";
+        log_ << "Warning: at timePrecision " << before << " time " << str(t) << " would be written '" << wouldBe
+             << "', which does not tell it from time " << str(lastValue_) << " ('" << lastName_
+             << "') to a tenth of the " << str(spacing) << " s between them; raised timePrecision to "
+             << control_.timePrecision << " for this run (raise it in system/controlDict)\n";
     }
     lastName_ = timeName(t);
     lastValue_ = t;
@@ -416,7 +417,7 @@ void RunTime::reread(double t)
     catch (const FatalError& error)
     {
         log_ << "Warning: " << controlDict_.string() << " was modified but cannot be read; "
-             << "keeping the previous settings:\n" << error.report() << "\n";
+             << "keeping the previous settings:\n" << error.reportAs("--> the edit is not taken") << "\n";
     }
 }
 

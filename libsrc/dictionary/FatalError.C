@@ -25,10 +25,10 @@ std::string printable(std::string text)
 // The format of style.md: where, the line as written, carets under the
 // offending text, then what went wrong and what to do.
 std::string formatReport(const std::string& message, const SourceLocation& where,
-                         const std::string& hint)
+                         const std::string& hint, const std::string& heading = "--> gearSPH FATAL ERROR")
 {
     std::ostringstream os;
-    os << "--> gearSPH FATAL ERROR";
+    os << heading;
     if (!where.file.empty() || where.line > 0)
     {
         os << " in " << (where.file.empty() ? "<input>" : where.file);
@@ -77,6 +77,11 @@ FatalError::FatalError(const std::string& message, SourceLocation where,
 std::string FatalError::report() const
 {
     return what();
+}
+
+std::string FatalError::reportAs(const std::string& heading) const
+{
+    return formatReport(message_, where_, hint_, heading);
 }
 
 int runGuarded(const std::function<int()>& body)

@@ -38,6 +38,9 @@ public:
     //           ^^^^^^
     //       unknown keyword 'modlue' in gears/pinion; did you mean 'module'?
     std::string report() const;
+    // The same under another first line's heading, for an error that does
+    // not stop the application (a run-time edit not taken).
+    std::string reportAs(const std::string& heading) const;
 
 private:
     std::string message_;

@@ -41,6 +41,10 @@ const int maxNesting = 256;
 // N{v} beyond this is a typo, not a list anyone means to write by hand.
 const unsigned long maxUniformListSize = 10000000;
 
+// The directives read, each at the start of a statement.
+const std::vector<std::string> knownDirectives{
+    "#include", "#includeEtc", "#includeIfPresent", "#includeEtcIfPresent", "#remove"};
+
 bool isUnsigned(const std::string& w)
 {
     if (w.empty()) return false;
@@ -451,8 +455,13 @@ Item Parser::parseItem(Body& body, Scope& scope, const Token& t, const std::stri
     }
     if (t.text[0] == '#')
     {
-        tokens.fail(t, "directive '" + t.text + "' must start a statement",
-                    "put it on its own line, outside any value");
+        if (std::find(knownDirectives.begin(), knownDirectives.end(), t.text) != knownDirectives.end())
+        {
+            tokens.fail(t, "directive '" + t.text + "' must start a statement",
+                        "put it on its own line, outside any value");
+        }
+        tokens.fail(t, "'" + t.text + "' in the value of '" + key + "' is not read here: no directive is "
+                    "(OpenFOAM's #calc, #eval and #codeStream are not supported)", "write the value out");
     }
     if (t.text[0] == '$')
     {
@@ -629,9 +638,7 @@ void Parser::skipBlock(Body& body, const Token& open, const std::string& key)
 
 void Parser::parseDirective(Body& body, Scope& scope, const Token& d)
 {
-    static const std::vector<std::string> known{
-        "#include", "#includeEtc", "#includeIfPresent", "#includeEtcIfPresent",
-        "#remove"};
+    const std::vector<std::string>& known = knownDirectives;
     Tokenizer& tokens = body.tokens;
     if (d.text == "#remove")
     {
@@ -671,22 +678,31 @@ std::optional<std::string> expandedFileName(Tokenizer& tokens, const Token& name
 {
     const std::string& text = name.text;
     bool unset = false;
-    auto variable = [&](const std::string& var) -> std::string
+    // written: $VAR or ${VAR} as written (an entry, else the environment);
+    // false for what a leading tag or ~ stands for (the environment's only,
+    // as OpenFOAM's).
+    auto variable = [&](const std::string& var, bool written) -> std::string
     {
-        if (const std::optional<std::string> entry = entryValue(var)) return *entry;
+        if (written)
+        {
+            if (const std::optional<std::string> entry = entryValue(var)) return *entry;
+        }
         if (var == "GEARSPH_ETC") return etcDirectory().string();
         const char* value = std::getenv(var.c_str());
         if (value != nullptr && *value != '\0') return value;
         if (!optional)
         {
-            tokens.fail(name, "$" + var + " in '" + text + "' is neither an entry above it nor a set "
-                        "(non-empty) environment variable",
+            const std::string what = written ? "$" + var + " in '" + text + "' is neither an entry above it nor a "
+                                               "set (non-empty) environment variable"
+                                             : "$" + var + " (for '" + text + "') is not set (or empty)";
+            tokens.fail(name, what,
                         var == "FOAM_CASE"
                             ? "the applications set it to their case folder (-case); a script"
                               " reading the file alone must export FOAM_CASE=DIR"
-                            : "an #include's file name takes the entries written before it, here"
-                              " or in an enclosing dictionary, then the environment: define "
-                              + var + " above the #include, export it, or write the path out");
+                            : written ? "an #include's file name takes the entries written before it, here"
+                                        " or in an enclosing dictionary, then the environment: define "
+                                        + var + " above the #include, export it, or write the path out"
+                                      : "export " + var + "=... first, or write the path out");
         }
         unset = true;
         return "";
@@ -704,12 +720,12 @@ std::optional<std::string> expandedFileName(Tokenizer& tokens, const Token& name
     for (const auto& [tag, folder] : caseTags)
     {
         if (!startsWith(tag)) continue;
-        expanded = variable("FOAM_CASE") + folder;
+        expanded = variable("FOAM_CASE", false) + folder;
         i = tag.size();
     }
     if (text == "~" || startsWith("~/"))
     {
-        expanded = variable("HOME");
+        expanded = variable("HOME", false);
         i = 1;
     }
     while (i < text.size())
@@ -739,7 +755,7 @@ std::optional<std::string> expandedFileName(Tokenizer& tokens, const Token& name
         }
         if (var.empty()) tokens.fail(name, "'$' in '" + text + "' names no variable",
                                      "write $NAME or ${NAME}");
-        expanded += variable(var);
+        expanded += variable(var, true);
         i = end;
     }
     if (unset) return std::nullopt;
@@ -1014,7 +1030,13 @@ std::optional<std::string> Parser::visibleValue(Body& body, const Scope& scope, 
                 body.tokens.fail(at, "$" + name + " in '" + at.text + "' is the dictionary '"
                                  + joinPath(path) + "', not a value", "a file name takes a value's text");
             }
-            return nodeAt(path).data();
+            const std::string value = nodeAt(path).data();
+            if (value.empty())
+            {
+                body.tokens.fail(at, "$" + name + " in '" + at.text + "' is the empty entry '" + joinPath(path) + "'",
+                                 "give it the folder it stands for");
+            }
+            return value;
         }
         if (s.empty()) return std::nullopt;
     }

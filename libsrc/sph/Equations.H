@@ -2,9 +2,9 @@
 // The equations of model.md, each a small named function of one pair.
 // Notation: a is the particle updated, b its neighbour, r = x_a - x_b,
 // F = (1/r) dW/dr so that grad_a W_ab = r F; invR2Eta2 = 1/(r^2 + eta^2),
-// eta^2 = 0.01 h^2, computed once per pair, for the terms that would be
-// singular at r = 0 without it (density diffusion keeps it, as in the
-// delta-SPH literature whose delta it takes).
+// eta^2 = 0.01 h^2, computed once per pair: artificial viscosity would be
+// singular at r = 0 without it; density diffusion keeps it as the delta-SPH
+// literature writes it, whose delta it takes.
 
 #include <Eigen/Core>
 
@@ -98,7 +98,8 @@ inline Vector2 pressureAcceleration(double mb, double pOverRho2A, double pOverRh
     return -mb*(pOverRho2A + pOverRho2B)*F*r;
 }
 
-// Morris et al. (1997) laminar viscosity in the form of model.md §2:
+// Morris et al. (1997) laminar viscosity, model.md §2's form without its
+// eta^2 (README, "Viscosity"):
 //   4 m_b (mu_a + mu_b)/(rho_a + rho_b)^2 (r . grad W)/r^2 v_ab
 // with (r . grad W)/r^2 = F, finite at r = 0, as in conduction below: the
 // usual eta^2 = 0.01 h^2 in the denominator made the Laplacian's lattice

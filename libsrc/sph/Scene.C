@@ -94,9 +94,9 @@ double Tank::depthBehindWall(const Vector2& x) const
 namespace
 {
 
-// Fluid that leaves sphDict's domain is removed: a domain that leaves out
-// part of the tank's inside or of the jet's column would remove oil the
-// case is made of, as the run starts.
+// Fluid that leaves sphDict's domain across a side that is not periodic is
+// removed: a domain that leaves out part of the tank's inside or of the
+// jet's column would remove oil the case is made of.
 void requireOilInsideDomain(const Case& run, const Scene& scene)
 {
     if (!scene.sph.domainMin) return;
@@ -120,12 +120,19 @@ void requireOilInsideDomain(const Case& run, const Scene& scene)
     {
         for (const Vector2& x : corners)
         {
-            const bool below = (x.array() < lo.array() - 1e-12).any(), above = (x.array() > hi.array() + 1e-12).any();
+            bool below = false, above = false;
+            for (int d = 0; d < 2; ++d)
+            {
+                if (scene.sph.periodicity.periodic[d]) continue;  // wrapped, not removed
+                below = below || x[d] < lo[d] - 1e-12;
+                above = above || x[d] > hi[d] + 1e-12;
+            }
             if (!below && !above) continue;
             Dictionary::read(run.system("sphDict")).fail(below ? "domain/min" : "domain/max",
                 "the domain (" + str(lo[0]) + " " + str(lo[1]) + ") ... (" + str(hi[0]) + " " + str(hi[1])
                 + ") leaves out part of " + what + ", at (" + str(x[0]) + " " + str(x[1]) + "): fluid outside the "
-                "domain is removed, so that oil would be lost as the run starts",
+                "domain (in a direction that is not periodic) is removed, so the oil there, or splashing there, "
+                "would be lost",
                 "widen the domain to hold the tank's inside and the jet (fluid that leaves it during the run is "
                 "removed and counted)");
         }
@@ -302,7 +309,9 @@ std::vector<std::string> checkGearParticles(const Case& run, const Scene& scene,
                                             const TimeState& state, const std::string& timeName)
 {
     std::vector<std::string> warnings;
-    const double dx = scene.dx, matched = 0.01*dx;  // far below the 0.8 dx between particles
+    // Far below the 0.8 dx between particles, far above what a coarse
+    // writePrecision rounds x0 by.
+    const double dx = scene.dx, matched = 0.1*dx;
     const bool asMade = state.index == 0 && state.value == 0;
     for (const Gear& gear : scene.gears)
     {
@@ -315,7 +324,7 @@ std::vector<std::string> checkGearParticles(const Case& run, const Scene& scene,
             if (particles.kind[i] != Kind::gear || particles.body[i] != gear.body) continue;
             ++count;
             if (unmatched == particles.size() && !grid.anyCloserThan(particles.x0[i], matched)) unmatched = i;
-            if (warm == particles.size() && std::abs(particles.T[i] - gear.temperature) > 1e-6*gear.temperature)
+            if (warm == particles.size() && std::abs(particles.T[i] - gear.temperature) > 1e-4*gear.temperature)
             {
                 warm = i;
             }
@@ -334,7 +343,9 @@ std::vector<std::string> checkGearParticles(const Case& run, const Scene& scene,
             }
             Dictionary::read(run.system("gearDict")).fail(key, text.str(),
                 "run particleGen again after changing a gear's teeth, module, profile, centre, phase or bore "
-                "(or dx, hOverDx) (./Allclean; ./Allrun), or set gearDict back to what it was run with");
+                "(for a gear placed by meshWith, its partner's or its centreDistance and lineOfCentres too), "
+                "dx or hOverDx, or after updating gearSPH (./Allclean; ./Allrun); or set them back to what "
+                "particleGen was run with");
         }
         if (asMade && warm != particles.size())
         {
@@ -401,7 +412,7 @@ void checkTankWalls(const Case& run, const Scene& scene, const ParticleSet& part
     // oil's rho0 dx^2, as the pool's and the jet's, so masses of another
     // rho0 are another oil's.
     const double wallMass = scene.oil.rho*dx*dx;
-    if (std::abs(particles.mass[nearest] - wallMass) > 1e-4*wallMass)
+    if (std::abs(particles.mass[nearest] - wallMass) > 1e-3*wallMass)  // as the gears' density check
     {
         std::ostringstream text;
         text << "the oil's rho is " << scene.oil.rho << " kg/m^3, but the particles in time folder " << timeName

@@ -495,8 +495,8 @@ std::vector<BadCase> badCases()
 
     // ---------------------------------------------------- jetDict
     {"jetDictNarrowerThanThreeParticles", Base::gearsAndJet, "particleGen", set(jet, "width", "0.006"), {}, jet,
-     {"the jet is 1.5 particles wide (width 0.006 m at dx = 0.004 m), at least 3 are needed",
-      "make width at least 3 dx = 0.012 m"}},
+     {"the jet is laid 2 particles wide (width 0.006 m at dx = 0.004 m), at least 3 are needed",
+      "make width at least 2.5 dx = 0.01 m"}},
     {"jetDictZeroWidth", Base::gearsAndJet, "particleGen", set(jet, "width", "0"), {}, jet,
      {"'width' must be positive"}},
     {"jetDictZeroDirection", Base::gearsAndJet, "particleGen", set(jet, "direction", "(0 0 0)"),

@@ -115,7 +115,7 @@ TEST(ControlDict, listsTheValidValuesOfEachEnumeration)
     const std::vector<std::pair<std::string, std::vector<std::string>>> enums{
         {"startFrom", {"startTime", "firstTime", "latestTime"}},
         {"stopAt", {"endTime", "writeNow", "nextWrite", "noWriteNow"}},
-        {"writeControl", {"timeStep", "runTime", "adjustableRunTime"}},
+        {"writeControl", {"timeStep", "runTime", "adjustableRunTime", "adjustable"}},
         {"writeFormat", {"ascii", "binary"}},
         {"timeFormat", {"general", "fixed", "scientific"}},
     };
@@ -195,7 +195,14 @@ TEST(ControlDict, rejectsAFractionalStepCountWithWriteControlTimeStep)
     }
 }
 
-TEST(ControlDict, aStepIntervalLongerThanAnyRunNeverFalls)
+TEST(ControlDict, takesEsiOpenFoamsAdjustableForAdjustableRunTime)
+{
+    TempCase c;
+    c.controlDict("endTime 1.4;\ndeltaT 1e-5;\nwriteControl adjustable;\nwriteInterval 0.05;\n");
+    EXPECT_EQ(ControlDict::read(c.dir).writeControl, WriteControl::adjustableRunTime);
+}
+
+TEST(ControlDict, aStepCountBeyondWhatALongHoldsNeverEndsAStepInterval)
 {
     // "Write only at the end" written as a huge count: lround would make it 1.
     for (const double steps : {1e19, 1e30, 1e300})

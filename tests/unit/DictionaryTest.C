@@ -335,6 +335,21 @@ TEST(Dictionary, includeExpandsEntriesReadBeforeItThenTheEnvironmentAsOpenFoamDo
     const FatalError e = parseError("sharedDir { a 1; }\n#include \"$sharedDir/gear\"\n");
     EXPECT_EQ(e.message(), "$sharedDir in '$sharedDir/gear' is the dictionary 'sharedDir', not a value");
     EXPECT_EQ(e.where().line, 2);
+    EXPECT_EQ(parseError("sharedDir \"\";\n#include \"$sharedDir/gear\"\n").message(),
+              "$sharedDir in '$sharedDir/gear' is the empty entry 'sharedDir'");
+    // A leading tag or ~ is the environment's alone, as OpenFOAM's.
+    const ScopedEnv foamCase("FOAM_CASE", (tmp.dir/"system/env").string());
+    tmp.write("system/env/constant/gear", "teeth 19;\n");
+    EXPECT_EQ(Dictionary::read(tmp.write("system/gearDict", "FOAM_CASE \"shared files\";\n"
+                                         "#include \"<constant>/gear\"\n")).get<int>("teeth"), 19);
+}
+
+TEST(Dictionary, aDirectiveInAValueIsRefusedSayingWhich)
+{
+    EXPECT_EQ(parseError("maxCo #calc \"0.2*2\";\n").message(),
+              "'#calc' in the value of 'maxCo' is not read here: no directive is (OpenFOAM's #calc, #eval and "
+              "#codeStream are not supported)");
+    EXPECT_EQ(parseError("a #include \"b\";\n").message(), "directive '#include' must start a statement");
 }
 
 TEST(Dictionary, includeFindsTheEtcFolderByGearsphEtcOrEtcTagSetOrNot)
@@ -362,8 +377,7 @@ TEST(Dictionary, reportsAnUnsetVariableInAnIncludeAtItsName)
     EXPECT_EQ(e.where().column, 10);
     const ScopedEnv foamCase("FOAM_CASE", nullptr);
     e = parseError("#include \"<constant>/x\"\n");
-    EXPECT_EQ(e.message(), "$FOAM_CASE in '<constant>/x' is neither an entry above it nor a set "
-                           "(non-empty) environment variable");
+    EXPECT_EQ(e.message(), "$FOAM_CASE (for '<constant>/x') is not set (or empty)");
     EXPECT_TRUE(contains(e.hint(), "-case")) << e.hint();
     EXPECT_EQ(parseError("#include \"${FOAM_CASE/x\"\n").message(),
               "'${' in '${FOAM_CASE/x' is never closed");

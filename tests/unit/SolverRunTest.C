@@ -40,6 +40,7 @@
 #include <iterator>
 #include <map>
 #include <new>
+#include <optional>
 #include <random>
 #include <regex>
 #include <sstream>
@@ -642,10 +643,11 @@ namespace
 {
 
 // The first particle of a kind (particles.size() if none).
-std::size_t firstOfKind(const ParticleSet& particles, Kind kind)
+// The first particle of kind (of body, where given); particles.size() if none.
+std::size_t firstOfKind(const ParticleSet& particles, Kind kind, std::optional<int> body = std::nullopt)
 {
     std::size_t i = 0;
-    while (i < particles.size() && particles.kind[i] != kind) ++i;
+    while (i < particles.size() && (particles.kind[i] != kind || (body && particles.body[i] != *body))) ++i;
     return i;
 }
 
@@ -1336,13 +1338,6 @@ std::string lastGoodStateOf(const fs::path& c, const std::string& log)
     return name;
 }
 
-// A gear particle far too hot for heat to advance: the run stops, naming
-// the particle, its position and the time, after writing the state it
-// stopped in, whose fields are finite. Heat is advanced every tenth step
-// and at writes, and the first write (5e-4 s, step 5 at the acoustic step
-// of dx 4 mm) comes first: the first stop is that catch-up's, and the run
-// from it (startFrom latestTime) stops at its next heat step (index 9).
-// Both states lag in heat: the time state keeps by how much.
 // gearDict's temperature is particleGen's: the run starts from the
 // folder's (0/T an initial condition one may edit), warning at t = 0 where
 // they differ; a restart from a later folder has the run's own.
@@ -1359,14 +1354,7 @@ TEST(SolverRun, aGearTemperatureChangedSinceParticleGenIsWarnedOfAtTheStart)
     EXPECT_EQ(started.log.find("gear 'wheel' starts at"), std::string::npos) << started.log;
     TimeState state;
     const ParticleSet written = readTimeFolder(c/"0.0005", &state);
-    const std::size_t pinion = [&]
-    {
-        for (std::size_t i = 0; i < written.size(); ++i)
-        {
-            if (written.kind[i] == Kind::gear && written.body[i] == 1) return i;
-        }
-        return written.size();
-    }();
+    const std::size_t pinion = firstOfKind(written, Kind::gear, 1);
     ASSERT_LT(pinion, written.size());
     EXPECT_LT(written.T[pinion], 334) << "the folder's 333 K, not gearDict's 400 K";
 
@@ -1376,6 +1364,13 @@ TEST(SolverRun, aGearTemperatureChangedSinceParticleGenIsWarnedOfAtTheStart)
     EXPECT_EQ(restarted.log.find("starts at temperature"), std::string::npos) << restarted.log;
 }
 
+// A gear particle far too hot for heat to advance: the run stops, naming
+// the particle, its position and the time, after writing the state it
+// stopped in, whose fields are finite. Heat is advanced every tenth step
+// and at writes, and the first write (5e-4 s, step 5 at the acoustic step
+// of dx 4 mm) comes first: the first stop is that catch-up's, and the run
+// from it (startFrom latestTime) stops at its next heat step (index 9).
+// Both states lag in heat: the time state keeps by how much.
 TEST(SolverRun, nonFiniteRatesStopTheRunAfterWritingTheLastGoodState)
 {
     const fs::path c = gearPair("nonFinite");
@@ -2290,6 +2285,9 @@ TEST(SolverRun, timesNeverShareAFolderName)
         EXPECT_NEAR(stateOf(times[i].path).value, 0.004*i, 1e-12) << times[i].name;
     }
     EXPECT_NE(r.log.find("raised timePrecision"), std::string::npos) << r.log;
+    EXPECT_NE(r.log.find("Warning: at timePrecision 1 time 0.012 would be written '0.01', which does not "
+                         "tell it from time 0.008 ('0.008') to a tenth of the 0.004 s between them"),
+              std::string::npos) << r.log;
 }
 
 TEST(SolverRun, stopAtWriteNowEditedAtRunTimeWritesAndStops)
@@ -2479,6 +2477,26 @@ TEST(SolverRun, aStopWaitsForAStepARestartRepeatsButNotLongerThanTheExactStopWai
     }
 }
 
+// The domain must hold the tank's inside across its sides that are not
+// periodic: fluid leaves there; across a periodic side it wraps.
+TEST(SolverRun, theDomainMayCutTheTankOnlyAcrossAPeriodicSide)
+{
+    const fs::path c = hydrostatic("periodicDomain");
+    test::writeFile(c/"system/sphDict", test::readFile(c/"system/sphDict")
+                    + "\ndomain { min (0.05 -0.01 0); max (0.15 0.3 0); periodic (x); }\n");
+    EXPECT_NO_THROW(Scene::read(Case(c)));
+    setEntry(c/"system/sphDict", "domain/periodic", "(y)");
+    try
+    {
+        Scene::read(Case(c));
+        ADD_FAILURE() << "a domain cutting the tank across a side that is not periodic was taken";
+    }
+    catch (const FatalError& e)
+    {
+        EXPECT_NE(e.message().find("leaves out part of the tank's inside"), std::string::npos) << e.report();
+    }
+}
+
 // The log says where a step was shortened to land on a write time or on
 // endTime (both were labelled "maxDeltaT limit"); an endTime
 // too far for the time left to fit a long (1e300) says so, not -9e18 s.
@@ -2504,6 +2522,28 @@ TEST(SolverRun, theLogSaysWhatCappedAStepAndTheTimeLeftOfAnEndlessRun)
     ASSERT_TRUE(test::succeeded(p.wait())) << p.log();
     EXPECT_NE(p.log().find("%, more than 3 years left)"), std::string::npos) << p.log();
     EXPECT_EQ(p.log().find("-9223372036854775808"), std::string::npos) << p.log();
+}
+
+// A controlDict edited during the run into one that does not read keeps
+// the settings the run has, saying why, as a warning, not a FATAL ERROR.
+TEST(SolverRun, aControlDictEditThatDoesNotReadIsNotTakenAndSaysWhy)
+{
+    const fs::path c = hydrostatic("badEdit");
+    setEntry(controlDict(c), "endTime", "10");
+    const Case run(c);
+    std::ostringstream log;
+    RunTime runTime(run, ControlDict::read(c), false, log);
+    const std::string text = test::readFile(controlDict(c));
+    const std::size_t at = text.find("endTime");
+    ASSERT_NE(at, std::string::npos);
+    test::writeFile(controlDict(c), text.substr(0, at) + "endTim 2;\n" + text.substr(text.find('\n', at) + 1));
+    double t = 0.001;
+    runTime.stepDone(t, 1, false);
+    EXPECT_TRUE(runTime.running()) << log.str();
+    EXPECT_EQ(runTime.control().endTime, 10);
+    EXPECT_NE(log.str().find("was modified but cannot be read; keeping the previous settings:\n"
+                             "--> the edit is not taken in "), std::string::npos) << log.str();
+    EXPECT_EQ(log.str().find("FATAL"), std::string::npos) << log.str();
 }
 
 // A signal while the fluid settles (before t = 0, possibly long) stops the

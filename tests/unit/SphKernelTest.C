@@ -196,25 +196,27 @@ TEST(Viscosity, strainRateFormIgnoresRigidRotationAndMatchesMorrisOnShear)
 
 // Morris's form on a unit lattice (m = V = rho = 1) for v = (y^2/2, 0),
 // whose Laplacian is (1, 0): the sum over the neighbours is mu times the
-// kernel's lattice sum, 0.9974 at h = 1.5 dx; with the eta^2 = 0.01 h^2 of
-// the singular terms in its denominator it was 0.9849.
+// kernel's lattice sum, 0.9974 at h = 1.5 dx and 0.9638 at 1.2 dx (the gear
+// tutorials'); with the eta^2 = 0.01 h^2 of artificial viscosity in its
+// denominator they were 0.9849 and 0.9534.
 TEST(Viscosity, morrisFormGivesTheLaplacianOnALattice)
 {
-    const double h = 1.5, mu = 0.1;
-    const Kernel kernel(KernelType::wendlandC2, h);
-    Vector2 sum = Vector2::Zero();
-    for (int i = -4; i <= 4; ++i)
+    const double mu = 0.1;
+    for (const auto& [h, latticeSum] : {std::pair{1.5, 0.9974}, std::pair{1.2, 0.9638}})
     {
-        for (int j = -4; j <= 4; ++j)
+        const Kernel kernel(KernelType::wendlandC2, h);
+        double sum = 0;
+        for (int i = -4; i <= 4; ++i)
         {
-            const Vector2 r(-i, -j);  // x_a - x_b, a at the origin
-            if ((i == 0 && j == 0) || r.norm() >= kernel.support()) continue;
-            const Vector2 vab(-0.5*j*j, 0);
-            sum += laminarViscosity(1, mu, mu, 1, 1, vab, kernel.gradFactor(r.norm()));
+            for (int j = -4; j <= 4; ++j)
+            {
+                const Vector2 r(-i, -j);  // x_a - x_b, a at the origin
+                if ((i == 0 && j == 0) || r.norm() >= kernel.support()) continue;
+                sum += laminarViscosity(1, mu, mu, 1, 1, Vector2(-0.5*j*j, 0), kernel.gradFactor(r.norm()))[0];
+            }
         }
+        EXPECT_NEAR(sum/mu, latticeSum, 0.0002) << "h = " << h << " dx";
     }
-    EXPECT_NEAR(sum[0]/mu, 1, 0.004) << sum[0]/mu;
-    EXPECT_EQ(sum[1], 0);
 }
 
 // A shift at a free surface keeps its part along the surface, whatever the

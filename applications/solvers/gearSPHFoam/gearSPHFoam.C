@@ -62,7 +62,8 @@ std::string progress(double done, double wall)
 {
     char text[96];
     const double left = done > 0 ? wall*(1 - done)/done : 0;
-    // Past this (endTime 1e300) the seconds would not fit a long.
+    // An estimate past about three years says no more (and at endTime 1e300
+    // its seconds would not fit the long duration rounds to).
     if (!(left < 1e8)) std::snprintf(text, sizeof text, "(%.1f %%, more than 3 years left)", 100*done);
     else std::snprintf(text, sizeof text, "(%.1f %%, about %s left)", 100*done, duration(left).c_str());
     return text;
@@ -353,17 +354,23 @@ int main(int argc, char* argv[])
         // The most a fixed deltaT (adjustTimeStep no) was past the stable
         // step: a blow-up it causes asks no larger c0.
         double fixedStepExcess = 0;
-        auto c0Hint = [&]
+        constexpr double pastStable = 1 + 1e-9;  // the fixed step's warning's threshold too
+        auto fixedStepBlame = [&]() -> std::string
         {
-            std::string hint = "give that c0 in system/sphDict (c0, not c0Factor: a restart "
-                "keeps the c0 that c0Factor chose at t = 0) and run again from a write before the stop";
-            if (fixedStepExcess <= 1) return hint;
+            if (fixedStepExcess <= pastStable) return "";
             char text[256];
             std::snprintf(text, sizeof text, "first the time step: the fixed deltaT %.4g (adjustTimeStep no) was "
-                          "up to %.3g times the stable step, which alone can compress the oil: set adjustTimeStep "
-                          "yes or a smaller deltaT in system/controlDict; if it still stops, ",
+                          "up to %.3g times the stable step, which alone can blow the oil apart: set "
+                          "adjustTimeStep yes or a smaller deltaT in system/controlDict",
                           runTime.control().deltaT, fixedStepExcess);
-            return text + hint;
+            return text;
+        };
+        auto c0Hint = [&]
+        {
+            const std::string hint = "give that c0 in system/sphDict (c0, not c0Factor: a restart "
+                "keeps the c0 that c0Factor chose at t = 0) and run again from a write before the stop";
+            const std::string blame = fixedStepBlame();
+            return blame.empty() ? hint : blame + "; if it still stops, " + hint;
         };
         auto mostCompressed = [&]
         {
@@ -443,7 +450,7 @@ int main(int argc, char* argv[])
                     fixedStepExcess = std::max(fixedStepExcess, dt/limits.stableDeltaT);
                 }
                 if (!runTime.control().adjustTimeStep && !fixedStepWarned
-                    && dt > limits.stableDeltaT*(1 + 1e-9))
+                    && dt > limits.stableDeltaT*pastStable)
                 {
                     fixedStepWarned = true;
                     std::printf("\nWarning: deltaT %.4g (adjustTimeStep no) is past the step the %s "
@@ -498,9 +505,10 @@ int main(int argc, char* argv[])
                     if (wrote) found += "; in the state written, " + mostCompressed();
                     hint += "; for the compression, " + c0Hint();
                 }
-                else if (pastTheGuideline())
+                else
                 {
-                    found += "; at that step's start " + compressedShare();
+                    if (pastTheGuideline()) found += "; at that step's start " + compressedShare();
+                    if (!fixedStepBlame().empty()) hint += "; " + fixedStepBlame();
                 }
                 throw FatalError(e.message() + "; " + found, e.where(), hint);
             }

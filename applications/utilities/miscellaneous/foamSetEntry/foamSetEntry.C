@@ -263,7 +263,7 @@ int run(int argc, char* argv[])
     }
     catch (const po::error& e)
     {
-        throw FatalError(std::string("bad command line: ") + e.what(), {},
+        throw FatalError("bad command line: " + singleDashed(e.what()), {},
                          "see " + name + " -help");
     }
     if (vm.count("help"))

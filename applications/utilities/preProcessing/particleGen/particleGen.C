@@ -371,12 +371,14 @@ int main(int argc, char* argv[])
             }
             // As a tooth, a column needs a few particles across to be one
             // in the kernel's eyes.
-            if (jet->width/dx < 3)
+            if (jetRowParticles(*jet, dx) < 3)
             {
-                jetDict->fail("width", "the jet is " + str(jet->width/dx, 3) + " particles wide (width "
-                              + str(jet->width) + " m at dx = " + str(dx) + " m), at least 3 are needed",
-                              "make width at least 3 dx = " + str(3*dx) + " m, or dx at most " + str(jet->width/3, 3)
-                              + " m in system/particleGenDict");
+                // Whole particles across: width/dx >= 2.5 lays 3.
+                jetDict->fail("width", "the jet is laid " + std::to_string(jetRowParticles(*jet, dx))
+                              + " particles wide (width " + str(jet->width) + " m at dx = " + str(dx)
+                              + " m), at least 3 are needed",
+                              "make width at least 2.5 dx = " + str(2.5*dx) + " m, or dx at most "
+                              + str(jet->width/2.5*(1 - 1e-6)) + " m in system/particleGenDict");
             }
         }
 
