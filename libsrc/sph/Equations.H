@@ -2,9 +2,7 @@
 // The equations of model.md, each a small named function of one pair.
 // Notation: a is the particle updated, b its neighbour, r = x_a - x_b,
 // F = (1/r) dW/dr so that grad_a W_ab = r F; invR2Eta2 = 1/(r^2 + eta^2),
-// eta^2 = 0.01 h^2, computed once per pair: artificial viscosity would be
-// singular at r = 0 without it; density diffusion keeps it as the delta-SPH
-// literature writes it, whose delta it takes.
+// eta^2 = 0.01 h^2, computed once per pair.
 
 #include <Eigen/Core>
 
@@ -98,18 +96,14 @@ inline Vector2 pressureAcceleration(double mb, double pOverRho2A, double pOverRh
     return -mb*(pOverRho2A + pOverRho2B)*F*r;
 }
 
-// Morris et al. (1997) laminar viscosity, model.md §2's form without its
-// eta^2 (README, "Viscosity"):
-//   4 m_b (mu_a + mu_b)/(rho_a + rho_b)^2 (r . grad W)/r^2 v_ab
-// with (r . grad W)/r^2 = F, finite at r = 0, as in conduction below: the
-// usual eta^2 = 0.01 h^2 in the denominator made the Laplacian's lattice
-// sum 0.953 against 0.964 at h = 1.2 dx (0.985 against 0.997 at 1.5 dx),
-// and the channels' errors stopped falling with dx (README, "Viscosity").
+// Morris et al. (1997) laminar viscosity in the form of model.md §2:
+//   4 m_b (mu_a + mu_b)/(rho_a + rho_b)^2 (r . grad W)/(r^2 + eta^2) v_ab
 inline Vector2 laminarViscosity(double mb, double muA, double muB, double rhoA,
-                                double rhoB, const Vector2& vab, double F)
+                                double rhoB, const Vector2& vab, double r2,
+                                double invR2Eta2, double F)
 {
     const double rs = rhoA + rhoB;
-    return 4*mb*(muA + muB)/(rs*rs)*F*vab;
+    return 4*mb*(muA + muB)/(rs*rs)*r2*F*invR2Eta2*vab;
 }
 
 // Morris's form on the strain part of v_ab only, doubled (viscousForm
@@ -120,10 +114,10 @@ inline Vector2 laminarViscosity(double mb, double muA, double muB, double rhoA,
 // rotation half is not central and does not conserve angular momentum.
 inline Vector2 strainRateViscosity(double mb, double muA, double muB, double rhoA,
                                    double rhoB, const Vector2& vab, const Vector2& r,
-                                   double omegaSum, double F)
+                                   double omegaSum, double r2, double invR2Eta2, double F)
 {
     const Vector2 rotation = 0.25*omegaSum*Vector2(-r[1], r[0]);
-    return 2*laminarViscosity(mb, muA, muB, rhoA, rhoB, vab - rotation, F);
+    return 2*laminarViscosity(mb, muA, muB, rhoA, rhoB, vab - rotation, r2, invR2Eta2, F);
 }
 
 // Monaghan (1992) artificial viscosity, only for approaching pairs:

@@ -236,16 +236,16 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     // is only read by the strain-rate form (the fluid pass gives its
     // constant, the solids' loads strainRate).
     auto viscous = [&](bool strainRateForm, double mB, double rhoA, double rhoB, const Vector2& vab,
-                       const Vector2& r, double omegaSum, double F)
+                       const Vector2& r, double omegaSum, double r2, double inv, double F)
     {
-        return strainRateForm ? strainRateViscosity(mB, mu, mu, rhoA, rhoB, vab, r, omegaSum, F)
-                              : laminarViscosity(mB, mu, mu, rhoA, rhoB, vab, F);
+        return strainRateForm ? strainRateViscosity(mB, mu, mu, rhoA, rhoB, vab, r, omegaSum, r2, inv, F)
+                              : laminarViscosity(mB, mu, mu, rhoA, rhoB, vab, r2, inv, F);
     };
     // The fluid particle f's acceleration due to solid particle w, r =
     // x_w - x_f: the fluid's pair acceleration is linear in r, so the
     // fluid's own loop (with -r) gives its negative.
     auto fluidAccelerationBySolid = [&](std::size_t f, std::size_t w, const Vector2& r,
-                                        double inv, double F)
+                                        double r2, double inv, double F)
     {
         const double rhoW = fields_.solidDensity[w], rhoF = particles.rho[f];
         const double mW = rhoW*particles.mass[w]/particles.rho[w];
@@ -254,7 +254,8 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         {
             // The solid continues the fluid's field: its vorticity is the fluid's.
             const double omegaSum = strainRate ? 2*fields_.vorticity[f] : 0;
-            a += viscous(strainRate, mW, rhoF, rhoW, particles.v[f] - fields_.ghostVelocity[w], -r, omegaSum, F);
+            a += viscous(strainRate, mW, rhoF, rhoW, particles.v[f] - fields_.ghostVelocity[w], -r, omegaSum,
+                         r2, inv, F);
         }
         if (alphaC0h > 0)
         {
@@ -312,7 +313,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                     if constexpr (viscousOn)
                     {
                         const double omegaB = strainRateOn ? fields_.vorticity[b] : 0;
-                        pair += viscous(strainRateOn, 1, rhoA, rhoB, vA - vB, r, omegaA + omegaB, F);
+                        pair += viscous(strainRateOn, 1, rhoA, rhoB, vA - vB, r, omegaA + omegaB, r2, inv, F);
                     }
                     if constexpr (artificialOn)
                     {
@@ -347,7 +348,8 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                 dv += pressureAcceleration(mB, pOverRho2A, fields_.pOverRho2[b], r, F);
                 if constexpr (viscousOn)
                 {
-                    dv += viscous(strainRateOn, mB, rhoA, rhoB, vA - fields_.ghostVelocity[b], r, 2*omegaA, F);
+                    dv += viscous(strainRateOn, mB, rhoA, rhoB, vA - fields_.ghostVelocity[b], r, 2*omegaA,
+                                  r2, inv, F);
                 }
                 if constexpr (artificialOn)
                 {
@@ -412,7 +414,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                     {
                         cpDT += conduction(mF, rhoA, rhoF, kA, kOil, TA, particles.T[b], F);
                     }
-                    if (active) addLoad(force, couple, -mF*fluidAccelerationBySolid(b, a, r, 1/(r2 + eta2), F), r);
+                    if (active) addLoad(force, couple, -mF*fluidAccelerationBySolid(b, a, r, r2, 1/(r2 + eta2), F), r);
                 }
                 else if (heat)
                 {
@@ -447,7 +449,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                 }
                 if (active && kindB == Kind::fluid)
                 {
-                    addLoad(force, couple, -particles.mass[b]*fluidAccelerationBySolid(b, a, r, 1/(r2 + eta2), F), r);
+                    addLoad(force, couple, -particles.mass[b]*fluidAccelerationBySolid(b, a, r, r2, 1/(r2 + eta2), F), r);
                 }
             });
             fields_.dTdt[a] = cpDT/cpWall;
