@@ -123,6 +123,16 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
             "use startFrom latestTime to continue, delete the later folders, or "
             "give -overwrite to replace them");
     }
+    if (overwrite && start_.value < times.back().value)
+    {
+        // Each is replaced as this run writes its time: one it does not
+        // write (another writeInterval, an earlier stop) stays the old run's.
+        std::string later;
+        for (const TimeDirectory& t : times) if (t.value > start_.value) later += " " + t.name;
+        log_ << "-overwrite: the later time folders" << later << " are the earlier run's until this run "
+                "writes their times; any it does not write stay as they are (remove them for a series of "
+                "this run alone)\n";
+    }
     if (control_.stopAt != StopAt::endTime)
     {
         log_ << "Warning: stopAt " << stopAtName(control_.stopAt) << " in "

@@ -2264,6 +2264,8 @@ TEST(SolverRun, laterTimeFoldersAreNotOverwrittenSilently)
     // Asked for explicitly: replaced, with the same results.
     const Result overwrite = run("gearSPHFoam", c, {"-overwrite"});
     ASSERT_TRUE(overwrite.ok()) << describe(overwrite);
+    EXPECT_NE(overwrite.log.find("-overwrite: the later time folders 0.01 0.02 are the earlier run's until"),
+              std::string::npos) << overwrite.log;
     EXPECT_EQ(spaceSeparated(timeNames(c)), "0 0.01 0.02");
     EXPECT_EQ(readFile(c/"0.02/U"), before);
     EXPECT_TRUE(temporaries(c).empty()) << spaceSeparated(temporaries(c));
