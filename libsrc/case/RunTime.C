@@ -40,13 +40,8 @@ std::string signalReceived(int signal)
     return signal == SIGINT ? "SIGINT received" : "SIGTERM received";
 }
 
-// A number as a message shows it: "0.5", not std::to_string's "0.500000".
-std::string str(double value)
-{
-    char text[32];
-    std::snprintf(text, sizeof text, "%.12g", value);
-    return text;
-}
+// Times and steps as the log shows them: to 12 digits, as they accumulate.
+std::string precise(double value) { return str(value, 12); }
 
 const char* writeControlName(WriteControl w)
 {
@@ -110,7 +105,7 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
             {
                 std::string available;
                 for (const TimeDirectory& t : times) available += " " + t.name;
-                throw FatalError("startTime " + str(control_.startTime)
+                throw FatalError("startTime " + precise(control_.startTime)
                     + " in " + controlDict.string() + " has no time folder (available:"
                     + available + ")", {}, "set startTime to one of them, or startFrom latestTime");
             }
@@ -145,7 +140,7 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
     if (start_.value >= control_.endTime && !hits(start_.value, control_.endTime))
     {
         throw FatalError("the start time " + start_.name + " is past endTime "
-            + str(control_.endTime) + " in " + controlDict.string(), {},
+            + precise(control_.endTime) + " in " + controlDict.string(), {},
             "raise endTime in system/controlDict");
     }
     if (hits(start_.value, control_.endTime))
@@ -251,9 +246,9 @@ void RunTime::stepDone(double& t, long index, bool restartRepeats)
         pendingStop_ = reason;
         pendingSince_ = std::chrono::steady_clock::now();
         pendingIndex_ = index;
-        log_ << "\n" << reason << " at t = " << str(t) << " (step " << index << "): writing and "
+        log_ << "\n" << reason << " at t = " << precise(t) << " (step " << index << "): writing and "
              << (writesExactly() ? "stopping at the next step a restart repeats exactly (within "
-                                   + str(exactStopWait) + " s" + also + ")"
+                                   + precise(exactStopWait) + " s" + also + ")"
                                  : "stopping now")
              << std::endl;
     };
@@ -282,11 +277,11 @@ void RunTime::stepDone(double& t, long index, bool restartRepeats)
             write_ = true;
             running_ = false;
             stopReason_ = pendingStop_;
-            log_ << "Stopping at t = " << str(t) << " (step " << index << ", " << index - pendingIndex_
+            log_ << "Stopping at t = " << precise(t) << " (step " << index << ", " << index - pendingIndex_
                  << " after the " << (pendingStop_ == "stopAt writeNow" ? "request" : "signal") << "): "
                  << (exact ? "a restart from it repeats the uninterrupted run exactly"
                      : !writesExactly() ? roundedWrite()
-                     : "no step a restart repeats exactly came within " + str(exactStopWait)
+                     : "no step a restart repeats exactly came within " + precise(exactStopWait)
                        + " s; a restart from it goes on within round-off of the uninterrupted run")
                  << std::endl;
         }
@@ -330,9 +325,9 @@ void RunTime::distinctName(double t)
     while (control_.timePrecision < 17 && unclear()) ++control_.timePrecision;
     if (control_.timePrecision != before)
     {
-        log_ << "Warning: at timePrecision " << before << " time " << str(t) << " would be written '" << wouldBe
-             << "', which does not tell it from time " << str(lastValue_) << " ('" << lastName_
-             << "') to a tenth of the " << str(spacing) << " s between them; raised timePrecision to "
+        log_ << "Warning: at timePrecision " << before << " time " << precise(t) << " would be written '" << wouldBe
+             << "', which does not tell it from time " << precise(lastValue_) << " ('" << lastName_
+             << "') to a tenth of the " << precise(spacing) << " s between them; raised timePrecision to "
              << control_.timePrecision << " for this run (raise it in system/controlDict)\n";
     }
     lastName_ = timeName(t);

@@ -112,4 +112,12 @@ std::string joined(const std::vector<std::string>& words)
     return list;
 }
 
+std::string str(double value, int precision)
+{
+    std::ostringstream s;
+    s.precision(precision);
+    s << value;
+    return s.str();
+}
+
 }  // namespace gearSPH

@@ -55,4 +55,8 @@ int runGuarded(const std::function<int()>& body);
 // "a, b, c": words as a message lists them ("" for none).
 std::string joined(const std::vector<std::string>& words);
 
+// A number as a message shows it, to precision significant digits: "0.5",
+// not std::to_string's "0.500000".
+std::string str(double value, int precision = 6);
+
 }  // namespace gearSPH

@@ -15,23 +15,11 @@ constexpr double pi = 3.14159265358979323846;
 constexpr double degree = pi/180;
 constexpr double rpm = 2*pi/60;  // [rad/s] per revolution per minute
 
-std::string str(double v, int precision = 6)
-{
-    std::ostringstream s;
-    s.precision(precision);
-    s << v;
-    return s.str();
-}
-
 // A FatalError's report, printed as a warning: same place, same form.
 void warn(const Dictionary& dict, const std::string& key,
           const std::string& message, const std::string& hint = {})
 {
-    std::string text = FatalError(message, dict.where(key), hint).report();
-    const std::string fatal = "FATAL ERROR";
-    const std::size_t at = text.find(fatal);
-    if (at != std::string::npos) text.replace(at, fatal.size(), "WARNING");
-    std::cerr << text << std::endl;
+    std::cerr << FatalError(message, dict.where(key), hint).reportAs("--> gearSPH WARNING") << std::endl;
 }
 
 double involuteFunction(double a) { return std::tan(a) - a; }

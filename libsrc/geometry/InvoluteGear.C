@@ -23,14 +23,6 @@ constexpr int samplesPerRadian = 40000;
 
 double involuteFunction(double a) { return std::tan(a) - a; }
 
-std::string str(double v)
-{
-    std::ostringstream s;
-    s.precision(6);
-    s << v;
-    return s.str();
-}
-
 // A point of the cutter (rack coordinates u along the rolling pitch line,
 // w above it, away from the gear) at roll angle phi, in the gear frame
 // where the cut space is centred on +y at phi = 0: the rack rolls without

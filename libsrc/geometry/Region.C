@@ -16,17 +16,13 @@ constexpr double pi = 3.14159265358979323846;
 // Sizes that are a whole number of dx to this relative tolerance count as one.
 constexpr double wholeTolerance = 1e-9;
 
-std::string str(double v, int precision = 10)
-{
-    std::ostringstream s;
-    s.precision(precision);
-    s << v;
-    return s.str();
-}
+// Region sizes and positions to 10 digits: a box a whole number of dx
+// within round-off must show it.
+std::string precise(double v, int precision = 10) { return str(v, precision); }
 
 std::string vec(const Vector2& v)
 {
-    return "(" + str(v[0]) + " " + str(v[1]) + " 0)";
+    return "(" + precise(v[0]) + " " + precise(v[1]) + " 0)";
 }
 
 // Cells of dx in length: 0 if less than half a cell, -1 if not a whole
@@ -106,21 +102,21 @@ void readBox(const Dictionary& d, Region& r, double dx)
         const double size = r.max[a] - r.min[a];
         if (n[a] == 0)
         {
-            d.fail("max", "the box holds no particle: it is " + str(size, 6) + " m in " + axis
-                   + " (max - min), less than dx = " + str(dx, 6) + " m",
+            d.fail("max", "the box holds no particle: it is " + str(size) + " m in " + axis
+                   + " (max - min), less than dx = " + str(dx) + " m",
                    "make each side a whole number of dx, e.g. max " + vec(nearest));
         }
         if (n[a] == tooManyCells)
         {
-            d.fail("max", "the box is " + str(size/dx, 3) + " dx in " + axis + " (max - min), more "
+            d.fail("max", "the box is " + precise(size/dx, 3) + " dx in " + axis + " (max - min), more "
                    "particles than a lattice side holds (2^31)", "raise dx in system/particleGenDict");
         }
         if (n[a] < 0)
         {
             const double cells = std::round(size/dx);
-            d.fail("max", "the box is " + str(size) + " m in " + axis + " (max - min), not a whole "
-                   "number of dx = " + str(dx) + " m (" + str(size/dx, 8) + " dx)",
-                   "the nearest multiple is " + str(cells, 12) + " dx = " + str(cells*dx)
+            d.fail("max", "the box is " + precise(size) + " m in " + axis + " (max - min), not a whole "
+                   "number of dx = " + precise(dx) + " m (" + precise(size/dx, 8) + " dx)",
+                   "the nearest multiple is " + precise(cells, 12) + " dx = " + precise(cells*dx)
                    + " m: max " + vec(nearest) + " (particles sit at min + (i + 1/2) dx)");
         }
     }
@@ -138,36 +134,36 @@ void readAnnulus(const Dictionary& d, Region& r, double dx)
         const double value = std::string(key) == "innerRadius" ? r.innerRadius : r.outerRadius;
         if (!(value >= 0))
         {
-            d.fail(key, std::string("'") + key + "' must not be negative, got " + str(value),
+            d.fail(key, std::string("'") + key + "' must not be negative, got " + precise(value),
                    "innerRadius 0 makes a disc");
         }
     }
     if (!(r.innerRadius < r.outerRadius))
     {
-        d.fail("outerRadius", "outerRadius " + str(r.outerRadius) + " m is not above innerRadius "
-               + str(r.innerRadius) + " m", "an annulus spans innerRadius < r < outerRadius");
+        d.fail("outerRadius", "outerRadius " + precise(r.outerRadius) + " m is not above innerRadius "
+               + precise(r.innerRadius) + " m", "an annulus spans innerRadius < r < outerRadius");
     }
     const double thickness = r.outerRadius - r.innerRadius;
     const long n = cellsOf(thickness, dx);
     const double cells = std::max(1.0, std::round(thickness/dx));
     if (n == 0)
     {
-        d.fail("outerRadius", "the annulus holds no particle: it is " + str(thickness, 6)
-               + " m thick (outerRadius - innerRadius), less than dx = " + str(dx, 6) + " m",
-               "make it a whole number of dx thick, e.g. outerRadius " + str(r.innerRadius + dx));
+        d.fail("outerRadius", "the annulus holds no particle: it is " + str(thickness)
+               + " m thick (outerRadius - innerRadius), less than dx = " + str(dx) + " m",
+               "make it a whole number of dx thick, e.g. outerRadius " + precise(r.innerRadius + dx));
     }
     if (n == tooManyCells)
     {
-        d.fail("outerRadius", "the annulus is " + str(thickness/dx, 3) + " dx thick (outerRadius - "
+        d.fail("outerRadius", "the annulus is " + precise(thickness/dx, 3) + " dx thick (outerRadius - "
                "innerRadius), more rings than a lattice holds (2^31)", "raise dx in system/particleGenDict");
     }
     if (n < 0)
     {
-        d.fail("outerRadius", "the annulus is " + str(thickness) + " m thick (outerRadius - "
-               "innerRadius), not a whole number of dx = " + str(dx) + " m ("
-               + str(thickness/dx, 8) + " dx)",
-               "the nearest multiple is " + str(cells, 12) + " dx: outerRadius "
-               + str(r.innerRadius + cells*dx) + " (rings sit at innerRadius + (k + 1/2) dx)");
+        d.fail("outerRadius", "the annulus is " + precise(thickness) + " m thick (outerRadius - "
+               "innerRadius), not a whole number of dx = " + precise(dx) + " m ("
+               + precise(thickness/dx, 8) + " dx)",
+               "the nearest multiple is " + precise(cells, 12) + " dx: outerRadius "
+               + precise(r.innerRadius + cells*dx) + " (rings sit at innerRadius + (k + 1/2) dx)");
     }
     r.rings = static_cast<int>(n);
 }
@@ -209,12 +205,12 @@ std::string RegionVelocity::describe() const
     switch (type)
     {
         case Type::uniform:
-            return "velocity (" + str(value[0], 6) + " " + str(value[1], 6) + ") m/s";
+            return "velocity (" + str(value[0]) + " " + str(value[1]) + ") m/s";
         case Type::taylorGreen:
-            return "Taylor-Green velocity U " + str(U, 6) + " m/s, L " + str(L, 6) + " m";
+            return "Taylor-Green velocity U " + str(U) + " m/s, L " + str(L) + " m";
         case Type::rotation:
-            return "rotation " + str(omega, 6) + " rad/s about (" + str(centre[0], 6) + " "
-                 + str(centre[1], 6) + ")";
+            return "rotation " + str(omega) + " rad/s about (" + str(centre[0]) + " "
+                 + str(centre[1]) + ")";
     }
     return {};
 }
@@ -227,7 +223,7 @@ double RegionPressure::at(const Vector2& x, double rho0) const
 
 std::string RegionPressure::describe() const
 {
-    return "Taylor-Green pressure U " + str(U, 6) + " m/s, L " + str(L, 6) + " m";
+    return "Taylor-Green pressure U " + str(U) + " m/s, L " + str(L) + " m";
 }
 
 std::string Region::describe() const
@@ -235,13 +231,13 @@ std::string Region::describe() const
     std::string text = std::string(regionKindName(kind)) + " " + regionShapeName(shape);
     if (shape == RegionShape::box)
     {
-        text += " (" + str(min[0], 6) + " " + str(min[1], 6) + ") to (" + str(max[0], 6) + " "
-              + str(max[1], 6) + ") m, " + std::to_string(nx) + " x " + std::to_string(ny);
+        text += " (" + str(min[0]) + " " + str(min[1]) + ") to (" + str(max[0]) + " "
+              + str(max[1]) + ") m, " + std::to_string(nx) + " x " + std::to_string(ny);
     }
     else
     {
-        text += " about (" + str(centre[0], 6) + " " + str(centre[1], 6) + "), r " + str(innerRadius, 6)
-              + " to " + str(outerRadius, 6) + " m, " + std::to_string(rings) + " rings";
+        text += " about (" + str(centre[0]) + " " + str(centre[1]) + "), r " + str(innerRadius)
+              + " to " + str(outerRadius) + " m, " + std::to_string(rings) + " rings";
     }
     return text;
 }

@@ -137,9 +137,7 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
     {
         if (!state.extra.count(leakedMassKey))
         {
-            std::ostringstream t;
-            t << state.value;
-            throw FatalError("the time state at t = " + t.str() + " s was written by a run without the axial leak (no two gears had a "
+            throw FatalError("the time state at t = " + str(state.value) + " s was written by a run without the axial leak (no two gears had a "
                              "faceWidth in system/gearDict), so it holds neither what has leaked "
                              "nor the pool surface the leak needs",
                              {}, "start from 0 with faceWidth, or restart without it");

@@ -100,7 +100,6 @@ namespace
 void requireOilInsideDomain(const Case& run, const Scene& scene)
 {
     if (!scene.sph.domainMin) return;
-    auto str = [](double v) { std::ostringstream s; s << v; return s.str(); };
     const Vector2 lo = *scene.sph.domainMin, hi = *scene.sph.domainMax;
     std::vector<std::pair<std::string, std::vector<Vector2>>> oil;
     if (scene.tank)

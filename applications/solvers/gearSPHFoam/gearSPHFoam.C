@@ -345,11 +345,9 @@ int main(int argc, char* argv[])
         // there); `when` says which step that was.
         auto compressionPastTheBound = [&](const std::string& when)
         {
-            std::ostringstream text;  // six digits, as the warning's
-            text << "max rho/rho0 - 1 = " << integrator.diagnostics().maxCompression << " at the start of "
-                 << when << " exceeds maxDensityVariation " << scene.sph.maxDensityVariation << " ("
-                 << integrator.c0Reason() << ")";
-            return text.str();
+            return "max rho/rho0 - 1 = " + str(integrator.diagnostics().maxCompression) + " at the start of "
+                + when + " exceeds maxDensityVariation " + str(scene.sph.maxDensityVariation) + " ("
+                + integrator.c0Reason() + ")";
         };
         // The most a fixed deltaT (adjustTimeStep no) was past the stable
         // step: a blow-up it causes asks no larger c0.

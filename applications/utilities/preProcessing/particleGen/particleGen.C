@@ -83,21 +83,9 @@ struct Layout
     std::vector<Region> regions;    // in file order
 };
 
-std::string str(double v, int precision = 6)
-{
-    std::ostringstream s;
-    s.precision(precision);
-    s << v;
-    return s.str();
-}
-
 void warn(const SourceLocation& where, const std::string& message, const std::string& hint = {})
 {
-    std::string text = FatalError(message, where, hint).report();
-    const std::string fatal = "FATAL ERROR";
-    const std::size_t at = text.find(fatal);
-    if (at != std::string::npos) text.replace(at, fatal.size(), "WARNING");
-    std::cerr << text << std::endl;
+    std::cerr << FatalError(message, where, hint).reportAs("--> gearSPH WARNING") << std::endl;
 }
 
 // hasJet: a system/jetDict makes the fluid, so neither tank nor regions
