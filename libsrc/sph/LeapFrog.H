@@ -118,6 +118,18 @@ struct FluidRemoval
 };
 std::vector<FluidRemoval> fluidRemovals(const TimeState& state);
 
+// particleGen lays the jet's column from jetDict on the lattice of
+// geometry/Jet.H, and the solver feeds rows on it behind the inlet zone's,
+// which move at the jet velocity: a FatalError at jetDict's inlet, width or
+// length if the particles in the time folder timeName are not on the
+// lattice jetDict describes now (its inlet, direction, width or length, or
+// dx, changed since). At t = 0 the whole column is compared; later, the
+// inlet zone's rows (a jet added at a restart has none yet, and is not).
+// Returns a warning for a column at step 0 not all at the jet's speed or
+// temperature (0/U and 0/T may be edited as initial conditions).
+std::vector<std::string> checkJetParticles(const Case& run, const Scene& scene, const ParticleSet& particles,
+                                           const TimeState& state, const std::string& timeName);
+
 struct StepDiagnostics
 {
     double maxSpeed = 0;             // fluid max |v| [m/s]

@@ -37,6 +37,14 @@ const char* const emptiedKey = "emptiedByAxialLeak";
 // The fluid's mass at t = 0 [kg/m].
 const char* const fluidMassAtStartKey = "fluidMassAtStart";
 
+// The downstream distance of the row the jet fed last: the column's first
+// row, dx/2, until it feeds one.
+double jetTopRow(const TimeState& state, double dx)
+{
+    const auto top = state.extra.find(jetTopRowKey);
+    return top == state.extra.end() ? 0.5*dx : top->second;
+}
+
 }  // namespace
 
 void recordFluidAtStart(const ParticleSet& particles, TimeState& state)
@@ -91,9 +99,7 @@ void LeapFrog::feedJet(ParticleSet& particles, TimeState& state, double dt)
     if (!scene_.jet) return;
     const Jet& jet = *scene_.jet;
     const double dx = scene_.dx;
-    auto top = state.extra.find(jetTopRowKey);
-    double topRow = top == state.extra.end() ? 0.5*dx : top->second;
-    topRow += jet.speed*dt;
+    double topRow = jetTopRow(state, dx) + jet.speed*dt;
     double& inserted = state.entry(jetInsertedKey);
     // A new row whenever the top row has moved one spacing (model.md §6).
     const int rowParticles = jetRowParticles(jet, dx);
@@ -112,6 +118,124 @@ void LeapFrog::feedJet(ParticleSet& particles, TimeState& state, double dt)
     state.entry(jetTopRowKey) = topRow;
     inserted += diagnostics_.insertedThisStep;
     if (diagnostics_.insertedThisStep > 0) neighboursWanted_ = true;
+}
+
+std::vector<std::string> checkJetParticles(const Case& run, const Scene& scene, const ParticleSet& particles,
+                                           const TimeState& state, const std::string& timeName)
+{
+    std::vector<std::string> warnings;
+    if (!scene.jet) return warnings;
+    const Jet& jet = *scene.jet;
+    const bool asMade = state.index == 0 && state.value == 0;
+    if (!asMade && !state.extra.count(jetTopRowKey)) return warnings;  // a jet added at this restart
+    const double dx = scene.dx;
+    // Half the lattice's spacing tells a width of the other parity (rows
+    // half a dx across) or a moved inlet; the rows just released from an
+    // inlet zone of more inletRows than jetDict's now are still far closer.
+    const double matched = 0.25*dx;
+    const int across = jetRowParticles(jet, dx);
+    const double firstRow = jetTopRow(state, dx);
+    // At t = 0 the column; later the rows the inlet zone moves exactly.
+    int rows = jetColumnRows(jet, dx);
+    if (!asMade)
+    {
+        rows = 0;
+        while (firstRow + rows*dx < jet.inletRows*dx) ++rows;
+    }
+    if (rows == 0) return warnings;
+
+    // Which lattice points hold a fluid particle: rows 0 .. rows (the row
+    // past the column's end), points -1 .. across (one either side beyond
+    // the width).
+    const int width = across + 2;
+    std::vector<char> held(static_cast<std::size_t>(rows + 1)*width, 0);
+    auto at = [&](int k, int j) -> char& { return held[static_cast<std::size_t>(k)*width + (j + 1)]; };
+    std::size_t fastest = particles.size(), warmest = particles.size();
+    double speedOff = 0, temperatureOff = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] != Kind::fluid) continue;
+        const Vector2 s = particles.x[i] - jet.inlet;
+        const double along = (s.dot(jet.direction) - firstRow)/dx, side = s.dot(jet.across())/dx + 0.5*across - 0.5;
+        const long k = std::lround(along), j = std::lround(side);
+        if (k < 0 || k > rows || j < -1 || j > across) continue;
+        if (std::abs(along - k)*dx >= matched || std::abs(side - j)*dx >= matched) continue;
+        at(static_cast<int>(k), static_cast<int>(j)) = 1;
+        if (!asMade || k == rows || j < 0 || j == across) continue;
+        const double dv = (particles.v[i] - jet.velocity()).norm(), dT = std::abs(particles.T[i] - jet.temperature);
+        if (dv > speedOff) { speedOff = dv; fastest = i; }
+        if (dT > temperatureOff) { temperatureOff = dT; warmest = i; }
+    }
+
+    const std::string described = "the jet in time folder " + timeName + " is not the jet system/jetDict describes ("
+        "inlet (" + str(jet.inlet[0]) + " " + str(jet.inlet[1]) + "), direction (" + str(jet.direction[0]) + " "
+        + str(jet.direction[1]) + "), width " + str(jet.width) + " m: " + std::to_string(across)
+        + " particles across at dx " + str(dx) + " m";
+    const std::string hint = asMade
+        ? "run particleGen again after changing the jet's inlet, direction, width or length, or dx "
+          "(./Allclean; ./Allrun); or set them back to what particleGen was run with"
+        : "the jet's inlet, direction and width cannot change during a run (its speed and temperature can): set "
+          "them back to what the run was started with, or start again from particleGen";
+    auto refuse = [&](const std::string& key, const std::string& why)
+    {
+        Dictionary::read(run.system("jetDict")).fail(key, described + "): " + why, hint);
+    };
+    auto heldAcross = [&](int k)
+    {
+        int n = 0;
+        for (int j = 0; j < across; ++j) n += at(k, j);
+        return n;
+    };
+    int complete = 0;  // the rows held whole, from the first
+    while (complete < rows && heldAcross(complete) == across) ++complete;
+    if (complete < rows)
+    {
+        bool restEmpty = true;
+        for (int k = complete; k < rows; ++k) restEmpty = restEmpty && heldAcross(k) == 0;
+        if (asMade && complete > 0 && restEmpty)
+        {
+            refuse("length", "its column at t = 0 is " + std::to_string(complete) + " rows long, where length "
+                   + str(jet.length) + " m lays " + std::to_string(rows));
+        }
+        int j = 0;
+        while (at(complete, j)) ++j;
+        const Vector2 x = jetRowPoint(jet, firstRow + complete*dx, dx, j);
+        refuse("inlet", std::string(asMade ? "its column" : "its inlet zone") + " has no particle within "
+               + str(matched) + " m of (" + str(x[0]) + " " + str(x[1]) + "), particle " + std::to_string(j + 1)
+               + " across row " + std::to_string(complete + 1) + " (" + str(firstRow + complete*dx)
+               + " m downstream of the inlet)");
+    }
+    int beside = 0;
+    for (int k = 0; k < rows; ++k) beside += at(k, -1) + at(k, across);
+    if (beside > rows)  // more than half the points one spacing beyond the width
+    {
+        refuse("width", std::to_string(beside) + " of the " + std::to_string(2*rows) + " lattice points one dx "
+               "beyond its width, either side of " + std::string(asMade ? "its column" : "its inlet zone")
+               + ", hold particles: it was laid wider");
+    }
+    if (asMade && 2*heldAcross(rows) > across)
+    {
+        refuse("length", "its column at t = 0 continues past the " + std::to_string(rows) + " rows that length "
+               + str(jet.length) + " m lays: it was laid longer");
+    }
+
+    if (speedOff > 1e-4*jet.speed)
+    {
+        warnings.push_back("the jet's speed is " + str(jet.speed) + " m/s in system/jetDict, but not all its "
+            "column in time folder " + timeName + " moves at it (particle " + std::to_string(fastest) + " at ("
+            + str(particles.v[fastest][0]) + " " + str(particles.v[fastest][1]) + ") m/s): the inlet zone feeds "
+            "at jetDict's speed behind a column at the folder's (0/U edited, or made for another jetDict); to "
+            "start from jetDict's, run particleGen again");
+    }
+    if (temperatureOff > 1e-4*jet.temperature)
+    {
+        warnings.push_back("the jet's temperature is " + str(jet.temperature) + " K in system/jetDict, but not "
+            "all its column in time folder " + timeName + " is (particle " + std::to_string(warmest) + " is at "
+            + str(particles.T[warmest]) + " K): the inlet zone feeds oil at jetDict's temperature behind a "
+            "column at the folder's (0/T edited, or made for another jetDict); to start from jetDict's, run "
+            "particleGen again");
+    }
+    return warnings;
 }
 
 template<class EachFluid>

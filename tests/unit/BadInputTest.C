@@ -225,6 +225,10 @@ std::vector<BadCase> badCases()
     {
         return [=](P c) { setEntry(c, file, key, value); };
     };
+    auto jetChanged = [=](const std::string& key, const std::string& value)
+    {
+        return [=](P c) { setEntry(c, sph, "domain/max", "(0.81 0.6 0)"); setEntry(c, jet, key, value); };
+    };
     auto add = [](const std::string& file, const std::string& text)
     {
         return [=](P c) { append(c/file, text); };
@@ -509,6 +513,22 @@ std::vector<BadCase> badCases()
      {"the inlet zone needs at least one row"}},
     {"jetDictColumnShorterThanInlet", Base::gearsAndJet, "particleGen",
      set(jet, "length", "0.01"), {}, jet, {"shorter than its inlet zone"}},
+    // The jet's column is laid by particleGen: a jet changed since (at dx 4 mm
+    // its 15 mm are 4 particles across, its 160 mm 40 rows), in the base's
+    // oilPool domain raised above the jet's inlet, as the combined tutorial's.
+    {"jetDictNarrowedSinceParticleGen", Base::gearsAndJet, "gearSPHFoam", jetChanged("width", "0.008"), {}, jet,
+     {"the jet in time folder 0 is not the jet system/jetDict describes (inlet (0.44 0.53), direction (0 -1), "
+      "width 0.008 m: 2 particles across at dx 0.004 m)", "80 of the 80 lattice points one dx beyond its width",
+      "it was laid wider", "run particleGen again"}},
+    {"jetDictWidthOfOtherParitySinceParticleGen", Base::gearsAndJet, "gearSPHFoam", jetChanged("width", "0.012"), {},
+     jet, {"line 19", "its column has no particle within 0.001 m of (0.436 0.528), particle 1 across row 1",
+           "run particleGen again"}},
+    {"jetDictInletMovedSinceParticleGen", Base::gearsAndJet, "gearSPHFoam", jetChanged("inlet", "(0.441 0.53 0)"), {},
+     jet, {"its column has no particle within 0.001 m of", "run particleGen again"}},
+    {"jetDictShortenedSinceParticleGen", Base::gearsAndJet, "gearSPHFoam", jetChanged("length", "0.1"), {}, jet,
+     {"continues past the 25 rows that length 0.1 m lays: it was laid longer", "run particleGen again"}},
+    {"jetDictLengthenedSinceParticleGen", Base::gearsAndJet, "gearSPHFoam", jetChanged("length", "0.2"), {}, jet,
+     {"its column at t = 0 is 40 rows long, where length 0.2 m lays 50", "run particleGen again"}},
     {"jetDictNegativeSpeedInSolver", Base::gearsAndJet, "gearSPHFoam", set(jet, "speed", "-1"),
      {}, jet, {"'speed' must be positive"}},
 

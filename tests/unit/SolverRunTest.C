@@ -1364,6 +1364,47 @@ TEST(SolverRun, aGearTemperatureChangedSinceParticleGenIsWarnedOfAtTheStart)
     EXPECT_EQ(restarted.log.find("starts at temperature"), std::string::npos) << restarted.log;
 }
 
+// The jet's speed and temperature may change between runs: at t = 0 the
+// column particleGen laid at another speed is warned of, not refused (0/U
+// is an initial condition), and at a restart nothing is said. Its width
+// may not: the inlet zone in the restart's folder was fed at another.
+TEST(SolverRun, aJetsSpeedMayChangeBetweenRunsItsWidthMayNot)
+{
+    const fs::path c = coarseGearCase("oilJet", "jetChanged");
+    setEntry(controlDict(c), "endTime", "5e-4");
+    setEntry(c/"system/jetDict", "speed", "1.5");
+    const Result started = run("gearSPHFoam", c);
+    ASSERT_TRUE(started.ok()) << describe(started);
+    EXPECT_NE(started.log.find("Warning: the jet's speed is 1.5 m/s in system/jetDict, but not all its column in "
+                               "time folder 0 moves at it"), std::string::npos) << started.log;
+    EXPECT_EQ(started.log.find("the jet's temperature is"), std::string::npos) << started.log;
+
+    setEntries(c/"system/jetDict", {{"speed", "2"}, {"temperature", "313"}});
+    setEntry(controlDict(c), "endTime", "1e-3");
+    const Result restarted = run("gearSPHFoam", c);
+    ASSERT_TRUE(restarted.ok()) << describe(restarted);
+    EXPECT_EQ(restarted.log.find("Warning: the jet's"), std::string::npos) << restarted.log;
+    TimeState state;
+    const ParticleSet written = readTimeFolder(c/"0.001", &state);
+    bool fedAtTheNewSpeed = false;
+    for (std::size_t i = 0; i < written.size(); ++i)
+    {
+        fedAtTheNewSpeed = fedAtTheNewSpeed || (written.kind[i] == Kind::fluid && written.v[i][1] == -2.0);
+    }
+    EXPECT_TRUE(fedAtTheNewSpeed) << "the inlet zone moves at jetDict's speed after the restart";
+
+    setEntry(c/"system/jetDict", "width", "0.008");
+    setEntry(controlDict(c), "endTime", "1.5e-3");
+    const Result narrowed = run("gearSPHFoam", c);
+    EXPECT_FALSE(narrowed.ok());
+    for (const char* expected : {"system/jetDict", "the jet in time folder 0.001 is not the jet system/jetDict",
+                                 "one dx beyond its width, either side of its inlet zone, hold particles",
+                                 "cannot change during a run (its speed and temperature can)"})
+    {
+        EXPECT_NE(narrowed.log.find(expected), std::string::npos) << expected << "\n" << narrowed.log;
+    }
+}
+
 // A gear particle far too hot for heat to advance: the run stops, naming
 // the particle, its position and the time, after writing the state it
 // stopped in, whose fields are finite. Heat is advanced every tenth step

@@ -202,11 +202,13 @@ int main(int argc, char* argv[])
         checkTankWalls(*run, scene, particles, runTime.startDirectory().name);
         checkGearBodies(particles, gearNames(scene.gears), runTime.startDirectory().name + "/bodyId");
         checkGearDensities(scene, particles, runTime.startDirectory().name);
-        for (const std::string& warning : checkGearParticles(*run, scene, particles, state,
-                                                             runTime.startDirectory().name))
+        std::vector<std::string> warnings = checkGearParticles(*run, scene, particles, state,
+                                                               runTime.startDirectory().name);
+        for (std::string& warning : checkJetParticles(*run, scene, particles, state, runTime.startDirectory().name))
         {
-            std::cout << "\nWarning: " << warning << "\n\n";
+            warnings.push_back(std::move(warning));
         }
+        for (const std::string& warning : warnings) std::cout << "\nWarning: " << warning << "\n\n";
 
         LeapFrog integrator(scene, particles, state);
         std::cout << integrator.c0Reason() << "\n";
