@@ -107,18 +107,49 @@ TEST(FoamSetEntry, setsListAndNegativeValues)
               replaced(replaced(gearDict, "(0 0)", "(0.1 -2)"), "teeth 40;", "teeth -5;"));
 }
 
-TEST(FoamSetEntry, setsValueInIncludedFileAndSaysSo)
+// Only the file given is written (as foamDictionary): an #include'd file,
+// perhaps a material library every case includes, is left as it is, and
+// the entry it wrote is overridden after the #include.
+TEST(FoamSetEntry, overridesAnIncludedEntryInTheFileGivenAndLeavesTheIncludedFile)
 {
     const TempDir tmp;
-    const std::string defaults = "// defaults\nspeed 30; // rpm\n";
+    const std::string defaults = "// defaults\nspeed 30; // rpm\nsense clockwise;\n";
     const std::string main = "#include \"gearDefaults\"\nteeth 20;\n";
     tmp.write("system/gearDefaults", defaults);
     tmp.write("system/gearDict", main);
     const Result r = foamSetEntry(tmp, "system/gearDict -entry speed -set 45");
     EXPECT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(tmp.read("system/gearDict"), main);
-    EXPECT_EQ(tmp.read("system/gearDefaults"), replaced(defaults, "30", "45"));
-    EXPECT_TRUE(contains(r.out, "system/gearDefaults (#include'd by system/gearDict)")) << r.out;
+    EXPECT_EQ(tmp.read("system/gearDict"), main + "speed 45;\n");
+    EXPECT_EQ(tmp.read("system/gearDefaults"), defaults);
+    EXPECT_TRUE(contains(r.out, "'speed' is written in system/gearDefaults, #include'd; added 'speed 45;' to the "
+                                "top level to override it in system/gearDict; system/gearDefaults is left as it is"))
+        << r.out;
+    EXPECT_EQ(foamSetEntry(tmp, "system/gearDict -entry speed").out, "45\n");
+    // Set again: the override is this file's now, changed in place.
+    EXPECT_EQ(foamSetEntry(tmp, "system/gearDict -entry speed -set 50").status, 0);
+    EXPECT_EQ(tmp.read("system/gearDict"), main + "speed 50;\n");
+}
+
+// Into the deepest scope the file itself writes: a dictionary the include
+// brought in whole gets one written out around the entry, which merges.
+TEST(FoamSetEntry, overridesAnEntryOfAnIncludedDictionaryInTheDeepestScopeTheFileWrites)
+{
+    const TempDir tmp;
+    const std::string defaults = "gears\n{\n    pinion\n    {\n        speed 30;\n        teeth 20;\n    }\n}\n";
+    tmp.write("system/gearDefaults", defaults);
+    tmp.write("system/gearDict", "#include \"gearDefaults\"\n");
+    ASSERT_EQ(foamSetEntry(tmp, "system/gearDict -entry gears/pinion/speed -set 45").status, 0);
+    EXPECT_EQ(tmp.read("system/gearDefaults"), defaults);
+    EXPECT_EQ(tmp.read("system/gearDict"),
+              "#include \"gearDefaults\"\ngears\n{\n    pinion\n    {\n        speed 45;\n    }\n}\n");
+    EXPECT_EQ(foamSetEntry(tmp, "system/gearDict -entry gears/pinion/teeth").out, "20\n") << "merged, not replaced";
+
+    const std::string local = "gears\n{\n    pinion\n    {\n        #include \"pinionDefaults\"\n    }\n}\n";
+    tmp.write("system/pinionDefaults", "speed 30;\n");
+    tmp.write("system/gearDict", local);
+    ASSERT_EQ(foamSetEntry(tmp, "system/gearDict -entry gears/pinion/speed -set 45").status, 0);
+    EXPECT_EQ(tmp.read("system/gearDict"), replaced(local, "\"pinionDefaults\"\n", "\"pinionDefaults\"\n        speed 45;\n"));
+    EXPECT_EQ(tmp.read("system/pinionDefaults"), "speed 30;\n");
 }
 
 TEST(FoamSetEntry, findsTheCaseOfTheFileForItsIncludes)
@@ -129,7 +160,8 @@ TEST(FoamSetEntry, findsTheCaseOfTheFileForItsIncludes)
     tmp.write("myCase/system/gearDict", "#include \"<constant>/gearDefaults\"\nteeth 20;\n");
     const Result r = foamSetEntry(tmp, "myCase/system/gearDict -entry speed -set 45");
     EXPECT_EQ(r.status, 0) << r.err;
-    EXPECT_EQ(tmp.read("myCase/constant/gearDefaults"), "speed 45;\n");
+    EXPECT_EQ(tmp.read("myCase/constant/gearDefaults"), "speed 30;\n");
+    EXPECT_EQ(foamSetEntry(tmp, "myCase/system/gearDict -entry speed").out, "45\n");
 }
 
 TEST(FoamSetEntry, reportsUnknownEntryWithSuggestion)

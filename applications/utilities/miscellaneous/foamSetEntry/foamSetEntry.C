@@ -111,7 +111,8 @@ struct Edit
     std::size_t begin = 0;
     std::size_t end = 0;
     std::string text;
-    std::string said;  // what was done, for the user
+    std::string said;   // what was done, for the user
+    std::string after;  // said after the file's name
 };
 
 // Where a new entry of the dictionary at scope goes: before its closing '}',
@@ -207,7 +208,8 @@ std::string usage(const po::options_description& options)
     os << "Usage: " << name << " <file> -entry <a/b/key> [-set <value> | -add <value>]\n\n"
        << "Sets one entry of a dictionary in place, keeping the rest of the file\n"
        << "byte for byte; with neither -set nor -add, prints the entry's value.\n"
-       << "An entry written in an #include'd file is changed in that file.\n\n"
+       << "Only <file> is written: an entry an #include'd file wrote is overridden\n"
+       << "by one added to <file> (after the #include), as foamDictionary does.\n\n"
        << "Options:\n";
     for (const auto& option : options.options())
     {
@@ -337,9 +339,18 @@ int run(int argc, char* argv[])
     const bool checkable = value.find('$') == std::string::npos;
     const std::string expected = checkable ? canonical(parts.back(), value) : "";
 
+    // Only the file given is written, as OpenFOAM's foamDictionary writes
+    // only its own: an entry an #include'd file wrote (a material library
+    // every case includes) is overridden here, not changed there.
+    auto writtenHere = [&](const std::string& entry)
+    {
+        const auto s = dict.span(entry);
+        std::error_code ec;
+        return s && fs::equivalent(s->file, file, ec);
+    };
     Edit edit;
     const auto span = present ? dict.span(path) : std::nullopt;
-    if (span && !span->copied)
+    if (span && !span->copied && writtenHere(path))
     {
         edit.file = span->file;
         edit.begin = span->valueBegin;
@@ -349,18 +360,25 @@ int run(int argc, char* argv[])
     }
     else
     {
-        // Absent (with -add), or copied in by a $macro: a new entry in the
-        // dictionary, which overrides a copied one and leaves the original.
-        const std::size_t from = present ? parts.size() - 1 : existing;
+        // Absent (with -add), copied in by a $macro or written in an
+        // #include'd file: a new entry in the dictionary, in the deepest of
+        // its scopes written in this file, which overrides a copied or
+        // included one and leaves the original.
+        std::size_t from = present ? parts.size() - 1 : existing;
+        while (from > 0 && !writtenHere(joinPath(parts, from))) --from;
         const std::string scope = joinPath(parts, from);
         const Insertion place = insertion(dict, file, scope);
         edit.file = place.file;
         edit.begin = edit.end = place.at;
         edit.text = place.before + nested(parts, from, value, place.indent) + place.after;
-        edit.said = present
-            ? "'" + path + "' came from a $macro; added '" + parts.back() + " " + value
-              + ";' to " + (scope.empty() ? "the top level" : scope) + " to override it"
-            : "added " + path + " " + value;
+        const std::string added = edit.text.substr(place.before.size(),
+                                                   edit.text.size() - place.before.size() - place.after.size());
+        const std::string where = scope.empty() ? "the top level" : scope;
+        edit.said = !present ? "added " + path + " " + value
+            : span->copied ? "'" + path + "' came from a $macro; added '" + added + "' to " + where + " to override it"
+            : "'" + path + "' is written in " + span->file + ", #include'd; added '" + added + "' to " + where
+              + " to override it";
+        if (present && !span->copied) edit.after = "; " + span->file + " is left as it is";
     }
 
     const std::string original = readBytes(edit.file);
@@ -387,12 +405,7 @@ int run(int argc, char* argv[])
                          e.where(), e.hint());
     }
 
-    std::cout << name << ": " << edit.said << " in " << edit.file.string();
-    if (fs::path(edit.file).lexically_normal() != file.lexically_normal())
-    {
-        std::cout << " (#include'd by " << file.string() << ")";
-    }
-    std::cout << std::endl;
+    std::cout << name << ": " << edit.said << " in " << edit.file.string() << edit.after << std::endl;
     return 0;
 }
 
