@@ -178,6 +178,22 @@ std::optional<Case> Case::fromCommandLine(int argc, char* argv[],
                          + (std::filesystem::exists(run.dir_, ec) ? " (it is a file)" : ""),
                          {}, "-case names the folder that holds system/ and constant/");
     }
+    // Time folders alone are results particlesToVTK can read.
+    if (!std::filesystem::is_directory(run.dir_/"system", ec) && run.times().empty())
+    {
+        // Run from inside a case's system/ or constant/, or from a folder above the case.
+        std::filesystem::path here = std::filesystem::absolute(run.dir_, ec).lexically_normal();
+        if (here.filename().empty()) here = here.parent_path();  // "/a/case/system/"
+        const std::string inside = here.filename().string();
+        const bool inCasePart = (inside == "system" || inside == "constant")
+                                && std::filesystem::is_directory(run.dir_/".."/"system", ec);
+        throw FatalError("'" + run.dir_.string() + "' (" + here.string() + ") is not a case folder: it has no "
+                         "system/ folder and no time folders", {},
+                         inCasePart ? "this is the case's " + inside + "/: run from the case folder above "
+                                      "it (cd ..), or give -case .."
+                                    : "cd to the case folder (the one that holds system/ and constant/), or "
+                                      "give -case DIR");
+    }
     setFoamCase(run.dir_);
     if (info.postProcessing)
     {

@@ -51,8 +51,16 @@ ApplicationInfo postProcessingApp()
     return info;
 }
 
+// Without -case, the case is the current folder: these parse in one.
 std::optional<Case> parse(std::vector<std::string> words, ApplicationInfo info)
 {
+    static const TempCase here;
+    struct InCase
+    {
+        fs::path was = fs::current_path();
+        InCase() { fs::current_path(here.dir); }
+        ~InCase() { fs::current_path(was); }
+    } inCase;
     CommandLine line(std::move(words));
     return Case::fromCommandLine(line.argc(), line.argv.data(), std::move(info));
 }
@@ -202,6 +210,38 @@ TEST(Case, reportsAMissingCaseFolder)
         parseError({"gearSPHFoam", "-case", "/no/such/case"}, solverApp());
     EXPECT_NE(error.find("/no/such/case"), std::string::npos) << error;
     EXPECT_NE(error.find("does not exist"), std::string::npos) << error;
+}
+
+// Run in a folder that is not a case (or inside one's system/), every
+// application said "cannot open './system/sphDict'" or the like.
+TEST(Case, reportsAFolderThatIsNotACaseAndTheCaseAboveOne)
+{
+    TempCase c;
+    fs::create_directories(c.dir/"constant");
+    for (const fs::path& dir : {c.dir/"constant", c.dir/"system"})
+    {
+        const std::string error = parseError({"gearSPHFoam", "-case", dir.string()}, solverApp());
+        EXPECT_NE(error.find("is not a case folder: it has no system/ folder and no time folders"), std::string::npos) << error;
+        EXPECT_NE(error.find("this is the case's " + dir.filename().string() + "/: run from the case folder "
+                             "above it (cd ..), or give -case .."), std::string::npos) << error;
+    }
+    {
+        // As run there: "." is /a/case/system/.
+        const fs::path was = fs::current_path();
+        fs::current_path(c.dir/"system");
+        CommandLine line({"particleGen"});
+        std::string error;
+        try { Case::fromCommandLine(line.argc(), line.argv.data(), solverApp()); }
+        catch (const FatalError& e) { error = e.report(); }
+        fs::current_path(was);
+        EXPECT_NE(error.find("this is the case's system/"), std::string::npos) << error;
+    }
+    const test::TempDir empty("CaseTest");
+    const std::string error = parseError({"postGearTemp", "-case", empty.dir.string()},
+                                         postProcessingApp());
+    EXPECT_NE(error.find("is not a case folder"), std::string::npos) << error;
+    EXPECT_NE(error.find("cd to the case folder (the one that holds system/ and constant/), or give -case DIR"),
+              std::string::npos) << error;
 }
 
 TEST(Case, reportsAMissingOptionValue)
