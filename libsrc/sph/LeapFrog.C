@@ -82,6 +82,14 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
         std::ostringstream why;
         why << "c0 = " << eos_.c0 << " m/s (chosen from the scene at the start of the run, "
                "kept on restart)";
+        // An edited c0Factor would otherwise seem taken.
+        const auto factor = state.extra.find("c0Factor");
+        if (factor != state.extra.end() && factor->second != scene.sph.c0Factor)
+        {
+            why << "; system/sphDict's c0Factor is " << scene.sph.c0Factor << " now, " << factor->second
+                << " then: a restart keeps c0, so that it goes on as the run would have; to change it, give "
+                   "c0 in sphDict";
+        }
         c0Reason_ = why.str();
     }
     else
@@ -90,6 +98,7 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
         eos_.c0 = c.c0;
         c0Reason_ = c.reason;
         state.entry("c0") = c.c0;
+        if (!scene.sph.c0) state.entry("c0Factor") = scene.sph.c0Factor;
     }
     // Since t = 0 or not at all: a state written before they were kept
     // knows nothing of the steps up to it.

@@ -1364,6 +1364,27 @@ TEST(SolverRun, aGearTemperatureChangedSinceParticleGenIsWarnedOfAtTheStart)
     EXPECT_EQ(restarted.log.find("starts at temperature"), std::string::npos) << restarted.log;
 }
 
+// c0 is kept on restart; a c0Factor edited since is said to be not taken.
+TEST(SolverRun, aRestartSaysThatItKeepsC0WhereC0FactorWasEdited)
+{
+    const fs::path c = gearPair("c0FactorEdited");
+    setEntry(controlDict(c), "endTime", "5e-4");
+    const Result started = run("gearSPHFoam", c);
+    ASSERT_TRUE(started.ok()) << describe(started);
+    setEntry(controlDict(c), "endTime", "1e-3");
+    const Result same = run("gearSPHFoam", c);
+    ASSERT_TRUE(same.ok()) << describe(same);
+    EXPECT_NE(same.log.find("kept on restart)"), std::string::npos) << same.log;
+    EXPECT_EQ(same.log.find("c0Factor is"), std::string::npos) << same.log;
+
+    setEntry(c/"system/sphDict", "c0Factor", "23");
+    setEntry(controlDict(c), "endTime", "1.5e-3");
+    const Result edited = run("gearSPHFoam", c);
+    ASSERT_TRUE(edited.ok()) << describe(edited);
+    EXPECT_NE(edited.log.find("kept on restart); system/sphDict's c0Factor is 23 now, 10 then: a restart keeps c0"),
+              std::string::npos) << edited.log;
+}
+
 // The jet's speed and temperature may change between runs: at t = 0 the
 // column particleGen laid at another speed is warned of, not refused (0/U
 // is an initial condition), and at a restart nothing is said. Its width
