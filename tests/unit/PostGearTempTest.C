@@ -305,13 +305,21 @@ TEST_F(PostGearTemp, noZeroLeavesOutTimeZero)
     expectRows(readDat(output("0.05")/"gearTemperature.dat"), {"0.05", "0.1"});
 }
 
-TEST_F(PostGearTemp, gearOptionRestrictsToOneGear)
+// In a folder of its own: over all gears' table it broke a script reading
+// that table's columns by position.
+TEST_F(PostGearTemp, gearOptionRestrictsToOneGearInAFolderOfItsOwn)
 {
+    ASSERT_EQ(run("").exitCode, 0);
+    const std::string all = readFile(output("0")/"gearTemperature.dat");
     const Result result = run("-gear pinion");
     ASSERT_EQ(result.exitCode, 0) << result.output;
-    const Dat dat = readDat(output("0")/"gearTemperature.dat");
+    const fs::path pinion = dir/"postProcessing"/"postGearTemp_pinion"/"0";
+    EXPECT_NE(result.output.find("Wrote " + (pinion/"gearTemperature.dat").string()), std::string::npos)
+        << result.output;
+    const Dat dat = readDat(pinion/"gearTemperature.dat");
     expectRows(dat, {"0", "0.05", "0.1"}, {1});
     EXPECT_EQ(dat.header.back().find("wheel"), std::string::npos) << dat.header.back();
+    EXPECT_EQ(readFile(output("0")/"gearTemperature.dat"), all) << "all gears' table left as it was";
 }
 
 TEST_F(PostGearTemp, rerunReplacesTheFileAndLeavesNoTemporaryFiles)

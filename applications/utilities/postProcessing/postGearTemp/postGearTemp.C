@@ -1,5 +1,6 @@
 // postGearTemp: gear and oil temperature over the selected times,
 //     CASE/postProcessing/postGearTemp/<firstTime>/gearTemperature.dat
+//         (with -gear NAME, in postGearTemp_NAME/<firstTime>/)
 //         Time, then per gear of system/gearDict the mass-weighted mean, min
 //         and max temperature, then the same for the oil ('#' header,
 //         tab-separated, as OpenFOAM's postProcessing files)
@@ -571,7 +572,7 @@ int main(int argc, char* argv[])
         info.postProcessing = true;
         info.extra.add_options()
             ("gear", boost::program_options::value<std::string>()->value_name("NAME"),
-             "only this gear of system/gearDict (and the oil)");
+             "only this gear of system/gearDict (and the oil), written to postProcessing/postGearTemp_NAME");
         const std::optional<Case> run = Case::fromCommandLine(argc, argv, std::move(info));
         if (!run)
         {
@@ -590,7 +591,11 @@ int main(int argc, char* argv[])
         warnEmpty(samples, names, bodies);
         printTable(samples, names, bodies);
 
-        const fs::path dir = run->dir()/"postProcessing"/"postGearTemp"/samples.front().time.name;
+        // One gear's files beside all gears', not over them (a script reads
+        // the gears' columns by position).
+        const std::string folder = run->options().count("gear")
+            ? "postGearTemp_" + run->options()["gear"].as<std::string>() : "postGearTemp";
+        const fs::path dir = run->dir()/"postProcessing"/folder/samples.front().time.name;
         fs::create_directories(dir);
         writeAtomically(dir/datName, datText(samples, names, bodies));
         writeAtomically(dir/scriptName, scriptText(names, bodies));
