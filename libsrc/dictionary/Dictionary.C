@@ -719,6 +719,20 @@ double Dictionary::getNonNegative(const std::string& key) const
     return v;
 }
 
+double Dictionary::getTemperature(const std::string& key) const
+{
+    const double T = getPositive(key);
+    constexpr double celsiusZero = 273.15, coldest = 200;
+    if (T < coldest)
+    {
+        std::ostringstream kelvin;
+        kelvin << T + celsiusZero;
+        fail(key, q(key) + " is " + valueText(key) + " K, colder than any oil flows: temperatures are in kelvin",
+             "for " + valueText(key) + " C write " + kelvin.str() + " (K = C + 273.15)");
+    }
+    return T;
+}
+
 std::string Dictionary::getWord(const std::string& key,
                                 const std::vector<std::string>& valid) const
 {

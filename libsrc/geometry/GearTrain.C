@@ -434,7 +434,7 @@ std::vector<Gear> readGears(const Dictionary& gearDict)
                      + str(partner->rampTime) + " s and " + str(g.rampTime) + " s",
                      "give both gears the same rampTime");
             }
-            g.temperature = d.found("temperature") ? d.getPositive("temperature")  // [K]
+            g.temperature = d.found("temperature") ? d.getTemperature("temperature")  // [K]
                                                    : partner->temperature;
         }
         else
@@ -443,7 +443,7 @@ std::vector<Gear> readGears(const Dictionary& gearDict)
             const double sign = d.getWord("sense", senses) == "counterClockwise" ? 1 : -1;
             g.omega = sign*speed;
             g.rampTime = nonNegativeOrDefault(d, "rampTime", 0.0);   // [s]
-            g.temperature = d.getPositive("temperature");            // [K]
+            g.temperature = d.getTemperature("temperature");         // [K]
         }
 
         if (d.found("faceWidth")) g.faceWidth = d.getPositive("faceWidth");   // [m]

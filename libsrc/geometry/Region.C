@@ -270,7 +270,7 @@ Region readRegion(const Dictionary& regions, const std::string& name, double dx)
             }
             r.pressure = readPressure(d);
         }
-        if (d.found("temperature")) r.temperature = d.getPositive("temperature");   // [K]
+        if (d.found("temperature")) r.temperature = d.getTemperature("temperature");   // [K]
         d.rejectUnknownKeys();
         return r;
     }

@@ -16,7 +16,7 @@ Material Material::read(const Dictionary& dict, const std::string& fallbackName,
     if (fluid)
     {
         m.mu = dict.getNonNegative("mu");
-        m.T = dict.getPositive("T");
+        m.T = dict.getTemperature("T");
     }
     return m;
 }

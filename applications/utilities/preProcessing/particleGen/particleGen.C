@@ -102,7 +102,7 @@ Layout readLayout(const Dictionary& d, bool hasJet)
         l.height = tank.getPositive("height");                   // [m] inside, from y = 0
         if (tank.found("wallTemperature"))
         {
-            l.wallTemperature = tank.getPositive("wallTemperature");  // [K]
+            l.wallTemperature = tank.getTemperature("wallTemperature");  // [K]
         }
     }
     std::optional<Dictionary> pool;
