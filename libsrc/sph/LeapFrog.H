@@ -307,7 +307,10 @@ private:
     // Whether the next updateNeighbours at time t sorts.
     bool neighboursOutdated(const ParticleSet& particles, double t) const;
     void sortByCell(ParticleSet& particles);
-    void extrapolateToSolids(const ParticleSet& particles, double t);
+    // The solids' pressure, density, ghost velocity and temperature from
+    // the fluid around them; their p in particles too, which only the
+    // written fields show (ParaView's load on the teeth and walls).
+    void extrapolateToSolids(ParticleSet& particles, double t);
     void computeDensityRates(const ParticleSet& particles, double previousDeltaT);
     void computeVorticity(const ParticleSet& particles);
     void computeRates(const ParticleSet& particles);

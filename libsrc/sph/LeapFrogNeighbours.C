@@ -146,6 +146,7 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     for (std::size_t i = 0; i < n; ++i)
     {
         fields_.active[i] = 0;
+        if (particles.kind[i] != Kind::fluid) particles.p[i] = eos_.background;  // as written, till found active
         fields_.dvdt[i] = Vector2::Zero();
         fields_.dTdt[i] = 0;
         fields_.fluidForce[i] = Vector2::Zero();

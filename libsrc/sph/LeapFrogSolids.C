@@ -35,7 +35,7 @@ Vector2 LeapFrog::solidAcceleration(const ParticleSet& particles, std::size_t i,
 // Adami, Hu & Adams (2012), eq. 27-28: the wall pressure balances the fluid
 // pressure, gravity and the wall's own acceleration; the ghost velocity
 // mirrors the fluid's so that the viscous term sees no-slip.
-void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
+void LeapFrog::extrapolateToSolids(ParticleSet& particles, double t)
 {
     const double support2 = kernel_.support()*kernel_.support();
     // sphDict solidPressureFloor; else only 1 + p/B > 0, so that the
@@ -64,6 +64,7 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
         {
             const Vector2 ga = gHydrostatic_ - solidAcceleration(particles, i, t);
             const double p = std::max((sumPW + ga.dot(sumRhoRW))/sumW, solidPressureMin);
+            particles.p[i] = p;  // not the solver's: the written fields' (ParaView)
             fields_.solidDensity[i] = eos_.density(p);
             fields_.pOverRho2[i] = p/(fields_.solidDensity[i]*fields_.solidDensity[i]);
             // The fluid's velocity relative to the solid's rigid motion,
@@ -77,6 +78,7 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
         }
         else
         {
+            particles.p[i] = eos_.background;
             fields_.active[i] = 0;
         }
     };

@@ -502,6 +502,30 @@ TEST(SolverRun, wallsCarryTheWeightOfFluidAtRest)
     const std::string balance = "fluid balance: " + std::to_string(fluid) + " at t = 0 + 0 inserted - 0 removed - "
                               + std::to_string(fluid) + " present = 0";
     EXPECT_NE(r.log.find(balance), std::string::npos) << r.log;
+
+    // The written p of the walls is theirs, as ParaView shows it: the floor's
+    // first layer (dx/2 = 5 mm under it) carries rho g (H + dx/2) of the
+    // 0.1 m pool; the side walls above the oil's reach, the ambient 0.
+    const ParticleSet end = readTimeFolder(c/"0.02");
+    const double underFloor = 800*9.81*(0.1 + 0.005);
+    int floor = 0, above = 0;
+    for (std::size_t i = 0; i < end.size(); ++i)
+    {
+        if (end.kind[i] != Kind::wall) continue;
+        const Vector2& x = end.x[i];
+        if (std::abs(x[1] + 0.005) < 1e-6 && x[0] > 0.05 && x[0] < 0.15)
+        {
+            ++floor;
+            EXPECT_NEAR(end.p[i], underFloor, 0.02*underFloor) << "floor particle at x = " << x[0];
+        }
+        if (x[1] > 0.13)
+        {
+            ++above;
+            EXPECT_EQ(end.p[i], 0) << "wall particle at (" << x[0] << ", " << x[1] << ")";
+        }
+    }
+    EXPECT_GE(floor, 9);
+    EXPECT_GE(above, 6);
 }
 
 // The loads are summed only in the steps whose outputs write them: every
