@@ -352,10 +352,12 @@ std::vector<TimeDirectory> selectTimes(const std::vector<TimeDirectory>& times,
         }
     }
 
-    // -latestTime with -time takes the latest of the times -time selects.
-    if (selection.latestTime && !chosen.empty())
+    // -latestTime alone takes the latest time; with -time, the latest as
+    // well as those -time selects (OpenFOAM's timeSelector::select).
+    if (selection.latestTime && !candidates.empty())
     {
-        chosen.erase(chosen.begin(), chosen.end() - 1);
+        if (trim(selection.ranges).empty()) chosen.clear();
+        if (chosen.empty() || chosen.back().name != candidates.back().name) chosen.push_back(candidates.back());
     }
     if (chosen.empty())
     {

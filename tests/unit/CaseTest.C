@@ -144,9 +144,10 @@ TEST(Case, readsThePostProcessingTimeOptions)
     EXPECT_EQ(run->selection().ranges, "0.1:1");
     EXPECT_TRUE(run->selection().noZero);
     EXPECT_TRUE(run->selection().latestTime);
-    const auto times = run->selectedTimes();
-    ASSERT_EQ(times.size(), 1u);
-    EXPECT_EQ(times[0].name, "1");
+    const auto times = run->selectedTimes();  // -time's, the latest among them
+    ASSERT_EQ(times.size(), 3u);
+    EXPECT_EQ(times[0].name, "0.1");
+    EXPECT_EQ(times[2].name, "1");
     EXPECT_EQ(run->times().size(), 4u);
 }
 

@@ -281,6 +281,14 @@ TEST_F(PostGearTemp, latestTimeWritesOnlyTheLatestTime)
     ASSERT_EQ(result.exitCode, 0) << result.output;
     expectRows(readDat(output("0.1")/"gearTemperature.dat"), {"0.1"});
     EXPECT_FALSE(fs::exists(output("0")));
+    // Not "Teeth cooled since 0.1 at 0.1: 0 of ...".
+    EXPECT_NE(result.output.find("Teeth cooled: one time selected (0.1), and a change needs two (e.g. -time "
+                                 "'0,0.1', or no time option for all)"), std::string::npos) << result.output;
+
+    // With -time, the latest besides (OpenFOAM's timeSelector).
+    const Result both = run("-time 0 -latestTime");
+    ASSERT_EQ(both.exitCode, 0) << both.output;
+    expectRows(readDat(output("0")/"gearTemperature.dat"), {"0", "0.1"});
 }
 
 TEST_F(PostGearTemp, timeRangesSelectTimesAndNameTheFolderByTheFirst)

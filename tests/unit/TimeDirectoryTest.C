@@ -181,14 +181,20 @@ TEST(SelectTimes, reportsASingleTimeThatIsNotThere)
     EXPECT_NE(error.find("available: 0, 0.5"), std::string::npos) << error;
 }
 
-TEST(SelectTimes, latestTimeTakesTheLastOnly)
+// Alone the last only; with -time the last as well, as OpenFOAM's
+// timeSelector (which an earlier version took as the last of -time's).
+TEST(SelectTimes, latestTimeTakesTheLastAloneAndBesideTheTimeRanges)
 {
     TempCase c;
     const auto times = someTimes(c.dir, {"0", "0.1", "0.2"});
     EXPECT_EQ(names(selectTimes(times, {"", true, false})),
               (std::vector<std::string>{"0.2"}));
     EXPECT_EQ(names(selectTimes(times, {":0.1", true, false})),
-              (std::vector<std::string>{"0.1"}));
+              (std::vector<std::string>{"0", "0.1", "0.2"}));
+    EXPECT_EQ(names(selectTimes(times, {"0.1", true, false})),
+              (std::vector<std::string>{"0.1", "0.2"}));
+    EXPECT_EQ(names(selectTimes(times, {"0.2", true, false})),
+              (std::vector<std::string>{"0.2"}));
 }
 
 TEST(SelectTimes, noZeroDropsTimeZeroFirst)

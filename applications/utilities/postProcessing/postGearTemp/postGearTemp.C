@@ -351,6 +351,12 @@ std::string cooledSummary(const std::vector<Sample>& samples, const std::vector<
                           const std::vector<std::size_t>& bodies)
 {
     std::ostringstream os;
+    if (samples.size() < 2)
+    {
+        os << "Teeth cooled: one time selected (" << samples.front().time.name << "), and a change needs two "
+              "(e.g. -time '0," << samples.front().time.name << "', or no time option for all)";
+        return os.str();
+    }
     os << "Teeth cooled since " << samples.front().time.name << " at " << samples.back().time.name
        << " (a drop of more than " << cooledShare << " of the most-cooled tooth's):";
     const char* separator = " ";
