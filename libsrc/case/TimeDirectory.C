@@ -322,6 +322,12 @@ std::vector<TimeDirectory> selectTimes(const std::vector<TimeDirectory>& times,
                         take[i] = found = true;
                     }
                 }
+                if (!found && selection.noZero && sameTime(range.lower, 0)
+                    && std::any_of(times.begin(), times.end(), [](const TimeDirectory& t) { return t.value == 0; }))
+                {
+                    throw FatalError("time " + range.text + " (from -time) is left out by -noZero", {},
+                                     "give -noZero or -time 0, not both");
+                }
                 if (!found)
                 {
                     throw FatalError("time " + range.text + " (from -time) is not a"

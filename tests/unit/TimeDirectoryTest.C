@@ -201,6 +201,15 @@ TEST(SelectTimes, noZeroDropsTimeZeroFirst)
 {
     TempCase c;
     const auto times = someTimes(c.dir, {"0", "0.1", "0.2"});
+    try
+    {
+        selectTimes(times, {"0", false, true});
+        ADD_FAILURE() << "-time 0 -noZero selected something";
+    }
+    catch (const FatalError& e)
+    {
+        EXPECT_NE(e.report().find("time 0 (from -time) is left out by -noZero"), std::string::npos) << e.report();
+    }
     EXPECT_EQ(names(selectTimes(times, {"", false, true})),
               (std::vector<std::string>{"0.1", "0.2"}));
     EXPECT_EQ(names(selectTimes(times, {":0.1", false, true})),
