@@ -1,5 +1,6 @@
 #include "case/RunTime.H"
 
+#include "dictionary/Dictionary.H"
 #include "dictionary/FatalError.H"
 
 #include <algorithm>
@@ -105,9 +106,9 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
             {
                 std::string available;
                 for (const TimeDirectory& t : times) available += " " + t.name;
-                throw FatalError("startTime " + precise(control_.startTime)
-                    + " in " + controlDict.string() + " has no time folder (available:"
-                    + available + ")", {}, "set startTime to one of them, or startFrom latestTime");
+                Dictionary::read(controlDict).fail("startTime", "startTime " + precise(control_.startTime)
+                    + " has no time folder (available:" + available + ")",
+                    "set startTime to one of them, or startFrom latestTime");
             }
         }
     }
@@ -139,9 +140,8 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
     }
     if (start_.value >= control_.endTime && !hits(start_.value, control_.endTime))
     {
-        throw FatalError("the start time " + start_.name + " is past endTime "
-            + precise(control_.endTime) + " in " + controlDict.string(), {},
-            "raise endTime in system/controlDict");
+        Dictionary::read(controlDict).fail("endTime", "the start time " + start_.name + " is past endTime "
+            + precise(control_.endTime), "raise endTime");
     }
     if (hits(start_.value, control_.endTime))
     {

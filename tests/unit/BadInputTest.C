@@ -298,7 +298,10 @@ std::vector<BadCase> badCases()
      {}, cd, {"is not after startTime 0.5"}},
     {"controlDictStartTimeWithoutFolder", Base::tank, "gearSPHFoam",
      [=](P c) { setEntry(c, cd, "startFrom", "startTime"); setEntry(c, cd, "startTime", "0.005"); },
-     {}, cd, {"startTime 0.005", "has no time folder", "available: 0"}},
+     {}, cd, {"line 15", "startTime 0.005 has no time folder", "available: 0"}},
+    {"controlDictEndTimeBeforeTheLatestTime", Base::tank, "gearSPHFoam",
+     [=](P c) { fs::copy(c/"0", c/"0.05", fs::copy_options::recursive); },
+     {}, cd, {"line 17", "the start time 0.05 is past endTime 0.02", "raise endTime"}},
     {"controlDictBadSwitch", Base::tank, "gearSPHFoam", set(cd, "runTimeModifiable", "maybe"),
      {}, cd, {"'runTimeModifiable' must be on/off"}},
 
