@@ -62,6 +62,13 @@ bool isPlainWord(const std::string& w)
         && (std::isalpha(static_cast<unsigned char>(w[0])) || w[0] == '_');
 }
 
+bool isNumeric(const std::string& w)
+{
+    char* end = nullptr;
+    std::strtod(w.c_str(), &end);
+    return !w.empty() && end == w.c_str() + w.size();
+}
+
 std::string quoted(const std::string& s)
 {
     std::string q = "\"";
@@ -365,6 +372,14 @@ void Parser::parseEntry(Body& body, Scope& scope, const Token& keyToken)
         }
         if (!items.empty() && !mayFollow(items, t, tokens))
         {
+            // `speed 15 rpm;`: a number and a unit, as a paper writes it.
+            if (items.size() == 1 && items[0].kind == Item::Kind::word && isNumeric(items[0].text) && t.isWord()
+                && isPlainWord(t.text) && tokens.peek().is(';'))
+            {
+                tokens.fail(t, "'" + key + " " + items[0].text + " " + t.text + ";': a value takes no unit",
+                            "write '" + key + " " + items[0].text + ";' in the unit its dictionary's comments "
+                            "give (SI, gear speeds in rpm, temperatures in K)");
+            }
             tokens.fail(t, missing, form);
         }
         items.push_back(parseItem(body, scope, t, key));

@@ -532,6 +532,17 @@ TEST(Dictionary, reportsMissingSemicolonBeforeClosingBrace)
     EXPECT_EQ(e.where().column, 13);
 }
 
+// As a paper writes it: the unit is the error, not a missing ';'.
+TEST(Dictionary, reportsAUnitAfterANumber)
+{
+    const FatalError e = parseError("pinion\n{\n    speed 15 rpm;\n}\n");
+    EXPECT_EQ(e.message(), "'speed 15 rpm;': a value takes no unit");
+    EXPECT_TRUE(contains(e.hint(), "write 'speed 15;' in the unit its dictionary's comments give")) << e.hint();
+    EXPECT_EQ(e.where().line, 3);
+    EXPECT_EQ(e.where().column, 14);
+    EXPECT_EQ(parseError("teeth 20\nmodule 4e-3;\n").message(), "missing ';' after entry 'teeth'?");
+}
+
 TEST(Dictionary, reportsMissingSemicolonAfterWordAndList)
 {
     const FatalError e = parseError("U uniform (0 0 0) p 1;");
