@@ -164,6 +164,23 @@ TEST(FoamSetEntry, findsTheCaseOfTheFileForItsIncludes)
     EXPECT_EQ(foamSetEntry(tmp, "myCase/system/gearDict -entry speed").out, "45\n");
 }
 
+// A value for a dictionary (or a body for a value) is refused as such,
+// not as the file it would leave that does not read.
+TEST(FoamSetEntry, refusesAValueForADictionaryAndABodyForAValue)
+{
+    const TempDir tmp;
+    tmp.write("system/gearDict", gearDict);
+    Result r = foamSetEntry(tmp, "system/gearDict -entry gears/pinion -set 3");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_TRUE(contains(r.err, "'gears/pinion' is a dictionary, not a value")) << r.err;
+    EXPECT_TRUE(contains(r.err, "set one of its entries, -entry gears/pinion/KEY (it has teeth, speed, centre)"))
+        << r.err;
+    r = foamSetEntry(tmp, "system/gearDict -entry gears/pinion/teeth -set '{ a 1; }'");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_TRUE(contains(r.err, "'gears/pinion/teeth' is a value, not a dictionary")) << r.err;
+    EXPECT_EQ(tmp.read("system/gearDict"), gearDict);
+}
+
 TEST(FoamSetEntry, reportsUnknownEntryWithSuggestion)
 {
     const TempDir tmp;

@@ -336,6 +336,24 @@ int run(int argc, char* argv[])
         return 0;
     }
 
+    // A dictionary's body would be replaced by the value, and a value's by a
+    // body: neither reads back, and the message of the file that would not
+    // read does not say why.
+    const bool valueIsBody = value.find_first_not_of(" \t\n") != std::string::npos
+                             && value[value.find_first_not_of(" \t\n")] == '{';
+    if (present && dict.isDict(path) != valueIsBody)
+    {
+        const std::vector<std::string> keys = dict.isDict(path) ? dict.subDict(path).keys()
+                                                                : std::vector<std::string>{};
+        throw FatalError(dict.isDict(path)
+                             ? "'" + path + "' is a dictionary, not a value"
+                             : "'" + path + "' is a value, not a dictionary",
+                         dict.where(path),
+                         dict.isDict(path)
+                             ? "set one of its entries, -entry " + path + "/KEY"
+                               + (keys.empty() ? "" : " (it has " + joined(keys) + ")")
+                             : "give it a value, not a { ... } body");
+    }
     const bool checkable = value.find('$') == std::string::npos;
     const std::string expected = checkable ? canonical(parts.back(), value) : "";
 
