@@ -403,9 +403,13 @@ void checkTankWalls(const Case& run, const Scene& scene, const ParticleSet& part
              << dx << " m (system/particleGenDict) means " << expected << " layers at y = "
              << -wallLayerDepth(0, dx) << " ... " << -wallLayerDepth(expected - 1, dx)
              << " m: the walls were laid for another hOverDx or dx";
-        Dictionary::read(run.system("sphDict")).fail("hOverDx", text.str(),
-            "run particleGen again after changing hOverDx or dx (./Allclean; ./Allrun), or set them back "
-            "to the values it was run with");
+        // The floor's top layer lies dx/2 under it: where it does, dx is
+        // the walls' and hOverDx is not.
+        const bool dxChanged = std::abs(column.front() + wallLayerDepth(0, dx)) >= 0.01*dx;
+        Dictionary::read(dxChanged ? run.system("particleGenDict") : run.system("sphDict"))
+            .fail(dxChanged ? "dx" : "hOverDx", text.str(),
+                  "run particleGen again after changing hOverDx or dx (./Allclean; ./Allrun), or set them back "
+                  "to the values it was run with");
     }
     // With the layers at dx: particleGen gives the tank's particles the
     // oil's rho0 dx^2, as the pool's and the jet's, so masses of another

@@ -365,11 +365,12 @@ std::vector<BadCase> badCases()
     {"sphDictHOverDxChangedAfterParticleGen", Base::tank, "gearSPHFoam", set(sph, "hOverDx", "1.6"), {}, sph,
      {"line 14", "lies at y = -0.005 ... -0.025 m", "hOverDx 1.6", "means 4 layers at y = -0.005 ... -0.035 m",
       "run particleGen again"}},
-    {"particleGenDictDxChangedAfterParticleGen", Base::tank, "gearSPHFoam", set(gen, "dx", "8e-3"), {}, sph,
+    // A dx changed is blamed at dx, where the floor's top layer is not dx/2 under it.
+    {"particleGenDictDxChangedAfterParticleGen", Base::tank, "gearSPHFoam", set(gen, "dx", "8e-3"), {}, gen,
      {"dx 0.008 m (system/particleGenDict) means 3 layers at y = -0.004 ... -0.02 m", "run particleGen again"}},
     // 10.5 mm: still 3 layers, the floor a quarter dx off (an earlier check let it through).
     {"particleGenDictDxChangedSlightlyAfterParticleGen", Base::tank, "gearSPHFoam", set(gen, "dx", "1.05e-2"), {},
-     sph, {"means 3 layers at y = -0.00525 ... -0.02625 m", "run particleGen again"}},
+     gen, {"means 3 layers at y = -0.00525 ... -0.02625 m", "run particleGen again"}},
 
     // Sizes no memory holds: a dx of 1e-12 m ran for minutes, a tank 10^12 m
     // wide failed in vector::reserve, 2^31 teeth ran out of memory.
