@@ -410,6 +410,7 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
         throw;
     }
     state.entry(maxAccelerationKey) = maxAcceleration;
+    publishSolidPressures(particles);
     if (gearLoadsDue_) gearLoadsIndex_ = index;
     if (wallLoadDue_) wallLoadIndex_ = index;
     if (leakingParticles > 0)
@@ -556,6 +557,7 @@ void LeapFrog::catchUpHeat(ParticleSet& particles, TimeState& state)
         elapsed->second = heatDeltaT_;  // nothing advanced: the state as it was
         throw;
     }
+    publishSolidPressures(particles);
     advanceTemperatures(particles, heatDeltaT_);
 }
 

@@ -307,10 +307,12 @@ private:
     // Whether the next updateNeighbours at time t sorts.
     bool neighboursOutdated(const ParticleSet& particles, double t) const;
     void sortByCell(ParticleSet& particles);
-    // The solids' pressure, density, ghost velocity and temperature from
-    // the fluid around them; their p in particles too, which only the
-    // written fields show (ParaView's load on the teeth and walls).
-    void extrapolateToSolids(ParticleSet& particles, double t);
+    void extrapolateToSolids(const ParticleSet& particles, double t);
+    // The solids' p in particles, which only the written fields show
+    // (ParaView's load on the teeth and walls): the extrapolated pressure of
+    // a step whose rates checked finite (an undone step leaves them as they
+    // were), backgroundPressure where no oil is within reach.
+    void publishSolidPressures(ParticleSet& particles);
     void computeDensityRates(const ParticleSet& particles, double previousDeltaT);
     void computeVorticity(const ParticleSet& particles);
     void computeRates(const ParticleSet& particles);
@@ -466,6 +468,7 @@ private:
     static constexpr std::size_t solidFluidCapacity = 32;
     std::vector<std::uint32_t> solidFluid_;
     std::vector<std::uint8_t> solidFluidCount_;
+    bool solidPressuresStale_ = true;  // a sort since publishSolidPressures
     bool solidFluidListed_ = false;  // false from sortByCell until extrapolateToSolids
     // f(b, r) for the fluid b around solid i of that rank (listing it first
     // if it is not yet): the caller checks the distance.

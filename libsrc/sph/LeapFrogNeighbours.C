@@ -138,6 +138,7 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     solidFluid_.resize(nearFluid*solidFluidCapacity);
     solidFluidCount_.resize(nearFluid);
     solidFluidListed_ = false;
+    solidPressuresStale_ = true;
     // The solids' rates start at zero (computeRates computes them for all
     // in heat steps, for those near the oil in load steps, else for none),
     // and the positions the next sort's test measures from.
@@ -146,7 +147,6 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     for (std::size_t i = 0; i < n; ++i)
     {
         fields_.active[i] = 0;
-        if (particles.kind[i] != Kind::fluid) particles.p[i] = eos_.background;  // as written, till found active
         fields_.dvdt[i] = Vector2::Zero();
         fields_.dTdt[i] = 0;
         fields_.fluidForce[i] = Vector2::Zero();

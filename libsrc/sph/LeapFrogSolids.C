@@ -35,7 +35,7 @@ Vector2 LeapFrog::solidAcceleration(const ParticleSet& particles, std::size_t i,
 // Adami, Hu & Adams (2012), eq. 27-28: the wall pressure balances the fluid
 // pressure, gravity and the wall's own acceleration; the ghost velocity
 // mirrors the fluid's so that the viscous term sees no-slip.
-void LeapFrog::extrapolateToSolids(ParticleSet& particles, double t)
+void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
 {
     const double support2 = kernel_.support()*kernel_.support();
     // sphDict solidPressureFloor; else only 1 + p/B > 0, so that the
@@ -64,7 +64,6 @@ void LeapFrog::extrapolateToSolids(ParticleSet& particles, double t)
         {
             const Vector2 ga = gHydrostatic_ - solidAcceleration(particles, i, t);
             const double p = std::max((sumPW + ga.dot(sumRhoRW))/sumW, solidPressureMin);
-            particles.p[i] = p;  // not the solver's: the written fields' (ParaView)
             fields_.solidDensity[i] = eos_.density(p);
             fields_.pOverRho2[i] = p/(fields_.solidDensity[i]*fields_.solidDensity[i]);
             // The fluid's velocity relative to the solid's rigid motion,
@@ -78,7 +77,6 @@ void LeapFrog::extrapolateToSolids(ParticleSet& particles, double t)
         }
         else
         {
-            particles.p[i] = eos_.background;
             fields_.active[i] = 0;
         }
     };
@@ -88,6 +86,21 @@ void LeapFrog::extrapolateToSolids(ParticleSet& particles, double t)
     // full jet, whose gears are solid discs, a fifth of the step (perf).
     forEachSolidNearFluid(particles, true, extrapolate);
     solidFluidListed_ = true;
+}
+
+void LeapFrog::publishSolidPressures(ParticleSet& particles)
+{
+    if (solidPressuresStale_)
+    {
+        #pragma omp parallel for schedule(static)
+        for (std::size_t k = 0; k < solidIndex_.size(); ++k) particles.p[solidIndex_[k]] = eos_.background;
+        solidPressuresStale_ = false;
+    }
+    forEachSolidNearFluid(particles, true, [&](std::size_t, std::size_t i)
+    {
+        const double rho = fields_.solidDensity[i];
+        particles.p[i] = fields_.active[i] ? fields_.pOverRho2[i]*rho*rho : eos_.background;
+    });
 }
 
 void LeapFrog::moveSolids(ParticleSet& particles, double t, GearSet which)
