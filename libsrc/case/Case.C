@@ -111,7 +111,7 @@ std::optional<Case> Case::fromCommandLine(int argc, char* argv[],
             ("time", po::value<std::string>()->value_name("RANGES"),
              "times to process: comma-separated times and ranges,"
              " e.g. '0.1,0.5:1', ':0.5', '1:'")
-            ("latestTime", po::bool_switch(), "only the latest time")
+            ("latestTime", po::bool_switch(), "the latest time (alone, or besides -time's)")
             ("noZero", po::bool_switch(), "leave out time 0");
     }
     options.add(info.extra);

@@ -453,6 +453,12 @@ std::size_t editDistance(const std::string& a, const std::string& b)
 
 }  // namespace
 
+bool isNumber(const std::string& word)
+{
+    double value = 0;
+    return parseDouble(word, value) != Parsed::notNumber;
+}
+
 // ---- free functions -------------------------------------------------------
 
 std::filesystem::path etcDirectory()
@@ -727,8 +733,9 @@ double Dictionary::getTemperature(const std::string& key) const
     {
         std::ostringstream kelvin;
         kelvin << T + celsiusZero;
-        fail(key, q(key) + " is " + valueText(key) + " K, colder than any oil flows: temperatures are in kelvin",
-             "for " + valueText(key) + " C write " + kelvin.str() + " (K = C + 273.15)");
+        fail(key, q(key) + " is " + valueText(key) + " K, below 200 K (-73 C), where no gearbox runs: "
+                  "temperatures are in kelvin", "for " + valueText(key) + " C write " + kelvin.str()
+                  + " (K = C + 273.15)");
     }
     return T;
 }

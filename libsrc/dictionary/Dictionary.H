@@ -74,8 +74,8 @@ public:
     // A number that must be > 0 (or >= 0): errors name the key.
     double getPositive(const std::string& key) const;
     double getNonNegative(const std::string& key) const;
-    // An absolute temperature [K]: below 200 K (-73 C, where no oil flows)
-    // it is taken for one written in Celsius, an error that says so.
+    // An absolute temperature [K]: below 200 K (-73 C, where no gearbox
+    // runs) it is taken for one written in Celsius, an error that says so.
     double getTemperature(const std::string& key) const;
 
     // A word from a fixed set; an invalid value is an error listing the

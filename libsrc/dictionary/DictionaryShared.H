@@ -63,4 +63,8 @@ void parseDictionary(Dictionary::Shared& shared, std::string text);
 // A whole file as bytes; false if it cannot be read.
 bool readFileText(const std::filesystem::path& file, std::string& text);
 
+// A number as the reader takes one (OpenFOAM's forms, C99 hex floats; not
+// inf or nan), however large.
+bool isNumber(const std::string& word);
+
 }  // namespace gearSPH

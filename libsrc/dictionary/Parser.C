@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <optional>
@@ -60,13 +59,6 @@ bool isPlainWord(const std::string& w)
 {
     return !w.empty()
         && (std::isalpha(static_cast<unsigned char>(w[0])) || w[0] == '_');
-}
-
-bool isNumeric(const std::string& w)
-{
-    char* end = nullptr;
-    std::strtod(w.c_str(), &end);
-    return !w.empty() && end == w.c_str() + w.size();
 }
 
 std::string quoted(const std::string& s)
@@ -372,9 +364,10 @@ void Parser::parseEntry(Body& body, Scope& scope, const Token& keyToken)
         }
         if (!items.empty() && !mayFollow(items, t, tokens))
         {
-            // `speed 15 rpm;`: a number and a unit, as a paper writes it.
-            if (items.size() == 1 && items[0].kind == Item::Kind::word && isNumeric(items[0].text) && t.isWord()
-                && isPlainWord(t.text) && tokens.peek().is(';'))
+            // `speed 15 rpm;`: a number and a unit on its line, as a paper writes it.
+            if (items.size() == 1 && items[0].kind == Item::Kind::word && isNumber(items[0].text) && t.isWord()
+                && isPlainWord(t.text) && tokens.peek().is(';')
+                && tokens.source().lineOf(t.begin) == tokens.source().lineOf(items[0].begin))
             {
                 tokens.fail(t, "'" + key + " " + items[0].text + " " + t.text + ";': a value takes no unit",
                             "write '" + key + " " + items[0].text + ";' in the unit its dictionary's comments "

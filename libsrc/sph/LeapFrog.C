@@ -98,7 +98,8 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
         eos_.c0 = c.c0;
         c0Reason_ = c.reason;
         state.entry("c0") = c.c0;
-        if (!scene.sph.c0) state.entry("c0Factor") = scene.sph.c0Factor;
+        if (scene.sph.c0) state.extra.erase("c0Factor");  // no factor chose it
+        else state.entry("c0Factor") = scene.sph.c0Factor;
     }
     // Since t = 0 or not at all: a state written before they were kept
     // knows nothing of the steps up to it.

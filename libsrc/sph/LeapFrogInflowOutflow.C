@@ -23,6 +23,8 @@ namespace
 
 // Downstream distance of the inlet row the jet fed last (state.extra).
 const char* const jetTopRowKey = "jet.topRowDistance";
+// The inlet zone's rows the last step moved (jetDict's inletRows then).
+const char* const jetInletRowsKey = "jet.inletRows";
 const char* const jetInsertedKey = "jet.inserted";
 // The fluid removed since t = 0, and the fluid at t = 0.
 const char* const removedKey = "removed";
@@ -116,6 +118,7 @@ void LeapFrog::feedJet(ParticleSet& particles, TimeState& state, double dt)
         }
     }
     state.entry(jetTopRowKey) = topRow;
+    state.entry(jetInletRowsKey) = jet.inletRows;
     inserted += diagnostics_.insertedThisStep;
     if (diagnostics_.insertedThisStep > 0) neighboursWanted_ = true;
 }
@@ -130,17 +133,20 @@ std::vector<std::string> checkJetParticles(const Case& run, const Scene& scene, 
     if (!asMade && !state.extra.count(jetTopRowKey)) return warnings;  // a jet added at this restart
     const double dx = scene.dx;
     // Half the lattice's spacing tells a width of the other parity (rows
-    // half a dx across) or a moved inlet; the rows just released from an
-    // inlet zone of more inletRows than jetDict's now are still far closer.
+    // half a dx across) or a moved inlet, and holds what a coarse
+    // writePrecision rounds.
     const double matched = 0.25*dx;
     const int across = jetRowParticles(jet, dx);
     const double firstRow = jetTopRow(state, dx);
-    // At t = 0 the column; later the rows the inlet zone moves exactly.
+    // At t = 0 the column; later the rows the inlet zone moved exactly, of
+    // the fewer inletRows, then or now (beyond the zone they moved freely).
     int rows = jetColumnRows(jet, dx);
     if (!asMade)
     {
+        const auto then = state.extra.find(jetInletRowsKey);
+        const double zone = std::min<double>(jet.inletRows, then == state.extra.end() ? jet.inletRows : then->second);
         rows = 0;
-        while (firstRow + rows*dx < jet.inletRows*dx) ++rows;
+        while (firstRow + rows*dx < zone*dx) ++rows;
     }
     if (rows == 0) return warnings;
 
@@ -160,8 +166,12 @@ std::vector<std::string> checkJetParticles(const Case& run, const Scene& scene, 
         const long k = std::lround(along), j = std::lround(side);
         if (k < 0 || k > rows || j < -1 || j > across) continue;
         if (std::abs(along - k)*dx >= matched || std::abs(side - j)*dx >= matched) continue;
+        // Beyond the width or the column's end, oil at rest beside it (a pool
+        // laid a clearance away, on the same lattice) is no jet's.
+        const bool beyond = j < 0 || j == across || k == rows;
+        if (beyond && !(particles.v[i].dot(jet.direction) > 0)) continue;
         at(static_cast<int>(k), static_cast<int>(j)) = 1;
-        if (!asMade || k == rows || j < 0 || j == across) continue;
+        if (!asMade || beyond) continue;
         const double dv = (particles.v[i] - jet.velocity()).norm(), dT = std::abs(particles.T[i] - jet.temperature);
         if (dv > speedOff) { speedOff = dv; fastest = i; }
         if (dT > temperatureOff) { temperatureOff = dT; warmest = i; }

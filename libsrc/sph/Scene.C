@@ -403,9 +403,9 @@ void checkTankWalls(const Case& run, const Scene& scene, const ParticleSet& part
              << dx << " m (system/particleGenDict) means " << expected << " layers at y = "
              << -wallLayerDepth(0, dx) << " ... " << -wallLayerDepth(expected - 1, dx)
              << " m: the walls were laid for another hOverDx or dx";
-        // The floor's top layer lies dx/2 under it: where it does, dx is
-        // the walls' and hOverDx is not.
-        const bool dxChanged = std::abs(column.front() + wallLayerDepth(0, dx)) >= 0.01*dx;
+        // Not even the top layer at dx/2 under the floor: dx is not the
+        // walls'; else hOverDx is not.
+        const bool dxChanged = layers == 0;
         Dictionary::read(dxChanged ? run.system("particleGenDict") : run.system("sphDict"))
             .fail(dxChanged ? "dx" : "hOverDx", text.str(),
                   "run particleGen again after changing hOverDx or dx (./Allclean; ./Allrun), or set them back "

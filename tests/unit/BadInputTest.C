@@ -402,7 +402,7 @@ std::vector<BadCase> badCases()
      {"the oil's rho is 900 kg/m^3, but the particles in time folder 0 were made for rho 800 kg/m^3",
       "run particleGen again"}},
     {"oilTemperatureInCelsius", Base::tank, "gearSPHFoam", set(oil, "T", "20"), {}, oil,
-     {"'T' is 20 K, colder than any oil flows", "for 20 C write 293.15 (K = C + 273.15)"}},
+     {"'T' is 20 K, below 200 K", "for 20 C write 293.15 (K = C + 273.15)"}},
     {"oilNegativeDensity", Base::tank, "gearSPHFoam", add(oil, "rho -800;"), {}, oil,
      {"'rho' must be positive", "-800"}},
     {"oilZeroTemperature", Base::tank, "particleGen", set(oil, "T", "0"), {}, oil,
@@ -501,7 +501,7 @@ std::vector<BadCase> badCases()
     {"gearDictScalarCentre", Base::gears, "particleGen", set(gd, "gears/wheel/centre", "0.28"),
      {}, gd, {"'centre' must be a vector"}},
     {"gearDictTemperatureInCelsius", Base::gears, "particleGen", set(gd, "gears/wheel/temperature", "60"), {}, gd,
-     {"'temperature' is 60 K, colder than any oil flows", "for 60 C write 333.15"}},
+     {"'temperature' is 60 K, below 200 K", "for 60 C write 333.15"}},
     {"gearDictNegativeTemperatureInSolver", Base::gears, "gearSPHFoam",
      set(gd, "gears/wheel/temperature", "-10"), {}, gd, {"'temperature' must be positive"}},
 
@@ -539,7 +539,8 @@ std::vector<BadCase> badCases()
      {"its column at t = 0 is 40 rows long, where length 0.2 m lays 50", "run particleGen again"}},
     // The paper gives its temperatures in Celsius.
     {"jetDictTemperatureInCelsius", Base::gearsAndJet, "particleGen", set(jet, "temperature", "20"), {}, jet,
-     {"'temperature' is 20 K, colder than any oil flows: temperatures are in kelvin", "for 20 C write 293.15"}},
+     {"'temperature' is 20 K, below 200 K (-73 C), where no gearbox runs: temperatures are in kelvin",
+      "for 20 C write 293.15"}},
     {"jetDictNegativeSpeedInSolver", Base::gearsAndJet, "gearSPHFoam", set(jet, "speed", "-1"),
      {}, jet, {"'speed' must be positive"}},
 

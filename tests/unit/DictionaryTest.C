@@ -541,6 +541,7 @@ TEST(Dictionary, reportsAUnitAfterANumber)
     EXPECT_EQ(e.where().line, 3);
     EXPECT_EQ(e.where().column, 14);
     EXPECT_EQ(parseError("teeth 20\nmodule 4e-3;\n").message(), "missing ';' after entry 'teeth'?");
+    EXPECT_EQ(parseError("teeth 20\nsense;\n").message(), "missing ';' after entry 'teeth'?");
 }
 
 TEST(Dictionary, reportsMissingSemicolonAfterWordAndList)

@@ -138,7 +138,9 @@ TEST(FoamSetEntry, overridesAnEntryOfAnIncludedDictionaryInTheDeepestScopeTheFil
     const std::string defaults = "gears\n{\n    pinion\n    {\n        speed 30;\n        teeth 20;\n    }\n}\n";
     tmp.write("system/gearDefaults", defaults);
     tmp.write("system/gearDict", "#include \"gearDefaults\"\n");
-    ASSERT_EQ(foamSetEntry(tmp, "system/gearDict -entry gears/pinion/speed -set 45").status, 0);
+    const Result r = foamSetEntry(tmp, "system/gearDict -entry gears/pinion/speed -set 45");
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, "added 'gears/pinion/speed 45;' to the top level to override it")) << r.out;
     EXPECT_EQ(tmp.read("system/gearDefaults"), defaults);
     EXPECT_EQ(tmp.read("system/gearDict"),
               "#include \"gearDefaults\"\ngears\n{\n    pinion\n    {\n        speed 45;\n    }\n}\n");

@@ -282,8 +282,8 @@ TEST_F(PostGearTemp, latestTimeWritesOnlyTheLatestTime)
     expectRows(readDat(output("0.1")/"gearTemperature.dat"), {"0.1"});
     EXPECT_FALSE(fs::exists(output("0")));
     // Not "Teeth cooled since 0.1 at 0.1: 0 of ...".
-    EXPECT_NE(result.output.find("Teeth cooled: one time selected (0.1), and a change needs two (e.g. -time "
-                                 "'0,0.1', or no time option for all)"), std::string::npos) << result.output;
+    EXPECT_NE(result.output.find("Teeth cooled: one time selected (0.1), and a change needs two (select more "
+                                 "with -time, or give no time option for all)"), std::string::npos) << result.output;
 
     // With -time, the latest besides (OpenFOAM's timeSelector).
     const Result both = run("-time 0 -latestTime");

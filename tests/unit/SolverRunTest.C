@@ -2052,6 +2052,21 @@ fs::path fastCoarseJet(const std::string& name)
     return c;
 }
 
+// inletRows may grow at a restart: the rows beyond the old zone moved
+// freely (at 3 m/s and dx 4 mm, 12 rows fell for 16 ms, far off the
+// lattice), and only the rows the zone moved, then and now, are checked.
+TEST(SolverRun, aJetsInletZoneMayGrowAtARestart)
+{
+    const fs::path c = fastCoarseJet("jetInletRowsRaised");
+    setEntry(controlDict(c), "endTime", "0.02");
+    const Result first = run("gearSPHFoam", c);
+    ASSERT_TRUE(first.ok()) << describe(first);
+    setEntry(c/"system/jetDict", "inletRows", "20");
+    setEntry(controlDict(c), "endTime", "0.021");
+    const Result grown = run("gearSPHFoam", c);
+    EXPECT_TRUE(grown.ok()) << describe(grown);
+}
+
 // The gear pair stepped for many steps (SteppedCase): its sound speed
 // given, its end time far beyond them.
 fs::path steppedGearPair(const std::string& name)

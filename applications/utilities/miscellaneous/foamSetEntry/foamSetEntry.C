@@ -341,7 +341,7 @@ int run(int argc, char* argv[])
     // read does not say why.
     const bool valueIsBody = value.find_first_not_of(" \t\n") != std::string::npos
                              && value[value.find_first_not_of(" \t\n")] == '{';
-    if (present && dict.isDict(path) != valueIsBody)
+    if (present && value.find('$') == std::string::npos && dict.isDict(path) != valueIsBody)
     {
         const std::vector<std::string> keys = dict.isDict(path) ? dict.subDict(path).keys()
                                                                 : std::vector<std::string>{};
@@ -389,8 +389,8 @@ int run(int argc, char* argv[])
         edit.file = place.file;
         edit.begin = edit.end = place.at;
         edit.text = place.before + nested(parts, from, value, place.indent) + place.after;
-        const std::string added = edit.text.substr(place.before.size(),
-                                                   edit.text.size() - place.before.size() - place.after.size());
+        const std::string added = joinPath(std::vector<std::string>(parts.begin() + from, parts.end()),
+                                           parts.size() - from) + " " + value + ";";
         const std::string where = scope.empty() ? "the top level" : scope;
         edit.said = !present ? "added " + path + " " + value
             : span->copied ? "'" + path + "' came from a $macro; added '" + added + "' to " + where + " to override it"

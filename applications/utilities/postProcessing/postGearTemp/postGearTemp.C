@@ -354,7 +354,7 @@ std::string cooledSummary(const std::vector<Sample>& samples, const std::vector<
     if (samples.size() < 2)
     {
         os << "Teeth cooled: one time selected (" << samples.front().time.name << "), and a change needs two "
-              "(e.g. -time '0," << samples.front().time.name << "', or no time option for all)";
+              "(select more with -time, or give no time option for all)";
         return os.str();
     }
     os << "Teeth cooled since " << samples.front().time.name << " at " << samples.back().time.name
