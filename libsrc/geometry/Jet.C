@@ -20,7 +20,7 @@ Jet readJet(const Dictionary& d)
     jet.width = d.getPositive("width");                  // [m]
     jet.length = d.getPositive("length");                // [m]
     jet.speed = d.getPositive("speed");                  // [m/s]
-    jet.temperature = d.getTemperature("temperature");      // [K]
+    jet.temperature = d.getTemperature("temperature");   // [K]
     jet.inletRows = d.getOrDefault<int>("inletRows", 6); // [-] rows of the inlet zone
     if (jet.inletRows < 1)
     {

@@ -124,7 +124,8 @@ std::vector<FluidRemoval> fluidRemovals(const TimeState& state);
 // length if the particles in the time folder timeName are not on the
 // lattice jetDict describes now (its inlet, direction, width or length, or
 // dx, changed since). At t = 0 the whole column is compared; later, the
-// inlet zone's rows (a jet added at a restart has none yet, and is not).
+// inlet zone's rows, of the fewer inletRows then or now (a jet added at a
+// restart has none yet, and is not).
 // Returns a warning for a column at step 0 not all at the jet's speed or
 // temperature (0/U and 0/T may be edited as initial conditions).
 std::vector<std::string> checkJetParticles(const Case& run, const Scene& scene, const ParticleSet& particles,
