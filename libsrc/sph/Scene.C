@@ -161,7 +161,7 @@ Scene Scene::read(const Case& run)
         {
             const Dictionary tank = gen.subDict("tank");
             scene.tank = Tank{tank.getPositive("width"), tank.getPositive("height"),
-                              wallLayers(scene.sph.hOverDx)*scene.dx};
+                              wallLayers(scene.sph.hOverDx)*scene.dx, tank.found("wallTemperature")};
         }
     }
     std::optional<Dictionary> gearDict;
@@ -362,10 +362,11 @@ std::vector<std::string> checkGearParticles(const Case& run, const Scene& scene,
 
 // The floor's column nearest the tank's middle: its layers lie exactly at
 // wallLayerDepth below the floor (walls never move), counted from the top.
-void checkTankWalls(const Case& run, const Scene& scene, const ParticleSet& particles,
-                    const std::string& timeName)
+std::vector<std::string> checkTankWalls(const Case& run, const Scene& scene, const ParticleSet& particles,
+                                        const TimeState& state, const std::string& timeName)
 {
-    if (!scene.tank) return;
+    std::vector<std::string> warnings;
+    if (!scene.tank) return warnings;
     const double dx = scene.dx, middle = 0.5*scene.tank->width;
     auto underFloor = [&](std::size_t i) { return particles.kind[i] == Kind::wall && particles.x[i][1] < 0; };
     std::size_t nearest = particles.size();
@@ -377,7 +378,7 @@ void checkTankWalls(const Case& run, const Scene& scene, const ParticleSet& part
             nearest = i;
         }
     }
-    if (nearest == particles.size()) return;
+    if (nearest == particles.size()) return warnings;
     std::vector<double> column;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
@@ -426,6 +427,18 @@ void checkTankWalls(const Case& run, const Scene& scene, const ParticleSet& part
                          "run particleGen again after changing the oil's density (./Allclean; ./Allrun), or set "
                          "rho back to what it was run with");
     }
+    const double T = particles.T[nearest];
+    if (state.index == 0 && state.value == 0 && !scene.tank->ownWallTemperature
+        && std::abs(T - scene.oil.T) > 1e-4*scene.oil.T)  // as the gears' temperature warning
+    {
+        std::ostringstream text;
+        text << "the oil starts at T " << scene.oil.T << " K in constant/oilProperties, but the tank floor in time "
+             << "folder " << timeName << " is at " << T << " K (particle " << nearest << "), and particleGen lays "
+             << "the walls and the pool at the oil's T: the run starts from the folder's temperatures (0/T "
+                "edited, or made for another T); to start from oilProperties', run particleGen again";
+        warnings.push_back(text.str());
+    }
+    return warnings;
 }
 
 }  // namespace gearSPH

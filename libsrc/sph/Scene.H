@@ -27,6 +27,7 @@ struct Tank
     double width = 0;
     double height = 0;
     double wallThickness = 0;  // the wall layers' depth outside the inner box [m]
+    bool ownWallTemperature = false;  // particleGenDict's wallTemperature, not the oil's T, at t = 0
     // Inside a wall: below the top of the walls, outside the inner box, and
     // within the walls' thickness. Farther out is outside the tank: oil
     // splashed over the top of a wall falls there until it leaves the domain.
@@ -91,12 +92,17 @@ inline double soundSpeedHolding(double v, double bound) { return strikeOvershoot
 
 // particleGen lays the tank walls wallLayers(hOverDx) deep at dx, and the
 // solver takes that depth for the walls' (farther out is outside the
-// tank): a FatalError at sphDict's hOverDx if the floor in particles (the
-// time folder timeName) has another number of layers, laid for another
-// hOverDx or dx; and at the oil's rho if the floor's particles do not have
-// its rho0 dx^2, the mass particleGen gives the oil's particles too.
-void checkTankWalls(const Case& run, const Scene& scene, const ParticleSet& particles,
-                    const std::string& timeName);
+// tank): a FatalError at particleGenDict's dx or sphDict's hOverDx if the
+// floor in particles (the time folder timeName) has another number of
+// layers, laid for another dx or hOverDx; and at the oil's rho if the
+// floor's particles do not have its rho0 dx^2, the mass particleGen gives
+// the oil's particles too. Returns a warning where, in a folder at step 0,
+// t = 0, the floor is not at the oil's T, at which particleGen lays the
+// walls and the pool (unless particleGenDict gives the tank a
+// wallTemperature): an oil T edited since, no error (0/T is an initial
+// condition).
+std::vector<std::string> checkTankWalls(const Case& run, const Scene& scene, const ParticleSet& particles,
+                                        const TimeState& state, const std::string& timeName);
 
 // particleGen gives each gear's particles its material's density, and the
 // solver takes their mass and volume from the particles: a FatalError at

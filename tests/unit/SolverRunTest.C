@@ -1388,6 +1388,26 @@ TEST(SolverRun, aGearTemperatureChangedSinceParticleGenIsWarnedOfAtTheStart)
     EXPECT_EQ(restarted.log.find("starts at temperature"), std::string::npos) << restarted.log;
 }
 
+// The oil's T edited after particleGen is warned of at t = 0 (the walls
+// and the pool were laid at the old), not at a restart.
+TEST(SolverRun, anOilTemperatureChangedSinceParticleGenIsWarnedOfAtTheStart)
+{
+    const fs::path c = hydrostatic("oilTemperatureChanged");
+    setEntry(c/"constant/oilProperties", "T", "313");
+    setEntry(controlDict(c), "endTime", "0.01");
+    const Result started = run("gearSPHFoam", c);
+    ASSERT_TRUE(started.ok()) << describe(started);
+    EXPECT_NE(started.log.find("Warning: the oil starts at T 313 K in constant/oilProperties, but the tank floor in "
+                               "time folder 0 is at 293 K"), std::string::npos) << started.log;
+    setEntry(controlDict(c), "endTime", "0.02");
+    const Result restarted = run("gearSPHFoam", c);
+    ASSERT_TRUE(restarted.ok()) << describe(restarted);
+    EXPECT_EQ(restarted.log.find("the oil starts at T"), std::string::npos) << restarted.log;
+    const Result unchanged = run("gearSPHFoam", hydrostatic("oilTemperatureUnchanged"));
+    ASSERT_TRUE(unchanged.ok()) << describe(unchanged);
+    EXPECT_EQ(unchanged.log.find("Warning"), std::string::npos) << unchanged.log;
+}
+
 // c0 is kept on restart; a c0Factor edited since is said to be not taken.
 TEST(SolverRun, aRestartSaysThatItKeepsC0WhereC0FactorWasEdited)
 {

@@ -199,14 +199,13 @@ int main(int argc, char* argv[])
                   << " (step " << state.index << ", " << particles.size() << " particles: "
                   << particles.count(Kind::fluid) << " fluid, " << particles.count(Kind::wall)
                   << " wall, " << particles.count(Kind::gear) << " gear)\n";
-        checkTankWalls(*run, scene, particles, runTime.startDirectory().name);
-        checkGearBodies(particles, gearNames(scene.gears), runTime.startDirectory().name + "/bodyId");
-        checkGearDensities(scene, particles, runTime.startDirectory().name);
-        std::vector<std::string> warnings = checkGearParticles(*run, scene, particles, state,
-                                                               runTime.startDirectory().name);
-        for (std::string& warning : checkJetParticles(*run, scene, particles, state, runTime.startDirectory().name))
+        const std::string start = runTime.startDirectory().name;
+        std::vector<std::string> warnings = checkTankWalls(*run, scene, particles, state, start);
+        checkGearBodies(particles, gearNames(scene.gears), start + "/bodyId");
+        checkGearDensities(scene, particles, start);
+        for (auto check : {checkGearParticles, checkJetParticles})
         {
-            warnings.push_back(std::move(warning));
+            for (std::string& warning : check(*run, scene, particles, state, start)) warnings.push_back(std::move(warning));
         }
         for (const std::string& warning : warnings) std::cout << "\nWarning: " << warning << "\n\n";
 
