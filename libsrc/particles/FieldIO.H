@@ -42,6 +42,10 @@ struct TimeState
 
     // extra[key], made 0 where missing: only making an entry allocates,
     // so that the counters a step adds to cost no allocation after.
+    // Step 0 at t = 0: the folder particleGen wrote, whose fields are the
+    // initial conditions its dictionaries gave.
+    bool atStart() const { return index == 0 && value == 0; }
+
     double& entry(const char* key)
     {
         const auto found = extra.find(key);

@@ -129,7 +129,7 @@ std::vector<std::string> checkJetParticles(const Case& run, const Scene& scene, 
     std::vector<std::string> warnings;
     if (!scene.jet) return warnings;
     const Jet& jet = *scene.jet;
-    const bool asMade = state.index == 0 && state.value == 0;
+    const bool asMade = state.atStart();
     if (!asMade && !state.extra.count(jetTopRowKey)) return warnings;  // a jet added at this restart
     const double dx = scene.dx;
     // Half the lattice's spacing tells a width of the other parity (rows
@@ -229,7 +229,7 @@ std::vector<std::string> checkJetParticles(const Case& run, const Scene& scene, 
                + str(jet.length) + " m lays: it was laid longer");
     }
 
-    if (speedOff > 1e-4*jet.speed)
+    if (offStartValue(jet.speed + speedOff, jet.speed))
     {
         warnings.push_back("the jet's speed is " + str(jet.speed) + " m/s in system/jetDict, but not all its "
             "column in time folder " + timeName + " moves at it (particle " + std::to_string(fastest) + " at ("
@@ -237,7 +237,7 @@ std::vector<std::string> checkJetParticles(const Case& run, const Scene& scene, 
             "at jetDict's speed behind a column at the folder's (0/U edited, or made for another jetDict); to "
             "start from jetDict's, run particleGen again");
     }
-    if (temperatureOff > 1e-4*jet.temperature)
+    if (offStartValue(jet.temperature + temperatureOff, jet.temperature))
     {
         warnings.push_back("the jet's temperature is " + str(jet.temperature) + " K in system/jetDict, but not "
             "all its column in time folder " + timeName + " is (particle " + std::to_string(warmest) + " is at "

@@ -311,7 +311,7 @@ std::vector<std::string> checkGearParticles(const Case& run, const Scene& scene,
     // Far below the 0.8 dx between particles, far above what a coarse
     // writePrecision rounds x0 by.
     const double dx = scene.dx, matched = 0.1*dx;
-    const bool asMade = state.index == 0 && state.value == 0;
+    const bool asMade = state.atStart();
     for (const Gear& gear : scene.gears)
     {
         const GearParticles made = gearParticles(gear, dx, gearSurfaceLayers(scene.sph.hOverDx));
@@ -323,7 +323,7 @@ std::vector<std::string> checkGearParticles(const Case& run, const Scene& scene,
             if (particles.kind[i] != Kind::gear || particles.body[i] != gear.body) continue;
             ++count;
             if (unmatched == particles.size() && !grid.anyCloserThan(particles.x0[i], matched)) unmatched = i;
-            if (warm == particles.size() && std::abs(particles.T[i] - gear.temperature) > 1e-4*gear.temperature)
+            if (warm == particles.size() && offStartValue(particles.T[i], gear.temperature))
             {
                 warm = i;
             }
@@ -428,8 +428,7 @@ std::vector<std::string> checkTankWalls(const Case& run, const Scene& scene, con
                          "rho back to what it was run with");
     }
     const double T = particles.T[nearest];
-    if (state.index == 0 && state.value == 0 && !scene.tank->ownWallTemperature
-        && std::abs(T - scene.oil.T) > 1e-4*scene.oil.T)  // as the gears' temperature warning
+    if (state.atStart() && !scene.tank->ownWallTemperature && offStartValue(T, scene.oil.T))
     {
         std::ostringstream text;
         text << "the oil starts at T " << scene.oil.T << " K in constant/oilProperties, but the tank floor in time "

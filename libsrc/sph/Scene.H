@@ -11,6 +11,7 @@
 #include "sph/SphParameters.H"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -89,6 +90,12 @@ constexpr double strikeOvershoot = 1.25;
 inline double strikeCompression(double v, double c0) { return strikeOvershoot*v/c0; }
 // The c0 that holds a strike at v within a compression bound.
 inline double soundSpeedHolding(double v, double bound) { return strikeOvershoot*v/bound; }
+
+// A start value in a folder at step 0 (a temperature, the jet's speed) is
+// not the one its dictionary gives: beyond what a coarse writePrecision
+// rounds, so 0/T or 0/U edited, or made for another dictionary (the start
+// checks' warnings).
+inline bool offStartValue(double value, double given) { return std::abs(value - given) > 1e-4*given; }
 
 // particleGen lays the tank walls wallLayers(hOverDx) deep at dx, and the
 // solver takes that depth for the walls' (farther out is outside the

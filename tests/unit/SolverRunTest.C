@@ -353,6 +353,13 @@ std::vector<std::vector<std::string>> gearTemperatureRows(const fs::path& c)
 
 fs::path controlDict(const fs::path& c) { return c/"system/controlDict"; }
 
+// gearSPHFoam on the case to endTime, from where its controlDict starts.
+Result solverTo(const fs::path& c, const std::string& endTime)
+{
+    setEntry(controlDict(c), "endTime", endTime);
+    return run("gearSPHFoam", c);
+}
+
 // The sound speed given rather than derived from the particles (see
 // SolverRun.restartIsBitIdenticalToTheUninterruptedRun).
 void giveSoundSpeed(const fs::path& c, const std::string& c0)
@@ -1394,13 +1401,11 @@ TEST(SolverRun, anOilTemperatureChangedSinceParticleGenIsWarnedOfAtTheStart)
 {
     const fs::path c = hydrostatic("oilTemperatureChanged");
     setEntry(c/"constant/oilProperties", "T", "313");
-    setEntry(controlDict(c), "endTime", "0.01");
-    const Result started = run("gearSPHFoam", c);
+    const Result started = solverTo(c, "0.01");
     ASSERT_TRUE(started.ok()) << describe(started);
     EXPECT_NE(started.log.find("Warning: the oil starts at T 313 K in constant/oilProperties, but the tank floor in "
                                "time folder 0 is at 293 K"), std::string::npos) << started.log;
-    setEntry(controlDict(c), "endTime", "0.02");
-    const Result restarted = run("gearSPHFoam", c);
+    const Result restarted = solverTo(c, "0.02");
     ASSERT_TRUE(restarted.ok()) << describe(restarted);
     EXPECT_EQ(restarted.log.find("the oil starts at T"), std::string::npos) << restarted.log;
     const Result unchanged = run("gearSPHFoam", hydrostatic("oilTemperatureUnchanged"));
@@ -1412,18 +1417,15 @@ TEST(SolverRun, anOilTemperatureChangedSinceParticleGenIsWarnedOfAtTheStart)
 TEST(SolverRun, aRestartSaysThatItKeepsC0WhereC0FactorWasEdited)
 {
     const fs::path c = gearPair("c0FactorEdited");
-    setEntry(controlDict(c), "endTime", "5e-4");
-    const Result started = run("gearSPHFoam", c);
+    const Result started = solverTo(c, "5e-4");
     ASSERT_TRUE(started.ok()) << describe(started);
-    setEntry(controlDict(c), "endTime", "1e-3");
-    const Result same = run("gearSPHFoam", c);
+    const Result same = solverTo(c, "1e-3");
     ASSERT_TRUE(same.ok()) << describe(same);
     EXPECT_NE(same.log.find("kept on restart)"), std::string::npos) << same.log;
     EXPECT_EQ(same.log.find("c0Factor is"), std::string::npos) << same.log;
 
     setEntry(c/"system/sphDict", "c0Factor", "23");
-    setEntry(controlDict(c), "endTime", "1.5e-3");
-    const Result edited = run("gearSPHFoam", c);
+    const Result edited = solverTo(c, "1.5e-3");
     ASSERT_TRUE(edited.ok()) << describe(edited);
     EXPECT_NE(edited.log.find("kept on restart); system/sphDict's c0Factor is 23 now, 10 then: a restart keeps c0"),
               std::string::npos) << edited.log;
@@ -1436,17 +1438,15 @@ TEST(SolverRun, aRestartSaysThatItKeepsC0WhereC0FactorWasEdited)
 TEST(SolverRun, aJetsSpeedMayChangeBetweenRunsItsWidthMayNot)
 {
     const fs::path c = coarseGearCase("oilJet", "jetChanged");
-    setEntry(controlDict(c), "endTime", "5e-4");
     setEntry(c/"system/jetDict", "speed", "1.5");
-    const Result started = run("gearSPHFoam", c);
+    const Result started = solverTo(c, "5e-4");
     ASSERT_TRUE(started.ok()) << describe(started);
     EXPECT_NE(started.log.find("Warning: the jet's speed is 1.5 m/s in system/jetDict, but not all its column in "
                                "time folder 0 moves at it"), std::string::npos) << started.log;
     EXPECT_EQ(started.log.find("the jet's temperature is"), std::string::npos) << started.log;
 
     setEntries(c/"system/jetDict", {{"speed", "2"}, {"temperature", "313"}});
-    setEntry(controlDict(c), "endTime", "1e-3");
-    const Result restarted = run("gearSPHFoam", c);
+    const Result restarted = solverTo(c, "1e-3");
     ASSERT_TRUE(restarted.ok()) << describe(restarted);
     EXPECT_EQ(restarted.log.find("Warning: the jet's"), std::string::npos) << restarted.log;
     TimeState state;
@@ -1459,8 +1459,7 @@ TEST(SolverRun, aJetsSpeedMayChangeBetweenRunsItsWidthMayNot)
     EXPECT_TRUE(fedAtTheNewSpeed) << "the inlet zone moves at jetDict's speed after the restart";
 
     setEntry(c/"system/jetDict", "width", "0.008");
-    setEntry(controlDict(c), "endTime", "1.5e-3");
-    const Result narrowed = run("gearSPHFoam", c);
+    const Result narrowed = solverTo(c, "1.5e-3");
     EXPECT_FALSE(narrowed.ok());
     for (const char* expected : {"system/jetDict", "the jet in time folder 0.001 is not the jet system/jetDict",
                                  "one dx beyond its width, either side of its inlet zone, hold particles",
@@ -1800,8 +1799,7 @@ TEST(SolverRun, oilSealedInTheMeshingGapLeaksAxiallyAtBernoullisRate)
 TEST(SolverRun, restartWithAFaceWidthFromAStateWithoutTheLeakIsRefused)
 {
     const fs::path c = gearPair("leakRestartRefused");
-    setEntry(controlDict(c), "endTime", "5e-4");
-    const Result first = run("gearSPHFoam", c);
+    const Result first = solverTo(c, "5e-4");
     ASSERT_TRUE(first.ok()) << describe(first);
     setEntry(controlDict(c), "endTime", "1e-3");
     setEntry(controlDict(c), "startFrom", "latestTime");
@@ -2078,12 +2076,10 @@ fs::path fastCoarseJet(const std::string& name)
 TEST(SolverRun, aJetsInletZoneMayGrowAtARestart)
 {
     const fs::path c = fastCoarseJet("jetInletRowsRaised");
-    setEntry(controlDict(c), "endTime", "0.02");
-    const Result first = run("gearSPHFoam", c);
+    const Result first = solverTo(c, "0.02");
     ASSERT_TRUE(first.ok()) << describe(first);
     setEntry(c/"system/jetDict", "inletRows", "20");
-    setEntry(controlDict(c), "endTime", "0.021");
-    const Result grown = run("gearSPHFoam", c);
+    const Result grown = solverTo(c, "0.021");
     EXPECT_TRUE(grown.ok()) << describe(grown);
 }
 

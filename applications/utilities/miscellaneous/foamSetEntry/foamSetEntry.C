@@ -339,8 +339,8 @@ int run(int argc, char* argv[])
     // A dictionary's body would be replaced by the value, and a value's by a
     // body: neither reads back, and the message of the file that would not
     // read does not say why.
-    const bool valueIsBody = value.find_first_not_of(" \t\n") != std::string::npos
-                             && value[value.find_first_not_of(" \t\n")] == '{';
+    const std::size_t first = value.find_first_not_of(" \t\n");
+    const bool valueIsBody = first != std::string::npos && value[first] == '{';
     if (present && value.find('$') == std::string::npos && dict.isDict(path) != valueIsBody)
     {
         const std::vector<std::string> keys = dict.isDict(path) ? dict.subDict(path).keys()
