@@ -50,16 +50,19 @@ double nonNegativeOrDefault(const Dictionary& d, const std::string& key, double 
 
 }  // namespace
 
-double Gear::angle(double t) const
+double Gear::angleFromRest(double t) const
 {
     if (t <= 0) return 0;
     if (t < rampTime) return 0.5*omega*t*t/rampTime;
     return omega*(t - 0.5*rampTime);
 }
 
+double Gear::angle(double t) const { return angleOffset + angleFromRest(t); }
+
 double Gear::angularVelocity(double t) const
 {
-    if (t <= 0 && rampTime > 0) return 0;
+    // At rest before t = 0 (angle's 0 there), whatever the ramp.
+    if (t < 0 || (t <= 0 && rampTime > 0)) return 0;
     if (t < rampTime) return omega*t/rampTime;
     return omega;
 }

@@ -38,6 +38,10 @@ struct Gear
     double phase = 0;          // [rad] angle of tooth 0 from +x at t = 0
     double omega = 0;          // [rad/s] full speed, + counter-clockwise
     double rampTime = 0;       // [s] speed rises linearly from 0 over it
+    // [rad] added to the rotation where a restart's speed or rampTime is
+    // not the run's before (continueGearRotations): the gear turns on from
+    // the angle it had reached.
+    double angleOffset = 0;
     double temperature = 0;    // [K] start temperature
     double boreRadius = 0;     // [m] 0 = no bore
     double rimThickness = 0;   // [m] below the root circle; 0 = full disc
@@ -53,8 +57,10 @@ struct Gear
     std::string material = "";
 
     // Rotation [rad] from the t = 0 configuration: omega t^2/(2 ramp) during
-    // the ramp, omega (t - ramp/2) after it.
+    // the ramp, omega (t - ramp/2) after it, plus angleOffset.
     double angle(double t) const;
+    // The same without angleOffset: as if omega and rampTime held since t = 0.
+    double angleFromRest(double t) const;
     double angularVelocity(double t) const;      // [rad/s]
     double angularAcceleration(double t) const;  // [rad/s^2]
     // At full speed, how fast a flank moves along its normal [m/s]: Omega r_b

@@ -204,6 +204,10 @@ public:
     double c0() const { return eos_.c0; }
     double dx() const { return scene_.dx; }
     const std::string& c0Reason() const { return c0Reason_; }
+    // At a restart that keeps c0: where the gears' tips or the jet now move
+    // faster than c0Factor of them allows (their speeds edited), what c0
+    // they need; empty otherwise.
+    const std::string& c0Shortfall() const { return c0Shortfall_; }
     const TaitEquationOfState& eos() const { return eos_; }
     // Fluid leaving this box is removed (periodic directions excepted).
     const Vector2& domainMin() const;
@@ -395,6 +399,7 @@ private:
     double skin_;
     TaitEquationOfState eos_;
     std::string c0Reason_;
+    std::string c0Shortfall_;
     // The heat's stable step over every material (the oil, each gear, the
     // walls), infinite without heat: fixed for the run.
     double conductionDeltaT_ = std::numeric_limits<double>::infinity();

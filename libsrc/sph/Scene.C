@@ -360,6 +360,46 @@ std::vector<std::string> checkGearParticles(const Case& run, const Scene& scene,
     return warnings;
 }
 
+std::vector<std::string> continueGearRotations(Scene& scene, TimeState& state)
+{
+    std::vector<std::string> notes;
+    // A speed as gearDict gives it: rpm and sense.
+    auto speed = [](double omega)
+    {
+        std::ostringstream text;
+        text << std::abs(omega)*30/M_PI << " rpm" << (omega < 0 ? " clockwise" : omega > 0 ? " counter-clockwise" : "");
+        return text.str();
+    };
+    for (Gear& gear : scene.gears)
+    {
+        const std::string key = "gear." + gear.name + ".";
+        const auto omega = state.extra.find(key + "omega"), ramp = state.extra.find(key + "rampTime");
+        if (omega != state.extra.end() && ramp != state.extra.end()
+            && (omega->second != gear.omega || ramp->second != gear.rampTime))
+        {
+            Gear before = gear;
+            before.omega = omega->second;
+            before.rampTime = ramp->second;
+            before.angleOffset = state.entry((key + "angleOffset").c_str());
+            gear.angleOffset = before.angle(state.value) - gear.angleFromRest(state.value);
+            std::ostringstream text;
+            text << "gear '" << gear.name << "': speed " << speed(before.omega) << ", rampTime " << before.rampTime
+                 << " s in the run this state comes from, " << speed(gear.omega) << ", rampTime " << gear.rampTime
+                 << " s in system/gearDict now: it turns on from the angle it has at t = " << state.value
+                 << " s, at " << speed(gear.angularVelocity(state.value)) << " from this step";
+            notes.push_back(text.str());
+        }
+        else if (omega != state.extra.end())
+        {
+            gear.angleOffset = state.entry((key + "angleOffset").c_str());
+        }
+        state.entry((key + "omega").c_str()) = gear.omega;
+        state.entry((key + "rampTime").c_str()) = gear.rampTime;
+        state.entry((key + "angleOffset").c_str()) = gear.angleOffset;
+    }
+    return notes;
+}
+
 // The floor's column nearest the tank's middle: its layers lie exactly at
 // wallLayerDepth below the floor (walls never move), counted from the top.
 std::vector<std::string> checkTankWalls(const Case& run, const Scene& scene, const ParticleSet& particles,

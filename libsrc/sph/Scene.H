@@ -129,4 +129,13 @@ void checkGearDensities(const Scene& scene, const ParticleSet& particles, const 
 std::vector<std::string> checkGearParticles(const Case& run, const Scene& scene, const ParticleSet& particles,
                                             const TimeState& state, const std::string& timeName);
 
+// A gear turns by its speed and rampTime from rest at t = 0 (Gear::angle).
+// Both may change between runs: the time state keeps the ones each gear ran
+// with and its angleOffset, and where gearDict's differ, the gear's
+// angleOffset is set so that it turns on from the angle it had reached
+// (not from where the new speed would have put it since t = 0, a jump of
+// its teeth through the oil). Returns a note for each such gear. A state
+// written before these were kept is taken to have run at gearDict's.
+std::vector<std::string> continueGearRotations(Scene& scene, TimeState& state);
+
 }  // namespace gearSPH

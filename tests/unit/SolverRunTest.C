@@ -1469,6 +1469,69 @@ TEST(SolverRun, aJetsSpeedMayChangeBetweenRunsItsWidthMayNot)
     }
 }
 
+// A gear's speed may change between runs (README): it turns on from the
+// angle it had reached, not from where the new speed would have put it
+// since t = 0 (at 15 -> 30 rpm, 1.6e-3 rad past it at 1 ms: a jump of its
+// teeth through the oil). Its partner, whose speed follows by meshWith,
+// keeps meshing; a restart at the same speed keeps the offset; a speed
+// past what the kept c0 covers is warned of.
+TEST(SolverRun, aGearWhoseSpeedChangesAtARestartTurnsOnFromTheAngleItHadReached)
+{
+    const fs::path c = gearPair("speedChanged");
+    const Scene scene = Scene::read(Case(c));
+    // Each gear's mean turn from where its particles stood at t = 0.
+    auto angles = [&](const std::string& time)
+    {
+        const ParticleSet p = readTimeFolder(c/time);
+        std::vector<double> sum(scene.gears.size(), 0), count(scene.gears.size(), 0);
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            if (p.kind[i] != Kind::gear) continue;
+            const Vector2 from = p.x0[i] - scene.gears[p.body[i]].centre, to = p.x[i] - scene.gears[p.body[i]].centre;
+            sum[p.body[i]] += std::atan2(from[0]*to[1] - from[1]*to[0], from.dot(to));
+            ++count[p.body[i]];
+        }
+        for (std::size_t g = 0; g < sum.size(); ++g) sum[g] /= count[g];
+        return sum;
+    };
+    const double rpm = M_PI/30;
+    const double wheel = -15*rpm, ratio = -30.0/22;  // the pinion's speed over the wheel's
+    ASSERT_DOUBLE_EQ(scene.gears[0].omega, wheel);
+    ASSERT_TRUE(solverTo(c, "1e-3").ok());
+    const std::vector<double> at1 = angles("0.001");
+    EXPECT_NEAR(at1[0], wheel*1e-3, 1e-12);
+
+    setEntry(c/"system/gearDict", "gears/wheel/speed", "30");
+    const Result faster = solverTo(c, "1.5e-3");
+    ASSERT_TRUE(faster.ok()) << describe(faster);
+    EXPECT_NE(faster.log.find("gear 'wheel': speed 15 rpm clockwise, rampTime 0 s in the run this state comes "
+                              "from, 30 rpm clockwise, rampTime 0 s in system/gearDict now: it turns on from the "
+                              "angle it has at t = 0.001 s"), std::string::npos) << faster.log;
+    EXPECT_NE(faster.log.find("gear 'pinion': speed"), std::string::npos) << faster.log;
+    EXPECT_EQ(faster.log.find("Warning"), std::string::npos) << faster.log;
+    const std::vector<double> at15 = angles("0.0015");
+    EXPECT_NEAR(at15[0], at1[0] + 2*wheel*5e-4, 1e-12);
+    EXPECT_NEAR(at15[1], at1[1] + 2*wheel*ratio*5e-4, 1e-12);
+
+    // The same speed again: no note, the gear goes on from its angle.
+    const Result same = solverTo(c, "2e-3");
+    ASSERT_TRUE(same.ok()) << describe(same);
+    EXPECT_EQ(same.log.find("gear 'wheel': speed"), std::string::npos) << same.log;
+    EXPECT_NEAR(angles("0.002")[0], at15[0] + 2*wheel*5e-4, 1e-12);
+
+    // Ten times the speed: the tips outrun what c0 was chosen for.
+    setEntry(c/"system/gearDict", "gears/wheel/speed", "300");
+    Scene fast = Scene::read(Case(c));
+    TimeState state;
+    const ParticleSet particles = readTimeFolder(c/"0.002", &state);
+    continueGearRotations(fast, state);
+    const LeapFrog integrator(fast, particles, state);
+    EXPECT_NE(integrator.c0Shortfall().find("the kept c0 = "), std::string::npos);
+    EXPECT_NE(integrator.c0Shortfall().find("(pinion's tip now)"), std::string::npos) << integrator.c0Shortfall();
+    EXPECT_NE(integrator.c0Shortfall().find("give c0 "), std::string::npos);
+    EXPECT_NEAR(fast.gears[0].angle(0.002), at15[0] + 2*wheel*5e-4, 1e-12);
+}
+
 // A gear particle far too hot for heat to advance: the run stops, naming
 // the particle, its position and the time, after writing the state it
 // stopped in, whose fields are finite. Heat is advanced every tenth step

@@ -190,11 +190,12 @@ int main(int argc, char* argv[])
         if (!run) return 0;
         const bool overwrite = run->options().count("overwrite") > 0;
 
-        const Scene scene = Scene::read(*run);
+        Scene scene = Scene::read(*run);
         RunTime runTime(*run, ControlDict::read(run->dir()), overwrite, std::cout);
         TimeState state;
         ParticleSet particles = readTimeFolder(runTime.startDirectory().path, &state);
         requireStateOfItsTime(runTime.startDirectory(), state);
+        const std::vector<std::string> speedChanges = continueGearRotations(scene, state);
         std::cout << "Starting from time " << runTime.startDirectory().name
                   << " (step " << state.index << ", " << particles.size() << " particles: "
                   << particles.count(Kind::fluid) << " fluid, " << particles.count(Kind::wall)
@@ -208,9 +209,11 @@ int main(int argc, char* argv[])
             for (std::string& warning : check(*run, scene, particles, state, start)) warnings.push_back(std::move(warning));
         }
         for (const std::string& warning : warnings) std::cout << "\nWarning: " << warning << "\n\n";
+        for (const std::string& change : speedChanges) std::cout << change << "\n";
 
         LeapFrog integrator(scene, particles, state);
         std::cout << integrator.c0Reason() << "\n";
+        if (!integrator.c0Shortfall().empty()) std::cout << "\nWarning: " << integrator.c0Shortfall() << "\n\n";
         std::vector<std::string> defaults = runTime.control().defaultsUsed;
         defaults.insert(defaults.end(), scene.defaultsUsed.begin(), scene.defaultsUsed.end());
         if (!defaults.empty())
