@@ -254,8 +254,10 @@ void RunTime::stepDone(double& t, long index, bool restartRepeats)
     };
     if (const int signal = pendingSignal.exchange(0))
     {
+        if (!stopPending()) pendingSignal_ = signal;
         askStop(signalReceived(signal), "; a second signal stops at once, without writing");
     }
+    if (endTimePassed_) askStop("endTime lowered below the current time", "");
     switch (control_.stopAt)
     {
         case StopAt::endTime: break;
@@ -277,8 +279,9 @@ void RunTime::stepDone(double& t, long index, bool restartRepeats)
             write_ = true;
             running_ = false;
             stopReason_ = pendingStop_;
+            stopSignal_ = pendingSignal_;
             log_ << "Stopping at t = " << precise(t) << " (step " << index << ", " << index - pendingIndex_
-                 << " after the " << (pendingStop_ == "stopAt writeNow" ? "request" : "signal") << "): "
+                 << " after the " << (pendingSignal_ ? "signal" : "request") << "): "
                  << (exact ? "a restart from it repeats the uninterrupted run exactly"
                      : !writesExactly() ? roundedWrite()
                      : "no step a restart repeats exactly came within " + precise(exactStopWait)
@@ -302,6 +305,7 @@ bool RunTime::stopSignalledBeforeTheLoop()
     if (signal == 0) return false;
     running_ = false;
     stopReason_ = signalReceived(signal) + " before the time loop";
+    stopSignal_ = signal;
     return true;
 }
 
@@ -406,18 +410,16 @@ void RunTime::reread(double t)
         fresh.timePrecision = std::max(fresh.timePrecision, control_.timePrecision);
         if (fresh.endTime <= t)
         {
-            changes << "    endTime " << fresh.endTime << " is not after the current time "
-                    << t << ": the run writes and stops now\n";
+            // Stopped as stopAt writeNow stops, so that a restart from the
+            // write repeats the run; till then the old endTime bounds the steps.
+            changes << "    endTime " << fresh.endTime << " is not after the current time " << t
+                    << ": the run writes and stops as for stopAt writeNow\n";
+            fresh.endTime = control_.endTime;
+            endTimePassed_ = true;
         }
         control_ = std::move(fresh);
         log_ << "Re-read " << controlDict_.string() << " at t = " << t << ":\n"
              << (changes.str().empty() ? std::string("    no value changed\n") : changes.str());
-        if (control_.endTime <= t)
-        {
-            write_ = true;
-            running_ = false;
-            stopReason_ = "endTime lowered below the current time";
-        }
     }
     catch (const FatalError& error)
     {
@@ -426,26 +428,22 @@ void RunTime::reread(double t)
     }
 }
 
-void RunTime::purge(double latestWritten) const
+void RunTime::purge(const std::string& written)
 {
     if (control_.purgeWrite <= 0) return;
-    std::vector<TimeDirectory> times = case_.times();
-    std::vector<TimeDirectory> written;
-    for (const TimeDirectory& t : times)
-    {
-        if (t.value > start_.value && t.value <= latestWritten) written.push_back(t);
-    }
-    const std::size_t keep = static_cast<std::size_t>(control_.purgeWrite);
-    for (std::size_t i = 0; i + keep < written.size(); ++i)
+    purgeQueue_.push_back(written);
+    while (purgeQueue_.size() > static_cast<std::size_t>(control_.purgeWrite))
     {
         // Renamed out of sight first: a kill during remove_all must not
         // leave a half-deleted time folder that a restart would start from.
         // The hidden name is one that writeTimeFolder clears as stale.
-        const std::filesystem::path aside =
-            case_.dir()/("." + written[i].name + ".purged.writing");
+        const std::filesystem::path folder = case_.dir()/purgeQueue_.front();
+        const std::filesystem::path aside = case_.dir()/("." + purgeQueue_.front() + ".purged.writing");
+        purgeQueue_.pop_front();
         std::error_code ec;
+        if (!std::filesystem::exists(folder, ec)) continue;
         std::filesystem::remove_all(aside, ec);
-        std::filesystem::rename(written[i].path, aside);
+        std::filesystem::rename(folder, aside);
         std::filesystem::remove_all(aside);
     }
 }

@@ -12,6 +12,7 @@
 #include <array>
 #include <chrono>
 #include <cstdint>
+#include <deque>
 #include <filesystem>
 #include <iosfwd>
 #include <optional>
@@ -71,11 +72,16 @@ public:
     // Why the run stopped ("end time reached", "SIGINT received",
     // "stopAt writeNow").
     const std::string& stopReason() const { return stopReason_; }
+    // The signal (SIGINT, SIGTERM) the run stopped on; 0 for any other stop.
+    int stopSignal() const { return stopSignal_; }
 
     std::string timeName(double t) const { return control_.timeName(t); }
-    // Removes time folders beyond the newest purgeWrite ones (the start
-    // folder is kept).
-    void purge(double latestWritten) const;
+    // After this run wrote the time folder `written`: where purgeWrite > 0,
+    // queues it and removes the oldest queued beyond purgeWrite, as
+    // OpenFOAM does. Only folders this run wrote while purgeWrite > 0 are
+    // queued: the start folder, an earlier run's, and those written while
+    // it was 0 (before an edit raised it) are kept.
+    void purge(const std::string& written);
 
 private:
     // Why a restart from this run's writes is not exact (!writesExactly()).
@@ -103,10 +109,14 @@ private:
     bool write_ = false;
     bool running_ = true;
     std::string stopReason_;
+    int stopSignal_ = 0;
+    int pendingSignal_ = 0;  // the signal of pendingStop_, if one asked for it
     // A stopAt other than endTime found at the start, ignored while the file
     // keeps it.
     std::optional<StopAt> leftoverStopAt_;
     int filePrecision_ = 0;  // controlDict's timePrecision as last read
+    std::deque<std::string> purgeQueue_;  // see purge
+    bool endTimePassed_ = false;  // endTime edited to before the current time
     // A stop asked for (its reason) and not made yet, since when, at which step.
     std::string pendingStop_;
     std::chrono::steady_clock::time_point pendingSince_;

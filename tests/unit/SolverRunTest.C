@@ -353,6 +353,9 @@ std::vector<std::vector<std::string>> gearTemperatureRows(const fs::path& c)
 
 fs::path controlDict(const fs::path& c) { return c/"system/controlDict"; }
 
+// A solver stopped by a signal ends by it, once its state is written.
+bool endedBy(int signal, int waitStatus) { return WIFSIGNALED(waitStatus) && WTERMSIG(waitStatus) == signal; }
+
 // gearSPHFoam on the case to endTime, from where its controlDict starts.
 Result solverTo(const fs::path& c, const std::string& endTime)
 {
@@ -2543,14 +2546,16 @@ TEST(SolverRun, functionsEditedAtRunTimeAreLoggedAsForTheNextStart)
 
 class SolverSignal : public ::testing::TestWithParam<int> {};
 
-// SIGINT or SIGTERM to a running solver: the time it stops at (the first
-// step after the signal that a restart repeats) is written whole, the log
-// says why, the exit is clean (0); a restart from that folder ends with the
-// bits of the uninterrupted run.
+// SIGINT or SIGTERM to a running solver, or its endTime edited to before
+// the current time (parameter 0): the time it stops at (the first step
+// after that a restart repeats) is written whole, the log says why, and
+// the run ends by the signal (a shell's loop or `&&` stops) or with exit 0;
+// a restart from that folder ends with the bits of the uninterrupted run.
 TEST_P(SolverSignal, writesTheCurrentTimeAndStopsCleanly)
 {
     const int sig = GetParam();
-    const std::string name = sig == SIGINT ? "SIGINT" : "SIGTERM";
+    const std::string name = sig == SIGINT ? "SIGINT" : sig == SIGTERM ? "SIGTERM" : "endTimeLowered";
+    const std::string reason = sig ? name + " received" : "endTime lowered below the current time";
     const fs::path c = hydrostatic("signal-" + name);
     giveSoundSpeed(c, "15");
     setEntry(controlDict(c), "endTime", "10");
@@ -2558,13 +2563,15 @@ TEST_P(SolverSignal, writesTheCurrentTimeAndStopsCleanly)
     Process p("gearSPHFoam", {"-case", c.string()}, scratch()/("signal-" + name + ".log"));
     ASSERT_TRUE(p.waitFor([&] { return hasTimeAfter(c, 0); })) << p.log();
     std::this_thread::sleep_for(20ms);
-    p.signal(sig);
+    if (sig) p.signal(sig);
+    else setEntry(controlDict(c), "endTime", "1e-4");
     const int status = p.wait();
     const std::string log = p.log();
-    ASSERT_TRUE(WIFEXITED(status)) << "the solver did not exit by itself:\n" << log;
-    EXPECT_EQ(WEXITSTATUS(status), 0) << log;
-    EXPECT_NE(log.find(name + " received at t = "), std::string::npos) << log;
-    EXPECT_NE(log.find("End: " + name + " received at time"), std::string::npos) << log;
+    if (sig) EXPECT_TRUE(endedBy(sig, status)) << log;
+    else EXPECT_TRUE(test::succeeded(status)) << log;
+    EXPECT_NE(log.find(reason + " at t = "), std::string::npos) << log;
+    EXPECT_NE(log.find("a restart from it repeats the uninterrupted run exactly"), std::string::npos) << log;
+    EXPECT_NE(log.find("End: " + reason + " at time"), std::string::npos) << log;
     const std::string last = endTimeName(log);
     ASSERT_FALSE(last.empty()) << log;
     EXPECT_EQ(timeNames(c).back(), last) << log;
@@ -2590,9 +2597,9 @@ TEST_P(SolverSignal, writesTheCurrentTimeAndStopsCleanly)
     EXPECT_EQ(compareFolders(whole/end, c/end), "");
 }
 
-INSTANTIATE_TEST_SUITE_P(SolverRun, SolverSignal, ::testing::Values(SIGINT, SIGTERM),
+INSTANTIATE_TEST_SUITE_P(SolverRun, SolverSignal, ::testing::Values(SIGINT, SIGTERM, 0),
     [](const ::testing::TestParamInfo<int>& info)
-    { return std::string(info.param == SIGINT ? "SIGINT" : "SIGTERM"); });
+    { return std::string(info.param == SIGINT ? "SIGINT" : info.param == SIGTERM ? "SIGTERM" : "endTimeLowered"); });
 
 // A signal asks RunTime for a stop, made at the first step whose state a
 // restart repeats (restartRepeats) or, where none comes, after
@@ -2701,7 +2708,7 @@ TEST(SolverRun, theLogSaysWhatCappedAStepAndTheTimeLeftOfAnEndlessRun)
     Process p("gearSPHFoam", {"-case", c.string()}, scratch()/"stepCaps.log");
     ASSERT_TRUE(p.waitFor([&] { return p.log().find("left)") != std::string::npos; })) << p.log();
     p.signal(SIGINT);
-    ASSERT_TRUE(test::succeeded(p.wait())) << p.log();
+    ASSERT_TRUE(endedBy(SIGINT, p.wait())) << p.log();
     EXPECT_NE(p.log().find("%, more than 3 years left)"), std::string::npos) << p.log();
     EXPECT_EQ(p.log().find("-9223372036854775808"), std::string::npos) << p.log();
 }
@@ -2728,6 +2735,35 @@ TEST(SolverRun, aControlDictEditThatDoesNotReadIsNotTakenAndSaysWhy)
     EXPECT_EQ(log.str().find("FATAL"), std::string::npos) << log.str();
 }
 
+// purgeWrite raised during a run removes only the folders the run writes
+// from then on beyond the newest purgeWrite, as OpenFOAM's queue does: the
+// ones written while it was 0 stay (they were removed, unannounced).
+TEST(SolverRun, purgeWriteRaisedDuringARunKeepsTheFoldersWrittenBefore)
+{
+    const fs::path c = hydrostatic("purgeRaised");
+    setEntry(controlDict(c), "endTime", "10");
+    const Case run(c);
+    std::ostringstream log;
+    RunTime runTime(run, ControlDict::read(c), false, log);
+    auto written = [&](const std::string& name)
+    {
+        fs::copy(c/"0", c/name, fs::copy_options::recursive);
+        runTime.purge(name);
+    };
+    written("0.1");
+    written("0.2");
+    setEntry(controlDict(c), "purgeWrite", "2");
+    double t = 0.25;
+    runTime.stepDone(t, 3, false);
+    ASSERT_NE(log.str().find("purgeWrite: 0 -> 2"), std::string::npos) << log.str();
+    written("0.3");
+    written("0.4");
+    EXPECT_EQ(spaceSeparated(timeNames(c)), "0 0.1 0.2 0.3 0.4");
+    written("0.5");
+    EXPECT_EQ(spaceSeparated(timeNames(c)), "0 0.1 0.2 0.4 0.5");
+    EXPECT_TRUE(temporaries(c).empty()) << spaceSeparated(temporaries(c));
+}
+
 // A signal while the fluid settles (before t = 0, possibly long) stops the
 // run there: nothing written, the start folder untouched, a clean exit.
 TEST(SolverRun, aSignalWhileSettlingStopsWithTheStartFolderUntouched)
@@ -2744,7 +2780,7 @@ TEST(SolverRun, aSignalWhileSettlingStopsWithTheStartFolderUntouched)
     p.signal(SIGINT);
     const int status = p.wait();
     const std::string log = p.log();
-    ASSERT_TRUE(test::succeeded(status)) << log;
+    ASSERT_TRUE(endedBy(SIGINT, status)) << log;
     EXPECT_NE(log.find("End: SIGINT received before the time loop, while settling"), std::string::npos)
         << log;
     EXPECT_EQ(log.find("Starting time loop"), std::string::npos) << log;
@@ -2774,7 +2810,7 @@ TEST(SolverRun, aRestartFromASignalsStopRepeatsTheRunExactly)
     p.signal(SIGINT);
     const int status = p.wait();
     const std::string log = p.log();
-    ASSERT_TRUE(test::succeeded(status)) << log;
+    ASSERT_TRUE(endedBy(SIGINT, status)) << log;
     ASSERT_NE(log.find("a restart from it repeats the uninterrupted run exactly"), std::string::npos)
         << log;
     const std::string last = endTimeName(log);

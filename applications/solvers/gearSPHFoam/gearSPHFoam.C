@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <ctime>
 #include <iostream>
@@ -79,7 +80,7 @@ enum class StateWrite { regular, stop, stopAsFound };
 
 // RunTime refused at the start to overwrite later folders unless -overwrite
 // was given, so what exists by now is this run's to replace.
-void writeState(const Case& run, const RunTime& runTime, ParticleSet& particles,
+void writeState(const Case& run, RunTime& runTime, ParticleSet& particles,
                 TimeState& state, LeapFrog& integrator, StateWrite how = StateWrite::regular)
 {
     if (how != StateWrite::stopAsFound) integrator.catchUpHeat(particles, state);
@@ -121,7 +122,7 @@ void writeState(const Case& run, const RunTime& runTime, ParticleSet& particles,
         if (leak->massAtStart > 0) std::printf(" (%.3g %% of the fluid at t = 0)", 100*leak->mass/leak->massAtStart);
         std::printf(", with %.6g J/m of heat content\n", leak->heat);
     }
-    if (how == StateWrite::regular) runTime.purge(state.value);
+    if (how == StateWrite::regular) runTime.purge(name);
 }
 
 // A time folder holds the state of the time it names: one copied or renamed
@@ -180,7 +181,8 @@ void refuseSuddenStartBeyondBound(const Case& run, const Scene& scene, const Par
 int main(int argc, char* argv[])
 {
     const RunClocks clocks;
-    return runGuarded([&]
+    int stoppedBy = 0;  // the signal the run stopped on, its state written
+    const int status = runGuarded([&]
     {
         ApplicationInfo info{"gearSPHFoam",
             "Weakly-compressible SPH solver for meshing gears in oil, with heat transfer"};
@@ -310,6 +312,7 @@ int main(int argc, char* argv[])
                 std::cout << "\nEnd: " << runTime.stopReason() << ", while settling (" << steps
                           << " steps): nothing written, the start folder "
                           << runTime.startDirectory().name << " is as it was\n";
+                stoppedBy = runTime.stopSignal();
                 return 0;
             }
             std::cout << "Settled the resting fluid for " << scene.sph.settleTime
@@ -596,6 +599,19 @@ int main(int argc, char* argv[])
             clocks.executionTime());
         std::cout << "End: " << runTime.stopReason() << " at time "
                   << runTime.timeName(state.value) << " (step " << state.index << ")\n";
+        stoppedBy = runTime.stopSignal();
         return 0;
     });
+    // Stopped by a signal, the run ends by it once everything is written and
+    // closed, as a program that handles Ctrl-C should: a shell takes an exit
+    // 0 for a job that went on to its end, and would run the next command of
+    // a loop or `&&` the user meant to stop; a batch system sees the job cut
+    // short. (etc/RunFunctions keeps the log, whichever way it ends.)
+    if (stoppedBy != 0)
+    {
+        std::cout.flush();
+        std::signal(stoppedBy, SIG_DFL);
+        std::raise(stoppedBy);
+    }
+    return status;
 }
