@@ -96,6 +96,27 @@ TEST(FoamSetEntry, setsValueKeepingEveryOtherByte)
     EXPECT_TRUE(contains(r.out, "set gears/pinion/speed to 40")) << r.out;
 }
 
+// Through a symbolic link the file it points to is edited and the link
+// stays (it was replaced by a copy, the shared file left as it was); a file
+// no one may write is left, with a message.
+TEST(FoamSetEntry, writesThroughALinkAndLeavesAReadOnlyFile)
+{
+    const TempDir tmp;
+    tmp.write("shared/gearDict", gearDict);
+    fs::create_symlink(tmp.dir/"shared/gearDict", tmp.dir/"system/gearDict");
+    const Result linked = foamSetEntry(tmp, "system/gearDict -entry gears/pinion/speed -set 40");
+    EXPECT_EQ(linked.status, 0) << linked.err;
+    EXPECT_TRUE(fs::is_symlink(tmp.dir/"system/gearDict"));
+    EXPECT_EQ(tmp.read("shared/gearDict"), replaced(gearDict, "speed       30;", "speed       40;"));
+
+    fs::permissions(tmp.dir/"shared/gearDict", fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+    const Result readOnly = foamSetEntry(tmp, "system/gearDict -entry gears/pinion/speed -set 50");
+    EXPECT_NE(readOnly.status, 0);
+    EXPECT_TRUE(contains(readOnly.err, "is read-only: foamSetEntry leaves it as it is")) << readOnly.err;
+    EXPECT_EQ(tmp.read("shared/gearDict"), replaced(gearDict, "speed       30;", "speed       40;"));
+    fs::permissions(tmp.dir/"shared/gearDict", fs::perms::owner_write, fs::perm_options::add);
+}
+
 TEST(FoamSetEntry, setsListAndNegativeValues)
 {
     const TempDir tmp;

@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 using namespace gearSPH;
 namespace fs = std::filesystem;
 namespace po = boost::program_options;
@@ -38,17 +40,28 @@ std::string readBytes(const fs::path& file)
 }
 
 // Written beside the file and renamed over it, so that the file is never
-// seen half written.
-void writeBytes(const fs::path& file, const std::string& text)
+// seen half written; through a symbolic link to the file it points to (as
+// foamDictionary writes), so that the link stays. A file no one may write
+// is left as it is, even by root.
+void writeBytes(const fs::path& link, const std::string& text)
 {
+    std::error_code ec;
+    const fs::path file = fs::is_symlink(link, ec) ? fs::canonical(link) : link;
+    using fs::perms;
+    const perms mode = fs::status(file, ec).permissions();
+    if ((mode & (perms::owner_write | perms::group_write | perms::others_write)) == perms::none
+        || ::access(file.c_str(), W_OK) != 0)
+    {
+        throw FatalError("'" + file.string() + "' is read-only: foamSetEntry leaves it as it is", {},
+                         "make it writable (chmod u+w) to edit it, or edit a copy");
+    }
     const fs::path temporary = file.string() + ".foamSetEntry.tmp";
     {
         std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
         out << text;
         if (!out.flush()) throw FatalError("cannot write '" + temporary.string() + "'");
     }
-    std::error_code ec;
-    fs::permissions(temporary, fs::status(file, ec).permissions(), ec);
+    fs::permissions(temporary, mode, ec);
     fs::rename(temporary, file);
 }
 
