@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
+#include <vector>
 
 namespace gearSPH
 {
@@ -52,6 +54,18 @@ WriteSchedule readWriteSchedule(const Dictionary& dict, std::optional<double> de
     // ESI OpenFOAM also takes "adjustable" for adjustableRunTime.
     std::vector<std::string> accepted = writeControls;
     accepted.push_back("adjustable");
+    if (dict.found("writeControl") && !dict.isDict("writeControl"))
+    {
+        const std::string given = dict.get<std::string>("writeControl");
+        if (given == "writeTime" || given == "outputTime")
+        {
+            dict.fail("writeControl", "writeControl " + given + " (OpenFOAM's: at the time folders' writes) "
+                      "is not one gearSPH's run-time outputs take; valid values: timeStep, runTime, "
+                      "adjustableRunTime, adjustable",
+                      "give the controlDict's own writeControl and writeInterval here (e.g. "
+                      "adjustableRunTime and its writeInterval) for rows at the same times");
+        }
+    }
     std::string control = dict.getWordOrDefault("writeControl", accepted, "timeStep");
     if (control == "adjustable") control = "adjustableRunTime";
     WriteSchedule s;
@@ -68,6 +82,31 @@ WriteSchedule readWriteSchedule(const Dictionary& dict, std::optional<double> de
                   "use writeControl adjustableRunTime to write every so many seconds");
     }
     return s;
+}
+
+void refuseOpenFoamOnlyKeys(const Dictionary& dict)
+{
+    if (dict.found("writeCompression"))
+    {
+        const std::vector<std::string> words{"off", "no", "false", "uncompressed", "on", "yes", "true", "compressed"};
+        const std::string w = dict.getWordOrDefault("writeCompression", words, "off");
+        if (w == "on" || w == "yes" || w == "true" || w == "compressed")
+        {
+            dict.fail("writeCompression", "gearSPH writes its fields uncompressed (writeCompression " + w
+                      + " is OpenFOAM's gzip of them)",
+                      "set writeCompression off or remove it; writeFormat binary is the compact form");
+        }
+    }
+    const std::vector<std::pair<const char*, const char*>> unused{
+        {"maxCo", "gearSPH's time step is set in system/sphDict (its maxCo, with the viscous, force and heat "
+                  "limits beside it), not in controlDict: move it there"},
+        {"maxAlphaCo", "gearSPH has no phase fraction to limit the step by: remove it"},
+        {"libs", "gearSPH's run-time outputs are built in, with no library to load: remove it"},
+        {"graphFormat", "gearSPH writes its tables as .dat files and postGearTemp its plots as PNG: remove it"}};
+    for (const auto& [key, hint] : unused)
+    {
+        if (dict.found(key)) dict.fail(key, std::string("'") + key + "' is OpenFOAM's, and not used by gearSPH", hint);
+    }
 }
 
 ControlDict ControlDict::read(const std::filesystem::path& caseDir)
@@ -127,6 +166,7 @@ ControlDict ControlDict::read(const std::filesystem::path& caseDir)
         dict.fail("functions", "functions must be a sub-dictionary",
                   "write functions { name { type ...; } }");
     }
+    refuseOpenFoamOnlyKeys(dict);
     dict.rejectUnknownKeys();
     c.functions = hasFunctions ? dict.subDict("functions")
                                : Dictionary::parse("", dict.file());

@@ -29,6 +29,12 @@ struct WriteSchedule
 WriteSchedule readWriteSchedule(const Dictionary& dict,
                                 std::optional<double> defaultInterval = std::nullopt);
 
+// Entries of OpenFOAM's controlDicts and function objects that gearSPH has
+// no use for (maxCo, maxAlphaCo, libs, graphFormat, writeCompression on):
+// each is refused as such, with what to do instead, not as a misspelling;
+// writeCompression off is what gearSPH does, so it is taken.
+void refuseOpenFoamOnlyKeys(const Dictionary& dict);
+
 struct ControlDict
 {
     std::string application;

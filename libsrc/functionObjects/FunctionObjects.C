@@ -113,6 +113,7 @@ FunctionObjects::FunctionObjects(const Case& run, const ControlDict& control,
         {
             functions_.push_back(std::make_unique<GearTemperature>(run, dict, name, startTime, scene));
         }
+        refuseOpenFoamOnlyKeys(dict);
         dict.rejectUnknownKeys();
     }
 }

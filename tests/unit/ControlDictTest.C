@@ -219,3 +219,22 @@ TEST(ControlDict, reportsAMissingFile)
     TempCase c;
     EXPECT_THROW(ControlDict::read(c.dir), FatalError);
 }
+
+// OpenFOAM's writeCompression off is what gearSPH does: a copied
+// controlDict's entry reads; on is refused, as are OpenFOAM's entries
+// gearSPH has no use for (not as misspellings).
+TEST(ControlDict, takesWriteCompressionOffAndRefusesOpenFoamOnlyEntriesAsSuch)
+{
+    TempCase c;
+    c.controlDict(minimal + "writeCompression off;\n");
+    EXPECT_EQ(readError(c), "");
+    c.controlDict(minimal + "writeCompression on;\n");
+    EXPECT_NE(readError(c).find("gearSPH writes its fields uncompressed"), std::string::npos) << readError(c);
+    for (const char* entry : {"graphFormat raw;", "maxAlphaCo 1;"})
+    {
+        c.controlDict(minimal + entry + "\n");
+        const std::string error = readError(c);
+        EXPECT_NE(error.find("is OpenFOAM's, and not used by gearSPH"), std::string::npos) << error;
+        EXPECT_EQ(error.find("unknown keyword"), std::string::npos) << error;
+    }
+}
