@@ -13,7 +13,12 @@
 #include <ostream>
 #include <sstream>
 
+#include <cerrno>
+
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 namespace gearSPH
 {
@@ -73,6 +78,23 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
 :
     case_(run), control_(std::move(control)), log_(log)
 {
+    // Two solvers in one case would write the same time folders through the
+    // same temporary names. The lock goes with the process, however it
+    // ends; a file system that has none (ENOLCK, EOPNOTSUPP) runs unlocked.
+    caseLock_.fd = ::open(run.dir().c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (caseLock_.fd >= 0 && ::flock(caseLock_.fd, LOCK_EX | LOCK_NB) != 0)
+    {
+        const bool held = errno == EWOULDBLOCK;
+        ::close(caseLock_.fd);
+        caseLock_.fd = -1;
+        if (held)
+        {
+            throw FatalError("another solver is running in " + displayPath(run.dir())
+                + " (it holds the case's lock)", {},
+                "wait for it to end, or stop it (Ctrl-C or stopAt writeNow writes its state); "
+                "for a second run at once, copy the case (cloneCase)");
+        }
+    }
     filePrecision_ = control_.timePrecision;
     std::signal(SIGINT, requestStop);
     std::signal(SIGTERM, requestStop);
@@ -150,9 +172,27 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
     }
     controlDict_ = controlDict;
     controlDictStamp_ = stamp(controlDict);
+    for (const char* folder : {"system", "constant"})
+    {
+        std::error_code ec;
+        for (const auto& entry : std::filesystem::directory_iterator(run.dir()/folder, ec))
+        {
+            if (entry.is_regular_file(ec) && entry.path() != controlDict)
+            {
+                otherDictionaries_.emplace_back(entry.path(), stamp(entry.path()));
+            }
+        }
+    }
+    std::sort(otherDictionaries_.begin(), otherDictionaries_.end());
+    otherChecked_ = std::chrono::steady_clock::now();
     previousT_ = start_.value;
     lastName_ = start_.name;
     lastValue_ = start_.value;
+}
+
+RunTime::CaseLock::~CaseLock()
+{
+    if (fd >= 0) ::close(fd);
 }
 
 RunTime::FileStamp RunTime::stamp(const std::filesystem::path& file)
@@ -235,7 +275,11 @@ void RunTime::stepDone(double& t, long index, bool restartRepeats)
     }
     previousT_ = t;
 
-    if (control_.runTimeModifiable) reread(t);
+    if (control_.runTimeModifiable)
+    {
+        reread(t);
+        noteOtherEdits(t);
+    }
     // A stop made at once would not be repeated by a restart: where heat
     // lags (heatInterval) its write brings it up to date, and the restart
     // sorts the particles anew where the run kept its neighbour lists; the
@@ -336,6 +380,23 @@ void RunTime::distinctName(double t)
     }
     lastName_ = timeName(t);
     lastValue_ = t;
+}
+
+void RunTime::noteOtherEdits(double t)
+{
+    const auto now = std::chrono::steady_clock::now();
+    if (now - otherChecked_ < std::chrono::seconds(1)) return;
+    otherChecked_ = now;
+    for (auto& [file, last] : otherDictionaries_)
+    {
+        const FileStamp current = stamp(file);
+        if (current == last) continue;
+        last = current;
+        log_ << "Note: " << file.parent_path().filename().string() << "/" << file.filename().string()
+             << " changed at t = " << t << ": it is read at the start of a run only, so the edit "
+                "applies when gearSPHFoam is started again (Ctrl-C or stopAt writeNow writes the "
+                "state to go on from)\n";
+    }
 }
 
 void RunTime::reread(double t)

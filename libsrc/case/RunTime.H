@@ -17,6 +17,8 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace gearSPH
 {
@@ -38,6 +40,8 @@ public:
     // stops, see stepDone; a second stops at once); chooses the
     // start folder from startFrom. Refuses (FatalError) to start where
     // later time folders exist, unless overwrite.
+    // Refuses too a case another RunTime (another solver) runs in: it holds
+    // a lock on the case folder while it exists.
     RunTime(const Case& run, ControlDict control, bool overwrite, std::ostream& log);
 
     const ControlDict& control() const { return control_; }
@@ -98,11 +102,28 @@ private:
     static FileStamp stamp(const std::filesystem::path& file);
 
     const Case& case_;
+    // The case folder, opened and flock'ed while the run lasts (fd -1: no
+    // lock); closed however the constructor or the run ends.
+    struct CaseLock
+    {
+        int fd = -1;
+        CaseLock() = default;
+        CaseLock(const CaseLock&) = delete;
+        CaseLock& operator=(const CaseLock&) = delete;
+        ~CaseLock();
+    };
+    CaseLock caseLock_;
     ControlDict control_;
     std::ostream& log_;
     TimeDirectory start_;
     std::filesystem::path controlDict_;  // the file reread checks each step
     FileStamp controlDictStamp_{};
+    // The case's other dictionaries (system/, constant/), read at the start
+    // only: an edit during the run is logged once as for the next start
+    // (checked once a second).
+    void noteOtherEdits(double t);
+    std::vector<std::pair<std::filesystem::path, FileStamp>> otherDictionaries_;
+    std::chrono::steady_clock::time_point otherChecked_;
     double previousT_ = 0;
     std::string lastName_;   // of the time last written, or the start
     double lastValue_ = 0;

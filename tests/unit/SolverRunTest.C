@@ -2524,7 +2524,9 @@ TEST(SolverRun, stopAtWriteNowEditedAtRunTimeWritesAndStops)
 // The run-time outputs are made at the start: an edit of functions while
 // the run goes on is logged as kept for the next start, not ignored
 // without a word.
-TEST(SolverRun, functionsEditedAtRunTimeAreLoggedAsForTheNextStart)
+// ... and so are the other dictionaries, read at the start only (an edit
+// of sphDict or constant/ went unmentioned).
+TEST(SolverRun, functionsAndOtherDictionariesEditedAtRunTimeAreLoggedAsForTheNextStart)
 {
     const fs::path c = hydrostatic("functionsEdited");
     giveSoundSpeed(c, "15");
@@ -2534,12 +2536,18 @@ TEST(SolverRun, functionsEditedAtRunTimeAreLoggedAsForTheNextStart)
     setEntry(controlDict(c), "functions/load/type", "wallForces");
     ASSERT_TRUE(p.waitFor([&] { return p.log().find("functions: changed") != std::string::npos; }, 10s))
         << p.log();
+    setEntry(c/"system/sphDict", "maxCo", "0.3");
+    const std::string note = "Note: system/sphDict changed at t = ";
+    ASSERT_TRUE(p.waitFor([&] { return p.log().find(note) != std::string::npos; }, 10s)) << p.log();
     setEntry(controlDict(c), "stopAt", "writeNow");
     const int status = p.wait();
     const std::string log = p.log();
     ASSERT_TRUE(test::succeeded(status)) << log;
     EXPECT_NE(log.find("functions: changed; used at the next start, not by this run"), std::string::npos)
         << log;
+    EXPECT_NE(log.find(note), std::string::npos) << log;
+    EXPECT_NE(log.find("it is read at the start of a run only"), std::string::npos) << log;
+    EXPECT_EQ(log.find("Note: system/controlDict"), std::string::npos) << log;
 }
 
 // ------------------------------------------------------------ faults
@@ -2626,18 +2634,20 @@ TEST(SolverRun, aStopWaitsForAStepARestartRepeatsButNotLongerThanTheExactStopWai
         EXPECT_NE(log.str().find("Stopping at t = 0.003 (step 3, 2 after the signal): a restart from it "
                                  "repeats the uninterrupted run exactly"), std::string::npos) << log.str();
     }
-    std::ostringstream log;
-    RunTime runTime(run, ControlDict::read(c), false, log);
     double t = 0.001;
-    std::raise(SIGTERM);
-    runTime.stepDone(t, 1, false);
-    std::this_thread::sleep_for(std::chrono::duration<double>(RunTime::exactStopWait));
-    t = 0.002;
-    runTime.stepDone(t, 2, false);
-    EXPECT_TRUE(!runTime.running() && runTime.writeTime()) << log.str();
-    EXPECT_EQ(runTime.stopReason(), "SIGTERM received");
-    EXPECT_NE(log.str().find("no step a restart repeats exactly came within 10 s; a restart from it goes "
-                             "on within round-off"), std::string::npos) << log.str();
+    {
+        std::ostringstream log;
+        RunTime runTime(run, ControlDict::read(c), false, log);
+        std::raise(SIGTERM);
+        runTime.stepDone(t, 1, false);
+        std::this_thread::sleep_for(std::chrono::duration<double>(RunTime::exactStopWait));
+        t = 0.002;
+        runTime.stepDone(t, 2, false);
+        EXPECT_TRUE(!runTime.running() && runTime.writeTime()) << log.str();
+        EXPECT_EQ(runTime.stopReason(), "SIGTERM received");
+        EXPECT_NE(log.str().find("no step a restart repeats exactly came within 10 s; a restart from it goes "
+                                 "on within round-off"), std::string::npos) << log.str();
+    }
 
     // Written in ascii at 8 digits no restart repeats the run (at 17 one
     // does): there is nothing to wait for, and the stop is made at once,
@@ -2733,6 +2743,26 @@ TEST(SolverRun, aControlDictEditThatDoesNotReadIsNotTakenAndSaysWhy)
     EXPECT_NE(log.str().find("was modified but cannot be read; keeping the previous settings:\n"
                              "--> the edit is not taken in "), std::string::npos) << log.str();
     EXPECT_EQ(log.str().find("FATAL"), std::string::npos) << log.str();
+}
+
+// A second solver in a case one runs in is refused at once, saying why
+// (the two wrote the same folders through the same temporary names; one
+// stopped on "cannot sync folder"). The lock goes with the run.
+TEST(SolverRun, aSecondSolverInTheSameCaseIsRefused)
+{
+    const fs::path c = hydrostatic("twoSolvers");
+    const Case theCase(c);
+    {
+        std::ostringstream log;
+        const RunTime first(theCase, ControlDict::read(c), false, log);
+        const Result second = run("gearSPHFoam", c);
+        EXPECT_FALSE(second.ok()) << describe(second);
+        EXPECT_NE(second.log.find("another solver is running in"), std::string::npos) << second.log;
+        EXPECT_NE(second.log.find("copy the case (cloneCase)"), std::string::npos) << second.log;
+        EXPECT_EQ(spaceSeparated(timeNames(c)), "0");
+    }
+    std::ostringstream log;
+    EXPECT_NO_THROW(RunTime(theCase, ControlDict::read(c), false, log));
 }
 
 // purgeWrite raised during a run removes only the folders the run writes
