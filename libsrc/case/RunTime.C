@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <ostream>
 #include <sstream>
+#include <type_traits>
 
 #include <cerrno>
 
@@ -28,16 +29,30 @@ namespace
 
 std::atomic<int> pendingSignal{0};
 
-// The first SIGINT/SIGTERM asks for write-and-stop (stepDone);
-// a second one stops at once (the default action), as a second Ctrl-C is
-// meant to: a time folder appears whole or not at all, so nothing is left
-// half written. signal() is async-signal-safe.
+// A second SIGINT/SIGTERM stops at once, by the signal, as a second
+// Ctrl-C is meant to, saying so (the log's last line): a time folder
+// appears whole or not at all, so nothing is left half written. write(),
+// signal() and raise() are async-signal-safe.
+extern "C" void stopAtOnce(int signal)
+{
+    static const char sigint[] = "\nEnd: SIGINT received again: stopped at once, without writing; the "
+                                 "newest time folder is where to go on from\n";
+    static const char sigterm[] = "\nEnd: SIGTERM received again: stopped at once, without writing; the "
+                                  "newest time folder is where to go on from\n";
+    const bool interrupt = signal == SIGINT;
+    [[maybe_unused]] const ssize_t written = ::write(STDOUT_FILENO, interrupt ? sigint : sigterm,
+                                                     (interrupt ? sizeof sigint : sizeof sigterm) - 1);
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+}
+
+// The first SIGINT/SIGTERM asks for write-and-stop (stepDone); either
+// signal second (a SIGTERM after Ctrl-C too) stops at once.
 extern "C" void requestStop(int signal)
 {
     pendingSignal = signal;
-    // Either signal second: a SIGTERM after Ctrl-C too.
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
+    std::signal(SIGINT, stopAtOnce);
+    std::signal(SIGTERM, stopAtOnce);
 }
 
 // "SIGINT received" or "SIGTERM received": the stop's reason.
@@ -172,6 +187,9 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
     }
     controlDict_ = controlDict;
     controlDictStamp_ = stamp(controlDict);
+    fileStartFrom_ = control_.startFrom;
+    fileStartTime_ = control_.startTime;
+    if (control_.functions) fileFunctions_ = control_.functions->tree();
     for (const char* folder : {"system", "constant"})
     {
         std::error_code ec;
@@ -410,7 +428,12 @@ void RunTime::reread(double t)
         std::ostringstream changes;
         auto note = [&](const char* key, auto before, auto after)
         {
-            if (before != after) changes << "    " << key << ": " << before << " -> " << after << "\n";
+            if (before == after) return;
+            if constexpr (std::is_same_v<decltype(before), bool>)
+            {
+                changes << "    " << key << ": " << (before ? "yes" : "no") << " -> " << (after ? "yes" : "no") << "\n";
+            }
+            else changes << "    " << key << ": " << before << " -> " << after << "\n";
         };
         note("endTime", control_.endTime, fresh.endTime);
         note("writeInterval", control_.writeInterval, fresh.writeInterval);
@@ -450,10 +473,13 @@ void RunTime::reread(double t)
         note("runTimeModifiable", control_.runTimeModifiable, fresh.runTimeModifiable);
         // Where this run started is history: a new startFrom or startTime
         // applies to the next start.
-        if (fresh.startFrom != control_.startFrom || fresh.startTime != control_.startTime)
+        // Said once for each edit: against the file as last read.
+        if (fresh.startFrom != fileStartFrom_ || fresh.startTime != fileStartTime_)
         {
             changes << "    startFrom/startTime: changed; used at the next start, not by this run\n";
         }
+        fileStartFrom_ = fresh.startFrom;
+        fileStartTime_ = fresh.startTime;
         fresh.startFrom = control_.startFrom;
         fresh.startTime = control_.startTime;
         // The run-time outputs are made once, at the start, from functions.
@@ -461,11 +487,12 @@ void RunTime::reread(double t)
         {
             return c.functions ? c.functions->tree() : boost::property_tree::ptree();
         };
-        if (functionsTree(fresh) != functionsTree(control_))
+        if (functionsTree(fresh) != fileFunctions_)
         {
             changes << "    functions: changed; used at the next start, not by this run (its "
                        "run-time outputs keep the settings they started with)\n";
         }
+        fileFunctions_ = functionsTree(fresh);
         fresh.functions = control_.functions;
         // A precision raised to keep time names apart stays raised.
         fresh.timePrecision = std::max(fresh.timePrecision, control_.timePrecision);

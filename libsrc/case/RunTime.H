@@ -136,6 +136,11 @@ private:
     // keeps it.
     std::optional<StopAt> leftoverStopAt_;
     int filePrecision_ = 0;  // controlDict's timePrecision as last read
+    // controlDict's entries this run does not take as last read, so that
+    // an edit of them is said once.
+    StartFrom fileStartFrom_ = StartFrom::latestTime;
+    double fileStartTime_ = 0;
+    boost::property_tree::ptree fileFunctions_;
     std::deque<std::string> purgeQueue_;  // see purge
     bool endTimePassed_ = false;  // endTime edited to before the current time
     // A stop asked for (its reason) and not made yet, since when, at which step.

@@ -1535,6 +1535,29 @@ TEST(SolverRun, aGearWhoseSpeedChangesAtARestartTurnsOnFromTheAngleItHadReached)
     EXPECT_NEAR(fast.gears[0].angle(0.002), at15[0] + 2*wheel*5e-4, 1e-12);
 }
 
+// ascii at 3 digits rounds the gears' positions past a tenth of dx, so a
+// restart from the run's folders is refused ("not the gear gearDict
+// describes"): the run warns at its start, naming the digits that do.
+TEST(SolverRun, positionsWrittenTooRoundedForARestartAreWarnedOf)
+{
+    const fs::path c = gearPair("roundedAscii");
+    setEntries(controlDict(c), {{"writeFormat", "ascii"}, {"writePrecision", "3"}});
+    const Result rounded = solverTo(c, "5e-4");
+    ASSERT_TRUE(rounded.ok()) << describe(rounded);
+    EXPECT_NE(rounded.log.find("Warning: writeFormat ascii at writePrecision 3 rounds positions"), std::string::npos)
+        << rounded.log;
+    EXPECT_NE(rounded.log.find("give writePrecision 4 or more"), std::string::npos) << rounded.log;
+    const Result restart = solverTo(c, "1e-3");
+    EXPECT_FALSE(restart.ok()) << "the warning's reason is gone: " << restart.log;
+
+    setEntry(controlDict(c), "writePrecision", "4");
+    fs::remove_all(c/"0.0005");
+    const Result enough = solverTo(c, "5e-4");
+    ASSERT_TRUE(enough.ok()) << describe(enough);
+    EXPECT_EQ(enough.log.find("Warning: writeFormat ascii"), std::string::npos) << enough.log;
+    EXPECT_TRUE(solverTo(c, "1e-3").ok());
+}
+
 // A gear particle far too hot for heat to advance: the run stops, naming
 // the particle, its position and the time, after writing the state it
 // stopped in, whose fields are finite. Heat is advanced every tenth step
@@ -2866,8 +2889,10 @@ TEST(SolverRun, aSecondSignalStopsAtOnceAndLeavesOnlyWholeFolders)
     p.signal(SIGINT);
     p.signal(SIGINT);
     const int status = p.wait();
-    EXPECT_TRUE(WIFEXITED(status) || (WIFSIGNALED(status) && WTERMSIG(status) == SIGINT))
-        << p.log();
+    EXPECT_TRUE(endedBy(SIGINT, status)) << p.log();
+    // Two signals sent at once may arrive as one, which stops as a first does.
+    EXPECT_TRUE(p.log().find("End: SIGINT received again: stopped at once, without writing") != std::string::npos
+                || p.log().find("End: SIGINT received at time") != std::string::npos) << p.log();
     for (const TimeDirectory& t : findTimes(c))
     {
         EXPECT_NO_THROW(stateOf(t.path)) << t.name;

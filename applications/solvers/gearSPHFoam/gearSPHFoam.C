@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <ctime>
@@ -176,6 +177,29 @@ void refuseSuddenStartBeyondBound(const Case& run, const Scene& scene, const Par
     }
 }
 
+// ascii at few digits rounds the positions written: past a tenth of dx
+// (where checkGearParticles matches each gear particle's x0), a restart
+// from any folder this run writes is refused as "not the gear gearDict
+// describes", which would send the user to particleGen for nothing.
+void warnIfPositionsRoundPastTheGearCheck(const ControlDict& control, const LeapFrog& integrator)
+{
+    if (control.writeFormat != WriteFormat::ascii) return;
+    const double largest = std::max(integrator.domainMin().cwiseAbs().maxCoeff(),
+                                    integrator.domainMax().cwiseAbs().maxCoeff());
+    if (!(largest > 0)) return;
+    const double scale = std::floor(std::log10(largest));
+    auto rounding = [&](int digits) { return 0.5*std::pow(10.0, scale - digits + 1); };
+    const double allowed = 0.1*integrator.dx();
+    if (rounding(control.writePrecision) <= allowed) return;
+    int needed = control.writePrecision;
+    while (needed < 17 && rounding(needed) > allowed) ++needed;
+    std::printf("\nWarning: writeFormat ascii at writePrecision %d rounds positions as large as %g m by up to "
+                "%.2g m, more than a tenth of dx: a restart from the time folders this run writes would be "
+                "refused (its gear particles not found where particleGen lays them); give writePrecision %d or "
+                "more in system/controlDict (17, or writeFormat binary, to restart exactly)\n\n",
+                control.writePrecision, largest, rounding(control.writePrecision), needed);
+}
+
 }  // namespace
 
 int main(int argc, char* argv[])
@@ -226,6 +250,7 @@ int main(int argc, char* argv[])
         std::printf("Domain (%g %g) to (%g %g) m: fluid leaving it is removed and counted\n",
             integrator.domainMin()[0], integrator.domainMin()[1],
             integrator.domainMax()[0], integrator.domainMax()[1]);
+        if (!scene.gears.empty()) warnIfPositionsRoundPastTheGearCheck(runTime.control(), integrator);
         if (state.index == 0) refuseSuddenStartBeyondBound(*run, scene, particles, integrator.c0());
         if (!scene.sph.continuityAtMidpoint)
         {
