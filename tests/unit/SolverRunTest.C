@@ -2570,6 +2570,8 @@ TEST(SolverRun, functionsAndOtherDictionariesEditedAtRunTimeAreLoggedAsForTheNex
         << log;
     EXPECT_NE(log.find(note), std::string::npos) << log;
     EXPECT_NE(log.find("it is read at the start of a run only"), std::string::npos) << log;
+    // Said once: the stopAt edit's re-read does not say it again.
+    EXPECT_EQ(log.find("functions: changed", log.find("functions: changed") + 1), std::string::npos) << log;
     EXPECT_EQ(log.find("Note: system/controlDict"), std::string::npos) << log;
 }
 
