@@ -33,3 +33,8 @@ add_subdirectory(fuzz)
 add_test(NAME signals.allrunInterrupt
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/signals/allrunInterrupt ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
 set_tests_properties(signals.allrunInterrupt PROPERTIES LABELS unit TIMEOUT 120)
+
+# etc/RunFunctions: cloneCase through links, failing steps, Ctrl-C in a loop.
+add_test(NAME signals.runFunctions
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/signals/runFunctions ${CMAKE_RUNTIME_OUTPUT_DIRECTORY})
+set_tests_properties(signals.runFunctions PROPERTIES LABELS unit TIMEOUT 60)
