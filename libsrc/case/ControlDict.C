@@ -59,11 +59,11 @@ WriteSchedule readWriteSchedule(const Dictionary& dict, std::optional<double> de
         const std::string given = dict.get<std::string>("writeControl");
         if (given == "writeTime" || given == "outputTime")
         {
-            dict.fail("writeControl", "writeControl " + given + " (OpenFOAM's: at the time folders' writes) "
-                      "is not one gearSPH's run-time outputs take; valid values: timeStep, runTime, "
+            dict.fail("writeControl", "writeControl " + given + " (OpenFOAM's for function objects: at the "
+                      "time folders' writes) is not offered; valid values: timeStep, runTime, "
                       "adjustableRunTime, adjustable",
-                      "give the controlDict's own writeControl and writeInterval here (e.g. "
-                      "adjustableRunTime and its writeInterval) for rows at the same times");
+                      "for a run-time output's rows at the time folders' times, give it controlDict's "
+                      "writeControl and writeInterval (e.g. adjustableRunTime 0.01)");
         }
     }
     std::string control = dict.getWordOrDefault("writeControl", accepted, "timeStep");
@@ -98,8 +98,9 @@ void refuseOpenFoamOnlyKeys(const Dictionary& dict)
         }
     }
     const std::vector<std::pair<const char*, const char*>> unused{
-        {"maxCo", "gearSPH's time step is set in system/sphDict (its maxCo, with the viscous, force and heat "
-                  "limits beside it), not in controlDict: move it there"},
+        {"maxCo", "gearSPH's time step is set in system/sphDict, not in controlDict: set sphDict's maxCo, the "
+                  "SPH acoustic Courant number h/(c0 + |v|) on its own scale (0.1 to 0.4), beside the viscous, "
+                  "force and heat limits"},
         {"maxAlphaCo", "gearSPH has no phase fraction to limit the step by: remove it"},
         {"libs", "gearSPH's run-time outputs are built in, with no library to load: remove it"},
         {"graphFormat", "gearSPH writes its tables as .dat files and postGearTemp its plots as PNG: remove it"}};
@@ -171,6 +172,8 @@ ControlDict ControlDict::read(const std::filesystem::path& caseDir)
     c.functions = hasFunctions ? dict.subDict("functions")
                                : Dictionary::parse("", dict.file());
     c.defaultsUsed = dict.defaultsUsed();
+    const std::vector<std::string> files = dict.sourceFiles();
+    c.includes.assign(files.begin() + (files.empty() ? 0 : 1), files.end());
     return c;
 }
 

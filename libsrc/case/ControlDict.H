@@ -59,6 +59,9 @@ struct ControlDict
     std::optional<Dictionary> functions;
     // "key value" for every default taken, so that a log shows them.
     std::vector<std::string> defaultsUsed;
+    // The files controlDict #includes: a run watches them as it does
+    // controlDict.
+    std::vector<std::filesystem::path> includes;
 
     // Reads and validates caseDir/system/controlDict; unknown keywords are
     // errors.

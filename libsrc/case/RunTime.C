@@ -10,6 +10,7 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ostream>
 #include <sstream>
 #include <type_traits>
@@ -17,7 +18,6 @@
 #include <cerrno>
 
 #include <fcntl.h>
-#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -94,22 +94,65 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
     case_(run), control_(std::move(control)), log_(log)
 {
     // Two solvers in one case would write the same time folders through the
-    // same temporary names. The lock goes with the process, however it
-    // ends; a file system that has none (ENOLCK, EOPNOTSUPP) runs unlocked.
-    caseLock_.fd = ::open(run.dir().c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-    if (caseLock_.fd >= 0 && ::flock(caseLock_.fd, LOCK_EX | LOCK_NB) != 0)
+    // same temporary names. The lock (an open-file-description lock, which
+    // NFS carries too) goes with the process, however it ends; the file
+    // names the process holding it. Where none can be taken, the run goes
+    // on unlocked and says so.
+    const std::filesystem::path lockFile = run.dir()/".gearSPHFoam.lock";
+    int error = 0;
+    for (int attempt = 0; attempt < 10 && caseLock_.fd < 0; ++attempt)
     {
-        const bool held = errno == EWOULDBLOCK;
-        ::close(caseLock_.fd);
-        caseLock_.fd = -1;
-        if (held)
+        const int fd = ::open(lockFile.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+        struct flock whole{};
+        whole.l_type = F_WRLCK;
+        whole.l_whence = SEEK_SET;
+        if (fd < 0 || ::fcntl(fd, F_OFD_SETLK, &whole) != 0)
         {
-            throw FatalError("another solver is running in " + displayPath(run.dir())
-                + " (it holds the case's lock)", {},
-                "wait for it to end, or stop it (Ctrl-C or stopAt writeNow writes its state); "
-                "for a second run at once, copy the case (cloneCase)");
+            error = errno;
+            if (fd >= 0 && (error == EAGAIN || error == EACCES))
+            {
+                char holder[256] = {};
+                [[maybe_unused]] const ssize_t n = ::pread(fd, holder, sizeof holder - 1, 0);
+                ::close(fd);
+                std::string who(holder);
+                while (!who.empty() && (who.back() == '\n' || who.back() == ' ')) who.pop_back();
+                throw FatalError("another gearSPHFoam is running in " + displayPath(run.dir())
+                    + (who.empty() ? std::string() : " (" + who + ")") + ": it holds "
+                    + lockFile.filename().string(), {},
+                    "wait for it to end, or stop it (Ctrl-C or stopAt writeNow writes its state); "
+                    "for a second run at once, copy the case (cloneCase)");
+            }
+            if (fd >= 0) ::close(fd);
+            break;
+        }
+        // A run that ended removes its file: locked after that, this one is
+        // no longer the file's, and the lock is taken anew.
+        struct stat held, named;
+        if (::fstat(fd, &held) != 0 || ::stat(lockFile.c_str(), &named) != 0 || held.st_ino != named.st_ino
+            || held.st_dev != named.st_dev)
+        {
+            ::close(fd);
+            continue;
+        }
+        caseLock_.fd = fd;
+        caseLock_.file = lockFile;
+    }
+    if (caseLock_.fd < 0)
+    {
+        log_ << "Note: no lock on the case (" << lockFile.string() << ": " << std::strerror(error)
+             << "): a second gearSPHFoam started in it would not be refused\n";
+    }
+    else
+    {
+        char host[128] = "?";
+        ::gethostname(host, sizeof host - 1);
+        const std::string who = "pid " + std::to_string(::getpid()) + " on " + host + "\n";
+        if (::ftruncate(caseLock_.fd, 0) == 0)
+        {
+            [[maybe_unused]] const ssize_t n = ::pwrite(caseLock_.fd, who.data(), who.size(), 0);
         }
     }
+
     filePrecision_ = control_.timePrecision;
     std::signal(SIGINT, requestStop);
     std::signal(SIGTERM, requestStop);
@@ -187,21 +230,13 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
     }
     controlDict_ = controlDict;
     controlDictStamp_ = stamp(controlDict);
+    includeStamps_ = includeStamps();
     fileStartFrom_ = control_.startFrom;
     fileStartTime_ = control_.startTime;
     if (control_.functions) fileFunctions_ = control_.functions->tree();
-    for (const char* folder : {"system", "constant"})
-    {
-        std::error_code ec;
-        for (const auto& entry : std::filesystem::directory_iterator(run.dir()/folder, ec))
-        {
-            if (entry.is_regular_file(ec) && entry.path() != controlDict)
-            {
-                otherDictionaries_.emplace_back(entry.path(), stamp(entry.path()));
-            }
-        }
-    }
-    std::sort(otherDictionaries_.begin(), otherDictionaries_.end());
+    folders_ = {run.dir()/"system", run.dir()/"constant"};
+    for (std::size_t k = 0; k < folders_.size(); ++k) folderStamps_[k] = stamp(folders_[k]);
+    otherDictionaries_ = otherDictionaries();
     otherChecked_ = std::chrono::steady_clock::now();
     previousT_ = start_.value;
     lastName_ = start_.name;
@@ -210,7 +245,10 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
 
 RunTime::CaseLock::~CaseLock()
 {
-    if (fd >= 0) ::close(fd);
+    if (fd < 0) return;
+    // Removed while still held (see RunTime()), so that none is left behind.
+    ::unlink(file.c_str());
+    ::close(fd);
 }
 
 RunTime::FileStamp RunTime::stamp(const std::filesystem::path& file)
@@ -316,7 +354,15 @@ void RunTime::stepDone(double& t, long index, bool restartRepeats)
     };
     if (const int signal = pendingSignal.exchange(0))
     {
-        if (!stopPending()) pendingSignal_ = signal;
+        // Into a stop already asked for (stopAt writeNow, endTime): that stop
+        // ends by the signal, so that a calling loop stops too.
+        if (stopPending() && pendingSignal_ == 0)
+        {
+            log_ << "\n" << signalReceived(signal) << " at t = " << precise(t) << " (step " << index
+                 << "): already stopping (" << pendingStop_ << "); the run ends by the signal" << std::endl;
+            pendingStop_ = signalReceived(signal);
+        }
+        if (pendingSignal_ == 0) pendingSignal_ = signal;
         askStop(signalReceived(signal), "; a second signal stops at once, without writing");
     }
     if (endTimePassed_) askStop("endTime lowered below the current time", "");
@@ -405,22 +451,104 @@ void RunTime::noteOtherEdits(double t)
     const auto now = std::chrono::steady_clock::now();
     if (now - otherChecked_ < std::chrono::seconds(1)) return;
     otherChecked_ = now;
-    for (auto& [file, last] : otherDictionaries_)
+    // Without an edit nothing is allocated: the files known are stat'ed,
+    // and the folders are listed anew only where an entry came, went or was
+    // replaced (their own stamps changed).
+    bool listed = true;
+    for (std::size_t k = 0; k < folders_.size(); ++k)
     {
-        const FileStamp current = stamp(file);
-        if (current == last) continue;
-        last = current;
-        log_ << "Note: " << file.parent_path().filename().string() << "/" << file.filename().string()
-             << " changed at t = " << t << ": it is read at the start of a run only, so the edit "
-                "applies when gearSPHFoam is started again (Ctrl-C or stopAt writeNow writes the "
-                "state to go on from)\n";
+        const FileStamp folder = stamp(folders_[k]);
+        if (folder != folderStamps_[k]) listed = false;
+        folderStamps_[k] = folder;
     }
+    if (listed)
+    {
+        for (auto& [file, last] : otherDictionaries_)
+        {
+            const FileStamp current = stamp(file);
+            if (current == last) continue;
+            last = current;
+            noteOtherEdit(file, "changed", t);
+        }
+        return;
+    }
+    const DictionaryStamps current = otherDictionaries();
+    for (const auto& [file, stamp] : current)
+    {
+        const auto before = otherDictionaries_.find(file);
+        if (before == otherDictionaries_.end()) noteOtherEdit(file, "added", t);
+        else if (before->second != stamp) noteOtherEdit(file, "changed", t);
+    }
+    for (const auto& [file, stamp] : otherDictionaries_)
+    {
+        if (current.count(file) == 0) noteOtherEdit(file, "removed", t);
+    }
+    otherDictionaries_ = current;
+}
+
+void RunTime::noteOtherEdit(const std::filesystem::path& file, const char* what, double t)
+{
+    log_ << "Note: " << file.parent_path().filename().string() << "/" << file.filename().string() << " "
+         << what << " at t = " << t << ": dictionaries other than controlDict are read at the start of a "
+            "run only, so this run goes on without the edit (Ctrl-C or stopAt writeNow writes the state to "
+            "start again from)\n";
+}
+
+RunTime::DictionaryStamps RunTime::otherDictionaries() const
+{
+    DictionaryStamps found;
+    // controlDict's own #includes are watched with it (reread).
+    std::vector<std::filesystem::path> includes;
+    for (const std::filesystem::path& file : control_.includes)
+    {
+        std::error_code ec;
+        includes.push_back(std::filesystem::weakly_canonical(file, ec));
+    }
+    for (const std::filesystem::path& folder : folders_)
+    {
+        std::error_code ec;
+        for (const auto& entry : std::filesystem::directory_iterator(folder, ec))
+        {
+            // Not an editor's or a tool's own files beside them.
+            const std::string name = entry.path().filename().string();
+            auto endsWith = [&](const std::string& tail)
+            {
+                return name.size() >= tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+            };
+            if (name.empty() || name[0] == '.' || name[0] == '#' || endsWith("~") || endsWith(".swp")
+                || endsWith(".bak") || endsWith(".orig") || endsWith(".tmp") || entry.path() == controlDict_
+                || !entry.is_regular_file(ec)
+                || std::find(includes.begin(), includes.end(), std::filesystem::weakly_canonical(entry.path(), ec))
+                   != includes.end())
+            {
+                continue;
+            }
+            found.emplace(entry.path(), stamp(entry.path()));
+        }
+    }
+    return found;
+}
+
+std::vector<RunTime::FileStamp> RunTime::includeStamps() const
+{
+    std::vector<FileStamp> stamps;
+    for (const std::filesystem::path& file : control_.includes) stamps.push_back(stamp(file));
+    return stamps;
+}
+
+bool RunTime::includesChanged() const
+{
+    for (std::size_t i = 0; i < control_.includes.size(); ++i)
+    {
+        if (stamp(control_.includes[i]) != includeStamps_[i]) return true;
+    }
+    return false;
 }
 
 void RunTime::reread(double t)
 {
     const FileStamp now = stamp(controlDict_);
-    if (now == FileStamp{} || now == controlDictStamp_) return;
+    if (now == FileStamp{} || (now == controlDictStamp_ && !includesChanged())) return;
     controlDictStamp_ = now;
     try
     {
@@ -514,6 +642,8 @@ void RunTime::reread(double t)
         log_ << "Warning: " << controlDict_.string() << " was modified but cannot be read; "
              << "keeping the previous settings:\n" << error.reportAs("--> the edit is not taken") << "\n";
     }
+    // The files it included as last read (the edit may include others).
+    includeStamps_ = includeStamps();
 }
 
 void RunTime::purge(const std::string& written)

@@ -15,6 +15,7 @@
 #include <deque>
 #include <filesystem>
 #include <iosfwd>
+#include <map>
 #include <optional>
 #include <string>
 #include <utility>
@@ -41,7 +42,7 @@ public:
     // start folder from startFrom. Refuses (FatalError) to start where
     // later time folders exist, unless overwrite.
     // Refuses too a case another RunTime (another solver) runs in: it holds
-    // a lock on the case folder while it exists.
+    // a lock on the case's .gearSPHFoam.lock while it exists.
     RunTime(const Case& run, ControlDict control, bool overwrite, std::ostream& log);
 
     const ControlDict& control() const { return control_; }
@@ -102,11 +103,13 @@ private:
     static FileStamp stamp(const std::filesystem::path& file);
 
     const Case& case_;
-    // The case folder, opened and flock'ed while the run lasts (fd -1: no
-    // lock); closed however the constructor or the run ends.
+    // The case's .gearSPHFoam.lock, open and locked while the run lasts (fd
+    // -1: no lock); removed and closed however the constructor or the run
+    // ends (a kill -9 leaves the file, unlocked).
     struct CaseLock
     {
         int fd = -1;
+        std::filesystem::path file;
         CaseLock() = default;
         CaseLock(const CaseLock&) = delete;
         CaseLock& operator=(const CaseLock&) = delete;
@@ -118,11 +121,20 @@ private:
     TimeDirectory start_;
     std::filesystem::path controlDict_;  // the file reread checks each step
     FileStamp controlDictStamp_{};
+    // And the files it #includes (ControlDict::includes), in their order.
+    std::vector<FileStamp> includeStamps() const;
+    bool includesChanged() const;  // allocates nothing (checked each step)
+    std::vector<FileStamp> includeStamps_;
     // The case's other dictionaries (system/, constant/), read at the start
     // only: an edit during the run is logged once as for the next start
     // (checked once a second).
     void noteOtherEdits(double t);
-    std::vector<std::pair<std::filesystem::path, FileStamp>> otherDictionaries_;
+    using DictionaryStamps = std::map<std::filesystem::path, FileStamp>;
+    DictionaryStamps otherDictionaries() const;
+    DictionaryStamps otherDictionaries_;
+    void noteOtherEdit(const std::filesystem::path& file, const char* what, double t);
+    std::array<std::filesystem::path, 2> folders_;  // system/, constant/
+    std::array<FileStamp, 2> folderStamps_{};
     std::chrono::steady_clock::time_point otherChecked_;
     double previousT_ = 0;
     std::string lastName_;   // of the time last written, or the start

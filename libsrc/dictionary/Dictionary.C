@@ -624,6 +624,13 @@ Dictionary Dictionary::subDict(const std::string& key) const
     return Dictionary(shared_, full);
 }
 
+std::vector<std::string> Dictionary::sourceFiles() const
+{
+    std::vector<std::string> files;
+    for (const auto& source : shared_->sources) files.push_back(source->name());
+    return files;
+}
+
 std::vector<std::string> Dictionary::keys() const
 {
     std::vector<std::string> keys;

@@ -57,6 +57,8 @@ public:
     bool isDict(const std::string& key) const;
     Dictionary subDict(const std::string& key) const;  // required
     std::vector<std::string> keys() const;             // file order, no FoamFile
+    // The files read for it: the file itself first, then what it #include'd.
+    std::vector<std::string> sourceFiles() const;
     // The keys of sub-dictionaries, in file order; asks for none of them
     // (rejectUnknownKeys): for readers whose sub-dictionaries are named by
     // the user, beside fixed keys.

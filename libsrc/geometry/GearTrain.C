@@ -27,10 +27,8 @@ double involuteFunction(double a) { return std::tan(a) - a; }
 // "'wheel' turns 15 rpm clockwise (x 60 teeth = 900)": for kinematic warnings.
 std::string motion(const Gear& g)
 {
-    const double n = std::abs(g.omega)/rpm;
-    return "'" + g.name + "' turns " + str(n) + " rpm"
-         + (g.omega > 0 ? " counterClockwise" : g.omega < 0 ? " clockwise" : "")
-         + " (x " + std::to_string(g.shape.teeth()) + " teeth = " + str(n*g.shape.teeth()) + ")";
+    return "'" + g.name + "' turns " + speedInWords(g.omega) + " (x " + std::to_string(g.shape.teeth())
+         + " teeth = " + str(std::abs(g.omega)/rpm*g.shape.teeth()) + ")";
 }
 
 // A number that must be > 0 when given, else the default (recorded).
@@ -49,6 +47,11 @@ double nonNegativeOrDefault(const Dictionary& d, const std::string& key, double 
 }
 
 }  // namespace
+
+std::string speedInWords(double omega)
+{
+    return str(std::abs(omega)/rpm) + " rpm" + (omega > 0 ? " counterClockwise" : omega < 0 ? " clockwise" : "");
+}
 
 double Gear::angleFromRest(double t) const
 {
@@ -296,6 +299,16 @@ std::vector<Gear> readGears(const Dictionary& gearDict)
             InvoluteGearParameters p;
             if (!d.found("teeth"))
             {
+                // A misspelt teeth or radius is the likeliest cause: named at its line.
+                for (const std::string& key : d.keys())
+                {
+                    const std::string near = Dictionary::nearest(key, {"teeth", "radius"});
+                    if (!near.empty())
+                    {
+                        d.fail(key, "gear '" + name + "' has neither teeth nor radius: unknown keyword '" + key
+                               + "'; did you mean '" + near + "'?");
+                    }
+                }
                 gears.fail(name, "gear '" + name + "' has neither teeth nor radius",
                        "give teeth and module for a toothed gear, or radius for a plain cylinder");
             }

@@ -29,6 +29,9 @@
 namespace gearSPH
 {
 
+// A speed as gearDict writes it: "15 rpm clockwise" (omega in rad/s, + counter-clockwise).
+std::string speedInWords(double omega);
+
 struct Gear
 {
     std::string name;

@@ -91,24 +91,15 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
                    "c0 in sphDict";
         }
         c0Reason_ = why.str();
-        // The speeds a run may change between restarts (the free fall is
-        // the pool's, which hardly moves).
-        double fastest = scene.sph.referenceVelocity;
-        std::string which = "referenceVelocity";
-        for (const Gear& gear : scene.gears)
-        {
-            const double tip = std::abs(gear.omega)*gear.shape.tipRadius();
-            if (tip > fastest) { fastest = tip; which = gear.name + "'s tip"; }
-        }
-        if (scene.jet && scene.jet->speed > fastest) { fastest = scene.jet->speed; which = "the jet"; }
-        const double needed = scene.sph.c0Factor*fastest;
-        if (needed > eos_.c0*(1 + 1e-9))
+        // The speeds a run may change between restarts, the free fall left
+        // out (the oil's height moves as it runs).
+        const SoundSpeed now = soundSpeed(scene, particles, false);
+        if (now.c0 > eos_.c0*(1 + 1e-9))
         {
             std::ostringstream text;
-            text << "the kept c0 = " << eos_.c0 << " m/s is less than c0Factor " << scene.sph.c0Factor << " x "
-                 << fastest << " m/s (" << which << " now) = " << needed << " m/s: the oil may compress past "
-                 "the bound; give c0 " << needed << " (or more) in system/sphDict to go on at a c0 that "
-                 "covers it";
+            text << "the kept c0 = " << eos_.c0 << " m/s is less than what the scene's speeds now ask for, "
+                 << "the free fall left out: " << now.reason << "; the oil may compress past the bound: give c0 "
+                 << now.c0 << " (or more) in system/sphDict to go on at a c0 that covers them";
             c0Shortfall_ = text.str();
         }
     }

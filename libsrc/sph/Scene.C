@@ -197,7 +197,7 @@ Scene Scene::read(const Case& run)
     return scene;
 }
 
-SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles)
+SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles, bool withFreeFall)
 {
     std::ostringstream why;
     if (scene.sph.c0)
@@ -239,7 +239,7 @@ SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles)
     }
     const double gNorm = scene.g.norm();
     double jetArrival = scene.jet ? scene.jet->speed : 0;  // its speed where it lands
-    if (anyFluid && gNorm > 0)
+    if (anyFluid && gNorm > 0 && withFreeFall)
     {
         const double H = std::max(0.0, yHigh - yLow);
         const double fall = std::sqrt(2*gNorm*H);
@@ -250,6 +250,7 @@ SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles)
               << " m) = " << fall << " m/s";
         if (scene.jet) parts << ", jet after the fall " << jetArrival << " m/s";
     }
+    if (!(vMax > 0) && !withFreeFall) return {0, "no velocity scale but the free fall"};
     if (!(vMax > 0))
     {
         throw FatalError("cannot choose the speed of sound: the scene has no "
@@ -360,19 +361,14 @@ std::vector<std::string> checkGearParticles(const Case& run, const Scene& scene,
     return warnings;
 }
 
-std::vector<std::string> continueGearRotations(Scene& scene, TimeState& state)
+std::vector<SpeedChange> continueGearRotations(Scene& scene, TimeState& state)
 {
-    std::vector<std::string> notes;
-    // A speed as gearDict gives it: rpm and sense.
-    auto speed = [](double omega)
-    {
-        std::ostringstream text;
-        text << std::abs(omega)*30/M_PI << " rpm" << (omega < 0 ? " clockwise" : omega > 0 ? " counter-clockwise" : "");
-        return text.str();
-    };
+    std::vector<SpeedChange> changes;
     for (Gear& gear : scene.gears)
     {
-        const std::string key = "gear." + gear.name + ".";
+        // By body id, which a restart keeps (checkGearParticles), not by
+        // name, which may change.
+        const std::string key = "gear" + std::to_string(gear.body) + ".";
         const auto omega = state.extra.find(key + "omega"), ramp = state.extra.find(key + "rampTime");
         if (omega != state.extra.end() && ramp != state.extra.end()
             && (omega->second != gear.omega || ramp->second != gear.rampTime))
@@ -382,12 +378,14 @@ std::vector<std::string> continueGearRotations(Scene& scene, TimeState& state)
             before.rampTime = ramp->second;
             before.angleOffset = state.entry((key + "angleOffset").c_str());
             gear.angleOffset = before.angle(state.value) - gear.angleFromRest(state.value);
+            const double now = gear.angularVelocity(state.value);
             std::ostringstream text;
-            text << "gear '" << gear.name << "': speed " << speed(before.omega) << ", rampTime " << before.rampTime
-                 << " s in the run this state comes from, " << speed(gear.omega) << ", rampTime " << gear.rampTime
-                 << " s in system/gearDict now: it turns on from the angle it has at t = " << state.value
-                 << " s, at " << speed(gear.angularVelocity(state.value)) << " from this step";
-            notes.push_back(text.str());
+            text << "gear '" << gear.name << "': speed " << speedInWords(before.omega) << ", rampTime "
+                 << before.rampTime << " s in the run this state comes from, " << speedInWords(gear.omega)
+                 << ", rampTime " << gear.rampTime << " s in system/gearDict now: it turns on from the angle it "
+                 << "has at t = " << state.value << " s, at " << speedInWords(now) << " from this step";
+            const double jump = std::abs(now - before.angularVelocity(state.value));
+            changes.push_back({text.str(), gear.body, gear.shape.isCylinder() ? 0 : jump*gear.shape.baseRadius()});
         }
         else if (omega != state.extra.end())
         {
@@ -397,7 +395,7 @@ std::vector<std::string> continueGearRotations(Scene& scene, TimeState& state)
         state.entry((key + "rampTime").c_str()) = gear.rampTime;
         state.entry((key + "angleOffset").c_str()) = gear.angleOffset;
     }
-    return notes;
+    return changes;
 }
 
 // The floor's column nearest the tank's middle: its layers lie exactly at

@@ -80,7 +80,10 @@ struct SoundSpeed
     double c0;
     std::string reason;  // for the log
 };
-SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles);
+// withFreeFall false leaves the free fall out (and a jet's speed-up in it):
+// what a restart sets against the c0 it keeps, where the oil's height has
+// moved since but its speeds are what a user edits.
+SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles, bool withFreeFall = true);
 
 // Oil struck at v (a flank, a wall, other oil) is compressed by about v/c0
 // once stopped (the acoustic jump), and by SPH somewhat more: the tank's
@@ -131,11 +134,19 @@ std::vector<std::string> checkGearParticles(const Case& run, const Scene& scene,
 
 // A gear turns by its speed and rampTime from rest at t = 0 (Gear::angle).
 // Both may change between runs: the time state keeps the ones each gear ran
-// with and its angleOffset, and where gearDict's differ, the gear's
-// angleOffset is set so that it turns on from the angle it had reached
-// (not from where the new speed would have put it since t = 0, a jump of
-// its teeth through the oil). Returns a note for each such gear. A state
-// written before these were kept is taken to have run at gearDict's.
-std::vector<std::string> continueGearRotations(Scene& scene, TimeState& state);
+// with and its angleOffset (by body id), and where gearDict's differ, the
+// gear's angleOffset is set so that it turns on from the angle it had
+// reached (not from where the new speed would have put it since t = 0, a
+// jump of its teeth through the oil). Returns each such change: a note for
+// the log, and by how much its flanks' speed along their normal jumps at
+// the restart (Omega r_b, 0 for a cylinder). A state written before these
+// were kept is taken to have run at gearDict's.
+struct SpeedChange
+{
+    std::string note;
+    int body;
+    double flankSpeedJump;  // [m/s]
+};
+std::vector<SpeedChange> continueGearRotations(Scene& scene, TimeState& state);
 
 }  // namespace gearSPH

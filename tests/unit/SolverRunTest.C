@@ -1504,6 +1504,10 @@ TEST(SolverRun, aGearWhoseSpeedChangesAtARestartTurnsOnFromTheAngleItHadReached)
     const std::vector<double> at1 = angles("0.001");
     EXPECT_NEAR(at1[0], wheel*1e-3, 1e-12);
 
+    // The same from 1 ms to 2 ms in one run, against two: the offset goes on exactly.
+    const fs::path straight = copyOf(c, "speedChangedStraight");
+    setEntry(straight/"system/gearDict", "gears/wheel/speed", "30");
+    ASSERT_TRUE(solverTo(straight, "2e-3").ok());
     setEntry(c/"system/gearDict", "gears/wheel/speed", "30");
     const Result faster = solverTo(c, "1.5e-3");
     ASSERT_TRUE(faster.ok()) << describe(faster);
@@ -1521,18 +1525,40 @@ TEST(SolverRun, aGearWhoseSpeedChangesAtARestartTurnsOnFromTheAngleItHadReached)
     ASSERT_TRUE(same.ok()) << describe(same);
     EXPECT_EQ(same.log.find("gear 'wheel': speed"), std::string::npos) << same.log;
     EXPECT_NEAR(angles("0.002")[0], at15[0] + 2*wheel*5e-4, 1e-12);
+    EXPECT_EQ(compareFolders(straight/"0.002", c/"0.002"), "");
 
-    // Ten times the speed: the tips outrun what c0 was chosen for.
-    setEntry(c/"system/gearDict", "gears/wheel/speed", "300");
+    // Renamed (the state keeps the gears by body id): no note, no jump.
+    std::string gearDict = test::readFile(c/"system/gearDict");
+    for (std::size_t at = gearDict.find("wheel"); at != std::string::npos; at = gearDict.find("wheel", at))
+    {
+        gearDict.replace(at, 5, "large");
+    }
+    test::writeFile(c/"system/gearDict", gearDict);
+    const Result renamed = solverTo(c, "2.5e-3");
+    ASSERT_TRUE(renamed.ok()) << describe(renamed);
+    EXPECT_EQ(renamed.log.find("': speed"), std::string::npos) << renamed.log;
+    EXPECT_NEAR(angles("0.0025")[0], at15[0] + 4*wheel*5e-4, 1e-12);
+
+    // Twenty times the speed: the tips outrun what c0 was chosen for, and
+    // the flanks' sudden change is warned of.
+    setEntry(c/"system/gearDict", "gears/large/speed", "300");
     Scene fast = Scene::read(Case(c));
     TimeState state;
-    const ParticleSet particles = readTimeFolder(c/"0.002", &state);
-    continueGearRotations(fast, state);
+    const ParticleSet particles = readTimeFolder(c/"0.0025", &state);
+    const std::vector<SpeedChange> changes = continueGearRotations(fast, state);
+    ASSERT_EQ(changes.size(), 2u);
+    EXPECT_NEAR(changes[0].flankSpeedJump, (300 - 30)*rpm*fast.gears[0].shape.baseRadius(), 1e-12);
     const LeapFrog integrator(fast, particles, state);
     EXPECT_NE(integrator.c0Shortfall().find("the kept c0 = "), std::string::npos);
-    EXPECT_NE(integrator.c0Shortfall().find("(pinion's tip now)"), std::string::npos) << integrator.c0Shortfall();
+    EXPECT_NE(integrator.c0Shortfall().find("the free fall left out: c0 = "), std::string::npos)
+        << integrator.c0Shortfall();
+    EXPECT_NE(integrator.c0Shortfall().find("large tip 4.02"), std::string::npos) << integrator.c0Shortfall();
     EXPECT_NE(integrator.c0Shortfall().find("give c0 "), std::string::npos);
-    EXPECT_NEAR(fast.gears[0].angle(0.002), at15[0] + 2*wheel*5e-4, 1e-12);
+    EXPECT_NEAR(fast.gears[0].angle(0.0025), at15[0] + 4*wheel*5e-4, 1e-12);
+    setEntry(c/"system/gearDict", "gears/large/speed", "150");
+    const Result sudden = solverTo(c, "2.6e-3");
+    EXPECT_NE(sudden.log.find("Warning: gear 'large' changes speed at once at this restart"), std::string::npos)
+        << sudden.log;
 }
 
 // ascii at 3 digits rounds the gears' positions past a tenth of dx, so a
@@ -2197,14 +2223,22 @@ long allocationsIn(Work&& work)
 // made the buffers (the first sort and heat step), the
 // steps of a scene whose particle count does not grow allocate nothing,
 // their sorts and heat steps included, nor does the run time's check of
-// controlDict for edits.
+// controlDict for edits, nor its check of the other dictionaries (once a
+// second: the pause makes it come within the steps counted).
 TEST(SolverRun, aStepAllocatesNothingOnceItsBuffersAreMade)
 {
     SteppedCase run(steppedGearPair("allocations"));
     for (int k = 0; k < 20; ++k) run.step();
     const StepTimings before = run.integrator.timings();
     const std::size_t particles = run.particles.size();
-    const long made = allocationsIn([&] { for (int k = 0; k < 200; ++k) run.step(); });
+    const long made = allocationsIn([&]
+    {
+        for (int k = 0; k < 200; ++k)
+        {
+            if (k == 100) std::this_thread::sleep_for(1100ms);
+            run.step();
+        }
+    });
     const StepTimings after = run.integrator.timings();
     EXPECT_EQ(made, 0) << "allocations in 200 steps";
     EXPECT_GT(after.neighbourBuilds, before.neighbourBuilds) << "the steps sorted";
@@ -2559,9 +2593,13 @@ TEST(SolverRun, functionsAndOtherDictionariesEditedAtRunTimeAreLoggedAsForTheNex
     setEntry(controlDict(c), "functions/load/type", "wallForces");
     ASSERT_TRUE(p.waitFor([&] { return p.log().find("functions: changed") != std::string::npos; }, 10s))
         << p.log();
+    test::writeFile(c/"system/.sphDict.swp", "an editor's");
     setEntry(c/"system/sphDict", "maxCo", "0.3");
     const std::string note = "Note: system/sphDict changed at t = ";
     ASSERT_TRUE(p.waitFor([&] { return p.log().find(note) != std::string::npos; }, 10s)) << p.log();
+    test::writeFile(c/"constant/extraProperties", "FoamFile { object extraProperties; }\n");
+    ASSERT_TRUE(p.waitFor([&] { return p.log().find("Note: constant/extraProperties added") != std::string::npos; },
+                          10s)) << p.log();
     setEntry(controlDict(c), "stopAt", "writeNow");
     const int status = p.wait();
     const std::string log = p.log();
@@ -2569,7 +2607,9 @@ TEST(SolverRun, functionsAndOtherDictionariesEditedAtRunTimeAreLoggedAsForTheNex
     EXPECT_NE(log.find("functions: changed; used at the next start, not by this run"), std::string::npos)
         << log;
     EXPECT_NE(log.find(note), std::string::npos) << log;
-    EXPECT_NE(log.find("it is read at the start of a run only"), std::string::npos) << log;
+    EXPECT_NE(log.find("read at the start of a run only, so this run goes on without the edit"), std::string::npos)
+        << log;
+    EXPECT_EQ(log.find(".sphDict.swp"), std::string::npos) << log;
     // Said once: the stopAt edit's re-read does not say it again.
     EXPECT_EQ(log.find("functions: changed", log.find("functions: changed") + 1), std::string::npos) << log;
     EXPECT_EQ(log.find("Note: system/controlDict"), std::string::npos) << log;
@@ -2782,7 +2822,8 @@ TEST(SolverRun, aSecondSolverInTheSameCaseIsRefused)
         const RunTime first(theCase, ControlDict::read(c), false, log);
         const Result second = run("gearSPHFoam", c);
         EXPECT_FALSE(second.ok()) << describe(second);
-        EXPECT_NE(second.log.find("another solver is running in"), std::string::npos) << second.log;
+        EXPECT_NE(second.log.find("another gearSPHFoam is running in"), std::string::npos) << second.log;
+        EXPECT_NE(second.log.find("(pid " + std::to_string(::getpid()) + " on "), std::string::npos) << second.log;
         EXPECT_NE(second.log.find("copy the case (cloneCase)"), std::string::npos) << second.log;
         EXPECT_EQ(spaceSeparated(timeNames(c)), "0");
     }
@@ -2817,6 +2858,52 @@ TEST(SolverRun, purgeWriteRaisedDuringARunKeepsTheFoldersWrittenBefore)
     written("0.5");
     EXPECT_EQ(spaceSeparated(timeNames(c)), "0 0.1 0.2 0.4 0.5");
     EXPECT_TRUE(temporaries(c).empty()) << spaceSeparated(temporaries(c));
+}
+
+// A file controlDict #includes is watched as controlDict is: its edit is
+// re-read and logged (it went unnoticed, the run going on to the old endTime).
+TEST(SolverRun, anEditOfAFileControlDictIncludesIsTaken)
+{
+    const fs::path c = hydrostatic("includeEdited");
+    const std::string text = test::readFile(controlDict(c));
+    const std::regex endTime(R"(\nendTime\s+[^;\n]+;)");
+    ASSERT_TRUE(std::regex_search(text, endTime));
+    test::writeFile(controlDict(c), std::regex_replace(text, endTime, "\n#include \"endTimeDict\""));
+    test::writeFile(c/"system/endTimeDict", "endTime 10;\n");
+    const Case theCase(c);
+    std::ostringstream log;
+    RunTime runTime(theCase, ControlDict::read(c), false, log);
+    ASSERT_EQ(runTime.control().endTime, 10);
+    test::writeFile(c/"system/endTimeDict", "endTime 0.5;\n");
+    double t = 0.001;
+    runTime.stepDone(t, 1, false);
+    EXPECT_EQ(runTime.control().endTime, 0.5) << log.str();
+    EXPECT_NE(log.str().find("endTime: 10 -> 0.5"), std::string::npos) << log.str();
+}
+
+// A signal into a stop already asked for (stopAt writeNow) makes that stop
+// the signal's: the run ends by it (a calling loop stops), saying so.
+TEST(SolverRun, aSignalIntoAPendingStopEndsTheRunByTheSignal)
+{
+    const fs::path c = hydrostatic("signalIntoStop");
+    setEntry(controlDict(c), "endTime", "10");
+    const Case theCase(c);
+    std::ostringstream log;
+    RunTime runTime(theCase, ControlDict::read(c), false, log);
+    setEntry(controlDict(c), "stopAt", "writeNow");
+    double t = 0.001;
+    runTime.stepDone(t, 1, false);
+    ASSERT_TRUE(runTime.stopPending()) << log.str();
+    std::raise(SIGINT);
+    t = 0.002;
+    runTime.stepDone(t, 2, false);
+    EXPECT_NE(log.str().find("SIGINT received at t = 0.002 (step 2): already stopping (stopAt writeNow); the run "
+                             "ends by the signal"), std::string::npos) << log.str();
+    t = 0.003;
+    runTime.stepDone(t, 3, true);
+    EXPECT_FALSE(runTime.running());
+    EXPECT_EQ(runTime.stopSignal(), SIGINT);
+    EXPECT_EQ(runTime.stopReason(), "SIGINT received");
 }
 
 // A signal while the fluid settles (before t = 0, possibly long) stops the

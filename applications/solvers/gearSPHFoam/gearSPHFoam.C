@@ -177,6 +177,25 @@ void refuseSuddenStartBeyondBound(const Case& run, const Scene& scene, const Par
     }
 }
 
+// A speed changed at a restart is taken at once (a ramp runs from t = 0):
+// the flanks strike the oil faster by the jump, as a sudden start does
+// (refuseSuddenStartBeyondBound), but what the run may do about it is a
+// larger c0, so it is warned of, not refused.
+void warnOfSuddenSpeedChanges(const Scene& scene, const std::vector<SpeedChange>& changes, double c0)
+{
+    for (const SpeedChange& change : changes)
+    {
+        const double jump = strikeCompression(change.flankSpeedJump, c0);
+        if (jump <= scene.sph.maxDensityVariation) continue;
+        std::printf("\nWarning: gear '%s' changes speed at once at this restart: its flanks strike the oil "
+                    "%.3g m/s faster, which compresses it by about %.3g, beyond maxDensityVariation %.3g "
+                    "(c0 = %.4g m/s); the run may stop on compression: give c0 %.3g m/s or more in "
+                    "system/sphDict\n\n", scene.gears[change.body].name.c_str(), change.flankSpeedJump, jump,
+                    scene.sph.maxDensityVariation, c0,
+                    soundSpeedHolding(change.flankSpeedJump, scene.sph.maxDensityVariation));
+    }
+}
+
 // ascii at few digits rounds the positions written: past a tenth of dx
 // (where checkGearParticles matches each gear particle's x0), a restart
 // from any folder this run writes is refused as "not the gear gearDict
@@ -221,7 +240,7 @@ int main(int argc, char* argv[])
         TimeState state;
         ParticleSet particles = readTimeFolder(runTime.startDirectory().path, &state);
         requireStateOfItsTime(runTime.startDirectory(), state);
-        const std::vector<std::string> speedChanges = continueGearRotations(scene, state);
+        const std::vector<SpeedChange> speedChanges = continueGearRotations(scene, state);
         std::cout << "Starting from time " << runTime.startDirectory().name
                   << " (step " << state.index << ", " << particles.size() << " particles: "
                   << particles.count(Kind::fluid) << " fluid, " << particles.count(Kind::wall)
@@ -235,11 +254,12 @@ int main(int argc, char* argv[])
             for (std::string& warning : check(*run, scene, particles, state, start)) warnings.push_back(std::move(warning));
         }
         for (const std::string& warning : warnings) std::cout << "\nWarning: " << warning << "\n\n";
-        for (const std::string& change : speedChanges) std::cout << change << "\n";
+        for (const SpeedChange& change : speedChanges) std::cout << change.note << "\n";
 
         LeapFrog integrator(scene, particles, state);
         std::cout << integrator.c0Reason() << "\n";
         if (!integrator.c0Shortfall().empty()) std::cout << "\nWarning: " << integrator.c0Shortfall() << "\n\n";
+        warnOfSuddenSpeedChanges(scene, speedChanges, integrator.c0());
         std::vector<std::string> defaults = runTime.control().defaultsUsed;
         defaults.insert(defaults.end(), scene.defaultsUsed.begin(), scene.defaultsUsed.end());
         if (!defaults.empty())
@@ -635,8 +655,10 @@ int main(int argc, char* argv[])
     if (stoppedBy != 0)
     {
         std::cout.flush();
+        std::fflush(nullptr);
         std::signal(stoppedBy, SIG_DFL);
         std::raise(stoppedBy);
+        return 128 + stoppedBy;  // the shell's code for it, should the signal be blocked
     }
     return status;
 }
