@@ -2788,15 +2788,35 @@ TEST(SolverRun, theLogSaysWhatCappedAStepAndTheTimeLeftOfAnEndlessRun)
     EXPECT_EQ(p.log().find("-9223372036854775808"), std::string::npos) << p.log();
 }
 
+// A RunTime on a copy of the hydrostatic case run to endTime 10, its log
+// kept: for the tests of what it does after a step (stepDone).
+struct RunTimeOnHydrostatic
+{
+    fs::path c;
+    Case run;
+    std::ostringstream log;
+    RunTime runTime;
+
+    explicit RunTimeOnHydrostatic(const std::string& name)
+    :
+        c(until10(hydrostatic(name))), run(c), runTime(run, ControlDict::read(c), false, log)
+    {}
+
+    static fs::path until10(const fs::path& c)
+    {
+        setEntry(controlDict(c), "endTime", "10");
+        return c;
+    }
+};
+
 // A controlDict edited during the run into one that does not read keeps
 // the settings the run has, saying why, as a warning, not a FATAL ERROR.
 TEST(SolverRun, aControlDictEditThatDoesNotReadIsNotTakenAndSaysWhy)
 {
-    const fs::path c = hydrostatic("badEdit");
-    setEntry(controlDict(c), "endTime", "10");
-    const Case run(c);
-    std::ostringstream log;
-    RunTime runTime(run, ControlDict::read(c), false, log);
+    RunTimeOnHydrostatic h("badEdit");
+    const fs::path& c = h.c;
+    std::ostringstream& log = h.log;
+    RunTime& runTime = h.runTime;
     const std::string text = test::readFile(controlDict(c));
     const std::size_t at = text.find("endTime");
     ASSERT_NE(at, std::string::npos);
@@ -2836,11 +2856,10 @@ TEST(SolverRun, aSecondSolverInTheSameCaseIsRefused)
 // ones written while it was 0 stay (they were removed, unannounced).
 TEST(SolverRun, purgeWriteRaisedDuringARunKeepsTheFoldersWrittenBefore)
 {
-    const fs::path c = hydrostatic("purgeRaised");
-    setEntry(controlDict(c), "endTime", "10");
-    const Case run(c);
-    std::ostringstream log;
-    RunTime runTime(run, ControlDict::read(c), false, log);
+    RunTimeOnHydrostatic h("purgeRaised");
+    const fs::path& c = h.c;
+    std::ostringstream& log = h.log;
+    RunTime& runTime = h.runTime;
     auto written = [&](const std::string& name)
     {
         fs::copy(c/"0", c/name, fs::copy_options::recursive);
@@ -2885,11 +2904,10 @@ TEST(SolverRun, anEditOfAFileControlDictIncludesIsTaken)
 // the signal's: the run ends by it (a calling loop stops), saying so.
 TEST(SolverRun, aSignalIntoAPendingStopEndsTheRunByTheSignal)
 {
-    const fs::path c = hydrostatic("signalIntoStop");
-    setEntry(controlDict(c), "endTime", "10");
-    const Case theCase(c);
-    std::ostringstream log;
-    RunTime runTime(theCase, ControlDict::read(c), false, log);
+    RunTimeOnHydrostatic h("signalIntoStop");
+    const fs::path& c = h.c;
+    std::ostringstream& log = h.log;
+    RunTime& runTime = h.runTime;
     setEntry(controlDict(c), "stopAt", "writeNow");
     double t = 0.001;
     runTime.stepDone(t, 1, false);
