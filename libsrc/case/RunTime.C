@@ -102,7 +102,7 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
     int error = 0;
     for (int attempt = 0; attempt < 10 && caseLock_.fd < 0; ++attempt)
     {
-        const int fd = ::open(lockFile.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+        const int fd = ::open(lockFile.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);  // the umask decides
         struct flock whole{};
         whole.l_type = F_WRLCK;
         whole.l_whence = SEEK_SET;
@@ -132,6 +132,7 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
             || held.st_dev != named.st_dev)
         {
             ::close(fd);
+            error = EAGAIN;
             continue;
         }
         caseLock_.fd = fd;
@@ -246,8 +247,15 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
 RunTime::CaseLock::~CaseLock()
 {
     if (fd < 0) return;
-    // Removed while still held (see RunTime()), so that none is left behind.
-    ::unlink(file.c_str());
+    // Removed while still held (see RunTime()), so that none is left behind;
+    // only if it is still this one (a file removed during the run may have
+    // been made and locked anew by another run).
+    struct stat held, named;
+    if (::fstat(fd, &held) == 0 && ::stat(file.c_str(), &named) == 0 && held.st_ino == named.st_ino
+        && held.st_dev == named.st_dev)
+    {
+        ::unlink(file.c_str());
+    }
     ::close(fd);
 }
 
@@ -397,7 +405,15 @@ void RunTime::stepDone(double& t, long index, bool restartRepeats)
                  << std::endl;
         }
     }
+    // A signal at the step that ends the run anyway (endTime, nextWrite):
+    // the run ends by it all the same.
+    if (!running_ && stopSignal_ == 0) stopSignal_ = pendingSignal_;
     if (write_) distinctName(t);
+}
+
+int RunTime::signalSinceTheLastStep()
+{
+    return pendingSignal.exchange(0);
 }
 
 std::string RunTime::roundedWrite() const
@@ -518,8 +534,9 @@ RunTime::DictionaryStamps RunTime::otherDictionaries() const
             if (name.empty() || name[0] == '.' || name[0] == '#' || endsWith("~") || endsWith(".swp")
                 || endsWith(".bak") || endsWith(".orig") || endsWith(".tmp") || entry.path() == controlDict_
                 || !entry.is_regular_file(ec)
-                || std::find(includes.begin(), includes.end(), std::filesystem::weakly_canonical(entry.path(), ec))
-                   != includes.end())
+                || (!includes.empty() && std::find(includes.begin(), includes.end(),
+                                                   std::filesystem::weakly_canonical(entry.path(), ec))
+                                         != includes.end()))
             {
                 continue;
             }
@@ -633,7 +650,14 @@ void RunTime::reread(double t)
             fresh.endTime = control_.endTime;
             endTimePassed_ = true;
         }
+        const bool includesMoved = fresh.includes != control_.includes;
         control_ = std::move(fresh);
+        if (includesMoved)
+        {
+            // What controlDict now includes is watched with it, not as another dictionary.
+            otherDictionaries_ = otherDictionaries();
+            for (std::size_t k = 0; k < folders_.size(); ++k) folderStamps_[k] = stamp(folders_[k]);
+        }
         log_ << "Re-read " << controlDict_.string() << " at t = " << t << ":\n"
              << (changes.str().empty() ? std::string("    no value changed\n") : changes.str());
     }

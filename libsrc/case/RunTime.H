@@ -79,6 +79,9 @@ public:
     const std::string& stopReason() const { return stopReason_; }
     // The signal (SIGINT, SIGTERM) the run stopped on; 0 for any other stop.
     int stopSignal() const { return stopSignal_; }
+    // A SIGINT/SIGTERM that came after the last step (while the final write
+    // or the summary ran), taken once; 0 if none.
+    static int signalSinceTheLastStep();
 
     std::string timeName(double t) const { return control_.timeName(t); }
     // After this run wrote the time folder `written`: where purgeWrite > 0,

@@ -2847,8 +2847,12 @@ TEST(SolverRun, aSecondSolverInTheSameCaseIsRefused)
         EXPECT_NE(second.log.find("copy the case (cloneCase)"), std::string::npos) << second.log;
         EXPECT_EQ(spaceSeparated(timeNames(c)), "0");
     }
+    EXPECT_FALSE(fs::exists(c/".gearSPHFoam.lock")) << "the lock's file is left when the run ends";
+    // One a kill -9 left (unlocked) is taken over.
+    test::writeFile(c/".gearSPHFoam.lock", "pid 1 on elsewhere\n");
     std::ostringstream log;
     EXPECT_NO_THROW(RunTime(theCase, ControlDict::read(c), false, log));
+    EXPECT_EQ(log.str().find("no lock"), std::string::npos) << log.str();
 }
 
 // purgeWrite raised during a run removes only the folders the run writes
@@ -2898,6 +2902,12 @@ TEST(SolverRun, anEditOfAFileControlDictIncludesIsTaken)
     runTime.stepDone(t, 1, false);
     EXPECT_EQ(runTime.control().endTime, 0.5) << log.str();
     EXPECT_NE(log.str().find("endTime: 10 -> 0.5"), std::string::npos) << log.str();
+    // Nor is it taken for another dictionary, read at the start only (that
+    // check comes once a second).
+    std::this_thread::sleep_for(1100ms);
+    t = 0.002;
+    runTime.stepDone(t, 2, false);
+    EXPECT_EQ(log.str().find("Note: system/endTimeDict"), std::string::npos) << log.str();
 }
 
 // A signal into a stop already asked for (stopAt writeNow) makes that stop

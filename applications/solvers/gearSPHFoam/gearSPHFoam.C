@@ -642,9 +642,14 @@ int main(int argc, char* argv[])
             "%.2f s (CPU, every thread's)\n",
             secondsSince(wallStart), clocks.clockTime(),
             clocks.executionTime());
-        std::cout << "End: " << runTime.stopReason() << " at time "
-                  << runTime.timeName(state.value) << " (step " << state.index << ")\n";
         stoppedBy = runTime.stopSignal();
+        const int late = stoppedBy ? 0 : RunTime::signalSinceTheLastStep();
+        std::cout << "End: " << runTime.stopReason() << " at time "
+                  << runTime.timeName(state.value) << " (step " << state.index << ")"
+                  << (late ? std::string("; ") + (late == SIGINT ? "SIGINT" : "SIGTERM")
+                             + " received after the last step: the run is whole, and ends by it" : "")
+                  << "\n";
+        if (late) stoppedBy = late;
         return 0;
     });
     // Stopped by a signal, the run ends by it once everything is written and
