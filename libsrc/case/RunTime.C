@@ -87,73 +87,21 @@ const char* stopAtName(StopAt s)
     return "?";
 }
 
+// Whether file is (still) the file open as fd: not removed, nor made anew.
+bool namesOpenFile(const std::filesystem::path& file, int fd)
+{
+    struct stat held, named;
+    return ::fstat(fd, &held) == 0 && ::stat(file.c_str(), &named) == 0 && held.st_ino == named.st_ino
+        && held.st_dev == named.st_dev;
+}
+
 }  // namespace
 
 RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostream& log)
 :
     case_(run), control_(std::move(control)), log_(log)
 {
-    // Two solvers in one case would write the same time folders through the
-    // same temporary names. The lock (an open-file-description lock, which
-    // NFS carries too) goes with the process, however it ends; the file
-    // names the process holding it. Where none can be taken, the run goes
-    // on unlocked and says so.
-    const std::filesystem::path lockFile = run.dir()/".gearSPHFoam.lock";
-    int error = 0;
-    for (int attempt = 0; attempt < 10 && caseLock_.fd < 0; ++attempt)
-    {
-        const int fd = ::open(lockFile.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);  // the umask decides
-        struct flock whole{};
-        whole.l_type = F_WRLCK;
-        whole.l_whence = SEEK_SET;
-        if (fd < 0 || ::fcntl(fd, F_OFD_SETLK, &whole) != 0)
-        {
-            error = errno;
-            if (fd >= 0 && (error == EAGAIN || error == EACCES))
-            {
-                char holder[256] = {};
-                [[maybe_unused]] const ssize_t n = ::pread(fd, holder, sizeof holder - 1, 0);
-                ::close(fd);
-                std::string who(holder);
-                while (!who.empty() && (who.back() == '\n' || who.back() == ' ')) who.pop_back();
-                throw FatalError("another gearSPHFoam is running in " + displayPath(run.dir())
-                    + (who.empty() ? std::string() : " (" + who + ")") + ": it holds "
-                    + lockFile.filename().string(), {},
-                    "wait for it to end, or stop it (Ctrl-C or stopAt writeNow writes its state); "
-                    "for a second run at once, copy the case (cloneCase)");
-            }
-            if (fd >= 0) ::close(fd);
-            break;
-        }
-        // A run that ended removes its file: locked after that, this one is
-        // no longer the file's, and the lock is taken anew.
-        struct stat held, named;
-        if (::fstat(fd, &held) != 0 || ::stat(lockFile.c_str(), &named) != 0 || held.st_ino != named.st_ino
-            || held.st_dev != named.st_dev)
-        {
-            ::close(fd);
-            error = EAGAIN;
-            continue;
-        }
-        caseLock_.fd = fd;
-        caseLock_.file = lockFile;
-    }
-    if (caseLock_.fd < 0)
-    {
-        log_ << "Note: no lock on the case (" << lockFile.string() << ": " << std::strerror(error)
-             << "): a second gearSPHFoam started in it would not be refused\n";
-    }
-    else
-    {
-        char host[128] = "?";
-        ::gethostname(host, sizeof host - 1);
-        const std::string who = "pid " + std::to_string(::getpid()) + " on " + host + "\n";
-        if (::ftruncate(caseLock_.fd, 0) == 0)
-        {
-            [[maybe_unused]] const ssize_t n = ::pwrite(caseLock_.fd, who.data(), who.size(), 0);
-        }
-    }
-
+    caseLock_.take(run.dir(), log_);
     filePrecision_ = control_.timePrecision;
     std::signal(SIGINT, requestStop);
     std::signal(SIGTERM, requestStop);
@@ -244,18 +192,72 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
     lastValue_ = start_.value;
 }
 
+void RunTime::CaseLock::take(const std::filesystem::path& caseDir, std::ostream& log)
+{
+    // An open-file-description lock, which NFS carries too: it goes with
+    // the process, however it ends. The file names the process holding it.
+    const std::filesystem::path lockFile = caseDir/".gearSPHFoam.lock";
+    int error = 0;
+    for (int attempt = 0; attempt < 10 && fd < 0; ++attempt)
+    {
+        const int opened = ::open(lockFile.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);  // the umask decides
+        struct flock whole{};
+        whole.l_type = F_WRLCK;
+        whole.l_whence = SEEK_SET;
+        if (opened < 0 || ::fcntl(opened, F_OFD_SETLK, &whole) != 0)
+        {
+            error = errno;
+            if (opened >= 0 && (error == EAGAIN || error == EACCES))
+            {
+                char holder[256] = {};
+                [[maybe_unused]] const ssize_t n = ::pread(opened, holder, sizeof holder - 1, 0);
+                ::close(opened);
+                std::string who(holder);
+                while (!who.empty() && (who.back() == '\n' || who.back() == ' ')) who.pop_back();
+                throw FatalError("another gearSPHFoam is running in " + displayPath(caseDir)
+                    + (who.empty() ? std::string() : " (" + who + ")") + ": it holds "
+                    + lockFile.filename().string(), {},
+                    "wait for it to end, or stop it (Ctrl-C or stopAt writeNow writes its state); "
+                    "for a second run at once, copy the case (cloneCase)");
+            }
+            if (opened >= 0) ::close(opened);
+            break;
+        }
+        // A run that ended removes its file: locked after that, this one is
+        // no longer the file's, and the lock is taken anew.
+        if (!namesOpenFile(lockFile, opened))
+        {
+            ::close(opened);
+            error = EAGAIN;
+            continue;
+        }
+        fd = opened;
+        file = lockFile;
+    }
+    if (fd < 0)
+    {
+        log << "Note: no lock on the case (" << lockFile.string() << ": " << std::strerror(error)
+             << "): a second gearSPHFoam started in it would not be refused\n";
+    }
+    else
+    {
+        char host[128] = "?";
+        ::gethostname(host, sizeof host - 1);
+        const std::string who = "pid " + std::to_string(::getpid()) + " on " + host + "\n";
+        if (::ftruncate(fd, 0) == 0)
+        {
+            [[maybe_unused]] const ssize_t n = ::pwrite(fd, who.data(), who.size(), 0);
+        }
+    }
+}
+
 RunTime::CaseLock::~CaseLock()
 {
     if (fd < 0) return;
     // Removed while still held (see RunTime()), so that none is left behind;
     // only if it is still this one (a file removed during the run may have
     // been made and locked anew by another run).
-    struct stat held, named;
-    if (::fstat(fd, &held) == 0 && ::stat(file.c_str(), &named) == 0 && held.st_ino == named.st_ino
-        && held.st_dev == named.st_dev)
-    {
-        ::unlink(file.c_str());
-    }
+    if (namesOpenFile(file, fd)) ::unlink(file.c_str());
     ::close(fd);
 }
 

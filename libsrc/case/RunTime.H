@@ -114,6 +114,11 @@ private:
         int fd = -1;
         std::filesystem::path file;
         CaseLock() = default;
+        // Two solvers in one case would write the same time folders through
+        // the same temporary names: a FatalError, naming the holder, where
+        // another run holds caseDir's lock; a note in log where none can be
+        // taken.
+        void take(const std::filesystem::path& caseDir, std::ostream& log);
         CaseLock(const CaseLock&) = delete;
         CaseLock& operator=(const CaseLock&) = delete;
         ~CaseLock();

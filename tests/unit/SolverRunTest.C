@@ -2788,19 +2788,16 @@ TEST(SolverRun, theLogSaysWhatCappedAStepAndTheTimeLeftOfAnEndlessRun)
     EXPECT_EQ(p.log().find("-9223372036854775808"), std::string::npos) << p.log();
 }
 
-// A RunTime on a copy of the hydrostatic case run to endTime 10, its log
-// kept: for the tests of what it does after a step (stepDone).
-struct RunTimeOnHydrostatic
+// A RunTime on a copy of the hydrostatic case run to endTime 10 (named
+// after the test), its log kept: for the tests of what it does after a
+// step (stepDone).
+class RunTimeAfterAStep : public ::testing::Test
 {
-    fs::path c;
-    Case run;
+protected:
+    const fs::path c = until10(hydrostatic(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    const Case run{c};
     std::ostringstream log;
-    RunTime runTime;
-
-    explicit RunTimeOnHydrostatic(const std::string& name)
-    :
-        c(until10(hydrostatic(name))), run(c), runTime(run, ControlDict::read(c), false, log)
-    {}
+    RunTime runTime{run, ControlDict::read(c), false, log};
 
     static fs::path until10(const fs::path& c)
     {
@@ -2811,12 +2808,8 @@ struct RunTimeOnHydrostatic
 
 // A controlDict edited during the run into one that does not read keeps
 // the settings the run has, saying why, as a warning, not a FATAL ERROR.
-TEST(SolverRun, aControlDictEditThatDoesNotReadIsNotTakenAndSaysWhy)
+TEST_F(RunTimeAfterAStep, aControlDictEditThatDoesNotReadIsNotTakenAndSaysWhy)
 {
-    RunTimeOnHydrostatic h("badEdit");
-    const fs::path& c = h.c;
-    std::ostringstream& log = h.log;
-    RunTime& runTime = h.runTime;
     const std::string text = test::readFile(controlDict(c));
     const std::size_t at = text.find("endTime");
     ASSERT_NE(at, std::string::npos);
@@ -2858,12 +2851,8 @@ TEST(SolverRun, aSecondSolverInTheSameCaseIsRefused)
 // purgeWrite raised during a run removes only the folders the run writes
 // from then on beyond the newest purgeWrite, as OpenFOAM's queue does: the
 // ones written while it was 0 stay (they were removed, unannounced).
-TEST(SolverRun, purgeWriteRaisedDuringARunKeepsTheFoldersWrittenBefore)
+TEST_F(RunTimeAfterAStep, purgeWriteRaisedDuringARunKeepsTheFoldersWrittenBefore)
 {
-    RunTimeOnHydrostatic h("purgeRaised");
-    const fs::path& c = h.c;
-    std::ostringstream& log = h.log;
-    RunTime& runTime = h.runTime;
     auto written = [&](const std::string& name)
     {
         fs::copy(c/"0", c/name, fs::copy_options::recursive);
@@ -2912,12 +2901,8 @@ TEST(SolverRun, anEditOfAFileControlDictIncludesIsTaken)
 
 // A signal into a stop already asked for (stopAt writeNow) makes that stop
 // the signal's: the run ends by it (a calling loop stops), saying so.
-TEST(SolverRun, aSignalIntoAPendingStopEndsTheRunByTheSignal)
+TEST_F(RunTimeAfterAStep, aSignalIntoAPendingStopEndsTheRunByTheSignal)
 {
-    RunTimeOnHydrostatic h("signalIntoStop");
-    const fs::path& c = h.c;
-    std::ostringstream& log = h.log;
-    RunTime& runTime = h.runTime;
     setEntry(controlDict(c), "stopAt", "writeNow");
     double t = 0.001;
     runTime.stepDone(t, 1, false);
