@@ -61,7 +61,7 @@ double verletSkin(const Scene& scene, double support)
 LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& state)
 :
     scene_(scene),
-    kernel_(scene.sph.kernel, scene.h()),
+    kernel_(scene.sph.kernel, scene.h(), scene.dx, scene.sph.kernelGradient),
     skin_(verletSkin(scene, kernel_.support())),
     eos_{scene.oil.rho, 0, scene.sph.backgroundPressure},
     cells_(kernel_.support() + skin_, scene.sph.periodicity),

@@ -22,6 +22,9 @@ SphParameters SphParameters::read(const std::filesystem::path& file)
         "kernel", {"WendlandC2", "cubicSpline"}, "WendlandC2");
     s.kernel = kernel == "cubicSpline" ? KernelType::cubicSpline : KernelType::wendlandC2;
     s.hOverDx = readHOverDx(dict);
+    s.kernelGradient = dict.getWordOrDefault("kernelGradient", {"latticeNormalised", "analytic"},
+                                             "latticeNormalised") == "analytic"
+                     ? KernelGradient::analytic : KernelGradient::latticeNormalised;
     s.viscousForm = dict.getWordOrDefault("viscousForm", {"Morris", "strainRate"}, "Morris") == "strainRate"
                   ? ViscousForm::strainRate : ViscousForm::Morris;
     s.continuityAtMidpoint = dict.getWordOrDefault("continuity", {"midpoint", "endOfDrift"}, "midpoint")

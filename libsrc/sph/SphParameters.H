@@ -34,6 +34,8 @@ struct SphParameters
 {
     KernelType kernel = KernelType::wendlandC2;  // kernel  WendlandC2 | cubicSpline
     double hOverDx = 1.2;           // hOverDx               h/dx [-]
+    // kernelGradient latticeNormalised | analytic (sph/Kernel.H).
+    KernelGradient kernelGradient = KernelGradient::latticeNormalised;
     ViscousForm viscousForm = ViscousForm::Morris;  // viscousForm  Morris | strainRate
     // continuity midpoint | endOfDrift: where the continuity equation takes
     // a pair's separation. midpoint (default): half the last drift back,

@@ -355,6 +355,8 @@ std::vector<BadCase> badCases()
      {"heatInterval"}},
     {"sphDictBadViscousForm", Base::tank, "gearSPHFoam", add(sph, "viscousForm Newtonian;"), {}, sph,
      {"invalid 'viscousForm' value 'Newtonian'", "strainRate"}},
+    {"sphDictAmericanKernelGradient", Base::tank, "gearSPHFoam", add(sph, "kernelGradient latticeNormalized;"), {}, sph,
+     {"invalid 'kernelGradient' value 'latticeNormalized'", "did you mean 'latticeNormalised'"}},
     {"sphDictBadContinuity", Base::tank, "gearSPHFoam", add(sph, "continuity centred;"), {}, sph,
      {"invalid 'continuity' value 'centred'", "endOfDrift"}},
     {"sphDictBadWallHeat", Base::tank, "gearSPHFoam", add(sph, "wallHeat insulated;"), {}, sph,

@@ -268,6 +268,9 @@ const fs::path& hydrostaticTemplate()
     {
         const fs::path dir = tutorialCopy("validation/hydrostatic", "template-hydrostatic");
         setEntry(dir/"system/particleGenDict", "dx", "1e-2");
+        // The tests' scene as it was before the validation case took the
+        // tutorials' 1.2.
+        setEntry(dir/"system/sphDict", "hOverDx", "1.5");
         setEntries(dir/"system/controlDict", {{"endTime", "0.02"}, {"writeInterval", "0.01"},
                                               {"writeFormat", "binary"}, {"startFrom", "latestTime"}});
         return withParticles(dir);
@@ -1019,7 +1022,7 @@ TEST(SolverRun, gearConductionFromPairListsIsTheSumOverEveryPairWithEachGearsMat
     // the one it ends with.
     std::map<std::pair<double, double>, double> rhoAfter;
     for (std::size_t i = 0; i < particles.size(); ++i) rhoAfter[{particles.x0[i][0], particles.x0[i][1]}] = particles.rho[i];
-    const Kernel kernel(scene.sph.kernel, scene.h());
+    const Kernel kernel(scene.sph.kernel, scene.h(), scene.dx, scene.sph.kernelGradient);
     const double support2 = kernel.support()*kernel.support();
     const double kOil = scene.oil.kappa;
     auto materialOf = [&](std::size_t i) -> const Material& { return scene.gearMaterials[before.body[i]]; };

@@ -75,6 +75,71 @@ TEST(Kernel, gradientFactorMatchesFiniteDifference)
     }
 }
 
+namespace
+{
+
+// -sum_b V_b x_ab (x) grad_a W_ab over particles at the points given (x_b,
+// with x_a = 0), each of the volume given: the identity where exact.
+Eigen::Matrix2d gradientMoment(const Kernel& kernel, const std::vector<Vector2>& points, double volume)
+{
+    Eigen::Matrix2d m = Eigen::Matrix2d::Zero();
+    for (const Vector2& x : points) m -= volume*kernel.gradFactor(x.norm())*x*x.transpose();
+    return m;
+}
+
+std::vector<Vector2> squareLattice(double dx)
+{
+    std::vector<Vector2> points;
+    for (int i = -8; i <= 8; ++i)
+    {
+        for (int j = -8; j <= 8; ++j) points.emplace_back(i*dx, j*dx);
+    }
+    return points;
+}
+
+}  // namespace
+
+TEST(Kernel, latticeNormalisedGradientIsExactOnTheLattice)
+{
+    const double dx = 3e-3;
+    for (KernelType type : {KernelType::wendlandC2, KernelType::cubicSpline})
+    {
+        for (double hOverDx : {1.0, 1.2, 1.5, 2.0, 3.0})
+        {
+            const Kernel kernel(type, hOverDx*dx, dx, KernelGradient::latticeNormalised);
+            const Eigen::Matrix2d m = gradientMoment(kernel, squareLattice(dx), dx*dx);
+            EXPECT_NEAR(m(0, 0), 1, 1e-12) << "h/dx " << hOverDx;
+            EXPECT_NEAR(m(1, 1), 1, 1e-12) << "h/dx " << hOverDx;
+            EXPECT_NEAR(m(0, 1), 0, 1e-12) << "h/dx " << hOverDx;
+            // The value is the analytic kernel's.
+            EXPECT_EQ(kernel.w(0.7*dx), Kernel(type, hOverDx*dx).w(0.7*dx));
+        }
+    }
+    const Kernel analytic(KernelType::wendlandC2, 1.2*dx, dx, KernelGradient::analytic);
+    EXPECT_NEAR(gradientMoment(analytic, squareLattice(dx), dx*dx)(0, 0), 0.9638, 1e-4);
+    EXPECT_NEAR(Kernel::squareLatticeGradientSum(KernelType::wendlandC2, 1.5), 0.9974, 1e-4);
+}
+
+// Kernel.H's reason: the analytic sum's shortfall is the spacing's, not the
+// square lattice's. On the hexagonal lattice of the same number density the
+// normalised gradient is within 0.2 % of exact; the analytic one 3.7 % low.
+TEST(Kernel, latticeNormalisedGradientHoldsOnTheHexagonalLattice)
+{
+    const double dx = 1e-3, h = 1.2*dx;
+    const double a = dx*std::sqrt(2/std::sqrt(3.0));  // spacing with dx^2 per particle
+    std::vector<Vector2> points;
+    for (int i = -10; i <= 10; ++i)
+    {
+        for (int j = -10; j <= 10; ++j) points.emplace_back(a*(i + 0.5*j), a*j*std::sqrt(3.0)/2);
+    }
+    const Eigen::Matrix2d normalised = gradientMoment(
+        Kernel(KernelType::wendlandC2, h, dx, KernelGradient::latticeNormalised), points, dx*dx);
+    const Eigen::Matrix2d analytic = gradientMoment(Kernel(KernelType::wendlandC2, h), points, dx*dx);
+    EXPECT_NEAR(normalised(0, 0), 1, 2e-3);
+    EXPECT_NEAR(normalised(1, 1), 1, 2e-3);
+    EXPECT_LT(analytic(0, 0), 0.965);
+}
+
 TEST(TaitEquationOfState, densityInvertsPressure)
 {
     const TaitEquationOfState eos{800, 17};

@@ -101,16 +101,19 @@ gearsph_validation(pool10xLong oilPool checkStability stability 900 ${stabilityP
   system/gearDict +gears/wheel/faceWidth 0.04
   system/controlDict endTime 0.8
   system/controlDict writeInterval 0.05)
-# 100x (wheel 1500 rpm, tips 20 m/s, ramped over 0.001 s, c0Factor 20),
+# 100x (wheel 1500 rpm, tips 20 m/s, ramped over 0.001 s, c0Factor 25),
 # 2.5 turns of the wheel. With the time-centred continuity: the pool
 # tutorial's endOfDrift (chosen for the paper's c0, 17 m/s) stops here at
-# t = 0.0403 s on an 8.1 % compression; c0 is 411 m/s, so the midpoint
-# form needs no cushion (2.5 % at the writes, 48 s on 2 threads).
+# t = 0.0403 s on an 8.1 % compression; c0 is 514 m/s, so the midpoint
+# form needs no cushion (largest compression 4.0 % at any step, 49 s on 2
+# threads). At c0Factor 20 (411 m/s) it stops at t = 1.7 ms on a 5.1 %
+# squeeze in the mesh, asking for 1,024 m/s; with kernelGradient analytic,
+# whose divergence is 3.6 % low, 20 passed (3.9 %).
 gearsph_validation(pool100xRamped oilPool checkStability stability 600 ${stabilityGears}
   system/sphDict continuity midpoint
   system/gearDict gears/wheel/speed 1500
   system/gearDict gears/wheel/rampTime 0.001
-  system/sphDict c0Factor 20
+  system/sphDict c0Factor 25
   system/controlDict endTime 0.1
   system/controlDict writeInterval 0.01)
 # No pool: the jet onto the gears at 10x speed. (c0Factor 20, as it was
