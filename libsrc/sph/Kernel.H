@@ -18,7 +18,11 @@ enum class KernelGradient
     // is 0.964 on the square lattice, 0.963 on the hexagonal one and 0.962
     // (mean) with every particle moved by up to 0.1 dx, so the analytic
     // gradient puts every pressure force, divergence, viscous stress and
-    // heat flux 3.6 % low at any resolution (0.26 % at 1.5 dx).
+    // heat flux 3.6 % low at any resolution (0.26 % at 1.5 dx). Normalised,
+    // the Wendland sum on the hexagonal lattice is within 2.2 % of 1 from
+    // 1 to 2 dx (analytic: 4.5 % low at 1.1 dx). The cubic spline's sums
+    // straddle 1 (0.991 square, 1.026 hexagonal at 1.2 dx): there the
+    // normalisation gains nothing.
     latticeNormalised,
     analytic  // dW/dr as written, normalised over the continuum
 };
@@ -46,7 +50,8 @@ public:
     {
         if (gradient == KernelGradient::latticeNormalised)
         {
-            gradScale_ /= squareLatticeGradientSum(type, h/dx);
+            gradientFactor_ = 1/squareLatticeGradientSum(type, h/dx);
+            gradScale_ *= gradientFactor_;
         }
     }
 
@@ -67,6 +72,8 @@ public:
     KernelType type() const { return type_; }
     double h() const { return h_; }
     double support() const { return 2*h_; }
+    // What the analytic gradient is multiplied by (1 where analytic).
+    double gradientFactor() const { return gradientFactor_; }
 
     double w(double r) const
     {
@@ -103,7 +110,8 @@ private:
     double h_;
     double alpha_;
     double invH_;       // 1/h
-    double gradScale_;  // alpha/h^2, over the lattice sum where normalised
+    double gradScale_;  // alpha/h^2, times gradientFactor_
+    double gradientFactor_ = 1;
 };
 
 }  // namespace gearSPH

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -112,6 +113,7 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
         if (scene.sph.c0) state.extra.erase("c0Factor");  // no factor chose it
         else state.entry("c0Factor") = scene.sph.c0Factor;
     }
+    noteKernelGradientChange(state);
     // Since t = 0 or not at all: a state written before they were kept
     // knows nothing of the steps up to it.
     densityExtremesKept_ = state.index == 0 || state.extra.count(largestVariationKey) > 0;
@@ -195,6 +197,34 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
     }
     const Vector2 margin = Vector2::Constant(kernel_.support());
     cells_.limitTo(domainMin_ - margin, domainMax_ + margin);
+}
+
+void LeapFrog::noteKernelGradientChange(TimeState& state)
+{
+    // 1 latticeNormalised, 0 analytic. A state without it was written by a
+    // gearSPH older than kernelGradient, which took the analytic gradient.
+    static constexpr const char* key = "kernelGradient.latticeNormalised";
+    const bool normalised = scene_.sph.kernelGradient == KernelGradient::latticeNormalised;
+    const auto taken = state.extra.find(key);
+    const bool wasNormalised = taken != state.extra.end() && taken->second != 0;
+    if (!state.atStart() && wasNormalised != normalised)
+    {
+        auto name = [](bool latticeNormalised) { return latticeNormalised ? "latticeNormalised" : "analytic"; };
+        const double sum = Kernel::squareLatticeGradientSum(scene_.sph.kernel, scene_.sph.hOverDx);
+        char change[128];
+        std::snprintf(change, sizeof change, "%.2f %% %s (the analytic gradient's lattice sum %.4f at hOverDx %g)",
+                      std::abs(1/sum - 1)*100, normalised == (sum < 1) ? "stronger" : "weaker", sum,
+                      scene_.sph.hOverDx);
+        std::ostringstream text;
+        text << "system/sphDict's kernelGradient is " << name(normalised) << ", but the run up to this "
+             << "restart took " << name(wasNormalised)
+             << (taken == state.extra.end() ? " (written by a gearSPH older than kernelGradient)" : "")
+             << ": from here on pressure forces, viscous stress and heat flux are " << change
+             << ", and the oil settles to the new balance; set kernelGradient " << name(wasNormalised)
+             << " in system/sphDict to go on as the run went";
+        kernelGradientChange_ = text.str();
+    }
+    state.entry(key) = normalised;
 }
 
 const Vector2& LeapFrog::domainMin() const { return domainMin_; }

@@ -208,6 +208,10 @@ public:
     // faster than c0Factor of them allows (their speeds edited), what c0
     // they need; empty otherwise.
     const std::string& c0Shortfall() const { return c0Shortfall_; }
+    const Kernel& kernel() const { return kernel_; }
+    // At a restart: where sphDict's kernelGradient is not the one the run
+    // took up to it, what changes; empty otherwise.
+    const std::string& kernelGradientChange() const { return kernelGradientChange_; }
     const TaitEquationOfState& eos() const { return eos_; }
     // Fluid leaving this box is removed (periodic directions excepted).
     const Vector2& domainMin() const;
@@ -380,6 +384,9 @@ private:
     double outsidePressure(const Vector2& x) const;
     // The ambient plus rho0 |g| times the depth below a surface (along -g).
     double hydrostaticPressure(const Vector2& x, double surface) const;
+    // Keeps sphDict's kernelGradient in the time state and, at a restart
+    // from a state that took the other, says so (kernelGradientChange).
+    void noteKernelGradientChange(TimeState& state);
     bool axialLeak_ = false;  // two gears have a faceWidth
     std::optional<double> poolSurface_;  // along -g [m]
     std::vector<double> leakedDensity_;  // 0: not leaking this step
@@ -400,6 +407,7 @@ private:
     TaitEquationOfState eos_;
     std::string c0Reason_;
     std::string c0Shortfall_;
+    std::string kernelGradientChange_;
     // The heat's stable step over every material (the oil, each gear, the
     // walls), infinite without heat: fixed for the run.
     double conductionDeltaT_ = std::numeric_limits<double>::infinity();

@@ -1437,6 +1437,75 @@ TEST(SolverRun, aRestartSaysThatItKeepsC0WhereC0FactorWasEdited)
               std::string::npos) << edited.log;
 }
 
+// sphDict kernelGradient reaches the pair terms: the tank at rest at the
+// tutorials' h = 1.2 dx, started at its hydrostatic density. With the
+// analytic gradient the pressure holds 0.964 of the oil's weight, so the
+// oil sinks at (1 - 0.964) g at first; normalised, it stays at rest.
+TEST(SolverRun, theKernelGradientSphDictGivesIsTheOneThePoolIsHeldBy)
+{
+    const double t = 0.005, g = 9.81;
+    const double shortfall = (1 - Kernel::squareLatticeGradientSum(KernelType::wendlandC2, 1.2))*g*t;
+    auto sinking = [&](const std::string& gradient)
+    {
+        const fs::path c = hydrostatic("kernelGradient-" + gradient);
+        setEntry(c/"system/sphDict", "hOverDx", "1.2");  // the walls' layers are 1.5's
+        setEntry(c/"system/sphDict", "kernelGradient", gradient);
+        setEntry(controlDict(c), "writeInterval", "0.005");
+        const Result r = solverTo(c, "0.005");
+        EXPECT_TRUE(r.ok()) << describe(r);
+        const bool analytic = gradient == "analytic";
+        EXPECT_NE(r.log.find(analytic ? "its gradient dW/dr as written (kernelGradient analytic)"
+                                      : "its gradient x 1.0375, exact on the lattice"), std::string::npos) << r.log;
+        const ParticleSet end = readTimeFolder(c/"0.005");
+        double vy = 0;
+        std::size_t fluid = 0;
+        for (std::size_t i = 0; i < end.size(); ++i)
+        {
+            if (end.kind[i] == Kind::fluid) vy += end.v[i][1], ++fluid;
+        }
+        return -vy/fluid;
+    };
+    EXPECT_GT(sinking("analytic"), 0.5*shortfall);
+    EXPECT_LT(sinking("analytic"), 1.5*shortfall);
+    EXPECT_LT(std::abs(sinking("latticeNormalised")), 0.1*shortfall);
+}
+
+// A restart whose kernelGradient is not the one the run took is warned of,
+// also from a state a gearSPH older than kernelGradient wrote (analytic).
+TEST(SolverRun, aRestartWarnsWhereTheKernelGradientChanged)
+{
+    const fs::path c = hydrostatic("kernelGradientChanged");
+    ASSERT_TRUE(solverTo(c, "0.01").ok());
+    const Result same = solverTo(c, "0.02");
+    ASSERT_TRUE(same.ok()) << describe(same);
+    EXPECT_EQ(same.log.find("kernelGradient is"), std::string::npos) << same.log;
+
+    // The state as an older gearSPH wrote it: without the key.
+    const fs::path time = c/"0.02/uniform/time";
+    const std::string text = readFile(time);
+    const std::size_t at = text.find("kernelGradient.latticeNormalised");
+    ASSERT_NE(at, std::string::npos) << text;
+    std::ofstream(time) << text.substr(0, at) + text.substr(text.find('\n', at) + 1);
+    const Result older = solverTo(c, "0.03");
+    ASSERT_TRUE(older.ok()) << describe(older);
+    EXPECT_NE(older.log.find("Warning: system/sphDict's kernelGradient is latticeNormalised, but the run up to "
+                             "this restart took analytic (written by a gearSPH older than kernelGradient): from "
+                             "here on pressure forces, viscous stress and heat flux are 0.26 % stronger"),
+              std::string::npos) << older.log;
+    EXPECT_NE(older.log.find("set kernelGradient analytic in system/sphDict to go on as the run went"),
+              std::string::npos) << older.log;
+
+    setEntry(c/"system/sphDict", "kernelGradient", "analytic");
+    const Result edited = solverTo(c, "0.04");
+    ASSERT_TRUE(edited.ok()) << describe(edited);
+    EXPECT_NE(edited.log.find("kernelGradient is analytic, but the run up to this restart took latticeNormalised: "
+                              "from here on pressure forces, viscous stress and heat flux are 0.26 % weaker"),
+              std::string::npos) << edited.log;
+    const Result kept = solverTo(c, "0.05");
+    ASSERT_TRUE(kept.ok()) << describe(kept);
+    EXPECT_EQ(kept.log.find("kernelGradient is"), std::string::npos) << kept.log;
+}
+
 // The jet's speed and temperature may change between runs: at t = 0 the
 // column particleGen laid at another speed is warned of, not refused (0/U
 // is an initial condition), and at a restart nothing is said. Its width

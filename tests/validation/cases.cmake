@@ -20,9 +20,11 @@ gearsph_validation(oilPool oilPool checkOilPool tutorial 900
 gearsph_validation(conductionContact validation/conductionContact checkContact validation 300)
 gearsph_validation(steelOil validation/steelOil checkContact validation 300)
 gearsph_validation(coldSquare validation/coldSquare checkColdSquare validation 300)
-# Taylor-Green vortex (Re = 100, periodic) at 1/80 with particle shifting.
+# Taylor-Green vortex (Re = 100, periodic) at 1/80 with particle shifting,
+# h = 1.5 dx (its sphDict: at 1.2 dx the decay is 6.7 % fast): 1.7 %.
 gearsph_validation(taylorGreen validation/taylorGreen checkTaylorGreen validation 600)
-# The same at 1/40, where clumps open holes that look like free surfaces: 4.4 %.
+# The same at 1/40: 0.48 % (4.4 % at 1.2 dx with the analytic gradient,
+# where clumps opened holes that looked like free surfaces).
 gearsph_validation(taylorGreenCoarse validation/taylorGreen checkTaylorGreen validation 300
   system/particleGenDict dx 0.025)
 # Taylor-Couette: a turning cylinder of gear particles inside a fixed wall,
@@ -39,7 +41,8 @@ gearsph_validation(jetOnGear validation/jetOnGear checkJetOnGear validation 300)
 # the same edits without dx/module/teeth (pool10xLong's c0 is for dx 4 mm:
 # at the paper's dx, below, each c0 its stops ask for leads to a faster
 # splash). Measured at the
-# paper's dx (runValidation by hand, 2 threads): pool10xRamped passes
+# paper's dx (runValidation by hand, 2 threads, before kernelGradient: the
+# analytic gradient, pool100xRamped at c0Factor 20): pool10xRamped passes
 # (0.95 %, 24 s); jet10xGears passes at the c0 the jet's strike takes,
 # 129 m/s (0.26 %, 26 s; before that rule c0Factor 20 gave 68 m/s and it
 # stopped at 0.103 s asking for 159 m/s); pool100xRamped passes (2.2 %,

@@ -259,6 +259,10 @@ int main(int argc, char* argv[])
         LeapFrog integrator(scene, particles, state);
         std::cout << integrator.c0Reason() << "\n";
         if (!integrator.c0Shortfall().empty()) std::cout << "\nWarning: " << integrator.c0Shortfall() << "\n\n";
+        if (!integrator.kernelGradientChange().empty())
+        {
+            std::cout << "\nWarning: " << integrator.kernelGradientChange() << "\n\n";
+        }
         warnOfSuddenSpeedChanges(scene, speedChanges, integrator.c0());
         std::vector<std::string> defaults = runTime.control().defaultsUsed;
         defaults.insert(defaults.end(), scene.defaultsUsed.begin(), scene.defaultsUsed.end());
@@ -270,6 +274,17 @@ int main(int argc, char* argv[])
         std::printf("Domain (%g %g) to (%g %g) m: fluid leaving it is removed and counted\n",
             integrator.domainMin()[0], integrator.domainMin()[1],
             integrator.domainMax()[0], integrator.domainMax()[1]);
+        const char* kernel = scene.sph.kernel == KernelType::wendlandC2 ? "WendlandC2" : "cubicSpline";
+        if (scene.sph.kernelGradient == KernelGradient::analytic)
+        {
+            std::printf("Kernel %s, h = %g dx; its gradient dW/dr as written (kernelGradient analytic)\n",
+                        kernel, scene.sph.hOverDx);
+        }
+        else
+        {
+            std::printf("Kernel %s, h = %g dx; its gradient x %.4f, exact on the lattice (kernelGradient "
+                        "latticeNormalised)\n", kernel, scene.sph.hOverDx, integrator.kernel().gradientFactor());
+        }
         if (!scene.gears.empty()) warnIfPositionsRoundPastTheGearCheck(runTime.control(), integrator);
         if (state.index == 0) refuseSuddenStartBeyondBound(*run, scene, particles, integrator.c0());
         if (!scene.sph.continuityAtMidpoint)

@@ -640,6 +640,9 @@ int main(int argc, char* argv[])
         std::size_t packed = 0;
         if (!gears.empty())
         {
+            // The analytic gradient whatever sphDict's kernelGradient: the
+            // packing drives sum_b V_b grad W_ab to 0, which a constant
+            // factor does not move.
             const Kernel kernel(KernelType::wendlandC2, hOverDx*dx);
             const double reach = 3*kernel.support();
             std::vector<GearOutlineDistance> near;
