@@ -184,8 +184,7 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
     fileStartTime_ = control_.startTime;
     if (control_.functions) fileFunctions_ = control_.functions->tree();
     folders_ = {run.dir()/"system", run.dir()/"constant"};
-    for (std::size_t k = 0; k < folders_.size(); ++k) folderStamps_[k] = stamp(folders_[k]);
-    otherDictionaries_ = otherDictionaries();
+    watchOtherDictionaries();
     otherChecked_ = std::chrono::steady_clock::now();
     previousT_ = start_.value;
     lastName_ = start_.name;
@@ -512,6 +511,12 @@ void RunTime::noteOtherEdit(const std::filesystem::path& file, const char* what,
             "start again from)\n";
 }
 
+void RunTime::watchOtherDictionaries()
+{
+    for (std::size_t k = 0; k < folders_.size(); ++k) folderStamps_[k] = stamp(folders_[k]);
+    otherDictionaries_ = otherDictionaries();
+}
+
 RunTime::DictionaryStamps RunTime::otherDictionaries() const
 {
     DictionaryStamps found;
@@ -657,8 +662,7 @@ void RunTime::reread(double t)
         if (includesMoved)
         {
             // What controlDict now includes is watched with it, not as another dictionary.
-            otherDictionaries_ = otherDictionaries();
-            for (std::size_t k = 0; k < folders_.size(); ++k) folderStamps_[k] = stamp(folders_[k]);
+            watchOtherDictionaries();
         }
         log_ << "Re-read " << controlDict_.string() << " at t = " << t << ":\n"
              << (changes.str().empty() ? std::string("    no value changed\n") : changes.str());

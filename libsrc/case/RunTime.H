@@ -139,6 +139,7 @@ private:
     void noteOtherEdits(double t);
     using DictionaryStamps = std::map<std::filesystem::path, FileStamp>;
     DictionaryStamps otherDictionaries() const;
+    void watchOtherDictionaries();  // their stamps and the folders' as they are now
     DictionaryStamps otherDictionaries_;
     void noteOtherEdit(const std::filesystem::path& file, const char* what, double t);
     std::array<std::filesystem::path, 2> folders_;  // system/, constant/

@@ -27,6 +27,16 @@ enum class KernelGradient
     analytic  // dW/dr as written, normalised over the continuum
 };
 
+// As sphDict spells them.
+inline const char* kernelName(KernelType type)
+{
+    return type == KernelType::wendlandC2 ? "WendlandC2" : "cubicSpline";
+}
+inline const char* kernelGradientName(KernelGradient gradient)
+{
+    return gradient == KernelGradient::latticeNormalised ? "latticeNormalised" : "analytic";
+}
+
 class Kernel
 {
 public:

@@ -204,27 +204,28 @@ void LeapFrog::noteKernelGradientChange(TimeState& state)
     // 1 latticeNormalised, 0 analytic. A state without it was written by a
     // gearSPH older than kernelGradient, which took the analytic gradient.
     static constexpr const char* key = "kernelGradient.latticeNormalised";
-    const bool normalised = scene_.sph.kernelGradient == KernelGradient::latticeNormalised;
+    const KernelGradient now = scene_.sph.kernelGradient;
     const auto taken = state.extra.find(key);
-    const bool wasNormalised = taken != state.extra.end() && taken->second != 0;
-    if (!state.atStart() && wasNormalised != normalised)
+    const KernelGradient was = taken != state.extra.end() && taken->second != 0
+                             ? KernelGradient::latticeNormalised : KernelGradient::analytic;
+    if (!state.atStart() && was != now)
     {
-        auto name = [](bool latticeNormalised) { return latticeNormalised ? "latticeNormalised" : "analytic"; };
         const double sum = Kernel::squareLatticeGradientSum(scene_.sph.kernel, scene_.sph.hOverDx);
+        const bool normalised = now == KernelGradient::latticeNormalised;
         char change[128];
         std::snprintf(change, sizeof change, "%.2f %% %s (the analytic gradient's lattice sum %.4f at hOverDx %g)",
                       std::abs(1/sum - 1)*100, normalised == (sum < 1) ? "stronger" : "weaker", sum,
                       scene_.sph.hOverDx);
         std::ostringstream text;
-        text << "system/sphDict's kernelGradient is " << name(normalised) << ", but the run up to this "
-             << "restart took " << name(wasNormalised)
+        text << "system/sphDict's kernelGradient is " << kernelGradientName(now) << ", but the run up to this "
+             << "restart took " << kernelGradientName(was)
              << (taken == state.extra.end() ? " (written by a gearSPH older than kernelGradient)" : "")
              << ": from here on pressure forces, viscous stress and heat flux are " << change
-             << ", and the oil settles to the new balance; set kernelGradient " << name(wasNormalised)
+             << ", and the oil settles to the new balance; set kernelGradient " << kernelGradientName(was)
              << " in system/sphDict to go on as the run went";
         kernelGradientChange_ = text.str();
     }
-    state.entry(key) = normalised;
+    state.entry(key) = now == KernelGradient::latticeNormalised;
 }
 
 const Vector2& LeapFrog::domainMin() const { return domainMin_; }

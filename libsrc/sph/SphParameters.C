@@ -19,11 +19,14 @@ SphParameters SphParameters::read(const std::filesystem::path& file)
     const Dictionary dict = Dictionary::read(file);
     SphParameters s;
     const std::string kernel = dict.getWordOrDefault(
-        "kernel", {"WendlandC2", "cubicSpline"}, "WendlandC2");
-    s.kernel = kernel == "cubicSpline" ? KernelType::cubicSpline : KernelType::wendlandC2;
+        "kernel", {kernelName(KernelType::wendlandC2), kernelName(KernelType::cubicSpline)},
+        kernelName(s.kernel));
+    s.kernel = kernel == kernelName(KernelType::cubicSpline) ? KernelType::cubicSpline : KernelType::wendlandC2;
     s.hOverDx = readHOverDx(dict);
-    s.kernelGradient = dict.getWordOrDefault("kernelGradient", {"latticeNormalised", "analytic"},
-                                             "latticeNormalised") == "analytic"
+    const std::string gradient = dict.getWordOrDefault("kernelGradient",
+        {kernelGradientName(KernelGradient::latticeNormalised), kernelGradientName(KernelGradient::analytic)},
+        kernelGradientName(s.kernelGradient));
+    s.kernelGradient = gradient == kernelGradientName(KernelGradient::analytic)
                      ? KernelGradient::analytic : KernelGradient::latticeNormalised;
     s.viscousForm = dict.getWordOrDefault("viscousForm", {"Morris", "strainRate"}, "Morris") == "strainRate"
                   ? ViscousForm::strainRate : ViscousForm::Morris;

@@ -274,7 +274,7 @@ int main(int argc, char* argv[])
         std::printf("Domain (%g %g) to (%g %g) m: fluid leaving it is removed and counted\n",
             integrator.domainMin()[0], integrator.domainMin()[1],
             integrator.domainMax()[0], integrator.domainMax()[1]);
-        const char* kernel = scene.sph.kernel == KernelType::wendlandC2 ? "WendlandC2" : "cubicSpline";
+        const char* kernel = kernelName(scene.sph.kernel);
         if (scene.sph.kernelGradient == KernelGradient::analytic)
         {
             std::printf("Kernel %s, h = %g dx; its gradient dW/dr as written (kernelGradient analytic)\n",
