@@ -139,11 +139,7 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
         radius = std::max(radius, (particles.x0[i] - scene.gears[particles.body[i]].centre).norm());
     }
     for (const Gear& gear : scene.gears) gearSolids_.emplace_back(gear, 4*scene.dx);
-    gHydrostatic_ = scene.g;
-    for (int d = 0; d < 2; ++d)
-    {
-        if (scene.sph.periodicity.periodic[d]) gHydrostatic_[d] = 0;
-    }
+    gHydrostatic_ = scene.hydrostaticGravity();
     axialLeak_ = std::count_if(scene.gears.begin(), scene.gears.end(),
                                [](const Gear& g) { return g.faceWidth.has_value(); }) >= 2;
     if (axialLeak_ && state.index == 0)

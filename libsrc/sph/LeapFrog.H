@@ -614,9 +614,7 @@ private:
     bool densityExtremesKept_ = true;  // in the time state (densityExtremes)
     double time_ = 0;
     Vector2 domainMin_, domainMax_;
-    // Gravity less its periodic components: a periodic direction carries no
-    // hydrostatic pressure gradient (a body-force-driven channel, say).
-    Vector2 gHydrostatic_;
+    Vector2 gHydrostatic_;  // scene.hydrostaticGravity()
     // Each gear's solid, for fluid that gets into it (reach 4 dx).
     std::vector<GearSolid> gearSolids_;
 };

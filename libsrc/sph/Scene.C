@@ -223,12 +223,16 @@ SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles, bool wit
         parts << (parts.tellp() > 0 ? ", " : "") << "jet " << scene.jet->speed << " m/s";
     }
     // Free fall from the highest fluid particle to the lowest particle of
-    // any kind: the deepest column a pool or a jet can form.
+    // any kind, heights measured against g (less its periodic components):
+    // the deepest column a pool or a jet can form.
+    const Vector2 gFall = scene.hydrostaticGravity();
+    const double gNorm = gFall.norm();
+    const Vector2 up = gNorm > 0 ? Vector2(-gFall/gNorm) : Vector2(0, 1);
     double yLow = 0, yHigh = 0;
     bool anyFluid = false;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
-        const double y = particles.x[i][1];
+        const double y = particles.x[i].dot(up);
         if (i == 0) yLow = y;
         yLow = std::min(yLow, y);
         if (particles.kind[i] == Kind::fluid)
@@ -237,7 +241,6 @@ SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles, bool wit
             anyFluid = true;
         }
     }
-    const double gNorm = scene.g.norm();
     double jetArrival = scene.jet ? scene.jet->speed : 0;  // its speed where it lands
     if (anyFluid && gNorm > 0 && withFreeFall)
     {
@@ -254,7 +257,7 @@ SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles, bool wit
     if (!(vMax > 0))
     {
         throw FatalError("cannot choose the speed of sound: the scene has no "
-            "velocity scale (no gears, jet or gravity)", {},
+            "velocity scale (no gears, no jet, no gravity outside the periodic directions)", {},
             "give c0 or referenceVelocity in system/sphDict");
     }
     const double c0Flow = scene.sph.c0Factor*vMax;

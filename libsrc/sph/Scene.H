@@ -67,6 +67,18 @@ struct Scene
     static Scene read(const Case& run);
 
     double h() const { return sph.hOverDx*dx; }
+    // Gravity less its periodic components: along a periodic direction the
+    // oil has no height, so no hydrostatic pressure gradient and no fall (a
+    // body-force-driven channel).
+    Vector2 hydrostaticGravity() const
+    {
+        Vector2 gh = g;
+        for (int d = 0; d < 2; ++d)
+        {
+            if (sph.periodicity.periodic[d]) gh[d] = 0;
+        }
+        return gh;
+    }
 };
 
 // The speed of sound, c0 = c0Factor x V_max unless the case gives c0; V_max

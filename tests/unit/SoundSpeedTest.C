@@ -139,3 +139,21 @@ TEST(SoundSpeed, aGivenCIsUsedAsGiven)
     scene.sph.c0 = 30;
     EXPECT_EQ(soundSpeed(scene, jetColumn()).c0, 30);
 }
+
+// The free fall is measured along g, less its periodic components: with g
+// along -x, oil lying 0.1 m along x falls sqrt(2 g 0.1); the same oil
+// upright in y, or with x periodic (a body-force-driven channel), has no
+// height to fall, and the reference velocity alone is left.
+TEST(SoundSpeed, theFreeFallIsMeasuredAlongGravityOutsideThePeriodicDirections)
+{
+    Scene scene = sceneWith(10, {}, std::nullopt);
+    scene.g = Vector2(-9.81, 0);
+    scene.sph.referenceVelocity = 0.01;
+    ParticleSet lying;
+    lying.add(Vector2(0.1, 0), Vector2::Zero(), 1000, 300, 1e-3, Kind::fluid, -1);
+    lying.add(Vector2(0, 0), Vector2::Zero(), 1000, 300, 1e-3, Kind::fluid, -1);
+    EXPECT_NEAR(soundSpeed(scene, lying).c0, 10*std::sqrt(2*9.81*0.1), 1e-9);
+    EXPECT_NEAR(soundSpeed(scene, jetColumn()).c0, 10*0.01, 1e-12);
+    scene.sph.periodicity.periodic[0] = true;
+    EXPECT_NEAR(soundSpeed(scene, lying).c0, 10*0.01, 1e-12);
+}
