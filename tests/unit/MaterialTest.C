@@ -153,7 +153,10 @@ TEST(MaterialLibrary, everyFileIsAMaterialNamedAsItsFile)
         EXPECT_LT(m.rho, 20000) << file;
         EXPECT_GT(m.kappa, 0) << file;
         EXPECT_GT(m.Cp, 100) << file;
-        if (fluid) EXPECT_GT(m.mu, 0) << file;
+        if (fluid)
+        {
+            EXPECT_GT(m.mu, 0) << file;
+        }
         ++(fluid ? oils : solids);
     }
     EXPECT_GE(oils, 3u);
