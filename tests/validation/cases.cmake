@@ -2,6 +2,9 @@
 # checker, label, timeout [s], then edits (file entry value) that make the
 # CI version coarse or short.
 gearsph_validation(hydrostatic validation/hydrostatic checkHydrostatic validation 900)
+# An oil patch in free fall, at the pool tutorial's numerics (delta-SPH's
+# hydrostatic correction in flight), 0.2 s: a rigid fall.
+gearsph_validation(freeFall validation/freeFall checkFreeFall validation 300)
 gearsph_validation(damBreak validation/damBreak checkDamBreak validation 900)
 # The same with particle shifting (along the free surface there).
 gearsph_validation(damBreakShifted validation/damBreak checkDamBreak validation 900
