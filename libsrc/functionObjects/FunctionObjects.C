@@ -143,7 +143,15 @@ GearForces::GearForces(const Case& run, const Dictionary& dict, const std::strin
 void GearForces::writeHeader()
 {
     file() << "# Fluid load per gear, per unit depth: force [N/m], torque about the centre"
-              " [N m/m], power T.Omega [W/m]\n# Time";
+              " [N m/m], power T.Omega [W/m]\n";
+    // The caveat goes with the numbers: a table read without the README.
+    if (scene_.sph.viscousForm == ViscousForm::Morris)
+    {
+        file() << "# sphDict viscousForm Morris: its viscous pair force is not central, so where oil turns"
+                  " with a gear its viscous torque comes out low (a turning cylinder's 39 % low);"
+                  " viscousForm strainRate for the churning torque (README, Validation)\n";
+    }
+    file() << "# Time";
     for (const Gear& gear : scene_.gears)
     {
         for (const char* q : {"Fx", "Fy", "torque", "power"}) file() << '\t' << gear.name << ':' << q;

@@ -604,6 +604,30 @@ TEST(SolverRun, aFixedDeltaTPastTheLimitsIsWarnedOfOnce)
     }
 }
 
+// gearForces.dat says, under the default viscousForm Morris, that its
+// viscous torque is low where oil turns with a gear; under strainRate it
+// has no such line.
+TEST(SolverRun, gearForcesWarnsOfMorrissTorqueInItsHeader)
+{
+    const fs::path morris = gearPair("forcesMorris");
+    const fs::path strainRate = gearPair("forcesStrainRate");
+    setEntry(strainRate/"system/sphDict", "viscousForm", "strainRate");
+    for (const fs::path& c : {morris, strainRate})
+    {
+        setEntry(c/"system/controlDict", "endTime", "2e-4");
+        const Result r = run("gearSPHFoam", c);
+        ASSERT_TRUE(r.ok()) << describe(r);
+    }
+    const std::string caveat = "# sphDict viscousForm Morris: its viscous pair force is not central";
+    const std::string withMorris = readFile(morris/"postProcessing/gearForces/0/gearForces.dat");
+    EXPECT_NE(withMorris.find(caveat), std::string::npos) << withMorris;
+    EXPECT_LT(withMorris.find(caveat), withMorris.find("# Time")) << withMorris;
+    const std::string withStrainRate = readFile(strainRate/"postProcessing/gearForces/0/gearForces.dat");
+    EXPECT_EQ(withStrainRate.find("viscousForm"), std::string::npos) << withStrainRate;
+    EXPECT_EQ(dataRows(morris/"postProcessing/gearForces/0/gearForces.dat").size(),
+              dataRows(strainRate/"postProcessing/gearForces/0/gearForces.dat").size());
+}
+
 // OpenFOAM's controls of the outputs: writeControl runTime writes at the
 // first step to reach each multiple of writeInterval seconds, the rows (to
 // the bit) of the run that writes every step; adjustableRunTime shortens
