@@ -211,7 +211,14 @@ GearTemperature::GearTemperature(const Case& run, const Dictionary& dict, const 
 void GearTemperature::writeHeader()
 {
     file() << "# Temperature [K] (mass-weighted mean, min, max) and heat content sum(m Cp T)"
-              " [J/m] per gear and for the oil; total = all heat content\n# Time";
+              " [J/m] per gear and for the oil; total = all heat content\n";
+    if (scene_.sph.heatTransfer && scene_.sph.heatInterval > 1)
+    {
+        file() << "# sphDict heatInterval " << scene_.sph.heatInterval << ": heat advances every "
+               << scene_.sph.heatInterval << " flow steps, so a row holds the temperatures of the"
+                  " last heat step, up to " << scene_.sph.heatInterval - 1 << " steps before its time\n";
+    }
+    file() << "# Time";
     for (const Gear& gear : scene_.gears)
     {
         for (const char* q : {"mean", "min", "max", "heat"}) file() << '\t' << gear.name << ':' << q;

@@ -604,14 +604,18 @@ TEST(SolverRun, aFixedDeltaTPastTheLimitsIsWarnedOfOnce)
     }
 }
 
-// gearForces.dat says, under the default viscousForm Morris, that its
-// viscous torque is low where oil turns with a gear; under strainRate it
-// has no such line.
-TEST(SolverRun, gearForcesWarnsOfMorrissTorqueInItsHeader)
+// The outputs' headers say what their numbers lack: gearForces.dat,
+// under the default viscousForm Morris, that its viscous torque is low
+// where oil turns with a gear; gearTemperature.dat, under a heatInterval
+// above 1, that a row's temperatures are the last heat step's. Under
+// strainRate and heat every step there is no such line.
+TEST(SolverRun, theOutputsHeadersSayWhatTheirNumbersLack)
 {
     const fs::path morris = gearPair("forcesMorris");
     const fs::path strainRate = gearPair("forcesStrainRate");
+    setEntry(morris/"system/sphDict", "heatInterval", "3");
     setEntry(strainRate/"system/sphDict", "viscousForm", "strainRate");
+    setEntry(strainRate/"system/sphDict", "heatInterval", "1");
     for (const fs::path& c : {morris, strainRate})
     {
         setEntry(c/"system/controlDict", "endTime", "2e-4");
@@ -626,6 +630,12 @@ TEST(SolverRun, gearForcesWarnsOfMorrissTorqueInItsHeader)
     EXPECT_EQ(withStrainRate.find("viscousForm"), std::string::npos) << withStrainRate;
     EXPECT_EQ(dataRows(morris/"postProcessing/gearForces/0/gearForces.dat").size(),
               dataRows(strainRate/"postProcessing/gearForces/0/gearForces.dat").size());
+    const std::string everyThird = readFile(morris/"postProcessing/gearTemperature/0/gearTemperature.dat");
+    EXPECT_NE(everyThird.find("# sphDict heatInterval 3: heat advances every 3 flow steps, so a row holds "
+                              "the temperatures of the last heat step, up to 2 steps before its time\n"),
+              std::string::npos) << everyThird;
+    const std::string everyStep = readFile(strainRate/"postProcessing/gearTemperature/0/gearTemperature.dat");
+    EXPECT_EQ(everyStep.find("heatInterval"), std::string::npos) << everyStep;
 }
 
 // OpenFOAM's controls of the outputs: writeControl runTime writes at the
