@@ -148,8 +148,8 @@ void GearForces::writeHeader()
     if (scene_.sph.viscousForm == ViscousForm::Morris)
     {
         file() << "# sphDict viscousForm Morris: its viscous pair force is not central, so where oil turns"
-                  " with a gear its viscous torque comes out low (a turning cylinder's 39 % low);"
-                  " viscousForm strainRate for the churning torque (README, Validation)\n";
+                  " with a gear its viscous torque is unreliable (README, Validation: taylorCouette);"
+                  " viscousForm strainRate for the churning torque\n";
     }
     file() << "# Time";
     for (const Gear& gear : scene_.gears)
@@ -216,7 +216,8 @@ void GearTemperature::writeHeader()
     {
         file() << "# sphDict heatInterval " << scene_.sph.heatInterval << ": heat advances every "
                << scene_.sph.heatInterval << " flow steps, so a row holds the temperatures of the"
-                  " last heat step, up to " << scene_.sph.heatInterval - 1 << " steps before its time\n";
+                  " last heat step, up to " << scene_.sph.heatInterval - 1 << " steps before its time (at a"
+                  " time folder's write, brought up to date)\n";
     }
     file() << "# Time";
     for (const Gear& gear : scene_.gears)

@@ -227,24 +227,24 @@ SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles, bool wit
     // the deepest column a pool or a jet can form.
     const Vector2 gFall = scene.hydrostaticGravity();
     const double gNorm = gFall.norm();
-    const Vector2 up = gNorm > 0 ? Vector2(-gFall/gNorm) : Vector2(0, 1);
-    double yLow = 0, yHigh = 0;
+    const Vector2 up = gNorm > 0 ? Vector2(-gFall/gNorm) : Vector2(0, 1);  // (no fall without g)
+    double lowest = 0, highestFluid = 0;
     bool anyFluid = false;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
-        const double y = particles.x[i].dot(up);
-        if (i == 0) yLow = y;
-        yLow = std::min(yLow, y);
+        const double height = particles.x[i].dot(up);
+        if (i == 0) lowest = height;
+        lowest = std::min(lowest, height);
         if (particles.kind[i] == Kind::fluid)
         {
-            yHigh = anyFluid ? std::max(yHigh, y) : y;
+            highestFluid = anyFluid ? std::max(highestFluid, height) : height;
             anyFluid = true;
         }
     }
     double jetArrival = scene.jet ? scene.jet->speed : 0;  // its speed where it lands
     if (anyFluid && gNorm > 0 && withFreeFall)
     {
-        const double H = std::max(0.0, yHigh - yLow);
+        const double H = std::max(0.0, highestFluid - lowest);
         const double fall = std::sqrt(2*gNorm*H);
         // A jet speeds up as it falls.
         if (scene.jet) jetArrival = std::sqrt(scene.jet->speed*scene.jet->speed + 2*gNorm*H);
@@ -257,7 +257,8 @@ SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles, bool wit
     if (!(vMax > 0))
     {
         throw FatalError("cannot choose the speed of sound: the scene has no "
-            "velocity scale (no gears, no jet, no gravity outside the periodic directions)", {},
+            "velocity scale (no gears, no jet, and no free fall: no gravity outside the periodic "
+            "directions, or no fluid above the lowest particle along it)", {},
             "give c0 or referenceVelocity in system/sphDict");
     }
     const double c0Flow = scene.sph.c0Factor*vMax;

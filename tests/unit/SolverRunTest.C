@@ -624,6 +624,7 @@ TEST(SolverRun, theOutputsHeadersSayWhatTheirNumbersLack)
     }
     const std::string caveat = "# sphDict viscousForm Morris: its viscous pair force is not central";
     const std::string withMorris = readFile(morris/"postProcessing/gearForces/0/gearForces.dat");
+    ASSERT_NE(withMorris.find("# Time"), std::string::npos) << withMorris;
     EXPECT_NE(withMorris.find(caveat), std::string::npos) << withMorris;
     EXPECT_LT(withMorris.find(caveat), withMorris.find("# Time")) << withMorris;
     const std::string withStrainRate = readFile(strainRate/"postProcessing/gearForces/0/gearForces.dat");
@@ -631,9 +632,11 @@ TEST(SolverRun, theOutputsHeadersSayWhatTheirNumbersLack)
     EXPECT_EQ(dataRows(morris/"postProcessing/gearForces/0/gearForces.dat").size(),
               dataRows(strainRate/"postProcessing/gearForces/0/gearForces.dat").size());
     const std::string everyThird = readFile(morris/"postProcessing/gearTemperature/0/gearTemperature.dat");
-    EXPECT_NE(everyThird.find("# sphDict heatInterval 3: heat advances every 3 flow steps, so a row holds "
-                              "the temperatures of the last heat step, up to 2 steps before its time\n"),
-              std::string::npos) << everyThird;
+    const std::size_t lag = everyThird.find("# sphDict heatInterval 3: heat advances every 3 flow steps, so a "
+                                            "row holds the temperatures of the last heat step, up to 2 steps "
+                                            "before its time (at a time folder's write, brought up to date)\n");
+    ASSERT_NE(lag, std::string::npos) << everyThird;
+    EXPECT_LT(lag, everyThird.find("# Time")) << everyThird;
     const std::string everyStep = readFile(strainRate/"postProcessing/gearTemperature/0/gearTemperature.dat");
     EXPECT_EQ(everyStep.find("heatInterval"), std::string::npos) << everyStep;
 }

@@ -142,8 +142,11 @@ TEST(SoundSpeed, aGivenCIsUsedAsGiven)
 
 // The free fall is measured along g, less its periodic components: with g
 // along -x, oil lying 0.1 m along x falls sqrt(2 g 0.1); the same oil
-// upright in y, or with x periodic (a body-force-driven channel), has no
-// height to fall, and the reference velocity alone is left.
+// upright in y has no height to fall, and the reference velocity alone is
+// left; with g = (-3, -4) (5 m/s^2, up = (0.6, 0.8)) the lying oil is
+// 0.06 m high. With x periodic (a body-force-driven channel) g along x
+// gives no fall, nor, of g = (-3, -4), more than its y part over the
+// upright column's 0.1 m.
 TEST(SoundSpeed, theFreeFallIsMeasuredAlongGravityOutsideThePeriodicDirections)
 {
     Scene scene = sceneWith(10, {}, std::nullopt);
@@ -154,6 +157,11 @@ TEST(SoundSpeed, theFreeFallIsMeasuredAlongGravityOutsideThePeriodicDirections)
     lying.add(Vector2(0, 0), Vector2::Zero(), 1000, 300, 1e-3, Kind::fluid, -1);
     EXPECT_NEAR(soundSpeed(scene, lying).c0, 10*std::sqrt(2*9.81*0.1), 1e-9);
     EXPECT_NEAR(soundSpeed(scene, jetColumn()).c0, 10*0.01, 1e-12);
+    scene.g = Vector2(-3, -4);
+    EXPECT_NEAR(soundSpeed(scene, lying).c0, 10*std::sqrt(2*5*0.06), 1e-9);
+
     scene.sph.periodicity.periodic[0] = true;
-    EXPECT_NEAR(soundSpeed(scene, lying).c0, 10*0.01, 1e-12);
+    EXPECT_NEAR(soundSpeed(scene, jetColumn()).c0, 10*std::sqrt(2*4*0.1), 1e-9);
+    scene.g = Vector2(-9.81, 0);
+    EXPECT_NEAR(soundSpeed(scene, jetColumn()).c0, 10*0.01, 1e-12);
 }

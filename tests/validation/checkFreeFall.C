@@ -11,6 +11,7 @@
 #include "ValidationReport.H"
 
 #include "case/Case.H"
+#include "dictionary/Dictionary.H"
 #include "sph/Scene.H"
 
 #include <algorithm>
@@ -62,6 +63,11 @@ int main(int argc, char* argv[])
         {
             throw FatalError("checkFreeFall: the scene has a tank, gears or a jet: nothing may stop the fall");
         }
+        if (scene.sph.periodicity.any())
+        {
+            throw FatalError("checkFreeFall: sphDict's domain is periodic: a patch wrapped across it has no "
+                             "centroid or extent to follow");
+        }
         const double g = scene.g.norm();
         if (!(g > 0)) throw FatalError("checkFreeFall: constant/g is zero: nothing falls");
         const std::vector<TimeDirectory> times = requireTimes(run.dir());
@@ -73,9 +79,11 @@ int main(int argc, char* argv[])
         {
             throw FatalError("checkFreeFall: the patch must start at rest at t = 0");
         }
-        const Vector2 size0 = start.hi - start.lo;
+        // Each particle stands for dx x dx: the patch's extent is its
+        // particles' span plus dx (one particle wide is dx, not 0).
+        const Vector2 size0 = start.hi - start.lo + Vector2::Constant(scene.dx);
         const Vector2 up = -scene.g/g;
-        const double H = size0.dot(up.cwiseAbs()) + scene.dx;  // the patch's height
+        const double H = size0.dot(up.cwiseAbs());  // the patch's height
         const double rho0 = scene.oil.rho, fallSpeed = std::sqrt(2*g*H);
         double fallError = 0, velocityError = 0, spread = 0, pressure = 0, stretch = 0;
         bool countKept = true;
@@ -93,7 +101,7 @@ int main(int argc, char* argv[])
                 spread = std::max(spread, (p.v[i] - s.meanVelocity).norm()/fallSpeed);
                 pressure = std::max(pressure, std::abs(p.p[i])/(rho0*g*H));
             }
-            const Vector2 size = s.hi - s.lo;
+            const Vector2 size = s.hi - s.lo + Vector2::Constant(scene.dx);
             for (int d = 0; d < 2; ++d) stretch = std::max(stretch, std::abs(size[d]/size0[d] - 1));
             countKept = countKept && s.count == start.count;
             report.note("t = " + times[k].name + " s: fell " + std::to_string(-(s.centroid - start.centroid).dot(up))
@@ -109,6 +117,9 @@ int main(int argc, char* argv[])
         report.check("largest |p| / (rho0 g H) at the writes", pressure, 1e-2);
         report.check("largest change of the patch's width or height, relative", stretch, 1e-2);
         report.check("fluid particles lost or gained", countKept ? 0.0 : 1.0, 0);
+        const double endTime = Dictionary::read(run.system("controlDict")).get<double>("endTime");
+        report.check("endTime - the last write's time [s] (the run reached its end)",
+                     endTime - times.back().value, 0);
         const DensityExtremes d = checkEveryStepSinceStart(report, times.back(), scene.dx);
         report.check("max |rho/rho0 - 1| at every step's start since t = 0", d.variation, 1e-3);
         return report.finish();
