@@ -139,7 +139,6 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
         radius = std::max(radius, (particles.x0[i] - scene.gears[particles.body[i]].centre).norm());
     }
     for (const Gear& gear : scene.gears) gearSolids_.emplace_back(gear, 4*scene.dx);
-    gHydrostatic_ = scene.hydrostaticGravity();
     axialLeak_ = std::count_if(scene.gears.begin(), scene.gears.end(),
                                [](const Gear& g) { return g.faceWidth.has_value(); }) >= 2;
     if (axialLeak_ && state.index == 0)
@@ -233,9 +232,10 @@ const Vector2& LeapFrog::domainMax() const { return domainMax_; }
 // without its pressure.
 std::optional<double> LeapFrog::restingSurface(const ParticleSet& particles) const
 {
-    const double gNorm = gHydrostatic_.norm();
+    const Vector2 g = scene_.hydrostaticGravity();
+    const double gNorm = g.norm();
     if (gNorm == 0) return std::nullopt;
-    const Vector2 up = -gHydrostatic_/gNorm;
+    const Vector2 up = -g/gNorm;
     std::optional<double> surface;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
@@ -248,8 +248,9 @@ std::optional<double> LeapFrog::restingSurface(const ParticleSet& particles) con
 
 double LeapFrog::hydrostaticPressure(const Vector2& x, double surface) const
 {
-    const double gNorm = gHydrostatic_.norm();
-    const Vector2 up = -gHydrostatic_/gNorm;
+    const Vector2 g = scene_.hydrostaticGravity();
+    const double gNorm = g.norm();
+    const Vector2 up = -g/gNorm;
     const double depth = surface - x.dot(up);
     return eos_.background + eos_.rho0*gNorm*std::max(depth, 0.0);
 }

@@ -614,7 +614,6 @@ private:
     bool densityExtremesKept_ = true;  // in the time state (densityExtremes)
     double time_ = 0;
     Vector2 domainMin_, domainMax_;
-    Vector2 gHydrostatic_;  // scene.hydrostaticGravity()
     // Each gear's solid, for fluid that gets into it (reach 4 dx).
     std::vector<GearSolid> gearSolids_;
 };

@@ -67,7 +67,7 @@ void LeapFrog::computeDensityRates(const ParticleSet& particles, double previous
     const double support2 = kernel_.support()*kernel_.support();
     const double eta2 = 0.01*h*h;
     const double deltaHc0 = scene_.sph.delta*h*eos_.c0;
-    const Vector2 gHydrostatic = gHydrostatic_;
+    const Vector2 gHydrostatic = scene_.hydrostaticGravity();
     const double hydrostatic = hydrostaticCoefficient(eos_);
     const bool shifting = scene_.sph.particleShifting > 0;
     const double wDx = kernel_.w(scene_.dx);

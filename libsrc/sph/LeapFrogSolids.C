@@ -42,6 +42,7 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
     // density stays real.
     const double solidPressureMin = scene_.sph.solidPressureFloor ? eos_.background
                                                                   : eos_.background - 0.9*eos_.B();
+    const Vector2 gHydrostatic = scene_.hydrostaticGravity();
     // Solid particle i's pressure, density, ghost velocity and temperature
     // from the fluid around it, or inactive.
     auto extrapolate = [&](std::size_t rank, std::size_t i)
@@ -62,7 +63,7 @@ void LeapFrog::extrapolateToSolids(const ParticleSet& particles, double t)
         });
         if (sumW > 0)
         {
-            const Vector2 ga = gHydrostatic_ - solidAcceleration(particles, i, t);
+            const Vector2 ga = gHydrostatic - solidAcceleration(particles, i, t);
             const double p = std::max((sumPW + ga.dot(sumRhoRW))/sumW, solidPressureMin);
             fields_.solidDensity[i] = eos_.density(p);
             fields_.pOverRho2[i] = p/(fields_.solidDensity[i]*fields_.solidDensity[i]);
