@@ -355,13 +355,15 @@ void Parser::parseEntry(Body& body, Scope& scope, const Token& keyToken)
     {
         const Token t = tokens.next();
         if (t.is(';')) break;
-        if (t.is('}') || t.atEnd())
+        // Where the ';' belongs: just after the value, as a compiler points.
+        auto failAfterValue = [&](const std::string& hint)
         {
             Token end;
             end.begin = items.back().end;
             end.end = end.begin + 1;
-            tokens.fail(end, missing, "'" + key + "' must end with ';'");
-        }
+            tokens.fail(end, missing, hint);
+        };
+        if (t.is('}') || t.atEnd()) failAfterValue("'" + key + "' must end with ';'");
         if (!items.empty() && !mayFollow(items, t, tokens))
         {
             // `speed 15 rpm;`: a number and a unit on its line, as a paper writes it.
@@ -372,6 +374,12 @@ void Parser::parseEntry(Body& body, Scope& scope, const Token& keyToken)
                 tokens.fail(t, "'" + key + " " + items[0].text + " " + t.text + ";': a value takes no unit",
                             "write '" + key + " " + items[0].text + ";' in the unit its dictionary's comments "
                             "give (SI, gear speeds in rpm, temperatures in K)");
+            }
+            // The next entry on a later line: the ';' is missing at the end of this one.
+            if (tokens.source().lineOf(t.begin) > tokens.source().lineOf(items.back().end))
+            {
+                failAfterValue("'" + key + "' must end with ';' (line " + std::to_string(tokens.source().lineOf(t.begin))
+                               + " begins with '" + t.text + "')");
             }
             tokens.fail(t, missing, form);
         }

@@ -515,13 +515,21 @@ TEST(Dictionary, reportsLineOfMissingSemicolon)
     EXPECT_TRUE(contains(e.report(), "    a 1 b 2;\n        ^\n"));
 }
 
-TEST(Dictionary, reportsMissingSemicolonOnTheNextLine)
+// At the end of the line that lacks it, as a compiler points, not at the next entry.
+TEST(Dictionary, reportsMissingSemicolonWhereItBelongs)
 {
     const FatalError e = parseError("teeth 20\nmodule 4e-3;\n");
     EXPECT_EQ(e.message(), "missing ';' after entry 'teeth'?");
-    EXPECT_EQ(e.where().line, 2);
-    EXPECT_EQ(e.where().column, 1);
-    EXPECT_EQ(e.where().width, 6);
+    EXPECT_EQ(e.hint(), "'teeth' must end with ';' (line 2 begins with 'module')");
+    EXPECT_EQ(e.where().line, 1);
+    EXPECT_EQ(e.where().column, 9);
+    EXPECT_EQ(e.where().lineText, "teeth 20");
+    const FatalError commented = parseError("endTime 0.7   // [s]\n\ndeltaT 1e-5;\n");
+    EXPECT_EQ(commented.where().line, 1);
+    EXPECT_EQ(commented.where().column, 12);
+    const FatalError list = parseError("origin (0\n        0)\nsize 1;\n");
+    EXPECT_EQ(list.where().line, 2);
+    EXPECT_EQ(list.where().column, 11);
 }
 
 TEST(Dictionary, reportsMissingSemicolonBeforeClosingBrace)
