@@ -107,7 +107,8 @@ FunctionObjects::FunctionObjects(const Case& run, const ControlDict& control,
         }
         else if (type == "wallForces")
         {
-            functions_.push_back(std::make_unique<WallForces>(run, dict, name, startTime, integrator));
+            functions_.push_back(std::make_unique<WallForces>(run, dict, name, startTime, scene,
+                                                              integrator));
         }
         else
         {
@@ -131,6 +132,20 @@ double FunctionObjects::maxDeltaT(double t) const
     return dt;
 }
 
+namespace
+{
+
+// The caveat goes with the numbers: a table read without the README.
+void writeMorrisTorqueCaveat(std::ofstream& file, const Scene& scene, const char* whichTorque,
+                             const char* purpose)
+{
+    if (scene.sph.viscousForm != ViscousForm::Morris) return;
+    file << "# sphDict viscousForm Morris: its viscous pair force is not central, so " << whichTorque
+         << " is unreliable (README, Validation: taylorCouette); viscousForm strainRate for " << purpose << '\n';
+}
+
+}  // namespace
+
 GearForces::GearForces(const Case& run, const Dictionary& dict, const std::string& name,
                        const std::string& startTime, const Scene& scene, LeapFrog& integrator)
 :
@@ -144,13 +159,8 @@ void GearForces::writeHeader()
 {
     file() << "# Fluid load per gear, per unit depth: force [N/m], torque about the centre"
               " [N m/m], power T.Omega [W/m]\n";
-    // The caveat goes with the numbers: a table read without the README.
-    if (scene_.sph.viscousForm == ViscousForm::Morris)
-    {
-        file() << "# sphDict viscousForm Morris: its viscous pair force is not central, so where oil turns"
-                  " with a gear its viscous torque is unreliable (README, Validation: taylorCouette);"
-                  " viscousForm strainRate for the churning torque\n";
-    }
+    writeMorrisTorqueCaveat(file(), scene_, "where oil turns with a gear its viscous torque",
+                            "the churning torque");
     file() << "# Time";
     for (const Gear& gear : scene_.gears)
     {
@@ -176,9 +186,9 @@ void GearForces::write(const TimeState& state, const ParticleSet&, const LeapFro
 }
 
 WallForces::WallForces(const Case& run, const Dictionary& dict, const std::string& name,
-                       const std::string& startTime, LeapFrog& integrator)
+                       const std::string& startTime, const Scene& scene, LeapFrog& integrator)
 :
-    FunctionObject(run, dict, name, startTime), centre_(dict.get<Vector2>("centre"))
+    FunctionObject(run, dict, name, startTime), scene_(scene), centre_(dict.get<Vector2>("centre"))
 {
     integrator.requestWallLoad(loadsDue());
 }
@@ -187,8 +197,11 @@ void WallForces::writeHeader()
 {
     char text[160];
     std::snprintf(text, sizeof text, "# Fluid load on all walls, per unit depth: force [N/m], torque"
-                  " about (%.9g %.9g) [N m/m]\n# Time\tFx\tFy\ttorque\n", centre_[0], centre_[1]);
+                  " about (%.9g %.9g) [N m/m]\n", centre_[0], centre_[1]);
     file() << text;
+    writeMorrisTorqueCaveat(file(), scene_, "where oil turns past a wall the viscous torque on it",
+                            "a wall's torque");
+    file() << "# Time\tFx\tFy\ttorque\n";
 }
 
 void WallForces::write(const TimeState& state, const ParticleSet&, const LeapFrog& integrator)

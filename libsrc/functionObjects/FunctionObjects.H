@@ -113,10 +113,11 @@ class WallForces : public FunctionObject
 {
 public:
     WallForces(const Case& run, const Dictionary& dict, const std::string& name,
-               const std::string& startTime, LeapFrog& integrator);
+               const std::string& startTime, const Scene& scene, LeapFrog& integrator);
 private:
     void writeHeader() override;
     void write(const TimeState&, const ParticleSet&, const LeapFrog&) override;
+    const Scene& scene_;
     Vector2 centre_;
 };
 

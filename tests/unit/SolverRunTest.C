@@ -618,7 +618,8 @@ TEST(SolverRun, theOutputsHeadersSayWhatTheirNumbersLack)
     setEntry(strainRate/"system/sphDict", "heatInterval", "1");
     for (const fs::path& c : {morris, strainRate})
     {
-        setEntry(c/"system/controlDict", "endTime", "2e-4");
+        setEntries(controlDict(c), {{"endTime", "2e-4"}, {"functions/walls/type", "wallForces"},
+                                    {"functions/walls/centre", "(0 0 0)"}});
         const Result r = run("gearSPHFoam", c);
         ASSERT_TRUE(r.ok()) << describe(r);
     }
@@ -631,6 +632,14 @@ TEST(SolverRun, theOutputsHeadersSayWhatTheirNumbersLack)
     EXPECT_EQ(withStrainRate.find("viscousForm"), std::string::npos) << withStrainRate;
     EXPECT_EQ(dataRows(morris/"postProcessing/gearForces/0/gearForces.dat").size(),
               dataRows(strainRate/"postProcessing/gearForces/0/gearForces.dat").size());
+    const std::string wallsMorris = readFile(morris/"postProcessing/walls/0/wallForces.dat");
+    const std::size_t wallCaveat = wallsMorris.find(caveat + ", so where oil turns past a wall the viscous "
+                                                    "torque on it is unreliable");
+    ASSERT_NE(wallCaveat, std::string::npos) << wallsMorris;
+    EXPECT_LT(wallCaveat, wallsMorris.find("# Time")) << wallsMorris;
+    const std::string wallsStrainRate = readFile(strainRate/"postProcessing/walls/0/wallForces.dat");
+    EXPECT_EQ(wallsStrainRate.find("viscousForm"), std::string::npos) << wallsStrainRate;
+    EXPECT_NE(wallsStrainRate.find("# Time\tFx\tFy\ttorque\n"), std::string::npos) << wallsStrainRate;
     const std::string everyThird = readFile(morris/"postProcessing/gearTemperature/0/gearTemperature.dat");
     const std::size_t lag = everyThird.find("# sphDict heatInterval 3: heat advances every 3 flow steps, so a "
                                             "row holds the temperatures of the last heat step, up to 2 steps "
