@@ -110,9 +110,18 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
     // Ignored, a write to a closed pipe just fails.
     std::signal(SIGPIPE, SIG_IGN);
 
-    // The writer (this run) repairs what its own killed write left; the
-    // tools that only read the times leave it be.
-    putBackSetAsideTimes(run.dir());
+    // The writer (this run) repairs what a killed write left, and says so;
+    // the tools that only read the times leave it be.
+    for (const std::string& time : putBackSetAsideTimes(run.dir()))
+    {
+        log_ << "Note: put back time folder " << time << ", set aside by a write that was cut off before"
+                " its new folder took its place\n";
+    }
+    for (const std::string& name : removeUnfinishedWrites(run.dir()))
+    {
+        log_ << "Note: removed " << name << ", the unfinished folder of a write that was cut off (the"
+                " time folders are whole)\n";
+    }
     const std::vector<TimeDirectory> times = run.times();
     const std::filesystem::path controlDict = run.system("controlDict");
     if (times.empty())

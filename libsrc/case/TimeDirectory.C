@@ -223,8 +223,9 @@ std::string setAsideName(const std::string& timeName)
     return "." + timeName + ".old.writing";
 }
 
-void putBackSetAsideTimes(const std::filesystem::path& caseDir)
+std::vector<std::string> putBackSetAsideTimes(const std::filesystem::path& caseDir)
 {
+    std::vector<std::string> putBack;
     std::error_code ec;
     std::vector<std::string> names;  // listed first: the put-back renames
     for (const auto& entry : std::filesystem::directory_iterator(caseDir, ec))
@@ -241,12 +242,35 @@ void putBackSetAsideTimes(const std::filesystem::path& caseDir)
         }
         const std::string time = name.substr(1, name.size() - 1 - setAside.size());
         double value = 0;
-        std::error_code putBack;
-        if (parseTime(time, value) && !std::filesystem::exists(caseDir/time, putBack) && !putBack)
+        std::error_code ec;
+        if (parseTime(time, value) && !std::filesystem::exists(caseDir/time, ec) && !ec)
         {
-            std::filesystem::rename(caseDir/name, caseDir/time, putBack);
+            std::filesystem::rename(caseDir/name, caseDir/time, ec);
+            if (!ec) putBack.push_back(time);
         }
     }
+    return putBack;
+}
+
+std::vector<std::string> removeUnfinishedWrites(const std::filesystem::path& caseDir)
+{
+    const std::string suffix = ".writing";
+    std::vector<std::string> removed;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(caseDir, ec))
+    {
+        const std::string name = entry.path().filename().string();
+        const bool unfinished = name.size() > suffix.size() + 1 && name[0] == '.'
+            && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+        std::error_code removeEc;
+        if (unfinished && entry.is_directory(removeEc) && std::filesystem::remove_all(entry.path(), removeEc) > 0
+            && !removeEc)
+        {
+            removed.push_back(name);
+        }
+    }
+    std::sort(removed.begin(), removed.end());
+    return removed;
 }
 
 std::vector<TimeDirectory> findTimes(const std::filesystem::path& caseDir)

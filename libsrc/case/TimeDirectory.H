@@ -37,8 +37,14 @@ std::string setAsideName(const std::string& timeName);
 // A time folder set aside by a write killed before the new one took its
 // place is put back (it is the whole old time): for the writer at its
 // start, never for tools that only read (the writer may be between its two
-// renames).
-void putBackSetAsideTimes(const std::filesystem::path& caseDir);
+// renames). Returns the times put back.
+std::vector<std::string> putBackSetAsideTimes(const std::filesystem::path& caseDir);
+
+// Removes the folders of writes that were cut off (".0.1.writing", and a
+// set-aside ".0.1.old.writing" whose time is in place again): never times,
+// and never complete. For the writer only, after putBackSetAsideTimes.
+// Returns the names removed.
+std::vector<std::string> removeUnfinishedWrites(const std::filesystem::path& caseDir);
 
 // Every sub-folder of caseDir whose whole name is a number, sorted by value.
 // Folders being written (temporary names) are not times.

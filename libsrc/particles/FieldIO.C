@@ -384,26 +384,6 @@ void runAll(std::vector<std::function<void()>> tasks)
     }
 }
 
-bool isTemporary(const std::string& name)
-{
-    const std::string suffix = ".writing";
-    return name.size() > suffix.size() + 1 && name[0] == '.'
-        && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-// Folders left by a write that was killed; they are never times.
-void removeStaleTemporaries(const fs::path& caseDir)
-{
-    std::error_code ec;
-    for (const auto& entry : fs::directory_iterator(caseDir, ec))
-    {
-        if (isTemporary(entry.path().filename().string()) && entry.is_directory(ec))
-        {
-            fs::remove_all(entry.path(), ec);
-        }
-    }
-}
-
 // Puts the complete folder `from` in place of the existing `to` in one step
 // (Linux renameat2 RENAME_EXCHANGE), so that `to` is never missing; `from`
 // then holds the old contents. Falls back to two renames where the file
@@ -926,7 +906,7 @@ void writeTimeFolder(const fs::path& caseDir, const std::string& timeName,
         refuse();
     }
 
-    removeStaleTemporaries(caseDir);
+    removeUnfinishedWrites(caseDir);  // what a killed write left (the solver's start logs those it finds)
     const fs::path temp = caseDir/("." + timeName + ".writing");
     const fs::path aside = caseDir/setAsideName(timeName);
     try

@@ -1465,6 +1465,32 @@ TEST(SolverRun, anOilTemperatureChangedSinceParticleGenIsWarnedOfAtTheStart)
     EXPECT_EQ(unchanged.log.find("Warning"), std::string::npos) << unchanged.log;
 }
 
+// What a write cut off by a kill leaves: the old time set aside between its
+// two renames, or an unfinished folder. The next run puts back the one and
+// removes the other, and says so.
+TEST(SolverRun, theNextRunRepairsWhatAKilledWriteLeftAndSaysSo)
+{
+    const fs::path c = hydrostatic("repairsAKilledWrite");
+    const Result started = solverTo(c, "0.01");
+    ASSERT_TRUE(started.ok()) << describe(started);
+    fs::rename(c/"0.01", c/setAsideName("0.01"));
+    fs::create_directories(c/".0.02.writing"/"uniform");
+    std::ofstream(c/".0.02.writing"/"rho") << "half a file";
+    const Result restarted = solverTo(c, "0.02");
+    ASSERT_TRUE(restarted.ok()) << describe(restarted);
+    EXPECT_NE(restarted.log.find("Note: put back time folder 0.01, set aside by a write that was cut off before its"
+                                 " new folder took its place\n"), std::string::npos) << restarted.log;
+    EXPECT_NE(restarted.log.find("Note: removed .0.02.writing, the unfinished folder of a write that was cut off"),
+              std::string::npos) << restarted.log;
+    EXPECT_NE(restarted.log.find("Starting from time 0.01"), std::string::npos) << restarted.log;
+    EXPECT_TRUE(temporaries(c).empty()) << spaceSeparated(temporaries(c));
+    EXPECT_EQ(spaceSeparated(timeNames(c)), "0 0.01 0.02");
+    const Result again = solverTo(c, "0.03");
+    ASSERT_TRUE(again.ok()) << describe(again);
+    EXPECT_EQ(again.log.find("Note: put back"), std::string::npos) << again.log;
+    EXPECT_EQ(again.log.find("Note: removed"), std::string::npos) << again.log;
+}
+
 // c0 is kept on restart; a c0Factor edited since is said to be not taken.
 TEST(SolverRun, aRestartSaysThatItKeepsC0WhereC0FactorWasEdited)
 {

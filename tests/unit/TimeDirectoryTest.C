@@ -123,12 +123,29 @@ TEST(PutBackSetAsideTimes, putsBackATimeSetAsideByAKilledWrite)
     fs::create_directories(c.dir/"0.7");
     fs::create_directories(c.dir/setAsideName("0.7"));
     EXPECT_EQ(names(findTimes(c.dir)), (std::vector<std::string>{"0", "0.7"})) << "listing repairs nothing";
-    putBackSetAsideTimes(c.dir);
+    EXPECT_EQ(putBackSetAsideTimes(c.dir), (std::vector<std::string>{"0.5"}));
     const auto times = findTimes(c.dir);
     EXPECT_EQ(names(times), (std::vector<std::string>{"0", "0.5", "0.7"}));
     EXPECT_TRUE(fs::exists(c.dir/"0.5"/"U"));
     EXPECT_FALSE(fs::exists(c.dir/setAsideName("0.5")));
     EXPECT_TRUE(fs::exists(c.dir/setAsideName("0.7")));
+    EXPECT_TRUE(putBackSetAsideTimes(c.dir).empty()) << "nothing more to put back";
+}
+
+// After the put-back, what is left of cut-off writes is neither a time nor
+// whole: the set-aside whose time is in place again, and unfinished folders.
+TEST(RemoveUnfinishedWrites, removesTheFoldersOfCutOffWritesOnly)
+{
+    TempCase c;
+    for (const char* name : {"0", "0.7", ".0.7.old.writing", ".0.9.writing", ".hidden", "system"})
+    {
+        fs::create_directories(c.dir/name);
+    }
+    std::ofstream(c.dir/".0.9.writing"/"rho") << "half a file";
+    std::ofstream(c.dir/".1.writing") << "a file, not a folder of a write\n";
+    EXPECT_EQ(removeUnfinishedWrites(c.dir), (std::vector<std::string>{".0.7.old.writing", ".0.9.writing"}));
+    for (const char* kept : {"0", "0.7", ".hidden", "system", ".1.writing"}) EXPECT_TRUE(fs::exists(c.dir/kept)) << kept;
+    EXPECT_TRUE(removeUnfinishedWrites(c.dir).empty());
 }
 
 TEST(FindTimes, isEmptyForACaseWithoutTimes)
