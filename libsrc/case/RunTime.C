@@ -119,8 +119,8 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
     }
     for (const std::string& name : removeUnfinishedWrites(run.dir()))
     {
-        log_ << "Note: removed " << name << ", the unfinished folder of a write that was cut off (the"
-                " time folders are whole)\n";
+        log_ << "Note: removed " << name << ", left by a run cut off while it wrote or purged a time folder"
+                " (the time folders are whole)\n";
     }
     const std::vector<TimeDirectory> times = run.times();
     const std::filesystem::path controlDict = run.system("controlDict");
@@ -693,7 +693,7 @@ void RunTime::purge(const std::string& written)
     {
         // Renamed out of sight first: a kill during remove_all must not
         // leave a half-deleted time folder that a restart would start from.
-        // The hidden name is one that writeTimeFolder clears as stale.
+        // The hidden name is one that removeUnfinishedWrites clears.
         const std::filesystem::path folder = case_.dir()/purgeQueue_.front();
         const std::filesystem::path aside = case_.dir()/("." + purgeQueue_.front() + ".purged.writing");
         purgeQueue_.pop_front();

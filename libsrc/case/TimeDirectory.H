@@ -40,9 +40,9 @@ std::string setAsideName(const std::string& timeName);
 // renames). Returns the times put back.
 std::vector<std::string> putBackSetAsideTimes(const std::filesystem::path& caseDir);
 
-// Removes the folders of writes that were cut off (".0.1.writing", and a
-// set-aside ".0.1.old.writing" whose time is in place again): never times,
-// and never complete. For the writer only, after putBackSetAsideTimes.
+// Removes the folders of writes that were cut off (".0.1.writing", a
+// set-aside ".0.1.old.writing" whose time is in place again, and RunTime's
+// purge's ".0.1.purged.writing"): never times, and never complete. For the writer only, after putBackSetAsideTimes.
 // Returns the names removed.
 std::vector<std::string> removeUnfinishedWrites(const std::filesystem::path& caseDir);
 

@@ -1480,7 +1480,8 @@ TEST(SolverRun, theNextRunRepairsWhatAKilledWriteLeftAndSaysSo)
     ASSERT_TRUE(restarted.ok()) << describe(restarted);
     EXPECT_NE(restarted.log.find("Note: put back time folder 0.01, set aside by a write that was cut off before its"
                                  " new folder took its place\n"), std::string::npos) << restarted.log;
-    EXPECT_NE(restarted.log.find("Note: removed .0.02.writing, the unfinished folder of a write that was cut off"),
+    EXPECT_NE(restarted.log.find("Note: removed .0.02.writing, left by a run cut off while it wrote or purged a time"
+                                 " folder (the time folders are whole)\n"),
               std::string::npos) << restarted.log;
     EXPECT_NE(restarted.log.find("Starting from time 0.01"), std::string::npos) << restarted.log;
     EXPECT_TRUE(temporaries(c).empty()) << spaceSeparated(temporaries(c));

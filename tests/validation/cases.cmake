@@ -50,11 +50,14 @@ gearsph_validation(jetOnGear validation/jetOnGear checkJetOnGear validation 300)
 # 129 m/s (0.26 %, 26 s; before that rule c0Factor 20 gave 68 m/s and it
 # stopped at 0.103 s asking for 159 m/s); pool100xRamped passes (2.2 %,
 # 9.2 min; 6,271 of the 35,811 oil particles thrown out of the domain by
-# 0.1 s, 64 squeezed out of the mesh);
+# 0.1 s, 64 squeezed out of the mesh; under latticeNormalised at the
+# test's c0Factor 25: 1.07 %, 3.3 % at any step, 10.6 min, 4,178 thrown
+# out, 51 squeezed out);
 # jet100xGears stops at 0.158 s (c0 527 m/s, 3.5 min): oil flung off the
 # teeth at 57 m/s strikes the pinion, and the stop asks for c0 >= 1,390 m/s
 # (given c0 1400, from t = 0 or restarted from 0.15 s, it passes: 2.2 %,
-# 11.7 and 5.4 min);
+# 11.7 and 5.4 min); under latticeNormalised it stops at 0.133 s asking
+# for 1,044 m/s, and given c0 1400 from 0.13 s it passes (3.0 %, 3.6 min);
 # pool10xLong passes at c0Factor 100 (197 m/s; 0.62 %, 35 min; under
 # latticeNormalised 0.55 %, 1.75 % at any step, 29.7 min; README,
 # "Hard cases", gives the command); at c0Factor 50 (98 m/s) two builds of
