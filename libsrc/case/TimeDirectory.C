@@ -223,51 +223,75 @@ std::string setAsideName(const std::string& timeName)
     return "." + timeName + ".old.writing";
 }
 
+namespace
+{
+
+bool endsWith(const std::string& name, const std::string& suffix)
+{
+    return name.size() >= suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// Listed first: the repairs rename and remove entries.
+std::vector<std::string> entryNames(const std::filesystem::path& caseDir)
+{
+    std::vector<std::string> names;
+    std::error_code ec;
+    for (std::filesystem::directory_iterator it(caseDir, ec), end; !ec && it != end; it.increment(ec))
+    {
+        names.push_back(it->path().filename().string());
+    }
+    return names;
+}
+
+// The time a set-aside name holds (".0.1.old.writing": "0.1"); "" for any
+// other name.
+std::string setAsideTime(const std::string& name)
+{
+    const std::string setAside = setAsideName("").substr(1);  // ".old.writing"
+    if (name.size() <= setAside.size() + 1 || name[0] != '.' || !endsWith(name, setAside)) return "";
+    const std::string time = name.substr(1, name.size() - 1 - setAside.size());
+    double value = 0;
+    return parseTime(time, value) ? time : "";
+}
+
+}  // namespace
+
+bool isUnfinishedWrite(const std::string& name)
+{
+    const std::string suffix = ".writing";
+    return name.size() > suffix.size() + 1 && name[0] == '.' && endsWith(name, suffix);
+}
+
 std::vector<std::string> putBackSetAsideTimes(const std::filesystem::path& caseDir)
 {
     std::vector<std::string> putBack;
-    std::error_code ec;
-    std::vector<std::string> names;  // listed first: the put-back renames
-    for (const auto& entry : std::filesystem::directory_iterator(caseDir, ec))
+    for (const std::string& name : entryNames(caseDir))
     {
-        names.push_back(entry.path().filename().string());
-    }
-    const std::string setAside = setAsideName("").substr(1);  // ".old.writing"
-    for (const std::string& name : names)
-    {
-        if (name.size() <= setAside.size() + 1 || name[0] != '.'
-            || name.compare(name.size() - setAside.size(), setAside.size(), setAside) != 0)
-        {
-            continue;
-        }
-        const std::string time = name.substr(1, name.size() - 1 - setAside.size());
-        double value = 0;
+        const std::string time = setAsideTime(name);
         std::error_code ec;
-        if (parseTime(time, value) && !std::filesystem::exists(caseDir/time, ec) && !ec)
-        {
-            std::filesystem::rename(caseDir/name, caseDir/time, ec);
-            if (!ec) putBack.push_back(time);
-        }
+        if (time.empty() || std::filesystem::exists(caseDir/time, ec) || ec) continue;
+        std::filesystem::rename(caseDir/name, caseDir/time, ec);
+        if (!ec) putBack.push_back(time);
     }
+    std::sort(putBack.begin(), putBack.end());
     return putBack;
 }
 
 std::vector<std::string> removeUnfinishedWrites(const std::filesystem::path& caseDir)
 {
-    const std::string suffix = ".writing";
     std::vector<std::string> removed;
-    std::error_code ec;
-    for (const auto& entry : std::filesystem::directory_iterator(caseDir, ec))
+    for (const std::string& name : entryNames(caseDir))
     {
-        const std::string name = entry.path().filename().string();
-        const bool unfinished = name.size() > suffix.size() + 1 && name[0] == '.'
-            && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
-        std::error_code removeEc;
-        if (unfinished && entry.is_directory(removeEc) && std::filesystem::remove_all(entry.path(), removeEc) > 0
-            && !removeEc)
-        {
-            removed.push_back(name);
-        }
+        if (!isUnfinishedWrite(name)) continue;
+        std::error_code ec;
+        // A set-aside time whose folder is missing is that time's only copy:
+        // it is the writer's to put back (putBackSetAsideTimes), not to remove.
+        const std::string time = setAsideTime(name);
+        if (!time.empty() && !std::filesystem::exists(caseDir/time, ec)) continue;
+        // Only folders (a link is not followed, and left).
+        const std::filesystem::path path = caseDir/name;
+        if (!std::filesystem::is_directory(std::filesystem::symlink_status(path, ec))) continue;
+        if (std::filesystem::remove_all(path, ec) != static_cast<std::uintmax_t>(-1) && !ec) removed.push_back(name);
     }
     std::sort(removed.begin(), removed.end());
     return removed;
@@ -287,7 +311,8 @@ std::vector<TimeDirectory> findTimes(const std::filesystem::path& caseDir)
     {
         const std::string name = entry.path().filename().string();
         double value = 0;
-        // Hidden names are folders being written (FieldIO's ".0.1.writing").
+        // Hidden names are not times: folders being written (".0.1.writing"),
+        // set aside (".0.1.old.writing") or purged (".0.1.purged.writing").
         if (name.empty() || name[0] == '.' || !parseTime(name, value))
         {
             continue;

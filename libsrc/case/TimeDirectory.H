@@ -37,13 +37,16 @@ std::string setAsideName(const std::string& timeName);
 // A time folder set aside by a write killed before the new one took its
 // place is put back (it is the whole old time): for the writer at its
 // start, never for tools that only read (the writer may be between its two
-// renames). Returns the times put back.
+// renames). Returns the times put back, sorted.
 std::vector<std::string> putBackSetAsideTimes(const std::filesystem::path& caseDir);
 
-// Removes the folders of writes that were cut off (".0.1.writing", a
-// set-aside ".0.1.old.writing" whose time is in place again, and RunTime's
-// purge's ".0.1.purged.writing"): never times, and never complete. For the writer only, after putBackSetAsideTimes.
-// Returns the names removed.
+// A hidden folder of a write under way or cut off: ".0.1.writing",
+// ".0.1.old.writing" (setAsideName), RunTime's ".0.1.purged.writing".
+bool isUnfinishedWrite(const std::string& name);
+
+// Removes such folders, which a run cut off left: never a time, never
+// needed (a set-aside time whose folder is missing is kept for
+// putBackSetAsideTimes). Returns the names removed.
 std::vector<std::string> removeUnfinishedWrites(const std::filesystem::path& caseDir);
 
 // Every sub-folder of caseDir whose whole name is a number, sorted by value.

@@ -351,18 +351,18 @@ void Parser::parseEntry(Body& body, Scope& scope, const Token& keyToken)
     const std::string form = "a value is one item, one list, or a word and a"
                              " list such as 'uniform (0 0 0)'";
     std::vector<Item> items;
+    // Where the ';' belongs: just after the value, as a compiler points.
+    auto failAfterValue = [&](const std::string& hint)
+    {
+        Token end;
+        end.begin = items.back().end;
+        end.end = end.begin + 1;
+        tokens.fail(end, missing, hint);
+    };
     for (;;)
     {
         const Token t = tokens.next();
         if (t.is(';')) break;
-        // Where the ';' belongs: just after the value, as a compiler points.
-        auto failAfterValue = [&](const std::string& hint)
-        {
-            Token end;
-            end.begin = items.back().end;
-            end.end = end.begin + 1;
-            tokens.fail(end, missing, hint);
-        };
         if (t.is('}') || t.atEnd()) failAfterValue("'" + key + "' must end with ';'");
         if (!items.empty() && !mayFollow(items, t, tokens))
         {
@@ -375,8 +375,9 @@ void Parser::parseEntry(Body& body, Scope& scope, const Token& keyToken)
                             "write '" + key + " " + items[0].text + ";' in the unit its dictionary's comments "
                             "give (SI, gear speeds in rpm, temperatures in K)");
             }
-            // The next entry on a later line: the ';' is missing at the end of this one.
-            if (tokens.source().lineOf(t.begin) > tokens.source().lineOf(items.back().end))
+            // The next entry's keyword on a later line: the ';' is missing at
+            // the end of this one. (A bracket or a string there is its own error.)
+            if (t.isWord() && tokens.source().lineOf(t.begin) > tokens.source().lineOf(items.back().end))
             {
                 failAfterValue("'" + key + "' must end with ';' (line " + std::to_string(tokens.source().lineOf(t.begin))
                                + " begins with '" + t.text + "')");

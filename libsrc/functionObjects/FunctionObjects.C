@@ -136,7 +136,7 @@ namespace
 {
 
 // The caveat goes with the numbers: a table read without the README.
-void writeMorrisTorqueCaveat(std::ofstream& file, const Scene& scene, const char* whichTorque,
+void writeMorrisTorqueCaveat(std::ostream& file, const Scene& scene, const char* whichTorque,
                              const char* purpose)
 {
     if (scene.sph.viscousForm != ViscousForm::Morris) return;

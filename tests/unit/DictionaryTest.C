@@ -524,6 +524,19 @@ TEST(Dictionary, reportsMissingSemicolonWhereItBelongs)
     EXPECT_EQ(e.where().line, 1);
     EXPECT_EQ(e.where().column, 9);
     EXPECT_EQ(e.where().lineText, "teeth 20");
+    EXPECT_TRUE(contains(e.report(), "    teeth 20\n            ^\n")) << e.report();
+    const FatalError windows = parseError("teeth 20\r\nmodule 4e-3;\r\n");
+    EXPECT_EQ(windows.where().line, 1);
+    EXPECT_EQ(windows.where().column, 9);
+    EXPECT_EQ(windows.where().lineText, "teeth 20");
+    // A bracket or a string on the next line is not an entry: the caret stays on it.
+    for (const char* text : {"teeth 20\n) 2;\n", "teeth 20\n\"b\" 2;\n"})
+    {
+        const FatalError notAnEntry = parseError(text);
+        EXPECT_EQ(notAnEntry.message(), "missing ';' after entry 'teeth'?") << text;
+        EXPECT_EQ(notAnEntry.where().line, 2) << text;
+        EXPECT_EQ(notAnEntry.where().column, 1) << text;
+    }
     const FatalError commented = parseError("endTime 0.7   // [s]\n\ndeltaT 1e-5;\n");
     EXPECT_EQ(commented.where().line, 1);
     EXPECT_EQ(commented.where().column, 12);

@@ -604,9 +604,9 @@ TEST(SolverRun, aFixedDeltaTPastTheLimitsIsWarnedOfOnce)
     }
 }
 
-// The outputs' headers say what their numbers lack: gearForces.dat,
-// under the default viscousForm Morris, that its viscous torque is
-// unreliable where oil turns with a gear; gearTemperature.dat, under a heatInterval
+// The outputs' headers say what their numbers lack: gearForces.dat and
+// wallForces.dat, under the default viscousForm Morris, that their viscous
+// torque is unreliable where oil turns; gearTemperature.dat, under a heatInterval
 // above 1, that a row's temperatures are the last heat step's. Under
 // strainRate and heat every step there is no such line.
 TEST(SolverRun, theOutputsHeadersSayWhatTheirNumbersLack)

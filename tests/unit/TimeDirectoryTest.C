@@ -137,15 +137,27 @@ TEST(PutBackSetAsideTimes, putsBackATimeSetAsideByAKilledWrite)
 TEST(RemoveUnfinishedWrites, removesTheFoldersOfCutOffWritesOnly)
 {
     TempCase c;
-    for (const char* name : {"0", "0.7", ".0.7.old.writing", ".0.9.writing", ".hidden", "system"})
+    for (const char* name : {"0", "0.7", ".0.7.old.writing", ".0.8.old.writing", ".0.9.writing",
+                             ".0.3.purged.writing", ".hidden", "system", "elsewhere"})
     {
         fs::create_directories(c.dir/name);
     }
     std::ofstream(c.dir/".0.9.writing"/"rho") << "half a file";
+    std::ofstream(c.dir/"elsewhere"/"U") << "not the case's\n";
     std::ofstream(c.dir/".1.writing") << "a file, not a folder of a write\n";
-    EXPECT_EQ(removeUnfinishedWrites(c.dir), (std::vector<std::string>{".0.7.old.writing", ".0.9.writing"}));
-    for (const char* kept : {"0", "0.7", ".hidden", "system", ".1.writing"}) EXPECT_TRUE(fs::exists(c.dir/kept)) << kept;
+    fs::create_directory_symlink(c.dir/"elsewhere", c.dir/".2.writing");
+    EXPECT_EQ(removeUnfinishedWrites(c.dir),
+              (std::vector<std::string>{".0.3.purged.writing", ".0.7.old.writing", ".0.9.writing"}));
+    // 0.8 set aside with no 0.8 folder is that time's only copy.
+    for (const char* kept : {"0", "0.7", ".0.8.old.writing", ".hidden", "system", ".1.writing", ".2.writing",
+                             "elsewhere/U"})
+    {
+        EXPECT_TRUE(fs::exists(fs::symlink_status(c.dir/kept))) << kept;
+    }
     EXPECT_TRUE(removeUnfinishedWrites(c.dir).empty());
+    EXPECT_TRUE(isUnfinishedWrite(".0.1.writing"));
+    EXPECT_FALSE(isUnfinishedWrite("0.1.writing"));
+    EXPECT_FALSE(isUnfinishedWrite(".writing"));
 }
 
 TEST(FindTimes, isEmptyForACaseWithoutTimes)
