@@ -377,10 +377,11 @@ void Parser::parseEntry(Body& body, Scope& scope, const Token& keyToken)
             }
             // The next entry's keyword on a later line: the ';' is missing at
             // the end of this one. (A bracket or a string there is its own error.)
-            if (t.isWord() && tokens.source().lineOf(t.begin) > tokens.source().lineOf(items.back().end))
+            const int nextLine = tokens.source().lineOf(t.begin);
+            if (t.isWord() && nextLine > tokens.source().lineOf(items.back().end))
             {
-                failAfterValue("'" + key + "' must end with ';' (line " + std::to_string(tokens.source().lineOf(t.begin))
-                               + " begins with '" + t.text + "')");
+                failAfterValue("'" + key + "' must end with ';' (line " + std::to_string(nextLine) + " begins with '"
+                               + t.text + "')");
             }
             tokens.fail(t, missing, form);
         }
