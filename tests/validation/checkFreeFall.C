@@ -28,6 +28,9 @@ struct PatchState
     Vector2 centroid = Vector2::Zero(), meanVelocity = Vector2::Zero();
     Vector2 lo = Vector2::Constant(1e300), hi = Vector2::Constant(-1e300);
     std::size_t count = 0;
+    // Each particle stands for dx x dx: the patch's extent is its
+    // particles' span plus dx (one particle wide is dx, not 0).
+    Vector2 extent(double dx) const { return hi - lo + Vector2::Constant(dx); }
 };
 
 PatchState measure(const ParticleSet& p)
@@ -79,9 +82,7 @@ int main(int argc, char* argv[])
         {
             throw FatalError("checkFreeFall: the patch must start at rest at t = 0");
         }
-        // Each particle stands for dx x dx: the patch's extent is its
-        // particles' span plus dx (one particle wide is dx, not 0).
-        const Vector2 size0 = start.hi - start.lo + Vector2::Constant(scene.dx);
+        const Vector2 size0 = start.extent(scene.dx);
         const Vector2 up = -scene.g/g;
         const double H = size0.dot(up.cwiseAbs());  // the patch's height
         const double rho0 = scene.oil.rho, fallSpeed = std::sqrt(2*g*H);
@@ -101,7 +102,7 @@ int main(int argc, char* argv[])
                 spread = std::max(spread, (p.v[i] - s.meanVelocity).norm()/fallSpeed);
                 pressure = std::max(pressure, std::abs(p.p[i])/(rho0*g*H));
             }
-            const Vector2 size = s.hi - s.lo + Vector2::Constant(scene.dx);
+            const Vector2 size = s.extent(scene.dx);
             for (int d = 0; d < 2; ++d) stretch = std::max(stretch, std::abs(size[d]/size0[d] - 1));
             countKept = countKept && s.count == start.count;
             report.note("t = " + times[k].name + " s: fell " + std::to_string(-(s.centroid - start.centroid).dot(up))
