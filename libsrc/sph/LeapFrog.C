@@ -232,10 +232,8 @@ const Vector2& LeapFrog::domainMax() const { return domainMax_; }
 // without its pressure.
 std::optional<double> LeapFrog::restingSurface(const ParticleSet& particles) const
 {
-    const Vector2 g = scene_.hydrostaticGravity();
-    const double gNorm = g.norm();
-    if (gNorm == 0) return std::nullopt;
-    const Vector2 up = -g/gNorm;
+    if (scene_.hydrostaticGravity().norm() == 0) return std::nullopt;
+    const Vector2 up = scene_.up();
     std::optional<double> surface;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
@@ -248,11 +246,8 @@ std::optional<double> LeapFrog::restingSurface(const ParticleSet& particles) con
 
 double LeapFrog::hydrostaticPressure(const Vector2& x, double surface) const
 {
-    const Vector2 g = scene_.hydrostaticGravity();
-    const double gNorm = g.norm();
-    const Vector2 up = -g/gNorm;
-    const double depth = surface - x.dot(up);
-    return eos_.background + eos_.rho0*gNorm*std::max(depth, 0.0);
+    const double depth = surface - x.dot(scene_.up());
+    return eos_.background + eos_.rho0*scene_.hydrostaticGravity().norm()*std::max(depth, 0.0);
 }
 
 void LeapFrog::initialiseHydrostatic(ParticleSet& particles) const

@@ -79,6 +79,14 @@ struct Scene
         }
         return gh;
     }
+    // Against hydrostaticGravity(), the direction heights and depths are
+    // measured along; (0, 1) where it is zero (no fall, no depth).
+    Vector2 up() const
+    {
+        const Vector2 gh = hydrostaticGravity();
+        const double gNorm = gh.norm();
+        return gNorm > 0 ? Vector2(-gh/gNorm) : Vector2(0, 1);
+    }
 };
 
 // The speed of sound, c0 = c0Factor x V_max unless the case gives c0; V_max
