@@ -3090,6 +3090,30 @@ TEST(SolverRun, aSignalWhileSettlingStopsWithTheStartFolderUntouched)
     EXPECT_EQ(compareFolders(before, c/"0"), "");
 }
 
+// Numerics that blow up oil at rest (here δ 500 times its usual 0.1) stop
+// the settling once it is compressed past maxDensityVariation, saying so
+// at settleTime, with nothing written: settling has no c0 to blame, and
+// went on crawling for ever before.
+TEST(SolverRun, settlingThatBlowsUpStopsAtTheBoundWithTheStartFolderUntouched)
+{
+    const fs::path c = hydrostatic("unsettled");
+    setEntries(c/"system/sphDict", {{"settleTime", "1000"}, {"densityDiffusion", "50"}});
+    const fs::path before = scratch()/"unsettled-0";
+    fs::remove_all(before);
+    fs::copy(c/"0", before, fs::copy_options::recursive);
+    const Result r = run("gearSPHFoam", c);
+    EXPECT_FALSE(r.ok()) << describe(r);
+    EXPECT_NE(r.log.find("the resting fluid does not settle: max rho/rho0 - 1 = "), std::string::npos)
+        << describe(r);
+    EXPECT_NE(r.log.find("exceeds maxDensityVariation 0.05; nothing written, the start folder 0 is as it was"),
+              std::string::npos) << describe(r);
+    EXPECT_NE(r.log.find("sphDict"), std::string::npos) << describe(r);
+    EXPECT_NE(r.log.find("look at densityDiffusion"), std::string::npos) << describe(r);
+    EXPECT_EQ(r.log.find("Starting time loop"), std::string::npos) << describe(r);
+    EXPECT_EQ(spaceSeparated(timeNames(c)), "0");
+    EXPECT_EQ(compareFolders(before, c/"0"), "");
+}
+
 // The stop a signal asks for is made at a step whose state a restart
 // repeats: on turning, heated gears with heat every third step, the
 // restart from it ends with the bits of the run straight through. (Stopped

@@ -350,11 +350,20 @@ int main(int argc, char* argv[])
             const auto settleStart = Clock::now();
             double lastSettleReport = 0;
             bool stopped = false;
+            double unsettledAt = -1;  // the pseudo-time settling stopped at, past maxDensityVariation
             const long steps = integrator.settle(particles, [&](long steps, double s)
             {
                 if (runTime.stopSignalledBeforeTheLoop())
                 {
                     stopped = true;
+                    return false;
+                }
+                // Fluid at rest under gravity compresses by rho0 g H/B at
+                // most: past the time loop's bound, the numerics themselves
+                // blow it apart, and settling would crawl on for ever.
+                if (integrator.diagnostics().maxCompression > scene.sph.maxDensityVariation)
+                {
+                    unsettledAt = s;
                     return false;
                 }
                 const double wall = secondsSince(settleStart);
@@ -374,6 +383,19 @@ int main(int argc, char* argv[])
                           << runTime.startDirectory().name << " is as it was\n";
                 stoppedBy = runTime.stopSignal();
                 return 0;
+            }
+            if (unsettledAt >= 0)
+            {
+                char text[400];
+                std::snprintf(text, sizeof text, "the resting fluid does not settle: max rho/rho0 - 1 = %.3g "
+                              "at pseudo-time %.4g s of settleTime %g (step %ld) exceeds maxDensityVariation "
+                              "%.3g; nothing written, the start folder %s is as it was",
+                              integrator.diagnostics().maxCompression, unsettledAt, scene.sph.settleTime,
+                              steps, scene.sph.maxDensityVariation, runTime.startDirectory().name.c_str());
+                throw FatalError(text, Dictionary::read(run->system("sphDict")).where("settleTime"),
+                    "settling runs the time loop's numerics on oil at rest, gears still: look at "
+                    "densityDiffusion (delta, about 0.1) and artificialViscosity (alpha, about 0.01) in "
+                    "system/sphDict, or maxCo (settleTime 0 skips settling)");
             }
             std::cout << "Settled the resting fluid for " << scene.sph.settleTime
                       << " s of pseudo-time before t = 0 (settleTime in sphDict): " << steps
