@@ -3187,11 +3187,14 @@ TEST(SolverRun, sigkillNeverLeavesAHalfWrittenTimeFolder)
     std::mt19937 random(seed);
     std::uniform_int_distribution<int> delayMs(0, 120);
     int killedMidWrite = 0, runs = 0;
-    for (; runs < 16 && (runs < 6 || killedMidWrite < 2); ++runs)
+    // On one thread: where another test's threads share the two cores, a
+    // team of two spends most of its time at the steps' barriers, and the
+    // kills then fell between the writes (0 of 16 once, in a ctest -j2).
+    for (; runs < 40 && (runs < 6 || killedMidWrite < 2); ++runs)
     {
         const double latest = findTimes(c).back().value;
         Process p("gearSPHFoam", {"-case", c.string()},
-                  scratch()/("sigkill-" + std::to_string(runs) + ".log"));
+                  scratch()/("sigkill-" + std::to_string(runs) + ".log"), {{"OMP_NUM_THREADS", "1"}});
         // Killed after its first write of this run, a random while later.
         ASSERT_TRUE(p.waitFor([&] { return hasTimeAfter(c, latest); })) << p.log();
         std::this_thread::sleep_for(std::chrono::milliseconds(delayMs(random)));
