@@ -406,6 +406,18 @@ std::vector<Gear> readGears(const Dictionary& gearDict)
             g.centreDistance = d.found("centreDistance")
                 ? d.getPositive("centreDistance")                    // [m]
                 : working;
+            // A pair said to mesh whose tip circles do not reach would turn
+            // in the kinematic ratio with no tooth ever in contact.
+            const double tips = partner->shape.tipRadius() + g.shape.tipRadius();
+            if (g.centreDistance >= tips)
+            {
+                d.fail("centreDistance", "gear '" + name + "' is set to mesh with '" + partner->name
+                       + "' (meshWith), but at centreDistance " + str(g.centreDistance)
+                       + " m their tip circles (radii " + str(partner->shape.tipRadius()) + " + "
+                       + str(g.shape.tipRadius()) + " m) do not reach: no tooth would ever touch",
+                       "leave centreDistance out for the working centre distance, " + str(working)
+                       + " m; for gears that do not mesh, place this one by centre instead of meshWith");
+            }
             g.centre = partner->centre + g.centreDistance*direction;
             g.phase = meshingPhase(partner->shape, partner->phase, direction, g.shape);
             g.meshesWith = partner->body;

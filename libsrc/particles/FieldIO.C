@@ -17,6 +17,7 @@
 #include <limits>
 #include <set>
 #include <system_error>
+#include <type_traits>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -586,11 +587,33 @@ inline bool isFinite(double v) { return std::isfinite(v); }
 inline bool isFinite(const Vector2& v) { return v.allFinite(); }
 inline bool isFinite(std::int32_t) { return true; }
 
+// What is wrong with a value read ("" if nothing): it is not finite, or,
+// where the field's quantity is positive by nature (positive names it:
+// mass, density, temperature in kelvin), not positive. A hand-edited -800
+// is then an error at its line, not a particle the run removes later for
+// a reason that does not apply.
+template<class T>
+std::string wrongWith(const T& value, const char* positive)
+{
+    if (!isFinite(value)) return " is not finite (nan or inf)";
+    if constexpr (std::is_same_v<T, double>)
+    {
+        if (positive && !(value > 0))
+        {
+            char text[160];
+            std::snprintf(text, sizeof text, " is %.9g, but %s is positive", value, positive);
+            return text;
+        }
+    }
+    return "";
+}
+
 // Reads the list of a field file. parse(p, end, value) reads one ascii
 // value from p and returns the position after it, or nullptr.
 template<class T, class Parse, class FromRaw>
 std::vector<T> readList(const InputFile& in, FieldClass cls, std::size_t rawBytes,
-                        std::size_t minAsciiBytes, Parse parse, FromRaw fromRaw)
+                        std::size_t minAsciiBytes, Parse parse, FromRaw fromRaw,
+                        const char* positive = nullptr)
 {
     const Header header = readHeader(in, cls);
     const std::string& t = in.text;
@@ -643,10 +666,10 @@ std::vector<T> readList(const InputFile& in, FieldClass cls, std::size_t rawByte
         for (std::size_t i = 0; i < count; ++i)
         {
             values[i] = fromRaw(begin + pos + i*rawBytes);
-            if (!isFinite(values[i]))
+            if (const std::string wrong = wrongWith(values[i], positive); !wrong.empty())
             {
-                in.fail(pos + i*rawBytes, "value " + std::to_string(i) + " of " + in.file.string()
-                        + " is not finite (nan or inf)", false);
+                in.fail(pos + i*rawBytes, "value " + std::to_string(i) + " of " + in.file.string() + wrong,
+                        false);
             }
         }
         pos += need + 1;
@@ -664,7 +687,10 @@ std::vector<T> readList(const InputFile& in, FieldClass cls, std::size_t rawByte
                 in.fail(pos + 1, "expected a " + std::string(className(cls)).substr(0, 6)
                         + " value in " + in.file.string());
             }
-            if (!isFinite(value)) in.fail(pos + 1, "the uniform value of " + in.file.string() + " is not finite");
+            if (const std::string wrong = wrongWith(value, positive); !wrong.empty())
+            {
+                in.fail(pos + 1, "the uniform value of " + in.file.string() + wrong);
+            }
             pos = skipSpace(t, std::size_t(p - begin));
             if (pos >= t.size() || t[pos] != '}')
             {
@@ -714,10 +740,10 @@ std::vector<T> readList(const InputFile& in, FieldClass cls, std::size_t rawByte
                             + (cls == FieldClass::vector ? "vector (x y z)"
                                : cls == FieldClass::scalar ? "number" : "whole number"));
                 }
-                if (!isFinite(values[i]))
+                if (const std::string wrong = wrongWith(values[i], positive); !wrong.empty())
                 {
                     in.fail(std::size_t(p - begin), "value " + std::to_string(i) + " of "
-                            + in.file.string() + " is not finite (nan or inf)");
+                            + in.file.string() + wrong);
                 }
                 p = next;
             }
@@ -806,7 +832,8 @@ std::vector<Vector2> readVectors(const fs::path& file)
         });
 }
 
-std::vector<double> readScalars(const fs::path& file)
+// positive: the quantity, where it is positive by nature (wrongWith).
+std::vector<double> readScalars(const fs::path& file, const char* positive = nullptr)
 {
     const InputFile in(file);
     return readList<double>(in, FieldClass::scalar, sizeof(double), 2, parseDouble,
@@ -815,7 +842,7 @@ std::vector<double> readScalars(const fs::path& file)
             double value;
             std::memcpy(&value, raw, sizeof value);
             return value;
-        });
+        }, positive);
 }
 
 std::vector<std::int32_t> readLabels(const fs::path& file)
@@ -1000,10 +1027,10 @@ ParticleSet readTimeFolder(const fs::path& timeDir, TimeState* state)
     std::vector<std::function<void()>> tasks{
         [&] { s.x = readVectors(timeDir/"positions"); },
         [&] { s.v = readVectors(timeDir/"U"); },
-        [&] { s.rho = readScalars(timeDir/"rho"); },
+        [&] { s.rho = readScalars(timeDir/"rho", "a particle's density"); },
         [&] { s.p = readScalars(timeDir/"p"); },
-        [&] { s.T = readScalars(timeDir/"T"); },
-        [&] { s.mass = readScalars(timeDir/"mass"); },
+        [&] { s.T = readScalars(timeDir/"T", "a temperature in kelvin"); },
+        [&] { s.mass = readScalars(timeDir/"mass", "a particle's mass"); },
         [&] { kind = readLabels(timeDir/"kind"); },
         [&] { s.body = readLabels(timeDir/"bodyId"); },
         [&] { s.x0 = readVectors(timeDir/"referencePositions"); },

@@ -308,8 +308,28 @@ void checkGearDensities(const Scene& scene, const ParticleSet& particles, const 
     }
 }
 
+MadeGears madeGears(const Scene& scene)
+{
+    MadeGears made;
+    for (const Gear& gear : scene.gears)
+    {
+        const GearParticles laid = gearParticles(gear, scene.dx, gearSurfaceLayers(scene.sph.hOverDx));
+        made.counts.push_back(laid.x.size());
+        made.sites.emplace_back(scene.dx);
+        made.sites.back().insert(laid.x);
+    }
+    return made;
+}
+
 std::vector<std::string> checkGearParticles(const Case& run, const Scene& scene, const ParticleSet& particles,
                                             const TimeState& state, const std::string& timeName)
+{
+    return checkGearParticles(run, scene, madeGears(scene), particles, state, timeName);
+}
+
+std::vector<std::string> checkGearParticles(const Case& run, const Scene& scene, const MadeGears& made,
+                                            const ParticleSet& particles, const TimeState& state,
+                                            const std::string& timeName)
 {
     std::vector<std::string> warnings;
     // Far below the 0.8 dx between particles, far above what a coarse
@@ -318,9 +338,8 @@ std::vector<std::string> checkGearParticles(const Case& run, const Scene& scene,
     const bool asMade = state.atStart();
     for (const Gear& gear : scene.gears)
     {
-        const GearParticles made = gearParticles(gear, dx, gearSurfaceLayers(scene.sph.hOverDx));
-        PointGrid grid(dx);
-        grid.insert(made.x);
+        const PointGrid& grid = made.sites[gear.body];
+        const std::size_t madeCount = made.counts[gear.body];
         std::size_t count = 0, unmatched = particles.size(), warm = particles.size();
         for (std::size_t i = 0; i < particles.size(); ++i)
         {
@@ -333,12 +352,12 @@ std::vector<std::string> checkGearParticles(const Case& run, const Scene& scene,
             }
         }
         const std::string key = "gears/" + gear.name;
-        if (count != made.size() || unmatched != particles.size())
+        if (count != madeCount || unmatched != particles.size())
         {
             std::ostringstream text;
             text << "gear '" << gear.name << "' in time folder " << timeName << " is not the gear system/gearDict "
                  << "describes: its " << count << " particles (where they stood at t = 0) are not the "
-                 << made.size() << " particleGen lays of it at dx " << dx << " m and hOverDx " << scene.sph.hOverDx;
+                 << madeCount << " particleGen lays of it at dx " << dx << " m and hOverDx " << scene.sph.hOverDx;
             if (unmatched != particles.size())
             {
                 text << " (particle " << unmatched << " stood at (" << particles.x0[unmatched][0] << ", "

@@ -7,6 +7,7 @@
 #include "case/Case.H"
 #include "geometry/GearTrain.H"
 #include "geometry/Jet.H"
+#include "geometry/PointGrid.H"
 #include "sph/Material.H"
 #include "sph/SphParameters.H"
 
@@ -151,6 +152,17 @@ void checkGearDensities(const Scene& scene, const ParticleSet& particles, const 
 // is no error). Call after checkGearBodies.
 std::vector<std::string> checkGearParticles(const Case& run, const Scene& scene, const ParticleSet& particles,
                                             const TimeState& state, const std::string& timeName);
+// The same against gears laid once (madeGears), for a tool that checks
+// many time folders: laying the gears is most of the check's cost.
+struct MadeGears
+{
+    std::vector<std::size_t> counts;  // by gear
+    std::vector<PointGrid> sites;     // by gear: where particleGen lays its particles
+};
+MadeGears madeGears(const Scene& scene);
+std::vector<std::string> checkGearParticles(const Case& run, const Scene& scene, const MadeGears& made,
+                                            const ParticleSet& particles, const TimeState& state,
+                                            const std::string& timeName);
 
 // A gear turns by its speed and rampTime from rest at t = 0 (Gear::angle).
 // Both may change between runs: the time state keeps the ones each gear ran

@@ -108,12 +108,14 @@ void setEntry(const fs::path& caseDir, const std::string& file, const std::strin
 }
 
 // An ascii scalarField of n values.
-std::string scalarField(const std::string& object, int n, double value)
+// n values, each on a line of its own (value i on line 10 + i); value
+// `at`, where given, is `odd` instead.
+std::string scalarField(const std::string& object, int n, double value, int at = -1, double odd = 0)
 {
     std::string text = "FoamFile\n{\n    version 2.0;\n    format ascii;\n"
                        "    class scalarField;\n    object " + object + ";\n}\n"
                        + std::to_string(n) + "\n(\n";
-    for (int i = 0; i < n; ++i) text += std::to_string(value) + "\n";
+    for (int i = 0; i < n; ++i) text += std::to_string(i == at ? odd : value) + "\n";
     return text + ")\n";
 }
 
@@ -465,6 +467,11 @@ std::vector<BadCase> badCases()
      {}, gen, {"too coarse for gear 'wheel'", "at least 3 are needed"}},
     {"particleGenDictPoolDeeperThanTank", Base::gears, "particleGen",
      set(gen, "pool/depth", "0.5"), {}, gen, {"deeper than the tank"}},
+    // A pool that lays no particle would churn the gears in no oil.
+    {"particleGenDictPoolShallowerThanARow", Base::gears, "particleGen",
+     set(gen, "pool/depth", "1e-4"), {}, gen, {"the pool holds no oil", "lays no row of particles at dx"}},
+    {"particleGenDictPoolAllWithinTheClearance", Base::gears, "particleGen",
+     set(gen, "clearance", "0.5"), {}, gen, {"the pool holds no oil", "lie in a gear or within the clearance"}},
     {"particleGenDictUnknownKey", Base::gears, "particleGen", add(gen, "spacing 3;"), {}, gen,
      {"unknown keyword 'spacing'"}},
     {"particleGenDictMisspeltTank", Base::gears, "particleGen",
@@ -501,6 +508,20 @@ std::vector<BadCase> badCases()
     {"gearDictGearsOverlap", Base::gears, "particleGen",
      set(gd, "gears/pinion/centreDistance", "0.1"), {}, gd,
      {"'wheel' and 'pinion' overlap", "working centre distance"}},
+    // A gearDict edited since particleGen: the teeth postGearTemp sorts the
+    // gears' particles into would be another gear's (the solver refuses
+    // such a start the same way).
+    {"postGearTempGearDictTeethChanged", Base::gears, "postGearTemp",
+     set(gd, "gears/wheel/teeth", "50"), {}, gd,
+     {"gear 'wheel' in time folder 0 is not the gear system/gearDict describes", "particleGen"}},
+    {"postGearTempGearDictCentreMoved", Base::gears, "postGearTemp",
+     set(gd, "gears/wheel/centre", "(0.31 0.14 0)"), {}, gd,
+     {"gear 'wheel' in time folder 0 is not the gear system/gearDict describes"}},
+    // Said to mesh, but too far apart for any tooth to touch.
+    {"gearDictMeshingGearsOutOfReach", Base::gears, "particleGen",
+     set(gd, "gears/pinion/centreDistance", "0.5"), {}, gd,
+     {"gear 'pinion' is set to mesh with 'wheel' (meshWith), but at centreDistance 0.5 m", "do not reach",
+      "leave centreDistance out"}},
     {"gearDictUnknownKey", Base::gears, "particleGen",
      set(gd, "gears/wheel/pressureAngel", "20"), {}, gd,
      {"unknown keyword 'pressureAngel'", "did you mean 'pressureAngle'"}},
@@ -585,6 +606,18 @@ std::vector<BadCase> badCases()
      [](P c) { writeFile(c/"0/T", scalarField("T", 368, 293));
                replaceIn(c/"0/T", "293\\.000000", "nan"); }, {}, "0/T",
      {"value 0 of", "is not finite"}},
+    // A mass, density or temperature that is not positive was run with: the
+    // particle then removed as emptied by an axial leak the case does not
+    // have, or as expanded, or the run stopped blaming c0.
+    {"timeFolderNegativeMass", Base::tank, "gearSPHFoam",
+     [](P c) { writeFile(c/"0/mass", scalarField("mass", 368, 0.08, 7, -0.0032)); }, {}, "0/mass, line 17",
+     {"value 7 of", "is -0.0032, but a particle's mass is positive"}},
+    {"timeFolderZeroDensity", Base::tank, "gearSPHFoam",
+     [](P c) { writeFile(c/"0/rho", scalarField("rho", 368, 1000, 0, 0)); }, {}, "0/rho, line 10",
+     {"value 0 of", "is 0, but a particle's density is positive"}},
+    {"timeFolderTemperatureBelowZeroKelvin", Base::tank, "gearSPHFoam",
+     [](P c) { writeFile(c/"0/T", scalarField("T", 368, 293, 367, -5)); }, {}, "0/T, line 377",
+     {"value 367 of", "is -5, but a temperature in kelvin is positive"}},
     // A copied folder whose state is another time's would start the run
     // there (a negative first step), or take a later folder for the start.
     {"timeFolderOfAnotherTime", Base::tank, "gearSPHFoam",

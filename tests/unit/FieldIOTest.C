@@ -8,6 +8,7 @@
 #include <csignal>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <random>
 #include <sstream>
 
@@ -26,18 +27,20 @@ struct TempCase : test::TempDir
 };
 
 // Doubles of every kind a run makes: random mantissas over many decades,
-// negative, zero and -0, so that a round trip that is not exact shows.
+// negative, zero and -0, so that a round trip that is not exact shows
+// (density, temperature and mass positive, as a reader requires).
 ParticleSet someParticles(std::size_t n, unsigned seed = 1)
 {
     std::mt19937_64 random(seed);
     std::uniform_real_distribution<double> unit(-1, 1);
     std::uniform_int_distribution<int> decade(-12, 8);
     auto number = [&] { return unit(random)*std::pow(10.0, decade(random)); };
+    auto positive = [&] { return std::abs(number()) + std::numeric_limits<double>::denorm_min(); };
     ParticleSet s;
     for (std::size_t i = 0; i < n; ++i)
     {
-        s.add({number(), number()}, {number(), number()}, 1000 + number(), 300 + number(),
-              number(), Kind(i % 3), i % 3 == 2 ? std::int32_t(i % 5) : -1);
+        s.add({number(), number()}, {number(), number()}, positive(), positive(),
+              positive(), Kind(i % 3), i % 3 == 2 ? std::int32_t(i % 5) : -1);
         s.p.back() = number();
         s.x0.back() = {number(), number()};
     }
@@ -318,6 +321,43 @@ TEST(FieldIO, reportsAnInvalidKind)
     kind = kind.substr(0, kind.find("\n3\n(")) + "\n3(0 7 1)\n";
     writeFile(c.dir/"0"/"kind", kind);
     EXPECT_NE(readError(c.dir/"0").find("kind 7"), std::string::npos);
+}
+
+// Mass, density and temperature (in kelvin) are positive by nature: a
+// value that is not is refused where it stands, in either format.
+TEST(FieldIO, reportsAMassDensityOrTemperatureThatIsNotPositive)
+{
+    for (const WriteOptions& format : {ascii17, binary})
+    {
+        for (const char* field : {"mass", "rho", "T"})
+        {
+            TempCase c;
+            ParticleSet s = someParticles(5);
+            std::vector<double>& values = field == std::string("mass") ? s.mass
+                                        : field == std::string("rho") ? s.rho : s.T;
+            values[3] = field == std::string("rho") ? 0.0 : -5.0;
+            writeTimeFolder(c.dir, "0", s, TimeState{}, format);
+            try
+            {
+                readTimeFolder(c.dir/"0");
+                ADD_FAILURE() << field << " " << values[3] << " was read";
+            }
+            catch (const FatalError& e)
+            {
+                const std::string expected = std::string("value 3 of ") + (c.dir/"0"/field).string() + " is "
+                    + (field == std::string("rho") ? "0, but a particle's density"
+                       : field == std::string("mass") ? "-5, but a particle's mass" : "-5, but a temperature in kelvin")
+                    + " is positive";
+                EXPECT_NE(e.report().find(expected), std::string::npos) << e.report();
+                EXPECT_EQ(e.where().file, (c.dir/"0"/field).string());
+                if (format.format == WriteFormat::ascii)
+                {
+                    EXPECT_NE(e.where().lineText.find(field == std::string("rho") ? "0" : "-5"), std::string::npos)
+                        << e.report();
+                }
+            }
+        }
+    }
 }
 
 TEST(FieldIO, reportsAMissingTimeState)

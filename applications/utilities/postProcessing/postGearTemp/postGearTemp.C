@@ -21,6 +21,7 @@
 #include "geometry/GearTrain.H"
 #include "particles/FieldIO.H"
 #include "particles/TemperatureStatistics.H"
+#include "sph/Scene.H"
 
 #include <unistd.h>
 
@@ -149,8 +150,30 @@ std::vector<std::size_t> chosenGears(const Case& run, const std::vector<std::str
                      {}, "gears: " + joined(names));
 }
 
-Sample readSample(const TimeDirectory& time, const std::vector<Gear>& gears,
-                  const std::vector<std::string>& names)
+// The scene of a case particleGen made (system/particleGenDict and sphDict
+// there, as in every case gearSPHFoam runs), to check the gears' particles
+// against gearDict as the solver does: a gearDict edited since particleGen
+// (teeth, centre, phase...) would put the particles into another gear's
+// teeth. A case of particles made otherwise has nothing to check them by.
+struct GearCheck
+{
+    Scene scene;
+    MadeGears made;  // laid once for every time folder
+};
+std::optional<GearCheck> gearCheckOf(const Case& run)
+{
+    std::error_code ec;
+    if (!fs::is_regular_file(run.system("particleGenDict"), ec) || !fs::is_regular_file(run.system("sphDict"), ec))
+    {
+        return std::nullopt;
+    }
+    Scene scene = Scene::read(run);
+    MadeGears made = madeGears(scene);
+    return GearCheck{std::move(scene), std::move(made)};
+}
+
+Sample readSample(const Case& run, const TimeDirectory& time, const std::vector<Gear>& gears,
+                  const std::vector<std::string>& names, const std::optional<GearCheck>& check)
 {
     ParticleSet particles;
     try
@@ -163,6 +186,8 @@ Sample readSample(const TimeDirectory& time, const std::vector<Gear>& gears,
                          + "): " + e.message(), e.where(), e.hint());
     }
     Sample sample{time, temperatureStatistics(particles, names, time.name + "/bodyId"), {}};
+    // (Its warnings are the solver's, about a start's temperatures.)
+    if (check) checkGearParticles(run, check->scene, check->made, particles, TimeState{}, time.name);
     for (const Gear& gear : gears) sample.teeth.push_back(toothTemperatures(particles, gear, time.value));
     return sample;
 }
@@ -589,10 +614,11 @@ int main(int argc, char* argv[])
         const std::vector<std::string> names = gearNames(gears);
         const std::vector<std::size_t> bodies = chosenGears(*run, names);
 
+        const std::optional<GearCheck> check = gearCheckOf(*run);
         std::vector<Sample> samples;
         for (const TimeDirectory& time : run->selectedTimes())
         {
-            samples.push_back(readSample(time, gears, names));
+            samples.push_back(readSample(*run, time, gears, names, check));
         }
         warnEmpty(samples, names, bodies);
         printTable(samples, names, bodies);

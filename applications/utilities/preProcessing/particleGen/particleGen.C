@@ -629,6 +629,17 @@ int main(int argc, char* argv[])
                 particles.add(*x, Vector2::Zero(), oil.rho, oil.T, fluidMass, Kind::fluid, -1);
                 ++poolCount;
             }
+            // A pool asked for and none made would churn gears in no oil.
+            if (poolCount == 0)
+            {
+                const std::string why = poolDropped == 0
+                    ? "its depth " + str(*layout.depth) + " m lays no row of particles at dx " + str(dx) + " m"
+                    : "all " + std::to_string(poolDropped) + " sites of its lattice lie in a gear or within "
+                      "the clearance (" + str(layout.clearance) + " m) of the tank walls, the jet or a gear";
+                genDict.subDict("pool").fail("depth", "the pool holds no oil: " + why,
+                    "a pool is at least dx deep and reaches above the gears' clearance; without one, "
+                    "leave out the pool dictionary");
+            }
         }
 
         // ------------------------------------------- packing against gears
