@@ -333,31 +333,45 @@ double LeapFrog::checkRates(const ParticleSet& particles)
     const std::vector<std::uint32_t>& fluid = fluidParticles(particles);
     const std::size_t fluidCount = fluid.size();
     const std::size_t count = fluidCount + (heatDeltaT_ > 0 ? gearIndex_.size() : 0);
+    const double heatDt = heatDeltaT_;  // 0 but in a heat step
     auto ratesFinite = [&](std::size_t i)
     {
         return std::isfinite(fields_.dvdt[i].squaredNorm()) && std::isfinite(particles.rho[i])
             && std::isfinite(fields_.dTdt[i]);
     };
+    // What the rates lead to is physical too: a density, or a temperature
+    // after this step's heat, that is not positive is no state to go on
+    // from, nor one to write (a time folder's reader refuses it).
+    auto leadsToPositive = [&](std::size_t i)
+    {
+        return particles.rho[i] > 0 && particles.T[i] + heatDt*fields_.dTdt[i] > 0;
+    };
     double aMax2 = 0;
-    bool finite = true;
-    #pragma omp parallel for schedule(static) reduction(max: aMax2) reduction(&&: finite)
+    bool admissible = true;
+    #pragma omp parallel for schedule(static) reduction(max: aMax2) reduction(&&: admissible)
     for (std::size_t k = 0; k < count; ++k)
     {
         const std::size_t i = k < fluidCount ? fluid[k] : gearIndex_[k - fluidCount];
-        finite = finite && ratesFinite(i);
+        admissible = admissible && ratesFinite(i) && leadsToPositive(i);
         if (k < fluidCount) aMax2 = std::max(aMax2, fields_.dvdt[i].squaredNorm());
     }
-    if (finite) return std::sqrt(aMax2);
+    if (admissible) return std::sqrt(aMax2);
     const std::size_t n = particles.size();
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (particles.kind[i] == Kind::wall || ratesFinite(i)) continue;
+        if (particles.kind[i] == Kind::wall || (ratesFinite(i) && leadsToPositive(i))) continue;
         std::ostringstream what;
-        what << "the rates of " << kindName(particles.kind[i]) << " particle " << i << " at ("
-             << particles.x[i][0] << ", " << particles.x[i][1] << ") are not finite at t = "
-             << time_ << " s";
+        what << "the " << (!ratesFinite(i) ? "rates" : particles.rho[i] > 0 ? "temperature" : "density")
+             << " of " << kindName(particles.kind[i]) << " particle " << i << " at (" << particles.x[i][0]
+             << ", " << particles.x[i][1] << ") ";
+        if (!ratesFinite(i)) what << "are not finite";
+        else if (!(particles.rho[i] > 0)) what << "falls to " << particles.rho[i] << " kg/m^3";
+        else if (heatDt > 0) what << "falls to " << particles.T[i] + heatDt*fields_.dTdt[i] << " K in a heat step of "
+                                  << heatDt << " s";
+        else what << "is " << particles.T[i] << " K";
+        what << " at t = " << time_ << " s";
         throw NonFiniteRates(what.str(), {}, "the scene is unstable: reduce maxCo or "
-            "deltaT, raise c0, or refine dx where particles are squeezed");
+            "deltaT (for heat, maxHeatNumber or heatInterval), raise c0, or refine dx where particles are squeezed");
     }
     return std::sqrt(aMax2);
 }

@@ -185,9 +185,11 @@ struct StepTimings
     }
 };
 
-// A rate that is not finite. LeapFrog::step throws it with the particles
-// and the time state put back as the step found them (in the order of the
-// step's sort), catchUpHeat with nothing advanced: every field finite.
+// A rate that is not finite, or one that takes a density or a temperature
+// to zero or below. LeapFrog::step throws it with the particles and the
+// time state put back as the step found them (in the order of the step's
+// sort), catchUpHeat with nothing advanced: every field finite, and
+// density and temperature positive.
 class NonFiniteRates : public FatalError
 {
 public:
@@ -252,7 +254,8 @@ public:
     // With sphDict heatInterval > 1: advances heat by the time since its
     // last advance, so that a time about to be written holds the
     // temperatures of its time (a no-op when heat is up to date). Throws
-    // NonFiniteRates, advancing nothing, if a rate is not finite.
+    // NonFiniteRates, advancing nothing, if a rate is not finite (or takes
+    // a temperature to zero or below).
     void catchUpHeat(ParticleSet& particles, TimeState& state);
 
     // A written state is where a restart begins, and a restart sorts and
@@ -325,7 +328,8 @@ private:
     void computeDensityRates(const ParticleSet& particles, double previousDeltaT);
     void computeVorticity(const ParticleSet& particles);
     void computeRates(const ParticleSet& particles);
-    // Throws NonFiniteRates on a non-finite rate; returns the largest fluid
+    // Throws NonFiniteRates on a non-finite rate, or on a density or (after
+    // heatDeltaT_) a temperature not positive; returns the largest fluid
     // acceleration (the next step's force limit).
     double checkRates(const ParticleSet& particles);
     double chooseDeltaT(const ParticleSet& particles, double maxDeltaT,

@@ -336,10 +336,11 @@ std::vector<std::string> checkGearParticles(const Case& run, const Scene& scene,
     // writePrecision rounds x0 by.
     const double dx = scene.dx, matched = 0.1*dx;
     const bool asMade = state.atStart();
-    for (const Gear& gear : scene.gears)
+    for (std::size_t k = 0; k < scene.gears.size(); ++k)
     {
-        const PointGrid& grid = made.sites[gear.body];
-        const std::size_t madeCount = made.counts[gear.body];
+        const Gear& gear = scene.gears[k];
+        const PointGrid& grid = made.sites.at(k);  // (made of this scene: by position)
+        const std::size_t madeCount = made.counts.at(k);
         std::size_t count = 0, unmatched = particles.size(), warm = particles.size();
         for (std::size_t i = 0; i < particles.size(); ++i)
         {

@@ -471,7 +471,7 @@ std::vector<BadCase> badCases()
     {"particleGenDictPoolShallowerThanARow", Base::gears, "particleGen",
      set(gen, "pool/depth", "1e-4"), {}, gen, {"the pool holds no oil", "lays no row of particles at dx"}},
     {"particleGenDictPoolAllWithinTheClearance", Base::gears, "particleGen",
-     set(gen, "clearance", "0.5"), {}, gen, {"the pool holds no oil", "lie in a gear or within the clearance"}},
+     set(gen, "clearance", "0.5"), {}, gen, {"the pool holds no oil", "or within the clearance (0.5 m) of the tank walls"}},
     {"particleGenDictUnknownKey", Base::gears, "particleGen", add(gen, "spacing 3;"), {}, gen,
      {"unknown keyword 'spacing'"}},
     {"particleGenDictMisspeltTank", Base::gears, "particleGen",

@@ -1394,6 +1394,44 @@ TEST(SolverRun, aStepWhoseRatesAreNotFiniteIsUndone)
     EXPECT_EQ(differ, 0u) << "of " << particles.size() << " particles";
 }
 
+// A density, or a temperature after the step's heat, that is not positive
+// stops the step as a rate that is not finite does, undone: a state with
+// it would be written that no reader takes (a time folder's mass, rho and
+// T are positive). Set here in memory, as no reader would take it either.
+TEST(SolverRun, aStepThatLeavesADensityOrTemperatureNotPositiveIsRefused)
+{
+    for (const std::string field : {"rho", "T"})
+    {
+        const fs::path c = gearPair("notPositive" + field);
+        setEntry(c/"system/sphDict", "heatInterval", "1");  // the gears' T is checked in heat steps
+        TimeState state;
+        ParticleSet particles = readTimeFolder(c/"0", &state);
+        const std::size_t i = firstOfKind(particles, field == "rho" ? Kind::fluid : Kind::gear);
+        ASSERT_LT(i, particles.size());
+        // Far enough below zero that one step's density diffusion or
+        // conduction does not bring it back (-1 it did).
+        (field == "rho" ? particles.rho[i] : particles.T[i]) = -1e6;
+        const Scene scene = Scene::read(Case(c));
+        LeapFrog integrator(scene, particles, state);
+        integrator.prepare(particles, state);
+        const TimeState stateBefore = state;
+        try
+        {
+            integrator.step(particles, state, 1, true, 0);
+            ADD_FAILURE() << field << " -1e6 was stepped on";
+        }
+        catch (const NonFiniteRates& e)
+        {
+            const std::string expected = field == "rho" ? "the density of fluid particle " : "the temperature of gear particle ";
+            EXPECT_NE(e.message().find(expected), std::string::npos) << e.message();
+            EXPECT_NE(e.message().find(field == "rho" ? " kg/m^3 at t = 0 s" : " K"), std::string::npos) << e.message();
+            EXPECT_NE(e.hint().find("maxHeatNumber"), std::string::npos) << e.hint();
+        }
+        EXPECT_EQ(state.index, stateBefore.index);
+        EXPECT_EQ(state.value, stateBefore.value);
+    }
+}
+
 // A run stopped on rates that are not finite wrote the state it stopped
 // in, with the one hot particle (T = 1e308) and every field finite: the
 // name of that time, or "" if it wrote none.
@@ -3090,28 +3128,34 @@ TEST(SolverRun, aSignalWhileSettlingStopsWithTheStartFolderUntouched)
     EXPECT_EQ(compareFolders(before, c/"0"), "");
 }
 
-// Numerics that blow up oil at rest (here δ 500 times its usual 0.1) stop
-// the settling once it is compressed past maxDensityVariation, saying so
-// at settleTime, with nothing written: settling has no c0 to blame, and
-// went on crawling for ever before.
-TEST(SolverRun, settlingThatBlowsUpStopsAtTheBoundWithTheStartFolderUntouched)
+// Numerics that blow up oil at rest (δ 500 times its usual 0.1; a c0 of a
+// fifth of the tank's free fall) stop the settling, once a step takes a
+// density below zero or the oil is compressed to twice its density (which
+// oil at rest never is), saying so at settleTime, with nothing written:
+// before, settling crawled on with its step collapsing.
+TEST(SolverRun, settlingThatBlowsUpStopsWithTheStartFolderUntouched)
 {
-    const fs::path c = hydrostatic("unsettled");
-    setEntries(c/"system/sphDict", {{"settleTime", "1000"}, {"densityDiffusion", "50"}});
-    const fs::path before = scratch()/"unsettled-0";
-    fs::remove_all(before);
-    fs::copy(c/"0", before, fs::copy_options::recursive);
-    const Result r = run("gearSPHFoam", c);
-    EXPECT_FALSE(r.ok()) << describe(r);
-    EXPECT_NE(r.log.find("the resting fluid does not settle: max rho/rho0 - 1 = "), std::string::npos)
-        << describe(r);
-    EXPECT_NE(r.log.find("exceeds maxDensityVariation 0.05; nothing written, the start folder 0 is as it was"),
-              std::string::npos) << describe(r);
-    EXPECT_NE(r.log.find("sphDict"), std::string::npos) << describe(r);
-    EXPECT_NE(r.log.find("look at densityDiffusion"), std::string::npos) << describe(r);
-    EXPECT_EQ(r.log.find("Starting time loop"), std::string::npos) << describe(r);
-    EXPECT_EQ(spaceSeparated(timeNames(c)), "0");
-    EXPECT_EQ(compareFolders(before, c/"0"), "");
+    for (const auto& [key, value, cause] : {std::tuple{"densityDiffusion", "50", "falls to "},
+             std::tuple{"c0", "0.3", ", past 1 (twice the oil's density), which oil at rest never reaches"}})
+    {
+        const fs::path c = hydrostatic(std::string("unsettled-") + key);
+        setEntries(c/"system/sphDict", {{"settleTime", "1000"}, {key, value}});
+        const fs::path before = scratch()/(std::string("unsettled-0-") + key);
+        fs::remove_all(before);
+        fs::copy(c/"0", before, fs::copy_options::recursive);
+        Process p("gearSPHFoam", {"-case", c.string()}, scratch()/(std::string("unsettled-") + key + ".log"));
+        ASSERT_TRUE(p.waitFor([&] { return !p.running(); })) << key << ": settling did not stop:\n" << p.log();
+        const std::string log = p.log();
+        EXPECT_FALSE(test::succeeded(p.wait())) << log;
+        EXPECT_NE(log.find("the resting fluid does not settle (settleTime 1000 s): "), std::string::npos) << log;
+        EXPECT_NE(log.find(cause), std::string::npos) << log;
+        EXPECT_NE(log.find("; nothing written, the start folder 0 is as it was"), std::string::npos) << log;
+        EXPECT_NE(log.find("sphDict, line"), std::string::npos) << log;
+        EXPECT_NE(log.find("look at densityDiffusion"), std::string::npos) << log;
+        EXPECT_EQ(log.find("Starting time loop"), std::string::npos) << log;
+        EXPECT_EQ(spaceSeparated(timeNames(c)), "0");
+        EXPECT_EQ(compareFolders(before, c/"0"), "");
+    }
 }
 
 // The stop a signal asks for is made at a step whose state a restart

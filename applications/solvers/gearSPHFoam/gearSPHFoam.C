@@ -350,32 +350,49 @@ int main(int argc, char* argv[])
             const auto settleStart = Clock::now();
             double lastSettleReport = 0;
             bool stopped = false;
-            double unsettledAt = -1;  // the pseudo-time settling stopped at, past maxDensityVariation
-            const long steps = integrator.settle(particles, [&](long steps, double s)
+            // Oil at rest under gravity is compressed by 7 g H/c0^2, and by
+            // twice that at most as it settles from rho0 (hydrostaticStart
+            // no): never to twice its density. Past that, or where a step
+            // takes a density to zero or below (NonFiniteRates), the
+            // numerics blow it apart, and settling crawled on for ever, its
+            // step collapsing.
+            constexpr double blownApart = 1;  // rho/rho0 - 1
+            double stepStart = 0;  // the last step's pseudo-time at its start
+            long steps = 0;
+            std::string unsettled;  // why settling was stopped ("" if it was not)
+            try
             {
-                if (runTime.stopSignalledBeforeTheLoop())
+                steps = integrator.settle(particles, [&](long taken, double s)
                 {
-                    stopped = true;
-                    return false;
-                }
-                // Fluid at rest under gravity compresses by rho0 g H/B at
-                // most: past the time loop's bound, the numerics themselves
-                // blow it apart, and settling would crawl on for ever.
-                if (integrator.diagnostics().maxCompression > scene.sph.maxDensityVariation)
-                {
-                    unsettledAt = s;
-                    return false;
-                }
-                const double wall = secondsSince(settleStart);
-                if (wall - lastSettleReport < 2.0) return true;
-                lastSettleReport = wall;
-                const double done = std::min(1.0, s/scene.sph.settleTime);
-                std::printf("Settling: %.4g of %g s of pseudo-time %s, %ld steps, max |rho/rho0 - 1| = %.3g\n",
-                            s, scene.sph.settleTime, progress(done, wall).c_str(), steps,
-                            integrator.diagnostics().maxDensityVariation);
-                std::fflush(stdout);
-                return true;
-            });
+                    if (runTime.stopSignalledBeforeTheLoop())
+                    {
+                        stopped = true;
+                        return false;
+                    }
+                    // (The compression is the step's start's.)
+                    if (integrator.diagnostics().maxCompression > blownApart)
+                    {
+                        unsettled = "max rho/rho0 - 1 = " + str(integrator.diagnostics().maxCompression, 3)
+                            + " at pseudo-time " + str(stepStart, 4) + " s, past " + str(blownApart)
+                            + " (twice the oil's density), which oil at rest never reaches";
+                        return false;
+                    }
+                    stepStart = s;
+                    const double wall = secondsSince(settleStart);
+                    if (wall - lastSettleReport < 2.0) return true;
+                    lastSettleReport = wall;
+                    const double done = std::min(1.0, s/scene.sph.settleTime);
+                    std::printf("Settling: %.4g of %g s of pseudo-time %s, %ld steps, max |rho/rho0 - 1| = %.3g\n",
+                                s, scene.sph.settleTime, progress(done, wall).c_str(), taken,
+                                integrator.diagnostics().maxDensityVariation);
+                    std::fflush(stdout);
+                    return true;
+                });
+            }
+            catch (const NonFiniteRates& e)
+            {
+                unsettled = e.message() + " (pseudo-time " + str(stepStart, 4) + " s)";
+            }
             if (stopped)
             {
                 std::cout << "\nEnd: " << runTime.stopReason() << ", while settling (" << steps
@@ -384,18 +401,14 @@ int main(int argc, char* argv[])
                 stoppedBy = runTime.stopSignal();
                 return 0;
             }
-            if (unsettledAt >= 0)
+            if (!unsettled.empty())
             {
-                char text[400];
-                std::snprintf(text, sizeof text, "the resting fluid does not settle: max rho/rho0 - 1 = %.3g "
-                              "at pseudo-time %.4g s of settleTime %g (step %ld) exceeds maxDensityVariation "
-                              "%.3g; nothing written, the start folder %s is as it was",
-                              integrator.diagnostics().maxCompression, unsettledAt, scene.sph.settleTime,
-                              steps, scene.sph.maxDensityVariation, runTime.startDirectory().name.c_str());
-                throw FatalError(text, Dictionary::read(run->system("sphDict")).where("settleTime"),
+                throw FatalError("the resting fluid does not settle (settleTime " + str(scene.sph.settleTime)
+                    + " s): " + unsettled + "; nothing written, the start folder " + runTime.startDirectory().name
+                    + " is as it was", Dictionary::read(run->system("sphDict")).where("settleTime"),
                     "settling runs the time loop's numerics on oil at rest, gears still: look at "
-                    "densityDiffusion (delta, about 0.1) and artificialViscosity (alpha, about 0.01) in "
-                    "system/sphDict, or maxCo (settleTime 0 skips settling)");
+                    "densityDiffusion (delta, about 0.1), artificialViscosity (alpha, about 0.01) and maxCo "
+                    "in system/sphDict, and c0 (" + integrator.c0Reason() + "); settleTime 0 skips settling");
             }
             std::cout << "Settled the resting fluid for " << scene.sph.settleTime
                       << " s of pseudo-time before t = 0 (settleTime in sphDict): " << steps

@@ -163,11 +163,12 @@ struct GearCheck
 std::optional<GearCheck> gearCheckOf(const Case& run)
 {
     std::error_code ec;
-    if (!fs::is_regular_file(run.system("particleGenDict"), ec) || !fs::is_regular_file(run.system("sphDict"), ec))
+    for (const char* file : {"particleGenDict", "sphDict", "gearDict"})
     {
-        return std::nullopt;
+        if (!fs::is_regular_file(run.system(file), ec)) return std::nullopt;
     }
     Scene scene = Scene::read(run);
+    if (scene.gears.empty()) return std::nullopt;  // gearsOf says so
     MadeGears made = madeGears(scene);
     return GearCheck{std::move(scene), std::move(made)};
 }
@@ -610,11 +611,12 @@ int main(int argc, char* argv[])
             return 0;
         }
 
-        const std::vector<Gear> gears = gearsOf(*run);
+        // (gearDict read once: its warnings said once.)
+        const std::optional<GearCheck> check = gearCheckOf(*run);
+        const std::vector<Gear> gears = check ? check->scene.gears : gearsOf(*run);
         const std::vector<std::string> names = gearNames(gears);
         const std::vector<std::size_t> bodies = chosenGears(*run, names);
 
-        const std::optional<GearCheck> check = gearCheckOf(*run);
         std::vector<Sample> samples;
         for (const TimeDirectory& time : run->selectedTimes())
         {

@@ -634,8 +634,9 @@ int main(int argc, char* argv[])
             {
                 const std::string why = poolDropped == 0
                     ? "its depth " + str(*layout.depth) + " m lays no row of particles at dx " + str(dx) + " m"
-                    : "all " + std::to_string(poolDropped) + " sites of its lattice lie in a gear or within "
-                      "the clearance (" + str(layout.clearance) + " m) of the tank walls, the jet or a gear";
+                    : "all " + std::to_string(poolDropped) + " sites of its lattice lie in a gear or too near "
+                      "one (gearClearance), or within the clearance (" + str(layout.clearance) + " m) of the "
+                      "tank walls, the jet or a region";
                 genDict.subDict("pool").fail("depth", "the pool holds no oil: " + why,
                     "a pool is at least dx deep and reaches above the gears' clearance; without one, "
                     "leave out the pool dictionary");
