@@ -341,10 +341,11 @@ double LeapFrog::checkRates(const ParticleSet& particles)
     };
     // What the rates lead to is physical too: a density, or a temperature
     // after this step's heat, that is not positive is no state to go on
-    // from, nor one to write (a time folder's reader refuses it).
+    // from, nor one to write (a time folder's reader refuses it). Outside
+    // heat steps no temperature changes, and none is read.
     auto leadsToPositive = [&](std::size_t i)
     {
-        return particles.rho[i] > 0 && particles.T[i] + heatDt*fields_.dTdt[i] > 0;
+        return particles.rho[i] > 0 && (heatDt == 0 || particles.T[i] + heatDt*fields_.dTdt[i] > 0);
     };
     double aMax2 = 0;
     bool admissible = true;
@@ -366,9 +367,8 @@ double LeapFrog::checkRates(const ParticleSet& particles)
              << ", " << particles.x[i][1] << ") ";
         if (!ratesFinite(i)) what << "are not finite";
         else if (!(particles.rho[i] > 0)) what << "falls to " << particles.rho[i] << " kg/m^3";
-        else if (heatDt > 0) what << "falls to " << particles.T[i] + heatDt*fields_.dTdt[i] << " K in a heat step of "
-                                  << heatDt << " s";
-        else what << "is " << particles.T[i] << " K";
+        else what << "falls to " << particles.T[i] + heatDt*fields_.dTdt[i] << " K in a heat step of " << heatDt
+                  << " s";
         what << " at t = " << time_ << " s";
         throw NonFiniteRates(what.str(), {}, "the scene is unstable: reduce maxCo or "
             "deltaT (for heat, maxHeatNumber or heatInterval), raise c0, or refine dx where particles are squeezed");
