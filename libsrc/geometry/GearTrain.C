@@ -498,6 +498,14 @@ std::vector<Gear> readGears(const Dictionary& gearDict)
                    + " m) is thicker than its root radius (" + str(g.shape.rootRadius()) + " m)",
                    "rim 0 makes a full disc");
         }
+        // A rim reaching into the bore would be the bore alone, silently.
+        if (g.rimThickness > 0 && g.boreRadius > 0 && g.shape.rootRadius() - g.rimThickness <= g.boreRadius)
+        {
+            d.fail("rim", "the rim of gear '" + name + "' (" + str(g.rimThickness) + " m below its root circle, "
+                   "radius " + str(g.shape.rootRadius()) + " m) reaches into its bore (radius " + str(g.boreRadius)
+                   + " m): the gear would be the bored disc alone",
+                   "give the rim or the bore: a rim leaves the gear hollow inside its inner edge anyway");
+        }
 
         result.push_back(std::move(g));
         dicts.push_back(d);

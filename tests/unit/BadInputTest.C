@@ -517,6 +517,10 @@ std::vector<BadCase> badCases()
     {"postGearTempGearDictCentreMoved", Base::gears, "postGearTemp",
      set(gd, "gears/wheel/centre", "(0.31 0.14 0)"), {}, gd,
      {"gear 'wheel' in time folder 0 is not the gear system/gearDict describes"}},
+    // A rim whose inner edge lies in the bore was the bore alone.
+    {"gearDictRimIntoTheBore", Base::gears, "particleGen",
+     [=](P c) { setEntry(c, gd, "gears/wheel/rim", "0.09"); setEntry(c, gd, "gears/wheel/bore", "0.03"); }, {}, gd,
+     {"the rim of gear 'wheel' (0.09 m below its root circle", "reaches into its bore (radius 0.03 m)"}},
     // Said to mesh, but too far apart for any tooth to touch.
     {"gearDictMeshingGearsOutOfReach", Base::gears, "particleGen",
      set(gd, "gears/pinion/centreDistance", "0.5"), {}, gd,
@@ -565,8 +569,11 @@ std::vector<BadCase> badCases()
       "width 0.008 m: 2 particles across at dx 0.004 m)", "80 of the 80 lattice points one dx beyond its width",
       "it was laid wider", "run particleGen again"}},
     {"jetDictWidthOfOtherParitySinceParticleGen", Base::gearsAndJet, "gearSPHFoam", jetChanged("width", "0.012"), {},
-     jet, {"line 19", "its column has no particle within 0.001 m of (0.436 0.528), particle 1 across row 1",
-           "run particleGen again"}},
+     jet, {"width 0.012 m: 3 particles across", "its column's first row holds 4 particles across, where width "
+           "0.012 m lays 3", "run particleGen again"}},
+    // Wider by a particle either side: the width named, not the inlet.
+    {"jetDictWidenedSinceParticleGen", Base::gearsAndJet, "gearSPHFoam", jetChanged("width", "0.024"), {}, jet,
+     {"its column's first row holds 4 particles across, where width 0.024 m lays 6", "run particleGen again"}},
     {"jetDictInletMovedSinceParticleGen", Base::gearsAndJet, "gearSPHFoam", jetChanged("inlet", "(0.441 0.53 0)"), {},
      jet, {"its column has no particle within 0.001 m of", "run particleGen again"}},
     {"jetDictShortenedSinceParticleGen", Base::gearsAndJet, "gearSPHFoam", jetChanged("length", "0.1"), {}, jet,
