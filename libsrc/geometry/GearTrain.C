@@ -425,7 +425,15 @@ std::vector<Gear> readGears(const Dictionary& gearDict)
         else
         {
             g.centre = d.get<Vector2>("centre");                     // [m]
-            g.phase = d.getOrDefault<double>("phase", 0.0)*degree;   // [deg]
+            const double phase = d.getOrDefault<double>("phase", 0.0);  // [deg]
+            // Beyond a turn an angle says nothing more, and far beyond it
+            // loses its digits (1e300 deg placed the teeth anywhere).
+            if (!(std::abs(phase) <= 360))
+            {
+                d.fail("phase", "the phase of gear '" + name + "' (" + str(phase) + " deg) is more than a turn",
+                       "give the angle of tooth 0's centre line from +x within -360 to 360 deg");
+            }
+            g.phase = phase*degree;
         }
 
         // Motion: speed in rpm, sense of rotation seen from +z.

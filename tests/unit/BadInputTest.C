@@ -517,6 +517,8 @@ std::vector<BadCase> badCases()
     {"postGearTempGearDictCentreMoved", Base::gears, "postGearTemp",
      set(gd, "gears/wheel/centre", "(0.31 0.14 0)"), {}, gd,
      {"gear 'wheel' in time folder 0 is not the gear system/gearDict describes"}},
+    {"gearDictPhaseBeyondATurn", Base::gears, "particleGen", set(gd, "gears/wheel/phase", "1e300"), {}, gd,
+     {"the phase of gear 'wheel' (1e+300 deg) is more than a turn", "within -360 to 360 deg"}},
     // A rim whose inner edge lies in the bore was the bore alone.
     {"gearDictRimIntoTheBore", Base::gears, "particleGen",
      [=](P c) { setEntry(c, gd, "gears/wheel/rim", "0.09"); setEntry(c, gd, "gears/wheel/bore", "0.03"); }, {}, gd,
