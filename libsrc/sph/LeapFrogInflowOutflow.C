@@ -207,18 +207,26 @@ std::vector<std::string> checkJetParticles(const Case& run, const Scene& scene, 
             refuse("length", "its column at t = 0 is " + std::to_string(complete) + " rows long, where length "
                    + str(jet.length) + " m lays " + std::to_string(rows));
         }
-        // Oil along the first row, wherever across it stands, of another
-        // count than the width lays: the width changed, not the inlet.
+        // Oil along the first row, centred on the inlet, of another count
+        // than the width lays: the width changed, not the inlet (a row
+        // moved across is off centre).
         if (complete == 0)
         {
             int inRow = 0;
+            double acrossSum = 0;
             for (std::size_t i = 0; i < particles.size(); ++i)
             {
                 const Vector2 s = particles.x[i] - jet.inlet;
-                inRow += particles.kind[i] == Kind::fluid && particles.v[i].dot(jet.direction) > 0
-                    && std::abs(s.dot(jet.direction) - firstRow) < matched && std::abs(s.dot(jet.across())) < jet.width;
+                const bool inTheRow = std::abs(s.dot(jet.direction) - firstRow) < matched
+                    && std::abs(s.dot(jet.across())) < jet.width;
+                if (particles.kind[i] != Kind::fluid || !(particles.v[i].dot(jet.direction) > 0) || !inTheRow)
+                {
+                    continue;
+                }
+                ++inRow;
+                acrossSum += s.dot(jet.across());
             }
-            if (inRow > 0 && inRow != across)
+            if (inRow > 0 && inRow != across && std::abs(acrossSum/inRow) < matched)
             {
                 refuse("width", std::string(asMade ? "its column's" : "its inlet zone's") + " first row holds "
                        + std::to_string(inRow) + " particles across, where width " + str(jet.width) + " m lays "

@@ -578,6 +578,11 @@ std::vector<BadCase> badCases()
      {"its column's first row holds 4 particles across, where width 0.024 m lays 6", "run particleGen again"}},
     {"jetDictInletMovedSinceParticleGen", Base::gearsAndJet, "gearSPHFoam", jetChanged("inlet", "(0.441 0.53 0)"), {},
      jet, {"its column has no particle within 0.001 m of", "run particleGen again"}},
+    // Moved across by three spacings: 3 of the row's 4 particles stay within
+    // a width of the new inlet, but off centre, so the inlet is named, not
+    // the width.
+    {"jetDictInletMovedAcrossSinceParticleGen", Base::gearsAndJet, "gearSPHFoam",
+     jetChanged("inlet", "(0.452 0.53 0)"), {}, jet, {"line 19", "its column has no particle within 0.001 m of"}},
     {"jetDictShortenedSinceParticleGen", Base::gearsAndJet, "gearSPHFoam", jetChanged("length", "0.1"), {}, jet,
      {"continues past the 25 rows that length 0.1 m lays: it was laid longer", "run particleGen again"}},
     {"jetDictLengthenedSinceParticleGen", Base::gearsAndJet, "gearSPHFoam", jetChanged("length", "0.2"), {}, jet,
