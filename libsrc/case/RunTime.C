@@ -97,9 +97,9 @@ bool namesOpenFile(const std::filesystem::path& file, int fd)
 
 }  // namespace
 
-RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostream& log)
+RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostream& log, Clock now)
 :
-    case_(run), control_(std::move(control)), log_(log)
+    case_(run), control_(std::move(control)), log_(log), now_(std::move(now))
 {
     caseLock_.take(run.dir(), log_);
     filePrecision_ = control_.timePrecision;
@@ -194,7 +194,7 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
     if (control_.functions) fileFunctions_ = control_.functions->tree();
     folders_ = {run.dir()/"system", run.dir()/"constant"};
     watchOtherDictionaries();
-    otherChecked_ = std::chrono::steady_clock::now();
+    otherChecked_ = now_();
     previousT_ = start_.value;
     lastName_ = start_.name;
     lastValue_ = start_.value;
@@ -362,7 +362,7 @@ void RunTime::stepDone(double& t, long index, bool restartRepeats)
     {
         if (stopPending()) return;
         pendingStop_ = reason;
-        pendingSince_ = std::chrono::steady_clock::now();
+        pendingSince_ = now_();
         pendingIndex_ = index;
         log_ << "\n" << reason << " at t = " << precise(t) << " (step " << index << "): writing and "
              << (writesExactly() ? "stopping at the next step a restart repeats exactly (within "
@@ -398,7 +398,7 @@ void RunTime::stepDone(double& t, long index, bool restartRepeats)
     {
         // A write time's write is one the run makes anyway.
         const bool exact = writesExactly() && (write_ || restartRepeats);
-        const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now()
+        const double waited = std::chrono::duration<double>(now_()
                                                             - pendingSince_).count();
         if (exact || !writesExactly() || waited >= exactStopWait)
         {
@@ -474,7 +474,7 @@ void RunTime::distinctName(double t)
 
 void RunTime::noteOtherEdits(double t)
 {
-    const auto now = std::chrono::steady_clock::now();
+    const auto now = now_();
     if (now - otherChecked_ < std::chrono::seconds(1)) return;
     otherChecked_ = now;
     // Without an edit nothing is allocated: the files known are stat'ed,

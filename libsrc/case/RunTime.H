@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <deque>
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <map>
 #include <optional>
@@ -43,7 +44,12 @@ public:
     // later time folders exist, unless overwrite.
     // Refuses too a case another RunTime (another solver) runs in: it holds
     // a lock on the case's .gearSPHFoam.lock while it exists.
-    RunTime(const Case& run, ControlDict control, bool overwrite, std::ostream& log);
+    // now: the wall clock that the wait for an exact stop (exactStopWait)
+    // and the once-a-second check of the other dictionaries go by; a test
+    // gives one it sets forward instead of sleeping.
+    using Clock = std::function<std::chrono::steady_clock::time_point()>;
+    RunTime(const Case& run, ControlDict control, bool overwrite, std::ostream& log,
+            Clock now = std::chrono::steady_clock::now);
 
     const ControlDict& control() const { return control_; }
     const TimeDirectory& startDirectory() const { return start_; }
@@ -144,6 +150,7 @@ private:
     void noteOtherEdit(const std::filesystem::path& file, const char* what, double t);
     std::array<std::filesystem::path, 2> folders_;  // system/, constant/
     std::array<FileStamp, 2> folderStamps_{};
+    Clock now_;
     std::chrono::steady_clock::time_point otherChecked_;
     double previousT_ = 0;
     std::string lastName_;   // of the time last written, or the start

@@ -232,8 +232,8 @@ const Vector2& LeapFrog::domainMax() const { return domainMax_; }
 // without its pressure.
 std::optional<double> LeapFrog::restingSurface(const ParticleSet& particles) const
 {
-    if (scene_.hydrostaticGravity().norm() == 0) return std::nullopt;
-    const Vector2 up = scene_.up();
+    const auto [up, g] = scene_.vertical();
+    if (g == 0) return std::nullopt;
     std::optional<double> surface;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
@@ -246,8 +246,9 @@ std::optional<double> LeapFrog::restingSurface(const ParticleSet& particles) con
 
 double LeapFrog::hydrostaticPressure(const Vector2& x, double surface) const
 {
-    const double depth = surface - x.dot(scene_.up());
-    return eos_.background + eos_.rho0*scene_.hydrostaticGravity().norm()*std::max(depth, 0.0);
+    const auto [up, g] = scene_.vertical();
+    const double depth = surface - x.dot(up);
+    return eos_.background + eos_.rho0*g*std::max(depth, 0.0);
 }
 
 void LeapFrog::initialiseHydrostatic(ParticleSet& particles) const

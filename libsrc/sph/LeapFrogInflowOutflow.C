@@ -158,11 +158,22 @@ std::vector<std::string> checkJetParticles(const Case& run, const Scene& scene, 
     auto at = [&](int k, int j) -> char& { return held[static_cast<std::size_t>(k)*width + (j + 1)]; };
     std::size_t fastest = particles.size(), warmest = particles.size();
     double speedOff = 0, temperatureOff = 0;
+    // The moving oil along the first row within a width of the inlet,
+    // wherever across it stands (on the lattice or not), and its offset
+    // summed: a row of another count, centred, was laid for another width.
+    int inFirstRow = 0;
+    double firstRowOffset = 0;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         if (particles.kind[i] != Kind::fluid) continue;
         const Vector2 s = particles.x[i] - jet.inlet;
-        const double along = (s.dot(jet.direction) - firstRow)/dx, side = s.dot(jet.across())/dx + 0.5*across - 0.5;
+        const double along = (s.dot(jet.direction) - firstRow)/dx, offset = s.dot(jet.across());
+        const double side = offset/dx + 0.5*across - 0.5;
+        if (std::abs(along)*dx < matched && std::abs(offset) < jet.width && particles.v[i].dot(jet.direction) > 0)
+        {
+            ++inFirstRow;
+            firstRowOffset += offset;
+        }
         const long k = std::lround(along), j = std::lround(side);
         if (k < 0 || k > rows || j < -1 || j > across) continue;
         if (std::abs(along - k)*dx >= matched || std::abs(side - j)*dx >= matched) continue;
@@ -207,31 +218,13 @@ std::vector<std::string> checkJetParticles(const Case& run, const Scene& scene, 
             refuse("length", "its column at t = 0 is " + std::to_string(complete) + " rows long, where length "
                    + str(jet.length) + " m lays " + std::to_string(rows));
         }
-        // Oil along the first row, centred on the inlet, of another count
-        // than the width lays: the width changed, not the inlet (a row
-        // moved across is off centre).
-        if (complete == 0)
+        // The width changed, not the inlet (a row moved across is off centre).
+        if (complete == 0 && inFirstRow > 0 && inFirstRow != across
+            && std::abs(firstRowOffset/inFirstRow) < matched)
         {
-            int inRow = 0;
-            double acrossSum = 0;
-            for (std::size_t i = 0; i < particles.size(); ++i)
-            {
-                const Vector2 s = particles.x[i] - jet.inlet;
-                const bool inTheRow = std::abs(s.dot(jet.direction) - firstRow) < matched
-                    && std::abs(s.dot(jet.across())) < jet.width;
-                if (particles.kind[i] != Kind::fluid || !(particles.v[i].dot(jet.direction) > 0) || !inTheRow)
-                {
-                    continue;
-                }
-                ++inRow;
-                acrossSum += s.dot(jet.across());
-            }
-            if (inRow > 0 && inRow != across && std::abs(acrossSum/inRow) < matched)
-            {
-                refuse("width", std::string(asMade ? "its column's" : "its inlet zone's") + " first row holds "
-                       + std::to_string(inRow) + " particles across, where width " + str(jet.width) + " m lays "
-                       + std::to_string(across));
-            }
+            refuse("width", std::string(asMade ? "its column's" : "its inlet zone's") + " first row holds "
+                   + std::to_string(inFirstRow) + " particles across, where width " + str(jet.width) + " m lays "
+                   + std::to_string(across));
         }
         int j = 0;
         while (at(complete, j)) ++j;

@@ -225,8 +225,7 @@ SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles, bool wit
     // Free fall from the highest fluid particle to the lowest particle of
     // any kind, heights measured against g (less its periodic components):
     // the deepest column a pool or a jet can form.
-    const double gNorm = scene.hydrostaticGravity().norm();
-    const Vector2 up = scene.up();
+    const auto [up, gNorm] = scene.vertical();
     double lowest = 0, highestFluid = 0;
     bool anyFluid = false;
     for (std::size_t i = 0; i < particles.size(); ++i)

@@ -80,13 +80,19 @@ struct Scene
         }
         return gh;
     }
-    // Against hydrostaticGravity(), the direction heights and depths are
-    // measured along; (0, 1) where it is zero (no fall, no depth).
-    Vector2 up() const
+    // hydrostaticGravity() as its magnitude g and the direction against it,
+    // up, which heights and depths are measured along ((0, 1) where g is
+    // 0: no fall, no depth).
+    struct Vertical
+    {
+        Vector2 up;
+        double g;
+    };
+    Vertical vertical() const
     {
         const Vector2 gh = hydrostaticGravity();
-        const double gNorm = gh.norm();
-        return gNorm > 0 ? Vector2(-gh/gNorm) : Vector2(0, 1);
+        const double g = gh.norm();
+        return {g > 0 ? Vector2(-gh/g) : Vector2(0, 1), g};
     }
 };
 

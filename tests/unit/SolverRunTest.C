@@ -2339,6 +2339,9 @@ struct SteppedCase
     Case run;
     Scene scene;
     std::ostringstream log;
+    // The run time's clock, set forward by a test (once a second the run
+    // time checks the other dictionaries).
+    std::chrono::steady_clock::time_point now = std::chrono::steady_clock::now();
     RunTime runTime;
     LeapFrog integrator;
 
@@ -2347,7 +2350,7 @@ struct SteppedCase
         particles(readTimeFolder(c/"0", &state)),
         run(c),
         scene(Scene::read(run)),
-        runTime(run, ControlDict::read(c), false, log),
+        runTime(run, ControlDict::read(c), false, log, [this] { return now; }),
         integrator(scene, particles, state)
     {
         integrator.prepare(particles, state);
@@ -2409,7 +2412,7 @@ long allocationsIn(Work&& work)
 // steps of a scene whose particle count does not grow allocate nothing,
 // their sorts and heat steps included, nor does the run time's check of
 // controlDict for edits, nor its check of the other dictionaries (once a
-// second: the pause makes it come within the steps counted).
+// second: the clock set forward makes it come within the steps counted).
 TEST(SolverRun, aStepAllocatesNothingOnceItsBuffersAreMade)
 {
     SteppedCase run(steppedGearPair("allocations"));
@@ -2420,7 +2423,7 @@ TEST(SolverRun, aStepAllocatesNothingOnceItsBuffersAreMade)
     {
         for (int k = 0; k < 200; ++k)
         {
-            if (k == 100) std::this_thread::sleep_for(1100ms);
+            if (k == 100) run.now += 1100ms;
             run.step();
         }
     });
@@ -2887,10 +2890,13 @@ TEST(SolverRun, aStopWaitsForAStepARestartRepeatsButNotLongerThanTheExactStopWai
     double t = 0.001;
     {
         std::ostringstream log;
-        RunTime runTime(run, ControlDict::read(c), false, log);
+        // Its clock set forward by the wait, not slept through.
+        auto now = std::chrono::steady_clock::now();
+        RunTime runTime(run, ControlDict::read(c), false, log, [&now] { return now; });
         std::raise(SIGTERM);
         runTime.stepDone(t, 1, false);
-        std::this_thread::sleep_for(std::chrono::duration<double>(RunTime::exactStopWait));
+        now += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+            std::chrono::duration<double>(RunTime::exactStopWait));
         t = 0.002;
         runTime.stepDone(t, 2, false);
         EXPECT_TRUE(!runTime.running() && runTime.writeTime()) << log.str();
@@ -3069,7 +3075,8 @@ TEST(SolverRun, anEditOfAFileControlDictIncludesIsTaken)
     test::writeFile(c/"system/endTimeDict", "endTime 10;\n");
     const Case theCase(c);
     std::ostringstream log;
-    RunTime runTime(theCase, ControlDict::read(c), false, log);
+    auto now = std::chrono::steady_clock::now();
+    RunTime runTime(theCase, ControlDict::read(c), false, log, [&now] { return now; });
     ASSERT_EQ(runTime.control().endTime, 10);
     test::writeFile(c/"system/endTimeDict", "endTime 0.5;\n");
     double t = 0.001;
@@ -3077,8 +3084,8 @@ TEST(SolverRun, anEditOfAFileControlDictIncludesIsTaken)
     EXPECT_EQ(runTime.control().endTime, 0.5) << log.str();
     EXPECT_NE(log.str().find("endTime: 10 -> 0.5"), std::string::npos) << log.str();
     // Nor is it taken for another dictionary, read at the start only (that
-    // check comes once a second).
-    std::this_thread::sleep_for(1100ms);
+    // check comes once a second: the clock set forward by more).
+    now += 1100ms;
     t = 0.002;
     runTime.stepDone(t, 2, false);
     EXPECT_EQ(log.str().find("Note: system/endTimeDict"), std::string::npos) << log.str();
@@ -3174,9 +3181,11 @@ TEST(SolverRun, aRestartFromASignalsStopRepeatsTheRunExactly)
         setEntry(controlDict(c), "writeInterval", "0.1");
     }
     Process p("gearSPHFoam", {"-case", pieces.string()}, scratch()/"signalExact.log");
+    // The signal as the loop starts, not a while later: on a fast machine
+    // the run could reach 0.1 s first (the stop it asks for is the next
+    // step a restart repeats, wherever it lands).
     ASSERT_TRUE(p.waitFor([&] { return p.log().find("Starting time loop") != std::string::npos; }))
         << p.log();
-    std::this_thread::sleep_for(300ms);
     p.signal(SIGINT);
     const int status = p.wait();
     const std::string log = p.log();

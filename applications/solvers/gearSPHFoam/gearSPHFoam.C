@@ -393,19 +393,20 @@ int main(int argc, char* argv[])
             {
                 unsettled = e.message() + " (pseudo-time " + str(stepStart, 4) + " s)";
             }
+            const std::string untouched = "nothing written, the start folder " + runTime.startDirectory().name
+                + " is as it was";
             if (stopped)
             {
-                std::cout << "\nEnd: " << runTime.stopReason() << ", while settling (" << steps
-                          << " steps): nothing written, the start folder "
-                          << runTime.startDirectory().name << " is as it was\n";
+                std::cout << "\nEnd: " << runTime.stopReason() << ", while settling (" << steps << " steps): "
+                          << untouched << "\n";
                 stoppedBy = runTime.stopSignal();
                 return 0;
             }
             if (!unsettled.empty())
             {
                 throw FatalError("the resting fluid does not settle (settleTime " + str(scene.sph.settleTime)
-                    + " s): " + unsettled + "; nothing written, the start folder " + runTime.startDirectory().name
-                    + " is as it was", Dictionary::read(run->system("sphDict")).where("settleTime"),
+                    + " s): " + unsettled + "; " + untouched,
+                    Dictionary::read(run->system("sphDict")).where("settleTime"),
                     "settling runs the time loop's numerics on oil at rest, gears still: look at "
                     "densityDiffusion (delta, about 0.1), artificialViscosity (alpha, about 0.01) and maxCo "
                     "in system/sphDict, and c0 (" + integrator.c0Reason() + "); settleTime 0 skips settling");
