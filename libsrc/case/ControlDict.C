@@ -45,7 +45,44 @@ int precisionEntry(const Dictionary& dict, const std::string& key, int fallback)
     return value;
 }
 
+// Half a unit in the last of `digits` significant digits of a number as
+// large as `largest`.
+double asciiRounding(double largest, int digits)
+{
+    return 0.5*std::pow(10.0, std::floor(std::log10(largest)) - digits + 1);
+}
+
 }  // namespace
+
+std::string positionsRoundedBy(const ControlDict& control, double largest, double dx)
+{
+    const double allowed = 0.1*dx;
+    if (control.writeFormat != WriteFormat::ascii || !(largest > 0)
+        || asciiRounding(largest, control.writePrecision) <= allowed)
+    {
+        return {};
+    }
+    int needed = control.writePrecision;
+    while (needed < 17 && asciiRounding(largest, needed) > allowed) ++needed;
+    char text[400];
+    std::snprintf(text, sizeof text, "writeFormat ascii at writePrecision %d rounds positions as large as %g m "
+                  "by up to %.2g m, more than a tenth of dx (%g m): a run started from the time folders so "
+                  "written would not find its particles where particleGen lays them; writePrecision %d or "
+                  "more holds them",
+                  control.writePrecision, largest, asciiRounding(largest, control.writePrecision), dx, needed);
+    return text;
+}
+
+void refuseWritesRoundingPositions(const std::filesystem::path& caseDir, const ControlDict& control,
+                                   double largest, double dx)
+{
+    const std::string why = positionsRoundedBy(control, largest, dx);
+    if (why.empty()) return;
+    const Dictionary dict = Dictionary::read(caseDir/"system"/"controlDict");
+    dict.fail(dict.found("writePrecision") ? "writePrecision" : "writeFormat", why,
+              "raise writePrecision in system/controlDict; writePrecision 17, or writeFormat binary, "
+              "restarts exactly");
+}
 
 WriteSchedule readWriteSchedule(const Dictionary& dict, std::optional<double> defaultInterval)
 {

@@ -35,6 +35,19 @@ WriteSchedule readWriteSchedule(const Dictionary& dict,
 // writeCompression off is what gearSPH does, so it is taken.
 void refuseOpenFoamOnlyKeys(const Dictionary& dict);
 
+struct ControlDict;
+
+// writeFormat ascii writes each scalar to writePrecision significant
+// digits, which round a coordinate as large as `largest` [m] by up to half
+// a unit in its last digit. Past a tenth of dx, a start from such a time
+// folder no longer finds its particles where particleGen lays them (the
+// match of checkGearParticles): why control's writes do so, and the
+// digits that hold the positions, or empty (binary writes every bit).
+std::string positionsRoundedBy(const ControlDict& control, double largest, double dx);
+// The same as a FatalError at caseDir's controlDict writePrecision (or
+// writeFormat where it gives none): for a writer that starts.
+void refuseWritesRoundingPositions(const std::filesystem::path& caseDir, const ControlDict& control,
+                                   double largest, double dx);
 struct ControlDict
 {
     std::string application;

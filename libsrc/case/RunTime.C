@@ -64,6 +64,8 @@ std::string signalReceived(int signal)
 // Times and steps as the log shows them: to 12 digits, as they accumulate.
 std::string precise(double value) { return str(value, 12); }
 
+std::string writeFormatName(WriteFormat f) { return f == WriteFormat::binary ? "binary" : "ascii"; }
+
 const char* writeControlName(WriteControl w)
 {
     switch (w)
@@ -609,9 +611,17 @@ void RunTime::reread(double t)
         if (leftoverStopAt_ && fresh.stopAt == *leftoverStopAt_) fresh.stopAt = control_.stopAt;
         else leftoverStopAt_.reset();
         note("stopAt", stopAtName(control_.stopAt), stopAtName(fresh.stopAt));
-        note("writeFormat", std::string(control_.writeFormat == WriteFormat::binary
-             ? "binary" : "ascii"), std::string(fresh.writeFormat == WriteFormat::binary
-             ? "binary" : "ascii"));
+        const std::string rounds = positionsHeld_
+            ? positionsRoundedBy(fresh, positionsHeld_->largest, positionsHeld_->dx) : std::string();
+        if (!rounds.empty())
+        {
+            changes << "    writeFormat " << writeFormatName(fresh.writeFormat) << ", writePrecision "
+                    << fresh.writePrecision << ": not taken, kept at " << writeFormatName(control_.writeFormat)
+                    << ", " << control_.writePrecision << ": " << rounds << "\n";
+            fresh.writeFormat = control_.writeFormat;
+            fresh.writePrecision = control_.writePrecision;
+        }
+        note("writeFormat", writeFormatName(control_.writeFormat), writeFormatName(fresh.writeFormat));
         note("writePrecision", control_.writePrecision, fresh.writePrecision);
         auto formatName = [](TimeFormat f)
         {
@@ -683,6 +693,12 @@ void RunTime::reread(double t)
     }
     // The files it included as last read (the edit may include others).
     includeStamps_ = includeStamps();
+}
+
+void RunTime::holdPositions(double largest, double dx)
+{
+    refuseWritesRoundingPositions(case_.dir(), control_, largest, dx);
+    positionsHeld_ = PositionsHeld{largest, dx};
 }
 
 void RunTime::purge(const std::string& written)

@@ -54,6 +54,12 @@ public:
     const ControlDict& control() const { return control_; }
     const TimeDirectory& startDirectory() const { return start_; }
 
+    // The writes must hold positions as large as `largest` [m] within a
+    // tenth of dx (positionsRoundedBy): a FatalError at controlDict's
+    // writePrecision where they do not; a run-time edit to such a
+    // writeFormat or writePrecision is not taken (the log says why).
+    void holdPositions(double largest, double dx);
+
     // The largest step allowed from t: maxDeltaT, the end time and (with
     // adjustableRunTime) the next write time.
     double maxDeltaT(double t) const;
@@ -131,6 +137,8 @@ private:
     };
     CaseLock caseLock_;
     ControlDict control_;
+    struct PositionsHeld { double largest, dx; };
+    std::optional<PositionsHeld> positionsHeld_;
     std::ostream& log_;
     TimeDirectory start_;
     std::filesystem::path controlDict_;  // the file reread checks each step

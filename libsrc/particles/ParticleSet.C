@@ -123,6 +123,16 @@ std::size_t ParticleSet::count(Kind k) const
     return static_cast<std::size_t>(std::count(kind.begin(), kind.end(), k));
 }
 
+double ParticleSet::largestCoordinate() const
+{
+    double largest = 0;
+    for (std::size_t i = 0; i < size(); ++i)
+    {
+        largest = std::max({largest, x[i].cwiseAbs().maxCoeff(), x0[i].cwiseAbs().maxCoeff()});
+    }
+    return largest;
+}
+
 void checkGearBodies(const ParticleSet& particles, const std::vector<std::string>& gearNames,
                      const std::string& bodyIdSource)
 {

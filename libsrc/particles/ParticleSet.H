@@ -50,6 +50,9 @@ struct ParticleSet
     void removeIf(const std::vector<char>& remove);
 
     std::size_t count(Kind k) const;
+    // The farthest any coordinate of x or x0 lies from 0 [m]: what an
+    // ascii write must hold to writePrecision digits.
+    double largestCoordinate() const;
 };
 
 // Every gear particle's body id names one of gearNames (system/gearDict's

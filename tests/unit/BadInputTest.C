@@ -302,6 +302,16 @@ std::vector<BadCase> badCases()
      {"missing required entry 'centre'"}},
     {"controlDictWritePrecision", Base::tank, "gearSPHFoam", set(cd, "writePrecision", "30"),
      {}, cd, {"writePrecision must be between 1 and 17"}},
+    // ascii at 3 digits rounds the gears' positions past a tenth of dx:
+    // no start from what either would write finds them where they were laid.
+    {"controlDictWritesRoundingPositionsInParticleGen", Base::gears, "particleGen",
+     [=](P c) { setEntry(c, cd, "writeFormat", "ascii"); setEntry(c, cd, "writePrecision", "3"); }, {},
+     cd + ", line", {"writeFormat ascii at writePrecision 3 rounds positions as large as",
+                     "more than a tenth of dx", "or more holds them"}},
+    {"controlDictWritesRoundingPositions", Base::gears, "gearSPHFoam",
+     [=](P c) { setEntry(c, cd, "writeFormat", "ascii"); setEntry(c, cd, "writePrecision", "3"); }, {},
+     cd + ", line", {"writeFormat ascii at writePrecision 3 rounds positions as large as",
+                     "more than a tenth of dx", "or more holds them"}},
     {"controlDictFractionalTimeSteps", Base::tank, "gearSPHFoam",
      [=](P c) { setEntry(c, cd, "writeControl", "timeStep"); setEntry(c, cd, "writeInterval", "2.5"); },
      {}, cd, {"whole number"}},

@@ -1747,26 +1747,51 @@ TEST(SolverRun, aGearWhoseSpeedChangesAtARestartTurnsOnFromTheAngleItHadReached)
 }
 
 // ascii at 3 digits rounds the gears' positions past a tenth of dx, so a
-// restart from the run's folders is refused ("not the gear gearDict
-// describes"): the run warns at its start, naming the digits that do.
-TEST(SolverRun, positionsWrittenTooRoundedForARestartAreWarnedOf)
+// start from a folder so written is refused ("not the gear gearDict
+// describes"): the run refuses to write so, before its first step, naming
+// the digits that do; at those it runs, and restarts. A run-time edit to
+// such writes is not taken (the run writes on as it did, saying why).
+TEST(SolverRun, writesThatRoundPositionsPastATenthOfDxAreRefused)
 {
     const fs::path c = gearPair("roundedAscii");
+    TimeState state;
+    const ParticleSet laid = readTimeFolder(c/"0", &state);
+    writeTimeFolder(c, "0.0005", laid, state, WriteOptions{WriteFormat::ascii, 3});
+    EXPECT_FALSE(solverTo(c, "1e-3").ok()) << "the refusal's reason is gone";
+    fs::remove_all(c/"0.0005");
+
     setEntries(controlDict(c), {{"writeFormat", "ascii"}, {"writePrecision", "3"}});
     const Result rounded = solverTo(c, "5e-4");
-    ASSERT_TRUE(rounded.ok()) << describe(rounded);
-    EXPECT_NE(rounded.log.find("Warning: writeFormat ascii at writePrecision 3 rounds positions"), std::string::npos)
+    EXPECT_FALSE(rounded.ok()) << describe(rounded);
+    EXPECT_NE(rounded.log.find("controlDict, line"), std::string::npos) << rounded.log;
+    EXPECT_NE(rounded.log.find("writeFormat ascii at writePrecision 3 rounds positions"), std::string::npos)
         << rounded.log;
-    EXPECT_NE(rounded.log.find("give writePrecision 4 or more"), std::string::npos) << rounded.log;
-    const Result restart = solverTo(c, "1e-3");
-    EXPECT_FALSE(restart.ok()) << "the warning's reason is gone: " << restart.log;
+    EXPECT_NE(rounded.log.find("writePrecision 4 or more holds them"), std::string::npos) << rounded.log;
+    EXPECT_EQ(timeNames(c), std::vector<std::string>{"0"}) << "nothing written";
 
     setEntry(controlDict(c), "writePrecision", "4");
-    fs::remove_all(c/"0.0005");
     const Result enough = solverTo(c, "5e-4");
     ASSERT_TRUE(enough.ok()) << describe(enough);
-    EXPECT_EQ(enough.log.find("Warning: writeFormat ascii"), std::string::npos) << enough.log;
+    EXPECT_EQ(enough.log.find("rounds positions"), std::string::npos) << enough.log;
     EXPECT_TRUE(solverTo(c, "1e-3").ok());
+
+    setEntry(controlDict(c), "endTime", "1");
+    const Case run(c);
+    std::ostringstream log;
+    RunTime runTime(run, ControlDict::read(c), false, log);
+    TimeState at;
+    runTime.holdPositions(readTimeFolder(c/"0.001", &at).largestCoordinate(), 0.004);
+    setEntries(controlDict(c), {{"writePrecision", "3"}, {"endTime", "2"}});
+    double t = 0.0011;
+    runTime.stepDone(t, at.index + 1, false);
+    EXPECT_EQ(runTime.control().writePrecision, 4) << log.str();
+    EXPECT_EQ(runTime.control().endTime, 2) << "the rest of the edit is taken: " << log.str();
+    EXPECT_NE(log.str().find("writeFormat ascii, writePrecision 3: not taken, kept at ascii, 4: writeFormat "
+                             "ascii at writePrecision 3 rounds positions"), std::string::npos) << log.str();
+    setEntry(controlDict(c), "writePrecision", "17");
+    t = 0.0012;
+    runTime.stepDone(t, at.index + 2, false);
+    EXPECT_EQ(runTime.control().writePrecision, 17) << log.str();
 }
 
 // A gear particle far too hot for heat to advance: the run stops, naming

@@ -196,29 +196,6 @@ void warnOfSuddenSpeedChanges(const Scene& scene, const std::vector<SpeedChange>
     }
 }
 
-// ascii at few digits rounds the positions written: past a tenth of dx
-// (where checkGearParticles matches each gear particle's x0), a restart
-// from any folder this run writes is refused as "not the gear gearDict
-// describes", which would send the user to particleGen for nothing.
-void warnIfPositionsRoundPastTheGearCheck(const ControlDict& control, const LeapFrog& integrator)
-{
-    if (control.writeFormat != WriteFormat::ascii) return;
-    const double largest = std::max(integrator.domainMin().cwiseAbs().maxCoeff(),
-                                    integrator.domainMax().cwiseAbs().maxCoeff());
-    if (!(largest > 0)) return;
-    const double scale = std::floor(std::log10(largest));
-    auto rounding = [&](int digits) { return 0.5*std::pow(10.0, scale - digits + 1); };
-    const double allowed = 0.1*integrator.dx();
-    if (rounding(control.writePrecision) <= allowed) return;
-    int needed = control.writePrecision;
-    while (needed < 17 && rounding(needed) > allowed) ++needed;
-    std::printf("\nWarning: writeFormat ascii at writePrecision %d rounds positions as large as %g m by up to "
-                "%.2g m, more than a tenth of dx: a restart from the time folders this run writes would be "
-                "refused (its gear particles not found where particleGen lays them); give writePrecision %d or "
-                "more in system/controlDict (17, or writeFormat binary, to restart exactly)\n\n",
-                control.writePrecision, largest, rounding(control.writePrecision), needed);
-}
-
 }  // namespace
 
 int main(int argc, char* argv[])
@@ -240,6 +217,7 @@ int main(int argc, char* argv[])
         TimeState state;
         ParticleSet particles = readTimeFolder(runTime.startDirectory().path, &state);
         requireStateOfItsTime(runTime.startDirectory(), state);
+        runTime.holdPositions(particles.largestCoordinate(), scene.dx);
         const std::vector<SpeedChange> speedChanges = continueGearRotations(scene, state);
         std::cout << "Starting from time " << runTime.startDirectory().name
                   << " (step " << state.index << ", " << particles.size() << " particles: "
@@ -285,7 +263,6 @@ int main(int argc, char* argv[])
             std::printf("Kernel %s, h = %g dx; its gradient x %.4f, exact on the lattice (kernelGradient "
                         "latticeNormalised)\n", kernel, scene.sph.hOverDx, integrator.kernel().gradientFactor());
         }
-        if (!scene.gears.empty()) warnIfPositionsRoundPastTheGearCheck(runTime.control(), integrator);
         if (state.index == 0) refuseSuddenStartBeyondBound(*run, scene, particles, integrator.c0());
         if (!scene.sph.continuityAtMidpoint)
         {

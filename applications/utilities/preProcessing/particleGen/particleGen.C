@@ -373,11 +373,12 @@ int main(int argc, char* argv[])
         refuseMoreParticlesThanMemory(layout, layers, gears, jet, genDict);
 
         WriteOptions writeOptions;
+        std::optional<ControlDict> control;
         if (fs::exists(run->system("controlDict")))
         {
-            const ControlDict control = ControlDict::read(run->dir());
-            writeOptions.format = control.writeFormat;
-            writeOptions.precision = control.writePrecision;
+            control = ControlDict::read(run->dir());
+            writeOptions.format = control->writeFormat;
+            writeOptions.precision = control->writePrecision;
         }
 
         // ------------------------------------------------------------ solids
@@ -915,6 +916,7 @@ int main(int argc, char* argv[])
             warn({}, "time folders after 0 are kept (" + timeList(later) + "): they were computed "
                  "from the old 0/", "gearSPHFoam with startFrom latestTime continues from the newest of them");
         }
+        if (control) refuseWritesRoundingPositions(run->dir(), *control, particles.largestCoordinate(), dx);
         TimeState state;
         writeTimeFolder(run->dir(), "0", particles, state, writeOptions, true);
         std::cout << "\nWrote " << particles.size() << " particles to "
