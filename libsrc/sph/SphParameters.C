@@ -1,5 +1,7 @@
 #include "sph/SphParameters.H"
 
+#include <cstdio>
+
 namespace gearSPH
 {
 
@@ -13,6 +15,27 @@ double SphParameters::readHOverDx(const Dictionary& sphDict)
     }
     return hOverDx;
 }
+
+namespace
+{
+
+// A FatalError at key where value maxCo passes stable (the dam break blew
+// up from measured).
+void refuseUnstableProduct(const Dictionary& dict, const char* key, double value, double stable,
+                           double maxCo, double measured, const char* usual)
+{
+    if (value*maxCo <= stable) return;
+    char text[400], hint[300];
+    std::snprintf(text, sizeof text, "%s %g at maxCo %g (%s x maxCo = %g) is past %g, beyond which the "
+                  "explicit step amplifies what the term should damp, and the run blows up (the dam break "
+                  "does from %g; a larger c0 does not help)", key, value, maxCo, key, value*maxCo, stable,
+                  measured);
+    std::snprintf(hint, sizeof hint, "give %s %g or less (%g/maxCo), or a smaller maxCo; %s", key,
+                  stable/maxCo, stable, usual);
+    dict.fail(key, text, hint);
+}
+
+}  // namespace
 
 SphParameters SphParameters::read(const std::filesystem::path& file)
 {
@@ -58,6 +81,17 @@ SphParameters SphParameters::read(const std::filesystem::path& file)
     {
         if (!(value > 0 && value <= 1)) dict.fail(key, std::string(key) + " must lie in (0, 1]");
     }
+    // Both terms are explicit, with a rate of about delta (or alpha) c0/h
+    // against a step of maxCo h/c0: past a product the step amplifies what
+    // they should damp. Measured on validation/damBreak (0.05 s; WendlandC2
+    // and cubicSpline at h = 1.2, 1.5 and 2 dx; maxCo 0.1 and 0.25): the
+    // density blows up from delta maxCo 0.33 (cubicSpline 0.375), and
+    // from alpha maxCo 2.5 (WendlandC2, h = 1.5 dx), where raising c0 (the
+    // compression stop's remedy) changes nothing.
+    refuseUnstableProduct(dict, "densityDiffusion", s.delta, 0.3, s.maxCo, 0.33,
+                          "0.1 is usual (Molteni & Colagrossi 2009)");
+    refuseUnstableProduct(dict, "artificialViscosity", s.alpha, 2, s.maxCo, 2.5,
+                          "0.01 to 0.1 is usual (Monaghan 1992)");
     s.particleShifting = dict.getOrDefault<double>("particleShifting", s.particleShifting);
     if (s.particleShifting < 0 || s.particleShifting > 10)
     {

@@ -405,6 +405,10 @@ std::vector<BadCase> badCases()
     {"gearDictTooManyTeeth", Base::gears, "particleGen", set(gd, "gears/wheel/teeth", "2147483647"), {},
      gd, {"'teeth' 2147483647 is more than gearSPH's 10000"}},
     // particleGen checks hOverDx as the solver does (1e5 ran without end).
+    {"sphDictDensityDiffusionPastStability", Base::tank, "gearSPHFoam", set(sph, "densityDiffusion", "50"), {},
+     sph + ", line", {"is past 0.3", "a larger c0 does not help", "or a smaller maxCo"}},
+    {"sphDictArtificialViscosityPastStability", Base::gears, "gearSPHFoam",
+     set(sph, "artificialViscosity", "1e6"), {}, sph + ", line", {"artificialViscosity 1e+06 at maxCo", "is past 2"}},
     {"sphDictHOverDxOutOfRangeInParticleGen", Base::tank, "particleGen", set(sph, "hOverDx", "1e5"), {},
      sph, {"hOverDx must lie in [1, 3]"}},
 

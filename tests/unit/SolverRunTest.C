@@ -3160,16 +3160,19 @@ TEST(SolverRun, aSignalWhileSettlingStopsWithTheStartFolderUntouched)
     EXPECT_EQ(compareFolders(before, c/"0"), "");
 }
 
-// Numerics that blow up oil at rest (δ 500 times its usual 0.1; a c0 of a
-// fifth of the tank's free fall) stop the settling, once a step takes a
-// density below zero or the oil is compressed to twice its density (which
-// oil at rest never is), saying so at settleTime, with nothing written:
-// before, settling crawled on with its step collapsing.
+// Numerics that blow up oil at rest stop before anything is written: a c0
+// of a fifth of the tank's free fall stops the settling once the oil is
+// compressed to twice its density (which oil at rest never is), saying so
+// at settleTime (before, settling crawled on with its step collapsing);
+// δ 500 times its usual 0.1, which took a density below zero as it
+// settled, is refused as sphDict is read (δ maxCo past 0.3).
 TEST(SolverRun, settlingThatBlowsUpStopsWithTheStartFolderUntouched)
 {
-    for (const auto& [key, value, cause] : {std::tuple{"densityDiffusion", "50", "falls to "},
+    for (const auto& [key, value, cause] : {std::tuple{"densityDiffusion", "50",
+             "densityDiffusion 50 at maxCo 0.1 (densityDiffusion x maxCo = 5) is past 0.3"},
              std::tuple{"c0", "0.3", ", past 1 (twice the oil's density), which oil at rest never reaches"}})
     {
+        const bool settles = std::string(key) == "c0";
         const fs::path c = hydrostatic(std::string("unsettled-") + key);
         setEntries(c/"system/sphDict", {{"settleTime", "1000"}, {key, value}});
         const fs::path before = scratch()/(std::string("unsettled-0-") + key);
@@ -3179,11 +3182,14 @@ TEST(SolverRun, settlingThatBlowsUpStopsWithTheStartFolderUntouched)
         ASSERT_TRUE(p.waitFor([&] { return !p.running(); })) << key << ": settling did not stop:\n" << p.log();
         const std::string log = p.log();
         EXPECT_FALSE(test::succeeded(p.wait())) << log;
-        EXPECT_NE(log.find("the resting fluid does not settle (settleTime 1000 s): "), std::string::npos) << log;
+        EXPECT_EQ(log.find("the resting fluid does not settle (settleTime 1000 s): ") != std::string::npos,
+                  settles) << log;
         EXPECT_NE(log.find(cause), std::string::npos) << log;
-        EXPECT_NE(log.find("; nothing written, the start folder 0 is as it was"), std::string::npos) << log;
+        EXPECT_EQ(log.find("; nothing written, the start folder 0 is as it was") != std::string::npos, settles)
+            << log;
         EXPECT_NE(log.find("sphDict, line"), std::string::npos) << log;
-        EXPECT_NE(log.find("look at densityDiffusion"), std::string::npos) << log;
+        EXPECT_NE(log.find(settles ? "look at densityDiffusion" : "give densityDiffusion 3 or less"),
+                  std::string::npos) << log;
         EXPECT_EQ(log.find("Starting time loop"), std::string::npos) << log;
         EXPECT_EQ(spaceSeparated(timeNames(c)), "0");
         EXPECT_EQ(compareFolders(before, c/"0"), "");
