@@ -435,6 +435,22 @@ TEST_F(PostGearTemp, writesEachToothsTemperatureAndTheTeethTheOilCooled)
     EXPECT_EQ(readFile(png).substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
 }
 
+// A drop of round-off (a few 1e-13 K at 333 K: the oil has not reached
+// the gear) cools no tooth; helper-62 saw "wheel 20 of 60 teeth (33 %;
+// tooth 0 the most, by 1.705e-13 K)" in the quick jet at 0.15 s.
+TEST_F(PostGearTemp, aDropOfRoundOffCoolsNoTooth)
+{
+    for (const char* name : {"0", "0.05", "0.1"}) fs::remove_all(dir/name);
+    times.clear();
+    const std::vector<Gear> gears = readGears(Dictionary::parse(gearDict, "gearDict"));
+    writeTime("0", turnedGears(gears, 0, [](int, int) { return 0.0; }));
+    writeTime("0.1", turnedGears(gears, 0.1, [](int body, int k) { return body == 0 && k < 20 ? 3e-13 : 0.0; }));
+    const Result result = run("");
+    ASSERT_EQ(result.exitCode, 0) << result.output;
+    EXPECT_NE(result.output.find("tooth's): wheel 0 of 60 teeth (0 %), pinion 0 of 45 teeth (0 %)"),
+              std::string::npos) << result.output;
+}
+
 // A cylinder has no teeth: 36 sectors of 10 degrees over its outer tenth.
 TEST_F(PostGearTemp, splitsACylinderIntoSectorsOfItsOuterTenth)
 {

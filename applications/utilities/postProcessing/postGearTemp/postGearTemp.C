@@ -53,6 +53,11 @@ const char* const toothScriptName = "toothTemperature.gp";
 // this share of the most-cooled tooth's (the paper's "about 3/4 of the
 // small gear's circumference shows cooling", model.md §7).
 constexpr double cooledShare = 0.1;
+// Nor when that drop is round-off: a tooth's mean over its particles at
+// 333 K moves by some 1e-13 K in a run whose oil has not reached it yet.
+// 1e-10 of its temperature (3e-8 K) is far above that, far below any
+// cooling the tutorials show (3e-4 K the least).
+constexpr double roundOffShare = 1e-10;
 
 struct Sample
 {
@@ -344,8 +349,9 @@ std::pair<const char*, const char*> partWords(const Gear& gear)
 }
 
 // The teeth of a gear the oil has cooled by the last sample: those whose
-// drop is more than cooledShare of the most-cooled tooth's, of the teeth
-// that have particles at the first and the last time.
+// drop is more than cooledShare of the most-cooled tooth's and more than
+// round-off (roundOffShare), of the teeth that have particles at the first
+// and the last time.
 struct CooledTeeth
 {
     int cooled = 0;
@@ -363,6 +369,7 @@ CooledTeeth cooledTeeth(const std::vector<Sample>& samples, std::size_t body)
     {
         drops.push_back(-toothChange(samples, last, body, k));
         if (!std::isnan(drops.back())) ++c.teeth;  // particles at both times
+        if (drops.back() <= roundOffShare*std::abs(samples.front().teeth[body][k].mean())) drops.back() = 0;
         if (drops.back() > c.largestDrop) { c.largestDrop = drops.back(); c.mostCooled = int(k); }
     }
     if (c.largestDrop > 0)
