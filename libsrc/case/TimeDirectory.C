@@ -377,12 +377,16 @@ std::vector<TimeDirectory> selectTimes(const std::vector<TimeDirectory>& times,
                     throw FatalError("time " + range.text + " (from -time) is left out by -noZero", {},
                                      "give -noZero or -time 0, not both");
                 }
-                if (!found)
+                if (!found && !candidates.empty())
                 {
+                    const auto nearest = std::min_element(candidates.begin(), candidates.end(),
+                        [&](const TimeDirectory& a, const TimeDirectory& b)
+                        { return std::abs(a.value - range.lower) < std::abs(b.value - range.lower); });
                     throw FatalError("time " + range.text + " (from -time) is not a"
                                      " time folder in " + caseName(times)
                                      + " (available: " + available(candidates)
-                                     + ")");
+                                     + ")", {}, "the nearest is " + nearest->name + ": give -time "
+                                     + nearest->name + " (OpenFOAM would take it without a word)");
                 }
             }
             else

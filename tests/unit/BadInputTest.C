@@ -684,7 +684,7 @@ std::vector<BadCase> badCases()
      [](P c) { fs::create_directory(c/"0.01"); }, {"-latestTime"}, "0.01",
      {"holds no field files"}},
     {"particlesToVTKTimeNotThere", Base::tank, "particlesToVTK", none, {"-time", "0.5"}, "",
-     {"time 0.5 (from -time) is not a time folder", "available: 0"}},
+     {"time 0.5 (from -time) is not a time folder", "available: 0", "the nearest is 0: give -time 0"}},
     {"particlesToVTKMalformedTime", Base::tank, "particlesToVTK", none, {"-time", "0.1:x"}, "",
      {"malformed -time", "'x' is not a number"}},
     {"particlesToVTKUnknownOption", Base::tank, "particlesToVTK", none, {"-lates"}, "",
