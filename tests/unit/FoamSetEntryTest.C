@@ -269,6 +269,18 @@ TEST(FoamSetEntry, refusesValueThatDoesNotParse)
     EXPECT_EQ(tmp.read("system/gearDict"), gearDict);
 }
 
+// "0.2;" wrote "0.2;;", which a later -set 0.2 left as it was.
+TEST(FoamSetEntry, refusesAValueThatEndsWithTheEntrysSemicolon)
+{
+    const TempDir tmp;
+    tmp.write("system/gearDict", gearDict);
+    const Result r = foamSetEntry(tmp, "system/gearDict -entry gears/pinion/speed -set '-30;'");
+    EXPECT_EQ(r.status, 1);
+    EXPECT_TRUE(contains(r.err, "the value '-30;' ends with ';', which foamSetEntry writes itself")) << r.err;
+    EXPECT_TRUE(contains(r.err, "give the value alone: -set '-30'")) << r.err;
+    EXPECT_EQ(tmp.read("system/gearDict"), gearDict);
+}
+
 TEST(FoamSetEntry, reportsMissingFile)
 {
     const TempDir tmp;

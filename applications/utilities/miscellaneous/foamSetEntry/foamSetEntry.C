@@ -327,6 +327,14 @@ int run(int argc, char* argv[])
     const bool setting = vm.count("set") || vm.count("add");
     const std::string value = vm.count("set") ? vm["set"].as<std::string>()
                             : vm.count("add") ? vm["add"].as<std::string>() : "";
+    // The entry's ';' is written here: one in the value made "0.2;;".
+    const std::size_t last = value.find_last_not_of(" \t\n");
+    if (last != std::string::npos && value[last] == ';')
+    {
+        throw FatalError("the value '" + value + "' ends with ';', which foamSetEntry writes itself", {},
+                         "give the value alone: -" + std::string(vm.count("set") ? "set" : "add") + " '"
+                         + value.substr(0, value.find_last_not_of(" \t\n;", last) + 1) + "'");
+    }
 
     if (!present && !vm.count("add"))
     {
