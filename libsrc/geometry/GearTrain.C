@@ -338,10 +338,16 @@ std::vector<Gear> readGears(const Dictionary& gearDict)
                 p.module = d.getPositive("module");                          // [m]
                 p.pressureAngle = d.getOrDefault<double>("pressureAngle", 20.0)*degree;  // [deg]
             }
-            if (!(p.pressureAngle > 0 && p.pressureAngle < 45*degree))
+            // Gears are cut at 14.5 to 30 deg; under 10, the value is most
+            // likely radians (0.349 for 20 deg), which laid a tooth that
+            // undercut or asked for a finer dx.
+            if (!(p.pressureAngle >= 10*degree && p.pressureAngle < 45*degree))
             {
-                d.fail("pressureAngle", "the pressure angle must lie between 0 and 45 deg, not "
-                       + str(p.pressureAngle/degree) + " deg", "20 is the standard value");
+                const double given = p.pressureAngle/degree;
+                d.fail("pressureAngle", "the pressure angle must lie between 10 and 45 deg, not " + str(given)
+                       + " deg", given > 0 && given < 1 ? "pressureAngle is in degrees: " + str(given)
+                       + " rad is " + str(given*180/pi, 3) + " deg (20 is the standard value)"
+                       : std::string("20 is the standard value"));
             }
             p.addendum = positiveOrDefault(d, "addendum", 1.0);          // [module]
             p.dedendum = positiveOrDefault(d, "dedendum", 1.25);         // [module]

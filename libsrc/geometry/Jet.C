@@ -20,6 +20,14 @@ Jet readJet(const Dictionary& d)
     jet.width = d.getPositive("width");                  // [m]
     jet.length = d.getPositive("length");                // [m]
     jet.speed = d.getPositive("speed");                  // [m/s]
+    // Lubricating jets run at 1 to 100 m/s; 1000 is mm/s, which made c0
+    // 50,000 m/s and the settling alone take minutes.
+    if (jet.speed > maxJetSpeed)
+    {
+        d.fail("speed", "a jet speed of " + str(jet.speed) + " m/s is past " + str(maxJetSpeed)
+               + " m/s: the speed is in m/s", "lubricating oil jets run at 1 to 100 m/s ("
+               + str(jet.speed) + " mm/s would be " + str(jet.speed/1000) + " m/s)");
+    }
     jet.temperature = d.getTemperature("temperature");   // [K]
     jet.inletRows = d.getOrDefault<int>("inletRows", 6); // [-] rows of the inlet zone
     if (jet.inletRows < 1)

@@ -32,6 +32,10 @@ struct Jet
     Vector2 across() const { return Vector2(-direction[1], direction[0]); }
 };
 
+// The fastest jet speed jetDict takes [m/s]: lubricating jets run at 1 to
+// 100 m/s, so a speed past it is in other units (mm/s).
+constexpr double maxJetSpeed = 200;
+
 // Reads and validates jetDict (unknown keywords are errors).
 Jet readJet(const Dictionary& jetDict);
 

@@ -420,6 +420,26 @@ std::vector<SpeedChange> continueGearRotations(Scene& scene, TimeState& state)
     return changes;
 }
 
+std::vector<std::string> continueJet(const Scene& scene, TimeState& state)
+{
+    std::vector<std::string> notes;
+    if (!scene.jet) return notes;
+    const Jet& jet = *scene.jet;
+    for (const auto& [key, now, what, unit] : {std::tuple{"jet.speed", jet.speed, "speed", "m/s"},
+                                               std::tuple{"jet.temperature", jet.temperature, "temperature", "K"}})
+    {
+        const auto before = state.extra.find(key);
+        if (before != state.extra.end() && before->second != now)
+        {
+            notes.push_back(std::string("the jet: ") + what + " " + str(before->second) + " " + unit + " in the run "
+                            "this state comes from, " + str(now) + " " + unit + " in system/jetDict now: its inlet "
+                            "zone feeds at " + str(now) + " " + unit + " from this step");
+        }
+        state.entry(key) = now;
+    }
+    return notes;
+}
+
 // The floor's column nearest the tank's middle: its layers lie exactly at
 // wallLayerDepth below the floor (walls never move), counted from the top.
 std::vector<std::string> checkTankWalls(const Case& run, const Scene& scene, const ParticleSet& particles,

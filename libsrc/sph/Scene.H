@@ -187,4 +187,10 @@ struct SpeedChange
 };
 std::vector<SpeedChange> continueGearRotations(Scene& scene, TimeState& state);
 
+// The jet's speed and temperature may change between runs too: the time
+// state keeps the ones it ran with. Returns a note for the log for each
+// that jetDict now gives otherwise (the inlet zone feeds at jetDict's from
+// the restart on); none for a state written before they were kept.
+std::vector<std::string> continueJet(const Scene& scene, TimeState& state);
+
 }  // namespace gearSPH

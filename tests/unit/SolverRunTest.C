@@ -1621,8 +1621,9 @@ TEST(SolverRun, aRestartWarnsWhereTheKernelGradientChanged)
 
 // The jet's speed and temperature may change between runs: at t = 0 the
 // column particleGen laid at another speed is warned of, not refused (0/U
-// is an initial condition), and at a restart nothing is said. Its width
-// may not: the inlet zone in the restart's folder was fed at another.
+// is an initial condition), and at a restart the change is noted, as a
+// gear's speed change is (before, nothing was said). Its width may not:
+// the inlet zone in the restart's folder was fed at another.
 TEST(SolverRun, aJetsSpeedMayChangeBetweenRunsItsWidthMayNot)
 {
     const fs::path c = coarseGearCase("oilJet", "jetChanged");
@@ -1637,6 +1638,11 @@ TEST(SolverRun, aJetsSpeedMayChangeBetweenRunsItsWidthMayNot)
     const Result restarted = solverTo(c, "1e-3");
     ASSERT_TRUE(restarted.ok()) << describe(restarted);
     EXPECT_EQ(restarted.log.find("Warning: the jet's"), std::string::npos) << restarted.log;
+    EXPECT_NE(restarted.log.find("the jet: speed 1.5 m/s in the run this state comes from, 2 m/s in "
+                                 "system/jetDict now: its inlet zone feeds at 2 m/s from this step"),
+              std::string::npos) << restarted.log;
+    EXPECT_NE(restarted.log.find(" K in the run this state comes from, 313 K in system/jetDict now"),
+              std::string::npos) << restarted.log;
     TimeState state;
     const ParticleSet written = readTimeFolder(c/"0.001", &state);
     bool fedAtTheNewSpeed = false;
@@ -1646,6 +1652,7 @@ TEST(SolverRun, aJetsSpeedMayChangeBetweenRunsItsWidthMayNot)
     }
     EXPECT_TRUE(fedAtTheNewSpeed) << "the inlet zone moves at jetDict's speed after the restart";
 
+    const std::string width = Dictionary::read(c/"system/jetDict").get<std::string>("width");
     setEntry(c/"system/jetDict", "width", "0.008");
     const Result narrowed = solverTo(c, "1.5e-3");
     EXPECT_FALSE(narrowed.ok());
@@ -1655,6 +1662,11 @@ TEST(SolverRun, aJetsSpeedMayChangeBetweenRunsItsWidthMayNot)
     {
         EXPECT_NE(narrowed.log.find(expected), std::string::npos) << expected << "\n" << narrowed.log;
     }
+
+    setEntry(c/"system/jetDict", "width", width);
+    const Result again = solverTo(c, "1.5e-3");
+    ASSERT_TRUE(again.ok()) << describe(again);
+    EXPECT_EQ(again.log.find("the jet: "), std::string::npos) << "nothing changed: " << again.log;
 }
 
 // A gear's speed may change between runs (README): it turns on from the

@@ -233,6 +233,7 @@ int main(int argc, char* argv[])
         }
         for (const std::string& warning : warnings) std::cout << "\nWarning: " << warning << "\n\n";
         for (const SpeedChange& change : speedChanges) std::cout << change.note << "\n";
+        for (const std::string& note : continueJet(scene, state)) std::cout << note << "\n";
 
         LeapFrog integrator(scene, particles, state);
         std::cout << integrator.c0Reason() << "\n";

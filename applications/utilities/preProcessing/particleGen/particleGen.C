@@ -357,6 +357,15 @@ int main(int argc, char* argv[])
                               + std::to_string(jet->inletRows) + " rows)",
                               "make length at least inletRows x dx = " + str(jet->inletRows*dx) + " m");
             }
+            // A jet wider than the tank pours beside it: the width is in
+            // other units (15 for 15 mm laid 7,500 particles across).
+            if (layout.tank && jet->width > layout.width)
+            {
+                jetDict->fail("width", "the jet is " + str(jet->width) + " m wide, wider than the tank ("
+                              + str(layout.width) + " m wide in system/particleGenDict)",
+                              "jetDict's width is in metres: " + str(jet->width) + " mm would be "
+                              + str(jet->width/1000) + " m");
+            }
             // As a tooth, a column needs a few particles across to be one
             // in the kernel's eyes.
             if (jetRowParticles(*jet, dx) < 3)
