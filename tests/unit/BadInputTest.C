@@ -401,7 +401,9 @@ std::vector<BadCase> badCases()
     {"particleGenDictDxTooFine", Base::gears, "particleGen", set(gen, "dx", "1e-12"), {}, gen,
      {"dx = 1e-12 m makes up to", "more than this machine's", "raise dx"}},
     {"particleGenDictTankTooWide", Base::tank, "particleGen", set(gen, "tank/width", "1e12"), {}, gen,
-     {"particles (", "tank walls", "more than this machine's"}},
+     {"particles (", "tank walls", "more than this machine's", "    width "}},
+    {"particleGenDictTankTooHigh", Base::tank, "particleGen", set(gen, "tank/height", "1e30"), {}, gen,
+     {"particles (", "tank walls", "more than this machine's", "    height "}},
     {"gearDictTooManyTeeth", Base::gears, "particleGen", set(gd, "gears/wheel/teeth", "2147483647"), {},
      gd, {"'teeth' 2147483647 is more than gearSPH's 10000"}},
     // particleGen checks hOverDx as the solver does (1e5 ran without end).

@@ -194,10 +194,20 @@ void refuseMoreParticlesThanMemory(const Layout& layout, int wallLayers, const s
     const double memory = static_cast<double>(::sysconf(_SC_PHYS_PAGES))*::sysconf(_SC_PAGE_SIZE);
     const double most = memory/1024;
     if (!(particles > most)) return;
-    genDict.fail("dx", "dx = " + str(dx) + " m makes up to " + str(particles, 3) + " particles ("
+    // A tank larger than any gearbox's (100 m: a size given in mm, or a
+    // height of 1e30) is what is off, not dx.
+    std::string key = "dx";
+    if (layout.tank && std::max(layout.width, layout.height) > 100)
+    {
+        key = layout.height > layout.width ? "tank/height" : "tank/width";
+    }
+    const bool tankOff = key != "dx";
+    genDict.fail(key, (tankOff ? "the tank, " + str(layout.width) + " x " + str(layout.height) + " m, at dx = "
+                                 : "dx = ") + str(dx) + " m makes up to " + str(particles, 3) + " particles ("
                  + parts + "): more than this machine's " + str(memory/(1u << 30), 3)
                  + " GiB of memory holds in the solver, about " + str(most, 3) + " at 1 KiB each",
-                 "raise dx (the count goes as 1/dx^2), or make the tank, regions or gears smaller");
+                 tankOff ? "the tank's width and height are in metres (a gearbox's sump is under a few)"
+                         : "raise dx (the count goes as 1/dx^2), or make the tank, regions or gears smaller");
 }
 
 void checkGears(const std::vector<Gear>& gears, const Layout& layout,
