@@ -66,10 +66,10 @@ std::string positionsRoundedBy(const ControlDict& control, double largest, doubl
     while (needed < 17 && asciiRounding(largest, needed) > allowed) ++needed;
     char text[400];
     std::snprintf(text, sizeof text, "writeFormat ascii at writePrecision %d rounds positions as large as %g m "
-                  "by up to %.2g m, more than a tenth of dx (%g m): a run started from the time folders so "
+                  "by up to %.2g m, more than dx/10 (%g m): a run started from the time folders so "
                   "written would not find its particles where particleGen lays them; writePrecision %d or "
                   "more holds them",
-                  control.writePrecision, largest, asciiRounding(largest, control.writePrecision), dx, needed);
+                  control.writePrecision, largest, asciiRounding(largest, control.writePrecision), allowed, needed);
     return text;
 }
 

@@ -616,8 +616,8 @@ void RunTime::reread(double t)
         if (!rounds.empty())
         {
             changes << "    writeFormat " << writeFormatName(fresh.writeFormat) << ", writePrecision "
-                    << fresh.writePrecision << ": not taken, kept at " << writeFormatName(control_.writeFormat)
-                    << ", " << control_.writePrecision << ": " << rounds << "\n";
+                    << fresh.writePrecision << ": not taken, kept at writeFormat " << writeFormatName(control_.writeFormat)
+                    << ", writePrecision " << control_.writePrecision << ": " << rounds << "\n";
             fresh.writeFormat = control_.writeFormat;
             fresh.writePrecision = control_.writePrecision;
         }

@@ -24,7 +24,7 @@ namespace
 void refuseUnstableProduct(const Dictionary& dict, const char* key, double value, double stable,
                            double maxCo, double measured, const char* usual)
 {
-    if (value*maxCo <= stable) return;
+    if (value*maxCo <= stable*(1 + 1e-9)) return;  // 3 x 0.1 is 0.30000000000000004
     char text[400], hint[300];
     std::snprintf(text, sizeof text, "%s %g at maxCo %g (%s x maxCo = %g) is past %g, beyond which the "
                   "explicit step amplifies what the term should damp, and the run blows up (the dam break "

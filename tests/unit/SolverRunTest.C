@@ -1768,8 +1768,13 @@ TEST(SolverRun, writesThatRoundPositionsPastATenthOfDxAreRefused)
     const fs::path c = gearPair("roundedAscii");
     TimeState state;
     const ParticleSet laid = readTimeFolder(c/"0", &state);
+    state.value = 5e-4;
+    state.index = 5;
     writeTimeFolder(c, "0.0005", laid, state, WriteOptions{WriteFormat::ascii, 3});
-    EXPECT_FALSE(solverTo(c, "1e-3").ok()) << "the refusal's reason is gone";
+    const Result fromRounded = solverTo(c, "1e-3");
+    EXPECT_FALSE(fromRounded.ok()) << "the refusal's reason is gone";
+    EXPECT_NE(fromRounded.log.find("is not the gear system/gearDict describes"), std::string::npos)
+        << fromRounded.log;
     fs::remove_all(c/"0.0005");
 
     setEntries(controlDict(c), {{"writeFormat", "ascii"}, {"writePrecision", "3"}});
@@ -1798,8 +1803,9 @@ TEST(SolverRun, writesThatRoundPositionsPastATenthOfDxAreRefused)
     runTime.stepDone(t, at.index + 1, false);
     EXPECT_EQ(runTime.control().writePrecision, 4) << log.str();
     EXPECT_EQ(runTime.control().endTime, 2) << "the rest of the edit is taken: " << log.str();
-    EXPECT_NE(log.str().find("writeFormat ascii, writePrecision 3: not taken, kept at ascii, 4: writeFormat "
-                             "ascii at writePrecision 3 rounds positions"), std::string::npos) << log.str();
+    EXPECT_NE(log.str().find("writeFormat ascii, writePrecision 3: not taken, kept at writeFormat ascii, "
+                             "writePrecision 4: writeFormat ascii at writePrecision 3 rounds positions"),
+              std::string::npos) << log.str();
     setEntry(controlDict(c), "writePrecision", "17");
     t = 0.0012;
     runTime.stepDone(t, at.index + 2, false);
@@ -3205,6 +3211,21 @@ TEST(SolverRun, settlingThatBlowsUpStopsWithTheStartFolderUntouched)
         EXPECT_EQ(log.find("Starting time loop"), std::string::npos) << log;
         EXPECT_EQ(spaceSeparated(timeNames(c)), "0");
         EXPECT_EQ(compareFolders(before, c/"0"), "");
+    }
+}
+
+// The bounds refused past are the values their hints give: at maxCo 0.1,
+// densityDiffusion 3 (3 x 0.1 is 0.30000000000000004 in doubles) and
+// artificialViscosity 20 are taken, a little more is not.
+TEST(SolverRun, theStableBoundsOfDensityDiffusionAndViscosityAreTakenAsTheHintsGiveThem)
+{
+    const fs::path c = hydrostatic("stableBounds");
+    setEntries(c/"system/sphDict", {{"maxCo", "0.1"}, {"densityDiffusion", "3"}, {"artificialViscosity", "20"}});
+    EXPECT_NO_THROW(Scene::read(Case(c)));
+    for (const auto& [key, value] : {std::pair{"densityDiffusion", "3.01"}, std::pair{"artificialViscosity", "20.1"}})
+    {
+        setEntries(c/"system/sphDict", {{"densityDiffusion", "3"}, {"artificialViscosity", "20"}, {key, value}});
+        EXPECT_THROW(Scene::read(Case(c)), FatalError) << key << " " << value;
     }
 }
 

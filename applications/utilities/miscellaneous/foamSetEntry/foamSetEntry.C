@@ -328,12 +328,14 @@ int run(int argc, char* argv[])
     const std::string value = vm.count("set") ? vm["set"].as<std::string>()
                             : vm.count("add") ? vm["add"].as<std::string>() : "";
     // The entry's ';' is written here: one in the value made "0.2;;".
-    const std::size_t last = value.find_last_not_of(" \t\n");
+    const std::size_t last = value.find_last_not_of(" \t\r\n");
     if (last != std::string::npos && value[last] == ';')
     {
+        const std::size_t kept = value.find_last_not_of(" \t\r\n;", last);
         throw FatalError("the value '" + value + "' ends with ';', which foamSetEntry writes itself", {},
-                         "give the value alone: -" + std::string(vm.count("set") ? "set" : "add") + " '"
-                         + value.substr(0, value.find_last_not_of(" \t\n;", last) + 1) + "'");
+                         kept == std::string::npos ? std::string("give a value before it")
+                         : "give the value alone: -" + std::string(vm.count("set") ? "set" : "add") + " '"
+                           + value.substr(0, kept + 1) + "'");
     }
 
     if (!present && !vm.count("add"))

@@ -367,12 +367,12 @@ int main(int argc, char* argv[])
                               + std::to_string(jet->inletRows) + " rows)",
                               "make length at least inletRows x dx = " + str(jet->inletRows*dx) + " m");
             }
-            // A jet wider than the tank pours beside it: the width is in
-            // other units (15 for 15 mm laid 7,500 particles across).
-            if (layout.tank && jet->width > layout.width)
+            // A jet wider than the tank is across, whichever way it points,
+            // is in other units (15 for 15 mm laid 7,500 particles across).
+            if (layout.tank && jet->width > std::max(layout.width, layout.height))
             {
                 jetDict->fail("width", "the jet is " + str(jet->width) + " m wide, wider than the tank ("
-                              + str(layout.width) + " m wide in system/particleGenDict)",
+                              + str(layout.width) + " x " + str(layout.height) + " m in system/particleGenDict)",
                               "jetDict's width is in metres: " + str(jet->width) + " mm would be "
                               + str(jet->width/1000) + " m");
             }
@@ -930,12 +930,12 @@ int main(int argc, char* argv[])
                       << " to dx/2 along its normal)\n";
         }
 
+        if (control) refuseWritesRoundingPositions(run->dir(), *control, particles.largestCoordinate(), dx);
         if (!later.empty())
         {
             warn({}, "time folders after 0 are kept (" + timeList(later) + "): they were computed "
                  "from the old 0/", "gearSPHFoam with startFrom latestTime continues from the newest of them");
         }
-        if (control) refuseWritesRoundingPositions(run->dir(), *control, particles.largestCoordinate(), dx);
         TimeState state;
         writeTimeFolder(run->dir(), "0", particles, state, writeOptions, true);
         std::cout << "\nWrote " << particles.size() << " particles to "
