@@ -161,4 +161,17 @@ void checkGearBodies(const ParticleSet& particles, const std::vector<std::string
     }
 }
 
+void checkWallsInPlace(const ParticleSet& particles, const std::string& timeName)
+{
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] != Kind::wall || particles.x[i] == particles.x0[i]) continue;
+        const auto at = [](const Vector2& x) { return "(" + str(x[0]) + " " + str(x[1]) + ")"; };
+        throw FatalError("wall particle " + std::to_string(i) + " stands at " + at(particles.x[i]) + " m in "
+                         + timeName + "/positions, but was laid at " + at(particles.x0[i]) + " m ("
+                         + timeName + "/referencePositions), and walls never move", {},
+                         "was positions edited? Put it back, or run particleGen again (./Allclean; ./Allrun)");
+    }
+}
+
 }  // namespace gearSPH

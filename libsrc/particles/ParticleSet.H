@@ -64,4 +64,10 @@ struct ParticleSet
 void checkGearBodies(const ParticleSet& particles, const std::vector<std::string>& gearNames,
                      const std::string& bodyIdSource);
 
+// Walls never move: each wall particle stands where it was laid (x == x0,
+// written as positions and referencePositions alike); else a FatalError
+// naming the particle and timeName's files, as after a hand edit of
+// positions that put a wall particle into the oil.
+void checkWallsInPlace(const ParticleSet& particles, const std::string& timeName);
+
 }  // namespace gearSPH

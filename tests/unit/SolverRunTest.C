@@ -3214,6 +3214,26 @@ TEST(SolverRun, settlingThatBlowsUpStopsWithTheStartFolderUntouched)
     }
 }
 
+// Walls never move: a wall particle a hand edit of positions put into the
+// oil is refused, naming it, with nothing written (helper-59: it was run
+// with, a wall standing in the oil).
+TEST(SolverRun, aWallParticleMovedIntoTheOilIsRefused)
+{
+    const fs::path c = hydrostatic("wallMoved");
+    TimeState state;
+    ParticleSet particles = readTimeFolder(c/"0", &state);
+    const std::size_t wall = firstOfKind(particles, Kind::wall);
+    ASSERT_LT(wall, particles.size());
+    particles.x[wall] = Vector2(0.05, 0.05);
+    writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);
+    const Result r = run("gearSPHFoam", c);
+    EXPECT_FALSE(r.ok()) << describe(r);
+    EXPECT_NE(r.log.find("wall particle " + std::to_string(wall) + " stands at (0.05 0.05) m in 0/positions, "
+                         "but was laid at ("), std::string::npos) << r.log;
+    EXPECT_NE(r.log.find("walls never move"), std::string::npos) << r.log;
+    EXPECT_EQ(spaceSeparated(timeNames(c)), "0");
+}
+
 // The bounds refused past are the values their hints give: at maxCo 0.1,
 // densityDiffusion 3 (3 x 0.1 is 0.30000000000000004 in doubles) and
 // artificialViscosity 20 are taken, a little more is not.

@@ -226,6 +226,7 @@ int main(int argc, char* argv[])
         const std::string start = runTime.startDirectory().name;
         std::vector<std::string> warnings = checkTankWalls(*run, scene, particles, state, start);
         checkGearBodies(particles, gearNames(scene.gears), start + "/bodyId");
+        checkWallsInPlace(particles, start);
         checkGearDensities(scene, particles, start);
         for (auto check : {checkGearParticles, checkJetParticles})
         {
