@@ -17,6 +17,7 @@
 #include <cstdio>
 #include <ctime>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #ifdef _OPENMP
@@ -141,6 +142,21 @@ void requireStateOfItsTime(const TimeDirectory& start, const TimeState& state)
                      "another time (startFrom, startTime in system/controlDict)");
 }
 
+// A flank striking the oil at `speed` compresses it (strikeCompression):
+// where past maxDensityVariation, by how much and the c0 that would hold
+// it within (soundSpeedHolding).
+struct Strike
+{
+    double compression;
+    double c0Holding;  // [m/s]
+};
+std::optional<Strike> strikePastTheBound(const Scene& scene, double speed, double c0)
+{
+    const double compression = strikeCompression(speed, c0);
+    if (compression <= scene.sph.maxDensityVariation) return std::nullopt;
+    return Strike{compression, soundSpeedHolding(speed, scene.sph.maxDensityVariation)};
+}
+
 // A gear at full speed from t = 0 strikes the oil with its flanks; on an
 // involute flank the normal velocity is Omega r_b everywhere, and a strike
 // at that speed compresses the oil by about 1.25 Omega r_b/c0
@@ -162,17 +178,18 @@ void refuseSuddenStartBeyondBound(const Case& run, const Scene& scene, const Par
         }
         if (!oilNear) continue;
         const double normal = gear.flankNormalSpeed();
-        const double jump = strikeCompression(normal, c0);
-        if (jump <= scene.sph.maxDensityVariation) continue;
+        const std::optional<Strike> strike = strikePastTheBound(scene, normal, c0);
+        if (!strike) continue;
         const Dictionary gearDict = Dictionary::read(run.system("gearDict"));
         char text[400], hint[300];
         std::snprintf(text, sizeof text, "gear '%s' starts at full speed (rampTime 0): its flanks "
                       "strike the oil at Omega r_b = %.3g m/s, which compresses it by about "
                       "%.3g Omega r_b/c0 = %.3g, beyond maxDensityVariation %.3g (c0 = %.4g m/s)",
-                      gear.name.c_str(), normal, strikeOvershoot, jump, scene.sph.maxDensityVariation, c0);
+                      gear.name.c_str(), normal, strikeOvershoot, strike->compression,
+                      scene.sph.maxDensityVariation, c0);
         std::snprintf(hint, sizeof hint, "ramp the speed up (rampTime in gears/%s; a few ms does), "
                       "or raise c0 to at least %.3g m/s (sphDict c0 or c0Factor)",
-                      gear.name.c_str(), soundSpeedHolding(normal, scene.sph.maxDensityVariation));
+                      gear.name.c_str(), strike->c0Holding);
         throw FatalError(text, gearDict.subDict("gears").where(gear.name), hint);
     }
 }
@@ -185,14 +202,13 @@ void warnOfSuddenSpeedChanges(const Scene& scene, const std::vector<SpeedChange>
 {
     for (const SpeedChange& change : changes)
     {
-        const double jump = strikeCompression(change.flankSpeedJump, c0);
-        if (jump <= scene.sph.maxDensityVariation) continue;
+        const std::optional<Strike> strike = strikePastTheBound(scene, change.flankSpeedJump, c0);
+        if (!strike) continue;
         std::printf("\nWarning: gear '%s' changes speed at once at this restart: its flanks strike the oil "
                     "%.3g m/s faster, which compresses it by about %.3g, beyond maxDensityVariation %.3g "
                     "(c0 = %.4g m/s); the run may stop on compression: give c0 %.3g m/s or more in "
-                    "system/sphDict\n\n", scene.gears[change.body].name.c_str(), change.flankSpeedJump, jump,
-                    scene.sph.maxDensityVariation, c0,
-                    soundSpeedHolding(change.flankSpeedJump, scene.sph.maxDensityVariation));
+                    "system/sphDict\n\n", scene.gears[change.body].name.c_str(), change.flankSpeedJump,
+                    strike->compression, scene.sph.maxDensityVariation, c0, strike->c0Holding);
     }
 }
 
