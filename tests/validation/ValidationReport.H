@@ -9,6 +9,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,23 @@ private:
     std::FILE* file_;
     int failures_ = 0;
 };
+
+// The case a checker is run on, its one argument; -help (-h, --help)
+// prints what it checks and gives none, as every gearSPH application's
+// does (the caller then exits 0).
+inline std::optional<std::filesystem::path> checkedCase(int argc, char* argv[], const char* checks)
+{
+    const std::string name = std::filesystem::path(argv[0]).filename().string();
+    const std::string first = argc > 1 ? argv[1] : "";
+    if (argc == 2 && (first == "-help" || first == "-h" || first == "--help"))
+    {
+        std::printf("Usage: %s CASE\n\nChecks %s, printing each error beside its bound; exits 1 if any fails.\n",
+                    name.c_str(), checks);
+        return std::nullopt;
+    }
+    if (argc != 2) throw FatalError("usage: " + name + " CASE", {}, "see " + name + " -help");
+    return std::filesystem::path(first);
+}
 
 inline std::vector<TimeDirectory> requireTimes(const std::filesystem::path& caseDir)
 {

@@ -1,7 +1,7 @@
 // Poiseuille and Couette start-up flows (Morris, Fox & Zhu 1997): RMS of
 // (u - exact)/v0 over the channel <= 3 % at each transient time and <= 2 %
 // at steady state; density spread < 1 %. Usage: checkChannel CASE
-// (the flow, poiseuille or couette, is the case folder's name).
+// (the flow is Couette where a wall moves at t = 0, else Poiseuille).
 
 #include "ReferenceTable.H"
 #include "ValidationReport.H"
@@ -19,15 +19,18 @@ int main(int argc, char* argv[])
 {
     return runGuarded([&]
     {
-        if (argc != 2) throw FatalError("usage: checkChannel CASE");
-        const Case run(argv[1]);
-        const std::string flow = std::filesystem::path(argv[1]).filename().string();
-        if (flow != "poiseuille" && flow != "couette")
-        {
-            throw FatalError("checkChannel: the case folder must be named poiseuille or couette, not " + flow);
-        }
+        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv, "the Poiseuille or Couette start-up flow in CASE against Morris, Fox & Zhu (1997)");
+        if (!dir) return 0;
+        const Case run(*dir);
         const Scene scene = Scene::read(run);
         const std::vector<TimeDirectory> times = requireTimes(run.dir());
+        const ParticleSet first = readTimeFolder(times.front().path);
+        bool wallMoves = false;
+        for (std::size_t i = 0; i < first.size(); ++i)
+        {
+            wallMoves = wallMoves || (first.kind[i] == Kind::wall && first.v[i].squaredNorm() > 0);
+        }
+        const std::string flow = wallMoves ? "couette" : "poiseuille";
         ValidationReport report(flow + " start-up flow (Morris et al. 1997)", run.dir());
         const double L = 1e-3, v0 = 2.5e-5, dx = scene.dx;
         const ReferenceTable reference = ReferenceTable::read("morris1997_startup_channel_flows.csv");

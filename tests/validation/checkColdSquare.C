@@ -34,8 +34,9 @@ int main(int argc, char* argv[])
 {
     return runGuarded([&]
     {
-        if (argc != 2) throw FatalError("usage: checkColdSquare CASE");
-        const Case run(argv[1]);
+        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv, "the square with cold walls in CASE against the series solution");
+        if (!dir) return 0;
+        const Case run(*dir);
         const Scene scene = Scene::read(run);
         if (!scene.tank) throw FatalError("checkColdSquare: the case has no tank");
         const std::vector<TimeDirectory> times = requireTimes(run.dir());

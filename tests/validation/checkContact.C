@@ -25,8 +25,9 @@ int main(int argc, char* argv[])
 {
     return runGuarded([&]
     {
-        if (argc != 2) throw FatalError("usage: checkContact CASE");
-        const Case run(argv[1]);
+        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv, "two materials in contact in CASE against the exact solution");
+        if (!dir) return 0;
+        const Case run(*dir);
         const Scene scene = Scene::read(run);
         if (!scene.wallMaterial) throw FatalError("checkContact: the case's walls must conduct (sphDict's wallHeat conducting)");
         const std::vector<TimeDirectory> times = requireTimes(run.dir());

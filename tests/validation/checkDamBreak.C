@@ -19,8 +19,9 @@ int main(int argc, char* argv[])
 {
     return runGuarded([&]
     {
-        if (argc != 2) throw FatalError("usage: checkDamBreak CASE");
-        const Case run(argv[1]);
+        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv, "the dam break's surge front in CASE against Martin & Moyce (1952)");
+        if (!dir) return 0;
+        const Case run(*dir);
         const Scene scene = Scene::read(run);
         const std::vector<TimeDirectory> times = requireTimes(run.dir());
         ValidationReport report("dam break (Martin & Moyce 1952)", run.dir());

@@ -17,8 +17,9 @@ int main(int argc, char* argv[])
 {
     return runGuarded([&]
     {
-        if (argc != 2) throw FatalError("usage: checkHydrostatic CASE");
-        const Case run(argv[1]);
+        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv, "the hydrostatic tank in CASE");
+        if (!dir) return 0;
+        const Case run(*dir);
         const Scene scene = Scene::read(run);
         const std::vector<TimeDirectory> times = requireTimes(run.dir());
         ValidationReport report("hydrostatic tank", run.dir());

@@ -31,8 +31,9 @@ int main(int argc, char* argv[])
 {
     return runGuarded([&]
     {
-        if (argc != 2) throw FatalError("usage: checkJetOnGear CASE");
-        const Case run(argv[1]);
+        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv, "the jet onto a turning gear in CASE");
+        if (!dir) return 0;
+        const Case run(*dir);
         const Scene scene = Scene::read(run);
         if (scene.gears.size() != 1 || !scene.jet || scene.gears.front().shape.isCylinder()
             || scene.gears.front().omega == 0)

@@ -48,8 +48,9 @@ int main(int argc, char* argv[])
 {
     return runGuarded([&]
     {
-        if (argc != 2) throw FatalError("usage: checkOilPool CASE");
-        const Case run(argv[1]);
+        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv, "the oil-pool run in CASE against postGearTemp's table and for its health");
+        if (!dir) return 0;
+        const Case run(*dir);
         const Scene scene = Scene::read(run);
         const std::vector<TimeDirectory> times = requireTimes(run.dir());
         ValidationReport report("oil-pool tutorial (coarse)", run.dir());

@@ -21,8 +21,9 @@ int main(int argc, char* argv[])
 {
     return runGuarded([&]
     {
-        if (argc != 2) throw FatalError("usage: checkPoolAtRest CASE");
-        const Case run(argv[1]);
+        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv, "the pool at rest with its gears still in CASE");
+        if (!dir) return 0;
+        const Case run(*dir);
         const Scene scene = Scene::read(run);
         for (const Gear& gear : scene.gears)
         {

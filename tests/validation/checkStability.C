@@ -24,8 +24,9 @@ int main(int argc, char* argv[])
 {
     return runGuarded([&]
     {
-        if (argc != 2) throw FatalError("usage: checkStability CASE");
-        const Case run(argv[1]);
+        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv, "the hard case in CASE for finite fields, no fluid in a gear or behind a wall, the density bound and an exact fluid balance");
+        if (!dir) return 0;
+        const Case run(*dir);
         const Scene scene = Scene::read(run);
         const std::vector<TimeDirectory> times = requireTimes(run.dir());
         ValidationReport report("hard case " + run.dir().filename().string(), run.dir());

@@ -59,8 +59,9 @@ int main(int argc, char* argv[])
 {
     return runGuarded([&]
     {
-        if (argc != 2) throw FatalError("usage: checkTaylorCouette CASE");
-        const Case run(argv[1]);
+        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv, "the Taylor-Couette flow in CASE against u = A r + B/r and its torques");
+        if (!dir) return 0;
+        const Case run(*dir);
         const Scene scene = Scene::read(run);
         if (scene.gears.size() != 1 || !scene.gears.front().shape.isCylinder())
         {
