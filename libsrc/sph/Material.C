@@ -1,6 +1,7 @@
 #include "sph/Material.H"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace gearSPH
 {
@@ -15,10 +16,44 @@ Material Material::read(const Dictionary& dict, const std::string& fallbackName,
     m.densityWhere = dict.where("rho");
     if (fluid)
     {
+        // OpenFOAM's transportProperties give nu; renamed to mu as the
+        // spelling check would suggest, it is rho times too small.
+        if (dict.found("nu"))
+        {
+            const double nu = dict.get<double>("nu");
+            dict.fail("nu", "gearSPH takes the oil's dynamic viscosity mu [Pa s], not its kinematic nu [m^2/s]",
+                      "give mu = rho nu = " + str(m.rho*nu) + " Pa s (rho " + str(m.rho) + " kg/m^3)");
+        }
         m.mu = dict.getNonNegative("mu");
         m.T = dict.getTemperature("T");
     }
+    if (dict.found("name"))
+    {
+        const std::string named = dict.where("name").file;
+        for (const char* key : {"rho", "mu", "kappa", "Cp"})
+        {
+            if (dict.found(key) && dict.where(key).file != named) m.givenOver.push_back(key);
+        }
+    }
     return m;
+}
+
+std::string describe(const Material& m)
+{
+    char text[240];
+    if (m.mu > 0)
+    {
+        std::snprintf(text, sizeof text, "%s (rho %g kg/m^3, mu %g Pa s, nu %g m^2/s, kappa %g W/m/K, Cp %g J/kg/K",
+                      m.name.c_str(), m.rho, m.mu, m.mu/m.rho, m.kappa, m.Cp);
+    }
+    else
+    {
+        std::snprintf(text, sizeof text, "%s (rho %g kg/m^3, kappa %g W/m/K, Cp %g J/kg/K", m.name.c_str(),
+                      m.rho, m.kappa, m.Cp);
+    }
+    std::string described = text;
+    if (!m.givenOver.empty()) described += "; " + joined(m.givenOver) + " given over " + m.name + "'s";
+    return described + ")";
 }
 
 Material Material::read(const std::filesystem::path& file, bool fluid)

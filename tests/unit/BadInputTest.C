@@ -428,6 +428,8 @@ std::vector<BadCase> badCases()
     {"oilUnknownKey", Base::tank, "gearSPHFoam", add(oil, "viscosity 0.1;"), {}, oil,
      {"unknown keyword 'viscosity'"}},
     // The oil's mass is made by particleGen: a density changed since.
+    {"oilKinematicViscosity", Base::tank, "gearSPHFoam", add(oil, "nu 1.25e-5;"), {}, oil + ", line",
+     {"takes the oil's dynamic viscosity mu [Pa s], not its kinematic nu", "give mu = rho nu = 0.01 Pa s"}},
     {"oilDensityChangedSinceParticleGen", Base::tank, "gearSPHFoam", add(oil, "rho 900;"), {}, oil,
      {"the oil's rho is 900 kg/m^3, but the particles in time folder 0 were made for rho 800 kg/m^3",
       "run particleGen again"}},

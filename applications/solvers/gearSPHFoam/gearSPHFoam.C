@@ -293,22 +293,19 @@ int main(int argc, char* argv[])
                         "surfaces only along them\n",
                         scene.sph.particleShifting);
         }
+        std::cout << "Oil: " << describe(scene.oil) << "\n";
         if (scene.sph.heatTransfer)
         {
-            // The materials heat moves through (gearDict's material, constant/*Properties).
-            auto properties = [](const Material& m)
-            {
-                char text[160];
-                std::snprintf(text, sizeof text, "%s (rho %g kg/m^3, kappa %g W/m/K, Cp %g J/kg/K)",
-                              m.name.c_str(), m.rho, m.kappa, m.Cp);
-                return std::string(text);
-            };
-            std::cout << "Heat transfer: oil " << properties(scene.oil);
+            // The solids heat moves through (gearDict's material, constant/gearProperties).
+            std::cout << "Heat transfer: between the oil and";
+            const char* separator = " ";
             for (std::size_t g = 0; g < scene.gears.size(); ++g)
             {
-                std::cout << "; " << scene.gears[g].name << " " << properties(scene.gearMaterials[g]);
+                std::cout << separator << scene.gears[g].name << " " << describe(scene.gearMaterials[g]);
+                separator = "; ";
             }
-            if (scene.wallMaterial) std::cout << "; walls " << properties(*scene.wallMaterial);
+            if (scene.wallMaterial) std::cout << separator << "walls " << describe(*scene.wallMaterial);
+            if (scene.gears.empty() && !scene.wallMaterial) std::cout << " itself";
             std::cout << "\n";
         }
         if (scene.sph.heatTransfer && scene.sph.heatInterval > 1)
