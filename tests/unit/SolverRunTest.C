@@ -3214,6 +3214,24 @@ TEST(SolverRun, settlingThatBlowsUpStopsWithTheStartFolderUntouched)
     }
 }
 
+// The log gives the oil as taken, mu with its nu, and says which of its
+// properties the case's file wrote over the library material it includes
+// (helper-64: mu 68, for 68 cP, ran without mu in the log).
+TEST(SolverRun, theLogGivesTheOilAsTakenAndWhatTheCaseWroteOverTheLibrary)
+{
+    const fs::path c = hydrostatic("oilLogged");
+    const Result library = solverTo(c, "0.01");
+    ASSERT_TRUE(library.ok()) << describe(library);
+    EXPECT_NE(library.log.find("Oil: gearOil (rho 800 kg/m^3, mu 0.01 Pa s, nu 1.25e-05 m^2/s, kappa 0.14 W/m/K, "
+                               "Cp 1900 J/kg/K)\n"), std::string::npos) << library.log;
+    test::writeFile(c/"constant/oilProperties", test::readFile(c/"constant/oilProperties") + "mu 0.068;\n");
+    const Result overridden = solverTo(c, "0.02");
+    ASSERT_TRUE(overridden.ok()) << describe(overridden);
+    EXPECT_NE(overridden.log.find("Oil: gearOil (rho 800 kg/m^3, mu 0.068 Pa s, nu 8.5e-05 m^2/s, kappa 0.14 "
+                                  "W/m/K, Cp 1900 J/kg/K; mu given over gearOil's)"), std::string::npos)
+        << overridden.log;
+}
+
 // Walls never move: a wall particle a hand edit of positions put into the
 // oil is refused, naming it, with nothing written (helper-59: it was run
 // with, a wall standing in the oil).
