@@ -30,9 +30,10 @@ Material Material::read(const Dictionary& dict, const std::string& fallbackName,
     if (dict.found("name"))
     {
         const std::string named = dict.where("name").file;
+        // (A solid's mu is not looked at: its file's key check refuses it.)
         for (const char* key : {"rho", "mu", "kappa", "Cp"})
         {
-            if (dict.found(key) && dict.where(key).file != named) m.givenOver.push_back(key);
+            if ((fluid || std::string(key) != "mu") && dict.where(key).file != named) m.givenOver.push_back(key);
         }
     }
     return m;
