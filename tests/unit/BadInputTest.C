@@ -411,6 +411,8 @@ std::vector<BadCase> badCases()
      sph + ", line", {"is past 0.3", "a larger c0 does not help", "give densityDiffusion 3 or less"}},
     {"sphDictArtificialViscosityPastStability", Base::gears, "gearSPHFoam",
      set(sph, "artificialViscosity", "1e6"), {}, sph + ", line", {"artificialViscosity 1e+06 at maxCo", "is past 2"}},
+    {"sphDictKernelMisspeltInParticleGen", Base::tank, "particleGen", set(sph, "kernel", "wendlandC2"), {},
+     sph + ", line", {"did you mean 'WendlandC2'"}},
     {"sphDictHOverDxOutOfRangeInParticleGen", Base::tank, "particleGen", set(sph, "hOverDx", "1e5"), {},
      sph, {"hOverDx must lie in [1, 3]"}},
 

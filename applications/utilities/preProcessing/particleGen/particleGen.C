@@ -307,14 +307,16 @@ int main(int argc, char* argv[])
         const Layout layout = readLayout(genDict, fs::exists(run->system("jetDict")));
         const double dx = layout.dx;
 
-        // Only hOverDx (the walls' depth, read as the solver reads it) and c0
-        // (a region's pressure): the rest of sphDict belongs to the solver.
+        // hOverDx (the walls' depth) and c0 (a region's pressure) are
+        // particleGen's; the rest is the solver's, but read and checked as
+        // it reads them, so that a misspelt kernel or wallHeat stops here,
+        // not after the particles are laid.
         double hOverDx = SphParameters{}.hOverDx;
         std::optional<Dictionary> sphDict;
         if (fs::exists(run->system("sphDict")))
         {
             sphDict = Dictionary::read(run->system("sphDict"));
-            hOverDx = SphParameters::readHOverDx(*sphDict);
+            hOverDx = SphParameters::read(run->system("sphDict")).hOverDx;
         }
         const int layers = wallLayers(hOverDx);
 
