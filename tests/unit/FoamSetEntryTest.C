@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace fs = std::filesystem;
 namespace test = gearSPH::test;
@@ -259,26 +261,24 @@ TEST(FoamSetEntry, printsValueWithoutSet)
     EXPECT_EQ(r.out, "(0 0)\n");
 }
 
-TEST(FoamSetEntry, refusesValueThatDoesNotParse)
+// A value that does not parse, and one that ends with the entry's ';'
+// ("0.2;" wrote "0.2;;", which a later -set 0.2 left as it was): refused,
+// the file as it was.
+TEST(FoamSetEntry, refusesValueThatDoesNotParseOrEndsWithTheEntrysSemicolon)
 {
-    const TempDir tmp;
-    tmp.write("system/gearDict", gearDict);
-    const Result r = foamSetEntry(tmp, "system/gearDict -entry gears/pinion/speed -set '(1 2'");
-    EXPECT_EQ(r.status, 1);
-    EXPECT_TRUE(contains(r.err, "'(1 2' is not a valid value for 'speed'")) << r.err;
-    EXPECT_EQ(tmp.read("system/gearDict"), gearDict);
-}
-
-// "0.2;" wrote "0.2;;", which a later -set 0.2 left as it was.
-TEST(FoamSetEntry, refusesAValueThatEndsWithTheEntrysSemicolon)
-{
-    const TempDir tmp;
-    tmp.write("system/gearDict", gearDict);
-    const Result r = foamSetEntry(tmp, "system/gearDict -entry gears/pinion/speed -set '-30;'");
-    EXPECT_EQ(r.status, 1);
-    EXPECT_TRUE(contains(r.err, "the value '-30;' ends with ';', which foamSetEntry writes itself")) << r.err;
-    EXPECT_TRUE(contains(r.err, "give the value alone: -set '-30'")) << r.err;
-    EXPECT_EQ(tmp.read("system/gearDict"), gearDict);
+    const std::vector<std::pair<std::string, std::vector<std::string>>> cases{
+        {"'(1 2'", {"'(1 2' is not a valid value for 'speed'"}},
+        {"'-30;'", {"the value '-30;' ends with ';', which foamSetEntry writes itself",
+                    "give the value alone: -set '-30'"}}};
+    for (const auto& [value, expected] : cases)
+    {
+        const TempDir tmp;
+        tmp.write("system/gearDict", gearDict);
+        const Result r = foamSetEntry(tmp, "system/gearDict -entry gears/pinion/speed -set " + value);
+        EXPECT_EQ(r.status, 1) << value;
+        for (const std::string& e : expected) EXPECT_TRUE(contains(r.err, e)) << e << "\n" << r.err;
+        EXPECT_EQ(tmp.read("system/gearDict"), gearDict) << value;
+    }
 }
 
 TEST(FoamSetEntry, reportsMissingFile)
