@@ -540,6 +540,8 @@ std::vector<BadCase> badCases()
     {"gearDictPhaseBeyondATurn", Base::gears, "particleGen", set(gd, "gears/wheel/phase", "1e300"), {}, gd,
      {"the phase of gear 'wheel' (1e+300 deg) is more than a turn", "within -360 to 360 deg"}},
     // A rim whose inner edge lies in the bore was the bore alone.
+    {"gearDictRimThinnerThanThreeParticles", Base::gears, "particleGen", set(gd, "gears/wheel/rim", "0.001"), {},
+     gd + ", line", {"the rim of gear 'wheel' is 0.001 m thick below its root circle", "at least 3 are needed"}},
     {"gearDictRimIntoTheBore", Base::gears, "particleGen",
      [=](P c) { setEntry(c, gd, "gears/wheel/rim", "0.09"); setEntry(c, gd, "gears/wheel/bore", "0.03"); }, {}, gd,
      {"the rim of gear 'wheel' (0.09 m below its root circle", "reaches into its bore (radius 0.03 m)"}},

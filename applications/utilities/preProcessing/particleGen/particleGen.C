@@ -225,6 +225,16 @@ void checkGears(const std::vector<Gear>& gears, const Layout& layout,
                          + str(thickness*1e3, 4) + " mm thick on the pitch circle), at least 3 are needed",
                          "use dx <= " + str(thickness/3, 3) + " m");
         }
+        // So does a rim, or it is a ring of particles with the hollow
+        // inside it showing through to the oil's kernel.
+        if (g.rimThickness > 0 && g.rimThickness/layout.dx < 3)
+        {
+            gearDict.subDict("gears").subDict(g.name).fail("rim", "the rim of gear '" + g.name + "' is "
+                + str(g.rimThickness) + " m thick below its root circle: " + str(g.rimThickness/layout.dx, 3)
+                + " particles at dx = " + str(layout.dx) + " m, at least 3 are needed, as across a tooth",
+                "give rim " + str(3*layout.dx) + " or more (rim 0 makes a full disc), or dx <= "
+                + str(g.rimThickness/3, 3) + " m in system/particleGenDict");
+        }
         if (!layout.tank) continue;
         const double ra = g.shape.tipRadius();
         std::string side;
