@@ -267,7 +267,13 @@ void LeapFrog::prepare(ParticleSet& particles, const TimeState& state)
     moveSolids(particles, state.value, GearSet::all);
     if (scene_.sph.periodicity.any())
     {
-        for (Vector2& x : particles.x) scene_.sph.periodicity.wrap(x);
+        for (std::size_t i = 0; i < particles.size(); ++i)
+        {
+            scene_.sph.periodicity.wrap(particles.x[i]);
+            // A wall stands where it was laid (x0, as a start checks it):
+            // laid beyond a periodic side, it is laid where it wraps to.
+            if (particles.kind[i] == Kind::wall) particles.x0[i] = particles.x[i];
+        }
     }
 }
 

@@ -27,34 +27,30 @@ Material Material::read(const Dictionary& dict, const std::string& fallbackName,
         m.mu = dict.getNonNegative("mu");
         m.T = dict.getTemperature("T");
     }
-    if (dict.found("name"))
+    // A name from an #included file is that material's (the library's
+    // gearOil): what dict's own file writes besides is written over it.
+    // (A solid's mu is not looked at: its file's key check refuses it.)
+    if (dict.found("name") && dict.where("name").file != dict.file())
     {
-        const std::string named = dict.where("name").file;
-        // (A solid's mu is not looked at: its file's key check refuses it.)
+        m.included = m.name;
         for (const char* key : {"rho", "mu", "kappa", "Cp"})
         {
-            if ((fluid || std::string(key) != "mu") && dict.where(key).file != named) m.givenOver.push_back(key);
+            if ((fluid || std::string(key) != "mu") && dict.where(key).file == dict.file())
+            {
+                m.givenOver.push_back(key);
+            }
         }
     }
     return m;
 }
 
-std::string describe(const Material& m)
+std::string describe(const Material& m, bool fluid)
 {
-    char text[240];
-    if (m.mu > 0)
-    {
-        std::snprintf(text, sizeof text, "%s (rho %g kg/m^3, mu %g Pa s, nu %g m^2/s, kappa %g W/m/K, Cp %g J/kg/K",
-                      m.name.c_str(), m.rho, m.mu, m.mu/m.rho, m.kappa, m.Cp);
-    }
-    else
-    {
-        std::snprintf(text, sizeof text, "%s (rho %g kg/m^3, kappa %g W/m/K, Cp %g J/kg/K", m.name.c_str(),
-                      m.rho, m.kappa, m.Cp);
-    }
-    std::string described = text;
-    if (!m.givenOver.empty()) described += "; " + joined(m.givenOver) + " given over " + m.name + "'s";
-    return described + ")";
+    std::string text = m.name + " (rho " + str(m.rho) + " kg/m^3";
+    if (fluid) text += ", mu " + str(m.mu) + " Pa s, nu " + str(m.mu/m.rho) + " m^2/s";
+    text += ", kappa " + str(m.kappa) + " W/m/K, Cp " + str(m.Cp) + " J/kg/K";
+    if (!m.givenOver.empty()) text += "; " + joined(m.givenOver) + " given over " + m.included + "'s";
+    return text + ")";
 }
 
 Material Material::read(const std::filesystem::path& file, bool fluid)

@@ -24,9 +24,11 @@ struct Material
     double T = 0;           // T      [K]       start temperature (oil); gears
                             //                   take theirs from gearDict
     SourceLocation densityWhere;  // its rho entry, for errors about the density
-    // The properties written over those of the file that names it (a
-    // library material #included, then mu given after it), for the log.
+    // The properties its own file writes over those of a material it
+    // #includes (the library's gearOil, then mu), and that material's
+    // name, for the log.
     std::vector<std::string> givenOver;
+    std::string included;
     // Reads constant/oilProperties (fluid = true: mu and T required); every
     // other key is an error.
     static Material read(const std::filesystem::path& file, bool fluid);
@@ -37,8 +39,9 @@ struct Material
 
 // For the log: "gearOil (rho 800 kg/m^3, mu 0.01 Pa s, nu 1.25e-05 m^2/s,
 // kappa 0.14 W/m/K, Cp 1900 J/kg/K)", with "; mu given over gearOil's"
-// where the case's file changed them; no mu or nu for a solid (mu 0).
-std::string describe(const Material& m);
+// where its file wrote over the material it includes; a solid's (fluid
+// false) without mu and nu.
+std::string describe(const Material& m, bool fluid);
 
 // The solids' materials, from constant/gearProperties: its own entries (rho,
 // kappa, Cp) are the material of the walls that conduct and of every gear

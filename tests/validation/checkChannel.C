@@ -1,7 +1,7 @@
 // Poiseuille and Couette start-up flows (Morris, Fox & Zhu 1997): RMS of
 // (u - exact)/v0 over the channel <= 3 % at each transient time and <= 2 %
 // at steady state; density spread < 1 %. Usage: checkChannel CASE
-// (the flow is Couette where a wall moves at t = 0, else Poiseuille).
+// (the flow is Couette where a wall moves at the first time, else Poiseuille).
 
 #include "ReferenceTable.H"
 #include "ValidationReport.H"

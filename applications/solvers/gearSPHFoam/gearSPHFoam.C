@@ -293,20 +293,22 @@ int main(int argc, char* argv[])
                         "surfaces only along them\n",
                         scene.sph.particleShifting);
         }
-        std::cout << "Oil: " << describe(scene.oil) << "\n";
+        std::cout << "Oil: " << describe(scene.oil, true) << "\n";
         if (scene.sph.heatTransfer)
         {
-            // The solids heat moves through (gearDict's material, constant/gearProperties).
-            std::cout << "Heat transfer: between the oil and";
-            const char* separator = " ";
+            // What heat crosses to from the oil: the gears' materials,
+            // the walls by wallHeat.
+            std::vector<std::string> solids;
             for (std::size_t g = 0; g < scene.gears.size(); ++g)
             {
-                std::cout << separator << scene.gears[g].name << " " << describe(scene.gearMaterials[g]);
-                separator = "; ";
+                solids.push_back(scene.gears[g].name + " " + describe(scene.gearMaterials[g], false));
             }
-            if (scene.wallMaterial) std::cout << separator << "walls " << describe(*scene.wallMaterial);
-            if (scene.gears.empty() && !scene.wallMaterial) std::cout << " itself";
-            std::cout << "\n";
+            if (scene.wallMaterial) solids.push_back("walls " + describe(*scene.wallMaterial, false));
+            if (scene.sph.wallHeat == WallHeat::fixedTemperature) solids.push_back("walls held at their temperature");
+            std::string between;
+            for (const std::string& solid : solids) between += (between.empty() ? "" : "; ") + solid;
+            std::cout << "Heat transfer: " << (solids.empty() ? "within the oil (walls adiabatic)"
+                                                              : "between the oil and " + between) << "\n";
         }
         if (scene.sph.heatTransfer && scene.sph.heatInterval > 1)
         {

@@ -7,6 +7,7 @@
 //   system/sphDict          hOverDx: the wall layers fill the kernel support,
 //                           the gears' surface layers fill it and one more;
 //                           c0 only when a region has a pressure field
+//                           (the rest checked as the solver reads it)
 //   constant/oilProperties, constant/gearProperties
 // and written to the 0/ time folder, in this order:
 //   walls  Kind::wall,  body -1, rho0 of the oil, mass rho0 dx^2, the tank's
@@ -210,30 +211,40 @@ void refuseMoreParticlesThanMemory(const Layout& layout, int wallLayers, const s
                          : "raise dx (the count goes as 1/dx^2), or make the tank, regions or gears smaller");
 }
 
+// value rounded down to `digits` significant digits: the largest dx a
+// hint may give, which the check it answers then takes.
+double roundedDown(double value, int digits)
+{
+    const double unit = std::pow(10.0, std::floor(std::log10(value)) - digits + 1);
+    return std::floor(value/unit*(1 + 1e-12))*unit;
+}
+
 void checkGears(const std::vector<Gear>& gears, const Layout& layout,
                 const Dictionary& genDict, const Dictionary& gearDict)
 {
+    // At least 3 across, within round-off (0.006/0.002 may be 2.9999999999999996).
+    const double fewest = 3*(1 - 1e-9);
     for (const Gear& g : gears)
     {
         // A tooth needs a few particles across it to exist in the fluid's
         // eyes; 3 across the pitch-circle thickness is the least.
         const double thickness = g.shape.toothThicknessAtRadius(g.shape.pitchRadius());
-        if (!g.shape.isCylinder() && thickness/layout.dx < 3)
+        if (!g.shape.isCylinder() && thickness/layout.dx < fewest)
         {
             genDict.fail("dx", "dx = " + str(layout.dx) + " m is too coarse for gear '" + g.name
                          + "': " + str(thickness/layout.dx, 3) + " particles across its teeth ("
                          + str(thickness*1e3, 4) + " mm thick on the pitch circle), at least 3 are needed",
-                         "use dx <= " + str(thickness/3, 3) + " m");
+                         "use dx <= " + str(roundedDown(thickness/3, 3)) + " m");
         }
         // So does a rim, or it is a ring of particles with the hollow
         // inside it showing through to the oil's kernel.
-        if (g.rimThickness > 0 && g.rimThickness/layout.dx < 3)
+        if (g.rimThickness > 0 && g.rimThickness/layout.dx < fewest)
         {
             gearDict.subDict("gears").subDict(g.name).fail("rim", "the rim of gear '" + g.name + "' is "
                 + str(g.rimThickness) + " m thick below its root circle: " + str(g.rimThickness/layout.dx, 3)
                 + " particles at dx = " + str(layout.dx) + " m, at least 3 are needed, as across a tooth",
                 "give rim " + str(3*layout.dx) + " or more (rim 0 makes a full disc), or dx <= "
-                + str(g.rimThickness/3, 3) + " m in system/particleGenDict");
+                + str(roundedDown(g.rimThickness/3, 3)) + " m in system/particleGenDict");
         }
         if (!layout.tank) continue;
         const double ra = g.shape.tipRadius();
@@ -326,7 +337,8 @@ int main(int argc, char* argv[])
         if (fs::exists(run->system("sphDict")))
         {
             sphDict = Dictionary::read(run->system("sphDict"));
-            hOverDx = SphParameters::read(run->system("sphDict")).hOverDx;
+            hOverDx = SphParameters::readHOverDx(*sphDict);  // (its default logged with particleGen's)
+            SphParameters::read(run->system("sphDict"));     // the solver's checks, for their errors
         }
         const int layers = wallLayers(hOverDx);
 
