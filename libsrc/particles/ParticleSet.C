@@ -168,8 +168,9 @@ void checkWallsInPlace(const ParticleSet& particles, const std::string& timeName
         if (particles.kind[i] != Kind::wall || particles.x[i] == particles.x0[i]) continue;
         const auto at = [](const Vector2& x) { return "(" + str(x[0]) + " " + str(x[1]) + ")"; };
         throw FatalError("wall particle " + std::to_string(i) + " stands at " + at(particles.x[i]) + " m in "
-                         + timeName + "/positions, but was laid at " + at(particles.x0[i]) + " m ("
-                         + timeName + "/referencePositions), and walls never move", {},
+                         + timeName + "/positions, " + str((particles.x[i] - particles.x0[i]).norm(), 3)
+                         + " m from where it was laid, " + at(particles.x0[i]) + " m (" + timeName
+                         + "/referencePositions), and walls never move", {},
                          "was positions edited? Put it back, or run particleGen again (./Allclean; ./Allrun)");
     }
 }

@@ -3246,8 +3246,9 @@ TEST(SolverRun, aWallParticleMovedIntoTheOilIsRefused)
     writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);
     const Result r = run("gearSPHFoam", c);
     EXPECT_FALSE(r.ok()) << describe(r);
-    EXPECT_NE(r.log.find("wall particle " + std::to_string(wall) + " stands at (0.05 0.05) m in 0/positions, "
-                         "but was laid at ("), std::string::npos) << r.log;
+    EXPECT_NE(r.log.find("wall particle " + std::to_string(wall) + " stands at (0.05 0.05) m in 0/positions, "),
+              std::string::npos) << r.log;
+    EXPECT_NE(r.log.find(" m from where it was laid, ("), std::string::npos) << r.log;
     EXPECT_NE(r.log.find("walls never move"), std::string::npos) << r.log;
     EXPECT_EQ(spaceSeparated(timeNames(c)), "0");
 }
