@@ -151,7 +151,7 @@ void writeVtp(const fs::path& file, const ParticleSet& s, double time, VtkFormat
 {
     const std::size_t n = s.size();
     if (s.v.size() != n || s.p.size() != n || s.rho.size() != n || s.T.size() != n
-        || s.kind.size() != n || s.body.size() != n)
+        || s.mass.size() != n || s.kind.size() != n || s.body.size() != n)
     {
         throw FatalError("cannot write " + file.string()
                          + ": the particle fields differ in length");
@@ -179,6 +179,8 @@ void writeVtp(const fs::path& file, const ParticleSet& s, double time, VtkFormat
                       [&s](std::size_t i, int) { return s.rho[i]; });
     dataArray<double>(out, "Float64", "temperature", 1, n, format,
                       [&s](std::size_t i, int) { return s.T[i]; });
+    dataArray<double>(out, "Float64", "mass", 1, n, format,
+                      [&s](std::size_t i, int) { return s.mass[i]; });
     dataArray<std::int32_t>(out, "Int32", "kind", 1, n, format,
                             [&s](std::size_t i, int) { return std::int32_t(s.kind[i]); });
     dataArray<std::int32_t>(out, "Int32", "bodyId", 1, n, format,

@@ -125,7 +125,7 @@ void expectParticles(const fs::path& vtp, const ParticleSet& s, const std::strin
     EXPECT_EQ(piece.get<std::size_t>("<xmlattr>.NumberOfVerts"), s.size());
 
     const auto arrays = pointData(piece);
-    for (const char* name : {"velocity", "pressure", "density", "temperature", "kind", "bodyId"})
+    for (const char* name : {"velocity", "pressure", "density", "temperature", "mass", "kind", "bodyId"})
     {
         ASSERT_TRUE(arrays.count(name)) << name;
         EXPECT_EQ(arrays.at(name).get<std::string>("<xmlattr>.format"), format);
@@ -136,6 +136,7 @@ void expectParticles(const fs::path& vtp, const ParticleSet& s, const std::strin
     EXPECT_EQ(values<double>(arrays.at("pressure")), s.p);
     EXPECT_EQ(values<double>(arrays.at("density")), s.rho);
     EXPECT_EQ(values<double>(arrays.at("temperature")), s.T);
+    EXPECT_EQ(values<double>(arrays.at("mass")), s.mass);
     EXPECT_EQ(values<std::int32_t>(arrays.at("kind")), (std::vector<std::int32_t>{0, 1, 2}));
     EXPECT_EQ(values<std::int32_t>(arrays.at("bodyId")), s.body);
 
