@@ -19,7 +19,10 @@ foreach(source ${unit_sources})
   target_compile_definitions(${name} PRIVATE
     GEARSPH_PROJECT_DIR="${GEARSPH_PROJECT_DIR}"
     GEARSPH_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
-  gtest_discover_tests(${name} PROPERTIES LABELS unit
+  # TIMEOUT ends a test that hangs (a wait for a solver's event that never
+  # comes); no test bounds its own wall time. The longest takes under a
+  # minute on two cores, a few in a slow spell of the VM.
+  gtest_discover_tests(${name} PROPERTIES LABELS unit TIMEOUT 300
     ENVIRONMENT "GEARSPH_ETC=${GEARSPH_PROJECT_DIR}/etc")
 endforeach()
 

@@ -1,7 +1,6 @@
 #include "sph/Material.H"
 
 #include <algorithm>
-#include <cstdio>
 
 namespace gearSPH
 {

@@ -313,7 +313,6 @@ MadeGears madeGears(const Scene& scene)
     for (const Gear& gear : scene.gears)
     {
         const GearParticles laid = gearParticles(gear, scene.dx, gearSurfaceLayers(scene.sph.hOverDx));
-        made.counts.push_back(laid.x.size());
         made.sites.emplace_back(scene.dx);
         made.sites.back().insert(laid.x);
     }
@@ -339,7 +338,7 @@ std::vector<std::string> checkGearParticles(const Case& run, const Scene& scene,
     {
         const Gear& gear = scene.gears[k];
         const PointGrid& grid = made.sites.at(k);  // (made of this scene: by position)
-        const std::size_t madeCount = made.counts.at(k);
+        const std::size_t madeCount = grid.size();
         std::size_t count = 0, unmatched = particles.size(), warm = particles.size();
         for (std::size_t i = 0; i < particles.size(); ++i)
         {

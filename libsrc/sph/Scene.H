@@ -162,8 +162,7 @@ std::vector<std::string> checkGearParticles(const Case& run, const Scene& scene,
 // many time folders: laying the gears is most of the check's cost.
 struct MadeGears
 {
-    std::vector<std::size_t> counts;  // by gear
-    std::vector<PointGrid> sites;     // by gear: where particleGen lays its particles
+    std::vector<PointGrid> sites;  // by gear: where particleGen lays its particles
 };
 MadeGears madeGears(const Scene& scene);
 std::vector<std::string> checkGearParticles(const Case& run, const Scene& scene, const MadeGears& made,

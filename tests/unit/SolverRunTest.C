@@ -159,19 +159,17 @@ public:
         if (::waitpid(pid_, &status_, WNOHANG) == pid_) done_ = true;
         return !done_;
     }
-    // Polls until ready() or the process ends; returns ready(). The timeout
-    // is a guard against a hang only, not a bound on speed: one generous
-    // value for every wait (ctest's own timeout ends a test that hangs).
-    bool waitFor(const std::function<bool()>& ready, std::chrono::milliseconds timeout = 120s)
+    // Polls until ready() or the process ends; returns ready(). No bound in
+    // wall time: a test's speed is no assertion, and a hang is ended by
+    // ctest's TIMEOUT (tests/CMakeLists.txt).
+    bool waitFor(const std::function<bool()>& ready)
     {
-        const auto until = std::chrono::steady_clock::now() + timeout;
-        while (std::chrono::steady_clock::now() < until)
+        while (!ready())
         {
-            if (ready()) return true;
             if (!running()) return ready();
             std::this_thread::sleep_for(2ms);
         }
-        return ready();
+        return true;
     }
     std::string log() const { return readFile(log_); }
 
@@ -3196,10 +3194,10 @@ TEST(SolverRun, settlingThatBlowsUpStopsWithTheStartFolderUntouched)
         const fs::path before = scratch()/(std::string("unsettled-0-") + key);
         fs::remove_all(before);
         fs::copy(c/"0", before, fs::copy_options::recursive);
-        Process p("gearSPHFoam", {"-case", c.string()}, scratch()/(std::string("unsettled-") + key + ".log"));
-        ASSERT_TRUE(p.waitFor([&] { return !p.running(); })) << key << ": settling did not stop:\n" << p.log();
-        const std::string log = p.log();
-        EXPECT_FALSE(test::succeeded(p.wait())) << log;
+        // (Were settling not to stop, ctest's TIMEOUT would end the test.)
+        const Result r = run("gearSPHFoam", c);
+        const std::string& log = r.log;
+        EXPECT_FALSE(r.ok()) << log;
         EXPECT_EQ(log.find("the resting fluid does not settle (settleTime 1000 s): ") != std::string::npos,
                   settles) << log;
         EXPECT_NE(log.find(cause), std::string::npos) << log;

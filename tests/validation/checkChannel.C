@@ -19,7 +19,8 @@ int main(int argc, char* argv[])
 {
     return runGuarded([&]
     {
-        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv, "the Poiseuille or Couette start-up flow in CASE against Morris, Fox & Zhu (1997)");
+        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv,
+            "the Poiseuille or Couette start-up flow in CASE against Morris, Fox & Zhu (1997)");
         if (!dir) return 0;
         const Case run(*dir);
         const Scene scene = Scene::read(run);

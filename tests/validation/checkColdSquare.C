@@ -34,7 +34,8 @@ int main(int argc, char* argv[])
 {
     return runGuarded([&]
     {
-        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv, "the square with cold walls in CASE against the series solution");
+        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv,
+            "the square with cold walls in CASE against the series solution");
         if (!dir) return 0;
         const Case run(*dir);
         const Scene scene = Scene::read(run);

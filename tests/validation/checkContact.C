@@ -25,7 +25,8 @@ int main(int argc, char* argv[])
 {
     return runGuarded([&]
     {
-        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv, "two materials in contact in CASE against the exact solution");
+        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv,
+            "two materials in contact in CASE against the exact solution");
         if (!dir) return 0;
         const Case run(*dir);
         const Scene scene = Scene::read(run);

@@ -19,7 +19,8 @@ int main(int argc, char* argv[])
 {
     return runGuarded([&]
     {
-        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv, "the dam break's surge front in CASE against Martin & Moyce (1952)");
+        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv,
+            "the dam break's surge front in CASE against Martin & Moyce (1952)");
         if (!dir) return 0;
         const Case run(*dir);
         const Scene scene = Scene::read(run);

@@ -18,7 +18,8 @@ int main(int argc, char* argv[])
 {
     return runGuarded([&]
     {
-        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv, "the Taylor-Green vortex in CASE for its decay rate");
+        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv,
+            "the Taylor-Green vortex in CASE for its decay rate");
         if (!dir) return 0;
         const Case run(*dir);
         const Scene scene = Scene::read(run);
