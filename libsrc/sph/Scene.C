@@ -289,6 +289,76 @@ SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles, bool wit
     return {c0, why.str()};
 }
 
+void refuseParticlesWrappedOntoOthers(const Case& run, const Periodicity& periodicity, double dx,
+                                      const ParticleSet& particles)
+{
+    if (!periodicity.any()) return;
+    std::vector<Vector2> wrapped = particles.x;
+    for (Vector2& x : wrapped) periodicity.wrap(x);
+    PointGrid grid(dx);
+    grid.insert(wrapped);
+    const double tooClose = 0.5*dx*(1 - 1e-9);
+    const Vector2 L = periodicity.length();
+    const auto point = [](const Vector2& x) { return "(" + str(x[0]) + " " + str(x[1]) + ")"; };
+    // Refuses i, near the side `high` of direction d (seen there at
+    // `probe`), as within dx/2 of the particle nearest the probe.
+    const auto refuse = [&](std::size_t i, int d, bool high, const Vector2& probe)
+    {
+        std::size_t j = i;
+        double nearest = std::numeric_limits<double>::infinity();
+        for (std::size_t k = 0; k < wrapped.size(); ++k)
+        {
+            const double r = (wrapped[k] - probe).norm();
+            if (k != i && r < nearest) { nearest = r; j = k; }
+        }
+        const std::string axis = d == 0 ? "x" : "y";
+        const std::string side = "the periodic side " + axis + " = "
+            + str(high ? periodicity.max[d] : periodicity.min[d]) + " m of the domain";
+        const std::string where = wrapped[i] != particles.x[i]
+            ? "laid at " + point(particles.x[i]) + " m, beyond " + side + ", wraps to " + point(wrapped[i]) + " m,"
+            : "at " + point(particles.x[i]) + " m lies, across " + side + ",";
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (const Vector2& x : particles.x)
+        {
+            lo = std::min(lo, x[d]);
+            hi = std::max(hi, x[d]);
+        }
+        Vector2 min = periodicity.min, max = periodicity.max;
+        min[d] = lo - 0.5*dx;
+        max[d] = hi + 0.5*dx;
+        Dictionary::read(run.system("sphDict")).fail(high ? "domain/max" : "domain/min",
+            std::string(kindName(particles.kind[i])) + " particle " + std::to_string(i) + " " + where + " "
+            + str(nearest, 3) + " m from " + kindName(particles.kind[j]) + " particle " + std::to_string(j)
+            + " at " + point(wrapped[j]) + " m, closer than dx/2 (" + str(0.5*dx) + " m): a periodic side joins "
+            "the domain's two ends, so what is laid past one lands at the other (a domain that cuts the tank "
+            "wraps its walls into the oil)",
+            "the particles are laid over " + axis + " from " + str(lo) + " to " + str(hi) + " m; with domain "
+            "min (" + str(min[0]) + " " + str(min[1]) + " 0); max (" + str(max[0]) + " " + str(max[1]) + " 0); they meet one dx apart across the side. Or lay "
+            "a periodic channel from regions inside the domain (tutorials/validation/poiseuille). Then run "
+            "particleGen again");
+    };
+    for (std::size_t i = 0; i < wrapped.size(); ++i)
+    {
+        for (int d = 0; d < 2; ++d)
+        {
+            if (!periodicity.periodic[d]) continue;
+            if (particles.x[i][d] != wrapped[i][d] && grid.nearestDistanceExcludingSelf(wrapped[i]) < tooClose)
+            {
+                refuse(i, d, particles.x[i][d] >= periodicity.max[d], wrapped[i]);
+            }
+            // Its image across a side it is near.
+            for (const bool high : {false, true})
+            {
+                const double fromSide = high ? periodicity.max[d] - wrapped[i][d] : wrapped[i][d] - periodicity.min[d];
+                if (fromSide >= tooClose) continue;
+                Vector2 image = wrapped[i];
+                image[d] += high ? -L[d] : L[d];
+                if (grid.nearestDistance(image) < tooClose) refuse(i, d, high, image);
+            }
+        }
+    }
+}
+
 void checkGearDensities(const Scene& scene, const ParticleSet& particles, const std::string& timeName)
 {
     for (std::size_t i = 0; i < particles.size(); ++i)

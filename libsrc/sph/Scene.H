@@ -141,6 +141,16 @@ inline bool offStartValue(double value, double given) { return std::abs(value - 
 std::vector<std::string> checkTankWalls(const Case& run, const Scene& scene, const ParticleSet& particles,
                                         const TimeState& state, const std::string& timeName);
 
+// A particle laid beyond a periodic side of sphDict's domain is moved to
+// where it wraps to at the start (LeapFrog::prepare), and the domain's two
+// ends meet across that side: a FatalError at sphDict's domain/min or
+// domain/max where a particle wrapped there, or one across the side from
+// it, lies within dx/2 of another (a periodic domain that cuts a tank
+// wraps its walls into the oil). For the particles as laid: particleGen's,
+// and a start from step 0.
+void refuseParticlesWrappedOntoOthers(const Case& run, const Periodicity& periodicity, double dx,
+                                      const ParticleSet& particles);
+
 // particleGen gives each gear's particles its material's density, and the
 // solver takes their mass and volume from the particles: a FatalError at
 // the material's rho in constant/gearProperties if a gear's particles in

@@ -2974,14 +2974,15 @@ TEST(SolverRun, aStopWaitsForAStepARestartRepeatsButNotLongerThanTheExactStopWai
 }
 
 // The domain must hold the tank's inside across its sides that are not
-// periodic: fluid leaves there; across a periodic side it wraps.
-TEST(SolverRun, theDomainMayCutTheTankOnlyAcrossAPeriodicSide)
+// periodic: fluid leaves there. Across a periodic side it wraps, and what
+// is laid past the side lands at the other end: where the domain cuts the
+// tank, its walls in its oil, which particleGen and a start refuse. The
+// domain their hint gives is taken.
+TEST(SolverRun, theDomainMayCutTheTankOnlyAcrossAPeriodicSideAndWrapsNothingOntoTheOil)
 {
     const fs::path c = hydrostatic("periodicDomain");
     test::writeFile(c/"system/sphDict", test::readFile(c/"system/sphDict")
-                    + "\ndomain { min (0.05 -0.01 0); max (0.15 0.3 0); periodic (x); }\n");
-    EXPECT_NO_THROW(Scene::read(Case(c)));
-    setEntry(c/"system/sphDict", "domain/periodic", "(y)");
+                    + "\ndomain { min (0.05 -0.01 0); max (0.15 0.3 0); periodic (y); }\n");
     try
     {
         Scene::read(Case(c));
@@ -2991,6 +2992,38 @@ TEST(SolverRun, theDomainMayCutTheTankOnlyAcrossAPeriodicSide)
     {
         EXPECT_NE(e.message().find("leaves out part of the tank's inside"), std::string::npos) << e.report();
     }
+    setEntry(c/"system/sphDict", "domain/periodic", "(x)");
+    EXPECT_NO_THROW(Scene::read(Case(c)));
+
+    const std::string wrapped = "m, beyond the periodic side x = 0.05 m of the domain, wraps to (";
+    const Result start = run("gearSPHFoam", c);  // 0/ laid with no domain
+    EXPECT_FALSE(start.ok()) << start.log;
+    EXPECT_NE(start.log.find(wrapped), std::string::npos) << start.log;
+    EXPECT_NE(start.log.find("system/sphDict, line"), std::string::npos) << start.log;
+    const Result gen = run("particleGen", c);
+    EXPECT_FALSE(gen.ok()) << gen.log;
+    EXPECT_NE(gen.log.find(wrapped), std::string::npos) << gen.log;
+
+    std::smatch domain;
+    ASSERT_TRUE(std::regex_search(gen.log, domain, std::regex(R"(with domain min (\(.*? 0\)); max (\(.*? 0\));)")))
+        << gen.log;
+    EXPECT_EQ(domain[1].str(), "(-0.03 -0.01 0)");  // the walls' outer faces: 3 layers of dx 1 cm
+    EXPECT_EQ(domain[2].str(), "(0.23 0.3 0)");
+    // Nothing laid past a side, but the two ends 0.2 dx apart across it.
+    setEntry(c/"system/sphDict", "domain/min", "(-0.026 -0.01 0)");
+    setEntry(c/"system/sphDict", "domain/max", "(0.226 0.3 0)");
+    const Result seam = run("particleGen", c);
+    EXPECT_FALSE(seam.ok()) << seam.log;
+    EXPECT_NE(seam.log.find("m lies, across the periodic side x = "), std::string::npos) << seam.log;
+    EXPECT_NE(seam.log.find(" 0.002 m from wall particle "), std::string::npos) << seam.log;
+
+    setEntry(c/"system/sphDict", "domain/min", domain[1].str());
+    setEntry(c/"system/sphDict", "domain/max", domain[2].str());
+    const Result remade = run("particleGen", c);
+    ASSERT_TRUE(remade.ok()) << remade.log;
+    setEntry(controlDict(c), "endTime", "0.01");
+    const Result ran = run("gearSPHFoam", c);
+    EXPECT_TRUE(ran.ok()) << ran.log;
 }
 
 // The log says where a step was shortened to land on a write time or on

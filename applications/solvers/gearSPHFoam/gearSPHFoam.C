@@ -243,6 +243,7 @@ int main(int argc, char* argv[])
         std::vector<std::string> warnings = checkTankWalls(*run, scene, particles, state, start);
         checkGearBodies(particles, gearNames(scene.gears), start + "/bodyId");
         checkWallsInPlace(particles, start);
+        if (state.index == 0) refuseParticlesWrappedOntoOthers(*run, scene.sph.periodicity, scene.dx, particles);
         checkGearDensities(scene, particles, start);
         for (auto check : {checkGearParticles, checkJetParticles})
         {

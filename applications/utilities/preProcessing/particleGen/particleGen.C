@@ -47,6 +47,7 @@
 #include "sph/Equations.H"
 #include "sph/Material.H"
 #include "sph/ParticlePacking.H"
+#include "sph/Scene.H"
 #include "sph/SphParameters.H"
 
 #include <cmath>
@@ -334,11 +335,12 @@ int main(int argc, char* argv[])
         // not after the particles are laid.
         double hOverDx = SphParameters{}.hOverDx;
         std::optional<Dictionary> sphDict;
+        Periodicity periodicity;
         if (fs::exists(run->system("sphDict")))
         {
             sphDict = Dictionary::read(run->system("sphDict"));
             hOverDx = SphParameters::readHOverDx(*sphDict);  // (its default logged with particleGen's)
-            SphParameters::read(run->system("sphDict"));     // the solver's checks, for their errors
+            periodicity = SphParameters::read(run->system("sphDict")).periodicity;
         }
         const int layers = wallLayers(hOverDx);
 
@@ -954,6 +956,7 @@ int main(int argc, char* argv[])
                       << " to dx/2 along its normal)\n";
         }
 
+        refuseParticlesWrappedOntoOthers(*run, periodicity, dx, particles);
         if (control) refuseWritesRoundingPositions(run->dir(), *control, particles.largestCoordinate(), dx);
         if (!later.empty())
         {
