@@ -443,7 +443,7 @@ std::vector<BadCase> badCases()
      {"'T' must be positive"}},
     {"oilMissingInclude", Base::tank, "gearSPHFoam",
      [=](P c) { replaceIn(c/oil, "gearOil", "gearOyl"); }, {}, oil,
-     {"cannot find included file '$GEARSPH_ETC/materials/gearOyl'"}},
+     {"cannot find included file '$GEARSPH_ETC/materials/gearOyl'; did you mean '$GEARSPH_ETC/materials/gearOil'?"}},
     {"oilMissing", Base::tank, "particleGen", remove(oil), {}, oil, {"cannot open"}},
 
     // ---------------------------------------------------- gearProperties

@@ -824,11 +824,30 @@ TEST(Dictionary, reportsMissingIncludeAtIncludeLine)
     const TempDir tmp;
     const fs::path main = tmp.write("system/gearDict", "a 1;\n#include \"nothere\"\n");
     const FatalError e = caught([&] { Dictionary::read(main); });
-    EXPECT_EQ(e.message(), "cannot find included file 'nothere'");
+    EXPECT_EQ(e.message(), "cannot find included file 'nothere' (" + (tmp.dir/"system").string() + " holds gearDict)");
     EXPECT_EQ(e.where().file, main.string());
     EXPECT_EQ(e.where().line, 2);
     EXPECT_EQ(e.where().column, 10);
     EXPECT_TRUE(contains(e.hint(), (tmp.dir/"system/nothere").string()));
+}
+
+// A misspelt include names the nearest file in its folder (the letters'
+// case alone, too), and a missing folder is named as such.
+TEST(Dictionary, aMissingIncludeNamesTheNearestFileOrTheMissingFolder)
+{
+    const TempDir tmp;
+    tmp.write("materials/isoVG68", "rho 870;\n");
+    tmp.write("materials/steel", "rho 7850;\n");
+    for (const auto& [written, said] : std::vector<std::pair<std::string, std::string>>{
+             {"materials/isoVG86", "; did you mean 'materials/isoVG68'?"},
+             {"materials/ISOVG68", "; did you mean 'materials/isoVG68'?"},
+             {"materials/honey", " (" + (tmp.dir/"materials").string() + " holds isoVG68, steel)"},
+             {"material/steel", ": there is no folder " + (tmp.dir/"material").string()}})
+    {
+        const fs::path main = tmp.write("oilProperties", "#include \"" + written + "\"\n");
+        EXPECT_EQ(caught([&] { Dictionary::read(main); }).message(),
+                  "cannot find included file '" + written + "'" + said);
+    }
 }
 
 TEST(Dictionary, reportsIncludeLoop)
