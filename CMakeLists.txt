@@ -34,6 +34,7 @@ endif()
 
 add_subdirectory(libsrc)
 add_subdirectory(applications)
+include(tests/validation/checkers.cmake)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -3,14 +3,7 @@
 # Allrun), then its checker compares with the reference and asserts the
 # bound of docs/validation.md, printing the error next to the bound.
 
-file(GLOB checkers CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/check*.C)
-foreach(source ${checkers})
-  get_filename_component(name ${source} NAME_WE)
-  add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE gearSPHSph)
-  target_compile_definitions(${name} PRIVATE
-    GEARSPH_PROJECT_DIR="${GEARSPH_PROJECT_DIR}")
-endforeach()
+# The checkers are built with the applications (checkers.cmake).
 
 # gearsph_validation(NAME CASE CHECKER LABEL TIMEOUT [foamSetEntry edits...]),
 # CASE relative to tutorials/.
