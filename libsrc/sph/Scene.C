@@ -293,11 +293,29 @@ void refuseParticlesWrappedOntoOthers(const Case& run, const Periodicity& period
                                       const ParticleSet& particles)
 {
     if (!periodicity.any()) return;
+    const double tooClose = 0.5*dx*(1 - 1e-9);
     std::vector<Vector2> wrapped = particles.x;
-    for (Vector2& x : wrapped) periodicity.wrap(x);
+    // Those moved by the wrap or within dx/2 of a periodic side (none, in a
+    // lattice laid inside the domain: its first sites are dx/2 in).
+    const auto nearASide = [&](const Vector2& x)
+    {
+        for (int d = 0; d < 2; ++d)
+        {
+            if (!periodicity.periodic[d]) continue;
+            if (x[d] - periodicity.min[d] < tooClose || periodicity.max[d] - x[d] < tooClose) return true;
+        }
+        return false;
+    };
+    bool any = false;
+    for (Vector2& x : wrapped)
+    {
+        const Vector2 laid = x;
+        periodicity.wrap(x);
+        any = any || x != laid || nearASide(x);
+    }
+    if (!any) return;
     PointGrid grid(dx);
     grid.insert(wrapped);
-    const double tooClose = 0.5*dx*(1 - 1e-9);
     const Vector2 L = periodicity.length();
     const auto point = [](const Vector2& x) { return "(" + str(x[0]) + " " + str(x[1]) + ")"; };
     // Refuses i, near the side `high` of direction d (seen there at
@@ -332,10 +350,10 @@ void refuseParticlesWrappedOntoOthers(const Case& run, const Periodicity& period
             + " at " + point(wrapped[j]) + " m, closer than dx/2 (" + str(0.5*dx) + " m): a periodic side joins "
             "the domain's two ends, so what is laid past one lands at the other (a domain that cuts the tank "
             "wraps its walls into the oil)",
-            "the particles are laid over " + axis + " from " + str(lo) + " to " + str(hi) + " m; with domain "
-            "min (" + str(min[0]) + " " + str(min[1]) + " 0); max (" + str(max[0]) + " " + str(max[1]) + " 0); they meet one dx apart across the side. Or lay "
-            "a periodic channel from regions inside the domain (tutorials/validation/poiseuille). Then run "
-            "particleGen again");
+            "the particles are laid over " + axis + " from " + str(lo) + " to " + str(hi) + " m; with domain min ("
+            + str(min[0]) + " " + str(min[1]) + " 0); max (" + str(max[0]) + " " + str(max[1]) + " 0); they meet "
+            "one dx apart across the side. Or lay a periodic channel from regions inside the domain "
+            "(tutorials/validation/poiseuille). Then run particleGen again");
     };
     for (std::size_t i = 0; i < wrapped.size(); ++i)
     {
@@ -349,7 +367,8 @@ void refuseParticlesWrappedOntoOthers(const Case& run, const Periodicity& period
             // Its image across a side it is near.
             for (const bool high : {false, true})
             {
-                const double fromSide = high ? periodicity.max[d] - wrapped[i][d] : wrapped[i][d] - periodicity.min[d];
+                const double fromSide = high ? periodicity.max[d] - wrapped[i][d]
+                                             : wrapped[i][d] - periodicity.min[d];
                 if (fromSide >= tooClose) continue;
                 Vector2 image = wrapped[i];
                 image[d] += high ? -L[d] : L[d];

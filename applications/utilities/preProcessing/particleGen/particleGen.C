@@ -340,7 +340,7 @@ int main(int argc, char* argv[])
         {
             sphDict = Dictionary::read(run->system("sphDict"));
             hOverDx = SphParameters::readHOverDx(*sphDict);  // (its default logged with particleGen's)
-            periodicity = SphParameters::read(run->system("sphDict")).periodicity;
+            periodicity = SphParameters::read(run->system("sphDict")).periodicity;  // and the solver's checks
         }
         const int layers = wallLayers(hOverDx);
 
