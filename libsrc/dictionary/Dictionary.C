@@ -813,6 +813,14 @@ void Dictionary::rejectUnknownKeys() const
     // A sub-dictionary is checked when it was entered and something in it
     // was asked: one handed on whole (e.g. functions) is left to its reader.
     std::vector<std::string> unknown;
+    // An entry a macro read, or a dictionary holding one (a variables block).
+    const auto readByAMacro = [&](const std::string& full)
+    {
+        const std::string inside = full + "/";
+        const auto at = shared_->referenced.lower_bound(inside);
+        return shared_->referenced.count(full) > 0
+            || (at != shared_->referenced.end() && at->compare(0, inside.size(), inside) == 0);
+    };
     const auto collect = [&](const auto& self, const std::string& scope) -> void
     {
         const ptree* node = findNode(shared_->tree, scope);
@@ -822,6 +830,7 @@ void Dictionary::rejectUnknownKeys() const
         {
             if (scope.empty() && child.first == "FoamFile") continue;
             const std::string full = joinScope(scope, child.first);
+            if (readByAMacro(full)) continue;
             if (asked == shared_->asked.end() || !asked->second.count(child.first))
             {
                 unknown.push_back(full);

@@ -48,6 +48,9 @@ struct Dictionary::Shared
     // were entered with subDict(), which rejectUnknownKeys() also checks.
     std::map<std::string, std::set<std::string>> asked;
     std::set<std::string> entered;
+    // The entries a $macro or an #include's file name read: a variable
+    // written for them (OpenFOAM's "dt 1e-5; deltaT $dt;") is not unknown.
+    std::set<std::string> referenced;
     std::vector<std::pair<std::string, std::string>> defaults;  // full key, value
 };
 

@@ -1063,6 +1063,7 @@ std::vector<std::string> Parser::resolveMacro(Body& body, const Scope& scope,
         }
         at.push_back(p);
     }
+    shared_.referenced.insert(joinPath(at));
     return at;
 }
 
@@ -1085,6 +1086,7 @@ std::optional<std::string> Parser::visibleValue(Body& body, const Scope& scope, 
                 body.tokens.fail(at, "$" + name + " in '" + at.text + "' is the empty entry '" + joinPath(path) + "'",
                                  "give it the folder it stands for");
             }
+            shared_.referenced.insert(joinPath(path));
             return value;
         }
         if (s.empty()) return std::nullopt;

@@ -696,6 +696,25 @@ TEST(Dictionary, reportsUnknownKeywordAtTopLevelWithoutSuggestion)
     EXPECT_EQ(e.hint(), "known here: endTime");
 }
 
+// OpenFOAM's variables: an entry written for a $macro or an #include's
+// file name to read (a dictionary of them too) is not unknown; one that
+// nothing reads still is.
+TEST(Dictionary, anEntryAMacroOrAnIncludeReadsIsNotUnknown)
+{
+    const TempDir tmp;
+    tmp.write("shared/gearDict", "module 4e-3;\n");
+    const fs::path main = tmp.write("system/controlDict",
+        "dt 1e-5;\nparams { end 0.002; every 5; }\ngearsDir \"../shared\";\n"
+        "deltaT $dt;\nendTime $params/end;\ngears { #include \"$gearsDir/gearDict\" }\nbanana 2;\n");
+    const Dictionary d = Dictionary::read(main);
+    EXPECT_EQ(d.get<double>("deltaT"), 1e-5);
+    EXPECT_EQ(d.get<double>("endTime"), 0.002);
+    EXPECT_EQ(d.subDict("gears").get<double>("module"), 4e-3);
+    const FatalError e = caught([&] { d.rejectUnknownKeys(); });
+    EXPECT_EQ(e.message(), "unknown keyword 'banana' in controlDict");
+    EXPECT_EQ(e.hint(), "known here: deltaT, endTime, gears");
+}
+
 TEST(Dictionary, leavesSubDictionaryHandedOnWholeToItsReader)
 {
     const Dictionary d = parse("a 1;\nfunctions { probe { type x; } }\n");
