@@ -123,7 +123,7 @@ WriteSchedule readWriteSchedule(const Dictionary& dict, std::optional<double> de
 
 void refuseOpenFoamOnlyKeys(const Dictionary& dict)
 {
-    if (dict.found("writeCompression"))
+    if (dict.span("writeCompression"))
     {
         const std::vector<std::string> words{"off", "no", "false", "uncompressed", "on", "yes", "true", "compressed"};
         const std::string w = dict.getWordOrDefault("writeCompression", words, "off");
@@ -143,7 +143,8 @@ void refuseOpenFoamOnlyKeys(const Dictionary& dict)
         {"graphFormat", "gearSPH writes its tables as .dat files and postGearTemp its plots as PNG: remove it"}};
     for (const auto& [key, hint] : unused)
     {
-        if (dict.found(key)) dict.fail(key, std::string("'") + key + "' is OpenFOAM's, and not used by gearSPH", hint);
+        // span asks nothing: these are no keys of ours to list as known.
+        if (dict.span(key)) dict.fail(key, std::string("'") + key + "' is OpenFOAM's, and not used by gearSPH", hint);
     }
 }
 

@@ -280,6 +280,10 @@ std::vector<BadCase> badCases()
     {"controlDictFunctionUnknownKey", Base::gears, "gearSPHFoam",
      set(cd, "functions/gearForces/writeIntervl", "3"), {}, cd,
      {"unknown keyword 'writeIntervl'", "functions/gearForces"}},
+    // Its known keys are its own, not controlDict's that no output takes.
+    {"controlDictFunctionUnknownKeyListsItsKeys", Base::gears, "gearSPHFoam",
+     set(cd, "functions/gearForces/banana", "3"), {}, cd,
+     {"unknown keyword 'banana'", "known here: enabled, timeEnd, timeStart, type, writeControl, writeInterval"}},
     {"controlDictFunctionBadWriteControl", Base::gears, "gearSPHFoam",
      set(cd, "functions/gearForces/writeControl", "runtime"), {}, cd,
      {"invalid 'writeControl' value 'runtime'", "did you mean 'runTime'"}},
