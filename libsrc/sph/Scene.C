@@ -148,7 +148,20 @@ Scene Scene::read(const Case& run)
     scene.oil = Material::read(run.constant("oilProperties"), true);
     {
         const Dictionary g = Dictionary::read(run.constant("g"));
-        g.getOrDefault<std::string>("dimensions", "");
+        // OpenFOAM's dimension set of an acceleration, its 7 exponents (or
+        // the first 5), or its unit names; value is read in m/s^2 whatever.
+        if (g.found("dimensions"))
+        {
+            std::istringstream words(g.get<std::string>("dimensions"));
+            std::string set, word;
+            while (words >> word) set += (set.empty() ? "" : " ") + word;
+            const std::vector<std::string> acceleration{"[0 1 -2 0 0 0 0]", "[0 1 -2 0 0]", "[m s^-2]", "[m/s^2]"};
+            if (std::find(acceleration.begin(), acceleration.end(), set) == acceleration.end())
+            {
+                g.fail("dimensions", "g's dimensions " + set + " are not an acceleration's",
+                       "write dimensions [0 1 -2 0 0 0 0]; (m/s^2: value is read in m/s^2)");
+            }
+        }
         scene.g = g.get<Vector2>("value");
         g.rejectUnknownKeys();
     }

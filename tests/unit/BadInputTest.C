@@ -427,6 +427,8 @@ std::vector<BadCase> badCases()
     {"gUnclosedVector", Base::tank, "gearSPHFoam",
      [=](P c) { replaceIn(c/g, R"(\nvalue\s+\(([^)]*)\))", "\nvalue ($1"); }, {}, g,
      {"'(' of 'value' is never closed"}},
+    {"gDimensionsOfAVelocity", Base::tank, "gearSPHFoam", set(g, "dimensions", "[0 1 -1 0 0 0 0]"), {}, g,
+     {"g's dimensions [0 1 -1 0 0 0 0] are not an acceleration's", "write dimensions [0 1 -2 0 0 0 0];"}},
     {"gUnknownKey", Base::tank, "gearSPHFoam", add(g, "valeu (0 0 0);"), {}, g,
      {"unknown keyword 'valeu'", "did you mean 'value'"}},
 
