@@ -2414,6 +2414,19 @@ fs::path fastCoarseJet(const std::string& name)
     return c;
 }
 
+// A jet's case has no fluid at rest: settleTime has nothing to settle, and
+// the solver says so rather than stepping the held column through it.
+TEST(SolverRun, aSceneWithNoFluidAtRestIsNotSettled)
+{
+    const fs::path c = fastCoarseJet("jetNotSettled");
+    setEntry(c/"system/sphDict", "settleTime", "0.01");
+    const Result r = solverTo(c, "0.002");
+    ASSERT_TRUE(r.ok()) << describe(r);
+    EXPECT_NE(r.log.find("No fluid at rest to settle (all of it moves at t = 0): settleTime 0.01 s in sphDict "
+                         "has nothing to do"), std::string::npos) << r.log;
+    EXPECT_EQ(r.log.find("Settling the resting fluid"), std::string::npos) << r.log;
+}
+
 // inletRows may grow at a restart: the rows beyond the old zone moved
 // freely (at 3 m/s and dx 4 mm, 12 rows fell for 16 ms, far off the
 // lattice), and only the rows the zone moved, then and now, are checked.

@@ -337,7 +337,18 @@ int main(int argc, char* argv[])
             std::cout << "Resting fluid set to the hydrostatic density (hydrostaticStart yes)\n";
         }
         integrator.prepare(particles, state);
-        if (state.index == 0 && scene.sph.settleTime > 0)
+        // Settling moves only the fluid at rest (a jet's column is held).
+        bool resting = false;
+        for (std::size_t i = 0; i < particles.size() && !resting; ++i)
+        {
+            resting = particles.kind[i] == Kind::fluid && particles.v[i].squaredNorm() == 0;
+        }
+        if (state.index == 0 && scene.sph.settleTime > 0 && !resting)
+        {
+            std::cout << "No fluid at rest to settle (all of it moves at t = 0): settleTime " << scene.sph.settleTime
+                      << " s in sphDict has nothing to do\n";
+        }
+        if (state.index == 0 && scene.sph.settleTime > 0 && resting)
         {
             std::cout << "Settling the resting fluid for " << scene.sph.settleTime
                       << " s of pseudo-time before t = 0 ..." << std::endl;
