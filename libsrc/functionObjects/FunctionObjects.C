@@ -158,7 +158,8 @@ GearForces::GearForces(const Case& run, const Dictionary& dict, const std::strin
 void GearForces::writeHeader()
 {
     file() << "# Fluid load per gear, per unit depth: force [N/m], torque about the centre"
-              " [N m/m], power T.Omega [W/m]\n";
+              " [N m/m], power T.Omega [W/m] (negative where the oil brakes the gear: the power the gear"
+              " loses to churning)\n";
     writeMorrisTorqueCaveat(file(), scene_, "where oil turns with a gear its viscous torque",
                             "the churning torque");
     file() << "# Time";
