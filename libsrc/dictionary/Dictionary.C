@@ -285,9 +285,11 @@ template<> struct Convert<bool>
 {
     static bool from(const Dictionary& d, const std::string& key, const std::string& text)
     {
-        if (text == "on" || text == "yes" || text == "true") return true;
-        if (text == "off" || text == "no" || text == "false") return false;
-        d.fail(key, q(key) + " must be on/off, yes/no or true/false, got " + q(text));
+        // OpenFOAM's Switch words, and a number as its Switch reads one.
+        for (const char* word : {"on", "yes", "true", "y", "t", "any", "1"}) if (text == word) return true;
+        for (const char* word : {"off", "no", "false", "n", "f", "none", "0"}) if (text == word) return false;
+        d.fail(key, q(key) + " must be on/off, yes/no or true/false (or OpenFOAM's y/n, t/f, any/none, 1/0), got "
+               + q(text));
     }
     static std::string show(bool v) { return v ? "true" : "false"; }
 };

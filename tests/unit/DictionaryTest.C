@@ -755,7 +755,21 @@ TEST(Dictionary, reportsInvalidSwitch)
 {
     const Dictionary d = parse("adjustTimeStep maybe;");
     EXPECT_EQ(caught([&] { d.get<bool>("adjustTimeStep"); }).message(),
-              "'adjustTimeStep' must be on/off, yes/no or true/false, got 'maybe'");
+              "'adjustTimeStep' must be on/off, yes/no or true/false (or OpenFOAM's y/n, t/f, any/none, 1/0), "
+              "got 'maybe'");
+}
+
+// Every word OpenFOAM's Switch reads.
+TEST(Dictionary, readsOpenFoamsSwitchWords)
+{
+    for (const std::string word : {"on", "yes", "true", "y", "t", "any", "1"})
+    {
+        EXPECT_TRUE(parse("a " + word + ";").get<bool>("a")) << word;
+    }
+    for (const std::string word : {"off", "no", "false", "n", "f", "none", "0"})
+    {
+        EXPECT_FALSE(parse("a " + word + ";").get<bool>("a")) << word;
+    }
 }
 
 TEST(Dictionary, reportsANumberOrSwitchWrittenAsAQuotedString)
