@@ -375,6 +375,19 @@ void Parser::parseEntry(Body& body, Scope& scope, const Token& keyToken)
                             "write '" + key + " " + items[0].text + ";' in the unit its dictionary's comments "
                             "give (SI, gear speeds in rpm, temperatures in K)");
             }
+            // OpenFOAM's dimensioned form, `mu [1 -1 -1 0 0 0 0] 0.02;` (or
+            // `mu mu [...] 0.02;`): the set and its word are not read here.
+            const auto dimensionSet = std::find_if(items.begin(), items.end(), [](const Item& item)
+            {
+                return item.kind == Item::Kind::list && !item.text.empty() && item.text.front() == '[';
+            });
+            if (dimensionSet != items.end())
+            {
+                tokens.fail(t, "'" + key + "' is written with a dimension set " + dimensionSet->text
+                            + ", which gearSPH does not read",
+                            "write '" + key + " " + (t.isWord() ? t.text : std::string("value")) + ";' in the "
+                            "unit its dictionary's comments give (SI, gear speeds in rpm, temperatures in K)");
+            }
             // The next entry's keyword on a later line: the ';' is missing at
             // the end of this one. (A bracket or a string there is its own error.)
             const int nextLine = tokens.source().lineOf(t.begin);

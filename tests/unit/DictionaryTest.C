@@ -751,6 +751,19 @@ TEST(Dictionary, rejectsIntegerOverflow)
               "'b' is out of range for an integer: '99999999999999999999'");
 }
 
+// OpenFOAM's dimensioned entries are named as such, not as a missing ';'.
+TEST(Dictionary, aDimensionedEntryIsNamedAsSuch)
+{
+    for (const std::string value : {"[1 -1 -1 0 0 0 0] 0.02", "mu [1 -1 -1 0 0 0 0] 0.02"})
+    {
+        const FatalError e = parseError("mu " + value + ";\n");
+        EXPECT_EQ(e.message(), "'mu' is written with a dimension set [1 -1 -1 0 0 0 0], which gearSPH does not read")
+            << value;
+        EXPECT_NE(e.hint().find("write 'mu 0.02;'"), std::string::npos) << e.hint();
+    }
+    EXPECT_NO_THROW(parse("dimensions [0 1 -2 0 0 0 0];\n"));
+}
+
 TEST(Dictionary, reportsInvalidSwitch)
 {
     const Dictionary d = parse("adjustTimeStep maybe;");
