@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iterator>
 #include <optional>
+#include <regex>
 #include <sstream>
 
 namespace gearSPH
@@ -868,7 +869,7 @@ void Parser::removeEntries(Body& body, Scope& scope)
 {
     Tokenizer& tokens = body.tokens;
     const Token t = tokens.next();
-    std::vector<std::string> keys;
+    std::vector<Token> keys;
     if (t.is('('))
     {
         for (Token k = tokens.next(); !k.is(')'); k = tokens.next())
@@ -877,18 +878,43 @@ void Parser::removeEntries(Body& body, Scope& scope)
             {
                 tokens.fail(k.atEnd() ? t : k, "#remove ( ... ) lists keywords");
             }
-            keys.push_back(k.text);
+            keys.push_back(k);
         }
     }
     else if (t.kind == TokenKind::word || t.kind == TokenKind::string)
     {
-        keys.push_back(t.text);
+        keys.push_back(t);
     }
     else
     {
         tokens.fail(t, "#remove needs a keyword or a list of them");
     }
-    for (const auto& key : keys) eraseEntry(scope, key);
+    for (const Token& key : keys)
+    {
+        if (key.kind != TokenKind::string)
+        {
+            eraseEntry(scope, key.text);
+            continue;
+        }
+        // A quoted keyword is a regular expression, as OpenFOAM's: every
+        // entry of this dictionary it matches whole.
+        std::regex pattern;
+        try
+        {
+            pattern = std::regex(key.text, std::regex::extended);
+        }
+        catch (const std::regex_error& e)
+        {
+            tokens.fail(key, "#remove \"" + key.text + "\" is not a regular expression: " + e.what(),
+                        "a quoted keyword is one (\"a.*\"); write a plain keyword unquoted");
+        }
+        std::vector<std::string> matched;
+        for (const auto& child : *scope.node)
+        {
+            if (std::regex_match(child.first, pattern)) matched.push_back(child.first);
+        }
+        for (const std::string& k : matched) eraseEntry(scope, k);
+    }
 }
 
 void Parser::mergeMacro(Body& body, Scope& scope, const Token& macro)

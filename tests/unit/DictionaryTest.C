@@ -266,6 +266,16 @@ TEST(Dictionary, removesEntriesWithRemoveDirective)
     EXPECT_EQ(d.keys(), (std::vector<std::string>{"a"}));
 }
 
+// A quoted keyword is a regular expression, matched whole, as OpenFOAM's.
+TEST(Dictionary, removesTheEntriesARegularExpressionMatches)
+{
+    const Dictionary d = parse("a1 1; a2 2; ba 3; f { a3 4; }\n#remove \"a.*\"\n");
+    EXPECT_EQ(d.keys(), (std::vector<std::string>{"ba", "f"}));
+    EXPECT_EQ(parse("a1 1; b 2; c 3;\n#remove (\"a[0-9]\" c)\n").keys(), (std::vector<std::string>{"b"}));
+    EXPECT_NE(parseError("a 1;\n#remove \"a(\"\n").message().find("is not a regular expression"),
+              std::string::npos);
+}
+
 TEST(Dictionary, keepsDictionariesInsideListsAsText)
 {
     const Dictionary d = parse("patches ( inlet { type patch; } );");
