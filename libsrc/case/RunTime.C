@@ -178,6 +178,12 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
         leftoverStopAt_ = control_.stopAt;
         control_.stopAt = StopAt::endTime;
     }
+    // A stray folder with a time's name past endTime (mkdir 1) is named as
+    // such, not taken for a run gone past it.
+    if (start_.value >= control_.endTime || hits(start_.value, control_.endTime))
+    {
+        requireFieldFiles(start_.path, true);
+    }
     if (start_.value >= control_.endTime && !hits(start_.value, control_.endTime))
     {
         Dictionary::read(controlDict).fail("endTime", "the start time " + start_.name + " is past endTime "

@@ -327,7 +327,46 @@ std::vector<TimeDirectory> findTimes(const std::filesystem::path& caseDir)
     std::sort(times.begin(), times.end(),
               [](const TimeDirectory& a, const TimeDirectory& b)
               { return a.value < b.value || (a.value == b.value && a.name < b.name); });
+    // Two names of one time (0.05 and 0.050): which is the run's cannot be
+    // told, and each would be read, or written to ParaView, as that time.
+    for (std::size_t k = 1; k < times.size(); ++k)
+    {
+        if (times[k].value != times[k - 1].value) continue;
+        throw FatalError("the time folders " + times[k - 1].name + " and " + times[k].name + " in "
+                         + displayPath(caseDir) + " name one time, t = " + str(times[k].value) + " s", {},
+                         "remove the one that is not this run's (a copy, or a folder renamed)");
+    }
     return times;
+}
+
+void requireFieldFiles(const std::filesystem::path& timeDir, bool withState)
+{
+    std::vector<std::string> missing;
+    std::size_t present = 0;
+    std::error_code ec;
+    for (const char* name : {"positions", "U", "rho", "p", "T", "mass", "kind", "bodyId", "referencePositions",
+                             "uniform/time"})
+    {
+        if (!withState && std::string(name) == "uniform/time") continue;
+        if (std::filesystem::is_regular_file(timeDir/name, ec)) ++present;
+        else missing.push_back(name);
+    }
+    if (missing.empty()) return;
+    const auto in = [](const std::filesystem::path& file)
+    {
+        SourceLocation where;
+        where.file = file.string();
+        return where;
+    };
+    const std::string hint = "every time folder holds positions, U, rho, p, T, mass, kind, bodyId, "
+        "referencePositions and uniform/time; remove the folder if it is not a time of this case";
+    if (present == 0)
+    {
+        throw FatalError("time folder " + timeDir.string() + " holds no field files (it is empty or not a "
+                         "time folder)", in(timeDir), hint);
+    }
+    throw FatalError("missing field file" + std::string(missing.size() > 1 ? "s" : "") + " in time folder "
+                     + timeDir.string() + ": " + joined(missing), in(timeDir/missing.front()), hint);
 }
 
 std::vector<TimeDirectory> selectTimes(const std::vector<TimeDirectory>& times,

@@ -53,6 +53,12 @@ std::vector<std::string> removeUnfinishedWrites(const std::filesystem::path& cas
 // Folders being written (temporary names) are not times.
 std::vector<TimeDirectory> findTimes(const std::filesystem::path& caseDir);
 
+// A time folder holds every field file (and, withState, uniform/time): a
+// FatalError naming all that is missing at once (an empty or half-copied
+// folder is one mistake, not ten), or that it holds none (a folder with a
+// time's name that is no time of this case).
+void requireFieldFiles(const std::filesystem::path& timeDir, bool withState);
+
 // OpenFOAM's -time / -latestTime / -noZero selection.
 // ranges: "" (all), or comma-separated items "0.1", "0.1:0.5", ":0.5", "0.5:".
 // Throws FatalError for a malformed range, or when nothing is selected.

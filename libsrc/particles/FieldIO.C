@@ -993,34 +993,7 @@ ParticleSet readTimeFolder(const fs::path& timeDir, TimeState* state)
     {
         throw FatalError("time folder " + timeDir.string() + " does not exist");
     }
-    // All that is missing at once: an empty or half-copied folder is one
-    // mistake, not ten.
-    {
-        std::vector<std::string> missing;
-        std::size_t present = 0;
-        for (const char* name : {"positions", "U", "rho", "p", "T", "mass", "kind", "bodyId",
-                                 "referencePositions", "uniform/time"})
-        {
-            if (!state && std::string(name) == "uniform/time") continue;
-            if (fs::is_regular_file(timeDir/name, ec)) ++present;
-            else missing.push_back(name);
-        }
-        if (!missing.empty())
-        {
-            const std::string list = joined(missing);
-            const std::string hint = "every time folder holds positions, U, rho, p, T, mass,"
-                " kind, bodyId, referencePositions and uniform/time; remove the folder"
-                " if it is not a time of this case";
-            if (present == 0)
-            {
-                throw FatalError("time folder " + timeDir.string() + " holds no field files"
-                                 " (it is empty or not a time folder)", inFile(timeDir), hint);
-            }
-            throw FatalError("missing field file" + std::string(missing.size() > 1 ? "s" : "")
-                             + " in time folder " + timeDir.string() + ": " + list,
-                             inFile(timeDir/missing.front()), hint);
-        }
-    }
+    requireFieldFiles(timeDir, state != nullptr);
     ParticleSet s;
     std::vector<std::int32_t> kind;
     TimeState timeState;

@@ -3039,6 +3039,18 @@ TEST(SolverRun, theDomainMayCutTheTankOnlyAcrossAPeriodicSideAndWrapsNothingOnto
     EXPECT_TRUE(ran.ok()) << ran.log;
 }
 
+// A stray folder with a time's name past endTime is named as no time
+// folder, not taken for a run gone past endTime ("raise endTime").
+TEST(SolverRun, aStrayFolderPastEndTimeIsNamedAsNoTimeFolder)
+{
+    const fs::path c = hydrostatic("strayTime");
+    fs::create_directories(c/"1");
+    const Result r = run("gearSPHFoam", c);
+    EXPECT_FALSE(r.ok()) << r.log;
+    EXPECT_NE(r.log.find("/1 holds no field files (it is empty or not a time folder)"), std::string::npos) << r.log;
+    EXPECT_EQ(r.log.find("raise endTime"), std::string::npos) << r.log;
+}
+
 // The log says where a step was shortened to land on a write time or on
 // endTime (both were labelled "maxDeltaT limit"); an endTime
 // too far for the time left to fit a long (1e300) says so, not -9e18 s.

@@ -160,6 +160,23 @@ TEST(RemoveUnfinishedWrites, removesTheFoldersOfCutOffWritesOnly)
     EXPECT_FALSE(isUnfinishedWrite(".writing"));
 }
 
+// Two names of one time: which is the run's cannot be told.
+TEST(FindTimes, refusesTwoFoldersOfOneTime)
+{
+    TempCase c;
+    for (const char* name : {"0", "0.05", "0.050"}) fs::create_directories(c.dir/name);
+    try
+    {
+        findTimes(c.dir);
+        ADD_FAILURE() << "0.05 and 0.050 were both taken";
+    }
+    catch (const FatalError& e)
+    {
+        EXPECT_NE(e.message().find("the time folders 0.05 and 0.050 in "), std::string::npos) << e.message();
+        EXPECT_NE(e.message().find(" name one time, t = 0.05 s"), std::string::npos) << e.message();
+    }
+}
+
 TEST(FindTimes, isEmptyForACaseWithoutTimes)
 {
     TempCase c;
