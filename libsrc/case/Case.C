@@ -159,10 +159,14 @@ std::optional<Case> Case::fromCommandLine(int argc, char* argv[],
     {
         const std::string name = bareName(e.get_option_name());
         const std::string near = Dictionary::nearest(name, optionNames(options));
+        // OpenFOAM's for a decomposed case: gearSPH shares memory instead.
+        const bool parallel = name == "parallel";
         throw FatalError("unknown option '" + e.get_option_name() + "' for "
                          + info.name
-                         + (near.empty() ? "" : "; did you mean '-" + near + "'?"),
-                         {}, hint);
+                         + (parallel ? ": gearSPH runs on the threads of one machine, with no decomposed case"
+                                     : near.empty() ? "" : "; did you mean '-" + near + "'?"),
+                         {}, parallel ? "OMP_NUM_THREADS=N sets the threads (all cores by default); there is "
+                                        "nothing to decomposePar" : hint);
     }
     catch (const po::error& e)
     {

@@ -196,6 +196,9 @@ private:
                                           const Token& macro);
     // The value of the entry name read so far, here or in an enclosing
     // dictionary, as an unscoped $name finds it; none where there is none.
+    // $NAME that no entry here or above has, and the environment does: its
+    // value, as OpenFOAM falls back to the environment (nullopt otherwise).
+    std::optional<std::string> environmentValue(const Scope& scope, const Token& macro);
     std::optional<std::string> visibleValue(Body& body, const Scope& scope,
                                             const Token& at, const std::string& name);
     [[noreturn]] void undefinedMacro(Body& body, const Token& macro,
@@ -497,6 +500,12 @@ Item Parser::parseItem(Body& body, Scope& scope, const Token& t, const std::stri
     }
     if (t.text[0] == '$')
     {
+        if (const std::optional<std::string> value = environmentValue(scope, t))
+        {
+            item.kind = Item::Kind::macroValue;
+            item.text = *value;
+            return item;
+        }
         const std::vector<std::string> path = resolveMacro(body, scope, t);
         if (isDict(joinPath(path)))
         {
@@ -1106,6 +1115,25 @@ std::vector<std::string> Parser::resolveMacro(Body& body, const Scope& scope,
     return at;
 }
 
+std::optional<std::string> Parser::environmentValue(const Scope& scope, const Token& macro)
+{
+    std::string name = macro.text.substr(1);
+    if (name.size() >= 2 && name.front() == '{' && name.back() == '}') name = name.substr(1, name.size() - 2);
+    if (name.empty() || !std::all_of(name.begin(), name.end(), [](unsigned char c)
+                                     { return std::isalnum(c) || c == '_'; }))
+    {
+        return std::nullopt;  // scoped ($a/b, $:a, $../a): entries only
+    }
+    for (std::vector<std::string> s = scope.path;; s.pop_back())
+    {
+        if (exists(joinPath(plus(s, name)))) return std::nullopt;
+        if (s.empty()) break;
+    }
+    const char* value = std::getenv(name.c_str());
+    if (!value) return std::nullopt;
+    return std::string(value);
+}
+
 std::optional<std::string> Parser::visibleValue(Body& body, const Scope& scope, const Token& at,
                                                 const std::string& name)
 {
@@ -1142,6 +1170,20 @@ void Parser::undefinedMacro(Body& body, const Token& macro, const std::string& p
     {
         message += ": no '" + parts[failed] + "' in " + describe(joinPath(at));
     }
+    // OpenFOAM's older '.' scoping ($..a.b, $:a.b): written with '/' here.
+    std::string name = macro.text.substr(1);
+    if (name.size() >= 2 && name.front() == '{' && name.back() == '}') name = name.substr(1, name.size() - 2);
+    const std::size_t top = name.rfind(':', 0) == 0 ? 1 : 0;
+    const std::size_t dots = name.find_first_not_of('.', top);
+    if (dots != std::string::npos && name.find('.', dots) != std::string::npos && name.find('/') == std::string::npos)
+    {
+        std::string scoped = top ? ":" : "";
+        for (std::size_t up = dots - top; up > 1; --up) scoped += "../";
+        std::string rest = name.substr(dots);
+        std::replace(rest.begin(), rest.end(), '.', '/');
+        message += "; OpenFOAM's '.' scoping is written with '/' here: '$" + scoped + rest + "'";
+        body.tokens.fail(macro, message, "a macro refers to an entry written above it");
+    }
     const std::string near = Dictionary::nearest(parts[failed], candidates);
     if (!near.empty())
     {
@@ -1151,7 +1193,8 @@ void Parser::undefinedMacro(Body& body, const Token& macro, const std::string& p
         for (const auto& p : fixed) suggestion += (suggestion.empty() ? "" : "/") + p;
         message += "; did you mean '$" + prefix + suggestion + "'?";
     }
-    body.tokens.fail(macro, message, "a macro refers to an entry written above it");
+    body.tokens.fail(macro, message, "a macro refers to an entry written above it (an unscoped $NAME that no "
+                     "entry has, to an environment variable)");
 }
 
 ptree& Parser::nodeAt(const std::vector<std::string>& path)

@@ -692,6 +692,9 @@ std::vector<BadCase> badCases()
     // ---------------------------------------------------- gearSPHFoam command line
     {"gearSPHFoamUnknownOption", Base::tank, "gearSPHFoam", none, {"-overwrit"}, "",
      {"unknown option '-overwrit'", "did you mean '-overwrite'"}},
+    {"gearSPHFoamParallel", Base::tank, "gearSPHFoam", none, {"-parallel"}, "",
+     {"unknown option '-parallel' for gearSPHFoam: gearSPH runs on the threads of one machine",
+      "OMP_NUM_THREADS=N sets the threads"}},
     {"gearSPHFoamStrayWord", Base::tank, "gearSPHFoam", none, {"myCase"}, "",
      {"takes options only", "-case myCase"}},
 

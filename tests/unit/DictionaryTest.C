@@ -706,6 +706,36 @@ TEST(Dictionary, reportsUnknownKeywordAtTopLevelWithoutSuggestion)
     EXPECT_EQ(e.hint(), "known here: endTime");
 }
 
+// OpenFOAM's older '.' scoping is named, with the '/' form to write.
+TEST(Dictionary, aDotScopedMacroIsGivenItsSlashForm)
+{
+    for (const auto& [written, slashed] : std::vector<std::pair<std::string, std::string>>{
+             {"$..a.centre", "$../a/centre"}, {"$:a.centre", "$:a/centre"}, {"$a.centre", "$a/centre"},
+             {"${a.centre}", "$a/centre"}})
+    {
+        const FatalError e = parseError("a { centre 1; }\nb { c " + written + "; }\n");
+        EXPECT_NE(e.message().find("OpenFOAM's '.' scoping is written with '/' here: '" + slashed + "'"),
+                  std::string::npos) << written << ": " << e.message();
+    }
+}
+
+// An unscoped $NAME that no entry has is the environment's, as OpenFOAM's
+// (END=0.5 ./Allrun with endTime $END;); an entry of that name wins, and
+// a scoped macro reads entries only.
+TEST(Dictionary, anUnscopedMacroNoEntryHasIsTheEnvironments)
+{
+    ::setenv("GEARSPH_TEST_END", "0.5", 1);
+    EXPECT_EQ(parse("endTime $GEARSPH_TEST_END;\n").get<double>("endTime"), 0.5);
+    EXPECT_EQ(parse("endTime ${GEARSPH_TEST_END};\n").get<double>("endTime"), 0.5);
+    EXPECT_EQ(parse("GEARSPH_TEST_END 2;\nendTime $GEARSPH_TEST_END;\n").get<double>("endTime"), 2);
+    EXPECT_NE(parseError("a { b 1; }\nendTime $a/GEARSPH_TEST_END;\n").message().find("undefined macro"),
+              std::string::npos);
+    ::unsetenv("GEARSPH_TEST_END");
+    const FatalError e = parseError("endTime $GEARSPH_TEST_END;\n");
+    EXPECT_NE(e.message().find("undefined macro '$GEARSPH_TEST_END'"), std::string::npos) << e.message();
+    EXPECT_NE(e.hint().find("environment variable"), std::string::npos) << e.hint();
+}
+
 // OpenFOAM's variables: an entry written for a $macro or an #include's
 // file name to read (a dictionary of them too) is not unknown; one that
 // nothing reads still is.

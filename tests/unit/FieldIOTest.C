@@ -224,6 +224,19 @@ TEST(FieldIO, readsOpenFOAMUniformAndOneLineLists)
     EXPECT_EQ(read.body, (std::vector<std::int32_t>{1, 2, -1, 3}));
 }
 
+// OpenFOAM's `uniform 350;` (an internalField's) is answered with the list
+// form that gives every particle one value.
+TEST(FieldIO, aUniformValueIsAnsweredWithTheListsOneValueForm)
+{
+    TempCase c;
+    writeTimeFolder(c.dir, "0", someParticles(4), TimeState{}, ascii17);
+    std::string T = readFile(c.dir/"0"/"T");
+    writeFile(c.dir/"0"/"T", T.substr(0, T.find("\n4\n(")) + "\nuniform 350;\n");
+    const std::string error = readError(c.dir/"0");
+    EXPECT_NE(error.find("for one value for all N of them write N{value} (e.g. 1118{350})"), std::string::npos)
+        << error;
+}
+
 TEST(FieldIO, reportsTruncatedBinaryData)
 {
     TempCase c;

@@ -3039,6 +3039,25 @@ TEST(SolverRun, theDomainMayCutTheTankOnlyAcrossAPeriodicSideAndWrapsNothingOnto
     EXPECT_TRUE(ran.ok()) << ran.log;
 }
 
+// -noFunctionObjects, as OpenFOAM's: the run writes no run-time output,
+// and says so.
+TEST(SolverRun, noFunctionObjectsRunsWithoutTheRunTimeOutputs)
+{
+    const fs::path c = hydrostatic("noFunctionObjects");
+    test::writeFile(controlDict(c), test::readFile(controlDict(c))
+                    + "\nfunctions { walls { type wallForces; centre (0.1 0 0); } }\n");
+    setEntry(controlDict(c), "endTime", "0.01");
+    const Result r = run("gearSPHFoam", c, {"-noFunctionObjects"});
+    ASSERT_TRUE(r.ok()) << r.log;
+    EXPECT_NE(r.log.find("Run-time outputs (controlDict's functions) not executed: -noFunctionObjects"),
+              std::string::npos) << r.log;
+    EXPECT_FALSE(fs::exists(c/"postProcessing"/"walls")) << r.log;
+    setEntry(controlDict(c), "endTime", "0.02");
+    const Result with = run("gearSPHFoam", c);
+    ASSERT_TRUE(with.ok()) << with.log;
+    EXPECT_TRUE(fs::exists(c/"postProcessing"/"walls"/"0.01"/"wallForces.dat")) << with.log;
+}
+
 // A stray folder with a time's name past endTime is named as no time
 // folder, not taken for a run gone past endTime ("raise endTime").
 TEST(SolverRun, aStrayFolderPastEndTimeIsNamedAsNoTimeFolder)

@@ -137,6 +137,38 @@ int main(int argc, char* argv[])
         const std::size_t oil = 3*scene.gears.size();
         report.check("minus the change of the oil mean temperature [K] (it must warm)",
                      first[oil] - last[oil], 0);
+
+        // postGearTemp's heat each gear gave up (4 digits) against Cp x the
+        // drop of its sum m T, summed here.
+        std::ifstream postLog(run.dir()/"log.postGearTemp");
+        std::string heatLine;
+        while (std::getline(postLog, line))
+        {
+            if (line.rfind("Heat the gears gave up", 0) == 0) heatLine = line;
+        }
+        if (heatLine.empty()) throw FatalError("log.postGearTemp in " + run.dir().string() + " gives no heat");
+        const ParticleSet start = readTimeFolder(times.front().path), end = readTimeFolder(times.back().path);
+        double heatError = 0;
+        for (const Gear& g : scene.gears)
+        {
+            double dropOfMassT = 0;
+            for (const ParticleSet* p : {&start, &end})
+            {
+                for (std::size_t i = 0; i < p->size(); ++i)
+                {
+                    if (p->kind[i] == Kind::gear && p->body[i] == g.body)
+                    {
+                        dropOfMassT += (p == &start ? 1 : -1)*p->mass[i]*p->T[i];
+                    }
+                }
+            }
+            const double heat = scene.gearMaterials[g.body].Cp*dropOfMassT;
+            const std::size_t at = heatLine.find(" " + g.name + " ");
+            if (at == std::string::npos) throw FatalError("log.postGearTemp gives no heat for " + g.name);
+            heatError = std::max(heatError, std::abs(std::stod(heatLine.substr(at + g.name.size() + 2)) / heat - 1));
+        }
+        report.check("postGearTemp's heat given up by each gear against Cp x its drop of sum m T [relative]",
+                     heatError, 1e-3);
         return report.finish();
     });
 }

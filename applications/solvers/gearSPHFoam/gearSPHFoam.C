@@ -223,7 +223,8 @@ int main(int argc, char* argv[])
         ApplicationInfo info{"gearSPHFoam",
             "Weakly-compressible SPH solver for meshing gears in oil, with heat transfer"};
         info.extra.add_options()
-            ("overwrite", "replace time folders later than the start time");
+            ("overwrite", "replace time folders later than the start time")
+            ("noFunctionObjects", "do not execute controlDict's functions (as OpenFOAM's)");
         const auto run = Case::fromCommandLine(argc, argv, std::move(info));
         if (!run) return 0;
         const bool overwrite = run->options().count("overwrite") > 0;
@@ -427,8 +428,13 @@ int main(int argc, char* argv[])
         }
         // The fluid balance of the log counts from the fluid at t = 0.
         if (state.index == 0) recordFluidAtStart(particles, state);
-        FunctionObjects functions(*run, runTime.control(), scene, runTime.startDirectory().name,
-                                  integrator);
+        ControlDict outputs = runTime.control();
+        if (run->options().count("noFunctionObjects") && outputs.functions)
+        {
+            outputs.functions.reset();
+            std::cout << "Run-time outputs (controlDict's functions) not executed: -noFunctionObjects\n";
+        }
+        FunctionObjects functions(*run, outputs, scene, runTime.startDirectory().name, integrator);
 #ifdef _OPENMP
         std::cout << "Threads " << omp_get_max_threads() << "\n";
 #endif

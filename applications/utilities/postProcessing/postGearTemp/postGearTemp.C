@@ -410,6 +410,31 @@ std::string cooledSummary(const std::vector<Sample>& samples, const std::vector<
     return os.str();
 }
 
+// The heat each gear gave up from the first time to the last, Cp times
+// the drop of its sum m T (a gear's particles keep their mass), and its
+// mean rate: what a comparison of cooling methods compares, where the
+// oil's mean temperature is diluted by the fresh oil a jet brings. ""
+// without the case's materials (particles made otherwise) or two times.
+std::string heatSummary(const std::vector<Sample>& samples, const std::vector<std::string>& names,
+                        const std::vector<std::size_t>& bodies, const std::optional<GearCheck>& check)
+{
+    if (!check || samples.size() < 2) return "";
+    const double span = samples.back().time.value - samples.front().time.value;
+    std::ostringstream os;
+    os << "Heat the gears gave up from " << samples.front().time.name << " to " << samples.back().time.name
+       << " (Cp x the drop of sum m T, per unit depth): ";
+    std::string separator;
+    for (std::size_t body : bodies)
+    {
+        const double heat = check->scene.gearMaterials[body].Cp
+            *(samples.front().temperatures.gears[body].massT - samples.back().temperatures.gears[body].massT);
+        os << separator << names[body] << " " << number(heat, 4) << " J/m (" << number(heat/span, 4)
+           << " W/m on average)";
+        separator = ", ";
+    }
+    return os.str();
+}
+
 std::string toothDatText(const std::vector<Sample>& samples, const std::vector<Gear>& gears,
                          const std::vector<std::size_t>& bodies, const std::string& summary)
 {
@@ -642,8 +667,9 @@ int main(int argc, char* argv[])
         writeAtomically(dir/scriptName, scriptText(names, bodies));
         const std::string summary = cooledSummary(samples, gears, bodies);
         writeAtomically(dir/toothDatName, toothDatText(samples, gears, bodies, summary));
-        std::cout << '\n' << summary << '\n' << "\nWrote " << (dir/datName).string() << "\nWrote "
-                  << (dir/toothDatName).string() << std::endl;
+        const std::string heat = heatSummary(samples, names, bodies, check);
+        std::cout << '\n' << summary << '\n' << (heat.empty() ? "" : heat + "\n") << "\nWrote "
+                  << (dir/datName).string() << "\nWrote " << (dir/toothDatName).string() << std::endl;
         std::vector<std::pair<const char*, const char*>> plots{{scriptName, plotName}};
         std::error_code ec;
         // A map of change against time needs two times.
