@@ -334,7 +334,8 @@ std::vector<TimeDirectory> findTimes(const std::filesystem::path& caseDir)
         if (times[k].value != times[k - 1].value) continue;
         throw FatalError("the time folders " + times[k - 1].name + " and " + times[k].name + " in "
                          + displayPath(caseDir) + " name one time, t = " + str(times[k].value) + " s", {},
-                         "remove the one that is not this run's (a copy, or a folder renamed)");
+                         "remove the one that is not this run's (a copy, a folder renamed, or a time "
+                         "written again under another timeFormat or timePrecision)");
     }
     return times;
 }

@@ -285,11 +285,17 @@ template<> struct Convert<bool>
 {
     static bool from(const Dictionary& d, const std::string& key, const std::string& text)
     {
-        // OpenFOAM's Switch words, and a number as its Switch reads one.
-        for (const char* word : {"on", "yes", "true", "y", "t", "any", "1"}) if (text == word) return true;
-        for (const char* word : {"off", "no", "false", "n", "f", "none", "0"}) if (text == word) return false;
-        d.fail(key, q(key) + " must be on/off, yes/no or true/false (or OpenFOAM's y/n, t/f, any/none, 1/0), got "
-               + q(text));
+        // OpenFOAM's Switch words, and an integer as its Switch reads one
+        // (not 0: true).
+        for (const char* word : {"on", "yes", "true", "y", "t", "any"}) if (text == word) return true;
+        for (const char* word : {"off", "no", "false", "n", "f", "none"}) if (text == word) return false;
+        const std::size_t digits = !text.empty() && (text[0] == '+' || text[0] == '-') ? 1 : 0;
+        if (text.size() > digits && text.find_first_not_of("0123456789", digits) == std::string::npos)
+        {
+            return text.find_first_not_of('0', digits) != std::string::npos;
+        }
+        d.fail(key, q(key) + " must be on/off, yes/no or true/false (or OpenFOAM's y/n, t/f, any/none, an "
+               "integer), got " + q(text));
     }
     static std::string show(bool v) { return v ? "true" : "false"; }
 };
@@ -832,10 +838,9 @@ void Dictionary::rejectUnknownKeys() const
         {
             if (scope.empty() && child.first == "FoamFile") continue;
             const std::string full = joinScope(scope, child.first);
-            if (readByAMacro(full)) continue;
             if (asked == shared_->asked.end() || !asked->second.count(child.first))
             {
-                unknown.push_back(full);
+                if (!readByAMacro(full)) unknown.push_back(full);
             }
             else if (shared_->entries.at(full).isDict && shared_->entered.count(full)
                      && shared_->asked.count(full))

@@ -198,7 +198,7 @@ private:
     // dictionary, as an unscoped $name finds it; none where there is none.
     // $NAME that no entry here or above has, and the environment does: its
     // value, as OpenFOAM falls back to the environment (nullopt otherwise).
-    std::optional<std::string> environmentValue(const Scope& scope, const Token& macro);
+    std::optional<std::string> environmentValue(Tokenizer& tokens, const Scope& scope, const Token& macro);
     std::optional<std::string> visibleValue(Body& body, const Scope& scope,
                                             const Token& at, const std::string& name);
     [[noreturn]] void undefinedMacro(Body& body, const Token& macro,
@@ -379,6 +379,14 @@ void Parser::parseEntry(Body& body, Scope& scope, const Token& keyToken)
                             "write '" + key + " " + items[0].text + ";' in the unit its dictionary's comments "
                             "give (SI, gear speeds in rpm, temperatures in K)");
             }
+            // The next entry's keyword on a later line: the ';' is missing at
+            // the end of this one. (A bracket or a string there is its own error.)
+            const int nextLine = tokens.source().lineOf(t.begin);
+            if (t.isWord() && nextLine > tokens.source().lineOf(items.back().end))
+            {
+                failAfterValue("'" + key + "' must end with ';' (line " + std::to_string(nextLine) + " begins with '"
+                               + t.text + "')");
+            }
             // OpenFOAM's dimensioned form, `mu [1 -1 -1 0 0 0 0] 0.02;` (or
             // `mu mu [...] 0.02;`): the set and its word are not read here.
             const auto dimensionSet = std::find_if(items.begin(), items.end(), [](const Item& item)
@@ -391,14 +399,6 @@ void Parser::parseEntry(Body& body, Scope& scope, const Token& keyToken)
                             + ", which gearSPH does not read",
                             "write '" + key + " " + (t.isWord() ? t.text : std::string("value")) + ";' in the "
                             "unit its dictionary's comments give (SI, gear speeds in rpm, temperatures in K)");
-            }
-            // The next entry's keyword on a later line: the ';' is missing at
-            // the end of this one. (A bracket or a string there is its own error.)
-            const int nextLine = tokens.source().lineOf(t.begin);
-            if (t.isWord() && nextLine > tokens.source().lineOf(items.back().end))
-            {
-                failAfterValue("'" + key + "' must end with ';' (line " + std::to_string(nextLine) + " begins with '"
-                               + t.text + "')");
             }
             tokens.fail(t, missing, form);
         }
@@ -500,7 +500,7 @@ Item Parser::parseItem(Body& body, Scope& scope, const Token& t, const std::stri
     }
     if (t.text[0] == '$')
     {
-        if (const std::optional<std::string> value = environmentValue(scope, t))
+        if (const std::optional<std::string> value = environmentValue(body.tokens, scope, t))
         {
             item.kind = Item::Kind::macroValue;
             item.text = *value;
@@ -827,7 +827,13 @@ std::string nearestFileTo(const std::string& written, const fs::path& resolved)
                                           [&](const std::string& f) { return lower(f) == lower(wanted); });
     const std::string near = sameLetters != files.end() ? *sameLetters : Dictionary::nearest(wanted, files);
     const std::size_t slash = written.find_last_of('/');
-    if (!near.empty()) return "; did you mean '" + written.substr(0, slash + 1) + near + "'?";
+    if (!near.empty())
+    {
+        // A name that is a variable alone ("$gearsDict") has no folder to keep.
+        const std::string suggestion = slash == std::string::npos && written.find('$') != std::string::npos
+            ? (folder/near).string() : written.substr(0, slash + 1) + near;
+        return "; did you mean '" + suggestion + "'?";
+    }
     if (files.empty() || files.size() > 20) return "";
     std::string list;
     for (const std::string& f : files) list += (list.empty() ? "" : ", ") + f;
@@ -920,7 +926,8 @@ void Parser::removeEntries(Body& body, Scope& scope)
         std::vector<std::string> matched;
         for (const auto& child : *scope.node)
         {
-            if (std::regex_match(child.first, pattern)) matched.push_back(child.first);
+            // (A key written as the quoted text itself is removed too.)
+            if (child.first == key.text || std::regex_match(child.first, pattern)) matched.push_back(child.first);
         }
         for (const std::string& k : matched) eraseEntry(scope, k);
     }
@@ -1115,7 +1122,7 @@ std::vector<std::string> Parser::resolveMacro(Body& body, const Scope& scope,
     return at;
 }
 
-std::optional<std::string> Parser::environmentValue(const Scope& scope, const Token& macro)
+std::optional<std::string> Parser::environmentValue(Tokenizer& tokens, const Scope& scope, const Token& macro)
 {
     std::string name = macro.text.substr(1);
     if (name.size() >= 2 && name.front() == '{' && name.back() == '}') name = name.substr(1, name.size() - 2);
@@ -1131,6 +1138,11 @@ std::optional<std::string> Parser::environmentValue(const Scope& scope, const To
     }
     const char* value = std::getenv(name.c_str());
     if (!value) return std::nullopt;
+    if (!*value)
+    {
+        tokens.fail(macro, "'" + macro.text + "' is the environment variable " + name + ", which is empty",
+                    "give it a value (" + name + "=... ./Allrun), or write the entry " + name + " above");
+    }
     return std::string(value);
 }
 
@@ -1170,19 +1182,22 @@ void Parser::undefinedMacro(Body& body, const Token& macro, const std::string& p
     {
         message += ": no '" + parts[failed] + "' in " + describe(joinPath(at));
     }
-    // OpenFOAM's older '.' scoping ($..a.b, $:a.b): written with '/' here.
+    // OpenFOAM's older '.' scoping ($..a, $..a.b, $:a.b): written with '/'
+    // here (a name with a dot may be that, or a misspelling: said as "if").
     std::string name = macro.text.substr(1);
     if (name.size() >= 2 && name.front() == '{' && name.back() == '}') name = name.substr(1, name.size() - 2);
     const std::size_t top = name.rfind(':', 0) == 0 ? 1 : 0;
     const std::size_t dots = name.find_first_not_of('.', top);
-    if (dots != std::string::npos && name.find('.', dots) != std::string::npos && name.find('/') == std::string::npos)
+    const bool unscoped = !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char c)
+                                                       { return std::isalnum(c) || c == '_'; });
+    if (dots != std::string::npos && name.find('/') == std::string::npos
+        && (dots - top >= 2 || name.find('.', dots) != std::string::npos))
     {
         std::string scoped = top ? ":" : "";
         for (std::size_t up = dots - top; up > 1; --up) scoped += "../";
         std::string rest = name.substr(dots);
         std::replace(rest.begin(), rest.end(), '.', '/');
-        message += "; OpenFOAM's '.' scoping is written with '/' here: '$" + scoped + rest + "'";
-        body.tokens.fail(macro, message, "a macro refers to an entry written above it");
+        message += "; if it is OpenFOAM's '.' scoping, write it with '/' here: '$" + scoped + rest + "'";
     }
     const std::string near = Dictionary::nearest(parts[failed], candidates);
     if (!near.empty())
@@ -1193,8 +1208,8 @@ void Parser::undefinedMacro(Body& body, const Token& macro, const std::string& p
         for (const auto& p : fixed) suggestion += (suggestion.empty() ? "" : "/") + p;
         message += "; did you mean '$" + prefix + suggestion + "'?";
     }
-    body.tokens.fail(macro, message, "a macro refers to an entry written above it (an unscoped $NAME that no "
-                     "entry has, to an environment variable)");
+    body.tokens.fail(macro, message, std::string("a macro refers to an entry written above it")
+                     + (unscoped ? " (a $NAME that no entry has, in a value, to an environment variable)" : ""));
 }
 
 ptree& Parser::nodeAt(const std::vector<std::string>& path)

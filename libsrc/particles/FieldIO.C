@@ -627,10 +627,11 @@ std::vector<T> readList(const InputFile& in, FieldClass cls, std::size_t rawByte
     {
         // OpenFOAM's `internalField uniform 350;` has no place in a list of
         // particles: its one-value form is N{350}.
-        const bool uniform = t.compare(pos, 7, "uniform") == 0;
+        const bool uniform = t.compare(pos, 7, "uniform") == 0 || t.compare(pos, 13, "internalField") == 0;
         in.fail(pos, "expected the number of values of the list in " + in.file.string()
                 + (uniform ? ": a particle field is a list, one value a particle; for one value for "
-                             "all N of them write N{value} (e.g. 1118{350}), as OpenFOAM's lists allow"
+                             "all of them write N{value}, N the number of particles (positions' count), "
+                             "as OpenFOAM's lists allow"
                            : ""));
     }
     const std::size_t count = std::size_t(n);

@@ -257,7 +257,7 @@ void LeapFrog::initialiseHydrostatic(ParticleSet& particles) const
     if (!surface) return;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
-        if (particles.kind[i] != Kind::fluid || particles.v[i].squaredNorm() > 0) continue;
+        if (!atRest(particles, i)) continue;
         particles.rho[i] = eos_.density(hydrostaticPressure(particles.x[i], *surface));
     }
 }
@@ -637,7 +637,7 @@ long LeapFrog::settle(ParticleSet& particles, const std::function<bool(long, dou
     settling_.assign(particles.size(), 0);
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
-        settling_[i] = particles.kind[i] == Kind::fluid && particles.v[i].squaredNorm() == 0;
+        settling_[i] = atRest(particles, i);
         // The gears stand still, and so must their surface velocity: the
         // fluid would otherwise see teeth moving that stay in place, pile
         // up at their leading flanks and be drawn into the trailing ones.

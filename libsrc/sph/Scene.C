@@ -377,15 +377,24 @@ void refuseParticlesWrappedOntoOthers(const Case& run, const Periodicity& period
             {
                 refuse(i, d, particles.x[i][d] >= periodicity.max[d], wrapped[i]);
             }
-            // Its image across a side it is near.
-            for (const bool high : {false, true})
+        }
+        // Its images across the sides it is near (across a corner too, where
+        // both directions are periodic): shift[d] is -1, 0 or 1 periods.
+        int shift[2] = {0, 0};
+        for (int d = 0; d < 2; ++d)
+        {
+            if (!periodicity.periodic[d]) continue;
+            if (wrapped[i][d] - periodicity.min[d] < tooClose) shift[d] = 1;
+            if (periodicity.max[d] - wrapped[i][d] < tooClose) shift[d] = -1;
+        }
+        for (int sx : {0, shift[0]})
+        {
+            for (int sy : {0, shift[1]})
             {
-                const double fromSide = high ? periodicity.max[d] - wrapped[i][d]
-                                             : wrapped[i][d] - periodicity.min[d];
-                if (fromSide >= tooClose) continue;
-                Vector2 image = wrapped[i];
-                image[d] += high ? -L[d] : L[d];
-                if (grid.nearestDistance(image) < tooClose) refuse(i, d, high, image);
+                if (sx == 0 && sy == 0) continue;
+                const Vector2 image = wrapped[i] + Vector2(sx*L[0], sy*L[1]);
+                const int d = sx != 0 ? 0 : 1;
+                if (grid.nearestDistance(image) < tooClose) refuse(i, d, (d == 0 ? sx : sy) < 0, image);
             }
         }
     }

@@ -274,6 +274,7 @@ TEST(Dictionary, removesTheEntriesARegularExpressionMatches)
     EXPECT_EQ(parse("a1 1; b 2; c 3;\n#remove (\"a[0-9]\" c)\n").keys(), (std::vector<std::string>{"b"}));
     EXPECT_NE(parseError("a 1;\n#remove \"a(\"\n").message().find("is not a regular expression"),
               std::string::npos);
+    EXPECT_EQ(parse("\"a(b)\" 1; c 2;\n#remove \"a(b)\"\n").keys(), (std::vector<std::string>{"c"}));
 }
 
 TEST(Dictionary, keepsDictionariesInsideListsAsText)
@@ -711,11 +712,12 @@ TEST(Dictionary, aDotScopedMacroIsGivenItsSlashForm)
 {
     for (const auto& [written, slashed] : std::vector<std::pair<std::string, std::string>>{
              {"$..a.centre", "$../a/centre"}, {"$:a.centre", "$:a/centre"}, {"$a.centre", "$a/centre"},
-             {"${a.centre}", "$a/centre"}})
+             {"${a.centre}", "$a/centre"}, {"$..x", "$../x"}})
     {
         const FatalError e = parseError("a { centre 1; }\nb { c " + written + "; }\n");
-        EXPECT_NE(e.message().find("OpenFOAM's '.' scoping is written with '/' here: '" + slashed + "'"),
+        EXPECT_NE(e.message().find("if it is OpenFOAM's '.' scoping, write it with '/' here: '" + slashed + "'"),
                   std::string::npos) << written << ": " << e.message();
+        EXPECT_EQ(e.hint(), "a macro refers to an entry written above it") << written;
     }
 }
 
@@ -729,6 +731,10 @@ TEST(Dictionary, anUnscopedMacroNoEntryHasIsTheEnvironments)
     EXPECT_EQ(parse("endTime ${GEARSPH_TEST_END};\n").get<double>("endTime"), 0.5);
     EXPECT_EQ(parse("GEARSPH_TEST_END 2;\nendTime $GEARSPH_TEST_END;\n").get<double>("endTime"), 2);
     EXPECT_NE(parseError("a { b 1; }\nendTime $a/GEARSPH_TEST_END;\n").message().find("undefined macro"),
+              std::string::npos);
+    ::setenv("GEARSPH_TEST_END", "", 1);
+    EXPECT_NE(parseError("endTime $GEARSPH_TEST_END;\n").message().find(
+                  "'$GEARSPH_TEST_END' is the environment variable GEARSPH_TEST_END, which is empty"),
               std::string::npos);
     ::unsetenv("GEARSPH_TEST_END");
     const FatalError e = parseError("endTime $GEARSPH_TEST_END;\n");
@@ -753,6 +759,12 @@ TEST(Dictionary, anEntryAMacroOrAnIncludeReadsIsNotUnknown)
     const FatalError e = caught([&] { d.rejectUnknownKeys(); });
     EXPECT_EQ(e.message(), "unknown keyword 'banana' in controlDict");
     EXPECT_EQ(e.hint(), "known here: deltaT, endTime, gears");
+
+    // A known dictionary a macro reads into is still checked within.
+    const Dictionary gears = parse("wheel { module 4e-3; modle 3; }\npinion { module $../wheel/module; }\n");
+    for (const char* gear : {"wheel", "pinion"}) gears.subDict(gear).get<double>("module");
+    EXPECT_EQ(caught([&] { gears.rejectUnknownKeys(); }).message(),
+              "unknown keyword 'modle' in wheel; did you mean 'module'?");
 }
 
 TEST(Dictionary, leavesSubDictionaryHandedOnWholeToItsReader)
@@ -808,18 +820,19 @@ TEST(Dictionary, reportsInvalidSwitch)
 {
     const Dictionary d = parse("adjustTimeStep maybe;");
     EXPECT_EQ(caught([&] { d.get<bool>("adjustTimeStep"); }).message(),
-              "'adjustTimeStep' must be on/off, yes/no or true/false (or OpenFOAM's y/n, t/f, any/none, 1/0), "
-              "got 'maybe'");
+              "'adjustTimeStep' must be on/off, yes/no or true/false (or OpenFOAM's y/n, t/f, any/none, an "
+              "integer), got 'maybe'");
 }
 
 // Every word OpenFOAM's Switch reads.
 TEST(Dictionary, readsOpenFoamsSwitchWords)
 {
-    for (const std::string word : {"on", "yes", "true", "y", "t", "any", "1"})
+    for (const std::string word : {"on", "yes", "true", "y", "t", "any", "1", "2", "-1"})
     {
         EXPECT_TRUE(parse("a " + word + ";").get<bool>("a")) << word;
     }
-    for (const std::string word : {"off", "no", "false", "n", "f", "none", "0"})
+    EXPECT_NE(caught([&] { parse("a 1.5;").get<bool>("a"); }).message().find("must be on/off"), std::string::npos);
+    for (const std::string word : {"off", "no", "false", "n", "f", "none", "0", "00"})
     {
         EXPECT_FALSE(parse("a " + word + ";").get<bool>("a")) << word;
     }

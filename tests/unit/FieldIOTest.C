@@ -231,10 +231,13 @@ TEST(FieldIO, aUniformValueIsAnsweredWithTheListsOneValueForm)
     TempCase c;
     writeTimeFolder(c.dir, "0", someParticles(4), TimeState{}, ascii17);
     std::string T = readFile(c.dir/"0"/"T");
-    writeFile(c.dir/"0"/"T", T.substr(0, T.find("\n4\n(")) + "\nuniform 350;\n");
-    const std::string error = readError(c.dir/"0");
-    EXPECT_NE(error.find("for one value for all N of them write N{value} (e.g. 1118{350})"), std::string::npos)
-        << error;
+    for (const std::string uniform : {"uniform 350;", "internalField uniform 350;"})
+    {
+        writeFile(c.dir/"0"/"T", T.substr(0, T.find("\n4\n(")) + "\n" + uniform + "\n");
+        const std::string error = readError(c.dir/"0");
+        EXPECT_NE(error.find("for one value for all of them write N{value}, N the number of particles"),
+                  std::string::npos) << error;
+    }
 }
 
 TEST(FieldIO, reportsTruncatedBinaryData)

@@ -169,6 +169,36 @@ int main(int argc, char* argv[])
         }
         report.check("postGearTemp's heat given up by each gear against Cp x its drop of sum m T [relative]",
                      heatError, 1e-3);
+
+        // Heat is conserved: what the gears gave up, the oil (and walls that
+        // conduct) took, while no oil left the pool.
+        const auto heatContent = [&](const ParticleSet& p)
+        {
+            double q = 0;
+            for (std::size_t i = 0; i < p.size(); ++i)
+            {
+                double Cp = scene.oil.Cp;
+                if (p.kind[i] == Kind::gear) Cp = scene.gearMaterials[static_cast<std::size_t>(p.body[i])].Cp;
+                if (p.kind[i] == Kind::wall) Cp = scene.wallMaterial ? scene.wallMaterial->Cp : 0;
+                q += Cp*p.mass[i]*p.T[i];
+            }
+            return q;
+        };
+        double gearsGaveUp = 0;
+        for (const Gear& g : scene.gears)
+        {
+            const std::size_t at = heatLine.find(" " + g.name + " ");
+            gearsGaveUp += std::stod(heatLine.substr(at + g.name.size() + 2));
+        }
+        if (start.count(Kind::fluid) == end.count(Kind::fluid) && scene.sph.wallHeat != WallHeat::fixedTemperature)
+        {
+            report.check("heat content of gears, oil and walls: change against the heat the gears gave up [relative]",
+                         std::abs(heatContent(end) - heatContent(start))/gearsGaveUp, 1e-5);
+        }
+        else
+        {
+            report.note("heat balance not checked: oil left the pool, or the walls are held at their temperature");
+        }
         return report.finish();
     });
 }

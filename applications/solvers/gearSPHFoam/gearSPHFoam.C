@@ -340,10 +340,7 @@ int main(int argc, char* argv[])
         integrator.prepare(particles, state);
         // Settling moves only the fluid at rest (a jet's column is held).
         bool resting = false;
-        for (std::size_t i = 0; i < particles.size() && !resting; ++i)
-        {
-            resting = particles.kind[i] == Kind::fluid && particles.v[i].squaredNorm() == 0;
-        }
+        for (std::size_t i = 0; i < particles.size() && !resting; ++i) resting = LeapFrog::atRest(particles, i);
         if (state.index == 0 && scene.sph.settleTime > 0 && !resting)
         {
             std::cout << "No fluid at rest to settle (all of it moves at t = 0): settleTime " << scene.sph.settleTime
