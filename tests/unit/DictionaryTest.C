@@ -814,6 +814,9 @@ TEST(Dictionary, aDimensionedEntryIsNamedAsSuch)
         EXPECT_NE(e.hint().find("write 'mu 0.02;'"), std::string::npos) << e.hint();
     }
     EXPECT_NO_THROW(parse("dimensions [0 1 -2 0 0 0 0];\n"));
+    // A set whose ';' is missing before the next line is a missing ';'.
+    EXPECT_EQ(parseError("dimensions [0 1 -2 0 0 0 0]\nvalue (0 -9.81 0);\n").message(),
+              "missing ';' after entry 'dimensions'?");
 }
 
 TEST(Dictionary, reportsInvalidSwitch)
