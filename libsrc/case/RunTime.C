@@ -152,6 +152,9 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
             }
         }
     }
+    // A stray folder with a time's name (mkdir 1) is named as no time
+    // folder before its time is weighed against endTime or the others.
+    requireFieldFiles(start_.path, true);
     if (!overwrite && start_.value < times.back().value)
     {
         throw FatalError("starting from " + start_.name + " would overwrite the later time "
@@ -177,12 +180,6 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
                 "is ignored (set another stopAt, or Ctrl-C, to stop this run)\n";
         leftoverStopAt_ = control_.stopAt;
         control_.stopAt = StopAt::endTime;
-    }
-    // A stray folder with a time's name past endTime (mkdir 1) is named as
-    // such, not taken for a run gone past it.
-    if (start_.value >= control_.endTime || hits(start_.value, control_.endTime))
-    {
-        requireFieldFiles(start_.path, true);
     }
     if (start_.value >= control_.endTime && !hits(start_.value, control_.endTime))
     {

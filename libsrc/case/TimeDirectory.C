@@ -353,21 +353,15 @@ void requireFieldFiles(const std::filesystem::path& timeDir, bool withState)
         else missing.push_back(name);
     }
     if (missing.empty()) return;
-    const auto in = [](const std::filesystem::path& file)
-    {
-        SourceLocation where;
-        where.file = file.string();
-        return where;
-    };
     const std::string hint = "every time folder holds positions, U, rho, p, T, mass, kind, bodyId, "
         "referencePositions and uniform/time; remove the folder if it is not a time of this case";
     if (present == 0)
     {
         throw FatalError("time folder " + timeDir.string() + " holds no field files (it is empty or not a "
-                         "time folder)", in(timeDir), hint);
+                         "time folder)", inFile(timeDir), hint);
     }
     throw FatalError("missing field file" + std::string(missing.size() > 1 ? "s" : "") + " in time folder "
-                     + timeDir.string() + ": " + joined(missing), in(timeDir/missing.front()), hint);
+                     + timeDir.string() + ": " + joined(missing), inFile(timeDir/missing.front()), hint);
 }
 
 std::vector<TimeDirectory> selectTimes(const std::vector<TimeDirectory>& times,

@@ -78,12 +78,7 @@ SourceLocation keyLocation(const Dictionary::Shared& shared, const EntryInfo& in
 SourceLocation scopeLocation(const Dictionary::Shared& shared, const std::string& scope)
 {
     const auto it = shared.entries.find(scope);
-    if (scope.empty() || it == shared.entries.end())
-    {
-        SourceLocation where;
-        where.file = shared.file;
-        return where;
-    }
+    if (scope.empty() || it == shared.entries.end()) return inFile(shared.file);
     return keyLocation(shared, it->second);
 }
 
@@ -486,8 +481,7 @@ Dictionary::Dictionary(std::shared_ptr<Shared> shared, std::string scope)
 
 Dictionary Dictionary::read(const std::filesystem::path& file)
 {
-    SourceLocation where;
-    where.file = file.string();
+    const SourceLocation where = inFile(file);
     std::error_code ec;
     if (!fs::exists(file, ec))
     {

@@ -3,6 +3,7 @@
 // the line as written) and what to do about it. Readers throw it; each
 // application's main prints report() and exits non-zero.
 
+#include <filesystem>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -20,6 +21,14 @@ struct SourceLocation
     std::string lineText;  // the whole line as written, for quoting
     int width = 1;         // characters to underline under the caret
 };
+
+// A whole file as the place (no line): a missing or unreadable one.
+inline SourceLocation inFile(const std::filesystem::path& file)
+{
+    SourceLocation where;
+    where.file = file.string();
+    return where;
+}
 
 class FatalError : public std::runtime_error
 {

@@ -706,6 +706,25 @@ void Parser::parseDirective(Body& body, Scope& scope, const Token& d)
 namespace
 {
 
+// An environment variable as #include's file names and $NAME values read
+// it: GEARSPH_ETC is the etc folder (etcDirectory()) where unset; an empty
+// one counts as unset.
+std::optional<std::string> environmentVariable(const std::string& name)
+{
+    if (name == "GEARSPH_ETC") return etcDirectory().string();
+    const char* value = std::getenv(name.c_str());
+    if (value == nullptr || *value == '\0') return std::nullopt;
+    return std::string(value);
+}
+
+// A macro's name: its token less the '$' and any {} ("${a}": "a").
+std::string macroName(const std::string& token)
+{
+    std::string name = token.substr(1);
+    if (name.size() >= 2 && name.front() == '{' && name.back() == '}') name = name.substr(1, name.size() - 2);
+    return name;
+}
+
 // The file name as OpenFOAM's #include expands it: a leading <case>,
 // <system>, <constant> or <etc>, a leading ~ (the home folder), and $VAR or
 // ${VAR}: an entry read before it (entryValue), else the environment, where
@@ -728,9 +747,7 @@ std::optional<std::string> expandedFileName(Tokenizer& tokens, const Token& name
         {
             if (const std::optional<std::string> entry = entryValue(var)) return *entry;
         }
-        if (var == "GEARSPH_ETC") return etcDirectory().string();
-        const char* value = std::getenv(var.c_str());
-        if (value != nullptr && *value != '\0') return value;
+        if (const std::optional<std::string> value = environmentVariable(var)) return *value;
         if (!optional)
         {
             const std::string what = written ? "$" + var + " in '" + text + "' is neither an entry above it nor a "
@@ -835,9 +852,7 @@ std::string nearestFileTo(const std::string& written, const fs::path& resolved)
         return "; did you mean '" + suggestion + "'?";
     }
     if (files.empty() || files.size() > 20) return "";
-    std::string list;
-    for (const std::string& f : files) list += (list.empty() ? "" : ", ") + f;
-    return " (" + folder.string() + " holds " + list + ")";
+    return " (" + folder.string() + " holds " + joined(files) + ")";
 }
 
 }  // namespace
@@ -1051,11 +1066,7 @@ std::vector<std::string> Parser::resolveMacro(Body& body, const Scope& scope,
                                               const Token& macro)
 {
     Tokenizer& tokens = body.tokens;
-    std::string name = macro.text.substr(1);
-    if (name.size() >= 2 && name.front() == '{' && name.back() == '}')
-    {
-        name = name.substr(1, name.size() - 2);
-    }
+    std::string name = macroName(macro.text);
     std::string prefix;
     if (!name.empty() && (name[0] == ':' || name[0] == '/'))
     {
@@ -1124,8 +1135,7 @@ std::vector<std::string> Parser::resolveMacro(Body& body, const Scope& scope,
 
 std::optional<std::string> Parser::environmentValue(Tokenizer& tokens, const Scope& scope, const Token& macro)
 {
-    std::string name = macro.text.substr(1);
-    if (name.size() >= 2 && name.front() == '{' && name.back() == '}') name = name.substr(1, name.size() - 2);
+    const std::string name = macroName(macro.text);
     if (name.empty() || !std::all_of(name.begin(), name.end(), [](unsigned char c)
                                      { return std::isalnum(c) || c == '_'; }))
     {
@@ -1137,13 +1147,12 @@ std::optional<std::string> Parser::environmentValue(Tokenizer& tokens, const Sco
         if (s.empty()) break;
     }
     const char* value = std::getenv(name.c_str());
-    if (!value) return std::nullopt;
-    if (!*value)
+    if (value != nullptr && *value == '\0')
     {
         tokens.fail(macro, "'" + macro.text + "' is the environment variable " + name + ", which is empty",
                     "give it a value (" + name + "=... ./Allrun), or write the entry " + name + " above");
     }
-    return std::string(value);
+    return environmentVariable(name);
 }
 
 std::optional<std::string> Parser::visibleValue(Body& body, const Scope& scope, const Token& at,
@@ -1184,8 +1193,7 @@ void Parser::undefinedMacro(Body& body, const Token& macro, const std::string& p
     }
     // OpenFOAM's older '.' scoping ($..a, $..a.b, $:a.b): written with '/'
     // here (a name with a dot may be that, or a misspelling: said as "if").
-    std::string name = macro.text.substr(1);
-    if (name.size() >= 2 && name.front() == '{' && name.back() == '}') name = name.substr(1, name.size() - 2);
+    const std::string name = macroName(macro.text);
     const std::size_t top = name.rfind(':', 0) == 0 ? 1 : 0;
     const std::size_t dots = name.find_first_not_of('.', top);
     const bool unscoped = !name.empty() && std::all_of(name.begin(), name.end(), [](unsigned char c)

@@ -50,13 +50,6 @@ const char* className(FieldClass c)
     return "";
 }
 
-SourceLocation inFile(const fs::path& file)
-{
-    SourceLocation where;
-    where.file = file.string();
-    return where;
-}
-
 std::string systemError(int error)
 {
     return std::strerror(error);

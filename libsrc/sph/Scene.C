@@ -7,6 +7,7 @@
 #include "particles/ParticleSet.H"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -308,23 +309,27 @@ void refuseParticlesWrappedOntoOthers(const Case& run, const Periodicity& period
     if (!periodicity.any()) return;
     const double tooClose = 0.5*dx*(1 - 1e-9);
     std::vector<Vector2> wrapped = particles.x;
-    // Those moved by the wrap or within dx/2 of a periodic side (none, in a
-    // lattice laid inside the domain: its first sites are dx/2 in).
-    const auto nearASide = [&](const Vector2& x)
+    // Periods to shift x by to see it across the sides it is within dx/2 of
+    // (-1, 0 or 1 a direction): its images there.
+    const auto acrossSides = [&](const Vector2& x)
     {
+        std::array<int, 2> shift{0, 0};
         for (int d = 0; d < 2; ++d)
         {
             if (!periodicity.periodic[d]) continue;
-            if (x[d] - periodicity.min[d] < tooClose || periodicity.max[d] - x[d] < tooClose) return true;
+            if (x[d] - periodicity.min[d] < tooClose) shift[d] = 1;
+            if (periodicity.max[d] - x[d] < tooClose) shift[d] = -1;
         }
-        return false;
+        return shift;
     };
+    // Nothing to look at where none is moved by the wrap or near a side (a
+    // lattice laid inside the domain: its first sites are dx/2 in).
     bool any = false;
     for (Vector2& x : wrapped)
     {
         const Vector2 laid = x;
         periodicity.wrap(x);
-        any = any || x != laid || nearASide(x);
+        any = any || x != laid || acrossSides(x) != std::array<int, 2>{0, 0};
     }
     if (!any) return;
     PointGrid grid(dx);
@@ -370,32 +375,22 @@ void refuseParticlesWrappedOntoOthers(const Case& run, const Periodicity& period
     };
     for (std::size_t i = 0; i < wrapped.size(); ++i)
     {
-        for (int d = 0; d < 2; ++d)
+        if (wrapped[i] != particles.x[i] && grid.nearestDistanceExcludingSelf(wrapped[i]) < tooClose)
         {
-            if (!periodicity.periodic[d]) continue;
-            if (particles.x[i][d] != wrapped[i][d] && grid.nearestDistanceExcludingSelf(wrapped[i]) < tooClose)
-            {
-                refuse(i, d, particles.x[i][d] >= periodicity.max[d], wrapped[i]);
-            }
+            const int d = wrapped[i][0] != particles.x[i][0] ? 0 : 1;
+            refuse(i, d, particles.x[i][d] >= periodicity.max[d], wrapped[i]);
         }
-        // Its images across the sides it is near (across a corner too, where
-        // both directions are periodic): shift[d] is -1, 0 or 1 periods.
-        int shift[2] = {0, 0};
-        for (int d = 0; d < 2; ++d)
+        // Its images across the sides it is near, and across the corner
+        // between two.
+        const std::array<int, 2> shift = acrossSides(wrapped[i]);
+        const int images = shift[0] != 0 && shift[1] != 0 ? 3 : 2;  // the corner's, where near two sides
+        for (int k = 0; k < images; ++k)
         {
-            if (!periodicity.periodic[d]) continue;
-            if (wrapped[i][d] - periodicity.min[d] < tooClose) shift[d] = 1;
-            if (periodicity.max[d] - wrapped[i][d] < tooClose) shift[d] = -1;
-        }
-        for (int sx : {0, shift[0]})
-        {
-            for (int sy : {0, shift[1]})
-            {
-                if (sx == 0 && sy == 0) continue;
-                const Vector2 image = wrapped[i] + Vector2(sx*L[0], sy*L[1]);
-                const int d = sx != 0 ? 0 : 1;
-                if (grid.nearestDistance(image) < tooClose) refuse(i, d, (d == 0 ? sx : sy) < 0, image);
-            }
+            const int sx = k == 1 ? 0 : shift[0], sy = k == 0 ? 0 : shift[1];
+            if (sx == 0 && sy == 0) continue;
+            const Vector2 image = wrapped[i] + Vector2(sx*L[0], sy*L[1]);
+            const int d = sx != 0 ? 0 : 1;
+            if (grid.nearestDistance(image) < tooClose) refuse(i, d, (d == 0 ? sx : sy) < 0, image);
         }
     }
 }

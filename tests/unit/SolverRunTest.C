@@ -1135,6 +1135,18 @@ TEST(SolverRun, theHeatStepLimitTakesEachGearsMaterial)
     EXPECT_NEAR(std::stod(m[1]), expected, 1e-3*expected);
 }
 
+// Every fluid particle of case c's 0 folder set moving at v (sloshing).
+void setFluidVelocity(const fs::path& c, const Vector2& v)
+{
+    TimeState state;
+    ParticleSet particles = readTimeFolder(c/"0", &state);
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        if (particles.kind[i] == Kind::fluid) particles.v[i] = v;
+    }
+    writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);
+}
+
 // Particle shifting at a free surface moves particles only along it: the
 // pool of the hydrostatic tank (dx 1 cm, 20 x 10 particles), set sloshing
 // at 0.3 m/s, keeps the surface it has without shifting (by t = 0.2 s each
@@ -1153,13 +1165,7 @@ TEST(SolverRun, particleShiftingKeepsAFreeSurfaceWhereItIsAndItsParticlesApart)
         setEntry(c/"system/sphDict", "particleShifting", shifting);
         setEntry(controlDict(c), "endTime", "0.2");
         setEntry(controlDict(c), "writeInterval", "0.2");
-        TimeState state;
-        ParticleSet particles = readTimeFolder(c/"0", &state);
-        for (std::size_t i = 0; i < particles.size(); ++i)
-        {
-            if (particles.kind[i] == Kind::fluid) particles.v[i] = Vector2(0.3, 0);
-        }
-        writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);
+        setFluidVelocity(c, Vector2(0.3, 0));
         const Result r = run("gearSPHFoam", c);
         EXPECT_TRUE(r.ok()) << describe(r);
         const ParticleSet end = readTimeFolder(c/"0.2");
@@ -2866,6 +2872,10 @@ class SolverSignal : public ::testing::TestWithParam<int> {};
 // after that a restart repeats) is written whole, the log says why, and
 // the run ends by the signal (a shell's loop or `&&` stops) or with exit 0;
 // a restart from that folder ends with the bits of the uninterrupted run.
+// The oil sloshes at 0.3 m/s, so that a neighbour sort, and with it a step
+// a restart repeats, comes 26 steps after the signal (at rest, one in some
+// 1,900 steps): the stop's wait (RunTime::exactStopWait, in wall time) is
+// not what ends it, however slow the machine.
 TEST_P(SolverSignal, writesTheCurrentTimeAndStopsCleanly)
 {
     const int sig = GetParam();
@@ -2873,6 +2883,7 @@ TEST_P(SolverSignal, writesTheCurrentTimeAndStopsCleanly)
     const std::string reason = sig ? name + " received" : "endTime lowered below the current time";
     const fs::path c = hydrostatic("signal-" + name);
     giveSoundSpeed(c, "15");
+    setFluidVelocity(c, Vector2(0.3, 0));
     setEntry(controlDict(c), "endTime", "10");
 
     Process p("gearSPHFoam", {"-case", c.string()}, scratch()/("signal-" + name + ".log"));
@@ -2902,6 +2913,7 @@ TEST_P(SolverSignal, writesTheCurrentTimeAndStopsCleanly)
     std::snprintf(end, sizeof end, "%g", 0.01*(std::floor(s.value/0.01 + 1e-6) + 2));
     const fs::path whole = hydrostatic("signal-" + name + "-whole");
     giveSoundSpeed(whole, "15");
+    setFluidVelocity(whole, Vector2(0.3, 0));
     setEntry(controlDict(whole), "endTime", end);
     setEntry(controlDict(c), "endTime", end);
     const Result resumed = run("gearSPHFoam", c);

@@ -62,6 +62,7 @@ int main(int argc, char* argv[])
         double worst = 0, density = 0;
         std::size_t compared = 0;
         std::vector<double> first, last;
+        ParticleSet start, end;  // the first time's and the last's
         for (const TimeDirectory& time : times)
         {
             const ParticleSet p = readTimeFolder(time.path);
@@ -98,8 +99,13 @@ int main(int argc, char* argv[])
                 worst = std::max(worst, std::abs(row->second[k] - expected[k]));
             }
             ++compared;
-            if (first.empty()) first = expected;
+            if (first.empty())
+            {
+                first = expected;
+                start = p;
+            }
             last = expected;
+            end = p;
         }
         report.note(std::to_string(compared) + " times compared with postGearTemp");
         report.check("postGearTemp against the average computed here [K]", worst, 1e-6);
@@ -139,7 +145,9 @@ int main(int argc, char* argv[])
                      first[oil] - last[oil], 0);
 
         // postGearTemp's heat each gear gave up (4 digits) against Cp x the
-        // drop of its sum m T, summed here.
+        // drop of its sum m T, summed here; and heat is conserved: what the
+        // gears gave up, the oil (and walls that conduct) took, while no oil
+        // left the pool.
         std::ifstream postLog(run.dir()/"log.postGearTemp");
         std::string heatLine;
         while (std::getline(postLog, line))
@@ -147,36 +155,13 @@ int main(int argc, char* argv[])
             if (line.rfind("Heat the gears gave up", 0) == 0) heatLine = line;
         }
         if (heatLine.empty()) throw FatalError("log.postGearTemp in " + run.dir().string() + " gives no heat");
-        const ParticleSet start = readTimeFolder(times.front().path), end = readTimeFolder(times.back().path);
-        double heatError = 0;
-        for (const Gear& g : scene.gears)
-        {
-            double dropOfMassT = 0;
-            for (const ParticleSet* p : {&start, &end})
-            {
-                for (std::size_t i = 0; i < p->size(); ++i)
-                {
-                    if (p->kind[i] == Kind::gear && p->body[i] == g.body)
-                    {
-                        dropOfMassT += (p == &start ? 1 : -1)*p->mass[i]*p->T[i];
-                    }
-                }
-            }
-            const double heat = scene.gearMaterials[g.body].Cp*dropOfMassT;
-            const std::size_t at = heatLine.find(" " + g.name + " ");
-            if (at == std::string::npos) throw FatalError("log.postGearTemp gives no heat for " + g.name);
-            heatError = std::max(heatError, std::abs(std::stod(heatLine.substr(at + g.name.size() + 2)) / heat - 1));
-        }
-        report.check("postGearTemp's heat given up by each gear against Cp x its drop of sum m T [relative]",
-                     heatError, 1e-3);
-
-        // Heat is conserved: what the gears gave up, the oil (and walls that
-        // conduct) took, while no oil left the pool.
-        const auto heatContent = [&](const ParticleSet& p)
+        // Sum Cp m T over the particles select takes [J/m].
+        const auto heatContent = [&](const ParticleSet& p, auto select)
         {
             double q = 0;
             for (std::size_t i = 0; i < p.size(); ++i)
             {
+                if (!select(p, i)) continue;
                 double Cp = scene.oil.Cp;
                 if (p.kind[i] == Kind::gear) Cp = scene.gearMaterials[static_cast<std::size_t>(p.body[i])].Cp;
                 if (p.kind[i] == Kind::wall) Cp = scene.wallMaterial ? scene.wallMaterial->Cp : 0;
@@ -184,16 +169,27 @@ int main(int argc, char* argv[])
             }
             return q;
         };
-        double gearsGaveUp = 0;
+        double heatError = 0, gearsGaveUp = 0;
         for (const Gear& g : scene.gears)
         {
+            const auto ofGear = [&](const ParticleSet& p, std::size_t i)
+            {
+                return p.kind[i] == Kind::gear && p.body[i] == g.body;
+            };
+            const double heat = heatContent(start, ofGear) - heatContent(end, ofGear);
             const std::size_t at = heatLine.find(" " + g.name + " ");
-            gearsGaveUp += std::stod(heatLine.substr(at + g.name.size() + 2));
+            if (at == std::string::npos) throw FatalError("log.postGearTemp gives no heat for " + g.name);
+            const double printed = std::stod(heatLine.substr(at + g.name.size() + 2));
+            heatError = std::max(heatError, std::abs(printed/heat - 1));
+            gearsGaveUp += printed;
         }
+        report.check("postGearTemp's heat given up by each gear against Cp x its drop of sum m T [relative]",
+                     heatError, 1e-3);
         if (start.count(Kind::fluid) == end.count(Kind::fluid) && scene.sph.wallHeat != WallHeat::fixedTemperature)
         {
+            const auto all = [](const ParticleSet&, std::size_t) { return true; };
             report.check("heat content of gears, oil and walls: change against the heat the gears gave up [relative]",
-                         std::abs(heatContent(end) - heatContent(start))/gearsGaveUp, 1e-5);
+                         std::abs(heatContent(end, all) - heatContent(start, all))/gearsGaveUp, 1e-5);
         }
         else
         {

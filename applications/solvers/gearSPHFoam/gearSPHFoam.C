@@ -339,14 +339,17 @@ int main(int argc, char* argv[])
         }
         integrator.prepare(particles, state);
         // Settling moves only the fluid at rest (a jet's column is held).
-        bool resting = false;
-        for (std::size_t i = 0; i < particles.size() && !resting; ++i) resting = LeapFrog::atRest(particles, i);
-        if (state.index == 0 && scene.sph.settleTime > 0 && !resting)
+        bool settle = false;
+        if (state.index == 0 && scene.sph.settleTime > 0)
         {
-            std::cout << "No fluid at rest to settle (all of it moves at t = 0): settleTime " << scene.sph.settleTime
-                      << " s in sphDict has nothing to do\n";
+            for (std::size_t i = 0; i < particles.size() && !settle; ++i) settle = LeapFrog::atRest(particles, i);
+            if (!settle)
+            {
+                std::cout << "No fluid at rest to settle (all of it moves at t = 0): settleTime "
+                          << scene.sph.settleTime << " s in sphDict has nothing to do\n";
+            }
         }
-        if (state.index == 0 && scene.sph.settleTime > 0 && resting)
+        if (settle)
         {
             std::cout << "Settling the resting fluid for " << scene.sph.settleTime
                       << " s of pseudo-time before t = 0 ..." << std::endl;
