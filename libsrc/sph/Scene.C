@@ -395,6 +395,67 @@ void refuseParticlesWrappedOntoOthers(const Case& run, const Periodicity& period
     }
 }
 
+namespace
+{
+
+// uniform/time's keys: whether direction d is periodic, and its sides.
+constexpr const char* periodicKeys[2][3]{{"periodicX", "periodicMinX", "periodicMaxX"},
+                                         {"periodicY", "periodicMinY", "periodicMaxY"}};
+
+std::string periodicSides(const Periodicity& p)
+{
+    std::string sides;
+    for (int d = 0; d < 2; ++d)
+    {
+        if (!p.periodic[d]) continue;
+        sides += std::string(sides.empty() ? "periodic in " : " and in ") + (d == 0 ? "x" : "y") + " from "
+               + str(p.min[d]) + " to " + str(p.max[d]) + " m";
+    }
+    return sides.empty() ? "periodic in no direction" : sides;
+}
+
+}  // namespace
+
+void keepPeriodicDomain(const Case& run, const Periodicity& periodicity, TimeState& state,
+                        const std::string& timeName)
+{
+    if (!state.atStart() && state.extra.count(periodicKeys[0][0]))
+    {
+        Periodicity was;
+        const char* changed = nullptr;
+        for (int d = 0; d < 2; ++d)
+        {
+            was.periodic[d] = state.entry(periodicKeys[d][0]) != 0;
+            if (was.periodic[d])
+            {
+                was.min[d] = state.entry(periodicKeys[d][1]);
+                was.max[d] = state.entry(periodicKeys[d][2]);
+            }
+            if (changed) continue;
+            if (was.periodic[d] != periodicity.periodic[d]) changed = "domain/periodic";
+            else if (was.periodic[d] && was.min[d] != periodicity.min[d]) changed = "domain/min";
+            else if (was.periodic[d] && was.max[d] != periodicity.max[d]) changed = "domain/max";
+        }
+        if (changed)
+        {
+            Dictionary::read(run.system("sphDict")).fail(changed,
+                "system/sphDict's domain is " + periodicSides(periodicity) + " now, but the run up to the "
+                "restart from " + timeName + " was " + periodicSides(was) + ": its particles were laid, "
+                "and have moved, for those sides (under others they would wrap onto one another, or leave a "
+                "gap, or meet no oil across a side)",
+                "give the domain as it was, to go on; for the new sides, lay the case again from 0 "
+                "(particleGen) and run it from there");
+        }
+    }
+    for (int d = 0; d < 2; ++d)
+    {
+        state.entry(periodicKeys[d][0]) = periodicity.periodic[d];
+        if (!periodicity.periodic[d]) continue;
+        state.entry(periodicKeys[d][1]) = periodicity.min[d];
+        state.entry(periodicKeys[d][2]) = periodicity.max[d];
+    }
+}
+
 void checkGearDensities(const Scene& scene, const ParticleSet& particles, const std::string& timeName)
 {
     for (std::size_t i = 0; i < particles.size(); ++i)

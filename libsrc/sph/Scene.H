@@ -151,6 +151,14 @@ std::vector<std::string> checkTankWalls(const Case& run, const Scene& scene, con
 void refuseParticlesWrappedOntoOthers(const Case& run, const Periodicity& periodicity, double dx,
                                       const ParticleSet& particles);
 
+// The periodic sides are part of the scene the particles were laid for:
+// kept in the time state, and a FatalError at sphDict's domain where a
+// restart from the time folder timeName finds others (particles laid for
+// one period land on others under another). A state written before they
+// were kept is taken as it is.
+void keepPeriodicDomain(const Case& run, const Periodicity& periodicity, TimeState& state,
+                        const std::string& timeName);
+
 // particleGen gives each gear's particles its material's density, and the
 // solver takes their mass and volume from the particles: a FatalError at
 // the material's rho in constant/gearProperties if a gear's particles in

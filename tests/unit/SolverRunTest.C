@@ -3051,6 +3051,40 @@ TEST(SolverRun, theDomainMayCutTheTankOnlyAcrossAPeriodicSideAndWrapsNothingOnto
     EXPECT_TRUE(ran.ok()) << ran.log;
 }
 
+// The periodic sides are the scene's the particles were laid for: a
+// restart under other sides, or none, is refused at sphDict's domain, and
+// goes on once they are given back.
+TEST(SolverRun, aRestartKeepsThePeriodicSidesItsParticlesWereLaidFor)
+{
+    const fs::path c = hydrostatic("periodicRestart");
+    test::writeFile(c/"system/sphDict", test::readFile(c/"system/sphDict")
+                    + "\ndomain { min (-0.03 -0.01 0); max (0.23 0.3 0); periodic (x); }\n");
+    ASSERT_TRUE(run("particleGen", c).ok());
+    setEntry(controlDict(c), "endTime", "0.01");
+    ASSERT_TRUE(run("gearSPHFoam", c).ok());
+    setEntry(controlDict(c), "endTime", "0.02");
+
+    const std::string then = "the run up to the restart from 0.01 was periodic in x from -0.03 to 0.23 m";
+    setEntry(c/"system/sphDict", "domain/max", "(0.24 0.3 0)");
+    const Result wider = run("gearSPHFoam", c);
+    EXPECT_FALSE(wider.ok()) << wider.log;
+    EXPECT_NE(wider.log.find("domain is periodic in x from -0.03 to 0.24 m now, but " + then), std::string::npos)
+        << wider.log;
+    EXPECT_NE(wider.log.find("system/sphDict, line"), std::string::npos) << wider.log;
+    EXPECT_FALSE(fs::exists(c/"0.02")) << wider.log;
+
+    setEntry(c/"system/sphDict", "domain/max", "(0.23 0.3 0)");
+    setEntry(c/"system/sphDict", "domain/periodic", "()");
+    const Result none = run("gearSPHFoam", c);
+    EXPECT_FALSE(none.ok()) << none.log;
+    EXPECT_NE(none.log.find("domain is periodic in no direction now, but " + then), std::string::npos) << none.log;
+
+    setEntry(c/"system/sphDict", "domain/periodic", "(x)");
+    const Result kept = run("gearSPHFoam", c);
+    EXPECT_TRUE(kept.ok()) << kept.log;
+    EXPECT_TRUE(fs::exists(c/"0.02")) << kept.log;
+}
+
 // -noFunctionObjects, as OpenFOAM's: the run writes no run-time output,
 // and says so.
 TEST(SolverRun, noFunctionObjectsRunsWithoutTheRunTimeOutputs)

@@ -245,6 +245,7 @@ int main(int argc, char* argv[])
         checkGearBodies(particles, gearNames(scene.gears), start + "/bodyId");
         checkWallsInPlace(particles, start);
         if (state.index == 0) refuseParticlesWrappedOntoOthers(*run, scene.sph.periodicity, scene.dx, particles);
+        keepPeriodicDomain(*run, scene.sph.periodicity, state, start);
         checkGearDensities(scene, particles, start);
         for (auto check : {checkGearParticles, checkJetParticles})
         {
