@@ -140,7 +140,13 @@ void refuseOpenFoamOnlyKeys(const Dictionary& dict)
                   "force and heat limits"},
         {"maxAlphaCo", "gearSPH has no phase fraction to limit the step by: remove it"},
         {"libs", "gearSPH's run-time outputs are built in, with no library to load: remove it"},
-        {"graphFormat", "gearSPH writes its tables as .dat files and postGearTemp its plots as PNG: remove it"}};
+        {"graphFormat", "gearSPH writes its tables as .dat files and postGearTemp its plots as PNG: remove it"},
+        {"log", "a gearSPH run-time output writes its rows to postProcessing/NAME/STARTTIME/TYPE.dat, not to the "
+                "solver's log: remove it (tail -f that file to follow the rows)"},
+        {"executeControl", "a gearSPH run-time output works out each row as it writes it, when its writeControl "
+                           "and writeInterval say: remove it"},
+        {"executeInterval", "a gearSPH run-time output works out each row as it writes it, when its writeControl "
+                            "and writeInterval say: remove it"}};
     for (const auto& [key, hint] : unused)
     {
         // span asks nothing: these are no keys of ours to list as known.

@@ -30,7 +30,8 @@ WriteSchedule readWriteSchedule(const Dictionary& dict,
                                 std::optional<double> defaultInterval = std::nullopt);
 
 // Entries of OpenFOAM's controlDicts and function objects that gearSPH has
-// no use for (maxCo, maxAlphaCo, libs, graphFormat, writeCompression on):
+// no use for (maxCo, maxAlphaCo, libs, graphFormat, log, executeControl,
+// executeInterval, writeCompression on):
 // each is refused as such, with what to do instead, not as a misspelling;
 // writeCompression off is what gearSPH does, so it is taken.
 void refuseOpenFoamOnlyKeys(const Dictionary& dict);

@@ -854,10 +854,13 @@ void Dictionary::rejectUnknownKeys() const
         known.assign(asked->second.begin(), asked->second.end());
     }
     const std::string near = nearest(key, known);
+    // What is known here where no near name stands for it, then the
+    // others unknown: each is as likely a misplaced key as a misspelt one.
     std::string hint;
+    if (near.empty() && !known.empty()) hint = "known here: " + joined(known);
     if (unknown.size() > 1)
     {
-        hint = "also unknown:";
+        hint += hint.empty() ? "also unknown:" : "; also unknown:";
         for (std::size_t i = 1; i < unknown.size() && i <= 5; ++i)
         {
             const EntryInfo& info = shared_->entries.at(unknown[i]);
@@ -865,11 +868,6 @@ void Dictionary::rejectUnknownKeys() const
                   + std::to_string(shared_->sources[info.source]->lineOf(info.keyBegin)) + ")";
         }
         if (unknown.size() > 6) hint += ", ...";
-    }
-    else if (near.empty() && !known.empty())
-    {
-        hint = "known here:";
-        for (std::size_t i = 0; i < known.size(); ++i) hint += (i ? ", " : " ") + known[i];
     }
     throw FatalError("unknown keyword " + q(key) + " in " + describeScope(*shared_, scope)
                      + (near.empty() ? "" : "; did you mean " + q(near) + "?"),

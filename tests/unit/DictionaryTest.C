@@ -707,6 +707,23 @@ TEST(Dictionary, reportsUnknownKeywordAtTopLevelWithoutSuggestion)
     EXPECT_EQ(e.hint(), "known here: endTime");
 }
 
+// With several unknown, the known keys are still listed where no near
+// name stands for the first, and the others are named by line.
+TEST(Dictionary, severalUnknownKeywordsListTheKnownAndTheOthers)
+{
+    const Dictionary d = parse("endTime 1;\nbanana 2;\ncherry 3;\n");
+    d.get<double>("endTime");
+    const FatalError e = caught([&] { d.rejectUnknownKeys(); });
+    EXPECT_EQ(e.message(), "unknown keyword 'banana' in gearDict");
+    EXPECT_EQ(e.hint(), "known here: endTime; also unknown: 'cherry' (line 3)");
+
+    const Dictionary near = parse("endTime 1;\nendTme 2;\ncherry 3;\n");
+    near.get<double>("endTime");
+    const FatalError n = caught([&] { near.rejectUnknownKeys(); });
+    EXPECT_EQ(n.message(), "unknown keyword 'endTme' in gearDict; did you mean 'endTime'?");
+    EXPECT_EQ(n.hint(), "also unknown: 'cherry' (line 3)");
+}
+
 // OpenFOAM's older '.' scoping is named, with the '/' form to write.
 TEST(Dictionary, aDotScopedMacroIsGivenItsSlashForm)
 {
