@@ -352,7 +352,9 @@ TEST_F(PostGearTemp, rerunReplacesTheFileAndLeavesNoTemporaryFiles)
 // The gears turned to time t with, per tooth k, two particles of masses 1
 // and 3 midway up the tooth, 0.4 of a pitch behind and ahead of its centre
 // line (still nearest it), at 333 K less drop(body, k), and one in the rim
-// below that cools by 5 K, which the tooth table leaves out.
+// below that cools by 5 K, which the tooth table leaves out; each with its
+// reference position where it was laid, at t = 0 (the run's angle, which
+// a restart's angleOffset adds to, is not in it).
 template<class Drop>
 ParticleSet turnedGears(const std::vector<Gear>& gears, double t, Drop drop)
 {
@@ -368,12 +370,14 @@ ParticleSet turnedGears(const std::vector<Gear>& gears, double t, Drop drop)
             for (const auto& [offset, mass, dT] : {std::tuple{-0.4, 1.0, 0.3}, std::tuple{0.4, 3.0, -0.1}})
             {
                 const double a = (k + offset)*pitch;
-                s.add(gear.toWorld(Vector2(r*std::cos(a), r*std::sin(a)), t), {0, 0}, 7850, T + dT,
-                      mass, Kind::gear, gear.body);
+                const Vector2 p(r*std::cos(a), r*std::sin(a));
+                s.add(gear.toWorld(p, t), {0, 0}, 7850, T + dT, mass, Kind::gear, gear.body);
+                s.x0.back() = gear.centre + rotated(p, gear.phase);
             }
             const double rim = 0.8*gear.shape.rootRadius();
-            s.add(gear.toWorld(Vector2(rim*std::cos(k*pitch), rim*std::sin(k*pitch)), t), {0, 0}, 7850,
-                  t > 0 ? 328.0 : 333.0, 2.0, Kind::gear, gear.body);
+            const Vector2 p(rim*std::cos(k*pitch), rim*std::sin(k*pitch));
+            s.add(gear.toWorld(p, t), {0, 0}, 7850, t > 0 ? 328.0 : 333.0, 2.0, Kind::gear, gear.body);
+            s.x0.back() = gear.centre + rotated(p, gear.phase);
         }
     }
     s.add({0.05, 0.05}, {0, 0}, 800, 293, 1e-3, Kind::fluid, -1);
@@ -393,7 +397,12 @@ TEST_F(PostGearTemp, writesEachToothsTemperatureAndTheTeethTheOilCooled)
         return k == 7 ? 0.03 : k < 30 ? 0.02 : k == 30 ? 0.001 : 0.0;
     };
     writeTime("0", turnedGears(gears, 0, [](int, int) { return 0.0; }));
-    writeTime("0.1", turnedGears(gears, 0.1, drop));
+    // Turned on by a restart that changed their speeds: an angle gearDict's
+    // speeds alone do not give (0.37 rad: 3.5 of the wheel's pitches, 2.65 of
+    // the pinion's, so that each particle would land half a pitch off).
+    std::vector<Gear> restarted = gears;
+    for (Gear& gear : restarted) gear.angleOffset = 0.37;
+    writeTime("0.1", turnedGears(restarted, 0.1, drop));
     const Result result = run("");
     ASSERT_EQ(result.exitCode, 0) << result.output;
     const std::string summary = "Teeth cooled since 0 at 0.1 (a drop of more than 0.1 of the most-cooled "
@@ -467,9 +476,11 @@ TEST_F(PostGearTemp, splitsACylinderIntoSectorsOfItsOuterTenth)
             const double a = k*M_PI/18;
             for (const double r : {0.048, 0.03})  // in the outer tenth, and not
             {
-                s.add(gear.toWorld(Vector2(r*std::cos(a), r*std::sin(a)), t), {0, 0}, 7850,
+                const Vector2 p(r*std::cos(a), r*std::sin(a));
+                s.add(gear.toWorld(p, t), {0, 0}, 7850,
                       333 - (k == 3 && r > 0.045 ? dropAtSector3 : 0.0) - (r < 0.045 ? t : 0.0),
                       1.0, Kind::gear, 0);
+                s.x0.back() = gear.toWorld(p, 0);  // where it was laid
             }
         }
         s.add({0.2, 0.2}, {0, 0}, 800, 293, 1e-3, Kind::fluid, -1);

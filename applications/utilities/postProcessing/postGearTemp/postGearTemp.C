@@ -81,11 +81,12 @@ Sectors sectorsOf(const Gear& gear)
     return {gear.shape.teeth(), gear.shape.rootRadius()};
 }
 
-// The temperature of each sector of a gear's particles at time t, each
-// particle taken back to the gear's own frame (gearDict's tooth 0 on its
-// +x, counted counter-clockwise) by the gear's prescribed rotation.
-std::vector<TemperatureStatistics> toothTemperatures(const ParticleSet& particles,
-                                                     const Gear& gear, double t)
+// The temperature of each sector of a gear's particles, each taken to the
+// gear's own frame (gearDict's tooth 0 on its +x, counted counter-clockwise)
+// from where it was laid (its reference position, at t = 0): the angle the
+// gear has turned through is the run's, which a restart that changed its
+// speed or ramp keeps in the time state, not gearDict's.
+std::vector<TemperatureStatistics> toothTemperatures(const ParticleSet& particles, const Gear& gear)
 {
     const Sectors sectors = sectorsOf(gear);
     std::vector<TemperatureStatistics> teeth(sectors.count);
@@ -93,7 +94,7 @@ std::vector<TemperatureStatistics> toothTemperatures(const ParticleSet& particle
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         if (particles.kind[i] != Kind::gear || particles.body[i] != gear.body) continue;
-        const Vector2 p = gear.toGearFrame(particles.x[i], t);
+        const Vector2 p = rotated(particles.x0[i] - gear.centre, -gear.phase);
         if (p.norm() < sectors.innerRadius) continue;
         const long k = std::lround(std::atan2(p.y(), p.x())/pitch) % sectors.count;
         teeth[(k + sectors.count) % sectors.count].add(particles.mass[i], particles.T[i]);
@@ -194,7 +195,7 @@ Sample readSample(const Case& run, const TimeDirectory& time, const std::vector<
     Sample sample{time, temperatureStatistics(particles, names, time.name + "/bodyId"), {}};
     // (Its warnings are the solver's, about a start's temperatures.)
     if (check) checkGearParticles(run, check->scene, check->made, particles, TimeState{}, time.name);
-    for (const Gear& gear : gears) sample.teeth.push_back(toothTemperatures(particles, gear, time.value));
+    for (const Gear& gear : gears) sample.teeth.push_back(toothTemperatures(particles, gear));
     return sample;
 }
 
