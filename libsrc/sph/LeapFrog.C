@@ -332,48 +332,61 @@ double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT,
 
 double LeapFrog::checkRates(const ParticleSet& particles)
 {
-    // The fluid's rates, and the gears' in a heat step: a gear's density
-    // never changes and its velocity rate is zero, and computeRates
-    // computes its temperature rate in heat steps alone. Walls are not
-    // checked. From the sort's lists: a test of every particle's kind, in
-    // the jet mostly solids, took a twentieth of its steps (perf).
+    // The fluid's rates, and in a heat step the temperature rates of the
+    // solids that conduct (the gears, and the walls with wallHeat
+    // conducting): a solid's density and velocity are set, not integrated,
+    // and computeRates computes its temperature rate in heat steps alone.
+    // From the sort's lists: a test of every particle's kind, in the jet
+    // mostly solids, took a twentieth of its steps (perf).
     const std::vector<std::uint32_t>& fluid = fluidParticles(particles);
+    const bool wallsConduct = scene_.sph.wallHeat == WallHeat::conducting;
+    const std::vector<std::uint32_t>& solids = wallsConduct ? solidIndex_ : gearIndex_;
     const std::size_t fluidCount = fluid.size();
-    const std::size_t count = fluidCount + (heatDeltaT_ > 0 ? gearIndex_.size() : 0);
     const double heatDt = heatDeltaT_;  // 0 but in a heat step
-    auto ratesFinite = [&](std::size_t i)
-    {
-        return std::isfinite(fields_.dvdt[i].squaredNorm()) && std::isfinite(particles.rho[i])
-            && std::isfinite(fields_.dTdt[i]);
-    };
+    const std::size_t count = fluidCount + (heatDt > 0 ? solids.size() : 0);
     // What the rates lead to is physical too: a density, or a temperature
     // after this step's heat, that is not positive is no state to go on
     // from, nor one to write (a time folder's reader refuses it). Outside
     // heat steps no temperature changes, and none is read.
-    auto leadsToPositive = [&](std::size_t i)
+    auto temperatureAdmissible = [&](std::size_t i)
     {
-        return particles.rho[i] > 0 && (heatDt == 0 || particles.T[i] + heatDt*fields_.dTdt[i] > 0);
+        return std::isfinite(fields_.dTdt[i]) && (heatDt == 0 || particles.T[i] + heatDt*fields_.dTdt[i] > 0);
     };
+    // A solid's: its temperature rate alone.
+    auto ratesFinite = [&](std::size_t i)
+    {
+        return std::isfinite(fields_.dTdt[i]) && (particles.kind[i] != Kind::fluid
+            || (std::isfinite(fields_.dvdt[i].squaredNorm()) && std::isfinite(particles.rho[i])));
+    };
+    auto densityPositive = [&](std::size_t i) { return particles.kind[i] != Kind::fluid || particles.rho[i] > 0; };
     double aMax2 = 0;
     bool admissible = true;
     #pragma omp parallel for schedule(static) reduction(max: aMax2) reduction(&&: admissible)
     for (std::size_t k = 0; k < count; ++k)
     {
-        const std::size_t i = k < fluidCount ? fluid[k] : gearIndex_[k - fluidCount];
-        admissible = admissible && ratesFinite(i) && leadsToPositive(i);
-        if (k < fluidCount) aMax2 = std::max(aMax2, fields_.dvdt[i].squaredNorm());
+        if (k >= fluidCount)
+        {
+            admissible = admissible && temperatureAdmissible(solids[k - fluidCount]);
+            continue;
+        }
+        const std::size_t i = fluid[k];
+        admissible = admissible && std::isfinite(fields_.dvdt[i].squaredNorm()) && std::isfinite(particles.rho[i])
+                  && particles.rho[i] > 0 && temperatureAdmissible(i);
+        aMax2 = std::max(aMax2, fields_.dvdt[i].squaredNorm());
     }
     if (admissible) return std::sqrt(aMax2);
     const std::size_t n = particles.size();
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (particles.kind[i] == Kind::wall || (ratesFinite(i) && leadsToPositive(i))) continue;
+        const bool checked = particles.kind[i] == Kind::fluid
+                          || (heatDt > 0 && (particles.kind[i] == Kind::gear || wallsConduct));
+        if (!checked || (ratesFinite(i) && densityPositive(i) && temperatureAdmissible(i))) continue;
         std::ostringstream what;
-        what << "the " << (!ratesFinite(i) ? "rates" : particles.rho[i] > 0 ? "temperature" : "density")
+        what << "the " << (!ratesFinite(i) ? "rates" : densityPositive(i) ? "temperature" : "density")
              << " of " << kindName(particles.kind[i]) << " particle " << i << " at (" << particles.x[i][0]
              << ", " << particles.x[i][1] << ") ";
         if (!ratesFinite(i)) what << "are not finite";
-        else if (!(particles.rho[i] > 0)) what << "falls to " << particles.rho[i] << " kg/m^3";
+        else if (!densityPositive(i)) what << "falls to " << particles.rho[i] << " kg/m^3";
         else what << "falls to " << particles.T[i] + heatDt*fields_.dTdt[i] << " K in a heat step of " << heatDt
                   << " s";
         what << " at t = " << time_ << " s";

@@ -1402,15 +1402,18 @@ TEST(SolverRun, aStepWhoseRatesAreNotFiniteIsUndone)
 // stops the step as a rate that is not finite does, undone: a state with
 // it would be written that no reader takes (a time folder's mass, rho and
 // T are positive). Set here in memory, as no reader would take it either.
+// A wall's temperature is checked where the walls conduct.
 TEST(SolverRun, aStepThatLeavesADensityOrTemperatureNotPositiveIsRefused)
 {
-    for (const std::string field : {"rho", "T"})
+    for (const std::string field : {"rho", "T", "wallT"})
     {
         const fs::path c = gearPair("notPositive" + field);
-        setEntry(c/"system/sphDict", "heatInterval", "1");  // the gears' T is checked in heat steps
+        setEntry(c/"system/sphDict", "heatInterval", "1");  // the solids' T is checked in heat steps
+        if (field == "wallT") setEntry(c/"system/sphDict", "wallHeat", "conducting");
         TimeState state;
         ParticleSet particles = readTimeFolder(c/"0", &state);
-        const std::size_t i = firstOfKind(particles, field == "rho" ? Kind::fluid : Kind::gear);
+        const std::size_t i = firstOfKind(particles, field == "rho" ? Kind::fluid
+                                                     : field == "T" ? Kind::gear : Kind::wall);
         ASSERT_LT(i, particles.size());
         // Far enough below zero that one step's density diffusion or
         // conduction does not bring it back (-1 it did).
@@ -1426,7 +1429,9 @@ TEST(SolverRun, aStepThatLeavesADensityOrTemperatureNotPositiveIsRefused)
         }
         catch (const NonFiniteRates& e)
         {
-            const std::string expected = field == "rho" ? "the density of fluid particle " : "the temperature of gear particle ";
+            const std::string expected = field == "rho" ? "the density of fluid particle "
+                                       : field == "T" ? "the temperature of gear particle "
+                                       : "the temperature of wall particle ";
             EXPECT_NE(e.message().find(expected), std::string::npos) << e.message();
             EXPECT_NE(e.message().find(field == "rho" ? " kg/m^3 at t = 0 s" : " K"), std::string::npos) << e.message();
             EXPECT_NE(e.hint().find("maxHeatNumber"), std::string::npos) << e.hint();
