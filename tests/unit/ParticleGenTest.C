@@ -727,6 +727,21 @@ TEST(ParticleGen, rejectsDxTooCoarseToResolveATooth)
     EXPECT_TRUE(has(r.err, "use dx <= 0.00209")) << r.err;
 }
 
+// A cylinder narrower than 3 dx lays a particle or two, or none (helper-71:
+// a radius under 0.48 dx laid none, and the solver then refused the body).
+TEST(ParticleGen, rejectsACylinderNarrowerThanThreeParticles)
+{
+    TempCase c("thinCylinder");
+    c.writeScene(genDict, R"(
+gears { pin { radius 2e-3; centre (0.3 0.1 0); speed 10; sense clockwise; temperature 333; } }
+)");
+    const Result r = particleGen(c);
+    EXPECT_NE(r.code, 0);
+    EXPECT_TRUE(has(r.err, "system/gearDict, line 9, column 22")) << r.err;  // its radius
+    EXPECT_TRUE(has(r.err, "cylinder 'pin' is 0.004 m across: 2.67 particles at dx = 0.0015 m")) << r.err;
+    EXPECT_TRUE(has(r.err, "give radius 0.00225 or more")) << r.err;
+}
+
 TEST(ParticleGen, rejectsGearsOverlappingEachOther)
 {
     TempCase c("overlap");

@@ -237,6 +237,17 @@ void checkGears(const std::vector<Gear>& gears, const Layout& layout,
                          + str(thickness*1e3, 4) + " mm thick on the pitch circle), at least 3 are needed",
                          "use dx <= " + str(roundedDown(thickness/3, 3)) + " m");
         }
+        // A cylinder too: one narrower than 3 dx across lays a particle or
+        // two, or none (its surface layer lies within 0.48 dx of the edge).
+        const double diameter = 2*g.shape.tipRadius();
+        if (g.shape.isCylinder() && diameter/layout.dx < fewest)
+        {
+            gearDict.subDict("gears").subDict(g.name).fail("radius", "cylinder '" + g.name + "' is "
+                + str(diameter) + " m across: " + str(diameter/layout.dx, 3) + " particles at dx = "
+                + str(layout.dx) + " m, at least 3 are needed, as across a tooth",
+                "give radius " + str(1.5*layout.dx) + " or more, or dx <= " + str(roundedDown(diameter/3, 3))
+                + " m in system/particleGenDict");
+        }
         // So does a rim, or it is a ring of particles with the hollow
         // inside it showing through to the oil's kernel.
         if (g.rimThickness > 0 && g.rimThickness/layout.dx < fewest)
