@@ -10,6 +10,7 @@
 #include <array>
 #include <atomic>
 #include <cmath>
+#include <limits>
 
 namespace gearSPH
 {
@@ -44,6 +45,14 @@ void LeapFrog::updateNeighbours(ParticleSet& particles)
 
 void LeapFrog::sortByCell(ParticleSet& particles)
 {
+    // A list's place is 32 bits, rank times its capacity: 107 million
+    // particles, some 90 GB (1 KiB a particle at most, benchmarks).
+    constexpr std::size_t most = std::numeric_limits<std::uint32_t>::max()/std::max(candidateCapacity, listCapacity);
+    if (particles.size() > most)
+    {
+        throw FatalError(std::to_string(particles.size()) + " particles: the solver's neighbour lists hold at most "
+                         + std::to_string(most), {}, "coarsen dx in system/particleGenDict");
+    }
     const std::vector<std::size_t>& order = cells_.build(particles.x);
     particles.permute(order);
     if (!settling_.empty()) permuteField(settling_, order);
