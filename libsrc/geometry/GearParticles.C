@@ -306,7 +306,7 @@ class IndexGrid
 {
 public:
     explicit IndexGrid(double cell) : cell_(cell) {}
-    void insert(int index, const Vector2& x) { cells_[key(cellOf(x[0]), cellOf(x[1]))].push_back({index, x}); }
+    void insert(int index, const Vector2& x) { cells_[cellKey(cellOf(x[0]), cellOf(x[1]))].push_back({index, x}); }
     // Calls f(index, distance) for each point closer than radius (<= cell).
     template<class F>
     void within(const Vector2& x, double radius, F&& f) const
@@ -317,7 +317,7 @@ public:
         {
             for (std::int64_t j = cj - 1; j <= cj + 1; ++j)
             {
-                const auto c = cells_.find(key(i, j));
+                const auto c = cells_.find(cellKey(i, j));
                 if (c == cells_.end()) continue;
                 for (const auto& [index, y] : c->second)
                 {
@@ -341,9 +341,8 @@ public:
 
 private:
     std::int64_t cellOf(double c) const { return static_cast<std::int64_t>(std::floor(c/cell_)); }
-    static std::int64_t key(std::int64_t i, std::int64_t j) { return (i << 32) ^ (j & 0xffffffff); }
     double cell_;
-    std::unordered_map<std::int64_t, std::vector<std::pair<int, Vector2>>> cells_;
+    std::unordered_map<std::uint64_t, std::vector<std::pair<int, Vector2>>> cells_;
 };
 
 }  // namespace
@@ -362,7 +361,7 @@ PolygonDistance::PolygonDistance(const std::vector<Vector2>& polygon, double rea
         const std::int64_t j0 = cellOf(std::min(a[1], b[1])), j1 = cellOf(std::max(a[1], b[1]));
         for (std::int64_t i = i0; i <= i1; ++i)
         {
-            for (std::int64_t j = j0; j <= j1; ++j) cells_[key(i, j)].push_back(static_cast<int>(e));
+            for (std::int64_t j = j0; j <= j1; ++j) cells_[cellKey(i, j)].push_back(static_cast<int>(e));
         }
     }
 }
@@ -383,7 +382,7 @@ std::pair<int, double> PolygonDistance::nearestEdge(const Vector2& x) const
     {
         for (std::int64_t j = cj - 1; j <= cj + 1; ++j)
         {
-            const auto c = cells_.find(key(i, j));
+            const auto c = cells_.find(cellKey(i, j));
             if (c == cells_.end()) continue;
             for (const int e : c->second)
             {

@@ -30,6 +30,7 @@
 // the phase into the world at t = 0.
 
 #include "geometry/GearTrain.H"
+#include "geometry/PointGrid.H"
 
 #include <cstdint>
 #include <optional>
@@ -63,12 +64,11 @@ private:
     std::int64_t cellOf(double c) const;
     // The nearest edge within reach (-1 if none) and its squared distance.
     std::pair<int, double> nearestEdge(const Vector2& x) const;
-    static std::int64_t key(std::int64_t i, std::int64_t j) { return (i << 32) ^ (j & 0xffffffff); }
 
     double reach_;
     std::vector<Vector2> vertices_;
     double orientation_;  // +1 counter-clockwise, -1 clockwise
-    std::unordered_map<std::int64_t, std::vector<int>> cells_;  // edge i: vertex i to i + 1
+    std::unordered_map<std::uint64_t, std::vector<int>> cells_;  // edge i: vertex i to i + 1
 };
 
 // Signed area of a closed polygon (> 0 counter-clockwise).

@@ -17,7 +17,7 @@ std::int64_t PointGrid::cellOf(double c) const
 
 void PointGrid::insert(const Vector2& x)
 {
-    cells_[key(cellOf(x[0]), cellOf(x[1]))].push_back(x);
+    cells_[cellKey(cellOf(x[0]), cellOf(x[1]))].push_back(x);
     ++size_;
 }
 
@@ -34,7 +34,7 @@ bool PointGrid::anyCloserThan(const Vector2& x, double radius) const
     {
         for (std::int64_t j = cj - 1; j <= cj + 1; ++j)
         {
-            const auto cell = cells_.find(key(i, j));
+            const auto cell = cells_.find(cellKey(i, j));
             if (cell == cells_.end()) continue;
             for (const Vector2& p : cell->second)
             {
@@ -63,7 +63,7 @@ double PointGrid::nearest(const Vector2& x, bool skipSelf) const
     {
         for (std::int64_t j = cj - 1; j <= cj + 1; ++j)
         {
-            const auto cell = cells_.find(key(i, j));
+            const auto cell = cells_.find(cellKey(i, j));
             if (cell == cells_.end()) continue;
             for (const Vector2& p : cell->second)
             {

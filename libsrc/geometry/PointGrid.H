@@ -15,6 +15,13 @@ namespace gearSPH
 
 using Vector2 = Eigen::Vector2d;
 
+// The hash key of cell (i, j) of a grid: i's low 32 bits above j's. In
+// unsigned arithmetic, as a negative cell's shift is undefined in signed.
+inline std::uint64_t cellKey(std::int64_t i, std::int64_t j)
+{
+    return (static_cast<std::uint64_t>(i) << 32) ^ static_cast<std::uint32_t>(j);
+}
+
 class PointGrid
 {
 public:
@@ -35,12 +42,11 @@ public:
     std::size_t size() const { return size_; }
 
 private:
-    std::int64_t key(std::int64_t i, std::int64_t j) const { return (i << 32) ^ (j & 0xffffffff); }
     std::int64_t cellOf(double c) const;
     double nearest(const Vector2& x, bool skipSelf) const;
 
     double cellSize_;
-    std::unordered_map<std::int64_t, std::vector<Vector2>> cells_;
+    std::unordered_map<std::uint64_t, std::vector<Vector2>> cells_;
     std::size_t size_ = 0;
 };
 
