@@ -224,8 +224,9 @@ GearTemperature::GearTemperature(const Case& run, const Dictionary& dict, const 
 
 void GearTemperature::writeHeader()
 {
-    file() << "# Temperature [K] (mass-weighted mean, min, max) and heat content sum(m Cp T)"
-              " [J/m] per gear and for the oil; total = all heat content\n";
+    file() << "# Temperature [K] (mass-weighted mean, min, max; nan where there is no particle: all the"
+              " oil gone) and heat content sum(m Cp T) [J/m] per gear and for the oil; total = all heat"
+              " content\n";
     if (scene_.sph.heatTransfer && scene_.sph.heatInterval > 1)
     {
         file() << "# sphDict heatInterval " << scene_.sph.heatInterval << ": heat advances every "
@@ -251,9 +252,11 @@ void GearTemperature::write(const TimeState& state, const ParticleSet& particles
     double total = 0;
     auto put = [&](const TemperatureStatistics& s, double cp)
     {
+        // nan, as postGearTemp writes it, where none is left (gnuplot skips it).
+        const double none = std::numeric_limits<double>::quiet_NaN();
         for (double q : {s.mean(), s.min, s.max})
         {
-            std::snprintf(text, sizeof text, "\t%.9g", s.empty() ? 0.0 : q);
+            std::snprintf(text, sizeof text, "\t%.9g", s.empty() ? none : q);
             file() << text;
         }
         std::snprintf(text, sizeof text, "\t%.12g", cp*s.massT);
