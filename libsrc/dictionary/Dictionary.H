@@ -18,8 +18,6 @@
 #include "dictionary/FatalError.H"
 
 #include <boost/property_tree/ptree.hpp>
-// The library is not yet linked to Eigen3::Eigen (libsrc/CMakeLists.txt);
-// until it is, find Eigen where Debian puts it.
 #include <Eigen/Core>
 
 #include <filesystem>

@@ -32,20 +32,20 @@ struct TimeState
 {
     double value = 0;       // time [s]
     long index = 0;         // time-step index
-    double deltaT = 0;      // the next step's Δt [s]
-    double deltaT0 = 0;     // the previous step's Δt [s] (leap-frog)
+    double deltaT = 0;      // the last flow step's Δt [s] (settling steps move no time)
+    double deltaT0 = 0;     // the last step's Δt [s], settling's too: the leap-frog's next density rates read it
     // Counters and state of run-time parts, by name (e.g. "jet.inserted",
     // "removed"): entries of uniform/time next to the ones above, written
     // with 17 significant digits so that they read back exactly.
     // std::less<>: found by a const char* key without making a string.
     std::map<std::string, double, std::less<>> extra;
 
-    // extra[key], made 0 where missing: only making an entry allocates,
-    // so that the counters a step adds to cost no allocation after.
     // Step 0 at t = 0: the folder particleGen wrote, whose fields are the
     // initial conditions its dictionaries gave.
     bool atStart() const { return index == 0 && value == 0; }
 
+    // extra[key], made 0 where missing: only making an entry allocates,
+    // so that the counters a step adds to cost no allocation after.
     double& entry(const char* key)
     {
         const auto found = extra.find(key);

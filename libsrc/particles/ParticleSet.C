@@ -55,16 +55,6 @@ void removeFrom(std::vector<T>& field, const std::vector<char>& remove)
 
 }  // namespace
 
-void ParticleSet::resize(std::size_t n)
-{
-    forEachField(*this, [n](auto& field) { field.resize(n); });
-}
-
-void ParticleSet::reserve(std::size_t n)
-{
-    forEachField(*this, [n](auto& field) { field.reserve(n); });
-}
-
 void ParticleSet::add(const Vector2& position, const Vector2& velocity,
                       double density, double temperature, double particleMass,
                       Kind particleKind, std::int32_t bodyId)

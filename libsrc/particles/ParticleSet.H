@@ -26,7 +26,7 @@ struct ParticleSet
     std::vector<Vector2> x;          // position [m]
     std::vector<Vector2> v;          // velocity [m/s] (leap-frog: half a step behind x)
     std::vector<double> rho;         // density [kg/m^3] (leap-frog: half step)
-    std::vector<double> p;           // pressure [Pa] (derived from rho; for output)
+    std::vector<double> p;           // pressure [Pa] (derived from rho; the solids' extrapolated)
     std::vector<double> T;           // temperature [K] (leap-frog: half step)
     std::vector<double> mass;        // mass per unit depth [kg/m]
     std::vector<Kind> kind;
@@ -37,9 +37,6 @@ struct ParticleSet
     std::vector<Vector2> x0;         // [m]
 
     std::size_t size() const { return x.size(); }
-    void resize(std::size_t n);
-    void reserve(std::size_t n);
-    void clear() { resize(0); }
     // Appends one particle (p = 0, x0 = x).
     void add(const Vector2& position, const Vector2& velocity, double density,
              double temperature, double particleMass, Kind particleKind,

@@ -36,7 +36,7 @@ struct GearAndOilTemperatures
 
 // The statistics of every gear (Kind::gear, by body id) and of the oil
 // (Kind::fluid); walls are left out. A gear particle whose body id names no
-// gear is a FatalError:
+// gear, or a gear with no particle (checkGearBodies), is a FatalError:
 //   particle body id 2 in 0.1/bodyId has no gear in system/gearDict
 //   (gears: wheel, pinion)
 // bodyIdSource names the field for that message (e.g. "0.1/bodyId").

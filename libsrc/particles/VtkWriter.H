@@ -1,7 +1,7 @@
 #pragma once
 // Particles for ParaView (design.md §5): one VTK XML PolyData file (.vtp) a
 // time, each particle a vertex, with point data velocity, pressure,
-// density, temperature, kind and bodyId; and a .pvd collection that makes
+// density, temperature, mass, kind and bodyId; and a .pvd collection that makes
 // the files a time series.
 
 #include "particles/ParticleSet.H"

@@ -66,7 +66,6 @@ public:
     template<class F>
     void forEachRangeAround(int cell, F&& f) const;
 
-    double cellSize() const { return cellSize_; }
     // Cell index of a point (clamped to the grid).
     int cellOf(const Vector2& x) const;
     std::size_t cellCount() const { return nx_*ny_; }

@@ -79,7 +79,6 @@ public:
         return sum;
     }
 
-    KernelType type() const { return type_; }
     double h() const { return h_; }
     double support() const { return 2*h_; }
     // What the analytic gradient is multiplied by (1 where analytic).
@@ -99,7 +98,7 @@ public:
         return alpha_*0.25*s*s*s;
     }
 
-    // (1/r) dW/dr, finite at r = 0 for the Wendland kernel.
+    // (1/r) dW/dr, finite at r = 0 for both kernels.
     double gradFactor(double r) const
     {
         const double q = r*invH_;
@@ -110,7 +109,6 @@ public:
             return -5*gradScale_*s*s*s;
         }
         if (q < 1) return gradScale_*(-3 + 2.25*q);
-        if (r <= 0) return 0;
         const double s = 2 - q;
         return -0.75*gradScale_*h_*s*s/r;
     }

@@ -141,7 +141,6 @@ struct StepDiagnostics
     std::size_t compressedPastWarning = 0;  // fluid past sphDict warnDensityVariation
     std::size_t fluid = 0;
     std::size_t removedThisStep = 0;
-    std::size_t squeezedThisStep = 0;  // of them, squeezed out of the mesh
     std::size_t insertedThisStep = 0;
     // Fluid a step carried into a gear, put back on its outline.
     std::size_t returnedThisStep = 0;
@@ -160,8 +159,8 @@ struct StepTimings
     double neighbours = 0;   // the movement check, cell list and sort
     long neighbourBuilds = 0; // sorts (Verlet lists: not every step)
     double solids = 0;       // extrapolation onto wall and gear particles
-    double rates = 0;        // continuity, momentum, heat, gear loads
-    double update = 0;       // time step, kick, drift, gears, jet, removal
+    double rates = 0;        // continuity, momentum, heat, gear loads, the step's Δt
+    double update = 0;       // kick, drift, gears, jet, removal
     // Heat rides in the passes above (its pair terms in the fluid's), so
     // its cost is that of the steps that advance it (heatInterval) over as
     // many flow steps that do not (settling left out): solids, rates and
@@ -214,7 +213,6 @@ public:
     // At a restart: where sphDict's kernelGradient is not the one the run
     // took up to it, what changes; empty otherwise.
     const std::string& kernelGradientChange() const { return kernelGradientChange_; }
-    const TaitEquationOfState& eos() const { return eos_; }
     // Fluid leaving this box is removed (periodic directions excepted).
     const Vector2& domainMin() const;
     const Vector2& domainMax() const;

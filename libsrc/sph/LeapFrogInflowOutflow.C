@@ -451,7 +451,6 @@ void LeapFrog::removeEscaped(ParticleSet& particles, TimeState& state)
     }
     sealed_.clear();  // this step's verdict is in remove_
     diagnostics_.removedThisStep = removed;
-    diagnostics_.squeezedThisStep = squeezed;
     if (squeezed > 0) state.entry(squeezedKey) += squeezed;
     if (expanded > 0) state.entry(expandedKey) += expanded;
     if (emptied > 0) state.entry(emptiedKey) += emptied;

@@ -544,7 +544,4 @@ TEST(ParticleSet, removesTheFlaggedParticlesKeepingTheOrder)
     }
     EXPECT_EQ(t.rho, (std::vector<double>{s.rho[1], s.rho[3], s.rho[4]}));
     EXPECT_EQ(t.x0[2], s.x0[4]);
-    t.clear();
-    EXPECT_EQ(t.size(), 0u);
-    EXPECT_TRUE(t.kind.empty());
 }
