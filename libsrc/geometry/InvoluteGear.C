@@ -361,16 +361,7 @@ void InvoluteGear::buildOutline()
     }
 }
 
-bool InvoluteGear::contains(const Vector2& xg) const
-{
-    const double r = xg.norm();
-    if (r > tipRadius_) return false;
-    if (r < rootRadius_ || isCylinder()) return true;
-    const double pitch = angularPitch();
-    const double theta = std::atan2(xg[1], xg[0]);
-    const double local = theta - pitch*std::round(theta/pitch);
-    return std::abs(local) <= toothHalfAngle(r);
-}
+bool InvoluteGear::contains(const Vector2& xg) const { return contains(xg, 0); }
 
 bool InvoluteGear::contains(const Vector2& xg, double inset) const
 {
