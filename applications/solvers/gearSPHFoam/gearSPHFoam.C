@@ -212,6 +212,216 @@ void warnOfSuddenSpeedChanges(const Scene& scene, const std::vector<SpeedChange>
     }
 }
 
+// The run's set-up as the log states it: the defaults taken, the domain,
+// the kernel, the continuity form, shifting, the oil, heat, and what the
+// solids' pressure and the removals do.
+void logSetUp(const Scene& scene, const LeapFrog& integrator, const RunTime& runTime)
+{
+    std::vector<std::string> defaults = runTime.control().defaultsUsed;
+    defaults.insert(defaults.end(), scene.defaultsUsed.begin(), scene.defaultsUsed.end());
+    if (!defaults.empty())
+    {
+        std::cout << "Defaults taken for entries not given:\n";
+        for (const std::string& line : defaults) std::cout << "    " << line << "\n";
+    }
+    std::printf("Domain (%g %g) to (%g %g) m: fluid leaving it is removed and counted\n",
+        integrator.domainMin()[0], integrator.domainMin()[1],
+        integrator.domainMax()[0], integrator.domainMax()[1]);
+    const char* kernel = kernelName(scene.sph.kernel);
+    if (scene.sph.kernelGradient == KernelGradient::analytic)
+    {
+        std::printf("Kernel %s, h = %g dx; its gradient dW/dr as written (kernelGradient analytic)\n",
+                    kernel, scene.sph.hOverDx);
+    }
+    else
+    {
+        std::printf("Kernel %s, h = %g dx; its gradient x %.4f, exact on the lattice (kernelGradient "
+                    "latticeNormalised)\n", kernel, scene.sph.hOverDx, integrator.kernel().gradientFactor());
+    }
+    if (!scene.sph.continuityAtMidpoint)
+    {
+        std::cout << "Continuity at the end of each drift (continuity endOfDrift): an expansion"
+                     " dt/2 |v_ab|^2 per pair\n";
+    }
+    if (scene.sph.particleShifting > 0)
+    {
+        std::printf("Particle shifting: dr = -%g h V_max dt grad C (Lind et al. 2012); at free "
+                    "surfaces only along them\n",
+                    scene.sph.particleShifting);
+    }
+    std::cout << "Oil: " << describe(scene.oil, true) << "\n";
+    if (scene.sph.heatTransfer)
+    {
+        // What heat crosses to from the oil: the gears' materials,
+        // the walls by wallHeat.
+        std::vector<std::string> solids;
+        for (std::size_t g = 0; g < scene.gears.size(); ++g)
+        {
+            solids.push_back(scene.gears[g].name + " " + describe(scene.gearMaterials[g], false));
+        }
+        if (scene.wallMaterial) solids.push_back("walls " + describe(*scene.wallMaterial, false));
+        if (scene.sph.wallHeat == WallHeat::fixedTemperature) solids.push_back("walls held at their temperature");
+        std::string between;
+        for (const std::string& solid : solids) between += (between.empty() ? "" : "; ") + solid;
+        std::cout << "Heat transfer: " << (solids.empty() ? "within the oil (walls adiabatic)"
+                                                          : "between the oil and " + between) << "\n";
+    }
+    if (scene.sph.heatTransfer && scene.sph.heatInterval > 1)
+    {
+        std::printf("Heat advanced every %d flow steps by the time since its last advance"
+                    " (heatInterval)\n", scene.sph.heatInterval);
+    }
+    if (scene.sph.solidPressureFloor)
+    {
+        std::printf("Gear and wall particles' pressure floored at the ambient, %g Pa"
+                    " (solidPressureFloor ambient): oil cannot pull on a solid\n",
+                    scene.sph.backgroundPressure);
+    }
+    if (scene.sph.maxExpansion)
+    {
+        std::printf("Fluid expanded by more than %g (rho < %g rho0: splash clumps) is removed"
+                    " and counted (maxExpansion)\n", *scene.sph.maxExpansion, 1 - *scene.sph.maxExpansion);
+    }
+    if (const std::string leak = integrator.axialLeakReason(); !leak.empty())
+    {
+        std::cout << leak << "\n";
+    }
+}
+
+// Settles the fluid at rest for sphDict's settleTime of pseudo-time
+// before t = 0 (call at a start from step 0), the gears still and a jet's
+// column held, logging its progress: false where a signal stopped it,
+// nothing written; a FatalError where the fluid does not settle.
+bool settleRestingFluid(const Case& run, const Scene& scene, RunTime& runTime, LeapFrog& integrator,
+                        ParticleSet& particles)
+{
+    if (scene.sph.settleTime <= 0) return true;
+    bool settle = false;
+    for (std::size_t i = 0; i < particles.size() && !settle; ++i) settle = LeapFrog::atRest(particles, i);
+    if (!settle)
+    {
+        std::cout << "No fluid at rest to settle (all of it moves at t = 0): settleTime "
+                  << scene.sph.settleTime << " s in sphDict has nothing to do\n";
+        return true;
+    }
+    std::cout << "Settling the resting fluid for " << scene.sph.settleTime
+              << " s of pseudo-time before t = 0 ..." << std::endl;
+    const std::size_t fluidBefore = particles.count(Kind::fluid);
+    const auto settleStart = Clock::now();
+    double lastSettleReport = 0;
+    bool stopped = false;
+    // Oil at rest under gravity is compressed by 7 g H/c0^2, and by
+    // twice that at most as it settles from rho0 (hydrostaticStart
+    // no): never to twice its density. Past that, or where a step
+    // takes a density to zero or below (NonFiniteRates), the
+    // numerics blow it apart, and settling crawled on for ever, its
+    // step collapsing.
+    constexpr double blownApart = 1;  // rho/rho0 - 1
+    double stepStart = 0;  // the last step's pseudo-time at its start
+    long steps = 0;
+    std::string unsettled;  // why settling was stopped ("" if it was not)
+    try
+    {
+        steps = integrator.settle(particles, [&](long taken, double s)
+        {
+            if (runTime.stopSignalledBeforeTheLoop())
+            {
+                stopped = true;
+                return false;
+            }
+            // (The compression is the step's start's.)
+            if (integrator.diagnostics().maxCompression > blownApart)
+            {
+                unsettled = "max rho/rho0 - 1 = " + str(integrator.diagnostics().maxCompression, 3)
+                    + " at pseudo-time " + str(stepStart, 4) + " s, past " + str(blownApart)
+                    + " (twice the oil's density), which oil at rest never reaches";
+                return false;
+            }
+            stepStart = s;
+            const double wall = secondsSince(settleStart);
+            if (wall - lastSettleReport < 2.0) return true;
+            lastSettleReport = wall;
+            const double done = std::min(1.0, s/scene.sph.settleTime);
+            std::printf("Settling: %.4g of %g s of pseudo-time %s, %ld steps, max |rho/rho0 - 1| = %.3g\n",
+                        s, scene.sph.settleTime, progress(done, wall).c_str(), taken,
+                        integrator.diagnostics().maxDensityVariation);
+            std::fflush(stdout);
+            return true;
+        });
+    }
+    catch (const NonFiniteRates& e)
+    {
+        unsettled = e.message() + " (pseudo-time " + str(stepStart, 4) + " s)";
+    }
+    const std::string untouched = "nothing written, the start folder " + runTime.startDirectory().name
+        + " is as it was";
+    if (stopped)
+    {
+        std::cout << "\nEnd: " << runTime.stopReason() << ", while settling (" << steps << " steps): "
+                  << untouched << "\n";
+        return false;
+    }
+    if (!unsettled.empty())
+    {
+        throw FatalError("the resting fluid does not settle (settleTime " + str(scene.sph.settleTime)
+            + " s): " + unsettled + "; " + untouched,
+            Dictionary::read(run.system("sphDict")).where("settleTime"),
+            "settling runs the time loop's numerics on oil at rest, gears still: look at "
+            "densityDiffusion (delta, about 0.1), artificialViscosity (alpha, about 0.01) and maxCo "
+            "in system/sphDict, and c0 (" + integrator.c0Reason() + "); settleTime 0 skips settling");
+    }
+    std::cout << "Settled the resting fluid for " << scene.sph.settleTime
+              << " s of pseudo-time before t = 0 (settleTime in sphDict): " << steps
+              << " steps, max |rho/rho0 - 1| = "
+              << integrator.diagnostics().maxDensityVariation;
+    const std::size_t lost = fluidBefore - particles.count(Kind::fluid);
+    if (lost > 0) std::cout << "; " << lost << " fluid particles removed while settling";
+    std::cout << std::endl;
+    return true;
+}
+
+// Where the steps' time went: the parts of a step, the first step apart,
+// and what heat cost.
+void logStepTimings(const LeapFrog& integrator)
+{
+    const StepTimings& time = integrator.timings();
+    const auto printShares = [](const StepTimings& t)
+    {
+        std::printf("neighbours %.1f %%, solids %.1f %%, rates %.1f %%, update %.1f %% of %.3f s\n",
+            100*t.neighbours/t.total(), 100*t.solids/t.total(), 100*t.rates/t.total(),
+            100*t.update/t.total(), t.total());
+    };
+    if (time.total() > 0)
+    {
+        std::printf("Step time: ");
+        printShares(time);
+        const StepTimings& first = integrator.firstStepTimings();
+        const StepTimings after = time.since(first);
+        if (after.total() > 0)
+        {
+            std::printf("  the first step %.3g s (a sort from the order read and the first touch "
+                "of every buffer); the steps after it: ", first.total());
+            printShares(after);
+        }
+        const StepTimings& counted = after.total() > 0 ? after : time;
+        if (const std::optional<double> estimate = counted.heat())
+        {
+            // Of all the steps' time, settling's included (heat has none).
+            const double heat = std::max(0.0, *estimate);
+            std::printf("  heat: %.1f %% of that, %.3f s (%ld of %ld steps advanced it, %.2f ms "
+                "each against %.2f ms a flow step, the sort left out)\n",
+                100*heat/counted.total(), heat, counted.heatSteps,
+                counted.heatSteps + counted.flowSteps,
+                1e3*counted.heatStepSeconds/counted.heatSteps,
+                1e3*counted.flowStepSeconds/counted.flowSteps);
+        }
+        else if (counted.heatSteps > 0)
+        {
+            std::printf("  heat: in the shares above (every step advanced it: no flow step to set against)\n");
+        }
+    }
+}
+
 }  // namespace
 
 int main(int argc, char* argv[])
@@ -263,169 +473,18 @@ int main(int argc, char* argv[])
             std::cout << "\nWarning: " << integrator.kernelGradientChange() << "\n\n";
         }
         warnOfSuddenSpeedChanges(scene, speedChanges, integrator.c0());
-        std::vector<std::string> defaults = runTime.control().defaultsUsed;
-        defaults.insert(defaults.end(), scene.defaultsUsed.begin(), scene.defaultsUsed.end());
-        if (!defaults.empty())
-        {
-            std::cout << "Defaults taken for entries not given:\n";
-            for (const std::string& line : defaults) std::cout << "    " << line << "\n";
-        }
-        std::printf("Domain (%g %g) to (%g %g) m: fluid leaving it is removed and counted\n",
-            integrator.domainMin()[0], integrator.domainMin()[1],
-            integrator.domainMax()[0], integrator.domainMax()[1]);
-        const char* kernel = kernelName(scene.sph.kernel);
-        if (scene.sph.kernelGradient == KernelGradient::analytic)
-        {
-            std::printf("Kernel %s, h = %g dx; its gradient dW/dr as written (kernelGradient analytic)\n",
-                        kernel, scene.sph.hOverDx);
-        }
-        else
-        {
-            std::printf("Kernel %s, h = %g dx; its gradient x %.4f, exact on the lattice (kernelGradient "
-                        "latticeNormalised)\n", kernel, scene.sph.hOverDx, integrator.kernel().gradientFactor());
-        }
         if (state.index == 0) refuseSuddenStartBeyondBound(*run, scene, particles, integrator.c0());
-        if (!scene.sph.continuityAtMidpoint)
-        {
-            std::cout << "Continuity at the end of each drift (continuity endOfDrift): an expansion"
-                         " dt/2 |v_ab|^2 per pair\n";
-        }
-        if (scene.sph.particleShifting > 0)
-        {
-            std::printf("Particle shifting: dr = -%g h V_max dt grad C (Lind et al. 2012); at free "
-                        "surfaces only along them\n",
-                        scene.sph.particleShifting);
-        }
-        std::cout << "Oil: " << describe(scene.oil, true) << "\n";
-        if (scene.sph.heatTransfer)
-        {
-            // What heat crosses to from the oil: the gears' materials,
-            // the walls by wallHeat.
-            std::vector<std::string> solids;
-            for (std::size_t g = 0; g < scene.gears.size(); ++g)
-            {
-                solids.push_back(scene.gears[g].name + " " + describe(scene.gearMaterials[g], false));
-            }
-            if (scene.wallMaterial) solids.push_back("walls " + describe(*scene.wallMaterial, false));
-            if (scene.sph.wallHeat == WallHeat::fixedTemperature) solids.push_back("walls held at their temperature");
-            std::string between;
-            for (const std::string& solid : solids) between += (between.empty() ? "" : "; ") + solid;
-            std::cout << "Heat transfer: " << (solids.empty() ? "within the oil (walls adiabatic)"
-                                                              : "between the oil and " + between) << "\n";
-        }
-        if (scene.sph.heatTransfer && scene.sph.heatInterval > 1)
-        {
-            std::printf("Heat advanced every %d flow steps by the time since its last advance"
-                        " (heatInterval)\n", scene.sph.heatInterval);
-        }
-        if (scene.sph.solidPressureFloor)
-        {
-            std::printf("Gear and wall particles' pressure floored at the ambient, %g Pa"
-                        " (solidPressureFloor ambient): oil cannot pull on a solid\n",
-                        scene.sph.backgroundPressure);
-        }
-        if (scene.sph.maxExpansion)
-        {
-            std::printf("Fluid expanded by more than %g (rho < %g rho0: splash clumps) is removed"
-                        " and counted (maxExpansion)\n", *scene.sph.maxExpansion, 1 - *scene.sph.maxExpansion);
-        }
-        if (const std::string leak = integrator.axialLeakReason(); !leak.empty())
-        {
-            std::cout << leak << "\n";
-        }
+        logSetUp(scene, integrator, runTime);
         if (state.index == 0 && scene.sph.hydrostaticStart)
         {
             integrator.initialiseHydrostatic(particles);
             std::cout << "Resting fluid set to the hydrostatic density (hydrostaticStart yes)\n";
         }
         integrator.prepare(particles, state);
-        // Settling moves only the fluid at rest (a jet's column is held).
-        bool settle = false;
-        if (state.index == 0 && scene.sph.settleTime > 0)
+        if (state.index == 0 && !settleRestingFluid(*run, scene, runTime, integrator, particles))
         {
-            for (std::size_t i = 0; i < particles.size() && !settle; ++i) settle = LeapFrog::atRest(particles, i);
-            if (!settle)
-            {
-                std::cout << "No fluid at rest to settle (all of it moves at t = 0): settleTime "
-                          << scene.sph.settleTime << " s in sphDict has nothing to do\n";
-            }
-        }
-        if (settle)
-        {
-            std::cout << "Settling the resting fluid for " << scene.sph.settleTime
-                      << " s of pseudo-time before t = 0 ..." << std::endl;
-            const std::size_t fluidBefore = particles.count(Kind::fluid);
-            const auto settleStart = Clock::now();
-            double lastSettleReport = 0;
-            bool stopped = false;
-            // Oil at rest under gravity is compressed by 7 g H/c0^2, and by
-            // twice that at most as it settles from rho0 (hydrostaticStart
-            // no): never to twice its density. Past that, or where a step
-            // takes a density to zero or below (NonFiniteRates), the
-            // numerics blow it apart, and settling crawled on for ever, its
-            // step collapsing.
-            constexpr double blownApart = 1;  // rho/rho0 - 1
-            double stepStart = 0;  // the last step's pseudo-time at its start
-            long steps = 0;
-            std::string unsettled;  // why settling was stopped ("" if it was not)
-            try
-            {
-                steps = integrator.settle(particles, [&](long taken, double s)
-                {
-                    if (runTime.stopSignalledBeforeTheLoop())
-                    {
-                        stopped = true;
-                        return false;
-                    }
-                    // (The compression is the step's start's.)
-                    if (integrator.diagnostics().maxCompression > blownApart)
-                    {
-                        unsettled = "max rho/rho0 - 1 = " + str(integrator.diagnostics().maxCompression, 3)
-                            + " at pseudo-time " + str(stepStart, 4) + " s, past " + str(blownApart)
-                            + " (twice the oil's density), which oil at rest never reaches";
-                        return false;
-                    }
-                    stepStart = s;
-                    const double wall = secondsSince(settleStart);
-                    if (wall - lastSettleReport < 2.0) return true;
-                    lastSettleReport = wall;
-                    const double done = std::min(1.0, s/scene.sph.settleTime);
-                    std::printf("Settling: %.4g of %g s of pseudo-time %s, %ld steps, max |rho/rho0 - 1| = %.3g\n",
-                                s, scene.sph.settleTime, progress(done, wall).c_str(), taken,
-                                integrator.diagnostics().maxDensityVariation);
-                    std::fflush(stdout);
-                    return true;
-                });
-            }
-            catch (const NonFiniteRates& e)
-            {
-                unsettled = e.message() + " (pseudo-time " + str(stepStart, 4) + " s)";
-            }
-            const std::string untouched = "nothing written, the start folder " + runTime.startDirectory().name
-                + " is as it was";
-            if (stopped)
-            {
-                std::cout << "\nEnd: " << runTime.stopReason() << ", while settling (" << steps << " steps): "
-                          << untouched << "\n";
-                stoppedBy = runTime.stopSignal();
-                return 0;
-            }
-            if (!unsettled.empty())
-            {
-                throw FatalError("the resting fluid does not settle (settleTime " + str(scene.sph.settleTime)
-                    + " s): " + unsettled + "; " + untouched,
-                    Dictionary::read(run->system("sphDict")).where("settleTime"),
-                    "settling runs the time loop's numerics on oil at rest, gears still: look at "
-                    "densityDiffusion (delta, about 0.1), artificialViscosity (alpha, about 0.01) and maxCo "
-                    "in system/sphDict, and c0 (" + integrator.c0Reason() + "); settleTime 0 skips settling");
-            }
-            std::cout << "Settled the resting fluid for " << scene.sph.settleTime
-                      << " s of pseudo-time before t = 0 (settleTime in sphDict): " << steps
-                      << " steps, max |rho/rho0 - 1| = "
-                      << integrator.diagnostics().maxDensityVariation;
-            const std::size_t lost = fluidBefore - particles.count(Kind::fluid);
-            if (lost > 0) std::cout << "; " << lost << " fluid particles removed while settling";
-            std::cout << std::endl;
+            stoppedBy = runTime.stopSignal();
+            return 0;
         }
         // The fluid balance of the log counts from the fluid at t = 0.
         if (state.index == 0) recordFluidAtStart(particles, state);
@@ -660,41 +719,7 @@ int main(int argc, char* argv[])
             }
         }
         const StepTimings& time = integrator.timings();
-        const auto printShares = [](const StepTimings& t)
-        {
-            std::printf("neighbours %.1f %%, solids %.1f %%, rates %.1f %%, update %.1f %% of %.3f s\n",
-                100*t.neighbours/t.total(), 100*t.solids/t.total(), 100*t.rates/t.total(),
-                100*t.update/t.total(), t.total());
-        };
-        if (time.total() > 0)
-        {
-            std::printf("Step time: ");
-            printShares(time);
-            const StepTimings& first = integrator.firstStepTimings();
-            const StepTimings after = time.since(first);
-            if (after.total() > 0)
-            {
-                std::printf("  the first step %.3g s (a sort from the order read and the first touch "
-                    "of every buffer); the steps after it: ", first.total());
-                printShares(after);
-            }
-            const StepTimings& counted = after.total() > 0 ? after : time;
-            if (const std::optional<double> estimate = counted.heat())
-            {
-                // Of all the steps' time, settling's included (heat has none).
-                const double heat = std::max(0.0, *estimate);
-                std::printf("  heat: %.1f %% of that, %.3f s (%ld of %ld steps advanced it, %.2f ms "
-                    "each against %.2f ms a flow step, the sort left out)\n",
-                    100*heat/counted.total(), heat, counted.heatSteps,
-                    counted.heatSteps + counted.flowSteps,
-                    1e3*counted.heatStepSeconds/counted.heatSteps,
-                    1e3*counted.flowStepSeconds/counted.flowSteps);
-            }
-            else if (counted.heatSteps > 0)
-            {
-                std::printf("  heat: in the shares above (every step advanced it: no flow step to set against)\n");
-            }
-        }
+        logStepTimings(integrator);
         std::printf("Output: %ld time folder%s written in %.3f s, run-time outputs %.3f s, heat "
             "brought up to date for the writes %.3f s\n", writes, writes == 1 ? "" : "s",
             writeSeconds, functionSeconds, catchUpSeconds);
