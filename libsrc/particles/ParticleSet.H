@@ -61,6 +61,13 @@ struct ParticleSet
 void checkGearBodies(const ParticleSet& particles, const std::vector<std::string>& gearNames,
                      const std::string& bodyIdSource);
 
+// Fluid at rest: what settling moves, hydrostaticStart sets, the pool's
+// surface is measured from and particleGen packs against the gears.
+inline bool atRest(const ParticleSet& particles, std::size_t i)
+{
+    return particles.kind[i] == Kind::fluid && particles.v[i].squaredNorm() == 0;
+}
+
 // Walls never move: each wall particle stands where it was laid (x == x0,
 // written as positions and referencePositions alike); else a FatalError
 // naming the particle and timeName's files, as after a hand edit of

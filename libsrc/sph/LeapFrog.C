@@ -237,7 +237,7 @@ std::optional<double> LeapFrog::restingSurface(const ParticleSet& particles) con
     std::optional<double> surface;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
-        if (particles.kind[i] != Kind::fluid || particles.v[i].squaredNorm() > 0) continue;
+        if (!atRest(particles, i)) continue;
         const double top = particles.x[i].dot(up) + 0.5*scene_.dx;
         if (!surface || top > *surface) surface = top;
     }

@@ -235,11 +235,6 @@ public:
     // goOn(steps, pseudo-time) says whether to go on (the caller's progress
     // and stop signals). Returns the pseudo-steps taken.
     long settle(ParticleSet& particles, const std::function<bool(long, double)>& goOn);
-    // Fluid at rest: what settle() moves, and hydrostaticStart sets.
-    static bool atRest(const ParticleSet& particles, std::size_t i)
-    {
-        return particles.kind[i] == Kind::fluid && particles.v[i].squaredNorm() == 0;
-    }
 
     // Computes the rates at state.value, chooses Δt (at most maxDeltaT),
     // advances particles and state by it, and returns it. The gear

@@ -297,7 +297,7 @@ bool settleRestingFluid(const Case& run, const Scene& scene, RunTime& runTime, L
 {
     if (scene.sph.settleTime <= 0) return true;
     bool settle = false;
-    for (std::size_t i = 0; i < particles.size() && !settle; ++i) settle = LeapFrog::atRest(particles, i);
+    for (std::size_t i = 0; i < particles.size() && !settle; ++i) settle = atRest(particles, i);
     if (!settle)
     {
         std::cout << "No fluid at rest to settle (all of it moves at t = 0): settleTime "

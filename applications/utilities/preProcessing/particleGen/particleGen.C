@@ -722,7 +722,7 @@ int main(int argc, char* argv[])
             for (std::size_t i = 0; i < x.size(); ++i)
             {
                 volume[i] = particles.mass[i]/particles.rho[i];
-                if (particles.kind[i] != Kind::fluid || particles.v[i].squaredNorm() > 0) continue;
+                if (!atRest(particles, i)) continue;
                 for (const GearOutlineDistance& o : near)
                 {
                     if (o(x[i]) < reach) moving[i] = 1;
