@@ -352,6 +352,7 @@ void RunTime::stepDone(double& t, long index, bool restartRepeats)
         running_ = false;
         stopReason_ = "end time reached";
     }
+    scheduledWrite_ = write_;
     previousT_ = t;
 
     if (control_.runTimeModifiable)

@@ -85,6 +85,9 @@ public:
     bool stopSignalledBeforeTheLoop();
 
     bool writeTime() const { return write_; }
+    // Whether that write is one the schedule makes (writeControl, endTime),
+    // which the run makes whether it stops there or not; else a stop's.
+    bool scheduledWrite() const { return scheduledWrite_; }
     bool running() const { return running_; }
     // Why the run stopped ("end time reached", "SIGINT received",
     // "stopAt writeNow").
@@ -164,6 +167,7 @@ private:
     std::string lastName_;   // of the time last written, or the start
     double lastValue_ = 0;
     bool write_ = false;
+    bool scheduledWrite_ = false;
     bool running_ = true;
     std::string stopReason_;
     int stopSignal_ = 0;

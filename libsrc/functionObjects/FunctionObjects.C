@@ -232,7 +232,7 @@ void GearTemperature::writeHeader()
         file() << "# sphDict heatInterval " << scene_.sph.heatInterval << ": heat advances every "
                << scene_.sph.heatInterval << " flow steps, so a row holds the temperatures of the"
                   " last heat step, up to " << scene_.sph.heatInterval - 1 << " steps before its time (at a"
-                  " time folder's write, brought up to date)\n";
+                  " time folder's scheduled write, brought up to date; at a stop's, as it stands)\n";
     }
     file() << "# Time";
     for (const Gear& gear : scene_.gears)

@@ -277,11 +277,9 @@ void LeapFrog::prepare(ParticleSet& particles, const TimeState& state)
     }
 }
 
-bool LeapFrog::restartRepeatsFrom(const ParticleSet& particles, const TimeState& state) const
+bool LeapFrog::restartRepeatsFrom(const ParticleSet& particles, double t) const
 {
-    const auto heatElapsed = state.extra.find(heatElapsedKey);
-    if (heatElapsed != state.extra.end() && heatElapsed->second != 0) return false;
-    return neighboursOutdated(particles, state.value);
+    return neighboursOutdated(particles, t);
 }
 
 double LeapFrog::chooseDeltaT(const ParticleSet& particles, double maxDeltaT,
@@ -602,6 +600,12 @@ void LeapFrog::advanceTemperatures(ParticleSet& particles, double heatDt) const
         const Kind kind = particles.kind[i];
         if (kind != Kind::wall || wallsConduct) particles.T[i] += heatDt*fields_.dTdt[i];
     }
+}
+
+double LeapFrog::heatLag(const TimeState& state)
+{
+    const auto elapsed = state.extra.find(heatElapsedKey);
+    return elapsed == state.extra.end() ? 0 : elapsed->second;
 }
 
 void LeapFrog::catchUpHeat(ParticleSet& particles, TimeState& state)

@@ -255,16 +255,17 @@ public:
     // NonFiniteRates, advancing nothing, if a rate is not finite (or takes
     // a temperature to zero or below).
     void catchUpHeat(ParticleSet& particles, TimeState& state);
+    // The time heat lags the state by (heatInterval), 0 when up to date.
+    static double heatLag(const TimeState& state);
 
     // A written state is where a restart begins, and a restart sorts and
     // lists the neighbours anew: the run goes on from it the same way, so
     // that both give the same bits.
     void rebuildNeighboursNextStep() { neighboursWanted_ = true; }
-    // Whether a restart from this state (written now) repeats the run
-    // exactly: heat is up to date (a write would bring it up to a time the
-    // run never does), and the next step sorts the particles anyway, as a
-    // restart's first step does.
-    bool restartRepeatsFrom(const ParticleSet& particles, const TimeState& state) const;
+    // Whether a restart from this state (written now, heat as it stands:
+    // the state keeps the time it lags by) repeats the run exactly: the
+    // next step sorts the particles anyway, as a restart's first step does.
+    bool restartRepeatsFrom(const ParticleSet& particles, double t) const;
 
     const StepDiagnostics& diagnostics() const { return diagnostics_; }
     const StepTimings& timings() const { return timings_; }

@@ -643,7 +643,8 @@ TEST(SolverRun, theOutputsHeadersSayWhatTheirNumbersLack)
     const std::string everyThird = readFile(morris/"postProcessing/gearTemperature/0/gearTemperature.dat");
     const std::size_t lag = everyThird.find("# sphDict heatInterval 3: heat advances every 3 flow steps, so a "
                                             "row holds the temperatures of the last heat step, up to 2 steps "
-                                            "before its time (at a time folder's write, brought up to date)\n");
+                                            "before its time (at a time folder's scheduled write, brought up to "
+                                            "date; at a stop's, as it stands)\n");
     ASSERT_NE(lag, std::string::npos) << everyThird;
     EXPECT_LT(lag, everyThird.find("# Time")) << everyThird;
     const std::string everyStep = readFile(strainRate/"postProcessing/gearTemperature/0/gearTemperature.dat");
@@ -3395,17 +3396,21 @@ TEST(SolverRun, theStableBoundsOfDensityDiffusionAndViscosityAreTakenAsTheHintsG
 }
 
 // The stop a signal asks for is made at a step whose state a restart
-// repeats: on turning, heated gears with heat every third step, the
-// restart from it ends with the bits of the run straight through. (Stopped
-// at once, the write brought heat up to a time the run never did, and the
-// restart sorted where the run had kept its neighbour lists.)
+// repeats, the next step's sort due: on turning, heated gears with heat
+// every 30th step (the tutorials'), the restart from it ends with the
+// bits of the run straight through. Heat is written as it stands, the
+// state keeping how far it lags, and the log says so. (Stopped at once,
+// the restart sorted where the run had kept its neighbour lists; heat
+// brought up to date, it was at a time the run never took it to, and a
+// stop then waited for a heat step and a sort to meet: in the combined
+// tutorial past the 10 s wait, helper-70.)
 TEST(SolverRun, aRestartFromASignalsStopRepeatsTheRunExactly)
 {
     const fs::path whole = gearPair("signalExact-whole"), pieces = gearPair("signalExact-pieces");
     for (const fs::path& c : {whole, pieces})
     {
         giveSoundSpeed(c, "18");
-        setEntry(c/"system/sphDict", "heatInterval", "3");
+        setEntry(c/"system/sphDict", "heatInterval", "30");
         setEntry(controlDict(c), "endTime", "0.1");
         setEntry(controlDict(c), "writeInterval", "0.1");
     }
@@ -3423,6 +3428,9 @@ TEST(SolverRun, aRestartFromASignalsStopRepeatsTheRunExactly)
         << log;
     const std::string last = endTimeName(log);
     ASSERT_NE(last, "0.1") << "the run ended before the signal came:\n" << log;
+    // One stop in 30 lands on a heat step, with nothing to lag.
+    const bool lags = LeapFrog::heatLag(stateOf(pieces/last)) > 0;
+    EXPECT_EQ(log.find("    heat as it stands, ") != std::string::npos, lags) << log;
 
     const Result resumed = run("gearSPHFoam", pieces);
     ASSERT_TRUE(resumed.ok()) << describe(resumed);

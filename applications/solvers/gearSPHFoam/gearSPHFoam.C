@@ -74,18 +74,22 @@ std::string progress(double done, double wall)
 
 // How a state is written: at a write time (heat advanced only every
 // heatInterval steps brought up to the time written, older times purged as
-// purgeWrite says); where a run stops (no purge: the times before are where
-// to go on from); where it stops on rates that are not finite (heat as it
-// stands too: bringing it up to date would take those rates; the state
-// keeps the time heat lags by).
-enum class StateWrite { regular, stop, stopAsFound };
+// purgeWrite says); where a stop asked for (a signal, stopAt writeNow, a
+// lowered endTime) falls between write times (heat as it stands, the
+// state keeping the time it lags by: brought up to date, it would be at a
+// time the run never takes it to, and a restart would not go on as the
+// run would have; purged as at a write time); where a run stops on
+// compression (no purge: the times before are where to go on from); where
+// it stops on rates that are not finite (heat as it stands too: bringing
+// it up to date would take those rates).
+enum class StateWrite { regular, askedStop, stop, stopAsFound };
 
 // RunTime refused at the start to overwrite later folders unless -overwrite
 // was given, so what exists by now is this run's to replace.
 void writeState(const Case& run, RunTime& runTime, ParticleSet& particles,
                 TimeState& state, LeapFrog& integrator, StateWrite how = StateWrite::regular)
 {
-    if (how != StateWrite::stopAsFound) integrator.catchUpHeat(particles, state);
+    if (how == StateWrite::regular || how == StateWrite::stop) integrator.catchUpHeat(particles, state);
     integrator.placeGears(particles);
     const std::string name = runTime.timeName(state.value);
     WriteOptions options{runTime.control().writeFormat, runTime.control().writePrecision};
@@ -108,6 +112,11 @@ void writeState(const Case& run, RunTime& runTime, ParticleSet& particles,
         std::cout << "; " << r.reason << " since t = 0: " << r.count;
     }
     std::cout << "\n";
+    if (how == StateWrite::askedStop && LeapFrog::heatLag(state) > 0)
+    {
+        std::printf("    heat as it stands, %.4g s behind the time written (heatInterval; the state keeps by how "
+                    "much): a restart goes on from it as the run would have\n", LeapFrog::heatLag(state));
+    }
     if (const std::optional<DensityExtremes> d = densityExtremes(state))
     {
         std::printf("    density at the steps since t = 0: largest max |rho/rho0 - 1| %.3g (compressed %.3g)\n",
@@ -124,7 +133,7 @@ void writeState(const Case& run, RunTime& runTime, ParticleSet& particles,
         if (leak->massAtStart > 0) std::printf(" (%.3g %% of the fluid at t = 0)", 100*leak->mass/leak->massAtStart);
         std::printf(", with %.6g J/m of heat content\n", leak->heat);
     }
-    if (how == StateWrite::regular) runTime.purge(name);
+    if (how == StateWrite::regular || how == StateWrite::askedStop) runTime.purge(name);
 }
 
 // A time folder holds the state of the time it names: one copied or renamed
@@ -633,9 +642,11 @@ int main(int argc, char* argv[])
                                 dt, limits.limitingStep, limits.stableDeltaT, state.value);
                 }
                 runTime.stepDone(state.value, state.index,
-                                 runTime.stopPending() && integrator.restartRepeatsFrom(particles, state));
-                // The outputs of a write step see the temperatures written.
-                if (runTime.writeTime())
+                                 runTime.stopPending() && integrator.restartRepeatsFrom(particles, state.value));
+                // The outputs of a write step see the temperatures written:
+                // a scheduled write's brought up to date, a stop's as they
+                // stand (StateWrite::askedStop).
+                if (runTime.writeTime() && runTime.scheduledWrite())
                 {
                     timed(catchUpSeconds, [&] { integrator.catchUpHeat(particles, state); });
                 }
@@ -713,7 +724,8 @@ int main(int argc, char* argv[])
             }
             if (runTime.writeTime())
             {
-                timed(writeSeconds, [&] { writeState(*run, runTime, particles, state, integrator); });
+                const StateWrite how = runTime.scheduledWrite() ? StateWrite::regular : StateWrite::askedStop;
+                timed(writeSeconds, [&] { writeState(*run, runTime, particles, state, integrator, how); });
                 ++writes;
                 lastWritten = runTime.timeName(state.value);
             }
