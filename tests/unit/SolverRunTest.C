@@ -3431,6 +3431,9 @@ TEST(SolverRun, aRestartFromASignalsStopRepeatsTheRunExactly)
     // One stop in 30 lands on a heat step, with nothing to lag.
     const bool lags = LeapFrog::heatLag(stateOf(pieces/last)) > 0;
     EXPECT_EQ(log.find("    heat as it stands, ") != std::string::npos, lags) << log;
+    const Result post = run("postGearTemp", pieces);
+    ASSERT_TRUE(post.ok()) << describe(post);
+    EXPECT_EQ(post.log.find(last + "'s temperatures lag its time by ") != std::string::npos, lags) << post.log;
 
     const Result resumed = run("gearSPHFoam", pieces);
     ASSERT_TRUE(resumed.ok()) << describe(resumed);

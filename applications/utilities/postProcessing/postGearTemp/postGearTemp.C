@@ -21,6 +21,7 @@
 #include "geometry/GearTrain.H"
 #include "particles/FieldIO.H"
 #include "particles/TemperatureStatistics.H"
+#include "sph/LeapFrog.H"
 #include "sph/Scene.H"
 
 #include <unistd.h>
@@ -64,6 +65,7 @@ struct Sample
     TimeDirectory time;
     GearAndOilTemperatures temperatures;
     std::vector<std::vector<TemperatureStatistics>> teeth;  // by body, by tooth
+    double heatLag = 0;  // [s] how far its temperatures lag its time (a stop's write, heatInterval)
 };
 
 // The parts of a gear's surface that the tooth table averages: one per tooth
@@ -183,9 +185,10 @@ Sample readSample(const Case& run, const TimeDirectory& time, const std::vector<
                   const std::vector<std::string>& names, const std::optional<GearCheck>& check)
 {
     ParticleSet particles;
+    TimeState state;
     try
     {
-        particles = readTimeFolder(time.path);
+        particles = readTimeFolder(time.path, &state);
     }
     catch (const FatalError& e)
     {
@@ -196,6 +199,7 @@ Sample readSample(const Case& run, const TimeDirectory& time, const std::vector<
     // (Its warnings are the solver's, about a start's temperatures.)
     if (check) checkGearParticles(run, check->scene, check->made, particles, TimeState{}, time.name);
     for (const Gear& gear : gears) sample.teeth.push_back(toothTemperatures(particles, gear));
+    sample.heatLag = LeapFrog::heatLag(state);
     return sample;
 }
 
@@ -432,6 +436,14 @@ std::string heatSummary(const std::vector<Sample>& samples, const std::vector<st
         os << separator << names[body] << " " << number(heat, 4) << " J/m (" << number(heat/span, 4)
            << " W/m on average)";
         separator = ", ";
+    }
+    for (const Sample* s : {&samples.front(), &samples.back()})
+    {
+        if (s->heatLag > 0)
+        {
+            os << "; " << s->time.name << "'s temperatures lag its time by " << number(s->heatLag, 3)
+               << " s (a stop's write between write times, sphDict heatInterval)";
+        }
     }
     return os.str();
 }
