@@ -6,8 +6,12 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <iterator>
 #include <limits>
+#include <optional>
+#include <sstream>
 
 namespace gearSPH
 {
@@ -50,13 +54,57 @@ double OutputSchedule::maxDeltaT(double t) const
     return within(next) ? next - t : unlimited;
 }
 
+namespace
+{
+
+// The time of a table's last row, if it has one: read from its last 64
+// KiB (a row is far shorter), as a long run's table may be large.
+std::optional<double> lastRowTime(const std::filesystem::path& table)
+{
+    std::ifstream in(table, std::ios::binary | std::ios::ate);
+    if (!in) return std::nullopt;
+    const std::streamoff from = std::max<std::streamoff>(0, static_cast<std::streamoff>(in.tellg()) - 65536);
+    in.seekg(from);
+    std::istringstream tail(std::string(std::istreambuf_iterator<char>(in), {}));
+    std::string line, last;
+    if (from > 0) std::getline(tail, line);  // a row cut by the block
+    while (std::getline(tail, line))
+    {
+        if (!line.empty() && line[0] != '#') last = line;
+    }
+    char* end = nullptr;
+    const double t = std::strtod(last.c_str(), &end);
+    if (end == last.c_str()) return std::nullopt;
+    return t;
+}
+
+}  // namespace
+
 FunctionObject::FunctionObject(const Case& run, const Dictionary& dict,
                                const std::string& name, const std::string& startTime)
 :
     schedule_(dict)
 {
     const std::string type = dict.get<std::string>("type");
-    path_ = (run.dir()/"postProcessing"/name/startTime/(type + ".dat")).string();
+    const std::filesystem::path inCase = std::filesystem::path("postProcessing")/name;
+    const std::filesystem::path outputs = run.dir()/inCase;
+    path_ = (outputs/startTime/(type + ".dat")).string();
+    // Each start writes to a folder of its own, as OpenFOAM's: the rows an
+    // earlier start's table holds past this one are that run's.
+    const double start = std::strtod(startTime.c_str(), nullptr);
+    std::error_code error;
+    for (const auto& earlier : std::filesystem::directory_iterator(outputs, error))
+    {
+        if (earlier.path().filename() == startTime) continue;
+        const std::filesystem::path table = earlier.path()/(type + ".dat");
+        const std::optional<double> last = lastRowTime(table);
+        if (!last || *last <= start || hits(*last, start)) continue;
+        earlierRowsNote_ += (earlierRowsNote_.empty() ? "" : "; ")
+            + (inCase/earlier.path().filename()/table.filename()).string() + " holds rows up to t = "
+            + str(*last, 9) + " s, past this start at " + startTime + " s: an earlier run's (one killed, or stopped "
+            "at once, after its last write, or one this run starts before), which this run's rows in " + (inCase/startTime).string()
+            + "/ take over from " + startTime + " s";
+    }
 }
 
 LeapFrog::LoadsDue FunctionObject::loadsDue() const
@@ -123,6 +171,16 @@ void FunctionObjects::execute(const TimeState& state, const ParticleSet& particl
                               const LeapFrog& integrator)
 {
     for (const auto& f : functions_) f->execute(state, particles, integrator);
+}
+
+std::vector<std::string> FunctionObjects::earlierRowsNotes() const
+{
+    std::vector<std::string> notes;
+    for (const auto& f : functions_)
+    {
+        if (!f->earlierRowsNote().empty()) notes.push_back(f->earlierRowsNote());
+    }
+    return notes;
 }
 
 double FunctionObjects::maxDeltaT(double t) const

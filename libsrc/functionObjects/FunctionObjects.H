@@ -60,6 +60,10 @@ public:
     void execute(const TimeState& state, const ParticleSet& particles,
                  const LeapFrog& integrator);
     const OutputSchedule& schedule() const { return schedule_; }
+    // Where an earlier run's table of this output holds rows past this
+    // start (it was killed, or stopped at once, after its last write; or
+    // this run starts before it): what the log says of it, else "".
+    const std::string& earlierRowsNote() const { return earlierRowsNote_; }
 
 protected:
     FunctionObject(const Case& run, const Dictionary& dict, const std::string& name,
@@ -76,6 +80,7 @@ private:
     std::ofstream file_;
     OutputSchedule schedule_;
     bool headerWritten_ = false;
+    std::string earlierRowsNote_;
 };
 
 class FunctionObjects
@@ -90,6 +95,8 @@ public:
     // The longest step from t that passes no output's write time (those of
     // writeControl adjustableRunTime).
     double maxDeltaT(double t) const;
+    // Each output's earlierRowsNote, where it has one.
+    std::vector<std::string> earlierRowsNotes() const;
 
 private:
     std::vector<std::unique_ptr<FunctionObject>> functions_;

@@ -3110,6 +3110,37 @@ TEST(SolverRun, noFunctionObjectsRunsWithoutTheRunTimeOutputs)
     EXPECT_TRUE(fs::exists(c/"postProcessing"/"walls"/"0.01"/"wallForces.dat")) << with.log;
 }
 
+// Each start writes its outputs' rows to a folder of its own, as
+// OpenFOAM's; a restart from before the last row of an earlier table (a
+// run killed after its last write) says whose rows those are; a restart
+// from the last row's time says nothing.
+TEST(SolverRun, aRestartBeforeAnEarlierTablesLastRowSaysWhoseRowsTheyAre)
+{
+    const fs::path c = hydrostatic("earlierRows");
+    test::writeFile(controlDict(c), test::readFile(controlDict(c))
+                    + "\nfunctions { walls { type wallForces; centre (0.1 0 0); } }\n");
+    setEntry(controlDict(c), "endTime", "0.02");
+    ASSERT_TRUE(run("gearSPHFoam", c).ok());
+    setEntry(controlDict(c), "endTime", "0.03");
+    const Result on = run("gearSPHFoam", c);
+    ASSERT_TRUE(on.ok()) << on.log;
+    EXPECT_EQ(on.log.find("holds rows up to"), std::string::npos) << on.log;
+
+    // As if the runs had been killed before their writes of 0.02 and 0.03.
+    fs::remove_all(c/"0.02");
+    fs::remove_all(c/"0.03");
+    const Result killed = run("gearSPHFoam", c);
+    ASSERT_TRUE(killed.ok()) << killed.log;
+    for (const std::string rows : {"postProcessing/walls/0/wallForces.dat holds rows up to t = 0.02 s",
+                                   "postProcessing/walls/0.02/wallForces.dat holds rows up to t = 0.03 s"})
+    {
+        EXPECT_NE(killed.log.find(rows + ", past this start at 0.01 s: an earlier run's"), std::string::npos)
+            << killed.log;
+    }
+    EXPECT_NE(killed.log.find("which this run's rows in postProcessing/walls/0.01/ take over from 0.01 s"),
+              std::string::npos) << killed.log;
+}
+
 // A stray folder with a time's name past endTime is named as no time
 // folder, not taken for a run gone past endTime ("raise endTime").
 TEST(SolverRun, aStrayFolderPastEndTimeIsNamedAsNoTimeFolder)
