@@ -205,6 +205,21 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
     lastValue_ = start_.value;
 }
 
+namespace
+{
+
+// The process a lock file names ("pid N on host"), "" if none.
+std::string lockHolder(int fd)
+{
+    char holder[256] = {};
+    if (::pread(fd, holder, sizeof holder - 1, 0) <= 0) return {};
+    std::string who(holder);
+    while (!who.empty() && (who.back() == '\n' || who.back() == ' ')) who.pop_back();
+    return who;
+}
+
+}  // namespace
+
 void RunTime::CaseLock::take(const std::filesystem::path& caseDir, std::ostream& log)
 {
     // An open-file-description lock, which NFS carries too: it goes with
@@ -222,11 +237,8 @@ void RunTime::CaseLock::take(const std::filesystem::path& caseDir, std::ostream&
             error = errno;
             if (opened >= 0 && (error == EAGAIN || error == EACCES))
             {
-                char holder[256] = {};
-                [[maybe_unused]] const ssize_t n = ::pread(opened, holder, sizeof holder - 1, 0);
+                const std::string who = lockHolder(opened);
                 ::close(opened);
-                std::string who(holder);
-                while (!who.empty() && (who.back() == '\n' || who.back() == ' ')) who.pop_back();
                 throw FatalError("another gearSPHFoam is running in " + displayPath(caseDir)
                     + (who.empty() ? std::string() : " (" + who + ")") + ": it holds "
                     + lockFile.filename().string(), {},
@@ -254,6 +266,13 @@ void RunTime::CaseLock::take(const std::filesystem::path& caseDir, std::ostream&
     }
     else
     {
+        // A run that ended removed its file: one that names a process was
+        // left by a run that did not end (killed, or its machine stopped).
+        if (const std::string who = lockHolder(fd); !who.empty())
+        {
+            log << "Note: the last gearSPHFoam in this case (" << who << ") did not end: killed, or its "
+                   "machine stopped; its lock (" << lockFile.filename().string() << ") is taken over\n";
+        }
         char host[128] = "?";
         ::gethostname(host, sizeof host - 1);
         const std::string who = "pid " + std::to_string(::getpid()) + " on " + host + "\n";
