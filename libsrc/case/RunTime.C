@@ -267,11 +267,12 @@ void RunTime::CaseLock::take(const std::filesystem::path& caseDir, std::ostream&
     else
     {
         // A run that ended removed its file: one that names a process was
-        // left by a run that did not end (killed, or its machine stopped).
+        // left by a run that did not end.
         if (const std::string who = lockHolder(fd); !who.empty())
         {
-            log << "Note: the last gearSPHFoam in this case (" << who << ") did not end: killed, or its "
-                   "machine stopped; its lock (" << lockFile.filename().string() << ") is taken over\n";
+            log << "Note: the last gearSPHFoam in this case (" << who << ") did not end: killed, stopped at "
+                   "once by a second Ctrl-C, or its machine stopped; its lock (" << lockFile.filename().string()
+                << ") is taken over\n";
         }
         char host[128] = "?";
         ::gethostname(host, sizeof host - 1);

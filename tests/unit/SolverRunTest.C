@@ -3554,7 +3554,8 @@ TEST(SolverRun, sigkillNeverLeavesAHalfWrittenTimeFolder)
     EXPECT_TRUE(temporaries(c).empty()) << spaceSeparated(temporaries(c));
     // The killed run's lock file, left behind, is named as such.
     EXPECT_NE(resumed.log.find("Note: the last gearSPHFoam in this case (pid "), std::string::npos) << resumed.log;
-    EXPECT_NE(resumed.log.find(") did not end: killed, or its machine stopped"), std::string::npos) << resumed.log;
+    EXPECT_NE(resumed.log.find(") did not end: killed, stopped at once by a second Ctrl-C, or its machine stopped"),
+              std::string::npos) << resumed.log;
     setEntry(controlDict(c), "endTime", std::to_string(latest.value + 0.02));
     const Result again = run("gearSPHFoam", c);  // after a run that ended
     ASSERT_TRUE(again.ok()) << describe(again);
