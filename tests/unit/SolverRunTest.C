@@ -3155,7 +3155,8 @@ TEST(SolverRun, aStrayFolderPastEndTimeIsNamedAsNoTimeFolder)
 
 // The log says where a step was shortened to land on a write time or on
 // endTime (both were labelled "maxDeltaT limit"); an endTime
-// too far for the time left to fit a long (1e300) says so, not -9e18 s.
+// too far for the time left to fit a long (1e300) says so, not -9e18 s;
+// the last step's line, at endTime or at a stop, estimates no time left.
 TEST(SolverRun, theLogSaysWhatCappedAStepAndTheTimeLeftOfAnEndlessRun)
 {
     const fs::path c = hydrostatic("stepCaps");
@@ -3170,6 +3171,7 @@ TEST(SolverRun, theLogSaysWhatCappedAStepAndTheTimeLeftOfAnEndlessRun)
         EXPECT_NE(deltaT.find(at == "Time = 0.025 " ? "(to land on endTime)" : "(to land on a write time)"),
                   std::string::npos) << deltaT;
     }
+    EXPECT_NE(r.log.find("\nTime = 0.025  (100.0 %, the run ends here)\n"), std::string::npos) << r.log;
 
     setEntries(controlDict(c), {{"endTime", "1e300"}, {"writeInterval", "1"}});
     Process p("gearSPHFoam", {"-case", c.string()}, scratch()/"stepCaps.log");
@@ -3178,6 +3180,9 @@ TEST(SolverRun, theLogSaysWhatCappedAStepAndTheTimeLeftOfAnEndlessRun)
     ASSERT_TRUE(endedBy(SIGINT, p.wait())) << p.log();
     EXPECT_NE(p.log().find("%, more than 3 years left)"), std::string::npos) << p.log();
     EXPECT_EQ(p.log().find("-9223372036854775808"), std::string::npos) << p.log();
+    const std::size_t stop = p.log().find("\nStopping at t = ");
+    ASSERT_NE(stop, std::string::npos) << p.log();
+    EXPECT_NE(p.log().find("%, the run ends here)\n", stop), std::string::npos) << p.log();
 }
 
 // A RunTime on a copy of the hydrostatic case run to endTime 10 (named

@@ -705,8 +705,11 @@ int main(int argc, char* argv[])
                 // endTime as it stands (controlDict may have been edited).
                 const double tEnd = runTime.control().endTime;
                 const double done = (state.value - tStart)/std::max(1e-300, tEnd - tStart);
+                // The last step's line has no time left to estimate.
+                char ends[64];
+                std::snprintf(ends, sizeof ends, "(%.1f %%, the run ends here)", 100*std::min(done, 1.0));
                 std::printf("Time = %s  %s\n", runTime.timeName(state.value).c_str(),
-                            progress(done, wall).c_str());
+                            runTime.running() ? progress(done, wall).c_str() : ends);
                 char limit[96];
                 if (runTime.control().adjustTimeStep)
                 {
