@@ -57,15 +57,19 @@ double OutputSchedule::maxDeltaT(double t) const
 namespace
 {
 
-// The time of a table's last row, if it has one: read from its last 64
-// KiB (a row is far shorter), as a long run's table may be large.
+// The time of a table's last whole row, if it has one: read from its
+// last 64 KiB (a row is far shorter), as a long run's table may be large.
+// A row without its newline is one a kill cut short.
 std::optional<double> lastRowTime(const std::filesystem::path& table)
 {
     std::ifstream in(table, std::ios::binary | std::ios::ate);
     if (!in) return std::nullopt;
     const std::streamoff from = std::max<std::streamoff>(0, static_cast<std::streamoff>(in.tellg()) - 65536);
     in.seekg(from);
-    std::istringstream tail(std::string(std::istreambuf_iterator<char>(in), {}));
+    std::string text(std::istreambuf_iterator<char>(in), {});
+    const std::size_t whole = text.find_last_of('\n');
+    text.erase(whole == std::string::npos ? 0 : whole + 1);
+    std::istringstream tail(text);
     std::string line, last;
     if (from > 0) std::getline(tail, line);  // a row cut by the block
     while (std::getline(tail, line))
@@ -85,26 +89,34 @@ FunctionObject::FunctionObject(const Case& run, const Dictionary& dict,
 :
     schedule_(dict)
 {
-    const std::string type = dict.get<std::string>("type");
-    const std::filesystem::path inCase = std::filesystem::path("postProcessing")/name;
-    const std::filesystem::path outputs = run.dir()/inCase;
-    path_ = (outputs/startTime/(type + ".dat")).string();
+    outputs_ = std::filesystem::path("postProcessing")/name;
+    table_ = dict.get<std::string>("type") + ".dat";
+    startName_ = startTime;
+    path_ = (run.dir()/outputs_/startTime/table_).string();
+}
+
+std::string FunctionObject::earlierRowsNote(const Case& run, double start) const
+{
     // Each start writes to a folder of its own, as OpenFOAM's: the rows an
-    // earlier start's table holds past this one are that run's.
-    const double start = std::strtod(startTime.c_str(), nullptr);
+    // earlier start's table holds past this one are that run's. Its rows'
+    // times have 9 digits; the start's name may have fewer.
+    std::vector<std::pair<double, std::string>> past;  // by start folder
     std::error_code error;
-    for (const auto& earlier : std::filesystem::directory_iterator(outputs, error))
+    for (const auto& earlier : std::filesystem::directory_iterator(run.dir()/outputs_, error))
     {
-        if (earlier.path().filename() == startTime) continue;
-        const std::filesystem::path table = earlier.path()/(type + ".dat");
-        const std::optional<double> last = lastRowTime(table);
-        if (!last || *last <= start || hits(*last, start)) continue;
-        earlierRowsNote_ += (earlierRowsNote_.empty() ? "" : "; ")
-            + (inCase/earlier.path().filename()/table.filename()).string() + " holds rows up to t = "
-            + str(*last, 9) + " s, past this start at " + startTime + " s: an earlier run's (one killed, or stopped "
-            "at once, after its last write, or one this run starts before), which this run's rows in " + (inCase/startTime).string()
-            + "/ take over from " + startTime + " s";
+        const std::string folder = earlier.path().filename().string();
+        const std::optional<double> last = lastRowTime(earlier.path()/table_);
+        if (folder == startName_ || !last || *last <= start + 1e-8*std::abs(start)) continue;
+        past.emplace_back(std::strtod(folder.c_str(), nullptr), (outputs_/folder/table_).string()
+                          + " holds rows up to t = " + str(*last, 9) + " s");
     }
+    if (past.empty()) return "";
+    std::sort(past.begin(), past.end());
+    std::string tables;
+    for (const auto& [folder, rows] : past) tables += (tables.empty() ? "" : "; ") + rows;
+    return tables + ", past this start at " + startName_ + " s: an earlier run's (one killed, or stopped at once, "
+        "after its last write, or one this run starts before), which this run's rows in "
+        + (outputs_/startName_).string() + "/ take over from " + startName_ + " s";
 }
 
 LeapFrog::LoadsDue FunctionObject::loadsDue() const
@@ -173,12 +185,12 @@ void FunctionObjects::execute(const TimeState& state, const ParticleSet& particl
     for (const auto& f : functions_) f->execute(state, particles, integrator);
 }
 
-std::vector<std::string> FunctionObjects::earlierRowsNotes() const
+std::vector<std::string> FunctionObjects::earlierRowsNotes(const Case& run, double start) const
 {
     std::vector<std::string> notes;
     for (const auto& f : functions_)
     {
-        if (!f->earlierRowsNote().empty()) notes.push_back(f->earlierRowsNote());
+        if (std::string note = f->earlierRowsNote(run, start); !note.empty()) notes.push_back(std::move(note));
     }
     return notes;
 }

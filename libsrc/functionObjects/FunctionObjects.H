@@ -20,6 +20,7 @@
 #include "sph/LeapFrog.H"
 #include "sph/Scene.H"
 
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -61,9 +62,10 @@ public:
                  const LeapFrog& integrator);
     const OutputSchedule& schedule() const { return schedule_; }
     // Where an earlier run's table of this output holds rows past this
-    // start (it was killed, or stopped at once, after its last write; or
-    // this run starts before it): what the log says of it, else "".
-    const std::string& earlierRowsNote() const { return earlierRowsNote_; }
+    // start, at time start (it was killed, or stopped at once, after its
+    // last write; or this run starts before it): what the log says of it,
+    // else "".
+    std::string earlierRowsNote(const Case& run, double start) const;
 
 protected:
     FunctionObject(const Case& run, const Dictionary& dict, const std::string& name,
@@ -80,7 +82,9 @@ private:
     std::ofstream file_;
     OutputSchedule schedule_;
     bool headerWritten_ = false;
-    std::string earlierRowsNote_;
+    std::filesystem::path outputs_;  // postProcessing/NAME, in the case
+    std::string table_;              // TYPE.dat
+    std::string startName_;
 };
 
 class FunctionObjects
@@ -96,7 +100,7 @@ public:
     // writeControl adjustableRunTime).
     double maxDeltaT(double t) const;
     // Each output's earlierRowsNote, where it has one.
-    std::vector<std::string> earlierRowsNotes() const;
+    std::vector<std::string> earlierRowsNotes(const Case& run, double start) const;
 
 private:
     std::vector<std::unique_ptr<FunctionObject>> functions_;

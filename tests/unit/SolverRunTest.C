@@ -3112,31 +3112,34 @@ TEST(SolverRun, noFunctionObjectsRunsWithoutTheRunTimeOutputs)
 
 // Each start writes its outputs' rows to a folder of its own, as
 // OpenFOAM's; a restart from before the last row of an earlier table (a
-// run killed after its last write) says whose rows those are; a restart
-// from the last row's time says nothing.
+// run killed after its last write) says whose rows those are, in the
+// order of their starts; a restart from the last row's time says nothing,
+// where the folder's name rounds that time (to 6 digits) too.
 TEST(SolverRun, aRestartBeforeAnEarlierTablesLastRowSaysWhoseRowsTheyAre)
 {
     const fs::path c = hydrostatic("earlierRows");
     test::writeFile(controlDict(c), test::readFile(controlDict(c))
                     + "\nfunctions { walls { type wallForces; centre (0.1 0 0); } }\n");
-    setEntry(controlDict(c), "endTime", "0.02");
+    setEntry(controlDict(c), "endTime", "0.0123454321");
     ASSERT_TRUE(run("gearSPHFoam", c).ok());
+    ASSERT_TRUE(fs::exists(c/"0.0123454"));
     setEntry(controlDict(c), "endTime", "0.03");
     const Result on = run("gearSPHFoam", c);
     ASSERT_TRUE(on.ok()) << on.log;
+    EXPECT_NE(on.log.find("Starting from time 0.0123454 "), std::string::npos) << on.log;
     EXPECT_EQ(on.log.find("holds rows up to"), std::string::npos) << on.log;
 
-    // As if the runs had been killed before their writes of 0.02 and 0.03.
-    fs::remove_all(c/"0.02");
-    fs::remove_all(c/"0.03");
+    // As if the runs had been killed before their writes at 0.0123454321
+    // and after 0.02, a row cut short by the kill besides.
+    for (const char* time : {"0.0123454", "0.02", "0.03"}) fs::remove_all(c/time);
+    const fs::path cut = c/"postProcessing/walls/0.0123454/wallForces.dat";
+    test::writeFile(cut, test::readFile(cut) + "0.031");
     const Result killed = run("gearSPHFoam", c);
     ASSERT_TRUE(killed.ok()) << killed.log;
-    for (const std::string rows : {"postProcessing/walls/0/wallForces.dat holds rows up to t = 0.02 s",
-                                   "postProcessing/walls/0.02/wallForces.dat holds rows up to t = 0.03 s"})
-    {
-        EXPECT_NE(killed.log.find(rows + ", past this start at 0.01 s: an earlier run's"), std::string::npos)
-            << killed.log;
-    }
+    const std::string tables = "postProcessing/walls/0/wallForces.dat holds rows up to t = 0.0123454321 s; "
+                               "postProcessing/walls/0.0123454/wallForces.dat holds rows up to t = 0.03 s, ";
+    EXPECT_NE(killed.log.find("Note: " + tables + "past this start at 0.01 s: an earlier run's"), std::string::npos)
+        << killed.log;
     EXPECT_NE(killed.log.find("which this run's rows in postProcessing/walls/0.01/ take over from 0.01 s"),
               std::string::npos) << killed.log;
 }
