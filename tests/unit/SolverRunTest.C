@@ -2307,6 +2307,29 @@ TEST(SolverRun, heatAdvancedEveryFewStepsRestartsExactlyIsWrittenCurrentAndConse
     EXPECT_EQ(rows.front().back(), rows.back().back()) << "total heat content changed";
 }
 
+// Heat a stop left to advance (heat.elapsed) is dropped by a restart with
+// heatTransfer off: the write's catch-up had conducted it once, in a run
+// that has no heat. (Set here by hand in the state, as a stop between
+// write times writes it.)
+TEST(SolverRun, aRestartWithoutHeatTransferDropsTheHeatAStopLeft)
+{
+    const fs::path c = gearPair("lagWithoutHeat");
+    giveSoundSpeed(c, "18");
+    setEntry(controlDict(c), "endTime", "0.0005");
+    ASSERT_TRUE(run("gearSPHFoam", c).ok());
+    setEntry(c/"0.0005/uniform/time", "heat.elapsed", "0.0001");
+    setEntry(c/"system/sphDict", "heatTransfer", "no");
+    setEntry(controlDict(c), "endTime", "0.001");
+    const Result r = run("gearSPHFoam", c);
+    ASSERT_TRUE(r.ok()) << describe(r);
+    // Every particle's temperature as it was (the sorts reorder them).
+    std::vector<double> before = readTimeFolder(c/"0.0005").T, after = readTimeFolder(c/"0.001").T;
+    std::sort(before.begin(), before.end());
+    std::sort(after.begin(), after.end());
+    EXPECT_EQ(after, before) << "heat advanced without heatTransfer";
+    EXPECT_EQ(stateOf(c/"0.001").extra.count("heat.elapsed"), 0u);
+}
+
 // Gears of two materials (gearDict's material): the pinion, of bronze,
 // cooler than the wheel, of steel, so that heat crosses the mesh as well as
 // into the oil. Each gear's heat content m Cp T takes its own Cp, and the
@@ -3436,20 +3459,20 @@ TEST(SolverRun, theStableBoundsOfDensityDiffusionAndViscosityAreTakenAsTheHintsG
 
 // The stop a signal asks for is made at a step whose state a restart
 // repeats, the next step's sort due: on turning, heated gears with heat
-// every 30th step (the tutorials'), the restart from it ends with the
-// bits of the run straight through. Heat is written as it stands, the
-// state keeping how far it lags, and the log says so. (Stopped at once,
-// the restart sorted where the run had kept its neighbour lists; heat
-// brought up to date, it was at a time the run never took it to, and a
-// stop then waited for a heat step and a sort to meet: in the combined
-// tutorial past the 10 s wait, helper-70.)
+// every 1000th step, the restart from it ends with the bits of the run
+// straight through. Heat is written as it stands, the state keeping how
+// far it lags, and the log and postGearTemp say so. (Stopped at once, the
+// restart sorted where the run had kept its neighbour lists; heat brought
+// up to date, it was at a time the run never took it to, and a stop then
+// waited for a heat step and a sort to meet: in the combined tutorial
+// past the 10 s wait, helper-70; here past the run's end.)
 TEST(SolverRun, aRestartFromASignalsStopRepeatsTheRunExactly)
 {
     const fs::path whole = gearPair("signalExact-whole"), pieces = gearPair("signalExact-pieces");
     for (const fs::path& c : {whole, pieces})
     {
         giveSoundSpeed(c, "18");
-        setEntry(c/"system/sphDict", "heatInterval", "30");
+        setEntry(c/"system/sphDict", "heatInterval", "1000");
         setEntry(controlDict(c), "endTime", "0.1");
         setEntry(controlDict(c), "writeInterval", "0.1");
     }
@@ -3467,8 +3490,10 @@ TEST(SolverRun, aRestartFromASignalsStopRepeatsTheRunExactly)
         << log;
     const std::string last = endTimeName(log);
     ASSERT_NE(last, "0.1") << "the run ended before the signal came:\n" << log;
-    // One stop in 30 lands on a heat step, with nothing to lag.
-    const bool lags = LeapFrog::heatLag(stateOf(pieces/last)) > 0;
+    // A stop lands on a heat step, with nothing to lag, once in 1000.
+    const TimeState stop = stateOf(pieces/last);
+    const bool lags = LeapFrog::heatLag(stop) > 0;
+    EXPECT_TRUE(lags || stop.index % 1000 == 0) << log;
     EXPECT_EQ(log.find("    heat as it stands, ") != std::string::npos, lags) << log;
     const Result post = run("postGearTemp", pieces);
     ASSERT_TRUE(post.ok()) << describe(post);

@@ -114,8 +114,8 @@ void writeState(const Case& run, RunTime& runTime, ParticleSet& particles,
     std::cout << "\n";
     if (how == StateWrite::askedStop && LeapFrog::heatLag(state) > 0)
     {
-        std::printf("    heat as it stands, %.4g s behind the time written (heatInterval; the state keeps by how "
-                    "much): a restart goes on from it as the run would have\n", LeapFrog::heatLag(state));
+        std::printf("    heat as it stands, %.4g s behind the time written (heatInterval): the state keeps by how "
+                    "much, and a restart goes on from there\n", LeapFrog::heatLag(state));
     }
     if (const std::optional<DensityExtremes> d = densityExtremes(state))
     {
