@@ -380,10 +380,10 @@ void RunTime::stepDone(double& t, long index, bool restartRepeats)
         reread(t);
         noteOtherEdits(t);
     }
-    // A stop made at once would not be repeated by a restart: where heat
-    // lags (heatInterval) its write brings it up to date, and the restart
-    // sorts the particles anew where the run kept its neighbour lists; the
-    // sums then add in another order.
+    // A stop made at once would not be repeated by a restart: the restart
+    // sorts the particles anew where the run kept its neighbour lists, and
+    // the sums then add in another order. (Heat that lags, heatInterval, is
+    // written as it stands at a stop between write times.)
     auto askStop = [&](const std::string& reason, const std::string& also)
     {
         if (stopPending()) return;

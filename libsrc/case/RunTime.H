@@ -85,8 +85,10 @@ public:
     bool stopSignalledBeforeTheLoop();
 
     bool writeTime() const { return write_; }
-    // Whether that write is one the schedule makes (writeControl, endTime),
-    // which the run makes whether it stops there or not; else a stop's.
+    // Whether that write is one the schedule makes (writeControl, or
+    // endTime as it stands, lowered to a time ahead too), which a run
+    // straight through makes as well; else a stop's (a signal, stopAt
+    // writeNow, endTime lowered below the time reached).
     bool scheduledWrite() const { return scheduledWrite_; }
     bool running() const { return running_; }
     // Why the run stopped ("end time reached", "SIGINT received",

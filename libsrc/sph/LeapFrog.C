@@ -352,13 +352,11 @@ double LeapFrog::checkRates(const ParticleSet& particles)
     {
         return std::isfinite(fields_.dTdt[i]) && (heatDt == 0 || particles.T[i] + heatDt*fields_.dTdt[i] > 0);
     };
-    // A solid's: its temperature rate alone.
-    auto ratesFinite = [&](std::size_t i)
+    auto fluidAdmissible = [&](std::size_t i)
     {
-        return std::isfinite(fields_.dTdt[i]) && (particles.kind[i] != Kind::fluid
-            || (std::isfinite(fields_.dvdt[i].squaredNorm()) && std::isfinite(particles.rho[i])));
+        return std::isfinite(fields_.dvdt[i].squaredNorm()) && std::isfinite(particles.rho[i])
+            && particles.rho[i] > 0 && temperatureAdmissible(i);
     };
-    auto densityPositive = [&](std::size_t i) { return particles.kind[i] != Kind::fluid || particles.rho[i] > 0; };
     double aMax2 = 0;
     bool admissible = true;
     #pragma omp parallel for schedule(static) reduction(max: aMax2) reduction(&&: admissible)
@@ -370,30 +368,33 @@ double LeapFrog::checkRates(const ParticleSet& particles)
             continue;
         }
         const std::size_t i = fluid[k];
-        admissible = admissible && std::isfinite(fields_.dvdt[i].squaredNorm()) && std::isfinite(particles.rho[i])
-                  && particles.rho[i] > 0 && temperatureAdmissible(i);
+        admissible = admissible && fluidAdmissible(i);
         aMax2 = std::max(aMax2, fields_.dvdt[i].squaredNorm());
     }
     if (admissible) return std::sqrt(aMax2);
-    const std::size_t n = particles.size();
-    for (std::size_t i = 0; i < n; ++i)
+    // The particle that is not, for the message: the same tests, by kind.
+    for (std::size_t i = 0; i < particles.size(); ++i)
     {
-        const bool checked = particles.kind[i] == Kind::fluid
-                          || (heatDt > 0 && (particles.kind[i] == Kind::gear || wallsConduct));
-        if (!checked || (ratesFinite(i) && densityPositive(i) && temperatureAdmissible(i))) continue;
+        const bool isFluid = particles.kind[i] == Kind::fluid;
+        if (!isFluid && !(heatDt > 0 && (particles.kind[i] == Kind::gear || wallsConduct))) continue;
+        if (isFluid ? fluidAdmissible(i) : temperatureAdmissible(i)) continue;
+        const bool finite = std::isfinite(fields_.dTdt[i]) && (!isFluid
+            || (std::isfinite(fields_.dvdt[i].squaredNorm()) && std::isfinite(particles.rho[i])));
+        const bool densityPositive = !isFluid || particles.rho[i] > 0;
         std::ostringstream what;
-        what << "the " << (!ratesFinite(i) ? "rates" : densityPositive(i) ? "temperature" : "density")
+        what << "the " << (!finite ? "rates" : densityPositive ? "temperature" : "density")
              << " of " << kindName(particles.kind[i]) << " particle " << i << " at (" << particles.x[i][0]
              << ", " << particles.x[i][1] << ") ";
-        if (!ratesFinite(i)) what << "are not finite";
-        else if (!densityPositive(i)) what << "falls to " << particles.rho[i] << " kg/m^3";
+        if (!finite) what << "are not finite";
+        else if (!densityPositive) what << "falls to " << particles.rho[i] << " kg/m^3";
         else what << "falls to " << particles.T[i] + heatDt*fields_.dTdt[i] << " K in a heat step of " << heatDt
                   << " s";
         what << " at t = " << time_ << " s";
         throw NonFiniteRates(what.str(), {}, "the scene is unstable: reduce maxCo or "
             "deltaT (for heat, maxHeatNumber or heatInterval), raise c0, or refine dx where particles are squeezed");
     }
-    return std::sqrt(aMax2);
+    throw FatalError("gearSPH bug: a step's rates failed their check, but no particle's did when looked at one by one",
+                     {}, "please report it, with the case");
 }
 
 double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT,

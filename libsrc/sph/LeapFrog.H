@@ -250,8 +250,8 @@ public:
     void placeGears(ParticleSet& particles);
 
     // With sphDict heatInterval > 1: advances heat by the time since its
-    // last advance, so that a time about to be written holds the
-    // temperatures of its time (a no-op when heat is up to date). Throws
+    // last advance, so that a time about to be written on schedule holds
+    // the temperatures of its time (a no-op when heat is up to date). Throws
     // NonFiniteRates, advancing nothing, if a rate is not finite (or takes
     // a temperature to zero or below).
     void catchUpHeat(ParticleSet& particles, TimeState& state);

@@ -409,7 +409,7 @@ std::string periodicSides(const Periodicity& p)
     {
         if (!p.periodic[d]) continue;
         sides += std::string(sides.empty() ? "periodic in " : " and in ") + (d == 0 ? "x" : "y") + " from "
-               + str(p.min[d]) + " to " + str(p.max[d]) + " m";
+               + str(p.min[d], 12) + " to " + str(p.max[d], 12) + " m";
     }
     return sides.empty() ? "periodic in no direction" : sides;
 }

@@ -286,10 +286,12 @@ std::vector<BadCase> badCases()
      {"unknown keyword 'banana'", "known here: enabled, timeEnd, timeStart, type, writeControl, writeInterval"}},
     // OpenFOAM's function-object keys that have no use here, named as such.
     {"controlDictFunctionLog", Base::gears, "gearSPHFoam",
-     [=](P c) { setEntry(c, cd, "functions/gearForces/log", "true");
-                setEntry(c, cd, "functions/gearForces/executeControl", "timeStep"); }, {}, cd,
+     set(cd, "functions/gearForces/log", "true"), {}, cd,
      {"'log' is OpenFOAM's, and not used by gearSPH", "postProcessing/NAME/STARTTIME/TYPE.dat"}},
     {"controlDictFunctionExecuteControl", Base::gears, "gearSPHFoam",
+     set(cd, "functions/gearForces/executeControl", "timeStep"), {}, cd,
+     {"'executeControl' is OpenFOAM's", "when its writeControl and writeInterval say"}},
+    {"controlDictFunctionExecuteInterval", Base::gears, "gearSPHFoam",
      set(cd, "functions/gearForces/executeInterval", "5"), {}, cd,
      {"'executeInterval' is OpenFOAM's", "when its writeControl and writeInterval say"}},
     {"controlDictFunctionBadWriteControl", Base::gears, "gearSPHFoam",

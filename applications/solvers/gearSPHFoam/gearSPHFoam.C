@@ -82,14 +82,14 @@ std::string progress(double done, double wall)
 // compression (no purge: the times before are where to go on from); where
 // it stops on rates that are not finite (heat as it stands too: bringing
 // it up to date would take those rates).
-enum class StateWrite { regular, askedStop, stop, stopAsFound };
+enum class StateWrite { regular, askedStop, compressionStop, stopAsFound };
 
 // RunTime refused at the start to overwrite later folders unless -overwrite
 // was given, so what exists by now is this run's to replace.
 void writeState(const Case& run, RunTime& runTime, ParticleSet& particles,
                 TimeState& state, LeapFrog& integrator, StateWrite how = StateWrite::regular)
 {
-    if (how == StateWrite::regular || how == StateWrite::stop) integrator.catchUpHeat(particles, state);
+    if (how == StateWrite::regular || how == StateWrite::compressionStop) integrator.catchUpHeat(particles, state);
     integrator.placeGears(particles);
     const std::string name = runTime.timeName(state.value);
     WriteOptions options{runTime.control().writeFormat, runTime.control().writePrecision};
@@ -563,7 +563,7 @@ int main(int argc, char* argv[])
         auto stopIfTooCompressed = [&]
         {
             if (integrator.diagnostics().maxCompression <= scene.sph.maxDensityVariation) return;
-            writeState(*run, runTime, particles, state, integrator, StateWrite::stop);
+            writeState(*run, runTime, particles, state, integrator, StateWrite::compressionStop);
             throw FatalError(compressionPastTheBound("the step to t = " + runTime.timeName(state.value) + " s")
                 + "; in the state written, " + mostCompressed(), {}, c0Hint() + "; the state at the stop, written to "
                 + runTime.timeName(state.value) + " to be looked at, is at or near the bound already: "

@@ -87,7 +87,8 @@ Sectors sectorsOf(const Gear& gear)
 // gear's own frame (gearDict's tooth 0 on its +x, counted counter-clockwise)
 // from where it was laid (its reference position, at t = 0): the angle the
 // gear has turned through is the run's, which a restart that changed its
-// speed or ramp keeps in the time state, not gearDict's.
+// speed or ramp keeps in the time state, not gearDict's. (gearDict's centre
+// and phase must still be the run's.)
 std::vector<TemperatureStatistics> toothTemperatures(const ParticleSet& particles, const Gear& gear)
 {
     const Sectors sectors = sectorsOf(gear);
@@ -424,7 +425,9 @@ std::string heatSummary(const std::vector<Sample>& samples, const std::vector<st
                         const std::vector<std::size_t>& bodies, const std::optional<GearCheck>& check)
 {
     if (!check || samples.size() < 2) return "";
-    const double span = samples.back().time.value - samples.front().time.value;
+    // Over the times the temperatures hold (a stop's write lags its own).
+    const double span = (samples.back().time.value - samples.back().heatLag)
+                      - (samples.front().time.value - samples.front().heatLag);
     std::ostringstream os;
     os << "Heat the gears gave up from " << samples.front().time.name << " to " << samples.back().time.name
        << " (Cp x the drop of sum m T, per unit depth): ";
