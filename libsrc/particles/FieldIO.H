@@ -33,7 +33,7 @@ struct TimeState
     double value = 0;       // time [s]
     long index = 0;         // time-step index
     double deltaT = 0;      // the last step's Δt [s]
-    double deltaT0 = 0;     // the same, as the leap-frog's next density rates read it (settling's own state too)
+    double deltaT0 = 0;     // the same: what the leap-frog's next density rates read
     // Counters and state of run-time parts, by name (e.g. "jet.inserted",
     // "removed"): entries of uniform/time next to the ones above, written
     // with 17 significant digits so that they read back exactly.

@@ -504,7 +504,10 @@ int main(int argc, char* argv[])
             std::cout << "Run-time outputs (controlDict's functions) not executed: -noFunctionObjects\n";
         }
         FunctionObjects functions(*run, outputs, scene, runTime.startDirectory().name, integrator);
-        for (const std::string& note : functions.earlierRowsNotes(*run, state.value)) std::cout << "Note: " << note << "\n";
+        for (const std::string& note : functions.earlierRowsNotes(*run, state.value))
+        {
+            std::cout << "Note: " << note << "\n";
+        }
 #ifdef _OPENMP
         std::cout << "Threads " << omp_get_max_threads() << "\n";
 #endif
