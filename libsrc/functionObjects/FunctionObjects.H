@@ -76,9 +76,9 @@ protected:
     virtual void writeHeader() = 0;
     virtual void write(const TimeState& state, const ParticleSet& particles,
                        const LeapFrog& integrator) = 0;
-    std::string path_;
 
 private:
+    std::string path_;               // the table this run writes
     std::ofstream file_;
     OutputSchedule schedule_;
     bool headerWritten_ = false;

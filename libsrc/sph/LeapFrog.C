@@ -117,9 +117,12 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
     // Since t = 0 or not at all: a state written before they were kept
     // knows nothing of the steps up to it.
     densityExtremesKept_ = state.index == 0 || state.extra.count(largestVariationKey) > 0;
-    // Heat left to advance by a run with heat transfer, restarted without.
-    if (!scene.sph.heatTransfer) state.extra.erase(heatElapsedKey);
-    if (scene.sph.heatTransfer)
+    if (!scene.sph.heatTransfer)
+    {
+        // Heat left to advance by a run with heat transfer, restarted without.
+        state.extra.erase(heatElapsedKey);
+    }
+    else
     {
         // Heat advances by heatInterval flow steps at once; each material's
         // stable step, rho Cp h^2/kappa, is fixed for the run.
@@ -640,17 +643,10 @@ void LeapFrog::catchUpHeat(ParticleSet& particles, TimeState& state)
 double LeapFrog::heatDeltaT(TimeState& state, double dt, bool settling) const
 {
     if (!scene_.sph.heatTransfer || settling) return 0;
+    // At every interval, 1 too: what heat lagged by at a restart from a run
+    // at another interval goes in at the next heat step (once, under twice
+    // the stable step).
     const int interval = scene_.sph.heatInterval;
-    if (interval == 1)
-    {
-        // What heat lagged by at a restart from a run at another interval
-        // goes in at the first step (once, under twice the stable step).
-        const auto lag = state.extra.find(heatElapsedKey);
-        if (lag == state.extra.end() || lag->second == 0) return dt;
-        const double heatDt = dt + lag->second;
-        lag->second = 0;
-        return heatDt;
-    }
     double& elapsed = state.entry(heatElapsedKey);
     elapsed += dt;
     if ((state.index + 1) % interval != 0) return 0;

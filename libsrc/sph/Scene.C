@@ -422,19 +422,20 @@ void keepPeriodicDomain(const Case& run, const Periodicity& periodicity, TimeSta
     if (!state.atStart() && state.extra.count(periodicKeys[0][0]))
     {
         Periodicity was;
-        const char* changed = nullptr;
         for (int d = 0; d < 2; ++d)
         {
             was.periodic[d] = state.entry(periodicKeys[d][0]) != 0;
-            if (was.periodic[d])
-            {
-                was.min[d] = state.entry(periodicKeys[d][1]);
-                was.max[d] = state.entry(periodicKeys[d][2]);
-            }
-            if (changed) continue;
+            if (!was.periodic[d]) continue;
+            was.min[d] = state.entry(periodicKeys[d][1]);
+            was.max[d] = state.entry(periodicKeys[d][2]);
+        }
+        const char* changed = nullptr;  // the first entry that differs
+        for (int d = 0; d < 2 && !changed; ++d)
+        {
             if (was.periodic[d] != periodicity.periodic[d]) changed = "domain/periodic";
-            else if (was.periodic[d] && was.min[d] != periodicity.min[d]) changed = "domain/min";
-            else if (was.periodic[d] && was.max[d] != periodicity.max[d]) changed = "domain/max";
+            else if (!was.periodic[d]) continue;
+            else if (was.min[d] != periodicity.min[d]) changed = "domain/min";
+            else if (was.max[d] != periodicity.max[d]) changed = "domain/max";
         }
         if (changed)
         {
