@@ -1,13 +1,12 @@
 #include "particles/VtkWriter.H"
 
+#include "case/WholeFile.H"
 #include "dictionary/FatalError.H"
 
 #include <algorithm>
 #include <charconv>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
-#include <system_error>
 
 namespace gearSPH
 {
@@ -118,33 +117,6 @@ std::string escape(const std::string& s)
     return r;
 }
 
-// Writes text to file through file.tmp and a rename.
-void writeWhole(const fs::path& file, const std::string& text)
-{
-    std::error_code ec;
-    if (file.has_parent_path())
-    {
-        fs::create_directories(file.parent_path(), ec);
-    }
-    const fs::path temp = file.string() + ".tmp";
-    {
-        std::ofstream out(temp, std::ios::binary);
-        out.write(text.data(), std::streamsize(text.size()));
-        out.close();
-        if (!out)
-        {
-            fs::remove(temp, ec);
-            throw FatalError("cannot write " + file.string());
-        }
-    }
-    fs::rename(temp, file, ec);
-    if (ec)
-    {
-        fs::remove(temp, ec);
-        throw FatalError("cannot write " + file.string() + ": " + ec.message());
-    }
-}
-
 }  // namespace
 
 void writeVtp(const fs::path& file, const ParticleSet& s, double time, VtkFormat format)
@@ -200,7 +172,7 @@ void writeVtp(const fs::path& file, const ParticleSet& s, double time, VtkFormat
            "    </Piece>\n"
            "  </PolyData>\n"
            "</VTKFile>\n";
-    writeWhole(file, out);
+    writeWholeFile(file, out);
 }
 
 void writePvd(const fs::path& file, std::vector<VtkSeriesEntry> entries)
@@ -219,7 +191,7 @@ void writePvd(const fs::path& file, std::vector<VtkSeriesEntry> entries)
     }
     out += "  </Collection>\n"
            "</VTKFile>\n";
-    writeWhole(file, out);
+    writeWholeFile(file, out);
 }
 
 }  // namespace gearSPH

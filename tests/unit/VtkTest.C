@@ -7,6 +7,7 @@
 
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <random>
 #include <sstream>
@@ -177,7 +178,8 @@ TEST(Vtk, writesBase64PolyDataWithEveryField)
     const ParticleSet s = threeParticles();
     writeVtp(c.dir/"p.vtp", s, 0.2, VtkFormat::binary);
     expectParticles(c.dir/"p.vtp", s, "binary");
-    EXPECT_FALSE(fs::exists(c.dir/"p.vtp.tmp"));
+    // Nothing left beside it: the temporary it was written through is renamed.
+    EXPECT_EQ(std::distance(fs::directory_iterator(c.dir), fs::directory_iterator{}), 1);
 }
 
 TEST(Vtk, writesAnEmptySet)

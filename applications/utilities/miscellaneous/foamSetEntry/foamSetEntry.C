@@ -7,6 +7,7 @@
 //   foamSetEntry system/controlDict -entry writeInterval -add 0.05
 
 #include "case/Case.H"
+#include "case/WholeFile.H"
 #include "dictionary/Dictionary.H"
 #include "dictionary/FatalError.H"
 
@@ -55,14 +56,7 @@ void writeBytes(const fs::path& link, const std::string& text)
         throw FatalError("'" + file.string() + "' is read-only: foamSetEntry leaves it as it is", {},
                          "make it writable (chmod u+w) to edit it, or edit a copy");
     }
-    const fs::path temporary = file.string() + ".foamSetEntry.tmp";
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        out << text;
-        if (!out.flush()) throw FatalError("cannot write '" + temporary.string() + "'");
-    }
-    fs::permissions(temporary, mode, ec);
-    fs::rename(temporary, file);
+    writeWholeFile(file, text, mode);
 }
 
 std::vector<std::string> splitPath(const std::string& path)

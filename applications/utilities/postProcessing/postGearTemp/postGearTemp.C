@@ -16,6 +16,7 @@
 // under a temporary name and renamed: an error leaves no partial output.
 
 #include "case/Case.H"
+#include "case/WholeFile.H"
 #include "dictionary/Dictionary.H"
 #include "dictionary/FatalError.H"
 #include "geometry/GearTrain.H"
@@ -202,32 +203,6 @@ Sample readSample(const Case& run, const TimeDirectory& time, const std::vector<
     for (const Gear& gear : gears) sample.teeth.push_back(toothTemperatures(particles, gear));
     sample.heatLag = LeapFrog::heatLag(state);
     return sample;
-}
-
-// Writes text to file through a temporary file in the same folder, so that
-// file is the old one or the whole new one, never a part.
-void writeAtomically(const fs::path& file, const std::string& text)
-{
-    const fs::path temporary = file.parent_path()
-        /("." + file.filename().string() + ".tmp" + std::to_string(::getpid()));
-    {
-        std::ofstream out(temporary, std::ios::binary);
-        out << text;
-        out.close();
-        if (!out)
-        {
-            std::error_code ec;
-            fs::remove(temporary, ec);
-            throw FatalError("cannot write " + file.string());
-        }
-    }
-    std::error_code ec;
-    fs::rename(temporary, file, ec);
-    if (ec)
-    {
-        fs::remove(temporary, ec);
-        throw FatalError("cannot write " + file.string() + ": " + ec.message());
-    }
 }
 
 std::string datText(const std::vector<Sample>& samples, const std::vector<std::string>& names,
@@ -679,10 +654,10 @@ int main(int argc, char* argv[])
             ? "postGearTemp_" + run->options()["gear"].as<std::string>() : "postGearTemp";
         const fs::path dir = run->dir()/"postProcessing"/folder/samples.front().time.name;
         fs::create_directories(dir);
-        writeAtomically(dir/datName, datText(samples, names, bodies));
-        writeAtomically(dir/scriptName, scriptText(names, bodies));
+        writeWholeFile(dir/datName, datText(samples, names, bodies));
+        writeWholeFile(dir/scriptName, scriptText(names, bodies));
         const std::string summary = cooledSummary(samples, gears, bodies);
-        writeAtomically(dir/toothDatName, toothDatText(samples, gears, bodies, summary));
+        writeWholeFile(dir/toothDatName, toothDatText(samples, gears, bodies, summary));
         const std::string heat = heatSummary(samples, names, bodies, check);
         std::cout << '\n' << summary << '\n' << (heat.empty() ? "" : heat + "\n") << "\nWrote "
                   << (dir/datName).string() << "\nWrote " << (dir/toothDatName).string() << std::endl;
@@ -691,7 +666,7 @@ int main(int argc, char* argv[])
         // A map of change against time needs two times.
         if (samples.size() >= 2)
         {
-            writeAtomically(dir/toothScriptName, toothScriptText(samples, gears, bodies));
+            writeWholeFile(dir/toothScriptName, toothScriptText(samples, gears, bodies));
             plots.emplace_back(toothScriptName, toothPlotName);
         }
         else
