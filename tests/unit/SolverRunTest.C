@@ -826,6 +826,44 @@ TEST(SolverRun, fluidBeyondATankWallFallsOnAndLeavesTheDomain)
                          + std::to_string(fluid - 1) + " present = 0"), std::string::npos) << r.log;
 }
 
+// Once no oil is left, the gearTemperature output writes nan for the oil's
+// mean, min and max (as postGearTemp does; it had written 0 K) and 0 for its
+// heat: here the gear pair's one oil particle, thrown up out of the open
+// tank, leaves the domain in the run's first half.
+TEST(SolverRun, theGearTemperatureOutputWritesNanForTheOilOnceNoneIsLeft)
+{
+    const fs::path c = gearPair("noOilLeft");
+    TimeState state;
+    ParticleSet particles = readTimeFolder(c/"0", &state);
+    const std::size_t kept = fluidNearest(particles, 0);
+    ASSERT_LT(kept, particles.size());
+    std::vector<char> remove(particles.size());
+    for (std::size_t i = 0; i < particles.size(); ++i) remove[i] = particles.kind[i] == Kind::fluid && i != kept;
+    particles.x[kept] = particles.x0[kept] = Vector2(0.1, 0.44);  // the domain ends at y = 0.45
+    particles.v[kept] = Vector2(0, 20);
+    particles.removeIf(remove);
+    writeTimeFolder(c, "0", particles, state, WriteOptions{}, true);
+
+    const Result r = run("gearSPHFoam", c);
+    ASSERT_TRUE(r.ok()) << describe(r);
+    EXPECT_NE(r.log.find("fluid balance: 1 at t = 0 + 0 inserted - 1 removed - 0 present = 0"), std::string::npos)
+        << r.log;
+    const auto rows = gearTemperatureRows(c);
+    ASSERT_GE(rows.size(), 2u);
+    const std::vector<std::string>& first = rows.front(), & last = rows.back();
+    ASSERT_EQ(first.size(), 14u);  // time, mean min max heat of the wheel, the pinion and the oil, total
+    ASSERT_EQ(last.size(), 14u);
+    for (int column : {9, 10, 11})
+    {
+        EXPECT_TRUE(std::isfinite(std::stod(first[column]))) << first[column];
+        EXPECT_EQ(last[column], "nan");
+    }
+    EXPECT_GT(std::stod(first[12]), 0);
+    EXPECT_EQ(std::stod(last[12]), 0);
+    const double total = std::stod(last[13]);
+    EXPECT_NEAR(total, std::stod(last[4]) + std::stod(last[8]), 1e-11*total);  // the gears' heat alone
+}
+
 // sphDict maxExpansion 0.3: a particle alone above the oil at 0.65 rho0 is
 // removed in the first step and counted (in the write report and the fluid
 // balance); one at 0.75 rho0 is kept, as is everything without the key.
