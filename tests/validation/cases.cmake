@@ -141,7 +141,7 @@ gearsph_validation(jet10xGears oilJet checkStability stability 600 ${stabilityGe
 # it (and the quick combined case alike).
 gearsph_validation(jetQuick oilJet checkStability stability 600 -quick)
 # The main job as the README runs it (tutorials/oilPool/Allrun -quick: dx
-# 2 mm, 0.2 s, the paper's c0): a strike stopped it at 0.192 s once the
+# 2 mm, 0.2 s, c0Factor 12; then at the paper's 10): a strike stopped it at 0.192 s once the
 # viscous term lost its eta^2 (Session 34, reverted), which no test saw.
 gearsph_validation(poolQuick oilPool checkStability stability 600 -quick)
 # The same at 100x (wheel 1500 rpm): the jet reaches the teeth at 0.094 s,
