@@ -12,8 +12,9 @@ namespace gearSPH
 {
 
 // Writes text to file (its folder must exist); the new file takes mode where
-// given (foamSetEntry keeps an edited file's), else the umask's. Throws
-// FatalError naming the file, having removed the temporary.
+// given and the file system allows it (foamSetEntry keeps an edited file's),
+// else the umask's. Throws FatalError naming the file and why, having
+// removed the temporary.
 void writeWholeFile(const std::filesystem::path& file, const std::string& text,
                     std::optional<std::filesystem::perms> mode = std::nullopt);
 

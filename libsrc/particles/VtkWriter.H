@@ -17,8 +17,8 @@ namespace gearSPH
 // faster; ascii: readable numbers, for checking by eye.
 enum class VtkFormat { ascii, binary };
 
-// Writes file (via a temporary name, so that ParaView never reads half a
-// file). time is stored as the field data TimeValue.
+// Writes file, in a folder that exists (writeWholeFile: ParaView never reads
+// half a file). time is stored as the field data TimeValue.
 void writeVtp(const std::filesystem::path& file, const ParticleSet& particles,
               double time, VtkFormat format = VtkFormat::binary);
 
