@@ -794,6 +794,19 @@ TEST(ParticleGen, rejectsAJetStartingInsideAGear)
     EXPECT_TRUE(has(r.err, "the jet column starts inside gear 'pinion'")) << r.err;
 }
 
+// A jet laid across the right wall (below its top) is refused there, by the
+// solver's own test of the walls (Scene's Tank).
+TEST(ParticleGen, rejectsAJetLaidAcrossATankWall)
+{
+    TempCase c("jetWall");
+    c.writeScene(genDict, gearDict,
+                 replace(jetDict, "inlet (0.44 0.53 0); direction (0 -1 0);", "inlet (0.75 0.2 0); direction (1 0 0);"));
+    const Result r = particleGen(c);
+    EXPECT_NE(r.code, 0);
+    EXPECT_TRUE(has(r.err, "system/jetDict, line 9")) << r.err;
+    EXPECT_TRUE(has(r.err, "the jet column starts inside the tank's walls: its particle at (0.80")) << r.err;
+}
+
 TEST(ParticleGen, rejectsUnknownKeywordsOfItsOwnDictionaries)
 {
     TempCase c("unknown");

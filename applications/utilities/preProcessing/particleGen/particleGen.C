@@ -532,12 +532,10 @@ int main(int argc, char* argv[])
         {
             const std::vector<Vector2> column = jetColumn(*jet, dx);
             // The worst first: inside a gear, inside a wall, too close.
-            const double outer = layers*dx;
-            auto inWalls = [&](const Vector2& x)
-            {
-                return layout.tank && x[0] > -outer && x[0] < layout.width + outer && x[1] > -outer
-                    && (x[1] < 0 || (x[1] < layout.height && (x[0] < 0 || x[0] > layout.width)));
-            };
+            // The walls as the solver tests them (Scene's Tank), on the
+            // layers laid here.
+            const Tank walls{layout.width, layout.height, layers*dx};
+            auto inWalls = [&](const Vector2& x) { return layout.tank && walls.behindWall(x); };
             // Each says what is wrong with a particle there ("" if nothing).
             const std::vector<std::function<std::string(const Vector2&)>> checks{
                 [&](const Vector2& x)
