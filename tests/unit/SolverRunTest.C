@@ -338,8 +338,8 @@ fs::path withBronzePinion(const fs::path& c)
     return withParticles(c);
 }
 
-// postGearTemp's gearTemperature.dat rows: Time, then mean min max heat per
-// gear and the oil, then total.
+// The gearTemperature output's rows (postProcessing/gearTemperature/0):
+// Time, then mean min max heat per gear and the oil, then total.
 std::vector<std::vector<std::string>> gearTemperatureRows(const fs::path& c)
 {
     std::istringstream table(readFile(c/"postProcessing/gearTemperature/0/gearTemperature.dat"));

@@ -11,8 +11,9 @@ gearsph_validation(damBreakShifted validation/damBreak checkDamBreak validation 
   system/sphDict particleShifting 4)
 gearsph_validation(poiseuille validation/poiseuille checkChannel validation 900)
 gearsph_validation(couette validation/couette checkChannel validation 900)
-# The main job at 2 mm (the coarsest its teeth allow) for 0.02 s, against
-# postGearTemp and the run's health.
+# The main job at 2 mm (the coarsest its teeth allow; the tutorial's own
+# c0Factor 10, not -quick's 12) for 0.02 s, against postGearTemp and the
+# run's health.
 gearsph_validation(oilPool oilPool checkOilPool tutorial 900
   system/particleGenDict dx 2e-3
   system/sphDict settleTime 0.03
