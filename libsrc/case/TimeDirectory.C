@@ -340,21 +340,27 @@ std::vector<TimeDirectory> findTimes(const std::filesystem::path& caseDir)
     return times;
 }
 
+std::string fieldFilesHint()
+{
+    std::string names;
+    for (const char* name : fieldFileNames) names += std::string(name) + ", ";
+    return "every time folder holds " + names.substr(0, names.size() - 2) + " and uniform/time";
+}
+
 void requireFieldFiles(const std::filesystem::path& timeDir, bool withState)
 {
     std::vector<std::string> missing;
     std::size_t present = 0;
     std::error_code ec;
-    for (const char* name : {"positions", "U", "rho", "p", "T", "mass", "kind", "bodyId", "referencePositions",
-                             "uniform/time"})
+    std::vector<std::string> names(fieldFileNames.begin(), fieldFileNames.end());
+    if (withState) names.push_back("uniform/time");
+    for (const std::string& name : names)
     {
-        if (!withState && std::string(name) == "uniform/time") continue;
         if (std::filesystem::is_regular_file(timeDir/name, ec)) ++present;
         else missing.push_back(name);
     }
     if (missing.empty()) return;
-    const std::string hint = "every time folder holds positions, U, rho, p, T, mass, kind, bodyId, "
-        "referencePositions and uniform/time; remove the folder if it is not a time of this case";
+    const std::string hint = fieldFilesHint() + "; remove the folder if it is not a time of this case";
     if (present == 0)
     {
         throw FatalError("time folder " + timeDir.string() + " holds no field files (it is empty or not a "

@@ -2,6 +2,7 @@
 // Time-folder names as OpenFOAM makes them, and finding, sorting and
 // selecting the time folders of a case.
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -52,6 +53,15 @@ std::vector<std::string> removeUnfinishedWrites(const std::filesystem::path& cas
 // Every sub-folder of caseDir whose whole name is a number, sorted by value.
 // Folders being written (temporary names) are not times.
 std::vector<TimeDirectory> findTimes(const std::filesystem::path& caseDir);
+
+// The field files of a time folder, beside its uniform/time, in the order
+// FieldIO writes them.
+inline constexpr std::array<const char*, 9> fieldFileNames{
+    "positions", "U", "rho", "p", "T", "mass", "kind", "bodyId", "referencePositions"};
+
+// "every time folder holds positions, U, ... and uniform/time": the hint of
+// an error about a missing field file.
+std::string fieldFilesHint();
 
 // A time folder holds every field file (and, withState, uniform/time): a
 // FatalError naming all that is missing at once (an empty or half-copied

@@ -5,6 +5,7 @@
 #include "dictionary/FatalError.H"
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <charconv>
@@ -18,6 +19,7 @@
 #include <set>
 #include <system_error>
 #include <type_traits>
+#include <utility>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -326,26 +328,31 @@ void writeTimeDictionary(const fs::path& file, const std::string& timeName,
     out.close();
 }
 
+// Each field's length, in fieldFileNames' order (kinds: the kind field's,
+// read as labels before it becomes s.kind).
+std::array<std::size_t, fieldFileNames.size()> fieldLengths(const ParticleSet& s, std::size_t kinds)
+{
+    return {s.x.size(), s.v.size(), s.rho.size(), s.p.size(), s.T.size(), s.mass.size(), kinds,
+            s.body.size(), s.x0.size()};
+}
+
+// The first field whose length is not positions': its index and what it is
+// (empty where all agree).
+std::pair<std::size_t, std::string> unequalField(const std::array<std::size_t, fieldFileNames.size()>& lengths)
+{
+    for (std::size_t f = 1; f < lengths.size(); ++f)
+    {
+        if (lengths[f] == lengths[0]) continue;
+        return {f, "field '" + std::string(fieldFileNames[f]) + "' has " + std::to_string(lengths[f])
+                   + " values but 'positions' has " + std::to_string(lengths[0])};
+    }
+    return {0, ""};
+}
+
 void checkSizes(const ParticleSet& s)
 {
-    const std::size_t n = s.x.size();
-    auto check = [n](const char* name, std::size_t size)
-    {
-        if (size != n)
-        {
-            throw FatalError(std::string("cannot write particles: field '") + name
-                             + "' has " + std::to_string(size)
-                             + " values but 'positions' has " + std::to_string(n));
-        }
-    };
-    check("U", s.v.size());
-    check("rho", s.rho.size());
-    check("p", s.p.size());
-    check("T", s.T.size());
-    check("mass", s.mass.size());
-    check("kind", s.kind.size());
-    check("bodyId", s.body.size());
-    check("referencePositions", s.x0.size());
+    const auto [field, what] = unequalField(fieldLengths(s, s.kind.size()));
+    if (field) throw FatalError("cannot write particles: " + what);
 }
 
 // Runs every task, waits for all of them (none may still write into a
@@ -409,10 +416,7 @@ struct InputFile
         std::error_code ec;
         if (!fs::is_regular_file(file, ec))
         {
-            throw FatalError("missing field file " + file.string(), inFile(file),
-                             "every time folder holds positions, U, rho, p, T,"
-                             " mass, kind, bodyId, referencePositions and"
-                             " uniform/time");
+            throw FatalError("missing field file " + file.string(), inFile(file), fieldFilesHint());
         }
         std::ifstream in(file, std::ios::binary);
         in.seekg(0, std::ios::end);
@@ -1015,25 +1019,11 @@ ParticleSet readTimeFolder(const fs::path& timeDir, TimeState* state)
     runAll(std::move(tasks));
 
     const std::size_t n = s.x.size();
-    auto check = [&](const char* name, std::size_t size)
+    if (const auto [field, what] = unequalField(fieldLengths(s, kind.size())); field)
     {
-        if (size != n)
-        {
-            const fs::path file = timeDir/name;
-            throw FatalError("field '" + std::string(name) + "' has "
-                             + std::to_string(size) + " values but 'positions' has "
-                             + std::to_string(n) + " (" + file.string() + ")",
-                             inFile(file));
-        }
-    };
-    check("U", s.v.size());
-    check("rho", s.rho.size());
-    check("p", s.p.size());
-    check("T", s.T.size());
-    check("mass", s.mass.size());
-    check("kind", kind.size());
-    check("bodyId", s.body.size());
-    check("referencePositions", s.x0.size());
+        const fs::path file = timeDir/fieldFileNames[field];
+        throw FatalError(what + " (" + file.string() + ")", inFile(file));
+    }
 
     s.kind.resize(n);
     for (std::size_t i = 0; i < n; ++i)

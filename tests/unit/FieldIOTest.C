@@ -263,6 +263,25 @@ TEST(FieldIO, reportsFieldsOfDifferentLength)
               std::string::npos) << error;
 }
 
+// A set whose fields disagree is refused before anything is written.
+TEST(FieldIO, refusesToWriteFieldsOfDifferentLength)
+{
+    TempCase c;
+    ParticleSet s = someParticles(10);
+    s.body.pop_back();
+    try
+    {
+        writeTimeFolder(c.dir, "0", s, TimeState{}, ascii17);
+        ADD_FAILURE() << "a set with 9 body ids for 10 particles was written";
+    }
+    catch (const FatalError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("cannot write particles: field 'bodyId' has 9 values but"
+                                             " 'positions' has 10"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(c.dir/"0"));
+}
+
 TEST(FieldIO, reportsGarbageInAsciiDataWithItsLine)
 {
     TempCase c;
