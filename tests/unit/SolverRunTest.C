@@ -2368,6 +2368,52 @@ TEST(SolverRun, aRestartWithoutHeatTransferDropsTheHeatAStopLeft)
     EXPECT_EQ(stateOf(c/"0.001").extra.count("heat.elapsed"), 0u);
 }
 
+// At heatInterval 1 too, heat a stop left to advance (heat.elapsed, set
+// here by hand) goes in at the restart's first step, with that step's own
+// dt, at the rates of the state the restart read: that step conducts
+// (lag + dt)/dt times what it conducts in the same restart without the lag
+// (the flow, and so dt, the same). Dropped, or left for the next write, the
+// ratio would be 1.
+TEST(SolverRun, atHeatIntervalOneALagARestartFindsGoesInAtItsFirstStep)
+{
+    const fs::path base = gearPair("lagIntervalOne");
+    giveSoundSpeed(base, "18");
+    setEntry(base/"system/sphDict", "heatInterval", "1");
+    setEntry(controlDict(base), "endTime", "0.0005");
+    ASSERT_TRUE(run("gearSPHFoam", base).ok());
+    const fs::path plain = copyOf(base, "lagIntervalOne-plain"), lagged = copyOf(base, "lagIntervalOne-lagged");
+    const double lag = 3*stateOf(base/"0.0005").deltaT;
+    char text[32];
+    std::snprintf(text, sizeof text, "%.17g", lag);
+    setEntry(lagged/"0.0005/uniform/time", "heat.elapsed", text);
+    // The gears' heat content, sum m T (both of steel), at the start and after
+    // the restart's first step (a write every step).
+    auto firstStep = [](const fs::path& c)
+    {
+        setEntries(controlDict(c), {{"endTime", "0.001"}, {"writeControl", "timeStep"}, {"writeInterval", "1"}});
+        const Result r = run("gearSPHFoam", c);
+        EXPECT_TRUE(r.ok()) << describe(r);
+        auto gearHeat = [](const fs::path& folder)
+        {
+            const ParticleSet s = readTimeFolder(folder);
+            double mT = 0;
+            for (std::size_t i = 0; i < s.size(); ++i) if (s.kind[i] == Kind::gear) mT += s.mass[i]*s.T[i];
+            return mT;
+        };
+        const std::vector<TimeDirectory> times = findTimes(c);
+        const auto next = std::find_if(times.begin(), times.end(), [](const TimeDirectory& t) { return t.value > 0.0005; });
+        EXPECT_NE(next, times.end()) << r.log;
+        if (next == times.end()) return std::pair{0.0, 0.0};
+        return std::pair{gearHeat(c/"0.0005") - gearHeat(next->path), next->value - 0.0005};
+    };
+    const auto [givenUp, dt] = firstStep(plain);
+    const auto [givenUpLagged, dtLagged] = firstStep(lagged);
+    ASSERT_GT(givenUp, 0);
+    EXPECT_EQ(dtLagged, dt);
+    EXPECT_NEAR(givenUpLagged/givenUp, (lag + dt)/dt, 1e-6*(lag + dt)/dt);
+    EXPECT_EQ(LeapFrog::heatLag(stateOf(lagged/"0.001")), 0);
+}
+
 // Gears of two materials (gearDict's material): the pinion, of bronze,
 // cooler than the wheel, of steel, so that heat crosses the mesh as well as
 // into the oil. Each gear's heat content m Cp T takes its own Cp, and the
