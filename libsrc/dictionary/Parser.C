@@ -697,6 +697,15 @@ void Parser::parseDirective(Body& body, Scope& scope, const Token& d)
         includeFile(body, scope, d, name);
         return;
     }
+    if (d.text == "#includeFunc")
+    {
+        // Not a misspelt #include: OpenFOAM's function-object templates,
+        // which gearSPH has none of.
+        tokens.fail(d, "#includeFunc is OpenFOAM's (a function object from its etc/caseDicts): gearSPH has no "
+                    "such templates",
+                    "write the function object out in controlDict's functions, as NAME { type TYPE; ... } "
+                    "(its types: README, \"A case directory\", the run-time outputs)");
+    }
     const std::string near = Dictionary::nearest(d.text, known);
     tokens.fail(d, "unknown directive '" + d.text + "'"
                 + (near.empty() ? "" : "; did you mean '" + near + "'?"),

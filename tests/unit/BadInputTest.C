@@ -285,6 +285,9 @@ std::vector<BadCase> badCases()
      set(cd, "functions/gearForces/banana", "3"), {}, cd,
      {"unknown keyword 'banana'", "known here: enabled, timeEnd, timeStart, type, writeControl, writeInterval"}},
     // OpenFOAM's function-object keys that have no use here, named as such.
+    {"controlDictIncludeFunc", Base::gears, "gearSPHFoam",
+     [=](P c) { replaceIn(c/cd, R"(\nfunctions\n\{\n)", "\nfunctions\n{\n    #includeFunc forces\n"); }, {}, cd,
+     {"#includeFunc is OpenFOAM's", "write the function object out in controlDict's functions"}},
     {"controlDictFunctionLog", Base::gears, "gearSPHFoam",
      set(cd, "functions/gearForces/log", "true"), {}, cd,
      {"'log' is OpenFOAM's, and not used by gearSPH", "postProcessing/NAME/STARTTIME/TYPE.dat"}},
