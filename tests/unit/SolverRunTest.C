@@ -2318,6 +2318,18 @@ TEST(SolverRun, restartWithAGivenSoundSpeedIsBitIdentical)
                               "0.002", "0.004");
 }
 
+// A mistake in controlDict's functions is told before the resting oil
+// settles, not after it (at the paper's resolution, minutes later).
+TEST(SolverRun, aMistakeInTheFunctionsIsToldBeforeTheSettling)
+{
+    const fs::path c = gearPair("functionsTypo");
+    setEntry(controlDict(c), "functions/gearTemperature/type", "gearTemprature");
+    const Result r = run("gearSPHFoam", c);
+    ASSERT_FALSE(r.ok()) << r.log;
+    EXPECT_NE(r.log.find("gearTemprature"), std::string::npos) << r.log;
+    EXPECT_EQ(r.log.find("Settling the resting fluid"), std::string::npos) << r.log;
+}
+
 // sphDict heatInterval: heat advanced every third step by the time since
 // its last advance, and brought up to date at every write. A restart
 // continues exactly; what is written at a time is the heat of that time;

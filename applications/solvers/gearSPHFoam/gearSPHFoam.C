@@ -484,6 +484,19 @@ int main(int argc, char* argv[])
         warnOfSuddenSpeedChanges(scene, speedChanges, integrator.c0());
         if (state.index == 0) refuseSuddenStartBeyondBound(*run, scene, particles, integrator.c0());
         logSetUp(scene, integrator, runTime);
+        // Read before the settling, whose steps they take no part in: a
+        // mistake in them is told at once, not after it.
+        ControlDict outputs = runTime.control();
+        if (run->options().count("noFunctionObjects") && outputs.functions)
+        {
+            outputs.functions.reset();
+            std::cout << "Run-time outputs (controlDict's functions) not executed: -noFunctionObjects\n";
+        }
+        FunctionObjects functions(*run, outputs, scene, runTime.startDirectory().name, integrator);
+        for (const std::string& note : functions.earlierRowsNotes(*run, state.value))
+        {
+            std::cout << "Note: " << note << "\n";
+        }
         if (state.index == 0 && scene.sph.hydrostaticStart)
         {
             integrator.initialiseHydrostatic(particles);
@@ -497,17 +510,6 @@ int main(int argc, char* argv[])
         }
         // The fluid balance of the log counts from the fluid at t = 0.
         if (state.index == 0) recordFluidAtStart(particles, state);
-        ControlDict outputs = runTime.control();
-        if (run->options().count("noFunctionObjects") && outputs.functions)
-        {
-            outputs.functions.reset();
-            std::cout << "Run-time outputs (controlDict's functions) not executed: -noFunctionObjects\n";
-        }
-        FunctionObjects functions(*run, outputs, scene, runTime.startDirectory().name, integrator);
-        for (const std::string& note : functions.earlierRowsNotes(*run, state.value))
-        {
-            std::cout << "Note: " << note << "\n";
-        }
 #ifdef _OPENMP
         std::cout << "Threads " << omp_get_max_threads() << "\n";
 #endif
