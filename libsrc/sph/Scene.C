@@ -216,7 +216,9 @@ SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles, bool wit
     std::ostringstream why;
     if (scene.sph.c0)
     {
-        why << "c0 = " << *scene.sph.c0 << " m/s (given in sphDict)";
+        why << "c0 = " << *scene.sph.c0 << " m/s (given in sphDict";
+        if (scene.sph.c0FactorUnused) why << "; its c0Factor " << scene.sph.c0Factor << " is not used";
+        why << ")";
         return {*scene.sph.c0, why.str()};
     }
     double vMax = scene.sph.referenceVelocity;

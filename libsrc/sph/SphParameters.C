@@ -61,6 +61,7 @@ SphParameters SphParameters::read(const std::filesystem::path& file)
     if (s.delta < 0) dict.fail("densityDiffusion", "densityDiffusion must be >= 0");
     if (dict.found("c0")) s.c0 = dict.getPositive("c0");
     s.c0Factor = dict.getOrDefault<double>("c0Factor", s.c0Factor);
+    s.c0FactorUnused = s.c0 && dict.found("c0Factor");
     if (s.c0Factor < 1) dict.fail("c0Factor", "c0Factor must be >= 1 (10 keeps density variation near 1 %)");
     s.backgroundPressure = dict.getOrDefault<double>("backgroundPressure", s.backgroundPressure);
     if (s.backgroundPressure < 0) dict.fail("backgroundPressure", "backgroundPressure must be >= 0");

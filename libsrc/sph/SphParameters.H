@@ -50,6 +50,7 @@ struct SphParameters
     double delta = 0.1;             // densityDiffusion      delta-SPH delta [-] (0 = off)
     std::optional<double> c0;       // c0                    [m/s]; else c0Factor x V_max
     double c0Factor = 10;           // c0Factor              [-]
+    bool c0FactorUnused = false;    // c0Factor given beside c0, which sets the sound speed (the log says so)
     double backgroundPressure = 0;  // backgroundPressure    [Pa] only for flows without a free surface
     double referenceVelocity = 0;   // referenceVelocity     [m/s] extra velocity scale for c0
     double maxCo = 0.1;             // maxCo                 acoustic Courant number

@@ -2330,6 +2330,29 @@ TEST(SolverRun, aMistakeInTheFunctionsIsToldBeforeTheSettling)
     EXPECT_EQ(r.log.find("Settling the resting fluid"), std::string::npos) << r.log;
 }
 
+// c0 given beside a c0Factor: c0 sets the sound speed, and the log says the
+// factor is not used (the compression stop asks for a c0, which a case
+// with a factor then has both of); without the factor it says nothing of it.
+TEST(SolverRun, theLogSaysAC0FactorBesideAGivenC0IsNotUsed)
+{
+    const fs::path c = gearPair("c0AndFactor");
+    giveSoundSpeed(c, "18");
+    setEntry(controlDict(c), "endTime", "0.0002");
+    const Result both = run("gearSPHFoam", c);
+    ASSERT_TRUE(both.ok()) << describe(both);
+    EXPECT_NE(both.log.find("c0 = 18 m/s (given in sphDict; its c0Factor 10 is not used)\n"), std::string::npos)
+        << both.log;
+
+    const fs::path alone = gearPair("c0Alone");
+    giveSoundSpeed(alone, "18");
+    setEntry(controlDict(alone), "endTime", "0.0002");
+    test::writeFile(alone/"system/sphDict",
+                    std::regex_replace(readFile(alone/"system/sphDict"), std::regex("\nc0Factor [^\n]*"), ""));
+    const Result given = run("gearSPHFoam", alone);
+    ASSERT_TRUE(given.ok()) << describe(given);
+    EXPECT_NE(given.log.find("c0 = 18 m/s (given in sphDict)\n"), std::string::npos) << given.log;
+}
+
 // sphDict heatInterval: heat advanced every third step by the time since
 // its last advance, and brought up to date at every write. A restart
 // continues exactly; what is written at a time is the heat of that time;
