@@ -509,8 +509,19 @@ std::vector<BadCase> badCases()
     // A pool that lays no particle would churn the gears in no oil.
     {"particleGenDictPoolShallowerThanARow", Base::gears, "particleGen",
      set(gen, "pool/depth", "1e-4"), {}, gen, {"the pool holds no oil", "lays no row of particles at dx"}},
-    {"particleGenDictPoolAllWithinTheClearance", Base::gears, "particleGen",
-     set(gen, "clearance", "0.5"), {}, gen, {"the pool holds no oil", "or within the clearance (0.5 m) of the tank walls"}},
+    // A clearance in other units, or far too wide, would lay no oil near any wall or gear.
+    {"particleGenDictClearanceOfManySpacings", Base::gears, "particleGen",
+     set(gen, "clearance", "0.5"), {}, gen, {"'clearance' 0.5 m is 125 dx", "at most 2 dx; it is in metres"}},
+    {"particleGenDictGearClearanceOfManySpacings", Base::gears, "particleGen",
+     add(gen, "gearClearance 0.1;"), {}, gen, {"'gearClearance' 0.1 m is 25 dx", "every gear particle"}},
+    // A tank with nothing to make oil: no pool, no fluid region, no jet (a
+    // jetDict misnamed is named).
+    {"particleGenDictTankWithoutOil", Base::gears, "particleGen",
+     [=](P c) { replaceIn(c/gen, R"(\npool\s*\{[^}]*\})", ""); }, {}, gen,
+     {"the tank holds no oil", "add pool { depth ...; }"}},
+    {"particleGenDictTankWithoutOilAndAJetDictMisnamed", Base::gearsAndJet, "particleGen",
+     [=](P c) { replaceIn(c/gen, R"(\npool\s*\{[^}]*\})", ""); fs::rename(c/jet, c/"system/jetdict"); }, {}, gen,
+     {"the tank holds no oil", "system/jetdict is not read: a jet is read from system/jetDict"}},
     {"particleGenDictUnknownKey", Base::gears, "particleGen", add(gen, "spacing 3;"), {}, gen,
      {"unknown keyword 'spacing'"}},
     {"particleGenDictMisspeltTank", Base::gears, "particleGen",
@@ -607,6 +618,8 @@ std::vector<BadCase> badCases()
      {"unknown keyword 'velocity'"}},
     {"jetDictInletInsideGear", Base::gearsAndJet, "particleGen",
      set(jet, "inlet", "(0.28 0.2 0)"), {}, jet, {"starts inside gear 'wheel'"}},
+    {"jetDictInletBesideTheTank", Base::gearsAndJet, "particleGen", set(jet, "inlet", "(1.2 0.53 0)"), {}, jet,
+     {"the jet column starts beside the tank, beyond its side x = 0.8 m", "move the inlet"}},
     {"jetDictNoInletRows", Base::gearsAndJet, "particleGen", set(jet, "inletRows", "0"), {}, jet,
      {"the inlet zone needs at least one row"}},
     {"jetDictColumnShorterThanInlet", Base::gearsAndJet, "particleGen",

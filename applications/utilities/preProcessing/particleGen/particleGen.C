@@ -50,6 +50,8 @@
 #include "sph/Scene.H"
 #include "sph/SphParameters.H"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -90,10 +92,29 @@ void warn(const SourceLocation& where, const std::string& message, const std::st
     std::cerr << FatalError(message, where, hint).reportAs("--> gearSPH WARNING") << std::endl;
 }
 
-// hasJet: a system/jetDict makes the fluid, so neither tank nor regions
-// are needed.
-Layout readLayout(const Dictionary& d, bool hasJet)
+// A file in system/ named nearly as jetDict (jetdict, jetDict.txt): where
+// a case has no jet, the one its author meant; "" if none.
+std::string jetDictNearMiss(const Case& run)
 {
+    std::error_code ec;
+    for (const auto& entry : fs::directory_iterator(run.system(""), ec))
+    {
+        const std::string name = entry.path().filename().string();
+        std::string lower = name;
+        std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+        if (name != "jetDict" && (lower.rfind("jetdict", 0) == 0 || !Dictionary::nearest(name, {"jetDict"}).empty()))
+        {
+            return "; system/" + name + " is not read: a jet is read from system/jetDict";
+        }
+    }
+    return "";
+}
+
+// The jet: a system/jetDict makes the fluid, so neither tank nor regions
+// are needed.
+Layout readLayout(const Dictionary& d, const Case& run)
+{
+    const bool hasJet = fs::exists(run.system("jetDict"));
     Layout l;
     l.dx = d.getPositive("dx");                                  // [m]
     if (d.found("tank"))
@@ -114,19 +135,27 @@ Layout readLayout(const Dictionary& d, bool hasJet)
         l.depth = pool->getPositive("depth");                    // [m] from the tank bottom
     }
     l.clearance = d.getOrDefault<double>("clearance", l.dx);     // [m]
-    if (!(l.clearance >= 0))
+    // Distances of about dx: much more keeps the oil off the walls and the
+    // gears, and empties the pool (clearance 0.1 m at dx 4 mm laid 79 of
+    // its 5,000 particles).
+    auto aboutDx = [&](const char* key, double value, const std::string& meant)
     {
-        d.fail("clearance", "'clearance' must not be negative, got " + str(l.clearance));
-    }
+        if (!(value >= 0)) d.fail(key, "'" + std::string(key) + "' must not be negative, got " + str(value));
+        if (value > 2*l.dx)
+        {
+            d.fail(key, "'" + std::string(key) + "' " + str(value) + " m is " + str(value/l.dx, 3)
+                   + " dx: no oil would be laid within it of every " + meant,
+                   "it is meant as about dx (its default " + str(key == std::string("clearance") ? l.dx : 0.9*l.dx)
+                   + " m), at most 2 dx; it is in metres");
+        }
+    };
+    aboutDx("clearance", l.clearance, "wall and jet particle");
     // A gear's outer surface layer lies dx/2 inside its outline and fluid
     // starts at least dx/2 outside it: a clearance just under dx keeps the
     // fluid's lattice sites along a curved surface.
     l.gearClearance = d.getOrDefault<double>("gearClearance",
                                              d.found("clearance") ? l.clearance : 0.9*l.dx);  // [m]
-    if (!(l.gearClearance >= 0))
-    {
-        d.fail("gearClearance", "'gearClearance' must not be negative, got " + str(l.gearClearance));
-    }
+    aboutDx("gearClearance", l.gearClearance, "gear particle");
     if (d.found("regions")) l.regions = readRegions(d, l.dx);
     // Unknown keys first: a misspelt 'tank' is named as such, not reported
     // as a pool without a tank.
@@ -146,7 +175,17 @@ Layout readLayout(const Dictionary& d, bool hasJet)
         d.fail("tank", "system/particleGenDict has neither 'tank' nor 'regions', and there is no "
                "system/jetDict: there is nothing to hold or make fluid",
                "add tank { width ...; height ...; } (with pool { depth ...; }), or "
-               "regions { name { kind fluid; shape box; min (...); max (...); } }, or a jet");
+               "regions { name { kind fluid; shape box; min (...); max (...); } }, or a jet"
+               + jetDictNearMiss(run));
+    }
+    const bool fluidRegion = std::any_of(l.regions.begin(), l.regions.end(),
+                                         [](const Region& r) { return r.kind == RegionKind::fluid; });
+    if (l.tank && !pool && !fluidRegion && !hasJet)
+    {
+        d.fail("tank", "the tank holds no oil: system/particleGenDict has no pool and no fluid region, and "
+               "there is no system/jetDict" + jetDictNearMiss(run),
+               "add pool { depth ...; } (the oil's depth in the tank), a fluid region, or a jet in "
+               "system/jetDict");
     }
     return l;
 }
@@ -337,7 +376,7 @@ int main(int argc, char* argv[])
         }
 
         const Dictionary genDict = Dictionary::read(run->system("particleGenDict"));
-        const Layout layout = readLayout(genDict, fs::exists(run->system("jetDict")));
+        const Layout layout = readLayout(genDict, *run);
         const double dx = layout.dx;
 
         // hOverDx (the walls' depth) and c0 (a region's pressure) are
@@ -531,7 +570,8 @@ int main(int argc, char* argv[])
         if (jet)
         {
             const std::vector<Vector2> column = jetColumn(*jet, dx);
-            // The worst first: inside a gear, inside a wall, too close.
+            // The worst first: inside a gear, inside a wall, beside the
+            // tank, too close.
             // The walls as the solver tests them (Scene's Tank), on the
             // layers laid here.
             const Tank walls{layout.width, layout.height, layers*dx};
@@ -546,6 +586,14 @@ int main(int argc, char* argv[])
                 [&](const Vector2& x)
                 {
                     return inWalls(x) ? std::string("inside the tank's walls") : std::string();
+                },
+                // Beside the tank, its oil would fall past it (the tank is
+                // open at the top only).
+                [&](const Vector2& x)
+                {
+                    if (!layout.tank || (x[0] >= 0 && x[0] <= layout.width)) return std::string();
+                    return "beside the tank, beyond its side x = " + str(x[0] < 0 ? 0.0 : layout.width)
+                        + " m (the tank is open at the top, between x = 0 and " + str(layout.width) + " m)";
                 },
                 [&](const Vector2& x)
                 {
