@@ -48,6 +48,13 @@ InvoluteGear::InvoluteGear(const InvoluteGearParameters& p)
     {
         throw InvoluteGearError("module", "the module must be positive, not " + str(p.module));
     }
+    // Gearboxes' modules run from a fraction of a millimetre to some 50 mm:
+    // 4 for 4 mm would be a gear tens of metres across.
+    if (p.module > 0.1)
+    {
+        throw InvoluteGearError("module", "a module of " + str(p.module) + " m is more than 0.1 m: the module is "
+                                "in metres (" + str(p.module) + " mm would be " + str(p.module/1000) + ")");
+    }
     if (!(p.pressureAngle > 0 && p.pressureAngle < pi/4))
     {
         throw InvoluteGearError("pressureAngle",
@@ -90,6 +97,18 @@ InvoluteGear::InvoluteGear(const InvoluteGearParameters& p)
 
     tabulateFillet();
 
+    // Half the backlash comes off each tooth's thickness on the pitch
+    // circle: where the teeth are pointed with it but not without, it is
+    // the backlash that is wrong (a few hundredths of a module, in metres).
+    const double backlashHalfAngle = 0.25*p.backlash/pitchRadius_;
+    if (!(involuteHalfAngle(tipRadius_) > 0) && involuteHalfAngle(tipRadius_) + backlashHalfAngle > 0)
+    {
+        throw InvoluteGearError("backlash",
+            "the teeth are pointed: the backlash of " + str(p.backlash) + " m thins each tooth by half of it on "
+            "the pitch circle, so that their flanks meet below the tip circle (radius " + str(tipRadius_)
+            + " m); the backlash is in metres, a few hundredths of the module (0.04 module is "
+            + str(0.04*m) + " m)");
+    }
     if (!(toothHalfAngle(tipRadius_) > 0))
     {
         // A positive shift thins the tip; a negative one thickens it.

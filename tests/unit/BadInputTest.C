@@ -618,6 +618,11 @@ std::vector<BadCase> badCases()
      {"unknown keyword 'velocity'"}},
     {"jetDictInletInsideGear", Base::gearsAndJet, "particleGen",
      set(jet, "inlet", "(0.28 0.2 0)"), {}, jet, {"starts inside gear 'wheel'"}},
+    // Lengths in millimetres where gearDict takes metres: named at their own key.
+    {"gearDictBacklashInMillimetres", Base::gears, "particleGen", set(gd, "gears/wheel/backlash", "0.5"), {},
+     gd + ", line 32", {"the backlash of 0.5 m thins each tooth", "the backlash is in metres"}},
+    {"gearDictModuleInMillimetres", Base::gears, "particleGen", set(gd, "gears/wheel/module", "4"), {},
+     gd + ", line 24", {"a module of 4 m is more than 0.1 m", "4 mm would be 0.004"}},
     {"jetDictInletBesideTheTank", Base::gearsAndJet, "particleGen", set(jet, "inlet", "(1.2 0.53 0)"), {}, jet,
      {"the jet column starts beside the tank, beyond its side x = 0.8 m", "move the inlet"}},
     {"jetDictNoInletRows", Base::gearsAndJet, "particleGen", set(jet, "inletRows", "0"), {}, jet,
