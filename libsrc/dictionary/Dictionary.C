@@ -737,7 +737,7 @@ double Dictionary::getNonNegative(const std::string& key) const
 double Dictionary::getTemperature(const std::string& key) const
 {
     const double T = getPositive(key);
-    constexpr double celsiusZero = 273.15, coldest = 200;
+    constexpr double celsiusZero = 273.15, coldest = 200, hottest = 1000;
     if (T < coldest)
     {
         std::ostringstream kelvin;
@@ -745,6 +745,12 @@ double Dictionary::getTemperature(const std::string& key) const
         fail(key, q(key) + " is " + valueText(key) + " K, below 200 K (-73 C), where no gearbox runs: "
                   "temperatures are in kelvin", "for " + valueText(key) + " C write " + kelvin.str()
                   + " (K = C + 273.15)");
+    }
+    // Oil burns and steel glows far below: a digit too many (3330 for 333).
+    if (T > hottest)
+    {
+        fail(key, q(key) + " is " + valueText(key) + " K, above 1000 K (727 C), where no gearbox or oil runs",
+             "temperatures are in kelvin: a gear at 60 C is 333.15 K");
     }
     return T;
 }

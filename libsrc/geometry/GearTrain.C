@@ -488,7 +488,17 @@ std::vector<Gear> readGears(const Dictionary& gearDict)
             g.temperature = d.getTemperature("temperature");         // [K]
         }
 
-        if (d.found("faceWidth")) g.faceWidth = d.getPositive("faceWidth");   // [m]
+        if (d.found("faceWidth"))
+        {
+            g.faceWidth = d.getPositive("faceWidth");   // [m]
+            // Gearboxes' faces stay under a metre: 40 for 40 mm is other units.
+            if (*g.faceWidth > 1)
+            {
+                d.fail("faceWidth", "a face width of " + str(*g.faceWidth) + " m is more than 1 m",
+                       "faceWidth is in metres: " + str(*g.faceWidth) + " mm would be "
+                       + str(*g.faceWidth/1000) + " m");
+            }
+        }
         else if (partner) g.faceWidth = partner->faceWidth;
         // Named in constant/gearProperties (readSolidMaterials); none: its own.
         if (d.found("material"))

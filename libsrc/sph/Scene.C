@@ -164,6 +164,13 @@ Scene Scene::read(const Case& run)
             }
         }
         scene.g = g.get<Vector2>("value");
+        // Ten times Earth's is no gearbox's: other units (981 cm/s^2).
+        if (scene.g.norm() > 100)
+        {
+            g.fail("value", "|g| = " + str(scene.g.norm()) + " m/s^2 is more than ten times Earth's 9.81",
+                   "value is in m/s^2: " + str(scene.g.norm()) + " cm/s^2 would be "
+                   + str(scene.g.norm()/100) + " m/s^2");
+        }
         g.rejectUnknownKeys();
     }
     {

@@ -259,6 +259,8 @@ void logSetUp(const Scene& scene, const LeapFrog& integrator, const RunTime& run
                     scene.sph.particleShifting);
     }
     std::cout << "Oil: " << describe(scene.oil, true) << "\n";
+    std::printf("Gravity (%g %g) m/s^2 (constant/g)%s\n", scene.g[0], scene.g[1],
+                scene.tank && scene.g[1] > 0 ? ": up, towards the tank's open top" : "");
     if (scene.sph.heatTransfer)
     {
         // What heat crosses to from the oil: the gears' materials,
