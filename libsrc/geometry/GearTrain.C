@@ -362,7 +362,9 @@ std::vector<Gear> readGears(const Dictionary& gearDict)
                     d.fail(d.found("module") ? "module" : "meshWith",
                            "gear '" + name + "' (module " + str(p.module) + " m) cannot mesh with '"
                            + partner->name + "' (module " + str(q.module()) + " m)",
-                           "meshing gears have one module");
+                           p.module > 0.1 ? "meshing gears have one module, and it is in metres: "
+                                            + str(p.module) + " mm would be " + str(p.module/1000) + " m"
+                                          : std::string("meshing gears have one module"));
                 }
                 if (std::abs(p.pressureAngle - q.pressureAngle()) > 1e-9)
                 {

@@ -53,7 +53,7 @@ InvoluteGear::InvoluteGear(const InvoluteGearParameters& p)
     if (p.module > 0.1)
     {
         throw InvoluteGearError("module", "a module of " + str(p.module) + " m is more than 0.1 m: the module is "
-                                "in metres (" + str(p.module) + " mm would be " + str(p.module/1000) + ")");
+                                "in metres (" + str(p.module) + " mm would be " + str(p.module/1000) + " m)");
     }
     if (!(p.pressureAngle > 0 && p.pressureAngle < pi/4))
     {

@@ -12,18 +12,6 @@ Material Material::read(const Dictionary& dict, const std::string& fallbackName,
     m.rho = dict.getPositive("rho");
     m.kappa = dict.getPositive("kappa");
     m.Cp = dict.getPositive("Cp");
-    // Below any liquid's or solid's: other units (g/cm^3, kJ/kg/K).
-    if (m.rho < 100)
-    {
-        dict.fail("rho", "a density of " + str(m.rho) + " kg/m^3 is below 100, lighter than any liquid or solid",
-                  "rho is in kg/m^3: " + str(m.rho) + " g/cm^3 would be " + str(m.rho*1000) + " kg/m^3");
-    }
-    if (m.Cp < 50)
-    {
-        dict.fail("Cp", "a heat capacity of " + str(m.Cp) + " J/kg/K is below 50, less than any liquid's or "
-                  "solid's (lead's 128)",
-                  "Cp is in J/kg/K: " + str(m.Cp) + " kJ/kg/K would be " + str(m.Cp*1000) + " J/kg/K");
-    }
     m.densityWhere = dict.where("rho");
     if (fluid)
     {
@@ -53,6 +41,24 @@ Material Material::read(const Dictionary& dict, const std::string& fallbackName,
         }
     }
     return m;
+}
+
+std::string otherUnitsDoubt(const Material& m)
+{
+    std::vector<std::string> doubts;
+    if (m.rho < 100)
+    {
+        doubts.push_back("a density of " + str(m.rho) + " kg/m^3, below any liquid's or solid's (in g/cm^3 it "
+                         "would be " + str(m.rho*1000) + " kg/m^3)");
+    }
+    if (m.Cp < 50)
+    {
+        doubts.push_back("a heat capacity of " + str(m.Cp) + " J/kg/K, below any liquid's or solid's (lead's 128; "
+                         "in kJ/kg/K it would be " + str(m.Cp*1000) + " J/kg/K)");
+    }
+    if (doubts.empty()) return "";
+    return m.name + " has " + doubts.front() + (doubts.size() > 1 ? " and " + doubts.back() : "")
+           + ": its file is in SI units (a dimensionless case may mean it)";
 }
 
 std::string describe(const Material& m, bool fluid)

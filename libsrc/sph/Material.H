@@ -43,6 +43,12 @@ struct Material
 // false) without mu and nu.
 std::string describe(const Material& m, bool fluid);
 
+// What in m looks like other units than its file's SI (a density under
+// 100 kg/m^3: g/cm^3; a Cp under 50 J/kg/K: kJ/kg/K), for the log's
+// warning; "" where nothing does. Not refused: the dimensionless validation
+// cases take rho 1 and Cp 1 on purpose.
+std::string otherUnitsDoubt(const Material& m);
+
 // The solids' materials, from constant/gearProperties: its own entries (rho,
 // kappa, Cp) are the material of the walls that conduct and of every gear
 // that names none; a gear's `material NAME;` in gearDict names one of its

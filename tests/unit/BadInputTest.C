@@ -458,11 +458,9 @@ std::vector<BadCase> badCases()
       "run particleGen again"}},
     {"oilTemperatureInCelsius", Base::tank, "gearSPHFoam", set(oil, "T", "20"), {}, oil,
      {"'T' is 20 K, below 200 K", "for 20 C write 293.15 (K = C + 273.15)"}},
-    // Values in other units than the file's (g/cm^3, kJ/kg/K, a digit too many).
-    {"oilDensityInGramsPerCubicCentimetre", Base::tank, "gearSPHFoam", add(oil, "rho 0.8;"), {}, oil,
-     {"a density of 0.8 kg/m^3 is below 100", "0.8 g/cm^3 would be 800 kg/m^3"}},
-    {"oilHeatCapacityInKilojoules", Base::tank, "gearSPHFoam", add(oil, "Cp 1.9;"), {}, oil,
-     {"a heat capacity of 1.9 J/kg/K is below 50", "1.9 kJ/kg/K would be 1900 J/kg/K"}},
+    // A temperature a digit too many (a density or Cp in other units is
+    // warned of in the solver's log: the dimensionless validation cases
+    // take rho 1 and Cp 1).
     {"oilTemperatureADigitTooMany", Base::tank, "gearSPHFoam", set(oil, "T", "2930"), {}, oil,
      {"'T' is 2930 K, above 1000 K", "temperatures are in kelvin"}},
     {"oilNegativeDensity", Base::tank, "gearSPHFoam", add(oil, "rho -800;"), {}, oil,
@@ -479,8 +477,6 @@ std::vector<BadCase> badCases()
      {"cannot open", "no such file"}},
     {"gearPropertiesNegativeConductivity", Base::gears, "particleGen", add(steel, "kappa -1;"),
      {}, steel, {"'kappa' must be positive"}},
-    {"gearPropertiesHeatCapacityInKilojoules", Base::gears, "particleGen", add(steel, "Cp 0.47;"),
-     {}, steel, {"a heat capacity of 0.47 J/kg/K is below 50", "0.47 kJ/kg/K would be 470 J/kg/K"}},
     {"gearPropertiesUnknownKey", Base::gears, "gearSPHFoam", add(steel, "mu 1;"), {}, steel,
      {"unknown keyword 'mu'"}},
     {"gearPropertiesMaterialUnknownKey", Base::gears, "gearSPHFoam",
@@ -529,10 +525,20 @@ std::vector<BadCase> badCases()
     // jetDict misnamed is named).
     {"particleGenDictTankWithoutOil", Base::gears, "particleGen",
      [=](P c) { replaceIn(c/gen, R"(\npool\s*\{[^}]*\})", ""); }, {}, gen,
-     {"the tank holds no oil", "add pool { depth ...; }"}},
+     {"there would be no oil", "add pool { depth ...; }"}},
     {"particleGenDictTankWithoutOilAndAJetDictMisnamed", Base::gearsAndJet, "particleGen",
      [=](P c) { replaceIn(c/gen, R"(\npool\s*\{[^}]*\})", ""); fs::rename(c/jet, c/"system/jetdict"); }, {}, gen,
-     {"the tank holds no oil", "system/jetdict is not read: a jet is read from system/jetDict"}},
+     {"there would be no oil", "system/jetdict is not read: a jet is read from system/jetDict"}},
+    // The pool's one row all within the clearance of the floor's wall particles.
+    {"particleGenDictPoolAllWithinTheClearance", Base::gears, "particleGen",
+     [=](P c) { setEntry(c, gen, "pool/depth", "5e-3"); setEntry(c, gen, "clearance", "8e-3"); }, {}, gen,
+     {"the pool holds no oil", "or within the clearance (0.008 m) of the tank walls",
+      "give the oil as a fluid region or a jet"}},
+    // A profile shift that alone points the teeth is the shift's error, a backlash beside it or not.
+    {"gearDictTeethPointedByTheProfileShiftBesideABacklash", Base::gears, "particleGen",
+     [=](P c) { setEntry(c, gd, "gears/wheel/profileShift", "2"); setEntry(c, gd, "gears/wheel/backlash", "1e-4"); },
+     {}, gd, {"profileShift", "the teeth are pointed: their flanks meet below the tip circle",
+              "lower the addendum or the profile shift"}},
     {"particleGenDictUnknownKey", Base::gears, "particleGen", add(gen, "spacing 3;"), {}, gen,
      {"unknown keyword 'spacing'"}},
     {"particleGenDictMisspeltTank", Base::gears, "particleGen",

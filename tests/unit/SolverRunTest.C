@@ -2330,6 +2330,32 @@ TEST(SolverRun, aMistakeInTheFunctionsIsToldBeforeTheSettling)
     EXPECT_EQ(r.log.find("Settling the resting fluid"), std::string::npos) << r.log;
 }
 
+// The log gives gravity, and where it points up out of the open tank says
+// so; a material whose density or Cp looks like other units (g/cm^3,
+// kJ/kg/K) is warned of, once, and the run goes on (the dimensionless
+// validation cases mean rho 1 and Cp 1).
+TEST(SolverRun, theLogGivesGravityAndWarnsOfAMaterialInOtherUnits)
+{
+    const fs::path c = hydrostatic("gravityAndUnits");
+    setEntry(controlDict(c), "endTime", "0.001");
+    setEntry(c/"constant/oilProperties", "Cp", "1.9");
+    const Result r = run("gearSPHFoam", c);
+    ASSERT_TRUE(r.ok()) << describe(r);
+    EXPECT_NE(r.log.find("Gravity (0 -9.81) m/s^2 (constant/g)\n"), std::string::npos) << r.log;
+    EXPECT_NE(r.log.find("Warning: " + Scene::read(Case(c)).oil.name + " has a heat capacity of 1.9 J/kg/K, "
+                         "below any liquid's or solid's (lead's 128; in kJ/kg/K it would be 1900 J/kg/K)"),
+              std::string::npos) << r.log;
+
+    const fs::path up = hydrostatic("gravityUp");
+    setEntry(controlDict(up), "endTime", "0.001");
+    setEntry(up/"constant/g", "value", "(0 9.81 0)");
+    setEntries(up/"system/sphDict", {{"hydrostaticStart", "no"}, {"settleTime", "0"}});
+    const Result upwards = run("gearSPHFoam", up);
+    EXPECT_NE(upwards.log.find("Gravity (0 9.81) m/s^2 (constant/g): up, towards the tank's open top\n"),
+              std::string::npos) << upwards.log;
+    EXPECT_EQ(upwards.log.find("Warning: "), std::string::npos) << upwards.log;
+}
+
 // c0 given beside a c0Factor: c0 sets the sound speed, and the log says the
 // factor is not used (the compression stop asks for a c0, which a case
 // with a factor then has both of); without the factor it says nothing of it.

@@ -18,7 +18,10 @@
 #include <ctime>
 #include <iostream>
 #include <optional>
+#include <set>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -259,6 +262,15 @@ void logSetUp(const Scene& scene, const LeapFrog& integrator, const RunTime& run
                     scene.sph.particleShifting);
     }
     std::cout << "Oil: " << describe(scene.oil, true) << "\n";
+    std::vector<const Material*> materials{&scene.oil};
+    for (const Material& m : scene.gearMaterials) materials.push_back(&m);
+    if (scene.wallMaterial) materials.push_back(&*scene.wallMaterial);
+    std::set<std::string> doubted;  // each material once (both gears of steel)
+    for (const Material* m : materials)
+    {
+        const std::string doubt = otherUnitsDoubt(*m);
+        if (!doubt.empty() && doubted.insert(m->name).second) std::cout << "\nWarning: " << doubt << "\n\n";
+    }
     std::printf("Gravity (%g %g) m/s^2 (constant/g)%s\n", scene.g[0], scene.g[1],
                 scene.tank && scene.g[1] > 0 ? ": up, towards the tank's open top" : "");
     if (scene.sph.heatTransfer)

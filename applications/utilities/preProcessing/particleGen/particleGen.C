@@ -138,24 +138,24 @@ Layout readLayout(const Dictionary& d, const Case& run)
     // Distances of about dx: much more keeps the oil off the walls and the
     // gears, and empties the pool (clearance 0.1 m at dx 4 mm laid 79 of
     // its 5,000 particles).
-    auto aboutDx = [&](const char* key, double value, const std::string& meant)
+    auto aboutDx = [&](const char* key, double value, double byDefault, const std::string& meant)
     {
         if (!(value >= 0)) d.fail(key, "'" + std::string(key) + "' must not be negative, got " + str(value));
         if (value > 2*l.dx)
         {
             d.fail(key, "'" + std::string(key) + "' " + str(value) + " m is " + str(value/l.dx, 3)
                    + " dx: no oil would be laid within it of every " + meant,
-                   "it is meant as about dx (its default " + str(key == std::string("clearance") ? l.dx : 0.9*l.dx)
-                   + " m), at most 2 dx; it is in metres");
+                   "it is meant as about dx (its default here " + str(byDefault) + " m), at most 2 dx; it is in "
+                   "metres");
         }
     };
-    aboutDx("clearance", l.clearance, "wall and jet particle");
+    aboutDx("clearance", l.clearance, l.dx, "wall and jet particle");
     // A gear's outer surface layer lies dx/2 inside its outline and fluid
     // starts at least dx/2 outside it: a clearance just under dx keeps the
     // fluid's lattice sites along a curved surface.
-    l.gearClearance = d.getOrDefault<double>("gearClearance",
-                                             d.found("clearance") ? l.clearance : 0.9*l.dx);  // [m]
-    aboutDx("gearClearance", l.gearClearance, "gear particle");
+    const double gearClearanceByDefault = d.found("clearance") ? l.clearance : 0.9*l.dx;
+    l.gearClearance = d.getOrDefault<double>("gearClearance", gearClearanceByDefault);  // [m]
+    aboutDx("gearClearance", l.gearClearance, gearClearanceByDefault, "gear particle");
     if (d.found("regions")) l.regions = readRegions(d, l.dx);
     // Unknown keys first: a misspelt 'tank' is named as such, not reported
     // as a pool without a tank.
@@ -180,10 +180,10 @@ Layout readLayout(const Dictionary& d, const Case& run)
     }
     const bool fluidRegion = std::any_of(l.regions.begin(), l.regions.end(),
                                          [](const Region& r) { return r.kind == RegionKind::fluid; });
-    if (l.tank && !pool && !fluidRegion && !hasJet)
+    if (!pool && !fluidRegion && !hasJet)
     {
-        d.fail("tank", "the tank holds no oil: system/particleGenDict has no pool and no fluid region, and "
-               "there is no system/jetDict" + jetDictNearMiss(run),
+        d.fail(l.tank ? "tank" : "regions", "there would be no oil: system/particleGenDict has no pool and no "
+               "fluid region, and there is no system/jetDict" + jetDictNearMiss(run),
                "add pool { depth ...; } (the oil's depth in the tank), a fluid region, or a jet in "
                "system/jetDict");
     }
@@ -591,7 +591,12 @@ int main(int argc, char* argv[])
                 // open at the top only).
                 [&](const Vector2& x)
                 {
-                    if (!layout.tank || (x[0] >= 0 && x[0] <= layout.width)) return std::string();
+                    // (Above the walls, aimed in over them, it lands inside.)
+                    const bool inward = x[0] < 0 ? jet->direction[0] > 0 : jet->direction[0] < 0;
+                    if (!layout.tank || (x[0] >= 0 && x[0] <= layout.width) || (x[1] >= layout.height && inward))
+                    {
+                        return std::string();
+                    }
                     return "beside the tank, beyond its side x = " + str(x[0] < 0 ? 0.0 : layout.width)
                         + " m (the tank is open at the top, between x = 0 and " + str(layout.width) + " m)";
                 },
@@ -742,7 +747,7 @@ int main(int argc, char* argv[])
                       "tank walls, the jet or a region";
                 genDict.subDict("pool").fail("depth", "the pool holds no oil: " + why,
                     "a pool is at least dx deep and reaches above the gears' clearance; without one, "
-                    "leave out the pool dictionary");
+                    "leave out the pool dictionary and give the oil as a fluid region or a jet");
             }
         }
 
