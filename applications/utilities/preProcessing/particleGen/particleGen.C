@@ -180,10 +180,11 @@ Layout readLayout(const Dictionary& d, const Case& run)
     }
     const bool fluidRegion = std::any_of(l.regions.begin(), l.regions.end(),
                                          [](const Region& r) { return r.kind == RegionKind::fluid; });
-    if (!pool && !fluidRegion && !hasJet)
+    // (Regions of walls alone are laid for themselves: a solid's layout.)
+    if (l.tank && !pool && !fluidRegion && !hasJet)
     {
-        d.fail(l.tank ? "tank" : "regions", "there would be no oil: system/particleGenDict has no pool and no "
-               "fluid region, and there is no system/jetDict" + jetDictNearMiss(run),
+        d.fail("tank", "there would be no oil: the tank has no pool, system/particleGenDict no fluid region, "
+               "and there is no system/jetDict" + jetDictNearMiss(run),
                "add pool { depth ...; } (the oil's depth in the tank), a fluid region, or a jet in "
                "system/jetDict");
     }
