@@ -141,38 +141,42 @@ void requireOilInsideDomain(const Case& run, const Scene& scene)
 
 }  // namespace
 
+Vector2 readGravity(const Case& run)
+{
+    const Dictionary g = Dictionary::read(run.constant("g"));
+    // OpenFOAM's dimension set of an acceleration, its 7 exponents (or
+    // the first 5), or its unit names; value is read in m/s^2 whatever.
+    if (g.found("dimensions"))
+    {
+        std::istringstream words(g.get<std::string>("dimensions"));
+        std::string set, word;
+        while (words >> word) set += (set.empty() ? "" : " ") + word;
+        const std::vector<std::string> acceleration{"[0 1 -2 0 0 0 0]", "[0 1 -2 0 0]", "[m s^-2]", "[m/s^2]"};
+        if (std::find(acceleration.begin(), acceleration.end(), set) == acceleration.end())
+        {
+            g.fail("dimensions", "g's dimensions " + set + " are not an acceleration's",
+                   "write dimensions [0 1 -2 0 0 0 0]; (m/s^2: value is read in m/s^2)");
+        }
+    }
+    const Vector2 value = g.get<Vector2>("value");
+    // Ten times Earth's is no gearbox's: other units (981 cm/s^2).
+    if (value.norm() > 100)
+    {
+        g.fail("value", "|g| = " + str(value.norm()) + " m/s^2 is more than ten times Earth's 9.81",
+               "value is in m/s^2: " + str(value.norm()) + " cm/s^2 would be "
+               + str(value.norm()/100) + " m/s^2");
+    }
+    g.rejectUnknownKeys();
+    return value;
+}
+
 Scene Scene::read(const Case& run)
 {
     Scene scene;
     scene.sph = SphParameters::read(run.system("sphDict"));
     scene.defaultsUsed = scene.sph.defaultsUsed;
     scene.oil = Material::read(run.constant("oilProperties"), true);
-    {
-        const Dictionary g = Dictionary::read(run.constant("g"));
-        // OpenFOAM's dimension set of an acceleration, its 7 exponents (or
-        // the first 5), or its unit names; value is read in m/s^2 whatever.
-        if (g.found("dimensions"))
-        {
-            std::istringstream words(g.get<std::string>("dimensions"));
-            std::string set, word;
-            while (words >> word) set += (set.empty() ? "" : " ") + word;
-            const std::vector<std::string> acceleration{"[0 1 -2 0 0 0 0]", "[0 1 -2 0 0]", "[m s^-2]", "[m/s^2]"};
-            if (std::find(acceleration.begin(), acceleration.end(), set) == acceleration.end())
-            {
-                g.fail("dimensions", "g's dimensions " + set + " are not an acceleration's",
-                       "write dimensions [0 1 -2 0 0 0 0]; (m/s^2: value is read in m/s^2)");
-            }
-        }
-        scene.g = g.get<Vector2>("value");
-        // Ten times Earth's is no gearbox's: other units (981 cm/s^2).
-        if (scene.g.norm() > 100)
-        {
-            g.fail("value", "|g| = " + str(scene.g.norm()) + " m/s^2 is more than ten times Earth's 9.81",
-                   "value is in m/s^2: " + str(scene.g.norm()) + " cm/s^2 would be "
-                   + str(scene.g.norm()/100) + " m/s^2");
-        }
-        g.rejectUnknownKeys();
-    }
+    scene.g = readGravity(run);
     {
         // particleGen owns this dictionary; the solver needs its spacing and
         // tank only, so it does not reject the other keys.

@@ -48,6 +48,10 @@ struct Tank
     double depthBehindWall(const Vector2& x) const;
 };
 
+// constant/g's value [m/s^2], its dimensions and magnitude checked (the
+// solver's, and particleGen's before it lays a particle).
+Vector2 readGravity(const Case& run);
+
 struct Scene
 {
     SphParameters sph;

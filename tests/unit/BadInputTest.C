@@ -442,7 +442,7 @@ std::vector<BadCase> badCases()
      {"'(' of 'value' is never closed"}},
     {"gDimensionsOfAVelocity", Base::tank, "gearSPHFoam", set(g, "dimensions", "[0 1 -1 0 0 0 0]"), {}, g,
      {"g's dimensions [0 1 -1 0 0 0 0] are not an acceleration's", "write dimensions [0 1 -2 0 0 0 0];"}},
-    {"gInCentimetresPerSecondSquared", Base::tank, "gearSPHFoam", set(g, "value", "(0 -981 0)"), {}, g,
+    {"gInCentimetresPerSecondSquared", Base::tank, "particleGen", set(g, "value", "(0 -981 0)"), {}, g,
      {"|g| = 981 m/s^2 is more than ten times Earth's", "981 cm/s^2 would be 9.81 m/s^2"}},
     {"gUnknownKey", Base::tank, "gearSPHFoam", add(g, "valeu (0 0 0);"), {}, g,
      {"unknown keyword 'valeu'", "did you mean 'value'"}},

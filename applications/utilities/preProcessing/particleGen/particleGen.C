@@ -396,6 +396,7 @@ int main(int argc, char* argv[])
         const int layers = wallLayers(hOverDx);
 
         const Material oil = Material::read(run->constant("oilProperties"), true);
+        if (fs::exists(run->constant("g"))) readGravity(*run);  // checked here, as sphDict is
 
         // A region's pressure field sets its density by the solver's Tait
         // equation of state, whose c0 particleGen cannot guess.
