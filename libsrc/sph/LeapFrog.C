@@ -350,46 +350,44 @@ double LeapFrog::checkRates(const ParticleSet& particles)
     // What the rates lead to is physical too: a density, or a temperature
     // after this step's heat, that is not positive is no state to go on
     // from, nor one to write (a time folder's reader refuses it). Outside
-    // heat steps no temperature changes, and none is read.
-    auto temperatureAdmissible = [&](std::size_t i)
+    // heat steps no temperature changes, and none is read. A solid's
+    // density and velocity are set, so only its temperature is tested.
+    struct Verdict
     {
-        return std::isfinite(fields_.dTdt[i]) && (heatDt == 0 || particles.T[i] + heatDt*fields_.dTdt[i] > 0);
+        bool finite, densityPositive, temperaturePositive;
+        bool admissible() const { return finite && densityPositive && temperaturePositive; }
     };
-    auto fluidAdmissible = [&](std::size_t i)
+    auto verdict = [&](std::size_t i, bool isFluid)
     {
-        return std::isfinite(fields_.dvdt[i].squaredNorm()) && std::isfinite(particles.rho[i])
-            && particles.rho[i] > 0 && temperatureAdmissible(i);
+        const bool finite = std::isfinite(fields_.dTdt[i])
+            && (!isFluid || (std::isfinite(fields_.dvdt[i].squaredNorm()) && std::isfinite(particles.rho[i])));
+        return Verdict{finite, !isFluid || particles.rho[i] > 0,
+                       heatDt == 0 || particles.T[i] + heatDt*fields_.dTdt[i] > 0};
     };
     double aMax2 = 0;
     bool admissible = true;
     #pragma omp parallel for schedule(static) reduction(max: aMax2) reduction(&&: admissible)
     for (std::size_t k = 0; k < count; ++k)
     {
-        if (k >= fluidCount)
-        {
-            admissible = admissible && temperatureAdmissible(solids[k - fluidCount]);
-            continue;
-        }
-        const std::size_t i = fluid[k];
-        admissible = admissible && fluidAdmissible(i);
-        aMax2 = std::max(aMax2, fields_.dvdt[i].squaredNorm());
+        const bool isFluid = k < fluidCount;
+        const std::size_t i = isFluid ? fluid[k] : solids[k - fluidCount];
+        admissible = admissible && verdict(i, isFluid).admissible();
+        if (isFluid) aMax2 = std::max(aMax2, fields_.dvdt[i].squaredNorm());
     }
     if (admissible) return std::sqrt(aMax2);
-    // The particle that is not, for the message: the same tests, by kind.
+    // The particle that is not, for the message: the same verdict, by kind.
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         const bool isFluid = particles.kind[i] == Kind::fluid;
         if (!isFluid && !(heatDt > 0 && (particles.kind[i] == Kind::gear || wallsConduct))) continue;
-        if (isFluid ? fluidAdmissible(i) : temperatureAdmissible(i)) continue;
-        const bool finite = std::isfinite(fields_.dTdt[i]) && (!isFluid
-            || (std::isfinite(fields_.dvdt[i].squaredNorm()) && std::isfinite(particles.rho[i])));
-        const bool densityPositive = !isFluid || particles.rho[i] > 0;
+        const Verdict v = verdict(i, isFluid);
+        if (v.admissible()) continue;
         std::ostringstream what;
-        what << "the " << (!finite ? "rates" : densityPositive ? "temperature" : "density")
+        what << "the " << (!v.finite ? "rates" : v.densityPositive ? "temperature" : "density")
              << " of " << kindName(particles.kind[i]) << " particle " << i << " at (" << particles.x[i][0]
              << ", " << particles.x[i][1] << ") ";
-        if (!finite) what << "are not finite";
-        else if (!densityPositive) what << "falls to " << particles.rho[i] << " kg/m^3";
+        if (!v.finite) what << "are not finite";
+        else if (!v.densityPositive) what << "falls to " << particles.rho[i] << " kg/m^3";
         else what << "falls to " << particles.T[i] + heatDt*fields_.dTdt[i] << " K in a heat step of " << heatDt
                   << " s";
         what << " at t = " << time_ << " s";

@@ -92,7 +92,9 @@ enum class StateWrite { regular, askedStop, compressionStop, stopAsFound };
 void writeState(const Case& run, RunTime& runTime, ParticleSet& particles,
                 TimeState& state, LeapFrog& integrator, StateWrite how = StateWrite::regular)
 {
-    if (how == StateWrite::regular || how == StateWrite::compressionStop) integrator.catchUpHeat(particles, state);
+    // A scheduled write's heat the time loop brought up to date already,
+    // before the outputs saw it; a compression stop may fall between.
+    if (how == StateWrite::compressionStop) integrator.catchUpHeat(particles, state);
     integrator.placeGears(particles);
     const std::string name = runTime.timeName(state.value);
     WriteOptions options{runTime.control().writeFormat, runTime.control().writePrecision};
