@@ -577,14 +577,35 @@ void Dictionary::failMissing(const std::string& key, const std::string& what) co
     {
         for (const auto& child : *node) present.push_back(child.first);
     }
+    const auto lineOf = [&](const std::string& key)
+    {
+        const EntryInfo& info = shared_->entries.at(joinScope(scope, key));
+        return std::to_string(shared_->sources[info.source]->lineOf(info.keyBegin));
+    };
     std::string hint;
     const std::string near = nearest(missing, present);
     if (!near.empty())
     {
-        const EntryInfo& info = shared_->entries.at(joinScope(scope, near));
-        hint = "found " + q(near) + " on line "
-             + std::to_string(shared_->sources[info.source]->lineOf(info.keyBegin))
-             + ": is it misspelt?";
+        hint = "found " + q(near) + " on line " + lineOf(near) + ": is it misspelt?";
+    }
+    else
+    {
+        // No name near it (velocity for speed): the entries not read so far
+        // hold it, if it is there under another name.
+        const std::set<std::string>& asked = shared_->asked[scope];
+        std::vector<std::string> unread;
+        for (const std::string& key : present)
+        {
+            if (!asked.count(key) && !(scope.empty() && key == "FoamFile"))
+            {
+                unread.push_back(q(key) + " (line " + lineOf(key) + ")");
+            }
+        }
+        if (!unread.empty())
+        {
+            hint = "not read so far here: " + joined(unread) + "; if one of them means " + q(missing)
+                 + ", write it as " + q(missing);
+        }
     }
     throw FatalError("missing required " + what + " " + q(missing) + " in "
                      + describeScope(*shared_, scope),

@@ -631,6 +631,11 @@ std::vector<BadCase> badCases()
      {"'width' must be positive"}},
     {"jetDictZeroDirection", Base::gearsAndJet, "particleGen", set(jet, "direction", "(0 0 0)"),
      {}, jet, {"the jet direction must not be the zero vector"}},
+    // A key named apart from the one meant: no near name, so the entries
+    // not read so far are listed.
+    {"jetDictSpeedWrittenAsVelocity", Base::gearsAndJet, "particleGen",
+     [=](P c) { replaceIn(c/jet, R"(\nspeed(\s))", "\nvelocity$1"); }, {}, jet,
+     {"missing required entry 'speed' in jetDict", "not read so far here: 'velocity' (line"}},
     {"jetDictUnknownKey", Base::gearsAndJet, "particleGen", add(jet, "velocity 3;"), {}, jet,
      {"unknown keyword 'velocity'"}},
     {"jetDictInletInsideGear", Base::gearsAndJet, "particleGen",

@@ -912,6 +912,21 @@ TEST(Dictionary, reportsMissingRequiredEntryAtDictionaryLine)
     EXPECT_EQ(e.hint(), "found 'modlue' on line 6: is it misspelt?");
 }
 
+// No name near the missing one (velocity for speed): the entries not read
+// so far are named, the read ones and FoamFile not.
+TEST(Dictionary, aMissingEntryWithNoNearNameListsTheEntriesNotReadSoFar)
+{
+    const Dictionary d = parse("FoamFile { object jetDict; }\nwidth 0.01;\nvelocity 3;\ntemperature 350;\n");
+    d.get<double>("width");
+    const FatalError e = caught([&] { d.get<double>("speed"); });
+    EXPECT_EQ(e.message(), "missing required entry 'speed' in gearDict");
+    EXPECT_EQ(e.hint(), "not read so far here: 'velocity' (line 3), 'temperature' (line 4); "
+                        "if one of them means 'speed', write it as 'speed'");
+    d.get<double>("velocity");
+    d.get<double>("temperature");
+    EXPECT_EQ(caught([&] { d.get<double>("speed"); }).hint(), "");
+}
+
 TEST(Dictionary, reportsMissingRequiredEntryAtTopLevelNamingFile)
 {
     const Dictionary d = parse("a 1;\n");
