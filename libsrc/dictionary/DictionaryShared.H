@@ -66,6 +66,12 @@ void parseDictionary(Dictionary::Shared& shared, std::string text);
 // A whole file as bytes; false if it cannot be read.
 bool readFileText(const std::filesystem::path& file, std::string& text);
 
+// For a file that is not there (an included one, or one read): "; did you
+// mean '...'?" with the nearest name in its folder, written as `written`
+// writes its folder; or what the folder holds when no name is near, or
+// that the folder itself is missing.
+std::string nearestFileTo(const std::string& written, const std::filesystem::path& resolved);
+
 // A number as the reader takes one (OpenFOAM's forms, C99 hex floats; not
 // inf or nan), however large.
 bool isNumber(const std::string& word);

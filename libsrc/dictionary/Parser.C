@@ -829,41 +829,6 @@ std::optional<std::string> expandedFileName(Tokenizer& tokens, const Token& name
     return expanded;
 }
 
-// For an included file that is not there: "; did you mean '...'?" with
-// the nearest name in its folder (a misspelt material), or what the folder
-// holds when no name is near, or that the folder itself is missing.
-std::string nearestFileTo(const std::string& written, const fs::path& resolved)
-{
-    std::error_code ec;
-    const fs::path folder = resolved.parent_path();
-    if (!fs::is_directory(folder, ec)) return ": there is no folder " + folder.string();
-    std::vector<std::string> files;
-    for (const fs::directory_entry& e : fs::directory_iterator(folder, ec))
-    {
-        if (e.is_regular_file(ec)) files.push_back(e.path().filename().string());
-    }
-    std::sort(files.begin(), files.end());
-    const auto lower = [](std::string t)
-    {
-        std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return std::tolower(c); });
-        return t;
-    };
-    const std::string wanted = resolved.filename().string();
-    const auto sameLetters = std::find_if(files.begin(), files.end(),
-                                          [&](const std::string& f) { return lower(f) == lower(wanted); });
-    const std::string near = sameLetters != files.end() ? *sameLetters : Dictionary::nearest(wanted, files);
-    const std::size_t slash = written.find_last_of('/');
-    if (!near.empty())
-    {
-        // A name that is a variable alone ("$gearsDict") has no folder to keep.
-        const std::string suggestion = slash == std::string::npos && written.find('$') != std::string::npos
-            ? (folder/near).string() : written.substr(0, slash + 1) + near;
-        return "; did you mean '" + suggestion + "'?";
-    }
-    if (files.empty() || files.size() > 20) return "";
-    return " (" + folder.string() + " holds " + joined(files) + ")";
-}
-
 }  // namespace
 
 void Parser::includeFile(Body& body, Scope& scope, const Token& d, const Token& name)

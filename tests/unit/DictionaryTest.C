@@ -1046,8 +1046,23 @@ TEST(Dictionary, reportsZeroOrNegativeWherePositiveBelongs)
 TEST(Dictionary, reportsMissingFileByName)
 {
     const FatalError e = caught([] { Dictionary::read("no/such/gearDict"); });
-    EXPECT_EQ(e.message(), "cannot open 'no/such/gearDict': no such file");
+    EXPECT_EQ(e.message(), "cannot open 'no/such/gearDict': there is no folder "
+                           + (fs::current_path()/"no/such").string());
     EXPECT_EQ(e.where().file, "no/such/gearDict");
+}
+
+// A misspelt file read names the one meant, as a misspelt include does; with
+// none near, what its folder holds.
+TEST(Dictionary, aMissingFileNamesTheNearestInItsFolder)
+{
+    const TempDir tmp;
+    tmp.write("system/controlDict", "a 1;\n");
+    tmp.write("system/sphDict", "a 1;\n");
+    const std::string system = (tmp.dir/"system").string();
+    EXPECT_EQ(caught([&] { Dictionary::read(system + "/contolDict"); }).message(),
+              "cannot open '" + system + "/contolDict': no such file; did you mean '" + system + "/controlDict'?");
+    EXPECT_EQ(caught([&] { Dictionary::read(system + "/jetDict"); }).message(),
+              "cannot open '" + system + "/jetDict': no such file (" + system + " holds controlDict, sphDict)");
 }
 
 TEST(Dictionary, reportsSlashInKeyword)
