@@ -60,18 +60,22 @@ private:
 // The case a checker is run on, its one argument; -help (-h, --help)
 // prints what it checks and gives none, as every gearSPH application's
 // does (the caller then exits 0).
+// The case a checker reads, as OpenFOAM's applications take it: `-case DIR`,
+// or the current directory; a plain DIR too (the test scripts' form).
 inline std::optional<std::filesystem::path> checkedCase(int argc, char* argv[], const char* checks)
 {
     const std::string name = std::filesystem::path(argv[0]).filename().string();
-    const std::string first = argc > 1 ? argv[1] : "";
-    if (argc == 2 && (first == "-help" || first == "-h" || first == "--help"))
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.size() == 1 && (args[0] == "-help" || args[0] == "-h" || args[0] == "--help"))
     {
-        std::printf("Usage: %s CASE\n\nChecks %s, printing each error beside its bound; exits 1 if any fails.\n",
-                    name.c_str(), checks);
+        std::printf("Usage: %s [-case DIR]\n\nChecks %s (DIR, default the current directory), printing each "
+                    "error beside its bound; exits 1 if any fails.\n", name.c_str(), checks);
         return std::nullopt;
     }
-    if (argc != 2) throw FatalError("usage: " + name + " CASE", {}, "see " + name + " -help");
-    return std::filesystem::path(first);
+    if (args.empty()) return std::filesystem::path(".");
+    if (args.size() == 2 && args[0] == "-case") return std::filesystem::path(args[1]);
+    if (args.size() == 1 && args[0].rfind("-", 0) != 0) return std::filesystem::path(args[0]);
+    throw FatalError("usage: " + name + " [-case DIR]", {}, "see " + name + " -help");
 }
 
 inline std::vector<TimeDirectory> requireTimes(const std::filesystem::path& caseDir)

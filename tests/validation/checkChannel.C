@@ -1,6 +1,6 @@
 // Poiseuille and Couette start-up flows (Morris, Fox & Zhu 1997): RMS of
 // (u - exact)/v0 over the channel <= 3 % at each transient time and <= 2 %
-// at steady state; density spread < 1 %. Usage: checkChannel CASE
+// at steady state; density spread < 1 %. Usage: checkChannel [-case DIR]
 // (the flow is Couette where a wall moves at the first time, else Poiseuille).
 
 #include "ReferenceTable.H"
@@ -20,7 +20,7 @@ int main(int argc, char* argv[])
     return runGuarded([&]
     {
         const std::optional<std::filesystem::path> dir = checkedCase(argc, argv,
-            "the Poiseuille or Couette start-up flow in CASE against Morris, Fox & Zhu (1997)");
+            "the Poiseuille or Couette start-up flow in the case against Morris, Fox & Zhu (1997)");
         if (!dir) return 0;
         const Case run(*dir);
         const Scene scene = Scene::read(run);

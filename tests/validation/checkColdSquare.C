@@ -35,7 +35,7 @@ int main(int argc, char* argv[])
     return runGuarded([&]
     {
         const std::optional<std::filesystem::path> dir = checkedCase(argc, argv,
-            "the square with cold walls in CASE against the series solution");
+            "the square with cold walls in the case against the series solution");
         if (!dir) return 0;
         const Case run(*dir);
         const Scene scene = Scene::read(run);

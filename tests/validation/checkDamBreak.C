@@ -20,7 +20,7 @@ int main(int argc, char* argv[])
     return runGuarded([&]
     {
         const std::optional<std::filesystem::path> dir = checkedCase(argc, argv,
-            "the dam break's surge front in CASE against Martin & Moyce (1952)");
+            "the dam break's surge front in the case against Martin & Moyce (1952)");
         if (!dir) return 0;
         const Case run(*dir);
         const Scene scene = Scene::read(run);
@@ -58,9 +58,10 @@ int main(int argc, char* argv[])
             for (std::size_t k = 0; k < T.size(); ++k) std::fprintf(out, "%.6g\t%.6g\n", T[k], Z[k]);
             std::fclose(out);
         }
-        char text[160];
-        std::snprintf(text, sizeof text, "a = %.4g m, dx = %.4g m (a/dx = %.0f); front at T = 0: Z = %.4f",
-                      a, scene.dx, a/scene.dx, Z.front());
+        char text[256];
+        std::snprintf(text, sizeof text, "a = %.4g m, dx = %.4g m (a/dx = %.0f); x from the wall surface behind the "
+                      "column, the first row's centres dx/2 from it: front at T = 0 Z = %.4f (1 - dx/(2a) = %.4f)",
+                      a, scene.dx, a/scene.dx, Z.front(), 1 - 0.5*scene.dx/a);
         report.note(text);
 
         const ReferenceTable reference = ReferenceTable::read("martin_moyce_1952_dambreak_front.csv");

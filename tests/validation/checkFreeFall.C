@@ -60,7 +60,7 @@ int main(int argc, char* argv[])
     return runGuarded([&]
     {
         const std::optional<std::filesystem::path> dir = checkedCase(argc, argv,
-            "the oil patch in CASE for a rigid free fall");
+            "the oil patch in the case for a rigid free fall");
         if (!dir) return 0;
         const Case run(*dir);
         const Scene scene = Scene::read(run);

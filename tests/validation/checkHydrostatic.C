@@ -17,7 +17,7 @@ int main(int argc, char* argv[])
 {
     return runGuarded([&]
     {
-        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv, "the hydrostatic tank in CASE");
+        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv, "the hydrostatic tank in the case");
         if (!dir) return 0;
         const Case run(*dir);
         const Scene scene = Scene::read(run);

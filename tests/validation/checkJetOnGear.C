@@ -31,7 +31,7 @@ int main(int argc, char* argv[])
 {
     return runGuarded([&]
     {
-        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv, "the jet onto a turning gear in CASE");
+        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv, "the jet onto a turning gear in the case");
         if (!dir) return 0;
         const Case run(*dir);
         const Scene scene = Scene::read(run);

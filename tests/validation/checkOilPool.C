@@ -49,7 +49,7 @@ int main(int argc, char* argv[])
     return runGuarded([&]
     {
         const std::optional<std::filesystem::path> dir = checkedCase(argc, argv,
-            "the oil-pool run in CASE against postGearTemp's table and for its health");
+            "the oil-pool run in the case against postGearTemp's table and for its health");
         if (!dir) return 0;
         const Case run(*dir);
         const Scene scene = Scene::read(run);

@@ -22,7 +22,7 @@ int main(int argc, char* argv[])
     return runGuarded([&]
     {
         const std::optional<std::filesystem::path> dir = checkedCase(argc, argv,
-            "the pool at rest with its gears still in CASE");
+            "the pool at rest with its gears still in the case");
         if (!dir) return 0;
         const Case run(*dir);
         const Scene scene = Scene::read(run);

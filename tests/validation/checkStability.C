@@ -25,7 +25,7 @@ int main(int argc, char* argv[])
     return runGuarded([&]
     {
         const std::optional<std::filesystem::path> dir = checkedCase(argc, argv,
-            "the hard case in CASE for finite fields, no fluid in a gear or behind a wall, the density "
+            "the hard case for finite fields, no fluid in a gear or behind a wall, the density "
             "bound and an exact fluid balance");
         if (!dir) return 0;
         const Case run(*dir);

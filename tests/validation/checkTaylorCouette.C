@@ -60,7 +60,7 @@ int main(int argc, char* argv[])
     return runGuarded([&]
     {
         const std::optional<std::filesystem::path> dir = checkedCase(argc, argv,
-            "the Taylor-Couette flow in CASE against u = A r + B/r and its torques");
+            "the Taylor-Couette flow in the case against u = A r + B/r and its torques");
         if (!dir) return 0;
         const Case run(*dir);
         const Scene scene = Scene::read(run);

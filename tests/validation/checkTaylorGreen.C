@@ -19,7 +19,7 @@ int main(int argc, char* argv[])
     return runGuarded([&]
     {
         const std::optional<std::filesystem::path> dir = checkedCase(argc, argv,
-            "the Taylor-Green vortex in CASE for its decay rate");
+            "the Taylor-Green vortex in the case for its decay rate");
         if (!dir) return 0;
         const Case run(*dir);
         const Scene scene = Scene::read(run);
