@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -1154,6 +1155,64 @@ regions
     EXPECT_TRUE(has(r.out, "inside gears or within the clearance")) << r.out;
     EXPECT_TRUE(has(r.out, "region film (fluid)")) << r.out;
     EXPECT_TRUE(has(r.out, "of which pool")) << r.out;
+}
+
+// Resting region fluid is packed against a gear as the pool is, except
+// where the region's free surface is within the kernel's reach: with no air
+// laid beyond it (the pool has), packing would draw the oil out through it.
+// (Until session 45 the region's own particles held every one of them
+// where it was laid, and the log said they were packed.)
+TEST(ParticleGen, regionFluidIsPackedAgainstAGearExceptNearItsFreeSurface)
+{
+    const double dx = 1.5e-3;
+    for (const double half : {0.06, 0.0555})  // the box's half-width [m]
+    {
+        SCOPED_TRACE(half);
+        TempCase c("regionPacking");
+        for (const char* folder : {"system", "constant"})
+        {
+            fs::copy(fs::path(GEARSPH_PROJECT_DIR)/"tutorials/validation/steelGearOil"/folder, c.dir()/folder,
+                     fs::copy_options::recursive);
+        }
+        const fs::path genDictFile = c.dir()/"system/particleGenDict";
+        std::string text = slurp(genDictFile);
+        for (const std::string corner : {"(-0.06 -0.06 0)", "(0.06 0.06 0)"})
+        {
+            ASSERT_NE(text.find(corner), std::string::npos) << text;
+            const std::string sign = corner[1] == '-' ? "-" : "";
+            text.replace(text.find(corner), corner.size(),
+                         "(" + sign + str(half) + " " + sign + str(half) + " 0)");
+        }
+        write(genDictFile, text);
+        const Result r = particleGen(c);
+        ASSERT_EQ(r.code, 0) << r.err;
+        const std::smatch m = [&] {
+            std::smatch found;
+            std::regex_search(r.out, found, std::regex(R"(packed in (\d+) iterations.*largest move ([0-9.e+-]+) dx)"));
+            return found;
+        }();
+        ASSERT_EQ(m.size(), 3u) << r.out;
+        EXPECT_GT(std::stoi(m[1]), 10) << r.out;
+        const double largestMove = std::stod(m[2]);
+        EXPECT_GT(largestMove, 0.3) << r.out;
+        EXPECT_LT(largestMove, 2) << r.out;  // 6.18 dx drawn out through the surface
+        const bool surfaceNear = half < 0.06;
+        EXPECT_EQ(has(r.out, "not packed: a free surface is within their kernel's reach"), surfaceNear) << r.out;
+        // Off the lattice (i + 1/2) dx from the box's corner: the packed.
+        const ParticleSet p = readTimeFolder(c.dir()/"0");
+        std::size_t moved = 0, movedNearSurface = 0;
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            if (p.kind[i] != Kind::fluid) continue;
+            const Vector2 s = (p.x[i] + Vector2(half, half))/dx - Vector2(0.5, 0.5);
+            const bool onLattice = (s - s.array().round().matrix()).norm() < 1e-6;
+            moved += !onLattice;
+            const double toSurface = half - std::max(std::abs(p.x[i][0]), std::abs(p.x[i][1]));
+            movedNearSurface += !onLattice && toSurface < 2.4*dx;
+        }
+        EXPECT_GT(moved, 1000u);
+        EXPECT_EQ(movedNearSurface, 0u);
+    }
 }
 
 TEST(ParticleGen, validationTutorialsGiveTheirParticleCounts)

@@ -654,6 +654,7 @@ int main(int argc, char* argv[])
         };
         std::vector<RegionCount> regionCounts;
         std::vector<Vector2> regionPoints;
+        const std::size_t regionsBegin = particles.size();
         const double half = 0.5*dx*(1 + 1e-9);
         for (const Region& r : layout.regions)
         {
@@ -716,6 +717,7 @@ int main(int argc, char* argv[])
             regionCounts.push_back(c);
         }
         occupied.insert(regionPoints);
+        const std::size_t regionsEnd = particles.size();
 
         // -------------------------------------------------------------- pool
         std::size_t poolCount = 0, poolDropped = 0, poolMoved = 0;
@@ -759,7 +761,7 @@ int main(int argc, char* argv[])
         // and a lattice of air sites continuing the pool above its surface
         // (so that the surface does not pull the oil up), stays fixed.
         PackingResult packing;
-        std::size_t packed = 0;
+        std::size_t packed = 0, heldBySurface = 0;
         if (!gears.empty())
         {
             // The analytic gradient whatever sphDict's kernelGradient: the
@@ -772,6 +774,31 @@ int main(int argc, char* argv[])
             std::vector<Vector2> x = particles.x;
             std::vector<double> volume(x.size());
             std::vector<char> moving(x.size(), 0);
+            // A region has no air laid beyond its free surface, as the pool
+            // has (below): its particle packs only where the kernel's reach
+            // is closed, every lattice offset within the support holding a
+            // particle, a gear or the gap at a gear's outline; else it would
+            // be drawn out through the surface (6 dx, a box of oil round a
+            // gear).
+            PointGrid laid(dx);
+            laid.insert(particles.x);
+            const int offsets = static_cast<int>(std::floor(kernel.support()/dx));
+            auto reachClosed = [&](const Vector2& at)
+            {
+                for (int p = -offsets; p <= offsets; ++p)
+                {
+                    for (int q = -offsets; q <= offsets; ++q)
+                    {
+                        const Vector2 y = at + dx*Vector2(p, q);
+                        if ((p == 0 && q == 0) || (y - at).norm() >= kernel.support()) continue;
+                        if (laid.anyCloserThan(y, 0.8*dx)) continue;
+                        const bool atGear = std::any_of(near.begin(), near.end(),
+                                                        [&](const GearOutlineDistance& o) { return o(y) < 1.5*dx; });
+                        if (!atGear) return false;
+                    }
+                }
+                return true;
+            };
             for (std::size_t i = 0; i < x.size(); ++i)
             {
                 volume[i] = particles.mass[i]/particles.rho[i];
@@ -780,22 +807,45 @@ int main(int argc, char* argv[])
                 {
                     if (o(x[i]) < reach) moving[i] = 1;
                 }
+                if (moving[i] && i >= regionsBegin && i < regionsEnd && !reachClosed(x[i]))
+                {
+                    moving[i] = 0;
+                    ++heldBySurface;
+                }
                 packed += moving[i];
             }
             if (layout.depth)
             {
                 for (const Vector2& site : poolLattice(layout.width, *layout.depth + reach + dx, dx))
                 {
-                    if (site[1] < *layout.depth || insideGear(site) || nearOutline(site)) continue;
+                    // (Not where a region or the jet already holds a particle.)
+                    if (site[1] < *layout.depth || insideGear(site) || nearOutline(site)
+                        || laid.anyCloserThan(site, 0.5*dx))
+                    {
+                        continue;
+                    }
                     x.push_back(site);
                     volume.push_back(dx*dx);
                     moving.push_back(0);
                 }
             }
+            // Kept clear of what stays where it was laid: the walls (tank
+            // and wall regions), the moving fluid (jet, moving regions) and
+            // the region fluid not packed. (All region particles were once
+            // kept clear of, which held every one of them where it was laid.)
+            PointGrid keptClear(dx);
+            for (std::size_t i = 0; i < particles.size(); ++i)
+            {
+                const bool fluid = particles.kind[i] == Kind::fluid;
+                if (!fluid || !atRest(particles, i) || (i >= regionsBegin && i < regionsEnd && !moving[i]))
+                {
+                    if (particles.kind[i] != Kind::gear) keptClear.insert(particles.x[i]);
+                }
+            }
             const double wallKeepOut = 0.75*dx, gearParticleKeepOut = 0.6*dx;
             auto allowed = [&](const Vector2& to)
             {
-                return !insideGear(to) && !nearOutline(to) && !occupied.anyCloserThan(to, wallKeepOut)
+                return !insideGear(to) && !nearOutline(to) && !keptClear.anyCloserThan(to, wallKeepOut)
                     && !gearGrid.anyCloserThan(to, gearParticleKeepOut);
             };
             // The residual falls within ~100 iterations; after that it only
@@ -1013,6 +1063,11 @@ int main(int argc, char* argv[])
                         "gradient residual %.3g -> %.3g, largest move %.3g dx)\n", packed,
                         packing.iterations, packing.initialResidual, packing.finalResidual,
                         packing.maxDisplacement/dx);
+        }
+        if (heldBySurface > 0)
+        {
+            std::printf("    (%zu resting region fluid particles near the gears not packed: a free surface is within "
+                        "their kernel's reach)\n", heldBySurface);
         }
         if (poolMoved > 0)
         {
