@@ -20,9 +20,11 @@ gearsph_validation(oilPool oilPool checkOilPool tutorial 900
   system/controlDict endTime 0.02
   system/controlDict writeInterval 0.01)
 # Conduction: two materials in contact (k ratio 10), steel against oil with
-# real properties at the paper's dx and time, the square with cold walls.
+# real properties at the paper's dx and time (across a flat interface, and
+# from a still gear through its outline), the square with cold walls.
 gearsph_validation(conductionContact validation/conductionContact checkContact validation 300)
 gearsph_validation(steelOil validation/steelOil checkContact validation 300)
+gearsph_validation(steelGearOil validation/steelGearOil checkContact validation 300)
 gearsph_validation(coldSquare validation/coldSquare checkColdSquare validation 300)
 # Taylor-Green vortex (Re = 100, periodic) at 1/80 with particle shifting,
 # h = 1.5 dx (its sphDict: at 1.2 dx the decay is 6.7 % fast): 1.7 %.

@@ -9,7 +9,9 @@
 // Bounds: interface temperature within 2 % of T2 - T1, heat crossed within
 // 3 %; with real steel and oil (steelOil) the heat crossed must not exceed
 // 1.2 x Q (the arithmetic mean of k overstates it ~80 x).
-
+// A case of one gear in oil instead (steelGearOil) is held to that bound
+// per unit length of the gear's outline, its interface: the oil's heat
+// front is a sixth of dx deep, far inside the teeth's curvature.
 #include "ReferenceTable.H"
 #include "ValidationReport.H"
 
@@ -26,23 +28,44 @@ int main(int argc, char* argv[])
     return runGuarded([&]
     {
         const std::optional<std::filesystem::path> dir = checkedCase(argc, argv,
-            "two materials in contact in CASE against the exact solution");
+            "two materials in contact in the case against the exact solution");
         if (!dir) return 0;
         const Case run(*dir);
         const Scene scene = Scene::read(run);
-        if (!scene.wallMaterial) throw FatalError("checkContact: the case's walls must conduct (sphDict's wallHeat conducting)");
+        const bool gear = scene.gears.size() == 1;
+        if (!gear && !scene.wallMaterial)
+        {
+            throw FatalError("checkContact: the case's walls must conduct (sphDict's wallHeat conducting), or "
+                             "the case have one gear (system/gearDict)");
+        }
         const std::vector<TimeDirectory> times = requireTimes(run.dir());
-        ValidationReport report("two materials in contact", run.dir());
+        ValidationReport report(gear ? "a gear in contact with oil" : "two materials in contact", run.dir());
 
-        const Material& solid = *scene.wallMaterial;
+        const Material& solid = gear ? scene.gearMaterials.at(scene.gears.front().body) : *scene.wallMaterial;
         const Material& fluid = scene.oil;
         const double rc1 = solid.rho*solid.Cp, rc2 = fluid.rho*fluid.Cp;
         const double k1 = solid.kappa, k2 = fluid.kappa;
         const double e1 = std::sqrt(k1*rc1), e2 = std::sqrt(k2*rc2);
         const double alpha1 = k1/rc1, alpha2 = k2/rc2;
         const double dx = scene.dx;
-        const double height = scene.sph.periodicity.length()[1];
-        if (!(height > 0)) throw FatalError("checkContact: the case must be periodic in y");
+        // The interface's length: the periodic height, or the gear's outline.
+        double interfaceLength = scene.sph.periodicity.length()[1];
+        if (gear)
+        {
+            const std::vector<Vector2>& outline = scene.gears.front().shape.outline();
+            interfaceLength = 0;
+            for (std::size_t k = 0; k < outline.size(); ++k)
+            {
+                interfaceLength += (outline[(k + 1) % outline.size()] - outline[k]).norm();
+            }
+        }
+        if (!(interfaceLength > 0)) throw FatalError("checkContact: the case must be periodic in y, or have a gear");
+        const bool metalAgainstOil = e1 > 10*e2;
+        if (gear && !metalAgainstOil)
+        {
+            throw FatalError("checkContact: a gear's case is held to the bound of a metal against an oil only (e of "
+                             "the gear over the oil's more than 10)");
+        }
 
         const ParticleSet start = readTimeFolder(times.front().path);
         const ParticleSet end = readTimeFolder(times.back().path);
@@ -95,29 +118,36 @@ int main(int argc, char* argv[])
             contentEnd += content(end, i);
         }
         for (std::size_t i = 0; i < start.size(); ++i) contentStart += content(start, i);
-        auto columnT = [&](long c) { return columns.at(c).first/columns.at(c).second; };
-        double profile = 0;
-        for (const auto& [c, sum] : columns)
-        {
-            profile = std::max(profile, std::abs(sum.first/sum.second - exact((c + 0.5)*dx))/std::abs(dT));
-        }
-        // The interface lies between the columns at -dx/2 and +dx/2; flux
-        // continuity weights their temperatures by k.
-        const double interface = (k1*columnT(-1) + k2*columnT(0))/(k1 + k2);
-        const double crossed = heatIntoSolid/height;
-
+        const double crossed = heatIntoSolid/interfaceLength;
         report.note("t = " + std::to_string(t) + " s, k1/k2 = " + std::to_string(k1/k2)
-                    + ", Ts = " + std::to_string(Ts) + " K, Q = " + std::to_string(Q) + " J/m");
-        report.note("largest column-mean deviation from the erf profile: "
-                    + std::to_string(100*profile) + " % of T2 - T1");
-        const double interfaceError = std::abs(interface - Ts)/std::abs(dT);
-        if (e1 > 10*e2)
+                    + ", Ts = " + std::to_string(Ts) + " K, Q = " + std::to_string(Q) + " J/m"
+                    + (gear ? " of outline (" + std::to_string(interfaceLength) + " m)" : ""));
+        double interfaceError = 0;
+        if (!gear)
         {
-            // A metal against an oil (steelOil): the oil's diffusion length
-            // is below dx, so only the bound on the heat crossed applies.
-            report.note("interface temperature error " + std::to_string(100*interfaceError)
-                        + " % of T2 - T1 (not resolved: 2 sqrt(alpha_oil t) = "
-                        + std::to_string(2*std::sqrt(alpha2*t)/dx) + " dx)");
+            auto columnT = [&](long c) { return columns.at(c).first/columns.at(c).second; };
+            double profile = 0;
+            for (const auto& [c, sum] : columns)
+            {
+                profile = std::max(profile, std::abs(sum.first/sum.second - exact((c + 0.5)*dx))/std::abs(dT));
+            }
+            report.note("largest column-mean deviation from the erf profile: "
+                        + std::to_string(100*profile) + " % of T2 - T1");
+            // The interface lies between the columns at -dx/2 and +dx/2; flux
+            // continuity weights their temperatures by k.
+            const double interface = (k1*columnT(-1) + k2*columnT(0))/(k1 + k2);
+            interfaceError = std::abs(interface - Ts)/std::abs(dT);
+        }
+        if (metalAgainstOil)
+        {
+            // The oil's diffusion length is below dx, so only the bound on
+            // the heat crossed applies.
+            if (!gear)
+            {
+                report.note("interface temperature error " + std::to_string(100*interfaceError)
+                            + " % of T2 - T1 (not resolved: 2 sqrt(alpha_oil t) = "
+                            + std::to_string(2*std::sqrt(alpha2*t)/dx) + " dx)");
+            }
             report.check("heat crossed / continuum (metal against oil; at most 1.2)", crossed/Q, 1.2);
         }
         else
