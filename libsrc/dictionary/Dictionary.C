@@ -82,6 +82,25 @@ SourceLocation scopeLocation(const Dictionary::Shared& shared, const std::string
     return keyLocation(shared, it->second);
 }
 
+// An entry a macro read, or a dictionary holding one (a variables block).
+bool readByAMacro(const Dictionary::Shared& shared, const std::string& full)
+{
+    const std::string inside = full + "/";
+    const auto at = shared.referenced.lower_bound(inside);
+    return shared.referenced.count(full) > 0
+        || (at != shared.referenced.end() && at->compare(0, inside.size(), inside) == 0);
+}
+
+// An entry of scope that no reader has asked for and no macro read (the
+// FoamFile header aside).
+bool unreadEntry(const Dictionary::Shared& shared, const std::string& scope, const std::string& key)
+{
+    if (scope.empty() && key == "FoamFile") return false;
+    const auto asked = shared.asked.find(scope);
+    if (asked != shared.asked.end() && asked->second.count(key)) return false;
+    return !readByAMacro(shared, joinScope(scope, key));
+}
+
 // ---- numbers --------------------------------------------------------------
 
 enum class Parsed { ok, notNumber, notInteger, outOfRange };
@@ -474,7 +493,8 @@ std::filesystem::path etcDirectory()
 std::string nearestFileTo(const std::string& written, const fs::path& resolved)
 {
     std::error_code ec;
-    const fs::path folder = resolved.parent_path();
+    const fs::path folder = resolved.has_parent_path() ? resolved.parent_path() : fs::path(".");
+    if (fs::is_regular_file(folder, ec)) return ": " + folder.string() + " is a file, not a folder";
     if (!fs::is_directory(folder, ec)) return ": there is no folder " + folder.string();
     std::vector<std::string> files;
     for (const fs::directory_entry& e : fs::directory_iterator(folder, ec))
@@ -519,10 +539,10 @@ Dictionary Dictionary::read(const std::filesystem::path& file)
     if (!fs::exists(file, ec))
     {
         // A misspelt name (system/contolDict) is offered the one meant.
-        const fs::path absolute = fs::absolute(file, ec).lexically_normal();
-        const bool folderThere = fs::is_directory(absolute.parent_path(), ec);
-        throw FatalError("cannot open " + q(file.string()) + (folderThere ? ": no such file" : "")
-                         + nearestFileTo(file.string(), absolute), where, "looked for " + absolute.string());
+        const fs::path folder = file.has_parent_path() ? file.parent_path() : fs::path(".");
+        throw FatalError("cannot open " + q(file.string()) + (fs::is_directory(folder, ec) ? ": no such file" : "")
+                         + nearestFileTo(file.string(), file.lexically_normal()), where,
+                         "looked for " + fs::absolute(file, ec).lexically_normal().string());
     }
     if (fs::is_directory(file, ec))
     {
@@ -613,29 +633,39 @@ void Dictionary::failMissing(const std::string& key, const std::string& what) co
     {
         for (const auto& child : *node) present.push_back(child.first);
     }
-    const auto lineOf = [&](const std::string& key)
+    // "line N", of the included file too where another file wrote it.
+    const auto placeOf = [&](const std::string& entry)
     {
-        const EntryInfo& info = shared_->entries.at(joinScope(scope, key));
-        return std::to_string(shared_->sources[info.source]->lineOf(info.keyBegin));
+        const EntryInfo& info = shared_->entries.at(joinScope(scope, entry));
+        const SourceText& source = *shared_->sources[info.source];
+        std::string place = "line " + std::to_string(source.lineOf(info.keyBegin));
+        if (source.name() != shared_->file) place += " of " + fs::path(source.name()).filename().string();
+        return place;
     };
     std::string hint;
     const std::string near = nearest(missing, present);
     if (!near.empty())
     {
-        hint = "found " + q(near) + " on line " + lineOf(near) + ": is it misspelt?";
+        hint = "found " + q(near) + " on " + placeOf(near) + ": is it misspelt?";
     }
     else
     {
-        // No name near it (velocity for speed): the entries not read so far
+        // No name near it (velocity for speed): the values not read so far
         // hold it, if it is there under another name.
-        const std::set<std::string>& asked = shared_->asked[scope];
         std::vector<std::string> unread;
-        for (const std::string& key : present)
+        for (const std::string& entry : present)
         {
-            if (!asked.count(key) && !(scope.empty() && key == "FoamFile"))
+            if (unreadEntry(*shared_, scope, entry) && !shared_->entries.at(joinScope(scope, entry)).isDict)
             {
-                unread.push_back(q(key) + " (line " + lineOf(key) + ")");
+                unread.push_back(q(entry) + " (" + placeOf(entry) + ")");
             }
+        }
+        const std::size_t shown = 8;
+        if (unread.size() > shown)
+        {
+            const std::size_t more = unread.size() - shown;
+            unread.resize(shown);
+            unread.push_back("and " + std::to_string(more) + " more");
         }
         if (!unread.empty())
         {
@@ -878,14 +908,6 @@ void Dictionary::rejectUnknownKeys() const
     // A sub-dictionary is checked when it was entered and something in it
     // was asked: one handed on whole (e.g. functions) is left to its reader.
     std::vector<std::string> unknown;
-    // An entry a macro read, or a dictionary holding one (a variables block).
-    const auto readByAMacro = [&](const std::string& full)
-    {
-        const std::string inside = full + "/";
-        const auto at = shared_->referenced.lower_bound(inside);
-        return shared_->referenced.count(full) > 0
-            || (at != shared_->referenced.end() && at->compare(0, inside.size(), inside) == 0);
-    };
     const auto collect = [&](const auto& self, const std::string& scope) -> void
     {
         const ptree* node = findNode(shared_->tree, scope);
@@ -897,7 +919,7 @@ void Dictionary::rejectUnknownKeys() const
             const std::string full = joinScope(scope, child.first);
             if (asked == shared_->asked.end() || !asked->second.count(child.first))
             {
-                if (!readByAMacro(full)) unknown.push_back(full);
+                if (unreadEntry(*shared_, scope, child.first)) unknown.push_back(full);
             }
             else if (shared_->entries.at(full).isDict && shared_->entered.count(full)
                      && shared_->asked.count(full))

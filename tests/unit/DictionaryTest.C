@@ -927,6 +927,26 @@ TEST(Dictionary, aMissingEntryWithNoNearNameListsTheEntriesNotReadSoFar)
     EXPECT_EQ(caught([&] { d.get<double>("speed"); }).hint(), "");
 }
 
+// The list leaves out what a macro read and sub-dictionaries, names the
+// file an entry came from where it is not this one, and stops at eight.
+TEST(Dictionary, theEntriesNotReadSoFarLeaveOutMacrosAndDictionariesAndStopAtEight)
+{
+    const TempDir tmp;
+    tmp.write("system/extra", "velocity 3;\n");
+    const Dictionary d = Dictionary::read(tmp.write("system/gearDict",
+        "w 0.01;\nsub { a 1; }\nwidth $w;\n#include \"extra\"\n"));
+    d.get<double>("width");
+    EXPECT_EQ(caught([&] { d.get<double>("speed"); }).hint(),
+              "not read so far here: 'velocity' (line 1 of extra); if one of them means 'speed', "
+              "write it as 'speed'");
+    std::string many;
+    for (int k = 0; k < 10; ++k) many += "k" + std::to_string(k) + " " + std::to_string(k) + ";\n";
+    EXPECT_EQ(caught([&] { parse(many).get<double>("speed"); }).hint(),
+              "not read so far here: 'k0' (line 1), 'k1' (line 2), 'k2' (line 3), 'k3' (line 4), 'k4' (line 5), "
+              "'k5' (line 6), 'k6' (line 7), 'k7' (line 8), and 2 more; if one of them means 'speed', write it "
+              "as 'speed'");
+}
+
 TEST(Dictionary, reportsMissingRequiredEntryAtTopLevelNamingFile)
 {
     const Dictionary d = parse("a 1;\n");
@@ -1046,8 +1066,7 @@ TEST(Dictionary, reportsZeroOrNegativeWherePositiveBelongs)
 TEST(Dictionary, reportsMissingFileByName)
 {
     const FatalError e = caught([] { Dictionary::read("no/such/gearDict"); });
-    EXPECT_EQ(e.message(), "cannot open 'no/such/gearDict': there is no folder "
-                           + (fs::current_path()/"no/such").string());
+    EXPECT_EQ(e.message(), "cannot open 'no/such/gearDict': there is no folder no/such");
     EXPECT_EQ(e.where().file, "no/such/gearDict");
 }
 
@@ -1063,6 +1082,8 @@ TEST(Dictionary, aMissingFileNamesTheNearestInItsFolder)
               "cannot open '" + system + "/contolDict': no such file; did you mean '" + system + "/controlDict'?");
     EXPECT_EQ(caught([&] { Dictionary::read(system + "/jetDict"); }).message(),
               "cannot open '" + system + "/jetDict': no such file (" + system + " holds controlDict, sphDict)");
+    EXPECT_EQ(caught([&] { Dictionary::read(system + "/controlDict/x"); }).message(),
+              "cannot open '" + system + "/controlDict/x': " + system + "/controlDict is a file, not a folder");
 }
 
 TEST(Dictionary, reportsSlashInKeyword)

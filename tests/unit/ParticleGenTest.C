@@ -1197,7 +1197,7 @@ TEST(ParticleGen, regionFluidIsPackedAgainstAGearExceptNearItsFreeSurface)
         EXPECT_GT(largestMove, 0.3) << r.out;
         EXPECT_LT(largestMove, 2) << r.out;  // 6.18 dx drawn out through the surface
         const bool surfaceNear = half < 0.06;
-        EXPECT_EQ(has(r.out, "not packed: a free surface is within their kernel's reach"), surfaceNear) << r.out;
+        EXPECT_EQ(has(r.out, "not packed: their kernel's reach is not filled"), surfaceNear) << r.out;
         // Off the lattice (i + 1/2) dx from the box's corner: the packed.
         const ParticleSet p = readTimeFolder(c.dir()/"0");
         std::size_t moved = 0, movedNearSurface = 0;

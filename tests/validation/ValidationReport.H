@@ -36,11 +36,12 @@ public:
     // error must be <= bound.
     void check(const std::string& what, double error, double bound)
     {
-        const bool pass = error <= bound;
-        failures_ += !pass;
-        std::printf("  %-58s %12.4g  (bound %.4g)  %s\n", what.c_str(), error, bound,
-                    pass ? "PASS" : "FAIL");
-        if (file_) std::fprintf(file_, "%.6g\t%.6g\t%s\t%s\n", error, bound, pass ? "PASS" : "FAIL", what.c_str());
+        record(what, error, bound, error <= bound, "bound");
+    }
+    // value must be >= least (a quantity that must be there, not an error).
+    void checkAtLeast(const std::string& what, double value, double least)
+    {
+        record(what, value, least, value >= least, "at least");
     }
 
     void note(const std::string& text) { std::printf("  %s\n", text.c_str()); }
@@ -52,16 +53,21 @@ public:
     }
 
 private:
+    void record(const std::string& what, double value, double bound, bool pass, const char* boundIs)
+    {
+        failures_ += !pass;
+        std::printf("  %-58s %12.4g  (%s %.4g)  %s\n", what.c_str(), value, boundIs, bound, pass ? "PASS" : "FAIL");
+        if (file_) std::fprintf(file_, "%.6g\t%.6g\t%s\t%s\n", value, bound, pass ? "PASS" : "FAIL", what.c_str());
+    }
+
     std::string name_;
     std::FILE* file_;
     int failures_ = 0;
 };
 
-// The case a checker is run on, its one argument; -help (-h, --help)
-// prints what it checks and gives none, as every gearSPH application's
-// does (the caller then exits 0).
 // The case a checker reads, as OpenFOAM's applications take it: `-case DIR`,
-// or the current directory; a plain DIR too (the test scripts' form).
+// or the current directory; -help (-h, --help) prints what it checks and
+// gives none (the caller then exits 0).
 inline std::optional<std::filesystem::path> checkedCase(int argc, char* argv[], const char* checks)
 {
     const std::string name = std::filesystem::path(argv[0]).filename().string();
@@ -74,7 +80,6 @@ inline std::optional<std::filesystem::path> checkedCase(int argc, char* argv[], 
     }
     if (args.empty()) return std::filesystem::path(".");
     if (args.size() == 2 && args[0] == "-case") return std::filesystem::path(args[1]);
-    if (args.size() == 1 && args[0].rfind("-", 0) != 0) return std::filesystem::path(args[0]);
     throw FatalError("usage: " + name + " [-case DIR]", {}, "see " + name + " -help");
 }
 

@@ -8,10 +8,12 @@
 //   Q = 2 e1 e2/(e1 + e2) (T2 - T1) sqrt(t/pi).
 // Bounds: interface temperature within 2 % of T2 - T1, heat crossed within
 // 3 %; with real steel and oil (steelOil) the heat crossed must not exceed
-// 1.2 x Q (the arithmetic mean of k overstates it ~80 x).
-// A case of one gear in oil instead (steelGearOil) is held to that bound
-// per unit length of the gear's outline, its interface: the oil's heat
-// front is a sixth of dx deep, far inside the teeth's curvature.
+// 1.2 x Q (the arithmetic mean of k overstates it: 4.2 x in steelGearOil),
+// and must be there (at least 0.1 x Q: 0.29 x at the paper's dx).
+// Or one gear in oil (steelGearOil), its particles the solid: held to the
+// same two bounds per unit length of its outline, the interface there (the
+// oil's heat front is a sixth of dx deep, far inside the teeth's curvature).
+
 #include "ReferenceTable.H"
 #include "ValidationReport.H"
 
@@ -32,11 +34,13 @@ int main(int argc, char* argv[])
         if (!dir) return 0;
         const Case run(*dir);
         const Scene scene = Scene::read(run);
-        const bool gear = scene.gears.size() == 1;
+        const bool gear = scene.gears.size() == 1 && !scene.wallMaterial;
+        // The solid's particles: the gear's, or the conducting walls'.
+        const Kind solidKind = gear ? Kind::gear : Kind::wall;
         if (!gear && !scene.wallMaterial)
         {
             throw FatalError("checkContact: the case's walls must conduct (sphDict's wallHeat conducting), or "
-                             "the case have one gear (system/gearDict)");
+                             "the case must have one gear (system/gearDict)");
         }
         const std::vector<TimeDirectory> times = requireTimes(run.dir());
         ValidationReport report(gear ? "a gear in contact with oil" : "two materials in contact", run.dir());
@@ -73,7 +77,8 @@ int main(int argc, char* argv[])
         double T1 = 0, T2 = 0;
         for (std::size_t i = 0; i < start.size(); ++i)
         {
-            (start.kind[i] == Kind::fluid ? T2 : T1) = start.T[i];
+            if (start.kind[i] == Kind::fluid) T2 = start.T[i];
+            if (start.kind[i] == solidKind) T1 = start.T[i];
         }
         const double dT = T2 - T1;
         const double Ts = (e1*T1 + e2*T2)/(e1 + e2);
@@ -104,14 +109,14 @@ int main(int argc, char* argv[])
         auto content = [&](const ParticleSet& p, std::size_t i)
         {
             const double V = p.mass[i]/p.rho[i];
-            return (p.kind[i] == Kind::fluid ? fluid.Cp*p.mass[i] : rc1*V)*p.T[i];
+            return (p.kind[i] == Kind::fluid ? fluid.Cp*p.mass[i] : p.kind[i] == solidKind ? rc1*V : 0)*p.T[i];
         };
         for (std::size_t i = 0; i < end.size(); ++i)
         {
             auto& c = columns[std::lround(std::floor(end.x[i][0]/dx))];
             c.first += end.T[i];
             ++c.second;
-            if (end.kind[i] != Kind::fluid)
+            if (end.kind[i] == solidKind)
             {
                 heatIntoSolid += rc1*end.mass[i]/end.rho[i]*(end.T[i] - T1);
             }
@@ -149,6 +154,7 @@ int main(int argc, char* argv[])
                             + std::to_string(2*std::sqrt(alpha2*t)/dx) + " dx)");
             }
             report.check("heat crossed / continuum (metal against oil; at most 1.2)", crossed/Q, 1.2);
+            report.checkAtLeast("heat crossed / continuum (it crosses: at least 0.1)", crossed/Q, 0.1);
         }
         else
         {

@@ -829,10 +829,10 @@ int main(int argc, char* argv[])
                     moving.push_back(0);
                 }
             }
-            // Kept clear of what stays where it was laid: the walls (tank
-            // and wall regions), the moving fluid (jet, moving regions) and
-            // the region fluid not packed. (All region particles were once
-            // kept clear of, which held every one of them where it was laid.)
+            // Kept clear of (0.75 dx): the walls (tank and wall regions), the
+            // moving fluid (jet, moving regions) and the region fluid not
+            // packed; not of the pool's (the packing spaces it). (All region
+            // particles once were, which held every one where it was laid.)
             PointGrid keptClear(dx);
             for (std::size_t i = 0; i < particles.size(); ++i)
             {
@@ -1066,8 +1066,8 @@ int main(int argc, char* argv[])
         }
         if (heldBySurface > 0)
         {
-            std::printf("    (%zu resting region fluid particles near the gears not packed: a free surface is within "
-                        "their kernel's reach)\n", heldBySurface);
+            std::printf("    (%zu resting region fluid particles near the gears not packed: their kernel's reach is "
+                        "not filled, by a free surface or a gap a clearance leaves)\n", heldBySurface);
         }
         if (poolMoved > 0)
         {
