@@ -27,7 +27,15 @@ int main(int argc, char* argv[])
         ValidationReport report("Taylor-Green vortex", run.dir());
         const double L = scene.sph.periodicity.length()[0];
         const double nu = scene.oil.mu/scene.oil.rho;
-        const double c0 = scene.sph.c0.value_or(0);
+        // The c0 the run took (a c0Factor's too), for alpha's viscosity.
+        TimeState state;
+        readTimeFolder(times.back().path, &state);
+        const auto taken = state.extra.find("c0");
+        if (taken == state.extra.end())
+        {
+            throw FatalError("checkTaylorGreen: " + times.back().path.string() + "/uniform/time holds no c0");
+        }
+        const double c0 = taken->second;
         const double nuArt = scene.sph.alpha*scene.h()*c0/8;
         const double exact = 8*M_PI*M_PI*(nu + nuArt)/(L*L);
 
