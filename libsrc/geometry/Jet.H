@@ -54,4 +54,9 @@ std::vector<Vector2> jetRow(const Jet& jet, double distanceDownstream, double dx
 // The whole column at t = 0: rows i = 0 .. N-1 at (i + 1/2) dx.
 std::vector<Vector2> jetColumn(const Jet& jet, double dx);
 
+// A FatalError at jetDict's inlet: "the jet column starts <what>: its
+// particle at (x y) m", with how to move it.
+[[noreturn]] void refuseJetColumnAt(const Dictionary& jetDict, const Jet& jet, const Vector2& x,
+                                    const std::string& what);
+
 }  // namespace gearSPH

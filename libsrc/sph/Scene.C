@@ -141,6 +141,14 @@ void requireOilInsideDomain(const Case& run, const Scene& scene)
 
 }  // namespace
 
+std::string Tank::besideIt(const Vector2& x, const Vector2& direction) const
+{
+    const bool inward = x[0] < 0 ? direction[0] > 0 : direction[0] < 0;
+    if ((x[0] >= 0 && x[0] <= width) || (x[1] >= height && inward)) return "";
+    return "beside the tank, beyond its side x = " + str(x[0] < 0 ? 0.0 : width)
+        + " m (the tank is open at the top, between x = 0 and " + str(width) + " m)";
+}
+
 Vector2 readGravity(const Case& run)
 {
     const Dictionary g = Dictionary::read(run.constant("g"));
@@ -217,6 +225,16 @@ Scene Scene::read(const Case& run)
         const Dictionary jetDict = Dictionary::read(run.system("jetDict"));
         scene.jet = readJet(jetDict);
         for (std::string& line : jetDict.defaultsUsed()) scene.defaultsUsed.push_back(std::move(line));
+    }
+    // particleGen's check, for a jetDict added at a restart too; before the
+    // domain's, which a wider domain would only pass.
+    if (scene.jet && scene.tank)
+    {
+        for (const Vector2& x : jetColumn(*scene.jet, scene.dx))
+        {
+            const std::string beside = scene.tank->besideIt(x, scene.jet->direction);
+            if (!beside.empty()) refuseJetColumnAt(Dictionary::read(run.system("jetDict")), *scene.jet, x, beside);
+        }
     }
     requireOilInsideDomain(run, scene);
     return scene;

@@ -46,6 +46,10 @@ struct Tank
     double putOutOfWall(Vector2& x, Vector2& v, const Vector2& from, double clearance) const;
     // How deep behind the wall's nearest face a point behindWall is [m].
     double depthBehindWall(const Vector2& x) const;
+    // Oil at x moving along direction that falls past the tank, open at the
+    // top only: beside its sides, unless above the walls and aimed in over
+    // them. "" if none, else where (for a message).
+    std::string besideIt(const Vector2& x, const Vector2& direction) const;
 };
 
 // constant/g's value [m/s^2], its dimensions and magnitude checked (the

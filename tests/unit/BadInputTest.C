@@ -651,6 +651,10 @@ std::vector<BadCase> badCases()
      gd + ", line 24", {"a module of 4 m is more than 0.1 m", "4 mm would be 0.004"}},
     {"jetDictInletBesideTheTank", Base::gearsAndJet, "particleGen", set(jet, "inlet", "(1.2 0.53 0)"), {}, jet,
      {"the jet column starts beside the tank, beyond its side x = 0.8 m", "move the inlet"}},
+    // The same jet moved after particleGen (a jetDict added at a restart):
+    // the solver refuses it too, not as the domain's.
+    {"jetDictInletBesideTheTankInSolver", Base::gearsAndJet, "gearSPHFoam", jetChanged("inlet", "(1.2 0.53 0)"),
+     {}, jet, {"the jet column starts beside the tank, beyond its side x = 0.8 m", "move the inlet"}},
     {"jetDictNoInletRows", Base::gearsAndJet, "particleGen", set(jet, "inletRows", "0"), {}, jet,
      {"the inlet zone needs at least one row"}},
     {"jetDictColumnShorterThanInlet", Base::gearsAndJet, "particleGen",

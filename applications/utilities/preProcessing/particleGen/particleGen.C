@@ -589,18 +589,10 @@ int main(int argc, char* argv[])
                 {
                     return inWalls(x) ? std::string("inside the tank's walls") : std::string();
                 },
-                // Beside the tank, its oil would fall past it (the tank is
-                // open at the top only).
+                // Beside the tank, its oil would fall past it.
                 [&](const Vector2& x)
                 {
-                    // (Above the walls, aimed in over them, it lands inside.)
-                    const bool inward = x[0] < 0 ? jet->direction[0] > 0 : jet->direction[0] < 0;
-                    if (!layout.tank || (x[0] >= 0 && x[0] <= layout.width) || (x[1] >= layout.height && inward))
-                    {
-                        return std::string();
-                    }
-                    return "beside the tank, beyond its side x = " + str(x[0] < 0 ? 0.0 : layout.width)
-                        + " m (the tank is open at the top, between x = 0 and " + str(layout.width) + " m)";
+                    return layout.tank ? walls.besideIt(x, jet->direction) : std::string();
                 },
                 [&](const Vector2& x)
                 {
@@ -629,12 +621,7 @@ int main(int argc, char* argv[])
                 for (const Vector2& x : column)
                 {
                     const std::string what = check(x);
-                    if (what.empty()) continue;
-                    jetDict->fail("inlet", "the jet column starts " + what + ": its particle at ("
-                                  + str(x[0]) + " " + str(x[1]) + ") m",
-                                  "move the inlet or shorten the column (length " + str(jet->length)
-                                  + " m along (" + str(jet->direction[0]) + " "
-                                  + str(jet->direction[1]) + ") from the inlet)");
+                    if (!what.empty()) refuseJetColumnAt(*jetDict, *jet, x, what);
                 }
             }
             addAll(particles, column, jet->velocity(), oil.rho, jet->temperature, fluidMass,
