@@ -309,7 +309,7 @@ std::optional<double> LeapFrog::leakedDensity(const ParticleSet& particles, std:
     if (near < 2) return std::nullopt;
     // The pocket's pressure drives the flow, not one particle's: the
     // fluid's kernel average (Shepard; with each particle's own, noisier,
-    // the 30 rpm pool stopped far sooner: README, "Hard cases").
+    // the 30 rpm pool stopped far sooner: docs/hardCases.md).
     double sumPW = 0, sumW = 0;
     const auto [first, second] = gearsWithinReach(particles, a, [&](std::size_t j, double r2)
     {

@@ -44,7 +44,7 @@ struct SphParameters
     // adds an expansion dt/2 |v_ab|^2 per pair: it spins up splash pairs
     // until they burst, and cushions oil striking a solid, which the pool
     // tutorial's c0 (17 m/s) needs where the mesh throws oil onto the teeth
-    // at 1.2-1.4 m/s (README, "Hard cases").
+    // at 1.2-1.4 m/s (docs/hardCases.md).
     bool continuityAtMidpoint = true;
     double alpha = 0.01;            // artificialViscosity   Monaghan alpha [-] (0 = off)
     double delta = 0.1;             // densityDiffusion      delta-SPH delta [-] (0 = off)
@@ -95,7 +95,7 @@ struct SphParameters
     // maxExpansion [-]: fluid expanded by more than this, 1 - rho/rho0, is
     // removed and counted (DualSPHysics's RhopOutMin). A guard: splash pairs
     // got there, circling alone until they burst, with continuity endOfDrift
-    // (README, "Hard cases"). Absent: never.
+    // (docs/hardCases.md). Absent: never.
     std::optional<double> maxExpansion;
     // domain { min (x y); max (x y); periodic (x y); }: fluid leaving it is
     // removed and counted; periodic directions wrap.

@@ -69,7 +69,7 @@ gearsph_validation(jetOnGear validation/jetOnGear checkJetOnGear validation 300)
 # it passes: 1.5 %); without the leak, at c0Factor 50 it stopped at
 # 0.520 s asking for 189 m/s, given 190 from 0.5 s at 0.798 s asking for
 # 342, given 345 from 0.75 s it reached 0.8 s: the oil squeezed out of the
-# 2D mesh left faster the stiffer it was (README, "Hard cases").
+# 2D mesh left faster the stiffer it was (docs/hardCases.md).
 set(stabilityGears
   system/particleGenDict dx 4e-3
   system/gearDict gears/wheel/module 8e-3
