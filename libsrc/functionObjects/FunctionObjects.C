@@ -295,8 +295,8 @@ GearTemperature::GearTemperature(const Case& run, const Dictionary& dict, const 
 void GearTemperature::writeHeader()
 {
     file() << "# Temperature [K] (mass-weighted mean, min, max; nan where there is no particle: all the"
-              " oil gone) and heat content sum(m Cp T) [J/m] per gear and for the oil; total = all heat"
-              " content\n";
+              " oil gone) and heat content sum(m Cp T) [J/m] per gear and for the oil; total = the gears'"
+              " and the oil's (not the walls'; oil removed takes its heat)\n";
     if (scene_.sph.heatTransfer && scene_.sph.heatInterval > 1)
     {
         file() << "# sphDict heatInterval " << scene_.sph.heatInterval << ": heat advances every "

@@ -256,15 +256,18 @@ double LeapFrog::hydrostaticPressure(const Vector2& x, double surface) const
     return eos_.background + eos_.rho0*g*std::max(depth, 0.0);
 }
 
-void LeapFrog::initialiseHydrostatic(ParticleSet& particles) const
+std::size_t LeapFrog::initialiseHydrostatic(ParticleSet& particles) const
 {
     const std::optional<double> surface = restingSurface(particles);
-    if (!surface) return;
+    if (!surface) return 0;
+    std::size_t set = 0;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         if (!atRest(particles, i)) continue;
         particles.rho[i] = eos_.density(hydrostaticPressure(particles.x[i], *surface));
+        ++set;
     }
+    return set;
 }
 
 void LeapFrog::prepare(ParticleSet& particles, const TimeState& state)

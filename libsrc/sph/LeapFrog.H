@@ -218,7 +218,8 @@ public:
     const Vector2& domainMax() const;
 
     // Sets resting fluid to the hydrostatic density (t = 0 only).
-    void initialiseHydrostatic(ParticleSet& particles) const;
+    // Returns how many it set (none without gravity or resting fluid).
+    std::size_t initialiseHydrostatic(ParticleSet& particles) const;
     // The free surface of the resting fluid along -g, half a spacing above
     // its top particle; nothing without gravity or resting fluid.
     std::optional<double> restingSurface(const ParticleSet& particles) const;

@@ -405,21 +405,27 @@ bool settleRestingFluid(const Case& run, const Scene& scene, RunTime& runTime, L
     return true;
 }
 
-// Where the steps' time went: the parts of a step, the first step apart,
-// and what heat cost.
-void logStepTimings(const LeapFrog& integrator)
+// Where the time loop's steps' time went: the parts of a step, the first
+// step apart (its cold sort and first touch of every buffer; a settling
+// before the loop took that step, and is given on its own), and what heat
+// cost. loopStart: the timings when the time loop began.
+void logStepTimings(const LeapFrog& integrator, const StepTimings& loopStart)
 {
-    const StepTimings& time = integrator.timings();
+    const StepTimings time = integrator.timings().since(loopStart);
     const auto printShares = [](const StepTimings& t)
     {
         std::printf("neighbours %.1f %%, solids %.1f %%, rates %.1f %%, update %.1f %% of %.3f s\n",
             100*t.neighbours/t.total(), 100*t.solids/t.total(), 100*t.rates/t.total(),
             100*t.update/t.total(), t.total());
     };
-    if (time.total() > 0)
+    if (!(time.total() > 0)) return;
+    const bool settled = loopStart.total() > 0;
+    if (settled) std::printf("Step time (the time loop's; the settling before it took %.3f s): ", loopStart.total());
+    else std::printf("Step time: ");
+    printShares(time);
+    StepTimings counted = time;
+    if (!settled)
     {
-        std::printf("Step time: ");
-        printShares(time);
         const StepTimings& first = integrator.firstStepTimings();
         const StepTimings after = time.since(first);
         if (after.total() > 0)
@@ -427,23 +433,23 @@ void logStepTimings(const LeapFrog& integrator)
             std::printf("  the first step %.3g s (a sort from the order read and the first touch "
                 "of every buffer); the steps after it: ", first.total());
             printShares(after);
+            counted = after;
         }
-        const StepTimings& counted = after.total() > 0 ? after : time;
-        if (const std::optional<double> estimate = counted.heat())
-        {
-            // Of all the steps' time, settling's included (heat has none).
-            const double heat = std::max(0.0, *estimate);
-            std::printf("  heat: %.1f %% of that, %.3f s (%ld of %ld steps advanced it, %.2f ms "
-                "each against %.2f ms a flow step, the sort left out)\n",
-                100*heat/counted.total(), heat, counted.heatSteps,
-                counted.heatSteps + counted.flowSteps,
-                1e3*counted.heatStepSeconds/counted.heatSteps,
-                1e3*counted.flowStepSeconds/counted.flowSteps);
-        }
-        else if (counted.heatSteps > 0)
-        {
-            std::printf("  heat: in the shares above (every step advanced it: no flow step to set against)\n");
-        }
+    }
+    const bool firstLeftOut = counted.total() < time.total();
+    if (const std::optional<double> estimate = counted.heat())
+    {
+        const double heat = std::max(0.0, *estimate);
+        std::printf("  heat: %.1f %% of that, %.3f s (%ld of the %ld steps%s advanced it, %.2f ms "
+            "each against %.2f ms a flow step, the sort left out)\n",
+            100*heat/counted.total(), heat, counted.heatSteps,
+            counted.heatSteps + counted.flowSteps, firstLeftOut ? " after the first" : "",
+            1e3*counted.heatStepSeconds/counted.heatSteps,
+            1e3*counted.flowStepSeconds/counted.flowSteps);
+    }
+    else if (counted.heatSteps > 0)
+    {
+        std::printf("  heat: in the shares above (every step advanced it: no flow step to set against)\n");
     }
 }
 
@@ -515,8 +521,11 @@ int main(int argc, char* argv[])
         }
         if (state.index == 0 && scene.sph.hydrostaticStart)
         {
-            integrator.initialiseHydrostatic(particles);
-            std::cout << "Resting fluid set to the hydrostatic density (hydrostaticStart yes)\n";
+            if (const std::size_t set = integrator.initialiseHydrostatic(particles))
+            {
+                std::cout << "Resting fluid set to the hydrostatic density (hydrostaticStart yes): " << set
+                          << " particles\n";
+            }
         }
         integrator.prepare(particles, state);
         if (state.index == 0 && !settleRestingFluid(*run, scene, runTime, integrator, particles))
@@ -535,7 +544,8 @@ int main(int argc, char* argv[])
         const double tStart = state.value;
         const long indexStart = state.index;
         std::string lastWritten;  // by this run
-        const long buildsStart = integrator.timings().neighbourBuilds;
+        const StepTimings loopStart = integrator.timings();  // the settling's, if any
+        const long buildsStart = loopStart.neighbourBuilds;
         double particleSteps = 0;
         // Outside the steps: the time folders, the run-time outputs and,
         // for a write, heat brought up to date (heatInterval).
@@ -739,7 +749,8 @@ int main(int argc, char* argv[])
                 }
                 else std::snprintf(limit, sizeof limit, "fixed; the %s limit %.4g", d.limitingStep, d.stableDeltaT);
                 std::printf("deltaT = %.4g (%s)  particles %zu (fluid %zu, +%zu -%zu this step)\n",
-                    dt, limit, particles.size(), d.fluid, d.insertedThisStep, d.removedThisStep);
+                    dt, limit, particles.size(), particles.count(Kind::fluid), d.insertedThisStep,
+                    d.removedThisStep);
                 std::printf("max |U| = %.4g m/s  max |rho/rho0 - 1| = %.3g (compressed %.3g)  "
                     "%.3g particle-steps/s\n", d.maxSpeed, d.maxDensityVariation,
                     d.maxCompression, particleSteps/std::max(wall, 1e-9));
@@ -756,12 +767,13 @@ int main(int argc, char* argv[])
             }
         }
         const StepTimings& time = integrator.timings();
-        logStepTimings(integrator);
+        logStepTimings(integrator, loopStart);
         std::printf("Output: %ld time folder%s written in %.3f s, run-time outputs %.3f s, heat "
             "brought up to date for the writes %.3f s\n", writes, writes == 1 ? "" : "s",
             writeSeconds, functionSeconds, catchUpSeconds);
         std::printf("Neighbours sorted anew %ld times in %ld steps (kept while no particle "
-            "moved half the skin)\n", time.neighbourBuilds - buildsStart, state.index - indexStart);
+            "moved half the skin, and sorted after each write, insertion or removal)\n",
+            time.neighbourBuilds - buildsStart, state.index - indexStart);
         // The time loop's wall time is what the speed tables set against
         // the error (tutorials/validation/speedVsError).
         std::printf("Run time: the time loop %.2f s; in all, ClockTime %.2f s and ExecutionTime "

@@ -1017,11 +1017,11 @@ int main(int argc, char* argv[])
         {
             const auto [n, m] = massOf([&](std::size_t i) { return particles.kind[i] == k; });
             std::printf("    %-22s %10zu %14.6g\n", kindName(k), n, m);
-        }
-        if (jet || layout.depth)
-        {
-            std::printf("      %-20s %10zu\n", "of which jet", jetCount);
-            std::printf("      %-20s %10zu\n", "of which pool", poolCount);
+            if (k == Kind::fluid && (jet || layout.depth))  // the fluid's parts, under it
+            {
+                std::printf("      %-20s %10zu\n", "of which jet", jetCount);
+                std::printf("      %-20s %10zu\n", "of which pool", poolCount);
+            }
         }
         for (std::size_t i = 0; i < layout.regions.size(); ++i)
         {
