@@ -523,7 +523,6 @@ std::string nearestFileTo(const std::string& written, const fs::path& resolved)
     return " (" + folder.string() + " holds " + joined(files) + ")";
 }
 
-
 // ---- reading --------------------------------------------------------------
 
 Dictionary::Dictionary(std::shared_ptr<Shared> shared, std::string scope)
