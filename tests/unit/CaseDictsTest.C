@@ -72,12 +72,19 @@ bool sameValue(const std::string& a, const std::string& b)
 }
 
 // The etc dictionary takes none of the defaults (every entry that has one
-// is written), and writes each default the minimal one took, as taken.
+// is written), and writes each default the minimal one took, as taken;
+// except the keys whose default is another entry's (left out of both).
 void expectEveryDefaultWritten(const fs::path& etcFile, const std::vector<std::string>& etcDefaults,
-                               const std::vector<std::string>& minimalDefaults)
+                               const std::vector<std::string>& minimalDefaults,
+                               const std::vector<std::string>& another = {})
 {
-    EXPECT_TRUE(etcDefaults.empty()) << etcFile << " leaves out " << etcDefaults.front();
-    const std::map<std::string, std::string> defaults = byKey(minimalDefaults);
+    std::map<std::string, std::string> defaults = byKey(minimalDefaults), left = byKey(etcDefaults);
+    for (const std::string& key : another)
+    {
+        EXPECT_EQ(defaults.erase(key), 1u) << key << " takes no default";
+        left.erase(key);
+    }
+    EXPECT_TRUE(left.empty()) << etcFile << " leaves out " << left.begin()->first;
     EXPECT_FALSE(defaults.empty());
     const Dictionary etc = Dictionary::read(etcFile);
     for (const auto& [key, value] : defaults)
@@ -138,5 +145,7 @@ TEST(CaseDicts, gearDictWritesEveryDefault)
     readGears(minimal);
     const Dictionary etc = Dictionary::read(caseDicts/"gearDict");
     readGears(etc);
-    expectEveryDefaultWritten(caseDicts/"gearDict", etc.defaultsUsed(), minimal.defaultsUsed());
+    // A meshWith gear's pressureAngle and rampTime are its partner's.
+    expectEveryDefaultWritten(caseDicts/"gearDict", etc.defaultsUsed(), minimal.defaultsUsed(),
+                              {"gears/pinion/pressureAngle", "gears/pinion/rampTime"});
 }

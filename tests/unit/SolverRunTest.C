@@ -2383,8 +2383,8 @@ TEST(SolverRun, theLogSaysAC0FactorBesideAGivenC0IsNotUsed)
 // its last advance, and brought up to date at every write. A restart
 // continues exactly; what is written at a time is the heat of that time;
 // and the pair terms still move heat between particles without making or
-// losing any. (Its accuracy against heat on every step: the speed-against-
-// error table of the README.)
+// losing any. (Its accuracy against heat on every step: the heatInterval
+// table of docs/speed.md.)
 TEST(SolverRun, heatAdvancedEveryFewStepsRestartsExactlyIsWrittenCurrentAndConserved)
 {
     const fs::path whole = gearPair("heatInterval-whole"), pieces = gearPair("heatInterval-pieces");

@@ -62,8 +62,8 @@ gearsph_validation(jetOnGear validation/jetOnGear checkJetOnGear validation 300)
 # 11.7 and 5.4 min); under latticeNormalised it stops at 0.133 s asking
 # for 1,044 m/s, and given c0 1400 from 0.13 s it passes (3.0 %, 3.6 min);
 # pool10xLong passes at c0Factor 100 (197 m/s; 0.62 %, 35 min; under
-# latticeNormalised 0.55 %, 1.75 % at any step, 29.7 min; README,
-# "Hard cases", gives the command); at c0Factor 50 (98 m/s) two builds of
+# latticeNormalised 0.55 %, 1.75 % at any step, 29.7 min;
+# docs/hardCases.md gives the command); at c0Factor 50 (98 m/s) two builds of
 # the leak reached 0.8 s (1.6 and 2.1 % at the writes, 17.5-18.8 min) and
 # the code now stops at 0.711 s asking for 191 m/s (given it from 0.7 s,
 # it passes: 1.5 %); without the leak, at c0Factor 50 it stopped at

@@ -28,14 +28,18 @@ int main(int argc, char* argv[])
         const double L = scene.sph.periodicity.length()[0];
         const double nu = scene.oil.mu/scene.oil.rho;
         // The c0 the run took (a c0Factor's too), for alpha's viscosity.
-        TimeState state;
-        readTimeFolder(times.back().path, &state);
-        const auto taken = state.extra.find("c0");
-        if (taken == state.extra.end())
+        double c0 = 0;
+        if (scene.sph.alpha > 0)
         {
-            throw FatalError("checkTaylorGreen: " + times.back().path.string() + "/uniform/time holds no c0");
+            TimeState state;
+            readTimeFolder(times.back().path, &state);
+            const auto taken = state.extra.find("c0");
+            if (taken == state.extra.end())
+            {
+                throw FatalError("checkTaylorGreen: " + times.back().path.string() + "/uniform/time holds no c0");
+            }
+            c0 = taken->second;
         }
-        const double c0 = taken->second;
         const double nuArt = scene.sph.alpha*scene.h()*c0/8;
         const double exact = 8*M_PI*M_PI*(nu + nuArt)/(L*L);
 

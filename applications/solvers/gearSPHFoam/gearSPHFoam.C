@@ -418,8 +418,12 @@ void logStepTimings(const LeapFrog& integrator, const StepTimings& loopStart)
             100*t.neighbours/t.total(), 100*t.solids/t.total(), 100*t.rates/t.total(),
             100*t.update/t.total(), t.total());
     };
-    if (!(time.total() > 0)) return;
     const bool settled = loopStart.total() > 0;
+    if (!(time.total() > 0))
+    {
+        if (settled) std::printf("Step time: the settling took %.3f s; the time loop took no step\n", loopStart.total());
+        return;
+    }
     if (settled) std::printf("Step time (the time loop's; the settling before it took %.3f s): ", loopStart.total());
     else std::printf("Step time: ");
     printShares(time);
