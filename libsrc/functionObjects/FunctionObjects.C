@@ -256,10 +256,26 @@ void GearForces::write(const TimeState& state, const ParticleSet&, const LeapFro
     file() << '\n';
 }
 
+namespace
+{
+
+// The point wallForces takes the walls' torque about (required).
+Vector2 wallForcesCentre(const Dictionary& dict)
+{
+    if (!dict.found("centre"))
+    {
+        dict.fail("centre", "missing required entry 'centre': the point [m] wallForces takes the walls' torque about",
+                  "e.g. centre (0.4 0 0); (the tank floor's middle)");
+    }
+    return dict.get<Vector2>("centre");
+}
+
+}  // namespace
+
 WallForces::WallForces(const Case& run, const Dictionary& dict, const std::string& name,
                        const std::string& startTime, const Scene& scene, LeapFrog& integrator)
 :
-    FunctionObject(run, dict, name, startTime), scene_(scene), centre_(dict.get<Vector2>("centre"))
+    FunctionObject(run, dict, name, startTime), scene_(scene), centre_(wallForcesCentre(dict))
 {
     integrator.requestWallLoad(loadsDue());
 }
