@@ -5,6 +5,7 @@
 
 #include "case/ControlDict.H"
 #include "dictionary/Dictionary.H"
+#include "dictionary/FatalError.H"
 #include "geometry/GearTrain.H"
 #include "geometry/Jet.H"
 #include "sph/SphParameters.H"
@@ -15,7 +16,9 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <map>
+#include <set>
 #include <sstream>
 
 using namespace gearSPH;
@@ -96,6 +99,41 @@ void expectEveryDefaultWritten(const fs::path& etcFile, const std::vector<std::s
     }
 }
 
+// Each entry whose comment says "(required": the file less its line is
+// refused by read (the reader given the file's folder's case or file).
+void expectEachRequiredEntryRequired(const fs::path& etcFile, std::size_t marked,
+                                     const std::function<void(const fs::path&)>& read)
+{
+    std::ifstream in(etcFile);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    const auto isComment = [](const std::string& line)
+    {
+        const std::size_t first = line.find_first_not_of(' ');
+        return first == std::string::npos || line.compare(first, 2, "//") == 0;
+    };
+    // A mark on an entry's line, or on the comment lines aligned after it
+    // (a comment from column 0 is the file's own prose).
+    std::set<std::size_t> required;  // the entries' lines
+    std::size_t entry = lines.size();
+    for (std::size_t k = 0; k < lines.size(); ++k)
+    {
+        if (!isComment(lines[k])) entry = k;
+        else if (lines[k].find("//") == 0) entry = lines.size();
+        if (lines[k].find("(required") != std::string::npos && entry < lines.size()) required.insert(entry);
+    }
+    EXPECT_EQ(required.size(), marked) << etcFile;
+    for (const std::size_t line : required)
+    {
+        SCOPED_TRACE(lines[line]);
+        const test::TempDir tmp("CaseDictsTest");
+        std::string text;
+        for (std::size_t k = 0; k < lines.size(); ++k) if (k != line) text += lines[k] + "\n";
+        const fs::path file = tmp.write("system/" + etcFile.filename().string(), text);
+        EXPECT_THROW(read(file), FatalError);
+    }
+}
+
 std::string header(const std::string& object)
 {
     return "FoamFile { version 2.0; format ascii; class dictionary; object " + object + "; }\n";
@@ -148,4 +186,15 @@ TEST(CaseDicts, gearDictWritesEveryDefault)
     // A meshWith gear's pressureAngle and rampTime are its partner's.
     expectEveryDefaultWritten(caseDicts/"gearDict", etc.defaultsUsed(), minimal.defaultsUsed(),
                               {"gears/pinion/pressureAngle", "gears/pinion/rampTime"});
+}
+
+// The entries marked required are: the reader refuses each file without one.
+TEST(CaseDicts, theEntriesMarkedRequiredAreRequired)
+{
+    expectEachRequiredEntryRequired(caseDicts/"controlDict", 3,
+                                    [](const fs::path& file) { ControlDict::read(file.parent_path().parent_path()); });
+    expectEachRequiredEntryRequired(caseDicts/"gearDict", 7,
+                                    [](const fs::path& file) { readGears(Dictionary::read(file)); });
+    expectEachRequiredEntryRequired(caseDicts/"jetDict", 6,
+                                    [](const fs::path& file) { readJet(Dictionary::read(file)); });
 }
