@@ -43,7 +43,7 @@ Material Material::read(const Dictionary& dict, const std::string& fallbackName,
     return m;
 }
 
-std::string otherUnitsDoubt(const Material& m)
+std::string otherUnitsDoubt(const Material& m, bool fluid)
 {
     std::vector<std::string> doubts;
     if (m.rho < 100)
@@ -56,9 +56,26 @@ std::string otherUnitsDoubt(const Material& m)
         doubts.push_back("a heat capacity of " + str(m.Cp) + " J/kg/K, below any liquid's or solid's (lead's 128; "
                          "in kJ/kg/K it would be " + str(m.Cp*1000) + " J/kg/K)");
     }
+    if (fluid && m.mu > 20)
+    {
+        doubts.push_back("a viscosity of " + str(m.mu) + " Pa s, above any gear oil's at a gearbox's temperatures "
+                         "(a few Pa s at most, cold; in mPa s, cP, it would be " + str(m.mu/1000) + " Pa s)");
+    }
+    const double mostKappa = fluid ? 10 : 500;
+    if (m.kappa > mostKappa)
+    {
+        doubts.push_back("a conductivity of " + str(m.kappa) + " W/m/K, above any "
+                         + (fluid ? std::string("oil's (0.1 to 0.2)") : std::string("metal's (silver's 429)"))
+                         + " (in mW/m/K it would be " + str(m.kappa/1000) + " W/m/K)");
+    }
     if (doubts.empty()) return "";
-    return m.name + " has " + doubts.front() + (doubts.size() > 1 ? " and " + doubts.back() : "")
-           + ": its file is in SI units (a dimensionless case may mean it)";
+    std::string list = doubts.back();
+    if (doubts.size() > 1)
+    {
+        doubts.pop_back();
+        list = joined(doubts) + " and " + list;
+    }
+    return m.name + " has " + list + ": its file is in SI units (a dimensionless case may mean it)";
 }
 
 std::string describe(const Material& m, bool fluid)

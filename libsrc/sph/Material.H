@@ -44,10 +44,11 @@ struct Material
 std::string describe(const Material& m, bool fluid);
 
 // What in m looks like other units than its file's SI (a density under
-// 100 kg/m^3: g/cm^3; a Cp under 50 J/kg/K: kJ/kg/K), for the log's
-// warning; "" where nothing does. Not refused: the dimensionless validation
-// cases take rho 1 and Cp 1 on purpose.
-std::string otherUnitsDoubt(const Material& m);
+// 100 kg/m^3: g/cm^3; a Cp under 50 J/kg/K: kJ/kg/K; a fluid's mu over
+// 20 Pa s: mPa s; a kappa over 10 W/m/K for a fluid, 500 for a solid:
+// mW/m/K), for the log's warning; "" where nothing does. Not refused: the
+// dimensionless validation cases take rho 1 and Cp 1 on purpose.
+std::string otherUnitsDoubt(const Material& m, bool fluid);
 
 // The solids' materials, from constant/gearProperties: its own entries (rho,
 // kappa, Cp) are the material of the walls that conduct and of every gear

@@ -135,7 +135,8 @@ TEST_F(MaterialTest, aMaterialNotInTheFileIsReportedAtTheGearsEntryWithTheSolids
 }
 
 // Every file of the library reads as the material it names, an oil (with a
-// viscosity) or a solid, its name its file's, its values physical.
+// viscosity) or a solid, its name its file's, its values physical (none
+// doubted as other units).
 TEST(MaterialLibrary, everyFileIsAMaterialNamedAsItsFile)
 {
     std::size_t oils = 0, solids = 0;
@@ -157,8 +158,31 @@ TEST(MaterialLibrary, everyFileIsAMaterialNamedAsItsFile)
         {
             EXPECT_GT(m.mu, 0) << file;
         }
+        EXPECT_EQ(otherUnitsDoubt(m, fluid), "") << file;
         ++(fluid ? oils : solids);
     }
     EXPECT_GE(oils, 3u);
     EXPECT_GE(solids, 4u);
+}
+
+// Values no gearbox material has are doubted as other units, each with
+// what it would be in SI (none of the library's is: above).
+TEST(Material, valuesInOtherUnitsAreDoubtedAndTheLibrarysAreNot)
+{
+    Material oil{"oil", 870, 0.0588, 0.135, 2000};
+    EXPECT_EQ(otherUnitsDoubt(oil, true), "");
+    oil.mu = 58.8;    // cP
+    oil.kappa = 135;  // mW/m/K
+    EXPECT_EQ(otherUnitsDoubt(oil, true),
+              "oil has a viscosity of 58.8 Pa s, above any gear oil's at a gearbox's temperatures (a few Pa s at "
+              "most, cold; in mPa s, cP, it would be 0.0588 Pa s) and a conductivity of 135 W/m/K, above any "
+              "oil's (0.1 to 0.2) (in mW/m/K it would be 0.135 W/m/K): its file is in SI units (a dimensionless "
+              "case may mean it)");
+    Material steel{"steel", 7.85, 0, 46000, 0.47};  // g/cm^3, mW/m/K, kJ/kg/K
+    const std::string doubt = otherUnitsDoubt(steel, false);
+    for (const char* what : {"a density of 7.85 kg/m^3", ", a heat capacity of 0.47 J/kg/K",
+                             " and a conductivity of 46000 W/m/K, above any metal's (silver's 429)"})
+    {
+        EXPECT_NE(doubt.find(what), std::string::npos) << doubt;
+    }
 }

@@ -270,7 +270,7 @@ void logSetUp(const Scene& scene, const LeapFrog& integrator, const RunTime& run
     std::set<std::string> doubted;  // each material once (both gears of steel)
     for (const Material* m : materials)
     {
-        const std::string doubt = otherUnitsDoubt(*m);
+        const std::string doubt = otherUnitsDoubt(*m, m == &scene.oil);
         if (!doubt.empty() && doubted.insert(m->name).second) std::cout << "\nWarning: " << doubt << "\n\n";
     }
     std::printf("Gravity (%g %g) m/s^2 (constant/g)%s\n", scene.g[0], scene.g[1],
