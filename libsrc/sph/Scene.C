@@ -225,20 +225,17 @@ Scene Scene::read(const Case& run)
         const Dictionary jetDict = Dictionary::read(run.system("jetDict"));
         scene.jet = readJet(jetDict);
         for (std::string& line : jetDict.defaultsUsed()) scene.defaultsUsed.push_back(std::move(line));
-    }
-    // particleGen's check of the column, here of its inlet zone, where oil
-    // is fed all run long (a jetDict added at a restart too; the column's
-    // length counts at t = 0 only); before the domain's, which a wider
-    // domain would only pass.
-    if (scene.jet && scene.tank)
-    {
+        // particleGen's check of the column, here of its inlet zone, where
+        // oil is fed all run long (a jetDict added at a restart too; the
+        // column's length counts at t = 0 only); before the domain's, which
+        // a wider domain would only pass.
         const Jet& jet = *scene.jet;
-        for (int row = 0; row < std::min(jet.inletRows, jetColumnRows(jet, scene.dx)); ++row)
+        for (int row = 0; scene.tank && row < std::min(jet.inletRows, jetColumnRows(jet, scene.dx)); ++row)
         {
             for (const Vector2& x : jetRow(jet, (row + 0.5)*scene.dx, scene.dx))
             {
                 const std::string beside = scene.tank->besideIt(x, jet.direction);
-                if (!beside.empty()) refuseJetColumnAt(Dictionary::read(run.system("jetDict")), jet, x, beside);
+                if (!beside.empty()) refuseJetColumnAt(jetDict, jet, x, beside);
             }
         }
     }

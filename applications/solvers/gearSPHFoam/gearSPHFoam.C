@@ -752,9 +752,10 @@ int main(int argc, char* argv[])
                     else std::snprintf(limit, sizeof limit, "%s limit", d.limitingStep);
                 }
                 else std::snprintf(limit, sizeof limit, "fixed; the %s limit %.4g", d.limitingStep, d.stableDeltaT);
+                // d.fluid is the step's start's (the compression counts' base).
                 std::printf("deltaT = %.4g (%s)  particles %zu (fluid %zu, +%zu -%zu this step)\n",
-                    dt, limit, particles.size(), particles.count(Kind::fluid), d.insertedThisStep,
-                    d.removedThisStep);
+                    dt, limit, particles.size(), d.fluid + d.insertedThisStep - d.removedThisStep,
+                    d.insertedThisStep, d.removedThisStep);
                 std::printf("max |U| = %.4g m/s  max |rho/rho0 - 1| = %.3g (compressed %.3g)  "
                     "%.3g particle-steps/s\n", d.maxSpeed, d.maxDensityVariation,
                     d.maxCompression, particleSteps/std::max(wall, 1e-9));

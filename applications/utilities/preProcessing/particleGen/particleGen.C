@@ -767,6 +767,7 @@ int main(int argc, char* argv[])
             // particle, a gear or the gap at a gear's outline; else it would
             // be drawn out through the surface (6 dx, a box of oil round a
             // gear).
+            auto inRegion = [&](std::size_t i) { return i >= regionsBegin && i < regionsEnd; };
             PointGrid laid(dx);
             laid.insert(particles.x);
             const int offsets = static_cast<int>(std::floor(kernel.support()/dx));
@@ -794,7 +795,7 @@ int main(int argc, char* argv[])
                 {
                     if (o(x[i]) < reach) moving[i] = 1;
                 }
-                if (moving[i] && i >= regionsBegin && i < regionsEnd && !reachClosed(x[i]))
+                if (moving[i] && inRegion(i) && !reachClosed(x[i]))
                 {
                     moving[i] = 0;
                     ++heldBySurface;
@@ -823,10 +824,10 @@ int main(int argc, char* argv[])
             PointGrid keptClear(dx);
             for (std::size_t i = 0; i < particles.size(); ++i)
             {
-                const bool fluid = particles.kind[i] == Kind::fluid;
-                if (!fluid || !atRest(particles, i) || (i >= regionsBegin && i < regionsEnd && !moving[i]))
+                const Kind kind = particles.kind[i];
+                if (kind == Kind::wall || (kind == Kind::fluid && (!atRest(particles, i) || (inRegion(i) && !moving[i]))))
                 {
-                    if (particles.kind[i] != Kind::gear) keptClear.insert(particles.x[i]);
+                    keptClear.insert(particles.x[i]);
                 }
             }
             const double wallKeepOut = 0.75*dx, gearParticleKeepOut = 0.6*dx;
