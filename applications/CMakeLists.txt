@@ -1,9 +1,11 @@
-# One executable per folder that holds <folder-name>.C.
+# One executable per folder that holds <folder-name>.C, built from every .C
+# in the folder (the main's file and the parts it is written with).
 function(gearsph_application folder)
   get_filename_component(name ${folder} NAME)
   set(source ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/${name}.C)
   if(EXISTS ${source})
-    add_executable(${name} ${source})
+    file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.C)
+    add_executable(${name} ${sources})
     target_link_libraries(${name} PRIVATE ${ARGN})
   endif()
 endfunction()
