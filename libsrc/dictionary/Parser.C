@@ -704,7 +704,7 @@ void Parser::parseDirective(Body& body, Scope& scope, const Token& d)
         tokens.fail(d, "#includeFunc is OpenFOAM's (a function object from its etc/caseDicts): gearSPH has no "
                     "such templates",
                     "write the function object out in controlDict's functions, as NAME { type TYPE; ... } "
-                    "(its types: README, \"A case directory\", the run-time outputs)");
+                    "(its types: docs/caseDirectory.md, the run-time outputs)");
     }
     const std::string near = Dictionary::nearest(d.text, known);
     tokens.fail(d, "unknown directive '" + d.text + "'"
