@@ -16,9 +16,9 @@
 // expanded, quotes are removed from a single quoted string).
 
 #include "dictionary/FatalError.H"
+#include "dictionary/Vector2.H"
 
 #include <boost/property_tree/ptree.hpp>
-#include <Eigen/Core>
 
 #include <filesystem>
 #include <initializer_list>
@@ -32,8 +32,6 @@
 
 namespace gearSPH
 {
-
-using Vector2 = Eigen::Vector2d;
 
 // The etc/ folder: $GEARSPH_ETC if set, else <project>/etc as built.
 std::filesystem::path etcDirectory();

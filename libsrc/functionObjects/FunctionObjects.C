@@ -295,7 +295,7 @@ void WallForces::write(const TimeState& state, const ParticleSet&, const LeapFro
 {
     // The integrator's torque is about the origin: T_c = T_0 - c x F.
     const GearLoad& load = integrator.wallLoad(state.index);
-    const double torque = load.torque - (centre_[0]*load.force[1] - centre_[1]*load.force[0]);
+    const double torque = load.torque - cross(centre_, load.force);
     char text[128];
     std::snprintf(text, sizeof text, "%.9g\t%.9g\t%.9g\t%.9g\n", state.value, load.force[0],
                   load.force[1], torque);

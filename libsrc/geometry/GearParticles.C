@@ -27,8 +27,6 @@ constexpr double spread = 1.5;
 // Starting phases tried for the outer layer's points.
 constexpr int phases = 16;
 
-Vector2 leftNormal(const Vector2& t) { return {-t[1], t[0]}; }
-double cross(const Vector2& a, const Vector2& b) { return a[0]*b[1] - a[1]*b[0]; }
 
 double segmentDistance2(const Vector2& x, const Vector2& a, const Vector2& b)
 {
@@ -77,7 +75,7 @@ Curve inwardOffset(const std::vector<Vector2>& o, double d)
         const Vector2& v = o[i];
         const Vector2 t1 = (v - o[(i + n - 1)%n]).normalized();
         const Vector2 t2 = (o[(i + 1)%n] - v).normalized();
-        const Vector2 n1 = leftNormal(t1), n2 = leftNormal(t2);
+        const Vector2 n1 = perpendicular(t1), n2 = perpendicular(t2);
         const double turn = std::atan2(cross(t1, t2), t1.dot(t2));
         if (turn >= 0)
         {
@@ -415,7 +413,6 @@ std::optional<PolygonDistance::Nearest> PolygonDistance::nearest(const Vector2& 
     const int e = nearestEdge(x).first;
     if (e < 0) return std::nullopt;
     const std::size_t n = vertices_.size();
-    auto cross = [](const Vector2& u, const Vector2& v) { return u[0]*v[1] - u[1]*v[0]; };
     // Left of an edge is inside when the polygon runs counter-clockwise.
     auto leftOf = [&](std::size_t k) { return orientation_*cross(vertices_[(k + 1)%n] - vertices_[k], x - vertices_[k]) > 0; };
     const Vector2& a = vertices_[e];

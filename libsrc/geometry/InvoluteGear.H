@@ -18,8 +18,7 @@
 // axis, tooth k on the polar angle 2 pi k / z.
 
 #include "dictionary/FatalError.H"
-
-#include <Eigen/Core>
+#include "dictionary/Vector2.H"
 
 #include <cmath>
 #include <string>
@@ -28,8 +27,6 @@
 
 namespace gearSPH
 {
-
-using Vector2 = Eigen::Vector2d;
 
 // v turned counter-clockwise by angle [rad].
 inline Vector2 rotated(const Vector2& v, double angle)

@@ -29,7 +29,7 @@ struct Jet
 
     Vector2 velocity() const { return speed*direction; }
     // Unit vector across the column: direction turned +90 deg.
-    Vector2 across() const { return Vector2(-direction[1], direction[0]); }
+    Vector2 across() const { return perpendicular(direction); }
 };
 
 // The fastest jet speed jetDict takes [m/s]: lubricating jets run at 1 to

@@ -4,7 +4,7 @@
 // kinds). Not the solver's neighbour search: built once, queried a few
 // hundred thousand times.
 
-#include <Eigen/Core>
+#include "dictionary/Vector2.H"
 
 #include <cstdint>
 #include <unordered_map>
@@ -12,8 +12,6 @@
 
 namespace gearSPH
 {
-
-using Vector2 = Eigen::Vector2d;
 
 // The hash key of cell (i, j) of a grid: i's low 32 bits above j's. In
 // unsigned arithmetic, as a negative cell's shift is undefined in signed.

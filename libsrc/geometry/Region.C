@@ -194,7 +194,7 @@ Vector2 RegionVelocity::at(const Vector2& x) const
         case Type::rotation:
         {
             const Vector2 r = x - centre;
-            return omega*Vector2(-r[1], r[0]);
+            return omega*perpendicular(r);
         }
     }
     return value;

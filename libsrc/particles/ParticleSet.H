@@ -2,7 +2,7 @@
 // All particles of a scene, structure-of-arrays: one vector per field, one
 // entry per particle, so that every loop streams only the fields it needs.
 
-#include <Eigen/Core>
+#include "dictionary/Vector2.H"
 
 #include <cstdint>
 #include <string>
@@ -10,8 +10,6 @@
 
 namespace gearSPH
 {
-
-using Vector2 = Eigen::Vector2d;
 
 // What a particle is. Fluid particles move by the SPH equations; wall and
 // gear particles are solids (dummy particles of Adami et al. 2012) that carry

@@ -8,7 +8,7 @@
 // caller applies it, each cell's particles are contiguous in memory and the
 // five cells of a row are one contiguous range.
 
-#include <Eigen/Core>
+#include "dictionary/Vector2.H"
 
 #include <array>
 #include <cmath>
@@ -17,8 +17,6 @@
 
 namespace gearSPH
 {
-
-using Vector2 = Eigen::Vector2d;
 
 // A periodic box: positions are wrapped into [min, max) in the periodic
 // directions and distances use the nearest image.

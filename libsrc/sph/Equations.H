@@ -4,14 +4,12 @@
 // F = (1/r) dW/dr so that grad_a W_ab = r F; invR2Eta2 = 1/(r^2 + eta^2),
 // eta^2 = 0.01 h^2, computed once per pair.
 
-#include <Eigen/Core>
+#include "dictionary/Vector2.H"
 
 #include <cmath>
 
 namespace gearSPH
 {
-
-using Vector2 = Eigen::Vector2d;
 
 // Tait equation of state, gamma = 7 (model.md §2), plus an optional
 // background pressure for confined flows without a free surface (it keeps
@@ -116,7 +114,7 @@ inline Vector2 strainRateViscosity(double mb, double muA, double muB, double rho
                                    double rhoB, const Vector2& vab, const Vector2& r,
                                    double omegaSum, double r2, double invR2Eta2, double F)
 {
-    const Vector2 rotation = 0.25*omegaSum*Vector2(-r[1], r[0]);
+    const Vector2 rotation = 0.25*omegaSum*perpendicular(r);
     return 2*laminarViscosity(mb, muA, muB, rhoA, rhoB, vab - rotation, r2, invR2Eta2, F);
 }
 

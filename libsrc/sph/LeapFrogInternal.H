@@ -21,11 +21,6 @@ namespace gearSPH
 namespace leapFrogInternal
 {
 
-inline Vector2 perpendicular(const Vector2& a)
-{
-    return Vector2(-a[1], a[0]);
-}
-
 // The mass and heat content [J/m] the axial leak has taken since t = 0.
 inline constexpr const char* leakedMassKey = "axialLeak.mass";
 inline constexpr const char* leakedHeatKey = "axialLeak.heat";

@@ -18,11 +18,6 @@ using namespace leapFrogInternal;
 namespace
 {
 
-double cross(const Vector2& a, const Vector2& b)
-{
-    return a[0]*b[1] - a[1]*b[0];
-}
-
 // Calls f with each flag as a compile-time constant (std::bool_constant),
 // in order: a pair loop compiled for the terms the scene has, instead of
 // testing them in every pair.

@@ -12,17 +12,14 @@
 // 2021), with every other particle fixed, until each sees an even
 // neighbourhood.
 
+#include "dictionary/Vector2.H"
 #include "sph/Kernel.H"
-
-#include <Eigen/Core>
 
 #include <functional>
 #include <vector>
 
 namespace gearSPH
 {
-
-using Vector2 = Eigen::Vector2d;
 
 struct PackingResult
 {

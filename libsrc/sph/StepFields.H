@@ -2,14 +2,12 @@
 // Per-particle work arrays of one time step, kept between steps so that the
 // step allocates nothing once the particle count settles.
 
-#include <Eigen/Core>
+#include "dictionary/Vector2.H"
 
 #include <vector>
 
 namespace gearSPH
 {
-
-using Vector2 = Eigen::Vector2d;
 
 struct StepFields
 {
