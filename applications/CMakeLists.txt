@@ -1,5 +1,6 @@
 # One executable per folder that holds <folder-name>.C, built from every .C
-# in the folder (the main's file and the parts it is written with).
+# in the folder (the main's file and the parts it is written with: a
+# scratch .C left there is linked in too).
 function(gearsph_application folder)
   get_filename_component(name ${folder} NAME)
   set(source ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/${name}.C)

@@ -2,10 +2,11 @@
 
 #include "SolverLog.H"
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
-namespace gearSPH
+namespace gearSPH::solver
 {
 
 namespace
@@ -66,7 +67,7 @@ bool settleRestingFluid(const Case& run, const Scene& scene, RunTime& runTime, L
             lastSettleReport = wall;
             const double done = std::min(1.0, s/scene.sph.settleTime);
             std::printf("Settling: %.4g of %g s of pseudo-time %s, %ld steps, max |rho/rho0 - 1| = %.3g\n",
-                        s, scene.sph.settleTime, progress(done, wall).c_str(), taken,
+                        s, scene.sph.settleTime, percentAndTimeLeft(done, wall).c_str(), taken,
                         integrator.diagnostics().maxDensityVariation);
             std::fflush(stdout);
             return true;
@@ -123,4 +124,4 @@ bool startFlow(const Case& run, const Scene& scene, RunTime& runTime, LeapFrog& 
     return true;
 }
 
-}  // namespace gearSPH
+}  // namespace gearSPH::solver

@@ -7,10 +7,10 @@
 #include "sph/LeapFrog.H"
 #include "sph/Scene.H"
 
-namespace gearSPH
+namespace gearSPH::solver
 {
 
-// At t = 0: the resting oil set to its hydrostatic density
+// Starting from step 0: the resting oil set to its hydrostatic density
 // (hydrostaticStart) and settled for settleTime of pseudo-time, the gears
 // still and a jet's column held, and the fluid at t = 0 recorded for the
 // log's balance; at any start, the integrator prepared. False where a
@@ -19,4 +19,4 @@ namespace gearSPH
 bool startFlow(const Case& run, const Scene& scene, RunTime& runTime, LeapFrog& integrator,
                ParticleSet& particles, TimeState& state);
 
-}  // namespace gearSPH
+}  // namespace gearSPH::solver

@@ -5,10 +5,11 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <vector>
 
-namespace gearSPH
+namespace gearSPH::solver
 {
 
 double secondsSince(Clock::time_point start)
@@ -31,7 +32,7 @@ std::string duration(double seconds)
 
 }  // namespace
 
-std::string progress(double done, double wall)
+std::string percentAndTimeLeft(double done, double wall)
 {
     char text[96];
     const double left = done > 0 ? wall*(1 - done)/done : 0;
@@ -153,7 +154,7 @@ void ProgressLog::stepDone(double dt, const StepCap& cap, const StepDiagnostics&
     char ends[64];
     std::snprintf(ends, sizeof ends, "(%.1f %%, the run ends here)", 100*std::min(done, 1.0));
     std::printf("Time = %s  %s\n", runTime_.timeName(state_.value).c_str(),
-                runTime_.running() ? progress(done, wall).c_str() : ends);
+                runTime_.running() ? percentAndTimeLeft(done, wall).c_str() : ends);
     char limit[96];
     if (runTime_.control().adjustTimeStep)
     {
@@ -255,4 +256,4 @@ void logEnd(const RunTime& runTime, const TimeState& state, int lateSignal)
               << "\n";
 }
 
-}  // namespace gearSPH
+}  // namespace gearSPH::solver

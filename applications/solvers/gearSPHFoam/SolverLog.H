@@ -11,7 +11,7 @@
 #include <ctime>
 #include <string>
 
-namespace gearSPH
+namespace gearSPH::solver
 {
 
 using Clock = std::chrono::steady_clock;
@@ -33,7 +33,7 @@ private:
 };
 
 // "(40.0 %, about 6s left)": done of the work in wall seconds so far.
-std::string progress(double done, double wall);
+std::string percentAndTimeLeft(double done, double wall);
 
 // What the integrator chose c0 by, and what it warns of in its choices.
 void logIntegrator(const LeapFrog& integrator);
@@ -98,4 +98,4 @@ void logRunCosts(const LeapFrog& integrator, const StepTimings& loopStart, const
 // its last step (lateSignal, 0 if none).
 void logEnd(const RunTime& runTime, const TimeState& state, int lateSignal);
 
-}  // namespace gearSPH
+}  // namespace gearSPH::solver

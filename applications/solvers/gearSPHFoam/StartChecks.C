@@ -8,7 +8,7 @@
 #include <iostream>
 #include <optional>
 
-namespace gearSPH
+namespace gearSPH::solver
 {
 
 namespace
@@ -136,4 +136,4 @@ void checkFlankStrikes(const Case& run, const Scene& scene, const ParticleSet& p
     if (state.index == 0) refuseSuddenStartBeyondBound(run, scene, particles, c0);
 }
 
-}  // namespace gearSPH
+}  // namespace gearSPH::solver

@@ -10,7 +10,7 @@
 
 #include <vector>
 
-namespace gearSPH
+namespace gearSPH::solver
 {
 
 struct StartState
@@ -27,9 +27,10 @@ struct StartState
 StartState readStart(const Case& run, Scene& scene, RunTime& runTime, TimeState& state);
 
 // A gear's flanks striking the oil at the start, or faster at a restart,
-// compress it: refused at t = 0 where past maxDensityVariation at c0,
-// warned of at a restart (whose answer is a larger c0).
+// compress it: refused at a start from step 0 where past
+// maxDensityVariation at c0, warned of at a restart (whose answer is a
+// larger c0).
 void checkFlankStrikes(const Case& run, const Scene& scene, const ParticleSet& particles,
                        const TimeState& state, const std::vector<SpeedChange>& speedChanges, double c0);
 
-}  // namespace gearSPH
+}  // namespace gearSPH::solver

@@ -6,7 +6,7 @@
 #include <iostream>
 #include <optional>
 
-namespace gearSPH
+namespace gearSPH::solver
 {
 
 void writeState(const Case& run, RunTime& runTime, ParticleSet& particles,
@@ -61,4 +61,4 @@ void writeState(const Case& run, RunTime& runTime, ParticleSet& particles,
     if (how == StateWrite::regular || how == StateWrite::askedStop) runTime.purge(name);
 }
 
-}  // namespace gearSPH
+}  // namespace gearSPH::solver

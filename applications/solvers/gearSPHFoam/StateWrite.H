@@ -7,7 +7,7 @@
 #include "particles/ParticleSet.H"
 #include "sph/LeapFrog.H"
 
-namespace gearSPH
+namespace gearSPH::solver
 {
 
 // How a state is written: at a write time (heat advanced only every
@@ -27,4 +27,4 @@ enum class StateWrite { regular, askedStop, compressionStop, stopAsFound };
 void writeState(const Case& run, RunTime& runTime, ParticleSet& particles,
                 TimeState& state, LeapFrog& integrator, StateWrite how = StateWrite::regular);
 
-}  // namespace gearSPH
+}  // namespace gearSPH::solver

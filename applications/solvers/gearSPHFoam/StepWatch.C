@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 
-namespace gearSPH
+namespace gearSPH::solver
 {
 
 namespace
@@ -154,4 +154,4 @@ void StepWatch::stopOnNonFiniteRates(const NonFiniteRates& e, const std::string&
     throw FatalError(e.message() + "; " + found, e.where(), hint);
 }
 
-}  // namespace gearSPH
+}  // namespace gearSPH::solver

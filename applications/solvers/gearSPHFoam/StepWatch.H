@@ -11,7 +11,7 @@
 
 #include <string>
 
-namespace gearSPH
+namespace gearSPH::solver
 {
 
 class StepWatch
@@ -57,4 +57,4 @@ private:
     bool compressionWarned_ = false;
 };
 
-}  // namespace gearSPH
+}  // namespace gearSPH::solver

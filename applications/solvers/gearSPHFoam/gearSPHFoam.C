@@ -26,6 +26,7 @@
 #endif
 
 using namespace gearSPH;
+using namespace gearSPH::solver;
 
 namespace
 {
@@ -47,8 +48,9 @@ FunctionObjects readFunctionObjects(const Case& run, const RunTime& runTime, con
     return functions;
 }
 
-// The largest step from t that lands on endTime and on the write times of
-// the time folders and of the outputs, and which of them caps it.
+// The largest step from t that passes neither endTime nor a write time of
+// the time folders or of the outputs (nor controlDict's maxDeltaT), and
+// which of them caps it.
 StepCap capStep(const RunTime& runTime, const FunctionObjects& functions, double t)
 {
     const double runCap = runTime.maxDeltaT(t), outputCap = functions.maxDeltaT(t);

@@ -12,7 +12,7 @@
 
 #include <unistd.h>
 
-namespace gearSPH
+namespace gearSPH::particleGen
 {
 
 namespace
@@ -245,11 +245,6 @@ void checkGears(const std::vector<Gear>& gears, const Layout& layout,
     }
 }
 
-}  // namespace
-
-namespace
-{
-
 void checkJet(const Jet& jet, const Dictionary& jetDict, const Layout& layout)
 {
     const double dx = layout.dx;
@@ -345,4 +340,4 @@ ParticleGenInputs readParticleGenInputs(const Case& run)
     return in;
 }
 
-}  // namespace gearSPH
+}  // namespace gearSPH::particleGen

@@ -19,7 +19,7 @@
 #include <utility>
 #include <vector>
 
-namespace gearSPH
+namespace gearSPH::particleGen
 {
 
 // What particleGenDict asks for.
@@ -67,4 +67,4 @@ struct ParticleGenInputs
 // wide and long enough, and the particles no more than the memory holds.
 ParticleGenInputs readParticleGenInputs(const Case& run);
 
-}  // namespace gearSPH
+}  // namespace gearSPH::particleGen

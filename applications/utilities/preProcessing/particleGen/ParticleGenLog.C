@@ -1,5 +1,8 @@
 #include "ParticleGenLog.H"
 
+#include "dictionary/FatalError.H"
+#include "geometry/Jet.H"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -7,7 +10,7 @@
 #include <iostream>
 #include <string>
 
-namespace gearSPH
+namespace gearSPH::particleGen
 {
 
 namespace
@@ -174,9 +177,9 @@ void logParticleGen(const Case& run, const ParticleGenInputs& in, const Particle
             {
                 std::cout << "; " << c.overlapped << " sites left empty within dx/2 of earlier particles";
             }
-            if (c.cleared > 0)
+            if (c.keptOut > 0)
             {
-                std::cout << "; " << c.cleared << " sites left empty inside gears or within the"
+                std::cout << "; " << c.keptOut << " sites left empty inside gears or within the"
                           << " clearance of tank wall, gear or jet particles (or dx/2 of a gear's outline)";
             }
             std::cout << "\n";
@@ -262,4 +265,4 @@ void logParticleGen(const Case& run, const ParticleGenInputs& in, const Particle
     }
 }
 
-}  // namespace gearSPH
+}  // namespace gearSPH::particleGen

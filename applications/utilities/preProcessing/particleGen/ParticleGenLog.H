@@ -7,9 +7,9 @@
 
 #include "case/Case.H"
 
-namespace gearSPH
+namespace gearSPH::particleGen
 {
 
 void logParticleGen(const Case& run, const ParticleGenInputs& in, const ParticleLaying& laid);
 
-}  // namespace gearSPH
+}  // namespace gearSPH::particleGen

@@ -10,13 +10,14 @@
 #include <functional>
 #include <string>
 
-namespace gearSPH
+namespace gearSPH::particleGen
 {
 
 namespace
 {
 
-// The particles of one region, appended with their kind's properties.
+// Particles at points, all of one velocity, density, temperature, mass,
+// kind and body (the walls, the jet's column).
 void addAll(ParticleSet& particles, const std::vector<Vector2>& points, const Vector2& velocity,
             double rho, double T, double mass, Kind kind, int body)
 {
@@ -55,7 +56,7 @@ void ParticleLaying::laySolids()
         {
             const Vector2 r = points.x[i] - g.centre;
             const double rho = in_.gearMaterials[g.body].rho;
-            particles_.add(points.x[i], omega0*Vector2(-r[1], r[0]), rho, g.temperature,
+            particles_.add(points.x[i], omega0*perpendicular(r), rho, g.temperature,
                            rho*points.area[i], Kind::gear, g.body);
         }
     }
@@ -86,7 +87,7 @@ const Gear* ParticleLaying::nearOutline(const Vector2& x) const
     return nullptr;
 }
 
-bool ParticleLaying::cleared(const Vector2& x) const
+bool ParticleLaying::keptOut(const Vector2& x) const
 {
     return nearOutline(x) || occupied_.anyCloserThan(x, keepOut_) || gearGrid_.anyCloserThan(x, gearKeepOut_);
 }
@@ -109,7 +110,7 @@ std::optional<Vector2> ParticleLaying::againstGears(const Vector2& site) const
         if (d <= 0 || !c) return std::nullopt;
         x = *c + 0.5*dx_*(x - *c)/d;
     }
-    if (insideGear(x) || cleared(x)) return std::nullopt;
+    if (insideGear(x) || keptOut(x)) return std::nullopt;
     return x;
 }
 
@@ -192,9 +193,9 @@ void ParticleLaying::layRegions()
                 ++c.overlapped;
                 continue;
             }
-            if (fluid && cleared(x))
+            if (fluid && keptOut(x))
             {
-                ++c.cleared;
+                ++c.keptOut;
                 continue;
             }
             double rho = oil.rho, p = 0;
@@ -221,16 +222,16 @@ void ParticleLaying::layRegions()
         {
             std::string why = std::to_string(c.overlapped) + " lie within dx/2 of particles made "
                               "before it (tank walls, gears, jet, earlier regions)";
-            if (c.cleared > 0)
+            if (c.keptOut > 0)
             {
-                why += " and " + std::to_string(c.cleared) + " inside a gear or within the "
+                why += " and " + std::to_string(c.keptOut) + " inside a gear or within the "
                        "clearance (" + str(layout_.clearance) + " m) of tank wall or jet particles, "
                        "the gear clearance (" + str(layout_.gearClearance) + " m) of gear particles "
                        "or dx/2 of a gear's outline";
             }
             in_.genDict.subDict("regions").fail(r.name,
                 "region '" + r.name + "' holds no particle: of its "
-                + std::to_string(c.overlapped + c.cleared) + " lattice sites, " + why,
+                + std::to_string(c.overlapped + c.keptOut) + " lattice sites, " + why,
                 "move or enlarge it, or leave it out (regions are laid out in file order)");
         }
         created_.insert(placed);
@@ -275,7 +276,6 @@ void ParticleLaying::layPool()
             "leave out the pool dictionary and give the oil as a fluid region or a jet");
     }
 }
-
 
 // The resting fluid within three kernel supports of a gear outline is
 // packed against it (sph/ParticlePacking.H); everything else, and a
@@ -375,4 +375,4 @@ void ParticleLaying::packAgainstGears()
     for (std::size_t i = 0; i < particles_.size(); ++i) particles_.x[i] = particles_.x0[i] = x[i];
 }
 
-}  // namespace gearSPH
+}  // namespace gearSPH::particleGen

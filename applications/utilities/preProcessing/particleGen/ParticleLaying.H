@@ -15,7 +15,7 @@
 #include <optional>
 #include <vector>
 
-namespace gearSPH
+namespace gearSPH::particleGen
 {
 
 // A region's sites, as laid.
@@ -23,7 +23,7 @@ struct RegionCount
 {
     std::size_t count = 0;
     std::size_t overlapped = 0;   // within dx/2 of an earlier particle
-    std::size_t cleared = 0;      // fluid: in a gear or within the clearance
+    std::size_t keptOut = 0;      // fluid: in a gear or within the clearance (keptOut)
     double mass = 0;              // [kg/m]
 };
 
@@ -33,7 +33,7 @@ struct LaidCounts
     std::size_t jet = 0;
     std::vector<RegionCount> regions;  // in file order
     std::size_t pool = 0;
-    std::size_t poolDropped = 0;  // sites in or too near a gear, or moved onto another
+    std::size_t poolDropped = 0;  // sites kept out (keptOut, a gap narrower than dx) or moved onto another
     std::size_t poolMoved = 0;    // sites moved out to dx/2 from a gear's outline
     std::size_t packed = 0;       // resting fluid packed against the gears
     std::size_t heldBySurface = 0;  // region fluid near a gear held: its reach not filled
@@ -44,6 +44,8 @@ class ParticleLaying
 {
 public:
     explicit ParticleLaying(const ParticleGenInputs& in);
+    // It keeps the inputs it was laid from: they must outlive it.
+    explicit ParticleLaying(const ParticleGenInputs&&) = delete;
 
     const ParticleSet& particles() const { return particles_; }
     // By body id.
@@ -57,14 +59,14 @@ private:
     void layPool();
     void packAgainstGears();
 
-    // The gear x is inside the outline of, or within dx/2 of the outline
-    // of; nullptr if none.
+    // The gear whose outline holds x; nullptr if none.
     const Gear* insideGear(const Vector2& x) const;
+    // The gear whose outline x is within dx/2 of; nullptr if none.
     const Gear* nearOutline(const Vector2& x) const;
     // Fluid may not be laid at x: within dx/2 of a gear's outline, the
     // clearance of wall and jet (and, for the pool, region) particles, or
     // the gear clearance of gear particles.
-    bool cleared(const Vector2& x) const;
+    bool keptOut(const Vector2& x) const;
     std::optional<Vector2> againstGears(const Vector2& site) const;
 
     const ParticleGenInputs& in_;
@@ -90,4 +92,4 @@ private:
     LaidCounts counts_;
 };
 
-}  // namespace gearSPH
+}  // namespace gearSPH::particleGen

@@ -47,6 +47,7 @@
 #include <vector>
 
 using namespace gearSPH;
+using namespace gearSPH::particleGen;
 
 namespace
 {
