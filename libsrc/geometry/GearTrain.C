@@ -46,6 +46,387 @@ double nonNegativeOrDefault(const Dictionary& d, const std::string& key, double 
     return v;
 }
 
+// The gear above this one in gears that meshWith places it against, and
+// what meshing forbids beside it (a centre, a phase); nullptr where the
+// gear has no meshWith.
+const Gear* meshPartner(const Dictionary& d, const std::string& name, const std::vector<std::string>& keys,
+                        const std::vector<Gear>& above)
+{
+    if (!d.found("meshWith")) return nullptr;
+    const std::string partnerName = d.get<std::string>("meshWith");
+    const std::vector<std::string> names = gearNames(above);
+    const auto at = std::find(names.begin(), names.end(), partnerName);
+    if (at == names.end())
+    {
+        if (partnerName == name)
+        {
+            d.fail("meshWith", "gear '" + name + "' cannot mesh with itself");
+        }
+        if (std::find(keys.begin(), keys.end(), partnerName) != keys.end())
+        {
+            d.fail("meshWith", "gear '" + partnerName + "' must come before '" + name
+                   + "' in gears: a gear meshes with one defined above it");
+        }
+        const std::string near = Dictionary::nearest(partnerName, names);
+        d.fail("meshWith", "no gear '" + partnerName + "' above '" + name + "' in gears",
+               near.empty() ? std::string() : "did you mean '" + near + "'?");
+    }
+    const Gear* partner = &above[at - names.begin()];
+    if (d.found("centre"))
+    {
+        d.fail("centre", "gear '" + name + "' has both centre and meshWith",
+               "give meshWith (and optionally centreDistance, lineOfCentres) "
+               "or centre, not both");
+    }
+    if (d.found("phase"))
+    {
+        d.fail("phase", "the phase of gear '" + name + "' follows from its partner '"
+               + partner->name + "': its teeth must sit in the partner's spaces",
+               "remove phase (or place the gear with centre instead of meshWith)");
+    }
+    return partner;
+}
+
+// The gear's shape: a plain cylinder (radius), or involute teeth, whose
+// module and pressure angle a meshing gear takes from its partner unless
+// given (and must then share).
+InvoluteGear readShape(const Dictionary& gears, const Dictionary& d, const std::string& name, const Gear* partner)
+{
+    if (partner && partner->shape.isCylinder())
+    {
+        d.fail("meshWith", "'" + partner->name + "' is a plain cylinder (radius): it has no "
+               "teeth to mesh with", "place '" + name + "' with centre");
+    }
+    if (d.found("radius"))
+    {
+        if (d.found("teeth"))
+        {
+            d.fail("radius", "gear '" + name + "' has both teeth and radius",
+                   "teeth (with module) make a toothed gear; radius alone a plain cylinder");
+        }
+        if (partner)
+        {
+            d.fail("meshWith", "'" + name + "' is a plain cylinder (radius): it has no teeth "
+                   "to mesh with", "place it with centre");
+        }
+        for (const char* key : {"module", "pressureAngle", "addendum", "dedendum", "rootFillet",
+                                "profileShift", "backlash"})
+        {
+            if (d.found(key))
+            {
+                d.fail(key, "'" + name + "' is a plain cylinder (radius): '" + key
+                       + "' describes teeth, which it has not", "remove it, or give teeth");
+            }
+        }
+        return InvoluteGear::cylinder(d.getPositive("radius"));   // [m]
+    }
+    // Teeth. Angles are written in degrees, lengths in metres, the tooth
+    // proportions in modules.
+    InvoluteGearParameters p;
+    if (!d.found("teeth"))
+    {
+        // A misspelt teeth or radius is the likeliest cause: named at its line.
+        for (const std::string& key : d.keys())
+        {
+            const std::string near = Dictionary::nearest(key, {"teeth", "radius"});
+            if (!near.empty())
+            {
+                d.fail(key, "gear '" + name + "' has neither teeth nor radius: unknown keyword '" + key
+                       + "'; did you mean '" + near + "'?");
+            }
+        }
+        gears.fail(name, "gear '" + name + "' has neither teeth nor radius",
+               "give teeth and module for a toothed gear, or radius for a plain cylinder");
+    }
+    p.teeth = d.get<int>("teeth");                         // [-]
+    if (p.teeth <= 0)
+    {
+        d.fail("teeth", "'teeth' must be a positive whole number, got " + std::to_string(p.teeth));
+    }
+    // The outline holds some 140 points a tooth, made when it is read:
+    // 10^5 teeth took 10 s and 440 MB, 2^31 ran out of memory.
+    constexpr int mostTeeth = 10000;
+    if (p.teeth > mostTeeth)
+    {
+        d.fail("teeth", "'teeth' " + std::to_string(p.teeth) + " is more than gearSPH's "
+               + std::to_string(mostTeeth) + " (each tooth's outline is made point by point)",
+               "is it a gear's tooth count? Spur gears have tens to a few hundred");
+    }
+    if (partner)
+    {
+        p.module = d.found("module") ? d.getPositive("module")       // [m]
+                                     : partner->shape.module();
+        p.pressureAngle = d.getOrDefault<double>("pressureAngle",    // [deg]
+                              partner->shape.pressureAngle()/degree)*degree;
+    }
+    else
+    {
+        p.module = d.getPositive("module");                          // [m]
+        p.pressureAngle = d.getOrDefault<double>("pressureAngle", 20.0)*degree;  // [deg]
+    }
+    // Gears are cut at 14.5 to 30 deg; under 10, the value is most
+    // likely radians (0.349 for 20 deg), which laid a tooth that
+    // undercut or asked for a finer dx.
+    if (!(p.pressureAngle >= 10*degree && p.pressureAngle < 45*degree))
+    {
+        const double given = p.pressureAngle/degree;
+        d.fail("pressureAngle", "the pressure angle must lie between 10 and 45 deg, not " + str(given)
+               + " deg", given > 0 && given < 1 ? "pressureAngle is in degrees: " + str(given)
+               + " rad is " + str(given*180/pi, 3) + " deg (20 is the standard value)"
+               : std::string("20 is the standard value"));
+    }
+    p.addendum = positiveOrDefault(d, "addendum", 1.0);          // [module]
+    p.dedendum = positiveOrDefault(d, "dedendum", 1.25);         // [module]
+    p.rootFillet = nonNegativeOrDefault(d, "rootFillet", 0.38);  // [module]
+    p.profileShift = d.getOrDefault<double>("profileShift", 0.0);  // [module]
+    p.backlash = nonNegativeOrDefault(d, "backlash", 0.0);       // [m] on the pitch circle
+    if (partner)
+    {
+        const InvoluteGear& q = partner->shape;
+        if (std::abs(p.module - q.module()) > 1e-9*q.module())
+        {
+            d.fail(d.found("module") ? "module" : "meshWith",
+                   "gear '" + name + "' (module " + str(p.module) + " m) cannot mesh with '"
+                   + partner->name + "' (module " + str(q.module()) + " m)",
+                   p.module > 0.1 ? "meshing gears have one module, and it is in metres: "
+                                    + str(p.module) + " mm would be " + str(p.module/1000) + " m"
+                                  : std::string("meshing gears have one module"));
+        }
+        if (std::abs(p.pressureAngle - q.pressureAngle()) > 1e-9)
+        {
+            d.fail(d.found("pressureAngle") ? "pressureAngle" : "meshWith",
+                   "gear '" + name + "' (pressure angle " + str(p.pressureAngle/degree)
+                   + " deg) cannot mesh with '" + partner->name + "' ("
+                   + str(q.pressureAngle()/degree) + " deg)",
+                   "meshing gears have one pressure angle");
+        }
+    }
+    std::optional<InvoluteGear> shape;  // made here, where its error names the entry
+    try
+    {
+        shape.emplace(p);
+    }
+    catch (const InvoluteGearError& e)
+    {
+        const auto& keys = e.parameters();
+        const auto written = std::find_if(keys.begin(), keys.end(),
+            [&](const std::string& k) { return d.found(k); });
+        d.fail(written != keys.end() ? *written : keys.front(),
+               "gear '" + name + "': " + e.message());
+    }
+    if (shape->undercut())
+    {
+        std::ostringstream m;
+        m << "gear '" << name << "' has " << p.teeth << " teeth, fewer than the undercut limit "
+          << str(shape->undercutLimitTeeth(), 3) << " at profileShift " << p.profileShift
+          << ": the cutter undercuts the tooth roots (thin, weak roots; shorter contact)";
+        const double xMin = p.profileShift
+            + 0.5*std::pow(std::sin(p.pressureAngle), 2)*(shape->undercutLimitTeeth() - p.teeth);
+        warn(d, "teeth", m.str(), "a profileShift of at least " + str(xMin, 3) + " avoids it");
+    }
+    return *shape;
+}
+
+// Where the gear is and its phase: against its partner at the working (or
+// a given) centre distance, its teeth in the partner's spaces; or at its
+// centre.
+void placeGear(Gear& g, const Dictionary& d, const Gear* partner)
+{
+    const std::string& name = g.name;
+    if (partner)
+    {
+        Vector2 direction = d.getOrDefault<Vector2>("lineOfCentres", Vector2(1, 0));
+        if (!(direction.norm() > 0))
+        {
+            d.fail("lineOfCentres", "the line of centres needs a non-zero direction");
+        }
+        direction.normalize();
+        const double working = workingCentreDistance(partner->shape, g.shape);
+        g.centreDistance = d.found("centreDistance")
+            ? d.getPositive("centreDistance")                    // [m]
+            : working;
+        // A pair said to mesh whose tip circles do not reach would turn
+        // in the kinematic ratio with no tooth ever in contact.
+        const double tips = partner->shape.tipRadius() + g.shape.tipRadius();
+        if (g.centreDistance >= tips)
+        {
+            d.fail("centreDistance", "gear '" + name + "' is set to mesh with '" + partner->name
+                   + "' (meshWith), but at centreDistance " + str(g.centreDistance)
+                   + " m their tip circles (radii " + str(partner->shape.tipRadius()) + " + "
+                   + str(g.shape.tipRadius()) + " m) do not reach: no tooth would ever touch",
+                   "leave centreDistance out for the working centre distance, " + str(working)
+                   + " m; for gears that do not mesh, place this one by centre instead of meshWith");
+        }
+        g.centre = partner->centre + g.centreDistance*direction;
+        g.phase = meshingPhase(partner->shape, partner->phase, direction, g.shape);
+        g.meshesWith = partner->body;
+    }
+    else
+    {
+        g.centre = d.get<Vector2>("centre");                     // [m]
+        const double phase = d.getOrDefault<double>("phase", 0.0);  // [deg]
+        // Beyond a turn an angle says nothing more, and far beyond it
+        // loses its digits (1e300 deg placed the teeth anywhere).
+        if (!(std::abs(phase) <= 360))
+        {
+            d.fail("phase", "the phase of gear '" + name + "' (" + str(phase) + " deg) is more than a turn",
+                   "give the angle of tooth 0's centre line from +x within -360 to 360 deg");
+        }
+        g.phase = phase*degree;
+    }
+}
+
+// Its speed in rpm and sense seen from +z, ramp and temperature: a
+// meshing gear's by default its partner's, in the meshing ratio.
+void readMotion(Gear& g, const Dictionary& d, const Gear* partner)
+{
+    const std::string& name = g.name;
+    const std::vector<std::string> senses{"clockwise", "counterClockwise"};
+    if (partner)
+    {
+        const double kinematic = -partner->omega*partner->shape.teeth()/g.shape.teeth();
+        const double speed = d.found("speed") ? d.getNonNegative("speed")*rpm  // [rpm]
+                                              : std::abs(kinematic);
+        const double defaultSign = kinematic > 0 ? 1 : -1;
+        double sign = defaultSign;
+        if (d.found("sense"))
+        {
+            sign = d.getWord("sense", senses) == "counterClockwise" ? 1 : -1;
+        }
+        g.omega = sign*speed;
+        if (std::abs(g.omega - kinematic) > 1e-9*std::max(std::abs(kinematic), 1e-12)
+            && (d.found("speed") || d.found("sense")))
+        {
+            const std::string m = "the pair '" + partner->name + "'-'" + name
+                + "' does not mesh kinematically: " + motion(*partner) + ", " + motion(g)
+                + "; meshing needs Omega1 z1 = Omega2 z2 in opposite senses";
+            warn(d, d.found("speed") ? "speed" : "sense", m,
+                 "the gears are rigid and their motion prescribed, so their teeth will pass "
+                 "through each other; leave speed and sense out to take "
+                 + str(std::abs(kinematic)/rpm) + " rpm "
+                 + (kinematic > 0 ? "counterClockwise" : "clockwise"));
+        }
+        g.rampTime = nonNegativeOrDefault(d, "rampTime", partner->rampTime);  // [s]
+        if (std::abs(g.rampTime - partner->rampTime) > 1e-12)
+        {
+            warn(d, "rampTime", "the pair '" + partner->name + "'-'" + name
+                 + "' does not mesh kinematically while the speeds ramp up: rampTime "
+                 + str(partner->rampTime) + " s and " + str(g.rampTime) + " s",
+                 "give both gears the same rampTime");
+        }
+        g.temperature = d.found("temperature") ? d.getTemperature("temperature")  // [K]
+                                               : partner->temperature;
+    }
+    else
+    {
+        const double speed = d.getNonNegative("speed")*rpm;      // [rpm]
+        const double sign = d.getWord("sense", senses) == "counterClockwise" ? 1 : -1;
+        g.omega = sign*speed;
+        g.rampTime = nonNegativeOrDefault(d, "rampTime", 0.0);   // [s]
+        g.temperature = d.getTemperature("temperature");         // [K]
+    }
+}
+
+// Its face width (a meshing gear's by default its partner's), material,
+// bore and rim.
+void readSolid(Gear& g, const Dictionary& d, const Gear* partner)
+{
+    const std::string& name = g.name;
+    if (d.found("faceWidth"))
+    {
+        g.faceWidth = d.getPositive("faceWidth");   // [m]
+        // Gearboxes' faces stay under a metre: 40 for 40 mm is other units.
+        if (*g.faceWidth > 1)
+        {
+            d.fail("faceWidth", "a face width of " + str(*g.faceWidth) + " m is more than 1 m",
+                   "faceWidth is in metres: " + str(*g.faceWidth) + " mm would be "
+                   + str(*g.faceWidth/1000) + " m");
+        }
+    }
+    else if (partner) g.faceWidth = partner->faceWidth;
+    // Named in constant/gearProperties (readSolidMaterials); none: its own.
+    if (d.found("material"))
+    {
+        g.material = d.get<std::string>("material");
+        if (g.material.empty()) d.fail("material", "'material' is empty", "name a material of constant/gearProperties, or remove it");
+    }
+
+    // Solid: a disc, or a rim of given thickness, optionally with a bore.
+    g.boreRadius = nonNegativeOrDefault(d, "bore", 0.0);         // [m] radius
+    g.rimThickness = nonNegativeOrDefault(d, "rim", 0.0);        // [m] below the root circle
+    if (g.boreRadius >= g.shape.rootRadius())
+    {
+        d.fail("bore", "the bore (radius " + str(g.boreRadius) + " m) of gear '" + name
+               + "' reaches its root circle (radius " + str(g.shape.rootRadius()) + " m)",
+               "bore is a radius, not a diameter");
+    }
+    if (g.rimThickness >= g.shape.rootRadius())
+    {
+        d.fail("rim", "the rim of gear '" + name + "' (" + str(g.rimThickness)
+               + " m) is thicker than its root radius (" + str(g.shape.rootRadius()) + " m)",
+               "rim 0 makes a full disc");
+    }
+    // A rim reaching into the bore would be the bore alone, silently.
+    if (g.rimThickness > 0 && g.boreRadius > 0 && g.shape.rootRadius() - g.rimThickness <= g.boreRadius)
+    {
+        d.fail("rim", "the rim of gear '" + name + "' (" + str(g.rimThickness) + " m below its root circle, "
+               "radius " + str(g.shape.rootRadius()) + " m) reaches into its bore (radius " + str(g.boreRadius)
+               + " m): the gear would be the bored disc alone",
+               "give the rim or the bore: a rim leaves the gear hollow inside its inner edge anyway");
+    }
+}
+
+// Gears whose tip circles cross must mesh: no overlap through a tooth
+// pass, and speeds in the meshing ratio. dicts: each gear's entry.
+void checkPairs(const std::vector<Gear>& result, const std::vector<Dictionary>& dicts)
+{
+    for (std::size_t j = 0; j < result.size(); ++j)
+    {
+        const Gear& b = result[j];
+        const Dictionary& d = dicts[j];
+        const std::string placeKey = d.found("centreDistance") ? "centreDistance"
+            : d.found("centre") ? "centre" : "meshWith";
+        for (std::size_t i = 0; i < j; ++i)
+        {
+            const Gear& a = result[i];
+            const double distance = (b.centre - a.centre).norm();
+            if (distance >= a.shape.tipRadius() + b.shape.tipRadius()) continue;
+            if (a.shape.isCylinder() || b.shape.isCylinder())
+            {
+                d.fail(placeKey, "'" + a.name + "' and '" + b.name + "' overlap: centre distance "
+                       + str(distance) + " m, less than their outer radii "
+                       + str(a.shape.tipRadius()) + " + " + str(b.shape.tipRadius()) + " m",
+                       "a plain cylinder meshes with nothing: keep it clear of every gear");
+            }
+            if (const std::optional<double> turn = overlapOverToothPass(a, b))
+            {
+                std::ostringstream m;
+                m << "gears '" << a.name << "' and '" << b.name << "' overlap: at centre distance "
+                  << str(distance) << " m their teeth enter each other when '" << a.name
+                  << "' has turned " << str(*turn/degree, 3) << " deg from its start";
+                std::string hint;
+                if (a.shape.module() == b.shape.module())
+                {
+                    hint = "their working centre distance is "
+                         + str(workingCentreDistance(a.shape, b.shape))
+                         + " m; meshWith places and phases a gear against its partner";
+                }
+                d.fail(placeKey, m.str(), hint);
+            }
+            if (b.meshesWith != static_cast<int>(i)
+                && std::abs(a.omega*a.shape.teeth() + b.omega*b.shape.teeth())
+                   > 1e-9*std::abs(a.omega*a.shape.teeth()) + 1e-12)
+            {
+                warn(d, d.found("speed") ? "speed" : placeKey,
+                     "the pair '" + a.name + "'-'" + b.name + "' does not mesh kinematically: "
+                     "their tip circles cross but " + motion(a) + ", " + motion(b)
+                     + "; meshing needs Omega1 z1 = Omega2 z2 in opposite senses",
+                     "the teeth will pass through each other");
+            }
+        }
+    }
+}
+
 }  // namespace
 
 std::string speedInWords(double omega)
@@ -209,7 +590,6 @@ std::vector<Gear> readGears(const Dictionary& gearDict)
     const Dictionary gears = gearDict.subDict("gears");
     std::vector<Gear> result;
     std::vector<Dictionary> dicts;
-    std::vector<std::string> names;
     const std::vector<std::string> keys = gears.keys();
     if (keys.empty())
     {
@@ -224,367 +604,15 @@ std::vector<Gear> readGears(const Dictionary& gearDict)
                        "write each gear as  " + name + " { teeth 60; module 4e-3; ... }");
         }
         const Dictionary d = gears.subDict(name);
-        const int body = static_cast<int>(result.size());
-
-        // The partner, when this gear is placed by meshing.
-        const Gear* partner = nullptr;
-        if (d.found("meshWith"))
-        {
-            const std::string partnerName = d.get<std::string>("meshWith");
-            const auto at = std::find(names.begin(), names.end(), partnerName);
-            if (at == names.end())
-            {
-                if (partnerName == name)
-                {
-                    d.fail("meshWith", "gear '" + name + "' cannot mesh with itself");
-                }
-                if (std::find(keys.begin(), keys.end(), partnerName) != keys.end())
-                {
-                    d.fail("meshWith", "gear '" + partnerName + "' must come before '" + name
-                           + "' in gears: a gear meshes with one defined above it");
-                }
-                const std::string near = Dictionary::nearest(partnerName, names);
-                d.fail("meshWith", "no gear '" + partnerName + "' above '" + name + "' in gears",
-                       near.empty() ? std::string() : "did you mean '" + near + "'?");
-            }
-            partner = &result[at - names.begin()];
-            if (d.found("centre"))
-            {
-                d.fail("centre", "gear '" + name + "' has both centre and meshWith",
-                       "give meshWith (and optionally centreDistance, lineOfCentres) "
-                       "or centre, not both");
-            }
-            if (d.found("phase"))
-            {
-                d.fail("phase", "the phase of gear '" + name + "' follows from its partner '"
-                       + partner->name + "': its teeth must sit in the partner's spaces",
-                       "remove phase (or place the gear with centre instead of meshWith)");
-            }
-        }
-
-        // Shape: a plain cylinder (radius), or involute teeth.
-        std::optional<InvoluteGear> shape;
-        if (partner && partner->shape.isCylinder())
-        {
-            d.fail("meshWith", "'" + partner->name + "' is a plain cylinder (radius): it has no "
-                   "teeth to mesh with", "place '" + name + "' with centre");
-        }
-        if (d.found("radius"))
-        {
-            if (d.found("teeth"))
-            {
-                d.fail("radius", "gear '" + name + "' has both teeth and radius",
-                       "teeth (with module) make a toothed gear; radius alone a plain cylinder");
-            }
-            if (partner)
-            {
-                d.fail("meshWith", "'" + name + "' is a plain cylinder (radius): it has no teeth "
-                       "to mesh with", "place it with centre");
-            }
-            for (const char* key : {"module", "pressureAngle", "addendum", "dedendum", "rootFillet",
-                                    "profileShift", "backlash"})
-            {
-                if (d.found(key))
-                {
-                    d.fail(key, "'" + name + "' is a plain cylinder (radius): '" + key
-                           + "' describes teeth, which it has not", "remove it, or give teeth");
-                }
-            }
-            shape = InvoluteGear::cylinder(d.getPositive("radius"));   // [m]
-        }
-        else
-        {
-            // Shape. Angles are written in degrees, lengths in metres, the
-            // tooth proportions in modules.
-            InvoluteGearParameters p;
-            if (!d.found("teeth"))
-            {
-                // A misspelt teeth or radius is the likeliest cause: named at its line.
-                for (const std::string& key : d.keys())
-                {
-                    const std::string near = Dictionary::nearest(key, {"teeth", "radius"});
-                    if (!near.empty())
-                    {
-                        d.fail(key, "gear '" + name + "' has neither teeth nor radius: unknown keyword '" + key
-                               + "'; did you mean '" + near + "'?");
-                    }
-                }
-                gears.fail(name, "gear '" + name + "' has neither teeth nor radius",
-                       "give teeth and module for a toothed gear, or radius for a plain cylinder");
-            }
-            p.teeth = d.get<int>("teeth");                         // [-]
-            if (p.teeth <= 0)
-            {
-                d.fail("teeth", "'teeth' must be a positive whole number, got " + std::to_string(p.teeth));
-            }
-            // The outline holds some 140 points a tooth, made when it is read:
-            // 10^5 teeth took 10 s and 440 MB, 2^31 ran out of memory.
-            constexpr int mostTeeth = 10000;
-            if (p.teeth > mostTeeth)
-            {
-                d.fail("teeth", "'teeth' " + std::to_string(p.teeth) + " is more than gearSPH's "
-                       + std::to_string(mostTeeth) + " (each tooth's outline is made point by point)",
-                       "is it a gear's tooth count? Spur gears have tens to a few hundred");
-            }
-            if (partner)
-            {
-                p.module = d.found("module") ? d.getPositive("module")       // [m]
-                                             : partner->shape.module();
-                p.pressureAngle = d.getOrDefault<double>("pressureAngle",    // [deg]
-                                      partner->shape.pressureAngle()/degree)*degree;
-            }
-            else
-            {
-                p.module = d.getPositive("module");                          // [m]
-                p.pressureAngle = d.getOrDefault<double>("pressureAngle", 20.0)*degree;  // [deg]
-            }
-            // Gears are cut at 14.5 to 30 deg; under 10, the value is most
-            // likely radians (0.349 for 20 deg), which laid a tooth that
-            // undercut or asked for a finer dx.
-            if (!(p.pressureAngle >= 10*degree && p.pressureAngle < 45*degree))
-            {
-                const double given = p.pressureAngle/degree;
-                d.fail("pressureAngle", "the pressure angle must lie between 10 and 45 deg, not " + str(given)
-                       + " deg", given > 0 && given < 1 ? "pressureAngle is in degrees: " + str(given)
-                       + " rad is " + str(given*180/pi, 3) + " deg (20 is the standard value)"
-                       : std::string("20 is the standard value"));
-            }
-            p.addendum = positiveOrDefault(d, "addendum", 1.0);          // [module]
-            p.dedendum = positiveOrDefault(d, "dedendum", 1.25);         // [module]
-            p.rootFillet = nonNegativeOrDefault(d, "rootFillet", 0.38);  // [module]
-            p.profileShift = d.getOrDefault<double>("profileShift", 0.0);  // [module]
-            p.backlash = nonNegativeOrDefault(d, "backlash", 0.0);       // [m] on the pitch circle
-            if (partner)
-            {
-                const InvoluteGear& q = partner->shape;
-                if (std::abs(p.module - q.module()) > 1e-9*q.module())
-                {
-                    d.fail(d.found("module") ? "module" : "meshWith",
-                           "gear '" + name + "' (module " + str(p.module) + " m) cannot mesh with '"
-                           + partner->name + "' (module " + str(q.module()) + " m)",
-                           p.module > 0.1 ? "meshing gears have one module, and it is in metres: "
-                                            + str(p.module) + " mm would be " + str(p.module/1000) + " m"
-                                          : std::string("meshing gears have one module"));
-                }
-                if (std::abs(p.pressureAngle - q.pressureAngle()) > 1e-9)
-                {
-                    d.fail(d.found("pressureAngle") ? "pressureAngle" : "meshWith",
-                           "gear '" + name + "' (pressure angle " + str(p.pressureAngle/degree)
-                           + " deg) cannot mesh with '" + partner->name + "' ("
-                           + str(q.pressureAngle()/degree) + " deg)",
-                           "meshing gears have one pressure angle");
-                }
-            }
-            try
-            {
-                shape.emplace(p);
-            }
-            catch (const InvoluteGearError& e)
-            {
-                const auto& keys = e.parameters();
-                const auto written = std::find_if(keys.begin(), keys.end(),
-                    [&](const std::string& k) { return d.found(k); });
-                d.fail(written != keys.end() ? *written : keys.front(),
-                       "gear '" + name + "': " + e.message());
-            }
-            if (shape->undercut())
-            {
-                std::ostringstream m;
-                m << "gear '" << name << "' has " << p.teeth << " teeth, fewer than the undercut limit "
-                  << str(shape->undercutLimitTeeth(), 3) << " at profileShift " << p.profileShift
-                  << ": the cutter undercuts the tooth roots (thin, weak roots; shorter contact)";
-                const double xMin = p.profileShift
-                    + 0.5*std::pow(std::sin(p.pressureAngle), 2)*(shape->undercutLimitTeeth() - p.teeth);
-                warn(d, "teeth", m.str(), "a profileShift of at least " + str(xMin, 3) + " avoids it");
-            }
-        }
-
-        Gear g{name, body, *shape};
-
-        // Placement.
-        if (partner)
-        {
-            Vector2 direction = d.getOrDefault<Vector2>("lineOfCentres", Vector2(1, 0));
-            if (!(direction.norm() > 0))
-            {
-                d.fail("lineOfCentres", "the line of centres needs a non-zero direction");
-            }
-            direction.normalize();
-            const double working = workingCentreDistance(partner->shape, g.shape);
-            g.centreDistance = d.found("centreDistance")
-                ? d.getPositive("centreDistance")                    // [m]
-                : working;
-            // A pair said to mesh whose tip circles do not reach would turn
-            // in the kinematic ratio with no tooth ever in contact.
-            const double tips = partner->shape.tipRadius() + g.shape.tipRadius();
-            if (g.centreDistance >= tips)
-            {
-                d.fail("centreDistance", "gear '" + name + "' is set to mesh with '" + partner->name
-                       + "' (meshWith), but at centreDistance " + str(g.centreDistance)
-                       + " m their tip circles (radii " + str(partner->shape.tipRadius()) + " + "
-                       + str(g.shape.tipRadius()) + " m) do not reach: no tooth would ever touch",
-                       "leave centreDistance out for the working centre distance, " + str(working)
-                       + " m; for gears that do not mesh, place this one by centre instead of meshWith");
-            }
-            g.centre = partner->centre + g.centreDistance*direction;
-            g.phase = meshingPhase(partner->shape, partner->phase, direction, g.shape);
-            g.meshesWith = partner->body;
-        }
-        else
-        {
-            g.centre = d.get<Vector2>("centre");                     // [m]
-            const double phase = d.getOrDefault<double>("phase", 0.0);  // [deg]
-            // Beyond a turn an angle says nothing more, and far beyond it
-            // loses its digits (1e300 deg placed the teeth anywhere).
-            if (!(std::abs(phase) <= 360))
-            {
-                d.fail("phase", "the phase of gear '" + name + "' (" + str(phase) + " deg) is more than a turn",
-                       "give the angle of tooth 0's centre line from +x within -360 to 360 deg");
-            }
-            g.phase = phase*degree;
-        }
-
-        // Motion: speed in rpm, sense of rotation seen from +z.
-        const std::vector<std::string> senses{"clockwise", "counterClockwise"};
-        if (partner)
-        {
-            const double kinematic = -partner->omega*partner->shape.teeth()/g.shape.teeth();
-            const double speed = d.found("speed") ? d.getNonNegative("speed")*rpm  // [rpm]
-                                                  : std::abs(kinematic);
-            const double defaultSign = kinematic > 0 ? 1 : -1;
-            double sign = defaultSign;
-            if (d.found("sense"))
-            {
-                sign = d.getWord("sense", senses) == "counterClockwise" ? 1 : -1;
-            }
-            g.omega = sign*speed;
-            if (std::abs(g.omega - kinematic) > 1e-9*std::max(std::abs(kinematic), 1e-12)
-                && (d.found("speed") || d.found("sense")))
-            {
-                const std::string m = "the pair '" + partner->name + "'-'" + name
-                    + "' does not mesh kinematically: " + motion(*partner) + ", " + motion(g)
-                    + "; meshing needs Omega1 z1 = Omega2 z2 in opposite senses";
-                warn(d, d.found("speed") ? "speed" : "sense", m,
-                     "the gears are rigid and their motion prescribed, so their teeth will pass "
-                     "through each other; leave speed and sense out to take "
-                     + str(std::abs(kinematic)/rpm) + " rpm "
-                     + (kinematic > 0 ? "counterClockwise" : "clockwise"));
-            }
-            g.rampTime = nonNegativeOrDefault(d, "rampTime", partner->rampTime);  // [s]
-            if (std::abs(g.rampTime - partner->rampTime) > 1e-12)
-            {
-                warn(d, "rampTime", "the pair '" + partner->name + "'-'" + name
-                     + "' does not mesh kinematically while the speeds ramp up: rampTime "
-                     + str(partner->rampTime) + " s and " + str(g.rampTime) + " s",
-                     "give both gears the same rampTime");
-            }
-            g.temperature = d.found("temperature") ? d.getTemperature("temperature")  // [K]
-                                                   : partner->temperature;
-        }
-        else
-        {
-            const double speed = d.getNonNegative("speed")*rpm;      // [rpm]
-            const double sign = d.getWord("sense", senses) == "counterClockwise" ? 1 : -1;
-            g.omega = sign*speed;
-            g.rampTime = nonNegativeOrDefault(d, "rampTime", 0.0);   // [s]
-            g.temperature = d.getTemperature("temperature");         // [K]
-        }
-
-        if (d.found("faceWidth"))
-        {
-            g.faceWidth = d.getPositive("faceWidth");   // [m]
-            // Gearboxes' faces stay under a metre: 40 for 40 mm is other units.
-            if (*g.faceWidth > 1)
-            {
-                d.fail("faceWidth", "a face width of " + str(*g.faceWidth) + " m is more than 1 m",
-                       "faceWidth is in metres: " + str(*g.faceWidth) + " mm would be "
-                       + str(*g.faceWidth/1000) + " m");
-            }
-        }
-        else if (partner) g.faceWidth = partner->faceWidth;
-        // Named in constant/gearProperties (readSolidMaterials); none: its own.
-        if (d.found("material"))
-        {
-            g.material = d.get<std::string>("material");
-            if (g.material.empty()) d.fail("material", "'material' is empty", "name a material of constant/gearProperties, or remove it");
-        }
-
-        // Solid: a disc, or a rim of given thickness, optionally with a bore.
-        g.boreRadius = nonNegativeOrDefault(d, "bore", 0.0);         // [m] radius
-        g.rimThickness = nonNegativeOrDefault(d, "rim", 0.0);        // [m] below the root circle
-        if (g.boreRadius >= g.shape.rootRadius())
-        {
-            d.fail("bore", "the bore (radius " + str(g.boreRadius) + " m) of gear '" + name
-                   + "' reaches its root circle (radius " + str(g.shape.rootRadius()) + " m)",
-                   "bore is a radius, not a diameter");
-        }
-        if (g.rimThickness >= g.shape.rootRadius())
-        {
-            d.fail("rim", "the rim of gear '" + name + "' (" + str(g.rimThickness)
-                   + " m) is thicker than its root radius (" + str(g.shape.rootRadius()) + " m)",
-                   "rim 0 makes a full disc");
-        }
-        // A rim reaching into the bore would be the bore alone, silently.
-        if (g.rimThickness > 0 && g.boreRadius > 0 && g.shape.rootRadius() - g.rimThickness <= g.boreRadius)
-        {
-            d.fail("rim", "the rim of gear '" + name + "' (" + str(g.rimThickness) + " m below its root circle, "
-                   "radius " + str(g.shape.rootRadius()) + " m) reaches into its bore (radius " + str(g.boreRadius)
-                   + " m): the gear would be the bored disc alone",
-                   "give the rim or the bore: a rim leaves the gear hollow inside its inner edge anyway");
-        }
-
+        const Gear* partner = meshPartner(d, name, keys, result);
+        Gear g{name, static_cast<int>(result.size()), readShape(gears, d, name, partner)};
+        placeGear(g, d, partner);
+        readMotion(g, d, partner);
+        readSolid(g, d, partner);
         result.push_back(std::move(g));
         dicts.push_back(d);
-        names.push_back(name);
     }
-
-    // Gears whose tip circles cross must mesh: no overlap through a tooth
-    // pass, and speeds in the meshing ratio.
-    for (std::size_t j = 0; j < result.size(); ++j)
-    {
-        const Gear& b = result[j];
-        const Dictionary& d = dicts[j];
-        const std::string placeKey = d.found("centreDistance") ? "centreDistance"
-            : d.found("centre") ? "centre" : "meshWith";
-        for (std::size_t i = 0; i < j; ++i)
-        {
-            const Gear& a = result[i];
-            const double distance = (b.centre - a.centre).norm();
-            if (distance >= a.shape.tipRadius() + b.shape.tipRadius()) continue;
-            if (a.shape.isCylinder() || b.shape.isCylinder())
-            {
-                d.fail(placeKey, "'" + a.name + "' and '" + b.name + "' overlap: centre distance "
-                       + str(distance) + " m, less than their outer radii "
-                       + str(a.shape.tipRadius()) + " + " + str(b.shape.tipRadius()) + " m",
-                       "a plain cylinder meshes with nothing: keep it clear of every gear");
-            }
-            if (const std::optional<double> turn = overlapOverToothPass(a, b))
-            {
-                std::ostringstream m;
-                m << "gears '" << a.name << "' and '" << b.name << "' overlap: at centre distance "
-                  << str(distance) << " m their teeth enter each other when '" << a.name
-                  << "' has turned " << str(*turn/degree, 3) << " deg from its start";
-                std::string hint;
-                if (a.shape.module() == b.shape.module())
-                {
-                    hint = "their working centre distance is "
-                         + str(workingCentreDistance(a.shape, b.shape))
-                         + " m; meshWith places and phases a gear against its partner";
-                }
-                d.fail(placeKey, m.str(), hint);
-            }
-            if (b.meshesWith != static_cast<int>(i)
-                && std::abs(a.omega*a.shape.teeth() + b.omega*b.shape.teeth())
-                   > 1e-9*std::abs(a.omega*a.shape.teeth()) + 1e-12)
-            {
-                warn(d, d.found("speed") ? "speed" : placeKey,
-                     "the pair '" + a.name + "'-'" + b.name + "' does not mesh kinematically: "
-                     "their tip circles cross but " + motion(a) + ", " + motion(b)
-                     + "; meshing needs Omega1 z1 = Omega2 z2 in opposite senses",
-                     "the teeth will pass through each other");
-            }
-        }
-    }
+    checkPairs(result, dicts);
     gearDict.rejectUnknownKeys();
     return result;
 }
