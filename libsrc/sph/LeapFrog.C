@@ -411,32 +411,79 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     time_ = state.value;
     updateNeighbours(particles);
     const auto t1 = Clock::now();
-    const auto kept = state.extra.find(maxAccelerationKey);
-    const double unlimited = std::numeric_limits<double>::infinity();
-    double dt = chooseDeltaT(particles, adjustTimeStep ? maxDeltaT : unlimited,
-                             kept == state.extra.end() ? 0 : kept->second);
-    diagnostics_.stableDeltaT = dt;
-    if (!adjustTimeStep) dt = std::min(fixedDeltaT, maxDeltaT);
-    if (settling_.empty() && densityExtremesKept_)
-    {
-        double& variation = state.entry(largestVariationKey);
-        double& compression = state.entry(largestCompressionKey);
-        variation = std::max(variation, diagnostics_.maxDensityVariation);
-        compression = std::max(compression, diagnostics_.maxCompression);
-    }
+    const double dt = chooseStep(particles, state, maxDeltaT, adjustTimeStep, fixedDeltaT);
+    keepDensityExtremes(state);
 
     // Symplectic Euler (the paper's leap-frog with rho, v and T half a step
     // from x): density first, then velocity from the new pressure, then
     // positions from the new velocity. Updating rho and v from the same
     // old state instead would amplify every sound wave a little each step.
-    const std::size_t n = particles.size();
     const bool settling = !settling_.empty();
-    // What a step whose rates are not finite puts back (with the fluid's rho).
     const auto heatElapsed = state.extra.find(heatElapsedKey);
-    const double heatElapsedAtStart = heatElapsed == state.extra.end() ? 0 : heatElapsed->second;
+    StepStart start{heatElapsed != state.extra.end(),
+                    heatElapsed == state.extra.end() ? 0 : heatElapsed->second, 0};
     heatDeltaT_ = heatDeltaT(state, dt, settling);
     computeDensityRates(particles, state.deltaT0);
-    rhoAtStepStart_.resize(n);
+    advanceDensities(particles, dt, settling);
+    start.leaking = axialLeak_ && !settling ? leakAxially(particles, dt) : 0;
+    const auto t2 = Clock::now();
+    extrapolateToSolids(particles, time_);
+    if (strainRateViscosity_) computeVorticity(particles);
+    const auto t3 = Clock::now();
+    const double maxAcceleration = computeCheckedRates(particles, state, dt, settling, start);
+    const auto t4 = Clock::now();
+    timings_.neighbours += seconds(t0, t1);
+    timings_.rates += seconds(t1, t2) + seconds(t3, t4);
+    timings_.solids += seconds(t2, t3);
+
+    const double heatDt = heatDeltaT_;
+    const bool heat = heatDt > 0;
+    if (heat) advanceTemperatures(particles, heatDt);
+    driftFluid(particles, dt, settling);
+    if (!settling) finishFlowStep(particles, state, dt, maxAcceleration);
+    removeEscaped(particles, state);
+    const auto t5 = Clock::now();
+    timings_.update += seconds(t4, t5);
+    if (heat)
+    {
+        ++timings_.heatSteps;
+        timings_.heatStepSeconds += seconds(t1, t5);
+    }
+    else if (!settling)  // settling does other work than a flow step
+    {
+        ++timings_.flowSteps;
+        timings_.flowStepSeconds += seconds(t1, t5);
+    }
+    if (!firstStepDone_) firstStepTimings_ = timings_;
+    firstStepDone_ = true;
+    state.index += 1;
+    state.deltaT0 = dt;
+    return dt;
+}
+
+double LeapFrog::chooseStep(const ParticleSet& particles, const TimeState& state, double maxDeltaT,
+                            bool adjustTimeStep, double fixedDeltaT)
+{
+    const auto kept = state.extra.find(maxAccelerationKey);
+    const double unlimited = std::numeric_limits<double>::infinity();
+    const double stable = chooseDeltaT(particles, adjustTimeStep ? maxDeltaT : unlimited,
+                                       kept == state.extra.end() ? 0 : kept->second);
+    diagnostics_.stableDeltaT = stable;
+    return adjustTimeStep ? stable : std::min(fixedDeltaT, maxDeltaT);
+}
+
+void LeapFrog::keepDensityExtremes(TimeState& state) const
+{
+    if (!settling_.empty() || !densityExtremesKept_) return;
+    double& variation = state.entry(largestVariationKey);
+    double& compression = state.entry(largestCompressionKey);
+    variation = std::max(variation, diagnostics_.maxDensityVariation);
+    compression = std::max(compression, diagnostics_.maxCompression);
+}
+
+void LeapFrog::advanceDensities(ParticleSet& particles, double dt, bool settling)
+{
+    rhoAtStepStart_.resize(particles.size());
     const std::vector<std::uint32_t>& fluid = fluidParticles(particles);
     #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < fluid.size(); ++k)
@@ -447,11 +494,11 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
         if (!settling || settling_[i]) particles.rho[i] += dt*fields_.drhodt[i];
         particles.p[i] = eos_.pressure(particles.rho[i]);
     }
-    const std::size_t leakingParticles = axialLeak_ && !settling ? leakAxially(particles, dt) : 0;
-    const auto t2 = Clock::now();
-    extrapolateToSolids(particles, time_);
-    if (strainRateViscosity_) computeVorticity(particles);
-    const auto t3 = Clock::now();
+}
+
+double LeapFrog::computeCheckedRates(ParticleSet& particles, TimeState& state, double dt, bool settling,
+                                     const StepStart& start)
+{
     // The outputs read the loads after the step, at its index then.
     const long index = state.index + 1;
     stepStart_ = time_;
@@ -473,44 +520,41 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     }
     catch (const NonFiniteRates&)
     {
-        for (const std::size_t i : fluid)
+        // What a step whose rates are not finite puts back: the fluid's
+        // density and pressure, a leak's masses and heat's clock.
+        for (const std::size_t i : fluidParticles(particles))
         {
             particles.rho[i] = rhoAtStepStart_[i];
             particles.p[i] = eos_.pressure(particles.rho[i]);
-            if (leakingParticles > 0 && leakedDensity_[i] != 0) particles.mass[i] = massBeforeLeak_[i];
+            if (start.leaking > 0 && leakedDensity_[i] != 0) particles.mass[i] = massBeforeLeak_[i];
         }
-        if (heatElapsed == state.extra.end()) state.extra.erase(heatElapsedKey);
-        else heatElapsed->second = heatElapsedAtStart;
+        if (!start.heatKept) state.extra.erase(heatElapsedKey);
+        else state.extra[heatElapsedKey] = start.heatElapsed;
         throw;
     }
     state.entry(maxAccelerationKey) = maxAcceleration;
     publishSolidPressures(particles);
     if (gearLoadsDue_) gearLoadsIndex_ = index;
     if (wallLoadDue_) wallLoadIndex_ = index;
-    if (leakingParticles > 0)
+    if (start.leaking > 0)
     {
         countLeak(state, particles, scene_.oil.Cp, [&](std::size_t i)
         {
             return leakedDensity_[i] == 0 ? 0.0 : massBeforeLeak_[i] - particles.mass[i];
         });
     }
-    const auto t4 = Clock::now();
-    timings_.neighbours += seconds(t0, t1);
-    timings_.rates += seconds(t1, t2) + seconds(t3, t4);
-    timings_.solids += seconds(t2, t3);
+    return maxAcceleration;
+}
 
-    const double heatDt = heatDeltaT_;
-    const bool heat = heatDt > 0;
+void LeapFrog::driftFluid(ParticleSet& particles, double dt, bool settling)
+{
     const Jet* jet = scene_.jet && !settling ? &*scene_.jet : nullptr;
     const double inletLength = jet ? jet->inletRows*scene_.dx : 0;
     const Periodicity& periodic = scene_.sph.periodicity;
-    // The fluid's largest speed, not each particle's: stagnation points,
-    // where particles clump, would get no shift (Sun et al. 2017).
-    const double shiftingAhVdt = scene_.sph.particleShifting*kernel_.h()*diagnostics_.maxSpeed*dt;
+    const double shiftingAhVdt = shiftingDistance(dt);
     // sum_b V_b r_ab . grad W_ab is 2 inside 2D fluid and about 1 at its
     // surface; 1.5 is the usual threshold between (Lind et al. 2012).
     constexpr double freeSurfaceDivergence = 1.5;
-    if (heat) advanceTemperatures(particles, heatDt);
     // On the strips' threads (forEachFluidByStrip): each thread moves the
     // particles whose rates it summed, still in its cache (the strips'
     // waits, which only the pair passes need, cost it little).
@@ -551,50 +595,41 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
         particles.x[i] += dt*particles.v[i];
         if (periodic.any()) periodic.wrap(particles.x[i]);
     });
-    if (!settling)
+}
+
+double LeapFrog::shiftingDistance(double dt) const
+{
+    // The fluid's largest speed, not each particle's: stagnation points,
+    // where particles clump, would get no shift (Sun et al. 2017).
+    return scene_.sph.particleShifting*kernel_.h()*diagnostics_.maxSpeed*dt;
+}
+
+void LeapFrog::finishFlowStep(ParticleSet& particles, TimeState& state, double dt, double maxAcceleration)
+{
+    const Jet* jet = scene_.jet ? &*scene_.jet : nullptr;
+    moveSolids(particles, time_ + dt, GearSet::moved);
+    // The farthest the fluid can have drifted, from its largest speed at
+    // the step's start and its largest acceleration; with shifting, which
+    // moves it besides, no bound (every fluid particle is tested).
+    const double speed = std::max(diagnostics_.maxSpeed + dt*maxAcceleration,
+                                  jet ? jet->speed : 0.0);  // the inlet zone's
+    const double drift = shiftingDistance(dt) > 0 ? std::numeric_limits<double>::infinity() : speed*dt;
+    returnFluidFromGears(particles, time_ + dt, drift);
+    returnFluidFromTankWalls(particles, dt);
+    auto tally = [&state](std::size_t count, double depth, const char* countKey,
+                          const char* deepestKey)
     {
-        moveSolids(particles, time_ + dt, GearSet::moved);
-        // The farthest the fluid can have drifted, from its largest speed
-        // at the step's start and its largest acceleration; with shifting,
-        // which moves it besides, no bound (every fluid particle is tested).
-        const double speed = std::max(diagnostics_.maxSpeed + dt*maxAcceleration,
-                                      jet ? jet->speed : 0.0);  // the inlet zone's
-        const double drift = shiftingAhVdt > 0 ? std::numeric_limits<double>::infinity() : speed*dt;
-        returnFluidFromGears(particles, time_ + dt, drift);
-        returnFluidFromTankWalls(particles, dt);
-        auto tally = [&state](std::size_t count, double depth, const char* countKey,
-                              const char* deepestKey)
-        {
-            if (count == 0) return;
-            state.entry(countKey) += count;
-            double& deepest = state.entry(deepestKey);
-            deepest = std::max(deepest, depth);
-        };
-        tally(diagnostics_.returnedThisStep, diagnostics_.deepestReturn, returnedKey, deepestReturnKey);
-        tally(diagnostics_.wallReturnedThisStep, diagnostics_.deepestWallReturn, wallReturnedKey,
-              deepestWallReturnKey);
-        feedJet(particles, state, dt);
-        state.value = time_ + dt;
-        state.deltaT = dt;
-    }
-    removeEscaped(particles, state);
-    const auto t5 = Clock::now();
-    timings_.update += seconds(t4, t5);
-    if (heat)
-    {
-        ++timings_.heatSteps;
-        timings_.heatStepSeconds += seconds(t1, t5);
-    }
-    else if (!settling)  // settling does other work than a flow step
-    {
-        ++timings_.flowSteps;
-        timings_.flowStepSeconds += seconds(t1, t5);
-    }
-    if (!firstStepDone_) firstStepTimings_ = timings_;
-    firstStepDone_ = true;
-    state.index += 1;
-    state.deltaT0 = dt;
-    return dt;
+        if (count == 0) return;
+        state.entry(countKey) += count;
+        double& deepest = state.entry(deepestKey);
+        deepest = std::max(deepest, depth);
+    };
+    tally(diagnostics_.returnedThisStep, diagnostics_.deepestReturn, returnedKey, deepestReturnKey);
+    tally(diagnostics_.wallReturnedThisStep, diagnostics_.deepestWallReturn, wallReturnedKey,
+          deepestWallReturnKey);
+    feedJet(particles, state, dt);
+    state.value = time_ + dt;
+    state.deltaT = dt;
 }
 
 void LeapFrog::advanceTemperatures(ParticleSet& particles, double heatDt) const

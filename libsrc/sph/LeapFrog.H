@@ -326,6 +326,39 @@ private:
     // were), backgroundPressure where no oil is within reach.
     void publishSolidPressures(ParticleSet& particles);
     void computeDensityRates(const ParticleSet& particles, double previousDeltaT);
+    // The phases of step(), in its order. The step's size: the stable one
+    // (kept in diagnostics_.stableDeltaT), or the fixed deltaT, within
+    // maxDeltaT.
+    double chooseStep(const ParticleSet& particles, const TimeState& state, double maxDeltaT,
+                      bool adjustTimeStep, double fixedDeltaT);
+    // The largest density variation and compression at the steps since
+    // t = 0, kept in the state (not while settling).
+    void keepDensityExtremes(TimeState& state) const;
+    // The fluid's rho += dt drho/dt (settling: the resting fluid's) and its
+    // p, the old rho kept in rhoAtStepStart_.
+    void advanceDensities(ParticleSet& particles, double dt, bool settling);
+    // What a step whose rates are not finite puts back besides the fluid's
+    // density: heat's clock (heatElapsedKey, kept or not) and, where some
+    // leaked, the leaked masses.
+    struct StepStart
+    {
+        bool heatKept;
+        double heatElapsed;
+        std::size_t leaking;
+    };
+    // The loads due this step, the rates, checked (else the step's start
+    // put back and NonFiniteRates thrown on); the fluid's largest
+    // acceleration.
+    double computeCheckedRates(ParticleSet& particles, TimeState& state, double dt, bool settling,
+                               const StepStart& start);
+    // The fluid's v += dt dv/dt (the jet's inlet zone set to the jet,
+    // particles shifted), then x += dt v.
+    void driftFluid(ParticleSet& particles, double dt, bool settling);
+    // particleShifting h V_max dt: the scale of this step's shifts.
+    double shiftingDistance(double dt) const;
+    // After a flow step's drift: the gears moved, fluid put back out of the
+    // solids, the jet fed, the time advanced.
+    void finishFlowStep(ParticleSet& particles, TimeState& state, double dt, double maxAcceleration);
     void computeVorticity(const ParticleSet& particles);
     void computeRates(const ParticleSet& particles);
     // Throws NonFiniteRates on a non-finite rate, or on a density or (after
