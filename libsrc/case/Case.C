@@ -36,8 +36,28 @@ std::string listOptions(const std::vector<std::string>& names)
     return list;
 }
 
-// OpenFOAM's usage layout: one option a line, single dash, argument named.
 std::string usage(const ApplicationInfo& info, const po::options_description& options)
+{
+    std::ostringstream os;
+    os << "Usage: " << info.name << " [OPTIONS]\n";
+    if (!info.description.empty())
+    {
+        os << '\n' << info.description << '\n';
+    }
+    os << "\nOptions:\n" << optionsTable(options);
+    return os.str();
+}
+
+// The option name as the user typed it, without dashes or "=value".
+std::string bareName(std::string name)
+{
+    name.erase(0, name.find_first_not_of('-'));
+    return name.substr(0, name.find('='));
+}
+
+}  // namespace
+
+std::string optionsTable(const po::options_description& options)
 {
     std::vector<std::pair<std::string, std::string>> rows;
     std::size_t width = 0;
@@ -51,28 +71,13 @@ std::string usage(const ApplicationInfo& info, const po::options_description& op
         width = std::max(width, left.size());
         rows.emplace_back(left, option->description());
     }
-    std::ostringstream os;
-    os << "Usage: " << info.name << " [OPTIONS]\n";
-    if (!info.description.empty())
-    {
-        os << '\n' << info.description << '\n';
-    }
-    os << "\nOptions:\n";
+    std::string table;
     for (const auto& [left, text] : rows)
     {
-        os << left << std::string(width + 2 - left.size(), ' ') << text << '\n';
+        table += left + std::string(width + 2 - left.size(), ' ') + text + '\n';
     }
-    return os.str();
+    return table;
 }
-
-// The option name as the user typed it, without dashes or "=value".
-std::string bareName(std::string name)
-{
-    name.erase(0, name.find_first_not_of('-'));
-    return name.substr(0, name.find('='));
-}
-
-}  // namespace
 
 std::string singleDashed(std::string message)
 {

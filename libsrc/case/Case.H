@@ -32,6 +32,10 @@ void setFoamCase(const std::filesystem::path& dir);
 // them: '--case' -> '-case'.
 std::string singleDashed(std::string message);
 
+// The options as OpenFOAM's usage lists them: one a line, single dash,
+// argument named, the descriptions in one column.
+std::string optionsTable(const boost::program_options::options_description& options);
+
 class Case
 {
 public:

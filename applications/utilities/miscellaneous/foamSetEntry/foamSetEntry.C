@@ -217,14 +217,7 @@ std::string usage(const po::options_description& options)
        << "byte for byte; with neither -set nor -add, prints the entry's value.\n"
        << "Only <file> is written: an entry an #include'd file wrote is overridden\n"
        << "by one added to <file> (after the #include), as foamDictionary does.\n\n"
-       << "Options:\n";
-    for (const auto& option : options.options())
-    {
-        const std::string arg = option->format_parameter();
-        const std::string left = "  -" + option->long_name() + (arg.empty() ? "" : " " + arg);
-        os << left << std::string(left.size() < 22 ? 22 - left.size() : 1, ' ')
-           << option->description() << '\n';
-    }
+       << "Options:\n" << optionsTable(options);
     return os.str();
 }
 
