@@ -604,6 +604,7 @@ std::vector<Gear> readGears(const Dictionary& gearDict)
                        "write each gear as  " + name + " { teeth 60; module 4e-3; ... }");
         }
         const Dictionary d = gears.subDict(name);
+        // Into result: good until the push_back below.
         const Gear* partner = meshPartner(d, name, keys, result);
         Gear g{name, static_cast<int>(result.size()), readShape(gears, d, name, partner)};
         placeGear(g, d, partner);

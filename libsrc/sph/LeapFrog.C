@@ -420,17 +420,17 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     // old state instead would amplify every sound wave a little each step.
     const bool settling = !settling_.empty();
     const auto heatElapsed = state.extra.find(heatElapsedKey);
-    StepStart start{heatElapsed != state.extra.end(),
+    StepSoFar soFar{heatElapsed != state.extra.end(),
                     heatElapsed == state.extra.end() ? 0 : heatElapsed->second, 0};
     heatDeltaT_ = heatDeltaT(state, dt, settling);
     computeDensityRates(particles, state.deltaT0);
     advanceDensities(particles, dt, settling);
-    start.leaking = axialLeak_ && !settling ? leakAxially(particles, dt) : 0;
+    soFar.leaking = axialLeak_ && !settling ? leakAxially(particles, dt) : 0;
     const auto t2 = Clock::now();
     extrapolateToSolids(particles, time_);
     if (strainRateViscosity_) computeVorticity(particles);
     const auto t3 = Clock::now();
-    const double maxAcceleration = computeCheckedRates(particles, state, dt, settling, start);
+    const double maxAcceleration = computeCheckedRates(particles, state, dt, settling, soFar);
     const auto t4 = Clock::now();
     timings_.neighbours += seconds(t0, t1);
     timings_.rates += seconds(t1, t2) + seconds(t3, t4);
@@ -497,7 +497,7 @@ void LeapFrog::advanceDensities(ParticleSet& particles, double dt, bool settling
 }
 
 double LeapFrog::computeCheckedRates(ParticleSet& particles, TimeState& state, double dt, bool settling,
-                                     const StepStart& start)
+                                     const StepSoFar& soFar)
 {
     // The outputs read the loads after the step, at its index then.
     const long index = state.index + 1;
@@ -526,17 +526,17 @@ double LeapFrog::computeCheckedRates(ParticleSet& particles, TimeState& state, d
         {
             particles.rho[i] = rhoAtStepStart_[i];
             particles.p[i] = eos_.pressure(particles.rho[i]);
-            if (start.leaking > 0 && leakedDensity_[i] != 0) particles.mass[i] = massBeforeLeak_[i];
+            if (soFar.leaking > 0 && leakedDensity_[i] != 0) particles.mass[i] = massBeforeLeak_[i];
         }
-        if (!start.heatKept) state.extra.erase(heatElapsedKey);
-        else state.extra[heatElapsedKey] = start.heatElapsed;
+        if (!soFar.heatKept) state.extra.erase(heatElapsedKey);
+        else state.extra[heatElapsedKey] = soFar.heatElapsed;
         throw;
     }
     state.entry(maxAccelerationKey) = maxAcceleration;
     publishSolidPressures(particles);
     if (gearLoadsDue_) gearLoadsIndex_ = index;
     if (wallLoadDue_) wallLoadIndex_ = index;
-    if (start.leaking > 0)
+    if (soFar.leaking > 0)
     {
         countLeak(state, particles, scene_.oil.Cp, [&](std::size_t i)
         {

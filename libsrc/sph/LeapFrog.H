@@ -326,9 +326,10 @@ private:
     // were), backgroundPressure where no oil is within reach.
     void publishSolidPressures(ParticleSet& particles);
     void computeDensityRates(const ParticleSet& particles, double previousDeltaT);
-    // The phases of step(), in its order. The step's size: the stable one
-    // (kept in diagnostics_.stableDeltaT), or the fixed deltaT, within
-    // maxDeltaT.
+    // Parts of step(), in its order. The step's size: the stable one (kept
+    // in diagnostics_.stableDeltaT), or the fixed deltaT, within maxDeltaT;
+    // chooseDeltaT refreshes diagnostics_ (max speed, density extremes) from
+    // the step's start, which the parts after it read.
     double chooseStep(const ParticleSet& particles, const TimeState& state, double maxDeltaT,
                       bool adjustTimeStep, double fixedDeltaT);
     // The largest density variation and compression at the steps since
@@ -337,24 +338,29 @@ private:
     // The fluid's rho += dt drho/dt (settling: the resting fluid's) and its
     // p, the old rho kept in rhoAtStepStart_.
     void advanceDensities(ParticleSet& particles, double dt, bool settling);
-    // What a step whose rates are not finite puts back besides the fluid's
-    // density: heat's clock (heatElapsedKey, kept or not) and, where some
-    // leaked, the leaked masses.
-    struct StepStart
+    // What computeCheckedRates needs of the step so far: heat's clock as
+    // the step found it (heatElapsedKey, kept or not), and how many fluid
+    // particles the axial leak took mass from (their masses before it in
+    // massBeforeLeak_).
+    struct StepSoFar
     {
         bool heatKept;
         double heatElapsed;
         std::size_t leaking;
     };
-    // The loads due this step, the rates, checked (else the step's start
-    // put back and NonFiniteRates thrown on); the fluid's largest
-    // acceleration.
+    // The loads due this step and the rates, checked: where they are not
+    // finite, the fluid's density and pressure, the leaked masses and
+    // heat's clock are put back and NonFiniteRates thrown on; else the
+    // largest fluid acceleration is kept and returned, the solids'
+    // pressures published and the leak counted.
     double computeCheckedRates(ParticleSet& particles, TimeState& state, double dt, bool settling,
-                               const StepStart& start);
-    // The fluid's v += dt dv/dt (the jet's inlet zone set to the jet,
-    // particles shifted), then x += dt v.
+                               const StepSoFar& soFar);
+    // The kick and drift: the fluid's v += dt dv/dt (the jet's inlet zone
+    // set to the jet, particles shifted; while settling, the resting
+    // fluid's, damped by settleDecay_), then x += dt v.
     void driftFluid(ParticleSet& particles, double dt, bool settling);
-    // particleShifting h V_max dt: the scale of this step's shifts.
+    // particleShifting h V_max dt: the scale of this step's shifts (a
+    // helper of driftFluid and finishFlowStep).
     double shiftingDistance(double dt) const;
     // After a flow step's drift: the gears moved, fluid put back out of the
     // solids, the jet fed, the time advanced.
