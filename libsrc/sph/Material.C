@@ -5,13 +5,62 @@
 namespace gearSPH
 {
 
+namespace
+{
+
+// A list for a message, "none" when empty.
+std::string listedOrNone(const std::vector<std::string>& words)
+{
+    return words.empty() ? "none" : joined(words);
+}
+
+// The library's oils (they have a viscosity) or its solids: what
+// #include "$GEARSPH_ETC/materials/NAME" finds.
+std::vector<std::string> libraryMaterials(bool fluid)
+{
+    std::vector<std::string> names;
+    std::error_code error;
+    for (const auto& f : std::filesystem::directory_iterator(etcDirectory()/"materials", error))
+    {
+        try
+        {
+            if (Dictionary::read(f.path()).found("mu") == fluid) names.push_back(f.path().filename().string());
+        }
+        catch (const FatalError&) {}  // not a material file
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+// A property every material has: left out with no entry near its name,
+// the error says what it is and where a whole material comes from.
+template<class Read>
+double property(const Dictionary& dict, const std::string& key, const std::string& what, bool fluid,
+                Read read)
+{
+    try
+    {
+        return read(key);
+    }
+    catch (const FatalError& e)
+    {
+        if (dict.found(key) || !e.hint().empty()) throw;
+        throw FatalError(e.message() + ": " + what, e.where(),
+                         "give it, or #include a whole material from the library, \"$GEARSPH_ETC/materials/NAME\" ("
+                         + std::string(fluid ? "oils" : "solids") + ": " + listedOrNone(libraryMaterials(fluid)) + ")");
+    }
+}
+
+}  // namespace
+
 Material Material::read(const Dictionary& dict, const std::string& fallbackName, bool fluid)
 {
     Material m;
     m.name = dict.getOrDefault<std::string>("name", fallbackName);
-    m.rho = dict.getPositive("rho");
-    m.kappa = dict.getPositive("kappa");
-    m.Cp = dict.getPositive("Cp");
+    const auto positive = [&](const std::string& key) { return dict.getPositive(key); };
+    m.rho = property(dict, "rho", "the density [kg/m^3]", fluid, positive);
+    m.kappa = property(dict, "kappa", "the thermal conductivity [W/m/K]", fluid, positive);
+    m.Cp = property(dict, "Cp", "the specific heat capacity [J/kg/K]", fluid, positive);
     m.densityWhere = dict.where("rho");
     if (fluid)
     {
@@ -23,8 +72,10 @@ Material Material::read(const Dictionary& dict, const std::string& fallbackName,
             dict.fail("nu", "gearSPH takes the oil's dynamic viscosity mu [Pa s], not its kinematic nu [m^2/s]",
                       "give mu = rho nu = " + str(m.rho*nu) + " Pa s (rho " + str(m.rho) + " kg/m^3)");
         }
-        m.mu = dict.getNonNegative("mu");
-        m.T = dict.getTemperature("T");
+        m.mu = property(dict, "mu", "the dynamic viscosity [Pa s]", fluid,
+                        [&](const std::string& key) { return dict.getNonNegative(key); });
+        m.T = property(dict, "T", "the oil's temperature at t = 0 [K]", fluid,
+                       [&](const std::string& key) { return dict.getTemperature(key); });
     }
     // A name from an #included file is that material's (the library's
     // gearOil): what dict's own file writes besides is written over it.
@@ -95,35 +146,6 @@ Material Material::read(const std::filesystem::path& file, bool fluid)
     return m;
 }
 
-namespace
-{
-
-// A list for a message, "none" when empty.
-std::string listedOrNone(const std::vector<std::string>& words)
-{
-    return words.empty() ? "none" : joined(words);
-}
-
-// The solids of the library, what #include "$GEARSPH_ETC/materials/NAME" finds for
-// a solid (the oils have a viscosity).
-std::vector<std::string> solidsInLibrary()
-{
-    std::vector<std::string> names;
-    std::error_code error;
-    for (const auto& f : std::filesystem::directory_iterator(etcDirectory()/"materials", error))
-    {
-        try
-        {
-            if (!Dictionary::read(f.path()).found("mu")) names.push_back(f.path().filename().string());
-        }
-        catch (const FatalError&) {}  // not a material file
-    }
-    std::sort(names.begin(), names.end());
-    return names;
-}
-
-}  // namespace
-
 SolidMaterials readSolidMaterials(const std::filesystem::path& gearProperties,
                                   const std::vector<Gear>& gears, const Dictionary* gearDict,
                                   bool wallsConduct)
@@ -190,7 +212,7 @@ SolidMaterials readSolidMaterials(const std::filesystem::path& gearProperties,
                 !nearest.empty() ? "did you mean '" + nearest + "'?"
                 : "add it there as " + g.material + " { rho ...; kappa ...; Cp ...; }, or as "
                   + g.material + " { #include \"$GEARSPH_ETC/materials/NAME\" } (solids in etc/materials: "
-                  + listedOrNone(solidsInLibrary()) + ")");
+                  + listedOrNone(libraryMaterials(false)) + ")");
         }
     }
     return materials;

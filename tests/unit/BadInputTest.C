@@ -475,6 +475,14 @@ std::vector<BadCase> badCases()
     // ---------------------------------------------------- gearProperties
     {"gearPropertiesMissing", Base::gears, "particleGen", remove(steel), {}, steel,
      {"cannot open", "no such file"}},
+    // A property left out, with no entry near its name: what it is, and the library.
+    {"gearPropertiesWithoutCp", Base::gears, "particleGen",
+     [=](P c) { replaceIn(c/steel, R"(#include "\$GEARSPH_ETC/materials/steel")", "rho 7850; kappa 45;"); },
+     {}, steel, {"missing required entry 'Cp' in gearProperties: the specific heat capacity [J/kg/K]",
+                 "#include a whole material from the library", "solids: aluminium, bronze, stainlessSteel, steel"}},
+    {"gearPropertiesMisspeltCp", Base::gears, "particleGen",
+     [=](P c) { replaceIn(c/steel, R"(#include "\$GEARSPH_ETC/materials/steel")", "rho 7850; kappa 45; cp 460;"); },
+     {}, steel, {"missing required entry 'Cp'", "found 'cp' on line"}},
     {"gearPropertiesNegativeConductivity", Base::gears, "particleGen", add(steel, "kappa -1;"),
      {}, steel, {"'kappa' must be positive"}},
     {"gearPropertiesUnknownKey", Base::gears, "gearSPHFoam", add(steel, "mu 1;"), {}, steel,
