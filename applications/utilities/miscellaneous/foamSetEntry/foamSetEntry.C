@@ -221,7 +221,18 @@ std::string usage(const po::options_description& options)
     return os.str();
 }
 
-int run(int argc, char* argv[])
+// What the command line asks: the file, the entry and, for -set or -add,
+// the value; nothing where it asks for -help (printed).
+struct Request
+{
+    fs::path file;
+    std::string path;                  // a/b/key
+    std::vector<std::string> parts;    // a, b, key
+    std::optional<std::string> value;  // -set's or -add's
+    bool add = false;
+};
+
+std::optional<Request> readCommandLine(int argc, char* argv[])
 {
     po::options_description options;
     options.add_options()
@@ -271,35 +282,49 @@ int run(int argc, char* argv[])
     if (vm.count("help"))
     {
         std::cout << usage(options);
-        return 0;
+        return std::nullopt;
     }
     if (!vm.count("file")) throw FatalError("no dictionary file given", {}, "see " + name + " -help");
     if (!vm.count("entry")) throw FatalError("-entry is required", {}, "see " + name + " -help");
     if (vm.count("set") && vm.count("add")) throw FatalError("give -set or -add, not both");
 
-    const fs::path file = vm["file"].as<std::string>();
-    const std::string path = vm["entry"].as<std::string>();
-    const std::vector<std::string> parts = splitPath(path);
-    for (const auto& p : parts)
+    Request r;
+    r.file = vm["file"].as<std::string>();
+    r.path = vm["entry"].as<std::string>();
+    r.parts = splitPath(r.path);
+    for (const auto& p : r.parts)
     {
         if (p.empty() || p == "." || p == "..")
         {
-            throw FatalError("-entry '" + path + "' is not a path like a/b/key");
+            throw FatalError("-entry '" + r.path + "' is not a path like a/b/key");
         }
     }
-    if (parts.empty()) throw FatalError("-entry needs a path like a/b/key");
+    if (r.parts.empty()) throw FatalError("-entry needs a path like a/b/key");
+    r.add = vm.count("add") > 0;
+    if (vm.count("set")) r.value = vm["set"].as<std::string>();
+    if (r.add) r.value = vm["add"].as<std::string>();
+    return r;
+}
 
-    // $FOAM_CASE and <case> in the file's #includes: the folder above its
-    // system/ or constant/, else this one.
+// The entry's ';' is written here: one in the value made "0.2;;".
+void refuseValueEndingInSemicolon(const Request& r)
+{
+    const std::string value = r.value.value_or("");
+    const std::size_t last = value.find_last_not_of(" \t\r\n");
+    if (last != std::string::npos && value[last] == ';')
     {
-        std::error_code ec;
-        const fs::path folder = fs::absolute(file, ec).lexically_normal().parent_path();
-        const bool inCase = folder.filename() == "system" || folder.filename() == "constant";
-        setFoamCase(inCase ? folder.parent_path() : fs::current_path(ec));
+        const std::size_t kept = value.find_last_not_of(" \t\r\n;", last);
+        throw FatalError("the value '" + value + "' ends with ';', which foamSetEntry writes itself", {},
+                         kept == std::string::npos ? std::string("give a value before it")
+                         : "give the value alone: -" + std::string(r.add ? "add" : "set") + " '"
+                           + value.substr(0, kept + 1) + "'");
     }
-    const Dictionary dict = Dictionary::read(file);
+}
 
-    // The deepest part of the path that exists.
+// How many parts of the path exist in dict, from the top (each but the
+// last a dictionary).
+std::size_t existingDepth(const Dictionary& dict, const std::vector<std::string>& parts)
+{
     std::size_t existing = 0;
     while (existing < parts.size() && dict.found(joinPath(parts, existing + 1)))
     {
@@ -310,45 +335,16 @@ int run(int argc, char* argv[])
         }
         ++existing;
     }
-    const bool present = existing == parts.size();
-    const bool setting = vm.count("set") || vm.count("add");
-    const std::string value = vm.count("set") ? vm["set"].as<std::string>()
-                            : vm.count("add") ? vm["add"].as<std::string>() : "";
-    // The entry's ';' is written here: one in the value made "0.2;;".
-    const std::size_t last = value.find_last_not_of(" \t\r\n");
-    if (last != std::string::npos && value[last] == ';')
-    {
-        const std::size_t kept = value.find_last_not_of(" \t\r\n;", last);
-        throw FatalError("the value '" + value + "' ends with ';', which foamSetEntry writes itself", {},
-                         kept == std::string::npos ? std::string("give a value before it")
-                         : "give the value alone: -" + std::string(vm.count("set") ? "set" : "add") + " '"
-                           + value.substr(0, kept + 1) + "'");
-    }
+    return existing;
+}
 
-    if (!present && !vm.count("add"))
-    {
-        const std::string scope = joinPath(parts, existing);
-        const std::vector<std::string> keys = scope.empty() ? dict.keys() : dict.subDict(scope).keys();
-        const std::string near = Dictionary::nearest(parts[existing], keys);
-        std::vector<std::string> fixed = parts;
-        if (!near.empty()) fixed[existing] = near;
-        throw FatalError("no entry '" + path + "' in " + file.string()
-                         + (near.empty() ? "" : "; did you mean '" + joinPath(fixed, fixed.size()) + "'?"),
-                         dict.where(joinPath(parts, existing)),
-                         setting ? "use -add to add it" : "");
-    }
-
-    if (!setting)
-    {
-        const auto span = dict.span(path);
-        std::cout << readBytes(span->file).substr(span->valueBegin,
-                                                  span->valueEnd - span->valueBegin) << '\n';
-        return 0;
-    }
-
-    // A dictionary's body would be replaced by the value, and a value's by a
-    // body: neither reads back, and the message of the file that would not
-    // read does not say why.
+// A dictionary's body would be replaced by the value, and a value's by a
+// body: neither reads back, and the message of the file that would not read
+// does not say why.
+void refuseBodyForValue(const Dictionary& dict, const Request& r, bool present)
+{
+    const std::string& path = r.path;
+    const std::string& value = *r.value;
     const std::size_t first = value.find_first_not_of(" \t\n");
     const bool valueIsBody = first != std::string::npos && value[first] == '{';
     if (present && value.find('$') == std::string::npos && dict.isDict(path) != valueIsBody)
@@ -364,9 +360,19 @@ int run(int argc, char* argv[])
                                + (keys.empty() ? "" : " (it has " + joined(keys) + ")")
                              : "give it a value, not a { ... } body");
     }
-    const bool checkable = value.find('$') == std::string::npos;
-    const std::string expected = checkable ? canonical(parts.back(), value) : "";
+}
 
+// The change to make for r in dict (read from r.file), whose first
+// `existing` parts of the path exist: the value's bytes replaced where r.file
+// writes the entry, else a new entry in the deepest of its scopes r.file
+// writes.
+Edit planEdit(const Dictionary& dict, const Request& r, std::size_t existing)
+{
+    const fs::path& file = r.file;
+    const std::string& path = r.path;
+    const std::vector<std::string>& parts = r.parts;
+    const std::string& value = *r.value;
+    const bool present = existing == parts.size();
     // Only the file given is written, as OpenFOAM's foamDictionary writes
     // only its own: an entry an #include'd file wrote (a material library
     // every case includes) is overridden here, not changed there.
@@ -408,18 +414,26 @@ int run(int argc, char* argv[])
               + " to override it";
         if (present && !span->copied) edit.after = "; " + span->file + " is left as it is";
     }
+    return edit;
+}
 
+// Writes the edit, then reads the whole dictionary again: the change must
+// read back as meant (expected: the value as read, "" where it holds a
+// $macro or a body), else the file is put back as it was.
+void applyEdit(const Edit& edit, const Request& r, const std::string& expected)
+{
+    const fs::path& file = r.file;
+    const std::string& path = r.path;
+    const std::string& value = *r.value;
     const std::string original = readBytes(edit.file);
     std::string changed = original;
     changed.replace(edit.begin, edit.end - edit.begin, edit.text);
     writeBytes(edit.file, changed);
 
-    // Read the whole dictionary again: the change must read back as meant,
-    // else the file is put back as it was.
     try
     {
         const Dictionary after = Dictionary::read(file);
-        if (checkable && !expected.empty() && after.get<std::string>(path) != expected)
+        if (!expected.empty() && after.get<std::string>(path) != expected)
         {
             throw FatalError("'" + path + "' reads back as '" + after.get<std::string>(path)
                              + "', not '" + expected + "'", after.where(path));
@@ -432,7 +446,56 @@ int run(int argc, char* argv[])
                          + file.string() + ", left unchanged: " + e.message(),
                          e.where(), e.hint());
     }
+}
 
+int run(int argc, char* argv[])
+{
+    const std::optional<Request> request = readCommandLine(argc, argv);
+    if (!request) return 0;
+    const Request& r = *request;
+    const fs::path& file = r.file;
+    const std::string& path = r.path;
+    const std::vector<std::string>& parts = r.parts;
+
+    // $FOAM_CASE and <case> in the file's #includes: the folder above its
+    // system/ or constant/, else this one.
+    {
+        std::error_code ec;
+        const fs::path folder = fs::absolute(file, ec).lexically_normal().parent_path();
+        const bool inCase = folder.filename() == "system" || folder.filename() == "constant";
+        setFoamCase(inCase ? folder.parent_path() : fs::current_path(ec));
+    }
+    const Dictionary dict = Dictionary::read(file);
+    const std::size_t existing = existingDepth(dict, parts);
+    const bool present = existing == parts.size();
+    const bool setting = r.value.has_value();
+    refuseValueEndingInSemicolon(r);
+    if (!present && !r.add)
+    {
+        const std::string scope = joinPath(parts, existing);
+        const std::vector<std::string> keys = scope.empty() ? dict.keys() : dict.subDict(scope).keys();
+        const std::string near = Dictionary::nearest(parts[existing], keys);
+        std::vector<std::string> fixed = parts;
+        if (!near.empty()) fixed[existing] = near;
+        throw FatalError("no entry '" + path + "' in " + file.string()
+                         + (near.empty() ? "" : "; did you mean '" + joinPath(fixed, fixed.size()) + "'?"),
+                         dict.where(joinPath(parts, existing)),
+                         setting ? "use -add to add it" : "");
+    }
+
+    if (!setting)
+    {
+        const auto span = dict.span(path);
+        std::cout << readBytes(span->file).substr(span->valueBegin,
+                                                  span->valueEnd - span->valueBegin) << '\n';
+        return 0;
+    }
+
+    refuseBodyForValue(dict, r, present);
+    const std::string& value = *r.value;
+    const std::string expected = value.find('$') == std::string::npos ? canonical(parts.back(), value) : "";
+    const Edit edit = planEdit(dict, r, existing);
+    applyEdit(edit, r, expected);
     std::cout << name << ": " << edit.said << " in " << edit.file.string() << edit.after << std::endl;
     return 0;
 }
