@@ -617,9 +617,11 @@ private:
     std::vector<std::size_t> stripWork_;
     std::vector<std::uint64_t> stripShares_;
     std::vector<std::atomic<std::uint64_t>> stripClaims_;
-    // The pass that last ran each strip, and the passes so far.
-    std::vector<std::atomic<std::uint32_t>> stripDone_;
-    std::uint32_t stripPass_ = 0;
+    // The pass that last ran each strip, and the passes so far: 64 bits, so
+    // that no run wraps the count (a strip's mark from 2^32 passes before,
+    // kept past the strips in use, would read as done).
+    std::vector<std::atomic<std::uint64_t>> stripDone_;
+    std::uint64_t stripPass_ = 0;
     int stripShareThreads_ = 1;
     template<class Weight>
     void weighStrips(Weight&& weight);  // weight(begin, end) of a strip

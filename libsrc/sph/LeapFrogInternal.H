@@ -154,7 +154,7 @@ void LeapFrog::forEachFluidByStrip(const ParticleSet& particles, Each&& f)
     {
         stripClaims_[k].store(stripShares_[k], std::memory_order_relaxed);
     }
-    const std::uint32_t pass = ++stripPass_;
+    const std::uint64_t pass = ++stripPass_;
     // A team smaller than the shares (OMP_DYNAMIC) takes the missing
     // threads' shares as it takes any other's.
     #pragma omp parallel num_threads(shares)

@@ -184,7 +184,7 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     if (stripDone_.size() < static_cast<std::size_t>(strips))
     {
         const std::size_t room = std::max<std::size_t>(strips, 2*stripDone_.size());
-        stripDone_ = std::vector<std::atomic<std::uint32_t>>(room);
+        stripDone_ = std::vector<std::atomic<std::uint64_t>>(room);
         stripPass_ = 0;
     }
     weighStrips([&](std::size_t b, std::size_t e) { return fluidBefore_[e] - fluidBefore_[b]; });
