@@ -608,7 +608,14 @@ bool Dictionary::isDict(const std::string& key) const
     return it != shared_->entries.end() && it->second.isDict;
 }
 
-void Dictionary::failMissing(const std::string& key, const std::string& what) const
+void Dictionary::explainMissing(const std::string& key, const std::string& meaning,
+                                const std::string& help) const
+{
+    failMissing(key, "entry", meaning, help);
+}
+
+void Dictionary::failMissing(const std::string& key, const std::string& what, const std::string& meaning,
+                             const std::string& help) const
 {
     // Name the first part of a scoped key that is missing, in the deepest
     // dictionary that exists, and point at that dictionary.
@@ -673,8 +680,8 @@ void Dictionary::failMissing(const std::string& key, const std::string& what) co
         }
     }
     throw FatalError("missing required " + what + " " + q(missing) + " in "
-                     + describeScope(*shared_, scope),
-                     scopeLocation(*shared_, scope), hint);
+                     + describeScope(*shared_, scope) + (meaning.empty() ? "" : ": " + meaning),
+                     scopeLocation(*shared_, scope), hint.empty() ? help : hint);
 }
 
 const std::string* Dictionary::optionalText(const std::string& key) const

@@ -90,6 +90,11 @@ public:
     [[noreturn]] void fail(const std::string& key,
                            const std::string& message,
                            const std::string& hint = {}) const;
+    // A required entry left out, as get's error, with what it is (meaning)
+    // and, where no entry near its name or not read so far may be it, what
+    // to do (help): for a reader whose entry a bare name does not explain.
+    [[noreturn]] void explainMissing(const std::string& key, const std::string& meaning,
+                                     const std::string& help) const;
 
     // Every key of this dictionary (and of the sub-dictionaries that were
     // asked for) that no get/found/subDict call asked for is an error at its
@@ -130,7 +135,8 @@ private:
     const std::string* optionalText(const std::string& key) const;
     // text read as T; a quoted string is only ever a string (or word).
     template<class T> T convert(const std::string& key, const std::string& text) const;
-    [[noreturn]] void failMissing(const std::string& key, const std::string& what) const;
+    [[noreturn]] void failMissing(const std::string& key, const std::string& what,
+                                  const std::string& meaning = {}, const std::string& help = {}) const;
     void recordDefault(const std::string& key, const std::string& value) const;
     std::shared_ptr<Shared> shared_;
     std::string scope_;

@@ -31,6 +31,8 @@ const char* const poolSurfaceKey = "axialLeak.poolSurface";
 const char* const maxAccelerationKey = "maxAcceleration";
 // Time since heat was last advanced (sphDict heatInterval > 1).
 const char* const heatElapsedKey = "heat.elapsed";
+// The speed of sound the run took at t = 0 (keptSoundSpeed).
+const char* const soundSpeedKey = "c0";
 
 // Fluid put back out of the gears since t = 0, and the deepest it had gone.
 const char* const returnedKey = "returnedFromGears";
@@ -76,10 +78,10 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
 {
     // c0 and the default domain come from the start configuration and are
     // kept in the time state, so that a restart uses exactly the same.
-    const auto kept = state.extra.find("c0");
-    if (kept != state.extra.end() && !scene.sph.c0)
+    const std::optional<double> kept = keptSoundSpeed(state);
+    if (kept && !scene.sph.c0)
     {
-        eos_.c0 = kept->second;
+        eos_.c0 = *kept;
         std::ostringstream why;
         why << "c0 = " << eos_.c0 << " m/s (chosen from the scene at the start of the run, "
                "kept on restart)";
@@ -109,7 +111,7 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
         const SoundSpeed c = soundSpeed(scene, particles);
         eos_.c0 = c.c0;
         c0Reason_ = c.reason;
-        state.entry("c0") = c.c0;
+        state.entry(soundSpeedKey) = c.c0;
         if (scene.sph.c0) state.extra.erase("c0Factor");  // no factor chose it
         else state.entry("c0Factor") = scene.sph.c0Factor;
     }
@@ -438,9 +440,12 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
 
     const double heatDt = heatDeltaT_;
     const bool heat = heatDt > 0;
+    // The fluid's largest speed, not each particle's: stagnation points,
+    // where particles clump, would get no shift (Sun et al. 2017).
+    const double shiftingAhVdt = scene_.sph.particleShifting*kernel_.h()*diagnostics_.maxSpeed*dt;
     if (heat) advanceTemperatures(particles, heatDt);
-    driftFluid(particles, dt, settling);
-    if (!settling) finishFlowStep(particles, state, dt, maxAcceleration);
+    driftFluid(particles, dt, shiftingAhVdt, settling);
+    if (!settling) finishFlowStep(particles, state, dt, maxAcceleration, shiftingAhVdt > 0);
     removeEscaped(particles, state);
     const auto t5 = Clock::now();
     timings_.update += seconds(t4, t5);
@@ -546,12 +551,11 @@ double LeapFrog::computeCheckedRates(ParticleSet& particles, TimeState& state, d
     return maxAcceleration;
 }
 
-void LeapFrog::driftFluid(ParticleSet& particles, double dt, bool settling)
+void LeapFrog::driftFluid(ParticleSet& particles, double dt, double shiftingAhVdt, bool settling)
 {
     const Jet* jet = scene_.jet && !settling ? &*scene_.jet : nullptr;
     const double inletLength = jet ? jet->inletRows*scene_.dx : 0;
     const Periodicity& periodic = scene_.sph.periodicity;
-    const double shiftingAhVdt = shiftingDistance(dt);
     // sum_b V_b r_ab . grad W_ab is 2 inside 2D fluid and about 1 at its
     // surface; 1.5 is the usual threshold between (Lind et al. 2012).
     constexpr double freeSurfaceDivergence = 1.5;
@@ -597,14 +601,8 @@ void LeapFrog::driftFluid(ParticleSet& particles, double dt, bool settling)
     });
 }
 
-double LeapFrog::shiftingDistance(double dt) const
-{
-    // The fluid's largest speed, not each particle's: stagnation points,
-    // where particles clump, would get no shift (Sun et al. 2017).
-    return scene_.sph.particleShifting*kernel_.h()*diagnostics_.maxSpeed*dt;
-}
-
-void LeapFrog::finishFlowStep(ParticleSet& particles, TimeState& state, double dt, double maxAcceleration)
+void LeapFrog::finishFlowStep(ParticleSet& particles, TimeState& state, double dt, double maxAcceleration,
+                              bool shifted)
 {
     const Jet* jet = scene_.jet ? &*scene_.jet : nullptr;
     moveSolids(particles, time_ + dt, GearSet::moved);
@@ -613,7 +611,7 @@ void LeapFrog::finishFlowStep(ParticleSet& particles, TimeState& state, double d
     // moves it besides, no bound (every fluid particle is tested).
     const double speed = std::max(diagnostics_.maxSpeed + dt*maxAcceleration,
                                   jet ? jet->speed : 0.0);  // the inlet zone's
-    const double drift = shiftingDistance(dt) > 0 ? std::numeric_limits<double>::infinity() : speed*dt;
+    const double drift = shifted ? std::numeric_limits<double>::infinity() : speed*dt;
     returnFluidFromGears(particles, time_ + dt, drift);
     returnFluidFromTankWalls(particles, dt);
     auto tally = [&state](std::size_t count, double depth, const char* countKey,
@@ -642,6 +640,13 @@ void LeapFrog::advanceTemperatures(ParticleSet& particles, double heatDt) const
         const Kind kind = particles.kind[i];
         if (kind != Kind::wall || wallsConduct) particles.T[i] += heatDt*fields_.dTdt[i];
     }
+}
+
+std::optional<double> LeapFrog::keptSoundSpeed(const TimeState& state)
+{
+    const auto kept = state.extra.find(soundSpeedKey);
+    if (kept == state.extra.end()) return std::nullopt;
+    return kept->second;
 }
 
 double LeapFrog::heatLag(const TimeState& state)

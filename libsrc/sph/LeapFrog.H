@@ -258,6 +258,9 @@ public:
     void catchUpHeat(ParticleSet& particles, TimeState& state);
     // The time heat lags the state by (heatInterval), 0 when up to date.
     static double heatLag(const TimeState& state);
+    // The c0 a run took at t = 0 and keeps in its time state (a c0Factor's
+    // too); none in a state no run has written.
+    static std::optional<double> keptSoundSpeed(const TimeState& state);
 
     // A written state is where a restart begins, and a restart sorts and
     // lists the neighbours anew: the run goes on from it the same way, so
@@ -356,15 +359,15 @@ private:
     double computeCheckedRates(ParticleSet& particles, TimeState& state, double dt, bool settling,
                                const StepSoFar& soFar);
     // The kick and drift: the fluid's v += dt dv/dt (the jet's inlet zone
-    // set to the jet, particles shifted; while settling, the resting
-    // fluid's, damped by settleDecay_), then x += dt v.
-    void driftFluid(ParticleSet& particles, double dt, bool settling);
-    // particleShifting h V_max dt: the scale of this step's shifts (a
-    // helper of driftFluid and finishFlowStep).
-    double shiftingDistance(double dt) const;
+    // set to the jet, particles shifted by shiftingAhVdt times their
+    // concentration gradient; while settling, the resting fluid's, damped
+    // by settleDecay_), then x += dt v.
+    void driftFluid(ParticleSet& particles, double dt, double shiftingAhVdt, bool settling);
     // After a flow step's drift: the gears moved, fluid put back out of the
-    // solids, the jet fed, the time advanced.
-    void finishFlowStep(ParticleSet& particles, TimeState& state, double dt, double maxAcceleration);
+    // solids (from anywhere where it was shifted), the jet fed, the time
+    // advanced.
+    void finishFlowStep(ParticleSet& particles, TimeState& state, double dt, double maxAcceleration,
+                        bool shifted);
     void computeVorticity(const ParticleSet& particles);
     void computeRates(const ParticleSet& particles);
     // Throws NonFiniteRates on a non-finite rate, or on a density or (after

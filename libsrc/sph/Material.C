@@ -32,23 +32,14 @@ std::vector<std::string> libraryMaterials(bool fluid)
     return names;
 }
 
-// A property every material has: left out with no entry near its name,
-// the error says what it is and where a whole material comes from.
-template<class Read>
-double property(const Dictionary& dict, const std::string& key, const std::string& what, bool fluid,
-                Read read)
+// A property every material has, left out: the error says what it is and
+// where a whole material comes from.
+void requireProperty(const Dictionary& dict, const std::string& key, const std::string& meaning, bool fluid)
 {
-    try
-    {
-        return read(key);
-    }
-    catch (const FatalError& e)
-    {
-        if (dict.found(key) || !e.hint().empty()) throw;
-        throw FatalError(e.message() + ": " + what, e.where(),
-                         "give it, or #include a whole material from the library, \"$GEARSPH_ETC/materials/NAME\" ("
-                         + std::string(fluid ? "oils" : "solids") + ": " + listedOrNone(libraryMaterials(fluid)) + ")");
-    }
+    if (dict.found(key)) return;
+    dict.explainMissing(key, meaning, "give it, or #include a whole material from the library, "
+                        "\"$GEARSPH_ETC/materials/NAME\" (" + std::string(fluid ? "oils" : "solids") + ": "
+                        + listedOrNone(libraryMaterials(fluid)) + ")");
 }
 
 }  // namespace
@@ -57,10 +48,12 @@ Material Material::read(const Dictionary& dict, const std::string& fallbackName,
 {
     Material m;
     m.name = dict.getOrDefault<std::string>("name", fallbackName);
-    const auto positive = [&](const std::string& key) { return dict.getPositive(key); };
-    m.rho = property(dict, "rho", "the density [kg/m^3]", fluid, positive);
-    m.kappa = property(dict, "kappa", "the thermal conductivity [W/m/K]", fluid, positive);
-    m.Cp = property(dict, "Cp", "the specific heat capacity [J/kg/K]", fluid, positive);
+    requireProperty(dict, "rho", "the density [kg/m^3]", fluid);
+    m.rho = dict.getPositive("rho");
+    requireProperty(dict, "kappa", "the thermal conductivity [W/m/K]", fluid);
+    m.kappa = dict.getPositive("kappa");
+    requireProperty(dict, "Cp", "the specific heat capacity [J/kg/K]", fluid);
+    m.Cp = dict.getPositive("Cp");
     m.densityWhere = dict.where("rho");
     if (fluid)
     {
@@ -72,10 +65,10 @@ Material Material::read(const Dictionary& dict, const std::string& fallbackName,
             dict.fail("nu", "gearSPH takes the oil's dynamic viscosity mu [Pa s], not its kinematic nu [m^2/s]",
                       "give mu = rho nu = " + str(m.rho*nu) + " Pa s (rho " + str(m.rho) + " kg/m^3)");
         }
-        m.mu = property(dict, "mu", "the dynamic viscosity [Pa s]", fluid,
-                        [&](const std::string& key) { return dict.getNonNegative(key); });
-        m.T = property(dict, "T", "the oil's temperature at t = 0 [K]", fluid,
-                       [&](const std::string& key) { return dict.getTemperature(key); });
+        requireProperty(dict, "mu", "the dynamic viscosity [Pa s]", fluid);
+        m.mu = dict.getNonNegative("mu");
+        requireProperty(dict, "T", "the oil's temperature at t = 0 [K]", fluid);
+        m.T = dict.getTemperature("T");
     }
     // A name from an #included file is that material's (the library's
     // gearOil): what dict's own file writes besides is written over it.

@@ -229,8 +229,9 @@ Scene Scene::read(const Case& run)
         // oil is fed all run long (a jetDict added at a restart too; the
         // column's length counts at t = 0 only); before the domain's, which
         // a wider domain would only pass.
+        // Every inlet row the solver feeds, whatever the column's length.
         const Jet& jet = *scene.jet;
-        for (int row = 0; scene.tank && row < std::min(jet.inletRows, jetColumnRows(jet, scene.dx)); ++row)
+        for (int row = 0; scene.tank && row < jet.inletRows; ++row)
         {
             for (const Vector2& x : jetRow(jet, (row + 0.5)*scene.dx, scene.dx))
             {

@@ -33,12 +33,12 @@ int main(int argc, char* argv[])
         {
             TimeState state;
             readTimeFolder(times.back().path, &state);
-            const auto taken = state.extra.find("c0");
-            if (taken == state.extra.end())
+            const std::optional<double> taken = LeapFrog::keptSoundSpeed(state);
+            if (!taken)
             {
                 throw FatalError("checkTaylorGreen: " + times.back().path.string() + "/uniform/time holds no c0");
             }
-            c0 = taken->second;
+            c0 = *taken;
         }
         const double nuArt = scene.sph.alpha*scene.h()*c0/8;
         const double exact = 8*M_PI*M_PI*(nu + nuArt)/(L*L);

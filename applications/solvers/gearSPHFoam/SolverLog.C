@@ -232,15 +232,17 @@ void logStepTimings(const LeapFrog& integrator, const StepTimings& loopStart)
 }  // namespace
 
 void logRunCosts(const LeapFrog& integrator, const StepTimings& loopStart, const OutputCosts& costs,
-                 long steps, const ProgressLog& progress, const RunClocks& clocks)
+                 const ProgressLog& progress, const RunClocks& clocks)
 {
+    // Each of the loop's steps is a heat step or a flow step.
+    const StepTimings loop = integrator.timings().since(loopStart);
     logStepTimings(integrator, loopStart);
     std::printf("Output: %ld time folder%s written in %.3f s, run-time outputs %.3f s, heat "
         "brought up to date for the writes %.3f s\n", costs.writes, costs.writes == 1 ? "" : "s",
         costs.writeSeconds, costs.functionSeconds, costs.catchUpSeconds);
     std::printf("Neighbours sorted anew %ld times in %ld steps (kept while no particle "
         "moved half the skin, and sorted after each write, insertion or removal)\n",
-        integrator.timings().neighbourBuilds - loopStart.neighbourBuilds, steps);
+        loop.neighbourBuilds, loop.heatSteps + loop.flowSteps);
     // The time loop's wall time is what the speed tables set against
     // the error (tutorials/validation/speedVsError).
     std::printf("Run time: the time loop %.2f s; in all, ClockTime %.2f s and ExecutionTime "

@@ -90,9 +90,9 @@ struct OutputCosts
 
 // Where the time loop's time went: the parts of its steps, the outputs
 // and the sorts, and both clocks. loopStart: the integrator's timings when
-// the time loop began (the settling's, if any); steps: those it took.
+// the time loop began (the settling's, if any).
 void logRunCosts(const LeapFrog& integrator, const StepTimings& loopStart, const OutputCosts& costs,
-                 long steps, const ProgressLog& progress, const RunClocks& clocks);
+                 const ProgressLog& progress, const RunClocks& clocks);
 
 // The log's last line: why the run ended, and a signal that came after
 // its last step (lateSignal, 0 if none).

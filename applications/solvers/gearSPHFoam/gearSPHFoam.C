@@ -101,7 +101,6 @@ int main(int argc, char* argv[])
 #endif
 
         const StepTimings loopStart = integrator.timings();  // the settling's, if any
-        const long indexStart = state.index;
         StepWatch watch(*run, scene, runTime, integrator, particles, state);
         ProgressLog progress(runTime, state, clocks);
         OutputCosts costs;
@@ -145,7 +144,7 @@ int main(int argc, char* argv[])
                 lastWritten = runTime.timeName(state.value);
             }
         }
-        logRunCosts(integrator, loopStart, costs, state.index - indexStart, progress, clocks);
+        logRunCosts(integrator, loopStart, costs, progress, clocks);
         stoppedBy = runTime.stopSignal();
         const int late = stoppedBy ? 0 : RunTime::signalSinceTheLastStep();
         logEnd(runTime, state, late);
