@@ -279,3 +279,39 @@ TEST(Case, reportsABadOptionValue)
     info.extra.add_options()("threads", boost::program_options::value<int>(), "threads");
     EXPECT_NE(parseError({"gearSPHFoam", "-threads", "many"}, info), "");
 }
+
+// The validation checkers read a case as every application does: a
+// dictionary's #include "$FOAM_CASE/..." resolves with FOAM_CASE unset
+// (a checker run by an Allrun gets none from the shell), and -help lists
+// the shared options.
+TEST(Case, validationCheckersTakeTheApplicationsCommandLine)
+{
+    const fs::path checker = fs::path(GEARSPH_BIN_DIR)/"checkHydrostatic";
+    ASSERT_TRUE(fs::exists(checker)) << checker << " is missing: ./Allwmake";
+    test::TempDir tmp("CaseTest");
+    const fs::path c = tmp.dir/"hydrostatic";
+    fs::copy(fs::path(GEARSPH_PROJECT_DIR)/"tutorials/validation/hydrostatic", c, fs::copy_options::recursive);
+    std::string oil = test::readFile(c/"constant/oilProperties");
+    const std::size_t start = oil.find("T       293;");
+    ASSERT_NE(start, std::string::npos) << oil;
+    oil.replace(start, oil.find('\n', start) - start, "#include \"$FOAM_CASE/constant/oilStart\"");
+    test::writeFile(c/"constant/oilProperties", oil);
+    test::writeFile(c/"constant/oilStart", "T 293;\n");
+    const fs::path log = tmp.dir/"log";
+
+    // With no time folder the checker stops after the case's dictionaries.
+    const auto check = [&](const std::string& args)
+    {
+        return test::runShell("cd '" + c.string() + "' && env -u FOAM_CASE '" + checker.string() + "' " + args
+                              + " > '" + log.string() + "' 2>&1");
+    };
+    EXPECT_EQ(check(""), 1);
+    EXPECT_TRUE(test::contains(test::readFile(log), "wrote no time folder after 0")) << test::readFile(log);
+    EXPECT_EQ(check("-help"), 0);
+    for (const char* option : {"-case DIR", "-help"})
+    {
+        EXPECT_TRUE(test::contains(test::readFile(log), option)) << test::readFile(log);
+    }
+    EXPECT_EQ(check("-case nowhere"), 1);
+    EXPECT_TRUE(test::contains(test::readFile(log), "case folder 'nowhere' does not exist")) << test::readFile(log);
+}

@@ -2,6 +2,7 @@
 // What every validation checker prints: each measured error next to its
 // bound (docs/validation.md), and a non-zero exit if any bound fails.
 
+#include "case/Case.H"
 #include "case/TimeDirectory.H"
 #include "dictionary/FatalError.H"
 #include "particles/FieldIO.H"
@@ -65,22 +66,20 @@ private:
     int failures_ = 0;
 };
 
-// The case a checker reads, as OpenFOAM's applications take it: `-case DIR`,
-// or the current directory; -help (-h, --help) prints what it checks and
-// gives none (the caller then exits 0).
+// The case a checker reads, with every application's command line
+// (Case::fromCommandLine): -case DIR or the current folder, the same
+// refusals of a folder that is no case, and $FOAM_CASE set for the case's
+// #include "$FOAM_CASE/..."; -help prints what it checks and gives none
+// (the caller then exits 0).
 inline std::optional<std::filesystem::path> checkedCase(int argc, char* argv[], const char* checks)
 {
-    const std::string name = std::filesystem::path(argv[0]).filename().string();
-    const std::vector<std::string> args(argv + 1, argv + argc);
-    if (args.size() == 1 && (args[0] == "-help" || args[0] == "-h" || args[0] == "--help"))
-    {
-        std::printf("Usage: %s [-case DIR]\n\nChecks %s (DIR, default the current directory), printing each "
-                    "error beside its bound; exits 1 if any fails.\n", name.c_str(), checks);
-        return std::nullopt;
-    }
-    if (args.empty()) return std::filesystem::path(".");
-    if (args.size() == 2 && args[0] == "-case") return std::filesystem::path(args[1]);
-    throw FatalError("usage: " + name + " [-case DIR]", {}, "see " + name + " -help");
+    ApplicationInfo info;
+    info.name = std::filesystem::path(argv[0]).filename().string();
+    info.description = std::string("Checks ") + checks + ", printing each error beside its bound; exits 1 if "
+                       "any fails.";
+    const std::optional<Case> run = Case::fromCommandLine(argc, argv, std::move(info));
+    if (!run) return std::nullopt;
+    return run->dir();
 }
 
 inline std::vector<TimeDirectory> requireTimes(const std::filesystem::path& caseDir)
