@@ -264,8 +264,8 @@ Vector2 wallForcesCentre(const Dictionary& dict)
 {
     if (!dict.found("centre"))
     {
-        dict.fail("centre", "missing required entry 'centre': the point [m] wallForces takes the walls' torque about",
-                  "e.g. centre (0.4 0 0); (the tank floor's middle)");
+        dict.explainMissing("centre", "the point [m] wallForces takes the walls' torque about",
+                            "e.g. centre (0.4 0 0); (the tank floor's middle)");
     }
     return dict.get<Vector2>("centre");
 }

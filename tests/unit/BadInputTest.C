@@ -316,7 +316,11 @@ std::vector<BadCase> badCases()
      {"gearForces needs gears"}},
     {"controlDictWallForcesWithoutCentre", Base::tank, "gearSPHFoam",
      add(cd, "functions { walls { type wallForces; } }"), {}, cd,
-     {"missing required entry 'centre': the point [m] wallForces takes the walls' torque about", "e.g. centre ("}},
+     {"missing required entry 'centre' in functions/walls: the point [m] wallForces takes the walls' torque about",
+      "e.g. centre ("}},
+    {"controlDictWallForcesMisspeltCentre", Base::tank, "gearSPHFoam",
+     add(cd, "functions { walls { type wallForces; center (0.4 0); } }"), {}, cd,
+     {"missing required entry 'centre' in functions/walls", "found 'center' on line", "is it misspelt?"}},
     {"controlDictWritePrecision", Base::tank, "gearSPHFoam", set(cd, "writePrecision", "30"),
      {}, cd, {"writePrecision must be between 1 and 17"}},
     // ascii at 3 digits rounds the gears' positions past a tenth of dx:
