@@ -666,16 +666,9 @@ void Dictionary::failMissing(const std::string& key, const std::string& what, co
                 unread.push_back(q(entry) + " (" + placeOf(entry) + ")");
             }
         }
-        const std::size_t shown = 8;
-        if (unread.size() > shown)
-        {
-            const std::size_t more = unread.size() - shown;
-            unread.resize(shown);
-            unread.push_back("and " + std::to_string(more) + " more");
-        }
         if (!unread.empty())
         {
-            hint = "not read so far here: " + joined(unread) + "; if one of them means " + q(missing)
+            hint = "not read so far here: " + joinedAtMost(unread, 8) + "; if one of them means " + q(missing)
                  + ", write it as " + q(missing);
         }
     }

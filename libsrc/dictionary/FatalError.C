@@ -112,6 +112,17 @@ std::string joined(const std::vector<std::string>& words)
     return list;
 }
 
+std::string joinedAtMost(std::vector<std::string> words, std::size_t shown)
+{
+    if (words.size() > shown)
+    {
+        const std::size_t more = words.size() - shown;
+        words.resize(shown);
+        words.push_back("and " + std::to_string(more) + " more");
+    }
+    return joined(words);
+}
+
 std::string str(double value, int precision)
 {
     std::ostringstream s;

@@ -63,6 +63,9 @@ int runGuarded(const std::function<int()>& body);
 
 // "a, b, c": words as a message lists them ("" for none).
 std::string joined(const std::vector<std::string>& words);
+// The first `shown` of them joined, then "and N more" for the rest: a list
+// that may be long, kept to a line.
+std::string joinedAtMost(std::vector<std::string> words, std::size_t shown);
 
 // A number as a message shows it, to precision significant digits: "0.5",
 // not std::to_string's "0.500000".

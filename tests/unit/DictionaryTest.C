@@ -947,6 +947,13 @@ TEST(Dictionary, theEntriesNotReadSoFarLeaveOutMacrosAndDictionariesAndStopAtEig
               "as 'speed'");
 }
 
+TEST(FatalError, joinedAtMostKeepsALongListToItsFirstWords)
+{
+    EXPECT_EQ(joinedAtMost({}, 2), "");
+    EXPECT_EQ(joinedAtMost({"a", "b"}, 2), "a, b");
+    EXPECT_EQ(joinedAtMost({"a", "b", "c", "d"}, 2), "a, b, and 2 more");
+}
+
 TEST(Dictionary, reportsMissingRequiredEntryAtTopLevelNamingFile)
 {
     const Dictionary d = parse("a 1;\n");

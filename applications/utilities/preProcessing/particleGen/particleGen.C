@@ -61,15 +61,9 @@ void warn(const SourceLocation& where, const std::string& message, const std::st
 
 std::string timeList(const std::vector<TimeDirectory>& times)
 {
-    std::string list;
-    int shown = 0;
-    for (const TimeDirectory& t : times)
-    {
-        if (shown == 5) { list += ", ..."; break; }
-        list += (list.empty() ? "" : ", ") + t.name;
-        ++shown;
-    }
-    return list;
+    std::vector<std::string> names;
+    for (const TimeDirectory& t : times) names.push_back(t.name);
+    return joinedAtMost(names, 5);
 }
 
 // The case's time folders after 0. They were computed from the present 0/:
