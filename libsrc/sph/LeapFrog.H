@@ -369,7 +369,13 @@ private:
     void finishFlowStep(ParticleSet& particles, TimeState& state, double dt, double maxAcceleration,
                         bool shifted);
     void computeVorticity(const ParticleSet& particles);
+    // The momentum and heat rates and the loads due: the fluid's pairs,
+    // then the solids', then the loads summed per gear and for the walls.
     void computeRates(const ParticleSet& particles);
+    struct RateTerms;
+    void computeFluidRates(const ParticleSet& particles, RateTerms terms);
+    void computeSolidRates(const ParticleSet& particles, RateTerms terms);
+    void sumLoads(const ParticleSet& particles);
     // Throws NonFiniteRates on a non-finite rate, or on a density or (after
     // heatDeltaT_) a temperature not positive; returns the largest fluid
     // acceleration (the next step's force limit).

@@ -198,68 +198,75 @@ void LeapFrog::computeVorticity(const ParticleSet& particles)
     });
 }
 
-void LeapFrog::computeRates(const ParticleSet& particles)
+// What the momentum, heat and load passes of a step share: the scene's
+// constants and the terms this step computes.
+struct LeapFrog::RateTerms
 {
-    const double h = kernel_.h();
-    const double support2 = kernel_.support()*kernel_.support();
-    const double eta2 = 0.01*h*h;
-    const double mu = scene_.oil.mu;
-    const double alphaC0h = scene_.sph.alpha*eos_.c0*h;
-    const bool heat = heatDeltaT_ > 0;  // this step advances heat
-    const double kOil = scene_.oil.kappa;
-    const double cpOil = scene_.oil.Cp;
-    // Each gear's material, by body id.
-    const std::vector<Material>& gearMaterial = scene_.gearMaterials;
-    // Walls: no conductivity when adiabatic; the oil's when held at a fixed
-    // temperature (the wall surface is then at that temperature); their
-    // material's when they conduct.
-    const WallHeat wallHeat = scene_.sph.wallHeat;
-    const bool wallsConduct = heat && wallHeat == WallHeat::conducting;
-    const double kWall = !heat || wallHeat == WallHeat::adiabatic ? 0
-                       : wallHeat == WallHeat::fixedTemperature ? kOil : scene_.wallMaterial->kappa;
-    const double rhoWall = wallsConduct ? scene_.wallMaterial->rho : 1;
-    const double cpWall = wallsConduct ? scene_.wallMaterial->Cp : 1;
+    explicit RateTerms(const LeapFrog& leapFrog)
+    :
+        h(leapFrog.kernel_.h()),
+        support2(leapFrog.kernel_.support()*leapFrog.kernel_.support()),
+        eta2(0.01*h*h),
+        mu(leapFrog.scene_.oil.mu),
+        alphaC0h(leapFrog.scene_.sph.alpha*leapFrog.eos_.c0*h),
+        heat(leapFrog.heatDeltaT_ > 0),
+        kOil(leapFrog.scene_.oil.kappa),
+        cpOil(leapFrog.scene_.oil.Cp),
+        gearMaterial(leapFrog.scene_.gearMaterials.data()),
+        wallHeat(leapFrog.scene_.sph.wallHeat),
+        wallsConduct(heat && wallHeat == WallHeat::conducting),
+        kWall(!heat || wallHeat == WallHeat::adiabatic ? 0
+              : wallHeat == WallHeat::fixedTemperature ? kOil : leapFrog.scene_.wallMaterial->kappa),
+        rhoWall(wallsConduct ? leapFrog.scene_.wallMaterial->rho : 1),
+        cpWall(wallsConduct ? leapFrog.scene_.wallMaterial->Cp : 1),
+        g(leapFrog.scene_.g),
+        gearLoads(leapFrog.gearLoadsDue_),
+        wallLoad(leapFrog.wallLoadDue_),
+        strainRate(leapFrog.strainRateViscosity_)
+    {}
+
     // A solid particle's conductivity: its gear's material's, or the walls'.
-    auto solidKappa = [&](Kind kind, std::size_t b)
+    double solidKappa(const ParticleSet& particles, Kind kind, std::size_t b) const
     {
         return kind == Kind::gear ? gearMaterial[particles.body[b]].kappa : kWall;
-    };
-    const Vector2 g = scene_.g;
-    const bool gearLoads = gearLoadsDue_, wallLoad = wallLoadDue_;
-    const bool strainRate = strainRateViscosity_;
+    }
     // The physical viscous term of sphDict's viscousForm (mu > 0); omegaSum
     // is only read by the strain-rate form (the fluid pass gives its
     // constant, the solids' loads strainRate).
-    auto viscous = [&](bool strainRateForm, double mB, double rhoA, double rhoB, const Vector2& vab,
-                       const Vector2& r, double omegaSum, double r2, double inv, double F)
+    Vector2 viscous(bool strainRateForm, double mB, double rhoA, double rhoB, const Vector2& vab,
+                    const Vector2& r, double omegaSum, double r2, double inv, double F) const
     {
         return strainRateForm ? strainRateViscosity(mB, mu, mu, rhoA, rhoB, vab, r, omegaSum, r2, inv, F)
                               : laminarViscosity(mB, mu, mu, rhoA, rhoB, vab, r2, inv, F);
-    };
-    // The fluid particle f's acceleration due to solid particle w, r =
-    // x_w - x_f: the fluid's pair acceleration is linear in r, so the
-    // fluid's own loop (with -r) gives its negative.
-    auto fluidAccelerationBySolid = [&](std::size_t f, std::size_t w, const Vector2& r,
-                                        double r2, double inv, double F)
-    {
-        const double rhoW = fields_.solidDensity[w], rhoF = particles.rho[f];
-        const double mW = rhoW*particles.mass[w]/particles.rho[w];
-        Vector2 a = pressureAcceleration(mW, fields_.pOverRho2[f], fields_.pOverRho2[w], -r, F);
-        if (mu > 0)
-        {
-            // The solid continues the fluid's field: its vorticity is the fluid's.
-            const double omegaSum = strainRate ? 2*fields_.vorticity[f] : 0;
-            a += viscous(strainRate, mW, rhoF, rhoW, particles.v[f] - fields_.ghostVelocity[w], -r, omegaSum,
-                         r2, inv, F);
-        }
-        if (alphaC0h > 0)
-        {
-            a += artificialViscosity(mW, alphaC0h, rhoF, rhoW, particles.v[f] - particles.v[w],
-                                     -r, inv, F);
-        }
-        return a;
-    };
+    }
 
+    double h, support2, eta2, mu, alphaC0h;
+    bool heat;  // this step advances heat
+    double kOil, cpOil;
+    const Material* gearMaterial;  // each gear's, by body id
+    // Walls: no conductivity when adiabatic; the oil's when held at a fixed
+    // temperature (the wall surface is then at that temperature); their
+    // material's when they conduct.
+    WallHeat wallHeat;
+    bool wallsConduct;
+    double kWall, rhoWall, cpWall;
+    Vector2 g;
+    bool gearLoads, wallLoad, strainRate;
+};
+
+void LeapFrog::computeRates(const ParticleSet& particles)
+{
+    const RateTerms terms(*this);
+    computeFluidRates(particles, terms);
+    computeSolidRates(particles, terms);
+    if (terms.gearLoads || terms.wallLoad) sumLoads(particles);
+}
+
+// The fluid's acceleration and, in a heat step, its temperature rate.
+// terms by value: a local of the pair loops, which no store into the
+// fields can change (as the constants of one function were).
+void LeapFrog::computeFluidRates(const ParticleSet& particles, const RateTerms terms)
+{
     // The solids' p/rho^2 come from extrapolateToSolids. The fluid's rates
     // are sums over pairs that both particles of a fluid pair add to.
     const std::vector<std::uint32_t>& fluid = fluidParticles(particles);
@@ -271,13 +278,6 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         fields_.dvdt[a] = Vector2::Zero();
         fields_.dTdt[a] = 0;
     }
-    // A pair force f on solid particle w from fluid at x_w - r: summed, and
-    // its couple (x_f - x_w) x f, so that the torque takes the fluid's arm.
-    auto addLoad = [](Vector2& force, double& couple, const Vector2& f, const Vector2& r)
-    {
-        force += f;
-        couple -= cross(r, f);
-    };
     // The fluid: each fluid pair evaluated once, by the particle before the
     // other, and added to both: every term is antisymmetric in the pair
     // (m_a for b, m_b for a). Compiled for the terms of the scene and of
@@ -298,7 +298,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             bool nearGear = false;
             forEachFluidNeighbour(particles, a, [&](std::size_t b, const Vector2& r, double r2, double F)
             {
-                const double inv = 1/(r2 + eta2);
+                const double inv = 1/(r2 + terms.eta2);
                 const Kind kindB = particles.kind[b];
                 const Vector2 vB = particles.v[b];
                 if (kindB == Kind::fluid)
@@ -308,17 +308,19 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                     if constexpr (viscousOn)
                     {
                         const double omegaB = strainRateOn ? fields_.vorticity[b] : 0;
-                        pair += viscous(strainRateOn, 1, rhoA, rhoB, vA - vB, r, omegaA + omegaB, r2, inv, F);
+                        pair += terms.viscous(strainRateOn, 1, rhoA, rhoB, vA - vB, r, omegaA + omegaB, r2, inv,
+                                              F);
                     }
                     if constexpr (artificialOn)
                     {
-                        pair += artificialViscosity(1, alphaC0h, rhoA, rhoB, vA - vB, r, inv, F);
+                        pair += artificialViscosity(1, terms.alphaC0h, rhoA, rhoB, vA - vB, r, inv, F);
                     }
                     dv += mB*pair;
                     fields_.dvdt[b] -= mA*pair;
                     if constexpr (heatOn)
                     {
-                        const double q = conduction(1, rhoA, rhoB, kOil, kOil, TA, particles.T[b], F);
+                        const double q = conduction(1, rhoA, rhoB, terms.kOil, terms.kOil, TA, particles.T[b],
+                                                    F);
                         cpDT += mB*q;
                         fields_.dTdt[b] -= mA*q;
                     }
@@ -331,24 +333,25 @@ void LeapFrog::computeRates(const ParticleSet& particles)
                 nearGear = nearGear || kindB == Kind::gear;
                 if constexpr (heatOn)
                 {
-                    const double kB = solidKappa(kindB, b);
+                    const double kB = terms.solidKappa(particles, kindB, b);
                     if (kB > 0)
                     {
                         // m_b/rho_b: the particle's volume, for walls too.
-                        const double TB = kindB == Kind::wall && wallHeat == WallHeat::fixedTemperature
+                        const double TB = kindB == Kind::wall && terms.wallHeat == WallHeat::fixedTemperature
                                         ? fields_.ghostTemperature[b] : particles.T[b];
-                        cpDT += conduction(particles.mass[b], rhoA, particles.rho[b], kOil, kB, TA, TB, F);
+                        cpDT += conduction(particles.mass[b], rhoA, particles.rho[b], terms.kOil, kB, TA, TB,
+                                           F);
                     }
                 }
                 dv += pressureAcceleration(mB, pOverRho2A, fields_.pOverRho2[b], r, F);
                 if constexpr (viscousOn)
                 {
-                    dv += viscous(strainRateOn, mB, rhoA, rhoB, vA - fields_.ghostVelocity[b], r, 2*omegaA,
-                                  r2, inv, F);
+                    dv += terms.viscous(strainRateOn, mB, rhoA, rhoB, vA - fields_.ghostVelocity[b], r,
+                                        2*omegaA, r2, inv, F);
                 }
                 if constexpr (artificialOn)
                 {
-                    dv += artificialViscosity(mB, alphaC0h, rhoA, rhoB, vA - vB, r, inv, F);
+                    dv += artificialViscosity(mB, terms.alphaC0h, rhoA, rhoB, vA - vB, r, inv, F);
                 }
             });
             fields_.dvdt[a] += dv;
@@ -356,16 +359,51 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             fields_.nearGear[a] = nearGear;
         });
     };
-    withConstants(fluidPass, mu > 0, strainRate, alphaC0h > 0, heat);
+    withConstants(fluidPass, terms.mu > 0, terms.strainRate, terms.alphaC0h > 0, terms.heat);
     #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < fluid.size(); ++k)
     {
         const std::size_t a = fluid[k];
-        fields_.dvdt[a] += g;
-        fields_.dTdt[a] /= cpOil;
+        fields_.dvdt[a] += terms.g;
+        fields_.dTdt[a] /= terms.cpOil;
     }
+}
 
-    // The solids.
+// The solids' temperature rates in a heat step (all of them: conduction
+// reaches every solid), and the fluid's force on those near it in a step
+// whose loads are due.
+void LeapFrog::computeSolidRates(const ParticleSet& particles, const RateTerms terms)
+{
+    // The fluid particle f's acceleration due to solid particle w, r =
+    // x_w - x_f: the fluid's pair acceleration is linear in r, so the
+    // fluid's own loop (with -r) gives its negative.
+    auto fluidAccelerationBySolid = [&](std::size_t f, std::size_t w, const Vector2& r,
+                                        double r2, double inv, double F)
+    {
+        const double rhoW = fields_.solidDensity[w], rhoF = particles.rho[f];
+        const double mW = rhoW*particles.mass[w]/particles.rho[w];
+        Vector2 a = pressureAcceleration(mW, fields_.pOverRho2[f], fields_.pOverRho2[w], -r, F);
+        if (terms.mu > 0)
+        {
+            // The solid continues the fluid's field: its vorticity is the fluid's.
+            const double omegaSum = terms.strainRate ? 2*fields_.vorticity[f] : 0;
+            a += terms.viscous(terms.strainRate, mW, rhoF, rhoW, particles.v[f] - fields_.ghostVelocity[w], -r,
+                               omegaSum, r2, inv, F);
+        }
+        if (terms.alphaC0h > 0)
+        {
+            a += artificialViscosity(mW, terms.alphaC0h, rhoF, rhoW, particles.v[f] - particles.v[w],
+                                     -r, inv, F);
+        }
+        return a;
+    };
+    // A pair force f on solid particle w from fluid at x_w - r: summed, and
+    // its couple (x_f - x_w) x f, so that the torque takes the fluid's arm.
+    auto addLoad = [](Vector2& force, double& couple, const Vector2& f, const Vector2& r)
+    {
+        force += f;
+        couple -= cross(r, f);
+    };
     const bool listed = !gearRank_.empty();  // a gear's inner pairs
     // Solid a's neighbours: where only the fluid adds (no conduction), its
     // fluid list (rank: its place among the solids near fluid), else the
@@ -381,8 +419,8 @@ void LeapFrog::computeRates(const ParticleSet& particles)
         const Kind kindA = particles.kind[a];
         const double rhoA = particles.rho[a], TA = particles.T[a];
         // The fluid's force on it, where its kind's load is summed this step.
-        const bool active = fields_.active[a] && (kindA == Kind::gear ? gearLoads : wallLoad);
-        if (kindA == Kind::gear && (heat || active))
+        const bool active = fields_.active[a] && (kindA == Kind::gear ? terms.gearLoads : terms.wallLoad);
+        if (kindA == Kind::gear && (terms.heat || active))
         {
             // Gear particles: conduction (within and between gears, with the
             // oil, and with walls that are not adiabatic), each gear of its
@@ -390,31 +428,35 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             // -m_f times the fluid's acceleration due to this particle.
             // Within its gear from the pair lists (pairGearParticles),
             // summed before this loop.
-            const Material& materialA = gearMaterial[particles.body[a]];
+            const Material& materialA = terms.gearMaterial[particles.body[a]];
             const double kA = materialA.kappa;
-            double cpDT = heat && listed ? rigidSum_[gearNumber_[a]] : 0, couple = 0;
+            double cpDT = terms.heat && listed ? rigidSum_[gearNumber_[a]] : 0, couple = 0;
             Vector2 force = Vector2::Zero();
-            if (!(listed && rigidOnly_[a])) aroundSolid(!heat, [&](std::size_t b, const Vector2& r)
+            if (!(listed && rigidOnly_[a])) aroundSolid(!terms.heat, [&](std::size_t b, const Vector2& r)
             {
                 const Kind kindB = particles.kind[b];
-                if ((kindB == Kind::wall && kWall == 0) || b == a) return;
+                if ((kindB == Kind::wall && terms.kWall == 0) || b == a) return;
                 if (listed && kindB == Kind::gear && particles.body[b] == particles.body[a]) return;
                 const double r2 = r.squaredNorm();
-                if (r2 >= support2) return;
+                if (r2 >= terms.support2) return;
                 const double F = kernel_.gradFactor(std::sqrt(r2));
                 if (kindB == Kind::fluid)
                 {
                     const double mF = particles.mass[b], rhoF = particles.rho[b];
-                    if (heat)
+                    if (terms.heat)
                     {
-                        cpDT += conduction(mF, rhoA, rhoF, kA, kOil, TA, particles.T[b], F);
+                        cpDT += conduction(mF, rhoA, rhoF, kA, terms.kOil, TA, particles.T[b], F);
                     }
-                    if (active) addLoad(force, couple, -mF*fluidAccelerationBySolid(b, a, r, r2, 1/(r2 + eta2), F), r);
+                    if (active)
+                    {
+                        addLoad(force, couple, -mF*fluidAccelerationBySolid(b, a, r, r2, 1/(r2 + terms.eta2), F),
+                                r);
+                    }
                 }
-                else if (heat)
+                else if (terms.heat)
                 {
-                    cpDT += conduction(particles.mass[b], rhoA, particles.rho[b], kA, solidKappa(kindB, b), TA,
-                                       particles.T[b], F);
+                    cpDT += conduction(particles.mass[b], rhoA, particles.rho[b], kA,
+                                       terms.solidKappa(particles, kindB, b), TA, particles.T[b], F);
                 }
             });
             fields_.dTdt[a] = cpDT/materialA.Cp;
@@ -422,7 +464,7 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             fields_.fluidCouple[a] = couple;
             fields_.dvdt[a] = Vector2::Zero();
         }
-        else if (kindA == Kind::wall && (wallsConduct || active))
+        else if (kindA == Kind::wall && (terms.wallsConduct || active))
         {
             // A wall of gearProperties' own material: conduction with everything
             // within reach. Its own density is the material's (its mass
@@ -430,24 +472,25 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             // And the fluid's force on it, when the wall load is asked for.
             double cpDT = 0, couple = 0;
             Vector2 force = Vector2::Zero();
-            aroundSolid(!wallsConduct, [&](std::size_t b, const Vector2& r)
+            aroundSolid(!terms.wallsConduct, [&](std::size_t b, const Vector2& r)
             {
                 const double r2 = r.squaredNorm();
-                if (r2 >= support2 || b == a) return;
+                if (r2 >= terms.support2 || b == a) return;
                 const Kind kindB = particles.kind[b];
                 const double F = kernel_.gradFactor(std::sqrt(r2));
-                if (wallsConduct)
+                if (terms.wallsConduct)
                 {
-                    const double kB = kindB == Kind::fluid ? kOil : solidKappa(kindB, b);
-                    cpDT += conduction(particles.mass[b], rhoWall, particles.rho[b], kWall, kB, TA,
+                    const double kB = kindB == Kind::fluid ? terms.kOil : terms.solidKappa(particles, kindB, b);
+                    cpDT += conduction(particles.mass[b], terms.rhoWall, particles.rho[b], terms.kWall, kB, TA,
                                        particles.T[b], F);
                 }
                 if (active && kindB == Kind::fluid)
                 {
-                    addLoad(force, couple, -particles.mass[b]*fluidAccelerationBySolid(b, a, r, r2, 1/(r2 + eta2), F), r);
+                    addLoad(force, couple,
+                            -particles.mass[b]*fluidAccelerationBySolid(b, a, r, r2, 1/(r2 + terms.eta2), F), r);
                 }
             });
-            fields_.dTdt[a] = cpDT/cpWall;
+            fields_.dTdt[a] = cpDT/terms.cpWall;
             fields_.dvdt[a] = Vector2::Zero();
             fields_.fluidForce[a] = force;
             fields_.fluidCouple[a] = couple;
@@ -467,8 +510,8 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     // step, no solid has work: a solid's velocity rate is always zero, its
     // temperature rate is used by heat steps alone (which compute it), and
     // checkRates sees the last one computed, finite when computed.
-    const bool loads = gearLoads || wallLoad;
-    if (heat)
+    const bool loads = terms.gearLoads || terms.wallLoad;
+    if (terms.heat)
     {
         if (listed)
         {
@@ -501,13 +544,15 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     {
         forEachSolidNearFluid(particles, true, solidRates);
     }
-    if (!loads) return;
+}
 
+void LeapFrog::sumLoads(const ParticleSet& particles)
+{
     // Loads per gear, summed in particle order: the same bits on any number
     // of threads. Only solids near the oil carry a force, and
     // solidsNearFluid_ is in particle order (the others' zeros would add
     // nothing).
-    if (gearLoads)
+    if (gearLoadsDue_)
     {
         for (std::size_t k = 0; k < gearLoads_.size(); ++k)
         {
@@ -515,18 +560,18 @@ void LeapFrog::computeRates(const ParticleSet& particles)
             gearLoads_[k].omega = scene_.gears[k].angularVelocity(time_);
         }
     }
-    if (wallLoad) wallLoad_ = GearLoad{};
+    if (wallLoadDue_) wallLoad_ = GearLoad{};
     forEachSolidNearFluid(particles, false, [&](std::size_t, std::size_t i)
     {
         const Vector2& f = fields_.fluidForce[i];
         if (particles.kind[i] == Kind::wall)
         {
-            if (!wallLoad) return;
+            if (!wallLoadDue_) return;
             wallLoad_.force += f;
             wallLoad_.torque += cross(particles.x[i], f) + fields_.fluidCouple[i];
             return;
         }
-        if (!gearLoads) return;
+        if (!gearLoadsDue_) return;
         GearLoad& load = gearLoads_[particles.body[i]];
         load.force += f;
         load.torque += cross(particles.x[i] - scene_.gears[particles.body[i]].centre, f)
