@@ -457,141 +457,44 @@ double GearParticles::totalArea() const
 
 // ---------------------------------------------------------- the layout
 
-GearParticles gearParticles(const Gear& gear, double dx, int layers)
+namespace
 {
-    const InvoluteGear& shape = gear.shape;
-    const std::vector<Vector2> outline = cleaned(shape.outline());
-    const double inner = gear.innerRadius();
-    const double reach = (layers + 1)*dx;
-    const PolygonDistance toOutline(outline, reach);
 
-    // Depth of a gear-frame point below the solid's surface (outline and
-    // bore), capped at reach; -1 outside the solid.
-    auto depth = [&](const Vector2& p)
+// A gear's particles as they are laid, in the gear's frame: the surface
+// layers from the outside in, each with the bore's ring at its depth, then
+// the interior lattice.
+class GearLayout
+{
+public:
+    GearLayout(const Gear& gear, double dx, int layers)
+    :
+        gear_(gear), shape_(gear.shape), dx_(dx), layers_(layers),
+        outline_(cleaned(shape_.outline())), inner_(gear.innerRadius()), reach_((layers + 1)*dx),
+        toOutline_(outline_, reach_), grid_(spread*dx), check_(outlineCheckPoints())
     {
-        const double r = p.norm();
-        if (r < inner || !shape.contains(p)) return -1.0;
-        double d = shape.rootRadius() - r > reach ? reach : toOutline(p);
-        if (inner > 0) d = std::min(d, r - inner);
-        return d;
-    };
-
-    GearParticles out;
-    out.surfaceLayers = layers;
-    out.solidArea = polygonArea(outline) - pi*inner*inner;
-
-    // Gear frame positions while laying out.
-    std::vector<Vector2> placed;
-    IndexGrid grid(spread*dx);
-    auto add = [&](const Vector2& x, double area, GearParticleSource source, int k)
-    {
-        grid.insert(static_cast<int>(placed.size()), x);
-        placed.push_back(x);
-        out.area.push_back(area);
-        out.source.push_back(source);
-        out.layer.push_back(k);
-    };
-    // A dropped particle's area goes to the kept ones of layer k within
-    // `spread`, in equal parts, or else to the one that it was too close to.
-    auto hand = [&](const Vector2& x, double area, int k, int blocker)
-    {
-        std::vector<int> takers;
-        grid.within(x, spread*dx, [&](int index, double)
-        {
-            if (out.layer[index] == k && out.source[index] != GearParticleSource::interior)
-            {
-                takers.push_back(index);
-            }
-        });
-        if (takers.empty()) takers.push_back(blocker);
-        for (const int t : takers) out.area[t] += area/takers.size();
-    };
-    // Layer k's samples: outside the solid or less deep than the layer
-    // less the tolerance, dropped (their area lost); closer than the
-    // minimum spacing to a particle placed before, dropped (their area
-    // handed on).
-    auto place = [&](const std::vector<Sample>& samples, double d, GearParticleSource source, int k)
-    {
-        std::vector<std::pair<Vector2, std::pair<double, int>>> dropped;
-        for (const Sample& s : samples)
-        {
-            if (depth(s.x) < d - depthTolerance*dx) continue;
-            const int near = grid.closest(s.x, minimumSpacing*dx);
-            if (near >= 0)
-            {
-                dropped.push_back({s.x, {s.share*dx, near}});
-                continue;
-            }
-            add(s.x, s.share*dx, source, k);
-        }
-        for (const auto& [x, what] : dropped) hand(x, what.first, k, what.second);
-    };
-
-    // Check points of the outline near tooth 0 (its vertices and the
-    // middles of its edges), for the outer layer's phase.
-    std::vector<Vector2> check;
-    {
-        const double half = 0.5*shape.angularPitch();
-        for (std::size_t i = 0; i < outline.size(); ++i)
-        {
-            const Vector2& a = outline[i];
-            const Vector2& b = outline[(i + 1)%outline.size()];
-            for (const Vector2& c : {a, Vector2(0.5*(a + b))})
-            {
-                if (std::abs(std::atan2(c[1], c[0])) <= half) check.push_back(c);
-            }
-        }
+        out_.surfaceLayers = layers;
+        out_.solidArea = polygonArea(outline_) - pi*inner_*inner_;
     }
-    // The farthest that a check point lies from the nearest sample.
-    auto gap = [&](const std::vector<Sample>& samples)
-    {
-        IndexGrid g(2*dx);
-        for (std::size_t i = 0; i < samples.size(); ++i) g.insert(static_cast<int>(i), samples[i].x);
-        double worst = 0;
-        for (const Vector2& c : check)
-        {
-            double nearest = 2*dx;
-            g.within(c, 2*dx, [&](int, double d) { nearest = std::min(nearest, d); });
-            worst = std::max(worst, nearest);
-        }
-        return worst;
-    };
 
-    for (int k = 0; k < layers; ++k)
+    // Layer k, (k + 1/2) dx deep: along the outline and round the bore.
+    void laySurfaceLayer(int k)
     {
-        const double d = (k + 0.5)*dx;
-        auto valid = [&](const Vector2& p) { return depth(p) >= d - depthTolerance*dx; };
+        const double d = (k + 0.5)*dx_;
+        auto valid = [&](const Vector2& p) { return depth(p) >= d - depthTolerance*dx_; };
         std::vector<Sample> samples;
-        for (const Curve& part : validParts(inwardOffset(outline, d), valid, coincident*dx))
+        for (const Curve& part : validParts(inwardOffset(outline_, d), valid, coincident*dx_))
         {
-            std::vector<Sample> s = resample(part, dx, std::max(1, shape.teeth()), 0);
             const bool free = part.closed
                 && std::find(part.pin.begin(), part.pin.end(), char(1)) == part.pin.end();
-            if (k == 0 && free)
-            {
-                // The outer layer's points where they come closest to
-                // every point of the outline (tooth tips): the best of a
-                // few starting phases.
-                double best = gap(s);
-                for (int c = 1; c < phases; ++c)
-                {
-                    std::vector<Sample> t = resample(part, dx, std::max(1, shape.teeth()), static_cast<double>(c)/phases);
-                    const double g = gap(t);
-                    if (g < best - 1e-9*dx)
-                    {
-                        best = g;
-                        s = std::move(t);
-                    }
-                }
-            }
+            const std::vector<Sample> s = k == 0 && free ? outerLayerSamples(part) : resampled(part, 0);
             samples.insert(samples.end(), s.begin(), s.end());
         }
         place(samples, d, GearParticleSource::surface, k);
 
-        if (inner > 0)
+        if (inner_ > 0)
         {
-            const double r = inner + d;
-            const int n = std::max(3, static_cast<int>(std::lround(2*pi*r/dx)));
+            const double r = inner_ + d;
+            const int n = std::max(3, static_cast<int>(std::lround(2*pi*r/dx_)));
             std::vector<Sample> ring;
             for (int j = 0; j < n; ++j)
             {
@@ -605,33 +508,177 @@ GearParticles gearParticles(const Gear& gear, double dx, int layers)
     // The interior: the lattice at least L dx deep. A lattice point too
     // close to the innermost layer hands its area to it (beyond the
     // fluid's reach).
-    const double ra = shape.tipRadius();
-    const int n = static_cast<int>(std::ceil(ra/dx));
-    const double deep = layers*dx*(1 - 1e-9);
-    for (int j = -n; j <= n; ++j)
+    void layInterior()
     {
-        for (int i = -n; i <= n; ++i)
+        const double ra = shape_.tipRadius();
+        const int n = static_cast<int>(std::ceil(ra/dx_));
+        const double deep = layers_*dx_*(1 - 1e-9);
+        for (int j = -n; j <= n; ++j)
         {
-            const Vector2 p(i*dx, j*dx);
-            const double r = p.norm();
-            if (r > ra - deep || (inner > 0 && r < inner + deep)) continue;
-            if (depth(p) < deep) continue;
-            const int near = grid.closest(p, minimumSpacing*dx);
-            if (near >= 0)
+            for (int i = -n; i <= n; ++i)
             {
-                hand(p, dx*dx, layers - 1, near);
-                continue;
+                const Vector2 p(i*dx_, j*dx_);
+                const double r = p.norm();
+                if (r > ra - deep || (inner_ > 0 && r < inner_ + deep)) continue;
+                if (depth(p) < deep) continue;
+                const int near = grid_.closest(p, minimumSpacing*dx_);
+                if (near >= 0)
+                {
+                    hand(p, dx_*dx_, layers_ - 1, near);
+                    continue;
+                }
+                placed_.push_back(p);
+                out_.area.push_back(dx_*dx_);
+                out_.source.push_back(GearParticleSource::interior);
+                out_.layer.push_back(-1);
             }
-            placed.push_back(p);
-            out.area.push_back(dx*dx);
-            out.source.push_back(GearParticleSource::interior);
-            out.layer.push_back(-1);
         }
     }
 
-    out.x.reserve(placed.size());
-    for (const Vector2& p : placed) out.x.push_back(gear.centre + rotated(p, gear.phase));
-    return out;
+    // The particles, placed in the world at t = 0.
+    GearParticles finish() &&
+    {
+        out_.x.reserve(placed_.size());
+        for (const Vector2& p : placed_) out_.x.push_back(gear_.centre + rotated(p, gear_.phase));
+        return std::move(out_);
+    }
+
+private:
+    // Depth of a gear-frame point below the solid's surface (outline and
+    // bore), capped at reach; -1 outside the solid.
+    double depth(const Vector2& p) const
+    {
+        const double r = p.norm();
+        if (r < inner_ || !shape_.contains(p)) return -1.0;
+        double d = shape_.rootRadius() - r > reach_ ? reach_ : toOutline_(p);
+        if (inner_ > 0) d = std::min(d, r - inner_);
+        return d;
+    }
+
+    std::vector<Sample> resampled(const Curve& part, double phase) const
+    {
+        return resample(part, dx_, std::max(1, shape_.teeth()), phase);
+    }
+
+    // Check points of the outline near tooth 0 (its vertices and the
+    // middles of its edges), for the outer layer's phase.
+    std::vector<Vector2> outlineCheckPoints() const
+    {
+        std::vector<Vector2> check;
+        const double half = 0.5*shape_.angularPitch();
+        for (std::size_t i = 0; i < outline_.size(); ++i)
+        {
+            const Vector2& a = outline_[i];
+            const Vector2& b = outline_[(i + 1)%outline_.size()];
+            for (const Vector2& c : {a, Vector2(0.5*(a + b))})
+            {
+                if (std::abs(std::atan2(c[1], c[0])) <= half) check.push_back(c);
+            }
+        }
+        return check;
+    }
+
+    // The farthest that a check point lies from the nearest sample.
+    double gap(const std::vector<Sample>& samples) const
+    {
+        IndexGrid g(2*dx_);
+        for (std::size_t i = 0; i < samples.size(); ++i) g.insert(static_cast<int>(i), samples[i].x);
+        double worst = 0;
+        for (const Vector2& c : check_)
+        {
+            double nearest = 2*dx_;
+            g.within(c, 2*dx_, [&](int, double d) { nearest = std::min(nearest, d); });
+            worst = std::max(worst, nearest);
+        }
+        return worst;
+    }
+
+    // The outer layer's points where they come closest to every point of
+    // the outline (tooth tips): the best of a few starting phases.
+    std::vector<Sample> outerLayerSamples(const Curve& part) const
+    {
+        std::vector<Sample> s = resampled(part, 0);
+        double best = gap(s);
+        for (int c = 1; c < phases; ++c)
+        {
+            std::vector<Sample> t = resampled(part, static_cast<double>(c)/phases);
+            const double g = gap(t);
+            if (g < best - 1e-9*dx_)
+            {
+                best = g;
+                s = std::move(t);
+            }
+        }
+        return s;
+    }
+
+    void add(const Vector2& x, double area, GearParticleSource source, int k)
+    {
+        grid_.insert(static_cast<int>(placed_.size()), x);
+        placed_.push_back(x);
+        out_.area.push_back(area);
+        out_.source.push_back(source);
+        out_.layer.push_back(k);
+    }
+
+    // A dropped particle's area goes to the kept ones of layer k within
+    // `spread`, in equal parts, or else to the one that it was too close to.
+    void hand(const Vector2& x, double area, int k, int blocker)
+    {
+        std::vector<int> takers;
+        grid_.within(x, spread*dx_, [&](int index, double)
+        {
+            if (out_.layer[index] == k && out_.source[index] != GearParticleSource::interior)
+            {
+                takers.push_back(index);
+            }
+        });
+        if (takers.empty()) takers.push_back(blocker);
+        for (const int t : takers) out_.area[t] += area/takers.size();
+    }
+
+    // Layer k's samples: outside the solid or less deep than the layer
+    // less the tolerance, dropped (their area lost); closer than the
+    // minimum spacing to a particle placed before, dropped (their area
+    // handed on).
+    void place(const std::vector<Sample>& samples, double d, GearParticleSource source, int k)
+    {
+        std::vector<std::pair<Vector2, std::pair<double, int>>> dropped;
+        for (const Sample& s : samples)
+        {
+            if (depth(s.x) < d - depthTolerance*dx_) continue;
+            const int near = grid_.closest(s.x, minimumSpacing*dx_);
+            if (near >= 0)
+            {
+                dropped.push_back({s.x, {s.share*dx_, near}});
+                continue;
+            }
+            add(s.x, s.share*dx_, source, k);
+        }
+        for (const auto& [x, what] : dropped) hand(x, what.first, k, what.second);
+    }
+
+    const Gear& gear_;
+    const InvoluteGear& shape_;
+    const double dx_;
+    const int layers_;
+    const std::vector<Vector2> outline_;
+    const double inner_, reach_;
+    const PolygonDistance toOutline_;
+    IndexGrid grid_;                   // the placed particles, by index
+    const std::vector<Vector2> check_;
+    std::vector<Vector2> placed_;      // gear frame positions
+    GearParticles out_;
+};
+
+}  // namespace
+
+GearParticles gearParticles(const Gear& gear, double dx, int layers)
+{
+    GearLayout layout(gear, dx, layers);
+    for (int k = 0; k < layers; ++k) layout.laySurfaceLayer(k);
+    layout.layInterior();
+    return std::move(layout).finish();
 }
 
 // ------------------------------------------------------- fluid clearance
