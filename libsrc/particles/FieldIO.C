@@ -605,21 +605,12 @@ std::string wrongWith(const T& value, const char* positive)
     return "";
 }
 
-// Reads the list of a field file. parse(p, end, value) reads one ascii
-// value from p and returns the position after it, or nullptr.
-template<class T, class Parse, class FromRaw>
-std::vector<T> readList(const InputFile& in, FieldClass cls, std::size_t rawBytes,
-                        std::size_t minAsciiBytes, Parse parse, FromRaw fromRaw,
-                        const char* positive = nullptr)
+// The list's length N, at pos (after the header); the position after it.
+std::size_t readListSize(const InputFile& in, std::size_t pos, std::size_t& count)
 {
-    const Header header = readHeader(in, cls);
     const std::string& t = in.text;
-    const char* const begin = t.data();
-    const char* const end = t.data() + t.size();
-
-    std::size_t pos = skipSpace(t, header.dataStart);
     long long n = -1;
-    const auto [afterN, ec] = std::from_chars(begin + pos, end, n);
+    const auto [afterN, ec] = std::from_chars(t.data() + pos, t.data() + t.size(), n);
     if (ec != std::errc() || n < 0 || n > std::numeric_limits<std::int32_t>::max())
     {
         // OpenFOAM's `internalField uniform 350;` has no place in a list of
@@ -631,12 +622,163 @@ std::vector<T> readList(const InputFile& in, FieldClass cls, std::size_t rawByte
                              "as OpenFOAM's lists allow"
                            : ""));
     }
-    const std::size_t count = std::size_t(n);
-    std::vector<T> values;
+    count = std::size_t(n);
+    return std::size_t(afterN - t.data());
+}
 
+// count raw values of rawBytes each in "(...)" at pos (the '('); pos is
+// moved past the ')'.
+template<class T, class FromRaw>
+std::vector<T> readBinaryValues(const InputFile& in, std::size_t& pos, std::size_t count,
+                                std::size_t rawBytes, FromRaw fromRaw, const char* positive)
+{
+    const std::string& t = in.text;
+    if (pos >= t.size() || t[pos] != '(')
+    {
+        in.fail(pos, "expected '(' before the binary data of " + in.file.string());
+    }
+    ++pos;
+    const std::size_t need = count*rawBytes;
+    const std::size_t have = t.size() - pos;
+    if (have < need)
+    {
+        in.fail(pos, "truncated binary data in " + in.file.string() + ": "
+                + std::to_string(count) + " values need " + std::to_string(need)
+                + " bytes but the file ends after " + std::to_string(have),
+                false);
+    }
+    if (have == need || t[pos + need] != ')')
+    {
+        in.fail(pos + need, "the binary data of " + in.file.string()
+                + " is not closed with ')' after " + std::to_string(count)
+                + " values (wrong count, or a damaged file)", false);
+    }
+    std::vector<T> values(count);
+    for (std::size_t i = 0; i < count; ++i)
+    {
+        values[i] = fromRaw(t.data() + pos + i*rawBytes);
+        if (const std::string wrong = wrongWith(values[i], positive); !wrong.empty())
+        {
+            in.fail(pos + i*rawBytes, "value " + std::to_string(i) + " of " + in.file.string() + wrong,
+                    false);
+        }
+    }
+    pos += need + 1;
+    return values;
+}
+
+// N{value}, OpenFOAM's ascii form of a uniform list, at pos (the '{'); pos
+// is moved past the '}'.
+template<class T, class Parse>
+std::vector<T> readUniformValues(const InputFile& in, std::size_t& pos, std::size_t count, FieldClass cls,
+                                 Parse parse, const char* positive)
+{
+    const std::string& t = in.text;
+    T value{};
+    const char* p = parse(t.data() + pos + 1, t.data() + t.size(), value);
+    if (!p)
+    {
+        in.fail(pos + 1, "expected a " + std::string(className(cls)).substr(0, 6)
+                + " value in " + in.file.string());
+    }
+    if (const std::string wrong = wrongWith(value, positive); !wrong.empty())
+    {
+        in.fail(pos + 1, "the uniform value of " + in.file.string() + wrong);
+    }
+    pos = skipSpace(t, std::size_t(p - t.data()));
+    if (pos >= t.size() || t[pos] != '}')
+    {
+        in.fail(pos, "expected '}' after the uniform value");
+    }
+    ++pos;
+    return std::vector<T>(count, value);
+}
+
+// count ascii values in "(...)" at pos (the '('), each parsed by parse and
+// at least minAsciiBytes long; pos is moved past the ')'.
+template<class T, class Parse>
+std::vector<T> readAsciiValues(const InputFile& in, std::size_t& pos, std::size_t count, FieldClass cls,
+                               std::size_t minAsciiBytes, Parse parse, const char* positive)
+{
+    const std::string& t = in.text;
+    const char* const begin = t.data();
+    const char* const end = t.data() + t.size();
+    if (pos >= t.size() || t[pos] != '(')
+    {
+        in.fail(pos, "expected '(' to open the list of "
+                + std::to_string(count) + " values");
+    }
+    // A wrong N must not reserve gigabytes before the list is read.
+    if (count > (t.size() - pos)/minAsciiBytes + 1)
+    {
+        in.fail(pos, "the list announces " + std::to_string(count)
+                + " values but the file is too short to hold them");
+    }
+    std::vector<T> values(count);
+    const char* p = begin + pos + 1;
+    for (std::size_t i = 0; i < count; ++i)
+    {
+        while (p < end && isBlank(*p))
+        {
+            ++p;
+        }
+        if (p == end)
+        {
+            in.fail(t.size(), in.file.string() + " ends after "
+                    + std::to_string(i) + " of " + std::to_string(count)
+                    + " values, without ')'");
+        }
+        if (*p == ')')
+        {
+            in.fail(std::size_t(p - begin), "the list has only "
+                    + std::to_string(i) + " values, but announces "
+                    + std::to_string(count));
+        }
+        const char* next = parse(p, end, values[i]);
+        if (!next || (next < end && !isBlank(*next) && *next != ')'))
+        {
+            in.fail(std::size_t(p - begin), "value " + std::to_string(i)
+                    + " of " + in.file.string() + " is not a "
+                    + (cls == FieldClass::vector ? "vector (x y z)"
+                       : cls == FieldClass::scalar ? "number" : "whole number"));
+        }
+        if (const std::string wrong = wrongWith(values[i], positive); !wrong.empty())
+        {
+            in.fail(std::size_t(p - begin), "value " + std::to_string(i) + " of "
+                    + in.file.string() + wrong);
+        }
+        p = next;
+    }
+    pos = skipSpace(t, std::size_t(p - begin));
+    if (pos >= t.size())
+    {
+        in.fail(t.size(), "missing ')' at the end of the list of "
+                + std::to_string(count) + " values");
+    }
+    if (t[pos] != ')')
+    {
+        in.fail(pos, "expected ')' after " + std::to_string(count)
+                + " values: the list holds more than it announces");
+    }
+    ++pos;
+    return values;
+}
+
+// Reads the list of a field file. parse(p, end, value) reads one ascii
+// value from p and returns the position after it, or nullptr; fromRaw
+// one binary value.
+template<class T, class Parse, class FromRaw>
+std::vector<T> readList(const InputFile& in, FieldClass cls, std::size_t rawBytes,
+                        std::size_t minAsciiBytes, Parse parse, FromRaw fromRaw,
+                        const char* positive = nullptr)
+{
+    const Header header = readHeader(in, cls);
+    const std::string& t = in.text;
+    std::size_t count = 0;
+    std::size_t pos = readListSize(in, skipSpace(t, header.dataStart), count);
+    std::vector<T> values;
     if (header.binary)
     {
-        pos = std::size_t(afterN - begin);
         while (pos < t.size() && isBlank(t[pos]))
         {
             ++pos;
@@ -646,124 +788,14 @@ std::vector<T> readList(const InputFile& in, FieldClass cls, std::size_t rawByte
         {
             return values;
         }
-        if (pos >= t.size() || t[pos] != '(')
-        {
-            in.fail(pos, "expected '(' before the binary data of " + in.file.string());
-        }
-        ++pos;
-        const std::size_t need = count*rawBytes;
-        const std::size_t have = t.size() - pos;
-        if (have < need)
-        {
-            in.fail(pos, "truncated binary data in " + in.file.string() + ": "
-                    + std::to_string(count) + " values need " + std::to_string(need)
-                    + " bytes but the file ends after " + std::to_string(have),
-                    false);
-        }
-        if (have == need || t[pos + need] != ')')
-        {
-            in.fail(pos + need, "the binary data of " + in.file.string()
-                    + " is not closed with ')' after " + std::to_string(count)
-                    + " values (wrong count, or a damaged file)", false);
-        }
-        values.resize(count);
-        for (std::size_t i = 0; i < count; ++i)
-        {
-            values[i] = fromRaw(begin + pos + i*rawBytes);
-            if (const std::string wrong = wrongWith(values[i], positive); !wrong.empty())
-            {
-                in.fail(pos + i*rawBytes, "value " + std::to_string(i) + " of " + in.file.string() + wrong,
-                        false);
-            }
-        }
-        pos += need + 1;
+        values = readBinaryValues<T>(in, pos, count, rawBytes, fromRaw, positive);
     }
     else
     {
-        pos = skipSpace(t, std::size_t(afterN - begin));
-        if (pos < t.size() && t[pos] == '{')
-        {
-            // N{value}: OpenFOAM's ascii form of a uniform list.
-            T value{};
-            const char* p = parse(begin + pos + 1, end, value);
-            if (!p)
-            {
-                in.fail(pos + 1, "expected a " + std::string(className(cls)).substr(0, 6)
-                        + " value in " + in.file.string());
-            }
-            if (const std::string wrong = wrongWith(value, positive); !wrong.empty())
-            {
-                in.fail(pos + 1, "the uniform value of " + in.file.string() + wrong);
-            }
-            pos = skipSpace(t, std::size_t(p - begin));
-            if (pos >= t.size() || t[pos] != '}')
-            {
-                in.fail(pos, "expected '}' after the uniform value");
-            }
-            values.assign(count, value);
-            ++pos;
-        }
-        else
-        {
-            if (pos >= t.size() || t[pos] != '(')
-            {
-                in.fail(pos, "expected '(' to open the list of "
-                        + std::to_string(count) + " values");
-            }
-            // A wrong N must not reserve gigabytes before the list is read.
-            if (count > (t.size() - pos)/minAsciiBytes + 1)
-            {
-                in.fail(pos, "the list announces " + std::to_string(count)
-                        + " values but the file is too short to hold them");
-            }
-            values.resize(count);
-            const char* p = begin + pos + 1;
-            for (std::size_t i = 0; i < count; ++i)
-            {
-                while (p < end && isBlank(*p))
-                {
-                    ++p;
-                }
-                if (p == end)
-                {
-                    in.fail(t.size(), in.file.string() + " ends after "
-                            + std::to_string(i) + " of " + std::to_string(count)
-                            + " values, without ')'");
-                }
-                if (*p == ')')
-                {
-                    in.fail(std::size_t(p - begin), "the list has only "
-                            + std::to_string(i) + " values, but announces "
-                            + std::to_string(count));
-                }
-                const char* next = parse(p, end, values[i]);
-                if (!next || (next < end && !isBlank(*next) && *next != ')'))
-                {
-                    in.fail(std::size_t(p - begin), "value " + std::to_string(i)
-                            + " of " + in.file.string() + " is not a "
-                            + (cls == FieldClass::vector ? "vector (x y z)"
-                               : cls == FieldClass::scalar ? "number" : "whole number"));
-                }
-                if (const std::string wrong = wrongWith(values[i], positive); !wrong.empty())
-                {
-                    in.fail(std::size_t(p - begin), "value " + std::to_string(i) + " of "
-                            + in.file.string() + wrong);
-                }
-                p = next;
-            }
-            pos = skipSpace(t, std::size_t(p - begin));
-            if (pos >= t.size())
-            {
-                in.fail(t.size(), "missing ')' at the end of the list of "
-                        + std::to_string(count) + " values");
-            }
-            if (t[pos] != ')')
-            {
-                in.fail(pos, "expected ')' after " + std::to_string(count)
-                        + " values: the list holds more than it announces");
-            }
-            ++pos;
-        }
+        pos = skipSpace(t, pos);
+        values = pos < t.size() && t[pos] == '{' ? readUniformValues<T>(in, pos, count, cls, parse, positive)
+                                                 : readAsciiValues<T>(in, pos, count, cls, minAsciiBytes, parse,
+                                                                      positive);
     }
 
     pos = skipSpace(t, pos);
