@@ -375,6 +375,17 @@ private:
     struct RateTerms;
     void computeFluidRates(const ParticleSet& particles, RateTerms terms);
     void computeSolidRates(const ParticleSet& particles, RateTerms terms);
+    // computeSolidRates' parts (LeapFrogRates.C).
+    Vector2 fluidAccelerationBySolid(const ParticleSet& particles, const RateTerms& terms, std::size_t f,
+                                     std::size_t w, const Vector2& r, double r2, double F) const;
+    template<class Pair>
+    void forEachAroundSolid(const ParticleSet& particles, std::size_t rank, std::size_t a, bool fluidOnly,
+                            Pair&& f);
+    void gearParticleRates(const ParticleSet& particles, const RateTerms& terms, std::size_t rank,
+                           std::size_t a, bool active);
+    void wallParticleRates(const ParticleSet& particles, const RateTerms& terms, std::size_t rank,
+                           std::size_t a, bool active);
+    void sumConductionWithinGears(const ParticleSet& particles);
     void sumLoads(const ParticleSet& particles);
     // Throws NonFiniteRates on a non-finite rate, or on a density or (after
     // heatDeltaT_) a temperature not positive; returns the largest fluid

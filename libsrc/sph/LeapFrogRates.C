@@ -369,131 +369,176 @@ void LeapFrog::computeFluidRates(const ParticleSet& particles, const RateTerms t
     }
 }
 
+// The fluid particle f's acceleration due to solid particle w, r = x_w -
+// x_f: the fluid's pair acceleration is linear in r, so the fluid's own
+// loop (with -r) gives its negative.
+Vector2 LeapFrog::fluidAccelerationBySolid(const ParticleSet& particles, const RateTerms& terms, std::size_t f,
+                                           std::size_t w, const Vector2& r, double r2, double F) const
+{
+    const double inv = 1/(r2 + terms.eta2);
+    const double rhoW = fields_.solidDensity[w], rhoF = particles.rho[f];
+    const double mW = rhoW*particles.mass[w]/particles.rho[w];
+    Vector2 a = pressureAcceleration(mW, fields_.pOverRho2[f], fields_.pOverRho2[w], -r, F);
+    if (terms.mu > 0)
+    {
+        // The solid continues the fluid's field: its vorticity is the fluid's.
+        const double omegaSum = terms.strainRate ? 2*fields_.vorticity[f] : 0;
+        a += terms.viscous(terms.strainRate, mW, rhoF, rhoW, particles.v[f] - fields_.ghostVelocity[w], -r,
+                           omegaSum, r2, inv, F);
+    }
+    if (terms.alphaC0h > 0)
+    {
+        a += artificialViscosity(mW, terms.alphaC0h, rhoF, rhoW, particles.v[f] - particles.v[w],
+                                 -r, inv, F);
+    }
+    return a;
+}
+
+namespace
+{
+
+// A solid's rank among the solids near fluid where it has none (its
+// neighbours then come from the cell search).
+constexpr std::size_t unranked = std::numeric_limits<std::size_t>::max();
+
+// A pair force f on solid particle w from fluid at x_w - r: summed, and its
+// couple (x_f - x_w) x f, so that the torque takes the fluid's arm.
+void addLoad(Vector2& force, double& couple, const Vector2& f, const Vector2& r)
+{
+    force += f;
+    couple -= cross(r, f);
+}
+
+}  // namespace
+
+// Solid a's neighbours: where only the fluid adds (no conduction), its
+// fluid list (rank: its place among the solids near fluid), else the cell
+// search.
+template<class Pair>
+void LeapFrog::forEachAroundSolid(const ParticleSet& particles, std::size_t rank, std::size_t a, bool fluidOnly,
+                                  Pair&& f)
+{
+    if (fluidOnly && rank != unranked) forEachFluidNearSolid(particles, rank, a, f);
+    else cells_.forEachNeighbour(particles.x[a], f);
+}
+
+// Gear particle a: conduction (within and between gears, with the oil, and
+// with walls that are not adiabatic), each gear of its own material, and,
+// where active, the fluid's force on it, -m_f times the fluid's
+// acceleration due to this particle. Within its gear from the pair lists
+// (pairGearParticles), summed before (sumConductionWithinGears).
+void LeapFrog::gearParticleRates(const ParticleSet& particles, const RateTerms& terms, std::size_t rank,
+                                 std::size_t a, bool active)
+{
+    const bool listed = !gearRank_.empty();
+    const double rhoA = particles.rho[a], TA = particles.T[a];
+    const Material& materialA = terms.gearMaterial[particles.body[a]];
+    const double kA = materialA.kappa;
+    double cpDT = terms.heat && listed ? rigidSum_[gearNumber_[a]] : 0, couple = 0;
+    Vector2 force = Vector2::Zero();
+    if (!(listed && rigidOnly_[a])) forEachAroundSolid(particles, rank, a, !terms.heat,
+                                                       [&](std::size_t b, const Vector2& r)
+    {
+        const Kind kindB = particles.kind[b];
+        if ((kindB == Kind::wall && terms.kWall == 0) || b == a) return;
+        if (listed && kindB == Kind::gear && particles.body[b] == particles.body[a]) return;
+        const double r2 = r.squaredNorm();
+        if (r2 >= terms.support2) return;
+        const double F = kernel_.gradFactor(std::sqrt(r2));
+        if (kindB == Kind::fluid)
+        {
+            const double mF = particles.mass[b], rhoF = particles.rho[b];
+            if (terms.heat)
+            {
+                cpDT += conduction(mF, rhoA, rhoF, kA, terms.kOil, TA, particles.T[b], F);
+            }
+            if (active) addLoad(force, couple, -mF*fluidAccelerationBySolid(particles, terms, b, a, r, r2, F), r);
+        }
+        else if (terms.heat)
+        {
+            cpDT += conduction(particles.mass[b], rhoA, particles.rho[b], kA,
+                               terms.solidKappa(particles, kindB, b), TA, particles.T[b], F);
+        }
+    });
+    fields_.dTdt[a] = cpDT/materialA.Cp;
+    fields_.fluidForce[a] = force;
+    fields_.fluidCouple[a] = couple;
+    fields_.dvdt[a] = Vector2::Zero();
+}
+
+// Wall particle a of gearProperties' own material: conduction with
+// everything within reach, its own density the material's (its mass and
+// rho fields hold the oil's for the pressure extrapolation); and, where
+// active, the fluid's force on it.
+void LeapFrog::wallParticleRates(const ParticleSet& particles, const RateTerms& terms, std::size_t rank,
+                                 std::size_t a, bool active)
+{
+    const double TA = particles.T[a];
+    double cpDT = 0, couple = 0;
+    Vector2 force = Vector2::Zero();
+    forEachAroundSolid(particles, rank, a, !terms.wallsConduct, [&](std::size_t b, const Vector2& r)
+    {
+        const double r2 = r.squaredNorm();
+        if (r2 >= terms.support2 || b == a) return;
+        const Kind kindB = particles.kind[b];
+        const double F = kernel_.gradFactor(std::sqrt(r2));
+        if (terms.wallsConduct)
+        {
+            const double kB = kindB == Kind::fluid ? terms.kOil : terms.solidKappa(particles, kindB, b);
+            cpDT += conduction(particles.mass[b], terms.rhoWall, particles.rho[b], terms.kWall, kB, TA,
+                               particles.T[b], F);
+        }
+        if (active && kindB == Kind::fluid)
+        {
+            addLoad(force, couple, -particles.mass[b]*fluidAccelerationBySolid(particles, terms, b, a, r, r2, F),
+                    r);
+        }
+    });
+    fields_.dTdt[a] = cpDT/terms.cpWall;
+    fields_.dvdt[a] = Vector2::Zero();
+    fields_.fluidForce[a] = force;
+    fields_.fluidCouple[a] = couple;
+}
+
+// Each gear particle's conduction within its gear, in number (x0) order,
+// from the temperatures gathered so: the same sum in the same order as the
+// pair list. By particle, each pair read two arrays scattered over the
+// gears (half the jet's solids loop); the gathered temperatures summed in
+// the solids' loop order took 2.4-2.5 ms a jet heat step against 2.0-2.1.
+void LeapFrog::sumConductionWithinGears(const ParticleSet& particles)
+{
+    const std::size_t gears = gearRank_.size();
+    #pragma omp parallel for schedule(static)
+    for (std::size_t g = 0; g < gears; ++g) gearT_[g] = particles.T[gearRank_[g]];
+    #pragma omp parallel for schedule(static)
+    for (std::size_t g = 0; g < gears; ++g)
+    {
+        double cpDT = 0;
+        for (std::size_t k = rigidBegin_[g]; k < rigidBegin_[g + 1]; ++k)
+        {
+            cpDT += rigidFactor_[k]*(gearT_[g] - gearT_[rigidOther_[k]]);
+        }
+        rigidSum_[g] = cpDT;
+    }
+}
+
 // The solids' temperature rates in a heat step (all of them: conduction
 // reaches every solid), and the fluid's force on those near it in a step
-// whose loads are due.
+// whose loads are due. terms by value, as computeFluidRates'.
 void LeapFrog::computeSolidRates(const ParticleSet& particles, const RateTerms terms)
 {
-    // The fluid particle f's acceleration due to solid particle w, r =
-    // x_w - x_f: the fluid's pair acceleration is linear in r, so the
-    // fluid's own loop (with -r) gives its negative.
-    auto fluidAccelerationBySolid = [&](std::size_t f, std::size_t w, const Vector2& r,
-                                        double r2, double inv, double F)
-    {
-        const double rhoW = fields_.solidDensity[w], rhoF = particles.rho[f];
-        const double mW = rhoW*particles.mass[w]/particles.rho[w];
-        Vector2 a = pressureAcceleration(mW, fields_.pOverRho2[f], fields_.pOverRho2[w], -r, F);
-        if (terms.mu > 0)
-        {
-            // The solid continues the fluid's field: its vorticity is the fluid's.
-            const double omegaSum = terms.strainRate ? 2*fields_.vorticity[f] : 0;
-            a += terms.viscous(terms.strainRate, mW, rhoF, rhoW, particles.v[f] - fields_.ghostVelocity[w], -r,
-                               omegaSum, r2, inv, F);
-        }
-        if (terms.alphaC0h > 0)
-        {
-            a += artificialViscosity(mW, terms.alphaC0h, rhoF, rhoW, particles.v[f] - particles.v[w],
-                                     -r, inv, F);
-        }
-        return a;
-    };
-    // A pair force f on solid particle w from fluid at x_w - r: summed, and
-    // its couple (x_f - x_w) x f, so that the torque takes the fluid's arm.
-    auto addLoad = [](Vector2& force, double& couple, const Vector2& f, const Vector2& r)
-    {
-        force += f;
-        couple -= cross(r, f);
-    };
-    const bool listed = !gearRank_.empty();  // a gear's inner pairs
-    // Solid a's neighbours: where only the fluid adds (no conduction), its
-    // fluid list (rank: its place among the solids near fluid), else the
-    // cell search.
-    constexpr std::size_t unranked = std::numeric_limits<std::size_t>::max();
     auto solidRates = [&](std::size_t rank, std::size_t a)
     {
-        auto aroundSolid = [&](bool fluidOnly, auto&& f)
-        {
-            if (fluidOnly && rank != unranked) forEachFluidNearSolid(particles, rank, a, f);
-            else cells_.forEachNeighbour(particles.x[a], f);
-        };
         const Kind kindA = particles.kind[a];
-        const double rhoA = particles.rho[a], TA = particles.T[a];
         // The fluid's force on it, where its kind's load is summed this step.
         const bool active = fields_.active[a] && (kindA == Kind::gear ? terms.gearLoads : terms.wallLoad);
         if (kindA == Kind::gear && (terms.heat || active))
         {
-            // Gear particles: conduction (within and between gears, with the
-            // oil, and with walls that are not adiabatic), each gear of its
-            // own material, and the fluid's force on them,
-            // -m_f times the fluid's acceleration due to this particle.
-            // Within its gear from the pair lists (pairGearParticles),
-            // summed before this loop.
-            const Material& materialA = terms.gearMaterial[particles.body[a]];
-            const double kA = materialA.kappa;
-            double cpDT = terms.heat && listed ? rigidSum_[gearNumber_[a]] : 0, couple = 0;
-            Vector2 force = Vector2::Zero();
-            if (!(listed && rigidOnly_[a])) aroundSolid(!terms.heat, [&](std::size_t b, const Vector2& r)
-            {
-                const Kind kindB = particles.kind[b];
-                if ((kindB == Kind::wall && terms.kWall == 0) || b == a) return;
-                if (listed && kindB == Kind::gear && particles.body[b] == particles.body[a]) return;
-                const double r2 = r.squaredNorm();
-                if (r2 >= terms.support2) return;
-                const double F = kernel_.gradFactor(std::sqrt(r2));
-                if (kindB == Kind::fluid)
-                {
-                    const double mF = particles.mass[b], rhoF = particles.rho[b];
-                    if (terms.heat)
-                    {
-                        cpDT += conduction(mF, rhoA, rhoF, kA, terms.kOil, TA, particles.T[b], F);
-                    }
-                    if (active)
-                    {
-                        addLoad(force, couple, -mF*fluidAccelerationBySolid(b, a, r, r2, 1/(r2 + terms.eta2), F),
-                                r);
-                    }
-                }
-                else if (terms.heat)
-                {
-                    cpDT += conduction(particles.mass[b], rhoA, particles.rho[b], kA,
-                                       terms.solidKappa(particles, kindB, b), TA, particles.T[b], F);
-                }
-            });
-            fields_.dTdt[a] = cpDT/materialA.Cp;
-            fields_.fluidForce[a] = force;
-            fields_.fluidCouple[a] = couple;
-            fields_.dvdt[a] = Vector2::Zero();
+            gearParticleRates(particles, terms, rank, a, active);
         }
         else if (kindA == Kind::wall && (terms.wallsConduct || active))
         {
-            // A wall of gearProperties' own material: conduction with everything
-            // within reach. Its own density is the material's (its mass
-            // and rho fields hold the oil's for the pressure extrapolation).
-            // And the fluid's force on it, when the wall load is asked for.
-            double cpDT = 0, couple = 0;
-            Vector2 force = Vector2::Zero();
-            aroundSolid(!terms.wallsConduct, [&](std::size_t b, const Vector2& r)
-            {
-                const double r2 = r.squaredNorm();
-                if (r2 >= terms.support2 || b == a) return;
-                const Kind kindB = particles.kind[b];
-                const double F = kernel_.gradFactor(std::sqrt(r2));
-                if (terms.wallsConduct)
-                {
-                    const double kB = kindB == Kind::fluid ? terms.kOil : terms.solidKappa(particles, kindB, b);
-                    cpDT += conduction(particles.mass[b], terms.rhoWall, particles.rho[b], terms.kWall, kB, TA,
-                                       particles.T[b], F);
-                }
-                if (active && kindB == Kind::fluid)
-                {
-                    addLoad(force, couple,
-                            -particles.mass[b]*fluidAccelerationBySolid(b, a, r, r2, 1/(r2 + terms.eta2), F), r);
-                }
-            });
-            fields_.dTdt[a] = cpDT/terms.cpWall;
-            fields_.dvdt[a] = Vector2::Zero();
-            fields_.fluidForce[a] = force;
-            fields_.fluidCouple[a] = couple;
+            wallParticleRates(particles, terms, rank, a, active);
         }
         else
         {
@@ -510,37 +555,15 @@ void LeapFrog::computeSolidRates(const ParticleSet& particles, const RateTerms t
     // step, no solid has work: a solid's velocity rate is always zero, its
     // temperature rate is used by heat steps alone (which compute it), and
     // checkRates sees the last one computed, finite when computed.
-    const bool loads = terms.gearLoads || terms.wallLoad;
     if (terms.heat)
     {
-        if (listed)
-        {
-            // Each gear particle's conduction within its gear, in number
-            // (x0) order, from the temperatures gathered so: the same sum in
-            // the same order as the pair list. By particle, each pair read
-            // two arrays scattered over the gears (half the jet's solids
-            // loop); the gathered temperatures summed in the solids' loop
-            // order took 2.4-2.5 ms a jet heat step against 2.0-2.1.
-            const std::size_t gears = gearRank_.size();
-            #pragma omp parallel for schedule(static)
-            for (std::size_t g = 0; g < gears; ++g) gearT_[g] = particles.T[gearRank_[g]];
-            #pragma omp parallel for schedule(static)
-            for (std::size_t g = 0; g < gears; ++g)
-            {
-                double cpDT = 0;
-                for (std::size_t k = rigidBegin_[g]; k < rigidBegin_[g + 1]; ++k)
-                {
-                    cpDT += rigidFactor_[k]*(gearT_[g] - gearT_[rigidOther_[k]]);
-                }
-                rigidSum_[g] = cpDT;
-            }
-        }
+        if (!gearRank_.empty()) sumConductionWithinGears(particles);
         requireCurrentSort(particles, false);
         const std::size_t solids = solidIndex_.size();
         #pragma omp parallel for schedule(dynamic, 128)
         for (std::size_t k = 0; k < solids; ++k) solidRates(unranked, solidIndex_[k]);
     }
-    else if (loads)
+    else if (terms.gearLoads || terms.wallLoad)
     {
         forEachSolidNearFluid(particles, true, solidRates);
     }
