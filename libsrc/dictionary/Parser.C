@@ -156,7 +156,20 @@ private:
 
     std::size_t parseStatements(Body& body, Scope& scope, const Token* open,
                                 const std::string& key);
+    // An entry: a sub-dictionary, or a value of items up to its ';'.
     void parseEntry(Body& body, Scope& scope, const Token& keyToken);
+    EntryInfo entryInfo(const Body& body, const Token& keyToken, std::size_t valueBegin,
+                        std::size_t valueEnd, bool isDict) const;
+    void parseSubDictionary(Body& body, Scope& scope, const Token& keyToken);
+    std::vector<Item> parseValueItems(Body& body, Scope& scope, const std::string& key);
+    [[noreturn]] void failAfterValue(Tokenizer& tokens, const std::string& key, const std::vector<Item>& items,
+                                     const std::string& hint) const;
+    // A token that cannot follow the value's items: why, as near as can be
+    // told (a unit, the next entry, a dimension set), else a missing ';'.
+    [[noreturn]] void refuseItemAfterValue(Tokenizer& tokens, const std::string& key,
+                                           const std::vector<Item>& items, const Token& t) const;
+    // The value as the entry's text (or, for key $dict;, a copy of it).
+    void storeValue(Body& body, Scope& scope, const Token& keyToken, const std::vector<Item>& items);
     void parseDirective(Body& body, Scope& scope, const Token& directive);
     void includeFile(Body& body, Scope& scope, const Token& directive,
                      const Token& name);
@@ -316,102 +329,121 @@ void Parser::parseEntry(Body& body, Scope& scope, const Token& keyToken)
         tokens.fail(keyToken, "'" + key + "' cannot be a keyword: '/' separates scopes",
                     "write the scopes out: a { b value; }");
     }
-    const std::string full = joinScope(scope.name, key);
-
     if (tokens.peek().is('{'))
     {
-        const Token open = tokens.next();
-        // An #include'd file's own header is not part of what it adds.
-        if (body.included && scope.path.empty() && key == "FoamFile")
-        {
-            skipBlock(body, open, key);
-            return;
-        }
-        ptree& node = claim(body, scope, keyToken, key, true);
-        EntryInfo info;
-        info.source = body.source;
-        info.keyBegin = keyToken.begin;
-        info.keyEnd = keyToken.end;
-        info.valueBegin = open.begin;
-        info.valueEnd = open.end;
-        info.origin = body.origin;
-        info.isDict = true;
-        shared_.entries[full] = info;
-        Scope child{plus(scope.path, key), full, &node};
-        const Nested nested(*this, tokens, open);
-        const std::size_t close = parseStatements(body, child, &open, key);
-        shared_.entries[full].valueEnd = close;
+        parseSubDictionary(body, scope, keyToken);
         return;
     }
-
     const Token& after = tokens.peek();
     if (after.is(';') || after.is('}') || after.atEnd())
     {
         tokens.fail(keyToken, "entry '" + key + "' has no value",
                     "write '" + key + " value;'");
     }
+    storeValue(body, scope, keyToken, parseValueItems(body, scope, key));
+}
 
-    const std::string missing = "missing ';' after entry '" + key + "'?";
-    const std::string form = "a value is one item, one list, or a word and a"
-                             " list such as 'uniform (0 0 0)'";
-    std::vector<Item> items;
-    // Where the ';' belongs: just after the value, as a compiler points.
-    auto failAfterValue = [&](const std::string& hint)
-    {
-        Token end;
-        end.begin = items.back().end;
-        end.end = end.begin + 1;
-        tokens.fail(end, missing, hint);
-    };
-    for (;;)
-    {
-        const Token t = tokens.next();
-        if (t.is(';')) break;
-        if (t.is('}') || t.atEnd()) failAfterValue("'" + key + "' must end with ';'");
-        if (!items.empty() && !mayFollow(items, t, tokens))
-        {
-            // `speed 15 rpm;`: a number and a unit on its line, as a paper writes it.
-            if (items.size() == 1 && items[0].kind == Item::Kind::word && isNumber(items[0].text) && t.isWord()
-                && isPlainWord(t.text) && tokens.peek().is(';')
-                && tokens.source().lineOf(t.begin) == tokens.source().lineOf(items[0].begin))
-            {
-                tokens.fail(t, "'" + key + " " + items[0].text + " " + t.text + ";': a value takes no unit",
-                            "write '" + key + " " + items[0].text + ";' in the unit its dictionary's comments "
-                            "give (SI, gear speeds in rpm, temperatures in K)");
-            }
-            // The next entry's keyword on a later line: the ';' is missing at
-            // the end of this one. (A bracket or a string there is its own error.)
-            const int nextLine = tokens.source().lineOf(t.begin);
-            if (t.isWord() && nextLine > tokens.source().lineOf(items.back().end))
-            {
-                failAfterValue("'" + key + "' must end with ';' (line " + std::to_string(nextLine) + " begins with '"
-                               + t.text + "')");
-            }
-            // OpenFOAM's dimensioned form, `mu [1 -1 -1 0 0 0 0] 0.02;` (or
-            // `mu mu [...] 0.02;`): the set and its word are not read here.
-            const auto dimensionSet = std::find_if(items.begin(), items.end(), [](const Item& item)
-            {
-                return item.kind == Item::Kind::list && !item.text.empty() && item.text.front() == '[';
-            });
-            if (dimensionSet != items.end())
-            {
-                tokens.fail(t, "'" + key + "' is written with a dimension set " + dimensionSet->text
-                            + ", which gearSPH does not read",
-                            "write '" + key + " " + (t.isWord() ? t.text : std::string("value")) + ";' in the "
-                            "unit its dictionary's comments give (SI, gear speeds in rpm, temperatures in K)");
-            }
-            tokens.fail(t, missing, form);
-        }
-        items.push_back(parseItem(body, scope, t, key));
-    }
-
+EntryInfo Parser::entryInfo(const Body& body, const Token& keyToken, std::size_t valueBegin,
+                            std::size_t valueEnd, bool isDict) const
+{
     EntryInfo info;
     info.source = body.source;
     info.keyBegin = keyToken.begin;
     info.keyEnd = keyToken.end;
-    info.valueBegin = items.front().begin;
-    info.valueEnd = items.back().end;
+    info.valueBegin = valueBegin;
+    info.valueEnd = valueEnd;
     info.origin = body.origin;
+    info.isDict = isDict;
+    return info;
+}
+
+void Parser::parseSubDictionary(Body& body, Scope& scope, const Token& keyToken)
+{
+    const std::string& key = keyToken.text;
+    const Token open = body.tokens.next();
+    // An #include'd file's own header is not part of what it adds.
+    if (body.included && scope.path.empty() && key == "FoamFile")
+    {
+        skipBlock(body, open, key);
+        return;
+    }
+    ptree& node = claim(body, scope, keyToken, key, true);
+    const std::string full = joinScope(scope.name, key);
+    shared_.entries[full] = entryInfo(body, keyToken, open.begin, open.end, true);
+    Scope child{plus(scope.path, key), full, &node};
+    const Nested nested(*this, body.tokens, open);
+    const std::size_t close = parseStatements(body, child, &open, key);
+    shared_.entries[full].valueEnd = close;
+}
+
+std::vector<Item> Parser::parseValueItems(Body& body, Scope& scope, const std::string& key)
+{
+    Tokenizer& tokens = body.tokens;
+    std::vector<Item> items;
+    for (;;)
+    {
+        const Token t = tokens.next();
+        if (t.is(';')) break;
+        if (t.is('}') || t.atEnd()) failAfterValue(tokens, key, items, "'" + key + "' must end with ';'");
+        if (!items.empty() && !mayFollow(items, t, tokens)) refuseItemAfterValue(tokens, key, items, t);
+        items.push_back(parseItem(body, scope, t, key));
+    }
+    return items;
+}
+
+// Where the ';' belongs: just after the value, as a compiler points.
+void Parser::failAfterValue(Tokenizer& tokens, const std::string& key, const std::vector<Item>& items,
+                            const std::string& hint) const
+{
+    Token end;
+    end.begin = items.back().end;
+    end.end = end.begin + 1;
+    tokens.fail(end, "missing ';' after entry '" + key + "'?", hint);
+}
+
+void Parser::refuseItemAfterValue(Tokenizer& tokens, const std::string& key, const std::vector<Item>& items,
+                                  const Token& t) const
+{
+    // `speed 15 rpm;`: a number and a unit on its line, as a paper writes it.
+    if (items.size() == 1 && items[0].kind == Item::Kind::word && isNumber(items[0].text) && t.isWord()
+        && isPlainWord(t.text) && tokens.peek().is(';')
+        && tokens.source().lineOf(t.begin) == tokens.source().lineOf(items[0].begin))
+    {
+        tokens.fail(t, "'" + key + " " + items[0].text + " " + t.text + ";': a value takes no unit",
+                    "write '" + key + " " + items[0].text + ";' in the unit its dictionary's comments "
+                    "give (SI, gear speeds in rpm, temperatures in K)");
+    }
+    // The next entry's keyword on a later line: the ';' is missing at
+    // the end of this one. (A bracket or a string there is its own error.)
+    const int nextLine = tokens.source().lineOf(t.begin);
+    if (t.isWord() && nextLine > tokens.source().lineOf(items.back().end))
+    {
+        failAfterValue(tokens, key, items, "'" + key + "' must end with ';' (line " + std::to_string(nextLine)
+                       + " begins with '" + t.text + "')");
+    }
+    // OpenFOAM's dimensioned form, `mu [1 -1 -1 0 0 0 0] 0.02;` (or
+    // `mu mu [...] 0.02;`): the set and its word are not read here.
+    const auto dimensionSet = std::find_if(items.begin(), items.end(), [](const Item& item)
+    {
+        return item.kind == Item::Kind::list && !item.text.empty() && item.text.front() == '[';
+    });
+    if (dimensionSet != items.end())
+    {
+        tokens.fail(t, "'" + key + "' is written with a dimension set " + dimensionSet->text
+                    + ", which gearSPH does not read",
+                    "write '" + key + " " + (t.isWord() ? t.text : std::string("value")) + ";' in the "
+                    "unit its dictionary's comments give (SI, gear speeds in rpm, temperatures in K)");
+    }
+    tokens.fail(t, "missing ';' after entry '" + key + "'?",
+                "a value is one item, one list, or a word and a list such as 'uniform (0 0 0)'");
+}
+
+void Parser::storeValue(Body& body, Scope& scope, const Token& keyToken, const std::vector<Item>& items)
+{
+    Tokenizer& tokens = body.tokens;
+    const std::string& key = keyToken.text;
+    const std::string full = joinScope(scope.name, key);
+    EntryInfo info = entryInfo(body, keyToken, items.front().begin, items.back().end, false);
 
     if (items.size() == 1 && items[0].kind == Item::Kind::macroDict)
     {
