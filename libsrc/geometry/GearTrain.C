@@ -87,57 +87,54 @@ const Gear* meshPartner(const Dictionary& d, const std::string& name, const std:
     return partner;
 }
 
-// The gear's shape: a plain cylinder (radius), or involute teeth, whose
-// module and pressure angle a meshing gear takes from its partner unless
-// given (and must then share).
-InvoluteGear readShape(const Dictionary& gears, const Dictionary& d, const std::string& name, const Gear* partner)
+// A plain cylinder's shape (radius), where no entry of teeth is given.
+InvoluteGear readCylinder(const Dictionary& d, const std::string& name, const Gear* partner)
 {
-    if (partner && partner->shape.isCylinder())
+    if (d.found("teeth"))
     {
-        d.fail("meshWith", "'" + partner->name + "' is a plain cylinder (radius): it has no "
-               "teeth to mesh with", "place '" + name + "' with centre");
+        d.fail("radius", "gear '" + name + "' has both teeth and radius",
+               "teeth (with module) make a toothed gear; radius alone a plain cylinder");
     }
-    if (d.found("radius"))
+    if (partner)
     {
-        if (d.found("teeth"))
-        {
-            d.fail("radius", "gear '" + name + "' has both teeth and radius",
-                   "teeth (with module) make a toothed gear; radius alone a plain cylinder");
-        }
-        if (partner)
-        {
-            d.fail("meshWith", "'" + name + "' is a plain cylinder (radius): it has no teeth "
-                   "to mesh with", "place it with centre");
-        }
-        for (const char* key : {"module", "pressureAngle", "addendum", "dedendum", "rootFillet",
-                                "profileShift", "backlash"})
-        {
-            if (d.found(key))
-            {
-                d.fail(key, "'" + name + "' is a plain cylinder (radius): '" + key
-                       + "' describes teeth, which it has not", "remove it, or give teeth");
-            }
-        }
-        return InvoluteGear::cylinder(d.getPositive("radius"));   // [m]
+        d.fail("meshWith", "'" + name + "' is a plain cylinder (radius): it has no teeth "
+               "to mesh with", "place it with centre");
     }
-    // Teeth. Angles are written in degrees, lengths in metres, the tooth
-    // proportions in modules.
+    for (const char* key : {"module", "pressureAngle", "addendum", "dedendum", "rootFillet",
+                            "profileShift", "backlash"})
+    {
+        if (d.found(key))
+        {
+            d.fail(key, "'" + name + "' is a plain cylinder (radius): '" + key
+                   + "' describes teeth, which it has not", "remove it, or give teeth");
+        }
+    }
+    return InvoluteGear::cylinder(d.getPositive("radius"));   // [m]
+}
+
+// A gear with neither teeth nor radius: a misspelt teeth or radius is the
+// likeliest cause, named at its line.
+[[noreturn]] void refuseShapeless(const Dictionary& gears, const Dictionary& d, const std::string& name)
+{
+    for (const std::string& key : d.keys())
+    {
+        const std::string near = Dictionary::nearest(key, {"teeth", "radius"});
+        if (!near.empty())
+        {
+            d.fail(key, "gear '" + name + "' has neither teeth nor radius: unknown keyword '" + key
+                   + "'; did you mean '" + near + "'?");
+        }
+    }
+    gears.fail(name, "gear '" + name + "' has neither teeth nor radius",
+           "give teeth and module for a toothed gear, or radius for a plain cylinder");
+}
+
+// The teeth's parameters: angles written in degrees, lengths in metres,
+// the tooth proportions in modules; module and pressure angle the
+// partner's unless given.
+InvoluteGearParameters readTeeth(const Dictionary& d, const Gear* partner)
+{
     InvoluteGearParameters p;
-    if (!d.found("teeth"))
-    {
-        // A misspelt teeth or radius is the likeliest cause: named at its line.
-        for (const std::string& key : d.keys())
-        {
-            const std::string near = Dictionary::nearest(key, {"teeth", "radius"});
-            if (!near.empty())
-            {
-                d.fail(key, "gear '" + name + "' has neither teeth nor radius: unknown keyword '" + key
-                       + "'; did you mean '" + near + "'?");
-            }
-        }
-        gears.fail(name, "gear '" + name + "' has neither teeth nor radius",
-               "give teeth and module for a toothed gear, or radius for a plain cylinder");
-    }
     p.teeth = d.get<int>("teeth");                         // [-]
     if (p.teeth <= 0)
     {
@@ -180,28 +177,38 @@ InvoluteGear readShape(const Dictionary& gears, const Dictionary& d, const std::
     p.rootFillet = nonNegativeOrDefault(d, "rootFillet", 0.38);  // [module]
     p.profileShift = d.getOrDefault<double>("profileShift", 0.0);  // [module]
     p.backlash = nonNegativeOrDefault(d, "backlash", 0.0);       // [m] on the pitch circle
-    if (partner)
+    return p;
+}
+
+// Meshing gears have one module and one pressure angle.
+void checkMeshes(const Dictionary& d, const std::string& name, const InvoluteGearParameters& p,
+                 const Gear& partner)
+{
+    const InvoluteGear& q = partner.shape;
+    if (std::abs(p.module - q.module()) > 1e-9*q.module())
     {
-        const InvoluteGear& q = partner->shape;
-        if (std::abs(p.module - q.module()) > 1e-9*q.module())
-        {
-            d.fail(d.found("module") ? "module" : "meshWith",
-                   "gear '" + name + "' (module " + str(p.module) + " m) cannot mesh with '"
-                   + partner->name + "' (module " + str(q.module()) + " m)",
-                   p.module > 0.1 ? "meshing gears have one module, and it is in metres: "
-                                    + str(p.module) + " mm would be " + str(p.module/1000) + " m"
-                                  : std::string("meshing gears have one module"));
-        }
-        if (std::abs(p.pressureAngle - q.pressureAngle()) > 1e-9)
-        {
-            d.fail(d.found("pressureAngle") ? "pressureAngle" : "meshWith",
-                   "gear '" + name + "' (pressure angle " + str(p.pressureAngle/degree)
-                   + " deg) cannot mesh with '" + partner->name + "' ("
-                   + str(q.pressureAngle()/degree) + " deg)",
-                   "meshing gears have one pressure angle");
-        }
+        d.fail(d.found("module") ? "module" : "meshWith",
+               "gear '" + name + "' (module " + str(p.module) + " m) cannot mesh with '"
+               + partner.name + "' (module " + str(q.module()) + " m)",
+               p.module > 0.1 ? "meshing gears have one module, and it is in metres: "
+                                + str(p.module) + " mm would be " + str(p.module/1000) + " m"
+                              : std::string("meshing gears have one module"));
     }
-    std::optional<InvoluteGear> shape;  // made here, where its error names the entry
+    if (std::abs(p.pressureAngle - q.pressureAngle()) > 1e-9)
+    {
+        d.fail(d.found("pressureAngle") ? "pressureAngle" : "meshWith",
+               "gear '" + name + "' (pressure angle " + str(p.pressureAngle/degree)
+               + " deg) cannot mesh with '" + partner.name + "' ("
+               + str(q.pressureAngle()/degree) + " deg)",
+               "meshing gears have one pressure angle");
+    }
+}
+
+// The toothed shape, made here, where its error names the entry; an
+// undercut tooth warned of.
+InvoluteGear toothedShape(const Dictionary& d, const std::string& name, const InvoluteGearParameters& p)
+{
+    std::optional<InvoluteGear> shape;
     try
     {
         shape.emplace(p);
@@ -225,6 +232,23 @@ InvoluteGear readShape(const Dictionary& gears, const Dictionary& d, const std::
         warn(d, "teeth", m.str(), "a profileShift of at least " + str(xMin, 3) + " avoids it");
     }
     return *shape;
+}
+
+// The gear's shape: a plain cylinder (radius), or involute teeth, whose
+// module and pressure angle a meshing gear takes from its partner unless
+// given (and must then share).
+InvoluteGear readShape(const Dictionary& gears, const Dictionary& d, const std::string& name, const Gear* partner)
+{
+    if (partner && partner->shape.isCylinder())
+    {
+        d.fail("meshWith", "'" + partner->name + "' is a plain cylinder (radius): it has no "
+               "teeth to mesh with", "place '" + name + "' with centre");
+    }
+    if (d.found("radius")) return readCylinder(d, name, partner);
+    if (!d.found("teeth")) refuseShapeless(gears, d, name);
+    const InvoluteGearParameters p = readTeeth(d, partner);
+    if (partner) checkMeshes(d, name, p, *partner);
+    return toothedShape(d, name, p);
 }
 
 // Where the gear is and its phase: against its partner at the working (or
