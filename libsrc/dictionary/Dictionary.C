@@ -944,14 +944,14 @@ void Dictionary::rejectUnknownKeys() const
     if (near.empty() && !known.empty()) hint = "known here: " + joined(known);
     if (unknown.size() > 1)
     {
-        hint += hint.empty() ? "also unknown:" : "; also unknown:";
-        for (std::size_t i = 1; i < unknown.size() && i <= 5; ++i)
+        std::vector<std::string> others;
+        for (std::size_t i = 1; i < unknown.size(); ++i)
         {
             const EntryInfo& info = shared_->entries.at(unknown[i]);
-            hint += (i > 1 ? ", " : " ") + q(unknown[i]) + " (line "
-                  + std::to_string(shared_->sources[info.source]->lineOf(info.keyBegin)) + ")";
+            others.push_back(q(unknown[i]) + " (line "
+                             + std::to_string(shared_->sources[info.source]->lineOf(info.keyBegin)) + ")");
         }
-        if (unknown.size() > 6) hint += ", ...";
+        hint += (hint.empty() ? "also unknown: " : "; also unknown: ") + joinedAtMost(others, 5);
     }
     throw FatalError("unknown keyword " + q(key) + " in " + describeScope(*shared_, scope)
                      + (near.empty() ? "" : "; did you mean " + q(near) + "?"),

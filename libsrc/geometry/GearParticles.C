@@ -480,7 +480,7 @@ public:
     void laySurfaceLayer(int k)
     {
         const double d = (k + 0.5)*dx_;
-        auto valid = [&](const Vector2& p) { return depth(p) >= d - depthTolerance*dx_; };
+        auto valid = [&](const Vector2& p) { return deepEnough(p, d); };
         std::vector<Sample> samples;
         for (const Curve& part : validParts(inwardOffset(outline_, d), valid, coincident*dx_))
         {
@@ -553,6 +553,13 @@ private:
         double d = shape_.rootRadius() - r > reach_ ? reach_ : toOutline_(p);
         if (inner_ > 0) d = std::min(d, r - inner_);
         return d;
+    }
+
+    // Whether a point may be in the layer d deep: its depth less the
+    // tolerance at most.
+    bool deepEnough(const Vector2& p, double d) const
+    {
+        return depth(p) >= d - depthTolerance*dx_;
     }
 
     std::vector<Sample> resampled(const Curve& part, double phase) const
@@ -646,7 +653,7 @@ private:
         std::vector<std::pair<Vector2, std::pair<double, int>>> dropped;
         for (const Sample& s : samples)
         {
-            if (depth(s.x) < d - depthTolerance*dx_) continue;
+            if (!deepEnough(s.x, d)) continue;
             const int near = grid_.closest(s.x, minimumSpacing*dx_);
             if (near >= 0)
             {

@@ -605,8 +605,8 @@ std::string wrongWith(const T& value, const char* positive)
     return "";
 }
 
-// The list's length N, at pos (after the header); the position after it.
-std::size_t readListSize(const InputFile& in, std::size_t pos, std::size_t& count)
+// The list's length N, at pos (after the header); pos is moved past it.
+std::size_t readListSize(const InputFile& in, std::size_t& pos)
 {
     const std::string& t = in.text;
     long long n = -1;
@@ -622,8 +622,8 @@ std::size_t readListSize(const InputFile& in, std::size_t pos, std::size_t& coun
                              "as OpenFOAM's lists allow"
                            : ""));
     }
-    count = std::size_t(n);
-    return std::size_t(afterN - t.data());
+    pos = std::size_t(afterN - t.data());
+    return std::size_t(n);
 }
 
 // count raw values of rawBytes each in "(...)" at pos (the '('); pos is
@@ -774,8 +774,8 @@ std::vector<T> readList(const InputFile& in, FieldClass cls, std::size_t rawByte
 {
     const Header header = readHeader(in, cls);
     const std::string& t = in.text;
-    std::size_t count = 0;
-    std::size_t pos = readListSize(in, skipSpace(t, header.dataStart), count);
+    std::size_t pos = skipSpace(t, header.dataStart);
+    const std::size_t count = readListSize(in, pos);
     std::vector<T> values;
     if (header.binary)
     {

@@ -374,8 +374,10 @@ private:
     void computeRates(const ParticleSet& particles);
     struct RateTerms;
     void computeFluidRates(const ParticleSet& particles, RateTerms terms);
-    void computeSolidRates(const ParticleSet& particles, RateTerms terms);
-    // computeSolidRates' parts (LeapFrogRates.C).
+    void computeSolidRates(const ParticleSet& particles, const RateTerms& terms);
+    void sumLoads(const ParticleSet& particles, const RateTerms& terms);
+    // computeSolidRates' parts (LeapFrogRates.C, forEachAroundSolid's
+    // definition too: only its passes use it).
     Vector2 fluidAccelerationBySolid(const ParticleSet& particles, const RateTerms& terms, std::size_t f,
                                      std::size_t w, const Vector2& r, double r2, double F) const;
     template<class Pair>
@@ -386,7 +388,6 @@ private:
     void wallParticleRates(const ParticleSet& particles, const RateTerms& terms, std::size_t rank,
                            std::size_t a, bool active);
     void sumConductionWithinGears(const ParticleSet& particles);
-    void sumLoads(const ParticleSet& particles);
     // Throws NonFiniteRates on a non-finite rate, or on a density or (after
     // heatDeltaT_) a temperature not positive; returns the largest fluid
     // acceleration (the next step's force limit).

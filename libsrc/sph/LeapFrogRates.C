@@ -204,24 +204,26 @@ struct LeapFrog::RateTerms
 {
     explicit RateTerms(const LeapFrog& leapFrog)
     :
-        h(leapFrog.kernel_.h()),
         support2(leapFrog.kernel_.support()*leapFrog.kernel_.support()),
-        eta2(0.01*h*h),
+        eta2(0.01*leapFrog.kernel_.h()*leapFrog.kernel_.h()),
         mu(leapFrog.scene_.oil.mu),
-        alphaC0h(leapFrog.scene_.sph.alpha*leapFrog.eos_.c0*h),
+        alphaC0h(leapFrog.scene_.sph.alpha*leapFrog.eos_.c0*leapFrog.kernel_.h()),
         heat(leapFrog.heatDeltaT_ > 0),
         kOil(leapFrog.scene_.oil.kappa),
         cpOil(leapFrog.scene_.oil.Cp),
         gearMaterial(leapFrog.scene_.gearMaterials.data()),
         wallHeat(leapFrog.scene_.sph.wallHeat),
         wallsConduct(heat && wallHeat == WallHeat::conducting),
+        // Walls: no conductivity when adiabatic; the oil's when held at a
+        // fixed temperature (the wall surface is then at that temperature);
+        // their material's when they conduct.
         kWall(!heat || wallHeat == WallHeat::adiabatic ? 0
               : wallHeat == WallHeat::fixedTemperature ? kOil : leapFrog.scene_.wallMaterial->kappa),
         rhoWall(wallsConduct ? leapFrog.scene_.wallMaterial->rho : 1),
         cpWall(wallsConduct ? leapFrog.scene_.wallMaterial->Cp : 1),
         g(leapFrog.scene_.g),
-        gearLoads(leapFrog.gearLoadsDue_),
-        wallLoad(leapFrog.wallLoadDue_),
+        gearLoadsDue(leapFrog.gearLoadsDue_),
+        wallLoadDue(leapFrog.wallLoadDue_),
         strainRate(leapFrog.strainRateViscosity_)
     {}
 
@@ -240,18 +242,15 @@ struct LeapFrog::RateTerms
                               : laminarViscosity(mB, mu, mu, rhoA, rhoB, vab, r2, inv, F);
     }
 
-    double h, support2, eta2, mu, alphaC0h;
+    double support2, eta2, mu, alphaC0h;
     bool heat;  // this step advances heat
     double kOil, cpOil;
     const Material* gearMaterial;  // each gear's, by body id
-    // Walls: no conductivity when adiabatic; the oil's when held at a fixed
-    // temperature (the wall surface is then at that temperature); their
-    // material's when they conduct.
     WallHeat wallHeat;
     bool wallsConduct;
     double kWall, rhoWall, cpWall;
     Vector2 g;
-    bool gearLoads, wallLoad, strainRate;
+    bool gearLoadsDue, wallLoadDue, strainRate;
 };
 
 void LeapFrog::computeRates(const ParticleSet& particles)
@@ -259,12 +258,13 @@ void LeapFrog::computeRates(const ParticleSet& particles)
     const RateTerms terms(*this);
     computeFluidRates(particles, terms);
     computeSolidRates(particles, terms);
-    if (terms.gearLoads || terms.wallLoad) sumLoads(particles);
+    if (terms.gearLoadsDue || terms.wallLoadDue) sumLoads(particles, terms);
 }
 
 // The fluid's acceleration and, in a heat step, its temperature rate.
-// terms by value: a local of the pair loops, which no store into the
-// fields can change (as the constants of one function were).
+// terms by value: a local of the pair loop, which its stores into the
+// fields cannot change (as the constants of one function were), where
+// through a reference each would be read again after every store.
 void LeapFrog::computeFluidRates(const ParticleSet& particles, const RateTerms terms)
 {
     // The solids' p/rho^2 come from extrapolateToSolids. The fluid's rates
@@ -430,7 +430,7 @@ void LeapFrog::forEachAroundSolid(const ParticleSet& particles, std::size_t rank
 void LeapFrog::gearParticleRates(const ParticleSet& particles, const RateTerms& terms, std::size_t rank,
                                  std::size_t a, bool active)
 {
-    const bool listed = !gearRank_.empty();
+    const bool listed = !gearRank_.empty();  // a gear's inner pairs
     const double rhoA = particles.rho[a], TA = particles.T[a];
     const Material& materialA = terms.gearMaterial[particles.body[a]];
     const double kA = materialA.kappa;
@@ -524,14 +524,14 @@ void LeapFrog::sumConductionWithinGears(const ParticleSet& particles)
 
 // The solids' temperature rates in a heat step (all of them: conduction
 // reaches every solid), and the fluid's force on those near it in a step
-// whose loads are due. terms by value, as computeFluidRates'.
-void LeapFrog::computeSolidRates(const ParticleSet& particles, const RateTerms terms)
+// whose loads are due.
+void LeapFrog::computeSolidRates(const ParticleSet& particles, const RateTerms& terms)
 {
     auto solidRates = [&](std::size_t rank, std::size_t a)
     {
         const Kind kindA = particles.kind[a];
         // The fluid's force on it, where its kind's load is summed this step.
-        const bool active = fields_.active[a] && (kindA == Kind::gear ? terms.gearLoads : terms.wallLoad);
+        const bool active = fields_.active[a] && (kindA == Kind::gear ? terms.gearLoadsDue : terms.wallLoadDue);
         if (kindA == Kind::gear && (terms.heat || active))
         {
             gearParticleRates(particles, terms, rank, a, active);
@@ -563,19 +563,19 @@ void LeapFrog::computeSolidRates(const ParticleSet& particles, const RateTerms t
         #pragma omp parallel for schedule(dynamic, 128)
         for (std::size_t k = 0; k < solids; ++k) solidRates(unranked, solidIndex_[k]);
     }
-    else if (terms.gearLoads || terms.wallLoad)
+    else if (terms.gearLoadsDue || terms.wallLoadDue)
     {
         forEachSolidNearFluid(particles, true, solidRates);
     }
 }
 
-void LeapFrog::sumLoads(const ParticleSet& particles)
+void LeapFrog::sumLoads(const ParticleSet& particles, const RateTerms& terms)
 {
     // Loads per gear, summed in particle order: the same bits on any number
     // of threads. Only solids near the oil carry a force, and
     // solidsNearFluid_ is in particle order (the others' zeros would add
     // nothing).
-    if (gearLoadsDue_)
+    if (terms.gearLoadsDue)
     {
         for (std::size_t k = 0; k < gearLoads_.size(); ++k)
         {
@@ -583,18 +583,18 @@ void LeapFrog::sumLoads(const ParticleSet& particles)
             gearLoads_[k].omega = scene_.gears[k].angularVelocity(time_);
         }
     }
-    if (wallLoadDue_) wallLoad_ = GearLoad{};
+    if (terms.wallLoadDue) wallLoad_ = GearLoad{};
     forEachSolidNearFluid(particles, false, [&](std::size_t, std::size_t i)
     {
         const Vector2& f = fields_.fluidForce[i];
         if (particles.kind[i] == Kind::wall)
         {
-            if (!wallLoadDue_) return;
+            if (!terms.wallLoadDue) return;
             wallLoad_.force += f;
             wallLoad_.torque += cross(particles.x[i], f) + fields_.fluidCouple[i];
             return;
         }
-        if (!gearLoadsDue_) return;
+        if (!terms.gearLoadsDue) return;
         GearLoad& load = gearLoads_[particles.body[i]];
         load.force += f;
         load.torque += cross(particles.x[i] - scene_.gears[particles.body[i]].centre, f)

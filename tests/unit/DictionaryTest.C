@@ -722,6 +722,13 @@ TEST(Dictionary, severalUnknownKeywordsListTheKnownAndTheOthers)
     const FatalError n = caught([&] { near.rejectUnknownKeys(); });
     EXPECT_EQ(n.message(), "unknown keyword 'endTme' in gearDict; did you mean 'endTime'?");
     EXPECT_EQ(n.hint(), "also unknown: 'cherry' (line 3)");
+
+    // Past five others, how many more (as a missing entry's unread list).
+    std::string many;
+    for (int k = 0; k < 8; ++k) many += "fruit" + std::to_string(k) + " " + std::to_string(k) + ";\n";
+    const FatalError m = caught([&] { parse(many).rejectUnknownKeys(); });
+    EXPECT_EQ(m.hint(), "also unknown: 'fruit1' (line 2), 'fruit2' (line 3), 'fruit3' (line 4), 'fruit4' (line 5), "
+                        "'fruit5' (line 6), and 2 more");
 }
 
 // OpenFOAM's older '.' scoping is named, with the '/' form to write.

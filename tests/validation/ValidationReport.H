@@ -3,7 +3,6 @@
 // bound (docs/validation.md), and a non-zero exit if any bound fails.
 
 #include "case/Case.H"
-#include "case/TimeDirectory.H"
 #include "dictionary/FatalError.H"
 #include "particles/FieldIO.H"
 #include "sph/LeapFrog.H"
@@ -71,15 +70,13 @@ private:
 // refusals of a folder that is no case, and $FOAM_CASE set for the case's
 // #include "$FOAM_CASE/..."; -help prints what it checks and gives none
 // (the caller then exits 0).
-inline std::optional<std::filesystem::path> checkedCase(int argc, char* argv[], const char* checks)
+inline std::optional<Case> checkedCase(int argc, char* argv[], const char* checks)
 {
     ApplicationInfo info;
     info.name = std::filesystem::path(argv[0]).filename().string();
     info.description = std::string("Checks ") + checks + ", printing each error beside its bound; exits 1 if "
                        "any fails.";
-    const std::optional<Case> run = Case::fromCommandLine(argc, argv, std::move(info));
-    if (!run) return std::nullopt;
-    return run->dir();
+    return Case::fromCommandLine(argc, argv, std::move(info));
 }
 
 inline std::vector<TimeDirectory> requireTimes(const std::filesystem::path& caseDir)

@@ -34,10 +34,10 @@ int main(int argc, char* argv[])
 {
     return runGuarded([&]
     {
-        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv,
+        const std::optional<Case> checked = checkedCase(argc, argv,
             "the square with cold walls in the case against the series solution");
-        if (!dir) return 0;
-        const Case run(*dir);
+        if (!checked) return 0;
+        const Case& run = *checked;
         const Scene scene = Scene::read(run);
         if (!scene.tank) throw FatalError("checkColdSquare: the case has no tank");
         const std::vector<TimeDirectory> times = requireTimes(run.dir());

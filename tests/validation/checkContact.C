@@ -29,10 +29,10 @@ int main(int argc, char* argv[])
 {
     return runGuarded([&]
     {
-        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv,
+        const std::optional<Case> checked = checkedCase(argc, argv,
             "two materials in contact in the case against the exact solution");
-        if (!dir) return 0;
-        const Case run(*dir);
+        if (!checked) return 0;
+        const Case& run = *checked;
         const Scene scene = Scene::read(run);
         const bool gear = scene.gears.size() == 1 && !scene.wallMaterial;
         // The solid's particles: the gear's, or the conducting walls'.

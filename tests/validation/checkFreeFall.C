@@ -59,10 +59,10 @@ int main(int argc, char* argv[])
 {
     return runGuarded([&]
     {
-        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv,
+        const std::optional<Case> checked = checkedCase(argc, argv,
             "the oil patch in the case for a rigid free fall");
-        if (!dir) return 0;
-        const Case run(*dir);
+        if (!checked) return 0;
+        const Case& run = *checked;
         const Scene scene = Scene::read(run);
         if (scene.tank || !scene.gears.empty() || scene.jet)
         {

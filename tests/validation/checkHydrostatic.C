@@ -17,9 +17,9 @@ int main(int argc, char* argv[])
 {
     return runGuarded([&]
     {
-        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv, "the hydrostatic tank in the case");
-        if (!dir) return 0;
-        const Case run(*dir);
+        const std::optional<Case> checked = checkedCase(argc, argv, "the hydrostatic tank in the case");
+        if (!checked) return 0;
+        const Case& run = *checked;
         const Scene scene = Scene::read(run);
         const std::vector<TimeDirectory> times = requireTimes(run.dir());
         ValidationReport report("hydrostatic tank", run.dir());

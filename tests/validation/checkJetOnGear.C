@@ -31,9 +31,9 @@ int main(int argc, char* argv[])
 {
     return runGuarded([&]
     {
-        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv, "the jet onto a turning gear in the case");
-        if (!dir) return 0;
-        const Case run(*dir);
+        const std::optional<Case> checked = checkedCase(argc, argv, "the jet onto a turning gear in the case");
+        if (!checked) return 0;
+        const Case& run = *checked;
         const Scene scene = Scene::read(run);
         if (scene.gears.size() != 1 || !scene.jet || scene.gears.front().shape.isCylinder()
             || scene.gears.front().omega == 0)

@@ -48,10 +48,10 @@ int main(int argc, char* argv[])
 {
     return runGuarded([&]
     {
-        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv,
+        const std::optional<Case> checked = checkedCase(argc, argv,
             "the oil-pool run in the case against postGearTemp's table and for its health");
-        if (!dir) return 0;
-        const Case run(*dir);
+        if (!checked) return 0;
+        const Case& run = *checked;
         const Scene scene = Scene::read(run);
         const std::vector<TimeDirectory> times = requireTimes(run.dir());
         ValidationReport report("oil-pool tutorial (coarse)", run.dir());

@@ -24,11 +24,11 @@ int main(int argc, char* argv[])
 {
     return runGuarded([&]
     {
-        const std::optional<std::filesystem::path> dir = checkedCase(argc, argv,
+        const std::optional<Case> checked = checkedCase(argc, argv,
             "the hard case for finite fields, no fluid in a gear or behind a wall, the density "
             "bound and an exact fluid balance");
-        if (!dir) return 0;
-        const Case run(*dir);
+        if (!checked) return 0;
+        const Case& run = *checked;
         const Scene scene = Scene::read(run);
         const std::vector<TimeDirectory> times = requireTimes(run.dir());
         ValidationReport report("hard case " + run.dir().filename().string(), run.dir());
