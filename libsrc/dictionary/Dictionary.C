@@ -495,7 +495,36 @@ std::string nearestFileTo(const std::string& written, const fs::path& resolved)
     std::error_code ec;
     const fs::path folder = resolved.has_parent_path() ? resolved.parent_path() : fs::path(".");
     if (fs::is_regular_file(folder, ec)) return ": " + folder.string() + " is a file, not a folder";
-    if (!fs::is_directory(folder, ec)) return ": there is no folder " + folder.string();
+    if (!fs::is_directory(folder, ec))
+    {
+        // A misspelt folder (sytem/controlDict): the folder beside it of a
+        // near name that holds the file.
+        const fs::path above = folder.has_parent_path() ? folder.parent_path() : fs::path(".");
+        std::vector<std::string> folders;
+        for (const fs::directory_entry& e : fs::directory_iterator(above, ec))
+        {
+            if (e.is_directory(ec) && fs::is_regular_file(e.path()/resolved.filename(), ec))
+            {
+                folders.push_back(e.path().filename().string());
+            }
+        }
+        std::sort(folders.begin(), folders.end());
+        const std::string name = folder.filename().string();
+        const std::string near = Dictionary::nearest(name, folders);
+        std::string suggestion;
+        if (!near.empty())
+        {
+            // As written where its last folder is the missing one's name
+            // ("sytem/controlDict"), else the path found.
+            const std::size_t slash = written.find_last_of('/');
+            const std::size_t part = slash == std::string::npos ? 0 : written.find_last_of('/', slash - 1) + 1;
+            suggestion = slash != std::string::npos && slash > 0 && written.compare(part, slash - part, name) == 0
+                ? written.substr(0, part) + near + written.substr(slash)
+                : (above/near/resolved.filename()).string();
+        }
+        return ": there is no folder " + folder.string() + (suggestion.empty() ? "" : "; did you mean '"
+                                                             + suggestion + "'?");
+    }
     std::vector<std::string> files;
     for (const fs::directory_entry& e : fs::directory_iterator(folder, ec))
     {

@@ -1000,17 +1000,23 @@ TEST(Dictionary, reportsMissingIncludeAtIncludeLine)
 }
 
 // A misspelt include names the nearest file in its folder (the letters'
-// case alone, too), and a missing folder is named as such.
+// case alone, too), and a missing folder is named as such, with the folder
+// of a near name beside it that holds the file.
 TEST(Dictionary, aMissingIncludeNamesTheNearestFileOrTheMissingFolder)
 {
     const TempDir tmp;
     tmp.write("materials/isoVG68", "rho 870;\n");
     tmp.write("materials/steel", "rho 7850;\n");
+    const ScopedEnv foamCase("FOAM_CASE", tmp.dir.string());
     for (const auto& [written, said] : std::vector<std::pair<std::string, std::string>>{
              {"materials/isoVG86", "; did you mean 'materials/isoVG68'?"},
              {"materials/ISOVG68", "; did you mean 'materials/isoVG68'?"},
              {"materials/honey", " (" + (tmp.dir/"materials").string() + " holds isoVG68, steel)"},
-             {"material/steel", ": there is no folder " + (tmp.dir/"material").string()}})
+             {"material/steel", ": there is no folder " + (tmp.dir/"material").string()
+                                + "; did you mean 'materials/steel'?"},
+             {"material/honey", ": there is no folder " + (tmp.dir/"material").string()},
+             {"$FOAM_CASE/material/steel", ": there is no folder " + (tmp.dir/"material").string()
+                                           + "; did you mean '$FOAM_CASE/materials/steel'?"}})
     {
         const fs::path main = tmp.write("oilProperties", "#include \"" + written + "\"\n");
         EXPECT_EQ(caught([&] { Dictionary::read(main); }).message(),
@@ -1082,6 +1088,13 @@ TEST(Dictionary, reportsMissingFileByName)
     const FatalError e = caught([] { Dictionary::read("no/such/gearDict"); });
     EXPECT_EQ(e.message(), "cannot open 'no/such/gearDict': there is no folder no/such");
     EXPECT_EQ(e.where().file, "no/such/gearDict");
+
+    const TempDir tmp;
+    tmp.write("system/controlDict", "endTime 1;\n");
+    const std::string written = (tmp.dir/"sytem/controlDict").string();
+    EXPECT_EQ(caught([&] { Dictionary::read(written); }).message(),
+              "cannot open '" + written + "': there is no folder " + (tmp.dir/"sytem").string()
+              + "; did you mean '" + (tmp.dir/"system/controlDict").string() + "'?");
 }
 
 // A misspelt file read names the one meant, as a misspelt include does; with
