@@ -3,7 +3,11 @@
 // every library's, with the two products of the plane that Eigen's 2D
 // vectors do not have.
 
+#include "dictionary/FatalError.H"
+
 #include <Eigen/Core>
+
+#include <string>
 
 namespace gearSPH
 {
@@ -21,6 +25,13 @@ inline double cross(const Vector2& a, const Vector2& b)
 inline Vector2 perpendicular(const Vector2& a)
 {
     return Vector2(-a[1], a[0]);
+}
+
+// A point or vector as a message shows it, "(x y)", as the dictionaries
+// write it; each component as str gives a number.
+inline std::string str(const Vector2& a, int precision = 6)
+{
+    return "(" + str(a[0], precision) + " " + str(a[1], precision) + ")";
 }
 
 }  // namespace gearSPH

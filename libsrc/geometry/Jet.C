@@ -79,9 +79,9 @@ std::vector<Vector2> jetColumn(const Jet& jet, double dx)
 
 void refuseJetColumnAt(const Dictionary& jetDict, const Jet& jet, const Vector2& x, const std::string& what)
 {
-    jetDict.fail("inlet", "the jet column starts " + what + ": its particle at (" + str(x[0]) + " " + str(x[1])
-                 + ") m", "move the inlet or shorten the column (length " + str(jet.length) + " m along ("
-                 + str(jet.direction[0]) + " " + str(jet.direction[1]) + ") from the inlet)");
+    jetDict.fail("inlet", "the jet column starts " + what + ": its particle at " + str(x) + " m",
+                 "move the inlet or shorten the column (length " + str(jet.length) + " m along "
+                 + str(jet.direction) + " from the inlet)");
 }
 
 }  // namespace gearSPH

@@ -205,12 +205,11 @@ std::string RegionVelocity::describe() const
     switch (type)
     {
         case Type::uniform:
-            return "velocity (" + str(value[0]) + " " + str(value[1]) + ") m/s";
+            return "velocity " + str(value) + " m/s";
         case Type::taylorGreen:
             return "Taylor-Green velocity U " + str(U) + " m/s, L " + str(L) + " m";
         case Type::rotation:
-            return "rotation " + str(omega) + " rad/s about (" + str(centre[0]) + " "
-                 + str(centre[1]) + ")";
+            return "rotation " + str(omega) + " rad/s about " + str(centre);
     }
     return {};
 }
@@ -231,12 +230,11 @@ std::string Region::describe() const
     std::string text = std::string(regionKindName(kind)) + " " + regionShapeName(shape);
     if (shape == RegionShape::box)
     {
-        text += " (" + str(min[0]) + " " + str(min[1]) + ") to (" + str(max[0]) + " "
-              + str(max[1]) + ") m, " + std::to_string(nx) + " x " + std::to_string(ny);
+        text += " " + str(min) + " to " + str(max) + " m, " + std::to_string(nx) + " x " + std::to_string(ny);
     }
     else
     {
-        text += " about (" + str(centre[0]) + " " + str(centre[1]) + "), r " + str(innerRadius)
+        text += " about " + str(centre) + ", r " + str(innerRadius)
               + " to " + str(outerRadius) + " m, " + std::to_string(rings) + " rings";
     }
     return text;

@@ -156,10 +156,9 @@ void checkWallsInPlace(const ParticleSet& particles, const std::string& timeName
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         if (particles.kind[i] != Kind::wall || particles.x[i] == particles.x0[i]) continue;
-        const auto at = [](const Vector2& x) { return "(" + str(x[0]) + " " + str(x[1]) + ")"; };
-        throw FatalError("wall particle " + std::to_string(i) + " stands at " + at(particles.x[i]) + " m in "
+        throw FatalError("wall particle " + std::to_string(i) + " stands at " + str(particles.x[i]) + " m in "
                          + timeName + "/positions, " + str((particles.x[i] - particles.x0[i]).norm(), 3)
-                         + " m from where it was laid, " + at(particles.x0[i]) + " m (" + timeName
+                         + " m from where it was laid, " + str(particles.x0[i]) + " m (" + timeName
                          + "/referencePositions), and walls never move", {},
                          "was positions edited? Put it back, or run particleGen again (./Allclean; ./Allrun)");
     }

@@ -189,8 +189,7 @@ std::vector<std::string> checkJetParticles(const Case& run, const Scene& scene, 
     }
 
     const std::string described = "the jet in time folder " + timeName + " is not the jet system/jetDict describes ("
-        "inlet (" + str(jet.inlet[0]) + " " + str(jet.inlet[1]) + "), direction (" + str(jet.direction[0]) + " "
-        + str(jet.direction[1]) + "), width " + str(jet.width) + " m: " + std::to_string(across)
+        "inlet " + str(jet.inlet) + ", direction " + str(jet.direction) + ", width " + str(jet.width) + " m: " + std::to_string(across)
         + " particles across at dx " + str(dx) + " m";
     const std::string hint = asMade
         ? "run particleGen again after changing the jet's inlet, direction, width or length, or dx "
@@ -230,7 +229,7 @@ std::vector<std::string> checkJetParticles(const Case& run, const Scene& scene, 
         while (at(complete, j)) ++j;
         const Vector2 x = jetRowPoint(jet, firstRow + complete*dx, dx, j);
         refuse("inlet", std::string(asMade ? "its column" : "its inlet zone") + " has no particle within "
-               + str(matched) + " m of (" + str(x[0]) + " " + str(x[1]) + "), particle " + std::to_string(j + 1)
+               + str(matched) + " m of " + str(x) + ", particle " + std::to_string(j + 1)
                + " across row " + std::to_string(complete + 1) + " (" + str(firstRow + complete*dx)
                + " m downstream of the inlet)");
     }

@@ -129,8 +129,8 @@ void requireOilInsideDomain(const Case& run, const Scene& scene)
             }
             if (!below && !above) continue;
             Dictionary::read(run.system("sphDict")).fail(below ? "domain/min" : "domain/max",
-                "the domain (" + str(lo[0]) + " " + str(lo[1]) + ") ... (" + str(hi[0]) + " " + str(hi[1])
-                + ") leaves out part of " + what + ", at (" + str(x[0]) + " " + str(x[1]) + "): fluid outside the "
+                "the domain " + str(lo) + " ... " + str(hi) + " leaves out part of " + what + ", at " + str(x)
+                + ": fluid outside the "
                 "domain (in a direction that is not periodic) is removed, so the oil there, or splashing there, "
                 "would be lost",
                 "widen the domain to hold the tank's inside and the jet (fluid that leaves it during the run is "
@@ -370,7 +370,6 @@ void refuseParticlesWrappedOntoOthers(const Case& run, const Periodicity& period
     PointGrid grid(dx);
     grid.insert(wrapped);
     const Vector2 L = periodicity.length();
-    const auto point = [](const Vector2& x) { return "(" + str(x[0]) + " " + str(x[1]) + ")"; };
     // Refuses i, near the side `high` of direction d (seen there at
     // `probe`), as within dx/2 of the particle nearest the probe.
     const auto refuse = [&](std::size_t i, int d, bool high, const Vector2& probe)
@@ -386,8 +385,8 @@ void refuseParticlesWrappedOntoOthers(const Case& run, const Periodicity& period
         const std::string side = "the periodic side " + axis + " = "
             + str(high ? periodicity.max[d] : periodicity.min[d]) + " m of the domain";
         const std::string where = wrapped[i] != particles.x[i]
-            ? "laid at " + point(particles.x[i]) + " m, beyond " + side + ", wraps to " + point(wrapped[i]) + " m,"
-            : "at " + point(particles.x[i]) + " m lies, across " + side + ",";
+            ? "laid at " + str(particles.x[i]) + " m, beyond " + side + ", wraps to " + str(wrapped[i]) + " m,"
+            : "at " + str(particles.x[i]) + " m lies, across " + side + ",";
         double lo = std::numeric_limits<double>::infinity(), hi = -lo;
         for (const Vector2& x : particles.x)
         {
@@ -400,7 +399,7 @@ void refuseParticlesWrappedOntoOthers(const Case& run, const Periodicity& period
         Dictionary::read(run.system("sphDict")).fail(high ? "domain/max" : "domain/min",
             std::string(kindName(particles.kind[i])) + " particle " + std::to_string(i) + " " + where + " "
             + str(nearest, 3) + " m from " + kindName(particles.kind[j]) + " particle " + std::to_string(j)
-            + " at " + point(wrapped[j]) + " m, closer than dx/2 (" + str(0.5*dx) + " m): a periodic side joins "
+            + " at " + str(wrapped[j]) + " m, closer than dx/2 (" + str(0.5*dx) + " m): a periodic side joins "
             "the domain's two ends, so what is laid past one lands at the other (a domain that cuts the tank "
             "wraps its walls into the oil)",
             "the particles are laid over " + axis + " from " + str(lo) + " to " + str(hi) + " m; with domain min ("

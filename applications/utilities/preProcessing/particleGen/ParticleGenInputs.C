@@ -236,8 +236,8 @@ void checkGears(const std::vector<Gear>& gears, const Layout& layout,
         else if (g.centre[1] - ra < 0) side = "tank bottom (y = 0)";
         if (!side.empty())
         {
-            throw FatalError("gear '" + g.name + "' (tip radius " + str(ra) + " m, centre ("
-                             + str(g.centre[0]) + " " + str(g.centre[1]) + ")) overlaps the " + side
+            throw FatalError("gear '" + g.name + "' (tip radius " + str(ra) + " m, centre "
+                             + str(g.centre) + ") overlaps the " + side
                              + " of the tank in system/particleGenDict",
                              placeOf(gearDict, g),
                              "move the gear or widen the tank; the tank's inside is [0, width] x [0, height]");

@@ -112,7 +112,7 @@ void logGears(const ParticleGenInputs& in, const ParticleLaying& laid)
     teeth("root diameter [mm]", [&](const Gear& g) { return mm(2*g.shape.rootRadius()); });
     teeth("form diameter [mm]", [&](const Gear& g) { return mm(2*g.shape.formRadius()); });
     teeth("tooth on pitch [mm]", [&](const Gear& g) { return mm(g.shape.toothThicknessAtRadius(g.shape.pitchRadius())); });
-    row("centre [m]", [](const Gear& g) { return "(" + str(g.centre[0]) + " " + str(g.centre[1]) + ")"; });
+    row("centre [m]", [](const Gear& g) { return str(g.centre); });
     row("phase [deg]", [](const Gear& g) { return str(g.phase*180/pi, 5); });
     row("speed [rpm]", [](const Gear& g)
     {

@@ -205,8 +205,8 @@ void ParticleLaying::layRegions()
                 if (!(1 + p/in_.eos->B() > 0))
                 {
                     in_.genDict.subDict("regions").subDict(r.name).fail("pressure",
-                        "region '" + r.name + "': the pressure " + str(p) + " Pa at (" + str(x[0])
-                        + " " + str(x[1]) + ") is below -rho0 c0^2/7 = " + str(-in_.eos->B())
+                        "region '" + r.name + "': the pressure " + str(p) + " Pa at " + str(x)
+                        + " is below -rho0 c0^2/7 = " + str(-in_.eos->B())
                         + " Pa, where the Tait equation of state has no density",
                         "raise c0 in system/sphDict");
                 }
