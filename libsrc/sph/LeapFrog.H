@@ -322,6 +322,20 @@ private:
     // Whether the next updateNeighbours at time t sorts.
     bool neighboursOutdated(const ParticleSet& particles, double t) const;
     void sortByCell(ParticleSet& particles);
+    // sortByCell's parts. The fluid's, the gears' (moved and unmoved) and
+    // the solids' indices in particle order, and fluidBefore_; the fluid
+    // count.
+    std::size_t indexByKind(const ParticleSet& particles);
+    // solidsNearFluid_ and cellNearFluid_; how many solids are near fluid.
+    std::size_t listSolidsNearFluid();
+    // What each sort starts afresh: the solids' rates at zero
+    // (computeRates computes them for all in heat steps, for those near
+    // the oil in load steps, else for none), every particle inactive, and
+    // xAtSort_, the positions the next sort's test measures from.
+    void resetSortedFields(const ParticleSet& particles);
+    // The strips of cell rows the pair passes run in, weighed by their
+    // fluid, and the fluid particles that open one (n particles).
+    void cutStrips(std::size_t n, std::size_t fluid);
     void extrapolateToSolids(const ParticleSet& particles, double t);
     // The solids' p in particles, which only the written fields show
     // (ParaView's load on the teeth and walls): the extrapolated pressure of

@@ -61,11 +61,39 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     // The passes of a sort run on every thread, each over about the chunk
     // of the particles it permuted: on one thread they read what the other
     // threads had just written, and took longer on two threads than on one.
+    const std::size_t fluid = indexByKind(particles);
+    for (std::size_t g = 0; g < scene_.gears.size(); ++g) angleAtSort_[g] = scene_.gears[g].angle(gearsPlacedAt_);
+    fluidIndexed_ = n;
+    // The solids of the cells that may have fluid within reach until the
+    // next sort (the bins, and so fluidNear, hold till then); every solid
+    // is inactive until extrapolateToSolids finds fluid around it.
+    const std::size_t nearFluid = listSolidsNearFluid();
+    solidFluid_.resize(nearFluid*solidFluidCapacity);
+    solidFluidCount_.resize(nearFluid);
+    solidFluidListed_ = false;
+    solidPressuresStale_ = true;
+    resetSortedFields(particles);
+    followGearParticles(particles, order);
+    listed_.resize(fluid*listCapacity);
+    listedF_.resize(fluid*listCapacity);
+    listedCount_.resize(fluid);
+    cutStrips(n, fluid);
+    listedBegin_.resize(fluid);
+
+    candidates_.resize(fluid*candidateCapacity);
+    candidateCount_.resize(fluid);
+    candidateBegin_.resize(fluid);
+    candidatesListed_ = false;
+}
+
+std::size_t LeapFrog::indexByKind(const ParticleSet& particles)
+{
+    const std::size_t n = particles.size();
     fluidBefore_.resize(n + 1);
     fluidBefore_[0] = 0;
     if (lagRigidOnly_) markRigidOnly(particles);
     auto moved = [&](std::size_t i) { return !lagRigidOnly_ || !rigidOnly_[i]; };
-    const std::size_t fluid = scanInChunks<4>(n,
+    return scanInChunks<4>(n,
         [&](std::size_t lo, std::size_t hi)
         {
             std::array<std::size_t, 4> count{};
@@ -107,14 +135,13 @@ void LeapFrog::sortByCell(ParticleSet& particles)
                 fluidBefore_[i + 1] = static_cast<std::uint32_t>(at[0]);
             }
         })[0];
-    for (std::size_t g = 0; g < scene_.gears.size(); ++g) angleAtSort_[g] = scene_.gears[g].angle(gearsPlacedAt_);
-    fluidIndexed_ = n;
-    // The solids of the cells that may have fluid within reach until the
-    // next sort (the bins, and so fluidNear, hold till then); every solid
-    // is inactive until extrapolateToSolids finds fluid around it.
+}
+
+std::size_t LeapFrog::listSolidsNearFluid()
+{
     const std::size_t cells = cells_.cellCount();
     refill(cellNearFluid_, cells, 0);
-    const std::size_t nearFluid = scanInChunks<1>(cells,
+    return scanInChunks<1>(cells,
         [&](std::size_t lo, std::size_t hi)
         {
             std::array<std::size_t, 1> count{};
@@ -144,13 +171,11 @@ void LeapFrog::sortByCell(ParticleSet& particles)
                 }
             }
         })[0];
-    solidFluid_.resize(nearFluid*solidFluidCapacity);
-    solidFluidCount_.resize(nearFluid);
-    solidFluidListed_ = false;
-    solidPressuresStale_ = true;
-    // The solids' rates start at zero (computeRates computes them for all
-    // in heat steps, for those near the oil in load steps, else for none),
-    // and the positions the next sort's test measures from.
+}
+
+void LeapFrog::resetSortedFields(const ParticleSet& particles)
+{
+    const std::size_t n = particles.size();
     resizeGrowing(xAtSort_, n);
     #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
@@ -162,11 +187,10 @@ void LeapFrog::sortByCell(ParticleSet& particles)
         fields_.fluidCouple[i] = 0;
         xAtSort_[i] = particles.x[i];
     }
-    followGearParticles(particles, order);
-    listed_.resize(fluid*listCapacity);
-    listedF_.resize(fluid*listCapacity);
-    listedCount_.resize(fluid);
+}
 
+void LeapFrog::cutStrips(std::size_t n, std::size_t fluid)
+{
     // Strips of whole cell rows, at least a reach high, so that a pair's
     // particle after the first (b > a) lies in the first's strip or the
     // next; with a periodic y the last strip's next is the first, hence
@@ -188,18 +212,11 @@ void LeapFrog::sortByCell(ParticleSet& particles)
         stripPass_ = 0;
     }
     weighStrips([&](std::size_t b, std::size_t e) { return fluidBefore_[e] - fluidBefore_[b]; });
-
     refill(opensStrip_, fluid, 0);
     for (int k = 0; k < strips; ++k)
     {
         if (fluidBefore_[strips_[k + 1]] > fluidBefore_[strips_[k]]) opensStrip_[fluidBefore_[strips_[k]]] = 1;
     }
-    listedBegin_.resize(fluid);
-
-    candidates_.resize(fluid*candidateCapacity);
-    candidateCount_.resize(fluid);
-    candidateBegin_.resize(fluid);
-    candidatesListed_ = false;
 }
 
 void LeapFrog::pairGearParticles(const ParticleSet& particles)
