@@ -123,20 +123,189 @@ void LeapFrog::feedJet(ParticleSet& particles, TimeState& state, double dt)
     if (diagnostics_.insertedThisStep > 0) neighboursWanted_ = true;
 }
 
+namespace
+{
+
+// What a time folder's fluid shows of the jet's lattice: which points hold
+// a particle, rows 0 .. rows (the row past the column's end), points -1
+// .. across (one either side beyond the width); at t = 0 the column's
+// particles farthest from the jet's speed and temperature.
+class JetLatticeSeen
+{
+public:
+    JetLatticeSeen(const Jet& jet, const ParticleSet& particles, double dx, double firstRow, int rows, bool asMade)
+    :
+        rows(rows), across(jetRowParticles(jet, dx)), fastest(particles.size()), warmest(particles.size()),
+        held_(static_cast<std::size_t>(rows + 1)*(across + 2), 0)
+    {
+        const double matched = matchDistance(dx);
+        for (std::size_t i = 0; i < particles.size(); ++i)
+        {
+            if (particles.kind[i] != Kind::fluid) continue;
+            const Vector2 s = particles.x[i] - jet.inlet;
+            const double along = (s.dot(jet.direction) - firstRow)/dx, offset = s.dot(jet.across());
+            const double side = offset/dx + 0.5*across - 0.5;
+            // The moving oil along the first row within a width of the
+            // inlet, wherever across it stands (on the lattice or not), and
+            // its offset summed: a row of another count, centred, was laid
+            // for another width.
+            if (std::abs(along)*dx < matched && std::abs(offset) < jet.width
+                && particles.v[i].dot(jet.direction) > 0)
+            {
+                ++inFirstRow;
+                firstRowOffset += offset;
+            }
+            const long k = std::lround(along), j = std::lround(side);
+            if (k < 0 || k > rows || j < -1 || j > across) continue;
+            if (std::abs(along - k)*dx >= matched || std::abs(side - j)*dx >= matched) continue;
+            // Beyond the width or the column's end, oil at rest beside it (a
+            // pool laid a clearance away, on the same lattice) is no jet's.
+            const bool beyond = j < 0 || j == across || k == rows;
+            if (beyond && !(particles.v[i].dot(jet.direction) > 0)) continue;
+            at(static_cast<int>(k), static_cast<int>(j)) = 1;
+            if (!asMade || beyond) continue;
+            const double dv = (particles.v[i] - jet.velocity()).norm();
+            const double dT = std::abs(particles.T[i] - jet.temperature);
+            if (dv > speedOff) { speedOff = dv; fastest = i; }
+            if (dT > temperatureOff) { temperatureOff = dT; warmest = i; }
+        }
+    }
+
+    // How far from a lattice point a particle may stand and be on it. Half
+    // the lattice's spacing tells a width of the other parity (rows half a
+    // dx across) or a moved inlet, and holds what a coarse writePrecision
+    // rounds.
+    static double matchDistance(double dx) { return 0.25*dx; }
+
+    bool held(int k, int j) const { return held_[place(k, j)]; }
+    int heldAcross(int k) const
+    {
+        int n = 0;
+        for (int j = 0; j < across; ++j) n += held(k, j);
+        return n;
+    }
+    // The rows held whole, from the first.
+    int completeRows() const
+    {
+        int complete = 0;
+        while (complete < rows && heldAcross(complete) == across) ++complete;
+        return complete;
+    }
+    // The points one spacing beyond the width, either side, that hold one.
+    int heldBeside() const
+    {
+        int beside = 0;
+        for (int k = 0; k < rows; ++k) beside += held(k, -1) + held(k, across);
+        return beside;
+    }
+
+    const int rows, across;
+    std::size_t fastest, warmest;
+    double speedOff = 0, temperatureOff = 0;
+    int inFirstRow = 0;
+    double firstRowOffset = 0;
+
+private:
+    std::size_t place(int k, int j) const { return static_cast<std::size_t>(k)*(across + 2) + (j + 1); }
+    char& at(int k, int j) { return held_[place(k, j)]; }
+
+    std::vector<char> held_;
+};
+
+// The refusals of a jet whose particles are not on the lattice jetDict
+// describes: a column or inlet zone that is shorter, longer, wider or
+// narrower, or moved.
+void refuseJetOffItsLattice(const Case& run, const Jet& jet, const JetLatticeSeen& seen, double dx, double firstRow,
+                            bool asMade, const std::string& timeName)
+{
+    const int rows = seen.rows, across = seen.across;
+    const double matched = JetLatticeSeen::matchDistance(dx);
+    const std::string described = "the jet in time folder " + timeName + " is not the jet system/jetDict describes ("
+        "inlet " + str(jet.inlet) + ", direction " + str(jet.direction) + ", width " + str(jet.width)
+        + " m: " + std::to_string(across) + " particles across at dx " + str(dx) + " m";
+    const std::string hint = asMade
+        ? "run particleGen again after changing the jet's inlet, direction, width or length, or dx "
+          "(./Allclean; ./Allrun); or set them back to what particleGen was run with"
+        : "the jet's inlet, direction and width cannot change during a run (its speed and temperature can): set "
+          "them back to what the run was started with, or start again from particleGen";
+    auto refuse = [&](const std::string& key, const std::string& why)
+    {
+        Dictionary::read(run.system("jetDict")).fail(key, described + "): " + why, hint);
+    };
+    const int complete = seen.completeRows();
+    if (complete < rows)
+    {
+        bool restEmpty = true;
+        for (int k = complete; k < rows; ++k) restEmpty = restEmpty && seen.heldAcross(k) == 0;
+        if (asMade && complete > 0 && restEmpty)
+        {
+            refuse("length", "its column at t = 0 is " + std::to_string(complete) + " rows long, where length "
+                   + str(jet.length) + " m lays " + std::to_string(rows));
+        }
+        // The width changed, not the inlet (a row moved across is off centre).
+        if (complete == 0 && seen.inFirstRow > 0 && seen.inFirstRow != across
+            && std::abs(seen.firstRowOffset/seen.inFirstRow) < matched)
+        {
+            refuse("width", std::string(asMade ? "its column's" : "its inlet zone's") + " first row holds "
+                   + std::to_string(seen.inFirstRow) + " particles across, where width " + str(jet.width)
+                   + " m lays " + std::to_string(across));
+        }
+        int j = 0;
+        while (seen.held(complete, j)) ++j;
+        const Vector2 x = jetRowPoint(jet, firstRow + complete*dx, dx, j);
+        refuse("inlet", std::string(asMade ? "its column" : "its inlet zone") + " has no particle within "
+               + str(matched) + " m of " + str(x) + ", particle " + std::to_string(j + 1)
+               + " across row " + std::to_string(complete + 1) + " (" + str(firstRow + complete*dx)
+               + " m downstream of the inlet)");
+    }
+    const int beside = seen.heldBeside();
+    if (beside > rows)  // more than half the points one spacing beyond the width
+    {
+        refuse("width", std::to_string(beside) + " of the " + std::to_string(2*rows) + " lattice points one dx "
+               "beyond its width, either side of " + std::string(asMade ? "its column" : "its inlet zone")
+               + ", hold particles: it was laid wider");
+    }
+    if (asMade && 2*seen.heldAcross(rows) > across)
+    {
+        refuse("length", "its column at t = 0 continues past the " + std::to_string(rows) + " rows that length "
+               + str(jet.length) + " m lays: it was laid longer");
+    }
+}
+
+// A column at t = 0 not all at jetDict's speed or temperature.
+std::vector<std::string> jetStartWarnings(const Jet& jet, const JetLatticeSeen& seen, const ParticleSet& particles,
+                                          const std::string& timeName)
+{
+    std::vector<std::string> warnings;
+    if (offStartValue(jet.speed + seen.speedOff, jet.speed))
+    {
+        warnings.push_back("the jet's speed is " + str(jet.speed) + " m/s in system/jetDict, but not all its "
+            "column in time folder " + timeName + " moves at it (particle " + std::to_string(seen.fastest)
+            + " at " + str(particles.v[seen.fastest]) + " m/s): the inlet zone feeds at jetDict's speed behind "
+            "a column at the folder's (0/U edited, or made for another jetDict); to start from jetDict's, run "
+            "particleGen again");
+    }
+    if (offStartValue(jet.temperature + seen.temperatureOff, jet.temperature))
+    {
+        warnings.push_back("the jet's temperature is " + str(jet.temperature) + " K in system/jetDict, but not "
+            "all its column in time folder " + timeName + " is (particle " + std::to_string(seen.warmest)
+            + " is at " + str(particles.T[seen.warmest]) + " K): the inlet zone feeds oil at jetDict's "
+            "temperature behind a column at the folder's (0/T edited, or made for another jetDict); to start "
+            "from jetDict's, run particleGen again");
+    }
+    return warnings;
+}
+
+}  // namespace
+
 std::vector<std::string> checkJetParticles(const Case& run, const Scene& scene, const ParticleSet& particles,
                                            const TimeState& state, const std::string& timeName)
 {
-    std::vector<std::string> warnings;
-    if (!scene.jet) return warnings;
+    if (!scene.jet) return {};
     const Jet& jet = *scene.jet;
     const bool asMade = state.atStart();
-    if (!asMade && !state.extra.count(jetTopRowKey)) return warnings;  // a jet added at this restart
+    if (!asMade && !state.extra.count(jetTopRowKey)) return {};  // a jet added at this restart
     const double dx = scene.dx;
-    // Half the lattice's spacing tells a width of the other parity (rows
-    // half a dx across) or a moved inlet, and holds what a coarse
-    // writePrecision rounds.
-    const double matched = 0.25*dx;
-    const int across = jetRowParticles(jet, dx);
     const double firstRow = jetTopRow(state, dx);
     // At t = 0 the column; later the rows the inlet zone moved exactly, of
     // the fewer inletRows, then or now (beyond the zone they moved freely).
@@ -148,122 +317,11 @@ std::vector<std::string> checkJetParticles(const Case& run, const Scene& scene, 
         rows = 0;
         while (firstRow + rows*dx < zone*dx) ++rows;
     }
-    if (rows == 0) return warnings;
+    if (rows == 0) return {};
 
-    // Which lattice points hold a fluid particle: rows 0 .. rows (the row
-    // past the column's end), points -1 .. across (one either side beyond
-    // the width).
-    const int width = across + 2;
-    std::vector<char> held(static_cast<std::size_t>(rows + 1)*width, 0);
-    auto at = [&](int k, int j) -> char& { return held[static_cast<std::size_t>(k)*width + (j + 1)]; };
-    std::size_t fastest = particles.size(), warmest = particles.size();
-    double speedOff = 0, temperatureOff = 0;
-    // The moving oil along the first row within a width of the inlet,
-    // wherever across it stands (on the lattice or not), and its offset
-    // summed: a row of another count, centred, was laid for another width.
-    int inFirstRow = 0;
-    double firstRowOffset = 0;
-    for (std::size_t i = 0; i < particles.size(); ++i)
-    {
-        if (particles.kind[i] != Kind::fluid) continue;
-        const Vector2 s = particles.x[i] - jet.inlet;
-        const double along = (s.dot(jet.direction) - firstRow)/dx, offset = s.dot(jet.across());
-        const double side = offset/dx + 0.5*across - 0.5;
-        if (std::abs(along)*dx < matched && std::abs(offset) < jet.width && particles.v[i].dot(jet.direction) > 0)
-        {
-            ++inFirstRow;
-            firstRowOffset += offset;
-        }
-        const long k = std::lround(along), j = std::lround(side);
-        if (k < 0 || k > rows || j < -1 || j > across) continue;
-        if (std::abs(along - k)*dx >= matched || std::abs(side - j)*dx >= matched) continue;
-        // Beyond the width or the column's end, oil at rest beside it (a pool
-        // laid a clearance away, on the same lattice) is no jet's.
-        const bool beyond = j < 0 || j == across || k == rows;
-        if (beyond && !(particles.v[i].dot(jet.direction) > 0)) continue;
-        at(static_cast<int>(k), static_cast<int>(j)) = 1;
-        if (!asMade || beyond) continue;
-        const double dv = (particles.v[i] - jet.velocity()).norm(), dT = std::abs(particles.T[i] - jet.temperature);
-        if (dv > speedOff) { speedOff = dv; fastest = i; }
-        if (dT > temperatureOff) { temperatureOff = dT; warmest = i; }
-    }
-
-    const std::string described = "the jet in time folder " + timeName + " is not the jet system/jetDict describes ("
-        "inlet " + str(jet.inlet) + ", direction " + str(jet.direction) + ", width " + str(jet.width) + " m: " + std::to_string(across)
-        + " particles across at dx " + str(dx) + " m";
-    const std::string hint = asMade
-        ? "run particleGen again after changing the jet's inlet, direction, width or length, or dx "
-          "(./Allclean; ./Allrun); or set them back to what particleGen was run with"
-        : "the jet's inlet, direction and width cannot change during a run (its speed and temperature can): set "
-          "them back to what the run was started with, or start again from particleGen";
-    auto refuse = [&](const std::string& key, const std::string& why)
-    {
-        Dictionary::read(run.system("jetDict")).fail(key, described + "): " + why, hint);
-    };
-    auto heldAcross = [&](int k)
-    {
-        int n = 0;
-        for (int j = 0; j < across; ++j) n += at(k, j);
-        return n;
-    };
-    int complete = 0;  // the rows held whole, from the first
-    while (complete < rows && heldAcross(complete) == across) ++complete;
-    if (complete < rows)
-    {
-        bool restEmpty = true;
-        for (int k = complete; k < rows; ++k) restEmpty = restEmpty && heldAcross(k) == 0;
-        if (asMade && complete > 0 && restEmpty)
-        {
-            refuse("length", "its column at t = 0 is " + std::to_string(complete) + " rows long, where length "
-                   + str(jet.length) + " m lays " + std::to_string(rows));
-        }
-        // The width changed, not the inlet (a row moved across is off centre).
-        if (complete == 0 && inFirstRow > 0 && inFirstRow != across
-            && std::abs(firstRowOffset/inFirstRow) < matched)
-        {
-            refuse("width", std::string(asMade ? "its column's" : "its inlet zone's") + " first row holds "
-                   + std::to_string(inFirstRow) + " particles across, where width " + str(jet.width) + " m lays "
-                   + std::to_string(across));
-        }
-        int j = 0;
-        while (at(complete, j)) ++j;
-        const Vector2 x = jetRowPoint(jet, firstRow + complete*dx, dx, j);
-        refuse("inlet", std::string(asMade ? "its column" : "its inlet zone") + " has no particle within "
-               + str(matched) + " m of " + str(x) + ", particle " + std::to_string(j + 1)
-               + " across row " + std::to_string(complete + 1) + " (" + str(firstRow + complete*dx)
-               + " m downstream of the inlet)");
-    }
-    int beside = 0;
-    for (int k = 0; k < rows; ++k) beside += at(k, -1) + at(k, across);
-    if (beside > rows)  // more than half the points one spacing beyond the width
-    {
-        refuse("width", std::to_string(beside) + " of the " + std::to_string(2*rows) + " lattice points one dx "
-               "beyond its width, either side of " + std::string(asMade ? "its column" : "its inlet zone")
-               + ", hold particles: it was laid wider");
-    }
-    if (asMade && 2*heldAcross(rows) > across)
-    {
-        refuse("length", "its column at t = 0 continues past the " + std::to_string(rows) + " rows that length "
-               + str(jet.length) + " m lays: it was laid longer");
-    }
-
-    if (offStartValue(jet.speed + speedOff, jet.speed))
-    {
-        warnings.push_back("the jet's speed is " + str(jet.speed) + " m/s in system/jetDict, but not all its "
-            "column in time folder " + timeName + " moves at it (particle " + std::to_string(fastest) + " at ("
-            + str(particles.v[fastest][0]) + " " + str(particles.v[fastest][1]) + ") m/s): the inlet zone feeds "
-            "at jetDict's speed behind a column at the folder's (0/U edited, or made for another jetDict); to "
-            "start from jetDict's, run particleGen again");
-    }
-    if (offStartValue(jet.temperature + temperatureOff, jet.temperature))
-    {
-        warnings.push_back("the jet's temperature is " + str(jet.temperature) + " K in system/jetDict, but not "
-            "all its column in time folder " + timeName + " is (particle " + std::to_string(warmest) + " is at "
-            + str(particles.T[warmest]) + " K): the inlet zone feeds oil at jetDict's temperature behind a "
-            "column at the folder's (0/T edited, or made for another jetDict); to start from jetDict's, run "
-            "particleGen again");
-    }
-    return warnings;
+    const JetLatticeSeen seen(jet, particles, dx, firstRow, rows, asMade);
+    refuseJetOffItsLattice(run, jet, seen, dx, firstRow, asMade, timeName);
+    return jetStartWarnings(jet, seen, particles, timeName);
 }
 
 template<class EachFluid>
