@@ -31,8 +31,12 @@ const char* const poolSurfaceKey = "axialLeak.poolSurface";
 const char* const maxAccelerationKey = "maxAcceleration";
 // Time since heat was last advanced (sphDict heatInterval > 1).
 const char* const heatElapsedKey = "heat.elapsed";
-// The speed of sound the run took at t = 0 (keptSoundSpeed).
+// The speed of sound the run took at t = 0 (keptSoundSpeed), and the
+// c0Factor that chose it (none where sphDict gave c0).
 const char* const soundSpeedKey = "c0";
+const char* const soundSpeedFactorKey = "c0Factor";
+// The domain taken at t = 0 where sphDict gives none: min x, y, max x, y.
+const char* const domainKeys[] = {"domainMinX", "domainMinY", "domainMaxX", "domainMaxY"};
 
 // Fluid put back out of the gears since t = 0, and the deepest it had gone.
 const char* const returnedKey = "returnedFromGears";
@@ -78,25 +82,38 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
 {
     // c0 and the default domain come from the start configuration and are
     // kept in the time state, so that a restart uses exactly the same.
+    chooseSoundSpeed(particles, state);
+    noteKernelGradientChange(state);
+    // Since t = 0 or not at all: a state written before they were kept
+    // knows nothing of the steps up to it.
+    densityExtremesKept_ = state.index == 0 || state.extra.count(largestVariationKey) > 0;
+    chooseHeatStep(state);
+    measureGears(particles);
+    startAxialLeak(particles, state);
+    chooseDomain(particles, state);
+}
+
+void LeapFrog::chooseSoundSpeed(const ParticleSet& particles, TimeState& state)
+{
     const std::optional<double> kept = keptSoundSpeed(state);
-    if (kept && !scene.sph.c0)
+    if (kept && !scene_.sph.c0)
     {
         eos_.c0 = *kept;
         std::ostringstream why;
         why << "c0 = " << eos_.c0 << " m/s (chosen from the scene at the start of the run, "
                "kept on restart)";
         // An edited c0Factor would otherwise seem taken.
-        const auto factor = state.extra.find("c0Factor");
-        if (factor != state.extra.end() && factor->second != scene.sph.c0Factor)
+        const auto factor = state.extra.find(soundSpeedFactorKey);
+        if (factor != state.extra.end() && factor->second != scene_.sph.c0Factor)
         {
-            why << "; system/sphDict's c0Factor is " << scene.sph.c0Factor << " now, " << factor->second
+            why << "; system/sphDict's c0Factor is " << scene_.sph.c0Factor << " now, " << factor->second
                 << " then: a restart keeps c0, so that it goes on as the run would have; to change it, give "
                    "c0 in sphDict";
         }
         c0Reason_ = why.str();
         // The speeds a run may change between restarts, the free fall left
         // out (the oil's height moves as it runs).
-        const SoundSpeed now = soundSpeed(scene, particles, false);
+        const SoundSpeed now = soundSpeed(scene_, particles, false);
         if (now.c0 > eos_.c0*(1 + 1e-9))
         {
             std::ostringstream text;
@@ -108,18 +125,18 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
     }
     else
     {
-        const SoundSpeed c = soundSpeed(scene, particles);
+        const SoundSpeed c = soundSpeed(scene_, particles);
         eos_.c0 = c.c0;
         c0Reason_ = c.reason;
         state.entry(soundSpeedKey) = c.c0;
-        if (scene.sph.c0) state.extra.erase("c0Factor");  // no factor chose it
-        else state.entry("c0Factor") = scene.sph.c0Factor;
+        if (scene_.sph.c0) state.extra.erase(soundSpeedFactorKey);  // no factor chose it
+        else state.entry(soundSpeedFactorKey) = scene_.sph.c0Factor;
     }
-    noteKernelGradientChange(state);
-    // Since t = 0 or not at all: a state written before they were kept
-    // knows nothing of the steps up to it.
-    densityExtremesKept_ = state.index == 0 || state.extra.count(largestVariationKey) > 0;
-    if (!scene.sph.heatTransfer)
+}
+
+void LeapFrog::chooseHeatStep(TimeState& state)
+{
+    if (!scene_.sph.heatTransfer)
     {
         // Heat left to advance by a run with heat transfer, restarted without.
         state.extra.erase(heatElapsedKey);
@@ -128,25 +145,33 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
     {
         // Heat advances by heatInterval flow steps at once; each material's
         // stable step, rho Cp h^2/kappa, is fixed for the run.
-        const double heatNumber = scene.sph.maxHeatNumber/scene.sph.heatInterval;
+        const double heatNumber = scene_.sph.maxHeatNumber/scene_.sph.heatInterval;
         const double h = kernel_.h();
         auto stable = [&](const Material& m) { return heatNumber*m.rho*m.Cp*h*h/m.kappa; };
-        conductionDeltaT_ = stable(scene.oil);
-        for (const Material& m : scene.gearMaterials) conductionDeltaT_ = std::min(conductionDeltaT_, stable(m));
-        if (scene.wallMaterial) conductionDeltaT_ = std::min(conductionDeltaT_, stable(*scene.wallMaterial));
+        conductionDeltaT_ = stable(scene_.oil);
+        for (const Material& m : scene_.gearMaterials) conductionDeltaT_ = std::min(conductionDeltaT_, stable(m));
+        if (scene_.wallMaterial) conductionDeltaT_ = std::min(conductionDeltaT_, stable(*scene_.wallMaterial));
     }
-    gearLoads_.resize(scene.gears.size());
-    gearPoses_.resize(scene.gears.size());
-    gearRadius_.assign(scene.gears.size(), 0);
-    angleAtSort_.assign(scene.gears.size(), 0);
+}
+
+void LeapFrog::measureGears(const ParticleSet& particles)
+{
+    gearLoads_.resize(scene_.gears.size());
+    gearPoses_.resize(scene_.gears.size());
+    gearRadius_.assign(scene_.gears.size(), 0);
+    angleAtSort_.assign(scene_.gears.size(), 0);
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         if (particles.kind[i] != Kind::gear) continue;
         double& radius = gearRadius_[particles.body[i]];
-        radius = std::max(radius, (particles.x0[i] - scene.gears[particles.body[i]].centre).norm());
+        radius = std::max(radius, (particles.x0[i] - scene_.gears[particles.body[i]].centre).norm());
     }
-    for (const Gear& gear : scene.gears) gearSolids_.emplace_back(gear, 4*scene.dx);
-    axialLeak_ = std::count_if(scene.gears.begin(), scene.gears.end(),
+    for (const Gear& gear : scene_.gears) gearSolids_.emplace_back(gear, 4*scene_.dx);
+}
+
+void LeapFrog::startAxialLeak(const ParticleSet& particles, TimeState& state)
+{
+    axialLeak_ = std::count_if(scene_.gears.begin(), scene_.gears.end(),
                                [](const Gear& g) { return g.faceWidth.has_value(); }) >= 2;
     if (axialLeak_ && state.index == 0)
     {
@@ -170,15 +195,19 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
         const auto surface = state.extra.find(poolSurfaceKey);
         if (surface != state.extra.end()) poolSurface_ = surface->second;
     }
-    if (scene.sph.domainMin)
+}
+
+void LeapFrog::chooseDomain(const ParticleSet& particles, TimeState& state)
+{
+    if (scene_.sph.domainMin)
     {
-        domainMin_ = *scene.sph.domainMin;
-        domainMax_ = *scene.sph.domainMax;
+        domainMin_ = *scene_.sph.domainMin;
+        domainMax_ = *scene_.sph.domainMax;
     }
-    else if (state.extra.count("domainMinX"))
+    else if (state.extra.count(domainKeys[0]))
     {
-        domainMin_ = Vector2(state.entry("domainMinX"), state.entry("domainMinY"));
-        domainMax_ = Vector2(state.entry("domainMaxX"), state.entry("domainMaxY"));
+        domainMin_ = Vector2(state.entry(domainKeys[0]), state.entry(domainKeys[1]));
+        domainMax_ = Vector2(state.entry(domainKeys[2]), state.entry(domainKeys[3]));
     }
     else
     {
@@ -192,10 +221,10 @@ LeapFrog::LeapFrog(const Scene& scene, const ParticleSet& particles, TimeState& 
         const Vector2 margin = 0.2*(domainMax_ - domainMin_);
         domainMin_ -= margin;
         domainMax_ += margin;
-        state.entry("domainMinX") = domainMin_[0];
-        state.entry("domainMinY") = domainMin_[1];
-        state.entry("domainMaxX") = domainMax_[0];
-        state.entry("domainMaxY") = domainMax_[1];
+        state.entry(domainKeys[0]) = domainMin_[0];
+        state.entry(domainKeys[1]) = domainMin_[1];
+        state.entry(domainKeys[2]) = domainMax_[0];
+        state.entry(domainKeys[3]) = domainMax_[1];
     }
     const Vector2 margin = Vector2::Constant(kernel_.support());
     cells_.limitTo(domainMin_ - margin, domainMax_ + margin);

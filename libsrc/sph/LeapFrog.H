@@ -465,6 +465,21 @@ private:
     // Keeps sphDict's kernelGradient in the time state and, at a restart
     // from a state that took the other, says so (kernelGradientChange).
     void noteKernelGradientChange(TimeState& state);
+    // The constructor's parts, in its order. c0, from the scene at t = 0
+    // (kept in the state) or sphDict's, and why (c0Reason_, c0Shortfall_).
+    void chooseSoundSpeed(const ParticleSet& particles, TimeState& state);
+    // The stable conduction step of the run's materials (heat transfer on),
+    // or heat's clock dropped (off).
+    void chooseHeatStep(TimeState& state);
+    // Each gear's radius over its particles, and its solid for the fluid's
+    // put-back.
+    void measureGears(const ParticleSet& particles);
+    // The axial leak (two gears with a faceWidth): its counters and the
+    // pool's surface from t = 0, or as the state kept them.
+    void startAxialLeak(const ParticleSet& particles, TimeState& state);
+    // sphDict's domain, or the one taken at t = 0 (the particles' box, 20 %
+    // larger each way), and the cell list limited to it.
+    void chooseDomain(const ParticleSet& particles, TimeState& state);
     bool axialLeak_ = false;  // two gears have a faceWidth
     std::optional<double> poolSurface_;  // along -g [m]
     std::vector<double> leakedDensity_;  // 0: not leaking this step
