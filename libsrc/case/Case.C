@@ -102,8 +102,12 @@ Case::Case(std::filesystem::path dir)
     dir_(std::move(dir))
 {}
 
-std::optional<Case> Case::fromCommandLine(int argc, char* argv[],
-                                          ApplicationInfo info)
+namespace
+{
+
+// The command line as a variables map; none after -help (the usage
+// printed). A bad option is a FatalError with the valid options.
+std::optional<po::variables_map> parseOptions(int argc, char* argv[], const ApplicationInfo& info)
 {
     po::options_description options;
     options.add_options()
@@ -178,47 +182,67 @@ std::optional<Case> Case::fromCommandLine(int argc, char* argv[],
         throw FatalError(std::string("bad command line for ") + info.name + ": " + singleDashed(e.what()), {},
                          hint);
     }
+    return vm;
+}
 
-    Case run(vm.count("case") ? vm["case"].as<std::string>() : std::string("."));
+// A folder that can be the case: it exists and holds system/ (or time
+// folders alone, results particlesToVTK can read).
+void requireCaseFolder(const std::filesystem::path& dir)
+{
     std::error_code ec;
-    if (!std::filesystem::is_directory(run.dir_, ec))
+    if (!std::filesystem::is_directory(dir, ec))
     {
-        throw FatalError("case folder '" + run.dir_.string() + "' does not exist"
-                         + (std::filesystem::exists(run.dir_, ec) ? " (it is a file)" : ""),
+        throw FatalError("case folder '" + dir.string() + "' does not exist"
+                         + (std::filesystem::exists(dir, ec) ? " (it is a file)" : ""),
                          {}, "-case names the folder that holds system/ and constant/");
     }
-    // Time folders alone are results particlesToVTK can read.
-    if (!std::filesystem::is_directory(run.dir_/"system", ec) && run.times().empty())
+    if (!std::filesystem::is_directory(dir/"system", ec) && findTimes(dir).empty())
     {
         // Run from inside a case's system/ or constant/, or from a folder above the case.
-        std::filesystem::path here = std::filesystem::absolute(run.dir_, ec).lexically_normal();
+        std::filesystem::path here = std::filesystem::absolute(dir, ec).lexically_normal();
         if (here.filename().empty()) here = here.parent_path();  // "/a/case/system/"
         const std::string inside = here.filename().string();
         const bool inCasePart = (inside == "system" || inside == "constant")
-                                && std::filesystem::is_directory(run.dir_/".."/"system", ec);
-        throw FatalError("'" + run.dir_.string() + "' (" + here.string() + ") is not a case folder: it has no "
+                                && std::filesystem::is_directory(dir/".."/"system", ec);
+        throw FatalError("'" + dir.string() + "' (" + here.string() + ") is not a case folder: it has no "
                          "system/ folder and no time folders", {},
                          inCasePart ? "this is the case's " + inside + "/: run from the case folder above "
                                       "it (cd ..), or give -case .."
                                     : "cd to the case folder (the one that holds system/ and constant/), or "
                                       "give -case DIR");
     }
-    setFoamCase(run.dir_);
-    if (info.postProcessing)
+}
+
+// -time, -latestTime and -noZero.
+TimeSelection timeSelection(const po::variables_map& vm)
+{
+    TimeSelection selection;
+    selection.latestTime = vm["latestTime"].as<bool>();
+    selection.noZero = vm["noZero"].as<bool>();
+    if (vm.count("time"))
     {
-        run.selection_.latestTime = vm["latestTime"].as<bool>();
-        run.selection_.noZero = vm["noZero"].as<bool>();
-        if (vm.count("time"))
+        selection.ranges = vm["time"].as<std::string>();
+        if (selection.ranges.find_first_not_of(" \t") == std::string::npos)
         {
-            run.selection_.ranges = vm["time"].as<std::string>();
-            if (run.selection_.ranges.find_first_not_of(" \t") == std::string::npos)
-            {
-                throw FatalError("-time needs times or ranges", {},
-                                 "e.g. -time '0.1,0.5:1'");
-            }
+            throw FatalError("-time needs times or ranges", {},
+                             "e.g. -time '0.1,0.5:1'");
         }
     }
-    run.options_ = std::move(vm);
+    return selection;
+}
+
+}  // namespace
+
+std::optional<Case> Case::fromCommandLine(int argc, char* argv[],
+                                          ApplicationInfo info)
+{
+    std::optional<po::variables_map> vm = parseOptions(argc, argv, info);
+    if (!vm) return std::nullopt;
+    Case run(vm->count("case") ? (*vm)["case"].as<std::string>() : std::string("."));
+    requireCaseFolder(run.dir_);
+    setFoamCase(run.dir_);
+    if (info.postProcessing) run.selection_ = timeSelection(*vm);
+    run.options_ = std::move(*vm);
     return run;
 }
 
