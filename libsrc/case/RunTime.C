@@ -604,6 +604,28 @@ bool RunTime::includesChanged() const
     return false;
 }
 
+namespace
+{
+
+// "    key: before -> after" where an edit changed a value.
+template<class T>
+void noteChange(std::ostream& changes, const char* key, const T& before, const T& after)
+{
+    if (before == after) return;
+    if constexpr (std::is_same_v<T, bool>)
+    {
+        changes << "    " << key << ": " << (before ? "yes" : "no") << " -> " << (after ? "yes" : "no") << "\n";
+    }
+    else changes << "    " << key << ": " << before << " -> " << after << "\n";
+}
+
+std::string timeFormatName(TimeFormat f)
+{
+    return f == TimeFormat::fixed ? "fixed" : f == TimeFormat::scientific ? "scientific" : "general";
+}
+
+}  // namespace
+
 void RunTime::reread(double t)
 {
     const FileStamp now = stamp(controlDict_);
@@ -613,84 +635,10 @@ void RunTime::reread(double t)
     {
         ControlDict fresh = ControlDict::read(case_.dir());
         std::ostringstream changes;
-        auto note = [&](const char* key, auto before, auto after)
-        {
-            if (before == after) return;
-            if constexpr (std::is_same_v<decltype(before), bool>)
-            {
-                changes << "    " << key << ": " << (before ? "yes" : "no") << " -> " << (after ? "yes" : "no") << "\n";
-            }
-            else changes << "    " << key << ": " << before << " -> " << after << "\n";
-        };
-        note("endTime", control_.endTime, fresh.endTime);
-        note("writeInterval", control_.writeInterval, fresh.writeInterval);
-        note("deltaT", control_.deltaT, fresh.deltaT);
-        note("maxDeltaT", control_.maxDeltaT, fresh.maxDeltaT);
-        note("adjustTimeStep", control_.adjustTimeStep, fresh.adjustTimeStep);
-        note("writeControl", writeControlName(control_.writeControl),
-             writeControlName(fresh.writeControl));
-        note("purgeWrite", control_.purgeWrite, fresh.purgeWrite);
-        // The start's leftover stays ignored until stopAt is edited (an
-        // edit of endTime alone read it as a new request and stopped).
-        if (leftoverStopAt_ && fresh.stopAt == *leftoverStopAt_) fresh.stopAt = control_.stopAt;
-        else leftoverStopAt_.reset();
-        note("stopAt", stopAtName(control_.stopAt), stopAtName(fresh.stopAt));
-        const std::string rounds = positionsHeld_
-            ? positionsRoundedBy(fresh, positionsHeld_->largest, positionsHeld_->dx) : std::string();
-        if (!rounds.empty())
-        {
-            changes << "    writeFormat " << writeFormatName(fresh.writeFormat) << ", writePrecision "
-                    << fresh.writePrecision << ": not taken, kept at writeFormat " << writeFormatName(control_.writeFormat)
-                    << ", writePrecision " << control_.writePrecision << ": " << rounds << "\n";
-            fresh.writeFormat = control_.writeFormat;
-            fresh.writePrecision = control_.writePrecision;
-        }
-        note("writeFormat", writeFormatName(control_.writeFormat), writeFormatName(fresh.writeFormat));
-        note("writePrecision", control_.writePrecision, fresh.writePrecision);
-        auto formatName = [](TimeFormat f)
-        {
-            return std::string(f == TimeFormat::fixed ? "fixed"
-                               : f == TimeFormat::scientific ? "scientific" : "general");
-        };
-        note("timeFormat", formatName(control_.timeFormat), formatName(fresh.timeFormat));
-        // Against the file's last value: a precision this run raised is no edit.
-        if (fresh.timePrecision != filePrecision_)
-        {
-            changes << "    timePrecision: " << filePrecision_ << " -> " << fresh.timePrecision;
-            if (fresh.timePrecision < control_.timePrecision)
-            {
-                changes << ": kept at " << control_.timePrecision << " (a run raises it, never "
-                           "lowers it, so that the times it writes keep apart)";
-            }
-            changes << "\n";
-            filePrecision_ = fresh.timePrecision;
-        }
-        note("runTimeModifiable", control_.runTimeModifiable, fresh.runTimeModifiable);
-        // Where this run started is history: a new startFrom or startTime
-        // applies to the next start.
-        // Said once for each edit: against the file as last read.
-        if (fresh.startFrom != fileStartFrom_ || fresh.startTime != fileStartTime_)
-        {
-            changes << "    startFrom/startTime: changed; used at the next start, not by this run\n";
-        }
-        fileStartFrom_ = fresh.startFrom;
-        fileStartTime_ = fresh.startTime;
-        fresh.startFrom = control_.startFrom;
-        fresh.startTime = control_.startTime;
-        // The run-time outputs are made once, at the start, from functions.
-        const auto functionsTree = [](const ControlDict& c)
-        {
-            return c.functions ? c.functions->tree() : boost::property_tree::ptree();
-        };
-        if (functionsTree(fresh) != fileFunctions_)
-        {
-            changes << "    functions: changed; used at the next start, not by this run (its "
-                       "run-time outputs keep the settings they started with)\n";
-        }
-        fileFunctions_ = functionsTree(fresh);
-        fresh.functions = control_.functions;
-        // A precision raised to keep time names apart stays raised.
-        fresh.timePrecision = std::max(fresh.timePrecision, control_.timePrecision);
+        noteStepEdits(fresh, changes);
+        noteWriteEdits(fresh, changes);
+        noteChange(changes, "runTimeModifiable", control_.runTimeModifiable, fresh.runTimeModifiable);
+        keepForTheNextStart(fresh, changes);
         if (fresh.endTime <= t)
         {
             // Stopped as stopAt writeNow stops, so that a restart from the
@@ -717,6 +665,81 @@ void RunTime::reread(double t)
     }
     // The files it included as last read (the edit may include others).
     includeStamps_ = includeStamps();
+}
+
+void RunTime::noteStepEdits(ControlDict& fresh, std::ostream& changes)
+{
+    noteChange(changes, "endTime", control_.endTime, fresh.endTime);
+    noteChange(changes, "writeInterval", control_.writeInterval, fresh.writeInterval);
+    noteChange(changes, "deltaT", control_.deltaT, fresh.deltaT);
+    noteChange(changes, "maxDeltaT", control_.maxDeltaT, fresh.maxDeltaT);
+    noteChange(changes, "adjustTimeStep", control_.adjustTimeStep, fresh.adjustTimeStep);
+    noteChange(changes, "writeControl", writeControlName(control_.writeControl),
+               writeControlName(fresh.writeControl));
+    noteChange(changes, "purgeWrite", control_.purgeWrite, fresh.purgeWrite);
+    // The start's leftover stays ignored until stopAt is edited (an
+    // edit of endTime alone read it as a new request and stopped).
+    if (leftoverStopAt_ && fresh.stopAt == *leftoverStopAt_) fresh.stopAt = control_.stopAt;
+    else leftoverStopAt_.reset();
+    noteChange(changes, "stopAt", stopAtName(control_.stopAt), stopAtName(fresh.stopAt));
+}
+
+void RunTime::noteWriteEdits(ControlDict& fresh, std::ostream& changes)
+{
+    const std::string rounds = positionsHeld_
+        ? positionsRoundedBy(fresh, positionsHeld_->largest, positionsHeld_->dx) : std::string();
+    if (!rounds.empty())
+    {
+        changes << "    writeFormat " << writeFormatName(fresh.writeFormat) << ", writePrecision "
+                << fresh.writePrecision << ": not taken, kept at writeFormat " << writeFormatName(control_.writeFormat)
+                << ", writePrecision " << control_.writePrecision << ": " << rounds << "\n";
+        fresh.writeFormat = control_.writeFormat;
+        fresh.writePrecision = control_.writePrecision;
+    }
+    noteChange(changes, "writeFormat", writeFormatName(control_.writeFormat), writeFormatName(fresh.writeFormat));
+    noteChange(changes, "writePrecision", control_.writePrecision, fresh.writePrecision);
+    noteChange(changes, "timeFormat", timeFormatName(control_.timeFormat), timeFormatName(fresh.timeFormat));
+    // Against the file's last value: a precision this run raised is no edit.
+    if (fresh.timePrecision != filePrecision_)
+    {
+        changes << "    timePrecision: " << filePrecision_ << " -> " << fresh.timePrecision;
+        if (fresh.timePrecision < control_.timePrecision)
+        {
+            changes << ": kept at " << control_.timePrecision << " (a run raises it, never "
+                       "lowers it, so that the times it writes keep apart)";
+        }
+        changes << "\n";
+        filePrecision_ = fresh.timePrecision;
+    }
+    // A precision raised to keep time names apart stays raised.
+    fresh.timePrecision = std::max(fresh.timePrecision, control_.timePrecision);
+}
+
+void RunTime::keepForTheNextStart(ControlDict& fresh, std::ostream& changes)
+{
+    // Where this run started is history: a new startFrom or startTime
+    // applies to the next start.
+    // Said once for each edit: against the file as last read.
+    if (fresh.startFrom != fileStartFrom_ || fresh.startTime != fileStartTime_)
+    {
+        changes << "    startFrom/startTime: changed; used at the next start, not by this run\n";
+    }
+    fileStartFrom_ = fresh.startFrom;
+    fileStartTime_ = fresh.startTime;
+    fresh.startFrom = control_.startFrom;
+    fresh.startTime = control_.startTime;
+    // The run-time outputs are made once, at the start, from functions.
+    const auto functionsTree = [](const ControlDict& c)
+    {
+        return c.functions ? c.functions->tree() : boost::property_tree::ptree();
+    };
+    if (functionsTree(fresh) != fileFunctions_)
+    {
+        changes << "    functions: changed; used at the next start, not by this run (its "
+                   "run-time outputs keep the settings they started with)\n";
+    }
+    fileFunctions_ = functionsTree(fresh);
+    fresh.functions = control_.functions;
 }
 
 void RunTime::holdPositions(double largest, double dx)

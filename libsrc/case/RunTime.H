@@ -111,7 +111,16 @@ public:
 private:
     // Why a restart from this run's writes is not exact (!writesExactly()).
     std::string roundedWrite() const;
+    // controlDict as edited, where it changed: what is taken, logged.
     void reread(double t);
+    // reread's parts, each logging to changes what it takes (or keeps).
+    // endTime, writeInterval, the step, writeControl, purgeWrite, stopAt.
+    void noteStepEdits(ControlDict& fresh, std::ostream& changes);
+    // writeFormat and writePrecision (kept where they would round the
+    // positions held), timeFormat, timePrecision (raised, never lowered).
+    void noteWriteEdits(ControlDict& fresh, std::ostream& changes);
+    // startFrom, startTime and functions: for the next start, not this run.
+    void keepForTheNextStart(ControlDict& fresh, std::ostream& changes);
     double nextWriteTime(double t) const;
     // Raises timePrecision where the folder name of t would not tell it
     // from the time last written (or started from).

@@ -3374,6 +3374,38 @@ protected:
     }
 };
 
+// An edit of many entries at once is logged as one block, each change a
+// line in controlDict's order, with what the run keeps for the next start
+// (startTime) or keeps at its own (a lowered timePrecision).
+TEST_F(RunTimeAfterAStep, anEditOfManyEntriesIsLoggedEntryByEntry)
+{
+    for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
+             {"endTime", "5"}, {"deltaT", "2e-5"}, {"adjustTimeStep", "no"}, {"writeInterval", "0.5"},
+             {"stopAt", "writeNow"}, {"writeFormat", "ascii"}, {"writePrecision", "12"},
+             {"timeFormat", "fixed"}, {"timePrecision", "4"}, {"startTime", "0.1"}})
+    {
+        setEntry(controlDict(c), key, value);
+    }
+    double t = 0.001;
+    runTime.stepDone(t, 1, false);
+    const std::string said = log.str();
+    std::size_t at = said.find("Re-read ");
+    ASSERT_NE(at, std::string::npos) << said;
+    for (const char* line : {"    endTime: 10 -> 5\n", "    writeInterval: 0.01 -> 0.5\n", "    deltaT: 1e-05 -> 2e-05\n",
+                             "    adjustTimeStep: yes -> no\n", "    stopAt: endTime -> writeNow\n",
+                             "    writeFormat: binary -> ascii\n", "    writePrecision: 8 -> 12\n",
+                             "    timeFormat: general -> fixed\n",
+                             "    timePrecision: 6 -> 4: kept at 6 (a run raises it, never lowers it",
+                             "    startFrom/startTime: changed; used at the next start, not by this run\n"})
+    {
+        const std::size_t next = said.find(line, at);
+        EXPECT_NE(next, std::string::npos) << "missing, or out of order: " << line << "\n" << said;
+        if (next != std::string::npos) at = next;
+    }
+    EXPECT_EQ(runTime.control().timePrecision, 6);
+    EXPECT_EQ(runTime.control().endTime, 5);
+}
+
 // A controlDict edited during the run into one that does not read keeps
 // the settings the run has, saying why, as a warning, not a FATAL ERROR.
 TEST_F(RunTimeAfterAStep, aControlDictEditThatDoesNotReadIsNotTakenAndSaysWhy)
