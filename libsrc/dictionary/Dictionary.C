@@ -490,47 +490,67 @@ std::filesystem::path etcDirectory()
     return GEARSPH_DEFAULT_ETC;
 }
 
+namespace
+{
+
+// The folder a path names a file in ("." for a bare name).
+fs::path folderOf(const fs::path& file)
+{
+    return file.has_parent_path() ? file.parent_path() : fs::path(".");
+}
+
+// The names of the entries of folder that pass keep, sorted (none where
+// the folder cannot be read).
+template<class Keep>
+std::vector<std::string> namesIn(const fs::path& folder, Keep keep)
+{
+    std::error_code ec;
+    std::vector<std::string> names;
+    for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec))
+    {
+        if (keep(*it)) names.push_back(it->path().filename().string());
+    }
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+}  // namespace
+
 std::string nearestFileTo(const std::string& written, const fs::path& resolved)
 {
     std::error_code ec;
-    const fs::path folder = resolved.has_parent_path() ? resolved.parent_path() : fs::path(".");
+    const fs::path folder = folderOf(resolved);
     if (fs::is_regular_file(folder, ec)) return ": " + folder.string() + " is a file, not a folder";
+    const std::size_t slash = written.find_last_of('/');
     if (!fs::is_directory(folder, ec))
     {
         // A misspelt folder (sytem/controlDict): the folder beside it of a
         // near name that holds the file.
-        const fs::path above = folder.has_parent_path() ? folder.parent_path() : fs::path(".");
-        std::vector<std::string> folders;
-        for (const fs::directory_entry& e : fs::directory_iterator(above, ec))
-        {
-            if (e.is_directory(ec) && fs::is_regular_file(e.path()/resolved.filename(), ec))
-            {
-                folders.push_back(e.path().filename().string());
-            }
-        }
-        std::sort(folders.begin(), folders.end());
+        const fs::path above = folderOf(folder);
         const std::string name = folder.filename().string();
-        const std::string near = Dictionary::nearest(name, folders);
-        std::string suggestion;
-        if (!near.empty())
+        const std::string near = Dictionary::nearest(name, namesIn(above, [&](const fs::directory_entry& e)
         {
-            // As written where its last folder is the missing one's name
-            // ("sytem/controlDict"), else the path found.
-            const std::size_t slash = written.find_last_of('/');
-            const std::size_t part = slash == std::string::npos ? 0 : written.find_last_of('/', slash - 1) + 1;
-            suggestion = slash != std::string::npos && slash > 0 && written.compare(part, slash - part, name) == 0
-                ? written.substr(0, part) + near + written.substr(slash)
-                : (above/near/resolved.filename()).string();
+            return e.is_directory(ec) && fs::is_regular_file(e.path()/resolved.filename(), ec);
+        }));
+        if (near.empty()) return ": there is no folder " + folder.string();
+        // As written where its last folder is the missing one's name
+        // ("sytem/controlDict", "$FOAM_CASE/sytem/controlDict"), else the
+        // path found.
+        std::size_t part = std::string::npos;  // where the written last folder begins
+        if (slash != std::string::npos && slash > 0)
+        {
+            const std::size_t before = written.find_last_of('/', slash - 1);
+            part = before == std::string::npos ? 0 : before + 1;
         }
-        return ": there is no folder " + folder.string() + (suggestion.empty() ? "" : "; did you mean '"
-                                                             + suggestion + "'?");
+        const bool asWritten = part != std::string::npos && written.compare(part, slash - part, name) == 0;
+        return ": there is no folder " + folder.string() + "; did you mean '"
+             + (asWritten ? written.substr(0, part) + near + written.substr(slash)
+                          : (above/near/resolved.filename()).string()) + "'?";
     }
-    std::vector<std::string> files;
-    for (const fs::directory_entry& e : fs::directory_iterator(folder, ec))
+    const std::vector<std::string> files = namesIn(folder, [&](const fs::directory_entry& e)
     {
-        if (e.is_regular_file(ec)) files.push_back(e.path().filename().string());
-    }
-    std::sort(files.begin(), files.end());
+        return e.is_regular_file(ec);
+    });
     const auto lower = [](std::string t)
     {
         std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -540,7 +560,6 @@ std::string nearestFileTo(const std::string& written, const fs::path& resolved)
     const auto sameLetters = std::find_if(files.begin(), files.end(),
                                           [&](const std::string& f) { return lower(f) == lower(wanted); });
     const std::string near = sameLetters != files.end() ? *sameLetters : Dictionary::nearest(wanted, files);
-    const std::size_t slash = written.find_last_of('/');
     if (!near.empty())
     {
         // A name that is a variable alone ("$gearsDict") has no folder to keep.
@@ -567,8 +586,8 @@ Dictionary Dictionary::read(const std::filesystem::path& file)
     if (!fs::exists(file, ec))
     {
         // A misspelt name (system/contolDict) is offered the one meant.
-        const fs::path folder = file.has_parent_path() ? file.parent_path() : fs::path(".");
-        throw FatalError("cannot open " + q(file.string()) + (fs::is_directory(folder, ec) ? ": no such file" : "")
+        throw FatalError("cannot open " + q(file.string())
+                         + (fs::is_directory(folderOf(file), ec) ? ": no such file" : "")
                          + nearestFileTo(file.string(), file.lexically_normal()), where,
                          "looked for " + fs::absolute(file, ec).lexically_normal().string());
     }

@@ -35,8 +35,11 @@ const char* const heatElapsedKey = "heat.elapsed";
 // c0Factor that chose it (none where sphDict gave c0).
 const char* const soundSpeedKey = "c0";
 const char* const soundSpeedFactorKey = "c0Factor";
-// The domain taken at t = 0 where sphDict gives none: min x, y, max x, y.
-const char* const domainKeys[] = {"domainMinX", "domainMinY", "domainMaxX", "domainMaxY"};
+// The domain taken at t = 0 where sphDict gives none.
+const char* const domainMinXKey = "domainMinX";
+const char* const domainMinYKey = "domainMinY";
+const char* const domainMaxXKey = "domainMaxX";
+const char* const domainMaxYKey = "domainMaxY";
 
 // Fluid put back out of the gears since t = 0, and the deepest it had gone.
 const char* const returnedKey = "returnedFromGears";
@@ -204,10 +207,10 @@ void LeapFrog::chooseDomain(const ParticleSet& particles, TimeState& state)
         domainMin_ = *scene_.sph.domainMin;
         domainMax_ = *scene_.sph.domainMax;
     }
-    else if (state.extra.count(domainKeys[0]))
+    else if (state.extra.count(domainMinXKey))
     {
-        domainMin_ = Vector2(state.entry(domainKeys[0]), state.entry(domainKeys[1]));
-        domainMax_ = Vector2(state.entry(domainKeys[2]), state.entry(domainKeys[3]));
+        domainMin_ = Vector2(state.entry(domainMinXKey), state.entry(domainMinYKey));
+        domainMax_ = Vector2(state.entry(domainMaxXKey), state.entry(domainMaxYKey));
     }
     else
     {
@@ -221,10 +224,10 @@ void LeapFrog::chooseDomain(const ParticleSet& particles, TimeState& state)
         const Vector2 margin = 0.2*(domainMax_ - domainMin_);
         domainMin_ -= margin;
         domainMax_ += margin;
-        state.entry(domainKeys[0]) = domainMin_[0];
-        state.entry(domainKeys[1]) = domainMin_[1];
-        state.entry(domainKeys[2]) = domainMax_[0];
-        state.entry(domainKeys[3]) = domainMax_[1];
+        state.entry(domainMinXKey) = domainMin_[0];
+        state.entry(domainMinYKey) = domainMin_[1];
+        state.entry(domainMaxXKey) = domainMax_[0];
+        state.entry(domainMaxYKey) = domainMax_[1];
     }
     const Vector2 margin = Vector2::Constant(kernel_.support());
     cells_.limitTo(domainMin_ - margin, domainMax_ + margin);

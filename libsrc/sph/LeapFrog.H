@@ -314,6 +314,25 @@ public:
                                        double bound) const;
 
 private:
+    // The constructor's parts, called in this order (with the kernel
+    // gradient's note and the density extremes' keeping after c0). c0, from
+    // the scene at t = 0 (kept in the state) or sphDict's, and why
+    // (c0Reason_, c0Shortfall_).
+    void chooseSoundSpeed(const ParticleSet& particles, TimeState& state);
+    // The stable conduction step of the run's materials (heat transfer on),
+    // or heat's clock dropped (off).
+    void chooseHeatStep(TimeState& state);
+    // The per-gear tables sized (loads, poses, angles at the sort), each
+    // gear's radius over its particles, and its solid for the fluid's
+    // put-back.
+    void measureGears(const ParticleSet& particles);
+    // The axial leak (two gears with a faceWidth): its counters and the
+    // pool's surface from t = 0, or as the state kept them.
+    void startAxialLeak(const ParticleSet& particles, TimeState& state);
+    // sphDict's domain, or the one taken at t = 0 (the particles' box, 20 %
+    // larger each way), and the cell list limited to it.
+    void chooseDomain(const ParticleSet& particles, TimeState& state);
+
     // Sorts by cell and lists candidates when the particle count changed,
     // when asked, or when some particle has moved more than half the skin
     // since the last sort (a pair within the support now was then within
@@ -322,16 +341,19 @@ private:
     // Whether the next updateNeighbours at time t sorts.
     bool neighboursOutdated(const ParticleSet& particles, double t) const;
     void sortByCell(ParticleSet& particles);
-    // sortByCell's parts. The fluid's, the gears' (moved and unmoved) and
-    // the solids' indices in particle order, and fluidBefore_; the fluid
-    // count.
+    // sortByCell's parts. The fluid's, the gears' (moved and unmoved, after
+    // markRigidOnly where rigid-only particles lag) and the solids' indices
+    // in particle order, and fluidBefore_; the fluid count.
     std::size_t indexByKind(const ParticleSet& particles);
-    // solidsNearFluid_ and cellNearFluid_; how many solids are near fluid.
+    // The solids of the cells that may have fluid within reach until the
+    // next sort (the bins, and so fluidNear, hold till then), in
+    // solidsNearFluid_, and cellNearFluid_; how many they are.
     std::size_t listSolidsNearFluid();
     // What each sort starts afresh: the solids' rates at zero
     // (computeRates computes them for all in heat steps, for those near
-    // the oil in load steps, else for none), every particle inactive, and
-    // xAtSort_, the positions the next sort's test measures from.
+    // the oil in load steps, else for none), every particle inactive (until
+    // extrapolateToSolids finds fluid around it), and xAtSort_, the
+    // positions the next sort's test measures from.
     void resetSortedFields(const ParticleSet& particles);
     // The strips of cell rows the pair passes run in, weighed by their
     // fluid, and the fluid particles that open one (n particles).
@@ -465,21 +487,6 @@ private:
     // Keeps sphDict's kernelGradient in the time state and, at a restart
     // from a state that took the other, says so (kernelGradientChange).
     void noteKernelGradientChange(TimeState& state);
-    // The constructor's parts, in its order. c0, from the scene at t = 0
-    // (kept in the state) or sphDict's, and why (c0Reason_, c0Shortfall_).
-    void chooseSoundSpeed(const ParticleSet& particles, TimeState& state);
-    // The stable conduction step of the run's materials (heat transfer on),
-    // or heat's clock dropped (off).
-    void chooseHeatStep(TimeState& state);
-    // Each gear's radius over its particles, and its solid for the fluid's
-    // put-back.
-    void measureGears(const ParticleSet& particles);
-    // The axial leak (two gears with a faceWidth): its counters and the
-    // pool's surface from t = 0, or as the state kept them.
-    void startAxialLeak(const ParticleSet& particles, TimeState& state);
-    // sphDict's domain, or the one taken at t = 0 (the particles' box, 20 %
-    // larger each way), and the cell list limited to it.
-    void chooseDomain(const ParticleSet& particles, TimeState& state);
     bool axialLeak_ = false;  // two gears have a faceWidth
     std::optional<double> poolSurface_;  // along -g [m]
     std::vector<double> leakedDensity_;  // 0: not leaking this step

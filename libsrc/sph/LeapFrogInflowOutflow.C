@@ -133,9 +133,10 @@ namespace
 class JetLatticeSeen
 {
 public:
-    JetLatticeSeen(const Jet& jet, const ParticleSet& particles, double dx, double firstRow, int rows, bool asMade)
+    JetLatticeSeen(const Jet& jet, const ParticleSet& particles, double dx, double firstRow, int rowsToSee,
+                   bool asMade)
     :
-        rows(rows), across(jetRowParticles(jet, dx)), fastest(particles.size()), warmest(particles.size()),
+        rows(rowsToSee), across(jetRowParticles(jet, dx)), fastest(particles.size()), warmest(particles.size()),
         held_(static_cast<std::size_t>(rows + 1)*(across + 2), 0)
     {
         const double matched = matchDistance(dx);
@@ -171,8 +172,9 @@ public:
         }
     }
 
-    // How far from a lattice point a particle may stand and be on it. Half
-    // the lattice's spacing tells a width of the other parity (rows half a
+    // How far from a lattice point a particle may stand and be on it (and
+    // from the first row, and the first row's mean offset from the centre
+    // line, for the width's test). Half the lattice's spacing tells a width of the other parity (rows half a
     // dx across) or a moved inlet, and holds what a coarse writePrecision
     // rounds.
     static double matchDistance(double dx) { return 0.25*dx; }

@@ -58,15 +58,13 @@ void LeapFrog::sortByCell(ParticleSet& particles)
     if (!settling_.empty()) permuteField(settling_, order);
     fields_.resize(particles.size(), scene_.sph.particleShifting > 0, strainRateViscosity_);
     const std::size_t n = particles.size();
-    // The passes of a sort run on every thread, each over about the chunk
-    // of the particles it permuted: on one thread they read what the other
+    // The passes of a sort (indexByKind's, listSolidsNearFluid's,
+    // resetSortedFields') run on every thread, each over about the chunk of
+    // the particles it permuted: on one thread they read what the other
     // threads had just written, and took longer on two threads than on one.
     const std::size_t fluid = indexByKind(particles);
     for (std::size_t g = 0; g < scene_.gears.size(); ++g) angleAtSort_[g] = scene_.gears[g].angle(gearsPlacedAt_);
     fluidIndexed_ = n;
-    // The solids of the cells that may have fluid within reach until the
-    // next sort (the bins, and so fluidNear, hold till then); every solid
-    // is inactive until extrapolateToSolids finds fluid around it.
     const std::size_t nearFluid = listSolidsNearFluid();
     solidFluid_.resize(nearFluid*solidFluidCapacity);
     solidFluidCount_.resize(nearFluid);

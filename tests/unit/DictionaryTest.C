@@ -1008,6 +1008,7 @@ TEST(Dictionary, aMissingIncludeNamesTheNearestFileOrTheMissingFolder)
     tmp.write("materials/isoVG68", "rho 870;\n");
     tmp.write("materials/steel", "rho 7850;\n");
     const ScopedEnv foamCase("FOAM_CASE", tmp.dir.string());
+    const ScopedEnv materials("MATERIALS", (tmp.dir/"material").string());
     for (const auto& [written, said] : std::vector<std::pair<std::string, std::string>>{
              {"materials/isoVG86", "; did you mean 'materials/isoVG68'?"},
              {"materials/ISOVG68", "; did you mean 'materials/isoVG68'?"},
@@ -1016,7 +1017,12 @@ TEST(Dictionary, aMissingIncludeNamesTheNearestFileOrTheMissingFolder)
                                 + "; did you mean 'materials/steel'?"},
              {"material/honey", ": there is no folder " + (tmp.dir/"material").string()},
              {"$FOAM_CASE/material/steel", ": there is no folder " + (tmp.dir/"material").string()
-                                           + "; did you mean '$FOAM_CASE/materials/steel'?"}})
+                                           + "; did you mean '$FOAM_CASE/materials/steel'?"},
+             {"./material/steel", ": there is no folder " + (tmp.dir/"material").string()
+                                  + "; did you mean './materials/steel'?"},
+             // The folder a variable stands for: the path found.
+             {"$MATERIALS/steel", ": there is no folder " + (tmp.dir/"material").string() + "; did you mean '"
+                                  + (tmp.dir/"materials/steel").string() + "'?"}})
     {
         const fs::path main = tmp.write("oilProperties", "#include \"" + written + "\"\n");
         EXPECT_EQ(caught([&] { Dictionary::read(main); }).message(),
