@@ -34,6 +34,45 @@ Vector2 rackToGear(double u, double w, double phi, double rp)
     return {c*X - s*Y, s*X + c*Y};
 }
 
+// Folds one traced curve into the fillet table (tableIntervals steps of
+// step from rootRadius), point by point: point(phi, g) gives the curve's
+// gear-frame point g at roll angle phi (false where it has none), and each
+// segment updates the table radii it spans with its angle from
+// toothCentre interpolated there, the least kept.
+template<class Point>
+void foldIntoFilletTable(std::vector<double>& table, double rootRadius, double step, double toothCentre,
+                         Point&& point, double phiBegin, double phiEnd)
+{
+    const int n = std::max(16, static_cast<int>((phiEnd - phiBegin)*samplesPerRadian));
+    Vector2 previous = Vector2::Zero();
+    bool havePrevious = false;
+    for (int i = 0; i <= n; ++i)
+    {
+        const double phi = phiBegin + (phiEnd - phiBegin)*i/n;
+        Vector2 g;
+        if (!point(phi, g)) { havePrevious = false; continue; }
+        const Vector2 polar(g.norm(), std::atan2(g[1], g[0]) - toothCentre);
+        if (havePrevious)
+        {
+            const double r0 = std::min(previous[0], polar[0]);
+            const double r1 = std::max(previous[0], polar[0]);
+            int j0 = static_cast<int>(std::ceil((r0 - rootRadius)/step));
+            int j1 = static_cast<int>(std::floor((r1 - rootRadius)/step));
+            j0 = std::max(j0, 0);
+            j1 = std::min(j1, tableIntervals);
+            for (int j = j0; j <= j1; ++j)
+            {
+                const double R = rootRadius + j*step;
+                const double f = r1 > r0 ? (R - previous[0])/(polar[0] - previous[0]) : 0;
+                const double psi = previous[1] + std::clamp(f, 0.0, 1.0)*(polar[1] - previous[1]);
+                table[j] = std::min(table[j], psi);
+            }
+        }
+        previous = polar;
+        havePrevious = true;
+    }
+}
+
 }  // namespace
 
 InvoluteGear::InvoluteGear(const InvoluteGearParameters& p)
@@ -239,38 +278,10 @@ void InvoluteGear::tabulateFillet()
     rootFlatHalfAngle_ = uc/rp;
     filletTable_[0] = pi/p.teeth - rootFlatHalfAngle_;
 
-    // Folds one traced curve, point by point, into the table: each segment
-    // updates the table radii it spans with the angle interpolated there.
+    // Folds one traced curve into the table.
     auto trace = [&](auto&& point, double phiBegin, double phiEnd)
     {
-        const int n = std::max(16, static_cast<int>((phiEnd - phiBegin)*samplesPerRadian));
-        Vector2 previous = Vector2::Zero();
-        bool havePrevious = false;
-        for (int i = 0; i <= n; ++i)
-        {
-            const double phi = phiBegin + (phiEnd - phiBegin)*i/n;
-            Vector2 g;
-            if (!point(phi, g)) { havePrevious = false; continue; }
-            const Vector2 polar(g.norm(), std::atan2(g[1], g[0]) - toothCentre);
-            if (havePrevious)
-            {
-                const double r0 = std::min(previous[0], polar[0]);
-                const double r1 = std::max(previous[0], polar[0]);
-                int j0 = static_cast<int>(std::ceil((r0 - rootRadius_)/tableStep_));
-                int j1 = static_cast<int>(std::floor((r1 - rootRadius_)/tableStep_));
-                j0 = std::max(j0, 0);
-                j1 = std::min(j1, tableIntervals);
-                for (int j = j0; j <= j1; ++j)
-                {
-                    const double R = rootRadius_ + j*tableStep_;
-                    const double f = r1 > r0 ? (R - previous[0])/(polar[0] - previous[0]) : 0;
-                    const double psi = previous[1] + std::clamp(f, 0.0, 1.0)*(polar[1] - previous[1]);
-                    filletTable_[j] = std::min(filletTable_[j], psi);
-                }
-            }
-            previous = polar;
-            havePrevious = true;
-        }
+        foldIntoFilletTable(filletTable_, rootRadius_, tableStep_, toothCentre, point, phiBegin, phiEnd);
     };
 
     // The rounding's far side from I (the side facing the gear).
@@ -313,6 +324,12 @@ void InvoluteGear::tabulateFillet()
         trace(corner, phiBottom - margin, phiTangent + margin);
     }
 
+    fillUnreachedFilletRadii();
+    findFormRadius();
+}
+
+void InvoluteGear::fillUnreachedFilletRadii()
+{
     // Below the involute's lowest radius the envelope must cover every
     // radius; a table radius that no traced segment reached takes its
     // neighbour's value.
@@ -321,9 +338,12 @@ void InvoluteGear::tabulateFillet()
         const double R = rootRadius_ + j*tableStep_;
         if (R < involuteLow_ && std::isinf(filletTable_[j])) filletTable_[j] = filletTable_[j - 1];
     }
+}
 
-    // The form radius: the lowest radius from which the involute bounds the
-    // tooth all the way to the tip.
+void InvoluteGear::findFormRadius()
+{
+    // The lowest radius from which the involute bounds the tooth all the
+    // way to the tip.
     formRadius_ = tipRadius_;
     for (int j = tableIntervals; j >= 0; --j)
     {

@@ -130,7 +130,11 @@ private:
     InvoluteGear() = default;
     double involuteHalfAngle(double r) const;
     double tableHalfAngle(double r) const;
+    // The fillet's (and an undercut's) half-angle at each radius from the
+    // root, traced from the cutter, and the form radius from it.
     void tabulateFillet();
+    void fillUnreachedFilletRadii();
+    void findFormRadius();
     void buildOutline();
 
     InvoluteGearParameters parameters_;
