@@ -177,6 +177,11 @@ private:
     void mergeMacro(Body& body, Scope& scope, const Token& macro);
     bool mayFollow(const std::vector<Item>& items, const Token& t, Tokenizer& tokens) const;
     Item parseItem(Body& body, Scope& scope, const Token& first, const std::string& key);
+    // parseItem's forms: $name (an entry's value or dictionary, or the
+    // environment's), N(...) and N{value}.
+    Item parseMacro(Body& body, Scope& scope, const Token& t);
+    Item parseSizedList(Body& body, Scope& scope, const Token& t, const std::string& key);
+    Item parseUniformList(Body& body, Scope& scope, const Token& t, const std::string& key);
     Item parseList(Body& body, Scope& scope, const Token& open, const std::string& key);
     std::string parseBraceGroup(Body& body, const Token& open);
     void skipBlock(Body& body, const Token& open, const std::string& key);
@@ -530,93 +535,107 @@ Item Parser::parseItem(Body& body, Scope& scope, const Token& t, const std::stri
         tokens.fail(t, "'" + t.text + "' in the value of '" + key + "' is not read here: no directive is "
                     "(OpenFOAM's #calc, #eval and #codeStream are not supported)", "write the value out");
     }
-    if (t.text[0] == '$')
-    {
-        if (const std::optional<std::string> value = environmentValue(body.tokens, scope, t))
-        {
-            item.kind = Item::Kind::macroValue;
-            item.text = *value;
-            return item;
-        }
-        const std::vector<std::string> path = resolveMacro(body, scope, t);
-        if (isDict(joinPath(path)))
-        {
-            item.kind = Item::Kind::macroDict;
-            item.dictPath = path;
-        }
-        else
-        {
-            // $x of a quoted entry is that string, as in OpenFOAM.
-            const auto source = shared_.entries.find(joinPath(path));
-            const bool quotedSource = source != shared_.entries.end() && source->second.quoted;
-            item.kind = quotedSource ? Item::Kind::string : Item::Kind::macroValue;
-            item.text = nodeAt(path).data();
-        }
-        return item;
-    }
-    if (isUnsigned(t.text) && tokens.peek().is('('))
-    {
-        // N( ... ): OpenFOAM's sized list; the size must agree.
-        const Token open = tokens.next();
-        Item list = parseList(body, scope, open, key);
-        if (t.text.find_first_not_of('0') == std::string::npos
-            ? list.count != 0 : t.text.substr(t.text.find_first_not_of('0'))
-                                != std::to_string(list.count))
-        {
-            tokens.fail(t, "list of '" + key + "' has " + std::to_string(list.count)
-                        + " elements but its size says " + t.text);
-        }
-        list.text = t.text + list.text;
-        list.begin = t.begin;
-        return list;
-    }
+    if (t.text[0] == '$') return parseMacro(body, scope, t);
+    if (isUnsigned(t.text) && tokens.peek().is('(')) return parseSizedList(body, scope, t, key);
     if (isUnsigned(t.text) && tokens.peek().is('{') && tokens.peek().begin == t.end)
     {
-        // N{v}: N copies of v, stored as the list it stands for.
-        const Token open = tokens.next();
-        const Token first = tokens.next();
-        if (first.is('}') || first.atEnd())
-        {
-            tokens.fail(open, "'" + t.text + "{' needs a value: " + t.text + "{value}");
-        }
-        const Item value = parseItem(body, scope, first, key);
-        if (value.kind == Item::Kind::macroDict)
-        {
-            tokens.fail(first, "a dictionary cannot be repeated in '" + t.text + "{...}'");
-        }
-        const Token close = tokens.next();
-        if (!close.is('}'))
-        {
-            tokens.fail(close.atEnd() ? open : close,
-                        "'" + t.text + "{' of '" + key + "' is not closed by '}'",
-                        "write " + t.text + "{value}");
-        }
-        unsigned long n = 0;
-        try { n = std::stoul(t.text); } catch (const std::exception&) { n = maxUniformListSize + 1; }
-        if (n > maxUniformListSize)
-        {
-            tokens.fail(t, "'" + t.text + "{...}' is too long a list",
-                        "at most " + std::to_string(maxUniformListSize) + " elements");
-        }
-        const std::string element = value.inList();
-        Item list;
-        list.kind = Item::Kind::list;
-        list.begin = t.begin;
-        list.end = close.end;
-        list.count = n;
-        list.text.reserve(t.text.size() + 2 + n*(element.size() + 1));
-        list.text = t.text + '(';
-        for (unsigned long i = 0; i < n; ++i)
-        {
-            if (i) list.text += ' ';
-            list.text += element;
-        }
-        list.text += ')';
-        return list;
+        return parseUniformList(body, scope, t, key);
     }
     item.kind = Item::Kind::word;
     item.text = t.text;
     return item;
+}
+
+Item Parser::parseMacro(Body& body, Scope& scope, const Token& t)
+{
+    Item item;
+    item.begin = t.begin;
+    item.end = t.end;
+    if (const std::optional<std::string> value = environmentValue(body.tokens, scope, t))
+    {
+        item.kind = Item::Kind::macroValue;
+        item.text = *value;
+        return item;
+    }
+    const std::vector<std::string> path = resolveMacro(body, scope, t);
+    if (isDict(joinPath(path)))
+    {
+        item.kind = Item::Kind::macroDict;
+        item.dictPath = path;
+    }
+    else
+    {
+        // $x of a quoted entry is that string, as in OpenFOAM.
+        const auto source = shared_.entries.find(joinPath(path));
+        const bool quotedSource = source != shared_.entries.end() && source->second.quoted;
+        item.kind = quotedSource ? Item::Kind::string : Item::Kind::macroValue;
+        item.text = nodeAt(path).data();
+    }
+    return item;
+}
+
+Item Parser::parseSizedList(Body& body, Scope& scope, const Token& t, const std::string& key)
+{
+    Tokenizer& tokens = body.tokens;
+    // N( ... ): OpenFOAM's sized list; the size must agree.
+    const Token open = tokens.next();
+    Item list = parseList(body, scope, open, key);
+    if (t.text.find_first_not_of('0') == std::string::npos
+        ? list.count != 0 : t.text.substr(t.text.find_first_not_of('0'))
+                            != std::to_string(list.count))
+    {
+        tokens.fail(t, "list of '" + key + "' has " + std::to_string(list.count)
+                    + " elements but its size says " + t.text);
+    }
+    list.text = t.text + list.text;
+    list.begin = t.begin;
+    return list;
+}
+
+Item Parser::parseUniformList(Body& body, Scope& scope, const Token& t, const std::string& key)
+{
+    Tokenizer& tokens = body.tokens;
+    // N{v}: N copies of v, stored as the list it stands for.
+    const Token open = tokens.next();
+    const Token first = tokens.next();
+    if (first.is('}') || first.atEnd())
+    {
+        tokens.fail(open, "'" + t.text + "{' needs a value: " + t.text + "{value}");
+    }
+    const Item value = parseItem(body, scope, first, key);
+    if (value.kind == Item::Kind::macroDict)
+    {
+        tokens.fail(first, "a dictionary cannot be repeated in '" + t.text + "{...}'");
+    }
+    const Token close = tokens.next();
+    if (!close.is('}'))
+    {
+        tokens.fail(close.atEnd() ? open : close,
+                    "'" + t.text + "{' of '" + key + "' is not closed by '}'",
+                    "write " + t.text + "{value}");
+    }
+    unsigned long n = 0;
+    try { n = std::stoul(t.text); } catch (const std::exception&) { n = maxUniformListSize + 1; }
+    if (n > maxUniformListSize)
+    {
+        tokens.fail(t, "'" + t.text + "{...}' is too long a list",
+                    "at most " + std::to_string(maxUniformListSize) + " elements");
+    }
+    const std::string element = value.inList();
+    Item list;
+    list.kind = Item::Kind::list;
+    list.begin = t.begin;
+    list.end = close.end;
+    list.count = n;
+    list.text.reserve(t.text.size() + 2 + n*(element.size() + 1));
+    list.text = t.text + '(';
+    for (unsigned long i = 0; i < n; ++i)
+    {
+        if (i) list.text += ' ';
+        list.text += element;
+    }
+    list.text += ')';
+    return list;
 }
 
 Item Parser::parseList(Body& body, Scope& scope, const Token& open, const std::string& key)
