@@ -370,6 +370,83 @@ void requireFieldFiles(const std::filesystem::path& timeDir, bool withState)
                      + timeDir.string() + ": " + joined(missing), inFile(timeDir/missing.front()), hint);
 }
 
+namespace
+{
+
+// The candidates a time of -time names, marked in take: only a time that
+// matches counts, and a missing one is an error.
+void takeSingleTime(const std::vector<TimeDirectory>& times, const std::vector<TimeDirectory>& candidates,
+                    const TimeSelection& selection, const TimeRange& range, std::vector<char>& take)
+{
+    // OpenFOAM takes the nearest time however far it is, so a
+    // mistyped -time silently post-processes another time; here
+    // only a time that matches counts, and a missing one is an
+    // error.
+    bool found = false;
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+    {
+        if (sameTime(candidates[i].value, range.lower))
+        {
+            take[i] = found = true;
+        }
+    }
+    if (!found && selection.noZero && sameTime(range.lower, 0)
+        && std::any_of(times.begin(), times.end(), [](const TimeDirectory& t) { return t.value == 0; }))
+    {
+        throw FatalError("time " + range.text + " (from -time) is left out by -noZero", {},
+                         "give -noZero or -time 0, not both");
+    }
+    if (!found && !candidates.empty())
+    {
+        const auto nearest = std::min_element(candidates.begin(), candidates.end(),
+            [&](const TimeDirectory& a, const TimeDirectory& b)
+            { return std::abs(a.value - range.lower) < std::abs(b.value - range.lower); });
+        throw FatalError("time " + range.text + " (from -time) is not a"
+                         " time folder in " + caseName(times)
+                         + " (available: " + available(candidates)
+                         + ")", {}, "the nearest is " + nearest->name + ": give -time "
+                         + nearest->name + " (OpenFOAM would take it without a word)");
+    }
+}
+
+// The candidates in -time's range, marked in take.
+void takeRange(const std::vector<TimeDirectory>& candidates, const TimeRange& range, std::vector<char>& take)
+{
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+    {
+        const double t = candidates[i].value;
+        if ((t >= range.lower || sameTime(t, range.lower))
+            && (t <= range.upper || sameTime(t, range.upper)))
+        {
+            take[i] = true;
+        }
+    }
+}
+
+// The FatalError of a selection that takes no time.
+[[noreturn]] void refuseEmptySelection(const std::vector<TimeDirectory>& times, const TimeSelection& selection)
+{
+    std::string what;
+    if (!trim(selection.ranges).empty())
+    {
+        what += " -time '" + selection.ranges + "'";
+    }
+    if (selection.noZero)
+    {
+        what += " -noZero";
+    }
+    if (selection.latestTime)
+    {
+        what += " -latestTime";
+    }
+    throw FatalError("no time folders selected in " + caseName(times)
+                     + " (available: " + available(times) + ")", {},
+                     what.empty() ? std::string{}
+                                  : "the selection was" + what);
+}
+
+}  // namespace
+
 std::vector<TimeDirectory> selectTimes(const std::vector<TimeDirectory>& times,
                                        const TimeSelection& selection)
 {
@@ -393,54 +470,11 @@ std::vector<TimeDirectory> selectTimes(const std::vector<TimeDirectory>& times,
     }
     else
     {
-        const std::vector<TimeRange> ranges = parseRanges(selection.ranges);
         std::vector<char> take(candidates.size(), false);
-        for (const auto& range : ranges)
+        for (const TimeRange& range : parseRanges(selection.ranges))
         {
-            if (range.single)
-            {
-                // OpenFOAM takes the nearest time however far it is, so a
-                // mistyped -time silently post-processes another time; here
-                // only a time that matches counts, and a missing one is an
-                // error.
-                bool found = false;
-                for (std::size_t i = 0; i < candidates.size(); ++i)
-                {
-                    if (sameTime(candidates[i].value, range.lower))
-                    {
-                        take[i] = found = true;
-                    }
-                }
-                if (!found && selection.noZero && sameTime(range.lower, 0)
-                    && std::any_of(times.begin(), times.end(), [](const TimeDirectory& t) { return t.value == 0; }))
-                {
-                    throw FatalError("time " + range.text + " (from -time) is left out by -noZero", {},
-                                     "give -noZero or -time 0, not both");
-                }
-                if (!found && !candidates.empty())
-                {
-                    const auto nearest = std::min_element(candidates.begin(), candidates.end(),
-                        [&](const TimeDirectory& a, const TimeDirectory& b)
-                        { return std::abs(a.value - range.lower) < std::abs(b.value - range.lower); });
-                    throw FatalError("time " + range.text + " (from -time) is not a"
-                                     " time folder in " + caseName(times)
-                                     + " (available: " + available(candidates)
-                                     + ")", {}, "the nearest is " + nearest->name + ": give -time "
-                                     + nearest->name + " (OpenFOAM would take it without a word)");
-                }
-            }
-            else
-            {
-                for (std::size_t i = 0; i < candidates.size(); ++i)
-                {
-                    const double t = candidates[i].value;
-                    if ((t >= range.lower || sameTime(t, range.lower))
-                        && (t <= range.upper || sameTime(t, range.upper)))
-                    {
-                        take[i] = true;
-                    }
-                }
-            }
+            if (range.single) takeSingleTime(times, candidates, selection, range, take);
+            else takeRange(candidates, range, take);
         }
         for (std::size_t i = 0; i < candidates.size(); ++i)
         {
@@ -458,26 +492,7 @@ std::vector<TimeDirectory> selectTimes(const std::vector<TimeDirectory>& times,
         if (trim(selection.ranges).empty()) chosen.clear();
         if (chosen.empty() || chosen.back().name != candidates.back().name) chosen.push_back(candidates.back());
     }
-    if (chosen.empty())
-    {
-        std::string what;
-        if (!trim(selection.ranges).empty())
-        {
-            what += " -time '" + selection.ranges + "'";
-        }
-        if (selection.noZero)
-        {
-            what += " -noZero";
-        }
-        if (selection.latestTime)
-        {
-            what += " -latestTime";
-        }
-        throw FatalError("no time folders selected in " + caseName(times)
-                         + " (available: " + available(times) + ")", {},
-                         what.empty() ? std::string{}
-                                      : "the selection was" + what);
-    }
+    if (chosen.empty()) refuseEmptySelection(times, selection);
     return chosen;
 }
 
