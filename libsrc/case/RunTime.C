@@ -104,6 +104,7 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
     case_(run), control_(std::move(control)), log_(log), now_(std::move(now))
 {
     caseLock_.take(run.dir(), log_);
+    controlDict_ = run.system("controlDict");
     filePrecision_ = control_.timePrecision;
     std::signal(SIGINT, requestStop);
     std::signal(SIGTERM, requestStop);
@@ -112,25 +113,43 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
     // Ignored, a write to a closed pipe just fails.
     std::signal(SIGPIPE, SIG_IGN);
 
-    // The writer (this run) repairs what a killed write left, and says so;
-    // the tools that only read the times leave it be.
-    for (const std::string& time : putBackSetAsideTimes(run.dir()))
-    {
-        log_ << "Note: put back time folder " << time << ", set aside by a write that was cut off before"
-                " its new folder took its place\n";
-    }
-    for (const std::string& name : removeUnfinishedWrites(run.dir()))
-    {
-        log_ << "Note: removed " << name << ", left by a run cut off while it wrote or purged a time folder"
-                " (the time folders are whole)\n";
-    }
+    repairCutOffWrites();
     const std::vector<TimeDirectory> times = run.times();
-    const std::filesystem::path controlDict = run.system("controlDict");
     if (times.empty())
     {
         throw FatalError("no time folder to start from in " + displayPath(run.dir()), {},
             "run particleGen first: it writes the 0 folder");
     }
+    chooseStart(times);
+    // A stray folder with a time's name (mkdir 1) is named as no time
+    // folder before its time is weighed against endTime or the others.
+    requireFieldFiles(start_.path, true);
+    checkLaterTimes(times, overwrite);
+    checkStopAtAndEndTime();
+    watchDictionaries();
+    previousT_ = start_.value;
+    lastName_ = start_.name;
+    lastValue_ = start_.value;
+}
+
+void RunTime::repairCutOffWrites()
+{
+    // The writer (this run) repairs what a killed write left, and says so;
+    // the tools that only read the times leave it be.
+    for (const std::string& time : putBackSetAsideTimes(case_.dir()))
+    {
+        log_ << "Note: put back time folder " << time << ", set aside by a write that was cut off before"
+                " its new folder took its place\n";
+    }
+    for (const std::string& name : removeUnfinishedWrites(case_.dir()))
+    {
+        log_ << "Note: removed " << name << ", left by a run cut off while it wrote or purged a time folder"
+                " (the time folders are whole)\n";
+    }
+}
+
+void RunTime::chooseStart(const std::vector<TimeDirectory>& times)
+{
     switch (control_.startFrom)
     {
         case StartFrom::firstTime: start_ = times.front(); break;
@@ -146,19 +165,20 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
             {
                 std::string available;
                 for (const TimeDirectory& t : times) available += " " + t.name;
-                Dictionary::read(controlDict).fail("startTime", "startTime " + precise(control_.startTime)
+                Dictionary::read(controlDict_).fail("startTime", "startTime " + precise(control_.startTime)
                     + " has no time folder (available:" + available + ")",
                     "set startTime to one of them, or startFrom latestTime");
             }
         }
     }
-    // A stray folder with a time's name (mkdir 1) is named as no time
-    // folder before its time is weighed against endTime or the others.
-    requireFieldFiles(start_.path, true);
+}
+
+void RunTime::checkLaterTimes(const std::vector<TimeDirectory>& times, bool overwrite)
+{
     if (!overwrite && start_.value < times.back().value)
     {
         throw FatalError("starting from " + start_.name + " would overwrite the later time "
-            "folders up to " + times.back().name + " in " + displayPath(run.dir()), {},
+            "folders up to " + times.back().name + " in " + displayPath(case_.dir()), {},
             "use startFrom latestTime to continue, delete the later folders, or "
             "give -overwrite to replace them");
     }
@@ -172,10 +192,14 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
                 "writes their times; any it does not write stay as they are (remove them for a series of "
                 "this run alone)\n";
     }
+}
+
+void RunTime::checkStopAtAndEndTime()
+{
     if (control_.stopAt != StopAt::endTime)
     {
         log_ << "Warning: stopAt " << stopAtName(control_.stopAt) << " in "
-             << controlDict.string() << " at start (left over from stopping an earlier run?)"
+             << controlDict_.string() << " at start (left over from stopping an earlier run?)"
              << ": running to endTime " << control_.endTime << "; while it stays in the file it "
                 "is ignored (set another stopAt, or Ctrl-C, to stop this run)\n";
         leftoverStopAt_ = control_.stopAt;
@@ -183,7 +207,7 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
     }
     if (start_.value >= control_.endTime && !hits(start_.value, control_.endTime))
     {
-        Dictionary::read(controlDict).fail("endTime", "the start time " + start_.name + " is past endTime "
+        Dictionary::read(controlDict_).fail("endTime", "the start time " + start_.name + " is past endTime "
             + precise(control_.endTime), "raise endTime");
     }
     if (hits(start_.value, control_.endTime))
@@ -191,18 +215,18 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
         running_ = false;
         stopReason_ = "end time " + start_.name + " already reached";
     }
-    controlDict_ = controlDict;
-    controlDictStamp_ = stamp(controlDict);
+}
+
+void RunTime::watchDictionaries()
+{
+    controlDictStamp_ = stamp(controlDict_);
     includeStamps_ = includeStamps();
     fileStartFrom_ = control_.startFrom;
     fileStartTime_ = control_.startTime;
     if (control_.functions) fileFunctions_ = control_.functions->tree();
-    folders_ = {run.dir()/"system", run.dir()/"constant"};
+    folders_ = {case_.dir()/"system", case_.dir()/"constant"};
     watchOtherDictionaries();
     otherChecked_ = now_();
-    previousT_ = start_.value;
-    lastName_ = start_.name;
-    lastValue_ = start_.value;
 }
 
 namespace

@@ -111,6 +111,21 @@ public:
 private:
     // Why a restart from this run's writes is not exact (!writesExactly()).
     std::string roundedWrite() const;
+    // The constructor's parts, in its order. The writer (this run) repairs
+    // what a killed write left, and says so; the tools that only read the
+    // times leave it be.
+    void repairCutOffWrites();
+    // The start time folder startFrom names (startTime's must exist).
+    void chooseStart(const std::vector<TimeDirectory>& times);
+    // Later time folders than the start: refused, or with -overwrite said
+    // to be replaced as this run writes their times.
+    void checkLaterTimes(const std::vector<TimeDirectory>& times, bool overwrite);
+    // A stopAt left over from stopping a run is ignored (and said to be);
+    // a start past endTime refused, one at endTime a run already done.
+    void checkStopAtAndEndTime();
+    // controlDict, its includes and the other dictionaries as they are at
+    // the start, for the edits reread and noteOtherEdits notice.
+    void watchDictionaries();
     // controlDict as edited, where it changed: what is taken, logged.
     void reread(double t);
     // reread's parts, each logging to changes what it takes (or keeps).
