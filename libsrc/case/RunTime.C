@@ -66,6 +66,23 @@ std::string precise(double value) { return str(value, 12); }
 
 std::string writeFormatName(WriteFormat f) { return f == WriteFormat::binary ? "binary" : "ascii"; }
 
+std::string timeFormatName(TimeFormat f)
+{
+    return f == TimeFormat::fixed ? "fixed" : f == TimeFormat::scientific ? "scientific" : "general";
+}
+
+// "    key: before -> after" where an edit changed a value.
+template<class T>
+void noteChange(std::ostream& changes, const char* key, const T& before, const T& after)
+{
+    if (before == after) return;
+    if constexpr (std::is_same_v<T, bool>)
+    {
+        changes << "    " << key << ": " << (before ? "yes" : "no") << " -> " << (after ? "yes" : "no") << "\n";
+    }
+    else changes << "    " << key << ": " << before << " -> " << after << "\n";
+}
+
 const char* writeControlName(WriteControl w)
 {
     switch (w)
@@ -134,8 +151,6 @@ RunTime::RunTime(const Case& run, ControlDict control, bool overwrite, std::ostr
 
 void RunTime::repairCutOffWrites()
 {
-    // The writer (this run) repairs what a killed write left, and says so;
-    // the tools that only read the times leave it be.
     for (const std::string& time : putBackSetAsideTimes(case_.dir()))
     {
         log_ << "Note: put back time folder " << time << ", set aside by a write that was cut off before"
@@ -627,28 +642,6 @@ bool RunTime::includesChanged() const
     }
     return false;
 }
-
-namespace
-{
-
-// "    key: before -> after" where an edit changed a value.
-template<class T>
-void noteChange(std::ostream& changes, const char* key, const T& before, const T& after)
-{
-    if (before == after) return;
-    if constexpr (std::is_same_v<T, bool>)
-    {
-        changes << "    " << key << ": " << (before ? "yes" : "no") << " -> " << (after ? "yes" : "no") << "\n";
-    }
-    else changes << "    " << key << ": " << before << " -> " << after << "\n";
-}
-
-std::string timeFormatName(TimeFormat f)
-{
-    return f == TimeFormat::fixed ? "fixed" : f == TimeFormat::scientific ? "scientific" : "general";
-}
-
-}  // namespace
 
 void RunTime::reread(double t)
 {

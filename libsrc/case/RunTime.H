@@ -111,9 +111,10 @@ public:
 private:
     // Why a restart from this run's writes is not exact (!writesExactly()).
     std::string roundedWrite() const;
-    // The constructor's parts, in its order. The writer (this run) repairs
-    // what a killed write left, and says so; the tools that only read the
-    // times leave it be.
+    // The constructor's parts, in its order (with the refusal of a case
+    // with no time folder, and of a start folder with no fields, between
+    // them). The writer (this run) repairs what a killed write left, and
+    // says so; the tools that only read the times leave it be.
     void repairCutOffWrites();
     // The start time folder startFrom names (startTime's must exist).
     void chooseStart(const std::vector<TimeDirectory>& times);
@@ -124,7 +125,8 @@ private:
     // a start past endTime refused, one at endTime a run already done.
     void checkStopAtAndEndTime();
     // controlDict, its includes and the other dictionaries as they are at
-    // the start, for the edits reread and noteOtherEdits notice.
+    // the start, for the edits reread and noteOtherEdits notice; the
+    // startFrom, startTime and functions an edit is weighed against.
     void watchDictionaries();
     // controlDict as edited, where it changed: what is taken, logged.
     void reread(double t);

@@ -373,15 +373,13 @@ void requireFieldFiles(const std::filesystem::path& timeDir, bool withState)
 namespace
 {
 
-// The candidates a time of -time names, marked in take: only a time that
-// matches counts, and a missing one is an error.
+// The candidates a time of -time names, marked in take. OpenFOAM takes the
+// nearest time however far it is, so a mistyped -time silently
+// post-processes another time; here only a time that matches counts, and a
+// missing one is an error.
 void takeSingleTime(const std::vector<TimeDirectory>& times, const std::vector<TimeDirectory>& candidates,
                     const TimeSelection& selection, const TimeRange& range, std::vector<char>& take)
 {
-    // OpenFOAM takes the nearest time however far it is, so a
-    // mistyped -time silently post-processes another time; here
-    // only a time that matches counts, and a missing one is an
-    // error.
     bool found = false;
     for (std::size_t i = 0; i < candidates.size(); ++i)
     {

@@ -133,6 +133,8 @@ private:
     // The fillet's (and an undercut's) half-angle at each radius from the
     // root, traced from the cutter, and the form radius from it.
     void tabulateFillet();
+    // Its parts after the tracing: a radius below the involute that no
+    // traced segment reached takes its neighbour's angle; the form radius.
     void fillUnreachedFilletRadii();
     void findFormRadius();
     void buildOutline();

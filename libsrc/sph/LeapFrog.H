@@ -314,9 +314,10 @@ public:
                                        double bound) const;
 
 private:
-    // The constructor's parts, called in this order (with the kernel
-    // gradient's note and the density extremes' keeping after c0). c0, from
-    // the scene at t = 0 (kept in the state) or sphDict's, and why
+    // The constructor's parts, called in this order, with
+    // noteKernelGradientChange and the density extremes' keeping after c0.
+    //
+    // c0, from the scene at t = 0 (kept in the state) or sphDict's, and why
     // (c0Reason_, c0Shortfall_).
     void chooseSoundSpeed(const ParticleSet& particles, TimeState& state);
     // The stable conduction step of the run's materials (heat transfer on),
@@ -351,7 +352,7 @@ private:
     std::size_t listSolidsNearFluid();
     // What each sort starts afresh: the solids' rates at zero
     // (computeRates computes them for all in heat steps, for those near
-    // the oil in load steps, else for none), every particle inactive (until
+    // the oil in load steps, else for none), every solid inactive (until
     // extrapolateToSolids finds fluid around it), and xAtSort_, the
     // positions the next sort's test measures from.
     void resetSortedFields(const ParticleSet& particles);

@@ -174,9 +174,9 @@ public:
 
     // How far from a lattice point a particle may stand and be on it (and
     // from the first row, and the first row's mean offset from the centre
-    // line, for the width's test). Half the lattice's spacing tells a width of the other parity (rows half a
-    // dx across) or a moved inlet, and holds what a coarse writePrecision
-    // rounds.
+    // line, for the width's test). Half the lattice's spacing tells a
+    // width of the other parity (rows half a dx across) or a moved inlet,
+    // and holds what a coarse writePrecision rounds.
     static double matchDistance(double dx) { return 0.25*dx; }
 
     bool held(int k, int j) const { return held_[place(k, j)]; }

@@ -169,7 +169,7 @@ TEST(MaterialLibrary, everyFileIsAMaterialNamedAsItsFile)
 // what it would be in SI (none of the library's is: above).
 TEST(Material, valuesInOtherUnitsAreDoubtedAndTheLibrarysAreNot)
 {
-    Material oil{"oil", 870, 0.0588, 0.135, 2000};
+    Material oil{"oil", 870, 0.0588, 0.135, 2000, 0, {}, {}, {}};
     EXPECT_EQ(otherUnitsDoubt(oil, true), "");
     oil.mu = 58.8;    // cP
     oil.kappa = 135;  // mW/m/K
@@ -178,7 +178,7 @@ TEST(Material, valuesInOtherUnitsAreDoubtedAndTheLibrarysAreNot)
               "most, cold; in mPa s, cP, it would be 0.0588 Pa s) and a conductivity of 135 W/m/K, above any "
               "oil's (0.1 to 0.2) (in mW/m/K it would be 0.135 W/m/K): its file is in SI units (a dimensionless "
               "case may mean it)");
-    Material steel{"steel", 7.85, 0, 46000, 0.47};  // g/cm^3, mW/m/K, kJ/kg/K
+    Material steel{"steel", 7.85, 0, 46000, 0.47, 0, {}, {}, {}};  // g/cm^3, mW/m/K, kJ/kg/K
     const std::string doubt = otherUnitsDoubt(steel, false);
     for (const char* what : {"a density of 7.85 kg/m^3", ", a heat capacity of 0.47 J/kg/K",
                              " and a conductivity of 46000 W/m/K, above any metal's (silver's 429)"})

@@ -3375,8 +3375,9 @@ protected:
 };
 
 // An edit of many entries at once is logged as one block, each change a
-// line in controlDict's order, with what the run keeps for the next start
-// (startTime) or keeps at its own (a lowered timePrecision).
+// line in the order the re-read takes them (the step's entries, the
+// formats, then what is for the next start), with what the run keeps for
+// the next start (startTime) or at its own (a lowered timePrecision).
 TEST_F(RunTimeAfterAStep, anEditOfManyEntriesIsLoggedEntryByEntry)
 {
     for (const auto& [key, value] : std::vector<std::pair<std::string, std::string>>{
