@@ -514,6 +514,20 @@ std::vector<std::string> namesIn(const fs::path& folder, Keep keep)
     return names;
 }
 
+// The name of names that the wanted one may be meant for: the same letters
+// in another case (CONTROLDICT), else the nearest; "" if none.
+std::string nearestName(const std::string& wanted, const std::vector<std::string>& names)
+{
+    const auto lower = [](std::string t)
+    {
+        std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return std::tolower(c); });
+        return t;
+    };
+    const auto sameLetters = std::find_if(names.begin(), names.end(),
+                                          [&](const std::string& n) { return lower(n) == lower(wanted); });
+    return sameLetters != names.end() ? *sameLetters : Dictionary::nearest(wanted, names);
+}
+
 }  // namespace
 
 std::string nearestFileTo(const std::string& written, const fs::path& resolved)
@@ -528,7 +542,7 @@ std::string nearestFileTo(const std::string& written, const fs::path& resolved)
         // near name that holds the file.
         const fs::path above = folderOf(folder);
         const std::string name = folder.filename().string();
-        const std::string near = Dictionary::nearest(name, namesIn(above, [&](const fs::directory_entry& e)
+        const std::string near = nearestName(name, namesIn(above, [&](const fs::directory_entry& e)
         {
             return e.is_directory(ec) && fs::is_regular_file(e.path()/resolved.filename(), ec);
         }));
@@ -551,15 +565,7 @@ std::string nearestFileTo(const std::string& written, const fs::path& resolved)
     {
         return e.is_regular_file(ec);
     });
-    const auto lower = [](std::string t)
-    {
-        std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return std::tolower(c); });
-        return t;
-    };
-    const std::string wanted = resolved.filename().string();
-    const auto sameLetters = std::find_if(files.begin(), files.end(),
-                                          [&](const std::string& f) { return lower(f) == lower(wanted); });
-    const std::string near = sameLetters != files.end() ? *sameLetters : Dictionary::nearest(wanted, files);
+    const std::string near = nearestName(resolved.filename().string(), files);
     if (!near.empty())
     {
         // A name that is a variable alone ("$gearsDict") has no folder to keep.

@@ -320,6 +320,9 @@ private:
     // c0, from the scene at t = 0 (kept in the state) or sphDict's, and why
     // (c0Reason_, c0Shortfall_).
     void chooseSoundSpeed(const ParticleSet& particles, TimeState& state);
+    // Keeps sphDict's kernelGradient in the time state and, at a restart
+    // from a state that took the other, says so (kernelGradientChange).
+    void noteKernelGradientChange(TimeState& state);
     // The stable conduction step of the run's materials (heat transfer on),
     // or heat's clock dropped (off).
     void chooseHeatStep(TimeState& state);
@@ -485,9 +488,6 @@ private:
     double outsidePressure(const Vector2& x) const;
     // The ambient plus rho0 |g| times the depth below a surface (along -g).
     double hydrostaticPressure(const Vector2& x, double surface) const;
-    // Keeps sphDict's kernelGradient in the time state and, at a restart
-    // from a state that took the other, says so (kernelGradientChange).
-    void noteKernelGradientChange(TimeState& state);
     bool axialLeak_ = false;  // two gears have a faceWidth
     std::optional<double> poolSurface_;  // along -g [m]
     std::vector<double> leakedDensity_;  // 0: not leaking this step

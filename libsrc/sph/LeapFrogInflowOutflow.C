@@ -230,6 +230,7 @@ void refuseJetOffItsLattice(const Case& run, const Jet& jet, const JetLatticeSee
           "(./Allclean; ./Allrun); or set them back to what particleGen was run with"
         : "the jet's inlet, direction and width cannot change during a run (its speed and temperature can): set "
           "them back to what the run was started with, or start again from particleGen";
+    const std::string laid = asMade ? "its column" : "its inlet zone";  // what is compared
     auto refuse = [&](const std::string& key, const std::string& why)
     {
         Dictionary::read(run.system("jetDict")).fail(key, described + "): " + why, hint);
@@ -248,14 +249,14 @@ void refuseJetOffItsLattice(const Case& run, const Jet& jet, const JetLatticeSee
         if (complete == 0 && seen.inFirstRow > 0 && seen.inFirstRow != across
             && std::abs(seen.firstRowOffset/seen.inFirstRow) < matched)
         {
-            refuse("width", std::string(asMade ? "its column's" : "its inlet zone's") + " first row holds "
+            refuse("width", laid + "'s first row holds "
                    + std::to_string(seen.inFirstRow) + " particles across, where width " + str(jet.width)
                    + " m lays " + std::to_string(across));
         }
         int j = 0;
         while (seen.held(complete, j)) ++j;
         const Vector2 x = jetRowPoint(jet, firstRow + complete*dx, dx, j);
-        refuse("inlet", std::string(asMade ? "its column" : "its inlet zone") + " has no particle within "
+        refuse("inlet", laid + " has no particle within "
                + str(matched) + " m of " + str(x) + ", particle " + std::to_string(j + 1)
                + " across row " + std::to_string(complete + 1) + " (" + str(firstRow + complete*dx)
                + " m downstream of the inlet)");
@@ -264,7 +265,7 @@ void refuseJetOffItsLattice(const Case& run, const Jet& jet, const JetLatticeSee
     if (beside > rows)  // more than half the points one spacing beyond the width
     {
         refuse("width", std::to_string(beside) + " of the " + std::to_string(2*rows) + " lattice points one dx "
-               "beyond its width, either side of " + std::string(asMade ? "its column" : "its inlet zone")
+               "beyond its width, either side of " + laid
                + ", hold particles: it was laid wider");
     }
     if (asMade && 2*seen.heldAcross(rows) > across)

@@ -1016,6 +1016,8 @@ TEST(Dictionary, aMissingIncludeNamesTheNearestFileOrTheMissingFolder)
              {"material/steel", ": there is no folder " + (tmp.dir/"material").string()
                                 + "; did you mean 'materials/steel'?"},
              {"material/honey", ": there is no folder " + (tmp.dir/"material").string()},
+             {"MATERIALS/steel", ": there is no folder " + (tmp.dir/"MATERIALS").string()
+                                 + "; did you mean 'materials/steel'?"},
              {"$FOAM_CASE/material/steel", ": there is no folder " + (tmp.dir/"material").string()
                                            + "; did you mean '$FOAM_CASE/materials/steel'?"},
              {"./material/steel", ": there is no folder " + (tmp.dir/"material").string()
