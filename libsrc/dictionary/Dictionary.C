@@ -350,11 +350,6 @@ Vector2 toVector2(const Dictionary& d, const std::string& key, const Element& e,
     return Vector2(c[0], c[1]);
 }
 
-std::string showVector2(const Vector2& v)
-{
-    return "(" + Convert<double>::show(v.x()) + " " + Convert<double>::show(v.y()) + ")";
-}
-
 Element listOf(const Dictionary& d, const std::string& key, const std::string& text,
                const std::string& form)
 {
@@ -374,7 +369,7 @@ template<> struct Convert<Vector2>
         if (!parseElement(text, e)) e.atom = text;
         return toVector2(d, key, e, q(key));
     }
-    static std::string show(const Vector2& v) { return showVector2(v); }
+    static std::string show(const Vector2& v) { return str(v, 12); }
 };
 
 template<> struct Convert<std::vector<double>>
@@ -449,7 +444,7 @@ template<> struct Convert<std::vector<Vector2>>
     static std::string show(const std::vector<Vector2>& v)
     {
         std::string s = "(";
-        for (std::size_t i = 0; i < v.size(); ++i) s += (i ? " " : "") + showVector2(v[i]);
+        for (std::size_t i = 0; i < v.size(); ++i) s += (i ? " " : "") + str(v[i], 12);
         return s + ")";
     }
 };

@@ -22,6 +22,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 
 namespace gearSPH
@@ -44,6 +45,12 @@ struct TimeState
     // initial conditions its dictionaries gave.
     bool atStart() const { return index == 0 && value == 0; }
 
+    // extra[key], none where missing.
+    std::optional<double> find(const char* key) const
+    {
+        const auto found = extra.find(key);
+        return found != extra.end() ? std::optional<double>(found->second) : std::nullopt;
+    }
     // extra[key], made 0 where missing: only making an entry allocates,
     // so that the counters a step adds to cost no allocation after.
     double& entry(const char* key)

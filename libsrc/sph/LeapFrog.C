@@ -106,10 +106,10 @@ void LeapFrog::chooseSoundSpeed(const ParticleSet& particles, TimeState& state)
         why << "c0 = " << eos_.c0 << " m/s (chosen from the scene at the start of the run, "
                "kept on restart)";
         // An edited c0Factor would otherwise seem taken.
-        const auto factor = state.extra.find(soundSpeedFactorKey);
-        if (factor != state.extra.end() && factor->second != scene_.sph.c0Factor)
+        const std::optional<double> factor = state.find(soundSpeedFactorKey);
+        if (factor && *factor != scene_.sph.c0Factor)
         {
-            why << "; system/sphDict's c0Factor is " << scene_.sph.c0Factor << " now, " << factor->second
+            why << "; system/sphDict's c0Factor is " << scene_.sph.c0Factor << " now, " << *factor
                 << " then: a restart keeps c0, so that it goes on as the run would have; to change it, give "
                    "c0 in sphDict";
         }
@@ -195,8 +195,7 @@ void LeapFrog::startAxialLeak(const ParticleSet& particles, TimeState& state)
                              "nor the pool surface the leak needs",
                              {}, "start from 0 with faceWidth, or restart without it");
         }
-        const auto surface = state.extra.find(poolSurfaceKey);
-        if (surface != state.extra.end()) poolSurface_ = surface->second;
+        poolSurface_ = state.find(poolSurfaceKey);
     }
 }
 
@@ -446,16 +445,14 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
     updateNeighbours(particles);
     const auto t1 = Clock::now();
     const double dt = chooseStep(particles, state, maxDeltaT, adjustTimeStep, fixedDeltaT);
-    keepDensityExtremes(state);
+    const bool settling = !settling_.empty();
+    keepDensityExtremes(state, settling);
 
     // Symplectic Euler (the paper's leap-frog with rho, v and T half a step
     // from x): density first, then velocity from the new pressure, then
     // positions from the new velocity. Updating rho and v from the same
     // old state instead would amplify every sound wave a little each step.
-    const bool settling = !settling_.empty();
-    const auto heatElapsed = state.extra.find(heatElapsedKey);
-    StepSoFar soFar{heatElapsed != state.extra.end(),
-                    heatElapsed == state.extra.end() ? 0 : heatElapsed->second, 0};
+    StepSoFar soFar{state.find(heatElapsedKey), 0};
     heatDeltaT_ = heatDeltaT(state, dt, settling);
     computeDensityRates(particles, state.deltaT0);
     advanceDensities(particles, dt, settling);
@@ -501,17 +498,16 @@ double LeapFrog::step(ParticleSet& particles, TimeState& state, double maxDeltaT
 double LeapFrog::chooseStep(const ParticleSet& particles, const TimeState& state, double maxDeltaT,
                             bool adjustTimeStep, double fixedDeltaT)
 {
-    const auto kept = state.extra.find(maxAccelerationKey);
     const double unlimited = std::numeric_limits<double>::infinity();
     const double stable = chooseDeltaT(particles, adjustTimeStep ? maxDeltaT : unlimited,
-                                       kept == state.extra.end() ? 0 : kept->second);
+                                       state.find(maxAccelerationKey).value_or(0));
     diagnostics_.stableDeltaT = stable;
     return adjustTimeStep ? stable : std::min(fixedDeltaT, maxDeltaT);
 }
 
-void LeapFrog::keepDensityExtremes(TimeState& state) const
+void LeapFrog::keepDensityExtremes(TimeState& state, bool settling) const
 {
-    if (!settling_.empty() || !densityExtremesKept_) return;
+    if (settling || !densityExtremesKept_) return;
     double& variation = state.entry(largestVariationKey);
     double& compression = state.entry(largestCompressionKey);
     variation = std::max(variation, diagnostics_.maxDensityVariation);
@@ -565,8 +561,8 @@ double LeapFrog::computeCheckedRates(ParticleSet& particles, TimeState& state, d
             particles.p[i] = eos_.pressure(particles.rho[i]);
             if (soFar.leaking > 0 && leakedDensity_[i] != 0) particles.mass[i] = massBeforeLeak_[i];
         }
-        if (!soFar.heatKept) state.extra.erase(heatElapsedKey);
-        else state.extra[heatElapsedKey] = soFar.heatElapsed;
+        if (!soFar.heatElapsed) state.extra.erase(heatElapsedKey);
+        else state.extra[heatElapsedKey] = *soFar.heatElapsed;
         throw;
     }
     state.entry(maxAccelerationKey) = maxAcceleration;
@@ -676,15 +672,12 @@ void LeapFrog::advanceTemperatures(ParticleSet& particles, double heatDt) const
 
 std::optional<double> LeapFrog::keptSoundSpeed(const TimeState& state)
 {
-    const auto kept = state.extra.find(soundSpeedKey);
-    if (kept == state.extra.end()) return std::nullopt;
-    return kept->second;
+    return state.find(soundSpeedKey);
 }
 
 double LeapFrog::heatLag(const TimeState& state)
 {
-    const auto elapsed = state.extra.find(heatElapsedKey);
-    return elapsed == state.extra.end() ? 0 : elapsed->second;
+    return state.find(heatElapsedKey).value_or(0);
 }
 
 void LeapFrog::catchUpHeat(ParticleSet& particles, TimeState& state)

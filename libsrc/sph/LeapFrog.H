@@ -377,7 +377,7 @@ private:
                       bool adjustTimeStep, double fixedDeltaT);
     // The largest density variation and compression at the steps since
     // t = 0, kept in the state (not while settling).
-    void keepDensityExtremes(TimeState& state) const;
+    void keepDensityExtremes(TimeState& state, bool settling) const;
     // The fluid's rho += dt drho/dt (settling: the resting fluid's) and its
     // p, the old rho kept in rhoAtStepStart_.
     void advanceDensities(ParticleSet& particles, double dt, bool settling);
@@ -387,8 +387,7 @@ private:
     // massBeforeLeak_).
     struct StepSoFar
     {
-        bool heatKept;
-        double heatElapsed;
+        std::optional<double> heatElapsed;  // none: not kept
         std::size_t leaking;
     };
     // The loads due this step and the rates, checked: where they are not

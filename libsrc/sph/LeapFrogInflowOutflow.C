@@ -43,8 +43,7 @@ const char* const fluidMassAtStartKey = "fluidMassAtStart";
 // row, dx/2, until it feeds one.
 double jetTopRow(const TimeState& state, double dx)
 {
-    const auto top = state.extra.find(jetTopRowKey);
-    return top == state.extra.end() ? 0.5*dx : top->second;
+    return state.find(jetTopRowKey).value_or(0.5*dx);
 }
 
 }  // namespace
@@ -315,8 +314,7 @@ std::vector<std::string> checkJetParticles(const Case& run, const Scene& scene, 
     int rows = jetColumnRows(jet, dx);
     if (!asMade)
     {
-        const auto then = state.extra.find(jetInletRowsKey);
-        const double zone = std::min<double>(jet.inletRows, then == state.extra.end() ? jet.inletRows : then->second);
+        const double zone = std::min<double>(jet.inletRows, state.find(jetInletRowsKey).value_or(jet.inletRows));
         rows = 0;
         while (firstRow + rows*dx < zone*dx) ++rows;
     }

@@ -224,7 +224,8 @@ struct LeapFrog::RateTerms
         g(leapFrog.scene_.g),
         gearLoadsDue(leapFrog.gearLoadsDue_),
         wallLoadDue(leapFrog.wallLoadDue_),
-        strainRate(leapFrog.strainRateViscosity_)
+        strainRate(leapFrog.strainRateViscosity_),
+        gearPairsListed(!leapFrog.gearRank_.empty())
     {}
 
     // A solid particle's conductivity: its gear's material's, or the walls'.
@@ -251,6 +252,7 @@ struct LeapFrog::RateTerms
     double kWall, rhoWall, cpWall;
     Vector2 g;
     bool gearLoadsDue, wallLoadDue, strainRate;
+    bool gearPairsListed;  // a gear's inner pairs (pairGearParticles)
 };
 
 void LeapFrog::computeRates(const ParticleSet& particles)
@@ -430,7 +432,7 @@ void LeapFrog::forEachAroundSolid(const ParticleSet& particles, std::size_t rank
 void LeapFrog::gearParticleRates(const ParticleSet& particles, const RateTerms& terms, std::size_t rank,
                                  std::size_t a, bool active)
 {
-    const bool listed = !gearRank_.empty();  // a gear's inner pairs
+    const bool listed = terms.gearPairsListed;
     const double rhoA = particles.rho[a], TA = particles.T[a];
     const Material& materialA = terms.gearMaterial[particles.body[a]];
     const double kA = materialA.kappa;
@@ -557,7 +559,7 @@ void LeapFrog::computeSolidRates(const ParticleSet& particles, const RateTerms& 
     // checkRates sees the last one computed, finite when computed.
     if (terms.heat)
     {
-        if (!gearRank_.empty()) sumConductionWithinGears(particles);
+        if (terms.gearPairsListed) sumConductionWithinGears(particles);
         requireCurrentSort(particles, false);
         const std::size_t solids = solidIndex_.size();
         #pragma omp parallel for schedule(dynamic, 128)

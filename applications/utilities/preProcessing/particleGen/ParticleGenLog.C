@@ -195,8 +195,8 @@ void logJet(const ParticleGenInputs& in)
     const std::optional<Jet>& jet = in.jet;
     const double dx = in.layout.dx;
     if (!jet) return;
-    std::cout << "\nJet: inlet (" << jet->inlet[0] << " " << jet->inlet[1] << ") m, direction ("
-              << jet->direction[0] << " " << jet->direction[1] << "), " << jet->width << " x "
+    std::cout << "\nJet: inlet " << str(jet->inlet) << " m, direction " << str(jet->direction) << ", "
+              << jet->width << " x "
               << jet->length << " m = " << jetRowParticles(*jet, dx) << " x "
               << jetColumnRows(*jet, dx) << " particles, " << jet->speed << " m/s, "
               << jet->temperature << " K, inlet zone " << jet->inletRows << " rows\n";
