@@ -14,6 +14,9 @@ namespace gearSPH
 
 using Vector2 = Eigen::Vector2d;
 
+// The plane's angles are in radians; M_PI is POSIX's, not C++17's.
+constexpr double pi = 3.14159265358979323846;
+
 // The z component of a x b.
 inline double cross(const Vector2& a, const Vector2& b)
 {

@@ -12,8 +12,6 @@ namespace gearSPH
 namespace
 {
 
-constexpr double pi = 3.14159265358979323846;
-
 // Reflex vertices are rounded in the offset with arcs of at most this step.
 constexpr double arcStep = 10*pi/180;
 // Particles closer than this (/ dx) to one placed before are dropped.

@@ -11,7 +11,6 @@ namespace gearSPH
 namespace
 {
 
-constexpr double pi = 3.14159265358979323846;
 constexpr double degree = pi/180;
 constexpr double rpm = 2*pi/60;  // [rad/s] per revolution per minute
 

@@ -11,7 +11,6 @@ namespace gearSPH
 namespace
 {
 
-constexpr double pi = 3.14159265358979323846;
 constexpr double infinity = std::numeric_limits<double>::infinity();
 
 // Radial table resolution of the fillet/undercut envelope: with a 9 mm

@@ -11,8 +11,6 @@ namespace gearSPH
 namespace
 {
 
-constexpr double pi = 3.14159265358979323846;
-
 // Sizes that are a whole number of dx to this relative tolerance count as one.
 constexpr double wholeTolerance = 1e-9;
 

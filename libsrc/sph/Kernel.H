@@ -2,6 +2,8 @@
 // 2D smoothing kernels with support radius 2h. The pair loops need the
 // kernel value W and F = (1/r) dW/dr, so that grad_a W_ab = x_ab F.
 
+#include "dictionary/Vector2.H"
+
 #include <cmath>
 
 namespace gearSPH
@@ -47,7 +49,7 @@ public:
         // 2D normalisations: Wendland (1995) 7/(4 pi h^2); Monaghan &
         // Lattanzio (1985) cubic spline 10/(7 pi h^2).
         alpha_(type == KernelType::wendlandC2
-            ? 7.0/(4.0*M_PI*h*h) : 10.0/(7.0*M_PI*h*h)),
+            ? 7.0/(4.0*pi*h*h) : 10.0/(7.0*pi*h*h)),
         // Divisions done once: the kernel is evaluated for every pair.
         invH_(1/h),
         gradScale_(alpha_/(h*h))

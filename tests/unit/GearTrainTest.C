@@ -14,7 +14,6 @@ using namespace gearSPH;
 namespace
 {
 
-constexpr double pi = 3.14159265358979323846;
 constexpr double deg = pi/180;
 constexpr double rpm = 2*pi/60;
 

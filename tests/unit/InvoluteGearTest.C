@@ -15,7 +15,6 @@ using namespace gearSPH;
 namespace
 {
 
-constexpr double pi = 3.14159265358979323846;
 constexpr double deg = pi/180;
 
 InvoluteGearParameters paperGear(int teeth)

@@ -32,8 +32,6 @@ namespace fs = std::filesystem;
 namespace
 {
 
-constexpr double pi = 3.14159265358979323846;
-
 // ------------------------------------------------------------ temp cases
 
 std::string header(const std::string& object, const std::string& cls = "dictionary")

@@ -362,7 +362,7 @@ ParticleSet turnedGears(const std::vector<Gear>& gears, double t, Drop drop)
     for (const Gear& gear : gears)
     {
         const int teeth = gear.shape.teeth();
-        const double pitch = 2*M_PI/teeth;
+        const double pitch = 2*pi/teeth;
         const double r = 0.5*(gear.shape.rootRadius() + gear.shape.tipRadius());
         for (int k = 0; k < teeth; ++k)
         {
@@ -430,7 +430,7 @@ TEST_F(PostGearTemp, writesEachToothsTemperatureAndTheTeethTheOilCooled)
                 EXPECT_EQ(r[1], k);
                 // The tooth's centre line at t = 0 from +x: the pinion's phase
                 // (meshWith) turns its tooth 0 off +x.
-                const double angle = std::fmod(gear.phase*180/M_PI + 360.0*k/gear.shape.teeth() + 720, 360);
+                const double angle = std::fmod(gear.phase*180/pi + 360.0*k/gear.shape.teeth() + 720, 360);
                 EXPECT_NEAR(r[2], angle, 1e-9) << gear.name << " tooth " << k;
                 // (1 (T + 0.3) + 3 (T - 0.1))/4 = T
                 EXPECT_NEAR(r[3], 333 + change, 1e-9) << gear.name << " tooth " << k << " at " << t;
@@ -473,7 +473,7 @@ TEST_F(PostGearTemp, splitsACylinderIntoSectorsOfItsOuterTenth)
         ParticleSet s;
         for (int k = 0; k < 36; ++k)
         {
-            const double a = k*M_PI/18;
+            const double a = k*pi/18;
             for (const double r : {0.048, 0.03})  // in the outer tenth, and not
             {
                 const Vector2 p(r*std::cos(a), r*std::sin(a));

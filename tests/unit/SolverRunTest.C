@@ -1742,7 +1742,7 @@ TEST(SolverRun, aGearWhoseSpeedChangesAtARestartTurnsOnFromTheAngleItHadReached)
         for (std::size_t g = 0; g < sum.size(); ++g) sum[g] /= count[g];
         return sum;
     };
-    const double rpm = M_PI/30;
+    const double rpm = pi/30;
     const double wheel = -15*rpm, ratio = -30.0/22;  // the pinion's speed over the wheel's
     ASSERT_DOUBLE_EQ(scene.gears[0].omega, wheel);
     ASSERT_TRUE(solverTo(c, "1e-3").ok());

@@ -17,8 +17,6 @@ using namespace gearSPH;
 namespace
 {
 
-constexpr double pi = 3.14159265358979323846;
-
 // A 20 deg gear of 30 teeth, module 4 mm, turning so that its flanks move
 // at flankSpeed along their normal (Omega r_b).
 Gear gearWithFlankSpeed(double flankSpeed, const std::string& name = "wheel")

@@ -23,7 +23,7 @@ double slab(double x, double Fo)
     double theta = 0;
     for (int n = 1; n < 400; n += 2)
     {
-        theta += 4/(n*M_PI)*std::sin(n*M_PI*x)*std::exp(-n*n*M_PI*M_PI*Fo);
+        theta += 4/(n*pi)*std::sin(n*pi*x)*std::exp(-n*n*pi*pi*Fo);
     }
     return theta;
 }

@@ -87,7 +87,7 @@ int main(int argc, char* argv[])
             const double alpha = x < 0 ? alpha1 : alpha2, Ti = x < 0 ? T1 : T2;
             return Ts + (Ti - Ts)*std::erf(std::abs(x)/(2*std::sqrt(alpha*t)));
         };
-        const double Q = 2*e1*e2/(e1 + e2)*dT*std::sqrt(t/M_PI);
+        const double Q = 2*e1*e2/(e1 + e2)*dT*std::sqrt(t/pi);
 
         // The checker's own formula against the tabulated case a.
         if (std::abs(k1/k2 - 10) < 1e-12 && rc1 == 1 && rc2 == 1 && std::abs(t - 0.05) < 1e-9)

@@ -83,7 +83,7 @@ int main(int argc, char* argv[])
         const double omega = rotor.omega, mu = scene.oil.mu;
         const double A = -omega*R1*R1/(R2*R2 - R1*R1), B = omega*R1*R1*R2*R2/(R2*R2 - R1*R1);
         auto exact = [&](double r) { return A*r + B/r; };
-        const double torque = 4*M_PI*mu*R1*R1*R2*R2*std::abs(omega)/(R2*R2 - R1*R1);
+        const double torque = 4*pi*mu*R1*R1*R2*R2*std::abs(omega)/(R2*R2 - R1*R1);
 
         double sumTheta = 0, sumRadial = 0;
         long n = 0;

@@ -41,7 +41,7 @@ int main(int argc, char* argv[])
             c0 = *taken;
         }
         const double nuArt = scene.sph.alpha*scene.h()*c0/8;
-        const double exact = 8*M_PI*M_PI*(nu + nuArt)/(L*L);
+        const double exact = 8*pi*pi*(nu + nuArt)/(L*L);
 
         // Least-squares fit of ln E = c - 2 lambda t.
         double st = 0, sy = 0, stt = 0, sty = 0, grow = 0, previousMax = 0;

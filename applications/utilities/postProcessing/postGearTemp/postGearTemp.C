@@ -94,7 +94,7 @@ std::vector<TemperatureStatistics> toothTemperatures(const ParticleSet& particle
 {
     const Sectors sectors = sectorsOf(gear);
     std::vector<TemperatureStatistics> teeth(sectors.count);
-    const double pitch = 2*M_PI/sectors.count;
+    const double pitch = 2*pi/sectors.count;
     for (std::size_t i = 0; i < particles.size(); ++i)
     {
         if (particles.kind[i] != Kind::gear || particles.body[i] != gear.body) continue;
@@ -319,7 +319,7 @@ double toothChange(const std::vector<Sample>& samples, std::size_t s, std::size_
 // gear's phase (on +x unless meshWith turned it).
 double toothAngle(const Gear& gear, std::size_t k, std::size_t teeth)
 {
-    const double degrees = std::fmod(gear.phase*180/M_PI + 360.0*k/teeth, 360.0);
+    const double degrees = std::fmod(gear.phase*180/pi + 360.0*k/teeth, 360.0);
     return degrees < 0 ? degrees + 360 : degrees;
 }
 

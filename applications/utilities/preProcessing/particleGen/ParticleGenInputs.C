@@ -20,8 +20,6 @@ namespace
 
 namespace fs = std::filesystem;
 
-constexpr double pi = 3.14159265358979323846;
-
 // A file in system/ named nearly as jetDict (jetdict, jetDict.txt): where
 // a case has no jet, the one its author meant; "" if none.
 std::string jetDictNearMiss(const Case& run)

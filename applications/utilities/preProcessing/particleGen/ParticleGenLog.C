@@ -18,8 +18,6 @@ namespace
 
 namespace fs = std::filesystem;
 
-constexpr double pi = 3.14159265358979323846;
-
 void printDefaults(const Dictionary& d)
 {
     for (const std::string& line : d.defaultsUsed())
