@@ -24,6 +24,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace gearSPH
 {
@@ -46,7 +47,7 @@ struct TimeState
     bool atStart() const { return index == 0 && value == 0; }
 
     // extra[key], none where missing.
-    std::optional<double> find(const char* key) const
+    std::optional<double> find(std::string_view key) const
     {
         const auto found = extra.find(key);
         return found != extra.end() ? std::optional<double>(found->second) : std::nullopt;

@@ -238,9 +238,8 @@ void LeapFrog::noteKernelGradientChange(TimeState& state)
     // gearSPH older than kernelGradient, which took the analytic gradient.
     static constexpr const char* key = "kernelGradient.latticeNormalised";
     const KernelGradient now = scene_.sph.kernelGradient;
-    const auto taken = state.extra.find(key);
-    const KernelGradient was = taken != state.extra.end() && taken->second != 0
-                             ? KernelGradient::latticeNormalised : KernelGradient::analytic;
+    const std::optional<double> taken = state.find(key);
+    const KernelGradient was = taken.value_or(0) != 0 ? KernelGradient::latticeNormalised : KernelGradient::analytic;
     if (!state.atStart() && was != now)
     {
         const double sum = Kernel::squareLatticeGradientSum(scene_.sph.kernel, scene_.sph.hOverDx);
@@ -252,7 +251,7 @@ void LeapFrog::noteKernelGradientChange(TimeState& state)
         std::ostringstream text;
         text << "system/sphDict's kernelGradient is " << kernelGradientName(now) << ", but the run up to this "
              << "restart took " << kernelGradientName(was)
-             << (taken == state.extra.end() ? " (written by a gearSPH older than kernelGradient)" : "")
+             << (!taken ? " (written by a gearSPH older than kernelGradient)" : "")
              << ": from here on pressure forces, viscous stress and heat flux are " << change
              << ", and the oil settles to the new balance; set kernelGradient " << kernelGradientName(was)
              << " in system/sphDict to go on as the run went";
@@ -764,18 +763,16 @@ std::vector<FluidReturn> fluidReturns(const TimeState& state)
          {std::tuple{"gears", returnedKey, deepestReturnKey},
           std::tuple{"tank walls", wallReturnedKey, deepestWallReturnKey}})
     {
-        const auto count = state.extra.find(countKey);
-        if (count != state.extra.end()) found.push_back({solids, count->second, state.extra.at(deepestKey)});
+        if (const auto count = state.find(countKey)) found.push_back({solids, *count, state.extra.at(deepestKey)});
     }
     return found;
 }
 
 std::optional<DensityExtremes> densityExtremes(const TimeState& state)
 {
-    const auto variation = state.extra.find(largestVariationKey);
-    const auto compression = state.extra.find(largestCompressionKey);
-    if (variation == state.extra.end() || compression == state.extra.end()) return std::nullopt;
-    return DensityExtremes{variation->second, compression->second};
+    const auto variation = state.find(largestVariationKey), compression = state.find(largestCompressionKey);
+    if (!variation || !compression) return std::nullopt;
+    return DensityExtremes{*variation, *compression};
 }
 
 std::string LeapFrog::describeMostCompressed(const ParticleSet& particles, const char* boundKey,

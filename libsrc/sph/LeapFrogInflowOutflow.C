@@ -61,23 +61,16 @@ void recordFluidAtStart(const ParticleSet& particles, TimeState& state)
 
 std::optional<AxialLeak> axialLeak(const TimeState& state)
 {
-    const auto mass = state.extra.find(leakedMassKey);
-    if (mass == state.extra.end()) return std::nullopt;
-    const auto start = state.extra.find(fluidMassAtStartKey);
-    return AxialLeak{mass->second, state.extra.at(leakedHeatKey),
-                     start == state.extra.end() ? 0.0 : start->second};
+    const auto mass = state.find(leakedMassKey);
+    if (!mass) return std::nullopt;
+    return AxialLeak{*mass, state.extra.at(leakedHeatKey), state.find(fluidMassAtStartKey).value_or(0)};
 }
 
 std::optional<FluidBalance> fluidBalance(const ParticleSet& particles, const TimeState& state)
 {
-    const auto start = state.extra.find(fluidAtStartKey);
-    if (start == state.extra.end()) return std::nullopt;
-    auto counter = [&](const char* key)
-    {
-        const auto found = state.extra.find(key);
-        return found == state.extra.end() ? 0.0 : found->second;
-    };
-    return FluidBalance{start->second, counter(jetInsertedKey), counter(removedKey),
+    const auto start = state.find(fluidAtStartKey);
+    if (!start) return std::nullopt;
+    return FluidBalance{*start, state.find(jetInsertedKey).value_or(0), state.find(removedKey).value_or(0),
                         static_cast<double>(particles.count(Kind::fluid))};
 }
 
@@ -88,8 +81,7 @@ std::vector<FluidRemoval> fluidRemovals(const TimeState& state)
                                    std::pair{"removed as expanded beyond maxExpansion", expandedKey},
                                    std::pair{"emptied by the axial leak", emptiedKey}})
     {
-        const auto count = state.extra.find(key);
-        if (count != state.extra.end()) found.push_back({why, count->second});
+        if (const auto count = state.find(key)) found.push_back({why, *count});
     }
     return found;
 }

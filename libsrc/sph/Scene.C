@@ -592,13 +592,12 @@ std::vector<SpeedChange> continueGearRotations(Scene& scene, TimeState& state)
         // By body id, which a restart keeps (checkGearParticles), not by
         // name, which may change.
         const std::string key = "gear" + std::to_string(gear.body) + ".";
-        const auto omega = state.extra.find(key + "omega"), ramp = state.extra.find(key + "rampTime");
-        if (omega != state.extra.end() && ramp != state.extra.end()
-            && (omega->second != gear.omega || ramp->second != gear.rampTime))
+        const auto omega = state.find(key + "omega"), ramp = state.find(key + "rampTime");
+        if (omega && ramp && (*omega != gear.omega || *ramp != gear.rampTime))
         {
             Gear before = gear;
-            before.omega = omega->second;
-            before.rampTime = ramp->second;
+            before.omega = *omega;
+            before.rampTime = *ramp;
             before.angleOffset = state.entry((key + "angleOffset").c_str());
             gear.angleOffset = before.angle(state.value) - gear.angleFromRest(state.value);
             const double now = gear.angularVelocity(state.value);
@@ -610,7 +609,7 @@ std::vector<SpeedChange> continueGearRotations(Scene& scene, TimeState& state)
             const double jump = std::abs(now - before.angularVelocity(state.value));
             changes.push_back({text.str(), gear.body, gear.shape.isCylinder() ? 0 : jump*gear.shape.baseRadius()});
         }
-        else if (omega != state.extra.end())
+        else if (omega)
         {
             gear.angleOffset = state.entry((key + "angleOffset").c_str());
         }
@@ -629,10 +628,10 @@ std::vector<std::string> continueJet(const Scene& scene, TimeState& state)
     for (const auto& [key, now, what, unit] : {std::tuple{"jet.speed", jet.speed, "speed", "m/s"},
                                                std::tuple{"jet.temperature", jet.temperature, "temperature", "K"}})
     {
-        const auto before = state.extra.find(key);
-        if (before != state.extra.end() && before->second != now)
+        const auto before = state.find(key);
+        if (before && *before != now)
         {
-            notes.push_back(std::string("the jet: ") + what + " " + str(before->second) + " " + unit + " in the run "
+            notes.push_back(std::string("the jet: ") + what + " " + str(*before) + " " + unit + " in the run "
                             "this state comes from, " + str(now) + " " + unit + " in system/jetDict now: its inlet "
                             "zone feeds at " + str(now) + " " + unit + " from this step");
         }
