@@ -509,20 +509,6 @@ std::vector<std::string> namesIn(const fs::path& folder, Keep keep)
     return names;
 }
 
-// The name of names that the wanted one may be meant for: the same letters
-// in another case (CONTROLDICT), else the nearest; "" if none.
-std::string nearestName(const std::string& wanted, const std::vector<std::string>& names)
-{
-    const auto lower = [](std::string t)
-    {
-        std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return std::tolower(c); });
-        return t;
-    };
-    const auto sameLetters = std::find_if(names.begin(), names.end(),
-                                          [&](const std::string& n) { return lower(n) == lower(wanted); });
-    return sameLetters != names.end() ? *sameLetters : Dictionary::nearest(wanted, names);
-}
-
 }  // namespace
 
 std::string nearestFileTo(const std::string& written, const fs::path& resolved)
@@ -537,7 +523,7 @@ std::string nearestFileTo(const std::string& written, const fs::path& resolved)
         // near name that holds the file.
         const fs::path above = folderOf(folder);
         const std::string name = folder.filename().string();
-        const std::string near = nearestName(name, namesIn(above, [&](const fs::directory_entry& e)
+        const std::string near = Dictionary::nearest(name, namesIn(above, [&](const fs::directory_entry& e)
         {
             return e.is_directory(ec) && fs::is_regular_file(e.path()/resolved.filename(), ec);
         }));
@@ -560,7 +546,7 @@ std::string nearestFileTo(const std::string& written, const fs::path& resolved)
     {
         return e.is_regular_file(ec);
     });
-    const std::string near = nearestName(resolved.filename().string(), files);
+    const std::string near = Dictionary::nearest(resolved.filename().string(), files);
     if (!near.empty())
     {
         // A name that is a variable alone ("$gearsDict") has no folder to keep.
@@ -1035,6 +1021,16 @@ std::vector<std::string> Dictionary::defaultsUsed() const
 std::string Dictionary::nearest(const std::string& word,
                                 const std::vector<std::string>& candidates)
 {
+    // The same letters in another case (CONTROLDICT, WRITEINTERVAL), which
+    // edits count as many typos.
+    const auto lower = [](std::string t)
+    {
+        std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return std::tolower(c); });
+        return t;
+    };
+    const auto sameLetters = std::find_if(candidates.begin(), candidates.end(),
+                                          [&](const std::string& c) { return lower(c) == lower(word); });
+    if (sameLetters != candidates.end()) return *sameLetters;
     // Close enough to be a typo: two edits, or a third of the word.
     const std::size_t limit = std::max<std::size_t>(2, word.size()/3);
     std::string best;

@@ -107,7 +107,8 @@ public:
 
     const boost::property_tree::ptree& tree() const;
 
-    // The nearest of candidates by edit distance ("" if none is close).
+    // The candidate the word may be meant for: the same letters in another
+    // case, else the nearest by edit distance ("" if none is close).
     static std::string nearest(const std::string& word,
                                const std::vector<std::string>& candidates);
 

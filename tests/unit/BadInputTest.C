@@ -245,6 +245,8 @@ std::vector<BadCase> badCases()
      {"missing ';' after entry 'endTime'"}},
     {"controlDictUnknownKey", Base::tank, "gearSPHFoam", add(cd, "writeIntervall 3;"), {}, cd,
      {"unknown keyword 'writeIntervall'", "did you mean 'writeInterval'"}},
+    {"controlDictUnknownKeyInCapitals", Base::tank, "gearSPHFoam", add(cd, "WRITEFORMAT binary;"), {}, cd,
+     {"unknown keyword 'WRITEFORMAT'", "did you mean 'writeFormat'"}},
     {"controlDictMaxCo", Base::tank, "gearSPHFoam", add(cd, "maxCo 0.3;"), {}, cd,
      {"'maxCo' is OpenFOAM's, and not used by gearSPH", "set sphDict's maxCo"}},
     {"controlDictLibs", Base::tank, "gearSPHFoam", add(cd, "libs (\"libforces.so\");"), {}, cd,

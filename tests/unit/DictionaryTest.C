@@ -1131,6 +1131,8 @@ TEST(Dictionary, nearestSuggestsOnlyCloseWords)
 {
     EXPECT_EQ(Dictionary::nearest("modlue", {"teeth", "module"}), "module");
     EXPECT_EQ(Dictionary::nearest("xyz", {"module"}), "");
+    // Capitals: as many edits as letters, but the same word.
+    EXPECT_EQ(Dictionary::nearest("WRITEINTERVAL", {"writeControl", "writeInterval"}), "writeInterval");
     // Long words allow a third of their length.
     EXPECT_EQ(Dictionary::nearest("presureAngel", {"pressureAngle"}), "pressureAngle");
 }
