@@ -388,6 +388,22 @@ double RunTime::maxDeltaT(double t) const
 
 void RunTime::stepDone(double& t, long index, bool restartRepeats)
 {
+    scheduleWrite(t, index);
+    if (control_.runTimeModifiable)
+    {
+        reread(t);
+        noteOtherEdits(t);
+    }
+    noteStopRequests(t, index);
+    if (stopPending() && running_) stopIfDue(t, index, restartRepeats);
+    // A signal at the step that ends the run anyway (endTime, nextWrite):
+    // the run ends by it all the same.
+    if (!running_ && stopSignal_ == 0) stopSignal_ = pendingSignal_;
+    if (write_) distinctName(t);
+}
+
+void RunTime::scheduleWrite(double& t, long index)
+{
     write_ = false;
     const double interval = control_.writeInterval;
     switch (control_.writeControl)
@@ -413,28 +429,27 @@ void RunTime::stepDone(double& t, long index, bool restartRepeats)
     }
     scheduledWrite_ = write_;
     previousT_ = t;
+}
 
-    if (control_.runTimeModifiable)
-    {
-        reread(t);
-        noteOtherEdits(t);
-    }
-    // A stop made at once would not be repeated by a restart: the restart
-    // sorts the particles anew where the run kept its neighbour lists, and
-    // the sums then add in another order. (Heat that lags, heatInterval, is
-    // written as it stands at a stop between write times.)
-    auto askStop = [&](const std::string& reason, const std::string& also)
-    {
-        if (stopPending()) return;
-        pendingStop_ = reason;
-        pendingSince_ = now_();
-        pendingIndex_ = index;
-        log_ << "\n" << reason << " at t = " << precise(t) << " (step " << index << "): writing and "
-             << (writesExactly() ? "stopping at the next step a restart repeats exactly (within "
-                                   + precise(exactStopWait) + " s" + also + ")"
-                                 : "stopping now")
-             << std::endl;
-    };
+// A stop made at once would not be repeated by a restart: the restart
+// sorts the particles anew where the run kept its neighbour lists, and
+// the sums then add in another order. (Heat that lags, heatInterval, is
+// written as it stands at a stop between write times.)
+void RunTime::askStop(const std::string& reason, const std::string& also, double t, long index)
+{
+    if (stopPending()) return;
+    pendingStop_ = reason;
+    pendingSince_ = now_();
+    pendingIndex_ = index;
+    log_ << "\n" << reason << " at t = " << precise(t) << " (step " << index << "): writing and "
+         << (writesExactly() ? "stopping at the next step a restart repeats exactly (within "
+                               + precise(exactStopWait) + " s" + also + ")"
+                             : "stopping now")
+         << std::endl;
+}
+
+void RunTime::noteStopRequests(double t, long index)
+{
     if (const int signal = pendingSignal.exchange(0))
     {
         // Into a stop already asked for (stopAt writeNow, endTime): that stop
@@ -446,44 +461,38 @@ void RunTime::stepDone(double& t, long index, bool restartRepeats)
             pendingStop_ = signalReceived(signal);
         }
         if (pendingSignal_ == 0) pendingSignal_ = signal;
-        askStop(signalReceived(signal), "; a second signal stops at once, without writing");
+        askStop(signalReceived(signal), "; a second signal stops at once, without writing", t, index);
     }
-    if (endTimePassed_) askStop("endTime lowered below the current time", "");
+    if (endTimePassed_) askStop("endTime lowered below the current time", "", t, index);
     switch (control_.stopAt)
     {
         case StopAt::endTime: break;
-        case StopAt::writeNow: askStop("stopAt writeNow", ""); break;
+        case StopAt::writeNow: askStop("stopAt writeNow", "", t, index); break;
         case StopAt::noWriteNow:
             running_ = false; stopReason_ = "stopAt noWriteNow (not written)"; break;
         case StopAt::nextWrite:
             if (write_) { running_ = false; stopReason_ = "stopAt nextWrite"; }
             break;
     }
-    if (stopPending() && running_)
-    {
-        // A write time's write is one the run makes anyway.
-        const bool exact = writesExactly() && (write_ || restartRepeats);
-        const double waited = std::chrono::duration<double>(now_()
-                                                            - pendingSince_).count();
-        if (exact || !writesExactly() || waited >= exactStopWait)
-        {
-            write_ = true;
-            running_ = false;
-            stopReason_ = pendingStop_;
-            stopSignal_ = pendingSignal_;
-            log_ << "Stopping at t = " << precise(t) << " (step " << index << ", " << index - pendingIndex_
-                 << " after the " << (pendingSignal_ ? "signal" : "request") << "): "
-                 << (exact ? "a restart from it repeats the uninterrupted run exactly"
-                     : !writesExactly() ? roundedWrite()
-                     : "no step a restart repeats exactly came within " + precise(exactStopWait)
-                       + " s; a restart from it goes on within round-off of the uninterrupted run")
-                 << std::endl;
-        }
-    }
-    // A signal at the step that ends the run anyway (endTime, nextWrite):
-    // the run ends by it all the same.
-    if (!running_ && stopSignal_ == 0) stopSignal_ = pendingSignal_;
-    if (write_) distinctName(t);
+}
+
+void RunTime::stopIfDue(double t, long index, bool restartRepeats)
+{
+    // A write time's write is one the run makes anyway.
+    const bool exact = writesExactly() && (write_ || restartRepeats);
+    const double waited = std::chrono::duration<double>(now_() - pendingSince_).count();
+    if (!exact && writesExactly() && waited < exactStopWait) return;
+    write_ = true;
+    running_ = false;
+    stopReason_ = pendingStop_;
+    stopSignal_ = pendingSignal_;
+    log_ << "Stopping at t = " << precise(t) << " (step " << index << ", " << index - pendingIndex_
+         << " after the " << (pendingSignal_ ? "signal" : "request") << "): "
+         << (exact ? "a restart from it repeats the uninterrupted run exactly"
+             : !writesExactly() ? roundedWrite()
+             : "no step a restart repeats exactly came within " + precise(exactStopWait)
+               + " s; a restart from it goes on within round-off of the uninterrupted run")
+         << std::endl;
 }
 
 int RunTime::signalSinceTheLastStep()

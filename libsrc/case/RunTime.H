@@ -109,6 +109,17 @@ public:
     void purge(const std::string& written);
 
 private:
+    // stepDone's parts, in its order (the re-read between the first two).
+    // Whether t writes or ends the run, t snapped onto the write or end
+    // time it hit within round-off.
+    void scheduleWrite(double& t, long index);
+    // A signal, an endTime lowered past t or a stopAt, as a stop asked for
+    // (askStop: logged, made by stopIfDue) or made at once.
+    void noteStopRequests(double t, long index);
+    void askStop(const std::string& reason, const std::string& also, double t, long index);
+    // The stop asked for, made where this step's state is one a restart
+    // repeats, or where none can be or the wait for one is over.
+    void stopIfDue(double t, long index, bool restartRepeats);
     // Why a restart from this run's writes is not exact (!writesExactly()).
     std::string roundedWrite() const;
     // The constructor's parts, in its order (with the refusal of a case
