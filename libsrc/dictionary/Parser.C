@@ -131,6 +131,62 @@ struct Item
     std::string inList() const { return kind == Kind::string ? quoted(text) : text; }
 };
 
+std::string missingSemicolon(const std::string& key)
+{
+    return "missing ';' after entry '" + key + "'?";
+}
+
+// What a value written with a unit is to be written in.
+const std::string unitsAdvice =
+    "in the unit its dictionary's comments give (SI, gear speeds in rpm, temperatures in K)";
+
+// Where the ';' belongs: just after the value, as a compiler points.
+[[noreturn]] void failAfterValue(Tokenizer& tokens, const std::string& key, const std::vector<Item>& items,
+                                 const std::string& hint)
+{
+    Token end;
+    end.begin = items.back().end;
+    end.end = end.begin + 1;
+    tokens.fail(end, missingSemicolon(key), hint);
+}
+
+// A token that cannot follow the value's items: why, as near as can be
+// told (a unit, the next entry, a dimension set), else a missing ';'.
+[[noreturn]] void refuseItemAfterValue(Tokenizer& tokens, const std::string& key, const std::vector<Item>& items,
+                                       const Token& t)
+{
+    // `speed 15 rpm;`: a number and a unit on its line, as a paper writes it.
+    if (items.size() == 1 && items[0].kind == Item::Kind::word && isNumber(items[0].text) && t.isWord()
+        && isPlainWord(t.text) && tokens.peek().is(';')
+        && tokens.source().lineOf(t.begin) == tokens.source().lineOf(items[0].begin))
+    {
+        tokens.fail(t, "'" + key + " " + items[0].text + " " + t.text + ";': a value takes no unit",
+                    "write '" + key + " " + items[0].text + ";' " + unitsAdvice);
+    }
+    // The next entry's keyword on a later line: the ';' is missing at
+    // the end of this one. (A bracket or a string there is its own error.)
+    const int nextLine = tokens.source().lineOf(t.begin);
+    if (t.isWord() && nextLine > tokens.source().lineOf(items.back().end))
+    {
+        failAfterValue(tokens, key, items, "'" + key + "' must end with ';' (line " + std::to_string(nextLine)
+                       + " begins with '" + t.text + "')");
+    }
+    // OpenFOAM's dimensioned form, `mu [1 -1 -1 0 0 0 0] 0.02;` (or
+    // `mu mu [...] 0.02;`): the set and its word are not read here.
+    const auto dimensionSet = std::find_if(items.begin(), items.end(), [](const Item& item)
+    {
+        return item.kind == Item::Kind::list && !item.text.empty() && item.text.front() == '[';
+    });
+    if (dimensionSet != items.end())
+    {
+        tokens.fail(t, "'" + key + "' is written with a dimension set " + dimensionSet->text
+                    + ", which gearSPH does not read",
+                    "write '" + key + " " + (t.isWord() ? t.text : std::string("value")) + ";' " + unitsAdvice);
+    }
+    tokens.fail(t, missingSemicolon(key),
+                "a value is one item, one list, or a word and a list such as 'uniform (0 0 0)'");
+}
+
 class Parser
 {
 public:
@@ -162,12 +218,6 @@ private:
                         std::size_t valueEnd, bool isDict) const;
     void parseSubDictionary(Body& body, Scope& scope, const Token& keyToken);
     std::vector<Item> parseValueItems(Body& body, Scope& scope, const std::string& key);
-    [[noreturn]] void failAfterValue(Tokenizer& tokens, const std::string& key, const std::vector<Item>& items,
-                                     const std::string& hint) const;
-    // A token that cannot follow the value's items: why, as near as can be
-    // told (a unit, the next entry, a dimension set), else a missing ';'.
-    [[noreturn]] void refuseItemAfterValue(Tokenizer& tokens, const std::string& key,
-                                           const std::vector<Item>& items, const Token& t) const;
     // The value as the entry's text (or, for key $dict;, a copy of it).
     void storeValue(Body& body, Scope& scope, const Token& keyToken, const std::vector<Item>& items);
     void parseDirective(Body& body, Scope& scope, const Token& directive);
@@ -394,53 +444,6 @@ std::vector<Item> Parser::parseValueItems(Body& body, Scope& scope, const std::s
         items.push_back(parseItem(body, scope, t, key));
     }
     return items;
-}
-
-// Where the ';' belongs: just after the value, as a compiler points.
-void Parser::failAfterValue(Tokenizer& tokens, const std::string& key, const std::vector<Item>& items,
-                            const std::string& hint) const
-{
-    Token end;
-    end.begin = items.back().end;
-    end.end = end.begin + 1;
-    tokens.fail(end, "missing ';' after entry '" + key + "'?", hint);
-}
-
-void Parser::refuseItemAfterValue(Tokenizer& tokens, const std::string& key, const std::vector<Item>& items,
-                                  const Token& t) const
-{
-    // `speed 15 rpm;`: a number and a unit on its line, as a paper writes it.
-    if (items.size() == 1 && items[0].kind == Item::Kind::word && isNumber(items[0].text) && t.isWord()
-        && isPlainWord(t.text) && tokens.peek().is(';')
-        && tokens.source().lineOf(t.begin) == tokens.source().lineOf(items[0].begin))
-    {
-        tokens.fail(t, "'" + key + " " + items[0].text + " " + t.text + ";': a value takes no unit",
-                    "write '" + key + " " + items[0].text + ";' in the unit its dictionary's comments "
-                    "give (SI, gear speeds in rpm, temperatures in K)");
-    }
-    // The next entry's keyword on a later line: the ';' is missing at
-    // the end of this one. (A bracket or a string there is its own error.)
-    const int nextLine = tokens.source().lineOf(t.begin);
-    if (t.isWord() && nextLine > tokens.source().lineOf(items.back().end))
-    {
-        failAfterValue(tokens, key, items, "'" + key + "' must end with ';' (line " + std::to_string(nextLine)
-                       + " begins with '" + t.text + "')");
-    }
-    // OpenFOAM's dimensioned form, `mu [1 -1 -1 0 0 0 0] 0.02;` (or
-    // `mu mu [...] 0.02;`): the set and its word are not read here.
-    const auto dimensionSet = std::find_if(items.begin(), items.end(), [](const Item& item)
-    {
-        return item.kind == Item::Kind::list && !item.text.empty() && item.text.front() == '[';
-    });
-    if (dimensionSet != items.end())
-    {
-        tokens.fail(t, "'" + key + "' is written with a dimension set " + dimensionSet->text
-                    + ", which gearSPH does not read",
-                    "write '" + key + " " + (t.isWord() ? t.text : std::string("value")) + ";' in the "
-                    "unit its dictionary's comments give (SI, gear speeds in rpm, temperatures in K)");
-    }
-    tokens.fail(t, "missing ';' after entry '" + key + "'?",
-                "a value is one item, one list, or a word and a list such as 'uniform (0 0 0)'");
 }
 
 void Parser::storeValue(Body& body, Scope& scope, const Token& keyToken, const std::vector<Item>& items)
