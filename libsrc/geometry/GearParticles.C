@@ -525,10 +525,7 @@ public:
                     hand(p, dx_*dx_, layers_ - 1, near);
                     continue;
                 }
-                placed_.push_back(p);
-                out_.area.push_back(dx_*dx_);
-                out_.source.push_back(GearParticleSource::interior);
-                out_.layer.push_back(-1);
+                append(p, dx_*dx_, GearParticleSource::interior, -1);
             }
         }
     }
@@ -617,13 +614,20 @@ private:
         return s;
     }
 
-    void add(const Vector2& x, double area, GearParticleSource source, int k)
+    void append(const Vector2& x, double area, GearParticleSource source, int k)
     {
-        grid_.insert(static_cast<int>(placed_.size()), x);
         placed_.push_back(x);
         out_.area.push_back(area);
         out_.source.push_back(source);
         out_.layer.push_back(k);
+    }
+
+    // A surface layer's particle, in the grid that later layers' spacing
+    // and hand-on look in (the interior's, on the lattice, are not).
+    void add(const Vector2& x, double area, GearParticleSource source, int k)
+    {
+        grid_.insert(static_cast<int>(placed_.size()), x);
+        append(x, area, source, k);
     }
 
     // A dropped particle's area goes to the kept ones of layer k within
