@@ -244,6 +244,62 @@ Scene Scene::read(const Case& run)
     return scene;
 }
 
+namespace
+{
+
+// Free fall from the highest fluid particle to the lowest particle of any
+// kind, heights measured against g (less its periodic components): the
+// deepest column a pool or a jet can form; none without fluid or gravity.
+struct FreeFall
+{
+    double height;        // [m]
+    double speedSquared;  // 2 g height [m^2/s^2]
+};
+
+std::optional<FreeFall> freeFall(const Scene& scene, const ParticleSet& particles)
+{
+    const auto [up, gNorm] = scene.vertical();
+    double lowest = 0, highestFluid = 0;
+    bool anyFluid = false;
+    for (std::size_t i = 0; i < particles.size(); ++i)
+    {
+        const double height = particles.x[i].dot(up);
+        if (i == 0) lowest = height;
+        lowest = std::min(lowest, height);
+        if (particles.kind[i] == Kind::fluid)
+        {
+            highestFluid = anyFluid ? std::max(highestFluid, height) : height;
+            anyFluid = true;
+        }
+    }
+    if (!anyFluid || !(gNorm > 0)) return std::nullopt;
+    const double H = std::max(0.0, highestFluid - lowest);
+    return FreeFall{H, 2*gNorm*H};
+}
+
+// The c0 that holds a jet's strike (strikeCompression), landing at
+// jetArrival [m/s] on the oil below or on a flank coming towards it, and
+// how it is worked out.
+SoundSpeed strikeSoundSpeed(const Scene& scene, double jetArrival)
+{
+    double flankSpeed = 0;
+    std::string fastestFlankGear;
+    for (const Gear& gear : scene.gears)
+    {
+        if (gear.flankNormalSpeed() <= flankSpeed) continue;
+        flankSpeed = gear.flankNormalSpeed();
+        fastestFlankGear = gear.name;
+    }
+    const double c0 = soundSpeedHolding(jetArrival + flankSpeed, scene.sph.maxDensityVariation);
+    std::ostringstream why;
+    why << strikeOvershoot << " x (jet on landing " << jetArrival << " m/s";
+    if (flankSpeed > 0) why << " + " << fastestFlankGear << " flank Omega r_b " << flankSpeed << " m/s";
+    why << ")/maxDensityVariation " << scene.sph.maxDensityVariation << " = " << c0 << " m/s";
+    return {c0, why.str()};
+}
+
+}  // namespace
+
 SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles, bool withFreeFall)
 {
     std::ostringstream why;
@@ -271,33 +327,16 @@ SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles, bool wit
         vMax = std::max(vMax, scene.jet->speed);
         parts << (parts.tellp() > 0 ? ", " : "") << "jet " << scene.jet->speed << " m/s";
     }
-    // Free fall from the highest fluid particle to the lowest particle of
-    // any kind, heights measured against g (less its periodic components):
-    // the deepest column a pool or a jet can form.
-    const auto [up, gNorm] = scene.vertical();
-    double lowest = 0, highestFluid = 0;
-    bool anyFluid = false;
-    for (std::size_t i = 0; i < particles.size(); ++i)
-    {
-        const double height = particles.x[i].dot(up);
-        if (i == 0) lowest = height;
-        lowest = std::min(lowest, height);
-        if (particles.kind[i] == Kind::fluid)
-        {
-            highestFluid = anyFluid ? std::max(highestFluid, height) : height;
-            anyFluid = true;
-        }
-    }
     double jetArrival = scene.jet ? scene.jet->speed : 0;  // its speed where it lands
-    if (anyFluid && gNorm > 0 && withFreeFall)
+    const std::optional<FreeFall> fall = withFreeFall ? freeFall(scene, particles) : std::nullopt;
+    if (fall)
     {
-        const double H = std::max(0.0, highestFluid - lowest);
-        const double fall = std::sqrt(2*gNorm*H);
+        const double fallSpeed = std::sqrt(fall->speedSquared);
         // A jet speeds up as it falls.
-        if (scene.jet) jetArrival = std::sqrt(scene.jet->speed*scene.jet->speed + 2*gNorm*H);
-        vMax = std::max({vMax, fall, jetArrival});
-        parts << (parts.tellp() > 0 ? ", " : "") << "free fall sqrt(2 g " << H
-              << " m) = " << fall << " m/s";
+        if (scene.jet) jetArrival = std::sqrt(scene.jet->speed*scene.jet->speed + fall->speedSquared);
+        vMax = std::max({vMax, fallSpeed, jetArrival});
+        parts << (parts.tellp() > 0 ? ", " : "") << "free fall sqrt(2 g " << fall->height
+              << " m) = " << fallSpeed << " m/s";
         if (scene.jet) parts << ", jet after the fall " << jetArrival << " m/s";
     }
     if (!(vMax > 0) && !withFreeFall) return {0, "no velocity scale but the free fall"};
@@ -317,24 +356,11 @@ SoundSpeed soundSpeed(const Scene& scene, const ParticleSet& particles, bool wit
         return {c0Flow, why.str()};
     }
 
-    // The factor sets the Mach number of flow; a jet strikes what it lands
-    // on (strikeCompression), the oil below or a flank coming towards it.
-    double flankSpeed = 0;
-    std::string fastestFlankGear;
-    for (const Gear& gear : scene.gears)
-    {
-        if (gear.flankNormalSpeed() <= flankSpeed) continue;
-        flankSpeed = gear.flankNormalSpeed();
-        fastestFlankGear = gear.name;
-    }
-    const double c0Strike = soundSpeedHolding(jetArrival + flankSpeed, scene.sph.maxDensityVariation);
-    std::ostringstream strike;
-    strike << strikeOvershoot << " x (jet on landing " << jetArrival << " m/s";
-    if (flankSpeed > 0) strike << " + " << fastestFlankGear << " flank Omega r_b " << flankSpeed << " m/s";
-    strike << ")/maxDensityVariation " << scene.sph.maxDensityVariation << " = " << c0Strike << " m/s";
-    const double c0 = std::max(c0Flow, c0Strike);
+    // The factor sets the Mach number of flow; a jet strikes what it lands on.
+    const SoundSpeed strike = strikeSoundSpeed(scene, jetArrival);
+    const double c0 = std::max(c0Flow, strike.c0);
     why << "c0 = " << c0 << " m/s: the larger of " << flow.str() << " = " << c0Flow
-        << " m/s and the c0 that holds the jet's strike, " << strike.str();
+        << " m/s and the c0 that holds the jet's strike, " << strike.reason;
     return {c0, why.str()};
 }
 
