@@ -291,18 +291,35 @@ void ParticleLaying::packAgainstGears()
     const double reach = 3*kernel.support();
     std::vector<GearOutlineDistance> near;
     for (const Gear& g : in_.gears) near.emplace_back(g, reach);
+    PointGrid laid(dx_);
+    laid.insert(particles_.x);
     std::vector<Vector2> x = particles_.x;
     std::vector<double> volume(x.size());
-    std::vector<char> moving(x.size(), 0);
+    for (std::size_t i = 0; i < x.size(); ++i) volume[i] = particles_.mass[i]/particles_.rho[i];
+    std::vector<char> moving = fluidToPack(kernel, near, laid);
+    addAirAbovePool(x, volume, moving, reach, laid);
+    const PointGrid keptClear = keptClearOfPacking(moving);
+    const double wallKeepOut = 0.75*dx_, gearParticleKeepOut = 0.6*dx_;
+    auto allowed = [&](const Vector2& to)
+    {
+        return !insideGear(to) && !nearOutline(to) && !keptClear.anyCloserThan(to, wallKeepOut)
+            && !gearGrid_.anyCloserThan(to, gearParticleKeepOut);
+    };
+    // The residual falls within ~100 iterations; after that it only
+    // creeps (particles held in the gaps between meshing teeth).
+    counts_.packing = packParticles(x, volume, moving, kernel, allowed, 200, 1e-3);
+    for (std::size_t i = 0; i < particles_.size(); ++i) particles_.x[i] = particles_.x0[i] = x[i];
+}
+
+std::vector<char> ParticleLaying::fluidToPack(const Kernel& kernel, const std::vector<GearOutlineDistance>& near,
+                                              const PointGrid& laid)
+{
     // A region has no air laid beyond its free surface, as the pool
-    // has (below): its particle packs only where the kernel's reach
-    // is closed, every lattice offset within the support holding a
+    // has (addAirAbovePool): its particle packs only where the kernel's
+    // reach is closed, every lattice offset within the support holding a
     // particle, a gear or the gap at a gear's outline; else it would
     // be drawn out through the surface (6 dx, a box of oil round a
     // gear).
-    auto inRegion = [&](std::size_t i) { return i >= regionsBegin_ && i < regionsEnd_; };
-    PointGrid laid(dx_);
-    laid.insert(particles_.x);
     const int offsets = static_cast<int>(std::floor(kernel.support()/dx_));
     auto reachClosed = [&](const Vector2& at)
     {
@@ -320,40 +337,49 @@ void ParticleLaying::packAgainstGears()
         }
         return true;
     };
-    for (std::size_t i = 0; i < x.size(); ++i)
+    const double reach = 3*kernel.support();
+    std::vector<char> moving(particles_.size(), 0);
+    for (std::size_t i = 0; i < particles_.size(); ++i)
     {
-        volume[i] = particles_.mass[i]/particles_.rho[i];
         if (!atRest(particles_, i)) continue;
         for (const GearOutlineDistance& o : near)
         {
-            if (o(x[i]) < reach) moving[i] = 1;
+            if (o(particles_.x[i]) < reach) moving[i] = 1;
         }
-        if (moving[i] && inRegion(i) && !reachClosed(x[i]))
+        if (moving[i] && inRegion(i) && !reachClosed(particles_.x[i]))
         {
             moving[i] = 0;
             ++counts_.heldBySurface;
         }
         counts_.packed += moving[i];
     }
-    if (layout_.depth)
+    return moving;
+}
+
+void ParticleLaying::addAirAbovePool(std::vector<Vector2>& x, std::vector<double>& volume,
+                                     std::vector<char>& moving, double reach, const PointGrid& laid) const
+{
+    if (!layout_.depth) return;
+    for (const Vector2& site : poolLattice(layout_.width, *layout_.depth + reach + dx_, dx_))
     {
-        for (const Vector2& site : poolLattice(layout_.width, *layout_.depth + reach + dx_, dx_))
+        // (Not where a region or the jet already holds a particle.)
+        if (site[1] < *layout_.depth || insideGear(site) || nearOutline(site)
+            || laid.anyCloserThan(site, 0.5*dx_))
         {
-            // (Not where a region or the jet already holds a particle.)
-            if (site[1] < *layout_.depth || insideGear(site) || nearOutline(site)
-                || laid.anyCloserThan(site, 0.5*dx_))
-            {
-                continue;
-            }
-            x.push_back(site);
-            volume.push_back(dx_*dx_);
-            moving.push_back(0);
+            continue;
         }
+        x.push_back(site);
+        volume.push_back(dx_*dx_);
+        moving.push_back(0);
     }
-    // Kept clear of (0.75 dx): the walls (tank and wall regions), the
-    // moving fluid (jet, moving regions) and the region fluid not
-    // packed; not of the pool's (the packing spaces it). (All region
-    // particles once were, which held every one where it was laid.)
+}
+
+PointGrid ParticleLaying::keptClearOfPacking(const std::vector<char>& moving) const
+{
+    // The walls (tank and wall regions), the moving fluid (jet, moving
+    // regions) and the region fluid not packed; not the pool's (the
+    // packing spaces it). (All region particles once were, which held
+    // every one where it was laid.)
     PointGrid keptClear(dx_);
     for (std::size_t i = 0; i < particles_.size(); ++i)
     {
@@ -363,16 +389,7 @@ void ParticleLaying::packAgainstGears()
             keptClear.insert(particles_.x[i]);
         }
     }
-    const double wallKeepOut = 0.75*dx_, gearParticleKeepOut = 0.6*dx_;
-    auto allowed = [&](const Vector2& to)
-    {
-        return !insideGear(to) && !nearOutline(to) && !keptClear.anyCloserThan(to, wallKeepOut)
-            && !gearGrid_.anyCloserThan(to, gearParticleKeepOut);
-    };
-    // The residual falls within ~100 iterations; after that it only
-    // creeps (particles held in the gaps between meshing teeth).
-    counts_.packing = packParticles(x, volume, moving, kernel, allowed, 200, 1e-3);
-    for (std::size_t i = 0; i < particles_.size(); ++i) particles_.x[i] = particles_.x0[i] = x[i];
+    return keptClear;
 }
 
 }  // namespace gearSPH::particleGen

@@ -9,6 +9,7 @@
 #include "geometry/GearParticles.H"
 #include "geometry/PointGrid.H"
 #include "particles/ParticleSet.H"
+#include "sph/Kernel.H"
 #include "sph/ParticlePacking.H"
 
 #include <cstddef>
@@ -58,6 +59,18 @@ private:
     void layRegions();
     void layPool();
     void packAgainstGears();
+    // packAgainstGears' parts. Which particles pack (1): the resting fluid
+    // within three supports of a gear's outline, but region fluid whose
+    // kernel's reach is open; laid holds every particle laid.
+    std::vector<char> fluidToPack(const Kernel& kernel, const std::vector<GearOutlineDistance>& near,
+                                  const PointGrid& laid);
+    // The fixed air sites continuing the pool above its surface to reach
+    // [m], appended to the packing's points.
+    void addAirAbovePool(std::vector<Vector2>& x, std::vector<double>& volume, std::vector<char>& moving,
+                         double reach, const PointGrid& laid) const;
+    // The particles the packed ones keep 0.75 dx from.
+    PointGrid keptClearOfPacking(const std::vector<char>& moving) const;
+    bool inRegion(std::size_t i) const { return i >= regionsBegin_ && i < regionsEnd_; }
 
     // The gear whose outline holds x; nullptr if none.
     const Gear* insideGear(const Vector2& x) const;
