@@ -96,11 +96,10 @@ WriteSchedule readWriteSchedule(const Dictionary& dict, std::optional<double> de
         const std::string given = dict.get<std::string>("writeControl");
         if (given == "writeTime" || given == "outputTime")
         {
-            dict.fail("writeControl", "writeControl " + given + " (OpenFOAM's for function objects: at the "
-                      "time folders' writes) is not offered; valid values: timeStep, runTime, "
+            dict.fail("writeControl", "writeControl " + given + " is the run-time outputs' (in functions: at "
+                      "the time folders' writes); the time folders' own are timeStep, runTime, "
                       "adjustableRunTime, adjustable",
-                      "for a run-time output's rows at the time folders' times, give it controlDict's "
-                      "writeControl and writeInterval (e.g. adjustableRunTime 0.01)");
+                      "e.g. writeControl adjustableRunTime; writeInterval 0.01; (seconds)");
         }
     }
     std::string control = dict.getWordOrDefault("writeControl", accepted, "timeStep");

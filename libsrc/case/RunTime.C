@@ -402,28 +402,53 @@ void RunTime::stepDone(double& t, long index, bool restartRepeats)
     if (write_) distinctName(t);
 }
 
-void RunTime::scheduleWrite(double& t, long index)
+RunTime::StepSchedule RunTime::scheduleAt(long index, double previous, double t) const
 {
-    write_ = false;
-    const double interval = control_.writeInterval;
-    switch (control_.writeControl)
+    StepSchedule s{index, previous, t, control_.writeControl, control_.writeInterval, false, false};
+    switch (s.control)
     {
         case WriteControl::adjustableRunTime:
         case WriteControl::runTime:
         {
-            const double k = std::round(t/interval);
-            if (hits(t, k*interval)) t = k*interval;
-            write_ = reachesMultiple(previousT_, t, interval);
+            const double k = std::round(t/s.interval);
+            if (hits(t, k*s.interval)) s.t = k*s.interval;
+            s.writes = reachesMultiple(previous, s.t, s.interval);
             break;
         }
         case WriteControl::timeStep:
-            write_ = endsStepInterval(index, interval);
+            s.writes = endsStepInterval(index, s.interval);
             break;
     }
-    if (hits(t, control_.endTime) || t > control_.endTime)
+    if (hits(s.t, control_.endTime) || s.t > control_.endTime)
     {
-        t = hits(t, control_.endTime) ? control_.endTime : t;
-        write_ = true;
+        if (hits(s.t, control_.endTime)) s.t = control_.endTime;
+        s.ends = true;
+    }
+    return s;
+}
+
+bool RunTime::StepSchedule::writesEvery(double every) const
+{
+    if (ends) return true;
+    if (!writes) return false;
+    return control == WriteControl::timeStep ? endsStepInterval(index, every*interval)
+                                             : reachesMultiple(previous, t, every*interval);
+}
+
+bool RunTime::writesAt(long index, double stepStart, double deltaT, double every) const
+{
+    // Ahead, from the time the last step ended at, as scheduleWrite will.
+    const StepSchedule s = index == decided_.index ? decided_ : scheduleAt(index, previousT_, stepStart + deltaT);
+    return s.writesEvery(every);
+}
+
+void RunTime::scheduleWrite(double& t, long index)
+{
+    decided_ = scheduleAt(index, previousT_, t);
+    t = decided_.t;
+    write_ = decided_.writes || decided_.ends;
+    if (decided_.ends)
+    {
         running_ = false;
         stopReason_ = "end time reached";
     }

@@ -90,6 +90,13 @@ public:
     // straight through makes as well; else a stop's (a signal, stopAt
     // writeNow, endTime lowered below the time reached).
     bool scheduledWrite() const { return scheduledWrite_; }
+    // Whether the step to index, from stepStart by deltaT, ends at one in
+    // every `every` of the schedule's write times, or at endTime; not at a
+    // stop's write, which no step knows ahead. Before stepDone it is worked
+    // out ahead; after, it is the step's own decision, made before the
+    // re-read: the run-time outputs of writeControl writeTime ask before
+    // the step (for its loads) and after it, and the two agree.
+    bool writesAt(long index, double stepStart, double deltaT, double every) const;
     bool running() const { return running_; }
     // Why the run stopped ("end time reached", "SIGINT received",
     // "stopAt writeNow").
@@ -113,6 +120,19 @@ private:
     // Whether t writes or ends the run, t snapped onto the write or end
     // time it hit within round-off.
     void scheduleWrite(double& t, long index);
+    // The schedule's decision for the step to index from previous to t
+    // (snapped as above), with the rule it was made by.
+    struct StepSchedule
+    {
+        long index;
+        double previous, t;
+        WriteControl control;
+        double interval;
+        bool writes, ends;
+        // At one in every `every` of the rule's write times, or the end.
+        bool writesEvery(double every) const;
+    };
+    StepSchedule scheduleAt(long index, double previous, double t) const;
     // A signal, an endTime lowered past t or a stopAt, as a stop asked for
     // (askStop: logged, made by stopIfDue) or made at once.
     void noteStopRequests(double t, long index);
@@ -207,6 +227,7 @@ private:
     double lastValue_ = 0;
     bool write_ = false;
     bool scheduledWrite_ = false;
+    StepSchedule decided_{-1, 0, 0, WriteControl::timeStep, 1, false, false};  // the last stepDone's
     bool running_ = true;
     std::string stopReason_;
     int stopSignal_ = 0;

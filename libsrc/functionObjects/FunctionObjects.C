@@ -16,11 +16,33 @@
 namespace gearSPH
 {
 
-OutputSchedule::OutputSchedule(const Dictionary& dict)
+OutputSchedule::OutputSchedule(const Dictionary& dict, const RunTime& runTime)
+:
+    runTime_(&runTime)
 {
-    const WriteSchedule write = readWriteSchedule(dict, 1.0);  // every step by default
-    control = write.control;
-    interval = write.interval;
+    // Checked here with writeTime among them, for a misspelling's nearest.
+    const std::vector<std::string> controls{"timeStep", "runTime", "adjustableRunTime", "adjustable",
+                                            "writeTime", "outputTime"};
+    const std::string given = dict.found("writeControl") && !dict.isDict("writeControl")
+                            ? dict.getWord("writeControl", controls) : "";
+    atWrites = given == "writeTime" || given == "outputTime";
+    if (atWrites)
+    {
+        control = runTime.control().writeControl;  // not looked at
+        interval = dict.getOrDefault<double>("writeInterval", 1);
+        if (!(interval >= 1 && interval == std::floor(interval)))
+        {
+            dict.fail("writeInterval", "writeInterval counts the time folders' writes with writeControl "
+                      + given + " and must be a whole number, 1 or more",
+                      "1 writes at every time folder's write, 2 at every other");
+        }
+    }
+    else
+    {
+        const WriteSchedule write = readWriteSchedule(dict, 1.0);  // every step by default
+        control = write.control;
+        interval = write.interval;
+    }
     constexpr double always = std::numeric_limits<double>::infinity();
     timeStart = dict.getOrDefault<double>("timeStart", -always);
     timeEnd = dict.getOrDefault<double>("timeEnd", always);
@@ -40,6 +62,7 @@ bool OutputSchedule::due(long index, double stepStart, double deltaT) const
 {
     const double t = stepStart + deltaT;
     if (!within(t)) return false;
+    if (atWrites) return runTime_->writesAt(index, stepStart, deltaT, interval);
     if (control == WriteControl::timeStep) return endsStepInterval(index, interval);
     return reachesMultiple(stepStart, t, interval);
 }
@@ -47,7 +70,7 @@ bool OutputSchedule::due(long index, double stepStart, double deltaT) const
 double OutputSchedule::maxDeltaT(double t) const
 {
     constexpr double unlimited = std::numeric_limits<double>::infinity();
-    if (control != WriteControl::adjustableRunTime) return unlimited;
+    if (atWrites || control != WriteControl::adjustableRunTime) return unlimited;
     // Only the write times it writes at: outside its window the run goes
     // as it would without it.
     const double next = nextMultiple(t, interval);
@@ -85,14 +108,14 @@ std::optional<double> lastRowTime(const std::filesystem::path& table)
 }  // namespace
 
 FunctionObject::FunctionObject(const Case& run, const Dictionary& dict,
-                               const std::string& name, const std::string& startTime)
+                               const std::string& name, const RunTime& runTime)
 :
-    schedule_(dict)
+    schedule_(dict, runTime)
 {
     outputs_ = std::filesystem::path("postProcessing")/name;
     table_ = dict.get<std::string>("type") + ".dat";
-    startName_ = startTime;
-    path_ = (run.dir()/outputs_/startTime/table_).string();
+    startName_ = runTime.startDirectory().name;
+    path_ = (run.dir()/outputs_/startName_/table_).string();
 }
 
 std::string FunctionObject::earlierRowsNote(const Case& run, double start) const
@@ -148,9 +171,8 @@ void FunctionObject::execute(const TimeState& state, const ParticleSet& particle
     file_.flush();
 }
 
-FunctionObjects::FunctionObjects(const Case& run, const ControlDict& control,
-                                 const Scene& scene, const std::string& startTime,
-                                 LeapFrog& integrator)
+FunctionObjects::FunctionObjects(const Case& run, const ControlDict& control, const RunTime& runTime,
+                                 const Scene& scene, LeapFrog& integrator)
 {
     if (!control.functions) return;
     const Dictionary& functions = *control.functions;
@@ -162,17 +184,17 @@ FunctionObjects::FunctionObjects(const Case& run, const ControlDict& control,
         if (!dict.getOrDefault<bool>("enabled", true)) continue;
         if (type == "gearForces")
         {
-            functions_.push_back(std::make_unique<GearForces>(run, dict, name, startTime, scene,
+            functions_.push_back(std::make_unique<GearForces>(run, dict, name, runTime, scene,
                                                               integrator));
         }
         else if (type == "wallForces")
         {
-            functions_.push_back(std::make_unique<WallForces>(run, dict, name, startTime, scene,
+            functions_.push_back(std::make_unique<WallForces>(run, dict, name, runTime, scene,
                                                               integrator));
         }
         else
         {
-            functions_.push_back(std::make_unique<GearTemperature>(run, dict, name, startTime, scene));
+            functions_.push_back(std::make_unique<GearTemperature>(run, dict, name, runTime, scene));
         }
         refuseOpenFoamOnlyKeys(dict);
         dict.rejectUnknownKeys();
@@ -217,9 +239,9 @@ void writeMorrisTorqueCaveat(std::ostream& file, const Scene& scene, const char*
 }  // namespace
 
 GearForces::GearForces(const Case& run, const Dictionary& dict, const std::string& name,
-                       const std::string& startTime, const Scene& scene, LeapFrog& integrator)
+                       const RunTime& runTime, const Scene& scene, LeapFrog& integrator)
 :
-    FunctionObject(run, dict, name, startTime), scene_(scene)
+    FunctionObject(run, dict, name, runTime), scene_(scene)
 {
     if (scene.gears.empty()) dict.fail("type", "gearForces needs gears, and this case has none");
     integrator.requestGearLoads(loadsDue());
@@ -273,9 +295,9 @@ Vector2 wallForcesCentre(const Dictionary& dict)
 }  // namespace
 
 WallForces::WallForces(const Case& run, const Dictionary& dict, const std::string& name,
-                       const std::string& startTime, const Scene& scene, LeapFrog& integrator)
+                       const RunTime& runTime, const Scene& scene, LeapFrog& integrator)
 :
-    FunctionObject(run, dict, name, startTime), scene_(scene), centre_(wallForcesCentre(dict))
+    FunctionObject(run, dict, name, runTime), scene_(scene), centre_(wallForcesCentre(dict))
 {
     integrator.requestWallLoad(loadsDue());
 }
@@ -303,9 +325,9 @@ void WallForces::write(const TimeState& state, const ParticleSet&, const LeapFro
 }
 
 GearTemperature::GearTemperature(const Case& run, const Dictionary& dict, const std::string& name,
-                                 const std::string& startTime, const Scene& scene)
+                                 const RunTime& runTime, const Scene& scene)
 :
-    FunctionObject(run, dict, name, startTime), scene_(scene), gearNames_(gearNames(scene.gears))
+    FunctionObject(run, dict, name, runTime), scene_(scene), gearNames_(gearNames(scene.gears))
 {}
 
 void GearTemperature::writeHeader()

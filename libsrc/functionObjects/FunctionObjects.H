@@ -11,10 +11,12 @@
 //       wallForces       { type wallForces; writeInterval 10; centre (0 0 0); }
 //       torque           { type gearForces; writeControl adjustableRunTime;
 //                          writeInterval 1e-3; timeStart 0.2; }
+//       atWrites         { type gearTemperature; writeControl writeTime; }
 //   }
 
 #include "case/Case.H"
 #include "case/ControlDict.H"
+#include "case/RunTime.H"
 #include "particles/FieldIO.H"
 #include "particles/ParticleSet.H"
 #include "sph/LeapFrog.H"
@@ -33,10 +35,14 @@ namespace gearSPH
 // writeControl timeStep (the default) every writeInterval steps (default 1);
 // runTime at the first step to reach each multiple of writeInterval seconds
 // (required then); adjustableRunTime there too, the time step shortened to
-// land on it; in any, only steps that end within timeStart and timeEnd.
+// land on it; writeTime (or outputTime) with the time folders, at every
+// writeInterval-th (default 1) of their scheduled write times and at
+// endTime, not at a stop's write; in any, only steps that end within
+// timeStart and timeEnd.
 struct OutputSchedule
 {
-    explicit OutputSchedule(const Dictionary& dict);
+    // runTime: the run's, which writeTime follows (it must outlive this).
+    OutputSchedule(const Dictionary& dict, const RunTime& runTime);
     // The step to the index given, from stepStart by deltaT: the integrator
     // asks before it sums the loads, the output after the step, with the
     // same numbers, so that both agree to the bit.
@@ -45,12 +51,14 @@ struct OutputSchedule
     // within timeStart and timeEnd (infinite for the others).
     double maxDeltaT(double t) const;
 
-    WriteControl control;
-    double interval;  // [steps] or [s]
+    WriteControl control;    // unless atWrites
+    bool atWrites = false;   // writeControl writeTime
+    double interval;         // [steps] or [s], or the time folders' writes
     double timeStart, timeEnd;
 
 private:
     bool within(double t) const;  // in [timeStart, timeEnd], within round-off
+    const RunTime* runTime_;
 };
 
 class FunctionObject
@@ -69,7 +77,7 @@ public:
 
 protected:
     FunctionObject(const Case& run, const Dictionary& dict, const std::string& name,
-                   const std::string& startTime);
+                   const RunTime& runTime);
     std::ofstream& file() { return file_; }
     // For the integrator's loads: the steps this output writes.
     LeapFrog::LoadsDue loadsDue() const;
@@ -92,8 +100,9 @@ class FunctionObjects
 public:
     // Outputs that need work of the integrator (gearForces, wallForces) ask
     // it for it.
-    FunctionObjects(const Case& run, const ControlDict& control, const Scene& scene,
-                    const std::string& startTime, LeapFrog& integrator);
+    // control: runTime's, or a copy without functions (-noFunctionObjects).
+    FunctionObjects(const Case& run, const ControlDict& control, const RunTime& runTime, const Scene& scene,
+                    LeapFrog& integrator);
     void execute(const TimeState& state, const ParticleSet& particles,
                  const LeapFrog& integrator);
     // The longest step from t that passes no output's write time (those of
@@ -111,7 +120,7 @@ class GearForces : public FunctionObject
 {
 public:
     GearForces(const Case& run, const Dictionary& dict, const std::string& name,
-               const std::string& startTime, const Scene& scene, LeapFrog& integrator);
+               const RunTime& runTime, const Scene& scene, LeapFrog& integrator);
 private:
     void writeHeader() override;
     void write(const TimeState&, const ParticleSet&, const LeapFrog&) override;
@@ -124,7 +133,7 @@ class WallForces : public FunctionObject
 {
 public:
     WallForces(const Case& run, const Dictionary& dict, const std::string& name,
-               const std::string& startTime, const Scene& scene, LeapFrog& integrator);
+               const RunTime& runTime, const Scene& scene, LeapFrog& integrator);
 private:
     void writeHeader() override;
     void write(const TimeState&, const ParticleSet&, const LeapFrog&) override;
@@ -139,7 +148,7 @@ class GearTemperature : public FunctionObject
 {
 public:
     GearTemperature(const Case& run, const Dictionary& dict, const std::string& name,
-                    const std::string& startTime, const Scene& scene);
+                    const RunTime& runTime, const Scene& scene);
 private:
     void writeHeader() override;
     void write(const TimeState&, const ParticleSet&, const LeapFrog&) override;

@@ -253,10 +253,20 @@ std::vector<BadCase> badCases()
      {"'libs' is OpenFOAM's", "built in"}},
     {"controlDictWriteCompressionOn", Base::tank, "gearSPHFoam", add(cd, "writeCompression on;"), {}, cd,
      {"gearSPH writes its fields uncompressed", "set writeCompression off or remove it"}},
-    {"controlDictFunctionWriteTime", Base::gears, "gearSPHFoam",
-     set(cd, "functions/gearForces/writeControl", "writeTime"), {}, cd,
-     {"writeControl writeTime (OpenFOAM's for function objects: at the time folders' writes) is not offered",
-      "adjustableRunTime"}},
+    {"controlDictWriteTime", Base::tank, "gearSPHFoam", set(cd, "writeControl", "writeTime"), {}, cd,
+     {"writeControl writeTime is the run-time outputs' (in functions: at the time folders' writes)",
+      "writeControl adjustableRunTime; writeInterval 0.01;"}},
+    {"controlDictFunctionWriteTimeFraction", Base::gears, "gearSPHFoam",
+     [=](P c)
+     {
+         setEntry(c, cd, "functions/gearForces/writeControl", "writeTime");
+         setEntry(c, cd, "functions/gearForces/writeInterval", "1.5");
+     }, {}, cd,
+     {"writeInterval counts the time folders' writes with writeControl writeTime and must be a whole number",
+      "2 at every other"}},
+    {"controlDictFunctionWriteTimeMisspelt", Base::gears, "gearSPHFoam",
+     set(cd, "functions/gearForces/writeControl", "writetime"), {}, cd,
+     {"invalid 'writeControl' value 'writetime'", "did you mean 'writeTime'"}},
     {"controlDictWrongType", Base::tank, "gearSPHFoam", set(cd, "endTime", "soon"), {}, cd,
      {"'endTime' must be a number", "soon"}},
     {"controlDictNegativeDeltaT", Base::tank, "gearSPHFoam", set(cd, "deltaT", "-1e-5"), {}, cd,

@@ -723,6 +723,38 @@ TEST(SolverRun, outputsTakeOpenFoamsWriteControlTimeWindowAndEnabled)
     EXPECT_TRUE(stepEndsAt(3*interval));
 }
 
+// writeControl writeTime (or outputTime), OpenFOAM's for function objects:
+// the rows at the time folders' writes, every writeInterval-th of them and
+// the end; each the row (to the bit) of the same output written every
+// step, so that its loads were summed at those steps.
+TEST(SolverRun, writeTimeOutputsWriteWithTheTimeFolders)
+{
+    const fs::path c = gearPair("outputsAtWrites");
+    setEntries(controlDict(c), {{"writeInterval", "3e-4"},
+                                {"functions/gearForces/writeControl", "writeTime"},
+                                {"functions/everyStep/type", "gearForces"},
+                                {"functions/gearTemperature/writeControl", "outputTime"},
+                                {"functions/gearTemperature/writeInterval", "2"}});
+    const Result r = run("gearSPHFoam", c);
+    ASSERT_TRUE(r.ok()) << describe(r);
+    auto timeOf = [](const std::string& row) { return std::stod(row.substr(0, row.find('\t'))); };
+    std::vector<double> written;  // the time folders after the start
+    for (const TimeDirectory& t : findTimes(c)) if (t.value > 0) written.push_back(t.value);
+    ASSERT_EQ(written.size(), 4u);  // 3, 6 and 9 x 1e-4 s and the end, 1e-3 s
+    const std::vector<std::string> rows = dataRows(c/"postProcessing/gearForces/0/gearForces.dat");
+    const std::vector<std::string> everyStep = dataRows(c/"postProcessing/everyStep/0/gearForces.dat");
+    ASSERT_EQ(rows.size(), written.size());
+    for (std::size_t k = 0; k < rows.size(); ++k)
+    {
+        EXPECT_NEAR(timeOf(rows[k]), written[k], 1e-12) << rows[k];
+        EXPECT_NE(std::find(everyStep.begin(), everyStep.end(), rows[k]), everyStep.end()) << rows[k];
+    }
+    const std::vector<std::string> everyOther = dataRows(c/"postProcessing/gearTemperature/0/gearTemperature.dat");
+    ASSERT_EQ(everyOther.size(), 2u);
+    EXPECT_NEAR(timeOf(everyOther[0]), written[1], 1e-12) << everyOther[0];
+    EXPECT_NEAR(timeOf(everyOther[1]), written[3], 1e-12) << everyOther[1];
+}
+
 namespace
 {
 

@@ -43,7 +43,7 @@ FunctionObjects readFunctionObjects(const Case& run, const RunTime& runTime, con
         outputs.functions.reset();
         std::cout << "Run-time outputs (controlDict's functions) not executed: -noFunctionObjects\n";
     }
-    FunctionObjects functions(run, outputs, scene, runTime.startDirectory().name, integrator);
+    FunctionObjects functions(run, outputs, runTime, scene, integrator);
     for (const std::string& note : functions.earlierRowsNotes(run, start)) std::cout << "Note: " << note << "\n";
     return functions;
 }
