@@ -306,3 +306,69 @@ TEST(FoamSetEntry, reportsUnknownOption)
     EXPECT_EQ(r.status, 1);
     EXPECT_TRUE(contains(r.err, "sett")) << r.err;
 }
+
+// -remove, as foamDictionary's: the entry with its line where it has one of
+// its own (a comment after it goes too), else the entry alone in a line of
+// others; a whole dictionary too.
+TEST(FoamSetEntry, removesAnEntryWithItsLineOrFromALineOfOthers)
+{
+    const TempDir tmp;
+    tmp.write("system/gearDict", gearDict);
+    for (const char* entry : {"gears/pinion/teeth", "gears/pinion/speed", "gears/wheel/teeth"})
+    {
+        const Result r = foamSetEntry(tmp, std::string("system/gearDict -entry ") + entry + " -remove");
+        EXPECT_EQ(r.status, 0) << r.err;
+        EXPECT_TRUE(contains(r.out, std::string("removed ") + entry + " in system/gearDict")) << r.out;
+    }
+    EXPECT_EQ(tmp.read("system/gearDict"),
+              replaced(replaced(gearDict, "        teeth       20;       // z1\n"
+                                          "        speed       30;       /* rpm */\n", ""),
+                       "wheel { teeth 40; }", "wheel { }"));
+    EXPECT_EQ(foamSetEntry(tmp, "system/gearDict -entry gears/pinion -remove").status, 0);
+    EXPECT_EQ(tmp.read("system/gearDict"),
+              replaced(gearDict, "    pinion\n    {\n        teeth       20;       // z1\n"
+                                 "        speed       30;       /* rpm */\n        centre      (0 0);\n    }\n"
+                                 "    wheel { teeth 40; }", "    wheel { }"));
+}
+
+// What -remove cannot do in the file given is refused, the file as it was:
+// an entry an #include'd file writes, one a $macro copied, one not there.
+TEST(FoamSetEntry, refusesToRemoveAnIncludedCopiedOrMissingEntry)
+{
+    const TempDir tmp;
+    const std::string text = "#include \"shared\"\ndefaults { module 4e-3; }\npinion { $defaults; teeth 20; }\n";
+    tmp.write("system/gearDict", text);
+    tmp.write("system/shared", "c0 5;\n");
+    const std::vector<std::pair<std::string, std::string>> cases{
+        {"c0", "'c0' is written in system/shared, #include'd: foamSetEntry writes only system/gearDict"},
+        {"pinion/module", "'pinion/module' came from a $macro"},
+        {"pinion/teth", "no entry 'pinion/teth' in system/gearDict; did you mean 'pinion/teeth'?"}};
+    for (const auto& [entry, expected] : cases)
+    {
+        const Result r = foamSetEntry(tmp, "system/gearDict -entry " + entry + " -remove");
+        EXPECT_EQ(r.status, 1) << entry;
+        EXPECT_TRUE(contains(r.err, expected)) << expected << "\n" << r.err;
+        EXPECT_EQ(tmp.read("system/gearDict"), text) << entry;
+        EXPECT_EQ(tmp.read("system/shared"), "c0 5;\n") << entry;
+    }
+}
+
+// -keywords lists a dictionary's entries in file order (the top level
+// without -entry, FoamFile left out); -value prints the value, as without it.
+TEST(FoamSetEntry, listsKeywordsAndPrintsAValueWithFoamDictionarysOptions)
+{
+    const TempDir tmp;
+    tmp.write("system/gearDict", gearDict);
+    const Result top = foamSetEntry(tmp, "system/gearDict -keywords");
+    EXPECT_EQ(top.status, 0) << top.err;
+    EXPECT_EQ(top.out, "gears\n");
+    const Result pinion = foamSetEntry(tmp, "system/gearDict -entry gears/pinion -keywords");
+    EXPECT_EQ(pinion.out, "teeth\nspeed\ncentre\n") << pinion.err;
+    const Result value = foamSetEntry(tmp, "system/gearDict -entry gears/pinion/speed -keywords");
+    EXPECT_EQ(value.status, 1);
+    EXPECT_TRUE(contains(value.err, "'gears/pinion/speed' is a value, not a dictionary")) << value.err;
+    const Result printed = foamSetEntry(tmp, "system/gearDict -entry gears/pinion/speed -value");
+    EXPECT_EQ(printed.status, 0) << printed.err;
+    EXPECT_EQ(printed.out, "30\n");
+    EXPECT_EQ(tmp.read("system/gearDict"), gearDict);
+}

@@ -5,6 +5,8 @@
 //   foamSetEntry system/gearDict -entry gears/pinion/speed -set 40
 //   foamSetEntry system/gearDict -entry gears/pinion/speed        (prints it)
 //   foamSetEntry system/controlDict -entry writeInterval -add 0.05
+//   foamSetEntry system/sphDict -entry c0 -remove
+//   foamSetEntry system/controlDict -entry functions -keywords
 
 #include "case/Case.H"
 #include "case/WholeFile.H"
@@ -13,6 +15,8 @@
 
 #include <boost/program_options.hpp>
 
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -212,11 +216,13 @@ std::string nested(const std::vector<std::string>& parts, std::size_t from,
 std::string usage(const po::options_description& options)
 {
     std::ostringstream os;
-    os << "Usage: " << name << " <file> -entry <a/b/key> [-set <value> | -add <value>]\n\n"
-       << "Sets one entry of a dictionary in place, keeping the rest of the file\n"
-       << "byte for byte; with neither -set nor -add, prints the entry's value.\n"
-       << "Only <file> is written: an entry an #include'd file wrote is overridden\n"
-       << "by one added to <file> (after the #include), as foamDictionary does.\n\n"
+    os << "Usage: " << name << " <file> -entry <a/b/key> [-set <value> | -add <value> | -remove]\n"
+       << "       " << name << " <file> [-entry <a/b>] -keywords\n\n"
+       << "Sets or removes one entry of a dictionary in place, keeping the rest of\n"
+       << "the file byte for byte; with none of -set, -add and -remove, prints the\n"
+       << "entry's value. Only <file> is written: an entry an #include'd file wrote\n"
+       << "is overridden by one added to <file> (after the #include), as\n"
+       << "foamDictionary does.\n\n"
        << "Options:\n" << optionsTable(options);
     return os.str();
 }
@@ -226,10 +232,12 @@ std::string usage(const po::options_description& options)
 struct Request
 {
     fs::path file;
-    std::string path;                  // a/b/key
+    std::string path;                  // a/b/key ("" for the top level: -keywords alone)
     std::vector<std::string> parts;    // a, b, key
     std::optional<std::string> value;  // -set's or -add's
     bool add = false;
+    bool remove = false;
+    bool keywords = false;
 };
 
 std::optional<Request> readCommandLine(int argc, char* argv[])
@@ -242,6 +250,9 @@ std::optional<Request> readCommandLine(int argc, char* argv[])
          "the new value of an existing entry")
         ("add", po::value<std::string>()->value_name("<value>"),
          "as -set, but adds the entry (and its dictionaries) if absent")
+        ("remove", "remove the entry (with its line where it has one of its own)")
+        ("keywords", "list the keywords of the dictionary -entry names (the top level without -entry)")
+        ("value", "print the value alone, as without any of these (foamDictionary's spelling)")
         ("help", "print this usage and exit");
     po::options_description all;
     all.add(options).add_options()("file", po::value<std::string>());
@@ -285,11 +296,23 @@ std::optional<Request> readCommandLine(int argc, char* argv[])
         return std::nullopt;
     }
     if (!vm.count("file")) throw FatalError("no dictionary file given", {}, "see " + name + " -help");
-    if (!vm.count("entry")) throw FatalError("-entry is required", {}, "see " + name + " -help");
-    if (vm.count("set") && vm.count("add")) throw FatalError("give -set or -add, not both");
-
+    std::vector<std::string> actions;
+    for (const char* action : {"set", "add", "remove", "keywords", "value"})
+    {
+        if (vm.count(action)) actions.push_back(std::string("-") + action);
+    }
+    if (actions.size() > 1)
+    {
+        throw FatalError(joined(actions) + " given together: give one of them"
+                         + (actions.size() == 2 ? ", not both" : ""),
+                         {}, "one of -set, -add, -remove, -keywords and -value at a time");
+    }
     Request r;
+    r.keywords = vm.count("keywords") > 0;
+    if (!vm.count("entry") && !r.keywords) throw FatalError("-entry is required", {}, "see " + name + " -help");
+
     r.file = vm["file"].as<std::string>();
+    if (!vm.count("entry")) return r;
     r.path = vm["entry"].as<std::string>();
     r.parts = splitPath(r.path);
     for (const auto& p : r.parts)
@@ -301,6 +324,7 @@ std::optional<Request> readCommandLine(int argc, char* argv[])
     }
     if (r.parts.empty()) throw FatalError("-entry needs a path like a/b/key");
     r.add = vm.count("add") > 0;
+    r.remove = vm.count("remove") > 0;
     if (vm.count("set")) r.value = vm["set"].as<std::string>();
     if (r.add) r.value = vm["add"].as<std::string>();
     return r;
@@ -419,12 +443,14 @@ Edit planEdit(const Dictionary& dict, const Request& r, std::size_t existing)
 
 // Writes the edit, then reads the whole dictionary again: the change must
 // read back as meant (expected: the value as read, "" where it holds a
-// $macro or a body), else the file is put back as it was.
-void applyEdit(const Edit& edit, const Request& r, const std::string& expected)
+// $macro or a body, or it is removed), else the file is put back as it
+// was. The dictionary as it reads after.
+Dictionary applyEdit(const Edit& edit, const Request& r, const std::string& expected)
 {
     const fs::path& file = r.file;
     const std::string& path = r.path;
-    const std::string& value = *r.value;
+    const std::string doing = r.remove ? "removing '" + path + "'"
+                                       : "setting '" + path + "' to '" + *r.value + "'";
     const std::string original = readBytes(edit.file);
     std::string changed = original;
     changed.replace(edit.begin, edit.end - edit.begin, edit.text);
@@ -438,13 +464,96 @@ void applyEdit(const Edit& edit, const Request& r, const std::string& expected)
             throw FatalError("'" + path + "' reads back as '" + after.get<std::string>(path)
                              + "', not '" + expected + "'", after.where(path));
         }
+        return after;
     }
     catch (const FatalError& e)
     {
         writeBytes(edit.file, original);
-        throw FatalError("setting '" + path + "' to '" + value + "' would break "
-                         + file.string() + ", left unchanged: " + e.message(),
+        throw FatalError(doing + " would break " + file.string() + ", left unchanged: " + e.message(),
                          e.where(), e.hint());
+    }
+}
+
+// Past blanks and comments from `from`.
+std::size_t pastBlanks(const std::string& text, std::size_t from)
+{
+    while (from < text.size())
+    {
+        if (std::isspace(static_cast<unsigned char>(text[from]))) ++from;
+        else if (text.compare(from, 2, "//") == 0) from = std::min(text.find('\n', from), text.size());
+        else if (text.compare(from, 2, "/*") == 0)
+        {
+            const std::size_t close = text.find("*/", from + 2);
+            from = close == std::string::npos ? text.size() : close + 2;
+        }
+        else break;
+    }
+    return from;
+}
+
+// The entry r names, cut out where r.file writes it: from its key through
+// its ';' (or its body's '}'), and the whole line where the entry has it to
+// itself (a comment after it on the line goes too); else the blanks after
+// it, so that `{ a 1; b 2; }` keeps its other entries as they were laid.
+Edit planRemoval(const Dictionary& dict, const Request& r)
+{
+    const std::string& path = r.path;
+    const Dictionary::EntrySpan span = *dict.span(path);
+    if (span.copied)
+    {
+        throw FatalError("'" + path + "' came from a $macro, which writes no entry of its own to remove",
+                         dict.where(path), "remove the $macro line, or the entry from the dictionary it copies");
+    }
+    std::error_code ec;
+    if (!fs::equivalent(span.file, r.file, ec))
+    {
+        throw FatalError("'" + path + "' is written in " + span.file + ", #include'd: " + name
+                         + " writes only " + r.file.string(), dict.where(path),
+                         "remove it from " + span.file + ", or the #include");
+    }
+    const std::string text = readBytes(span.file);
+    std::size_t begin = span.keyBegin, end = span.valueEnd;
+    const std::size_t semicolon = pastBlanks(text, end);
+    if (semicolon < text.size() && text[semicolon] == ';') end = semicolon + 1;
+    // Where the line goes on past the entry and any comment after it on it.
+    std::size_t rest = std::min(text.find_first_not_of(" \t", end), text.size());
+    const std::size_t lineEnd = std::min(text.find('\n', end), text.size());
+    while (text.compare(rest, 2, "/*") == 0 && text.find("*/", rest) < lineEnd)
+    {
+        rest = std::min(text.find_first_not_of(" \t", text.find("*/", rest) + 2), text.size());
+    }
+    if (text.compare(rest, 2, "//") == 0) rest = lineEnd;
+    const bool ownLine = indentBefore(text, begin) && (rest == text.size() || text[rest] == '\n');
+    if (ownLine)
+    {
+        begin = lineStart(text, begin);
+        end = rest < text.size() ? rest + 1 : rest;
+    }
+    else
+    {
+        end = text.find_first_not_of(" \t", end);
+        if (end == std::string::npos) end = text.size();
+    }
+    Edit edit;
+    edit.file = span.file;
+    edit.begin = begin;
+    edit.end = end;
+    edit.said = "removed " + path;
+    return edit;
+}
+
+// The keywords of the dictionary r names (the top level where none), one a
+// line, in file order.
+void printKeywords(const Dictionary& dict, const Request& r)
+{
+    if (!r.path.empty() && !dict.isDict(r.path))
+    {
+        throw FatalError("'" + r.path + "' is a value, not a dictionary", dict.where(r.path),
+                         "-keywords lists a dictionary's entries; -entry " + r.path + " alone prints its value");
+    }
+    for (const std::string& key : r.path.empty() ? dict.keys() : dict.subDict(r.path).keys())
+    {
+        std::cout << key << '\n';
     }
 }
 
@@ -466,6 +575,11 @@ int run(int argc, char* argv[])
         setFoamCase(inCase ? folder.parent_path() : fs::current_path(ec));
     }
     const Dictionary dict = Dictionary::read(file);
+    if (r.keywords && r.path.empty())
+    {
+        printKeywords(dict, r);
+        return 0;
+    }
     const std::size_t existing = existingDepth(dict, parts);
     const bool present = existing == parts.size();
     const bool setting = r.value.has_value();
@@ -483,6 +597,23 @@ int run(int argc, char* argv[])
                          setting ? "use -add to add it" : "");
     }
 
+    if (r.keywords)
+    {
+        printKeywords(dict, r);
+        return 0;
+    }
+    if (r.remove)
+    {
+        const Edit edit = planRemoval(dict, r);
+        const Dictionary after = applyEdit(edit, r, "");
+        std::cout << name << ": " << edit.said << " in " << edit.file.string();
+        if (after.found(path))
+        {
+            std::cout << "; " << path << " now reads from " << after.span(path)->file << ", #include'd";
+        }
+        std::cout << std::endl;
+        return 0;
+    }
     if (!setting)
     {
         const auto span = dict.span(path);
