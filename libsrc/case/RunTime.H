@@ -116,12 +116,9 @@ public:
     void purge(const std::string& written);
 
 private:
-    // stepDone's parts, in its order (the re-read between the first two).
-    // Whether t writes or ends the run, t snapped onto the write or end
-    // time it hit within round-off.
-    void scheduleWrite(double& t, long index);
     // The schedule's decision for the step to index from previous to t
-    // (snapped as above), with the rule it was made by.
+    // (t snapped onto the write or end time it hit within round-off), with
+    // the rule it was made by.
     struct StepSchedule
     {
         long index;
@@ -133,6 +130,9 @@ private:
         bool writesEvery(double every) const;
     };
     StepSchedule scheduleAt(long index, double previous, double t) const;
+    // stepDone's parts, in its order (the re-read between the first two).
+    // Whether t writes or ends the run, t snapped as scheduleAt does.
+    void scheduleWrite(double& t, long index);
     // A signal, an endTime lowered past t or a stopAt, as a stop asked for
     // (askStop: logged, made by stopIfDue) or made at once.
     void noteStopRequests(double t, long index);

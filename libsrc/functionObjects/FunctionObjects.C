@@ -28,7 +28,6 @@ OutputSchedule::OutputSchedule(const Dictionary& dict, const RunTime& runTime)
     atWrites = given == "writeTime" || given == "outputTime";
     if (atWrites)
     {
-        control = runTime.control().writeControl;  // not looked at
         interval = dict.getOrDefault<double>("writeInterval", 1);
         if (!(interval >= 1 && interval == std::floor(interval)))
         {

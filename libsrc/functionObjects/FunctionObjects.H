@@ -35,10 +35,10 @@ namespace gearSPH
 // writeControl timeStep (the default) every writeInterval steps (default 1);
 // runTime at the first step to reach each multiple of writeInterval seconds
 // (required then); adjustableRunTime there too, the time step shortened to
-// land on it; writeTime (or outputTime) with the time folders, at every
-// writeInterval-th (default 1) of their scheduled write times and at
-// endTime, not at a stop's write; in any, only steps that end within
-// timeStart and timeEnd.
+// land on it; writeTime (or outputTime) with the time folders, at their
+// scheduled writes on a multiple of writeInterval (default 1) times
+// controlDict's, and at endTime, not at a stop's write; in any, only
+// steps that end within timeStart and timeEnd.
 struct OutputSchedule
 {
     // runTime: the run's, which writeTime follows (it must outlive this).
@@ -51,7 +51,7 @@ struct OutputSchedule
     // within timeStart and timeEnd (infinite for the others).
     double maxDeltaT(double t) const;
 
-    WriteControl control;    // unless atWrites
+    WriteControl control = WriteControl::timeStep;  // unless atWrites
     bool atWrites = false;   // writeControl writeTime
     double interval;         // [steps] or [s], or the time folders' writes
     double timeStart, timeEnd;

@@ -54,10 +54,10 @@ struct TimeState
     }
     // extra[key], made 0 where missing: only making an entry allocates,
     // so that the counters a step adds to cost no allocation after.
-    double& entry(const char* key)
+    double& entry(std::string_view key)
     {
         const auto found = extra.find(key);
-        return found != extra.end() ? found->second : extra.emplace(key, 0.0).first->second;
+        return found != extra.end() ? found->second : extra.emplace(std::string(key), 0.0).first->second;
     }
 };
 

@@ -624,7 +624,7 @@ std::vector<SpeedChange> continueGearRotations(Scene& scene, TimeState& state)
             Gear before = gear;
             before.omega = *omega;
             before.rampTime = *ramp;
-            before.angleOffset = state.entry((key + "angleOffset").c_str());
+            before.angleOffset = state.entry(key + "angleOffset");
             gear.angleOffset = before.angle(state.value) - gear.angleFromRest(state.value);
             const double now = gear.angularVelocity(state.value);
             std::ostringstream text;
@@ -637,11 +637,11 @@ std::vector<SpeedChange> continueGearRotations(Scene& scene, TimeState& state)
         }
         else if (omega)
         {
-            gear.angleOffset = state.entry((key + "angleOffset").c_str());
+            gear.angleOffset = state.entry(key + "angleOffset");
         }
-        state.entry((key + "omega").c_str()) = gear.omega;
-        state.entry((key + "rampTime").c_str()) = gear.rampTime;
-        state.entry((key + "angleOffset").c_str()) = gear.angleOffset;
+        state.entry(key + "omega") = gear.omega;
+        state.entry(key + "rampTime") = gear.rampTime;
+        state.entry(key + "angleOffset") = gear.angleOffset;
     }
     return changes;
 }

@@ -324,6 +324,9 @@ TEST(FoamSetEntry, removesAnEntryWithItsLineOrFromALineOfOthers)
               replaced(replaced(gearDict, "        teeth       20;       // z1\n"
                                           "        speed       30;       /* rpm */\n", ""),
                        "wheel { teeth 40; }", "wheel { }"));
+    tmp.write("system/crlf", "a 1;\r\nb 2;\r\n");
+    EXPECT_EQ(foamSetEntry(tmp, "system/crlf -entry a -remove").status, 0);
+    EXPECT_EQ(tmp.read("system/crlf"), "b 2;\r\n");
     EXPECT_EQ(foamSetEntry(tmp, "system/gearDict -entry gears/pinion -remove").status, 0);
     EXPECT_EQ(tmp.read("system/gearDict"),
               replaced(gearDict, "    pinion\n    {\n        teeth       20;       // z1\n"
@@ -371,4 +374,36 @@ TEST(FoamSetEntry, listsKeywordsAndPrintsAValueWithFoamDictionarysOptions)
     EXPECT_EQ(printed.status, 0) << printed.err;
     EXPECT_EQ(printed.out, "30\n");
     EXPECT_EQ(tmp.read("system/gearDict"), gearDict);
+}
+
+// The line's layout after a removal: the last entry of a line of others
+// takes its blanks before it, the last of a file without a newline goes
+// whole; where an entry the one removed overrode is left (an #include'd
+// one, a $macro's copy), it says which now takes effect.
+TEST(FoamSetEntry, removesTheLastEntryOfALineAndSaysWhatTakesEffectThen)
+{
+    const TempDir tmp;
+    const std::vector<std::pair<std::string, std::string>> layouts{
+        {"a 1; b 2;\n", "a 1;\n"}, {"a 1;\nb 2;", "a 1;\n"}};
+    for (const auto& [before, after] : layouts)
+    {
+        tmp.write("system/d", before);
+        EXPECT_EQ(foamSetEntry(tmp, "system/d -entry b -remove").status, 0) << before;
+        EXPECT_EQ(tmp.read("system/d"), after) << before;
+    }
+    tmp.write("system/shared", "c0 5;\n");
+    tmp.write("system/d", "#include \"shared\"\nc0 7;\n");
+    const Result included = foamSetEntry(tmp, "system/d -entry c0 -remove");
+    EXPECT_EQ(included.status, 0) << included.err;
+    EXPECT_TRUE(contains(included.out, "c0 now reads from system/shared, #include'd")) << included.out;
+    EXPECT_EQ(tmp.read("system/d"), "#include \"shared\"\n");
+    tmp.write("system/d", "defaults { module 4e-3; }\npinion { $defaults; module 5e-3; }\n");
+    const Result copied = foamSetEntry(tmp, "system/d -entry pinion/module -remove");
+    EXPECT_EQ(copied.status, 0) << copied.err;
+    EXPECT_TRUE(contains(copied.out, "pinion/module now reads as a $macro copies it, from line 1 of system/d"))
+        << copied.out;
+    EXPECT_EQ(tmp.read("system/d"), "defaults { module 4e-3; }\npinion { $defaults; }\n");
+    const Result both = foamSetEntry(tmp, "system/d -entry pinion -remove -keywords");
+    EXPECT_EQ(both.status, 1);
+    EXPECT_TRUE(contains(both.err, "-remove, -keywords given together: give one of them, not both")) << both.err;
 }

@@ -725,34 +725,49 @@ TEST(SolverRun, outputsTakeOpenFoamsWriteControlTimeWindowAndEnabled)
 
 // writeControl writeTime (or outputTime), OpenFOAM's for function objects:
 // the rows at the time folders' writes, every writeInterval-th of them and
-// the end; each the row (to the bit) of the same output written every
-// step, so that its loads were summed at those steps.
+// the end; each, gear loads and wall load alike, the row (to the bit) of a
+// run that writes them every step, so that the loads were summed at the
+// steps worked out ahead; the state they leave the same too.
 TEST(SolverRun, writeTimeOutputsWriteWithTheTimeFolders)
 {
-    const fs::path c = gearPair("outputsAtWrites");
-    setEntries(controlDict(c), {{"writeInterval", "3e-4"},
-                                {"functions/gearForces/writeControl", "writeTime"},
-                                {"functions/everyStep/type", "gearForces"},
-                                {"functions/gearTemperature/writeControl", "outputTime"},
-                                {"functions/gearTemperature/writeInterval", "2"}});
-    const Result r = run("gearSPHFoam", c);
-    ASSERT_TRUE(r.ok()) << describe(r);
+    const fs::path atWrites = gearPair("outputsAtWrites");
+    const fs::path everyStep = gearPair("outputsAtWritesEveryStep");
+    for (const fs::path& c : {atWrites, everyStep})
+    {
+        setEntries(controlDict(c), {{"writeInterval", "3e-4"}, {"functions/walls/type", "wallForces"},
+                                    {"functions/walls/centre", "(0 0 0)"}});
+    }
+    setEntries(controlDict(atWrites), {{"functions/gearForces/writeControl", "writeTime"},
+                                       {"functions/walls/writeControl", "writeTime"},
+                                       {"functions/gearTemperature/writeControl", "outputTime"},
+                                       {"functions/gearTemperature/writeInterval", "2"}});
+    for (const fs::path& c : {atWrites, everyStep})
+    {
+        const Result r = run("gearSPHFoam", c);
+        ASSERT_TRUE(r.ok()) << describe(r);
+    }
     auto timeOf = [](const std::string& row) { return std::stod(row.substr(0, row.find('\t'))); };
     std::vector<double> written;  // the time folders after the start
-    for (const TimeDirectory& t : findTimes(c)) if (t.value > 0) written.push_back(t.value);
+    for (const TimeDirectory& t : findTimes(atWrites)) if (t.value > 0) written.push_back(t.value);
     ASSERT_EQ(written.size(), 4u);  // 3, 6 and 9 x 1e-4 s and the end, 1e-3 s
-    const std::vector<std::string> rows = dataRows(c/"postProcessing/gearForces/0/gearForces.dat");
-    const std::vector<std::string> everyStep = dataRows(c/"postProcessing/everyStep/0/gearForces.dat");
-    ASSERT_EQ(rows.size(), written.size());
-    for (std::size_t k = 0; k < rows.size(); ++k)
+    for (const char* output : {"gearForces/0/gearForces.dat", "walls/0/wallForces.dat"})
     {
-        EXPECT_NEAR(timeOf(rows[k]), written[k], 1e-12) << rows[k];
-        EXPECT_NE(std::find(everyStep.begin(), everyStep.end(), rows[k]), everyStep.end()) << rows[k];
+        const std::vector<std::string> rows = dataRows(atWrites/"postProcessing"/output);
+        const std::vector<std::string> all = dataRows(everyStep/"postProcessing"/output);
+        ASSERT_EQ(rows.size(), written.size()) << output;
+        for (std::size_t k = 0; k < rows.size(); ++k)
+        {
+            EXPECT_NEAR(timeOf(rows[k]), written[k], 1e-12) << output << ": " << rows[k];
+            EXPECT_NE(std::find(all.begin(), all.end(), rows[k]), all.end()) << output << ": " << rows[k];
+        }
     }
-    const std::vector<std::string> everyOther = dataRows(c/"postProcessing/gearTemperature/0/gearTemperature.dat");
+    const std::vector<std::string> everyOther = dataRows(atWrites/"postProcessing/gearTemperature/0/gearTemperature.dat");
     ASSERT_EQ(everyOther.size(), 2u);
     EXPECT_NEAR(timeOf(everyOther[0]), written[1], 1e-12) << everyOther[0];
     EXPECT_NEAR(timeOf(everyOther[1]), written[3], 1e-12) << everyOther[1];
+    const std::vector<std::string> names = timeNames(everyStep);
+    EXPECT_EQ(spaceSeparated(timeNames(atWrites)), spaceSeparated(names));
+    EXPECT_EQ(compareFolders(everyStep/names.back(), atWrites/names.back()), "");
 }
 
 namespace

@@ -1,6 +1,7 @@
-// foamSetEntry: sets one entry of a dictionary in place. Every other byte of
-// the file stays as it was (comments, #includes, layout), so that a script
-// can change a case the way a person would with an editor.
+// foamSetEntry: sets, adds or removes one entry of a dictionary in place.
+// Every other byte of the file stays as it was (comments, #includes,
+// layout), so that a script can change a case the way a person would with
+// an editor; it also prints an entry's value or a dictionary's keywords.
 //
 //   foamSetEntry system/gearDict -entry gears/pinion/speed -set 40
 //   foamSetEntry system/gearDict -entry gears/pinion/speed        (prints it)
@@ -245,7 +246,7 @@ std::optional<Request> readCommandLine(int argc, char* argv[])
     po::options_description options;
     options.add_options()
         ("entry", po::value<std::string>()->value_name("<a/b/key>"),
-         "the entry, scoped with '/' (required)")
+         "the entry, scoped with '/' (required but for -keywords)")
         ("set", po::value<std::string>()->value_name("<value>"),
          "the new value of an existing entry")
         ("add", po::value<std::string>()->value_name("<value>"),
@@ -515,12 +516,13 @@ Edit planRemoval(const Dictionary& dict, const Request& r)
     std::size_t begin = span.keyBegin, end = span.valueEnd;
     const std::size_t semicolon = pastBlanks(text, end);
     if (semicolon < text.size() && text[semicolon] == ';') end = semicolon + 1;
-    // Where the line goes on past the entry and any comment after it on it.
-    std::size_t rest = std::min(text.find_first_not_of(" \t", end), text.size());
+    // Where the line goes on past the entry and any comment after it on it
+    // (a CRLF line's \r is a blank).
+    std::size_t rest = std::min(text.find_first_not_of(" \t\r", end), text.size());
     const std::size_t lineEnd = std::min(text.find('\n', end), text.size());
     while (text.compare(rest, 2, "/*") == 0 && text.find("*/", rest) < lineEnd)
     {
-        rest = std::min(text.find_first_not_of(" \t", text.find("*/", rest) + 2), text.size());
+        rest = std::min(text.find_first_not_of(" \t\r", text.find("*/", rest) + 2), text.size());
     }
     if (text.compare(rest, 2, "//") == 0) rest = lineEnd;
     const bool ownLine = indentBefore(text, begin) && (rest == text.size() || text[rest] == '\n');
@@ -529,10 +531,15 @@ Edit planRemoval(const Dictionary& dict, const Request& r)
         begin = lineStart(text, begin);
         end = rest < text.size() ? rest + 1 : rest;
     }
+    else if (rest == text.size() || text[rest] == '\n')
+    {
+        // The last of a line of others: the blanks before it go, the line's end stays.
+        while (begin > 0 && (text[begin - 1] == ' ' || text[begin - 1] == '\t')) --begin;
+        end = rest;
+    }
     else
     {
         end = text.find_first_not_of(" \t", end);
-        if (end == std::string::npos) end = text.size();
     }
     Edit edit;
     edit.file = span.file;
@@ -609,7 +616,15 @@ int run(int argc, char* argv[])
         std::cout << name << ": " << edit.said << " in " << edit.file.string();
         if (after.found(path))
         {
-            std::cout << "; " << path << " now reads from " << after.span(path)->file << ", #include'd";
+            // Another entry of the name, which the one removed overrode.
+            const Dictionary::EntrySpan left = *after.span(path);
+            std::error_code ec;
+            const SourceLocation at = after.where(path);
+            std::cout << "; " << path << " now reads "
+                      << (left.copied ? "as a $macro copies it, from line " + std::to_string(at.line)
+                                        + " of " + left.file
+                          : !fs::equivalent(left.file, r.file, ec) ? "from " + left.file + ", #include'd"
+                          : "from line " + std::to_string(at.line) + ", written before it");
         }
         std::cout << std::endl;
         return 0;

@@ -296,7 +296,7 @@ void ParticleLaying::packAgainstGears()
     std::vector<Vector2> x = particles_.x;
     std::vector<double> volume(x.size());
     for (std::size_t i = 0; i < x.size(); ++i) volume[i] = particles_.mass[i]/particles_.rho[i];
-    std::vector<char> moving = fluidToPack(kernel, near, laid);
+    std::vector<char> moving = fluidToPack(kernel, near, reach, laid);
     addAirAbovePool(x, volume, moving, reach, laid);
     const PointGrid keptClear = keptClearOfPacking(moving);
     const double wallKeepOut = 0.75*dx_, gearParticleKeepOut = 0.6*dx_;
@@ -312,7 +312,7 @@ void ParticleLaying::packAgainstGears()
 }
 
 std::vector<char> ParticleLaying::fluidToPack(const Kernel& kernel, const std::vector<GearOutlineDistance>& near,
-                                              const PointGrid& laid)
+                                              double reach, const PointGrid& laid)
 {
     // A region has no air laid beyond its free surface, as the pool
     // has (addAirAbovePool): its particle packs only where the kernel's
@@ -337,7 +337,6 @@ std::vector<char> ParticleLaying::fluidToPack(const Kernel& kernel, const std::v
         }
         return true;
     };
-    const double reach = 3*kernel.support();
     std::vector<char> moving(particles_.size(), 0);
     for (std::size_t i = 0; i < particles_.size(); ++i)
     {

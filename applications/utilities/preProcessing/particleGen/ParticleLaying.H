@@ -60,10 +60,10 @@ private:
     void layPool();
     void packAgainstGears();
     // packAgainstGears' parts. Which particles pack (1): the resting fluid
-    // within three supports of a gear's outline, but region fluid whose
-    // kernel's reach is open; laid holds every particle laid.
+    // within reach (three supports) of a gear's outline, but region fluid
+    // whose kernel's reach is open; laid holds every particle laid.
     std::vector<char> fluidToPack(const Kernel& kernel, const std::vector<GearOutlineDistance>& near,
-                                  const PointGrid& laid);
+                                  double reach, const PointGrid& laid);
     // The fixed air sites continuing the pool above its surface to reach
     // [m], appended to the packing's points.
     void addAirAbovePool(std::vector<Vector2>& x, std::vector<double>& volume, std::vector<char>& moving,
