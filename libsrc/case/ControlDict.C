@@ -84,13 +84,28 @@ void refuseWritesRoundingPositions(const std::filesystem::path& caseDir, const C
               "restarts exactly");
 }
 
+namespace
+{
+
+// In the order of the C++ enum, so that the index of a word is its value.
+const std::vector<std::string> writeControls{"timeStep", "runTime", "adjustableRunTime"};
+
+}  // namespace
+
+const std::vector<std::string>& writeControlWords()
+{
+    // ESI OpenFOAM also takes "adjustable" for adjustableRunTime.
+    static const std::vector<std::string> accepted = [] {
+        std::vector<std::string> words = writeControls;
+        words.push_back("adjustable");
+        return words;
+    }();
+    return accepted;
+}
+
 WriteSchedule readWriteSchedule(const Dictionary& dict, std::optional<double> defaultInterval)
 {
-    // In the order of the C++ enum, so that the index of a word is its value.
-    const std::vector<std::string> writeControls{"timeStep", "runTime", "adjustableRunTime"};
-    // ESI OpenFOAM also takes "adjustable" for adjustableRunTime.
-    std::vector<std::string> accepted = writeControls;
-    accepted.push_back("adjustable");
+    const std::vector<std::string>& accepted = writeControlWords();
     if (dict.found("writeControl") && !dict.isDict("writeControl"))
     {
         const std::string given = dict.get<std::string>("writeControl");

@@ -28,6 +28,9 @@ struct WriteSchedule
 };
 WriteSchedule readWriteSchedule(const Dictionary& dict,
                                 std::optional<double> defaultInterval = std::nullopt);
+// The words readWriteSchedule takes for writeControl: timeStep, runTime,
+// adjustableRunTime and ESI OpenFOAM's adjustable.
+const std::vector<std::string>& writeControlWords();
 
 // Entries of OpenFOAM's controlDicts and function objects that gearSPH has
 // no use for (maxCo, maxAlphaCo, libs, graphFormat, log, executeControl,

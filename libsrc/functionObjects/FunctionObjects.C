@@ -21,8 +21,8 @@ OutputSchedule::OutputSchedule(const Dictionary& dict, const RunTime& runTime)
     runTime_(&runTime)
 {
     // Checked here with writeTime among them, for a misspelling's nearest.
-    const std::vector<std::string> controls{"timeStep", "runTime", "adjustableRunTime", "adjustable",
-                                            "writeTime", "outputTime"};
+    std::vector<std::string> controls = writeControlWords();
+    controls.insert(controls.end(), {"writeTime", "outputTime"});
     const std::string given = dict.found("writeControl") && !dict.isDict("writeControl")
                             ? dict.getWord("writeControl", controls) : "";
     atWrites = given == "writeTime" || given == "outputTime";
