@@ -3006,7 +3006,11 @@ TEST(SolverRun, stopAtWriteNowEditedAtRunTimeWritesAndStops)
 {
     const fs::path c = hydrostatic("writeNow");
     giveSoundSpeed(c, "15");
-    setEntry(controlDict(c), "endTime", "10");
+    // An output of writeControl writeTime: rows at the scheduled writes,
+    // none at the stop's.
+    setEntries(controlDict(c), {{"endTime", "10"}, {"functions/walls/type", "wallForces"},
+                                {"functions/walls/centre", "(0 0 0)"},
+                                {"functions/walls/writeControl", "writeTime"}});
     Process p("gearSPHFoam", {"-case", c.string()}, scratch()/"writeNow.log");
     ASSERT_TRUE(p.waitFor([&] { return hasTimeAfter(c, 0); })) << p.log();
     setEntry(controlDict(c), "stopAt", "writeNow");
@@ -3022,6 +3026,15 @@ TEST(SolverRun, stopAtWriteNowEditedAtRunTimeWritesAndStops)
     EXPECT_GT(findTimes(c).back().value, 0.01);
     EXPECT_NO_THROW(stateOf(c/last));
     EXPECT_TRUE(temporaries(c).empty()) << spaceSeparated(temporaries(c));
+    std::vector<double> scheduled;  // the writes on multiples of writeInterval 0.01 s
+    for (const TimeDirectory& t : findTimes(c))
+    {
+        if (t.value > 0 && std::abs(t.value/0.01 - std::round(t.value/0.01)) < 1e-9) scheduled.push_back(t.value);
+    }
+    const std::vector<std::string> wallRows = dataRows(c/"postProcessing/walls/0/wallForces.dat");
+    ASSERT_FALSE(scheduled.empty());
+    ASSERT_EQ(wallRows.size(), scheduled.size()) << spaceSeparated(timeNames(c));
+    for (std::size_t k = 0; k < wallRows.size(); ++k) EXPECT_NEAR(std::stod(wallRows[k]), scheduled[k], 1e-12);
 
     // The stopAt writeNow left in controlDict does not stop the next run
     // after one step (OpenFOAM's trap): it warns and runs to endTime.
