@@ -84,23 +84,12 @@ void refuseWritesRoundingPositions(const std::filesystem::path& caseDir, const C
               "restarts exactly");
 }
 
-namespace
-{
-
-// In the order of the C++ enum, so that the index of a word is its value.
-const std::vector<std::string> writeControls{"timeStep", "runTime", "adjustableRunTime"};
-
-}  // namespace
-
 const std::vector<std::string>& writeControlWords()
 {
-    // ESI OpenFOAM also takes "adjustable" for adjustableRunTime.
-    static const std::vector<std::string> accepted = [] {
-        std::vector<std::string> words = writeControls;
-        words.push_back("adjustable");
-        return words;
-    }();
-    return accepted;
+    // In the order of the C++ enum, so that the index of a word is its
+    // value; then ESI OpenFOAM's "adjustable" for adjustableRunTime.
+    static const std::vector<std::string> words{"timeStep", "runTime", "adjustableRunTime", "adjustable"};
+    return words;
 }
 
 WriteSchedule readWriteSchedule(const Dictionary& dict, std::optional<double> defaultInterval)
@@ -112,15 +101,14 @@ WriteSchedule readWriteSchedule(const Dictionary& dict, std::optional<double> de
         if (given == "writeTime" || given == "outputTime")
         {
             dict.fail("writeControl", "writeControl " + given + " is the run-time outputs' (in functions: at "
-                      "the time folders' writes); the time folders' own are timeStep, runTime, "
-                      "adjustableRunTime, adjustable",
+                      "the time folders' writes); the time folders' own are " + joined(accepted),
                       "e.g. writeControl adjustableRunTime; writeInterval 0.01; (seconds)");
         }
     }
     std::string control = dict.getWordOrDefault("writeControl", accepted, "timeStep");
     if (control == "adjustable") control = "adjustableRunTime";
     WriteSchedule s;
-    s.control = toEnum<WriteControl>(control, writeControls);
+    s.control = toEnum<WriteControl>(control, accepted);
     const bool defaulted = defaultInterval && s.control == WriteControl::timeStep
                            && !dict.found("writeInterval");
     s.interval = defaulted ? *defaultInterval : dict.getPositive("writeInterval");

@@ -31,9 +31,9 @@ OutputSchedule::OutputSchedule(const Dictionary& dict, const RunTime& runTime)
         interval = dict.getOrDefault<double>("writeInterval", 1);
         if (!(interval >= 1 && interval == std::floor(interval)))
         {
-            dict.fail("writeInterval", "writeInterval counts the time folders' writes with writeControl "
-                      + given + " and must be a whole number, 1 or more",
-                      "1 writes at every time folder's write, 2 at every other");
+            dict.fail("writeInterval", "writeInterval, with writeControl " + given + ", is how many of "
+                      "controlDict's writeIntervals apart the writes are, and must be a whole number, 1 or more",
+                      "1 writes with every time folder, 2 at multiples of twice controlDict's writeInterval");
         }
     }
     else

@@ -53,7 +53,7 @@ struct OutputSchedule
 
     WriteControl control = WriteControl::timeStep;  // unless atWrites
     bool atWrites = false;   // writeControl writeTime
-    double interval;         // [steps] or [s], or the time folders' writes
+    double interval;         // [steps] or [s]; atWrites: times controlDict's
     double timeStart, timeEnd;
 
 private:

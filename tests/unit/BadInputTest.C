@@ -262,8 +262,8 @@ std::vector<BadCase> badCases()
          setEntry(c, cd, "functions/gearForces/writeControl", "writeTime");
          setEntry(c, cd, "functions/gearForces/writeInterval", "1.5");
      }, {}, cd,
-     {"writeInterval counts the time folders' writes with writeControl writeTime and must be a whole number",
-      "2 at every other"}},
+     {"writeInterval, with writeControl writeTime, is how many of controlDict's writeIntervals apart the writes "
+      "are, and must be a whole number", "2 at multiples of twice controlDict's writeInterval"}},
     {"controlDictFunctionWriteTimeMisspelt", Base::gears, "gearSPHFoam",
      set(cd, "functions/gearForces/writeControl", "writetime"), {}, cd,
      {"invalid 'writeControl' value 'writetime'", "did you mean 'writeTime'"}},

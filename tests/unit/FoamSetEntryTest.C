@@ -377,14 +377,15 @@ TEST(FoamSetEntry, listsKeywordsAndPrintsAValueWithFoamDictionarysOptions)
 }
 
 // The line's layout after a removal: the last entry of a line of others
-// takes its blanks before it, the last of a file without a newline goes
-// whole; where an entry the one removed overrode is left (an #include'd
+// takes its blanks before it (a comment after it stays, and a CRLF line's
+// end), the last of a file without a newline goes whole; where an entry the one removed overrode is left (an #include'd
 // one, a $macro's copy), it says which now takes effect.
 TEST(FoamSetEntry, removesTheLastEntryOfALineAndSaysWhatTakesEffectThen)
 {
     const TempDir tmp;
     const std::vector<std::pair<std::string, std::string>> layouts{
-        {"a 1; b 2;\n", "a 1;\n"}, {"a 1;\nb 2;", "a 1;\n"}};
+        {"a 1; b 2;\n", "a 1;\n"}, {"a 1; b 2;\r\n", "a 1;\r\n"}, {"a 1; b 2; // c\n", "a 1; // c\n"},
+        {"a 1;\nb 2;", "a 1;\n"}};
     for (const auto& [before, after] : layouts)
     {
         tmp.write("system/d", before);
@@ -395,7 +396,8 @@ TEST(FoamSetEntry, removesTheLastEntryOfALineAndSaysWhatTakesEffectThen)
     tmp.write("system/d", "#include \"shared\"\nc0 7;\n");
     const Result included = foamSetEntry(tmp, "system/d -entry c0 -remove");
     EXPECT_EQ(included.status, 0) << included.err;
-    EXPECT_TRUE(contains(included.out, "c0 now reads from system/shared, #include'd")) << included.out;
+    EXPECT_TRUE(contains(included.out, "c0 now reads from an #include'd file, from line 1 of system/shared"))
+        << included.out;
     EXPECT_EQ(tmp.read("system/d"), "#include \"shared\"\n");
     tmp.write("system/d", "defaults { module 4e-3; }\npinion { $defaults; module 5e-3; }\n");
     const Result copied = foamSetEntry(tmp, "system/d -entry pinion/module -remove");
@@ -403,7 +405,14 @@ TEST(FoamSetEntry, removesTheLastEntryOfALineAndSaysWhatTakesEffectThen)
     EXPECT_TRUE(contains(copied.out, "pinion/module now reads as a $macro copies it, from line 1 of system/d"))
         << copied.out;
     EXPECT_EQ(tmp.read("system/d"), "defaults { module 4e-3; }\npinion { $defaults; }\n");
-    const Result both = foamSetEntry(tmp, "system/d -entry pinion -remove -keywords");
+}
+
+TEST(FoamSetEntry, refusesTwoActionsAtOnce)
+{
+    const TempDir tmp;
+    tmp.write("system/gearDict", gearDict);
+    const Result both = foamSetEntry(tmp, "system/gearDict -entry gears -remove -keywords");
     EXPECT_EQ(both.status, 1);
     EXPECT_TRUE(contains(both.err, "-remove, -keywords given together: give one of them, not both")) << both.err;
+    EXPECT_EQ(tmp.read("system/gearDict"), gearDict);
 }

@@ -724,8 +724,8 @@ TEST(SolverRun, outputsTakeOpenFoamsWriteControlTimeWindowAndEnabled)
 }
 
 // writeControl writeTime (or outputTime), OpenFOAM's for function objects:
-// the rows at the time folders' writes, every writeInterval-th of them and
-// the end; each, gear loads and wall load alike, the row (to the bit) of a
+// the rows at the time folders' writes on multiples of writeInterval times
+// controlDict's, and the end; each, gear loads and wall load alike, the row (to the bit) of a
 // run that writes them every step, so that the loads were summed at the
 // steps worked out ahead; the state they leave the same too.
 TEST(SolverRun, writeTimeOutputsWriteWithTheTimeFolders)

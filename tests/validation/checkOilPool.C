@@ -204,8 +204,9 @@ int main(int argc, char* argv[])
         report.note(std::to_string(c.times) + " times compared with postGearTemp");
         report.check("postGearTemp against the average computed here [K]", c.worst, 1e-6);
 
-        // The run's health: fluid kept out of the solids at every write; the
-        // density at the writes and (the time state) at every step.
+        // The run's health: fluid kept out of the solids at every write (and,
+        // from the time state, put back out of them at every step); the
+        // density at the writes and at every step.
         checkFluidOutsideSolids(report, run, times);
         report.check("max |rho/rho0 - 1| of the fluid at the writes", c.density, 0.01);
         checkEveryStepSinceStart(report, times.back(), scene.dx);

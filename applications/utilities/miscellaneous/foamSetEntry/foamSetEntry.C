@@ -495,7 +495,9 @@ std::size_t pastBlanks(const std::string& text, std::size_t from)
 // The entry r names, cut out where r.file writes it: from its key through
 // its ';' (or its body's '}'), and the whole line where the entry has it to
 // itself (a comment after it on the line goes too); else the blanks after
-// it, so that `{ a 1; b 2; }` keeps its other entries as they were laid.
+// it, so that `{ a 1; b 2; }` keeps its other entries as they were laid,
+// or, where the line ends after it, the blanks before it (a comment after
+// it then stays, with the line's other entries).
 Edit planRemoval(const Dictionary& dict, const Request& r)
 {
     const std::string& path = r.path;
@@ -531,15 +533,14 @@ Edit planRemoval(const Dictionary& dict, const Request& r)
         begin = lineStart(text, begin);
         end = rest < text.size() ? rest + 1 : rest;
     }
-    else if (rest == text.size() || text[rest] == '\n')
-    {
-        // The last of a line of others: the blanks before it go, the line's end stays.
-        while (begin > 0 && (text[begin - 1] == ' ' || text[begin - 1] == '\t')) --begin;
-        end = rest;
-    }
     else
     {
-        end = text.find_first_not_of(" \t", end);
+        end = std::min(text.find_first_not_of(" \t", end), text.size());
+        // The last of a line of others: the blanks before it go instead.
+        if (end == text.size() || text[end] == '\n' || text.compare(end, 2, "\r\n") == 0)
+        {
+            while (begin > 0 && (text[begin - 1] == ' ' || text[begin - 1] == '\t')) --begin;
+        }
     }
     Edit edit;
     edit.file = span.file;
@@ -618,13 +619,11 @@ int run(int argc, char* argv[])
         {
             // Another entry of the name, which the one removed overrode.
             const Dictionary::EntrySpan left = *after.span(path);
-            std::error_code ec;
             const SourceLocation at = after.where(path);
+            // (The parser refuses a second entry of a key in one file.)
             std::cout << "; " << path << " now reads "
-                      << (left.copied ? "as a $macro copies it, from line " + std::to_string(at.line)
-                                        + " of " + left.file
-                          : !fs::equivalent(left.file, r.file, ec) ? "from " + left.file + ", #include'd"
-                          : "from line " + std::to_string(at.line) + ", written before it");
+                      << (left.copied ? "as a $macro copies it, " : "from an #include'd file, ")
+                      << "from line " << at.line << " of " << left.file;
         }
         std::cout << std::endl;
         return 0;
