@@ -95,16 +95,6 @@ const std::vector<std::string>& writeControlWords()
 WriteSchedule readWriteSchedule(const Dictionary& dict, std::optional<double> defaultInterval)
 {
     const std::vector<std::string>& accepted = writeControlWords();
-    if (dict.found("writeControl") && !dict.isDict("writeControl"))
-    {
-        const std::string given = dict.get<std::string>("writeControl");
-        if (given == "writeTime" || given == "outputTime")
-        {
-            dict.fail("writeControl", "writeControl " + given + " is the run-time outputs' (in functions: at "
-                      "the time folders' writes); the time folders' own are " + joined(accepted),
-                      "e.g. writeControl adjustableRunTime; writeInterval 0.01; (seconds)");
-        }
-    }
     std::string control = dict.getWordOrDefault("writeControl", accepted, "timeStep");
     if (control == "adjustable") control = "adjustableRunTime";
     WriteSchedule s;
@@ -187,6 +177,18 @@ ControlDict ControlDict::read(const std::filesystem::path& caseDir)
     if (!(c.maxDeltaT > 0))
     {
         dict.fail("maxDeltaT", "maxDeltaT must be > 0");
+    }
+    // The outputs' writeControl (OutputSchedule), which the time folders
+    // cannot take: said as such, not as a misspelling.
+    if (dict.found("writeControl") && !dict.isDict("writeControl"))
+    {
+        const std::string given = dict.get<std::string>("writeControl");
+        if (given == "writeTime" || given == "outputTime")
+        {
+            dict.fail("writeControl", "writeControl " + given + " is the run-time outputs' (in functions: at "
+                      "the time folders' writes); the time folders' own are " + joined(writeControlWords()),
+                      "e.g. writeControl adjustableRunTime; writeInterval 0.01; (seconds)");
+        }
     }
     const WriteSchedule write = readWriteSchedule(dict);
     c.writeControl = write.control;

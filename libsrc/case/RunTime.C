@@ -404,20 +404,11 @@ void RunTime::stepDone(double& t, long index, bool restartRepeats)
 
 RunTime::StepSchedule RunTime::scheduleAt(long index, double previous, double t) const
 {
-    StepSchedule s{index, previous, t, control_.writeControl, control_.writeInterval, false, false};
-    switch (s.control)
+    StepSchedule s{index, previous, t, control_.writeControl, control_.writeInterval, false};
+    if (s.control != WriteControl::timeStep)
     {
-        case WriteControl::adjustableRunTime:
-        case WriteControl::runTime:
-        {
-            const double k = std::round(t/s.interval);
-            if (hits(t, k*s.interval)) s.t = k*s.interval;
-            s.writes = reachesMultiple(previous, s.t, s.interval);
-            break;
-        }
-        case WriteControl::timeStep:
-            s.writes = endsStepInterval(index, s.interval);
-            break;
+        const double k = std::round(t/s.interval);
+        if (hits(t, k*s.interval)) s.t = k*s.interval;
     }
     if (hits(s.t, control_.endTime) || s.t > control_.endTime)
     {
@@ -429,16 +420,14 @@ RunTime::StepSchedule RunTime::scheduleAt(long index, double previous, double t)
 
 bool RunTime::StepSchedule::writesEvery(double every) const
 {
-    if (ends) return true;
-    if (!writes) return false;
-    return control == WriteControl::timeStep ? endsStepInterval(index, every*interval)
-                                             : reachesMultiple(previous, t, every*interval);
+    return ends || (control == WriteControl::timeStep ? endsStepInterval(index, every*interval)
+                                                      : reachesMultiple(previous, t, every*interval));
 }
 
-bool RunTime::writesAt(long index, double stepStart, double deltaT, double every) const
+bool RunTime::writesAt(long index, double t, double every) const
 {
     // Ahead, from the time the last step ended at, as scheduleWrite will.
-    const StepSchedule s = index == decided_.index ? decided_ : scheduleAt(index, previousT_, stepStart + deltaT);
+    const StepSchedule s = index == decided_.index ? decided_ : scheduleAt(index, previousT_, t);
     return s.writesEvery(every);
 }
 
@@ -446,13 +435,12 @@ void RunTime::scheduleWrite(double& t, long index)
 {
     decided_ = scheduleAt(index, previousT_, t);
     t = decided_.t;
-    write_ = decided_.writes || decided_.ends;
+    write_ = decided_.writesEvery(1);
     if (decided_.ends)
     {
         running_ = false;
         stopReason_ = "end time reached";
     }
-    scheduledWrite_ = write_;
     previousT_ = t;
 }
 

@@ -89,14 +89,14 @@ public:
     // endTime as it stands, lowered to a time ahead too), which a run
     // straight through makes as well; else a stop's (a signal, stopAt
     // writeNow, endTime lowered below the time reached).
-    bool scheduledWrite() const { return scheduledWrite_; }
-    // Whether the step to index, from stepStart by deltaT, ends at one in
+    bool scheduledWrite() const { return decided_.writesEvery(1); }
+    // Whether the step to index, ending at t, ends at one in
     // every `every` of the schedule's write times, or at endTime; not at a
     // stop's write, which no step knows ahead. Before stepDone it is worked
     // out ahead; after, it is the step's own decision, made before the
     // re-read: the run-time outputs of writeControl writeTime ask before
     // the step (for its loads) and after it, and the two agree.
-    bool writesAt(long index, double stepStart, double deltaT, double every) const;
+    bool writesAt(long index, double t, double every) const;
     bool running() const { return running_; }
     // Why the run stopped ("end time reached", "SIGINT received",
     // "stopAt writeNow").
@@ -125,7 +125,7 @@ private:
         double previous, t;
         WriteControl control;
         double interval;
-        bool writes, ends;
+        bool ends;
         // At one in every `every` of the rule's write times, or the end.
         bool writesEvery(double every) const;
     };
@@ -226,8 +226,8 @@ private:
     std::string lastName_;   // of the time last written, or the start
     double lastValue_ = 0;
     bool write_ = false;
-    bool scheduledWrite_ = false;
-    StepSchedule decided_{-1, 0, 0, WriteControl::timeStep, 1, false, false};  // the last stepDone's
+    // The last stepDone's (before the first, a step from 0 to 0 that writes nothing).
+    StepSchedule decided_{-1, 0, 0, WriteControl::runTime, 1, false};
     bool running_ = true;
     std::string stopReason_;
     int stopSignal_ = 0;

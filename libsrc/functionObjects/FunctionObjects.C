@@ -61,7 +61,7 @@ bool OutputSchedule::due(long index, double stepStart, double deltaT) const
 {
     const double t = stepStart + deltaT;
     if (!within(t)) return false;
-    if (atWrites) return runTime_->writesAt(index, stepStart, deltaT, interval);
+    if (atWrites) return runTime_->writesAt(index, t, interval);
     if (control == WriteControl::timeStep) return endsStepInterval(index, interval);
     return reachesMultiple(stepStart, t, interval);
 }
@@ -170,11 +170,11 @@ void FunctionObject::execute(const TimeState& state, const ParticleSet& particle
     file_.flush();
 }
 
-FunctionObjects::FunctionObjects(const Case& run, const ControlDict& control, const RunTime& runTime,
+FunctionObjects::FunctionObjects(const Case& run, const Dictionary* functionsDict, const RunTime& runTime,
                                  const Scene& scene, LeapFrog& integrator)
 {
-    if (!control.functions) return;
-    const Dictionary& functions = *control.functions;
+    if (!functionsDict) return;
+    const Dictionary& functions = *functionsDict;
     for (const std::string& name : functions.keys())
     {
         const Dictionary dict = functions.subDict(name);

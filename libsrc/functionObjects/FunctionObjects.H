@@ -100,8 +100,8 @@ class FunctionObjects
 public:
     // Outputs that need work of the integrator (gearForces, wallForces) ask
     // it for it.
-    // control: runTime's, or a copy without functions (-noFunctionObjects).
-    FunctionObjects(const Case& run, const ControlDict& control, const RunTime& runTime, const Scene& scene,
+    // functions: controlDict's (runTime's), or none (-noFunctionObjects).
+    FunctionObjects(const Case& run, const Dictionary* functions, const RunTime& runTime, const Scene& scene,
                     LeapFrog& integrator);
     void execute(const TimeState& state, const ParticleSet& particles,
                  const LeapFrog& integrator);

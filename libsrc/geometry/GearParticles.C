@@ -637,10 +637,7 @@ private:
         std::vector<int> takers;
         grid_.within(x, spread*dx_, [&](int index, double)
         {
-            if (out_.layer[index] == k && out_.source[index] != GearParticleSource::interior)
-            {
-                takers.push_back(index);
-            }
+            if (out_.layer[index] == k) takers.push_back(index);
         });
         if (takers.empty()) takers.push_back(blocker);
         for (const int t : takers) out_.area[t] += area/takers.size();
@@ -674,7 +671,7 @@ private:
     const std::vector<Vector2> outline_;
     const double inner_, reach_;
     const PolygonDistance toOutline_;
-    IndexGrid grid_;                   // the placed particles, by index
+    IndexGrid grid_;                   // the surface layers' particles, by index
     const std::vector<Vector2> check_;
     std::vector<Vector2> placed_;      // gear frame positions
     GearParticles out_;

@@ -465,7 +465,6 @@ void LeapFrog::gearParticleRates(const ParticleSet& particles, const RateTerms& 
     fields_.dTdt[a] = cpDT/materialA.Cp;
     fields_.fluidForce[a] = force;
     fields_.fluidCouple[a] = couple;
-    fields_.dvdt[a] = Vector2::Zero();
 }
 
 // Wall particle a of gearProperties' own material: conduction with
@@ -497,7 +496,6 @@ void LeapFrog::wallParticleRates(const ParticleSet& particles, const RateTerms& 
         }
     });
     fields_.dTdt[a] = cpDT/terms.cpWall;
-    fields_.dvdt[a] = Vector2::Zero();
     fields_.fluidForce[a] = force;
     fields_.fluidCouple[a] = couple;
 }
@@ -544,7 +542,6 @@ void LeapFrog::computeSolidRates(const ParticleSet& particles, const RateTerms& 
         }
         else
         {
-            fields_.dvdt[a] = Vector2::Zero();
             fields_.dTdt[a] = 0;
             fields_.fluidForce[a] = Vector2::Zero();
             fields_.fluidCouple[a] = 0;

@@ -252,6 +252,7 @@ TEST(FoamSetEntry, overridesEntryCopiedByMacro)
     EXPECT_TRUE(contains(r.out, "came from a $macro")) << r.out;
 }
 
+// Without -set, -add or -remove, or with foamDictionary's -value, the value.
 TEST(FoamSetEntry, printsValueWithoutSet)
 {
     const TempDir tmp;
@@ -259,6 +260,10 @@ TEST(FoamSetEntry, printsValueWithoutSet)
     const Result r = foamSetEntry(tmp, "system/gearDict -entry gears/pinion/centre");
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.out, "(0 0)\n");
+    const Result printed = foamSetEntry(tmp, "system/gearDict -entry gears/pinion/speed -value");
+    EXPECT_EQ(printed.status, 0) << printed.err;
+    EXPECT_EQ(printed.out, "30\n");
+    EXPECT_EQ(tmp.read("system/gearDict"), gearDict);
 }
 
 // A value that does not parse, and one that ends with the entry's ';'
@@ -357,8 +362,8 @@ TEST(FoamSetEntry, refusesToRemoveAnIncludedCopiedOrMissingEntry)
 }
 
 // -keywords lists a dictionary's entries in file order (the top level
-// without -entry, FoamFile left out); -value prints the value, as without it.
-TEST(FoamSetEntry, listsKeywordsAndPrintsAValueWithFoamDictionarysOptions)
+// without -entry, FoamFile left out).
+TEST(FoamSetEntry, listsKeywords)
 {
     const TempDir tmp;
     tmp.write("system/gearDict", gearDict);
@@ -370,16 +375,14 @@ TEST(FoamSetEntry, listsKeywordsAndPrintsAValueWithFoamDictionarysOptions)
     const Result value = foamSetEntry(tmp, "system/gearDict -entry gears/pinion/speed -keywords");
     EXPECT_EQ(value.status, 1);
     EXPECT_TRUE(contains(value.err, "'gears/pinion/speed' is a value, not a dictionary")) << value.err;
-    const Result printed = foamSetEntry(tmp, "system/gearDict -entry gears/pinion/speed -value");
-    EXPECT_EQ(printed.status, 0) << printed.err;
-    EXPECT_EQ(printed.out, "30\n");
     EXPECT_EQ(tmp.read("system/gearDict"), gearDict);
 }
 
 // The line's layout after a removal: the last entry of a line of others
 // takes its blanks before it (a comment after it stays, and a CRLF line's
-// end), the last of a file without a newline goes whole; where an entry the one removed overrode is left (an #include'd
-// one, a $macro's copy), it says which now takes effect.
+// end), the last of a file without a newline goes whole; where an entry
+// the one removed overrode is left (an #include'd one, a $macro's copy),
+// it says which now takes effect.
 TEST(FoamSetEntry, removesTheLastEntryOfALineAndSaysWhatTakesEffectThen)
 {
     const TempDir tmp;
@@ -407,6 +410,7 @@ TEST(FoamSetEntry, removesTheLastEntryOfALineAndSaysWhatTakesEffectThen)
     EXPECT_EQ(tmp.read("system/d"), "defaults { module 4e-3; }\npinion { $defaults; }\n");
 }
 
+// One action at a time: two are refused, naming them, the file as it was.
 TEST(FoamSetEntry, refusesTwoActionsAtOnce)
 {
     const TempDir tmp;

@@ -459,6 +459,9 @@ std::vector<std::string> dataRows(const fs::path& file)
     return rows;
 }
 
+// A table row's time, its first column.
+double rowTime(const std::string& row) { return std::stod(row.substr(0, row.find('\t'))); }
+
 std::string firstRow(const fs::path& file)
 {
     const std::vector<std::string> rows = dataRows(file);
@@ -680,14 +683,13 @@ TEST(SolverRun, outputsTakeOpenFoamsWriteControlTimeWindowAndEnabled)
         const Result r = run("gearSPHFoam", c);
         ASSERT_TRUE(r.ok()) << describe(r);
     }
-    auto timeOf = [](const std::string& row) { return std::stod(row.substr(0, row.find('\t'))); };
     const std::vector<std::string> all = dataRows(everyStep/"postProcessing/gearForces/0/gearForces.dat");
     std::vector<std::string> firstAtEachMultiple;
     double before = 0;
     for (const std::string& row : all)
     {
-        if (reachesMultiple(before, timeOf(row), interval)) firstAtEachMultiple.push_back(row);
-        before = timeOf(row);
+        if (reachesMultiple(before, rowTime(row), interval)) firstAtEachMultiple.push_back(row);
+        before = rowTime(row);
     }
     // The steps are of 1e-4 s: the rows at 3, 5, 8 and 10 x 1e-4 s.
     EXPECT_EQ(firstAtEachMultiple.size(), 4u);
@@ -696,7 +698,7 @@ TEST(SolverRun, outputsTakeOpenFoamsWriteControlTimeWindowAndEnabled)
     std::vector<std::string> inWindow;
     for (const std::string& row : dataRows(everyStep/"postProcessing/walls/0/wallForces.dat"))
     {
-        if (timeOf(row) >= timeStart && timeOf(row) <= timeEnd) inWindow.push_back(row);
+        if (rowTime(row) >= timeStart && rowTime(row) <= timeEnd) inWindow.push_back(row);
     }
     ASSERT_GE(inWindow.size(), 2u);
     EXPECT_EQ(dataRows(timed/"postProcessing/walls/0/wallForces.dat"), inWindow);
@@ -708,12 +710,12 @@ TEST(SolverRun, outputsTakeOpenFoamsWriteControlTimeWindowAndEnabled)
     ASSERT_EQ(landedRows.size(), 3u);
     for (std::size_t k = 0; k < landedRows.size(); ++k)
     {
-        EXPECT_NEAR(timeOf(landedRows[k]), (k + 2)*interval, 1e-12) << landedRows[k];
+        EXPECT_NEAR(rowTime(landedRows[k]), (k + 2)*interval, 1e-12) << landedRows[k];
     }
     std::vector<double> stepEnds;  // gearTemperature writes every step
     for (const std::string& row : dataRows(landed/"postProcessing/gearTemperature/0/gearTemperature.dat"))
     {
-        stepEnds.push_back(timeOf(row));
+        stepEnds.push_back(rowTime(row));
     }
     auto stepEndsAt = [&](double t)
     {
@@ -746,7 +748,6 @@ TEST(SolverRun, writeTimeOutputsWriteWithTheTimeFolders)
         const Result r = run("gearSPHFoam", c);
         ASSERT_TRUE(r.ok()) << describe(r);
     }
-    auto timeOf = [](const std::string& row) { return std::stod(row.substr(0, row.find('\t'))); };
     std::vector<double> written;  // the time folders after the start
     for (const TimeDirectory& t : findTimes(atWrites)) if (t.value > 0) written.push_back(t.value);
     ASSERT_EQ(written.size(), 4u);  // 3, 6 and 9 x 1e-4 s and the end, 1e-3 s
@@ -757,14 +758,14 @@ TEST(SolverRun, writeTimeOutputsWriteWithTheTimeFolders)
         ASSERT_EQ(rows.size(), written.size()) << output;
         for (std::size_t k = 0; k < rows.size(); ++k)
         {
-            EXPECT_NEAR(timeOf(rows[k]), written[k], 1e-12) << output << ": " << rows[k];
+            EXPECT_NEAR(rowTime(rows[k]), written[k], 1e-12) << output << ": " << rows[k];
             EXPECT_NE(std::find(all.begin(), all.end(), rows[k]), all.end()) << output << ": " << rows[k];
         }
     }
     const std::vector<std::string> everyOther = dataRows(atWrites/"postProcessing/gearTemperature/0/gearTemperature.dat");
     ASSERT_EQ(everyOther.size(), 2u);
-    EXPECT_NEAR(timeOf(everyOther[0]), written[1], 1e-12) << everyOther[0];
-    EXPECT_NEAR(timeOf(everyOther[1]), written[3], 1e-12) << everyOther[1];
+    EXPECT_NEAR(rowTime(everyOther[0]), written[1], 1e-12) << everyOther[0];
+    EXPECT_NEAR(rowTime(everyOther[1]), written[3], 1e-12) << everyOther[1];
     const std::vector<std::string> names = timeNames(everyStep);
     EXPECT_EQ(spaceSeparated(timeNames(atWrites)), spaceSeparated(names));
     EXPECT_EQ(compareFolders(everyStep/names.back(), atWrites/names.back()), "");
@@ -3034,7 +3035,7 @@ TEST(SolverRun, stopAtWriteNowEditedAtRunTimeWritesAndStops)
     const std::vector<std::string> wallRows = dataRows(c/"postProcessing/walls/0/wallForces.dat");
     ASSERT_FALSE(scheduled.empty());
     ASSERT_EQ(wallRows.size(), scheduled.size()) << spaceSeparated(timeNames(c));
-    for (std::size_t k = 0; k < wallRows.size(); ++k) EXPECT_NEAR(std::stod(wallRows[k]), scheduled[k], 1e-12);
+    for (std::size_t k = 0; k < wallRows.size(); ++k) EXPECT_NEAR(rowTime(wallRows[k]), scheduled[k], 1e-12);
 
     // The stopAt writeNow left in controlDict does not stop the next run
     // after one step (OpenFOAM's trap): it warns and runs to endTime.

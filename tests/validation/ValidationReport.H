@@ -3,6 +3,7 @@
 // bound (docs/validation.md), and a non-zero exit if any bound fails.
 
 #include "case/Case.H"
+#include "case/TimeDirectory.H"
 #include "dictionary/FatalError.H"
 #include "particles/FieldIO.H"
 #include "sph/LeapFrog.H"

@@ -156,7 +156,6 @@ int main(int argc, char* argv[])
         checkAgainstTable(report, h);
 
         const Heat heat = heatOf(start, end, h, fluid, solidKind, dx);
-        const auto& columns = heat.columns;
         const double crossed = heat.intoSolid/length;
         report.note("t = " + std::to_string(h.t) + " s, k1/k2 = " + std::to_string(h.k1/h.k2)
                     + ", Ts = " + std::to_string(Ts) + " K, Q = " + std::to_string(Q) + " J/m"
@@ -164,9 +163,9 @@ int main(int argc, char* argv[])
         double interfaceError = 0;
         if (!gear)
         {
-            auto columnT = [&](long c) { return columns.at(c).first/columns.at(c).second; };
+            auto columnT = [&](long c) { return heat.columns.at(c).first/heat.columns.at(c).second; };
             double profile = 0;
-            for (const auto& [c, sum] : columns)
+            for (const auto& [c, sum] : heat.columns)
             {
                 profile = std::max(profile, std::abs(sum.first/sum.second - h.exact((c + 0.5)*dx))/std::abs(dT));
             }

@@ -17,6 +17,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <utility>
 
 using namespace gearSPH;
 
@@ -48,7 +49,6 @@ struct Compared
 {
     double worst = 0;    // the largest difference from the table [K]
     double density = 0;  // the fluid's largest |rho/rho0 - 1| after t = 0
-    std::size_t times = 0;
     std::vector<double> first, last;  // the first time's columns and the last's
     ParticleSet start, end;           // their particles
 };
@@ -59,7 +59,7 @@ Compared compareWithTable(const Scene& scene, const std::vector<TimeDirectory>& 
     Compared c;
     for (const TimeDirectory& time : times)
     {
-        const ParticleSet p = readTimeFolder(time.path);
+        ParticleSet p = readTimeFolder(time.path);
         for (std::size_t i = 0; i < p.size() && time.value > 0; ++i)
         {
             if (p.kind[i] == Kind::fluid) c.density = std::max(c.density, std::abs(p.rho[i]/scene.oil.rho - 1));
@@ -92,14 +92,13 @@ Compared compareWithTable(const Scene& scene, const std::vector<TimeDirectory>& 
         {
             c.worst = std::max(c.worst, std::abs(row->second[k] - expected[k]));
         }
-        ++c.times;
         if (c.first.empty())
         {
             c.first = expected;
             c.start = p;
         }
         c.last = expected;
-        c.end = p;
+        c.end = std::move(p);
     }
     return c;
 }
@@ -201,7 +200,7 @@ int main(int argc, char* argv[])
         const auto table = readTable(run.dir()/"postProcessing"/"postGearTemp"/times.front().name
                                      /"gearTemperature.dat");
         const Compared c = compareWithTable(scene, times, table);
-        report.note(std::to_string(c.times) + " times compared with postGearTemp");
+        report.note(std::to_string(times.size()) + " times compared with postGearTemp");
         report.check("postGearTemp against the average computed here [K]", c.worst, 1e-6);
 
         // The run's health: fluid kept out of the solids at every write (and,

@@ -37,13 +37,10 @@ namespace
 FunctionObjects readFunctionObjects(const Case& run, const RunTime& runTime, const Scene& scene,
                                     LeapFrog& integrator, double start)
 {
-    ControlDict outputs = runTime.control();
-    if (run.options().count("noFunctionObjects") && outputs.functions)
-    {
-        outputs.functions.reset();
-        std::cout << "Run-time outputs (controlDict's functions) not executed: -noFunctionObjects\n";
-    }
-    FunctionObjects functions(run, outputs, runTime, scene, integrator);
+    const std::optional<Dictionary>& given = runTime.control().functions;
+    const bool skipped = run.options().count("noFunctionObjects") > 0;
+    if (skipped && given) std::cout << "Run-time outputs (controlDict's functions) not executed: -noFunctionObjects\n";
+    FunctionObjects functions(run, given && !skipped ? &*given : nullptr, runTime, scene, integrator);
     for (const std::string& note : functions.earlierRowsNotes(run, start)) std::cout << "Note: " << note << "\n";
     return functions;
 }

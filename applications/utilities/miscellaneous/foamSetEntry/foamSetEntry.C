@@ -387,6 +387,17 @@ void refuseBodyForValue(const Dictionary& dict, const Request& r, bool present)
     }
 }
 
+// Whether entry is written in file itself (not #include'd from another).
+// Only the file given is written, as OpenFOAM's foamDictionary writes only
+// its own: an entry an #include'd file wrote (a material library every
+// case includes) is overridden there, or refused, not changed where it is.
+bool writtenIn(const Dictionary& dict, const std::string& entry, const fs::path& file)
+{
+    const auto s = dict.span(entry);
+    std::error_code ec;
+    return s && fs::equivalent(s->file, file, ec);
+}
+
 // The change to make for r in dict (read from r.file), whose first
 // `existing` parts of the path exist: the value's bytes replaced where r.file
 // writes the entry, else a new entry in the deepest of its scopes r.file
@@ -398,15 +409,7 @@ Edit planEdit(const Dictionary& dict, const Request& r, std::size_t existing)
     const std::vector<std::string>& parts = r.parts;
     const std::string& value = *r.value;
     const bool present = existing == parts.size();
-    // Only the file given is written, as OpenFOAM's foamDictionary writes
-    // only its own: an entry an #include'd file wrote (a material library
-    // every case includes) is overridden here, not changed there.
-    auto writtenHere = [&](const std::string& entry)
-    {
-        const auto s = dict.span(entry);
-        std::error_code ec;
-        return s && fs::equivalent(s->file, file, ec);
-    };
+    auto writtenHere = [&](const std::string& entry) { return writtenIn(dict, entry, file); };
     Edit edit;
     const auto span = present ? dict.span(path) : std::nullopt;
     if (span && !span->copied && writtenHere(path))
@@ -507,8 +510,7 @@ Edit planRemoval(const Dictionary& dict, const Request& r)
         throw FatalError("'" + path + "' came from a $macro, which writes no entry of its own to remove",
                          dict.where(path), "remove the $macro line, or the entry from the dictionary it copies");
     }
-    std::error_code ec;
-    if (!fs::equivalent(span.file, r.file, ec))
+    if (!writtenIn(dict, path, r.file))
     {
         throw FatalError("'" + path + "' is written in " + span.file + ", #include'd: " + name
                          + " writes only " + r.file.string(), dict.where(path),
@@ -583,11 +585,6 @@ int run(int argc, char* argv[])
         setFoamCase(inCase ? folder.parent_path() : fs::current_path(ec));
     }
     const Dictionary dict = Dictionary::read(file);
-    if (r.keywords && r.path.empty())
-    {
-        printKeywords(dict, r);
-        return 0;
-    }
     const std::size_t existing = existingDepth(dict, parts);
     const bool present = existing == parts.size();
     const bool setting = r.value.has_value();
